@@ -1,0 +1,94 @@
+//! `hydro response`: forced response of one DOF of a damped oscillator.
+
+use super::{Outcome, OutputArgs, emit, load, parse_range};
+use anyhow::Context;
+use clap::{Args, ValueEnum};
+use hydro::output::{Report, Table};
+use hydro::physics::periods::{
+    OSCILLATING_DOFS, centre_of_flotation, decoupled_mode, forced_response,
+};
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Dof {
+    Heave,
+    Roll,
+    Pitch,
+}
+
+#[derive(Args)]
+pub struct ResponseArgs {
+    /// Vessel file (.toml or .json) with a [hydrodynamics] section
+    pub vessel: PathBuf,
+    /// The degree of freedom
+    #[arg(long, value_enum)]
+    pub dof: Dof,
+    /// Damping ratio ζ (default: the one computed at ω₀ from the vessel's damping)
+    #[arg(long)]
+    pub zeta: Option<f64>,
+    /// Frequency ratios r = ω/ω₀ as START:STEP:END
+    #[arg(long, default_value = "0:0.05:3")]
+    pub ratios: String,
+    /// Starting frequency for ω₀, rad/s
+    #[arg(long, default_value_t = 0.5)]
+    pub start: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
+    let ratios = parse_range("--ratios", &args.ratios)?;
+    anyhow::ensure!(
+        ratios.iter().all(|r| *r >= 0.0),
+        "--ratios: frequency ratios must be ≥ 0"
+    );
+    let loaded = load(&args.vessel)?;
+    let problem = super::periods::problem(&loaded)?;
+    let cf = centre_of_flotation(&problem.restoring);
+    let which = args.dof as usize;
+    let mode = decoupled_mode(
+        &problem.about_point(&cf),
+        OSCILLATING_DOFS[which],
+        args.start,
+    )
+    .with_context(|| format!("{}", args.vessel.display()))?;
+    let zeta = args.zeta.unwrap_or(mode.damping_ratio);
+    anyhow::ensure!(
+        zeta.is_finite() && zeta >= 0.0,
+        "--zeta: expected a damping ratio ≥ 0, got {zeta}"
+    );
+    let name = ["heave", "roll", "pitch"][which];
+    let mut table = Table::new(
+        format!(
+            "{} — forced {name}: omega_0 = {:.5} rad/s (T = {:.4} s), zeta = {zeta}",
+            loaded.vessel.name, mode.omega, mode.period
+        ),
+        &["r", "omega_rad_s", "amplitude_ratio", "phase_deg"],
+    );
+    let mut rows = Vec::new();
+    for r in ratios {
+        let (amplitude, phase) = forced_response(r, zeta);
+        anyhow::ensure!(
+            amplitude.is_finite(),
+            "undamped resonance at r = {r}: the amplitude is unbounded; give --zeta > 0 or other ratios"
+        );
+        table.push(vec![
+            r.into(),
+            (r * mode.omega).into(),
+            amplitude.into(),
+            phase.to_degrees().into(),
+        ]);
+        rows.push(json!({"r": r, "omega_rad_s": r * mode.omega, "amplitude_ratio": amplitude, "phase_deg": phase.to_degrees()}));
+    }
+    let json = json!({"vessel": loaded.vessel.name, "dof": name, "omega_0_rad_s": mode.omega, "T_0_s": mode.period, "zeta": zeta, "rows": rows});
+    emit(
+        &Report {
+            tables: vec![table],
+            csv: None,
+            json,
+        },
+        &args.output,
+    )?;
+    Ok(Outcome::Done)
+}

@@ -1,0 +1,170 @@
+//! `hydro restoring`: G about a point, and g(η) at an attitude.
+
+use super::{Outcome, OutputArgs, emit, load, radians};
+use anyhow::Context;
+use clap::Args;
+use hydro::output::{Cell, Report, Table};
+use hydro::physics::frames::matrix_about_point;
+use hydro::physics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::{Vector3, Vector6};
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct RestoringArgs {
+    /// Vessel file (.toml or .json)
+    pub vessel: PathBuf,
+    /// Reference point: co, cf, or X,Y,Z in metres from CO (BODY axes, z down)
+    #[arg(long, default_value = "co")]
+    pub about: String,
+    /// Heave z for g(η), metres (positive down)
+    #[arg(long)]
+    pub z: Option<f64>,
+    /// Roll angle φ for g(η), degrees (positive starboard down)
+    #[arg(long, allow_hyphen_values = true)]
+    pub phi: Option<f64>,
+    /// Pitch angle θ for g(η), degrees (positive bow up)
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta: Option<f64>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+const DOF: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
+
+/// The SI unit of G_ij: force or moment per metre or per radian.
+fn unit(i: usize, j: usize) -> &'static str {
+    match (i < 3, j < 3) {
+        (true, true) => "N/m",
+        (true, false) => "N/rad",
+        (false, true) => "N",
+        (false, false) => "N*m/rad",
+    }
+}
+
+fn parse_point(text: &str, cf: Option<Vector3<f64>>) -> anyhow::Result<(String, Vector3<f64>)> {
+    match text.to_ascii_lowercase().as_str() {
+        "co" => Ok(("CO".into(), Vector3::zeros())),
+        "cf" => Ok((
+            "CF".into(),
+            cf.context("--about cf: the vessel has no waterplane to give the centre of flotation")?,
+        )),
+        other => {
+            let v: Vec<f64> = other
+                .split(',')
+                .map(|s| s.trim().parse::<f64>())
+                .collect::<Result<_, _>>()
+                .map_err(|_| {
+                    anyhow::anyhow!("--about: expected co, cf or X,Y,Z in metres, got '{text}'")
+                })?;
+            anyhow::ensure!(
+                v.len() == 3 && v.iter().all(|x| x.is_finite()),
+                "--about: expected co, cf or X,Y,Z in metres, got '{text}'"
+            );
+            Ok((
+                format!("{},{},{}", v[0], v[1], v[2]),
+                Vector3::new(v[0], v[1], v[2]),
+            ))
+        }
+    }
+}
+
+pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
+    let loaded = load(&args.vessel)?;
+    let vessel = &loaded.vessel;
+    let context = || format!("{}", args.vessel.display());
+    let cf = vessel.waterplane.map(|w| Vector3::new(w.lcf, w.tcf, 0.0));
+    let (about, point) = parse_point(&args.about, cf)?;
+    let g_co = restoring_matrix(vessel).with_context(context)?;
+    let g = matrix_about_point(&g_co, &point);
+
+    let attitude = args.z.is_some() || args.phi.is_some() || args.theta.is_some();
+    let forces = if attitude {
+        let z = args.z.unwrap_or(0.0);
+        anyhow::ensure!(z.is_finite(), "--z: expected a finite heave in metres");
+        let eta = Vector6::new(
+            0.0,
+            0.0,
+            z,
+            radians("phi", args.phi.unwrap_or(0.0))?,
+            radians("theta", args.theta.unwrap_or(0.0))?,
+            0.0,
+        );
+        // Generalized forces move like the columns of G: τ_P = H(−r)ᵀ τ_CO.
+        let g_eta = restoring_forces(vessel, &eta).with_context(context)?;
+        let h = hydro::physics::frames::transport(&(-point));
+        Some(h.transpose() * g_eta)
+    } else {
+        None
+    };
+
+    let mut matrix = Table::new(
+        format!(
+            "{} — restoring matrix G about {about} (N/m, N/rad, N, N*m/rad)",
+            vessel.name
+        ),
+        &["row", "surge", "sway", "heave", "roll", "pitch", "yaw"],
+    );
+    let mut csv = Table::new("restoring", &["quantity", "i", "j", "value_SI", "unit"]);
+    for i in 0..6 {
+        let mut row: Vec<Cell> = vec![DOF[i].into()];
+        for j in 0..6 {
+            row.push(g[(i, j)].into());
+            csv.push(vec![
+                "G".into(),
+                Cell::Integer(i as i64 + 1),
+                Cell::Integer(j as i64 + 1),
+                g[(i, j)].into(),
+                unit(i, j).into(),
+            ]);
+        }
+        matrix.push(row);
+    }
+    let mut tables = vec![matrix];
+    let mut json = json!({
+        "vessel": vessel.name,
+        "about": about,
+        "about_point_m": [point.x, point.y, point.z],
+        "G": (0..6).map(|i| (0..6).map(|j| g[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+    });
+    if let Some(f) = forces {
+        let mut t = Table::new(
+            format!(
+                "g(eta) at z = {} m, phi = {} deg, theta = {} deg",
+                args.z.unwrap_or(0.0),
+                args.phi.unwrap_or(0.0),
+                args.theta.unwrap_or(0.0)
+            ),
+            &["dof", "g", "unit"],
+        );
+        for i in 0..6 {
+            let u = if i < 3 { "N" } else { "N*m" };
+            t.push(vec![DOF[i].into(), f[i].into(), u.into()]);
+            csv.push(vec![
+                "g".into(),
+                Cell::Integer(i as i64 + 1),
+                Cell::Empty,
+                f[i].into(),
+                u.into(),
+            ]);
+        }
+        tables.push(t);
+        json["g"] = json!(f.iter().copied().collect::<Vec<_>>());
+        json["eta"] = json!({"z_m": args.z.unwrap_or(0.0), "phi_deg": args.phi.unwrap_or(0.0), "theta_deg": args.theta.unwrap_or(0.0)});
+    }
+    if vessel.waterplane.is_some_and(|w| w.is_upper_bound) {
+        json["upper_bound"] = json!(true);
+        tables[0]
+            .title
+            .push_str(" [rectangular waterplane: upper bound]");
+    }
+    emit(
+        &Report {
+            tables,
+            csv: Some(csv),
+            json,
+        },
+        &args.output,
+    )?;
+    Ok(Outcome::Done)
+}

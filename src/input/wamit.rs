@@ -1,0 +1,461 @@
+//! Readers for WAMIT output (`.1`, `.hst`, `.frc`, `.out`), as described in
+//! `shared/data/mss/README.md`, and their dimensional form in BODY axes.
+
+use super::InputError;
+use crate::physics::frames::{wamit_point_to_body, wamit_to_body};
+use crate::physics::periods::FrequencyTable;
+use nalgebra::{Matrix3, Matrix6, Vector3};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// Parses one line of numbers; Fortran `D` exponents are accepted. On failure
+/// returns the 1-based index of the offending field.
+fn numbers(line: &str) -> Result<Vec<f64>, (usize, String)> {
+    line.split_whitespace()
+        .enumerate()
+        .map(|(i, tok)| {
+            tok.replace(['D', 'd'], "E")
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or((i + 1, tok.to_string()))
+        })
+        .collect()
+}
+
+fn field_error(path: &Path, line: usize, field: usize, token: &str) -> InputError {
+    InputError::new(
+        path,
+        format!("field {field}: expected a finite number, got '{token}'"),
+    )
+    .at_line(line)
+}
+
+fn dof_index(path: &Path, line: usize, value: f64) -> Result<usize, InputError> {
+    if value.fract() == 0.0 && (1.0..=6.0).contains(&value) {
+        Ok(value as usize - 1)
+    } else {
+        Err(InputError::new(path, format!("DOF index {value} is not one of 1..6")).at_line(line))
+    }
+}
+
+/// Added mass Ā and damping B̄ of a WAMIT `.1` file, non-dimensional, WAMIT axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AddedMassFile {
+    /// Ā at ω = 0 (PER = −1).
+    pub zero_frequency: Matrix6<f64>,
+    /// Ā at ω = ∞ (PER = 0).
+    pub infinite_frequency: Matrix6<f64>,
+    /// (period in s, Ā, B̄) for every positive period, in file order.
+    pub periods: Vec<(f64, Matrix6<f64>, Matrix6<f64>)>,
+}
+
+/// One period's rows: (period, Ā, B̄, the (i, j) pairs seen).
+type PeriodBlock = (f64, Matrix6<f64>, Matrix6<f64>, Vec<(usize, usize)>);
+
+/// Reads a WAMIT `.1` file: rows `PER I J Ā [B̄]` (4 or 5 columns), leading text
+/// lines skipped, a missing pair taken as zero. Refuses a truncated or malformed
+/// row, a duplicated row, a DOF over 6, a negative diagonal Ā, and a file without
+/// both the ω = 0 (PER = −1) and ω = ∞ (PER = 0) rows.
+pub fn parse_added_mass(path: &Path, text: &str) -> Result<AddedMassFile, InputError> {
+    let mut order: Vec<u64> = Vec::new();
+    let mut blocks: HashMap<u64, PeriodBlock> = HashMap::new();
+    let mut seen_data = false;
+    let mut last_line = 0;
+    for (idx, raw) in text.lines().enumerate() {
+        let line_no = idx + 1;
+        last_line = line_no;
+        let line = raw.trim();
+        if line.is_empty() {
+            continue;
+        }
+        let values = match numbers(line) {
+            Ok(v) => v,
+            Err((field, token)) => {
+                if !seen_data {
+                    continue; // a leading title line
+                }
+                return Err(field_error(path, line_no, field, &token));
+            }
+        };
+        if values.len() < 4 && !seen_data {
+            continue;
+        }
+        seen_data = true;
+        if values.len() < 4 || values.len() > 5 {
+            return Err(InputError::new(
+                path,
+                format!(
+                    "expected 4 or 5 columns (PER I J A [B]), found {}; is the file truncated?",
+                    values.len()
+                ),
+            )
+            .at_line(line_no));
+        }
+        let period = values[0];
+        if period < 0.0 && period != -1.0 {
+            return Err(InputError::new(
+                path,
+                format!("period {period}: expected -1 (ω = 0), 0 (ω = ∞) or a positive period"),
+            )
+            .at_line(line_no));
+        }
+        let i = dof_index(path, line_no, values[1])?;
+        let j = dof_index(path, line_no, values[2])?;
+        let (a, b) = (values[3], values.get(4).copied().unwrap_or(0.0));
+        if i == j && a < 0.0 {
+            return Err(InputError::new(
+                path,
+                format!("diagonal added mass A{}{} = {a} is negative", i + 1, j + 1),
+            )
+            .at_line(line_no));
+        }
+        let key = period.to_bits();
+        let block = blocks.entry(key).or_insert_with(|| {
+            order.push(key);
+            (period, Matrix6::zeros(), Matrix6::zeros(), Vec::new())
+        });
+        if block.3.contains(&(i, j)) {
+            return Err(InputError::new(
+                path,
+                format!(
+                    "duplicated row: period {period}, pair ({}, {}) given twice",
+                    i + 1,
+                    j + 1
+                ),
+            )
+            .at_line(line_no));
+        }
+        block.3.push((i, j));
+        block.1[(i, j)] = a;
+        block.2[(i, j)] = b;
+    }
+    if !seen_data {
+        return Err(InputError::new(path, "no data rows (PER I J A B) found"));
+    }
+    // A file cut short at a row boundary leaves its last period with fewer pairs.
+    if order.len() >= 2 {
+        let last = &blocks[&order[order.len() - 1]];
+        let previous = &blocks[&order[order.len() - 2]];
+        if last.3.len() < previous.3.len() && last.3.iter().all(|p| previous.3.contains(p)) {
+            return Err(InputError::new(
+                path,
+                format!(
+                    "period {} has {} of the {} pairs the period before it has; is the file truncated?",
+                    last.0,
+                    last.3.len(),
+                    previous.3.len()
+                ),
+            )
+            .at_line(last_line));
+        }
+    }
+    let take = |period: f64, what: &str| {
+        blocks
+            .get(&period.to_bits())
+            .map(|b| b.1)
+            .ok_or_else(|| InputError::new(path, format!("no rows with PER = {period} ({what}); WAMIT must be run with periods -1 0 p1 p2 ...")))
+    };
+    let zero_frequency = take(-1.0, "ω = 0")?;
+    let infinite_frequency = take(0.0, "ω = ∞")?;
+    let periods = order
+        .iter()
+        .map(|k| &blocks[k])
+        .filter(|b| b.0 > 0.0)
+        .map(|b| (b.0, b.1, b.2))
+        .collect();
+    Ok(AddedMassFile {
+        zero_frequency,
+        infinite_frequency,
+        periods,
+    })
+}
+
+/// The power k of the length scale in A = Ā ρ L^k: 3 for two translations, 4 for
+/// mixed, 5 for two rotations (WAMIT manual §4).
+fn added_mass_scale_power(i: usize, j: usize) -> i32 {
+    3 + (i >= 3) as i32 + (j >= 3) as i32
+}
+
+/// The dimensional frequency table in BODY axes: A = Ā ρ L^k, B = B̄ ρ ω L^k, rows
+/// at ω = 0 and ω = 2π/PER, sorted by ω. The ω = ∞ row is returned apart: it has
+/// no finite frequency to interpolate at.
+pub fn dimensional_table(
+    file: &AddedMassFile,
+    rho: f64,
+    ulen: f64,
+) -> (FrequencyTable, Matrix6<f64>) {
+    let scale = |m: &Matrix6<f64>, factor: f64| {
+        let dim =
+            Matrix6::from_fn(|i, j| m[(i, j)] * factor * ulen.powi(added_mass_scale_power(i, j)));
+        wamit_to_body(&dim)
+    };
+    let mut rows: Vec<(f64, Matrix6<f64>, Matrix6<f64>)> =
+        vec![(0.0, scale(&file.zero_frequency, rho), Matrix6::zeros())];
+    for (period, a, b) in &file.periods {
+        let omega = 2.0 * std::f64::consts::PI / period;
+        rows.push((omega, scale(a, rho), scale(b, rho * omega)));
+    }
+    rows.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let table = FrequencyTable {
+        omega: rows.iter().map(|r| r.0).collect(),
+        added_mass: rows.iter().map(|r| r.1).collect(),
+        damping: rows.iter().map(|r| r.2).collect(),
+    };
+    (table, scale(&file.infinite_frequency, rho))
+}
+
+/// Reads a WAMIT `.hst` file: rows `I J C̄`, non-dimensional, WAMIT axes.
+pub fn parse_hst(path: &Path, text: &str) -> Result<Matrix6<f64>, InputError> {
+    let mut c = Matrix6::zeros();
+    let mut seen = [[false; 6]; 6];
+    let mut any = false;
+    for (idx, raw) in text.lines().enumerate() {
+        let line_no = idx + 1;
+        let line = raw.trim();
+        if line.is_empty() {
+            continue;
+        }
+        let values = numbers(line).map_err(|(f, t)| field_error(path, line_no, f, &t))?;
+        if values.len() != 3 {
+            return Err(InputError::new(
+                path,
+                format!("expected 3 columns (I J C), found {}", values.len()),
+            )
+            .at_line(line_no));
+        }
+        let i = dof_index(path, line_no, values[0])?;
+        let j = dof_index(path, line_no, values[1])?;
+        if seen[i][j] {
+            return Err(InputError::new(
+                path,
+                format!("duplicated row: pair ({}, {}) given twice", i + 1, j + 1),
+            )
+            .at_line(line_no));
+        }
+        seen[i][j] = true;
+        c[(i, j)] = values[2];
+        any = true;
+    }
+    if !any {
+        return Err(InputError::new(path, "no rows (I J C) found"));
+    }
+    Ok(c)
+}
+
+/// The dimensional restoring matrix in BODY axes: C = C̄ ρ g L^k with k = 2 for
+/// (3,3), 3 for (3,4) and (3,5), 4 for the rest (WAMIT manual §4).
+pub fn dimensional_restoring(c: &Matrix6<f64>, rho: f64, g: f64, ulen: f64) -> Matrix6<f64> {
+    let dim = Matrix6::from_fn(|i, j| {
+        c[(i, j)] * rho * g * ulen.powi(2 + (i >= 3) as i32 + (j >= 3) as i32)
+    });
+    wamit_to_body(&dim)
+}
+
+/// A WAMIT force control file.
+#[derive(Debug, Clone, PartialEq)]
+#[allow(clippy::large_enum_variant)] // read once per run; boxing buys nothing
+pub enum ForceControl {
+    /// Alternative 1: VCG (z up) and radii of gyration r_ij about the body origin.
+    Radii { vcg: f64, radii: Matrix3<f64> },
+    /// Alternative 2: ρ, CG (WAMIT axes) and the dimensional 6×6 matrices
+    /// (WAMIT axes), each present when its flag is 1.
+    Matrices {
+        rho: f64,
+        centre_of_gravity: Vector3<f64>,
+        mass: Option<Matrix6<f64>>,
+        damping: Option<Matrix6<f64>>,
+        stiffness: Option<Matrix6<f64>>,
+    },
+}
+
+/// Reads a WAMIT `.frc` file in either alternative. Alternative 2 is told apart by
+/// its fifth line, the one-number IMASS flag, where alternative 1 has a row of radii.
+pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
+    let lines: Vec<(usize, &str)> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty())
+        .collect();
+    let mut cursor = 1; // line 1 is the title
+    let mut next = |count: Option<usize>, what: &str| -> Result<Vec<f64>, InputError> {
+        let Some(&(line_no, line)) = lines.get(cursor) else {
+            return Err(
+                InputError::new(path, format!("file ends early: expected {what}"))
+                    .at_line(lines.last().map_or(1, |l| l.0)),
+            );
+        };
+        cursor += 1;
+        let values = numbers(line).map_err(|(f, t)| field_error(path, line_no, f, &t))?;
+        if let Some(n) = count
+            && values.len() < n
+        {
+            return Err(InputError::new(
+                path,
+                format!("expected {what} ({n} numbers), found {}", values.len()),
+            )
+            .at_line(line_no));
+        }
+        Ok(values)
+    };
+    if lines.is_empty() {
+        return Err(InputError::new(path, "empty file"));
+    }
+    next(None, "the option flags")?;
+    let alternative_two = lines
+        .get(4)
+        .is_some_and(|(_, l)| l.split_whitespace().count() == 1);
+    if !alternative_two {
+        let vcg = next(Some(1), "VCG")?[0];
+        let mut radii = Matrix3::zeros();
+        for r in 0..3 {
+            let row = next(Some(3), "a row of the radii of gyration")?;
+            for c in 0..3 {
+                radii[(r, c)] = row[c];
+            }
+        }
+        return Ok(ForceControl::Radii { vcg, radii });
+    }
+    let rho = next(Some(1), "RHO")?[0];
+    let cg = next(Some(3), "XCG YCG ZCG")?;
+    let mut matrix = |what: &str| -> Result<Option<Matrix6<f64>>, InputError> {
+        let flag = next(Some(1), &format!("the {what} flag"))?[0];
+        if flag == 0.0 {
+            return Ok(None);
+        }
+        let mut m = Matrix6::zeros();
+        for r in 0..6 {
+            let row = next(Some(6), &format!("row {} of the {what} matrix", r + 1))?;
+            for c in 0..6 {
+                m[(r, c)] = row[c];
+            }
+        }
+        Ok(Some(m))
+    };
+    let mass = matrix("mass")?;
+    let damping = matrix("external damping")?;
+    let stiffness = matrix("external stiffness")?;
+    Ok(ForceControl::Matrices {
+        rho,
+        centre_of_gravity: Vector3::new(cg[0], cg[1], cg[2]),
+        mass,
+        damping,
+        stiffness,
+    })
+}
+
+/// The values a WAMIT `.out` run log states about the body.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RunSummary {
+    pub gravity: Option<f64>,
+    pub length_scale: Option<f64>,
+    pub water_density: Option<f64>,
+    /// VOLX, VOLY, VOLZ (m³ at ULEN = 1).
+    pub volumes: Option<[f64; 3]>,
+    /// Centre of buoyancy, WAMIT axes.
+    pub centre_of_buoyancy: Option<Vector3<f64>>,
+    /// Centre of gravity, WAMIT axes.
+    pub centre_of_gravity: Option<Vector3<f64>>,
+}
+
+impl RunSummary {
+    /// ∇ as the mean of the three divergence-theorem volumes (as MSS does).
+    pub fn volume(&self) -> Option<f64> {
+        self.volumes.map(|v| (v[0] + v[1] + v[2]) / 3.0)
+    }
+    pub fn centre_of_buoyancy_body(&self) -> Option<Vector3<f64>> {
+        self.centre_of_buoyancy.as_ref().map(wamit_point_to_body)
+    }
+    pub fn centre_of_gravity_body(&self) -> Option<Vector3<f64>> {
+        self.centre_of_gravity.as_ref().map(wamit_point_to_body)
+    }
+}
+
+/// Reads the header of a WAMIT `.out` file (first occurrence of each value).
+pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
+    let mut s = RunSummary::default();
+    let after = |line: &str, label: &str| -> Option<String> {
+        line.find(label)
+            .map(|p| line[p + label.len()..].to_string())
+    };
+    for (idx, raw) in text.lines().enumerate() {
+        let line_no = idx + 1;
+        let parse = |rest: String, want: usize, what: &str| -> Result<Vec<f64>, InputError> {
+            let values: Vec<f64> = rest
+                .split_whitespace()
+                .take(want)
+                .filter_map(|t| t.parse::<f64>().ok())
+                .filter(|v| v.is_finite())
+                .collect();
+            if values.len() < want {
+                return Err(
+                    InputError::new(path, format!("{what}: expected {want} numbers"))
+                        .at_line(line_no),
+                );
+            }
+            Ok(values)
+        };
+        if s.gravity.is_none()
+            && let Some(rest) = after(raw, "Gravity:")
+        {
+            s.gravity = Some(parse(rest, 1, "Gravity")?[0]);
+        }
+        if s.length_scale.is_none()
+            && let Some(rest) = after(raw, "Length scale:")
+        {
+            s.length_scale = Some(parse(rest, 1, "Length scale")?[0]);
+        }
+        if s.water_density.is_none()
+            && let Some(rest) = after(raw, "Water density:")
+        {
+            s.water_density = Some(parse(rest, 1, "Water density")?[0]);
+        }
+        if s.volumes.is_none()
+            && let Some(rest) = after(raw, "Volumes (VOLX,VOLY,VOLZ):")
+        {
+            let v = parse(rest, 3, "Volumes")?;
+            s.volumes = Some([v[0], v[1], v[2]]);
+        }
+        if s.centre_of_buoyancy.is_none()
+            && let Some(rest) = after(raw, "Center of Buoyancy (Xb,Yb,Zb):")
+        {
+            let v = parse(rest, 3, "Center of Buoyancy")?;
+            s.centre_of_buoyancy = Some(Vector3::new(v[0], v[1], v[2]));
+        }
+        if s.centre_of_gravity.is_none()
+            && let Some(rest) = after(raw, "(Xg,Yg,Zg):")
+        {
+            let v = parse(rest, 3, "Center of Gravity")?;
+            s.centre_of_gravity = Some(Vector3::new(v[0], v[1], v[2]));
+        }
+        if s.centre_of_gravity.is_some()
+            && s.volumes.is_some()
+            && s.gravity.is_some()
+            && s.water_density.is_some()
+        {
+            break;
+        }
+    }
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scale_powers() {
+        assert_eq!(added_mass_scale_power(2, 2), 3);
+        assert_eq!(added_mass_scale_power(2, 4), 4);
+        assert_eq!(added_mass_scale_power(3, 5), 5);
+    }
+
+    #[test]
+    fn crlf_and_title_lines() {
+        let text = "title line\r\n -1 3 3 1.0\r\n 0 3 3 0.5\r\n 10.0 3 3 0.7 0.1\r\n";
+        let f = parse_added_mass(Path::new("x.1"), text).unwrap();
+        assert_eq!(f.periods.len(), 1);
+        assert_eq!(f.zero_frequency[(2, 2)], 1.0);
+    }
+}

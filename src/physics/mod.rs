@@ -1,0 +1,16 @@
+//! The physics: pure functions over plain data. No file access, no printing.
+//!
+//! Frames and signs follow the reference page: BODY axes x forward, y starboard,
+//! z down; DOF order surge, sway, heave, roll, pitch, yaw; SI units, angles in radians.
+
+pub mod ballast;
+pub mod error;
+pub mod frames;
+pub mod periods;
+pub mod restoring;
+pub mod stability;
+pub mod vessel;
+pub mod waterplane;
+
+pub use error::PhysicsError;
+pub use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};

@@ -1,0 +1,176 @@
+//! The checked, plain description of a vessel that every physics module works on.
+//! Readers in `input` build it; nothing here reads files.
+
+use super::waterplane::{AreaTable, Waterplane};
+use nalgebra::{Matrix6, Vector3};
+
+/// Surface vessel or underwater vehicle (reference §2 or §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Surface,
+    Underwater,
+}
+
+/// Vessel type, for the estimates that depend on it (radii of gyration, §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VesselType {
+    Tanker,
+    Offshore,
+    Semisub,
+    Other,
+}
+
+/// Water density and gravity: inputs, never hidden constants (reference §1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Environment {
+    /// ρ (kg/m³).
+    pub rho: f64,
+    /// g (m/s²).
+    pub g: f64,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Environment {
+            rho: 1025.0,
+            g: 9.81,
+        }
+    }
+}
+
+/// A slack tank's free surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tank {
+    pub name: String,
+    /// Centre of the tank from CO (m), BODY axes.
+    pub centre: Vector3<f64>,
+    /// Capacity (m³).
+    pub capacity: f64,
+    /// Current liquid volume (m³).
+    pub volume: f64,
+    /// Liquid density ρ_r (kg/m³).
+    pub density: f64,
+    /// i_r about the tank's own longitudinal axis (m⁴), for the transverse FSC.
+    pub transverse_surface_inertia: f64,
+    /// i_r about the tank's own transverse axis (m⁴), for the longitudinal FSC.
+    pub longitudinal_surface_inertia: f64,
+}
+
+impl Tank {
+    /// A tank is slack (has a free surface) when neither empty nor full.
+    pub fn is_slack(&self) -> bool {
+        self.volume > 0.0 && self.volume < self.capacity
+    }
+}
+
+/// A payload hanging from a rope (reference §4).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SuspendedLoad {
+    pub name: String,
+    /// m_p (kg).
+    pub mass: f64,
+    /// h, rope length from the suspension point (m).
+    pub rope_length: f64,
+    /// Suspension point from CO (m).
+    pub suspension_point: Vector3<f64>,
+}
+
+/// Heights above the keel (m) of the centres, where the draft is known.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Particulars {
+    /// Lpp (m).
+    pub length: f64,
+    /// B (m).
+    pub beam: f64,
+    /// T (m).
+    pub draft: f64,
+}
+
+/// A checked vessel description, SI units, BODY axes, positions from CO.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vessel {
+    pub name: String,
+    pub kind: Kind,
+    pub vessel_type: VesselType,
+    pub environment: Environment,
+    pub particulars: Option<Particulars>,
+    /// m (kg).
+    pub mass: f64,
+    /// ∇ (m³).
+    pub volume: f64,
+    /// r_g from CO (m).
+    pub centre_of_gravity: Vector3<f64>,
+    /// r_b from CO (m); `None` when only GM is known.
+    pub centre_of_buoyancy: Option<Vector3<f64>>,
+    pub waterplane: Option<Waterplane>,
+    pub area_table: Option<AreaTable>,
+    /// GM_T and GM_L given directly, overriding the ones from the geometry.
+    pub given_gm_t: Option<f64>,
+    pub given_gm_l: Option<f64>,
+    pub tanks: Vec<Tank>,
+    pub loads: Vec<SuspendedLoad>,
+    /// A full restoring matrix about CO in BODY axes from a hydrodynamic code
+    /// (WAMIT's, gravity terms included), used in place of the one built here.
+    pub restoring_matrix: Option<Matrix6<f64>>,
+}
+
+impl Vessel {
+    /// W = m g (N).
+    pub fn weight(&self) -> f64 {
+        self.mass * self.environment.g
+    }
+    /// B = ρ g ∇ (N).
+    pub fn buoyancy(&self) -> f64 {
+        self.environment.rho * self.environment.g * self.volume
+    }
+    /// ρ g, the weight of a cubic metre of the surrounding water (N/m³).
+    pub fn rho_g(&self) -> f64 {
+        self.environment.rho * self.environment.g
+    }
+}
+
+/// What the natural-period problem needs beyond hydrostatics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dynamics {
+    /// M_RB about CO, BODY axes.
+    pub rigid_body_mass: Matrix6<f64>,
+    /// True when the inertia came from radii of gyration by vessel type (§5).
+    pub inertia_is_estimate: bool,
+    pub added_mass: super::periods::AddedMass,
+    /// External linear damping (e.g. a WAMIT `.frc`'s), about CO.
+    pub external_damping: Matrix6<f64>,
+    /// External linear stiffness (moorings, a WAMIT `.frc`'s), about CO.
+    pub external_stiffness: Matrix6<f64>,
+}
+
+/// Radii of gyration when none are given (reference §5): tankers R44 ≈ 0.37 B,
+/// R55 = R66 ≈ 0.27 Lpp; offshore vessels and semi-submersibles R44 ≈ 0.35 B,
+/// R55 = R66 ≈ 0.25 Lpp. `None` for other types, which must give their inertia.
+pub fn estimated_radii_of_gyration(
+    vessel_type: VesselType,
+    length: f64,
+    beam: f64,
+) -> Option<[f64; 3]> {
+    match vessel_type {
+        VesselType::Tanker => Some([0.37 * beam, 0.27 * length, 0.27 * length]),
+        VesselType::Offshore | VesselType::Semisub => {
+            Some([0.35 * beam, 0.25 * length, 0.25 * length])
+        }
+        VesselType::Other => None,
+    }
+}
+
+/// M_RB about CO of a body of mass m with CG at r_g and principal moments of
+/// inertia I_x, I_y, I_z about the CG: diag(m, m, m, I_x, I_y, I_z) moved from the
+/// CG by X_CO = H(r_g)ᵀ X_CG H(r_g) (reference §3, §5 with I = m R²).
+pub fn rigid_body_mass(mass: f64, r_g: &Vector3<f64>, inertia_at_cg: [f64; 3]) -> Matrix6<f64> {
+    let m_cg = Matrix6::from_diagonal(&nalgebra::Vector6::new(
+        mass,
+        mass,
+        mass,
+        inertia_at_cg[0],
+        inertia_at_cg[1],
+        inertia_at_cg[2],
+    ));
+    super::frames::matrix_about_origin(&m_cg, r_g)
+}
