@@ -452,6 +452,27 @@ mod tests {
     }
 
     #[test]
+    fn frc_alternative_one_and_two_are_told_apart() {
+        let alt1 = "title\n1 0 1 0 0 0 0 0 0\n2.5\n10 0 1\n0 60 0\n1 0 62\n0\n0\n";
+        match parse_frc(Path::new("a.frc"), alt1).unwrap() {
+            ForceControl::Radii { vcg, radii } => {
+                assert_eq!(vcg, 2.5);
+                assert_eq!(radii[(1, 1)], 60.0);
+                assert_eq!(radii[(0, 2)], 1.0);
+            }
+            other => panic!("{other:?}"),
+        }
+        let alt2 = "title\n1 0 1 1 0 0 0 0 1\n1025\n1 0 2\n0\n0\n0\n0\n0\n";
+        match parse_frc(Path::new("b.frc"), alt2).unwrap() {
+            ForceControl::Matrices { rho, mass, .. } => {
+                assert_eq!(rho, 1025.0);
+                assert!(mass.is_none());
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
     fn crlf_and_title_lines() {
         let text = "title line\r\n -1 3 3 1.0\r\n 0 3 3 0.5\r\n 10.0 3 3 0.7 0.1\r\n";
         let f = parse_added_mass(Path::new("x.1"), text).unwrap();

@@ -119,6 +119,8 @@ pub fn exporter(format: Format) -> Box<dyn Exporter> {
 /// Numbers as text for tables and CSV: shortest round-trip form for CSV, a
 /// fixed number of significant digits for people.
 pub(crate) fn format_number(v: f64, significant: Option<usize>) -> String {
+    // An empty float sum is −0 in Rust; a report shows it as 0.
+    let v = v + 0.0;
     match significant {
         None => format!("{v}"),
         Some(s) => {

@@ -1,0 +1,215 @@
+//! The command line as a user meets it: formats, exit codes, examples.
+
+use assert_cmd::Command;
+use std::path::Path;
+
+fn hydro() -> Command {
+    Command::cargo_bin("hydro").unwrap()
+}
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let out = hydro().args(args).output().unwrap();
+    assert!(
+        out.status.code() == Some(0) || out.status.code() == Some(1),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn restoring_json_has_the_ship_numbers() {
+    // Core issue: about CO G33 = 1.651273e7, G35 = G53 = 8.256366e6 (1e-6 relative).
+    let v = json(&["restoring", "vessels/ship.toml", "--format", "json"]);
+    let g = |i: usize, j: usize| v["G"][i][j].as_f64().unwrap();
+    assert!((g(2, 2) / 1.651273e7 - 1.0).abs() < 1e-6);
+    assert!((g(2, 4) / 8.256366e6 - 1.0).abs() < 1e-6 && (g(4, 2) / 8.256366e6 - 1.0).abs() < 1e-6);
+    assert!(v.get("g").is_none());
+    // About the CF the coupling vanishes.
+    let v = json(&[
+        "restoring",
+        "vessels/ship.toml",
+        "--about",
+        "cf",
+        "--format",
+        "json",
+    ]);
+    assert!(v["G"][2][4].as_f64().unwrap().abs() < 1e-6);
+}
+
+#[test]
+fn attitude_gives_g_and_small_angles_match_g_times_eta() {
+    // Small attitude: g(η) = G η up to second-order terms, 1e-3 of |G η| at 0.01° and 1 mm.
+    let v = json(&[
+        "restoring",
+        "vessels/asymmetric.toml",
+        "--z",
+        "0.001",
+        "--phi",
+        "0.01",
+        "--theta",
+        "-0.01",
+        "--format",
+        "json",
+    ]);
+    let eta = [
+        0.0,
+        0.0,
+        0.001,
+        0.01f64.to_radians(),
+        -0.01f64.to_radians(),
+        0.0,
+    ];
+    let linear: Vec<f64> = (0..6)
+        .map(|i| {
+            (0..6)
+                .map(|j| v["G"][i][j].as_f64().unwrap() * eta[j])
+                .sum()
+        })
+        .collect();
+    let scale = linear.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for i in 0..6 {
+        let g = v["g"][i].as_f64().unwrap();
+        assert!(
+            (g - linear[i]).abs() <= 1e-3 * scale,
+            "row {i}: {g} vs {}",
+            linear[i]
+        );
+    }
+}
+
+#[test]
+fn gm_exit_status_follows_the_criteria() {
+    let ok = hydro()
+        .args(["gm", "vessels/box-barge.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(ok.status.code(), Some(0));
+    // GM_T,eff = 3.0 m: a 3.5 m minimum fails, and the JSON says so.
+    let fail = hydro()
+        .args([
+            "gm",
+            "vessels/box-barge.toml",
+            "--gmt-min",
+            "3.5",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(fail.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&fail.stdout).unwrap();
+    assert_eq!(v["pass"], false);
+    assert!((v["GM_T_eff"].as_f64().unwrap() - (19.0 / 6.0 - 1.0 / 6.0)).abs() < 1e-12);
+}
+
+#[test]
+fn csv_has_one_header_with_units() {
+    let out = hydro()
+        .args(["gm", "vessels/ship.toml", "--format", "csv"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 2);
+    assert!(lines[0].starts_with("KB_m,KG_m,BM_T_m"));
+    assert!(!text.contains("-0,") && !text.contains("NaN") && !text.contains("inf"));
+    let out = hydro()
+        .args(["periods", "vessels/semisub.toml", "--format", "csv"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.lines().next().unwrap().contains("T_s,omega_rad_s"));
+    assert_eq!(text.lines().count(), 7);
+}
+
+#[test]
+fn examples_print_the_shipped_files_and_load() {
+    let list = hydro().args(["example", "--list"]).output().unwrap();
+    let names: Vec<String> = String::from_utf8(list.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| l.split_whitespace().next().unwrap().to_string())
+        .collect();
+    assert!(names.len() >= 4);
+    let dir = tempfile::tempdir().unwrap();
+    for name in names {
+        let out = hydro().args(["example", &name]).output().unwrap();
+        let shipped = std::fs::read(Path::new("vessels").join(format!("{name}.toml"))).unwrap();
+        assert_eq!(out.stdout, shipped, "{name}");
+        let path = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&path, &out.stdout).unwrap();
+        let code = hydro()
+            .arg("restoring")
+            .arg(&path)
+            .output()
+            .unwrap()
+            .status
+            .code();
+        assert_eq!(code, Some(0), "{name} does not load");
+    }
+}
+
+#[test]
+fn sweep_over_gm_t_follows_the_closed_form_trend() {
+    // Decoupled roll T ∝ 1/√GM_T with constant added mass (box barge): T(1)/T(4) = 2.
+    let v = json(&[
+        "periods",
+        "vessels/box-barge.toml",
+        "--sweep",
+        "gm_t=1:3:4",
+        "--format",
+        "json",
+    ]);
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    let t = |k: usize| rows[k]["T_roll_decoupled_s"].as_f64().unwrap();
+    assert!((t(0) / t(1) - 2.0).abs() < 1e-9);
+}
+
+#[test]
+fn inline_and_csv_added_mass_tables_agree_with_constant_added_mass() {
+    // A table whose A33 is the same at two frequencies is constant added mass:
+    // T_heave = 2π √((m + A33)/(ρ g A_wp)) for the box barge (m = ρ∇ = A33).
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string("vessels/box-barge.toml").unwrap();
+    let base = base
+        .split("[hydrodynamics.added_mass]")
+        .next()
+        .unwrap()
+        .to_string();
+    let m: f64 = 1025.0 * 10_000.0;
+    std::fs::write(
+        dir.path().join("a.csv"),
+        format!("omega_rad_s,A33,A44,A55\n0.1,{m},0,0\n3.0,{m},0,0\n"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("csv.toml"),
+        format!("{base}[hydrodynamics]\ntable = \"a.csv\"\n"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("rows.toml"),
+        format!("{base}[[hydrodynamics.rows]]\nomega = 0.1\na33 = {m}\n[[hydrodynamics.rows]]\nomega = 3.0\na33 = {m}\n"),
+    )
+    .unwrap();
+    let expected = std::f64::consts::TAU * (2.0 * m / (1025.0 * 9.81 * 2000.0)).sqrt();
+    for f in ["csv.toml", "rows.toml"] {
+        let v = json(&[
+            "periods",
+            dir.path().join(f).to_str().unwrap(),
+            "--format",
+            "json",
+        ]);
+        let t = v["decoupled"]["heave"]["T_s"].as_f64().unwrap();
+        assert!((t - expected).abs() < 1e-9, "{f}: {t} vs {expected}");
+    }
+}
+
+#[test]
+fn help_documents_exit_status_and_degrees() {
+    let out = hydro().args(["restoring", "--help"]).output().unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("Exit status") && text.contains("degrees"));
+}
