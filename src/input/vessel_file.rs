@@ -497,7 +497,7 @@ fn read_wamit(
 
 /// The waterplane of a WAMIT run from its restoring matrix (BODY axes, gravity
 /// terms with mass m): A = G33/ρg, LCF = −G35/G33, TCF = G34/G33, and the second
-/// moments from G44 = ρg∬y²dA + ρg∇z_g' ... with the weight terms taken out.
+/// moments from G44 and G55 with the weight and buoyancy terms taken out.
 fn waterplane_from_restoring(
     g: &Matrix6<f64>,
     rho_g: f64,
@@ -693,17 +693,16 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         Some(w) => Some(build_waterplane(&c, w, particulars)?),
         None => None,
     };
-    if let (Some(wp), Some(pp)) = (&waterplane, particulars) {
-        let half_l = pp.length;
-        if wp.lcf.abs() > half_l {
-            return Err(c.fail(
-                "waterplane",
-                format!(
-                    "the centre of flotation x = {:.3} m lies outside the hull length",
-                    wp.lcf
-                ),
-            ));
-        }
+    if let (Some(wp), Some(pp)) = (&waterplane, particulars)
+        && wp.lcf.abs() > pp.length / 2.0
+    {
+        return Err(c.fail(
+            "waterplane",
+            format!(
+                "the centre of flotation x = {:.3} m lies outside the hull length",
+                wp.lcf
+            ),
+        ));
     }
 
     let cb = match (&file.buoyancy, &wamit_run) {
