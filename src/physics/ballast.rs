@@ -1,1 +1,0 @@
-//! Ballast: tank volumes for a desired heave, roll and pitch (reference §6).
