@@ -168,3 +168,32 @@ fn suspended_load_and_wall_sided_heave() {
     let f = restoring_forces(&b, &Vector6::new(0.0, 0.0, 0.7, 0.0, 0.0, 0.0)).unwrap();
     assert!(rel(f[2], 1025.0 * 9.81 * 2000.0 * 0.7) < 1e-12);
 }
+
+#[test]
+fn waterplane_is_recovered_from_a_restoring_matrix() {
+    // The asymmetric outline's exact polygon integrals come back from its G.
+    let v = vessel("asymmetric.toml");
+    let g = restoring_matrix(&v).unwrap();
+    let wp = hydro::physics::restoring::waterplane_from_restoring_matrix(
+        &g,
+        v.rho_g(),
+        v.volume,
+        v.weight(),
+        &v.centre_of_gravity,
+        &v.centre_of_buoyancy.unwrap(),
+    );
+    let exact = v.waterplane.unwrap();
+    for (got, want) in [
+        (wp.area, exact.area),
+        (wp.lcf, exact.lcf),
+        (wp.tcf, exact.tcf),
+        (wp.transverse_inertia, exact.transverse_inertia),
+        (wp.longitudinal_inertia, exact.longitudinal_inertia),
+        (wp.product_inertia, exact.product_inertia),
+    ] {
+        assert!(
+            (got - want).abs() < 1e-9 * want.abs().max(1.0),
+            "{got} vs {want}"
+        );
+    }
+}

@@ -230,10 +230,9 @@ fn run_sweep(
         );
         let p = match param.trim() {
             "gm_t" => base.with_transverse_metacentric_height(point, vessel.weight(), v),
-            r => {
-                let dof = 3 + (r.as_bytes()[1] - b'4') as usize;
-                base.with_radius_of_gyration(&vessel.centre_of_gravity, vessel.mass, dof, v)
-            }
+            "r44" => base.with_radius_of_gyration(&vessel.centre_of_gravity, vessel.mass, 3, v),
+            "r55" => base.with_radius_of_gyration(&vessel.centre_of_gravity, vessel.mass, 4, v),
+            _ => base.with_radius_of_gyration(&vessel.centre_of_gravity, vessel.mass, 5, v),
         };
         let periods = solve(&p, point, args.start);
         let mut row: Vec<Cell> = vec![v.into()];

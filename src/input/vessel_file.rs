@@ -455,19 +455,7 @@ fn read_wamit(
                 None => need(summary.water_density, "Water density:")?,
             };
             let mass = rho * volume;
-            // WAMIT alternative 1: moments m r_ij |r_ij| about the body origin, CG on
-            // the z axis at VCG (z up); the coupling terms follow from the CG.
-            let mut m = Matrix6::zeros();
-            for i in 0..3 {
-                m[(i, i)] = mass;
-                for j in 0..3 {
-                    m[(i + 3, j + 3)] = mass * radii[(i, j)] * radii[(i, j)].abs();
-                }
-            }
-            m[(0, 4)] = mass * vcg;
-            m[(4, 0)] = mass * vcg;
-            m[(1, 3)] = -mass * vcg;
-            m[(3, 1)] = -mass * vcg;
+            let m = wamit::radii_mass_matrix(mass, vcg, &radii);
             let cg = Vector3::new(0.0, 0.0, -vcg);
             (
                 rho,
@@ -493,36 +481,6 @@ fn read_wamit(
         external_damping: damping,
         external_stiffness: stiffness,
     })
-}
-
-/// The waterplane of a WAMIT run from its restoring matrix (BODY axes, gravity
-/// terms with mass m): A = G33/ρg, LCF = −G35/G33, TCF = G34/G33, and the second
-/// moments from G44 and G55 with the weight and buoyancy terms taken out.
-fn waterplane_from_restoring(
-    g: &Matrix6<f64>,
-    rho_g: f64,
-    volume: f64,
-    weight: f64,
-    cg: &Vector3<f64>,
-    cb: &Vector3<f64>,
-) -> Waterplane {
-    let area = g[(2, 2)] / rho_g;
-    let lcf = -g[(2, 4)] / g[(2, 2)];
-    let tcf = g[(2, 3)] / g[(2, 2)];
-    // G44 = ρg∬y²dA + W z_g − ρg∇ z_b (BODY axes, z down), likewise G55 with x².
-    let gravity = weight * cg.z - rho_g * volume * cb.z;
-    let iyy = (g[(3, 3)] - gravity) / rho_g;
-    let ixx = (g[(4, 4)] - gravity) / rho_g;
-    let ixy = -g[(3, 4)] / rho_g;
-    Waterplane {
-        area,
-        lcf,
-        tcf,
-        transverse_inertia: iyy - area * tcf * tcf,
-        longitudinal_inertia: ixx - area * lcf * lcf,
-        product_inertia: ixy - area * lcf * tcf,
-        is_upper_bound: false,
-    }
 }
 
 fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputError> {
@@ -743,7 +701,7 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
     if waterplane.is_none()
         && let Some(w) = &wamit_run
     {
-        waterplane = Some(waterplane_from_restoring(
+        waterplane = Some(crate::physics::restoring::waterplane_from_restoring_matrix(
             &w.restoring,
             rho * g,
             volume,

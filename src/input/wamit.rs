@@ -269,6 +269,24 @@ pub enum ForceControl {
     },
 }
 
+/// The mass matrix (WAMIT axes, about the body origin) of `.frc` alternative 1:
+/// moments m r_ij |r_ij| with no parallel-axis term, the CG on the z axis at VCG
+/// (z up), hence M15 = M51 = m VCG and M24 = M42 = −m VCG (WAMIT manual §4).
+pub fn radii_mass_matrix(mass: f64, vcg: f64, radii: &Matrix3<f64>) -> Matrix6<f64> {
+    let mut m = Matrix6::zeros();
+    for i in 0..3 {
+        m[(i, i)] = mass;
+        for j in 0..3 {
+            m[(i + 3, j + 3)] = mass * radii[(i, j)] * radii[(i, j)].abs();
+        }
+    }
+    m[(0, 4)] = mass * vcg;
+    m[(4, 0)] = mass * vcg;
+    m[(1, 3)] = -mass * vcg;
+    m[(3, 1)] = -mass * vcg;
+    m
+}
+
 /// Reads a WAMIT `.frc` file in either alternative. Alternative 2 is told apart by
 /// its fifth line, the one-number IMASS flag, where alternative 1 has a row of radii.
 pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {

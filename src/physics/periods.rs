@@ -224,42 +224,47 @@ pub fn forced_response(frequency_ratio: f64, damping_ratio: f64) -> (f64, f64) {
 /// Roots of a scalar function on the segments between breakpoints, by bisection
 /// on every sign change (so it always ends), nearest `start` first.
 fn bracketed_roots(f: &dyn Fn(f64) -> Option<f64>, breakpoints: &[f64], start: f64) -> Vec<f64> {
-    let mut roots = Vec::new();
     let samples: Vec<(f64, Option<f64>)> = breakpoints.iter().map(|&w| (w, f(w))).collect();
-    for pair in samples.windows(2) {
+    let last = samples.len().saturating_sub(1);
+    let mut roots = Vec::new();
+    for (k, pair) in samples.windows(2).enumerate() {
         let ((a, fa), (b, fb)) = (pair[0], pair[1]);
-        let (Some(mut fa), Some(fb)) = (fa, fb) else {
+        let (Some(fa), Some(fb)) = (fa, fb) else {
             continue;
         };
         if fa == 0.0 {
             if a > 0.0 {
                 roots.push(a);
             }
-            continue;
-        }
-        if fa.signum() == fb.signum() || fb == 0.0 && b != *breakpoints.last().unwrap() {
-            continue;
-        }
-        let (mut lo, mut hi) = (a, b);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid <= lo || mid >= hi {
-                break;
+        } else if fb == 0.0 {
+            // The next segment reports it as its left end, unless there is none.
+            if k + 1 == last {
+                roots.push(b);
             }
-            match f(mid) {
-                Some(fm) if fm.signum() == fa.signum() && fm != 0.0 => {
-                    lo = mid;
-                    fa = fm;
-                }
-                Some(_) => hi = mid,
-                None => break,
-            }
+        } else if fa.signum() != fb.signum() {
+            roots.push(bisect(f, a, b, fa));
         }
-        roots.push(0.5 * (lo + hi));
     }
     roots.sort_by(|x, y| (x - start).abs().total_cmp(&(y - start).abs()));
-    roots.dedup_by(|x, y| (*x - *y).abs() < 1e-12);
     roots
+}
+
+/// Bisection on [a, b] where f(a) has the sign of `fa` and f(b) the other, down
+/// to adjacent floating-point numbers.
+fn bisect(f: &dyn Fn(f64) -> Option<f64>, a: f64, b: f64, fa: f64) -> f64 {
+    let (mut lo, mut hi) = (a, b);
+    loop {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return mid;
+        }
+        match f(mid) {
+            Some(0.0) => return mid,
+            Some(fm) if fm.signum() == fa.signum() => lo = mid,
+            Some(_) => hi = mid,
+            None => return mid,
+        }
+    }
 }
 
 fn out_of_range(what: &str, problem: &OscillationProblem) -> PhysicsError {

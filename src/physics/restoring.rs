@@ -138,6 +138,36 @@ pub fn surface_restoring_forces(h: &SurfaceHydrostatics, eta: &Vector6<f64>) -> 
     t.transpose() * surface_restoring_forces_at_cf(h, &(t * eta))
 }
 
+/// The waterplane behind a restoring matrix about CO in BODY axes whose gravity
+/// terms use the weight W (a WAMIT run's): A = G33/ρg, LCF = −G35/G33,
+/// TCF = G34/G33, and from G44 = ρg∬y²dA + W z_g − ρg∇z_b (likewise G55 with
+/// ∬x²dA) and G45 = −ρg∬xy dA the second moments, moved to the CF (reference §3).
+pub fn waterplane_from_restoring_matrix(
+    g: &Matrix6<f64>,
+    rho_g: f64,
+    volume: f64,
+    weight: f64,
+    cg: &Vector3<f64>,
+    cb: &Vector3<f64>,
+) -> Waterplane {
+    let area = g[(2, 2)] / rho_g;
+    let lcf = -g[(2, 4)] / g[(2, 2)];
+    let tcf = g[(2, 3)] / g[(2, 2)];
+    let gravity = weight * cg.z - rho_g * volume * cb.z;
+    let iyy = (g[(3, 3)] - gravity) / rho_g;
+    let ixx = (g[(4, 4)] - gravity) / rho_g;
+    let ixy = -g[(3, 4)] / rho_g;
+    Waterplane {
+        area,
+        lcf,
+        tcf,
+        transverse_inertia: iyy - area * tcf * tcf,
+        longitudinal_inertia: ixx - area * lcf * lcf,
+        product_inertia: ixy - area * lcf * tcf,
+        is_upper_bound: false,
+    }
+}
+
 /// The §3 description of a surface vessel: its waterplane and its GM.
 pub fn surface_hydrostatics(vessel: &Vessel) -> Result<SurfaceHydrostatics, PhysicsError> {
     let waterplane = vessel
