@@ -3,8 +3,10 @@
 mod example;
 mod gm;
 mod periods;
+mod pretrim;
 mod response;
 mod restoring;
+mod trim;
 
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand};
@@ -16,7 +18,7 @@ use std::process::ExitCode;
 const EXIT_HELP: &str = "\
 Exit status:
   0  done
-  1  a requested check failed (a stability criterion, say)
+  1  a requested check failed (a stability criterion; a trim or pretrim setpoint not reached)
   2  bad usage or bad input (the message names the file, the field or line)
 
 Units: SI (m, kg, N, s); angles on the command line are in degrees.";
@@ -43,6 +45,12 @@ enum Command {
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
     #[command(after_help = EXIT_HELP)]
     Response(response::ResponseArgs),
+    /// Ballast volumes for a desired heave, roll and pitch (Example 4.3 by default)
+    #[command(after_help = EXIT_HELP)]
+    Trim(trim::TrimArgs),
+    /// Simulated automatic pretrimming with pumps under PID feedback
+    #[command(after_help = EXIT_HELP)]
+    Pretrim(pretrim::PretrimArgs),
     /// Print a complete example vessel file (or list them)
     #[command(after_help = EXIT_HELP)]
     Example(example::ExampleArgs),
@@ -70,6 +78,8 @@ pub fn run() -> ExitCode {
         Command::Gm(a) => gm::run(a),
         Command::Periods(a) => periods::run(a),
         Command::Response(a) => response::run(a),
+        Command::Trim(a) => trim::run(a),
+        Command::Pretrim(a) => pretrim::run(a),
         Command::Example(a) => example::run(a),
     };
     match result {

@@ -2,6 +2,7 @@
 //! the file, the field or line, and what was expected.
 
 pub mod added_mass_table;
+pub mod scenario;
 pub mod vessel_file;
 pub mod wamit;
 
@@ -85,4 +86,119 @@ pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let line = before.matches('\n').count() + 1;
     let column = before.rsplit('\n').next().map_or(0, |s| s.chars().count()) + 1;
     (line, column)
+}
+
+/// Parses a TOML or JSON document (the file name's extension decides) into `T`,
+/// naming the field path and line:column of the first problem.
+pub fn parse_document<T: serde::de::DeserializeOwned>(
+    path: &Path,
+    text: &str,
+    what: &str,
+) -> Result<T, InputError> {
+    if text.trim().is_empty() {
+        return Err(InputError::new(
+            path,
+            format!("empty file: expected {what}"),
+        ));
+    }
+    let extension = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    match extension.as_str() {
+        "toml" => {
+            let de =
+                toml::de::Deserializer::parse(text).map_err(|e| toml_error(path, text, e, None))?;
+            serde_path_to_error::deserialize(de).map_err(|e| {
+                let field = e.path().to_string();
+                toml_error(path, text, e.into_inner(), Some(field))
+            })
+        }
+        "json" => {
+            let mut de = serde_json::Deserializer::from_str(text);
+            serde_path_to_error::deserialize(&mut de).map_err(|e| {
+                // serde_path_to_error marks a position it cannot name with `?`.
+                let field = e.path().to_string().replace(".?", "");
+                let inner = e.into_inner();
+                let mut err =
+                    InputError::new(path, with_suggestion(&strip_position(&inner.to_string())));
+                err.line = Some(inner.line());
+                err.column = Some(inner.column());
+                if field != "." && field != "?" {
+                    err.field = Some(field);
+                }
+                err
+            })
+        }
+        other => Err(InputError::new(
+            path,
+            format!("unknown extension '.{other}': expected .toml or .json"),
+        )),
+    }
+}
+
+fn strip_position(message: &str) -> String {
+    match message.rfind(" at line ") {
+        Some(p) => message[..p].to_string(),
+        None => message.to_string(),
+    }
+}
+
+fn toml_error(path: &Path, text: &str, e: toml::de::Error, field: Option<String>) -> InputError {
+    let mut err = InputError::new(path, with_suggestion(e.message()));
+    if let Some(span) = e.span() {
+        let (line, column) = line_column(text, span.start);
+        err.line = Some(line);
+        err.column = Some(column);
+    }
+    err.field = field.filter(|f| f != "." && !f.is_empty());
+    err
+}
+
+/// Adds "did you mean" to serde's "unknown field `x`, expected one of ..." message.
+fn with_suggestion(message: &str) -> String {
+    let Some(rest) = message.strip_prefix("unknown field `") else {
+        return message.to_string();
+    };
+    let Some((unknown, expected)) = rest.split_once('`') else {
+        return message.to_string();
+    };
+    let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+    let best = candidates.iter().min_by_key(|c| edit_distance(unknown, c));
+    match best {
+        Some(b) if edit_distance(unknown, b) <= unknown.len().max(2) / 2 + 1 => {
+            format!("{message}; did you mean `{b}`?")
+        }
+        _ => message.to_string(),
+    }
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for i in 1..=a.len() {
+        let mut prev = row[0];
+        row[0] = i;
+        for j in 1..=b.len() {
+            let cur = row[j];
+            row[j] = (row[j] + 1)
+                .min(row[j - 1] + 1)
+                .min(prev + usize::from(a[i - 1] != b[j - 1]));
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestion_for_misspelt_key() {
+        let m = with_suggestion("unknown field `densty`, expected one of `rho`, `density`, `g`");
+        assert!(m.ends_with("did you mean `density`?"), "{m}");
+    }
 }

@@ -2,7 +2,7 @@
 //! parser), checked and turned into a [`Vessel`]. The format is documented in
 //! `docs/vessel-format.md`.
 
-use super::{InputError, line_column, read_text, wamit};
+use super::{InputError, read_text, wamit};
 use crate::physics::periods::{AddedMass, FrequencyTable};
 use crate::physics::stability::{morrish_kb, rectangular_surface_inertia};
 use crate::physics::vessel::{
@@ -219,101 +219,7 @@ pub struct LoadedVessel {
 
 /// Parses vessel text; the format follows the file name's extension.
 pub fn parse_vessel_text(path: &Path, text: &str) -> Result<VesselFile, InputError> {
-    if text.trim().is_empty() {
-        return Err(InputError::new(
-            path,
-            "empty file: expected a vessel description",
-        ));
-    }
-    let extension = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or("")
-        .to_ascii_lowercase();
-    match extension.as_str() {
-        "toml" => {
-            let de =
-                toml::de::Deserializer::parse(text).map_err(|e| toml_error(path, text, e, None))?;
-            serde_path_to_error::deserialize(de).map_err(|e| {
-                let field = e.path().to_string();
-                toml_error(path, text, e.into_inner(), Some(field))
-            })
-        }
-        "json" => {
-            let mut de = serde_json::Deserializer::from_str(text);
-            serde_path_to_error::deserialize(&mut de).map_err(|e| {
-                // serde_path_to_error marks a position it cannot name with `?`.
-                let field = e.path().to_string().replace(".?", "");
-                let inner = e.into_inner();
-                let mut err =
-                    InputError::new(path, with_suggestion(&strip_position(&inner.to_string())));
-                err.line = Some(inner.line());
-                err.column = Some(inner.column());
-                if field != "." && field != "?" {
-                    err.field = Some(field);
-                }
-                err
-            })
-        }
-        other => Err(InputError::new(
-            path,
-            format!("unknown extension '.{other}': expected .toml or .json"),
-        )),
-    }
-}
-
-fn strip_position(message: &str) -> String {
-    match message.rfind(" at line ") {
-        Some(p) => message[..p].to_string(),
-        None => message.to_string(),
-    }
-}
-
-fn toml_error(path: &Path, text: &str, e: toml::de::Error, field: Option<String>) -> InputError {
-    let mut err = InputError::new(path, with_suggestion(e.message()));
-    if let Some(span) = e.span() {
-        let (line, column) = line_column(text, span.start);
-        err.line = Some(line);
-        err.column = Some(column);
-    }
-    err.field = field.filter(|f| f != "." && !f.is_empty());
-    err
-}
-
-/// Adds "did you mean" to serde's "unknown field `x`, expected one of ..." message.
-fn with_suggestion(message: &str) -> String {
-    let Some(rest) = message.strip_prefix("unknown field `") else {
-        return message.to_string();
-    };
-    let Some((unknown, expected)) = rest.split_once('`') else {
-        return message.to_string();
-    };
-    let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-    let best = candidates.iter().min_by_key(|c| edit_distance(unknown, c));
-    match best {
-        Some(b) if edit_distance(unknown, b) <= unknown.len().max(2) / 2 + 1 => {
-            format!("{message}; did you mean `{b}`?")
-        }
-        _ => message.to_string(),
-    }
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for i in 1..=a.len() {
-        let mut prev = row[0];
-        row[0] = i;
-        for j in 1..=b.len() {
-            let cur = row[j];
-            row[j] = (row[j] + 1)
-                .min(row[j - 1] + 1)
-                .min(prev + usize::from(a[i - 1] != b[j - 1]));
-            prev = cur;
-        }
-    }
-    row[b.len()]
+    super::parse_document(path, text, "a vessel description")
 }
 
 /// Field checks that name the field.
@@ -360,7 +266,12 @@ impl Check<'_> {
 /// read relative to it.
 pub fn load_vessel(path: &Path) -> Result<LoadedVessel, InputError> {
     let text = read_text(path)?;
-    let file = parse_vessel_text(path, &text)?;
+    load_vessel_text(path, &text)
+}
+
+/// Parses and checks vessel text as if read from `path` (for built-in vessels).
+pub fn load_vessel_text(path: &Path, text: &str) -> Result<LoadedVessel, InputError> {
+    let file = parse_vessel_text(path, text)?;
     build_vessel(path, file)
 }
 
@@ -1198,15 +1109,4 @@ fn build_dynamics(
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
     }))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn suggestion_for_misspelt_key() {
-        let m = with_suggestion("unknown field `densty`, expected one of `rho`, `density`, `g`");
-        assert!(m.ends_with("did you mean `density`?"), "{m}");
-    }
 }

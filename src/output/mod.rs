@@ -3,6 +3,7 @@
 
 mod csv_format;
 mod json_format;
+pub mod plot;
 mod table_format;
 
 use std::io::Write;

@@ -1,0 +1,209 @@
+//! `hydro trim`: ballast volumes for a desired heave, roll and pitch (§6).
+
+use super::{Outcome, OutputArgs, emit, load, note_line, radians, warn};
+use anyhow::Context;
+use clap::Args;
+use hydro::input::vessel_file::{LoadedVessel, load_vessel_text};
+use hydro::output::{Cell, Report, Table};
+use hydro::physics::Vector3;
+use hydro::physics::ballast::{ballast_matrix, heave_roll_pitch_block, trim_volumes};
+use hydro::physics::restoring::restoring_matrix;
+use nalgebra::DVector;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+#[derive(Args)]
+pub struct TrimArgs {
+    /// Vessel file with tanks (default: the built-in Example 4.3 semi-submersible)
+    pub vessel: Option<PathBuf>,
+    /// Desired heave z, metres (positive down)
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub z: f64,
+    /// Desired roll φ, degrees (positive starboard down)
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub phi: f64,
+    /// Desired pitch θ, degrees (positive bow up)
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub theta: f64,
+    /// Absolute form of the notes: η_d and volumes from empty tanks, instead of
+    /// changes from the condition the file describes
+    #[arg(long)]
+    pub from_empty: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// The Example 4.3 semi-submersible shipped as vessels/semisub-ex43.toml.
+pub const BUILT_IN: &str = include_str!("../../vessels/semisub-ex43.toml");
+
+/// The named vessel, or the built-in Example 4.3 semi-submersible with a note.
+pub fn vessel_or_built_in(path: Option<&Path>) -> anyhow::Result<LoadedVessel> {
+    match path {
+        Some(p) => load(p),
+        None => {
+            note_line(
+                "no vessel given: using the built-in Example 4.3 semi-submersible (hydro example semisub-ex43)",
+            );
+            Ok(load_vessel_text(
+                Path::new("built-in semisub-ex43.toml"),
+                BUILT_IN,
+            )?)
+        }
+    }
+}
+
+pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
+    anyhow::ensure!(args.z.is_finite(), "--z: expected a finite heave in metres");
+    let loaded = vessel_or_built_in(args.vessel.as_deref())?;
+    let vessel = &loaded.vessel;
+    let name = loaded.path.display().to_string();
+    anyhow::ensure!(
+        !vessel.tanks.is_empty(),
+        "{name}: tank: the vessel has no tanks to trim with"
+    );
+    let eta_d = Vector3::new(
+        args.z,
+        radians("phi", args.phi)?,
+        radians("theta", args.theta)?,
+    );
+    let g345 = heave_roll_pitch_block(&restoring_matrix(vessel).with_context(|| name.clone())?);
+    let g345_inverse = g345
+        .try_inverse()
+        .with_context(|| format!("{name}: the heave-roll-pitch block of G is singular"))?;
+    let centres: Vec<Vector3<f64>> = vessel.tanks.iter().map(|t| t.centre).collect();
+    let h = ballast_matrix(vessel.rho_g(), &centres);
+    let current = DVector::from_iterator(vessel.tanks.len(), vessel.tanks.iter().map(|t| t.volume));
+    let capacity =
+        DVector::from_iterator(vessel.tanks.len(), vessel.tanks.iter().map(|t| t.capacity));
+    let (lower, upper, base) = if args.from_empty {
+        (
+            DVector::zeros(current.len()),
+            capacity.clone(),
+            DVector::zeros(current.len()),
+        )
+    } else {
+        (-&current, &capacity - &current, current.clone())
+    };
+    let wanted = g345 * eta_d;
+    let solution = trim_volumes(&h, &wanted, &lower, &upper).with_context(|| name.clone())?;
+    let achieved = g345_inverse * solution.achieved_load;
+    let residual = wanted - solution.achieved_load;
+    if !solution.feasible {
+        let limited: Vec<&str> = vessel
+            .tanks
+            .iter()
+            .zip(&solution.at_limit)
+            .filter(|(_, l)| **l != 0)
+            .map(|(t, _)| t.name.as_str())
+            .collect();
+        warn(&format!(
+            "the minimum-norm volumes break the tanks' limits; best feasible filling reaches z = {:.4} m, phi = {:.4} deg, theta = {:.4} deg (tanks at a limit: {})",
+            achieved.x,
+            achieved.y.to_degrees(),
+            achieved.z.to_degrees(),
+            limited.join(", ")
+        ));
+    }
+
+    let limit_text = |l: i8| match l {
+        -1 => "empty",
+        1 => "full",
+        _ => "",
+    };
+    let mut tanks = Table::new(
+        format!(
+            "{} — ballast for z = {} m, phi = {} deg, theta = {} deg{}",
+            vessel.name,
+            args.z,
+            args.phi,
+            args.theta,
+            if args.from_empty {
+                " (from empty tanks)"
+            } else {
+                ""
+            }
+        ),
+        &[
+            "tank",
+            "x_m",
+            "y_m",
+            "z_m",
+            "current_volume_m3",
+            "new_volume_m3",
+            "change_m3",
+            "percent_full",
+            "at_limit",
+        ],
+    );
+    let mut tanks_json = Vec::new();
+    for (i, t) in vessel.tanks.iter().enumerate() {
+        let new_volume = base[i] + solution.change[i];
+        let change = new_volume - t.volume;
+        let percent = 100.0 * new_volume / t.capacity;
+        let at_limit = limit_text(solution.at_limit[i]);
+        tanks.push(vec![
+            t.name.clone().into(),
+            t.centre.x.into(),
+            t.centre.y.into(),
+            t.centre.z.into(),
+            t.volume.into(),
+            new_volume.into(),
+            change.into(),
+            percent.into(),
+            Cell::from(at_limit),
+        ]);
+        tanks_json.push(json!({
+            "name": t.name, "centre_m": [t.centre.x, t.centre.y, t.centre.z],
+            "current_volume_m3": t.volume, "volume_m3": new_volume, "change_m3": change,
+            "percent_full": percent, "at_limit": if at_limit.is_empty() { None } else { Some(at_limit) },
+        }));
+    }
+    let mut reached = Table::new(
+        if solution.feasible {
+            "trim reached (exact)"
+        } else {
+            "trim reached (best feasible filling)"
+        },
+        &["quantity", "desired", "achieved", "unit"],
+    );
+    reached.push(vec![
+        "z".into(),
+        args.z.into(),
+        achieved.x.into(),
+        "m".into(),
+    ]);
+    reached.push(vec![
+        "phi".into(),
+        args.phi.into(),
+        achieved.y.to_degrees().into(),
+        "deg".into(),
+    ]);
+    reached.push(vec![
+        "theta".into(),
+        args.theta.into(),
+        achieved.z.to_degrees().into(),
+        "deg".into(),
+    ]);
+    let json = json!({
+        "vessel": vessel.name,
+        "mode": if args.from_empty { "from-empty" } else { "change" },
+        "tanks": tanks_json,
+        "desired": {"z_m": args.z, "phi_deg": args.phi, "theta_deg": args.theta},
+        "achieved": {"z_m": achieved.x, "phi_deg": achieved.y.to_degrees(), "theta_deg": achieved.z.to_degrees()},
+        "residual": {"heave_N": residual.x, "roll_N_m": residual.y, "pitch_N_m": residual.z},
+        "feasible": solution.feasible,
+    });
+    emit(
+        &Report {
+            tables: vec![tanks, reached],
+            csv: None,
+            json,
+        },
+        &args.output,
+    )?;
+    Ok(if solution.feasible {
+        Outcome::Done
+    } else {
+        Outcome::CheckFailed
+    })
+}

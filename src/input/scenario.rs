@@ -1,0 +1,291 @@
+//! The pretrimming scenario file (TOML or JSON): duration, controller, setpoint
+//! changes, step loads and masses moved along a path on deck. Angles in degrees.
+
+use super::{InputError, parse_document, read_text};
+use crate::physics::ballast::{BallastScenario, Controller, deck_load};
+use nalgebra::Vector3;
+use serde::Deserialize;
+use std::path::Path;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioFile {
+    duration: f64,
+    time_step: Option<f64>,
+    output_step: Option<f64>,
+    gravity: Option<f64>,
+    controller: Option<ControllerSection>,
+    #[serde(default)]
+    setpoint: Vec<SetpointSection>,
+    #[serde(default)]
+    step_load: Vec<StepLoadSection>,
+    #[serde(default)]
+    moving_mass: Vec<MovingMassSection>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ControllerSection {
+    feedback: Option<bool>,
+    time_constant: Option<f64>,
+    integral_time: Option<f64>,
+    derivative_time: Option<f64>,
+    settle_band_deg: Option<f64>,
+    settle_band_m: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SetpointSection {
+    t: f64,
+    z: Option<f64>,
+    phi: Option<f64>,
+    theta: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StepLoadSection {
+    t: f64,
+    mass: f64,
+    x: f64,
+    y: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MovingMassSection {
+    name: Option<String>,
+    mass: f64,
+    /// [t (s), x (m), y (m)] rows, time increasing.
+    path: Vec<[f64; 3]>,
+}
+
+/// A checked scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    pub duration: f64,
+    pub time_step: f64,
+    pub output_step: f64,
+    /// g for the weight of loads (m/s²); the vessel's unless given.
+    pub gravity: Option<f64>,
+    pub controller: Controller,
+    /// Settling bands: angles (rad) and heave (m).
+    pub settle_band_angle: f64,
+    pub settle_band_heave: f64,
+    /// (t, η_d) rows, η_d with angles in radians; before the first, η_d = 0.
+    pub setpoints: Vec<(f64, Vector3<f64>)>,
+    /// (t, mass, x, y): a mass put on deck at time t.
+    pub step_loads: Vec<(f64, f64, f64, f64)>,
+    /// (mass, path of (t, x, y)): a mass moved along a path; its disturbance is
+    /// the change from where it starts (the vessel's condition includes it there).
+    pub moving_masses: Vec<(f64, Vec<[f64; 3]>)>,
+}
+
+/// A scenario with the vessel's gravity filled in: the [`BallastScenario`].
+pub struct ScenarioLoads<'a> {
+    pub scenario: &'a Scenario,
+    pub gravity: f64,
+}
+
+fn position_at(path: &[[f64; 3]], t: f64) -> (f64, f64) {
+    if t <= path[0][0] {
+        return (path[0][1], path[0][2]);
+    }
+    for w in path.windows(2) {
+        if t <= w[1][0] {
+            let span = w[1][0] - w[0][0];
+            let s = if span > 0.0 {
+                (t - w[0][0]) / span
+            } else {
+                1.0
+            };
+            return (
+                w[0][1] + s * (w[1][1] - w[0][1]),
+                w[0][2] + s * (w[1][2] - w[0][2]),
+            );
+        }
+    }
+    let last = path[path.len() - 1];
+    (last[1], last[2])
+}
+
+impl BallastScenario for ScenarioLoads<'_> {
+    fn setpoint(&self, t: f64) -> Vector3<f64> {
+        self.scenario
+            .setpoints
+            .iter()
+            .rev()
+            .find(|(ts, _)| *ts <= t)
+            .map_or_else(Vector3::zeros, |(_, eta)| *eta)
+    }
+
+    fn disturbance(&self, t: f64) -> Vector3<f64> {
+        let g = self.gravity;
+        let mut w = Vector3::zeros();
+        for &(ts, mass, x, y) in &self.scenario.step_loads {
+            if t >= ts {
+                w += deck_load(mass, g, x, y);
+            }
+        }
+        for (mass, path) in &self.scenario.moving_masses {
+            let (x0, y0) = position_at(path, f64::NEG_INFINITY);
+            let (x, y) = position_at(path, t);
+            w += deck_load(*mass, g, x, y) - deck_load(*mass, g, x0, y0);
+        }
+        w
+    }
+}
+
+/// Reads and checks a scenario file.
+pub fn load_scenario(path: &Path) -> Result<Scenario, InputError> {
+    let text = read_text(path)?;
+    let file: ScenarioFile = parse_document(path, &text, "a pretrimming scenario")?;
+    let fail = |field: &str, message: String| InputError::new(path, message).in_field(field);
+    let positive = |field: &str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(fail(field, format!("expected a positive number, got {v}")))
+        }
+    };
+    let finite = |field: &str, v: f64| {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(fail(field, format!("expected a finite number, got {v}")))
+        }
+    };
+    let duration = positive("duration", file.duration)?;
+    let time_step = positive("time_step", file.time_step.unwrap_or(0.1))?;
+    if time_step > duration {
+        return Err(fail(
+            "time_step",
+            format!("time step {time_step} s is longer than the duration {duration} s"),
+        ));
+    }
+    if duration / time_step > 1e7 {
+        return Err(fail(
+            "time_step",
+            format!("{} steps is too many (at most 1e7)", duration / time_step),
+        ));
+    }
+    let output_step = positive("output_step", file.output_step.unwrap_or(1.0))?;
+    let gravity = file.gravity.map(|g| positive("gravity", g)).transpose()?;
+    let c = file.controller.as_ref();
+    let controller = Controller {
+        feedback: c.and_then(|c| c.feedback).unwrap_or(true),
+        time_constant: positive(
+            "controller.time_constant",
+            c.and_then(|c| c.time_constant).unwrap_or(120.0),
+        )?,
+        integral_time: c
+            .and_then(|c| c.integral_time)
+            .map(|v| {
+                if v >= 0.0 && v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(fail(
+                        "controller.integral_time",
+                        format!("expected a number ≥ 0 (0: no integral action), got {v}"),
+                    ))
+                }
+            })
+            .transpose()?
+            .unwrap_or(300.0),
+        derivative_time: c
+            .and_then(|c| c.derivative_time)
+            .map(|v| {
+                if v >= 0.0 && v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(fail(
+                        "controller.derivative_time",
+                        format!("expected a number ≥ 0, got {v}"),
+                    ))
+                }
+            })
+            .transpose()?
+            .unwrap_or(0.0),
+    };
+    let settle_band_angle = positive(
+        "controller.settle_band_deg",
+        c.and_then(|c| c.settle_band_deg).unwrap_or(0.05),
+    )?
+    .to_radians();
+    let settle_band_heave = positive(
+        "controller.settle_band_m",
+        c.and_then(|c| c.settle_band_m).unwrap_or(0.01),
+    )?;
+    let mut setpoints = Vec::new();
+    for (i, s) in file.setpoint.iter().enumerate() {
+        let f = |n: &str| format!("setpoint[{i}].{n}");
+        let t = finite(&f("t"), s.t)?;
+        if let Some(&(previous, _)) = setpoints.last()
+            && t < previous
+        {
+            return Err(fail(
+                &f("t"),
+                format!("time goes backwards: {t} s after {previous} s"),
+            ));
+        }
+        let eta = Vector3::new(
+            finite(&f("z"), s.z.unwrap_or(0.0))?,
+            finite(&f("phi"), s.phi.unwrap_or(0.0))?.to_radians(),
+            finite(&f("theta"), s.theta.unwrap_or(0.0))?.to_radians(),
+        );
+        setpoints.push((t, eta));
+    }
+    let mut step_loads = Vec::new();
+    for (i, l) in file.step_load.iter().enumerate() {
+        let f = |n: &str| format!("step_load[{i}].{n}");
+        step_loads.push((
+            finite(&f("t"), l.t)?,
+            finite(&f("mass"), l.mass)?,
+            finite(&f("x"), l.x)?,
+            finite(&f("y"), l.y)?,
+        ));
+    }
+    let mut moving_masses = Vec::new();
+    for (i, mm) in file.moving_mass.iter().enumerate() {
+        let f = |n: &str| format!("moving_mass[{i}].{n}");
+        let mass = positive(&f("mass"), mm.mass)?;
+        if mm.path.is_empty() {
+            return Err(fail(
+                &f("path"),
+                format!(
+                    "moving mass {}: expected at least one [t, x, y] row",
+                    mm.name.as_deref().unwrap_or("")
+                ),
+            ));
+        }
+        for (k, row) in mm.path.iter().enumerate() {
+            for v in row {
+                finite(&format!("moving_mass[{i}].path[{k}]"), *v)?;
+            }
+            if k > 0 && row[0] < mm.path[k - 1][0] {
+                return Err(fail(
+                    &format!("moving_mass[{i}].path[{k}]"),
+                    format!(
+                        "time goes backwards: {} s after {} s",
+                        row[0],
+                        mm.path[k - 1][0]
+                    ),
+                ));
+            }
+        }
+        moving_masses.push((mass, mm.path.clone()));
+    }
+    Ok(Scenario {
+        duration,
+        time_step,
+        output_step,
+        gravity,
+        controller,
+        settle_band_angle,
+        settle_band_heave,
+        setpoints,
+        step_loads,
+        moving_masses,
+    })
+}

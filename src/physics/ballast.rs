@@ -1,0 +1,468 @@
+//! Ballast (reference §6): tank volumes for a desired heave, roll and pitch, the
+//! best feasible filling when the tanks' limits bind, and automatic pretrimming
+//! with pumps under feedback.
+
+use super::PhysicsError;
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix6, Vector3};
+
+/// G₃₄₅, the heave-roll-pitch block of G with its coupling terms (reference §6).
+pub fn heave_roll_pitch_block(g: &Matrix6<f64>) -> Matrix3<f64> {
+    g.fixed_view::<3, 3>(2, 2).into_owned()
+}
+
+/// H = ρg [1 … 1; y_1 … y_n; −x_1 … −x_n], the heave force, roll moment and
+/// pitch moment of a unit volume of water in each tank (reference §6):
+/// g_o,345 = H V.
+pub fn ballast_matrix(rho_g: f64, tank_centres: &[Vector3<f64>]) -> DMatrix<f64> {
+    DMatrix::from_fn(3, tank_centres.len(), |r, c| {
+        let p = tank_centres[c];
+        rho_g * [1.0, p.y, -p.x][r]
+    })
+}
+
+/// V = Hᵀ(H Hᵀ)⁻¹ y, the minimum-norm volumes with H V = y (reference §6).
+pub fn minimum_norm_volumes(
+    h: &DMatrix<f64>,
+    y: &Vector3<f64>,
+) -> Result<DVector<f64>, PhysicsError> {
+    let hht = h * h.transpose();
+    let inverse = hht.clone().try_inverse().filter(|_| hht.determinant().abs() > 1e-12 * hht.norm().powi(3)).ok_or_else(|| {
+        PhysicsError::Singular("the tanks cannot act on heave, roll and pitch independently (fewer than 3 tanks, or all on one line)".into())
+    })?;
+    Ok(h.transpose() * (inverse * DVector::from_column_slice(y.as_slice())))
+}
+
+/// A trim solution: the volume changes and what they achieve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrimSolution {
+    /// Change of each tank's volume (m³).
+    pub change: DVector<f64>,
+    /// True when the minimum-norm answer was within every tank's limits.
+    pub feasible: bool,
+    /// Per tank: −1 at its lower limit, +1 at its upper limit, 0 free.
+    pub at_limit: Vec<i8>,
+    /// H ΔV, the ballast force and moments reached.
+    pub achieved_load: Vector3<f64>,
+}
+
+/// H V as a heave force, roll and pitch moment.
+pub fn load(h: &DMatrix<f64>, volumes: &DVector<f64>) -> Vector3<f64> {
+    let l = h * volumes;
+    Vector3::new(l[0], l[1], l[2])
+}
+
+fn solve_qp(
+    p: &DMatrix<f64>,
+    q: &DVector<f64>,
+    a: &DMatrix<f64>,
+    b: &DVector<f64>,
+) -> Result<DVector<f64>, PhysicsError> {
+    let n = p.ncols();
+    let rows = |m: &DMatrix<f64>| -> Vec<Vec<f64>> {
+        (0..m.nrows())
+            .map(|r| m.row(r).iter().copied().collect())
+            .collect()
+    };
+    let p_csc = CscMatrix::from(&rows(p)).to_triu();
+    let a_csc = CscMatrix::from(&rows(a));
+    let cones = [NonnegativeConeT(a.nrows())];
+    let settings = DefaultSettings {
+        verbose: false,
+        max_iter: 500,
+        tol_gap_abs: 1e-12,
+        tol_gap_rel: 1e-12,
+        tol_feas: 1e-12,
+        ..DefaultSettings::default()
+    };
+    let mut solver =
+        DefaultSolver::new(&p_csc, q.as_slice(), &a_csc, b.as_slice(), &cones, settings)
+            .map_err(|e| PhysicsError::NoSolution(format!("ballast solver setup failed: {e:?}")))?;
+    solver.solve();
+    match solver.solution.status {
+        SolverStatus::Solved | SolverStatus::AlmostSolved => {
+            Ok(DVector::from_column_slice(&solver.solution.x[..n]))
+        }
+        other => Err(PhysicsError::NoSolution(format!(
+            "ballast solver ended with {other:?}"
+        ))),
+    }
+}
+
+/// Tank volumes for a desired ballast load y = G₃₄₅ η_d (reference §6), within
+/// bounds lower ≤ ΔV ≤ upper. When the minimum-norm answer H⁺y respects the
+/// bounds it is returned as is. Otherwise a bounded least-squares problem is
+/// solved with an interior-point QP (clarabel), lexicographically: first meet
+/// H ΔV = y as closely as possible, each of heave, roll and pitch weighted by
+/// the inverse of the tanks' authority over it (the row norm of H); then, among
+/// those answers, move as little water as possible (min ‖ΔV‖).
+pub fn trim_volumes(
+    h: &DMatrix<f64>,
+    y: &Vector3<f64>,
+    lower: &DVector<f64>,
+    upper: &DVector<f64>,
+) -> Result<TrimSolution, PhysicsError> {
+    let n = h.ncols();
+    let min_norm = minimum_norm_volumes(h, y)?;
+    let slack = |v: f64, scale: f64| v.abs() <= 1e-12 * scale.max(1.0);
+    let inside = (0..n).all(|i| {
+        min_norm[i] >= lower[i] - 1e-12 * lower[i].abs().max(1.0)
+            && min_norm[i] <= upper[i] + 1e-12 * upper[i].abs().max(1.0)
+    });
+    if inside {
+        let at_limit = (0..n)
+            .map(|i| {
+                if slack(min_norm[i] - lower[i], lower[i].abs()) {
+                    -1
+                } else if slack(upper[i] - min_norm[i], upper[i].abs()) {
+                    1
+                } else {
+                    0
+                }
+            })
+            .collect();
+        return Ok(TrimSolution {
+            achieved_load: load(h, &min_norm),
+            change: min_norm,
+            feasible: true,
+            at_limit,
+        });
+    }
+    // Dimensionless variables x = ΔV / s and unit-norm residual rows.
+    let s = lower
+        .iter()
+        .chain(upper.iter())
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(1e-9);
+    let weights: Vec<f64> = (0..3).map(|r| 1.0 / h.row(r).norm().max(1e-300)).collect();
+    let w = DMatrix::from_diagonal(&DVector::from_vec(weights));
+    let m = &w * h * s;
+    let t = &w * DVector::from_column_slice(y.as_slice());
+    let identity = DMatrix::<f64>::identity(n, n);
+    // Bounds as A x ≤ b: x ≤ upper/s and −x ≤ −lower/s.
+    let bounds_a = DMatrix::from_fn(2 * n, n, |r, c| {
+        if r < n {
+            identity[(r, c)]
+        } else {
+            -identity[(r - n, c)]
+        }
+    });
+    let bounds_b = DVector::from_fn(2 * n, |r, _| {
+        if r < n {
+            upper[r] / s
+        } else {
+            -lower[r - n] / s
+        }
+    });
+    let p1 = m.transpose() * &m;
+    let q1 = -(m.transpose() * &t);
+    let x1 = solve_qp(&p1, &q1, &bounds_a, &bounds_b)?;
+    let reached = &m * &x1;
+    // Stage 2: least water, keeping the reached load (within the solver's accuracy).
+    let tolerance = 1e-7 * t.norm().max(reached.norm()).max(1e-12);
+    let mut a2 = DMatrix::zeros(2 * n + 6, n);
+    let mut b2 = DVector::zeros(2 * n + 6);
+    a2.view_mut((0, 0), (2 * n, n)).copy_from(&bounds_a);
+    b2.rows_mut(0, 2 * n).copy_from(&bounds_b);
+    a2.view_mut((2 * n, 0), (3, n)).copy_from(&m);
+    a2.view_mut((2 * n + 3, 0), (3, n)).copy_from(&(-&m));
+    for r in 0..3 {
+        b2[2 * n + r] = reached[r] + tolerance;
+        b2[2 * n + 3 + r] = -reached[r] + tolerance;
+    }
+    let x2 = solve_qp(&identity, &DVector::zeros(n), &a2, &b2).unwrap_or(x1);
+    // An interior-point answer approaches its active bounds only to within the
+    // solver's tolerance: values that close to a bound are put on it.
+    let band = 1e-6 * s;
+    let mut change = DVector::from_fn(n, |i, _| {
+        let v = (x2[i] * s).clamp(lower[i], upper[i]);
+        if v - lower[i] <= band {
+            lower[i]
+        } else if upper[i] - v <= band {
+            upper[i]
+        } else {
+            v
+        }
+    });
+    let at_limit: Vec<i8> = (0..n)
+        .map(|i| {
+            if change[i] == lower[i] {
+                -1
+            } else if change[i] == upper[i] {
+                1
+            } else {
+                0
+            }
+        })
+        .collect();
+    // Polish: with the active set known, the lexicographic answer on the free tanks
+    // is exactly (W H_F)⁺ W (y − H_A ΔV_A); keep it when it respects the bounds.
+    let free: Vec<usize> = (0..n).filter(|&i| at_limit[i] == 0).collect();
+    if !free.is_empty() {
+        let fixed_load = load(
+            h,
+            &DVector::from_fn(n, |i, _| if at_limit[i] == 0 { 0.0 } else { change[i] }),
+        );
+        let h_free = DMatrix::from_fn(3, free.len(), |r, c| h[(r, free[c])]);
+        if let Ok(pinv) = (&w * &h_free).pseudo_inverse(1e-12) {
+            let x = pinv * (&w * DVector::from_column_slice((y - fixed_load).as_slice()));
+            if free
+                .iter()
+                .enumerate()
+                .all(|(k, &i)| x[k] >= lower[i] && x[k] <= upper[i])
+            {
+                for (k, &i) in free.iter().enumerate() {
+                    change[i] = x[k];
+                }
+            }
+        }
+    }
+    Ok(TrimSolution {
+        achieved_load: load(h, &change),
+        change,
+        feasible: false,
+        at_limit,
+    })
+}
+
+/// A pump: first-order flow dynamics T ṗ + p = sat(p_d), with limits that differ
+/// by direction, −max_reverse_flow ≤ p ≤ max_flow (m³/s, reference §6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pump {
+    pub max_flow: f64,
+    pub max_reverse_flow: f64,
+    pub time_constant: f64,
+}
+
+impl Pump {
+    fn saturate(&self, command: f64) -> f64 {
+        command.clamp(-self.max_reverse_flow, self.max_flow)
+    }
+}
+
+/// A mass on deck at (x, y): its weight m g acts as a heave force and roll and
+/// pitch moments w = m g [1, y, −x] (the ballast convention of §6).
+pub fn deck_load(mass: f64, gravity: f64, x: f64, y: f64) -> Vector3<f64> {
+    Vector3::new(mass * gravity, mass * gravity * y, -mass * gravity * x)
+}
+
+/// PID feedback from z, φ, θ in the form p_d = H_pid(s) G₃₄₅ (η_d − η) of §6,
+/// written so that with ideal pumps the quasi-static loop η̇ = K(η_d − η) has the
+/// time constant `time_constant`: K_p = 1/τ, K_i = K_p/T_i (none when T_i = 0),
+/// K_d = K_p T_d, the derivative taken on the measurement (no setpoint kick).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controller {
+    pub feedback: bool,
+    pub time_constant: f64,
+    pub integral_time: f64,
+    pub derivative_time: f64,
+}
+
+/// What the pretrimming simulation works on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BallastPlant {
+    /// G₃₄₅ (N/m, N·m/rad).
+    pub g345: Matrix3<f64>,
+    /// H, 3 × n tanks ([`ballast_matrix`]).
+    pub h: DMatrix<f64>,
+    /// L, n tanks × m pumps: V̇ = L p.
+    pub flow_matrix: DMatrix<f64>,
+    pub pumps: Vec<Pump>,
+    pub capacity: DVector<f64>,
+    /// The volumes at which the vessel floats at η = 0 with no disturbance.
+    pub initial_volume: DVector<f64>,
+}
+
+/// One sample of the simulation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BallastSample {
+    pub t: f64,
+    /// z (m), φ, θ (rad).
+    pub eta: Vector3<f64>,
+    pub setpoint: Vector3<f64>,
+    pub volumes: DVector<f64>,
+    /// Flow each pump delivers (m³/s).
+    pub flows: DVector<f64>,
+    /// Flow each pump is commanded before saturation (m³/s).
+    pub commands: DVector<f64>,
+}
+
+/// The whole run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BallastRun {
+    pub samples: Vec<BallastSample>,
+    /// Time each pump spent with its command beyond its limit (s).
+    pub saturated_time: Vec<f64>,
+    /// Heave, roll, pitch: false where the pumps cannot change that DOF (transfer
+    /// pumps only cannot change the total water, so not the heave).
+    pub controllable: [bool; 3],
+    /// Any pump saturated at the end of the run.
+    pub saturated_at_end: bool,
+}
+
+/// The time history of setpoints and disturbances.
+pub trait BallastScenario {
+    /// η_d at time t (z m, φ, θ rad).
+    fn setpoint(&self, t: f64) -> Vector3<f64>;
+    /// The disturbing heave force and roll and pitch moments at time t.
+    fn disturbance(&self, t: f64) -> Vector3<f64>;
+}
+
+/// Quasi-static automatic pretrimming (reference §6). Ballast moves over minutes,
+/// far slower than the heave, roll and pitch periods (20–40 s for the
+/// semi-submersible), so the platform is taken to be in equilibrium at each
+/// instant: G₃₄₅ η = H (V − V₀) + w(t). Pumps follow T ṗ + p = sat(p_d); a pump
+/// does not draw from an empty tank or fill a full one, and when a step would
+/// carry a tank past a limit every flow is scaled back together, which keeps the
+/// water of transfer pumps exactly. PID commands in load-rate units are allocated
+/// to the pumps by the pseudo-inverse of H L (each row scaled to unit norm); DOFs
+/// the pumps cannot reach are left out and do not integrate, and integration stops
+/// while any pump is saturated or blocked (anti-windup).
+pub fn simulate_pretrimming(
+    plant: &BallastPlant,
+    controller: &Controller,
+    scenario: &dyn BallastScenario,
+    duration: f64,
+    time_step: f64,
+    output_step: f64,
+) -> Result<BallastRun, PhysicsError> {
+    let n = plant.capacity.len();
+    let m = plant.pumps.len();
+    let g_inverse = plant.g345.try_inverse().ok_or_else(|| {
+        PhysicsError::Singular("the heave-roll-pitch block of G is singular".into())
+    })?;
+    let hl = &plant.h * &plant.flow_matrix;
+    let row_scale: Vec<f64> = (0..3).map(|r| hl.row(r).norm()).collect();
+    let reference = (0..3).map(|r| plant.h.row(r).norm()).fold(0.0, f64::max);
+    let controllable = [0, 1, 2].map(|r| row_scale[r] > 1e-9 * reference);
+    let scaled = DMatrix::from_fn(3, m, |r, c| {
+        if controllable[r] {
+            hl[(r, c)] / row_scale[r]
+        } else {
+            0.0
+        }
+    });
+    let allocation = scaled
+        .clone()
+        .pseudo_inverse(1e-9)
+        .map_err(|e| PhysicsError::Singular(format!("pump allocation: {e}")))?;
+
+    let equilibrium = |v: &DVector<f64>, t: f64| {
+        g_inverse * (load(&plant.h, &(v - &plant.initial_volume)) + scenario.disturbance(t))
+    };
+    let mut volumes = plant.initial_volume.clone();
+    let mut flows = DVector::zeros(m);
+    let mut integral = Vector3::<f64>::zeros();
+    let mut eta = equilibrium(&volumes, 0.0);
+    let mut saturated_time = vec![0.0; m];
+    let mut samples = Vec::new();
+    let steps = (duration / time_step).round() as usize;
+    let output_every = ((output_step / time_step).round() as usize).max(1);
+    let kp = 1.0 / controller.time_constant;
+    let mut saturated_now = false;
+    for step in 0..=steps {
+        let t = step as f64 * time_step;
+        let setpoint = scenario.setpoint(t);
+        let eta_now = equilibrium(&volumes, t);
+        let eta_rate = (eta_now - eta) / time_step;
+        eta = eta_now;
+        let error = setpoint - eta;
+        let mut commands = DVector::zeros(m);
+        if controller.feedback {
+            let mut rate = Vector3::<f64>::zeros();
+            for d in 0..3 {
+                if controllable[d] {
+                    let ki = if controller.integral_time > 0.0 {
+                        kp / controller.integral_time
+                    } else {
+                        0.0
+                    };
+                    rate[d] = kp * error[d] + ki * integral[d]
+                        - kp * controller.derivative_time
+                            * if step == 0 { 0.0 } else { eta_rate[d] };
+                }
+            }
+            // The load rate H L p that makes η follow: G₃₄₅ times the η rate.
+            let load_rate = plant.g345 * rate;
+            let target = DVector::from_fn(3, |r, _| {
+                if controllable[r] {
+                    load_rate[r] / row_scale[r]
+                } else {
+                    0.0
+                }
+            });
+            commands = &allocation * target;
+        }
+        if step % output_every == 0 || step == steps {
+            samples.push(BallastSample {
+                t,
+                eta,
+                setpoint,
+                volumes: volumes.clone(),
+                flows: flows.clone(),
+                commands: commands.clone(),
+            });
+        }
+        if step == steps {
+            break;
+        }
+        // Pumps: exact first-order step towards the saturated command.
+        saturated_now = false;
+        for j in 0..m {
+            let pump = plant.pumps[j];
+            let target = pump.saturate(commands[j]);
+            if (target - commands[j]).abs()
+                > 1e-12 * pump.max_flow.max(pump.max_reverse_flow).max(1e-12)
+            {
+                saturated_time[j] += time_step;
+                saturated_now = true;
+            }
+            flows[j] += (1.0 - (-time_step / pump.time_constant).exp()) * (target - flows[j]);
+        }
+        // Tanks: block pumps that push into a full or empty tank, then scale.
+        let mut delivered = flows.clone();
+        for j in 0..m {
+            for i in 0..n {
+                let into = plant.flow_matrix[(i, j)] * delivered[j];
+                if (into > 0.0 && volumes[i] >= plant.capacity[i])
+                    || (into < 0.0 && volumes[i] <= 0.0)
+                {
+                    delivered[j] = 0.0;
+                }
+            }
+        }
+        let rate = &plant.flow_matrix * &delivered;
+        let mut alpha: f64 = 1.0;
+        for i in 0..n {
+            let change = rate[i] * time_step;
+            if change > 0.0 {
+                alpha = alpha.min((plant.capacity[i] - volumes[i]) / change);
+            } else if change < 0.0 {
+                alpha = alpha.min(volumes[i] / -change);
+            }
+        }
+        let alpha = alpha.clamp(0.0, 1.0);
+        if alpha < 1.0 || (&delivered - &flows).norm() > 0.0 {
+            saturated_now = true;
+        }
+        flows = delivered * alpha;
+        volumes += &plant.flow_matrix * &flows * time_step;
+        for i in 0..n {
+            volumes[i] = volumes[i].clamp(0.0, plant.capacity[i]);
+        }
+        if controller.feedback && !saturated_now {
+            for d in 0..3 {
+                if controllable[d] {
+                    integral[d] += error[d] * time_step;
+                }
+            }
+        }
+    }
+    Ok(BallastRun {
+        samples,
+        saturated_time,
+        controllable,
+        saturated_at_end: saturated_now,
+    })
+}

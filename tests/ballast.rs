@@ -1,0 +1,393 @@
+//! Ballast against reference §6: Example 4.3's closed form, the bounded solution,
+//! and the pretrimming simulation's invariants.
+
+use assert_cmd::Command;
+use hydro::input::vessel_file::load_vessel;
+use hydro::physics::ballast::{
+    BallastPlant, BallastScenario, Controller, Pump, ballast_matrix, deck_load,
+    heave_roll_pitch_block, load, minimum_norm_volumes, simulate_pretrimming, trim_volumes,
+};
+use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::{Matrix3, Vector3};
+use nalgebra::{DMatrix, DVector};
+use std::path::Path;
+
+fn semisub() -> hydro::input::vessel_file::LoadedVessel {
+    load_vessel(&Path::new(env!("CARGO_MANIFEST_DIR")).join("vessels/semisub-ex43.toml")).unwrap()
+}
+
+fn g345() -> Matrix3<f64> {
+    heave_roll_pitch_block(&restoring_matrix(&semisub().vessel).unwrap())
+}
+
+fn h() -> DMatrix<f64> {
+    let v = semisub().vessel;
+    ballast_matrix(
+        v.rho_g(),
+        &v.tanks.iter().map(|t| t.centre).collect::<Vec<_>>(),
+    )
+}
+
+#[test]
+fn example_4_3_closed_form() {
+    // V = 1/(4ρg) [1, −1/y, 1/x; 1, −1/y, −1/x; 1, 1/y, −1/x; 1, 1/y, 1/x] ·
+    // [ρgA_wp z, ρg∇GM_T φ, ρg∇GM_L θ] for tanks (−x,−y), (x,−y), (x,y), (−x,y).
+    let v = semisub().vessel;
+    let (x, y, rho_g) = (40.0, 30.0, v.rho_g());
+    let g = g345();
+    let eta = Vector3::new(0.3, 2f64.to_radians(), -1.5f64.to_radians());
+    let load_wanted = Vector3::new(g[(0, 0)] * eta.x, g[(1, 1)] * eta.y, g[(2, 2)] * eta.z);
+    let closed = [
+        [1.0, -1.0 / y, 1.0 / x],
+        [1.0, -1.0 / y, -1.0 / x],
+        [1.0, 1.0 / y, -1.0 / x],
+        [1.0, 1.0 / y, 1.0 / x],
+    ];
+    let volumes = minimum_norm_volumes(&h(), &(g * eta)).unwrap();
+    for (i, row) in closed.iter().enumerate() {
+        let expected = (row[0] * load_wanted.x + row[1] * load_wanted.y + row[2] * load_wanted.z)
+            / (4.0 * rho_g);
+        assert!(
+            (volumes[i] - expected).abs() <= 1e-9 * expected.abs(),
+            "tank {i}: {} vs {expected}",
+            volumes[i]
+        );
+    }
+    let reached = load(&h(), &volumes);
+    assert!((reached - g * eta).norm() <= 1e-9 * (g * eta).norm());
+}
+
+#[test]
+fn infeasible_request_is_solved_with_bounds_not_clipping() {
+    let v = semisub().vessel;
+    let hm = h();
+    let current = DVector::from_iterator(4, v.tanks.iter().map(|t| t.volume));
+    let capacity = DVector::from_iterator(4, v.tanks.iter().map(|t| t.capacity));
+    let (lower, upper) = (-&current, &capacity - &current);
+    // Starboard tanks would overflow while port tanks still have room.
+    let wanted = g345() * Vector3::new(3.0, 8f64.to_radians(), 2f64.to_radians());
+    let s = trim_volumes(&hm, &wanted, &lower, &upper).unwrap();
+    assert!(!s.feasible);
+    for i in 0..4 {
+        assert!(s.change[i] >= lower[i] && s.change[i] <= upper[i]);
+    }
+    assert!(s.at_limit.iter().any(|&l| l != 0));
+    // The reported load is really H ΔV.
+    assert!((s.achieved_load - load(&hm, &s.change)).norm() <= 1e-9 * wanted.norm());
+    // Better than clipping the minimum-norm answer, in the solver's own weighted measure.
+    let clipped =
+        minimum_norm_volumes(&hm, &wanted)
+            .unwrap()
+            .zip_zip_map(&lower, &upper, |v, lo, hi| v.clamp(lo, hi));
+    let weighted = |l: Vector3<f64>| {
+        (0..3)
+            .map(|r| ((l[r] - wanted[r]) / hm.row(r).norm()).powi(2))
+            .sum::<f64>()
+    };
+    assert!(weighted(s.achieved_load) < weighted(load(&hm, &clipped)));
+    // With the starboard tanks full, the port tanks' changes are the unconstrained
+    // weighted least-squares answer of the two free columns (normal equations).
+    assert_eq!(s.at_limit, vec![0, 0, 1, 1]);
+    let w = DMatrix::from_diagonal(&DVector::from_fn(3, |r, _| 1.0 / hm.row(r).norm()));
+    let free = &w * hm.columns(0, 2);
+    let rhs =
+        &w * (DVector::from_column_slice(wanted.as_slice()) - hm.columns(2, 2) * upper.rows(2, 2));
+    let x = (free.transpose() * &free).try_inverse().unwrap() * free.transpose() * rhs;
+    for i in 0..2 {
+        assert!(
+            (s.change[i] - x[i]).abs() <= 1e-6 * x[i].abs(),
+            "tank {i}: {} vs {}",
+            s.change[i],
+            x[i]
+        );
+    }
+}
+
+struct Steps {
+    setpoint: Vector3<f64>,
+    load: Vector3<f64>,
+}
+
+impl BallastScenario for Steps {
+    fn setpoint(&self, t: f64) -> Vector3<f64> {
+        if t >= 10.0 {
+            self.setpoint
+        } else {
+            Vector3::zeros()
+        }
+    }
+    fn disturbance(&self, t: f64) -> Vector3<f64> {
+        if t >= 10.0 {
+            self.load
+        } else {
+            Vector3::zeros()
+        }
+    }
+}
+
+fn plant(flow: DMatrix<f64>, pumps: usize) -> BallastPlant {
+    let v = semisub().vessel;
+    BallastPlant {
+        g345: g345(),
+        h: h(),
+        flow_matrix: flow,
+        pumps: vec![
+            Pump {
+                max_flow: 1.0,
+                max_reverse_flow: 0.8,
+                time_constant: 10.0
+            };
+            pumps
+        ],
+        capacity: DVector::from_iterator(4, v.tanks.iter().map(|t| t.capacity)),
+        initial_volume: DVector::from_iterator(4, v.tanks.iter().map(|t| t.volume)),
+    }
+}
+
+fn example_4_4_flow() -> DMatrix<f64> {
+    DMatrix::from_row_slice(
+        4,
+        3,
+        &[
+            -1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 1.0, 1.0, -1.0, 0.0,
+        ],
+    )
+}
+
+const PID: Controller = Controller {
+    feedback: true,
+    time_constant: 60.0,
+    integral_time: 300.0,
+    derivative_time: 0.0,
+};
+
+#[test]
+fn setpoint_is_reached_and_limits_hold() {
+    // Four sea-chest pumps (one a tank) can move heave too.
+    let p = plant(DMatrix::identity(4, 4), 4);
+    let scenario = Steps {
+        setpoint: Vector3::new(0.2, 1f64.to_radians(), -0.5f64.to_radians()),
+        load: deck_load(1e5, 9.81, 20.0, -10.0),
+    };
+    let run = simulate_pretrimming(&p, &PID, &scenario, 3000.0, 0.1, 1.0).unwrap();
+    assert_eq!(run.controllable, [true, true, true]);
+    let last = run.samples.last().unwrap();
+    assert!((last.eta.x - 0.2).abs() < 1e-3, "z {}", last.eta.x);
+    assert!(
+        (last.eta.y - 1f64.to_radians()).abs() < 0.01f64.to_radians(),
+        "phi {}",
+        last.eta.y.to_degrees()
+    );
+    assert!(
+        (last.eta.z + 0.5f64.to_radians()).abs() < 0.01f64.to_radians(),
+        "theta {}",
+        last.eta.z.to_degrees()
+    );
+    for s in &run.samples {
+        for j in 0..4 {
+            assert!(
+                s.flows[j] <= 1.0 + 1e-12 && s.flows[j] >= -0.8 - 1e-12,
+                "flow {}",
+                s.flows[j]
+            );
+        }
+        for i in 0..4 {
+            assert!(s.volumes[i] >= 0.0 && s.volumes[i] <= p.capacity[i]);
+        }
+    }
+}
+
+#[test]
+fn transfer_pumps_conserve_water_and_leave_heave_alone() {
+    let p = plant(example_4_4_flow(), 3);
+    let scenario = Steps {
+        setpoint: Vector3::new(0.0, 2f64.to_radians(), 1f64.to_radians()),
+        load: Vector3::zeros(),
+    };
+    let run = simulate_pretrimming(&p, &PID, &scenario, 2000.0, 0.1, 1.0).unwrap();
+    assert_eq!(run.controllable, [false, true, true]);
+    let total0: f64 = p.initial_volume.sum();
+    for s in &run.samples {
+        assert!((s.volumes.sum() - total0).abs() <= 1e-9 * total0);
+        assert!(s.eta.x.abs() < 1e-9);
+    }
+    let last = run.samples.last().unwrap();
+    assert!((last.eta.y - 2f64.to_radians()).abs() < 0.01f64.to_radians());
+}
+
+#[test]
+fn open_loop_mass_gives_static_heel() {
+    // No feedback: η = G₃₄₅⁻¹ w, here φ = m g Δy / G44 and θ = −m g Δx / G55.
+    let p = plant(example_4_4_flow(), 3);
+    let w = deck_load(2e5, 9.81, 30.0, 10.0);
+    let scenario = Steps {
+        setpoint: Vector3::zeros(),
+        load: w,
+    };
+    let open = Controller {
+        feedback: false,
+        ..PID
+    };
+    let run = simulate_pretrimming(&p, &open, &scenario, 100.0, 0.1, 1.0).unwrap();
+    let last = run.samples.last().unwrap();
+    let g = g345();
+    assert!((last.eta.y - 2e5 * 9.81 * 10.0 / g[(1, 1)]).abs() < 1e-12);
+    assert!((last.eta.z + 2e5 * 9.81 * 30.0 / g[(2, 2)]).abs() < 1e-12);
+    assert!((last.eta - g.try_inverse().unwrap() * w).norm() < 1e-12);
+}
+
+#[test]
+fn unreachable_setpoint_is_saturated_not_divergent() {
+    // 25° of roll needs more water than the tanks hold.
+    let p = plant(example_4_4_flow(), 3);
+    let scenario = Steps {
+        setpoint: Vector3::new(0.0, 25f64.to_radians(), 0.0),
+        load: Vector3::zeros(),
+    };
+    let run = simulate_pretrimming(&p, &PID, &scenario, 4000.0, 0.1, 10.0).unwrap();
+    let last = run.samples.last().unwrap();
+    assert!(run.saturated_at_end);
+    assert!(last.eta.y.is_finite() && last.eta.y > 0.0 && last.eta.y < 25f64.to_radians());
+    for s in &run.samples {
+        for i in 0..4 {
+            assert!(s.volumes[i] >= 0.0 && s.volumes[i] <= 2000.0);
+        }
+    }
+}
+
+fn hydro() -> Command {
+    Command::cargo_bin("hydro").unwrap()
+}
+
+#[test]
+fn trim_default_vessel_and_json() {
+    let out = hydro()
+        .args(["trim", "--z", "0", "--phi", "2", "--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("built-in"));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["feasible"], true);
+    assert!((v["achieved"]["phi_deg"].as_f64().unwrap() - 2.0).abs() < 1e-9);
+    let out = hydro()
+        .args(["trim", "--phi", "30", "--theta", "3", "--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["feasible"], false);
+    assert!(
+        v["tanks"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|t| !t["at_limit"].is_null())
+    );
+    // From empty tanks, 1 m of heave needs A_wp · 1 m / 4 in each of the four tanks.
+    let out = hydro()
+        .args(["trim", "--from-empty", "--z", "1", "--format", "json"])
+        .output()
+        .unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for t in v["tanks"].as_array().unwrap() {
+        assert!(
+            (t["volume_m3"].as_f64().unwrap() - 973.1387 / 4.0).abs() < 1e-9,
+            "{t}"
+        );
+    }
+}
+
+#[test]
+fn pretrim_cli_writes_csv_and_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("run.svg");
+    let out = hydro()
+        .args([
+            "pretrim",
+            "vessels/semisub-ex43.toml",
+            "--scenario",
+            "vessels/scenarios/rocket-transfer.toml",
+            "--format",
+            "csv",
+            "--plot",
+        ])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(
+        header.starts_with("t_s,z_m,phi_deg,theta_deg")
+            && header.contains("V_aft-port_m3")
+            && header.contains("flow_p1_m3_s")
+    );
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+}
+
+fn bad(vessel: Option<&str>, scenario: &str, expected: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let mut cmd = hydro();
+    cmd.arg("pretrim");
+    if let Some(text) = vessel {
+        let p = dir.path().join("v.toml");
+        std::fs::write(&p, text).unwrap();
+        cmd.arg(p);
+    }
+    let s = dir.path().join("s.toml");
+    std::fs::write(&s, scenario).unwrap();
+    let out = cmd.arg("--scenario").arg(&s).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains(expected),
+        "expected '{expected}' in {stderr}"
+    );
+    assert_eq!(stderr.lines().filter(|l| l.contains("error")).count(), 1);
+}
+
+#[test]
+fn bad_ballast_input_names_the_field() {
+    let base = std::fs::read_to_string("vessels/semisub-ex43.toml").unwrap();
+    let ok = "duration = 10.0\n";
+    bad(
+        Some(&base.replacen("x = -40.0", "x = -400.0", 1)),
+        ok,
+        "outside the hull's extent",
+    );
+    bad(
+        Some(&base.replacen(
+            "length = 20.0\nbreadth = 10.0\nheight = 10.0\nvolume = 1000.0",
+            "capacity = -5.0\ni_t = 1.0",
+            1,
+        )),
+        ok,
+        "tank[0].capacity: expected a positive number",
+    );
+    bad(
+        Some(&base.replacen("volume = 1000.0", "volume = 3000.0", 1)),
+        ok,
+        "tank[0].volume",
+    );
+    bad(
+        Some(&base.replacen("[0.0, 0.0, -1.0],", "[0.0, 0.0],", 1)),
+        ok,
+        "ballast.flow_matrix[1]: expected 3 columns",
+    );
+    bad(
+        None,
+        "duration = 100.0\n[[setpoint]]\nt = 50.0\n[[setpoint]]\nt = 20.0\n",
+        "setpoint[1].t: time goes backwards",
+    );
+    bad(
+        None,
+        "duration = 100.0\n[[moving_mass]]\nmass = 1.0\npath = [[10.0, 0.0, 0.0], [5.0, 1.0, 0.0]]\n",
+        "moving_mass[0].path[1]: time goes backwards",
+    );
+}
