@@ -2,6 +2,7 @@
 
 mod example;
 mod gm;
+mod hull;
 mod periods;
 mod pretrim;
 mod response;
@@ -51,6 +52,9 @@ enum Command {
     /// Simulated automatic pretrimming with pumps under PID feedback
     #[command(after_help = EXIT_HELP)]
     Pretrim(pretrim::PretrimArgs),
+    /// Hydrostatics from a hull mesh (.gdf, .stl): one position, a table over drafts, or the equilibrium
+    #[command(after_help = EXIT_HELP)]
+    Hull(hull::HullArgs),
     /// Print a complete example vessel file (or list them)
     #[command(after_help = EXIT_HELP)]
     Example(example::ExampleArgs),
@@ -80,6 +84,7 @@ pub fn run() -> ExitCode {
         Command::Response(a) => response::run(a),
         Command::Trim(a) => trim::run(a),
         Command::Pretrim(a) => pretrim::run(a),
+        Command::Hull(a) => hull::run(a),
         Command::Example(a) => example::run(a),
     };
     match result {

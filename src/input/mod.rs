@@ -2,6 +2,7 @@
 //! the file, the field or line, and what was expected.
 
 pub mod added_mass_table;
+pub mod mesh_file;
 pub mod scenario;
 pub mod vessel_file;
 pub mod wamit;

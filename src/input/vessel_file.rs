@@ -35,6 +35,25 @@ pub struct VesselFile {
     pub inertia: Option<InertiaSection>,
     pub hydrodynamics: Option<HydrodynamicsSection>,
     pub ballast: Option<BallastSection>,
+    pub hull: Option<HullSection>,
+}
+
+/// A hull mesh whose hydrostatics at rest (upright, at the still waterline) give
+/// the volume, centre of buoyancy and waterplane.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HullSection {
+    /// `.gdf` or `.stl`, relative to the vessel file.
+    pub mesh: String,
+    /// `exact` (default) or `wamit` (one point a panel for the waterplane moments).
+    pub quadrature: Option<QuadratureName>,
+}
+
+#[derive(Debug, Deserialize, Clone, Copy)]
+#[serde(rename_all = "lowercase")]
+pub enum QuadratureName {
+    Exact,
+    Wamit,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy)]
@@ -483,9 +502,14 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         }
         _ => None,
     };
+    let hull = match &file.hull {
+        Some(h) => Some(hull_hydrostatics(path, h)?),
+        None => None,
+    };
     let volume_in = given_volume
         .or(block_volume)
-        .or(buoyancy_force.map(|b| b / (rho * g)));
+        .or(buoyancy_force.map(|b| b / (rho * g)))
+        .or(hull.as_ref().map(|h| h.volume));
     let mass_in = given_mass.or(weight.map(|w| w / g));
     let (mass, volume) = match (kind, mass_in, volume_in, &wamit_run) {
         (_, None, None, Some(w)) => (w.mass, w.volume),
@@ -496,7 +520,7 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
             if (m - from_volume).abs() > 1e-3 * from_volume {
                 return Err(c.fail(
                     "particulars.mass",
-                    format!("mass {m} kg and volume {v} m³ disagree by more than 0.1 % (ρ∇ = {from_volume:.1} kg)"),
+                    format!("mass {m} kg and volume {v} m³ disagree by more than 0.1 % (ρ∇ = {from_volume:.1} kg); with a hull mesh, `hydro hull --equilibrium` finds where it floats"),
                 ));
             }
             (m, v)
@@ -558,9 +582,16 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
 
     // Waterplane (needed by the Morrish estimate of KB).
     let wp_section = file.waterplane.as_ref();
-    let mut waterplane = match wp_section {
-        Some(w) => Some(build_waterplane(&c, w, particulars)?),
-        None => None,
+    let mut waterplane = match (wp_section, &hull) {
+        (Some(_), Some(_)) => {
+            return Err(c.fail(
+                "waterplane",
+                "give either a waterplane or a hull mesh, not both",
+            ));
+        }
+        (Some(w), None) => Some(build_waterplane(&c, w, particulars)?),
+        (None, Some(h)) => Some(h.waterplane),
+        (None, None) => None,
     };
     if let (Some(wp), Some(pp)) = (&waterplane, particulars)
         && wp.lcf.abs() > pp.length / 2.0
@@ -607,7 +638,7 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
             Some(Vector3::new(x, y, z))
         }
         (None, Some(w)) => Some(w.cb),
-        (None, None) => None,
+        (None, None) => hull.as_ref().map(|h| h.centre_of_buoyancy),
     };
     if waterplane.is_none()
         && let Some(w) = &wamit_run
@@ -678,6 +709,38 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         ballast: file.ballast,
         notes,
     })
+}
+
+fn hull_hydrostatics(
+    path: &Path,
+    h: &HullSection,
+) -> Result<crate::physics::mesh::MeshHydrostatics, InputError> {
+    use crate::physics::mesh::{Position, Quadrature, hydrostatics};
+    let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&h.mesh);
+    if !mesh_path.exists() {
+        return Err(InputError::new(
+            path,
+            format!("mesh file {} does not exist", mesh_path.display()),
+        )
+        .in_field("hull.mesh"));
+    }
+    let mesh = super::mesh_file::read_mesh(&mesh_path)?;
+    let report = mesh.check();
+    if report.inconsistent_edges > 0 {
+        return Err(InputError::new(
+            &mesh_path,
+            format!(
+                "the panel normals are inconsistent across {} edges",
+                report.inconsistent_edges
+            ),
+        ));
+    }
+    let quadrature = match h.quadrature.unwrap_or(QuadratureName::Exact) {
+        QuadratureName::Exact => Quadrature::Exact,
+        QuadratureName::Wamit => Quadrature::Centroid,
+    };
+    hydrostatics(&mesh, &Position::default(), quadrature)
+        .map_err(|e| InputError::new(&mesh_path, e.to_string()))
 }
 
 fn build_waterplane(

@@ -1,0 +1,412 @@
+//! `hydro hull`: hydrostatics from a hull mesh at a floating position, a table over
+//! drafts, or the floating equilibrium for a mass and CG.
+
+use super::{Outcome, OutputArgs, emit, note_line, parse_range, radians, warn};
+use anyhow::Context;
+use clap::{Args, ValueEnum};
+use hydro::input::mesh_file::read_mesh;
+use hydro::output::{Cell, Report, Table};
+use hydro::physics::Vector3;
+use hydro::physics::frames::wamit_to_body;
+use hydro::physics::mesh::{
+    Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, hydrostatics,
+    wamit_restoring_matrix,
+};
+use hydro::physics::restoring::{SurfaceHydrostatics, surface_restoring_matrix};
+use serde_json::{Value, json};
+use std::path::PathBuf;
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Rule {
+    /// Exact integrals over each planar panel
+    Exact,
+    /// WAMIT's one point a panel (the centroid) for the waterplane moments
+    Wamit,
+}
+
+#[derive(Args)]
+pub struct HullArgs {
+    /// Mesh file: WAMIT .gdf or STL (x forward, y to port, z up, origin at CO on the waterline)
+    pub mesh: PathBuf,
+    /// Heave (sinkage) z, metres (positive down); the start for --equilibrium
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub z: f64,
+    /// Heel φ, degrees (positive starboard down)
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub phi: f64,
+    /// Trim θ, degrees (positive bow up)
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub theta: f64,
+    /// Hydrostatic table over drafts START:STEP:END, metres above the keel
+    #[arg(long)]
+    pub drafts: Option<String>,
+    /// Mass of the body, kg (for the restoring matrices and --equilibrium)
+    #[arg(long)]
+    pub mass: Option<f64>,
+    /// Centre of gravity X,Y,Z in metres from CO, BODY axes (z down)
+    #[arg(long, allow_hyphen_values = true)]
+    pub cg: Option<String>,
+    /// Find the floating position for --mass and --cg, starting from --z/--phi/--theta
+    #[arg(long)]
+    pub equilibrium: bool,
+    /// KG (m above the keel) for MCT 1 cm in --drafts; without it GM_L ≈ BM_L
+    #[arg(long)]
+    pub kg: Option<f64>,
+    /// Quadrature of the waterplane moments
+    #[arg(long, value_enum, default_value_t = Rule::Exact)]
+    pub rule: Rule,
+    /// Water density, kg/m³
+    #[arg(long, default_value_t = 1025.0)]
+    pub rho: f64,
+    /// Gravity, m/s²
+    #[arg(long, default_value_t = 9.81)]
+    pub g: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+fn parse_cg(text: &str) -> anyhow::Result<Vector3<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| anyhow::anyhow!("--cg: expected X,Y,Z in metres, got '{text}'"))?;
+    anyhow::ensure!(
+        v.len() == 3 && v.iter().all(|x| x.is_finite()),
+        "--cg: expected X,Y,Z in metres, got '{text}'"
+    );
+    Ok(Vector3::new(v[0], v[1], v[2]))
+}
+
+/// Mesh warnings and errors, said where.
+fn check_mesh(mesh: &Mesh, name: &str) -> anyhow::Result<()> {
+    let report = mesh.check();
+    if report.inconsistent_edges > 0 {
+        let at = report.first_inconsistent_at.unwrap_or_default();
+        anyhow::bail!(
+            "{name}: the panel normals are inconsistent across {} edges (for one, near x = {:.3}, y = {:.3}, z = {:.3} m, BODY axes): the volume would be meaningless",
+            report.inconsistent_edges,
+            at.x,
+            at.y,
+            at.z
+        );
+    }
+    let top_edges = report.open_edges - report.open_edges_below_top;
+    if top_edges > 0 {
+        note_line(&format!(
+            "{name}: the mesh is open at its top ({top_edges} edges at z = {:.4} m): it describes the wetted hull only, and positions that would put that edge under water are refused",
+            report.open_edge_top.unwrap_or(0.0) + 0.0
+        ));
+    }
+    if report.open_edges_below_top > 0 {
+        warn(&format!(
+            "{name}: {} open edges below the top: gaps or T-junctions between panels of different sizes",
+            report.open_edges_below_top
+        ));
+    }
+    if !report.degenerate_faces.is_empty() {
+        warn(&format!(
+            "{name}: {} panels have no area (the first is panel {}); they are ignored",
+            report.degenerate_faces.len(),
+            report.degenerate_faces[0] + 1
+        ));
+    }
+    Ok(())
+}
+
+fn hydrostatics_rows(
+    h: &MeshHydrostatics,
+    rho: f64,
+    keel: Option<f64>,
+) -> Vec<(&'static str, f64, &'static str)> {
+    let wp = &h.waterplane;
+    let mut rows = vec![
+        ("volume", h.volume, "m3"),
+        ("volume_x", h.volumes[0], "m3"),
+        ("volume_y", h.volumes[1], "m3"),
+        ("volume_z", h.volumes[2], "m3"),
+        ("volume_spread", h.volume_spread(), "1"),
+        ("displacement", rho * h.volume / 1000.0, "t"),
+        ("x_b", h.centre_of_buoyancy.x, "m"),
+        ("y_b", h.centre_of_buoyancy.y, "m"),
+        ("z_b", h.centre_of_buoyancy.z, "m"),
+        ("wetted_area", h.wetted_area, "m2"),
+        ("A_wp", wp.area, "m2"),
+        ("LCF", wp.lcf, "m"),
+        ("TCF", wp.tcf, "m"),
+        ("I_T", wp.transverse_inertia, "m4"),
+        ("I_L", wp.longitudinal_inertia, "m4"),
+        ("I_xy", wp.product_inertia, "m4"),
+        ("BM_T", wp.transverse_inertia / h.volume, "m"),
+        ("BM_L", wp.longitudinal_inertia / h.volume, "m"),
+        ("draft", h.draft, "m"),
+    ];
+    if let Some(k) = keel {
+        let kb = k - h.centre_of_buoyancy.z;
+        rows.push(("KB", kb, "m"));
+        rows.push(("KM_T", kb + wp.transverse_inertia / h.volume, "m"));
+        rows.push(("KM_L", kb + wp.longitudinal_inertia / h.volume, "m"));
+    }
+    rows
+}
+
+fn matrix_json(m: &nalgebra::Matrix6<f64>) -> Value {
+    json!(
+        (0..6)
+            .map(|i| (0..6).map(|j| m[(i, j)]).collect::<Vec<_>>())
+            .collect::<Vec<_>>()
+    )
+}
+
+fn matrix_table(title: String, m: &nalgebra::Matrix6<f64>) -> Table {
+    let mut t = Table::new(title, &["row", "1", "2", "3", "4", "5", "6"]);
+    for i in 0..6 {
+        let mut row: Vec<Cell> = vec![Cell::Integer(i as i64 + 1)];
+        row.extend((0..6).map(|j| Cell::from(m[(i, j)])));
+        t.push(row);
+    }
+    t
+}
+
+pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
+    anyhow::ensure!(
+        args.rho.is_finite() && args.rho > 0.0 && args.g.is_finite() && args.g > 0.0,
+        "--rho and --g must be positive"
+    );
+    anyhow::ensure!(args.z.is_finite(), "--z: expected a finite heave in metres");
+    let name = args.mesh.display().to_string();
+    let mesh = read_mesh(&args.mesh)?;
+    check_mesh(&mesh, &name)?;
+    let quadrature = match args.rule {
+        Rule::Exact => Quadrature::Exact,
+        Rule::Wamit => Quadrature::Centroid,
+    };
+    let mut position = Position {
+        z: args.z,
+        phi: radians("phi", args.phi)?,
+        theta: radians("theta", args.theta)?,
+    };
+    let keel_depth = mesh
+        .vertices
+        .iter()
+        .map(|v| v.z)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let rho_g = args.rho * args.g;
+
+    if let Some(range) = &args.drafts {
+        let drafts = parse_range("--drafts", range)?;
+        anyhow::ensure!(
+            drafts.iter().all(|&t| t > 0.0),
+            "--drafts: drafts must be positive"
+        );
+        let mut table = Table::new(
+            format!(
+                "{name} — hydrostatic table (keel at z = {keel_depth:.4} m, rho = {} kg/m3)",
+                args.rho
+            ),
+            &[
+                "draft_m",
+                "volume_m3",
+                "displacement_t",
+                "KB_m",
+                "LCB_m",
+                "A_wp_m2",
+                "LCF_m",
+                "TPC_t_cm",
+                "MCT_1cm_t_m",
+                "BM_T_m",
+                "BM_L_m",
+                "KM_T_m",
+                "KM_L_m",
+                "C_b",
+                "C_wp",
+            ],
+        );
+        let mut rows = Vec::new();
+        for t in drafts {
+            let p = Position {
+                z: t - keel_depth,
+                phi: 0.0,
+                theta: 0.0,
+            };
+            let h = hydrostatics(&mesh, &p, quadrature)
+                .with_context(|| format!("{name}: draft {t} m"))?;
+            let wp = &h.waterplane;
+            let displacement = args.rho * h.volume / 1000.0;
+            let kb = t - h.centre_of_buoyancy.z;
+            let (bm_t, bm_l) = (
+                wp.transverse_inertia / h.volume,
+                wp.longitudinal_inertia / h.volume,
+            );
+            let gm_l = args.kg.map_or(bm_l, |kg| kb + bm_l - kg);
+            let length = h.waterline_length;
+            let mct = if length > 0.0 {
+                displacement * gm_l / (100.0 * length)
+            } else {
+                0.0
+            };
+            let box_volume = h.waterline_length * h.waterline_breadth * t;
+            let c_b = if box_volume > 0.0 {
+                h.volume / box_volume
+            } else {
+                0.0
+            };
+            let c_wp = if h.waterline_length * h.waterline_breadth > 0.0 {
+                wp.area / (h.waterline_length * h.waterline_breadth)
+            } else {
+                0.0
+            };
+            let values = [
+                t,
+                h.volume,
+                displacement,
+                kb,
+                h.centre_of_buoyancy.x,
+                wp.area,
+                wp.lcf,
+                args.rho * wp.area / 100.0 / 1000.0,
+                mct,
+                bm_t,
+                bm_l,
+                kb + bm_t,
+                kb + bm_l,
+                c_b,
+                c_wp,
+            ];
+            rows.push(json!(
+                table
+                    .columns
+                    .iter()
+                    .zip(values)
+                    .map(|(c, v)| (c.clone(), json!(v)))
+                    .collect::<serde_json::Map<_, _>>()
+            ));
+            table.push(values.iter().map(|&v| Cell::from(v)).collect());
+        }
+        if args.kg.is_none() {
+            note_line("MCT 1 cm uses GM_L ≈ BM_L; give --kg for GM_L = KB + BM_L − KG");
+        }
+        let json = json!({"mesh": name, "rho": args.rho, "keel_z_m": keel_depth, "rows": rows});
+        emit(
+            &Report {
+                tables: vec![table],
+                csv: None,
+                json,
+            },
+            &args.output,
+        )?;
+        return Ok(Outcome::Done);
+    }
+
+    let cg = args.cg.as_deref().map(parse_cg).transpose()?;
+    if let Some(m) = args.mass {
+        anyhow::ensure!(
+            m.is_finite() && m > 0.0,
+            "--mass: expected a positive mass in kg"
+        );
+    }
+    let mut iterations = None;
+    if args.equilibrium {
+        let mass = args.mass.context("--equilibrium needs --mass")?;
+        let cg = cg.context("--equilibrium needs --cg X,Y,Z")?;
+        let eq =
+            find_equilibrium(&mesh, mass, args.rho, &cg, position).with_context(|| name.clone())?;
+        position = eq.position;
+        iterations = Some(eq.iterations);
+    }
+    let h = hydrostatics(&mesh, &position, quadrature).with_context(|| name.clone())?;
+    let mut summary = Table::new(
+        format!(
+            "{name} — hydrostatics at z = {:.6} m, phi = {:.6} deg, theta = {:.6} deg ({} quadrature)",
+            position.z,
+            position.phi.to_degrees(),
+            position.theta.to_degrees(),
+            match args.rule {
+                Rule::Exact => "exact",
+                Rule::Wamit => "WAMIT one-point",
+            }
+        ),
+        &["quantity", "value", "unit"],
+    );
+    let keel = (position.phi == 0.0 && position.theta == 0.0).then_some(keel_depth + position.z);
+    let rows = hydrostatics_rows(&h, args.rho, keel);
+    let mut hydro_json = serde_json::Map::new();
+    for (q, v, u) in &rows {
+        summary.push(vec![(*q).into(), (*v).into(), (*u).into()]);
+        hydro_json.insert(format!("{q}_{u}").replace("_1", ""), json!(v));
+    }
+    let mut tables = vec![summary];
+    let mut json = json!({
+        "mesh": name,
+        "position": {"z_m": position.z, "phi_deg": position.phi.to_degrees(), "theta_deg": position.theta.to_degrees()},
+        "hydrostatics": hydro_json,
+    });
+    if let Some(n) = iterations {
+        json["equilibrium_iterations"] = json!(n);
+    }
+    // A_wp(ζ) about this position, for the nonlinear heave term.
+    let scale = h.draft.max(1e-3);
+    let mut area_table = Table::new(
+        "waterplane area against further sinkage",
+        &["zeta_m", "A_wp_m2"],
+    );
+    let mut area_rows = Vec::new();
+    for k in -4..=4 {
+        let zeta = 0.05 * scale * k as f64;
+        if let Ok(hz) = hydrostatics(
+            &mesh,
+            &Position {
+                z: position.z + zeta,
+                ..position
+            },
+            quadrature,
+        ) {
+            area_table.push(vec![zeta.into(), hz.waterplane.area.into()]);
+            area_rows.push(json!([zeta, hz.waterplane.area]));
+        }
+    }
+    tables.push(area_table);
+    json["area_table"] = json!(area_rows);
+    if let (Some(mass), Some(cg)) = (args.mass, cg) {
+        let c_body = wamit_restoring_matrix(&h, rho_g, mass * args.g, &cg);
+        let c_wamit = wamit_to_body(&c_body);
+        let gm_t = h.waterplane.transverse_inertia / h.volume + cg.z - h.centre_of_buoyancy.z;
+        let gm_l = h.waterplane.longitudinal_inertia / h.volume + cg.z - h.centre_of_buoyancy.z;
+        let fossen = surface_restoring_matrix(&SurfaceHydrostatics {
+            rho_g,
+            volume: h.volume,
+            waterplane: h.waterplane,
+            gm_t,
+            gm_l,
+            area_table: None,
+        });
+        tables.push(matrix_table(
+            "WAMIT-convention restoring matrix at CO, WAMIT axes (z up, y to port), SI".into(),
+            &c_wamit,
+        ));
+        tables.push(matrix_table(
+            "Fossen's G at CO, BODY axes (reference §3), SI".into(),
+            &fossen,
+        ));
+        json["C_wamit"] = matrix_json(&c_wamit);
+        json["G"] = matrix_json(&fossen);
+        json["GM_T_m"] = json!(gm_t);
+        json["GM_L_m"] = json!(gm_l);
+        let imbalance = (args.rho * h.volume - mass) / mass;
+        if imbalance.abs() > 1e-3 && !args.equilibrium {
+            warn(&format!(
+                "rho * volume differs from --mass by {:.3} %: the body is not floating freely at this position (try --equilibrium)",
+                100.0 * imbalance
+            ));
+        }
+    }
+    emit(
+        &Report {
+            tables,
+            csv: None,
+            json,
+        },
+        &args.output,
+    )?;
+    Ok(Outcome::Done)
+}

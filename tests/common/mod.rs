@@ -1,0 +1,202 @@
+//! Meshes built from closed-form shapes, for tests and benchmarks (BODY axes,
+//! z down, outward normals).
+#![allow(dead_code)]
+
+use hydro::physics::Vector3;
+use hydro::physics::mesh::Mesh;
+
+/// Vertices and faces before welding.
+struct Parts {
+    vertices: Vec<Vector3<f64>>,
+    faces: Vec<Vec<usize>>,
+}
+
+/// A structured surface: a grid of points (u, v) ↦ p with quads between them,
+/// oriented so that (∂p/∂u × ∂p/∂v) points outwards when `flip` is false.
+fn grid(mesh: &mut Parts, nu: usize, nv: usize, flip: bool, p: impl Fn(f64, f64) -> Vector3<f64>) {
+    let base = mesh.vertices.len();
+    for i in 0..=nu {
+        for j in 0..=nv {
+            mesh.vertices
+                .push(p(i as f64 / nu as f64, j as f64 / nv as f64));
+        }
+    }
+    let id = |i: usize, j: usize| base + i * (nv + 1) + j;
+    for i in 0..nu {
+        for j in 0..nv {
+            let mut f = vec![id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
+            if flip {
+                f.reverse();
+            }
+            mesh.faces.push(f);
+        }
+    }
+}
+
+/// Welds coincident vertices so the surface is closed for the edge checks.
+fn weld(mesh: Parts) -> Mesh {
+    let mut map = std::collections::HashMap::new();
+    let mut vertices = Vec::new();
+    let mut index = Vec::with_capacity(mesh.vertices.len());
+    for v in &mesh.vertices {
+        let key = (
+            (v.x * 1e9).round() as i64,
+            (v.y * 1e9).round() as i64,
+            (v.z * 1e9).round() as i64,
+        );
+        let i = *map.entry(key).or_insert_with(|| {
+            vertices.push(*v);
+            vertices.len() - 1
+        });
+        index.push(i);
+    }
+    let faces = mesh
+        .faces
+        .iter()
+        .filter_map(|f| {
+            let mut g: Vec<usize> = Vec::new();
+            for &k in f {
+                let i = index[k];
+                if g.last() != Some(&i) {
+                    g.push(i);
+                }
+            }
+            while g.len() > 1 && g.first() == g.last() {
+                g.pop();
+            }
+            (g.len() >= 3).then_some(g)
+        })
+        .collect();
+    Mesh::new(vertices, faces)
+}
+
+/// A closed box x ∈ [−L/2, L/2], y ∈ [−B/2, B/2], z ∈ [top, bottom] (z down).
+pub fn closed_box(l: f64, b: f64, top: f64, bottom: f64, n: usize) -> Mesh {
+    let mut m = Parts {
+        vertices: vec![],
+        faces: vec![],
+    };
+    let (x0, y0) = (-l / 2.0, -b / 2.0);
+    let h = bottom - top;
+    // Each side: outward normal by u × v.
+    grid(&mut m, n, n, false, |u, v| {
+        Vector3::new(x0 + l * u, y0 + b * v, bottom)
+    }); // bottom, +z
+    grid(&mut m, n, n, true, |u, v| {
+        Vector3::new(x0 + l * u, y0 + b * v, top)
+    }); // deck, −z
+    grid(&mut m, n, n, false, |u, v| {
+        Vector3::new(x0 + l * u, y0, top + h * v)
+    }); // port side, −y
+    grid(&mut m, n, n, true, |u, v| {
+        Vector3::new(x0 + l * u, -y0, top + h * v)
+    }); // starboard, +y
+    grid(&mut m, n, n, true, |u, v| {
+        Vector3::new(x0, y0 + b * u, top + h * v)
+    }); // stern, −x
+    grid(&mut m, n, n, false, |u, v| {
+        Vector3::new(-x0, y0 + b * u, top + h * v)
+    }); // bow, +x
+    weld(m)
+}
+
+/// A closed vertical cylinder: a regular N-gon of circumradius R, z ∈ [top, bottom].
+pub fn vertical_cylinder(r: f64, sides: usize, top: f64, bottom: f64, layers: usize) -> Mesh {
+    let mut m = Parts {
+        vertices: vec![],
+        faces: vec![],
+    };
+    let angle = |u: f64| 2.0 * std::f64::consts::PI * u;
+    let corner = |k: usize| {
+        let a = angle(k as f64 / sides as f64);
+        (r * a.cos(), r * a.sin())
+    };
+    for k in 0..sides {
+        let (p, q) = (corner(k), corner(k + 1));
+        grid(&mut m, 1, layers, false, |u, v| {
+            Vector3::new(
+                p.0 + (q.0 - p.0) * u,
+                p.1 + (q.1 - p.1) * u,
+                top + (bottom - top) * v,
+            )
+        });
+    }
+    let base = m.vertices.len();
+    for k in 0..sides {
+        let (x, y) = corner(k);
+        m.vertices.push(Vector3::new(x, y, bottom));
+        m.vertices.push(Vector3::new(x, y, top));
+    }
+    // Bottom cap faces +z (down), deck −z: counter-clockwise seen from below for +z.
+    m.faces.push((0..sides).map(|k| base + 2 * k).collect());
+    m.faces
+        .push((0..sides).rev().map(|k| base + 2 * k + 1).collect());
+    weld(m)
+}
+
+/// A closed horizontal cylinder along x, length L, a regular N-gon section of
+/// circumradius R centred on the waterline, with vertices at y = ±R on it.
+pub fn horizontal_cylinder(r: f64, l: f64, sides: usize, segments: usize) -> Mesh {
+    let mut m = Parts {
+        vertices: vec![],
+        faces: vec![],
+    };
+    let corner = |k: usize| {
+        let a = 2.0 * std::f64::consts::PI * k as f64 / sides as f64;
+        (r * a.cos(), r * a.sin()) // (y, z)
+    };
+    for k in 0..sides {
+        let (p, q) = (corner(k), corner(k + 1));
+        grid(&mut m, segments, 1, true, |u, v| {
+            Vector3::new(
+                -l / 2.0 + l * u,
+                p.0 + (q.0 - p.0) * v,
+                p.1 + (q.1 - p.1) * v,
+            )
+        });
+    }
+    let base = m.vertices.len();
+    for k in 0..sides {
+        let (y, z) = corner(k);
+        m.vertices.push(Vector3::new(l / 2.0, y, z));
+        m.vertices.push(Vector3::new(-l / 2.0, y, z));
+    }
+    m.faces.push((0..sides).map(|k| base + 2 * k).collect());
+    m.faces
+        .push((0..sides).rev().map(|k| base + 2 * k + 1).collect());
+    weld(m)
+}
+
+/// A closed Wigley hull y = ±B/2 (1 − (2x/L)²)(1 − (z/T)²) for z ∈ [0, T], with
+/// vertical topsides of the waterline shape up to z = −freeboard and a flat deck.
+pub fn wigley(l: f64, b: f64, t: f64, freeboard: f64, nx: usize, nz: usize) -> Mesh {
+    let mut m = Parts {
+        vertices: vec![],
+        faces: vec![],
+    };
+    let half = |x: f64, z: f64| {
+        let zz = z.max(0.0);
+        b / 2.0 * (1.0 - (2.0 * x / l).powi(2)) * (1.0 - (zz / t).powi(2))
+    };
+    let x_at = |u: f64| -l / 2.0 + l * u;
+    let z_at = |v: f64| -freeboard + (t + freeboard) * v;
+    // Starboard (+y) and port (−y) sides.
+    grid(&mut m, nx, nz, true, |u, v| {
+        let (x, z) = (x_at(u), z_at(v));
+        Vector3::new(x, half(x, z), z)
+    });
+    grid(&mut m, nx, nz, false, |u, v| {
+        let (x, z) = (x_at(u), z_at(v));
+        Vector3::new(x, -half(x, z), z)
+    });
+    // Deck at z = −freeboard between the two sides.
+    grid(&mut m, nx, 2, true, |u, v| {
+        let x = x_at(u);
+        Vector3::new(
+            x,
+            -half(x, -freeboard) + 2.0 * half(x, -freeboard) * v,
+            -freeboard,
+        )
+    });
+    weld(m)
+}
