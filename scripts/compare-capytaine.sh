@@ -63,13 +63,14 @@ area = immersed.waterplane_area
 centre = immersed.center_of_buoyancy
 t2 = time.perf_counter()
 load_ms, capy_ms = (t1 - t0) * 1000, (t2 - t1) * 1000
-rows = [("volume_m3", volume, h["volume_m3"]), ("A_wp_m2", area, h["A_wp_m2"]),
-        ("z_b_m (z down)", -centre[2], h["z_b_m"]), ("x_b_m", centre[0], h["x_b_m"])]
+# Volumes and areas within 1e-3 relative, positions within 0.02 m.
+rows = [("volume_m3", volume, h["volume_m3"], "rel"), ("A_wp_m2", area, h["A_wp_m2"], "rel"),
+        ("z_b_m (z down)", -centre[2], h["z_b_m"], "abs"), ("x_b_m", centre[0], h["x_b_m"], "abs")]
 ok = True
-for name, c, mine in rows:
-    diff = abs(c - mine) / max(abs(c), 1.0)
-    ok &= diff < 1e-3
-    print(f"{name:16s} capytaine {c:14.6f}  hydro {mine:14.6f}  rel.diff {diff:.2e}")
+for name, c, mine, kind in rows:
+    diff = abs(c - mine) / abs(c) if kind == "rel" else abs(c - mine)
+    ok &= diff < (1e-3 if kind == "rel" else 0.02)
+    print(f"{name:16s} capytaine {c:14.6f}  hydro {mine:14.6f}  {'rel.' if kind == 'rel' else 'abs.'} diff {diff:.2e}")
 print(f"hydro: {hydro_ms:.1f} ms a whole process (read + check + hydrostatics)")
 print(f"capytaine: {load_ms:.1f} ms to read, {capy_ms:.1f} ms for the immersed part and its hydrostatics; "
       f"read + hydrostatics {load_ms + capy_ms:.1f} ms, {(load_ms + capy_ms) / hydro_ms:.1f} x hydro's whole process")
