@@ -13,7 +13,8 @@ use nalgebra::{DMatrix, DVector};
 use std::path::Path;
 
 fn semisub() -> hydro::input::vessel_file::LoadedVessel {
-    load_vessel(&Path::new(env!("CARGO_MANIFEST_DIR")).join("vessels/semisub-ex43.toml")).unwrap()
+    load_vessel(&Path::new(env!("CARGO_MANIFEST_DIR")).join("vessels/semisub-ballast.toml"))
+        .unwrap()
 }
 
 fn g345() -> Matrix3<f64> {
@@ -305,7 +306,7 @@ fn pretrim_cli_writes_csv_and_plot() {
     let out = hydro()
         .args([
             "pretrim",
-            "vessels/semisub-ex43.toml",
+            "vessels/semisub-ballast.toml",
             "--scenario",
             "vessels/scenarios/rocket-transfer.toml",
             "--format",
@@ -354,7 +355,7 @@ fn bad(vessel: Option<&str>, scenario: &str, expected: &str) {
 
 #[test]
 fn bad_ballast_input_names_the_field() {
-    let base = std::fs::read_to_string("vessels/semisub-ex43.toml").unwrap();
+    let base = std::fs::read_to_string("vessels/semisub-ballast.toml").unwrap();
     let ok = "duration = 10.0\n";
     bad(
         Some(&base.replacen("x = -40.0", "x = -400.0", 1)),

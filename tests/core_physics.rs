@@ -78,7 +78,7 @@ fn direct_integral_g(v: &Vessel) -> Matrix6<f64> {
 
 #[test]
 fn g_about_co_equals_the_direct_integrals() {
-    for name in ["box-barge.toml", "asymmetric.toml", "semisub-ex43.toml"] {
+    for name in ["box-barge.toml", "asymmetric.toml", "semisub-ballast.toml"] {
         let v = vessel(name);
         let g = restoring_matrix(&v).unwrap();
         let d = direct_integral_g(&v);
@@ -96,7 +96,7 @@ fn jacobian_of_g_eta_equals_g() {
         "box-barge.toml",
         "ship.toml",
         "asymmetric.toml",
-        "semisub-ex43.toml",
+        "semisub-ballast.toml",
         "rov.toml",
     ] {
         let v = vessel(name);
@@ -124,7 +124,7 @@ fn jacobian_of_g_eta_equals_g() {
 
 #[test]
 fn g_about_cf_is_diagonal_for_symmetric_waterplanes_and_moves_back() {
-    for name in ["ship.toml", "box-barge.toml", "semisub-ex43.toml"] {
+    for name in ["ship.toml", "box-barge.toml", "semisub-ballast.toml"] {
         let v = vessel(name);
         let g = restoring_matrix(&v).unwrap();
         let wp = v.waterplane.unwrap();

@@ -27,9 +27,9 @@ const EXAMPLES: [(&str, &str, &str); 5] = [
         include_str!("../../vessels/ship.toml"),
     ),
     (
-        "semisub-ex43",
+        "semisub-ballast",
         "semi-submersible of Example 4.3 with four ballast tanks",
-        include_str!("../../vessels/semisub-ex43.toml"),
+        include_str!("../../vessels/semisub-ballast.toml"),
     ),
     (
         "rov",

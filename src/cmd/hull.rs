@@ -99,9 +99,10 @@ fn check_mesh(mesh: &Mesh, name: &str) -> anyhow::Result<()> {
         ));
     }
     if report.open_edges_below_top > 0 {
+        let at = report.first_open_below_top_at.unwrap_or_default();
         warn(&format!(
-            "{name}: {} open edges below the top: gaps or T-junctions between panels of different sizes",
-            report.open_edges_below_top
+            "{name}: {} open edges below the top (one near x = {:.3}, y = {:.3}, z = {:.3} m, BODY axes): gaps or T-junctions between panels of different sizes",
+            report.open_edges_below_top, at.x, at.y, at.z
         ));
     }
     if !report.degenerate_faces.is_empty() {

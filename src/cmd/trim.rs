@@ -33,8 +33,8 @@ pub struct TrimArgs {
     pub output: OutputArgs,
 }
 
-/// The Example 4.3 semi-submersible shipped as vessels/semisub-ex43.toml.
-pub const BUILT_IN: &str = include_str!("../../vessels/semisub-ex43.toml");
+/// The Example 4.3 semi-submersible shipped as vessels/semisub-ballast.toml.
+pub const BUILT_IN: &str = include_str!("../../vessels/semisub-ballast.toml");
 
 /// The named vessel, or the built-in Example 4.3 semi-submersible with a note.
 pub fn vessel_or_built_in(path: Option<&Path>) -> anyhow::Result<LoadedVessel> {
@@ -42,10 +42,10 @@ pub fn vessel_or_built_in(path: Option<&Path>) -> anyhow::Result<LoadedVessel> {
         Some(p) => load(p),
         None => {
             note_line(
-                "no vessel given: using the built-in Example 4.3 semi-submersible (hydro example semisub-ex43)",
+                "no vessel given: using the built-in Example 4.3 semi-submersible (hydro example semisub-ballast)",
             );
             Ok(load_vessel_text(
-                Path::new("built-in semisub-ex43.toml"),
+                Path::new("built-in semisub-ballast.toml"),
                 BUILT_IN,
             )?)
         }
@@ -184,6 +184,11 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
         achieved.z.to_degrees().into(),
         "deg".into(),
     ]);
+    let mut residual_table =
+        Table::new("residual G345 eta_d - H dV", &["quantity", "value", "unit"]);
+    residual_table.push(vec!["heave force".into(), residual.x.into(), "N".into()]);
+    residual_table.push(vec!["roll moment".into(), residual.y.into(), "N*m".into()]);
+    residual_table.push(vec!["pitch moment".into(), residual.z.into(), "N*m".into()]);
     let json = json!({
         "vessel": vessel.name,
         "mode": if args.from_empty { "from-empty" } else { "change" },
@@ -195,7 +200,7 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
     });
     emit(
         &Report {
-            tables: vec![tanks, reached],
+            tables: vec![tanks, reached, residual_table],
             csv: None,
             json,
         },

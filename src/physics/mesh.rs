@@ -34,6 +34,8 @@ pub struct MeshReport {
     pub first_inconsistent_at: Option<Vector3<f64>>,
     /// Open edges that do not lie along the mesh's top (gaps, T-junctions).
     pub open_edges_below_top: usize,
+    /// The midpoint of one such edge.
+    pub first_open_below_top_at: Option<Vector3<f64>>,
     /// Faces with (nearly) zero area, by index.
     pub degenerate_faces: Vec<usize>,
     /// The lowest z (highest point, BODY axes) of any open edge, if there are any.
@@ -107,6 +109,10 @@ impl Mesh {
             if forward + backward == 1 {
                 if self.vertices[a].z > top + tolerance || self.vertices[b].z > top + tolerance {
                     report.open_edges_below_top += 1;
+                    if report.first_open_below_top_at.is_none() {
+                        report.first_open_below_top_at =
+                            Some((self.vertices[a] + self.vertices[b]) / 2.0);
+                    }
                 }
                 report.open_edges += 1;
                 for z in [self.vertices[a].z, self.vertices[b].z] {
