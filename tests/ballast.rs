@@ -392,3 +392,36 @@ fn bad_ballast_input_names_the_field() {
         "moving_mass[0].path[1]: time goes backwards",
     );
 }
+
+#[test]
+fn open_loop_moved_mass_from_a_scenario_file() {
+    // Feedback off, 150 t moved from (−40, 0) to (30, 10) m: the final attitude is
+    // G₃₄₅⁻¹ (w(end) − w(start)), φ = m g Δy / G44, θ = −m g Δx / G55.
+    let dir = tempfile::tempdir().unwrap();
+    let s = dir.path().join("s.toml");
+    std::fs::write(
+        &s,
+        "duration = 200.0\noutput_step = 10.0\n[controller]\nfeedback = false\n[[moving_mass]]\nname = \"rocket\"\nmass = 150000.0\npath = [[10.0, -40.0, 0.0], [100.0, 30.0, 10.0]]\n",
+    )
+    .unwrap();
+    let out = hydro()
+        .args(["pretrim", "vessels/semisub-ballast.toml", "--scenario"])
+        .arg(&s)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let last = v["samples"].as_array().unwrap().last().unwrap().clone();
+    let g = g345();
+    let w = deck_load(150_000.0, 9.81, 30.0, 10.0) - deck_load(150_000.0, 9.81, -40.0, 0.0);
+    let eta = g.try_inverse().unwrap() * w;
+    assert!((last["phi_deg"].as_f64().unwrap() - eta.y.to_degrees()).abs() < 1e-9);
+    assert!((last["theta_deg"].as_f64().unwrap() - eta.z.to_degrees()).abs() < 1e-9);
+    assert!((eta.y - 150_000.0 * 9.81 * 10.0 / g[(1, 1)]).abs() < 1e-12);
+}
