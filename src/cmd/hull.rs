@@ -9,10 +9,9 @@ use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
 use hydro::physics::mesh::{
-    Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, hydrostatics,
-    wamit_restoring_matrix,
+    Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, fossen_restoring_matrix,
+    hydrostatic_row, hydrostatics, wamit_restoring_matrix,
 };
-use hydro::physics::restoring::{SurfaceHydrostatics, surface_restoring_matrix};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -225,54 +224,24 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         );
         let mut rows = Vec::new();
         for t in drafts {
-            let p = Position {
-                z: t - keel_depth,
-                phi: 0.0,
-                theta: 0.0,
-            };
-            let h = hydrostatics(&mesh, &p, quadrature)
+            let r = hydrostatic_row(&mesh, t, keel_depth, args.rho, args.kg, quadrature)
                 .with_context(|| format!("{name}: draft {t} m"))?;
-            let wp = &h.waterplane;
-            let displacement = args.rho * h.volume / 1000.0;
-            let kb = t - h.centre_of_buoyancy.z;
-            let (bm_t, bm_l) = (
-                wp.transverse_inertia / h.volume,
-                wp.longitudinal_inertia / h.volume,
-            );
-            let gm_l = args.kg.map_or(bm_l, |kg| kb + bm_l - kg);
-            let length = h.waterline_length;
-            let mct = if length > 0.0 {
-                displacement * gm_l / (100.0 * length)
-            } else {
-                0.0
-            };
-            let box_volume = h.waterline_length * h.waterline_breadth * t;
-            let c_b = if box_volume > 0.0 {
-                h.volume / box_volume
-            } else {
-                0.0
-            };
-            let c_wp = if h.waterline_length * h.waterline_breadth > 0.0 {
-                wp.area / (h.waterline_length * h.waterline_breadth)
-            } else {
-                0.0
-            };
             let values = [
-                t,
-                h.volume,
-                displacement,
-                kb,
-                h.centre_of_buoyancy.x,
-                wp.area,
-                wp.lcf,
-                args.rho * wp.area / 100.0 / 1000.0,
-                mct,
-                bm_t,
-                bm_l,
-                kb + bm_t,
-                kb + bm_l,
-                c_b,
-                c_wp,
+                r.draft,
+                r.volume,
+                r.displacement_t,
+                r.kb,
+                r.lcb,
+                r.waterplane_area,
+                r.lcf,
+                r.tpc,
+                r.mct_1cm,
+                r.bm_t,
+                r.bm_l,
+                r.km_t,
+                r.km_l,
+                r.block_coefficient,
+                r.waterplane_coefficient,
             ];
             rows.push(json!(
                 table
@@ -371,16 +340,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
     if let (Some(mass), Some(cg)) = (args.mass, cg) {
         let c_body = wamit_restoring_matrix(&h, rho_g, mass * args.g, &cg);
         let c_wamit = wamit_to_body(&c_body);
-        let gm_t = h.waterplane.transverse_inertia / h.volume + cg.z - h.centre_of_buoyancy.z;
-        let gm_l = h.waterplane.longitudinal_inertia / h.volume + cg.z - h.centre_of_buoyancy.z;
-        let fossen = surface_restoring_matrix(&SurfaceHydrostatics {
-            rho_g,
-            volume: h.volume,
-            waterplane: h.waterplane,
-            gm_t,
-            gm_l,
-            area_table: None,
-        });
+        let (fossen, gm_t, gm_l) = fossen_restoring_matrix(&h, rho_g, &cg);
         tables.push(matrix_table(
             "WAMIT-convention restoring matrix at CO, WAMIT axes (z up, y to port), SI".into(),
             &c_wamit,

@@ -9,7 +9,7 @@ use hydro::output::plot::{Panel, Series, write_time_series_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector3;
 use hydro::physics::ballast::{
-    BallastPlant, Pump, ballast_matrix, heave_roll_pitch_block, simulate_pretrimming,
+    BallastPlant, Pump, ballast_matrix, heave_roll_pitch_block, simulate_pretrimming, summarize,
 };
 use hydro::physics::restoring::restoring_matrix;
 use nalgebra::{DMatrix, DVector};
@@ -86,41 +86,21 @@ pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
         }
     }
 
-    // Summary.
-    let band = [
+    let band = Vector3::new(
         scenario.settle_band_heave,
         scenario.settle_band_angle,
         scenario.settle_band_angle,
-    ];
-    let outside = |s: &hydro::physics::ballast::BallastSample| {
-        (0..3).any(|d| {
-            run.controllable[d]
-                && scenario.controller.feedback
-                && (s.eta[d] - s.setpoint[d]).abs() > band[d]
-        })
-    };
-    let last = run.samples.last().expect("at least one sample");
-    let settled = !outside(last);
-    let settling_time = if settled {
-        Some(
-            run.samples
-                .iter()
-                .rev()
-                .find(|s| outside(s))
-                .map_or(0.0, |s| {
-                    s.t + scenario.output_step.min(scenario.duration - s.t)
-                }),
-        )
+    );
+    let summary_values = summarize(&run, &band);
+    let settled = !scenario.controller.feedback || summary_values.settled;
+    let settling_time = if scenario.controller.feedback {
+        summary_values.settling_time
     } else {
         None
     };
-    let max_abs = |d: usize| {
-        run.samples
-            .iter()
-            .map(|s| s.eta[d].abs())
-            .fold(0.0, f64::max)
-    };
-    let final_error: Vector3<f64> = last.setpoint - last.eta;
+    let max_abs = |d: usize| summary_values.max_abs[d];
+    let final_error = summary_values.final_error;
+    let last = run.samples.last().expect("a run has at least one sample");
     let status = if !scenario.controller.feedback {
         "open loop"
     } else if settled {

@@ -466,3 +466,82 @@ pub fn simulate_pretrimming(
         saturated_at_end: saturated_now,
     })
 }
+
+/// What a pretrimming run came to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunSummary {
+    /// Largest |z| (m), |φ|, |θ| (rad) over the run.
+    pub max_abs: Vector3<f64>,
+    /// η_d − η at the end.
+    pub final_error: Vector3<f64>,
+    /// True when every controlled DOF ends within its band.
+    pub settled: bool,
+    /// The sample time after which every controlled DOF stays within its band.
+    pub settling_time: Option<f64>,
+}
+
+/// Largest excursions, final error and settling time of a run; `band` is the
+/// settling band of heave (m), roll and pitch (rad). Only DOFs the pumps control
+/// count for settling.
+pub fn summarize(run: &BallastRun, band: &Vector3<f64>) -> RunSummary {
+    let outside = |s: &BallastSample| {
+        (0..3).any(|d| run.controllable[d] && (s.eta[d] - s.setpoint[d]).abs() > band[d])
+    };
+    let last = run.samples.last().expect("a run has at least one sample");
+    let settled = !outside(last);
+    let settling_time = settled.then(|| {
+        // The first sample after the last one outside the band.
+        let k = run.samples.iter().rposition(outside).map_or(0, |k| k + 1);
+        run.samples[k].t
+    });
+    let max_abs = Vector3::from_fn(|d, _| {
+        run.samples
+            .iter()
+            .map(|s| s.eta[d].abs())
+            .fold(0.0, f64::max)
+    });
+    RunSummary {
+        max_abs,
+        final_error: last.setpoint - last.eta,
+        settled,
+        settling_time,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn settling_time_is_the_first_sample_that_stays_in_the_band() {
+        let sample = |t: f64, phi: f64| BallastSample {
+            t,
+            eta: Vector3::new(0.0, phi, 0.0),
+            setpoint: Vector3::zeros(),
+            volumes: DVector::zeros(1),
+            flows: DVector::zeros(1),
+            commands: DVector::zeros(1),
+        };
+        let run = BallastRun {
+            samples: vec![
+                sample(0.0, 0.5),
+                sample(1.0, -0.2),
+                sample(2.0, 0.01),
+                sample(3.0, 0.3),
+                sample(4.0, 0.001),
+                sample(5.0, 0.0),
+            ],
+            saturated_time: vec![],
+            controllable: [false, true, true],
+            saturated_at_end: false,
+        };
+        let s = summarize(&run, &Vector3::new(0.01, 0.05, 0.05));
+        assert!(s.settled);
+        assert_eq!(s.settling_time, Some(4.0));
+        assert_eq!(s.max_abs.y, 0.5);
+        // Heave is not controlled, so its error does not count.
+        let mut run2 = run.clone();
+        run2.samples[5].eta.x = 1.0;
+        assert!(summarize(&run2, &Vector3::new(0.01, 0.05, 0.05)).settled);
+    }
+}
