@@ -65,6 +65,16 @@ impl Mesh {
         mesh
     }
 
+    /// The mesh's highest level (smallest BODY z) and the tolerance for lying on it.
+    fn top_level(&self) -> (f64, f64) {
+        let top = self
+            .vertices
+            .iter()
+            .map(|v| v.z)
+            .fold(f64::INFINITY, f64::min);
+        (top, 1e-6 * self.size())
+    }
+
     /// A characteristic size: the largest extent of the vertices.
     pub fn size(&self) -> f64 {
         let (mut lo, mut hi) = (
@@ -97,12 +107,7 @@ impl Mesh {
                 if a < b { e.0 += 1 } else { e.1 += 1 }
             }
         }
-        let top = self
-            .vertices
-            .iter()
-            .map(|v| v.z)
-            .fold(f64::INFINITY, f64::min);
-        let tolerance = 1e-6 * self.size();
+        let (top, tolerance) = self.top_level();
         let mut sorted: Vec<_> = edges.iter().collect();
         sorted.sort_unstable_by_key(|(k, _)| **k);
         for (&(a, b), &(forward, backward)) in sorted {
@@ -139,12 +144,7 @@ impl Mesh {
     }
 
     fn find_open_top_vertices(&self) -> Vec<usize> {
-        let top = self
-            .vertices
-            .iter()
-            .map(|v| v.z)
-            .fold(f64::INFINITY, f64::min);
-        let tolerance = 1e-6 * self.size();
+        let (top, tolerance) = self.top_level();
         self.open_edge_vertices()
             .into_iter()
             .filter(|&i| self.vertices[i].z <= top + tolerance)
@@ -389,18 +389,9 @@ pub fn hydrostatics(
     // The lid's outward normal is −z, so ∬_WP f dA = −∫_lid f n_z dS = ∫_wet f n_z dS.
     let area = wp[0];
     let waterplane = if area > 1e-12 * size * size {
-        let lcf = wp[1] / area;
-        let tcf = wp[2] / area;
-        Waterplane {
-            area,
-            lcf,
-            tcf,
-            transverse_inertia: wp[4] - area * tcf * tcf,
-            longitudinal_inertia: wp[3] - area * lcf * lcf,
-            product_inertia: wp[5] - area * lcf * tcf,
-            is_upper_bound: false,
-        }
+        Waterplane::from_moments_about_co(area, wp[1], wp[2], wp[3], wp[4], wp[5])
     } else {
+        // Fully submerged or clear of the water: no waterplane.
         Waterplane {
             area: 0.0,
             lcf: 0.0,

@@ -151,21 +151,15 @@ pub fn waterplane_from_restoring_matrix(
     cb: &Vector3<f64>,
 ) -> Waterplane {
     let area = g[(2, 2)] / rho_g;
-    let lcf = -g[(2, 4)] / g[(2, 2)];
-    let tcf = g[(2, 3)] / g[(2, 2)];
     let gravity = weight * cg.z - rho_g * volume * cb.z;
-    let iyy = (g[(3, 3)] - gravity) / rho_g;
-    let ixx = (g[(4, 4)] - gravity) / rho_g;
-    let ixy = -g[(3, 4)] / rho_g;
-    Waterplane {
+    Waterplane::from_moments_about_co(
         area,
-        lcf,
-        tcf,
-        transverse_inertia: iyy - area * tcf * tcf,
-        longitudinal_inertia: ixx - area * lcf * lcf,
-        product_inertia: ixy - area * lcf * tcf,
-        is_upper_bound: false,
-    }
+        -g[(2, 4)] / rho_g,
+        g[(2, 3)] / rho_g,
+        (g[(4, 4)] - gravity) / rho_g,
+        (g[(3, 3)] - gravity) / rho_g,
+        -g[(3, 4)] / rho_g,
+    )
 }
 
 /// The §3 description of a surface vessel: its waterplane and its GM.

@@ -27,6 +27,29 @@ pub struct Waterplane {
 }
 
 impl Waterplane {
+    /// A waterplane from its integrals about CO: A = ∬dA, ∬x, ∬y, ∬x², ∬y², ∬xy,
+    /// with the second moments moved to the CF by the parallel-axis theorem.
+    pub fn from_moments_about_co(
+        area: f64,
+        sx: f64,
+        sy: f64,
+        sxx: f64,
+        syy: f64,
+        sxy: f64,
+    ) -> Waterplane {
+        let lcf = sx / area;
+        let tcf = sy / area;
+        Waterplane {
+            area,
+            lcf,
+            tcf,
+            transverse_inertia: syy - area * tcf * tcf,
+            longitudinal_inertia: sxx - area * lcf * lcf,
+            product_inertia: sxy - area * lcf * tcf,
+            is_upper_bound: false,
+        }
+    }
+
     /// ∬ x dA about CO (m³).
     pub fn first_moment_x(&self) -> f64 {
         self.area * self.lcf
@@ -144,22 +167,14 @@ pub fn from_polygon(points: &[[f64; 2]]) -> Result<Waterplane, PhysicsError> {
             got: "zero area".into(),
         });
     }
-    let mx = sx * sign / 6.0;
-    let my = sy * sign / 6.0;
-    let ixx = sxx * sign / 12.0;
-    let iyy = syy * sign / 12.0;
-    let ixy = sxy * sign / 24.0;
-    let lcf = mx / area;
-    let tcf = my / area;
-    Ok(Waterplane {
+    Ok(Waterplane::from_moments_about_co(
         area,
-        lcf,
-        tcf,
-        transverse_inertia: iyy - area * tcf * tcf,
-        longitudinal_inertia: ixx - area * lcf * lcf,
-        product_inertia: ixy - area * lcf * tcf,
-        is_upper_bound: false,
-    })
+        sx * sign / 6.0,
+        sy * sign / 6.0,
+        sxx * sign / 12.0,
+        syy * sign / 12.0,
+        sxy * sign / 24.0,
+    ))
 }
 
 /// The first pair of non-adjacent edges that touch or cross, if any (edge i runs
