@@ -5,7 +5,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use hydro::input::vessel_file::load_vessel;
 use hydro::input::wamit::parse_added_mass;
 use hydro::physics::periods::{
-    OSCILLATING_DOFS, OscillationProblem, centre_of_flotation, coupled_mode, decoupled_mode,
+    OSCILLATING_DOFS, OscillationProblem, centre_of_flotation, coupled_modes, decoupled_modes,
 };
 use hydro::physics::restoring::restoring_matrix;
 use std::hint::black_box;
@@ -28,12 +28,12 @@ fn benches(c: &mut Criterion) {
     );
     c.bench_function("decoupled periods (3 DOF, about CF)", |b| {
         b.iter(|| {
-            let p = problem.about_point(&centre_of_flotation(&problem.restoring));
+            let p = problem.about_point(&centre_of_flotation(&problem.restoring).unwrap());
             OSCILLATING_DOFS.map(|d| decoupled_mode(black_box(&p), d, 0.5).unwrap().period)
         })
     });
     c.bench_function("coupled periods (6 DOF)", |b| {
-        b.iter(|| [0, 1, 2].map(|k| coupled_mode(black_box(&problem), k, 0.5).unwrap().period))
+        b.iter(|| coupled_modes(black_box(&problem)).unwrap())
     });
 }
 

@@ -5,7 +5,9 @@
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector3;
-use hydro::physics::periods::{OSCILLATING_DOFS, OscillationProblem, coupled_mode, decoupled_mode};
+use hydro::physics::periods::{
+    OSCILLATING_DOFS, OscillationProblem, coupled_modes, decoupled_mode, mode_nearest,
+};
 use hydro::physics::restoring::restoring_matrix;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
@@ -31,7 +33,9 @@ fn decoupled(p: &OscillationProblem, at: &Vector3<f64>) -> [f64; 3] {
 }
 
 fn coupled(p: &OscillationProblem) -> [f64; 3] {
-    [0, 1, 2].map(|k| coupled_mode(p, k, 0.5).unwrap().period)
+    let modes = coupled_modes(p).unwrap();
+    assert_eq!(modes.len(), 3, "{modes:?}");
+    OSCILLATING_DOFS.map(|d| mode_nearest(&modes, d, 0.5).unwrap().period)
 }
 
 fn assert_close(got: [f64; 3], want: [f64; 3], tol: f64, what: &str) {
@@ -139,7 +143,7 @@ fn cli_json_has_the_documented_shape() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let t = v["decoupled"]["roll"]["T_s"].as_f64().unwrap();
     assert!((t - 12.852).abs() < 0.002);
-    assert!(v["coupled"]["pitch"]["omega_rad_s"].as_f64().unwrap() > 0.0);
+    assert!(v["coupled"][2]["omega_rad_s"].as_f64().unwrap() > 0.0);
 }
 
 /// Copies the tanker's WAMIT files into a temporary folder, lets `edit` change

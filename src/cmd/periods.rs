@@ -1,4 +1,5 @@
-//! `hydro periods`: natural periods, decoupled about the CF (or CO) and coupled.
+//! `hydro periods`: natural periods, decoupled about the CF (the CG under water,
+//! or CO) and coupled.
 
 use super::{Outcome, OutputArgs, emit, load, note_line, parse_range, warn};
 use anyhow::Context;
@@ -6,8 +7,9 @@ use clap::{Args, ValueEnum};
 use hydro::input::vessel_file::LoadedVessel;
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::periods::{
-    MODE_NAMES, NaturalMode, OSCILLATING_DOFS, OscillationProblem, centre_of_flotation,
-    coupled_mode, decoupled_mode,
+    AddedMass, DOF_NAMES, MODE_NAMES, NaturalMode, OSCILLATING_DOFS, OscillationProblem,
+    centre_of_flotation, centre_of_gravity, coupled_modes, decoupled_mode, decoupling_point,
+    mode_nearest, restored_dofs,
 };
 use hydro::physics::restoring::restoring_matrix;
 use hydro::physics::{PhysicsError, Vector3};
@@ -16,8 +18,10 @@ use std::path::PathBuf;
 
 #[derive(Clone, Copy, ValueEnum)]
 pub enum About {
-    /// Centre of flotation, where heave and pitch decouple
+    /// Centre of flotation, where heave and pitch decouple (surface vessels)
     Cf,
+    /// Centre of gravity (the default without a waterplane)
+    Cg,
     /// Coordinate origin
     Co,
 }
@@ -26,9 +30,10 @@ pub enum About {
 pub struct PeriodsArgs {
     /// Vessel file (.toml or .json) with a [hydrodynamics] section
     pub vessel: PathBuf,
-    /// Point for the decoupled periods (coupled ones do not depend on it)
-    #[arg(long, value_enum, default_value_t = About::Cf)]
-    pub about: About,
+    /// Point for the decoupled periods (coupled ones do not depend on it);
+    /// default the CF, or the CG of a body without a waterplane
+    #[arg(long, value_enum)]
+    pub about: Option<About>,
     /// Starting frequency, rad/s: of several solutions the nearest is reported
     #[arg(long, default_value_t = 0.5)]
     pub start: f64,
@@ -40,7 +45,7 @@ pub struct PeriodsArgs {
     pub output: OutputArgs,
 }
 
-/// The oscillation problem of a vessel about CO and the point for decoupled periods.
+/// The oscillation problem of a vessel about CO.
 pub fn problem(loaded: &LoadedVessel) -> anyhow::Result<OscillationProblem> {
     let path = loaded.path.display().to_string();
     let dynamics = loaded
@@ -51,9 +56,27 @@ pub fn problem(loaded: &LoadedVessel) -> anyhow::Result<OscillationProblem> {
     Ok(OscillationProblem::new(&g, dynamics))
 }
 
+/// The point the decoupled periods are computed about, by name.
+pub fn decoupled_point(
+    problem: &OscillationProblem,
+    about: Option<About>,
+) -> anyhow::Result<(&'static str, Vector3<f64>)> {
+    Ok(match about {
+        None => decoupling_point(problem),
+        Some(About::Cf) => (
+            "CF",
+            centre_of_flotation(&problem.restoring).context(
+                "--about cf: the body has no waterplane (C33 = 0), so no centre of flotation; use --about cg or co",
+            )?,
+        ),
+        Some(About::Cg) => ("CG", centre_of_gravity(&problem.rigid_body_mass)),
+        Some(About::Co) => ("CO", Vector3::zeros()),
+    })
+}
+
 struct Periods {
     decoupled: Vec<Result<NaturalMode, PhysicsError>>,
-    coupled: Vec<Result<NaturalMode, PhysicsError>>,
+    coupled: Result<Vec<NaturalMode>, PhysicsError>,
 }
 
 fn solve(problem: &OscillationProblem, point: &Vector3<f64>, start: f64) -> Periods {
@@ -63,7 +86,7 @@ fn solve(problem: &OscillationProblem, point: &Vector3<f64>, start: f64) -> Peri
             .iter()
             .map(|&d| decoupled_mode(&at_point, d, start))
             .collect(),
-        coupled: (0..3).map(|k| coupled_mode(problem, k, start)).collect(),
+        coupled: coupled_modes(problem),
     }
 }
 
@@ -72,22 +95,57 @@ fn tidy(share: f64) -> f64 {
     if share.abs() < 1e-12 { 0.0 } else { share }
 }
 
-fn mode_json(m: &Result<NaturalMode, PhysicsError>, coupled: bool) -> Value {
-    match m {
-        Ok(m) => {
-            let mut v = json!({
-                "T_s": m.period,
-                "omega_rad_s": m.omega,
-                "zeta": m.damping_ratio,
-                "T_damped_s": m.damped_period,
-                "roots": m.roots_found,
-            });
-            if coupled {
-                v["participation"] = json!({"heave": tidy(m.participation[0]), "roll": tidy(m.participation[1]), "pitch": tidy(m.participation[2])});
+fn mode_json(m: &NaturalMode, index: Option<usize>) -> Value {
+    let mut v = json!({
+        "T_s": m.period,
+        "omega_rad_s": m.omega,
+        "zeta": m.damping_ratio,
+        "T_damped_s": m.damped_period,
+        "roots": m.roots_found,
+    });
+    if let Some(i) = index {
+        v["index"] = json!(i);
+        v["mode"] = json!(m.name());
+        v["participation"] = json!({"heave": tidy(m.participation[2]), "roll": tidy(m.participation[3]), "pitch": tidy(m.participation[4])});
+    }
+    v
+}
+
+/// Warnings about how far the data can be trusted near a root.
+fn check_data(problem: &OscillationProblem, periods: &Periods) {
+    if let AddedMass::Table(t) = &problem.added_mass
+        && t.omega.len() < 5
+    {
+        warn(&format!(
+            "the added-mass data have only {} frequencies; periods interpolated between so few rows may be far off",
+            t.omega.len()
+        ));
+    }
+    let coupled = periods.coupled.as_deref().unwrap_or(&[]);
+    // One line per wide interval, naming the roots in it.
+    let mut wide: Vec<((f64, f64), Vec<String>)> = Vec::new();
+    for (method, m) in periods
+        .decoupled
+        .iter()
+        .flatten()
+        .map(|m| ("decoupled", m))
+        .chain(coupled.iter().map(|m| ("coupled", m)))
+    {
+        if let Some((a, b)) = m.bracket
+            && b - a > 0.2 * m.omega
+        {
+            let text = format!("{method} {} ω = {:.4}", m.name(), m.omega);
+            match wide.iter_mut().find(|w| w.0 == (a, b)) {
+                Some(w) => w.1.push(text),
+                None => wide.push(((a, b), vec![text])),
             }
-            v
         }
-        Err(e) => json!({"error": e.to_string()}),
+    }
+    for ((a, b), roots) in wide {
+        warn(&format!(
+            "table rows {a:.4} and {b:.4} rad/s are more than 20 % of ω apart around {} rad/s; the added mass there is interpolated over a wide gap",
+            roots.join(", ")
+        ));
     }
 }
 
@@ -98,31 +156,55 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
     );
     let loaded = load(&args.vessel)?;
     let base = problem(&loaded)?;
-    let (about_name, point) = match args.about {
-        About::Cf => ("CF", centre_of_flotation(&base.restoring)),
-        About::Co => ("CO", Vector3::zeros()),
-    };
+    let (about_name, point) = decoupled_point(&base, args.about)?;
     if let Some(sweep) = &args.sweep {
         return run_sweep(&args, &loaded, &base, &point, sweep);
     }
     let periods = solve(&base, &point, args.start);
-    for m in periods.decoupled.iter().chain(&periods.coupled) {
+    check_data(&base, &periods);
+    let springs = restored_dofs(&base.restoring);
+    let free: Vec<&str> = (0..6)
+        .filter(|d| !springs.contains(d))
+        .map(|d| DOF_NAMES[d])
+        .collect();
+    if !free.is_empty() && free != ["surge", "sway", "yaw"] {
+        note_line(&format!(
+            "{}: no restoring, so no natural period; they move freely with the others",
+            free.join(", ")
+        ));
+    }
+    for (k, m) in periods.decoupled.iter().enumerate() {
         match m {
-            Err(e) => warn(&e.to_string()),
+            Err(e) if base.restoring[(OSCILLATING_DOFS[k], OSCILLATING_DOFS[k])] == 0.0 => {
+                note_line(&format!("decoupled {e}"))
+            }
+            Err(e) => warn(&format!("decoupled {e}")),
             Ok(m) if m.roots_found > 1 => note_line(&format!(
-                "{}: {} solutions in the data's range; reporting the one nearest --start {} rad/s",
-                MODE_NAMES[m.dof], m.roots_found, args.start
+                "decoupled {}: {} solutions in the data's range; reporting the one nearest --start {} rad/s",
+                m.name(),
+                m.roots_found,
+                args.start
             )),
             Ok(_) => {}
         }
     }
+    match &periods.coupled {
+        Err(e) => warn(&format!("coupled: {e}")),
+        Ok(modes) if modes.len() < springs.len() => note_line(&format!(
+            "coupled: {} of the {} modes of the restored DOFs lie inside the data's range",
+            modes.len(),
+            springs.len()
+        )),
+        Ok(_) => {}
+    }
     let mut table = Table::new(
         format!(
-            "{} — natural periods (decoupled about {about_name} at x = {:.3} m; coupled 6-DOF)",
-            loaded.vessel.name, point.x
+            "{} — natural periods (decoupled about {about_name} at x = {:.3} m, z = {:.3} m; coupled 6-DOF)",
+            loaded.vessel.name, point.x, point.z
         ),
         &[
             "method",
+            "index",
             "mode",
             "T_s",
             "omega_rad_s",
@@ -134,34 +216,50 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
             "roots",
         ],
     );
-    for (method, modes) in [
-        ("decoupled", &periods.decoupled),
-        ("coupled", &periods.coupled),
-    ] {
-        for (k, m) in modes.iter().enumerate() {
-            let mut row: Vec<Cell> = vec![method.into(), MODE_NAMES[k].into()];
-            match m {
-                Ok(m) => {
-                    row.extend([
-                        m.period.into(),
-                        m.omega.into(),
-                        m.damping_ratio.into(),
-                        m.damped_period.into(),
-                    ]);
-                    row.extend(m.participation.iter().map(|&p| Cell::from(tidy(p))));
-                    row.push(Cell::Integer(m.roots_found as i64));
-                }
-                Err(_) => row.extend(std::iter::repeat_n(Cell::Empty, 8)),
-            }
-            table.push(row);
+    let mode_cells = |m: &NaturalMode| -> Vec<Cell> {
+        let mut row: Vec<Cell> = vec![
+            m.period.into(),
+            m.omega.into(),
+            m.damping_ratio.into(),
+            m.damped_period.into(),
+        ];
+        row.extend(m.participation[2..5].iter().map(|&p| Cell::from(tidy(p))));
+        row.push(Cell::Integer(m.roots_found as i64));
+        row
+    };
+    for (k, m) in periods.decoupled.iter().enumerate() {
+        let mut row: Vec<Cell> = vec!["decoupled".into(), Cell::Empty, MODE_NAMES[k].into()];
+        match m {
+            Ok(m) => row.extend(mode_cells(m)),
+            Err(_) => row.extend(std::iter::repeat_n(Cell::Empty, 8)),
         }
+        table.push(row);
     }
-    let section = |modes: &Vec<Result<NaturalMode, PhysicsError>>, coupled: bool| {
-        let mut o = serde_json::Map::new();
-        for (k, m) in modes.iter().enumerate() {
-            o.insert(MODE_NAMES[k].into(), mode_json(m, coupled));
-        }
-        Value::Object(o)
+    let coupled = periods.coupled.as_deref().unwrap_or(&[]);
+    for (i, m) in coupled.iter().enumerate() {
+        let mut row: Vec<Cell> = vec![
+            "coupled".into(),
+            Cell::Integer(i as i64 + 1),
+            m.name().into(),
+        ];
+        row.extend(mode_cells(m));
+        table.push(row);
+    }
+    let mut decoupled_json = serde_json::Map::new();
+    for (k, m) in periods.decoupled.iter().enumerate() {
+        let v = match m {
+            Ok(m) => mode_json(m, None),
+            Err(e) => json!({"error": e.to_string()}),
+        };
+        decoupled_json.insert(MODE_NAMES[k].into(), v);
+    }
+    let coupled_json: Value = match &periods.coupled {
+        Ok(modes) => modes
+            .iter()
+            .enumerate()
+            .map(|(i, m)| mode_json(m, Some(i + 1)))
+            .collect(),
+        Err(e) => json!({"error": e.to_string()}),
     };
     let json = json!({
         "vessel": loaded.vessel.name,
@@ -169,8 +267,9 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         "decoupled_about_point_m": [point.x, point.y, point.z],
         "start_rad_s": args.start,
         "inertia_is_estimate": loaded.dynamics.as_ref().is_some_and(|d| d.inertia_is_estimate),
-        "decoupled": section(&periods.decoupled, false),
-        "coupled": section(&periods.coupled, true),
+        "without_restoring": free,
+        "decoupled": Value::Object(decoupled_json),
+        "coupled": coupled_json,
     });
     emit(
         &Report {
@@ -195,20 +294,22 @@ fn run_sweep(
         .context("--sweep: expected PARAM=START:STEP:END, e.g. gm_t=1:0.5:10")?;
     let values = parse_range("--sweep", range)?;
     let vessel = &loaded.vessel;
-    let (column, unit_ok): (&str, fn(f64) -> bool) = match param.trim() {
-        "gm_t" => ("GM_T_m", |v| v.is_finite()),
-        "r44" | "r55" | "r66" => ("", |v| v > 0.0),
+    let param = param.trim();
+    let column = match param {
+        "gm_t" => {
+            anyhow::ensure!(
+                centre_of_flotation(&base.restoring).is_some(),
+                "--sweep gm_t: the body has no waterplane (C33 = 0); GM_T belongs to floating bodies"
+            );
+            "GM_T_m".to_string()
+        }
+        "r44" | "r55" | "r66" => format!("R{}_m", &param[1..]),
         "draft" => anyhow::bail!(
             "--sweep draft: not supported yet (the added-mass data belong to one draft); sweep gm_t, r44, r55 or r66"
         ),
         other => {
             anyhow::bail!("--sweep: unknown parameter '{other}': expected gm_t, r44, r55 or r66")
         }
-    };
-    let column = if column.is_empty() {
-        format!("R{}_m", &param.trim()[1..])
-    } else {
-        column.to_string()
     };
     let mut table = Table::new(
         format!("{} — natural periods against {}", vessel.name, column),
@@ -225,10 +326,10 @@ fn run_sweep(
     let mut rows_json = Vec::new();
     for v in values {
         anyhow::ensure!(
-            unit_ok(v),
+            param == "gm_t" || v > 0.0,
             "--sweep: {param} = {v} is not allowed (radii must be positive)"
         );
-        let p = match param.trim() {
+        let p = match param {
             "gm_t" => base.with_transverse_metacentric_height(point, vessel.weight(), v),
             "r44" => base.with_radius_of_gyration(&vessel.centre_of_gravity, vessel.mass, 3, v),
             "r55" => base.with_radius_of_gyration(&vessel.centre_of_gravity, vessel.mass, 4, v),
@@ -237,20 +338,21 @@ fn run_sweep(
         let periods = solve(&p, point, args.start);
         let mut row: Vec<Cell> = vec![v.into()];
         let mut obj = json!({ column.clone(): v });
-        for (method, modes) in [
-            ("decoupled", &periods.decoupled),
-            ("coupled", &periods.coupled),
-        ] {
-            for (k, m) in modes.iter().enumerate() {
-                let t = m.as_ref().ok().map(|m| m.period);
-                row.push(t.into());
-                obj[format!("T_{}_{method}_s", MODE_NAMES[k])] = json!(t);
-            }
+        for (k, m) in periods.decoupled.iter().enumerate() {
+            let t = m.as_ref().ok().map(|m| m.period);
+            row.push(t.into());
+            obj[format!("T_{}_decoupled_s", MODE_NAMES[k])] = json!(t);
+        }
+        let coupled = periods.coupled.as_deref().unwrap_or(&[]);
+        for (k, &d) in OSCILLATING_DOFS.iter().enumerate() {
+            let t = mode_nearest(coupled, d, args.start).map(|m| m.period);
+            row.push(t.into());
+            obj[format!("T_{}_coupled_s", MODE_NAMES[k])] = json!(t);
         }
         table.push(row);
         rows_json.push(obj);
     }
-    let json = json!({"vessel": vessel.name, "sweep": param.trim(), "rows": rows_json});
+    let json = json!({"vessel": vessel.name, "sweep": param, "rows": rows_json});
     emit(
         &Report {
             tables: vec![table],

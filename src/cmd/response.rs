@@ -4,9 +4,7 @@ use super::{Outcome, OutputArgs, emit, load, parse_range};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::output::{Report, Table};
-use hydro::physics::periods::{
-    OSCILLATING_DOFS, centre_of_flotation, decoupled_mode, forced_response,
-};
+use hydro::physics::periods::{OSCILLATING_DOFS, decoupled_mode, forced_response};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -45,10 +43,10 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
     );
     let loaded = load(&args.vessel)?;
     let problem = super::periods::problem(&loaded)?;
-    let cf = centre_of_flotation(&problem.restoring);
+    let (_, point) = super::periods::decoupled_point(&problem, None)?;
     let which = args.dof as usize;
     let mode = decoupled_mode(
-        &problem.about_point(&cf),
+        &problem.about_point(&point),
         OSCILLATING_DOFS[which],
         args.start,
     )

@@ -15,4 +15,6 @@ pub enum PhysicsError {
     NoSolution(String),
     #[error("{0}")]
     Singular(String),
+    #[error("{0} is not a finite number; check the input for extreme values")]
+    NonFinite(String),
 }

@@ -3,7 +3,8 @@
 
 use super::PhysicsError;
 use super::frames::matrix_about_point;
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use super::linalg;
+use nalgebra::{DMatrix, DVector, Matrix6, Vector3};
 
 /// Heave, roll and pitch: the DOFs that have a spring (0-based indices 2, 3, 4).
 pub const OSCILLATING_DOFS: [usize; 3] = [2, 3, 4];
@@ -11,6 +12,8 @@ pub const OSCILLATING_DOFS: [usize; 3] = [2, 3, 4];
 pub const FREE_DOFS: [usize; 3] = [0, 1, 5];
 /// Names of the oscillating DOFs, in order.
 pub const MODE_NAMES: [&str; 3] = ["heave", "roll", "pitch"];
+/// Names of all six DOFs, in BODY order.
+pub const DOF_NAMES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
 /// Added mass A(ω) and potential damping B(ω) at strictly increasing finite
 /// frequencies (rad/s), in BODY axes about CO; linear between rows.
@@ -66,16 +69,6 @@ impl AddedMass {
                 .interpolate(&t.damping, omega)
                 .unwrap_or_else(Matrix6::zeros),
             AddedMass::Constant { damping, .. } => *damping,
-        }
-    }
-    /// The frequencies at which to look for sign changes, and the range covered.
-    fn breakpoints(&self, stiffness_over_mass: f64) -> Vec<f64> {
-        match self {
-            AddedMass::Table(t) => t.omega.clone(),
-            // One segment wide enough for any root: ω² ≤ k/m since A ≥ 0.
-            AddedMass::Constant { .. } => {
-                vec![0.0, 2.0 * stiffness_over_mass.max(0.0).sqrt() + 1.0]
-            }
         }
     }
     /// The same data about the point at r from CO (§3's transport rule).
@@ -180,11 +173,13 @@ impl OscillationProblem {
     }
 }
 
-/// A natural oscillation: frequency, period, damping, and for a coupled mode its
-/// shape and the share of each oscillating DOF in its kinetic energy.
+/// A natural oscillation: frequency, period, damping, and for a coupled mode the
+/// share of each DOF in its kinetic energy.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NaturalMode {
-    /// Index into [`MODE_NAMES`].
+    /// The DOF the mode is named after (BODY index, 0-based: 2 heave, 3 roll,
+    /// 4 pitch): the one given for a decoupled mode, the one with the largest
+    /// share of the kinetic energy for a coupled mode.
     pub dof: usize,
     /// ω_n (rad/s).
     pub omega: f64,
@@ -194,11 +189,22 @@ pub struct NaturalMode {
     pub damping_ratio: f64,
     /// T_d = T_n / √(1 − ζ²) (s), `None` when ζ ≥ 1 (no oscillation).
     pub damped_period: Option<f64>,
-    /// Share of heave, roll and pitch in the mode's kinetic energy (sums to 1).
-    pub participation: [f64; 3],
-    /// Number of solutions of the implicit equation inside the data's range;
-    /// the one nearest the starting frequency is reported.
+    /// Share of each DOF in the mode's kinetic energy (sums to 1; zero for the
+    /// free DOFs, which follow the others).
+    pub participation: [f64; 6],
+    /// Solutions with the same name inside the data's range (decoupled: of the
+    /// implicit equation; coupled: modes named after the same DOF).
     pub roots_found: usize,
+    /// The rows of the frequency table between which the root lies; `None` for
+    /// constant added mass, whose roots are exact.
+    pub bracket: Option<(f64, f64)>,
+}
+
+impl NaturalMode {
+    /// The name of the DOF the mode is named after.
+    pub fn name(&self) -> &'static str {
+        DOF_NAMES[self.dof]
+    }
 }
 
 /// T_d = 2π / (ω₀ √(1 − ζ²)), the damped period of reference §5.
@@ -221,50 +227,94 @@ pub fn forced_response(frequency_ratio: f64, damping_ratio: f64) -> (f64, f64) {
     (1.0 / (re * re + im * im).sqrt(), im.atan2(re))
 }
 
-/// Roots of a scalar function on the segments between breakpoints, by bisection
-/// on every sign change (so it always ends), nearest `start` first.
-fn bracketed_roots(f: &dyn Fn(f64) -> Option<f64>, breakpoints: &[f64], start: f64) -> Vec<f64> {
-    let samples: Vec<(f64, Option<f64>)> = breakpoints.iter().map(|&w| (w, f(w))).collect();
-    let last = samples.len().saturating_sub(1);
-    let mut roots = Vec::new();
-    for (k, pair) in samples.windows(2).enumerate() {
-        let ((a, fa), (b, fb)) = (pair[0], pair[1]);
-        let (Some(fa), Some(fb)) = (fa, fb) else {
-            continue;
-        };
-        if fa == 0.0 {
-            if a > 0.0 {
-                roots.push(a);
-            }
-        } else if fb == 0.0 {
-            // The next segment reports it as its left end, unless there is none.
-            if k + 1 == last {
-                roots.push(b);
-            }
-        } else if fa.signum() != fb.signum() {
-            roots.push(bisect(f, a, b, fa));
-        }
-    }
-    roots.sort_by(|x, y| (x - start).abs().total_cmp(&(y - start).abs()));
-    roots
+/// Points sampled inside each interval of the frequency table when looking for
+/// sign changes, so that two roots between the same two rows are both seen.
+const SAMPLES_PER_INTERVAL: usize = 4;
+/// Bisection halves a finite bracket; 1100 halvings reach adjacent doubles from
+/// any bracket inside [0, f64::MAX], so the bound is never what stops it.
+const MAX_BISECTIONS: usize = 1100;
+
+/// A root of a scalar function and the table rows that bracket it.
+#[derive(Debug, Clone, Copy)]
+struct Root {
+    omega: f64,
+    bracket: (f64, f64),
 }
 
-/// Bisection on [a, b] where f(a) has the sign of `fa` and f(b) the other, down
-/// to adjacent floating-point numbers.
-fn bisect(f: &dyn Fn(f64) -> Option<f64>, a: f64, b: f64, fa: f64) -> f64 {
-    let (mut lo, mut hi) = (a, b);
-    loop {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            return mid;
-        }
-        match f(mid) {
-            Some(0.0) => return mid,
-            Some(fm) if fm.signum() == fa.signum() => lo = mid,
-            Some(_) => hi = mid,
-            None => return mid,
+/// A value that must be finite, or an error naming it.
+fn finite(what: &str, v: f64) -> Result<f64, PhysicsError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(PhysicsError::NonFinite(what.to_string()))
+    }
+}
+
+/// Every root of f between the first and last row of the table: f is sampled at
+/// each row and at points between rows, every sign change is refined by
+/// bisection, and a sample that is exactly zero (above ω = 0) is a root.
+fn table_roots(
+    f: &dyn Fn(f64) -> Result<f64, PhysicsError>,
+    rows: &[f64],
+) -> Result<Vec<Root>, PhysicsError> {
+    let mut roots = Vec::new();
+    let mut previous: Option<(f64, f64)> = None;
+    for (k, pair) in rows.windows(2).enumerate() {
+        let (a, b) = (pair[0], pair[1]);
+        let first = if k == 0 { 0 } else { 1 };
+        for s in first..=SAMPLES_PER_INTERVAL {
+            let w = if s == SAMPLES_PER_INTERVAL {
+                b
+            } else {
+                a + (b - a) * s as f64 / SAMPLES_PER_INTERVAL as f64
+            };
+            let fw = f(w)?;
+            if fw == 0.0 {
+                if w > 0.0 {
+                    roots.push(Root {
+                        omega: w,
+                        bracket: (a, b),
+                    });
+                }
+            } else if let Some((wp, fp)) = previous
+                && fp != 0.0
+                && (fp > 0.0) != (fw > 0.0)
+            {
+                roots.push(Root {
+                    omega: bisect(f, wp, w, fp)?,
+                    bracket: (a, b),
+                });
+            }
+            previous = Some((w, fw));
         }
     }
+    Ok(roots)
+}
+
+/// Bisection on [lo, hi] where f(lo) has the sign of `f_lo` and f(hi) the other,
+/// down to adjacent floating-point numbers (at most [`MAX_BISECTIONS`] steps).
+fn bisect(
+    f: &dyn Fn(f64) -> Result<f64, PhysicsError>,
+    mut lo: f64,
+    mut hi: f64,
+    f_lo: f64,
+) -> Result<f64, PhysicsError> {
+    for _ in 0..MAX_BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            return Ok(mid);
+        }
+        let fm = f(mid)?;
+        if fm == 0.0 {
+            return Ok(mid);
+        }
+        if (fm > 0.0) == (f_lo > 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(0.5 * (lo + hi))
 }
 
 fn out_of_range(what: &str, problem: &OscillationProblem) -> PhysicsError {
@@ -279,183 +329,360 @@ fn out_of_range(what: &str, problem: &OscillationProblem) -> PhysicsError {
     PhysicsError::NoSolution(format!("{what}: no natural frequency{range}"))
 }
 
+/// Why a DOF with restoring coefficient `k` has no oscillation, if it has none.
+fn no_spring(name: &str, dof: usize, k: f64) -> Option<PhysicsError> {
+    if k > 0.0 {
+        return None;
+    }
+    let text = if k == 0.0 {
+        format!(
+            "{name}: no restoring (C{0}{0} = 0), so no natural period",
+            dof + 1
+        )
+    } else {
+        format!(
+            "{name}: restoring coefficient C{0}{0} = {k:.6e} is not positive (unstable), so there is no oscillation",
+            dof + 1
+        )
+    };
+    Some(PhysicsError::NoSolution(text))
+}
+
 /// Decoupled natural frequency of DOF `dof` (0-based 2, 3 or 4) about the point
 /// the problem is written in: the root of ω = √(C_ii / (M_ii + A_ii(ω)))
-/// (reference §5, MSS `natfrequency`), as ω²(M_ii + A_ii(ω)) − C_ii = 0.
+/// (reference §5, MSS `natfrequency`), as ω²(M_ii + A_ii(ω)) − C_ii = 0; with
+/// constant added mass the closed form ω = √(C_ii / (M_ii + A_ii)). Of several
+/// roots the one nearest `start` (rad/s) is taken.
 pub fn decoupled_mode(
     problem: &OscillationProblem,
     dof: usize,
     start: f64,
 ) -> Result<NaturalMode, PhysicsError> {
-    let which = OSCILLATING_DOFS
-        .iter()
-        .position(|&d| d == dof)
-        .expect("dof is 2, 3 or 4");
-    let name = MODE_NAMES[which];
-    let k = problem.restoring[(dof, dof)];
-    let m = problem.rigid_body_mass[(dof, dof)];
-    if k <= 0.0 {
-        return Err(PhysicsError::NoSolution(format!(
-            "{name}: restoring coefficient C{0}{0} = {k:.6e} is not positive, so there is no oscillation",
-            dof + 1
-        )));
+    let name = DOF_NAMES.get(dof).copied().unwrap_or("?");
+    if !OSCILLATING_DOFS.contains(&dof) {
+        return Err(PhysicsError::InvalidValue {
+            what: "DOF".into(),
+            expected: "heave, roll or pitch".into(),
+            got: name.into(),
+        });
     }
-    let f = |w: f64| problem.total_mass(w).map(|mt| w * w * mt[(dof, dof)] - k);
-    let roots = bracketed_roots(&f, &problem.added_mass.breakpoints(k / m), start);
-    let omega = *roots.first().ok_or_else(|| out_of_range(name, problem))?;
-    let mass = problem.total_mass(omega).expect("root lies in range")[(dof, dof)];
-    let zeta = damping_ratio(problem.total_damping(omega)[(dof, dof)], mass, omega);
-    let mut participation = [0.0; 3];
-    participation[which] = 1.0;
+    let k = finite(&format!("C{0}{0}", dof + 1), problem.restoring[(dof, dof)])?;
+    if let Some(e) = no_spring(name, dof, k) {
+        return Err(e);
+    }
+    let mass_at = |w: f64| -> Result<f64, PhysicsError> {
+        let total = problem
+            .total_mass(w)
+            .ok_or_else(|| out_of_range(name, problem))?;
+        finite(&format!("M{0}{0} + A{0}{0}", dof + 1), total[(dof, dof)])
+    };
+    // (ω, the table rows around it)
+    let roots: Vec<(f64, Option<(f64, f64)>)> = match &problem.added_mass {
+        AddedMass::Constant { .. } => {
+            let total = mass_at(0.0)?;
+            if total <= 0.0 {
+                return Err(PhysicsError::InvalidValue {
+                    what: format!("{name}: M{0}{0} + A{0}{0}", dof + 1),
+                    expected: "a positive mass".into(),
+                    got: format!("{total:e}"),
+                });
+            }
+            let omega = finite(&format!("{name} natural frequency"), (k / total).sqrt())?;
+            vec![(omega, None)]
+        }
+        AddedMass::Table(t) => {
+            let f = |w: f64| finite(&format!("{name} frequency equation"), w * w * mass_at(w)? - k);
+            table_roots(&f, &t.omega)?
+                .into_iter()
+                .map(|r| (r.omega, Some(r.bracket)))
+                .collect()
+        }
+    };
+    let omegas: Vec<f64> = roots.iter().map(|r| r.0).collect();
+    let nearest = nearest_index(&omegas, start).ok_or_else(|| out_of_range(name, problem))?;
+    let (omega, bracket) = roots[nearest];
+    if omega <= 0.0 {
+        return Err(out_of_range(name, problem));
+    }
+    let mass = mass_at(omega)?;
+    let zeta = finite(
+        &format!("{name} damping ratio"),
+        damping_ratio(problem.total_damping(omega)[(dof, dof)], mass, omega),
+    )?;
+    let mut participation = [0.0; 6];
+    participation[dof] = 1.0;
     Ok(NaturalMode {
-        dof: which,
+        dof,
         omega,
         period: 2.0 * std::f64::consts::PI / omega,
         damping_ratio: zeta,
         damped_period: damped_period(omega, zeta),
         participation,
         roots_found: roots.len(),
+        bracket,
     })
 }
 
-/// Condenses the free DOFs out of G η = ω² M η: with no spring in surge, sway and
-/// yaw their rows give η_f = −M_ff⁻¹ M_fs η_s, leaving
+fn nearest_index(values: &[f64], start: f64) -> Option<usize> {
+    (0..values.len()).min_by(|&a, &b| (values[a] - start).abs().total_cmp(&(values[b] - start).abs()))
+}
+
+/// The DOFs with a spring: those whose row of G has an entry above 1e-6 of its
+/// largest (a "neutrally buoyant" vehicle whose W and B differ in the tenth
+/// digit has no surge spring). The others (surge, sway and yaw of a free body; heave too under
+/// water) move freely and are condensed out.
+pub fn restored_dofs(restoring: &Matrix6<f64>) -> Vec<usize> {
+    let scale = restoring.amax();
+    (0..6)
+        .filter(|&i| (0..6).any(|j| restoring[(i, j)].abs() > 1e-6 * scale))
+        .collect()
+}
+
+/// The problem with the free DOFs condensed out. Their rows of G η = ω² M η
+/// have no spring, so η_f = −M_ff⁻¹ M_fs η_s, leaving
 /// (G_ss − G_sf M_ff⁻¹ M_fs) η_s = ω² (M_ss − M_sf M_ff⁻¹ M_fs) η_s.
-/// Returns the reduced stiffness, reduced mass and the map η_s → η (6-vector).
+struct Condensed {
+    stiffness: DMatrix<f64>,
+    mass: DMatrix<f64>,
+    /// The map η_s → η (6 × n).
+    shape: DMatrix<f64>,
+}
+
 fn condense(
     restoring: &Matrix6<f64>,
     mass: &Matrix6<f64>,
-) -> Option<(Matrix3<f64>, Matrix3<f64>, nalgebra::Matrix6x3<f64>)> {
-    let pick = |x: &Matrix6<f64>, rows: &[usize; 3], cols: &[usize; 3]| {
-        Matrix3::from_fn(|i, j| x[(rows[i], cols[j])])
+    springs: &[usize],
+) -> Result<Condensed, PhysicsError> {
+    let free: Vec<usize> = (0..6).filter(|d| !springs.contains(d)).collect();
+    let pick = |x: &Matrix6<f64>, rows: &[usize], cols: &[usize]| {
+        DMatrix::from_fn(rows.len(), cols.len(), |i, j| x[(rows[i], cols[j])])
     };
-    let (s, f) = (&OSCILLATING_DOFS, &FREE_DOFS);
-    let m_ff_inv = pick(mass, f, f).try_inverse()?;
-    let free_from_spring = -m_ff_inv * pick(mass, f, s);
-    let k = pick(restoring, s, s) + pick(restoring, s, f) * free_from_spring;
-    let m = pick(mass, s, s) + pick(mass, s, f) * free_from_spring;
-    let mut shape = nalgebra::Matrix6x3::zeros();
+    let s = springs;
+    let m_ff = pick(mass, &free, &free);
+    if !mass.iter().all(|v| v.is_finite()) {
+        return Err(PhysicsError::NonFinite("the mass matrix M_RB + A".into()));
+    }
+    let m_ff_inv = if free.is_empty() {
+        m_ff
+    } else {
+        m_ff.try_inverse().ok_or_else(|| {
+            PhysicsError::Singular("the mass matrix of the free DOFs is singular".into())
+        })?
+    };
+    let free_from_spring = -&m_ff_inv * pick(mass, &free, s);
+    let stiffness = pick(restoring, s, s) + pick(restoring, s, &free) * &free_from_spring;
+    let reduced_mass = pick(mass, s, s) + pick(mass, s, &free) * &free_from_spring;
+    let mut shape = DMatrix::zeros(6, s.len());
     for (i, &d) in s.iter().enumerate() {
         shape[(d, i)] = 1.0;
     }
-    for (i, &d) in f.iter().enumerate() {
-        for j in 0..3 {
+    for (i, &d) in free.iter().enumerate() {
+        for j in 0..s.len() {
             shape[(d, j)] = free_from_spring[(i, j)];
         }
     }
-    Some((k, m, shape))
+    Ok(Condensed {
+        stiffness,
+        mass: reduced_mass,
+        shape,
+    })
 }
 
-/// One eigenpair of the condensed problem at a fixed frequency.
-#[derive(Debug, Clone, Copy)]
-struct Eigenpair {
-    lambda: f64,
-    /// η_s, heave-roll-pitch amplitudes.
-    vector: Vector3<f64>,
-    participation: [f64; 3],
-}
-
-/// The three eigenpairs of M_eff⁻¹ K_eff at one frequency, each assigned to the
-/// DOF that dominates its kinetic energy (the assignment of modes to DOFs that
-/// maximises the product of participations, so no two modes share a DOF).
-fn labelled_eigenpairs(problem: &OscillationProblem, omega: f64) -> Option<[Eigenpair; 3]> {
-    let mass = problem.total_mass(omega)?;
-    let (k, m, _) = condense(&problem.restoring, &mass)?;
-    let system = m.try_inverse()? * k;
-    let eigen = system.complex_eigenvalues();
-    let mut pairs = Vec::with_capacity(3);
-    for lambda in eigen.iter() {
-        if lambda.im.abs() > 1e-9 * lambda.re.abs().max(1e-300) {
-            return None;
-        }
-        let shifted = system - Matrix3::identity() * lambda.re;
-        let svd = shifted.svd(false, true);
-        let v_t = svd.v_t?;
-        let (idx, _) = svd.singular_values.argmin();
-        let v: Vector3<f64> = v_t.row(idx).transpose();
-        let mv = m * v;
-        let energy: Vec<f64> = (0..3).map(|i| (v[i] * mv[i]).abs()).collect();
-        let total: f64 = energy.iter().sum();
-        if total <= 0.0 {
-            return None;
-        }
-        pairs.push(Eigenpair {
-            lambda: lambda.re,
-            vector: v,
-            participation: [energy[0] / total, energy[1] / total, energy[2] / total],
-        });
-    }
-    const PERMUTATIONS: [[usize; 3]; 6] = [
-        [0, 1, 2],
-        [0, 2, 1],
-        [1, 0, 2],
-        [1, 2, 0],
-        [2, 0, 1],
-        [2, 1, 0],
-    ];
-    // perm[d] = index of the pair assigned to DOF d.
-    let best = PERMUTATIONS.iter().max_by(|a, b| {
-        let score = |p: &[usize; 3]| {
-            (0..3)
-                .map(|d| pairs[p[d]].participation[d].max(1e-300).ln())
-                .sum::<f64>()
-        };
-        score(a).total_cmp(&score(b))
+/// M_eff⁻¹ K_eff of the condensed problem at one frequency.
+fn system_matrix(c: &Condensed) -> Result<DMatrix<f64>, PhysicsError> {
+    let inverse = c.mass.clone().try_inverse().ok_or_else(|| {
+        PhysicsError::Singular("the condensed mass matrix M_RB + A is singular".into())
     })?;
-    Some([pairs[best[0]], pairs[best[1]], pairs[best[2]]])
+    let system = inverse * &c.stiffness;
+    linalg::ensure_finite("M⁻¹G", &system)?;
+    Ok(system)
+}
+
+/// The eigenvalues λ_k(ω) of the condensed problem sorted by size: each is a
+/// continuous function of ω (where a pair turns complex, its real part).
+fn sorted_eigenvalues(c: &Condensed) -> Result<Vec<f64>, PhysicsError> {
+    let mut values: Vec<f64> = linalg::eigenvalues("M⁻¹G", &system_matrix(c)?)?
+        .into_iter()
+        .map(|(re, _)| re)
+        .collect();
+    values.sort_by(f64::total_cmp);
+    Ok(values)
 }
 
 /// The centre of flotation of a restoring matrix: x = −G35/G33, y = G34/G33
-/// (reference §3), in the matrix's own frame.
-pub fn centre_of_flotation(restoring: &Matrix6<f64>) -> Vector3<f64> {
+/// (reference §3), in the matrix's own frame; `None` without a waterplane
+/// (G33 ≤ 0, as under water).
+pub fn centre_of_flotation(restoring: &Matrix6<f64>) -> Option<Vector3<f64>> {
     let g = restoring;
+    if !(g[(2, 2)] > 0.0) {
+        return None;
+    }
     // Adding 0.0 turns −0 into 0, which prints better.
-    Vector3::new(
+    let cf = Vector3::new(
         -g[(2, 4)] / g[(2, 2)] + 0.0,
         g[(2, 3)] / g[(2, 2)] + 0.0,
         0.0,
-    )
+    );
+    cf.iter().all(|v| v.is_finite()).then_some(cf)
 }
 
-/// Coupled natural mode labelled `which` (0 heave, 1 roll, 2 pitch): the fixed
-/// point ω² = λ(ω) of the eigenvalue of det(G − ω²(M_RB + A(ω))) = 0 assigned to
-/// that DOF (reference §5). Surge, sway and yaw are free.
+/// The CG read back from a rigid-body mass matrix about CO, whose upper right
+/// block is m S(r_g)ᵀ (reference §3): r_g = [M26, −M16, M15] / m.
+pub fn centre_of_gravity(rigid_body_mass: &Matrix6<f64>) -> Vector3<f64> {
+    let m = rigid_body_mass;
+    if !(m[(0, 0)] > 0.0) {
+        return Vector3::zeros();
+    }
+    Vector3::new(m[(1, 5)], -m[(0, 5)], m[(0, 4)]) / m[(0, 0)]
+}
+
+/// The physical point where the DOFs decouple best: the CF of a floating body,
+/// the CG of one without a waterplane.
+pub fn decoupling_point(problem: &OscillationProblem) -> (&'static str, Vector3<f64>) {
+    match centre_of_flotation(&problem.restoring) {
+        Some(cf) => ("CF", cf),
+        None => ("CG", centre_of_gravity(&problem.rigid_body_mass)),
+    }
+}
+
+/// The coupled natural modes (reference §5): every solution of
+/// det(G − ω²(M_RB + A(ω))) = 0 inside the data's range, in increasing ω.
 ///
-/// The eigenvalues do not depend on the origin, but the split of a mode's energy
-/// between heave and pitch does; modes are therefore labelled about the CF, a
-/// physical point, so the labels too are the same from any origin.
-pub fn coupled_mode(
+/// The DOFs without a spring are condensed out exactly. The eigenvalues λ_k(ω)
+/// of the condensed problem, sorted by size, are continuous in ω, so each
+/// branch's fixed points ω² = λ_k(ω) are found by bisection on sign changes
+/// (with constant added mass, ω_k = √λ_k directly). Each mode is then named
+/// after the DOF with the largest share of its kinetic energy at its own ω,
+/// computed about the CF (the CG under water), so names do not depend on the
+/// origin any more than the frequencies do.
+pub fn coupled_modes(problem: &OscillationProblem) -> Result<Vec<NaturalMode>, PhysicsError> {
+    let (_, point) = decoupling_point(problem);
+    let problem = &problem.about_point(&point);
+    linalg::ensure_finite(
+        "the restoring matrix",
+        &DMatrix::from_column_slice(6, 6, problem.restoring.as_slice()),
+    )?;
+    let springs = restored_dofs(&problem.restoring);
+    if springs.is_empty() {
+        return Err(PhysicsError::NoSolution(
+            "nothing restores the body (G = 0), so there are no natural periods".into(),
+        ));
+    }
+    let condensed_at = |w: f64| -> Result<Condensed, PhysicsError> {
+        let mass = problem
+            .total_mass(w)
+            .ok_or_else(|| out_of_range("coupled", problem))?;
+        condense(&problem.restoring, &mass, &springs)
+    };
+    // (ω, branch, bracket)
+    let mut roots: Vec<(f64, usize, Option<(f64, f64)>)> = Vec::new();
+    match &problem.added_mass {
+        AddedMass::Constant { .. } => {
+            for (k, lambda) in sorted_eigenvalues(&condensed_at(0.0)?)?.into_iter().enumerate() {
+                if lambda > 0.0 {
+                    roots.push((lambda.sqrt(), k, None));
+                }
+            }
+        }
+        AddedMass::Table(t) => {
+            for k in 0..springs.len() {
+                let f = |w: f64| -> Result<f64, PhysicsError> {
+                    let lambda = sorted_eigenvalues(&condensed_at(w)?)?[k];
+                    finite("the coupled frequency equation", w * w - lambda)
+                };
+                for r in table_roots(&f, &t.omega)? {
+                    roots.push((r.omega, k, Some(r.bracket)));
+                }
+            }
+        }
+    }
+    let mut modes = Vec::with_capacity(roots.len());
+    for (omega, branch, bracket) in roots {
+        modes.push(mode_at(problem, &springs, omega, branch, bracket)?);
+    }
+    modes.sort_by(|a, b| a.omega.total_cmp(&b.omega));
+    let counts: Vec<usize> = modes
+        .iter()
+        .map(|m| modes.iter().filter(|n| n.dof == m.dof).count())
+        .collect();
+    for (m, n) in modes.iter_mut().zip(counts) {
+        m.roots_found = n;
+    }
+    Ok(modes)
+}
+
+/// The mode of branch `branch` at its root ω: shape, kinetic-energy shares,
+/// name, and the modal damping ratio φᵀBφ / (2ω φᵀMφ) of the undamped shape
+/// (light damping assumed).
+fn mode_at(
     problem: &OscillationProblem,
-    which: usize,
-    start: f64,
+    springs: &[usize],
+    omega: f64,
+    branch: usize,
+    bracket: Option<(f64, f64)>,
 ) -> Result<NaturalMode, PhysicsError> {
-    let problem = &problem.about_point(&centre_of_flotation(&problem.restoring));
-    let name = MODE_NAMES[which];
-    let f = |w: f64| labelled_eigenpairs(problem, w).map(|p| w * w - p[which].lambda);
-    let scale = problem.restoring[(OSCILLATING_DOFS[which], OSCILLATING_DOFS[which])]
-        / problem.rigid_body_mass[(OSCILLATING_DOFS[which], OSCILLATING_DOFS[which])];
-    let roots = bracketed_roots(&f, &problem.added_mass.breakpoints(scale), start);
-    let omega = *roots.first().ok_or_else(|| out_of_range(name, problem))?;
-    let pair = labelled_eigenpairs(problem, omega).expect("root lies in range")[which];
-    let mass = problem.total_mass(omega).expect("root lies in range");
-    let (_, _, shape) = condense(&problem.restoring, &mass).expect("condensed at the root");
-    let full: Vector6<f64> = shape * pair.vector;
-    let damping = problem.total_damping(omega);
-    // Modal damping of the undamped mode shape (light damping assumed).
-    let zeta = damping_ratio(
-        (full.transpose() * damping * full)[0],
-        (full.transpose() * mass * full)[0],
-        omega,
-    );
+    let mass = problem
+        .total_mass(omega)
+        .ok_or_else(|| out_of_range("coupled", problem))?;
+    let c = condense(&problem.restoring, &mass, springs)?;
+    let system = system_matrix(&c)?;
+    let lambdas = sorted_eigenvalues(&c)?;
+    let lambda = lambdas[branch];
+    // A repeated eigenvalue has a null space of that dimension: its branches
+    // take its basis vectors in turn.
+    let scale = lambdas.iter().map(|l| l.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let equal: Vec<usize> = (0..lambdas.len())
+        .filter(|&j| (lambdas[j] - lambda).abs() <= 1e-9 * scale)
+        .collect();
+    let position = equal.iter().position(|&j| j == branch).unwrap_or(0);
+    let n = springs.len();
+    let shifted = &system - DMatrix::identity(n, n) * lambda;
+    let vectors = linalg::null_vectors("the mode shape", &shifted, equal.len())?;
+    let v: DVector<f64> = vectors[position.min(vectors.len() - 1)].clone();
+    let mv = &c.mass * &v;
+    let energy: Vec<f64> = (0..n).map(|i| (v[i] * mv[i]).abs()).collect();
+    let total: f64 = energy.iter().sum();
+    if !(total > 0.0 && total.is_finite()) {
+        return Err(PhysicsError::Singular(format!(
+            "the mode at ω = {omega:.6} rad/s has no kinetic energy"
+        )));
+    }
+    let mut participation = [0.0; 6];
+    for (i, &d) in springs.iter().enumerate() {
+        participation[d] = energy[i] / total;
+    }
+    let dof = (0..6)
+        .max_by(|&a, &b| participation[a].total_cmp(&participation[b]))
+        .unwrap_or(2);
+    let full = &c.shape * &v;
+    let damping = DMatrix::from_column_slice(6, 6, problem.total_damping(omega).as_slice());
+    let mass_full = DMatrix::from_column_slice(6, 6, mass.as_slice());
+    let zeta = finite(
+        "the modal damping ratio",
+        damping_ratio(
+            (full.transpose() * &damping * &full)[0],
+            (full.transpose() * &mass_full * &full)[0],
+            omega,
+        ),
+    )?;
     Ok(NaturalMode {
-        dof: which,
+        dof,
         omega,
         period: 2.0 * std::f64::consts::PI / omega,
         damping_ratio: zeta,
         damped_period: damped_period(omega, zeta),
-        participation: pair.participation,
-        roots_found: roots.len(),
+        participation,
+        roots_found: 1,
+        bracket,
     })
+}
+
+/// Of the modes named after `dof`, the one nearest `start` (rad/s).
+pub fn mode_nearest(modes: &[NaturalMode], dof: usize, start: f64) -> Option<&NaturalMode> {
+    modes
+        .iter()
+        .filter(|m| m.dof == dof)
+        .min_by(|a, b| (a.omega - start).abs().total_cmp(&(b.omega - start).abs()))
 }
 
 #[cfg(test)]
@@ -491,10 +718,11 @@ mod tests {
                 / (p.rigid_body_mass[(d, d)] + p.added_mass.added_mass_at(0.0).unwrap()[(d, d)]))
                 .sqrt();
             let dec = decoupled_mode(&p, d, 0.5).unwrap();
-            let cpl = coupled_mode(&p, i, 0.5).unwrap();
+            let modes = coupled_modes(&p).unwrap();
+            let cpl = mode_nearest(&modes, d, 0.5).unwrap();
             assert!((dec.omega - exact).abs() < 1e-12 * exact);
             assert!((cpl.omega - exact).abs() < 1e-10 * exact);
-            assert!(cpl.participation[i] > 1.0 - 1e-12);
+            assert!(cpl.participation[d] > 1.0 - 1e-12);
         }
     }
 
