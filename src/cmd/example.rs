@@ -50,9 +50,12 @@ pub fn example_text(name: &str) -> Option<&'static str> {
 
 pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
     if args.list {
-        for (name, about, _) in EXAMPLES {
-            println!("{name:<14} {about}");
-        }
+        let width = EXAMPLES.iter().map(|e| e.0.len()).max().unwrap_or(0);
+        let list: String = EXAMPLES
+            .iter()
+            .map(|(name, about, _)| format!("{name:<width$}  {about}\n"))
+            .collect();
+        super::print_text(&list)?;
         return Ok(Outcome::Done);
     }
     let name = args.name.unwrap_or_default();
@@ -63,6 +66,6 @@ pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
             names.join(", ")
         )
     })?;
-    print!("{text}");
+    super::print_text(text)?;
     Ok(Outcome::Done)
 }

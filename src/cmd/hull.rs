@@ -276,6 +276,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         );
     }
     let mut iterations = None;
+    let mut equilibrium = None;
     if args.equilibrium {
         let mass = args.mass.context("--equilibrium needs --mass")?;
         let cg = cg.context("--equilibrium needs --cg X,Y,Z")?;
@@ -283,13 +284,34 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
             find_equilibrium(&mesh, mass, args.rho, &cg, position).with_context(|| name.clone())?;
         position = eq.position;
         iterations = Some(eq.iterations);
+        if eq.loll {
+            warn(&format!(
+                "{name}: unstable upright (GM_T < 0); it floats at an angle of loll, φ = {:.4}°{}",
+                position.phi.to_degrees(),
+                if cg.y == 0.0 {
+                    " (or as far to the other side: no heeling moment picks one)"
+                } else {
+                    ""
+                }
+            ));
+        } else if !eq.roll_stable {
+            warn(&format!(
+                "{name}: this equilibrium is unstable in roll and no angle of loll was found"
+            ));
+        }
+        equilibrium = Some(eq);
     }
     let h = hydrostatics(&mesh, &position, quadrature).with_context(|| name.clone())?;
     let mut summary = Table::new(
         format!(
-            "{name} — hydrostatics at z = {:.6} m, phi = {:.6} deg, theta = {:.6} deg ({} quadrature)",
+            "{name} — hydrostatics at z = {:.6} m, phi = {:.6} deg{}, theta = {:.6} deg ({} quadrature)",
             position.z,
             position.phi.to_degrees(),
+            if equilibrium.as_ref().is_some_and(|e| e.loll) {
+                " (angle of loll)"
+            } else {
+                ""
+            },
             position.theta.to_degrees(),
             match args.rule {
                 Rule::Exact => "exact",
@@ -313,6 +335,10 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
     });
     if let Some(n) = iterations {
         json["equilibrium_iterations"] = json!(n);
+    }
+    if let Some(eq) = &equilibrium {
+        json["roll_stable"] = json!(eq.roll_stable);
+        json["loll"] = json!(eq.loll);
     }
     // A_wp(ζ) about this position, for the nonlinear heave term.
     let scale = h.draft.max(1e-3);

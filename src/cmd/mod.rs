@@ -35,28 +35,28 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Linear restoring matrix G and, at an attitude, the nonlinear g(η)
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Restoring(restoring::RestoringArgs),
     /// Metacentric heights, free-surface and suspended-load corrections, criteria
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Gm(gm::GmArgs),
     /// Natural periods in heave, roll and pitch, decoupled and coupled
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Periods(periods::PeriodsArgs),
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Response(response::ResponseArgs),
     /// Ballast volumes for a desired heave, roll and pitch (Example 4.3 by default)
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Trim(trim::TrimArgs),
     /// Simulated automatic pretrimming with pumps under PID feedback
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Pretrim(pretrim::PretrimArgs),
     /// Hydrostatics from a hull mesh (.gdf, .stl): one position, a table over drafts, or the equilibrium
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Hull(hull::HullArgs),
     /// Print a complete example vessel file (or list them)
-    #[command(after_help = EXIT_HELP)]
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Example(example::ExampleArgs),
 }
 
@@ -127,7 +127,25 @@ pub fn emit(report: &Report, output: &OutputArgs) -> anyhow::Result<()> {
     }
     let stdout = std::io::stdout();
     let mut lock = stdout.lock();
-    match exporter(output.format).write(report, &mut lock) {
+    let written = exporter(output.format)
+        .write(report, &mut lock)
+        .and_then(|()| std::io::Write::flush(&mut lock));
+    quiet_on_closed_pipe(written)
+}
+
+/// Writes text to stdout.
+pub fn print_text(text: &str) -> anyhow::Result<()> {
+    let stdout = std::io::stdout();
+    let mut lock = stdout.lock();
+    let written = std::io::Write::write_all(&mut lock, text.as_bytes())
+        .and_then(|()| std::io::Write::flush(&mut lock));
+    quiet_on_closed_pipe(written)
+}
+
+/// A reader that closed the pipe (`| head`) has all it wanted: that ends the
+/// run quietly and successfully, as ripgrep does.
+fn quiet_on_closed_pipe(written: std::io::Result<()>) -> anyhow::Result<()> {
+    match written {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         other => other.context("writing the report"),
     }

@@ -15,7 +15,7 @@ pub struct RestoringArgs {
     /// Vessel file (.toml or .json)
     pub vessel: PathBuf,
     /// Reference point: co, cf, or X,Y,Z in metres from CO (BODY axes, z down)
-    #[arg(long, default_value = "co")]
+    #[arg(long, default_value = "co", allow_hyphen_values = true)]
     pub about: String,
     /// Heave z for g(η), metres (positive down)
     #[arg(long)]

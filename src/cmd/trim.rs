@@ -97,7 +97,7 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
             .map(|(t, _)| t.name.as_str())
             .collect();
         warn(&format!(
-            "the minimum-norm volumes break the tanks' limits; best feasible filling reaches z = {:.4} m, phi = {:.4} deg, theta = {:.4} deg (tanks at a limit: {})",
+            "the tanks cannot reach the trim within their limits; the best feasible filling reaches z = {:.4} m, phi = {:.4} deg, theta = {:.4} deg (tanks at a limit: {})",
             achieved.x,
             achieved.y.to_degrees(),
             achieved.z.to_degrees(),

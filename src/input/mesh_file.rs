@@ -80,7 +80,9 @@ fn weld(path: &Path, panels: Vec<Vec<Vector3<f64>>>) -> Result<Mesh, InputError>
 
 /// A WAMIT low-order geometry file: title, `ULEN GRAV`, `ISX ISY`, `NPAN`, then
 /// 4 vertices (12 numbers, free format) a panel. ISX = 1 / ISY = 1 mirror the
-/// panels about x = 0 / y = 0 into the full hull. Coordinates are scaled by ULEN.
+/// panels about x = 0 / y = 0 into the full hull. The coordinates are dimensional:
+/// ULEN only scales WAMIT's non-dimensional outputs, not its geometry (WAMIT
+/// manual; Capytaine and meshmagick read GDF files the same way).
 pub fn parse_gdf(path: &Path, text: &str) -> Result<Mesh, InputError> {
     let lines: Vec<&str> = text.lines().collect();
     let header = |k: usize, want: usize, what: &str| -> Result<Vec<f64>, InputError> {
@@ -106,6 +108,7 @@ pub fn parse_gdf(path: &Path, text: &str) -> Result<Mesh, InputError> {
             "empty file: expected a WAMIT .gdf geometry",
         ));
     }
+    // ULEN is checked, not applied (see above).
     let ulen = header(1, 2, "ULEN GRAV")?[0];
     if ulen.is_nan() || ulen <= 0.0 {
         return Err(InputError::new(
@@ -124,7 +127,9 @@ pub fn parse_gdf(path: &Path, text: &str) -> Result<Mesh, InputError> {
         .at_line(4));
     }
     let npan = npan as usize;
-    let mut numbers: Vec<f64> = Vec::with_capacity(12 * npan);
+    // A header may claim more panels than the file holds: reserve no more than
+    // the text could hold (a number takes at least two bytes with its separator).
+    let mut numbers: Vec<f64> = Vec::with_capacity((12 * npan).min(text.len() / 2));
     'lines: for (k, line) in lines.iter().enumerate().skip(4) {
         for tok in line.split_whitespace() {
             if numbers.len() == 12 * npan {
@@ -156,7 +161,7 @@ pub fn parse_gdf(path: &Path, text: &str) -> Result<Mesh, InputError> {
         .chunks(12)
         .map(|c| {
             (0..4)
-                .map(|i| Vector3::new(c[3 * i], c[3 * i + 1], c[3 * i + 2]) * ulen)
+                .map(|i| Vector3::new(c[3 * i], c[3 * i + 1], c[3 * i + 2]))
                 .collect()
         })
         .collect();

@@ -2,9 +2,14 @@
 //! the file, the field or line, and what was expected.
 
 pub mod added_mass_table;
+mod field_check;
 pub mod mesh_file;
 pub mod scenario;
+mod vessel_dynamics;
 pub mod vessel_file;
+pub mod vessel_schema;
+mod vessel_sections;
+mod wamit_run;
 pub mod wamit;
 
 use std::fmt;

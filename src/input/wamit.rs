@@ -335,7 +335,16 @@ pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
         }
         return Ok(ForceControl::Radii { vcg, radii });
     }
+    // Title, option flags, then RHO.
+    let rho_line = lines.get(2).map_or(1, |l| l.0);
     let rho = next(Some(1), "RHO")?[0];
+    if rho <= 0.0 {
+        return Err(InputError::new(
+            path,
+            format!("RHO = {rho}: expected a positive water density"),
+        )
+        .at_line(rho_line));
+    }
     let cg = next(Some(3), "XCG YCG ZCG")?;
     let mut matrix = |what: &str| -> Result<Option<Matrix6<f64>>, InputError> {
         let flag = next(Some(1), &format!("the {what} flag"))?[0];
@@ -368,12 +377,14 @@ pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
 pub struct RunSummary {
     pub gravity: Option<f64>,
     pub length_scale: Option<f64>,
+    /// Absent from the logs of older WAMIT versions.
     pub water_density: Option<f64>,
     /// VOLX, VOLY, VOLZ (m³ at ULEN = 1).
     pub volumes: Option<[f64; 3]>,
     /// Centre of buoyancy, WAMIT axes.
     pub centre_of_buoyancy: Option<Vector3<f64>>,
-    /// Centre of gravity, WAMIT axes.
+    /// Centre of gravity, WAMIT axes. A run with `.frc` alternative 1 may state
+    /// only the VCG: X and Y are then zero, as that alternative means.
     pub centre_of_gravity: Option<Vector3<f64>>,
 }
 
@@ -391,6 +402,8 @@ impl RunSummary {
 }
 
 /// Reads the header of a WAMIT `.out` file (first occurrence of each value).
+/// Gravity, length scale and density must be finite and positive; a
+/// `Center of Gravity` line may hold the three coordinates or the VCG alone.
 pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
     let mut s = RunSummary::default();
     let after = |line: &str, label: &str| -> Option<String> {
@@ -399,35 +412,50 @@ pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
     };
     for (idx, raw) in text.lines().enumerate() {
         let line_no = idx + 1;
-        let parse = |rest: String, want: usize, what: &str| -> Result<Vec<f64>, InputError> {
-            let values: Vec<f64> = rest
-                .split_whitespace()
+        // The numbers that follow a label, up to `want` of them.
+        let numbers_after = |rest: &str, want: usize| -> Vec<f64> {
+            rest.split_whitespace()
                 .take(want)
-                .filter_map(|t| t.parse::<f64>().ok())
-                .filter(|v| v.is_finite())
-                .collect();
+                .map_while(|t| t.parse::<f64>().ok().filter(|v| v.is_finite()))
+                .collect()
+        };
+        let parse = |rest: String, want: usize, what: &str| -> Result<Vec<f64>, InputError> {
+            let values = numbers_after(&rest, want);
             if values.len() < want {
-                return Err(
-                    InputError::new(path, format!("{what}: expected {want} numbers"))
-                        .at_line(line_no),
-                );
+                return Err(InputError::new(
+                    path,
+                    format!("{what}: expected {want} finite numbers"),
+                )
+                .at_line(line_no));
             }
             Ok(values)
+        };
+        let positive = |rest: String, what: &str| -> Result<f64, InputError> {
+            let v = parse(rest, 1, what)?[0];
+            if v > 0.0 {
+                Ok(v)
+            } else {
+                Err(InputError::new(
+                    path,
+                    format!("{what}: expected a positive number, got {v}"),
+                )
+                .at_line(line_no))
+            }
         };
         if s.gravity.is_none()
             && let Some(rest) = after(raw, "Gravity:")
         {
-            s.gravity = Some(parse(rest, 1, "Gravity")?[0]);
+            s.gravity = Some(positive(rest, "Gravity")?);
         }
         if s.length_scale.is_none()
             && let Some(rest) = after(raw, "Length scale:")
         {
-            s.length_scale = Some(parse(rest, 1, "Length scale")?[0]);
+            s.length_scale = Some(positive(rest, "Length scale")?);
         }
         if s.water_density.is_none()
             && let Some(rest) = after(raw, "Water density:")
         {
-            s.water_density = Some(parse(rest, 1, "Water density")?[0]);
+            s.water_density = Some(positive(rest, "Water density")?);
         }
         if s.volumes.is_none()
             && let Some(rest) = after(raw, "Volumes (VOLX,VOLY,VOLZ):")
@@ -444,8 +472,18 @@ pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
         if s.centre_of_gravity.is_none()
             && let Some(rest) = after(raw, "(Xg,Yg,Zg):")
         {
-            let v = parse(rest, 3, "Center of Gravity")?;
-            s.centre_of_gravity = Some(Vector3::new(v[0], v[1], v[2]));
+            let v = numbers_after(&rest, 3);
+            s.centre_of_gravity = Some(match v[..] {
+                [x, y, z] => Vector3::new(x, y, z),
+                [vcg] => Vector3::new(0.0, 0.0, vcg),
+                _ => {
+                    return Err(InputError::new(
+                        path,
+                        "Center of Gravity: expected Xg Yg Zg, or the VCG alone",
+                    )
+                    .at_line(line_no));
+                }
+            });
         }
         if s.centre_of_gravity.is_some()
             && s.volumes.is_some()

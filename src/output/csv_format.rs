@@ -10,7 +10,7 @@ impl Exporter for CsvExporter {
             return Ok(());
         };
         let mut w = csv::Writer::from_writer(out);
-        w.write_record(&table.columns)?;
+        w.write_record(&table.columns).map_err(io_error)?;
         for row in &table.rows {
             w.write_record(row.iter().map(|c| match c {
                 Cell::Number(v) => format_number(*v, None),
@@ -18,8 +18,18 @@ impl Exporter for CsvExporter {
                 Cell::Text(s) => s.clone(),
                 Cell::Bool(b) => b.to_string(),
                 Cell::Empty => String::new(),
-            }))?;
+            }))
+            .map_err(io_error)?;
         }
         w.flush()
+    }
+}
+
+/// The I/O error inside a CSV error, kept whole so that a closed pipe is still
+/// recognised as one.
+fn io_error(e: csv::Error) -> std::io::Error {
+    match e.into_kind() {
+        csv::ErrorKind::Io(e) => e,
+        other => std::io::Error::other(format!("{other:?}")),
     }
 }

@@ -172,20 +172,44 @@ pub fn trim_volumes(
         b2[2 * n + 3 + r] = -reached[r] + tolerance;
     }
     let x2 = solve_qp(&identity, &DVector::zeros(n), &a2, &b2).unwrap_or(x1);
+    let interior = DVector::from_fn(n, |i, _| (x2[i] * s).clamp(lower[i], upper[i]));
     // An interior-point answer approaches its active bounds only to within the
-    // solver's tolerance: values that close to a bound are put on it.
-    let band = 1e-6 * s;
-    let mut change = DVector::from_fn(n, |i, _| {
-        let v = (x2[i] * s).clamp(lower[i], upper[i]);
-        if v - lower[i] <= band {
-            lower[i]
-        } else if upper[i] - v <= band {
-            upper[i]
-        } else {
-            v
+    // solver's tolerance. Polish it on the active set: tanks within a band of a
+    // limit are put on it, and the free tanks take the lexicographic answer
+    // (W H_F)⁺ W (y − H_A ΔV_A), exact and of least water among them. Several
+    // bands are tried and the best answer kept: the smallest weighted residual,
+    // then the least water.
+    let weighted_residual = |v: &DVector<f64>| (&w * (h * v - DVector::from_column_slice(y.as_slice()))).norm();
+    let tolerance = feasibility_tolerance(&t);
+    let mut best = interior.clone();
+    for band in [1e-10, 1e-8, 1e-6, 1e-4, 1e-2] {
+        let Some(candidate) = polish(h, &w, y, lower, upper, &interior, band * s) else {
+            continue;
+        };
+        let (rc, rb) = (weighted_residual(&candidate), weighted_residual(&best));
+        if rc < rb - tolerance || (rc <= rb + tolerance && candidate.norm() < best.norm()) {
+            best = candidate;
         }
-    });
-    let at_limit: Vec<i8> = (0..n)
+    }
+    let at_limit = limits_of(&best, lower, upper);
+    let feasible = weighted_residual(&best) <= tolerance;
+    Ok(TrimSolution {
+        achieved_load: load(h, &best),
+        change: best,
+        feasible,
+        at_limit,
+    })
+}
+
+/// What "the trim is met" means: the weighted residual ‖W (H ΔV − y)‖ within
+/// 1e-9 of ‖W y‖ (a tiny absolute floor for y = 0).
+fn feasibility_tolerance(weighted_target: &DVector<f64>) -> f64 {
+    1e-9 * weighted_target.norm().max(1e-12)
+}
+
+/// −1, +1 or 0 per tank: exactly at its lower limit, its upper limit, or free.
+fn limits_of(change: &DVector<f64>, lower: &DVector<f64>, upper: &DVector<f64>) -> Vec<i8> {
+    (0..change.len())
         .map(|i| {
             if change[i] == lower[i] {
                 -1
@@ -195,35 +219,50 @@ pub fn trim_volumes(
                 0
             }
         })
-        .collect();
-    // Polish: with the active set known, the lexicographic answer on the free tanks
-    // is exactly (W H_F)⁺ W (y − H_A ΔV_A); keep it when it respects the bounds.
-    let free: Vec<usize> = (0..n).filter(|&i| at_limit[i] == 0).collect();
-    if !free.is_empty() {
-        let fixed_load = load(
-            h,
-            &DVector::from_fn(n, |i, _| if at_limit[i] == 0 { 0.0 } else { change[i] }),
-        );
-        let h_free = DMatrix::from_fn(3, free.len(), |r, c| h[(r, free[c])]);
-        if let Ok(pinv) = (&w * &h_free).pseudo_inverse(1e-12) {
-            let x = pinv * (&w * DVector::from_column_slice((y - fixed_load).as_slice()));
-            if free
-                .iter()
-                .enumerate()
-                .all(|(k, &i)| x[k] >= lower[i] && x[k] <= upper[i])
-            {
-                for (k, &i) in free.iter().enumerate() {
-                    change[i] = x[k];
-                }
-            }
+        .collect()
+}
+
+/// The filling with every tank within `band` of a limit put on it and the free
+/// tanks solved exactly; `None` when that breaks a free tank's limits.
+fn polish(
+    h: &DMatrix<f64>,
+    w: &DMatrix<f64>,
+    y: &Vector3<f64>,
+    lower: &DVector<f64>,
+    upper: &DVector<f64>,
+    start: &DVector<f64>,
+    band: f64,
+) -> Option<DVector<f64>> {
+    let n = start.len();
+    let mut change = DVector::from_fn(n, |i, _| {
+        let v = start[i];
+        if v - lower[i] <= band {
+            lower[i]
+        } else if upper[i] - v <= band {
+            upper[i]
+        } else {
+            v
         }
+    });
+    let at_limit = limits_of(&change, lower, upper);
+    let free: Vec<usize> = (0..n).filter(|&i| at_limit[i] == 0).collect();
+    if free.is_empty() {
+        return Some(change);
     }
-    Ok(TrimSolution {
-        achieved_load: load(h, &change),
-        change,
-        feasible: false,
-        at_limit,
-    })
+    let fixed_load = load(
+        h,
+        &DVector::from_fn(n, |i, _| if at_limit[i] == 0 { 0.0 } else { change[i] }),
+    );
+    let h_free = DMatrix::from_fn(3, free.len(), |r, c| h[(r, free[c])]);
+    let pinv = super::linalg::pseudo_inverse("the free tanks' ballast matrix", &(w * &h_free), 1e-12).ok()?;
+    let x = pinv * (w * DVector::from_column_slice((y - fixed_load).as_slice()));
+    for (k, &i) in free.iter().enumerate() {
+        if !(x[k] >= lower[i] && x[k] <= upper[i]) {
+            return None;
+        }
+        change[i] = x[k];
+    }
+    Some(change)
 }
 
 /// A pump: first-order flow dynamics T ṗ + p = sat(p_d), with limits that differ
@@ -343,10 +382,7 @@ pub fn simulate_pretrimming(
             0.0
         }
     });
-    let allocation = scaled
-        .clone()
-        .pseudo_inverse(1e-9)
-        .map_err(|e| PhysicsError::Singular(format!("pump allocation: {e}")))?;
+    let allocation = super::linalg::pseudo_inverse("pump allocation", &scaled, 1e-9)?;
 
     let equilibrium = |v: &DVector<f64>, t: f64| {
         g_inverse * (load(&plant.h, &(v - &plant.initial_volume)) + scenario.disturbance(t))

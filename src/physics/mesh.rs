@@ -274,6 +274,114 @@ fn triangle_moments(p: [Vector3<f64>; 3], area: f64) -> [f64; 7] {
     ]
 }
 
+/// Whether every vertex of a polygon lies within `tolerance` of the plane
+/// through its first vertex with the polygon's (Newell) normal.
+fn is_planar(points: &[Vector3<f64>], tolerance: f64) -> bool {
+    let a = face_area_vector(points);
+    let norm = a.norm();
+    if norm == 0.0 {
+        return true;
+    }
+    let n = a / norm;
+    points
+        .iter()
+        .all(|p| (p - points[0]).dot(&n).abs() <= tolerance)
+}
+
+/// The running surface integrals over the wetted panels.
+struct PanelSums {
+    /// ∫x n_x, ∫y n_y, ∫z n_z.
+    volumes: [f64; 3],
+    /// ∫x² n_x / 2, ∫y² n_y / 2, ∫z² n_z / 2 (first moments of volume).
+    moments: [f64; 3],
+    wetted: f64,
+    /// ∫ f n_z dS for f = 1, x, y, x², y², xy.
+    waterplane: [f64; 6],
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+    deepest: f64,
+}
+
+impl PanelSums {
+    fn new() -> Self {
+        PanelSums {
+            volumes: [0.0; 3],
+            moments: [0.0; 3],
+            wetted: 0.0,
+            waterplane: [0.0; 6],
+            x_range: (f64::INFINITY, f64::NEG_INFINITY),
+            y_range: (f64::INFINITY, f64::NEG_INFINITY),
+            deepest: 0.0,
+        }
+    }
+
+    /// Adds the wetted part of one planar panel (earth axes).
+    fn add_panel(
+        &mut self,
+        points: &[Vector3<f64>],
+        clipped: &mut Vec<Vector3<f64>>,
+        quadrature: Quadrature,
+        size: f64,
+    ) {
+        clip_below_water(points, clipped);
+        if clipped.len() < 3 {
+            return;
+        }
+        for p in clipped.iter() {
+            self.deepest = self.deepest.max(p.z);
+            if p.z.abs() <= 1e-9 * size {
+                self.x_range = (self.x_range.0.min(p.x), self.x_range.1.max(p.x));
+                self.y_range = (self.y_range.0.min(p.y), self.y_range.1.max(p.y));
+            }
+        }
+        let face_area = face_area_vector(clipped.as_slice());
+        let a = face_area.norm();
+        if a == 0.0 {
+            return;
+        }
+        let n = face_area / a;
+        self.wetted += a;
+        // Fan triangulation; each triangle's moments weighted by the face normal.
+        let mut m = [0.0f64; 7];
+        for k in 1..clipped.len() - 1 {
+            let tri = [clipped[0], clipped[k], clipped[k + 1]];
+            let ta = face_area_vector(&tri).dot(&n);
+            let tm = triangle_moments(tri, ta);
+            for q in 0..7 {
+                m[q] += tm[q];
+            }
+        }
+        let centroid_area = Vector3::new(m[0], m[1], m[2]);
+        self.volumes[0] += n.x * m[0];
+        self.volumes[1] += n.y * m[1];
+        self.volumes[2] += n.z * m[2];
+        self.moments[0] += n.x * m[3] / 2.0;
+        self.moments[1] += n.y * m[4] / 2.0;
+        self.moments[2] += n.z * m[5] / 2.0;
+        let nz = n.z;
+        let wp = &mut self.waterplane;
+        match quadrature {
+            Quadrature::Exact => {
+                wp[0] += nz * a;
+                wp[1] += nz * m[0];
+                wp[2] += nz * m[1];
+                wp[3] += nz * m[3];
+                wp[4] += nz * m[4];
+                wp[5] += nz * m[6];
+            }
+            Quadrature::Centroid => {
+                let c = centroid_area / a;
+                wp[0] += nz * a;
+                wp[1] += nz * a * c.x;
+                wp[2] += nz * a * c.y;
+                wp[3] += nz * a * c.x * c.x;
+                wp[4] += nz * a * c.y * c.y;
+                wp[5] += nz * a * c.x * c.y;
+            }
+        }
+    }
+}
+
 /// Hydrostatics of the mesh at a floating position (see the module doc).
 /// Volume and centre of buoyancy come from the divergence theorem on the wetted
 /// panels (the waterplane lid adds nothing to ∫x n_x, ∫y n_y or ∫z n_z), and the
@@ -300,20 +408,10 @@ pub fn hydrostatics(
             )));
         }
     }
-    let (mut vx, mut vy, mut vz) = (0.0, 0.0, 0.0);
-    let (mut mx, mut my, mut mz) = (0.0, 0.0, 0.0);
-    let mut wetted = 0.0;
-    // Waterplane: ∫ f n_z dS for 1, x, y, x², y², xy.
-    let mut wp = [0.0f64; 6];
-    let (mut xmin, mut xmax, mut ymin, mut ymax) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    let mut deepest = 0.0f64;
+    let mut sums = PanelSums::new();
     let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
     let mut clipped: Vec<Vector3<f64>> = Vec::with_capacity(10);
+    let flat_tolerance = 1e-12 * size;
     for f in &mesh.faces {
         pts.clear();
         pts.extend(f.iter().map(|&i| earth[i]));
@@ -321,64 +419,27 @@ pub fn hydrostatics(
         if pts.iter().all(|p| p.z < 0.0) {
             continue;
         }
-        clip_below_water(&pts, &mut clipped);
-        if clipped.len() < 3 {
-            continue;
-        }
-        for p in &clipped {
-            deepest = deepest.max(p.z);
-            if p.z.abs() <= 1e-9 * size {
-                xmin = xmin.min(p.x);
-                xmax = xmax.max(p.x);
-                ymin = ymin.min(p.y);
-                ymax = ymax.max(p.y);
+        // A non-planar panel is integrated exactly as the triangles of a fan from
+        // its first vertex (each with its own normal), not flattened onto its
+        // mean plane; WAMIT's one-point rule keeps the flat panel, as WAMIT does.
+        if quadrature == Quadrature::Exact && pts.len() > 3 && !is_planar(&pts, flat_tolerance) {
+            for k in 1..pts.len() - 1 {
+                let tri = [pts[0], pts[k], pts[k + 1]];
+                sums.add_panel(&tri, &mut clipped, quadrature, size);
             }
-        }
-        let face_area = face_area_vector(clipped.as_slice());
-        let a = face_area.norm();
-        if a == 0.0 {
-            continue;
-        }
-        let n = face_area / a;
-        wetted += a;
-        // Fan triangulation; each triangle's moments weighted by the face normal.
-        let mut m = [0.0f64; 7];
-        for k in 1..clipped.len() - 1 {
-            let tri = [clipped[0], clipped[k], clipped[k + 1]];
-            let ta = face_area_vector(&tri).dot(&n);
-            let tm = triangle_moments(tri, ta);
-            for q in 0..7 {
-                m[q] += tm[q];
-            }
-        }
-        let centroid_area = Vector3::new(m[0], m[1], m[2]);
-        vx += n.x * m[0];
-        vy += n.y * m[1];
-        vz += n.z * m[2];
-        mx += n.x * m[3] / 2.0;
-        my += n.y * m[4] / 2.0;
-        mz += n.z * m[5] / 2.0;
-        let nz = n.z;
-        match quadrature {
-            Quadrature::Exact => {
-                wp[0] += nz * a;
-                wp[1] += nz * m[0];
-                wp[2] += nz * m[1];
-                wp[3] += nz * m[3];
-                wp[4] += nz * m[4];
-                wp[5] += nz * m[6];
-            }
-            Quadrature::Centroid => {
-                let c = centroid_area / a;
-                wp[0] += nz * a;
-                wp[1] += nz * a * c.x;
-                wp[2] += nz * a * c.y;
-                wp[3] += nz * a * c.x * c.x;
-                wp[4] += nz * a * c.y * c.y;
-                wp[5] += nz * a * c.x * c.y;
-            }
+        } else {
+            sums.add_panel(&pts, &mut clipped, quadrature, size);
         }
     }
+    let PanelSums {
+        volumes: [vx, vy, vz],
+        moments: [mx, my, mz],
+        wetted,
+        waterplane: wp,
+        x_range: (xmin, xmax),
+        y_range: (ymin, ymax),
+        deepest,
+    } = sums;
     let volume = (vx + vy + vz) / 3.0;
     if volume.is_nan() || volume <= 1e-12 * size.powi(3) {
         return Err(PhysicsError::NoSolution(
@@ -466,6 +527,11 @@ pub struct Equilibrium {
     pub position: Position,
     pub hydrostatics: MeshHydrostatics,
     pub iterations: usize,
+    /// Whether a small heel from this position is righted (the roll stiffness
+    /// with heave and trim free is positive).
+    pub roll_stable: bool,
+    /// The body is unstable upright and floats at this angle of loll instead.
+    pub loll: bool,
 }
 
 /// The floating position of a body of mass m with its CG at r_g (BODY axes):
@@ -475,6 +541,54 @@ pub struct Equilibrium {
 /// where the waterplane vanishes (fully submerged) heave moves by whole steps
 /// towards the surface or down.
 pub fn find_equilibrium(
+    mesh: &Mesh,
+    mass: f64,
+    rho: f64,
+    r_g: &Vector3<f64>,
+    start: Position,
+) -> Result<Equilibrium, PhysicsError> {
+    let first = newton(mesh, mass, rho, r_g, start);
+    if let Ok(eq) = &first
+        && eq.roll_stable
+    {
+        return first;
+    }
+    // Unstable where the search ended (or no convergence): the body floats at
+    // an angle of loll. Start heeled to both sides, the side the heeling moment
+    // (the CG's offset) leads to first; to starboard when there is none.
+    let side = if r_g.y < 0.0 { -1.0 } else { 1.0 };
+    for sign in [side, -side] {
+        for degrees in [5.0f64, 10.0, 20.0, 30.0, 45.0] {
+            let heeled = Position {
+                phi: start.phi + sign * degrees.to_radians(),
+                ..start
+            };
+            if let Ok(eq) = newton(mesh, mass, rho, r_g, heeled)
+                && eq.roll_stable
+                && eq.position.phi * sign > 0.0
+            {
+                return Ok(Equilibrium { loll: true, ..eq });
+            }
+        }
+    }
+    first
+}
+
+/// The roll stiffness at an equilibrium with heave and trim left free: the
+/// Schur complement J_φφ − J_φ,(z,θ) J_(z,θ)⁻¹ J_(z,θ),φ of the residual's
+/// Jacobian (its roll row is the lever CB_y − CG_y, which grows with φ when the
+/// heel is righted).
+fn roll_stiffness(jac: &Matrix3<f64>) -> Option<f64> {
+    let idx = [0usize, 2];
+    let a = nalgebra::Matrix2::from_fn(|i, j| jac[(idx[i], idx[j])]);
+    let b = nalgebra::Vector2::new(jac[(0, 1)], jac[(2, 1)]);
+    let c = nalgebra::RowVector2::new(jac[(1, 0)], jac[(1, 2)]);
+    let inv = a.try_inverse()?;
+    Some(jac[(1, 1)] - (c * inv * b)[0])
+}
+
+/// Newton's method for [`find_equilibrium`] from one start.
+fn newton(
     mesh: &Mesh,
     mass: f64,
     rho: f64,
@@ -510,19 +624,12 @@ pub fn find_equilibrium(
             })?
         }
     };
-    for iteration in 0..200 {
-        if r.norm() < 1e-12 {
-            return Ok(Equilibrium {
-                position: p,
-                hydrostatics: h,
-                iterations: iteration,
-            });
-        }
-        // Jacobian by forward differences.
+    // Jacobian by forward differences.
+    let jacobian = |p: &Position, r: &Vector3<f64>| -> Result<Matrix3<f64>, PhysicsError> {
         let steps = [1e-6 * size, 1e-7, 1e-7];
         let mut jac = Matrix3::zeros();
         for k in 0..3 {
-            let mut q = p;
+            let mut q = *p;
             match k {
                 0 => q.z += steps[0],
                 1 => q.phi += steps[1],
@@ -531,6 +638,29 @@ pub fn find_equilibrium(
             let (_, rq) = eval(&q)?;
             jac.set_column(k, &((rq - r) / steps[k]));
         }
+        Ok(jac)
+    };
+    let converged = |p: Position, h: MeshHydrostatics, iterations: usize| {
+        let stable = jacobian(&p, &equilibrium_residual(&h, mass, rho, &(rotation(p.phi, p.theta) * r_g + Vector3::new(0.0, 0.0, p.z)), size))
+            .ok()
+            .and_then(|j| roll_stiffness(&j))
+            .is_some_and(|k| k > 0.0);
+        Ok(Equilibrium {
+            position: p,
+            hydrostatics: h,
+            iterations,
+            roll_stable: stable,
+            loll: false,
+        })
+    };
+    for iteration in 0..200 {
+        if !(r.iter().all(|v| v.is_finite()) && p.z.is_finite()) {
+            return Err(PhysicsError::NonFinite("the equilibrium residual".into()));
+        }
+        if r.norm() < 1e-12 {
+            return converged(p, h, iteration);
+        }
+        let jac = jacobian(&p, &r)?;
         let no_waterplane = h.waterplane.area <= 1e-9 * size * size;
         let mut step = match jac.try_inverse() {
             Some(inv) if !no_waterplane => -(inv * r),
@@ -580,11 +710,7 @@ pub fn find_equilibrium(
         }
     }
     if r.norm() < 1e-9 {
-        return Ok(Equilibrium {
-            position: p,
-            hydrostatics: h,
-            iterations: 200,
-        });
+        return converged(p, h, 200);
     }
     Err(PhysicsError::NoSolution(format!(
         "no equilibrium found in 200 steps (residual {:.3e})",

@@ -1,0 +1,159 @@
+//! The vessel file's dynamics: rigid-body mass from inertia or radii of
+//! gyration, and added mass from a WAMIT run, a table or constants.
+
+use super::InputError;
+use super::field_check::Check;
+use super::vessel_schema::VesselFile;
+use super::wamit_run::WamitRun;
+use crate::physics::periods::AddedMass;
+use crate::physics::vessel::{Dynamics, Vessel, estimated_radii_of_gyration, rigid_body_mass};
+use nalgebra::{Matrix6, Vector3};
+use std::path::Path;
+
+/// The dynamics of the `[hydrodynamics]` section, if there is one.
+pub(super) fn build_dynamics(
+    c: &Check,
+    path: &Path,
+    file: &VesselFile,
+    vessel: &Vessel,
+    wamit_run: Option<WamitRun>,
+    notes: &mut Vec<String>,
+) -> Result<Option<Dynamics>, InputError> {
+    let Some(h) = &file.hydrodynamics else {
+        return Ok(None);
+    };
+    let forms = [
+        h.wamit.is_some(),
+        h.table.is_some(),
+        h.rows.is_some(),
+        h.added_mass.is_some(),
+    ]
+    .iter()
+    .filter(|&&f| f)
+    .count();
+    if forms != 1 {
+        return Err(c.fail(
+            "hydrodynamics",
+            format!("expected exactly one of wamit, table, rows and added_mass (found {forms})"),
+        ));
+    }
+    let m = vessel.mass;
+    let radii_or_inertia = |notes: &mut Vec<String>| -> Result<([f64; 3], bool), InputError> {
+        if let Some(i) = &file.inertia {
+            let pick = |r: Option<f64>,
+                        inertia: Option<f64>,
+                        rn: &str,
+                        iname: &str|
+             -> Result<f64, InputError> {
+                match (r, inertia) {
+                    (Some(r), None) => Ok(m * c.positive(&format!("inertia.{rn}"), r)?.powi(2)),
+                    (None, Some(v)) => c.positive(&format!("inertia.{iname}"), v),
+                    _ => Err(c.fail(
+                        &format!("inertia.{rn}"),
+                        format!("expected exactly one of {rn} (m) and {iname} (kg m²)"),
+                    )),
+                }
+            };
+            return Ok((
+                [
+                    pick(i.r44, i.ix, "r44", "ix")?,
+                    pick(i.r55, i.iy, "r55", "iy")?,
+                    pick(i.r66, i.iz, "r66", "iz")?,
+                ],
+                false,
+            ));
+        }
+        let pp = vessel.particulars.ok_or_else(|| {
+            c.fail(
+                "inertia",
+                "missing: no inertia given and no lpp, beam to estimate it",
+            )
+        })?;
+        let r = estimated_radii_of_gyration(vessel.vessel_type, pp.length, pp.beam)
+            .ok_or_else(|| c.fail("inertia", "missing: give r44, r55, r66 (or ix, iy, iz), or a type (tanker, offshore, semisub) to estimate them"))?;
+        notes.push(format!(
+            "inertia estimated from radii of gyration by vessel type: R44 = {:.2} m, R55 = {:.2} m, R66 = {:.2} m",
+            r[0], r[1], r[2]
+        ));
+        Ok(([m * r[0] * r[0], m * r[1] * r[1], m * r[2] * r[2]], true))
+    };
+    if let Some(w) = wamit_run {
+        let (rigid_body_mass, estimate) = if file.inertia.is_some() {
+            let (inertia, est) = radii_or_inertia(notes)?;
+            (rigid_body_mass(m, &vessel.centre_of_gravity, inertia), est)
+        } else {
+            (w.rigid_body_mass, false)
+        };
+        return Ok(Some(Dynamics {
+            rigid_body_mass,
+            inertia_is_estimate: estimate,
+            added_mass: AddedMass::Table(w.table),
+            external_damping: w.external_damping,
+            external_stiffness: w.external_stiffness,
+        }));
+    }
+    let (inertia, estimate) = radii_or_inertia(notes)?;
+    let mrb = rigid_body_mass(m, &vessel.centre_of_gravity, inertia);
+    let added_mass = if let Some(a) = &h.added_mass {
+        let mut am = Matrix6::zeros();
+        let masses = [m, inertia[0], inertia[1]];
+        for (k, (value, kappa, name)) in [
+            (a.a33, a.kappa33, "33"),
+            (a.a44, a.kappa44, "44"),
+            (a.a55, a.kappa55, "55"),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let d = 2 + k;
+            am[(d, d)] = match (value, kappa) {
+                (Some(v), None) => {
+                    c.non_negative(&format!("hydrodynamics.added_mass.a{name}"), v)?
+                }
+                (None, Some(r)) => {
+                    masses[k]
+                        * c.non_negative(&format!("hydrodynamics.added_mass.kappa{name}"), r)?
+                }
+                (None, None) => 0.0,
+                _ => {
+                    return Err(c.fail(
+                        &format!("hydrodynamics.added_mass.a{name}"),
+                        format!("give a{name} or kappa{name}, not both"),
+                    ));
+                }
+            };
+        }
+        // Constant added mass is given about the CF, where the decoupled equations hold.
+        let cf = vessel
+            .waterplane
+            .map(|w| Vector3::new(w.lcf, w.tcf, 0.0))
+            .unwrap_or_else(Vector3::zeros);
+        AddedMass::Constant {
+            added_mass: crate::physics::frames::matrix_about_origin(&am, &cf),
+            damping: Matrix6::zeros(),
+        }
+    } else if let Some(rows) = &h.rows {
+        AddedMass::Table(super::added_mass_table::table_from_rows(
+            path,
+            "hydrodynamics.rows",
+            rows,
+        )?)
+    } else {
+        let rel = h.table.as_deref().expect("one form is present");
+        let table_path = path.parent().unwrap_or(Path::new(".")).join(rel);
+        if !table_path.exists() {
+            return Err(c.fail(
+                "hydrodynamics.table",
+                format!("file {} does not exist", table_path.display()),
+            ));
+        }
+        AddedMass::Table(super::added_mass_table::read_csv(&table_path)?)
+    };
+    Ok(Some(Dynamics {
+        rigid_body_mass: mrb,
+        inertia_is_estimate: estimate,
+        added_mass,
+        external_damping: Matrix6::zeros(),
+        external_stiffness: Matrix6::zeros(),
+    }))
+}

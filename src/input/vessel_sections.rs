@@ -1,0 +1,370 @@
+//! Builders for the vessel file's geometric sections: hull mesh, waterplane,
+//! area table, tanks and ballast, each checked field by field.
+
+use super::field_check::Check;
+use super::vessel_schema::{
+    BallastSection, HullSection, QuadratureName, TankSection, WaterplaneSection,
+};
+use super::InputError;
+use crate::physics::stability::rectangular_surface_inertia;
+use crate::physics::vessel::{Particulars, Tank};
+use crate::physics::waterplane::{self, AreaTable, Waterplane};
+use nalgebra::Vector3;
+use std::path::Path;
+
+pub(super) fn hull_hydrostatics(
+    path: &Path,
+    h: &HullSection,
+) -> Result<crate::physics::mesh::MeshHydrostatics, InputError> {
+    use crate::physics::mesh::{Position, Quadrature, hydrostatics};
+    let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&h.mesh);
+    if !mesh_path.exists() {
+        return Err(InputError::new(
+            path,
+            format!("mesh file {} does not exist", mesh_path.display()),
+        )
+        .in_field("hull.mesh"));
+    }
+    let mesh = super::mesh_file::read_mesh(&mesh_path)?;
+    let report = mesh.check();
+    if report.inconsistent_edges > 0 {
+        return Err(InputError::new(
+            &mesh_path,
+            format!(
+                "the panel normals are inconsistent across {} edges",
+                report.inconsistent_edges
+            ),
+        ));
+    }
+    let quadrature = match h.quadrature.unwrap_or(QuadratureName::Exact) {
+        QuadratureName::Exact => Quadrature::Exact,
+        QuadratureName::Wamit => Quadrature::Centroid,
+    };
+    hydrostatics(&mesh, &Position::default(), quadrature)
+        .map_err(|e| InputError::new(&mesh_path, e.to_string()))
+}
+
+pub(super) fn build_waterplane(
+    c: &Check,
+    w: &WaterplaneSection,
+    particulars: Option<Particulars>,
+) -> Result<Waterplane, InputError> {
+    let direct = w.area.is_some() || w.i_t.is_some() || w.i_l.is_some();
+    let outline = w.outline.is_some();
+    let rectangle = w.rectangle == Some(true);
+    let coefficients = w.c_wp.is_some() || w.c_il.is_some();
+    let forms = [direct, outline, rectangle, coefficients]
+        .iter()
+        .filter(|&&f| f)
+        .count();
+    if forms != 1 {
+        return Err(c.fail(
+            "waterplane",
+            format!("expected exactly one form: area with i_t and i_l, outline, rectangle = true, or c_wp with c_il (found {forms})"),
+        ));
+    }
+    let need_pp = |form: &str| {
+        particulars.ok_or_else(|| {
+            c.fail(
+                "waterplane",
+                format!("the {form} form needs particulars.lpp, beam and draft"),
+            )
+        })
+    };
+    if direct {
+        let need = |field: &str, v: Option<f64>| {
+            v.ok_or_else(|| {
+                c.fail(
+                    &format!("waterplane.{field}"),
+                    "missing: the direct form needs area, i_t and i_l",
+                )
+            })
+        };
+        return Ok(Waterplane {
+            area: c.positive("waterplane.area", need("area", w.area)?)?,
+            lcf: c
+                .opt("waterplane.lcf", w.lcf, Check::finite)?
+                .unwrap_or(0.0),
+            tcf: c
+                .opt("waterplane.tcf", w.tcf, Check::finite)?
+                .unwrap_or(0.0),
+            transverse_inertia: c.positive("waterplane.i_t", need("i_t", w.i_t)?)?,
+            longitudinal_inertia: c.positive("waterplane.i_l", need("i_l", w.i_l)?)?,
+            product_inertia: c
+                .opt("waterplane.i_xy", w.i_xy, Check::finite)?
+                .unwrap_or(0.0),
+            is_upper_bound: false,
+        });
+    }
+    if let Some(points) = &w.outline {
+        for (i, p) in points.iter().enumerate() {
+            c.finite(&format!("waterplane.outline[{i}]"), p[0])?;
+            c.finite(&format!("waterplane.outline[{i}]"), p[1])?;
+            if w.half == Some(true) && p[1] < 0.0 {
+                return Err(c.fail(
+                    &format!("waterplane.outline[{i}]"),
+                    format!("a starboard half needs y ≥ 0, got {}", p[1]),
+                ));
+            }
+        }
+        let full = if w.half == Some(true) {
+            waterplane::mirror_starboard_half(points)
+        } else {
+            points.clone()
+        };
+        return waterplane::from_polygon(&full)
+            .map_err(|e| c.fail("waterplane.outline", e.to_string()));
+    }
+    if rectangle {
+        let pp = need_pp("rectangle")?;
+        return Ok(waterplane::rectangular_bound(pp.length, pp.beam));
+    }
+    let pp = need_pp("coefficient")?;
+    let c_wp = c.positive(
+        "waterplane.c_wp",
+        w.c_wp.ok_or_else(|| {
+            c.fail(
+                "waterplane.c_wp",
+                "missing: the coefficient form needs c_wp and c_il",
+            )
+        })?,
+    )?;
+    let c_il = c.positive(
+        "waterplane.c_il",
+        w.c_il.ok_or_else(|| {
+            c.fail(
+                "waterplane.c_il",
+                "missing: the coefficient form needs c_wp and c_il",
+            )
+        })?,
+    )?;
+    if c_wp > 1.0 {
+        return Err(c.fail(
+            "waterplane.c_wp",
+            format!("expected a number in (0, 1], got {c_wp}"),
+        ));
+    }
+    let lcf = c
+        .opt("waterplane.lcf", w.lcf, Check::finite)?
+        .unwrap_or(0.0);
+    Ok(waterplane::from_coefficients(
+        pp.length, pp.beam, c_wp, c_il, lcf,
+    ))
+}
+
+pub(super) fn build_area_table(
+    c: &Check,
+    rows: &[[f64; 2]],
+    waterplane: Option<&Waterplane>,
+) -> Result<AreaTable, InputError> {
+    if rows.len() < 2 {
+        return Err(c.fail(
+            "waterplane.area_table",
+            "expected at least 2 rows [sinkage_m, area_m2]",
+        ));
+    }
+    for (i, r) in rows.iter().enumerate() {
+        let f = format!("waterplane.area_table[{i}]");
+        c.finite(&f, r[0])?;
+        c.positive(&f, r[1])?;
+        if i > 0 && r[0] <= rows[i - 1][0] {
+            return Err(c.fail(&f, "sinkage must increase strictly from row to row"));
+        }
+    }
+    let table = AreaTable {
+        sinkage: rows.iter().map(|r| r[0]).collect(),
+        area: rows.iter().map(|r| r[1]).collect(),
+    };
+    if !(table.sinkage[0] <= 0.0 && *table.sinkage.last().unwrap() >= 0.0) {
+        return Err(c.fail(
+            "waterplane.area_table",
+            "the sinkage column must span 0 (the still waterline)",
+        ));
+    }
+    if let Some(wp) = waterplane {
+        let a0 = table.area_at(0.0);
+        if (a0 - wp.area).abs() > 0.01 * wp.area {
+            return Err(c.fail(
+                "waterplane.area_table",
+                format!(
+                    "A_wp(0) = {a0} m² differs from the waterplane area {} m² by more than 1 %",
+                    wp.area
+                ),
+            ));
+        }
+    }
+    Ok(table)
+}
+
+pub(super) fn build_tank(
+    c: &Check,
+    i: usize,
+    t: &TankSection,
+    particulars: Option<Particulars>,
+) -> Result<Tank, InputError> {
+    let f = |name: &str| format!("tank[{i}].{name}");
+    let centre = Vector3::new(
+        c.finite(&f("x"), t.x)?,
+        c.finite(&f("y"), t.y)?,
+        c.finite(&f("z"), t.z)?,
+    );
+    let box_dims = (t.length, t.breadth, t.height);
+    let (capacity, i_t, i_l) = match box_dims {
+        (Some(l), Some(b), Some(h)) => {
+            let (l, b, h) = (
+                c.positive(&f("length"), l)?,
+                c.positive(&f("breadth"), b)?,
+                c.positive(&f("height"), h)?,
+            );
+            let (it, il) = rectangular_surface_inertia(l, b);
+            if t.capacity.is_some() || t.i_t.is_some() {
+                return Err(c.fail(
+                    &f("capacity"),
+                    "give either length, breadth and height, or capacity with i_t",
+                ));
+            }
+            (l * b * h, it, il)
+        }
+        (None, None, None) => {
+            let cap = c.positive(
+                &f("capacity"),
+                t.capacity.ok_or_else(|| {
+                    c.fail(
+                        &f("capacity"),
+                        "missing: give length, breadth and height, or capacity with i_t",
+                    )
+                })?,
+            )?;
+            let it = c.non_negative(
+                &f("i_t"),
+                t.i_t.ok_or_else(|| {
+                    c.fail(
+                        &f("i_t"),
+                        "missing: the free-surface moment of inertia (m⁴)",
+                    )
+                })?,
+            )?;
+            let il = c.opt(&f("i_l"), t.i_l, Check::non_negative)?.unwrap_or(0.0);
+            (cap, it, il)
+        }
+        _ => {
+            return Err(c.fail(
+                &f("length"),
+                "a rectangular tank needs all of length, breadth and height",
+            ));
+        }
+    };
+    if let Some(pp) = particulars {
+        check_tank_inside_hull(c, i, t, &centre, pp)?;
+    }
+    let volume = c
+        .opt(&f("volume"), t.volume, Check::non_negative)?
+        .unwrap_or(0.0);
+    if volume > capacity * (1.0 + 1e-12) {
+        return Err(c.fail(
+            &f("volume"),
+            format!("current volume {volume} m³ is above the capacity {capacity} m³"),
+        ));
+    }
+    Ok(Tank {
+        name: t.name.clone(),
+        centre,
+        capacity,
+        volume,
+        density: c
+            .opt(&f("density"), t.density, Check::positive)?
+            .unwrap_or(1025.0),
+        transverse_surface_inertia: i_t,
+        longitudinal_surface_inertia: i_l,
+    })
+}
+
+/// The tank's box (centre ± half its sizes; the centre alone when no sizes are
+/// given) must lie within ±Lpp/2 and ±B/2 and not below the keel (z = T).
+fn check_tank_inside_hull(
+    c: &Check,
+    i: usize,
+    t: &TankSection,
+    centre: &Vector3<f64>,
+    pp: Particulars,
+) -> Result<(), InputError> {
+    let half = |v: Option<f64>| v.map_or(0.0, |v| v / 2.0);
+    let (hl, hb, hh) = (half(t.length), half(t.breadth), half(t.height));
+    // A hair of tolerance for tanks drawn flush with the hull.
+    let slack = 1e-9 * pp.length.max(pp.beam);
+    let field = |name: &str| format!("tank[{i}].{name}");
+    if centre.x.abs() + hl > pp.length / 2.0 + slack {
+        return Err(c.fail(
+            &field("x"),
+            format!(
+                "tank '{}' spans x = {} … {} m, outside the hull's length ±{} m (Lpp/2)",
+                t.name,
+                centre.x - hl,
+                centre.x + hl,
+                pp.length / 2.0
+            ),
+        ));
+    }
+    if centre.y.abs() + hb > pp.beam / 2.0 + slack {
+        return Err(c.fail(
+            &field("y"),
+            format!(
+                "tank '{}' spans y = {} … {} m, outside the hull's beam ±{} m (B/2)",
+                t.name,
+                centre.y - hb,
+                centre.y + hb,
+                pp.beam / 2.0
+            ),
+        ));
+    }
+    if centre.z + hh > pp.draft + slack {
+        return Err(c.fail(
+            &field("z"),
+            format!(
+                "tank '{}' reaches z = {} m, below the keel at z = {} m (the draft)",
+                t.name,
+                centre.z + hh,
+                pp.draft
+            ),
+        ));
+    }
+    Ok(())
+}
+
+pub(super) fn check_ballast(c: &Check, b: &BallastSection, tanks: usize) -> Result<(), InputError> {
+    for (j, p) in b.pump.iter().enumerate() {
+        let f = |n: &str| format!("ballast.pump[{j}].{n}");
+        c.non_negative(&f("max_flow"), p.max_flow)?;
+        c.opt(
+            &f("max_reverse_flow"),
+            p.max_reverse_flow,
+            Check::non_negative,
+        )?;
+        c.positive(&f("time_constant"), p.time_constant)?;
+    }
+    if let Some(l) = &b.flow_matrix {
+        if l.len() != tanks {
+            return Err(c.fail(
+                "ballast.flow_matrix",
+                format!("expected {tanks} rows (one a tank), found {}", l.len()),
+            ));
+        }
+        for (i, row) in l.iter().enumerate() {
+            if row.len() != b.pump.len() {
+                return Err(c.fail(
+                    &format!("ballast.flow_matrix[{i}]"),
+                    format!(
+                        "expected {} columns (one a pump), found {}",
+                        b.pump.len(),
+                        row.len()
+                    ),
+                ));
+            }
+            for v in row {
+                c.finite(&format!("ballast.flow_matrix[{i}]"), *v)?;
+            }
+        }
+    }
+    Ok(())
+}
+

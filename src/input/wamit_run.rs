@@ -1,0 +1,156 @@
+//! A WAMIT run named by a vessel file: its `.out`, `.frc`, `.1` and `.hst` read
+//! and put together into dimensional data in BODY axes.
+
+use super::vessel_schema::EnvironmentSection;
+use super::{InputError, read_text, wamit};
+use crate::physics::periods::FrequencyTable;
+use nalgebra::{Matrix6, Vector3};
+use std::path::{Path, PathBuf};
+
+/// What a WAMIT run gives a vessel, SI units, BODY axes about CO.
+pub(super) struct WamitRun {
+    pub(super) rho: f64,
+    pub(super) g: f64,
+    pub(super) mass: f64,
+    pub(super) volume: f64,
+    pub(super) cg: Vector3<f64>,
+    pub(super) cb: Vector3<f64>,
+    pub(super) restoring: Matrix6<f64>,
+    pub(super) rigid_body_mass: Matrix6<f64>,
+    pub(super) table: FrequencyTable,
+    pub(super) external_damping: Matrix6<f64>,
+    pub(super) external_stiffness: Matrix6<f64>,
+    /// Defaults taken, for the user.
+    pub(super) notes: Vec<String>,
+}
+
+pub(super) fn read_wamit(
+    vessel_path: &Path,
+    base: &str,
+    env: Option<&EnvironmentSection>,
+) -> Result<WamitRun, InputError> {
+    let dir = vessel_path.parent().unwrap_or(Path::new("."));
+    let stem = dir.join(base);
+    let with_ext = |e: &str| PathBuf::from(format!("{}.{e}", stem.display()));
+    let read = |e: &str| -> Result<(PathBuf, String), InputError> {
+        let p = with_ext(e);
+        if !p.exists() {
+            return Err(InputError::new(
+                vessel_path,
+                format!("WAMIT file {} does not exist", p.display()),
+            )
+            .in_field("hydrodynamics.wamit"));
+        }
+        let t = read_text(&p)?;
+        Ok((p, t))
+    };
+    let (out_path, out_text) = read("out")?;
+    let summary = wamit::parse_out(&out_path, &out_text)?;
+    let (frc_path, frc_text) = read("frc")?;
+    let frc = wamit::parse_frc(&frc_path, &frc_text)?;
+    let (one_path, one_text) = read("1")?;
+    let coefficients = wamit::parse_added_mass(&one_path, &one_text)?;
+    let (hst_path, hst_text) = read("hst")?;
+    let hst = wamit::parse_hst(&hst_path, &hst_text)?;
+
+    let need = |v: Option<f64>, what: &str| {
+        v.ok_or_else(|| InputError::new(&out_path, format!("no '{what}' line found")))
+    };
+    let mut notes = Vec::new();
+    let ulen = summary.length_scale.unwrap_or(1.0);
+    let g = match env.and_then(|e| e.g) {
+        Some(g) => g,
+        None => need(summary.gravity, "Gravity:")?,
+    };
+    let volume = need(summary.volume(), "Volumes (VOLX,VOLY,VOLZ):")? * ulen.powi(3);
+    if !(volume > 0.0 && volume.is_finite()) {
+        return Err(InputError::new(
+            &out_path,
+            format!("Volumes: expected a positive displaced volume, got {volume} m³"),
+        ));
+    }
+    let cb = summary
+        .centre_of_buoyancy_body()
+        .ok_or_else(|| InputError::new(&out_path, "no 'Center of Buoyancy' line found"))?
+        * ulen;
+    let (rho, cg, mass, mrb, damping, stiffness) = match frc {
+        wamit::ForceControl::Matrices {
+            rho,
+            centre_of_gravity,
+            mass,
+            damping,
+            stiffness,
+        } => {
+            let rho = env.and_then(|e| e.rho).unwrap_or(rho);
+            let m = mass.ok_or_else(|| {
+                InputError::new(
+                    &frc_path,
+                    "the mass matrix flag is 0: hydro needs the body's mass matrix",
+                )
+            })?;
+            let body = crate::physics::frames::wamit_to_body(&m);
+            if !(body[(0, 0)] > 0.0) {
+                return Err(InputError::new(
+                    &frc_path,
+                    format!(
+                        "the mass matrix's M11 = {}: expected the body's mass, a positive number",
+                        body[(0, 0)]
+                    ),
+                ));
+            }
+            (
+                rho,
+                crate::physics::frames::wamit_point_to_body(&centre_of_gravity),
+                body[(0, 0)],
+                body,
+                damping
+                    .map(|d| crate::physics::frames::wamit_to_body(&d))
+                    .unwrap_or_else(Matrix6::zeros),
+                stiffness
+                    .map(|k| crate::physics::frames::wamit_to_body(&k))
+                    .unwrap_or_else(Matrix6::zeros),
+            )
+        }
+        wamit::ForceControl::Radii { vcg, radii } => {
+            let rho = match (env.and_then(|e| e.rho), summary.water_density) {
+                (Some(r), _) => r,
+                (None, Some(stated)) => stated,
+                (None, None) => {
+                    let rho = crate::physics::vessel::Environment::default().rho;
+                    notes.push(format!(
+                        "{} states no water density; taking ρ = {rho} kg/m³ (set environment.rho to change it)",
+                        out_path.display()
+                    ));
+                    rho
+                }
+            };
+            let mass = rho * volume;
+            let m = wamit::radii_mass_matrix(mass, vcg, &radii);
+            let cg = Vector3::new(0.0, 0.0, -vcg);
+            (
+                rho,
+                cg,
+                mass,
+                crate::physics::frames::wamit_to_body(&m),
+                Matrix6::zeros(),
+                Matrix6::zeros(),
+            )
+        }
+    };
+    let (table, _infinite) = wamit::dimensional_table(&coefficients, rho, ulen);
+    Ok(WamitRun {
+        rho,
+        g,
+        mass,
+        volume,
+        cg,
+        cb,
+        restoring: wamit::dimensional_restoring(&hst, rho, g, ulen),
+        rigid_body_mass: mrb,
+        table,
+        external_damping: damping,
+        external_stiffness: stiffness,
+        notes,
+    })
+}
+
