@@ -5,7 +5,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use hydro::input::vessel_file::load_vessel;
 use hydro::input::wamit::parse_added_mass;
 use hydro::physics::periods::{
-    OSCILLATING_DOFS, OscillationProblem, centre_of_flotation, coupled_modes, decoupled_modes,
+    OSCILLATING_DOFS, OscillationProblem, centre_of_flotation, coupled_modes, decoupled_mode,
 };
 use hydro::physics::restoring::restoring_matrix;
 use std::hint::black_box;

@@ -59,8 +59,16 @@ fn neutrally_buoyant_vehicle_rolls_and_pitches_with_the_closed_form() {
     assert_eq!(modes.len(), 2, "{modes:?}");
     let r = mode_nearest(&modes, 3, 1.0).unwrap();
     let q = mode_nearest(&modes, 4, 1.0).unwrap();
-    assert!((r.period - roll).abs() < 1e-9 * roll, "{} vs {roll}", r.period);
-    assert!((q.period - pitch).abs() < 1e-9 * pitch, "{} vs {pitch}", q.period);
+    assert!(
+        (r.period - roll).abs() < 1e-9 * roll,
+        "{} vs {roll}",
+        r.period
+    );
+    assert!(
+        (q.period - pitch).abs() < 1e-9 * pitch,
+        "{} vs {pitch}",
+        q.period
+    );
     // Decoupled about the CG (the default without a waterplane), the same.
     let cg = Vector3::new(0.0, 0.0, 0.05);
     let at_cg = p.about_point(&cg);
@@ -79,7 +87,12 @@ fn neutrally_buoyant_vehicle_rolls_and_pitches_with_the_closed_form() {
         .map(|s| s.as_str().unwrap())
         .collect();
     assert_eq!(free, ["surge", "sway", "heave", "yaw"]);
-    assert!(v["decoupled"]["heave"]["error"].as_str().unwrap().contains("no restoring"));
+    assert!(
+        v["decoupled"]["heave"]["error"]
+            .as_str()
+            .unwrap()
+            .contains("no restoring")
+    );
     assert_eq!(v["coupled"].as_array().unwrap().len(), 2);
 }
 
@@ -148,7 +161,11 @@ fn strongly_coupled_heave_and_pitch_every_root_and_no_spurious_one() {
             let (lo, hi) = mags
                 .iter()
                 .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
-            assert!(lo <= 1e-9 * hi, "R55 = {radius}: ω = {} is not a root ({lo} vs {hi})", m.omega);
+            assert!(
+                lo <= 1e-9 * hi,
+                "R55 = {radius}: ω = {} is not a root ({lo} vs {hi})",
+                m.omega
+            );
         }
         let (w0, w1) = (table.omega[0], *table.omega.last().unwrap());
         let n = 4_000;
@@ -170,7 +187,10 @@ fn strongly_coupled_heave_and_pitch_every_root_and_no_spurious_one() {
 // ---- 4. WAMIT readers follow the format -----------------------------------
 
 /// Copies the tanker's WAMIT run, letting `edit` change the text of one file.
-fn tanker_copy(dir: &Path, edits: &[(&str, &dyn Fn(&str) -> String)]) -> PathBuf {
+/// A file extension and an edit of that file's text.
+type Edit<'a> = (&'a str, &'a dyn Fn(&str) -> String);
+
+fn tanker_copy(dir: &Path, edits: &[Edit]) -> PathBuf {
     let src = root().join("vessels/mss/tanker");
     for e in ["1", "hst", "frc", "out"] {
         let mut text = std::fs::read_to_string(src.join(format!("tanker.{e}"))).unwrap();
@@ -190,7 +210,13 @@ fn tanker_copy(dir: &Path, edits: &[(&str, &dyn Fn(&str) -> String)]) -> PathBuf
 
 fn replace_matching(text: &str, label: &str, with: &str) -> String {
     text.lines()
-        .map(|l| if l.contains(label) { with.to_string() } else { l.to_string() })
+        .map(|l| {
+            if l.contains(label) {
+                with.to_string()
+            } else {
+                l.to_string()
+            }
+        })
         .collect::<Vec<_>>()
         .join("\n")
 }
@@ -211,28 +237,60 @@ fn out_with_a_one_number_vcg_and_no_density_reads_like_the_full_one() {
     let short = tempfile::tempdir().unwrap();
     let frc = |_: &str| FRC_ALT1.to_string();
     let cg3 = |t: &str| {
-        replace_matching(t, "(Xg,Yg,Zg):", " Center of Gravity  (Xg,Yg,Zg):     0.000000     0.000000     2.500000")
+        replace_matching(
+            t,
+            "(Xg,Yg,Zg):",
+            " Center of Gravity  (Xg,Yg,Zg):     0.000000     0.000000     2.500000",
+        )
     };
-    let cg1 = |t: &str| replace_matching(t, "(Xg,Yg,Zg):", " Center of Gravity  (Xg,Yg,Zg):     2.500000");
-    let no_density = |t: &str| replace_matching(t, "Water density:", " Water depth:        infinite");
+    let cg1 = |t: &str| {
+        replace_matching(
+            t,
+            "(Xg,Yg,Zg):",
+            " Center of Gravity  (Xg,Yg,Zg):     2.500000",
+        )
+    };
+    let no_density =
+        |t: &str| replace_matching(t, "Water density:", " Water depth:        infinite");
     let a = tanker_copy(full.path(), &[("frc", &frc), ("out", &cg3)]);
-    let b = tanker_copy(short.path(), &[("frc", &frc), ("out", &cg1), ("out", &no_density)]);
+    let b = tanker_copy(
+        short.path(),
+        &[("frc", &frc), ("out", &cg1), ("out", &no_density)],
+    );
     let (va, vb) = (periods_json(&a), periods_json(&b));
     assert_eq!(va["decoupled"], vb["decoupled"]);
     assert_eq!(va["coupled"], vb["coupled"]);
     // The note says which density was taken.
     let (_, _, err) = run(&["periods", b.to_str().unwrap()]);
-    assert!(err.contains("no water density") && err.contains("1025"), "{err}");
+    assert!(
+        err.contains("no water density") && err.contains("1025"),
+        "{err}"
+    );
 }
 
 #[test]
 fn out_values_must_be_positive_and_name_their_line() {
     for (label, line) in [
-        ("Gravity:", " Gravity:     0.00000                Length scale:        1.00000"),
-        ("Gravity:", " Gravity:    -9.80665                Length scale:        1.00000"),
-        ("Gravity:", " Gravity:     9.80665                Length scale:        0.00000"),
-        ("Gravity:", " Gravity:     9.80665                Length scale:       -1.00000"),
-        ("Water density:", " Water depth:        infinite       Water density:     0.0"),
+        (
+            "Gravity:",
+            " Gravity:     0.00000                Length scale:        1.00000",
+        ),
+        (
+            "Gravity:",
+            " Gravity:    -9.80665                Length scale:        1.00000",
+        ),
+        (
+            "Gravity:",
+            " Gravity:     9.80665                Length scale:        0.00000",
+        ),
+        (
+            "Gravity:",
+            " Gravity:     9.80665                Length scale:       -1.00000",
+        ),
+        (
+            "Water density:",
+            " Water depth:        infinite       Water density:     0.0",
+        ),
     ] {
         let dir = tempfile::tempdir().unwrap();
         let edit = |t: &str| replace_matching(t, label, line);
@@ -253,7 +311,11 @@ fn degenerate_wamit_data_end_with_an_answer_or_an_error() {
         t.lines()
             .map(|l| {
                 let f: Vec<&str> = l.split_whitespace().collect();
-                if f.len() == 3 && f[0] == "3" && f[1] == "3" { "     3     3   0.000000E+00".into() } else { l.to_string() }
+                if f.len() == 3 && f[0] == "3" && f[1] == "3" {
+                    "     3     3   0.000000E+00".into()
+                } else {
+                    l.to_string()
+                }
             })
             .collect::<Vec<_>>()
             .join("\n")
@@ -261,16 +323,22 @@ fn degenerate_wamit_data_end_with_an_answer_or_an_error() {
     let frc_row = |t: &str, row: usize, col: usize, value: &str| {
         // Row `row` (1-based) of the mass matrix: the lines after the IMASS flag.
         let lines: Vec<String> = t.lines().map(String::from).collect();
-        let flag = lines.iter().position(|l| l.split_whitespace().count() == 1 && l.trim() == "1").unwrap();
+        let flag = lines
+            .iter()
+            .position(|l| l.split_whitespace().count() == 1 && l.trim() == "1")
+            .unwrap();
         let mut out = lines.clone();
-        let mut f: Vec<String> = lines[flag + row].split_whitespace().map(String::from).collect();
+        let mut f: Vec<String> = lines[flag + row]
+            .split_whitespace()
+            .map(String::from)
+            .collect();
         f[col - 1] = value.into();
         out[flag + row] = f.join(" ");
         out.join("\n")
     };
     let huge = |t: &str| frc_row(t, 1, 1, "1e30");
     let m35 = |t: &str| frc_row(t, 3, 5, "1e15");
-    let cases: Vec<(&str, &dyn Fn(&str) -> String)> = vec![("hst", &c33), ("frc", &huge), ("frc", &m35)];
+    let cases: Vec<Edit> = vec![("hst", &c33), ("frc", &huge), ("frc", &m35)];
     for (ext, edit) in cases {
         let dir = tempfile::tempdir().unwrap();
         let v = tanker_copy(dir.path(), &[(ext, edit)]);
@@ -290,7 +358,11 @@ fn a_one_period_table_is_warned_of() {
     let dir = tempfile::tempdir().unwrap();
     let one = |t: &str| {
         let keep = |l: &str| {
-            let p: f64 = l.split_whitespace().next().and_then(|v| v.parse().ok()).unwrap_or(f64::NAN);
+            let p: f64 = l
+                .split_whitespace()
+                .next()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(f64::NAN);
             p == -1.0 || p == 0.0 || (p - 9.0).abs() < 0.6
         };
         t.lines().filter(|l| keep(l)).collect::<Vec<_>>().join("\n")
@@ -298,14 +370,21 @@ fn a_one_period_table_is_warned_of() {
     let v = tanker_copy(dir.path(), &[("1", &one)]);
     let (code, _, err) = run(&["periods", v.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{err}");
-    assert!(err.contains("the added-mass data have only 3 frequencies"), "{err}");
+    assert!(
+        err.contains("the added-mass data have only 3 frequencies"),
+        "{err}"
+    );
     assert!(err.contains("more than 20 % of ω apart"), "{err}");
 }
 
 #[test]
 fn a_huge_added_mass_table_entry_ends() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(dir.path().join("a.csv"), "omega,a33,a44,a55\n0.2,1e308,1e9,1e10\n0.8,1e308,1e9,1e10\n").unwrap();
+    std::fs::write(
+        dir.path().join("a.csv"),
+        "omega,a33,a44,a55\n0.2,1e308,1e9,1e10\n0.8,1e308,1e9,1e10\n",
+    )
+    .unwrap();
     let v = write_vessel(
         dir.path(),
         "v.toml",
@@ -314,7 +393,10 @@ fn a_huge_added_mass_table_entry_ends() {
     let started = Instant::now();
     let (code, out, err) = run(&["periods", v.to_str().unwrap()]);
     assert!(matches!(code, Some(0) | Some(2)), "{err}");
-    assert!(!out.contains("NaN") && !err.contains("panicked"), "{out}{err}");
+    assert!(
+        !out.contains("NaN") && !err.contains("panicked"),
+        "{out}{err}"
+    );
     assert!(started.elapsed() < Duration::from_secs(5));
 }
 
@@ -348,7 +430,11 @@ fn gdf_length_scale_does_not_scale_the_geometry() {
         let p = dir.path().join(format!("box{ulen}.gdf"));
         std::fs::write(&p, box_gdf(ulen)).unwrap();
         let m = hydro::input::mesh_file::read_mesh(&p).unwrap();
-        volumes.push(hydrostatics(&m, &Position::default(), Quadrature::Exact).unwrap().volume);
+        volumes.push(
+            hydrostatics(&m, &Position::default(), Quadrature::Exact)
+                .unwrap()
+                .volume,
+        );
     }
     assert_eq!(volumes[0], volumes[1]);
     assert!((volumes[0] - 10.0 * 4.0 * 2.0).abs() < 1e-12);
@@ -376,7 +462,10 @@ fn gdf_header_claiming_a_hundred_million_panels_is_refused_without_allocating() 
 fn cut_polygon_moments(m: &hydro::physics::mesh::Mesh, z: f64) -> [f64; 4] {
     let mut s = [0.0; 4];
     for f in &m.faces {
-        let p: Vec<Vector3<f64>> = f.iter().map(|&i| m.vertices[i] + Vector3::new(0.0, 0.0, z)).collect();
+        let p: Vec<Vector3<f64>> = f
+            .iter()
+            .map(|&i| m.vertices[i] + Vector3::new(0.0, 0.0, z))
+            .collect();
         for k in 1..p.len() - 1 {
             let t = [p[0], p[k], p[k + 1]];
             if !t.iter().any(|v| v.z > 0.0) {
@@ -423,14 +512,35 @@ fn curved_quads_integrate_like_their_waterline_polygon() {
     for shift in [0.0, 0.5] {
         let z_body = -freeboard + (12.0 + shift) * row;
         let heave = -z_body;
-        let h = hydrostatics(&m, &Position { z: heave, phi: 0.0, theta: 0.0 }, Quadrature::Exact).unwrap();
+        let h = hydrostatics(
+            &m,
+            &Position {
+                z: heave,
+                phi: 0.0,
+                theta: 0.0,
+            },
+            Quadrature::Exact,
+        )
+        .unwrap();
         let [a, sx, sxx, syy] = cut_polygon_moments(&m, heave);
         let w = &h.waterplane;
         let rel = |x: f64, y: f64| (x - y).abs() / y.abs().max(1e-300);
         assert!(rel(w.area, a) < 1e-9, "A {} vs {a}", w.area);
-        assert!((w.lcf - sx / a).abs() < 1e-9 * l, "LCF {} vs {}", w.lcf, sx / a);
-        assert!(rel(w.longitudinal_inertia, sxx - a * (sx / a).powi(2)) < 1e-9, "I_L");
-        assert!(rel(w.transverse_inertia, syy) < 1e-9, "I_T {} vs {syy}", w.transverse_inertia);
+        assert!(
+            (w.lcf - sx / a).abs() < 1e-9 * l,
+            "LCF {} vs {}",
+            w.lcf,
+            sx / a
+        );
+        assert!(
+            rel(w.longitudinal_inertia, sxx - a * (sx / a).powi(2)) < 1e-9,
+            "I_L"
+        );
+        assert!(
+            rel(w.transverse_inertia, syy) < 1e-9,
+            "I_T {} vs {syy}",
+            w.transverse_inertia
+        );
     }
 }
 
@@ -445,11 +555,30 @@ fn unstable_box_finds_its_angle_of_loll_from_upright() {
     assert!(gm < 0.0);
     let expected = (-2.0 * gm / bm).sqrt().atan();
     let mass = RHO * l * b * t;
-    let eq = find_equilibrium(&m, mass, RHO, &Vector3::new(0.0, 0.0, t - kg), Position::default()).unwrap();
+    let eq = find_equilibrium(
+        &m,
+        mass,
+        RHO,
+        &Vector3::new(0.0, 0.0, t - kg),
+        Position::default(),
+    )
+    .unwrap();
     assert!(eq.loll && eq.roll_stable, "{eq:?}");
-    assert!((eq.position.phi.abs() - expected).abs() < 1e-6, "{} vs {}", eq.position.phi.to_degrees(), expected.to_degrees());
+    assert!(
+        (eq.position.phi.abs() - expected).abs() < 1e-6,
+        "{} vs {}",
+        eq.position.phi.to_degrees(),
+        expected.to_degrees()
+    );
     // With a small offset to port it lolls to port.
-    let eq = find_equilibrium(&m, mass, RHO, &Vector3::new(0.0, -0.01, t - kg), Position::default()).unwrap();
+    let eq = find_equilibrium(
+        &m,
+        mass,
+        RHO,
+        &Vector3::new(0.0, -0.01, t - kg),
+        Position::default(),
+    )
+    .unwrap();
     assert!(eq.position.phi < 0.0 && eq.roll_stable, "{eq:?}");
 }
 
@@ -460,7 +589,10 @@ fn trim_json(args: &[&str]) -> (Option<i32>, serde_json::Value) {
     all.extend_from_slice(args);
     all.extend_from_slice(&["--format", "json"]);
     let (code, out, err) = run(&all);
-    (code, serde_json::from_str(&out).unwrap_or_else(|_| panic!("{err}")))
+    (
+        code,
+        serde_json::from_str(&out).unwrap_or_else(|_| panic!("{err}")),
+    )
 }
 
 #[test]
@@ -470,11 +602,27 @@ fn a_trim_met_exactly_with_tanks_at_a_limit_is_feasible() {
     let (code, v) = trim_json(&["--z", "0", "--phi", "40"]);
     assert_eq!(code, Some(1));
     let a = &v["achieved"];
-    let (z, phi, theta) = (a["z_m"].as_f64().unwrap(), a["phi_deg"].as_f64().unwrap(), a["theta_deg"].as_f64().unwrap());
-    let (code, w) = trim_json(&["--z", &z.to_string(), "--phi", &phi.to_string(), "--theta", &theta.to_string()]);
+    let (z, phi, theta) = (
+        a["z_m"].as_f64().unwrap(),
+        a["phi_deg"].as_f64().unwrap(),
+        a["theta_deg"].as_f64().unwrap(),
+    );
+    let (code, w) = trim_json(&[
+        "--z",
+        &z.to_string(),
+        "--phi",
+        &phi.to_string(),
+        "--theta",
+        &theta.to_string(),
+    ]);
     assert_eq!(code, Some(0), "{w}");
     assert_eq!(w["feasible"], true);
-    let limited = w["tanks"].as_array().unwrap().iter().filter(|t| !t["at_limit"].is_null()).count();
+    let limited = w["tanks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|t| !t["at_limit"].is_null())
+        .count();
     assert!(limited > 0, "{w}");
 }
 
@@ -484,12 +632,25 @@ fn a_trim_met_exactly_with_tanks_at_a_limit_is_feasible() {
 fn tanks_must_lie_inside_the_hull() {
     let base = "name = \"b\"\nkind = \"surface\"\n[particulars]\nlpp = 100.0\nbeam = 20.0\ndraft = 5.0\nblock_coefficient = 1.0\n[gravity]\nkg = 4.0\n[buoyancy]\nkb = 2.5\n[waterplane]\nrectangle = true\n";
     for (tank, field) in [
-        ("x = 0.0\ny = 0.0\nz = 2.0\nlength = 500.0\nbreadth = 5.0\nheight = 2.0", "tank[0].x"),
-        ("x = 0.0\ny = 0.0\nz = 500.0\nlength = 5.0\nbreadth = 5.0\nheight = 2.0", "tank[0].z"),
-        ("x = 0.0\ny = 8.0\nz = 2.0\nlength = 5.0\nbreadth = 5.0\nheight = 2.0", "tank[0].y"),
+        (
+            "x = 0.0\ny = 0.0\nz = 2.0\nlength = 500.0\nbreadth = 5.0\nheight = 2.0",
+            "tank[0].x",
+        ),
+        (
+            "x = 0.0\ny = 0.0\nz = 500.0\nlength = 5.0\nbreadth = 5.0\nheight = 2.0",
+            "tank[0].z",
+        ),
+        (
+            "x = 0.0\ny = 8.0\nz = 2.0\nlength = 5.0\nbreadth = 5.0\nheight = 2.0",
+            "tank[0].y",
+        ),
     ] {
         let dir = tempfile::tempdir().unwrap();
-        let v = write_vessel(dir.path(), "b.toml", &format!("{base}[[tank]]\nname = \"t\"\n{tank}\n"));
+        let v = write_vessel(
+            dir.path(),
+            "b.toml",
+            &format!("{base}[[tank]]\nname = \"t\"\n{tank}\n"),
+        );
         let (code, _, err) = run(&["gm", v.to_str().unwrap()]);
         assert_eq!(code, Some(2), "{tank}: {err}");
         assert!(err.contains(field), "{field}: {err}");
@@ -501,7 +662,14 @@ fn tanks_must_lie_inside_the_hull() {
 #[test]
 fn negative_numbers_are_option_values() {
     for args in [
-        vec!["restoring", "vessels/ship.toml", "--z", "-1.5", "--phi", "-2"],
+        vec![
+            "restoring",
+            "vessels/ship.toml",
+            "--z",
+            "-1.5",
+            "--phi",
+            "-2",
+        ],
         vec!["restoring", "vessels/ship.toml", "--about", "-5,0,0"],
         vec!["trim", "--z", "-0.5", "--phi", "-1", "--theta", "-0.5"],
         vec!["hull", "vessels/mss/tanker/tanker.gdf", "--z", "-0.5"],
@@ -516,7 +684,14 @@ fn a_closed_pipe_ends_quietly_in_every_format() {
     for format in ["table", "csv", "json"] {
         let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("hydro"))
             .current_dir(root())
-            .args(["hull", "vessels/mss/tanker/tanker.gdf", "--drafts", "1:0.001:10", "--format", format])
+            .args([
+                "hull",
+                "vessels/mss/tanker/tanker.gdf",
+                "--drafts",
+                "1:0.001:10",
+                "--format",
+                format,
+            ])
             .stdout(std::process::Stdio::piped())
             .stderr(std::process::Stdio::piped())
             .spawn()
@@ -525,7 +700,10 @@ fn a_closed_pipe_ends_quietly_in_every_format() {
         let out = child.wait_with_output().unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(0), "{format}: {err}");
-        assert!(!err.contains("Broken pipe") && !err.contains("error"), "{format}: {err}");
+        assert!(
+            !err.contains("Broken pipe") && !err.contains("error"),
+            "{format}: {err}"
+        );
     }
 }
 
@@ -541,4 +719,121 @@ fn plot_names_its_format() {
     ]);
     assert_eq!(code, Some(2));
     assert!(err.contains(".svg"), "{err}");
+}
+
+/// The weighted bounded least-squares optimum by exhaustive enumeration: every
+/// tank empty-limited, full-limited or free, the free ones solved by the
+/// normal equations of the weighted problem (least water among them).
+fn enumerated_optimum(
+    h: &nalgebra::DMatrix<f64>,
+    w: &nalgebra::DMatrix<f64>,
+    y: &nalgebra::DVector<f64>,
+    lower: &[f64],
+    upper: &[f64],
+) -> f64 {
+    let n = lower.len();
+    let mut best = f64::INFINITY;
+    for code in 0..3usize.pow(n as u32) {
+        let mut x = nalgebra::DVector::zeros(n);
+        let mut free = Vec::new();
+        let mut c = code;
+        for i in 0..n {
+            match c % 3 {
+                0 => x[i] = lower[i],
+                1 => x[i] = upper[i],
+                _ => free.push(i),
+            }
+            c /= 3;
+        }
+        if !free.is_empty() {
+            let a = nalgebra::DMatrix::from_fn(3, free.len(), |r, k| h[(r, free[k])]);
+            let rhs = w * (y - h * &x);
+            let wa = w * &a;
+            // Minimum-norm least squares through the SVD.
+            let sol = wa
+                .clone()
+                .svd(true, true)
+                .solve(&rhs, 1e-12 * wa.norm())
+                .unwrap();
+            let mut inside = true;
+            for (k, &i) in free.iter().enumerate() {
+                if sol[k] < lower[i] - 1e-12 || sol[k] > upper[i] + 1e-12 {
+                    inside = false;
+                }
+                x[i] = sol[k];
+            }
+            if !inside {
+                continue;
+            }
+        }
+        best = best.min((w * (h * &x - y)).norm());
+    }
+    best
+}
+
+#[test]
+fn trim_matches_an_exhaustive_bounded_least_squares_on_random_layouts() {
+    use hydro::physics::ballast::{ballast_matrix, trim_volumes};
+    let mut state = 0x1234_5678_9abc_def1u64;
+    let mut uniform = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let rho_g = 1025.0 * 9.81;
+    let mut met = 0;
+    for case in 0..60 {
+        let n = 4 + case % 5;
+        let centres: Vec<Vector3<f64>> = (0..n)
+            .map(|_| Vector3::new(100.0 * uniform() - 50.0, 60.0 * uniform() - 30.0, 10.0))
+            .collect();
+        let capacity: Vec<f64> = (0..n).map(|_| 200.0 + 1800.0 * uniform()).collect();
+        let filled: Vec<f64> = capacity.iter().map(|c| c * uniform()).collect();
+        let lower: Vec<f64> = filled.iter().map(|v| -v).collect();
+        let upper: Vec<f64> = (0..n).map(|i| capacity[i] - filled[i]).collect();
+        let h = ballast_matrix(rho_g, &centres);
+        // Requests from gentle to far beyond the tanks' reach.
+        let scale = [0.1, 0.5, 2.0][case % 3];
+        let volumes =
+            nalgebra::DVector::from_fn(n, |i, _| scale * (upper[i] - lower[i]) * (uniform() - 0.5));
+        let target = &h * volumes;
+        let y = Vector3::new(target[0], target[1], target[2]);
+        let sol = trim_volumes(
+            &h,
+            &y,
+            &nalgebra::DVector::from_vec(lower.clone()),
+            &nalgebra::DVector::from_vec(upper.clone()),
+        )
+        .unwrap();
+        let w = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_fn(3, |r, _| {
+            1.0 / h.row(r).norm()
+        }));
+        let yv = nalgebra::DVector::from_column_slice(y.as_slice());
+        let got = (&w * (&h * &sol.change - &yv)).norm();
+        let best = enumerated_optimum(&h, &w, &yv, &lower, &upper);
+        let scale_y = (&w * &yv).norm();
+        assert!(
+            got <= best + 1e-9 * scale_y,
+            "case {case}: residual {got} above the optimum {best}"
+        );
+        for i in 0..n {
+            assert!(
+                sol.change[i] >= lower[i] && sol.change[i] <= upper[i],
+                "case {case}: tank {i} outside its limits"
+            );
+        }
+        let reachable = best <= 1e-9 * scale_y;
+        let clear = best <= 1e-10 * scale_y || best >= 1e-8 * scale_y;
+        if clear {
+            assert_eq!(
+                sol.feasible, reachable,
+                "case {case}: feasible {} but optimum {best} (|Wy| {scale_y})",
+                sol.feasible
+            );
+        }
+        met += reachable as usize;
+    }
+    // Both kinds of request occurred.
+    assert!(met > 5 && met < 55, "{met} of 60 reachable");
 }

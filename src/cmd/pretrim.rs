@@ -35,7 +35,8 @@ const DOF: [&str; 3] = ["heave", "roll", "pitch"];
 pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
     if let Some(plot) = &args.plot {
         anyhow::ensure!(
-            plot.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg")),
+            plot.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("svg")),
             "--plot {}: expected a file name ending in .svg (the only plot format)",
             plot.display()
         );

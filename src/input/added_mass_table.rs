@@ -84,7 +84,11 @@ fn check_value(
 
 /// Reads the CSV form.
 pub fn read_csv(path: &Path) -> Result<FrequencyTable, InputError> {
-    let text = read_text(path)?;
+    parse_csv(path, &read_text(path)?)
+}
+
+/// Parses CSV text of an added-mass table as if read from `path`.
+pub fn parse_csv(path: &Path, text: &str) -> Result<FrequencyTable, InputError> {
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
         .from_reader(text.as_bytes());

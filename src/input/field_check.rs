@@ -43,4 +43,3 @@ impl Check<'_> {
         v.map(|v| f(self, field, v)).transpose()
     }
 }
-

@@ -9,8 +9,8 @@ mod vessel_dynamics;
 pub mod vessel_file;
 pub mod vessel_schema;
 mod vessel_sections;
-mod wamit_run;
 pub mod wamit;
+mod wamit_run;
 
 use std::fmt;
 use std::path::{Path, PathBuf};

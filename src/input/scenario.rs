@@ -139,8 +139,12 @@ impl BallastScenario for ScenarioLoads<'_> {
 
 /// Reads and checks a scenario file.
 pub fn load_scenario(path: &Path) -> Result<Scenario, InputError> {
-    let text = read_text(path)?;
-    let file: ScenarioFile = parse_document(path, &text, "a pretrimming scenario")?;
+    parse_scenario(path, &read_text(path)?)
+}
+
+/// Parses and checks scenario text as if read from `path`.
+pub fn parse_scenario(path: &Path, text: &str) -> Result<Scenario, InputError> {
+    let file: ScenarioFile = parse_document(path, text, "a pretrimming scenario")?;
     let fail = |field: &str, message: String| InputError::new(path, message).in_field(field);
     let positive = |field: &str, v: f64| {
         if v.is_finite() && v > 0.0 {

@@ -349,4 +349,3 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         notes,
     })
 }
-

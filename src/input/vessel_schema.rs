@@ -212,4 +212,3 @@ pub struct PumpSection {
     /// Time constant T_j of the pump's first-order dynamics (s).
     pub time_constant: f64,
 }
-

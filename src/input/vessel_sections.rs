@@ -1,11 +1,11 @@
 //! Builders for the vessel file's geometric sections: hull mesh, waterplane,
 //! area table, tanks and ballast, each checked field by field.
 
+use super::InputError;
 use super::field_check::Check;
 use super::vessel_schema::{
     BallastSection, HullSection, QuadratureName, TankSection, WaterplaneSection,
 };
-use super::InputError;
 use crate::physics::stability::rectangular_surface_inertia;
 use crate::physics::vessel::{Particulars, Tank};
 use crate::physics::waterplane::{self, AreaTable, Waterplane};
@@ -367,4 +367,3 @@ pub(super) fn check_ballast(c: &Check, b: &BallastSection, tanks: usize) -> Resu
     }
     Ok(())
 }
-

@@ -435,11 +435,10 @@ pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
             if v > 0.0 {
                 Ok(v)
             } else {
-                Err(InputError::new(
-                    path,
-                    format!("{what}: expected a positive number, got {v}"),
+                Err(
+                    InputError::new(path, format!("{what}: expected a positive number, got {v}"))
+                        .at_line(line_no),
                 )
-                .at_line(line_no))
             }
         };
         if s.gravity.is_none()

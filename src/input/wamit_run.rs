@@ -89,7 +89,7 @@ pub(super) fn read_wamit(
                 )
             })?;
             let body = crate::physics::frames::wamit_to_body(&m);
-            if !(body[(0, 0)] > 0.0) {
+            if body[(0, 0)].is_nan() || body[(0, 0)] <= 0.0 {
                 return Err(InputError::new(
                     &frc_path,
                     format!(
@@ -153,4 +153,3 @@ pub(super) fn read_wamit(
         notes,
     })
 }
-

@@ -179,7 +179,8 @@ pub fn trim_volumes(
     // (W H_F)⁺ W (y − H_A ΔV_A), exact and of least water among them. Several
     // bands are tried and the best answer kept: the smallest weighted residual,
     // then the least water.
-    let weighted_residual = |v: &DVector<f64>| (&w * (h * v - DVector::from_column_slice(y.as_slice()))).norm();
+    let weighted_residual =
+        |v: &DVector<f64>| (&w * (h * v - DVector::from_column_slice(y.as_slice()))).norm();
     let tolerance = feasibility_tolerance(&t);
     let mut best = interior.clone();
     for band in [1e-10, 1e-8, 1e-6, 1e-4, 1e-2] {
@@ -254,7 +255,9 @@ fn polish(
         &DVector::from_fn(n, |i, _| if at_limit[i] == 0 { 0.0 } else { change[i] }),
     );
     let h_free = DMatrix::from_fn(3, free.len(), |r, c| h[(r, free[c])]);
-    let pinv = super::linalg::pseudo_inverse("the free tanks' ballast matrix", &(w * &h_free), 1e-12).ok()?;
+    let pinv =
+        super::linalg::pseudo_inverse("the free tanks' ballast matrix", &(w * &h_free), 1e-12)
+            .ok()?;
     let x = pinv * (w * DVector::from_column_slice((y - fixed_load).as_slice()));
     for (k, &i) in free.iter().enumerate() {
         if !(x[k] >= lower[i] && x[k] <= upper[i]) {

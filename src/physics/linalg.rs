@@ -42,7 +42,9 @@ pub fn null_vectors(
 ) -> Result<Vec<nalgebra::DVector<f64>>, PhysicsError> {
     ensure_finite(what, m)?;
     let svd = SVD::try_new(m.clone(), false, true, f64::EPSILON, MAX_SWEEPS).ok_or_else(|| {
-        PhysicsError::Singular(format!("{what}: the singular value iteration did not converge"))
+        PhysicsError::Singular(format!(
+            "{what}: the singular value iteration did not converge"
+        ))
     })?;
     let v_t = svd
         .v_t
@@ -58,10 +60,16 @@ pub fn null_vectors(
 
 /// The Moore–Penrose pseudo-inverse, singular values below `eps` times the
 /// largest treated as zero (SVD with bounded sweeps).
-pub fn pseudo_inverse(what: &str, m: &DMatrix<f64>, eps: f64) -> Result<DMatrix<f64>, PhysicsError> {
+pub fn pseudo_inverse(
+    what: &str,
+    m: &DMatrix<f64>,
+    eps: f64,
+) -> Result<DMatrix<f64>, PhysicsError> {
     ensure_finite(what, m)?;
     let svd = SVD::try_new(m.clone(), true, true, f64::EPSILON, MAX_SWEEPS).ok_or_else(|| {
-        PhysicsError::Singular(format!("{what}: the singular value iteration did not converge"))
+        PhysicsError::Singular(format!(
+            "{what}: the singular value iteration did not converge"
+        ))
     })?;
     let largest = svd.singular_values.max();
     svd.pseudo_inverse(eps * largest.max(f64::MIN_POSITIVE))
@@ -75,8 +83,14 @@ mod tests {
     #[test]
     fn nan_is_refused_not_iterated() {
         let m = DMatrix::from_row_slice(2, 2, &[1.0, f64::NAN, 0.0, 1.0]);
-        assert!(matches!(eigenvalues("m", &m), Err(PhysicsError::NonFinite(_))));
-        assert!(matches!(null_vectors("m", &m, 1), Err(PhysicsError::NonFinite(_))));
+        assert!(matches!(
+            eigenvalues("m", &m),
+            Err(PhysicsError::NonFinite(_))
+        ));
+        assert!(matches!(
+            null_vectors("m", &m, 1),
+            Err(PhysicsError::NonFinite(_))
+        ));
         assert!(pseudo_inverse("m", &m, 1e-12).is_err());
     }
 

@@ -641,10 +641,19 @@ fn newton(
         Ok(jac)
     };
     let converged = |p: Position, h: MeshHydrostatics, iterations: usize| {
-        let stable = jacobian(&p, &equilibrium_residual(&h, mass, rho, &(rotation(p.phi, p.theta) * r_g + Vector3::new(0.0, 0.0, p.z)), size))
-            .ok()
-            .and_then(|j| roll_stiffness(&j))
-            .is_some_and(|k| k > 0.0);
+        let stable = jacobian(
+            &p,
+            &equilibrium_residual(
+                &h,
+                mass,
+                rho,
+                &(rotation(p.phi, p.theta) * r_g + Vector3::new(0.0, 0.0, p.z)),
+                size,
+            ),
+        )
+        .ok()
+        .and_then(|j| roll_stiffness(&j))
+        .is_some_and(|k| k > 0.0);
         Ok(Equilibrium {
             position: p,
             hydrostatics: h,

@@ -391,7 +391,12 @@ pub fn decoupled_mode(
             vec![(omega, None)]
         }
         AddedMass::Table(t) => {
-            let f = |w: f64| finite(&format!("{name} frequency equation"), w * w * mass_at(w)? - k);
+            let f = |w: f64| {
+                finite(
+                    &format!("{name} frequency equation"),
+                    w * w * mass_at(w)? - k,
+                )
+            };
             table_roots(&f, &t.omega)?
                 .into_iter()
                 .map(|r| (r.omega, Some(r.bracket)))
@@ -424,7 +429,11 @@ pub fn decoupled_mode(
 }
 
 fn nearest_index(values: &[f64], start: f64) -> Option<usize> {
-    (0..values.len()).min_by(|&a, &b| (values[a] - start).abs().total_cmp(&(values[b] - start).abs()))
+    (0..values.len()).min_by(|&a, &b| {
+        (values[a] - start)
+            .abs()
+            .total_cmp(&(values[b] - start).abs())
+    })
 }
 
 /// The DOFs with a spring: those whose row of G has an entry above 1e-6 of its
@@ -514,7 +523,7 @@ fn sorted_eigenvalues(c: &Condensed) -> Result<Vec<f64>, PhysicsError> {
 /// (G33 ≤ 0, as under water).
 pub fn centre_of_flotation(restoring: &Matrix6<f64>) -> Option<Vector3<f64>> {
     let g = restoring;
-    if !(g[(2, 2)] > 0.0) {
+    if g[(2, 2)].is_nan() || g[(2, 2)] <= 0.0 {
         return None;
     }
     // Adding 0.0 turns −0 into 0, which prints better.
@@ -530,7 +539,7 @@ pub fn centre_of_flotation(restoring: &Matrix6<f64>) -> Option<Vector3<f64>> {
 /// block is m S(r_g)ᵀ (reference §3): r_g = [M26, −M16, M15] / m.
 pub fn centre_of_gravity(rigid_body_mass: &Matrix6<f64>) -> Vector3<f64> {
     let m = rigid_body_mass;
-    if !(m[(0, 0)] > 0.0) {
+    if m[(0, 0)].is_nan() || m[(0, 0)] <= 0.0 {
         return Vector3::zeros();
     }
     Vector3::new(m[(1, 5)], -m[(0, 5)], m[(0, 4)]) / m[(0, 0)]
@@ -574,11 +583,15 @@ pub fn coupled_modes(problem: &OscillationProblem) -> Result<Vec<NaturalMode>, P
             .ok_or_else(|| out_of_range("coupled", problem))?;
         condense(&problem.restoring, &mass, &springs)
     };
-    // (ω, branch, bracket)
-    let mut roots: Vec<(f64, usize, Option<(f64, f64)>)> = Vec::new();
+    // (ω, branch, the table rows around it)
+    type BranchRoot = (f64, usize, Option<(f64, f64)>);
+    let mut roots: Vec<BranchRoot> = Vec::new();
     match &problem.added_mass {
         AddedMass::Constant { .. } => {
-            for (k, lambda) in sorted_eigenvalues(&condensed_at(0.0)?)?.into_iter().enumerate() {
+            for (k, lambda) in sorted_eigenvalues(&condensed_at(0.0)?)?
+                .into_iter()
+                .enumerate()
+            {
                 if lambda > 0.0 {
                     roots.push((lambda.sqrt(), k, None));
                 }
@@ -630,7 +643,11 @@ fn mode_at(
     let lambda = lambdas[branch];
     // A repeated eigenvalue has a null space of that dimension: its branches
     // take its basis vectors in turn.
-    let scale = lambdas.iter().map(|l| l.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = lambdas
+        .iter()
+        .map(|l| l.abs())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let equal: Vec<usize> = (0..lambdas.len())
         .filter(|&j| (lambdas[j] - lambda).abs() <= 1e-9 * scale)
         .collect();
@@ -713,7 +730,7 @@ mod tests {
     #[test]
     fn constant_added_mass_gives_closed_form() {
         let p = diagonal_problem([4e6, 9e8, 2e10], [1e6, 5e7, 8e8], [5e5, 1e7, 2e8]);
-        for (i, &d) in OSCILLATING_DOFS.iter().enumerate() {
+        for &d in OSCILLATING_DOFS.iter() {
             let exact = (p.restoring[(d, d)]
                 / (p.rigid_body_mass[(d, d)] + p.added_mass.added_mass_at(0.0).unwrap()[(d, d)]))
                 .sqrt();

@@ -1,0 +1,482 @@
+//! The mutation harness (issue 8): every shipped input is damaged in many ways
+//! (bits flipped, cut short, lines deleted or repeated, numbers replaced by 0,
+//! −0, ±1e308, 1e-308, NaN, inf, nothing or a huge count, garbage inserted) and
+//! run in-process through loading and every computation that applies to it.
+//! No case may panic or take a second, and every input error must name a file.
+//!
+//! CI runs a slice (1000 cases a parser); `HYDRO_MUTATION_CASES=100000 cargo
+//! test --release --test mutation -- --nocapture` runs that many per parser
+//! (shared among its files), `HYDRO_MUTATION_SEED` picks another sequence.
+//! Each file prints its counts.
+
+use hydro::input::mesh_file::{parse_gdf, parse_stl};
+use hydro::input::scenario::load_scenario;
+use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
+use hydro::physics::Vector3;
+use hydro::physics::ballast::{ballast_matrix, heave_roll_pitch_block, trim_volumes};
+use hydro::physics::mesh::{Mesh, Position, Quadrature, hydrostatics};
+use hydro::physics::periods::{
+    OSCILLATING_DOFS, OscillationProblem, coupled_modes, decoupled_mode, decoupling_point,
+};
+use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::stability::stability;
+use nalgebra::DVector;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn cases() -> usize {
+    std::env::var("HYDRO_MUTATION_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1000)
+}
+
+/// xorshift64*: a small, seeded, reproducible sequence.
+struct Rng(u64);
+impl Rng {
+    fn new(salt: u64) -> Self {
+        let seed: u64 = std::env::var("HYDRO_MUTATION_SEED")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(0x9E37_79B9_7F4A_7C15);
+        Rng((seed ^ salt.wrapping_mul(0x2545_F491_4F6C_DD1D)).max(1))
+    }
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn below(&mut self, n: usize) -> usize {
+        if n == 0 {
+            0
+        } else {
+            (self.next() % n as u64) as usize
+        }
+    }
+}
+
+const SPECIALS: [&str; 14] = [
+    "0",
+    "-0",
+    "1e308",
+    "-1e308",
+    "1e-308",
+    "NaN",
+    "nan",
+    "inf",
+    "-inf",
+    "",
+    "99999999",
+    "1e30",
+    "-1",
+    "4294967295",
+];
+
+/// Spans of the number-like tokens of a text.
+fn number_spans(bytes: &[u8]) -> Vec<(usize, usize)> {
+    let mut spans = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        let c = bytes[i];
+        if c.is_ascii_digit()
+            || ((c == b'-' || c == b'.') && bytes.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
+        {
+            let start = i;
+            while i < bytes.len()
+                && matches!(
+                    bytes[i],
+                    b'0'..=b'9' | b'.' | b'-' | b'+' | b'e' | b'E' | b'D'
+                )
+            {
+                i += 1;
+            }
+            spans.push((start, i));
+        } else {
+            i += 1;
+        }
+    }
+    spans
+}
+
+fn line_spans(bytes: &[u8]) -> Vec<(usize, usize)> {
+    let mut spans = Vec::new();
+    let mut start = 0;
+    for (i, &b) in bytes.iter().enumerate() {
+        if b == b'\n' {
+            spans.push((start, i + 1));
+            start = i + 1;
+        }
+    }
+    if start < bytes.len() {
+        spans.push((start, bytes.len()));
+    }
+    spans
+}
+
+/// One damaged copy of `input`.
+fn mutate(rng: &mut Rng, input: &[u8]) -> Vec<u8> {
+    let mut b = input.to_vec();
+    // Several numbers at once now and then, so that damage combines.
+    let rounds = 1 + (rng.below(4) == 0) as usize * 2;
+    for _ in 0..rounds {
+        match rng.below(7) {
+            0 if !b.is_empty() => {
+                let i = rng.below(b.len());
+                b[i] ^= 1 << rng.below(8);
+            }
+            1 => {
+                let i = rng.below(b.len() + 1);
+                b.truncate(i);
+            }
+            2 => {
+                let lines = line_spans(&b);
+                if !lines.is_empty() {
+                    let (s, e) = lines[rng.below(lines.len())];
+                    b.drain(s..e);
+                }
+            }
+            3 => {
+                let lines = line_spans(&b);
+                if !lines.is_empty() {
+                    let (s, e) = lines[rng.below(lines.len())];
+                    let copy = b[s..e].to_vec();
+                    b.splice(s..s, copy);
+                }
+            }
+            4 | 5 => {
+                let spans = number_spans(&b);
+                if !spans.is_empty() {
+                    let (s, e) = spans[rng.below(spans.len())];
+                    let with = SPECIALS[rng.below(SPECIALS.len())].as_bytes().to_vec();
+                    b.splice(s..e, with);
+                }
+            }
+            _ => {
+                let i = rng.below(b.len() + 1);
+                let junk: Vec<u8> = (0..1 + rng.below(8)).map(|_| rng.next() as u8).collect();
+                b.splice(i..i, junk);
+            }
+        }
+    }
+    b
+}
+
+/// Everything the command line would compute from a vessel, in-process.
+fn exercise_vessel(loaded: &LoadedVessel) {
+    let v = &loaded.vessel;
+    let _ = stability(v);
+    let Ok(g) = restoring_matrix(v) else { return };
+    if let Some(d) = &loaded.dynamics {
+        let p = OscillationProblem::new(&g, d);
+        let (_, point) = decoupling_point(&p);
+        let at = p.about_point(&point);
+        for dof in OSCILLATING_DOFS {
+            let _ = decoupled_mode(&at, dof, 0.5);
+        }
+        let _ = coupled_modes(&p);
+    }
+    if v.tanks.len() >= 3 {
+        let centres: Vec<Vector3<f64>> = v.tanks.iter().map(|t| t.centre).collect();
+        let h = ballast_matrix(v.rho_g(), &centres);
+        let y = heave_roll_pitch_block(&g) * Vector3::new(0.5, 0.05, 0.02);
+        let lower = DVector::from_vec(v.tanks.iter().map(|t| -t.volume).collect());
+        let upper = DVector::from_vec(v.tanks.iter().map(|t| t.capacity - t.volume).collect());
+        let _ = trim_volumes(&h, &y, &lower, &upper);
+    }
+}
+
+fn exercise_mesh(m: &Mesh) {
+    let _ = m.check();
+    for position in [
+        Position::default(),
+        Position {
+            z: 0.5,
+            phi: 0.2,
+            theta: 0.05,
+        },
+    ] {
+        let _ = hydrostatics(m, &position, Quadrature::Exact);
+        let _ = hydrostatics(m, &position, Quadrature::Centroid);
+    }
+}
+
+#[derive(Default, Debug)]
+struct Counts {
+    runs: usize,
+    ok: usize,
+    input_errors: usize,
+    panics: usize,
+    slow: usize,
+    unnamed: Vec<String>,
+}
+
+/// Runs `cases()` mutations of `original` through `case`, which returns
+/// Err(message) for an input error; checks every message names one of `names`.
+fn campaign(
+    target: &str,
+    salt: u64,
+    share: usize,
+    original: &[u8],
+    names: &[&str],
+    case: &dyn Fn(&[u8]) -> Result<(), String>,
+) {
+    let mut rng = Rng::new(salt);
+    let mut c = Counts::default();
+    let mut slowest = Duration::ZERO;
+    std::panic::set_hook(Box::new(|_| {}));
+    for _ in 0..cases().div_ceil(share) {
+        let damaged = mutate(&mut rng, original);
+        let started = Instant::now();
+        let outcome = catch_unwind(AssertUnwindSafe(|| case(&damaged)));
+        let took = started.elapsed();
+        slowest = slowest.max(took);
+        c.runs += 1;
+        if took > Duration::from_secs(1) {
+            c.slow += 1;
+        }
+        match outcome {
+            Err(_) => c.panics += 1,
+            Ok(Ok(())) => c.ok += 1,
+            Ok(Err(message)) => {
+                c.input_errors += 1;
+                if !names.iter().any(|n| message.contains(n)) && c.unnamed.len() < 5 {
+                    c.unnamed.push(message);
+                }
+            }
+        }
+    }
+    let _ = std::panic::take_hook();
+    println!(
+        "mutation {target}: {} runs, {} ok (exit 0/1), {} input errors (exit 2), {} panics, {} over 1 s (slowest {:.1} ms)",
+        c.runs,
+        c.ok,
+        c.input_errors,
+        c.panics,
+        c.slow,
+        slowest.as_secs_f64() * 1e3
+    );
+    assert_eq!(c.panics, 0, "{target}: panics");
+    assert_eq!(c.slow, 0, "{target}: cases over 1 s");
+    assert!(
+        c.unnamed.is_empty(),
+        "{target}: errors that name no file: {:?}",
+        c.unnamed
+    );
+}
+
+fn read(rel: &str) -> Vec<u8> {
+    std::fs::read(root().join(rel)).unwrap()
+}
+
+#[test]
+fn mutated_vessel_files() {
+    for (k, name) in [
+        "box-barge.toml",
+        "ship.toml",
+        "semisub-ballast.toml",
+        "rov.toml",
+        "asymmetric.toml",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let path = root().join("vessels").join(name);
+        campaign(
+            name,
+            1 + k as u64,
+            5,
+            &read(&format!("vessels/{name}")),
+            &[name],
+            &|bytes| {
+                let text = String::from_utf8_lossy(bytes);
+                match load_vessel_text(&path, &text) {
+                    Ok(l) => {
+                        exercise_vessel(&l);
+                        Ok(())
+                    }
+                    Err(e) => Err(e.to_string()),
+                }
+            },
+        );
+    }
+}
+
+/// The tanker's and semi-submersible's WAMIT runs, copied into a temporary
+/// folder; each case rewrites one file and loads the vessel.
+fn wamit_campaign(ext: &str, salt: u64) {
+    for (vessel, stem) in [("tanker", "tanker"), ("semisub", "semisub")] {
+        let dir = tempfile::tempdir().unwrap();
+        for e in ["1", "hst", "frc", "out"] {
+            std::fs::copy(
+                root().join(format!("vessels/mss/{stem}/{stem}.{e}")),
+                dir.path().join(format!("{stem}.{e}")),
+            )
+            .unwrap();
+        }
+        let vessel_text = std::fs::read_to_string(root().join(format!("vessels/{vessel}.toml")))
+            .unwrap()
+            .replace(&format!("mss/{stem}/{stem}"), stem);
+        let vessel_path = dir.path().join(format!("{vessel}.toml"));
+        std::fs::write(&vessel_path, vessel_text).unwrap();
+        let target = dir.path().join(format!("{stem}.{ext}"));
+        let original = std::fs::read(&target).unwrap();
+        let file_name = format!("{stem}.{ext}");
+        let vessel_name = format!("{vessel}.toml");
+        campaign(
+            &file_name,
+            salt,
+            2,
+            &original,
+            &[&file_name, &vessel_name],
+            &|bytes| {
+                std::fs::write(&target, bytes).unwrap();
+                match load_vessel(&vessel_path) {
+                    Ok(l) => {
+                        exercise_vessel(&l);
+                        Ok(())
+                    }
+                    Err(e) => Err(e.to_string()),
+                }
+            },
+        );
+    }
+}
+
+#[test]
+fn mutated_wamit_added_mass() {
+    wamit_campaign("1", 11);
+}
+
+#[test]
+fn mutated_wamit_hst() {
+    wamit_campaign("hst", 12);
+}
+
+#[test]
+fn mutated_wamit_frc() {
+    wamit_campaign("frc", 13);
+}
+
+#[test]
+fn mutated_wamit_out() {
+    wamit_campaign("out", 14);
+}
+
+#[test]
+fn mutated_gdf_meshes() {
+    for (k, rel) in [
+        "vessels/mss/semisub/semisub_low.gdf",
+        "vessels/mss/tanker/tanker.gdf",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let path = root().join(rel);
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        campaign(
+            &name,
+            20 + k as u64,
+            2,
+            &read(rel),
+            &[&name],
+            &|bytes| match parse_gdf(&path, &String::from_utf8_lossy(bytes)) {
+                Ok(m) => {
+                    exercise_mesh(&m);
+                    Ok(())
+                }
+                Err(e) => Err(e.to_string()),
+            },
+        );
+    }
+}
+
+/// The semi-submersible's mesh as STL, ASCII and binary (no STL is shipped).
+fn stl_of(gdf: &str, binary: bool) -> Vec<u8> {
+    let m = parse_gdf(Path::new("x.gdf"), gdf).unwrap();
+    let mut tris = Vec::new();
+    for f in &m.faces {
+        for k in 1..f.len() - 1 {
+            // Back to the z-up convention of the file (x, −y, −z).
+            let p = |i: usize| {
+                let v = m.vertices[i];
+                [v.x as f32, -v.y as f32, -v.z as f32]
+            };
+            tris.push([p(f[0]), p(f[k]), p(f[k + 1])]);
+        }
+    }
+    if binary {
+        let mut b = vec![0u8; 80];
+        b.extend((tris.len() as u32).to_le_bytes());
+        for t in &tris {
+            b.extend([0u8; 12]);
+            for v in t {
+                for c in v {
+                    b.extend(c.to_le_bytes());
+                }
+            }
+            b.extend([0u8; 2]);
+        }
+        b
+    } else {
+        let mut s = String::from("solid semisub\n");
+        for t in &tris {
+            s += "facet normal 0 0 0\nouter loop\n";
+            for v in t {
+                s += &format!("vertex {} {} {}\n", v[0], v[1], v[2]);
+            }
+            s += "endloop\nendfacet\n";
+        }
+        s += "endsolid semisub\n";
+        s.into_bytes()
+    }
+}
+
+#[test]
+fn mutated_stl_meshes() {
+    let gdf = std::fs::read_to_string(root().join("vessels/mss/semisub/semisub_low.gdf")).unwrap();
+    for (k, binary) in [false, true].into_iter().enumerate() {
+        let path = PathBuf::from(if binary {
+            "semisub-binary.stl"
+        } else {
+            "semisub-ascii.stl"
+        });
+        let name = path.to_string_lossy().into_owned();
+        campaign(
+            &name,
+            30 + k as u64,
+            2,
+            &stl_of(&gdf, binary),
+            &[&name],
+            &|bytes| match parse_stl(&path, bytes) {
+                Ok(m) => {
+                    exercise_mesh(&m);
+                    Ok(())
+                }
+                Err(e) => Err(e.to_string()),
+            },
+        );
+    }
+}
+
+#[test]
+fn mutated_scenarios() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("rocket-transfer.toml");
+    campaign(
+        "rocket-transfer.toml",
+        40,
+        1,
+        &read("vessels/scenarios/rocket-transfer.toml"),
+        &["rocket-transfer.toml"],
+        &|bytes| {
+            std::fs::write(&path, bytes).unwrap();
+            load_scenario(&path).map(|_| ()).map_err(|e| e.to_string())
+        },
+    );
+}
