@@ -360,7 +360,7 @@ fn bad_ballast_input_names_the_field() {
     bad(
         Some(&base.replacen("x = -40.0", "x = -400.0", 1)),
         ok,
-        "outside the hull's extent",
+        "tank[0].x: tank 'aft-port' spans x = -410",
     );
     bad(
         Some(&base.replacen(

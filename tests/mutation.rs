@@ -275,6 +275,77 @@ fn read(rel: &str) -> Vec<u8> {
 }
 
 #[test]
+fn mutated_added_mass_table() {
+    // No CSV table is shipped: the tanker's WAMIT table written as one.
+    let tanker = load_vessel(&root().join("vessels/tanker.toml")).unwrap();
+    let dynamics = tanker.dynamics.clone().unwrap();
+    let hydro::physics::periods::AddedMass::Table(t) = &dynamics.added_mass else {
+        panic!("the tanker has a table")
+    };
+    let pairs = [(2, 2), (3, 3), (4, 4), (2, 4), (4, 2)];
+    let mut csv = String::from("omega");
+    for (i, j) in pairs {
+        csv += &format!(",a{}{},b{}{}", i + 1, j + 1, i + 1, j + 1);
+    }
+    csv.push('\n');
+    for (k, w) in t.omega.iter().enumerate() {
+        csv += &format!("{w}");
+        for (i, j) in pairs {
+            csv += &format!(",{},{}", t.added_mass[k][(i, j)], t.damping[k][(i, j)]);
+        }
+        csv.push('\n');
+    }
+    let g = restoring_matrix(&tanker.vessel).unwrap();
+    let path = root().join("tanker-table.csv");
+    campaign(
+        "tanker-table.csv",
+        7,
+        1,
+        csv.as_bytes(),
+        &["tanker-table.csv"],
+        &|bytes| match hydro::input::added_mass_table::parse_csv(
+            &path,
+            &String::from_utf8_lossy(bytes),
+        ) {
+            Ok(table) => {
+                let mut d = dynamics.clone();
+                d.added_mass = hydro::physics::periods::AddedMass::Table(table);
+                let p = OscillationProblem::new(&g, &d);
+                for dof in OSCILLATING_DOFS {
+                    let _ = decoupled_mode(&p, dof, 0.5);
+                }
+                let _ = coupled_modes(&p);
+                Ok(())
+            }
+            Err(e) => Err(e.to_string()),
+        },
+    );
+}
+
+#[test]
+fn mutated_vessel_json() {
+    // No JSON vessel is shipped: the box barge's TOML written as JSON.
+    let text = std::fs::read_to_string(root().join("vessels/box-barge.toml")).unwrap();
+    let value: toml::Value = toml::from_str(&text).unwrap();
+    let json = serde_json::to_string_pretty(&value).unwrap();
+    let path = root().join("vessels/box-barge.json");
+    campaign(
+        "box-barge.json",
+        6,
+        1,
+        json.as_bytes(),
+        &["box-barge.json"],
+        &|bytes| match load_vessel_text(&path, &String::from_utf8_lossy(bytes)) {
+            Ok(l) => {
+                exercise_vessel(&l);
+                Ok(())
+            }
+            Err(e) => Err(e.to_string()),
+        },
+    );
+}
+
+#[test]
 fn mutated_vessel_files() {
     for (k, name) in [
         "box-barge.toml",

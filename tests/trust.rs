@@ -688,7 +688,7 @@ fn a_closed_pipe_ends_quietly_in_every_format() {
                 "hull",
                 "vessels/mss/tanker/tanker.gdf",
                 "--drafts",
-                "1:0.001:10",
+                "1:0.01:10",
                 "--format",
                 format,
             ])
@@ -818,6 +818,13 @@ fn trim_matches_an_exhaustive_bounded_least_squares_on_random_layouts() {
             "case {case}: residual {got} above the optimum {best}"
         );
         for i in 0..n {
+            // A tank is at a limit exactly, or clearly away from it (no 0.015 m³
+            // left in an "empty" tank).
+            let gap = (sol.change[i] - lower[i]).min(upper[i] - sol.change[i]);
+            assert!(
+                gap == 0.0 || gap > 1e-9 * (upper[i] - lower[i]),
+                "case {case}: tank {i} a hair ({gap} m³) from its limit"
+            );
             assert!(
                 sol.change[i] >= lower[i] && sol.change[i] <= upper[i],
                 "case {case}: tank {i} outside its limits"

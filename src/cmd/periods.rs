@@ -79,6 +79,18 @@ struct Periods {
     coupled: Result<Vec<NaturalMode>, PhysicsError>,
 }
 
+impl Periods {
+    /// A non-finite intermediate means the input holds extreme values: that is
+    /// bad input, not a period that does not exist.
+    fn first_non_finite(&self) -> Option<&PhysicsError> {
+        self.decoupled
+            .iter()
+            .filter_map(|m| m.as_ref().err())
+            .chain(self.coupled.as_ref().err())
+            .find(|e| matches!(e, PhysicsError::NonFinite(_)))
+    }
+}
+
 fn solve(problem: &OscillationProblem, point: &Vector3<f64>, start: f64) -> Periods {
     let at_point = problem.about_point(point);
     Periods {
@@ -161,6 +173,9 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         return run_sweep(&args, &loaded, &base, &point, sweep);
     }
     let periods = solve(&base, &point, args.start);
+    if let Some(e) = periods.first_non_finite() {
+        anyhow::bail!("{}: {e}", loaded.path.display());
+    }
     check_data(&base, &periods);
     let springs = restored_dofs(&base.restoring);
     let free: Vec<&str> = (0..6)
@@ -336,6 +351,9 @@ fn run_sweep(
             _ => base.with_radius_of_gyration(&vessel.centre_of_gravity, vessel.mass, 5, v),
         };
         let periods = solve(&p, point, args.start);
+        if let Some(e) = periods.first_non_finite() {
+            anyhow::bail!("{}: {param} = {v}: {e}", loaded.path.display());
+        }
         let mut row: Vec<Cell> = vec![v.into()];
         let mut obj = json!({ column.clone(): v });
         for (k, m) in periods.decoupled.iter().enumerate() {

@@ -175,6 +175,15 @@ pub fn parse_scenario(path: &Path, text: &str) -> Result<Scenario, InputError> {
         ));
     }
     let output_step = positive("output_step", file.output_step.unwrap_or(1.0))?;
+    if duration / output_step > 1e6 {
+        return Err(fail(
+            "output_step",
+            format!(
+                "{} output samples is too many (at most 1e6)",
+                duration / output_step
+            ),
+        ));
+    }
     let gravity = file.gravity.map(|g| positive("gravity", g)).transpose()?;
     let c = file.controller.as_ref();
     let controller = Controller {

@@ -360,7 +360,21 @@ pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
         }
         Ok(Some(m))
     };
+    // Title, flags, RHO, CG, the IMASS flag, then the first row of the mass matrix.
+    let mass_line = lines.get(5).map_or(1, |l| l.0);
     let mass = matrix("mass")?;
+    if let Some(m) = &mass
+        && (m[(0, 0)].is_nan() || m[(0, 0)] <= 0.0)
+    {
+        return Err(InputError::new(
+            path,
+            format!(
+                "mass matrix M11 = {}: expected the body's mass, a positive number",
+                m[(0, 0)]
+            ),
+        )
+        .at_line(mass_line));
+    }
     let damping = matrix("external damping")?;
     let stiffness = matrix("external stiffness")?;
     Ok(ForceControl::Matrices {

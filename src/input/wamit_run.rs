@@ -89,15 +89,6 @@ pub(super) fn read_wamit(
                 )
             })?;
             let body = crate::physics::frames::wamit_to_body(&m);
-            if body[(0, 0)].is_nan() || body[(0, 0)] <= 0.0 {
-                return Err(InputError::new(
-                    &frc_path,
-                    format!(
-                        "the mass matrix's M11 = {}: expected the body's mass, a positive number",
-                        body[(0, 0)]
-                    ),
-                ));
-            }
             (
                 rho,
                 crate::physics::frames::wamit_point_to_body(&centre_of_gravity),
