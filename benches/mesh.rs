@@ -10,7 +10,7 @@ mod common;
 fn benches(c: &mut Criterion) {
     // Wigley hull 100 × 10 × 6.25 m: 2 × 250 × 200 side panels + 500 deck panels.
     let mesh = common::wigley(100.0, 10.0, 6.25, 3.0, 250, 200);
-    let panels = mesh.faces.len();
+    let panels = mesh.face_count();
     let position = Position {
         z: 0.2,
         phi: 3f64.to_radians(),

@@ -85,9 +85,9 @@ fn waterline_polygons(m: &Mesh) -> Vec<Vec<[f64; 2]>> {
     use std::collections::HashMap;
     let top: std::collections::HashSet<usize> = m.open_top_vertices().iter().copied().collect();
     let mut count: HashMap<(usize, usize), usize> = HashMap::new();
-    for f in &m.faces {
+    for f in m.faces() {
         for i in 0..f.len() {
-            let (a, b) = (f[i], f[(i + 1) % f.len()]);
+            let (a, b) = (f[i] as usize, f[(i + 1) % f.len()] as usize);
             *count.entry((a.min(b), a.max(b))).or_insert(0) += 1;
         }
     }
@@ -467,9 +467,9 @@ fn submerged_start_still_converges() {
 /// Writes a BODY-axes mesh as STL in the z-up convention (x, −y, −z), ASCII or binary.
 fn write_stl(m: &Mesh, path: &Path, binary: bool) {
     let tris: Vec<[Vector3<f64>; 3]> = m
-        .faces
-        .iter()
+        .faces()
         .flat_map(|f| (1..f.len() - 1).map(move |k| [f[0], f[k], f[k + 1]]))
+        .map(|t| t.map(|i| i as usize))
         .map(|t| t.map(|i| Vector3::new(m.vertices[i].x, -m.vertices[i].y, -m.vertices[i].z)))
         .collect();
     if binary {
@@ -631,7 +631,10 @@ fn bad_meshes_exit_2_naming_the_file() {
     }
     // Inconsistent normals: one face of a box turned inside out.
     let b = common::closed_box(4.0, 2.0, -1.0, 1.0, 1);
-    let mut faces = b.faces.clone();
+    let mut faces: Vec<Vec<usize>> = b
+        .faces()
+        .map(|f| f.iter().map(|&i| i as usize).collect())
+        .collect();
     faces[0].reverse();
     let m = Mesh::new(b.vertices.clone(), faces);
     let p = dir.path().join("flipped.stl");

@@ -471,11 +471,11 @@ fn mutated_gdf_meshes() {
 fn stl_of(gdf: &str, binary: bool) -> Vec<u8> {
     let m = parse_gdf(Path::new("x.gdf"), gdf).unwrap();
     let mut tris = Vec::new();
-    for f in &m.faces {
+    for f in m.faces() {
         for k in 1..f.len() - 1 {
             // Back to the z-up convention of the file (x, −y, −z).
-            let p = |i: usize| {
-                let v = m.vertices[i];
+            let p = |i: u32| {
+                let v = m.vertices[i as usize];
                 [v.x as f32, -v.y as f32, -v.z as f32]
             };
             tris.push([p(f[0]), p(f[k]), p(f[k + 1])]);

@@ -461,10 +461,10 @@ fn gdf_header_claiming_a_hundred_million_panels_is_refused_without_allocating() 
 /// (first vertex to the others) cross z = 0, oriented by the panel's normal.
 fn cut_polygon_moments(m: &hydro::physics::mesh::Mesh, z: f64) -> [f64; 4] {
     let mut s = [0.0; 4];
-    for f in &m.faces {
+    for f in m.faces() {
         let p: Vec<Vector3<f64>> = f
             .iter()
-            .map(|&i| m.vertices[i] + Vector3::new(0.0, 0.0, z))
+            .map(|&i| m.vertices[i as usize] + Vector3::new(0.0, 0.0, z))
             .collect();
         for k in 1..p.len() - 1 {
             let t = [p[0], p[k], p[k + 1]];

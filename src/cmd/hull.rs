@@ -5,12 +5,12 @@ use super::{Outcome, OutputArgs, emit, note_line, parse_range, radians, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::mesh_file::read_mesh;
-use hydro::output::{Cell, Report, Table};
+use hydro::output::{Cell, Format, Report, Table};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
 use hydro::physics::mesh::{
     Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, fossen_restoring_matrix,
-    hydrostatic_row, hydrostatics, wamit_restoring_matrix,
+    hydrostatic_table, hydrostatics, waterplane_areas, wamit_restoring_matrix,
 };
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -223,9 +223,9 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
             ],
         );
         let mut rows = Vec::new();
-        for t in drafts {
-            let r = hydrostatic_row(&mesh, t, keel_depth, args.rho, args.kg, quadrature)
-                .with_context(|| format!("{name}: draft {t} m"))?;
+        let computed = hydrostatic_table(&mesh, &drafts, keel_depth, args.rho, args.kg, quadrature);
+        for (t, r) in drafts.iter().zip(computed) {
+            let r = r.with_context(|| format!("{name}: draft {t} m"))?;
             let values = [
                 r.draft,
                 r.volume,
@@ -340,29 +340,25 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         json["roll_stable"] = json!(eq.roll_stable);
         json["loll"] = json!(eq.loll);
     }
-    // A_wp(ζ) about this position, for the nonlinear heave term.
-    let scale = h.draft.max(1e-3);
-    let mut area_table = Table::new(
-        "waterplane area against further sinkage",
-        &["zeta_m", "A_wp_m2"],
-    );
-    let mut area_rows = Vec::new();
-    for k in -4..=4 {
-        let zeta = 0.05 * scale * k as f64;
-        if let Ok(hz) = hydrostatics(
-            &mesh,
-            &Position {
-                z: position.z + zeta,
-                ..position
-            },
-            quadrature,
-        ) {
-            area_table.push(vec![zeta.into(), hz.waterplane.area.into()]);
-            area_rows.push(json!([zeta, hz.waterplane.area]));
+    // A_wp(ζ) about this position, for the nonlinear heave term: printed by the
+    // table and JSON forms only (the CSV is the summary), so computed only then.
+    if args.output.format != Format::Csv {
+        let scale = h.draft.max(1e-3);
+        let sinkages: Vec<f64> = (-4..=4).map(|k| 0.05 * scale * k as f64).collect();
+        let mut area_table = Table::new(
+            "waterplane area against further sinkage",
+            &["zeta_m", "A_wp_m2"],
+        );
+        let mut area_rows = Vec::new();
+        for (zeta, area) in sinkages.iter().zip(waterplane_areas(&mesh, &position, &sinkages)) {
+            if let Some(area) = area {
+                area_table.push(vec![(*zeta).into(), area.into()]);
+                area_rows.push(json!([zeta, area]));
+            }
         }
+        tables.push(area_table);
+        json["area_table"] = json!(area_rows);
     }
-    tables.push(area_table);
-    json["area_table"] = json!(area_rows);
     if let (Some(mass), Some(cg)) = (args.mass, cg) {
         let c_body = wamit_restoring_matrix(&h, rho_g, mass * args.g, &cg);
         let c_wamit = wamit_to_body(&c_body);

@@ -1,0 +1,230 @@
+//! The floating equilibrium of a body of given mass and CG on a mesh, with the
+//! angle of loll when it is unstable upright.
+
+use super::integrals::{MeshHydrostatics, Position, Quadrature, hydrostatics, rotation};
+use super::topology::Mesh;
+use crate::physics::PhysicsError;
+use nalgebra::{Matrix3, Vector3};
+
+/// Residual of the floating equilibrium for mass m and CG r_g (BODY axes):
+/// buoyancy against weight, and CB and CG on one vertical (earth x and y).
+fn equilibrium_residual(
+    h: &MeshHydrostatics,
+    mass: f64,
+    rho: f64,
+    cg_earth: &Vector3<f64>,
+    size: f64,
+) -> Vector3<f64> {
+    Vector3::new(
+        (rho * h.volume - mass) / mass,
+        (h.centre_of_buoyancy.y - cg_earth.y) / size,
+        (h.centre_of_buoyancy.x - cg_earth.x) / size,
+    )
+}
+
+/// The result of an equilibrium search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Equilibrium {
+    pub position: Position,
+    pub hydrostatics: MeshHydrostatics,
+    pub iterations: usize,
+    /// Whether a small heel from this position is righted (the roll stiffness
+    /// with heave and trim free is positive).
+    pub roll_stable: bool,
+    /// The body is unstable upright and floats at this angle of loll instead.
+    pub loll: bool,
+}
+
+/// The floating position of a body of mass m with its CG at r_g (BODY axes):
+/// ρ∇ = m with CB and CG on one vertical. Newton's method on (z, φ, θ) with a
+/// finite-difference Jacobian (the restoring matrix of the current position),
+/// steps limited to `max_heave_step` and 5°, and backtracking on the residual;
+/// where the waterplane vanishes (fully submerged) heave moves by whole steps
+/// towards the surface or down.
+pub fn find_equilibrium(
+    mesh: &Mesh,
+    mass: f64,
+    rho: f64,
+    r_g: &Vector3<f64>,
+    start: Position,
+) -> Result<Equilibrium, PhysicsError> {
+    let first = newton(mesh, mass, rho, r_g, start);
+    if let Ok(eq) = &first
+        && eq.roll_stable
+    {
+        return first;
+    }
+    // Unstable where the search ended (or no convergence): the body floats at
+    // an angle of loll. Start heeled to both sides, the side the heeling moment
+    // (the CG's offset) leads to first; to starboard when there is none.
+    let side = if r_g.y < 0.0 { -1.0 } else { 1.0 };
+    for sign in [side, -side] {
+        for degrees in [5.0f64, 10.0, 20.0, 30.0, 45.0] {
+            let heeled = Position {
+                phi: start.phi + sign * degrees.to_radians(),
+                ..start
+            };
+            if let Ok(eq) = newton(mesh, mass, rho, r_g, heeled)
+                && eq.roll_stable
+                && eq.position.phi * sign > 0.0
+            {
+                return Ok(Equilibrium { loll: true, ..eq });
+            }
+        }
+    }
+    first
+}
+
+/// The roll stiffness at an equilibrium with heave and trim left free: the
+/// Schur complement J_φφ − J_φ,(z,θ) J_(z,θ)⁻¹ J_(z,θ),φ of the residual's
+/// Jacobian (its roll row is the lever CB_y − CG_y, which grows with φ when the
+/// heel is righted).
+fn roll_stiffness(jac: &Matrix3<f64>) -> Option<f64> {
+    let idx = [0usize, 2];
+    let a = nalgebra::Matrix2::from_fn(|i, j| jac[(idx[i], idx[j])]);
+    let b = nalgebra::Vector2::new(jac[(0, 1)], jac[(2, 1)]);
+    let c = nalgebra::RowVector2::new(jac[(1, 0)], jac[(1, 2)]);
+    let inv = a.try_inverse()?;
+    Some(jac[(1, 1)] - (c * inv * b)[0])
+}
+
+/// Newton's method for [`find_equilibrium`] from one start.
+fn newton(
+    mesh: &Mesh,
+    mass: f64,
+    rho: f64,
+    r_g: &Vector3<f64>,
+    start: Position,
+) -> Result<Equilibrium, PhysicsError> {
+    let size = mesh.size();
+    let max_heave_step = 0.1 * size;
+    let max_angle_step = 5f64.to_radians();
+    let eval = |p: &Position| -> Result<(MeshHydrostatics, Vector3<f64>), PhysicsError> {
+        let h = hydrostatics(mesh, p, Quadrature::Exact)?;
+        let cg = rotation(p.phi, p.theta) * r_g + Vector3::new(0.0, 0.0, p.z);
+        let r = equilibrium_residual(&h, mass, rho, &cg, size);
+        Ok((h, r))
+    };
+    let mut p = start;
+    let (mut h, mut r) = match eval(&p) {
+        Ok(v) => v,
+        Err(_) => {
+            // Out of the water: sink until something is wet.
+            let mut q = p;
+            let mut found = None;
+            for _ in 0..100 {
+                q.z += max_heave_step;
+                if let Ok(v) = eval(&q) {
+                    found = Some(v);
+                    break;
+                }
+            }
+            p = q;
+            found.ok_or_else(|| {
+                PhysicsError::NoSolution("no wet position found from the start".into())
+            })?
+        }
+    };
+    // Jacobian by forward differences.
+    let jacobian = |p: &Position, r: &Vector3<f64>| -> Result<Matrix3<f64>, PhysicsError> {
+        let steps = [1e-6 * size, 1e-7, 1e-7];
+        let mut jac = Matrix3::zeros();
+        for k in 0..3 {
+            let mut q = *p;
+            match k {
+                0 => q.z += steps[0],
+                1 => q.phi += steps[1],
+                _ => q.theta += steps[2],
+            }
+            let (_, rq) = eval(&q)?;
+            jac.set_column(k, &((rq - r) / steps[k]));
+        }
+        Ok(jac)
+    };
+    let converged = |p: Position, h: MeshHydrostatics, iterations: usize| {
+        let stable = jacobian(
+            &p,
+            &equilibrium_residual(
+                &h,
+                mass,
+                rho,
+                &(rotation(p.phi, p.theta) * r_g + Vector3::new(0.0, 0.0, p.z)),
+                size,
+            ),
+        )
+        .ok()
+        .and_then(|j| roll_stiffness(&j))
+        .is_some_and(|k| k > 0.0);
+        Ok(Equilibrium {
+            position: p,
+            hydrostatics: h,
+            iterations,
+            roll_stable: stable,
+            loll: false,
+        })
+    };
+    for iteration in 0..200 {
+        if !(r.iter().all(|v| v.is_finite()) && p.z.is_finite()) {
+            return Err(PhysicsError::NonFinite("the equilibrium residual".into()));
+        }
+        if r.norm() < 1e-12 {
+            return converged(p, h, iteration);
+        }
+        let jac = jacobian(&p, &r)?;
+        let no_waterplane = h.waterplane.area <= 1e-9 * size * size;
+        let mut step = match jac.try_inverse() {
+            Some(inv) if !no_waterplane => -(inv * r),
+            _ => {
+                // No waterplane: only heave matters, by whole steps towards the surface
+                // (or down, when the body is too heavy to float this high).
+                Vector3::new(
+                    if r.x > 0.0 {
+                        -max_heave_step
+                    } else {
+                        max_heave_step
+                    },
+                    0.0,
+                    0.0,
+                )
+            }
+        };
+        let scale = (step.x.abs() / max_heave_step)
+            .max(step.y.abs() / max_angle_step)
+            .max(step.z.abs() / max_angle_step)
+            .max(1.0);
+        step /= scale;
+        let mut accepted = false;
+        let mut factor = 1.0;
+        for _ in 0..30 {
+            let q = Position {
+                z: p.z + factor * step.x,
+                phi: p.phi + factor * step.y,
+                theta: p.theta + factor * step.z,
+            };
+            if let Ok((hq, rq)) = eval(&q)
+                && (rq.norm() < r.norm() || no_waterplane || factor < 1e-6)
+            {
+                p = q;
+                h = hq;
+                r = rq;
+                accepted = true;
+                break;
+            }
+            factor *= 0.5;
+        }
+        if !accepted {
+            return Err(PhysicsError::NoSolution(format!(
+                "no equilibrium found (residual {:.3e} after {iteration} steps)",
+                r.norm()
+            )));
+        }
+    }
+    if r.norm() < 1e-9 {
+        return converged(p, h, 200);
+    }
+    Err(PhysicsError::NoSolution(format!(
+        "no equilibrium found in 200 steps (residual {:.3e})",
+        r.norm()
+    )))
+}
+

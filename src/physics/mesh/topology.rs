@@ -1,0 +1,216 @@
+//! The mesh itself: vertices and polygonal faces in flat arrays (no allocation
+//! per face), and its edge topology, found once when the mesh is made and
+//! shared by every check.
+
+use nalgebra::Vector3;
+
+/// A surface mesh in BODY axes: vertices and planar-or-nearly-planar faces,
+/// outward normal by the right-hand rule on the vertex order. Faces are stored
+/// in compressed rows: face k is `indices[offsets[k]..offsets[k + 1]]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh {
+    pub vertices: Vec<Vector3<f64>>,
+    offsets: Vec<u32>,
+    indices: Vec<u32>,
+    /// The largest extent of the vertices.
+    size: f64,
+    /// The highest level (smallest BODY z).
+    top: f64,
+    /// Edges used by one face only, as (lower, higher) vertex index, sorted.
+    open_edges: Vec<[u32; 2]>,
+    /// Edges two faces run the same way (or more than two faces share), sorted.
+    inconsistent_edges: Vec<[u32; 2]>,
+    /// Vertices of the open edges along the highest level.
+    open_top: Vec<usize>,
+}
+
+/// What a mesh check found.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MeshReport {
+    /// Edges used by one face only (an open boundary, e.g. an open top).
+    pub open_edges: usize,
+    /// Edges whose two faces run them the same way (normals flip across them).
+    pub inconsistent_edges: usize,
+    /// The midpoint of one such edge, to say where.
+    pub first_inconsistent_at: Option<Vector3<f64>>,
+    /// Open edges that do not lie along the mesh's top (gaps, T-junctions).
+    pub open_edges_below_top: usize,
+    /// The midpoint of one such edge.
+    pub first_open_below_top_at: Option<Vector3<f64>>,
+    /// Faces with (nearly) zero area, by index.
+    pub degenerate_faces: Vec<usize>,
+    /// The lowest z (highest point, BODY axes) of any open edge, if there are any.
+    pub open_edge_top: Option<f64>,
+    /// The deepest z of any open edge.
+    pub open_edge_bottom: Option<f64>,
+}
+
+/// Newell's area vector of a polygon: exact for planar polygons, the mean
+/// plane's otherwise; its z component is the shoelace area of the projection.
+pub(super) fn area_vector(points: &[Vector3<f64>]) -> Vector3<f64> {
+    let mut a = Vector3::zeros();
+    for i in 0..points.len() {
+        a += points[i].cross(&points[(i + 1) % points.len()]);
+    }
+    a * 0.5
+}
+
+/// The most vertices a mesh may have: edge keys pack two indices in 64 bits.
+pub const MAX_VERTICES: usize = 1 << 31;
+
+impl Mesh {
+    /// A mesh from vertices and faces (indices into `vertices`).
+    pub fn new(vertices: Vec<Vector3<f64>>, faces: Vec<Vec<usize>>) -> Mesh {
+        let mut offsets = Vec::with_capacity(faces.len() + 1);
+        let mut indices = Vec::with_capacity(faces.iter().map(Vec::len).sum());
+        offsets.push(0);
+        for f in &faces {
+            indices.extend(f.iter().map(|&i| i as u32));
+            offsets.push(indices.len() as u32);
+        }
+        Mesh::from_flat(vertices, offsets, indices)
+    }
+
+    /// A mesh from flat arrays: `offsets` starts at 0 and ends at
+    /// `indices.len()`, every index is below `vertices.len()`, which is below
+    /// [`MAX_VERTICES`] (the readers ensure all three).
+    pub fn from_flat(vertices: Vec<Vector3<f64>>, offsets: Vec<u32>, indices: Vec<u32>) -> Mesh {
+        let (mut lo, mut hi) = (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        );
+        for v in &vertices {
+            lo = lo.inf(v);
+            hi = hi.sup(v);
+        }
+        let size = (hi - lo).max().max(0.0);
+        let mut mesh = Mesh {
+            vertices,
+            offsets,
+            indices,
+            size: if size.is_finite() { size } else { 0.0 },
+            top: lo.z,
+            open_edges: Vec::new(),
+            inconsistent_edges: Vec::new(),
+            open_top: Vec::new(),
+        };
+        mesh.find_edges();
+        let (top, tolerance) = mesh.top_level();
+        let mut open: Vec<usize> = mesh
+            .open_edges
+            .iter()
+            .flat_map(|e| [e[0] as usize, e[1] as usize])
+            .collect();
+        open.sort_unstable();
+        open.dedup();
+        mesh.open_top = open
+            .into_iter()
+            .filter(|&i| mesh.vertices[i].z <= top + tolerance)
+            .collect();
+        mesh
+    }
+
+    /// The number of faces.
+    pub fn face_count(&self) -> usize {
+        self.offsets.len().saturating_sub(1)
+    }
+
+    /// Face k's vertex indices.
+    pub fn face(&self, k: usize) -> &[u32] {
+        &self.indices[self.offsets[k] as usize..self.offsets[k + 1] as usize]
+    }
+
+    /// Every face's vertex indices, in order.
+    pub fn faces(&self) -> impl ExactSizeIterator<Item = &[u32]> + '_ {
+        self.offsets
+            .windows(2)
+            .map(|w| &self.indices[w[0] as usize..w[1] as usize])
+    }
+
+    /// A characteristic size: the largest extent of the vertices.
+    pub fn size(&self) -> f64 {
+        self.size
+    }
+
+    /// The mesh's highest level (smallest BODY z) and the tolerance for lying on it.
+    fn top_level(&self) -> (f64, f64) {
+        (self.top, 1e-6 * self.size)
+    }
+
+    /// Sorts every directed edge by its undirected key and counts each edge's
+    /// two directions: used once is open, the same way twice is inconsistent.
+    fn find_edges(&mut self) {
+        // key = lower << 33 | higher << 1 | direction; indices are below 2^31.
+        let mut keys: Vec<u64> = Vec::with_capacity(self.indices.len());
+        for f in self.faces() {
+            for i in 0..f.len() {
+                let (a, b) = (f[i], f[(i + 1) % f.len()]);
+                if a != b {
+                    let (lo, hi, dir) = if a < b { (a, b, 0) } else { (b, a, 1) };
+                    keys.push((lo as u64) << 33 | (hi as u64) << 1 | dir);
+                }
+            }
+        }
+        radsort::sort(&mut keys);
+        let mut k = 0;
+        while k < keys.len() {
+            let edge = keys[k] >> 1;
+            let (mut forward, mut backward) = (0usize, 0usize);
+            while k < keys.len() && keys[k] >> 1 == edge {
+                if keys[k] & 1 == 0 {
+                    forward += 1;
+                } else {
+                    backward += 1;
+                }
+                k += 1;
+            }
+            let pair = [(edge >> 32) as u32, (edge & 0xFFFF_FFFF) as u32];
+            if forward + backward == 1 {
+                self.open_edges.push(pair);
+            } else if forward > 1 || backward > 1 {
+                self.inconsistent_edges.push(pair);
+            }
+        }
+    }
+
+    /// Open edges, inconsistent normals and degenerate faces (from the edge
+    /// topology found when the mesh was made).
+    pub fn check(&self) -> MeshReport {
+        let mut report = MeshReport::default();
+        let tiny = 1e-12 * self.size.powi(2);
+        let mut points = Vec::with_capacity(8);
+        for (k, f) in self.faces().enumerate() {
+            points.clear();
+            points.extend(f.iter().map(|&i| self.vertices[i as usize]));
+            if area_vector(&points).norm() <= tiny {
+                report.degenerate_faces.push(k);
+            }
+        }
+        let (top, tolerance) = self.top_level();
+        let at = |e: &[u32; 2]| (self.vertices[e[0] as usize] + self.vertices[e[1] as usize]) / 2.0;
+        for e in &self.open_edges {
+            let (a, b) = (self.vertices[e[0] as usize], self.vertices[e[1] as usize]);
+            if a.z > top + tolerance || b.z > top + tolerance {
+                report.open_edges_below_top += 1;
+                if report.first_open_below_top_at.is_none() {
+                    report.first_open_below_top_at = Some(at(e));
+                }
+            }
+            report.open_edges += 1;
+            for z in [a.z, b.z] {
+                report.open_edge_top = Some(report.open_edge_top.map_or(z, |t: f64| t.min(z)));
+                report.open_edge_bottom = Some(report.open_edge_bottom.map_or(z, |t: f64| t.max(z)));
+            }
+        }
+        report.inconsistent_edges = self.inconsistent_edges.len();
+        report.first_inconsistent_at = self.inconsistent_edges.first().map(at);
+        report
+    }
+
+    /// The vertices of the open edges that run along the mesh's highest level: an
+    /// open top such as WAMIT's wetted-hull meshes have. Other open edges are gaps
+    /// or T-junctions between panels of different sizes, which the check reports.
+    pub fn open_top_vertices(&self) -> &[usize] {
+        &self.open_top
+    }
+}
