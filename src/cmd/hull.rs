@@ -10,7 +10,7 @@ use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
 use hydro::physics::mesh::{
     Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, fossen_restoring_matrix,
-    hydrostatic_table, hydrostatics, waterplane_areas, wamit_restoring_matrix,
+    hydrostatic_table, hydrostatics, wamit_restoring_matrix, waterplane_areas,
 };
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -350,7 +350,10 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
             &["zeta_m", "A_wp_m2"],
         );
         let mut area_rows = Vec::new();
-        for (zeta, area) in sinkages.iter().zip(waterplane_areas(&mesh, &position, &sinkages)) {
+        for (zeta, area) in sinkages
+            .iter()
+            .zip(waterplane_areas(&mesh, &position, &sinkages))
+        {
             if let Some(area) = area {
                 area_table.push(vec![(*zeta).into(), area.into()]);
                 area_rows.push(json!([zeta, area]));

@@ -12,42 +12,64 @@ use crate::physics::mesh::{MAX_VERTICES, Mesh};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 use rustc_hash::FxHashMap;
+use std::io::Read;
 use std::path::Path;
 
 /// Joins vertices closer than a tolerance (GDF and STL list every panel's
 /// vertices apart) and drops repeated vertices within a face (WAMIT writes
-/// triangles as quadrilaterals with a repeated vertex).
+/// triangles as quadrilaterals with a repeated vertex). Vertices are numbered
+/// in order of first appearance.
 struct Welder {
     tolerance: f64,
     index: FxHashMap<[i64; 3], u32>,
+    /// The last vertices seen: neighbouring panels share vertices, and this
+    /// spares most of them a trip to the (large, cache-cold) hash table.
+    recent: [([i64; 3], u32); RECENT],
+    next_recent: usize,
     vertices: Vec<Vector3<f64>>,
     offsets: Vec<u32>,
     indices: Vec<u32>,
 }
 
+const RECENT: usize = 8;
+
 impl Welder {
     fn new(tolerance: f64, panels: usize, per_panel: usize) -> Self {
         let mut offsets = Vec::with_capacity(panels + 1);
         offsets.push(0);
+        // A closed mesh of quadrilaterals has about one vertex a panel, of
+        // triangles one for two: reserving that spares the table its rehashes.
+        let expected = if per_panel >= 4 { panels } else { panels / 2 };
         Welder {
             tolerance,
-            index: FxHashMap::default(),
-            vertices: Vec::new(),
+            index: FxHashMap::with_capacity_and_hasher(expected + 16, Default::default()),
+            recent: [([i64::MIN; 3], 0); RECENT],
+            next_recent: 0,
+            vertices: Vec::with_capacity(expected + 16),
             offsets,
             indices: Vec::with_capacity(panels * per_panel),
         }
     }
-    fn add(&mut self, p: Vector3<f64>) -> u32 {
-        let key = [
+    fn key(&self, p: &Vector3<f64>) -> [i64; 3] {
+        [
             (p.x / self.tolerance).round() as i64,
             (p.y / self.tolerance).round() as i64,
             (p.z / self.tolerance).round() as i64,
-        ];
+        ]
+    }
+    fn add(&mut self, p: Vector3<f64>) -> u32 {
+        let key = self.key(&p);
+        if let Some(&(_, i)) = self.recent.iter().find(|(k, _)| *k == key) {
+            return i;
+        }
         let vertices = &mut self.vertices;
-        *self.index.entry(key).or_insert_with(|| {
+        let i = *self.index.entry(key).or_insert_with(|| {
             vertices.push(p);
             (vertices.len() - 1) as u32
-        })
+        });
+        self.recent[self.next_recent] = (key, i);
+        self.next_recent = (self.next_recent + 1) % RECENT;
+        i
     }
     /// Adds a face from its points (BODY axes); one with fewer than three
     /// distinct vertices is dropped.
@@ -59,7 +81,7 @@ impl Welder {
                 self.indices.push(i);
             }
         }
-        while self.indices.len() > start + 1 && self.indices[start] == *self.indices.last().unwrap_or(&u32::MAX) {
+        while self.indices.len() > start + 1 && self.indices.last() == Some(&self.indices[start]) {
             self.indices.pop();
         }
         if self.indices.len() - start >= 3 {
@@ -78,6 +100,11 @@ fn to_body(p: [f64; 3]) -> Vector3<f64> {
 /// file axes, into a mesh in BODY axes. `mirrors` lists the reflections the
 /// file asks for (GDF symmetry flags): the panels are repeated mirrored about
 /// each in turn, vertex order reversed so normals stay outward.
+///
+/// The two halves of the panel stream are welded at once, each into its own
+/// table; the second half's vertices are then looked up in the first's, in
+/// order, so the numbering is exactly that of one welder run over the whole
+/// stream (first appearance).
 fn weld(
     path: &Path,
     panels: usize,
@@ -110,32 +137,67 @@ fn weld(
             .collect();
         copies.extend(mirrored);
     }
-    let mut w = Welder::new(1e-9 * size, panels * copies.len(), per_panel);
-    let mut points: Vec<Vector3<f64>> = Vec::with_capacity(per_panel);
-    for (sign, reversed) in &copies {
-        for k in 0..panels {
+    let total = panels * copies.len();
+    let tolerance = 1e-9 * size;
+    let weld_range = |from: usize, to: usize| {
+        let mut w = Welder::new(tolerance, to - from, per_panel);
+        let mut points: Vec<Vector3<f64>> = Vec::with_capacity(per_panel);
+        for n in from..to {
+            let (sign, reversed) = copies[n / panels];
+            let k = n % panels;
             points.clear();
             for v in 0..per_panel {
-                let v = if *reversed { per_panel - 1 - v } else { v };
+                let v = if reversed { per_panel - 1 - v } else { v };
                 let p = point(k, v);
                 points.push(to_body([p[0] * sign[0], p[1] * sign[1], p[2] * sign[2]]));
             }
             w.face(&points);
         }
-        if w.vertices.len() >= MAX_VERTICES {
-            return Err(InputError::new(path, format!("more than {MAX_VERTICES} vertices")));
-        }
+        w
+    };
+    let mid = total / 2;
+    let (mut first, second) = if total >= 4096 {
+        rayon::join(|| weld_range(0, mid), || weld_range(mid, total))
+    } else {
+        (weld_range(0, total), weld_range(total, total))
+    };
+    // The second half's vertices, in order, into the first's numbering.
+    let renumber: Vec<u32> = second
+        .vertices
+        .iter()
+        .map(|v| {
+            let key = first.key(v);
+            let vertices = &mut first.vertices;
+            *first.index.entry(key).or_insert_with(|| {
+                vertices.push(*v);
+                (vertices.len() - 1) as u32
+            })
+        })
+        .collect();
+    if first.vertices.len() >= MAX_VERTICES {
+        return Err(InputError::new(
+            path,
+            format!("more than {MAX_VERTICES} vertices"),
+        ));
     }
-    if w.offsets.len() == 1 {
-        return Err(InputError::new(path, "no panel with three distinct vertices"));
+    let Welder {
+        vertices,
+        mut offsets,
+        mut indices,
+        index,
+        ..
+    } = first;
+    drop(index);
+    let base = indices.len() as u32;
+    indices.extend(second.indices.iter().map(|&i| renumber[i as usize]));
+    offsets.extend(second.offsets[1..].iter().map(|&o| o + base));
+    if offsets.len() == 1 {
+        return Err(InputError::new(
+            path,
+            "no panel with three distinct vertices",
+        ));
     }
-    let Welder { vertices, offsets, indices, .. } = w;
     Ok(Mesh::from_flat(vertices, offsets, indices))
-}
-
-/// The 1-based line of a byte offset.
-fn line_of(text: &[u8], offset: usize) -> usize {
-    1 + text[..offset.min(text.len())].iter().filter(|&&b| b == b'\n').count()
 }
 
 /// A number token: decimal, or with a Fortran `D` exponent.
@@ -150,53 +212,72 @@ fn parse_number(token: &[u8]) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-/// The numbers of `text[range]`, up to `limit` of them, and the byte offset of
-/// the first token that is not a finite number, if one comes before the limit.
-fn numbers_in(text: &[u8], start: usize, end: usize, limit: usize) -> (Vec<f64>, Option<usize>) {
-    let mut out = Vec::with_capacity(limit.min((end - start) / 2));
-    let mut i = start;
-    while i < end && out.len() < limit {
+/// Appends the numbers of `text`, up to `limit` in `out` in all; on a token
+/// that is not a finite number, returns its byte offset in `text`.
+fn numbers_in(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<(), usize> {
+    let end = text.len();
+    let mut i = 0;
+    while out.len() < limit {
         while i < end && text[i].is_ascii_whitespace() {
             i += 1;
         }
-        let s = i;
-        while i < end && !text[i].is_ascii_whitespace() {
-            i += 1;
-        }
-        if s == i {
+        if i == end {
             break;
         }
-        match parse_number(&text[s..i]) {
-            Some(v) => out.push(v),
-            None => return (out, Some(s)),
+        // The fast path parses in place; a token it cannot take whole (a `D`
+        // exponent, garbage) goes through `parse_number`.
+        match fast_float2::parse_partial::<f64, _>(&text[i..]) {
+            Ok((v, used))
+                if v.is_finite() && (i + used == end || text[i + used].is_ascii_whitespace()) =>
+            {
+                out.push(v);
+                i += used;
+            }
+            _ => {
+                let s = i;
+                while i < end && !text[i].is_ascii_whitespace() {
+                    i += 1;
+                }
+                out.push(parse_number(&text[s..i]).ok_or(s)?);
+            }
         }
     }
-    (out, None)
+    Ok(())
 }
 
-/// Parses `want` numbers from `text[start..]` on both cores: the text is split
-/// at whitespace near its middle and the halves parsed at once.
-fn parse_coordinates(text: &[u8], start: usize, want: usize) -> (Vec<f64>, Option<usize>) {
-    let end = text.len();
-    if end - start < 1 << 20 {
-        return numbers_in(text, start, end, want);
+/// Parses `text` into `out` (up to `limit` numbers in all) on both cores when
+/// it is long: it is split at whitespace near its middle and the halves parsed
+/// at once. The error is the byte offset of the first bad token.
+fn parse_numbers(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<(), usize> {
+    if text.len() < 1 << 20 {
+        return numbers_in(text, limit, out);
     }
-    let mut mid = start + (end - start) / 2;
-    while mid < end && !text[mid].is_ascii_whitespace() {
+    let mut mid = text.len() / 2;
+    while mid < text.len() && !text[mid].is_ascii_whitespace() {
         mid += 1;
     }
-    let ((mut first, first_error), (second, second_error)) = rayon::join(
-        || numbers_in(text, start, mid, want),
-        || numbers_in(text, mid, end, want),
+    let room = limit - out.len();
+    let (first, second) = rayon::join(
+        || {
+            let mut v = Vec::with_capacity(room.min(mid / 2));
+            (numbers_in(&text[..mid], room, &mut v), v)
+        },
+        || {
+            let mut v = Vec::with_capacity(room.min((text.len() - mid) / 2));
+            (numbers_in(&text[mid..], room, &mut v), v)
+        },
     );
-    if first_error.is_some() || first.len() >= want {
-        first.truncate(want);
-        return (first, first_error);
+    out.extend(first.1.iter().take(room));
+    first.0?;
+    if out.len() >= limit {
+        return Ok(());
     }
-    first.extend(second);
-    let error = if first.len() >= want { None } else { second_error };
-    first.truncate(want);
-    (first, error)
+    let before = out.len();
+    out.extend(second.1.iter().take(limit - before));
+    match second.0 {
+        Err(at) if out.len() < limit => Err(mid + at),
+        _ => Ok(()),
+    }
 }
 
 /// A WAMIT low-order geometry file: title, `ULEN GRAV`, `ISX ISY`, `NPAN`, then
@@ -205,7 +286,7 @@ fn parse_coordinates(text: &[u8], start: usize, want: usize) -> (Vec<f64>, Optio
 /// ULEN only scales WAMIT's non-dimensional outputs, not its geometry (WAMIT
 /// manual; Capytaine and meshmagick read GDF files the same way).
 pub fn parse_gdf(path: &Path, text: &str) -> Result<Mesh, InputError> {
-    let (coordinates, panels, mirrors) = gdf_coordinates(path, text)?;
+    let (coordinates, panels, mirrors) = read_gdf(path, text.as_bytes())?;
     weld_gdf(path, &coordinates, panels, &mirrors)
 }
 
@@ -217,19 +298,53 @@ fn weld_gdf(path: &Path, c: &[f64], panels: usize, mirrors: &[usize]) -> Result<
     weld(path, panels, 4, &point, mirrors)
 }
 
-/// The coordinates (12 a panel), the panel count and the mirror axes of a GDF.
-fn gdf_coordinates(path: &Path, text: &str) -> Result<(Vec<f64>, usize, Vec<usize>), InputError> {
-    if text.trim().is_empty() {
-        return Err(InputError::new(path, "empty file: expected a WAMIT .gdf geometry"));
+/// Bytes read from a GDF at a time: the text is parsed chunk by chunk, so only
+/// the coordinates, never the whole file, are held in memory.
+const GDF_CHUNK: usize = 16 << 20;
+
+/// Reads more of `source` into `buf` (at most `GDF_CHUNK`); false at its end.
+fn fill(path: &Path, source: &mut dyn Read, buf: &mut Vec<u8>) -> Result<bool, InputError> {
+    let start = buf.len();
+    buf.resize(start + GDF_CHUNK, 0);
+    let mut filled = start;
+    while filled < buf.len() {
+        match source.read(&mut buf[filled..]) {
+            Ok(0) => break,
+            Ok(n) => filled += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(InputError::new(path, format!("cannot read file: {e}"))),
+        }
+    }
+    buf.truncate(filled);
+    Ok(filled > start)
+}
+
+fn newlines(bytes: &[u8]) -> usize {
+    bytes.iter().filter(|&&b| b == b'\n').count()
+}
+
+/// The coordinates (12 a panel), the panel count and the mirror axes of a GDF
+/// read from `source`.
+fn read_gdf(
+    path: &Path,
+    mut source: impl Read,
+) -> Result<(Vec<f64>, usize, Vec<usize>), InputError> {
+    let mut buf: Vec<u8> = Vec::new();
+    let mut more = fill(path, &mut source, &mut buf)?;
+    while more && newlines(&buf) < 4 {
+        more = fill(path, &mut source, &mut buf)?;
+    }
+    if buf.iter().all(|b| b.is_ascii_whitespace()) {
+        return Err(InputError::new(
+            path,
+            "empty file: expected a WAMIT .gdf geometry",
+        ));
     }
     // The four header lines and where the coordinates start.
-    let mut lines: Vec<&str> = Vec::with_capacity(4);
+    let mut lines: Vec<String> = Vec::with_capacity(4);
     let mut body = 0;
-    for (k, line) in text.split_inclusive('\n').enumerate() {
-        if k == 4 {
-            break;
-        }
-        lines.push(line);
+    for line in buf.split_inclusive(|&b| b == b'\n').take(4) {
+        lines.push(String::from_utf8_lossy(line).into_owned());
         body += line.len();
     }
     let header = |k: usize, want: usize, what: &str| -> Result<Vec<f64>, InputError> {
@@ -278,33 +393,56 @@ fn gdf_coordinates(path: &Path, text: &str) -> Result<(Vec<f64>, usize, Vec<usiz
         .at_line(4));
     }
     let npan = npan as usize;
-    let bytes = text.as_bytes();
-    let (numbers, error) = parse_coordinates(bytes, body.min(bytes.len()), 12 * npan);
-    if let Some(at) = error {
-        let token: String = text[at..]
-            .split_whitespace()
-            .next()
-            .unwrap_or("")
-            .chars()
-            .take(40)
-            .collect();
-        return Err(
-            InputError::new(path, format!("expected a vertex coordinate, got '{token}'"))
-                .at_line(line_of(bytes, at)),
-        );
+    let want = 12 * npan;
+    // A header may claim more panels than the file holds: reserve no more than
+    // the text read so far could hold, and let the vector grow from there.
+    let mut coordinates: Vec<f64> = Vec::with_capacity(want.min(buf.len() / 2));
+    let mut line = 1 + newlines(&buf[..body]);
+    let mut pos = body;
+    loop {
+        // Parse up to the last whitespace, so no number is cut in two.
+        let cut = if more {
+            buf[pos..]
+                .iter()
+                .rposition(|b| b.is_ascii_whitespace())
+                .map_or(pos, |k| pos + k)
+        } else {
+            buf.len()
+        };
+        let region = &buf[pos..cut];
+        if let Err(at) = parse_numbers(region, want, &mut coordinates) {
+            let token: String = String::from_utf8_lossy(&region[at..])
+                .split_whitespace()
+                .next()
+                .unwrap_or("")
+                .chars()
+                .take(40)
+                .collect();
+            return Err(InputError::new(
+                path,
+                format!("expected a vertex coordinate, got '{token}'"),
+            )
+            .at_line(line + newlines(&region[..at])));
+        }
+        line += newlines(region);
+        if coordinates.len() >= want || !more {
+            break;
+        }
+        buf.drain(..cut);
+        pos = 0;
+        more = fill(path, &mut source, &mut buf)?;
     }
-    if numbers.len() < 12 * npan {
+    if coordinates.len() < want {
         return Err(InputError::new(
             path,
             format!(
-                "file ends early: NPAN = {npan} needs {} coordinates, found {}",
-                12 * npan,
-                numbers.len()
+                "file ends early: NPAN = {npan} needs {want} coordinates, found {}",
+                coordinates.len()
             ),
         )
-        .at_line(line_of(bytes, bytes.len())));
+        .at_line(line.saturating_sub(usize::from(buf.ends_with(b"\n")))));
     }
-    Ok((numbers, npan, mirrors))
+    Ok((coordinates, npan, mirrors))
 }
 
 /// An STL file, ASCII (`solid … facet … vertex …`) or binary (80-byte header,
@@ -331,7 +469,11 @@ pub fn parse_stl(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
             ));
         }
         let point = |t: usize, v: usize| {
-            [coordinate(t, 3 * v), coordinate(t, 3 * v + 1), coordinate(t, 3 * v + 2)]
+            [
+                coordinate(t, 3 * v),
+                coordinate(t, 3 * v + 1),
+                coordinate(t, 3 * v + 2),
+            ]
         };
         return weld(path, n, 3, &point, &[]);
     }
@@ -387,11 +529,10 @@ pub fn parse_stl(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
     weld(path, coordinates.len() / 9, 3, &point, &[])
 }
 
-/// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format. The
-/// file is read in one go and let go of before the vertices are welded.
+/// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format. A
+/// GDF is parsed as it is read; an STL is read in one go.
 pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
-    let bytes =
-        std::fs::read(path).map_err(|e| InputError::new(path, format!("cannot read file: {e}")))?;
+    let cannot = |e: std::io::Error| InputError::new(path, format!("cannot read file: {e}"));
     match path
         .extension()
         .and_then(|e| e.to_str())
@@ -399,13 +540,11 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
         .as_deref()
     {
         Some("gdf") => {
-            let text =
-                String::from_utf8(bytes).map_err(|_| InputError::new(path, "not a text file"))?;
-            let (coordinates, panels, mirrors) = gdf_coordinates(path, &text)?;
-            drop(text);
+            let file = std::fs::File::open(path).map_err(cannot)?;
+            let (coordinates, panels, mirrors) = read_gdf(path, file)?;
             weld_gdf(path, &coordinates, panels, &mirrors)
         }
-        Some("stl") => parse_stl(path, &bytes),
+        Some("stl") => parse_stl(path, &std::fs::read(path).map_err(cannot)?),
         other => Err(InputError::new(
             path,
             format!(

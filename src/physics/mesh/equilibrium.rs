@@ -227,4 +227,3 @@ fn newton(
         r.norm()
     )))
 }
-

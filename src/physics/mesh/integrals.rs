@@ -163,8 +163,14 @@ impl PanelSums {
             self.waterplane[q] += other.waterplane[q];
         }
         self.wetted += other.wetted;
-        self.x_range = (self.x_range.0.min(other.x_range.0), self.x_range.1.max(other.x_range.1));
-        self.y_range = (self.y_range.0.min(other.y_range.0), self.y_range.1.max(other.y_range.1));
+        self.x_range = (
+            self.x_range.0.min(other.x_range.0),
+            self.x_range.1.max(other.x_range.1),
+        );
+        self.y_range = (
+            self.y_range.0.min(other.y_range.0),
+            self.y_range.1.max(other.y_range.1),
+        );
         self.deepest = self.deepest.max(other.deepest);
     }
 
@@ -344,7 +350,6 @@ pub fn hydrostatics(
     })
 }
 
-
 /// The waterplane area A_wp(ζ) = ∬ dA of the cut at each further sinkage ζ
 /// from a position (reference §3's A_wp(ζ)), in one pass over the faces: a
 /// face wholly under a level adds its projected (shoelace) area, one wholly
@@ -377,7 +382,9 @@ pub fn waterplane_areas(mesh: &Mesh, position: &Position, sinkages: &[f64]) -> V
                 pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
                 let (lo, hi) = pts
                     .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| (l.min(p.z), h.max(p.z)));
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                        (l.min(p.z), h.max(p.z))
+                    });
                 let split = pts.len() > 3 && !is_planar(&pts, flat_tolerance);
                 for (level, &zeta) in sinkages.iter().enumerate() {
                     if hi + zeta < 0.0 {

@@ -43,13 +43,15 @@ pub fn fossen_restoring_matrix(
     let lever = r_g.z - h.centre_of_buoyancy.z;
     let gm_t = h.waterplane.transverse_inertia / h.volume + lever;
     let gm_l = h.waterplane.longitudinal_inertia / h.volume + lever;
-    let g = crate::physics::restoring::surface_restoring_matrix(&crate::physics::restoring::SurfaceHydrostatics {
-        rho_g,
-        volume: h.volume,
-        waterplane: h.waterplane,
-        gm_t,
-        gm_l,
-        area_table: None,
-    });
+    let g = crate::physics::restoring::surface_restoring_matrix(
+        &crate::physics::restoring::SurfaceHydrostatics {
+            rho_g,
+            volume: h.volume,
+            waterplane: h.waterplane,
+            gm_t,
+            gm_l,
+            area_table: None,
+        },
+    );
     (g, gm_t, gm_l)
 }

@@ -81,7 +81,6 @@ pub fn hydrostatic_row(
     })
 }
 
-
 /// The rows of [`hydrostatic_row`] for every draft, in order.
 pub fn hydrostatic_table(
     mesh: &Mesh,

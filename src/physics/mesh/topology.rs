@@ -3,6 +3,7 @@
 //! shared by every check.
 
 use nalgebra::Vector3;
+use rayon::prelude::*;
 
 /// A surface mesh in BODY axes: vertices and planar-or-nearly-planar faces,
 /// outward normal by the right-hand rule on the vertex order. Faces are stored
@@ -55,7 +56,8 @@ pub(super) fn area_vector(points: &[Vector3<f64>]) -> Vector3<f64> {
     a * 0.5
 }
 
-/// The most vertices a mesh may have: edge keys pack two indices in 64 bits.
+/// The most vertices a mesh may have: an edge entry packs an index and a
+/// direction bit in 32 bits.
 pub const MAX_VERTICES: usize = 1 << 31;
 
 impl Mesh {
@@ -137,38 +139,59 @@ impl Mesh {
         (self.top, 1e-6 * self.size)
     }
 
-    /// Sorts every directed edge by its undirected key and counts each edge's
-    /// two directions: used once is open, the same way twice is inconsistent.
+    /// Buckets every directed edge by its lower vertex (a counting sort), then
+    /// counts each edge's two directions within its small bucket: used once is
+    /// open, the same way twice is inconsistent. The edges come out sorted by
+    /// (lower, higher) vertex.
     fn find_edges(&mut self) {
-        // key = lower << 33 | higher << 1 | direction; indices are below 2^31.
-        let mut keys: Vec<u64> = Vec::with_capacity(self.indices.len());
+        let n = self.vertices.len();
+        // Entries: higher vertex << 1 | direction; vertex indices are below 2^31.
+        let mut start = vec![0u32; n + 1];
+        for f in self.faces() {
+            for i in 0..f.len() {
+                let (a, b) = (f[i], f[(i + 1) % f.len()]);
+                if a != b {
+                    start[a.min(b) as usize + 1] += 1;
+                }
+            }
+        }
+        for v in 0..n {
+            start[v + 1] += start[v];
+        }
+        let mut fill = start.clone();
+        let mut entries = vec![0u32; start[n] as usize];
         for f in self.faces() {
             for i in 0..f.len() {
                 let (a, b) = (f[i], f[(i + 1) % f.len()]);
                 if a != b {
                     let (lo, hi, dir) = if a < b { (a, b, 0) } else { (b, a, 1) };
-                    keys.push((lo as u64) << 33 | (hi as u64) << 1 | dir);
+                    entries[fill[lo as usize] as usize] = hi << 1 | dir;
+                    fill[lo as usize] += 1;
                 }
             }
         }
-        radsort::sort(&mut keys);
-        let mut k = 0;
-        while k < keys.len() {
-            let edge = keys[k] >> 1;
-            let (mut forward, mut backward) = (0usize, 0usize);
-            while k < keys.len() && keys[k] >> 1 == edge {
-                if keys[k] & 1 == 0 {
-                    forward += 1;
-                } else {
-                    backward += 1;
+        drop(fill);
+        for lo in 0..n {
+            let bucket = &mut entries[start[lo] as usize..start[lo + 1] as usize];
+            bucket.sort_unstable();
+            let mut k = 0;
+            while k < bucket.len() {
+                let hi = bucket[k] >> 1;
+                let (mut forward, mut backward) = (0usize, 0usize);
+                while k < bucket.len() && bucket[k] >> 1 == hi {
+                    if bucket[k] & 1 == 0 {
+                        forward += 1;
+                    } else {
+                        backward += 1;
+                    }
+                    k += 1;
                 }
-                k += 1;
-            }
-            let pair = [(edge >> 32) as u32, (edge & 0xFFFF_FFFF) as u32];
-            if forward + backward == 1 {
-                self.open_edges.push(pair);
-            } else if forward > 1 || backward > 1 {
-                self.inconsistent_edges.push(pair);
+                let pair = [lo as u32, hi];
+                if forward + backward == 1 {
+                    self.open_edges.push(pair);
+                } else if forward > 1 || backward > 1 {
+                    self.inconsistent_edges.push(pair);
+                }
             }
         }
     }
@@ -178,14 +201,10 @@ impl Mesh {
     pub fn check(&self) -> MeshReport {
         let mut report = MeshReport::default();
         let tiny = 1e-12 * self.size.powi(2);
-        let mut points = Vec::with_capacity(8);
-        for (k, f) in self.faces().enumerate() {
-            points.clear();
-            points.extend(f.iter().map(|&i| self.vertices[i as usize]));
-            if area_vector(&points).norm() <= tiny {
-                report.degenerate_faces.push(k);
-            }
-        }
+        report.degenerate_faces = (0..self.face_count())
+            .into_par_iter()
+            .filter(|&k| self.face_area_vector(self.face(k)).norm() <= tiny)
+            .collect();
         let (top, tolerance) = self.top_level();
         let at = |e: &[u32; 2]| (self.vertices[e[0] as usize] + self.vertices[e[1] as usize]) / 2.0;
         for e in &self.open_edges {
@@ -199,12 +218,23 @@ impl Mesh {
             report.open_edges += 1;
             for z in [a.z, b.z] {
                 report.open_edge_top = Some(report.open_edge_top.map_or(z, |t: f64| t.min(z)));
-                report.open_edge_bottom = Some(report.open_edge_bottom.map_or(z, |t: f64| t.max(z)));
+                report.open_edge_bottom =
+                    Some(report.open_edge_bottom.map_or(z, |t: f64| t.max(z)));
             }
         }
         report.inconsistent_edges = self.inconsistent_edges.len();
         report.first_inconsistent_at = self.inconsistent_edges.first().map(at);
         report
+    }
+
+    /// Newell's area vector of a face (see [`area_vector`]).
+    fn face_area_vector(&self, f: &[u32]) -> Vector3<f64> {
+        let mut a = Vector3::zeros();
+        for i in 0..f.len() {
+            let (p, q) = (f[i] as usize, f[(i + 1) % f.len()] as usize);
+            a += self.vertices[p].cross(&self.vertices[q]);
+        }
+        a * 0.5
     }
 
     /// The vertices of the open edges that run along the mesh's highest level: an
