@@ -212,43 +212,95 @@ fn parse_number(token: &[u8]) -> Option<f64> {
     v.is_finite().then_some(v)
 }
 
-/// Appends the numbers of `text`, up to `limit` in `out` in all; on a token
-/// that is not a finite number, returns its byte offset in `text`.
-fn numbers_in(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<(), usize> {
-    let end = text.len();
+/// 10^k for the exact fast path of [`plain_decimal`].
+const POWERS_OF_TEN: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+    1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// A plain decimal `[-+]digits[.digits]` at the start of `s` that ends at
+/// whitespace or the end, with at most 15 significant digits and 22 decimals:
+/// the integer mantissa and 10^k are then exact in f64 and one IEEE division
+/// rounds correctly (Clinger's fast path). `None` for anything else, which the
+/// general parser takes.
+#[inline]
+fn plain_decimal(s: &[u8]) -> Option<(f64, usize)> {
     let mut i = 0;
+    let negative = match s.first() {
+        Some(b'-') => {
+            i = 1;
+            true
+        }
+        Some(b'+') => {
+            i = 1;
+            false
+        }
+        _ => false,
+    };
+    let (mut mantissa, mut significant, mut decimals) = (0u64, 0u32, 0usize);
+    let (mut any_digit, mut after_point) = (false, false);
+    while i < s.len() {
+        let c = s[i];
+        if c.is_ascii_digit() {
+            any_digit = true;
+            if mantissa != 0 || c != b'0' {
+                significant += 1;
+                if significant > 15 {
+                    return None;
+                }
+            }
+            mantissa = mantissa * 10 + u64::from(c - b'0');
+            decimals += usize::from(after_point);
+        } else if c == b'.' && !after_point {
+            after_point = true;
+        } else if c.is_ascii_whitespace() {
+            break;
+        } else {
+            return None;
+        }
+        i += 1;
+    }
+    if !any_digit || decimals >= POWERS_OF_TEN.len() {
+        return None;
+    }
+    let v = mantissa as f64 / POWERS_OF_TEN[decimals];
+    Some((if negative { -v } else { v }, i))
+}
+
+/// Appends the numbers of `text`, up to `limit` in `out` in all, and returns
+/// the newlines passed; on a token that is not a finite number, returns its
+/// byte offset in `text`.
+fn numbers_in(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize, usize> {
+    let end = text.len();
+    let (mut i, mut lines) = (0, 0);
     while out.len() < limit {
         while i < end && text[i].is_ascii_whitespace() {
+            lines += usize::from(text[i] == b'\n');
             i += 1;
         }
         if i == end {
             break;
         }
-        // The fast path parses in place; a token it cannot take whole (a `D`
-        // exponent, garbage) goes through `parse_number`.
-        match fast_float2::parse_partial::<f64, _>(&text[i..]) {
-            Ok((v, used))
-                if v.is_finite() && (i + used == end || text[i + used].is_ascii_whitespace()) =>
-            {
-                out.push(v);
-                i += used;
-            }
-            _ => {
-                let s = i;
-                while i < end && !text[i].is_ascii_whitespace() {
-                    i += 1;
-                }
-                out.push(parse_number(&text[s..i]).ok_or(s)?);
-            }
+        if let Some((v, used)) = plain_decimal(&text[i..]) {
+            out.push(v);
+            i += used;
+            continue;
         }
+        // Exponents, long mantissas, a Fortran `D`: the general parser.
+        let s = i;
+        while i < end && !text[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        out.push(parse_number(&text[s..i]).ok_or(s)?);
     }
-    Ok(())
+    Ok(lines)
 }
 
 /// Parses `text` into `out` (up to `limit` numbers in all) on both cores when
 /// it is long: it is split at whitespace near its middle and the halves parsed
-/// at once. The error is the byte offset of the first bad token.
-fn parse_numbers(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<(), usize> {
+/// at once. Returns the newlines passed, or the byte offset of the first bad
+/// token.
+fn parse_numbers(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize, usize> {
     if text.len() < 1 << 20 {
         return numbers_in(text, limit, out);
     }
@@ -268,15 +320,16 @@ fn parse_numbers(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<(), us
         },
     );
     out.extend(first.1.iter().take(room));
-    first.0?;
+    let lines = first.0?;
     if out.len() >= limit {
-        return Ok(());
+        return Ok(lines);
     }
     let before = out.len();
     out.extend(second.1.iter().take(limit - before));
     match second.0 {
         Err(at) if out.len() < limit => Err(mid + at),
-        _ => Ok(()),
+        Err(_) => Ok(lines),
+        Ok(more) => Ok(lines + more),
     }
 }
 
@@ -410,7 +463,8 @@ fn read_gdf(
             buf.len()
         };
         let region = &buf[pos..cut];
-        if let Err(at) = parse_numbers(region, want, &mut coordinates) {
+        let parsed = parse_numbers(region, want, &mut coordinates);
+        if let Err(at) = parsed {
             let token: String = String::from_utf8_lossy(&region[at..])
                 .split_whitespace()
                 .next()
@@ -424,7 +478,7 @@ fn read_gdf(
             )
             .at_line(line + newlines(&region[..at])));
         }
-        line += newlines(region);
+        line += parsed.unwrap_or(0);
         if coordinates.len() >= want || !more {
             break;
         }
