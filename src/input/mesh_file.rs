@@ -20,7 +20,7 @@ use std::path::Path;
 /// triangles as quadrilaterals with a repeated vertex). Vertices are numbered
 /// in order of first appearance.
 struct Welder {
-    tolerance: f64,
+    inverse_tolerance: f64,
     index: FxHashMap<[i64; 3], u32>,
     /// The last vertices seen: neighbouring panels share vertices, and this
     /// spares most of them a trip to the (large, cache-cold) hash table.
@@ -34,14 +34,15 @@ struct Welder {
 const RECENT: usize = 8;
 
 impl Welder {
-    fn new(tolerance: f64, panels: usize, per_panel: usize) -> Self {
+    /// A welder for about `panels` panels, its table sized for `capacity` of them.
+    fn new(tolerance: f64, panels: usize, capacity: usize, per_panel: usize) -> Self {
         let mut offsets = Vec::with_capacity(panels + 1);
         offsets.push(0);
         // A closed mesh of quadrilaterals has about one vertex a panel, of
         // triangles one for two: reserving that spares the table its rehashes.
-        let expected = if per_panel >= 4 { panels } else { panels / 2 };
+        let expected = if per_panel >= 4 { capacity } else { capacity / 2 };
         Welder {
-            tolerance,
+            inverse_tolerance: 1.0 / tolerance,
             index: FxHashMap::with_capacity_and_hasher(expected + 16, Default::default()),
             recent: [([i64::MIN; 3], 0); RECENT],
             next_recent: 0,
@@ -50,12 +51,15 @@ impl Welder {
             indices: Vec::with_capacity(panels * per_panel),
         }
     }
+    /// The grid cell of a point: each coordinate over the tolerance, rounded
+    /// half away from zero (a truncating conversion after adding ±½, which
+    /// compiles to one instruction where `round` is a library call).
     fn key(&self, p: &Vector3<f64>) -> [i64; 3] {
-        [
-            (p.x / self.tolerance).round() as i64,
-            (p.y / self.tolerance).round() as i64,
-            (p.z / self.tolerance).round() as i64,
-        ]
+        let cell = |v: f64| {
+            let q = v * self.inverse_tolerance;
+            (q + 0.5f64.copysign(q)) as i64
+        };
+        [cell(p.x), cell(p.y), cell(p.z)]
     }
     fn add(&mut self, p: Vector3<f64>) -> u32 {
         let key = self.key(&p);
@@ -139,8 +143,9 @@ fn weld(
     }
     let total = panels * copies.len();
     let tolerance = 1e-9 * size;
-    let weld_range = |from: usize, to: usize| {
-        let mut w = Welder::new(tolerance, to - from, per_panel);
+    // The first half's table takes the second's vertices too: sized for all.
+    let weld_range = |from: usize, to: usize, capacity: usize| {
+        let mut w = Welder::new(tolerance, to - from, capacity, per_panel);
         let mut points: Vec<Vector3<f64>> = Vec::with_capacity(per_panel);
         for n in from..to {
             let (sign, reversed) = copies[n / panels];
@@ -157,9 +162,12 @@ fn weld(
     };
     let mid = total / 2;
     let (mut first, second) = if total >= 4096 {
-        rayon::join(|| weld_range(0, mid), || weld_range(mid, total))
+        rayon::join(
+            || weld_range(0, mid, total),
+            || weld_range(mid, total, total - mid),
+        )
     } else {
-        (weld_range(0, total), weld_range(total, total))
+        (weld_range(0, total, total), weld_range(total, total, 0))
     };
     // The second half's vertices, in order, into the first's numbering.
     let renumber: Vec<u32> = second
@@ -297,10 +305,15 @@ fn numbers_in(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize, us
 }
 
 /// Parses `text` into `out` (up to `limit` numbers in all) on both cores when
-/// it is long: it is split at whitespace near its middle and the halves parsed
-/// at once. Returns the newlines passed, or the byte offset of the first bad
-/// token.
-fn parse_numbers(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize, usize> {
+/// it is long: it is split at whitespace near its middle, the first half parsed
+/// straight into `out` while the second goes into `scratch`. Returns the
+/// newlines passed, or the byte offset of the first bad token.
+fn parse_numbers(
+    text: &[u8],
+    limit: usize,
+    out: &mut Vec<f64>,
+    scratch: &mut Vec<f64>,
+) -> Result<usize, usize> {
     if text.len() < 1 << 20 {
         return numbers_in(text, limit, out);
     }
@@ -308,26 +321,22 @@ fn parse_numbers(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize,
     while mid < text.len() && !text[mid].is_ascii_whitespace() {
         mid += 1;
     }
-    let room = limit - out.len();
+    let (head, tail) = text.split_at(mid);
+    // A number takes at least two bytes with its separator.
+    out.reserve((head.len() / 2).min(limit - out.len()));
+    scratch.clear();
     let (first, second) = rayon::join(
-        || {
-            let mut v = Vec::with_capacity(room.min(mid / 2));
-            (numbers_in(&text[..mid], room, &mut v), v)
-        },
-        || {
-            let mut v = Vec::with_capacity(room.min((text.len() - mid) / 2));
-            (numbers_in(&text[mid..], room, &mut v), v)
-        },
+        || numbers_in(head, limit, out),
+        || numbers_in(tail, limit, scratch),
     );
-    out.extend(first.1.iter().take(room));
-    let lines = first.0?;
+    let lines = first?;
     if out.len() >= limit {
         return Ok(lines);
     }
-    let before = out.len();
-    out.extend(second.1.iter().take(limit - before));
-    match second.0 {
-        Err(at) if out.len() < limit => Err(mid + at),
+    let room = limit - out.len();
+    out.extend(scratch.iter().take(room));
+    match second {
+        Err(at) if scratch.len() < room => Err(mid + at),
         Err(_) => Ok(lines),
         Ok(more) => Ok(lines + more),
     }
@@ -450,6 +459,7 @@ fn read_gdf(
     // A header may claim more panels than the file holds: reserve no more than
     // the text read so far could hold, and let the vector grow from there.
     let mut coordinates: Vec<f64> = Vec::with_capacity(want.min(buf.len() / 2));
+    let mut scratch: Vec<f64> = Vec::new();
     let mut line = 1 + newlines(&buf[..body]);
     let mut pos = body;
     loop {
@@ -463,7 +473,7 @@ fn read_gdf(
             buf.len()
         };
         let region = &buf[pos..cut];
-        let parsed = parse_numbers(region, want, &mut coordinates);
+        let parsed = parse_numbers(region, want, &mut coordinates, &mut scratch);
         if let Err(at) = parsed {
             let token: String = String::from_utf8_lossy(&region[at..])
                 .split_whitespace()
