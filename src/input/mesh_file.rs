@@ -11,7 +11,6 @@ use super::InputError;
 use crate::physics::mesh::{MAX_VERTICES, Mesh};
 use nalgebra::Vector3;
 use rayon::prelude::*;
-use rustc_hash::FxHashMap;
 use std::io::Read;
 use std::path::Path;
 
@@ -21,17 +20,79 @@ use std::path::Path;
 /// in order of first appearance.
 struct Welder {
     inverse_tolerance: f64,
-    index: FxHashMap<[i64; 3], u32>,
-    /// The last vertices seen: neighbouring panels share vertices, and this
-    /// spares most of them a trip to the (large, cache-cold) hash table.
-    recent: [([i64; 3], u32); RECENT],
-    next_recent: usize,
+    table: CellTable,
+    /// A small direct-mapped cache of the table: panels listed in order share
+    /// their vertices with panels a few hundred places before them at most,
+    /// and this spares most lookups a trip to the large, cache-cold table.
+    cache: Vec<([i32; 3], u32)>,
     vertices: Vec<Vector3<f64>>,
     offsets: Vec<u32>,
     indices: Vec<u32>,
 }
 
-const RECENT: usize = 8;
+/// Entries of the direct-mapped cache (a power of two; 64 KiB).
+const CACHE: usize = 4096;
+
+/// An open-addressing table from grid cells to vertex numbers, linear probing
+/// at a load of at most ½: one entry is 16 bytes (the cell and the number), so
+/// a lookup is nearly always a single cache line, where a general map with
+/// separate control bytes costs two. (The weld's hot path; see `weld`.)
+struct CellTable {
+    entries: Vec<[u32; 4]>,
+    mask: usize,
+    len: usize,
+}
+
+const EMPTY: u32 = u32::MAX;
+
+fn cell_hash(cell: &[i32; 3]) -> u64 {
+    let [a, b, c] = cell.map(|v| v as u32 as u64);
+    (a.wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ b.wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+        ^ c.wrapping_mul(0x1656_67B1_9E37_79F9))
+    .rotate_left(29)
+    .wrapping_mul(0xD6E8_FEB8_6659_FD93)
+}
+
+impl CellTable {
+    fn with_capacity(n: usize) -> Self {
+        let slots = (2 * n.max(8)).next_power_of_two();
+        CellTable {
+            entries: vec![[0, 0, 0, EMPTY]; slots],
+            mask: slots - 1,
+            len: 0,
+        }
+    }
+    /// The number stored for `cell`, or `new()` stored and returned.
+    fn get_or_insert(&mut self, cell: [i32; 3], hash: u64, new: impl FnOnce() -> u32) -> u32 {
+        if 2 * (self.len + 1) > self.entries.len() {
+            self.grow();
+        }
+        let key = cell.map(|v| v as u32);
+        let mut slot = (hash >> 32) as usize & self.mask;
+        loop {
+            let e = &mut self.entries[slot];
+            if e[3] == EMPTY {
+                let value = new();
+                *e = [key[0], key[1], key[2], value];
+                self.len += 1;
+                return value;
+            }
+            if e[..3] == key {
+                return e[3];
+            }
+            slot = (slot + 1) & self.mask;
+        }
+    }
+    fn grow(&mut self) {
+        let old = std::mem::take(&mut self.entries);
+        *self = CellTable::with_capacity(old.len());
+        for e in old.into_iter().filter(|e| e[3] != EMPTY) {
+            let cell = [e[0] as i32, e[1] as i32, e[2] as i32];
+            self.get_or_insert(cell, cell_hash(&cell), || e[3]);
+        }
+    }
+}
 
 impl Welder {
     /// A welder for about `panels` panels, its table sized for `capacity` of them.
@@ -39,13 +100,16 @@ impl Welder {
         let mut offsets = Vec::with_capacity(panels + 1);
         offsets.push(0);
         // A closed mesh of quadrilaterals has about one vertex a panel, of
-        // triangles one for two: reserving that spares the table its rehashes.
-        let expected = if per_panel >= 4 { capacity } else { capacity / 2 };
+        // triangles one for two: reserving that spares the table its growth.
+        let expected = if per_panel >= 4 {
+            capacity
+        } else {
+            capacity / 2
+        };
         Welder {
             inverse_tolerance: 1.0 / tolerance,
-            index: FxHashMap::with_capacity_and_hasher(expected + 16, Default::default()),
-            recent: [([i64::MIN; 3], 0); RECENT],
-            next_recent: 0,
+            table: CellTable::with_capacity(expected + 16),
+            cache: vec![([i32::MIN; 3], 0); CACHE],
             vertices: Vec::with_capacity(expected + 16),
             offsets,
             indices: Vec::with_capacity(panels * per_panel),
@@ -53,26 +117,30 @@ impl Welder {
     }
     /// The grid cell of a point: each coordinate over the tolerance, rounded
     /// half away from zero (a truncating conversion after adding ±½, which
-    /// compiles to one instruction where `round` is a library call).
-    fn key(&self, p: &Vector3<f64>) -> [i64; 3] {
+    /// compiles to one instruction where `round` is a library call). With the
+    /// tolerance 1e-9 of the largest coordinate, a cell fits in 32 bits.
+    fn cell(&self, p: &Vector3<f64>) -> [i32; 3] {
         let cell = |v: f64| {
             let q = v * self.inverse_tolerance;
-            (q + 0.5f64.copysign(q)) as i64
+            (q + 0.5f64.copysign(q)) as i32
         };
         [cell(p.x), cell(p.y), cell(p.z)]
     }
-    fn add(&mut self, p: Vector3<f64>) -> u32 {
-        let key = self.key(&p);
-        if let Some(&(_, i)) = self.recent.iter().find(|(k, _)| *k == key) {
-            return i;
+    /// The number of the vertex at `p`, a new one if none is within a cell.
+    fn vertex(&mut self, p: Vector3<f64>) -> u32 {
+        let cell = self.cell(&p);
+        let hash = cell_hash(&cell);
+        let slot = (hash >> (64 - CACHE.trailing_zeros())) as usize;
+        let cached = self.cache[slot];
+        if cached.0 == cell {
+            return cached.1;
         }
         let vertices = &mut self.vertices;
-        let i = *self.index.entry(key).or_insert_with(|| {
+        let i = self.table.get_or_insert(cell, hash, || {
             vertices.push(p);
             (vertices.len() - 1) as u32
         });
-        self.recent[self.next_recent] = (key, i);
-        self.next_recent = (self.next_recent + 1) % RECENT;
+        self.cache[slot] = (cell, i);
         i
     }
     /// Adds a face from its points (BODY axes); one with fewer than three
@@ -80,7 +148,7 @@ impl Welder {
     fn face(&mut self, points: &[Vector3<f64>]) {
         let start = self.indices.len();
         for p in points {
-            let i = self.add(*p);
+            let i = self.vertex(*p);
             if self.indices.len() == start || self.indices.last() != Some(&i) {
                 self.indices.push(i);
             }
@@ -174,9 +242,9 @@ fn weld(
         .vertices
         .iter()
         .map(|v| {
-            let key = first.key(v);
+            let cell = first.cell(v);
             let vertices = &mut first.vertices;
-            *first.index.entry(key).or_insert_with(|| {
+            first.table.get_or_insert(cell, cell_hash(&cell), || {
                 vertices.push(*v);
                 (vertices.len() - 1) as u32
             })
@@ -192,10 +260,10 @@ fn weld(
         vertices,
         mut offsets,
         mut indices,
-        index,
+        table,
         ..
     } = first;
-    drop(index);
+    drop(table);
     let base = indices.len() as u32;
     indices.extend(second.indices.iter().map(|&i| renumber[i as usize]));
     offsets.extend(second.offsets[1..].iter().map(|&o| o + base));
@@ -222,53 +290,77 @@ fn parse_number(token: &[u8]) -> Option<f64> {
 
 /// 10^k for the exact fast path of [`plain_decimal`].
 const POWERS_OF_TEN: [f64; 23] = [
-    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-    1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
 ];
 
+/// Whether the eight bytes of `word` are all ASCII digits.
+#[inline]
+fn eight_digits(word: u64) -> bool {
+    let a = word.wrapping_add(0x4646_4646_4646_4646);
+    let b = word.wrapping_sub(0x3030_3030_3030_3030);
+    (a | b) & 0x8080_8080_8080_8080 == 0
+}
+
+/// The value of eight ASCII digits (first digit in the lowest byte).
+#[inline]
+fn eight_digit_value(word: u64) -> u64 {
+    let mask = 0x0000_00FF_0000_00FF;
+    let mul1 = 0x000F_4240_0000_0064; // 100 + (1000000 << 32)
+    let mul2 = 0x0000_2710_0000_0001; // 1 + (10000 << 32)
+    let v = word.wrapping_sub(0x3030_3030_3030_3030);
+    let v = v.wrapping_mul(10).wrapping_add(v >> 8);
+    ((v & mask)
+        .wrapping_mul(mul1)
+        .wrapping_add(((v >> 16) & mask).wrapping_mul(mul2)))
+        >> 32
+}
+
 /// A plain decimal `[-+]digits[.digits]` at the start of `s` that ends at
-/// whitespace or the end, with at most 15 significant digits and 22 decimals:
-/// the integer mantissa and 10^k are then exact in f64 and one IEEE division
-/// rounds correctly (Clinger's fast path). `None` for anything else, which the
-/// general parser takes.
+/// whitespace or the end, with at most 15 digits: the integer mantissa and 10^k
+/// are then exact in f64 and one IEEE division rounds correctly (Clinger's fast
+/// path). `None` for anything else, which the general parser takes.
 #[inline]
 fn plain_decimal(s: &[u8]) -> Option<(f64, usize)> {
-    let mut i = 0;
-    let negative = match s.first() {
-        Some(b'-') => {
-            i = 1;
-            true
-        }
-        Some(b'+') => {
-            i = 1;
-            false
-        }
-        _ => false,
-    };
-    let (mut mantissa, mut significant, mut decimals) = (0u64, 0u32, 0usize);
-    let (mut any_digit, mut after_point) = (false, false);
-    while i < s.len() {
-        let c = s[i];
-        if c.is_ascii_digit() {
-            any_digit = true;
-            if mantissa != 0 || c != b'0' {
-                significant += 1;
-                if significant > 15 {
-                    return None;
-                }
-            }
-            mantissa = mantissa * 10 + u64::from(c - b'0');
-            decimals += usize::from(after_point);
-        } else if c == b'.' && !after_point {
-            after_point = true;
-        } else if c.is_ascii_whitespace() {
-            break;
-        } else {
-            return None;
-        }
+    let mut i = usize::from(matches!(s.first(), Some(b'-' | b'+')));
+    let negative = s.first() == Some(&b'-');
+    let start = i;
+    let mut mantissa = 0u64;
+    while i < s.len() && s[i].is_ascii_digit() {
+        mantissa = mantissa
+            .wrapping_mul(10)
+            .wrapping_add(u64::from(s[i] - b'0'));
         i += 1;
     }
-    if !any_digit || decimals >= POWERS_OF_TEN.len() {
+    let integer_digits = i - start;
+    let mut decimals = 0;
+    if i < s.len() && s[i] == b'.' {
+        i += 1;
+        let f = i;
+        // Eight digits at a time (SWAR), then one by one.
+        while i + 8 <= s.len() {
+            let word = u64::from_le_bytes(s[i..i + 8].try_into().unwrap());
+            if !eight_digits(word) {
+                break;
+            }
+            mantissa = mantissa
+                .wrapping_mul(100_000_000)
+                .wrapping_add(eight_digit_value(word));
+            i += 8;
+        }
+        while i < s.len() && s[i].is_ascii_digit() {
+            mantissa = mantissa
+                .wrapping_mul(10)
+                .wrapping_add(u64::from(s[i] - b'0'));
+            i += 1;
+        }
+        decimals = i - f;
+    }
+    // At most 15 digits in all keeps the mantissa below 2^53: exact.
+    if integer_digits + decimals == 0
+        || integer_digits + decimals > 15
+        || (i < s.len() && !s[i].is_ascii_whitespace())
+    {
         return None;
     }
     let v = mantissa as f64 / POWERS_OF_TEN[decimals];
@@ -325,10 +417,19 @@ fn parse_numbers(
     // A number takes at least two bytes with its separator.
     out.reserve((head.len() / 2).min(limit - out.len()));
     scratch.clear();
-    let (first, second) = rayon::join(
-        || numbers_in(head, limit, out),
-        || numbers_in(tail, limit, scratch),
+    // Each half fills a vector of its own: two vectors' lengths side by side
+    // in one frame would share a cache line between the threads at every push.
+    let (head_numbers, tail_numbers) = (std::mem::take(out), std::mem::take(scratch));
+    let owned = |text: &[u8], mut numbers: Vec<f64>| {
+        let result = numbers_in(text, limit, &mut numbers);
+        (numbers, result)
+    };
+    let ((head_numbers, first), (tail_numbers, second)) = rayon::join(
+        move || owned(head, head_numbers),
+        move || owned(tail, tail_numbers),
     );
+    *out = head_numbers;
+    *scratch = tail_numbers;
     let lines = first?;
     if out.len() >= limit {
         return Ok(lines);
@@ -362,7 +463,7 @@ fn weld_gdf(path: &Path, c: &[f64], panels: usize, mirrors: &[usize]) -> Result<
 
 /// Bytes read from a GDF at a time: the text is parsed chunk by chunk, so only
 /// the coordinates, never the whole file, are held in memory.
-const GDF_CHUNK: usize = 16 << 20;
+const GDF_CHUNK: usize = 4 << 20;
 
 /// Reads more of `source` into `buf` (at most `GDF_CHUNK`); false at its end.
 fn fill(path: &Path, source: &mut dyn Read, buf: &mut Vec<u8>) -> Result<bool, InputError> {
