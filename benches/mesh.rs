@@ -1,25 +1,95 @@
-//! Hydrostatics of a 100 000-panel mesh at one floating position.
+//! Mesh reading, checking and hydrostatics at 10 000, 100 000 and 1 000 000
+//! panels: a closed Wigley hull written as a WAMIT `.gdf` (quadrilaterals) and
+//! as a binary STL (two triangles a quadrilateral), read from memory.
 
-use criterion::{Criterion, criterion_group, criterion_main};
-use hydro::physics::mesh::{Position, Quadrature, hydrostatics};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use hydro::input::mesh_file::{parse_gdf, parse_stl};
+use hydro::physics::mesh::{Mesh, Position, Quadrature, hydrostatics, waterplane_areas};
 use std::hint::black_box;
+use std::path::Path;
 
 #[path = "../tests/common/mod.rs"]
 mod common;
 
+/// The mesh's faces in the z-up convention of the files (x, −y, −z).
+fn file_points(m: &Mesh, f: &[u32]) -> Vec<[f64; 3]> {
+    f.iter()
+        .map(|&i| {
+            let v = m.vertices[i as usize];
+            [v.x, -v.y, -v.z]
+        })
+        .collect()
+}
+
+fn gdf_text(m: &Mesh) -> String {
+    let mut s = format!("Wigley\n1.0 9.81\n0 0\n{}\n", m.face_count());
+    for f in m.faces() {
+        let mut p = file_points(m, f);
+        while p.len() < 4 {
+            p.push(p[p.len() - 1]);
+        }
+        for v in p {
+            s += &format!("{:.9} {:.9} {:.9}\n", v[0], v[1], v[2]);
+        }
+    }
+    s
+}
+
+fn stl_bytes(m: &Mesh) -> Vec<u8> {
+    let mut tris = Vec::new();
+    for f in m.faces() {
+        let p = file_points(m, f);
+        for k in 1..p.len() - 1 {
+            tris.push([p[0], p[k], p[k + 1]]);
+        }
+    }
+    let mut b = vec![0u8; 80];
+    b.extend((tris.len() as u32).to_le_bytes());
+    for t in &tris {
+        b.extend([0u8; 12]);
+        for v in t {
+            for c in v {
+                b.extend((*c as f32).to_le_bytes());
+            }
+        }
+        b.extend([0u8; 2]);
+    }
+    b
+}
+
 fn benches(c: &mut Criterion) {
-    // Wigley hull 100 × 10 × 6.25 m: 2 × 250 × 200 side panels + 500 deck panels.
-    let mesh = common::wigley(100.0, 10.0, 6.25, 3.0, 250, 200);
-    let panels = mesh.face_count();
-    let position = Position {
-        z: 0.2,
-        phi: 3f64.to_radians(),
-        theta: 0.5f64.to_radians(),
-    };
-    c.bench_function(
-        &format!("hydrostatics, {panels} panels, heeled and trimmed"),
-        |b| b.iter(|| hydrostatics(black_box(&mesh), &position, Quadrature::Exact).unwrap()),
-    );
+    let mut group = c.benchmark_group("mesh");
+    group.sample_size(10);
+    // Wigley hull 100 × 10 × 6.25 m with 3 m of freeboard: 2 nx nz side panels
+    // and nx deck panels.
+    for (nx, nz) in [(100, 50), (316, 158), (1000, 500)] {
+        let mesh = common::wigley(100.0, 10.0, 6.25, 3.0, nx, nz);
+        let panels = mesh.face_count();
+        let gdf = gdf_text(&mesh);
+        let stl = stl_bytes(&mesh);
+        let position = Position {
+            z: 0.2,
+            phi: 3f64.to_radians(),
+            theta: 0.5f64.to_radians(),
+        };
+        group.bench_with_input(BenchmarkId::new("read gdf", panels), &gdf, |b, text| {
+            b.iter(|| parse_gdf(Path::new("w.gdf"), black_box(text)).unwrap())
+        });
+        group.bench_with_input(BenchmarkId::new("read binary stl", panels), &stl, |b, bytes| {
+            b.iter(|| parse_stl(Path::new("w.stl"), black_box(bytes)).unwrap())
+        });
+        group.bench_with_input(BenchmarkId::new("check", panels), &mesh, |b, m| {
+            b.iter(|| black_box(m).check())
+        });
+        group.bench_with_input(BenchmarkId::new("hydrostatics", panels), &mesh, |b, m| {
+            b.iter(|| hydrostatics(black_box(m), &position, Quadrature::Exact).unwrap())
+        });
+        let sinkages: Vec<f64> = (-4..=4).map(|k| 0.3 * k as f64).collect();
+        group.bench_with_input(BenchmarkId::new("A_wp table, 9 levels", panels), &mesh, |b, m| {
+            b.iter(|| waterplane_areas(black_box(m), &position, &sinkages))
+        });
+    }
+    group.finish();
 }
 
 criterion_group!(mesh, benches);

@@ -14,9 +14,13 @@ fn numbers(line: &str) -> Result<Vec<f64>, (usize, String)> {
     line.split_whitespace()
         .enumerate()
         .map(|(i, tok)| {
-            tok.replace(['D', 'd'], "E")
-                .parse::<f64>()
+            tok.parse::<f64>()
                 .ok()
+                .or_else(|| {
+                    tok.contains(['D', 'd'])
+                        .then(|| tok.replace(['D', 'd'], "E").parse::<f64>().ok())
+                        .flatten()
+                })
                 .filter(|v| v.is_finite())
                 .ok_or((i + 1, tok.to_string()))
         })
@@ -419,12 +423,40 @@ impl RunSummary {
 /// Gravity, length scale and density must be finite and positive; a
 /// `Center of Gravity` line may hold the three coordinates or the VCG alone.
 pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
+    parse_out_lines(path, text.lines().map(Ok))
+}
+
+/// [`parse_out`] straight from the file, reading only as far as the values it
+/// states (a run log is megabytes long; its header is the first few kilobytes).
+pub fn read_out(path: &Path) -> Result<RunSummary, InputError> {
+    use std::io::BufRead;
+    let file = std::fs::File::open(path)
+        .map_err(|e| InputError::new(path, format!("cannot read file: {e}")))?;
+    let lines = std::io::BufReader::new(file).lines().map(|l| {
+        l.map_err(|e| {
+            let what = if e.kind() == std::io::ErrorKind::InvalidData {
+                "not a text file (invalid UTF-8)".to_string()
+            } else {
+                format!("cannot read file: {e}")
+            };
+            InputError::new(path, what)
+        })
+    });
+    parse_out_lines(path, lines)
+}
+
+fn parse_out_lines<S: AsRef<str>>(
+    path: &Path,
+    lines: impl Iterator<Item = Result<S, InputError>>,
+) -> Result<RunSummary, InputError> {
     let mut s = RunSummary::default();
     let after = |line: &str, label: &str| -> Option<String> {
         line.find(label)
             .map(|p| line[p + label.len()..].to_string())
     };
-    for (idx, raw) in text.lines().enumerate() {
+    for (idx, raw) in lines.enumerate() {
+        let raw = raw?;
+        let raw = raw.as_ref();
         let line_no = idx + 1;
         // The numbers that follow a label, up to `want` of them.
         let numbers_after = |rest: &str, want: usize| -> Vec<f64> {

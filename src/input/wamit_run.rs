@@ -31,21 +31,27 @@ pub(super) fn read_wamit(
 ) -> Result<WamitRun, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new("."));
     let stem = dir.join(base);
-    let with_ext = |e: &str| PathBuf::from(format!("{}.{e}", stem.display()));
-    let read = |e: &str| -> Result<(PathBuf, String), InputError> {
-        let p = with_ext(e);
-        if !p.exists() {
-            return Err(InputError::new(
+    // The run's file with this extension, which must exist.
+    let existing = |e: &str| -> Result<PathBuf, InputError> {
+        let p = PathBuf::from(format!("{}.{e}", stem.display()));
+        if p.exists() {
+            Ok(p)
+        } else {
+            Err(InputError::new(
                 vessel_path,
                 format!("WAMIT file {} does not exist", p.display()),
             )
-            .in_field("hydrodynamics.wamit"));
+            .in_field("hydrodynamics.wamit"))
         }
+    };
+    let read = |e: &str| -> Result<(PathBuf, String), InputError> {
+        let p = existing(e)?;
         let t = read_text(&p)?;
         Ok((p, t))
     };
-    let (out_path, out_text) = read("out")?;
-    let summary = wamit::parse_out(&out_path, &out_text)?;
+    // Only the head of the (long) run log is read.
+    let out_path = existing("out")?;
+    let summary = wamit::read_out(&out_path)?;
     let (frc_path, frc_text) = read("frc")?;
     let frc = wamit::parse_frc(&frc_path, &frc_text)?;
     let (one_path, one_text) = read("1")?;

@@ -243,10 +243,15 @@ struct Root {
 
 /// A value that must be finite, or an error naming it.
 fn finite(what: &str, v: f64) -> Result<f64, PhysicsError> {
+    finite_or(v, || what.to_string())
+}
+
+/// [`finite`] with the name made only when needed (hot loops).
+fn finite_or(v: f64, what: impl FnOnce() -> String) -> Result<f64, PhysicsError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(PhysicsError::NonFinite(what.to_string()))
+        Err(PhysicsError::NonFinite(what()))
     }
 }
 
@@ -257,8 +262,19 @@ fn table_roots(
     f: &dyn Fn(f64) -> Result<f64, PhysicsError>,
     rows: &[f64],
 ) -> Result<Vec<Root>, PhysicsError> {
+    let roots = branch_roots(&|w| Ok(vec![f(w)?]), 1, rows)?;
+    Ok(roots.into_iter().map(|(_, r)| r).collect())
+}
+
+/// [`table_roots`] for `n` functions sampled together (`f(ω)[k]` is branch k),
+/// as (branch, root): the eigenvalues of one frequency serve every branch.
+fn branch_roots(
+    f: &dyn Fn(f64) -> Result<Vec<f64>, PhysicsError>,
+    n: usize,
+    rows: &[f64],
+) -> Result<Vec<(usize, Root)>, PhysicsError> {
     let mut roots = Vec::new();
-    let mut previous: Option<(f64, f64)> = None;
+    let mut previous: Option<(f64, Vec<f64>)> = None;
     for (k, pair) in rows.windows(2).enumerate() {
         let (a, b) = (pair[0], pair[1]);
         let first = if k == 0 { 0 } else { 1 };
@@ -268,24 +284,28 @@ fn table_roots(
             } else {
                 a + (b - a) * s as f64 / SAMPLES_PER_INTERVAL as f64
             };
-            let fw = f(w)?;
-            if fw == 0.0 {
-                if w > 0.0 {
-                    roots.push(Root {
-                        omega: w,
-                        bracket: (a, b),
-                    });
+            let values = f(w)?;
+            for branch in 0..n {
+                let fw = values[branch];
+                if fw == 0.0 {
+                    if w > 0.0 {
+                        roots.push((branch, Root { omega: w, bracket: (a, b) }));
+                    }
+                } else if let Some((wp, fp)) = &previous
+                    && fp[branch] != 0.0
+                    && (fp[branch] > 0.0) != (fw > 0.0)
+                {
+                    let scalar = |x: f64| Ok(f(x)?[branch]);
+                    roots.push((
+                        branch,
+                        Root {
+                            omega: bisect(&scalar, *wp, w, fp[branch])?,
+                            bracket: (a, b),
+                        },
+                    ));
                 }
-            } else if let Some((wp, fp)) = previous
-                && fp != 0.0
-                && (fp > 0.0) != (fw > 0.0)
-            {
-                roots.push(Root {
-                    omega: bisect(f, wp, w, fp)?,
-                    bracket: (a, b),
-                });
             }
-            previous = Some((w, fw));
+            previous = Some((w, values));
         }
     }
     Ok(roots)
@@ -374,7 +394,7 @@ pub fn decoupled_mode(
         let total = problem
             .total_mass(w)
             .ok_or_else(|| out_of_range(name, problem))?;
-        finite(&format!("M{0}{0} + A{0}{0}", dof + 1), total[(dof, dof)])
+        finite_or(total[(dof, dof)], || format!("M{0}{0} + A{0}{0}", dof + 1))
     };
     // (ω, the table rows around it)
     let roots: Vec<(f64, Option<(f64, f64)>)> = match &problem.added_mass {
@@ -392,10 +412,9 @@ pub fn decoupled_mode(
         }
         AddedMass::Table(t) => {
             let f = |w: f64| {
-                finite(
-                    &format!("{name} frequency equation"),
-                    w * w * mass_at(w)? - k,
-                )
+                finite_or(w * w * mass_at(w)? - k, || {
+                    format!("{name} frequency equation")
+                })
             };
             table_roots(&f, &t.omega)?
                 .into_iter()
@@ -598,14 +617,14 @@ pub fn coupled_modes(problem: &OscillationProblem) -> Result<Vec<NaturalMode>, P
             }
         }
         AddedMass::Table(t) => {
-            for k in 0..springs.len() {
-                let f = |w: f64| -> Result<f64, PhysicsError> {
-                    let lambda = sorted_eigenvalues(&condensed_at(w)?)?[k];
-                    finite("the coupled frequency equation", w * w - lambda)
-                };
-                for r in table_roots(&f, &t.omega)? {
-                    roots.push((r.omega, k, Some(r.bracket)));
-                }
+            let f = |w: f64| -> Result<Vec<f64>, PhysicsError> {
+                sorted_eigenvalues(&condensed_at(w)?)?
+                    .into_iter()
+                    .map(|lambda| finite("the coupled frequency equation", w * w - lambda))
+                    .collect()
+            };
+            for (k, r) in branch_roots(&f, springs.len(), &t.omega)? {
+                roots.push((r.omega, k, Some(r.bracket)));
             }
         }
     }
