@@ -75,9 +75,11 @@ fn benches(c: &mut Criterion) {
         group.bench_with_input(BenchmarkId::new("read gdf", panels), &gdf, |b, text| {
             b.iter(|| parse_gdf(Path::new("w.gdf"), black_box(text)).unwrap())
         });
-        group.bench_with_input(BenchmarkId::new("read binary stl", panels), &stl, |b, bytes| {
-            b.iter(|| parse_stl(Path::new("w.stl"), black_box(bytes)).unwrap())
-        });
+        group.bench_with_input(
+            BenchmarkId::new("read binary stl", panels),
+            &stl,
+            |b, bytes| b.iter(|| parse_stl(Path::new("w.stl"), black_box(bytes)).unwrap()),
+        );
         group.bench_with_input(BenchmarkId::new("check", panels), &mesh, |b, m| {
             b.iter(|| black_box(m).check())
         });
@@ -85,9 +87,11 @@ fn benches(c: &mut Criterion) {
             b.iter(|| hydrostatics(black_box(m), &position, Quadrature::Exact).unwrap())
         });
         let sinkages: Vec<f64> = (-4..=4).map(|k| 0.3 * k as f64).collect();
-        group.bench_with_input(BenchmarkId::new("A_wp table, 9 levels", panels), &mesh, |b, m| {
-            b.iter(|| waterplane_areas(black_box(m), &position, &sinkages))
-        });
+        group.bench_with_input(
+            BenchmarkId::new("A_wp table, 9 levels", panels),
+            &mesh,
+            |b, m| b.iter(|| waterplane_areas(black_box(m), &position, &sinkages)),
+        );
     }
     group.finish();
 }

@@ -289,7 +289,13 @@ fn branch_roots(
                 let fw = values[branch];
                 if fw == 0.0 {
                     if w > 0.0 {
-                        roots.push((branch, Root { omega: w, bracket: (a, b) }));
+                        roots.push((
+                            branch,
+                            Root {
+                                omega: w,
+                                bracket: (a, b),
+                            },
+                        ));
                     }
                 } else if let Some((wp, fp)) = &previous
                     && fp[branch] != 0.0
