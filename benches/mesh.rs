@@ -43,18 +43,7 @@ fn stl_bytes(m: &Mesh) -> Vec<u8> {
             tris.push([p[0], p[k], p[k + 1]]);
         }
     }
-    let mut b = vec![0u8; 80];
-    b.extend((tris.len() as u32).to_le_bytes());
-    for t in &tris {
-        b.extend([0u8; 12]);
-        for v in t {
-            for c in v {
-                b.extend((*c as f32).to_le_bytes());
-            }
-        }
-        b.extend([0u8; 2]);
-    }
-    b
+    common::binary_stl(&tris)
 }
 
 fn benches(c: &mut Criterion) {

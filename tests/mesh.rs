@@ -473,18 +473,8 @@ fn write_stl(m: &Mesh, path: &Path, binary: bool) {
         .map(|t| t.map(|i| Vector3::new(m.vertices[i].x, -m.vertices[i].y, -m.vertices[i].z)))
         .collect();
     if binary {
-        let mut bytes = vec![0u8; 80];
-        bytes.extend((tris.len() as u32).to_le_bytes());
-        for t in &tris {
-            bytes.extend([0f32; 3].iter().flat_map(|v| v.to_le_bytes()));
-            for p in t {
-                for v in p.iter() {
-                    bytes.extend((*v as f32).to_le_bytes());
-                }
-            }
-            bytes.extend([0u8, 0u8]);
-        }
-        std::fs::write(path, bytes).unwrap();
+        let plain: Vec<[[f64; 3]; 3]> = tris.iter().map(|t| t.map(|p| [p.x, p.y, p.z])).collect();
+        std::fs::write(path, common::binary_stl(&plain)).unwrap();
     } else {
         let mut s = String::from("solid test\n");
         for t in &tris {

@@ -9,6 +9,8 @@
 //! (shared among its files), `HYDRO_MUTATION_SEED` picks another sequence.
 //! Each file prints its counts.
 
+mod common;
+
 use hydro::input::mesh_file::{parse_gdf, parse_stl};
 use hydro::input::scenario::load_scenario;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
@@ -482,18 +484,8 @@ fn stl_of(gdf: &str, binary: bool) -> Vec<u8> {
         }
     }
     if binary {
-        let mut b = vec![0u8; 80];
-        b.extend((tris.len() as u32).to_le_bytes());
-        for t in &tris {
-            b.extend([0u8; 12]);
-            for v in t {
-                for c in v {
-                    b.extend(c.to_le_bytes());
-                }
-            }
-            b.extend([0u8; 2]);
-        }
-        b
+        let wide: Vec<[[f64; 3]; 3]> = tris.iter().map(|t| t.map(|v| v.map(f64::from))).collect();
+        common::binary_stl(&wide)
     } else {
         let mut s = String::from("solid semisub\n");
         for t in &tris {

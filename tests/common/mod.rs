@@ -200,3 +200,20 @@ pub fn wigley(l: f64, b: f64, t: f64, freeboard: f64, nx: usize, nz: usize) -> M
     });
     weld(m)
 }
+
+/// A binary STL of triangles given in the file's z-up axes: 80-byte header,
+/// count, 50 bytes a triangle (zero normal, f32 vertices, zero attribute).
+pub fn binary_stl(triangles: &[[[f64; 3]; 3]]) -> Vec<u8> {
+    let mut b = vec![0u8; 80];
+    b.extend((triangles.len() as u32).to_le_bytes());
+    for t in triangles {
+        b.extend([0u8; 12]);
+        for v in t {
+            for c in v {
+                b.extend((*c as f32).to_le_bytes());
+            }
+        }
+        b.extend([0u8; 2]);
+    }
+    b
+}
