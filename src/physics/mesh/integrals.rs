@@ -421,7 +421,14 @@ pub fn waterplane_areas(mesh: &Mesh, position: &Position, sinkages: &[f64]) -> V
         .map(|level| {
             let wet = chunks.iter().any(|c| c.1[level]);
             let submerged_top = top_depth + sinkages[level] > 1e-6 * size;
-            (wet && !submerged_top).then(|| chunks.iter().map(|c| c.0[level]).sum())
+            let area: f64 = chunks.iter().map(|c| c.0[level]).sum();
+            // As in `hydrostatics`: an area at round-off level is no waterplane.
+            let area = if area.abs() > 1e-12 * size * size {
+                area
+            } else {
+                0.0
+            };
+            (wet && !submerged_top).then_some(area)
         })
         .collect()
 }

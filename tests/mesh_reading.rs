@@ -1,0 +1,208 @@
+//! The fast mesh path (issue 9) against plain second methods written here: the
+//! chunked, two-core GDF parser against `str::parse`, the two-half weld
+//! against a first-appearance weld by exact coordinates, the parallel
+//! integrals against a one-thread run, the one-pass A_wp(ζ) table against
+//! `hydrostatics` at each sinkage, and the parallel draft table against the
+//! row-by-row loop.
+
+mod common;
+
+use hydro::input::mesh_file::{parse_gdf, read_mesh};
+use hydro::physics::Vector3;
+use hydro::physics::mesh::{
+    Mesh, Position, Quadrature, hydrostatic_row, hydrostatic_table, hydrostatics, waterplane_areas,
+};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// A Wigley hull as GDF text (file axes: z up, y to port), 4 vertices a panel,
+/// numbers written with 9 decimals, and every 7th vertex's with an exponent so
+/// that the general parser is exercised as well as the fast path (a vertex is
+/// written the same way wherever it occurs).
+fn wigley_gdf(nx: usize, nz: usize) -> String {
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, nx, nz);
+    let mut s = format!("Wigley\n1.0 9.81\n0 0\n{}\n", m.face_count());
+    for f in m.faces() {
+        let mut p: Vec<(u32, [f64; 3])> = f
+            .iter()
+            .map(|&i| {
+                let v = m.vertices[i as usize];
+                (i, [v.x, -v.y, -v.z])
+            })
+            .collect();
+        while p.len() < 4 {
+            p.push(p[p.len() - 1]);
+        }
+        for (i, v) in p {
+            for c in v {
+                if i % 7 == 0 {
+                    s += &format!("{c:.9e} ");
+                } else {
+                    s += &format!("{c:.9} ");
+                }
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
+/// The same file read the plain way: every token through `str::parse`, panels
+/// welded by exact coordinates in order of first appearance, repeated
+/// vertices dropped, turned into BODY axes.
+fn plain_read(text: &str) -> Mesh {
+    let numbers: Vec<f64> = text
+        .lines()
+        .skip(4)
+        .flat_map(|l| l.split_whitespace())
+        .map(|t| t.parse::<f64>().unwrap())
+        .collect();
+    let mut index: HashMap<[u64; 3], usize> = HashMap::new();
+    let mut vertices = Vec::new();
+    let mut faces = Vec::new();
+    for panel in numbers.chunks(12) {
+        let mut f: Vec<usize> = Vec::new();
+        for v in panel.chunks(3) {
+            let body = [v[0], -v[1], -v[2]].map(|c| c + 0.0);
+            let i = *index.entry(body.map(f64::to_bits)).or_insert_with(|| {
+                vertices.push(Vector3::new(body[0], body[1], body[2]));
+                vertices.len() - 1
+            });
+            if f.last() != Some(&i) {
+                f.push(i);
+            }
+        }
+        while f.len() > 1 && f.first() == f.last() {
+            f.pop();
+        }
+        if f.len() >= 3 {
+            faces.push(f);
+        }
+    }
+    Mesh::new(vertices, faces)
+}
+
+#[test]
+fn chunked_parallel_gdf_reading_equals_the_plain_way() {
+    // 2 × 300 × 150 + 300 panels: about 7 MB of text, more than one 4 MiB
+    // chunk and over the 1 MiB threshold for parsing on both cores.
+    let text = wigley_gdf(300, 150);
+    assert!(text.len() > 5 << 20, "{} bytes", text.len());
+    let plain = plain_read(&text);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("w.gdf");
+    std::fs::write(&path, &text).unwrap();
+    for mesh in [read_mesh(&path).unwrap(), parse_gdf(&path, &text).unwrap()] {
+        assert_eq!(mesh.vertices.len(), plain.vertices.len());
+        // Bit for bit: the SWAR fast path rounds as `str::parse` does.
+        for (a, b) in mesh.vertices.iter().zip(&plain.vertices) {
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{a} vs {b}");
+        }
+        assert_eq!(mesh.face_count(), plain.face_count());
+        assert!(mesh.faces().eq(plain.faces()), "faces differ");
+    }
+}
+
+#[test]
+fn a_bad_token_deep_in_a_large_gdf_names_its_line() {
+    // The line counted across chunks and halves: line 1 + 4 header lines + 4
+    // lines a panel; the bad token stands on the line it replaces.
+    let text = wigley_gdf(300, 150);
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    for line in [10usize, 250_000, lines.len() - 3] {
+        let mut broken = lines.clone();
+        broken[line - 1] = "1.0 abc 2.0".into();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("bad.gdf");
+        std::fs::write(&path, broken.join("\n")).unwrap();
+        let err = read_mesh(&path).unwrap_err().to_string();
+        assert!(
+            err.contains(&format!("bad.gdf:{line}")),
+            "line {line}: {err}"
+        );
+        assert!(err.contains("'abc'"), "{err}");
+    }
+    lines.truncate(lines.len() - 5);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("short.gdf");
+    std::fs::write(&path, lines.join("\n")).unwrap();
+    let err = read_mesh(&path).unwrap_err().to_string();
+    assert!(err.contains("file ends early"), "{err}");
+}
+
+#[test]
+fn parallel_integrals_do_not_depend_on_the_thread_count() {
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, 200, 100); // 40 200 panels, 10 chunks
+    let position = Position {
+        z: 0.3,
+        phi: 0.05,
+        theta: 0.01,
+    };
+    let one_thread = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let serial = one_thread.install(|| hydrostatics(&m, &position, Quadrature::Exact).unwrap());
+    let parallel = hydrostatics(&m, &position, Quadrature::Exact).unwrap();
+    assert_eq!(serial, parallel);
+}
+
+#[test]
+fn one_pass_area_table_equals_hydrostatics_at_each_sinkage() {
+    // Curved quads (split into triangles), a heeled and trimmed position, levels
+    // that leave the hull dry or bury the deck.
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, 60, 30);
+    let position = Position {
+        z: 0.5,
+        phi: 0.1,
+        theta: 0.02,
+    };
+    let sinkages: Vec<f64> = (-40..=40).map(|k| 0.25 * k as f64).collect();
+    let areas = waterplane_areas(&m, &position, &sinkages);
+    let mut compared = 0;
+    for (zeta, area) in sinkages.iter().zip(&areas) {
+        let at = Position {
+            z: position.z + zeta,
+            ..position
+        };
+        match hydrostatics(&m, &at, Quadrature::Exact) {
+            Ok(h) => {
+                let a = area.unwrap_or_else(|| panic!("ζ = {zeta}: no area"));
+                assert!(
+                    (a - h.waterplane.area).abs() <= 1e-12 * h.waterplane.area.max(1.0),
+                    "ζ = {zeta}: {a} vs {}",
+                    h.waterplane.area
+                );
+                compared += 1;
+            }
+            Err(_) => assert!(area.is_none_or(|a| a.abs() < 1e-9), "ζ = {zeta}: {area:?}"),
+        }
+    }
+    assert!(compared > 40, "{compared}");
+    // A box: L B at every level between keel and deck.
+    let b = common::closed_box(20.0, 8.0, -3.0, 5.0, 4);
+    for (zeta, area) in [-4.0, -1.0, 0.0, 2.5].iter().zip(waterplane_areas(
+        &b,
+        &Position::default(),
+        &[-4.0, -1.0, 0.0, 2.5],
+    )) {
+        assert!((area.unwrap() - 160.0).abs() < 1e-9, "ζ = {zeta}: {area:?}");
+    }
+    // The open-topped tanker: levels that would put the open top under water give none.
+    let t = read_mesh(&Path::new(env!("CARGO_MANIFEST_DIR")).join("vessels/mss/tanker/tanker.gdf"))
+        .unwrap();
+    let a = waterplane_areas(&t, &Position::default(), &[-1.0, 0.0, 1.0]);
+    assert!(a[0].is_some() && a[1].is_some() && a[2].is_none(), "{a:?}");
+}
+
+#[test]
+fn parallel_draft_table_equals_the_row_by_row_loop() {
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, 80, 40);
+    let keel = 6.25;
+    let drafts: Vec<f64> = (1..=12).map(|k| 0.5 * k as f64).collect();
+    let table = hydrostatic_table(&m, &drafts, keel, 1025.0, Some(3.0), Quadrature::Exact);
+    for (t, row) in drafts.iter().zip(table) {
+        let serial = hydrostatic_row(&m, *t, keel, 1025.0, Some(3.0), Quadrature::Exact).unwrap();
+        assert_eq!(row.unwrap(), serial, "draft {t}");
+    }
+}
