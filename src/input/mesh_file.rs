@@ -7,7 +7,7 @@
 //! welds vertices through one hash table; the mesh's edge topology is then found
 //! once, by a radix sort of its edges.
 
-use super::InputError;
+use super::{InputError, finite_number};
 use crate::physics::mesh::{MAX_VERTICES, Mesh};
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -276,18 +276,6 @@ fn weld(
     Ok(Mesh::from_flat(vertices, offsets, indices))
 }
 
-/// A number token: decimal, or with a Fortran `D` exponent.
-fn parse_number(token: &[u8]) -> Option<f64> {
-    let v = fast_float2::parse::<f64, _>(token).ok().or_else(|| {
-        let fixed: Vec<u8> = token
-            .iter()
-            .map(|&b| if b == b'D' || b == b'd' { b'E' } else { b })
-            .collect();
-        fast_float2::parse::<f64, _>(&fixed).ok()
-    })?;
-    v.is_finite().then_some(v)
-}
-
 /// 10^k for the exact fast path of [`plain_decimal`].
 const POWERS_OF_TEN: [f64; 23] = [
     1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
@@ -391,7 +379,7 @@ fn numbers_in(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize, us
         while i < end && !text[i].is_ascii_whitespace() {
             i += 1;
         }
-        out.push(parse_number(&text[s..i]).ok_or(s)?);
+        out.push(finite_number(&text[s..i]).ok_or(s)?);
     }
     Ok(lines)
 }
@@ -661,7 +649,7 @@ pub fn parse_stl(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
         match tokens.next() {
             Some("vertex") => {
                 let start = coordinates.len();
-                coordinates.extend(tokens.map_while(|t| parse_number(t.as_bytes())).take(4));
+                coordinates.extend(tokens.map_while(|t| finite_number(t.as_bytes())).take(4));
                 if coordinates.len() - start != 3 {
                     return Err(
                         InputError::new(path, "vertex: expected 3 finite numbers").at_line(k + 1)

@@ -86,6 +86,19 @@ pub fn read_text(path: &Path) -> Result<String, InputError> {
     })
 }
 
+/// A finite number token: decimal, or with a Fortran `D` exponent (WAMIT
+/// writes both); `None` for anything else, NaN and inf included.
+pub fn finite_number(token: &[u8]) -> Option<f64> {
+    let v = fast_float2::parse::<f64, _>(token).ok().or_else(|| {
+        let fixed: Vec<u8> = token
+            .iter()
+            .map(|&b| if b == b'D' || b == b'd' { b'E' } else { b })
+            .collect();
+        fast_float2::parse::<f64, _>(&fixed).ok()
+    })?;
+    v.is_finite().then_some(v)
+}
+
 /// 1-based line and column of a byte offset.
 pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];

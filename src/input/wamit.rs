@@ -1,7 +1,7 @@
 //! Readers for WAMIT output (`.1`, `.hst`, `.frc`, `.out`), as described in
 //! `shared/data/mss/README.md`, and their dimensional form in BODY axes.
 
-use super::InputError;
+use super::{InputError, finite_number};
 use crate::physics::frames::{wamit_point_to_body, wamit_to_body};
 use crate::physics::periods::FrequencyTable;
 use nalgebra::{Matrix3, Matrix6, Vector3};
@@ -13,17 +13,7 @@ use std::path::Path;
 fn numbers(line: &str) -> Result<Vec<f64>, (usize, String)> {
     line.split_whitespace()
         .enumerate()
-        .map(|(i, tok)| {
-            tok.parse::<f64>()
-                .ok()
-                .or_else(|| {
-                    tok.contains(['D', 'd'])
-                        .then(|| tok.replace(['D', 'd'], "E").parse::<f64>().ok())
-                        .flatten()
-                })
-                .filter(|v| v.is_finite())
-                .ok_or((i + 1, tok.to_string()))
-        })
+        .map(|(i, tok)| finite_number(tok.as_bytes()).ok_or((i + 1, tok.to_string())))
         .collect()
 }
 
