@@ -844,3 +844,45 @@ fn trim_matches_an_exhaustive_bounded_least_squares_on_random_layouts() {
     // Both kinds of request occurred.
     assert!(met > 5 && met < 55, "{met} of 60 reachable");
 }
+
+#[test]
+fn frc_labels_after_values_and_an_hst_header_read_like_the_bare_files() {
+    // WAMIT lets a label follow the values on each .frc line (`... IOPTN(1-9)`,
+    // as WEC-Sim's sphere run has) and writes a header line on the .hst when
+    // NUMHDR = 1: the same run with both reads as the bare one.
+    let bare = tempfile::tempdir().unwrap();
+    let labelled = tempfile::tempdir().unwrap();
+    let label = |t: &str| {
+        t.lines()
+            .enumerate()
+            .map(|(i, l)| {
+                if i == 0 || l.trim().is_empty() {
+                    l.to_string()
+                } else {
+                    format!("{l}    LABEL({i})")
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let header = |t: &str| format!(" WAMIT -- Force Output File -- tanker.hst   05-Dec-2016\n{t}");
+    let a = tanker_copy(bare.path(), &[]);
+    let b = tanker_copy(labelled.path(), &[("frc", &label), ("hst", &header)]);
+    let (va, vb) = (periods_json(&a), periods_json(&b));
+    assert_eq!(va["decoupled"], vb["decoupled"]);
+    assert_eq!(va["coupled"], vb["coupled"]);
+    // A bad value before the label is still named.
+    let bad = tempfile::tempdir().unwrap();
+    let broken = |t: &str| {
+        let mut lines: Vec<String> = t.lines().map(String::from).collect();
+        lines[2] = "abc    RHO".into();
+        lines.join("\n")
+    };
+    let v = tanker_copy(bad.path(), &[("frc", &broken)]);
+    let (code, _, err) = run(&["periods", v.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("tanker.frc:3: field 1") && err.contains("'abc'"),
+        "{err}"
+    );
+}

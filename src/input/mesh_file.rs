@@ -405,19 +405,10 @@ fn parse_numbers(
     // A number takes at least two bytes with its separator.
     out.reserve((head.len() / 2).min(limit - out.len()));
     scratch.clear();
-    // Each half fills a vector of its own: two vectors' lengths side by side
-    // in one frame would share a cache line between the threads at every push.
-    let (head_numbers, tail_numbers) = (std::mem::take(out), std::mem::take(scratch));
-    let owned = |text: &[u8], mut numbers: Vec<f64>| {
-        let result = numbers_in(text, limit, &mut numbers);
-        (numbers, result)
-    };
-    let ((head_numbers, first), (tail_numbers, second)) = rayon::join(
-        move || owned(head, head_numbers),
-        move || owned(tail, tail_numbers),
+    let (first, second) = rayon::join(
+        || numbers_in(head, limit, out),
+        || numbers_in(tail, limit, scratch),
     );
-    *out = head_numbers;
-    *scratch = tail_numbers;
     let lines = first?;
     if out.len() >= limit {
         return Ok(lines);

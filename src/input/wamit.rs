@@ -17,6 +17,14 @@ fn numbers(line: &str) -> Result<Vec<f64>, (usize, String)> {
         .collect()
 }
 
+/// The numbers a line starts with, up to the first token that is not one (a
+/// label or comment after the values).
+fn leading_numbers(line: &str) -> Vec<f64> {
+    line.split_whitespace()
+        .map_while(|t| finite_number(t.as_bytes()))
+        .collect()
+}
+
 fn field_error(path: &Path, line: usize, field: usize, token: &str) -> InputError {
     InputError::new(
         path,
@@ -199,7 +207,8 @@ pub fn dimensional_table(
     (table, scale(&file.infinite_frequency, rho))
 }
 
-/// Reads a WAMIT `.hst` file: rows `I J C̄`, non-dimensional, WAMIT axes.
+/// Reads a WAMIT `.hst` file: rows `I J C̄`, non-dimensional, WAMIT axes;
+/// header lines before the first row (a run with NUMHDR = 1) are skipped.
 pub fn parse_hst(path: &Path, text: &str) -> Result<Matrix6<f64>, InputError> {
     let mut c = Matrix6::zeros();
     let mut seen = [[false; 6]; 6];
@@ -210,7 +219,11 @@ pub fn parse_hst(path: &Path, text: &str) -> Result<Matrix6<f64>, InputError> {
         if line.is_empty() {
             continue;
         }
-        let values = numbers(line).map_err(|(f, t)| field_error(path, line_no, f, &t))?;
+        let values = match numbers(line) {
+            Ok(v) => v,
+            Err(_) if !any => continue, // a header line
+            Err((f, t)) => return Err(field_error(path, line_no, f, &t)),
+        };
         if values.len() != 3 {
             return Err(InputError::new(
                 path,
@@ -299,10 +312,14 @@ pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
             );
         };
         cursor += 1;
-        let values = numbers(line).map_err(|(f, t)| field_error(path, line_no, f, &t))?;
+        // WAMIT lets a label follow the values (`1 0 2 ... IOPTN(1-9)`).
+        let values = leading_numbers(line);
         if let Some(n) = count
             && values.len() < n
         {
+            if let Some(token) = line.split_whitespace().nth(values.len()) {
+                return Err(field_error(path, line_no, values.len() + 1, token));
+            }
             return Err(InputError::new(
                 path,
                 format!("expected {what} ({n} numbers), found {}", values.len()),
@@ -317,7 +334,7 @@ pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
     next(None, "the option flags")?;
     let alternative_two = lines
         .get(4)
-        .is_some_and(|(_, l)| l.split_whitespace().count() == 1);
+        .is_some_and(|(_, l)| leading_numbers(l).len() == 1);
     if !alternative_two {
         let vcg = next(Some(1), "VCG")?[0];
         let mut radii = Matrix3::zeros();
