@@ -275,7 +275,6 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
             "--mass: expected a positive mass in kg"
         );
     }
-    let mut iterations = None;
     let mut equilibrium = None;
     if args.equilibrium {
         let mass = args.mass.context("--equilibrium needs --mass")?;
@@ -283,7 +282,6 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         let eq =
             find_equilibrium(&mesh, mass, args.rho, &cg, position).with_context(|| name.clone())?;
         position = eq.position;
-        iterations = Some(eq.iterations);
         if eq.loll {
             warn(&format!(
                 "{name}: unstable upright (GM_T < 0); it floats at an angle of loll, φ = {:.4}°{}",
@@ -333,10 +331,8 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         "position": {"z_m": position.z, "phi_deg": position.phi.to_degrees(), "theta_deg": position.theta.to_degrees()},
         "hydrostatics": hydro_json,
     });
-    if let Some(n) = iterations {
-        json["equilibrium_iterations"] = json!(n);
-    }
     if let Some(eq) = &equilibrium {
+        json["equilibrium_iterations"] = json!(eq.iterations);
         json["roll_stable"] = json!(eq.roll_stable);
         json["loll"] = json!(eq.loll);
     }
