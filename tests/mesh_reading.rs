@@ -2,15 +2,17 @@
 //! chunked, two-core GDF parser against `str::parse`, the two-half weld
 //! against a first-appearance weld by exact coordinates, the parallel
 //! integrals against a one-thread run, the one-pass A_wp(ζ) table against
-//! `hydrostatics` at each sinkage, and the parallel draft table against the
-//! row-by-row loop.
+//! `hydrostatics` at each sinkage, the fused hydrostatics-and-areas pass
+//! against the two passes apart, the two-half binary STL read against the
+//! same weld, and the parallel draft table against the row-by-row loop.
 
 mod common;
 
-use hydro::input::mesh_file::{parse_gdf, read_mesh};
+use hydro::input::mesh_file::{parse_gdf, parse_stl, read_mesh};
 use hydro::physics::Vector3;
 use hydro::physics::mesh::{
-    Mesh, Position, Quadrature, hydrostatic_row, hydrostatic_table, hydrostatics, waterplane_areas,
+    Mesh, Position, Quadrature, hydrostatic_row, hydrostatic_table, hydrostatics,
+    hydrostatics_and_areas, waterplane_areas,
 };
 use std::collections::HashMap;
 use std::path::Path;
@@ -57,10 +59,16 @@ fn plain_read(text: &str) -> Mesh {
         .flat_map(|l| l.split_whitespace())
         .map(|t| t.parse::<f64>().unwrap())
         .collect();
+    plain_weld(&numbers, 4)
+}
+
+/// Panels of `per_panel` points (file axes, 3 numbers a point) welded by exact
+/// coordinates in order of first appearance, repeated vertices dropped.
+fn plain_weld(numbers: &[f64], per_panel: usize) -> Mesh {
     let mut index: HashMap<[u64; 3], usize> = HashMap::new();
     let mut vertices = Vec::new();
     let mut faces = Vec::new();
-    for panel in numbers.chunks(12) {
+    for panel in numbers.chunks(3 * per_panel) {
         let mut f: Vec<usize> = Vec::new();
         for v in panel.chunks(3) {
             let body = [v[0], -v[1], -v[2]].map(|c| c + 0.0);
@@ -204,5 +212,92 @@ fn parallel_draft_table_equals_the_row_by_row_loop() {
     for (t, row) in drafts.iter().zip(table) {
         let serial = hydrostatic_row(&m, *t, keel, 1025.0, Some(3.0), Quadrature::Exact).unwrap();
         assert_eq!(row.unwrap(), serial, "draft {t}");
+    }
+}
+
+#[test]
+fn fused_hydrostatics_and_areas_equal_the_two_passes_apart() {
+    // Curved quads, heeled and trimmed, levels from dry to past the deck.
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, 120, 60);
+    let position = Position {
+        z: 0.4,
+        phi: 0.08,
+        theta: -0.01,
+    };
+    let sinkages: Vec<f64> = (-12..=12).map(|k| 0.5 * k as f64).collect();
+    for quadrature in [Quadrature::Exact, Quadrature::Centroid] {
+        let (h, areas) = hydrostatics_and_areas(&m, &position, quadrature, &sinkages).unwrap();
+        assert_eq!(h, hydrostatics(&m, &position, quadrature).unwrap());
+        let apart = waterplane_areas(&m, &position, &sinkages);
+        assert_eq!(areas.len(), apart.len());
+        for (a, b) in areas.iter().zip(&apart) {
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{a:?} vs {b:?}");
+        }
+    }
+    // No levels: no areas, the same hydrostatics.
+    let (h, areas) = hydrostatics_and_areas(&m, &position, Quadrature::Exact, &[]).unwrap();
+    assert!(areas.is_empty());
+    assert_eq!(h, hydrostatics(&m, &position, Quadrature::Exact).unwrap());
+    // The deepest point below the water, which sets the hull command's levels.
+    let depth = m.depth_below_water(&position);
+    assert!(
+        (depth - h.draft).abs() <= 1e-12 * depth,
+        "{depth} vs {}",
+        h.draft
+    );
+}
+
+#[test]
+fn binary_stl_read_in_two_halves_equals_the_plain_weld() {
+    // Over 8 MiB, so the file is read in two halves at once.
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, 300, 150);
+    let mut triangles = Vec::new();
+    for f in m.faces() {
+        let p: Vec<[f64; 3]> = f
+            .iter()
+            .map(|&i| {
+                let v = m.vertices[i as usize];
+                [v.x, -v.y, -v.z]
+            })
+            .collect();
+        for k in 1..p.len() - 1 {
+            triangles.push([p[0], p[k], p[k + 1]]);
+        }
+    }
+    let bytes = common::binary_stl(&triangles);
+    assert!(bytes.len() > 8 << 20, "{} bytes", bytes.len());
+    // The plain way: the f32 values widened, welded by exact coordinates.
+    let numbers: Vec<f64> = triangles
+        .iter()
+        .flat_map(|t| t.iter().flatten().map(|&c| f64::from(c as f32)))
+        .collect();
+    let plain = plain_weld(&numbers, 3);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("w.stl");
+    std::fs::write(&path, &bytes).unwrap();
+    for mesh in [read_mesh(&path).unwrap(), parse_stl(&path, &bytes).unwrap()] {
+        assert_eq!(mesh.vertices.len(), plain.vertices.len());
+        for (a, b) in mesh.vertices.iter().zip(&plain.vertices) {
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "{a} vs {b}");
+        }
+        assert!(mesh.faces().eq(plain.faces()), "faces differ");
+    }
+    // A coordinate that is not finite, anywhere, is named by its triangle.
+    for (t, k, bad) in [
+        (0, 0, f32::NAN),
+        (1234, 5, f32::INFINITY),
+        (triangles.len() - 1, 8, f32::NEG_INFINITY),
+    ] {
+        let mut b = bytes.clone();
+        let at = 84 + 50 * t + 12 + 4 * k;
+        b[at..at + 4].copy_from_slice(&bad.to_le_bytes());
+        let err = parse_stl(&path, &b).unwrap_err().to_string();
+        assert!(
+            err.contains(&format!(
+                "triangle {}: a vertex is not a finite number",
+                t + 1
+            )),
+            "{err}"
+        );
     }
 }

@@ -10,7 +10,7 @@ use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
 use hydro::physics::mesh::{
     Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, fossen_restoring_matrix,
-    hydrostatic_table, hydrostatics, wamit_restoring_matrix, waterplane_areas,
+    hydrostatic_table, hydrostatics_and_areas, wamit_restoring_matrix,
 };
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -299,7 +299,19 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         }
         equilibrium = Some(eq);
     }
-    let h = hydrostatics(&mesh, &position, quadrature).with_context(|| name.clone())?;
+    // A_wp(ζ) about this position, for the nonlinear heave term: printed by the
+    // table and JSON forms only (the CSV is the summary), so computed only then,
+    // in the same pass as the hydrostatics.
+    let with_area_table = args.output.format != Format::Csv;
+    // The levels: ±20 % of the draft in steps of 5 %.
+    let sinkages: Vec<f64> = if with_area_table {
+        let scale = mesh.depth_below_water(&position).max(1e-3);
+        (-4..=4).map(|k| 0.05 * scale * k as f64).collect()
+    } else {
+        Vec::new()
+    };
+    let (h, areas) = hydrostatics_and_areas(&mesh, &position, quadrature, &sinkages)
+        .with_context(|| name.clone())?;
     let mut summary = Table::new(
         format!(
             "{name} — hydrostatics at z = {:.6} m, phi = {:.6} deg{}, theta = {:.6} deg ({} quadrature)",
@@ -336,20 +348,13 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         json["roll_stable"] = json!(eq.roll_stable);
         json["loll"] = json!(eq.loll);
     }
-    // A_wp(ζ) about this position, for the nonlinear heave term: printed by the
-    // table and JSON forms only (the CSV is the summary), so computed only then.
-    if args.output.format != Format::Csv {
-        let scale = h.draft.max(1e-3);
-        let sinkages: Vec<f64> = (-4..=4).map(|k| 0.05 * scale * k as f64).collect();
+    if with_area_table {
         let mut area_table = Table::new(
             "waterplane area against further sinkage",
             &["zeta_m", "A_wp_m2"],
         );
         let mut area_rows = Vec::new();
-        for (zeta, area) in sinkages
-            .iter()
-            .zip(waterplane_areas(&mesh, &position, &sinkages))
-        {
+        for (zeta, area) in sinkages.iter().zip(areas) {
             if let Some(area) = area {
                 area_table.push(vec![(*zeta).into(), area.into()]);
                 area_rows.push(json!([zeta, area]));

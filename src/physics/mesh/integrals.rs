@@ -74,9 +74,10 @@ impl MeshHydrostatics {
 /// kept, an edge crossing it is cut where it crosses.
 fn clip_below_water(points: &[Vector3<f64>], out: &mut Vec<Vector3<f64>>) {
     out.clear();
-    for i in 0..points.len() {
+    let n = points.len();
+    for i in 0..n {
         let a = points[i];
-        let b = points[(i + 1) % points.len()];
+        let b = points[if i + 1 == n { 0 } else { i + 1 }];
         let (a_in, b_in) = (a.z >= 0.0, b.z >= 0.0);
         if a_in {
             out.push(a);
@@ -182,18 +183,24 @@ impl PanelSums {
         quadrature: Quadrature,
         size: f64,
     ) {
-        clip_below_water(points, clipped);
+        // A panel wholly under water is its own wetted part.
+        let clipped: &[Vector3<f64>] = if points.iter().all(|p| p.z > 0.0) {
+            points
+        } else {
+            clip_below_water(points, clipped);
+            clipped
+        };
         if clipped.len() < 3 {
             return;
         }
-        for p in clipped.iter() {
+        for p in clipped {
             self.deepest = self.deepest.max(p.z);
             if p.z.abs() <= 1e-9 * size {
                 self.x_range = (self.x_range.0.min(p.x), self.x_range.1.max(p.x));
                 self.y_range = (self.y_range.0.min(p.y), self.y_range.1.max(p.y));
             }
         }
-        let face_area = area_vector(clipped.as_slice());
+        let face_area = area_vector(clipped);
         let a = face_area.norm();
         if a == 0.0 {
             return;
@@ -241,6 +248,18 @@ impl PanelSums {
     }
 }
 
+impl Mesh {
+    /// The depth of the mesh's deepest point below the water at a position
+    /// (earth z of its deepest vertex), 0 if it is all above.
+    pub fn depth_below_water(&self, position: &Position) -> f64 {
+        let r = rotation(position.phi, position.theta);
+        self.vertices
+            .par_iter()
+            .map(|v| (r * v).z + position.z)
+            .reduce(|| 0.0, f64::max)
+    }
+}
+
 /// Hydrostatics of the mesh at a floating position (see the module doc).
 /// Volume and centre of buoyancy come from the divergence theorem on the wetted
 /// panels (the waterplane lid adds nothing to ∫x n_x, ∫y n_y or ∫z n_z), and the
@@ -251,6 +270,17 @@ pub fn hydrostatics(
     position: &Position,
     quadrature: Quadrature,
 ) -> Result<MeshHydrostatics, PhysicsError> {
+    hydrostatics_and_areas(mesh, position, quadrature, &[]).map(|(h, _)| h)
+}
+
+/// [`hydrostatics`] and [`waterplane_areas`] at `sinkages` in one pass over the
+/// faces (the same numbers as the two apart).
+pub fn hydrostatics_and_areas(
+    mesh: &Mesh,
+    position: &Position,
+    quadrature: Quadrature,
+    sinkages: &[f64],
+) -> Result<(MeshHydrostatics, Vec<Option<f64>>), PhysicsError> {
     let r = rotation(position.phi, position.theta);
     let offset = Vector3::new(0.0, 0.0, position.z);
     let earth: Vec<Vector3<f64>> = mesh.vertices.par_iter().map(|v| r * v + offset).collect();
@@ -269,15 +299,17 @@ pub fn hydrostatics(
     }
     let flat_tolerance = 1e-12 * size;
     // Fixed chunks summed in order: the same numbers on any number of threads.
-    let chunks: Vec<PanelSums> = (0..mesh.face_count().div_ceil(CHUNK))
+    let chunks: Vec<(PanelSums, LevelAreas)> = (0..mesh.face_count().div_ceil(CHUNK))
         .into_par_iter()
         .map(|c| {
             let mut sums = PanelSums::new();
+            let mut areas = LevelAreas::new(sinkages);
             let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
             let mut clipped: Vec<Vector3<f64>> = Vec::with_capacity(10);
             for k in c * CHUNK..((c + 1) * CHUNK).min(mesh.face_count()) {
                 pts.clear();
                 pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
+                areas.add_face(&pts, flat_tolerance, &mut clipped);
                 // Faces wholly above the water contribute nothing.
                 if pts.iter().all(|p| p.z < 0.0) {
                     continue;
@@ -298,13 +330,14 @@ pub fn hydrostatics(
                     sums.add_panel(&pts, &mut clipped, quadrature, size);
                 }
             }
-            sums
+            (sums, areas)
         })
         .collect();
     let mut sums = PanelSums::new();
-    for c in &chunks {
+    for (c, _) in &chunks {
         sums.merge(c);
     }
+    let areas = level_areas(&chunks, sinkages, mesh, &earth);
     let PanelSums {
         volumes: [vx, vy, vz],
         moments: [mx, my, mz],
@@ -338,7 +371,7 @@ pub fn hydrostatics(
         }
     };
     let has_waterline = xmax >= xmin;
-    Ok(MeshHydrostatics {
+    let h = MeshHydrostatics {
         volumes: [vx, vy, vz],
         volume,
         centre_of_buoyancy: Vector3::new(mx / volume, my / volume, mz / volume),
@@ -347,7 +380,115 @@ pub fn hydrostatics(
         waterline_length: if has_waterline { xmax - xmin } else { 0.0 },
         waterline_breadth: if has_waterline { ymax - ymin } else { 0.0 },
         draft: deepest,
-    })
+    };
+    Ok((h, areas))
+}
+
+/// The projected areas of the faces under each of several levels, and whether
+/// any face reaches each: one chunk's part of [`waterplane_areas`].
+struct LevelAreas<'a> {
+    sinkages: &'a [f64],
+    deepest_sinkage: f64,
+    area: Vec<f64>,
+    wet: Vec<bool>,
+    shifted: Vec<Vector3<f64>>,
+}
+
+impl<'a> LevelAreas<'a> {
+    fn new(sinkages: &'a [f64]) -> Self {
+        LevelAreas {
+            sinkages,
+            deepest_sinkage: sinkages.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            area: vec![0.0; sinkages.len()],
+            wet: vec![false; sinkages.len()],
+            shifted: Vec::new(),
+        }
+    }
+
+    /// Adds a face (earth axes) at every level: wholly under a level, its
+    /// projected (shoelace) area; wholly above, nothing; crossed, its clipped
+    /// part's (a non-planar face as its fan triangles, as in [`hydrostatics`]).
+    fn add_face(
+        &mut self,
+        pts: &[Vector3<f64>],
+        flat_tolerance: f64,
+        clipped: &mut Vec<Vector3<f64>>,
+    ) {
+        if self.sinkages.is_empty() {
+            return;
+        }
+        let (lo, hi) = pts
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                (l.min(p.z), h.max(p.z))
+            });
+        // Dry at every level: the common case.
+        if hi + self.deepest_sinkage < 0.0 {
+            return;
+        }
+        let projected = area_vector(pts).z;
+        let mut split = None;
+        for (level, &zeta) in self.sinkages.iter().enumerate() {
+            if hi + zeta < 0.0 {
+                continue;
+            }
+            self.wet[level] = true;
+            if lo + zeta >= 0.0 {
+                self.area[level] += projected;
+                continue;
+            }
+            let split =
+                *split.get_or_insert_with(|| pts.len() > 3 && !is_planar(pts, flat_tolerance));
+            let shifted = &mut self.shifted;
+            let mut clip_area = |poly: &[Vector3<f64>]| {
+                shifted.clear();
+                shifted.extend(poly.iter().map(|p| p + Vector3::new(0.0, 0.0, zeta)));
+                clip_below_water(shifted, clipped);
+                if clipped.len() >= 3 {
+                    area_vector(clipped).z
+                } else {
+                    0.0
+                }
+            };
+            if split {
+                for t in 1..pts.len() - 1 {
+                    self.area[level] += clip_area(&[pts[0], pts[t], pts[t + 1]]);
+                }
+            } else {
+                self.area[level] += clip_area(pts);
+            }
+        }
+    }
+}
+
+/// Each level's area from the chunks' parts, summed in order; `None` where the
+/// level leaves the hull dry or puts an open top under water.
+fn level_areas<T>(
+    chunks: &[(T, LevelAreas)],
+    sinkages: &[f64],
+    mesh: &Mesh,
+    earth: &[Vector3<f64>],
+) -> Vec<Option<f64>> {
+    let size = mesh.size().max(1e-12);
+    let top_depth = mesh
+        .open_top_vertices()
+        .iter()
+        .map(|&i| earth[i].z)
+        .fold(f64::NEG_INFINITY, f64::max);
+    (0..sinkages.len())
+        .map(|level| {
+            let wet = chunks.iter().any(|c| c.1.wet[level]);
+            let submerged_top = top_depth + sinkages[level] > 1e-6 * size;
+            let area: f64 = chunks.iter().map(|c| c.1.area[level]).sum();
+            // As in `hydrostatics`: an area at round-off level is no waterplane.
+            let area = if area.abs() > 1e-12 * size * size {
+                area
+            } else {
+                0.0
+            };
+            (wet && !submerged_top).then_some(area)
+        })
+        .collect()
 }
 
 /// The waterplane area A_wp(ζ) = ∬ dA of the cut at each further sinkage ζ
@@ -360,75 +501,20 @@ pub fn waterplane_areas(mesh: &Mesh, position: &Position, sinkages: &[f64]) -> V
     let r = rotation(position.phi, position.theta);
     let offset = Vector3::new(0.0, 0.0, position.z);
     let earth: Vec<Vector3<f64>> = mesh.vertices.par_iter().map(|v| r * v + offset).collect();
-    let size = mesh.size().max(1e-12);
-    let flat_tolerance = 1e-12 * size;
-    let top_depth = mesh
-        .open_top_vertices()
-        .iter()
-        .map(|&i| earth[i].z)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let n = sinkages.len();
-    // Per level: projected area and whether anything is wet.
-    let chunks: Vec<(Vec<f64>, Vec<bool>)> = (0..mesh.face_count().div_ceil(CHUNK))
+    let flat_tolerance = 1e-12 * mesh.size().max(1e-12);
+    let chunks: Vec<((), LevelAreas)> = (0..mesh.face_count().div_ceil(CHUNK))
         .into_par_iter()
         .map(|c| {
-            let mut area = vec![0.0; n];
-            let mut wet = vec![false; n];
+            let mut areas = LevelAreas::new(sinkages);
             let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
-            let mut shifted: Vec<Vector3<f64>> = Vec::with_capacity(8);
             let mut clipped: Vec<Vector3<f64>> = Vec::with_capacity(10);
             for k in c * CHUNK..((c + 1) * CHUNK).min(mesh.face_count()) {
                 pts.clear();
                 pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
-                let (lo, hi) = pts
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
-                        (l.min(p.z), h.max(p.z))
-                    });
-                let split = pts.len() > 3 && !is_planar(&pts, flat_tolerance);
-                for (level, &zeta) in sinkages.iter().enumerate() {
-                    if hi + zeta < 0.0 {
-                        continue;
-                    }
-                    wet[level] = true;
-                    if lo + zeta >= 0.0 {
-                        area[level] += area_vector(&pts).z;
-                        continue;
-                    }
-                    let mut clip_area = |poly: &[Vector3<f64>]| {
-                        shifted.clear();
-                        shifted.extend(poly.iter().map(|p| p + Vector3::new(0.0, 0.0, zeta)));
-                        clip_below_water(&shifted, &mut clipped);
-                        if clipped.len() >= 3 {
-                            area_vector(&clipped).z
-                        } else {
-                            0.0
-                        }
-                    };
-                    if split {
-                        for t in 1..pts.len() - 1 {
-                            area[level] += clip_area(&[pts[0], pts[t], pts[t + 1]]);
-                        }
-                    } else {
-                        area[level] += clip_area(&pts);
-                    }
-                }
+                areas.add_face(&pts, flat_tolerance, &mut clipped);
             }
-            (area, wet)
+            ((), areas)
         })
         .collect();
-    (0..n)
-        .map(|level| {
-            let wet = chunks.iter().any(|c| c.1[level]);
-            let submerged_top = top_depth + sinkages[level] > 1e-6 * size;
-            let area: f64 = chunks.iter().map(|c| c.0[level]).sum();
-            // As in `hydrostatics`: an area at round-off level is no waterplane.
-            let area = if area.abs() > 1e-12 * size * size {
-                area
-            } else {
-                0.0
-            };
-            (wet && !submerged_top).then_some(area)
-        })
-        .collect()
+    level_areas(&chunks, sinkages, mesh, &earth)
 }

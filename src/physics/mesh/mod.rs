@@ -15,7 +15,8 @@ mod topology;
 
 pub use equilibrium::{Equilibrium, find_equilibrium};
 pub use integrals::{
-    MeshHydrostatics, Position, Quadrature, hydrostatics, rotation, waterplane_areas,
+    MeshHydrostatics, Position, Quadrature, hydrostatics, hydrostatics_and_areas, rotation,
+    waterplane_areas,
 };
 pub use restoring::{fossen_restoring_matrix, wamit_restoring_matrix};
 pub use tables::{HydrostaticRow, hydrostatic_row, hydrostatic_table};

@@ -4,6 +4,7 @@
 
 use nalgebra::Vector3;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 /// A surface mesh in BODY axes: vertices and planar-or-nearly-planar faces,
 /// outward normal by the right-hand rule on the vertex order. Faces are stored
@@ -49,9 +50,11 @@ pub struct MeshReport {
 /// Newell's area vector of a polygon: exact for planar polygons, the mean
 /// plane's otherwise; its z component is the shoelace area of the projection.
 pub(super) fn area_vector(points: &[Vector3<f64>]) -> Vector3<f64> {
+    let n = points.len();
     let mut a = Vector3::zeros();
-    for i in 0..points.len() {
-        a += points[i].cross(&points[(i + 1) % points.len()]);
+    for i in 0..n {
+        let j = if i + 1 == n { 0 } else { i + 1 };
+        a += points[i].cross(&points[j]);
     }
     a * 0.5
 }
@@ -139,60 +142,108 @@ impl Mesh {
         (self.top, 1e-6 * self.size)
     }
 
+    /// Calls `each(a, b)` for every directed edge a → b (a ≠ b) of the faces in `range`.
+    #[inline]
+    fn each_edge(&self, range: std::ops::Range<usize>, mut each: impl FnMut(u32, u32)) {
+        for w in self.offsets[range.start..=range.end].windows(2) {
+            let f = &self.indices[w[0] as usize..w[1] as usize];
+            let Some(&last) = f.last() else { continue };
+            let mut a = last;
+            for &b in f {
+                if a != b {
+                    each(a, b);
+                }
+                a = b;
+            }
+        }
+    }
+
     /// Buckets every directed edge by its lower vertex (a counting sort), then
     /// counts each edge's two directions within its small bucket: used once is
     /// open, the same way twice is inconsistent. The edges come out sorted by
-    /// (lower, higher) vertex.
+    /// (lower, higher) vertex. Each half of the faces is counted and scattered
+    /// on its own core into its own part of every bucket, and the buckets are
+    /// scanned in parallel blocks joined in order, so the result is that of
+    /// one serial pass.
     fn find_edges(&mut self) {
         let n = self.vertices.len();
-        // Entries: higher vertex << 1 | direction; vertex indices are below 2^31.
+        let faces = self.face_count();
+        let halves = [0..faces / 2, faces / 2..faces];
+        let count = |range: std::ops::Range<usize>| {
+            let mut counts = vec![0u32; n];
+            self.each_edge(range, |a, b| counts[a.min(b) as usize] += 1);
+            counts
+        };
+        let (first, second) = rayon::join(|| count(halves[0].clone()), || count(halves[1].clone()));
+        // Bucket v holds the first half's edges, then the second's, from start[v].
         let mut start = vec![0u32; n + 1];
-        for f in self.faces() {
-            for i in 0..f.len() {
-                let (a, b) = (f[i], f[(i + 1) % f.len()]);
-                if a != b {
-                    start[a.min(b) as usize + 1] += 1;
-                }
-            }
-        }
         for v in 0..n {
-            start[v + 1] += start[v];
+            start[v + 1] = start[v] + first[v] + second[v];
         }
-        let mut fill = start.clone();
-        let mut entries = vec![0u32; start[n] as usize];
-        for f in self.faces() {
-            for i in 0..f.len() {
-                let (a, b) = (f[i], f[(i + 1) % f.len()]);
-                if a != b {
-                    let (lo, hi, dir) = if a < b { (a, b, 0) } else { (b, a, 1) };
-                    entries[fill[lo as usize] as usize] = hi << 1 | dir;
-                    fill[lo as usize] += 1;
-                }
-            }
+        // Entries: higher vertex << 1 | direction (vertex indices are below 2^31).
+        // Relaxed atomic stores are plain stores; the halves write apart.
+        let entries: Vec<AtomicU32> = (0..start[n]).map(|_| AtomicU32::new(0)).collect();
+        let scatter = |range: std::ops::Range<usize>, mut fill: Vec<u32>| {
+            self.each_edge(range, |a, b| {
+                let (lo, hi, dir) = if a < b { (a, b, 0) } else { (b, a, 1) };
+                entries[fill[lo as usize] as usize].store(hi << 1 | dir, Ordering::Relaxed);
+                fill[lo as usize] += 1;
+            })
+        };
+        let fill_second: Vec<u32> = (0..n).map(|v| start[v] + first[v]).collect();
+        drop((first, second));
+        let fill_first = start[..n].to_vec();
+        rayon::join(
+            || scatter(halves[0].clone(), fill_first),
+            || scatter(halves[1].clone(), fill_second),
+        );
+        let mut entries: Vec<u32> = entries.into_iter().map(AtomicU32::into_inner).collect();
+        // Blocks of buckets scanned in parallel, their findings joined in order.
+        const BLOCK: usize = 1 << 14;
+        let mut blocks: Vec<(usize, &mut [u32])> = Vec::with_capacity(n.div_ceil(BLOCK));
+        let mut rest = entries.as_mut_slice();
+        for b in 0..n.div_ceil(BLOCK) {
+            let (from, to) = (b * BLOCK, ((b + 1) * BLOCK).min(n));
+            let (head, tail) = rest.split_at_mut((start[to] - start[from]) as usize);
+            blocks.push((from, head));
+            rest = tail;
         }
-        drop(fill);
-        for lo in 0..n {
-            let bucket = &mut entries[start[lo] as usize..start[lo + 1] as usize];
-            bucket.sort_unstable();
-            let mut k = 0;
-            while k < bucket.len() {
-                let hi = bucket[k] >> 1;
-                let (mut forward, mut backward) = (0usize, 0usize);
-                while k < bucket.len() && bucket[k] >> 1 == hi {
-                    if bucket[k] & 1 == 0 {
-                        forward += 1;
-                    } else {
-                        backward += 1;
+        type OpenAndInconsistent = (Vec<[u32; 2]>, Vec<[u32; 2]>);
+        let found: Vec<OpenAndInconsistent> = blocks
+            .into_par_iter()
+            .map(|(from, block)| {
+                let (mut open, mut inconsistent) = (Vec::new(), Vec::new());
+                let base = start[from];
+                for lo in from..(from + BLOCK).min(n) {
+                    let bucket =
+                        &mut block[(start[lo] - base) as usize..(start[lo + 1] - base) as usize];
+                    bucket.sort_unstable();
+                    let mut k = 0;
+                    while k < bucket.len() {
+                        let hi = bucket[k] >> 1;
+                        let (mut forward, mut backward) = (0usize, 0usize);
+                        while k < bucket.len() && bucket[k] >> 1 == hi {
+                            if bucket[k] & 1 == 0 {
+                                forward += 1;
+                            } else {
+                                backward += 1;
+                            }
+                            k += 1;
+                        }
+                        let pair = [lo as u32, hi];
+                        if forward + backward == 1 {
+                            open.push(pair);
+                        } else if forward > 1 || backward > 1 {
+                            inconsistent.push(pair);
+                        }
                     }
-                    k += 1;
                 }
-                let pair = [lo as u32, hi];
-                if forward + backward == 1 {
-                    self.open_edges.push(pair);
-                } else if forward > 1 || backward > 1 {
-                    self.inconsistent_edges.push(pair);
-                }
-            }
+                (open, inconsistent)
+            })
+            .collect();
+        for (open, inconsistent) in found {
+            self.open_edges.extend(open);
+            self.inconsistent_edges.extend(inconsistent);
         }
     }
 
@@ -230,9 +281,9 @@ impl Mesh {
     /// Newell's area vector of a face (see [`area_vector`]).
     fn face_area_vector(&self, f: &[u32]) -> Vector3<f64> {
         let mut a = Vector3::zeros();
-        for i in 0..f.len() {
-            let (p, q) = (f[i] as usize, f[(i + 1) % f.len()] as usize);
-            a += self.vertices[p].cross(&self.vertices[q]);
+        let next = f.iter().skip(1).chain(f.first());
+        for (&p, &q) in f.iter().zip(next) {
+            a += self.vertices[p as usize].cross(&self.vertices[q as usize]);
         }
         a * 0.5
     }
