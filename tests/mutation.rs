@@ -6,7 +6,8 @@
 //!
 //! CI runs a slice (1000 cases a parser); `HYDRO_MUTATION_CASES=100000 cargo
 //! test --release --test mutation -- --nocapture` runs that many per parser
-//! (shared among its files), `HYDRO_MUTATION_SEED` picks another sequence.
+//! (shared among its files), `HYDRO_MUTATION_SEED` picks another sequence,
+//! `HYDRO_MUTATION_KEEP_SLOW=DIR` keeps the inputs of cases over 1 s there.
 //! Each file prints its counts.
 
 mod common;
@@ -240,6 +241,12 @@ fn campaign(
         slowest = slowest.max(took);
         c.runs += 1;
         if took > Duration::from_secs(1) {
+            if let Ok(dir) = std::env::var("HYDRO_MUTATION_KEEP_SLOW") {
+                let _ = std::fs::write(
+                    Path::new(&dir).join(format!("slow-{target}-{}", c.slow)),
+                    &damaged,
+                );
+            }
             c.slow += 1;
         }
         match outcome {
@@ -375,6 +382,55 @@ fn mutated_vessel_files() {
                     }
                     Err(e) => Err(e.to_string()),
                 }
+            },
+        );
+    }
+}
+
+/// The loading conditions of `hydro stability`: each damaged file is loaded and,
+/// when it loads, assessed end to end (GZ at 0–80° by 10°, refined angles,
+/// the IS Code criteria).
+#[test]
+fn mutated_loading_conditions() {
+    use hydro::input::loading_condition::load_condition_text;
+    use hydro::physics::large_angle::{StabilityRequest, analyse};
+    let heels: Vec<f64> = (0..=8).map(|k| (10.0 * k as f64).to_radians()).collect();
+    for (k, name) in [
+        "coaster-stability.toml",
+        "wigley-stability.toml",
+        "box-barge-stability.toml",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let path = root().join("vessels").join(name);
+        campaign(
+            name,
+            40 + k as u64,
+            9,
+            &read(&format!("vessels/{name}")),
+            &[name, ".gdf"],
+            &|bytes| {
+                let text = String::from_utf8_lossy(bytes);
+                let c = load_condition_text(&path, &text).map_err(|e| e.to_string())?;
+                let openings: Vec<(String, Vector3<f64>)> = c
+                    .openings
+                    .iter()
+                    .map(|o| (o.name.clone(), o.point))
+                    .collect();
+                let request = StabilityRequest {
+                    mesh: &c.mesh,
+                    rho: c.rho,
+                    g: c.g,
+                    keel_z: c.keel_z,
+                    items: &c.items,
+                    openings: &openings,
+                    wind: c.wind.as_ref(),
+                    heels: &heels,
+                };
+                analyse(&request)
+                    .map(|_| ())
+                    .map_err(|e| format!("{}: {e}", path.display()))
             },
         );
     }

@@ -1,5 +1,6 @@
 //! Argument parsing and dispatch; one file per subcommand.
 
+mod cross_curves;
 mod example;
 mod gm;
 mod hull;
@@ -7,6 +8,7 @@ mod periods;
 mod pretrim;
 mod response;
 mod restoring;
+mod stability;
 mod trim;
 
 use anyhow::Context;
@@ -55,6 +57,12 @@ enum Command {
     /// Hydrostatics from a hull mesh (.gdf, .stl): one position, a table over drafts, or the equilibrium
     #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Hull(hull::HullArgs),
+    /// Large-angle stability of a loading condition: GZ at free trim, IMO IS Code criteria
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    Stability(stability::StabilityArgs),
+    /// KN cross curves of a closed hull mesh over a list of displacements
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    CrossCurves(cross_curves::CrossCurvesArgs),
     /// Print a complete example vessel file (or list them)
     #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Example(example::ExampleArgs),
@@ -85,6 +93,8 @@ pub fn run() -> ExitCode {
         Command::Trim(a) => trim::run(a),
         Command::Pretrim(a) => pretrim::run(a),
         Command::Hull(a) => hull::run(a),
+        Command::Stability(a) => stability::run(a),
+        Command::CrossCurves(a) => cross_curves::run(a),
         Command::Example(a) => example::run(a),
     };
     match result {
@@ -149,6 +159,19 @@ fn quiet_on_closed_pipe(written: std::io::Result<()>) -> anyhow::Result<()> {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         other => other.context("writing the report"),
     }
+}
+
+/// `--plot` takes an SVG file name and nothing else.
+pub fn check_svg_name(plot: Option<&Path>) -> anyhow::Result<()> {
+    if let Some(plot) = plot {
+        anyhow::ensure!(
+            plot.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("svg")),
+            "--plot {}: expected a file name ending in .svg (the only plot format)",
+            plot.display()
+        );
+    }
+    Ok(())
 }
 
 /// Degrees from the command line to radians, refusing non-finite input.

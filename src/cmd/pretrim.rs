@@ -33,14 +33,7 @@ pub struct PretrimArgs {
 const DOF: [&str; 3] = ["heave", "roll", "pitch"];
 
 pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
-    if let Some(plot) = &args.plot {
-        anyhow::ensure!(
-            plot.extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("svg")),
-            "--plot {}: expected a file name ending in .svg (the only plot format)",
-            plot.display()
-        );
-    }
+    super::check_svg_name(args.plot.as_deref())?;
     let loaded = vessel_or_built_in(args.vessel.as_deref())?;
     let scenario = load_scenario(&args.scenario)?;
     let vessel = &loaded.vessel;

@@ -3,6 +3,7 @@
 
 pub mod added_mass_table;
 mod field_check;
+pub mod loading_condition;
 pub mod mesh_file;
 pub mod scenario;
 mod vessel_dynamics;

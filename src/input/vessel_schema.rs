@@ -25,6 +25,57 @@ pub struct VesselFile {
     pub hydrodynamics: Option<HydrodynamicsSection>,
     pub ballast: Option<BallastSection>,
     pub hull: Option<HullSection>,
+    pub lightship: Option<LightshipSection>,
+    #[serde(default)]
+    pub item: Vec<ItemSection>,
+    #[serde(default)]
+    pub opening: Vec<OpeningSection>,
+    pub weather: Option<WeatherSection>,
+}
+
+/// The empty ship: a loading condition's first mass (`hydro stability`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LightshipSection {
+    pub mass: f64,
+    pub x: f64,
+    pub y: Option<f64>,
+    pub z: Option<f64>,
+    pub kg: Option<f64>,
+}
+
+/// A deadweight item of a loading condition.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ItemSection {
+    pub name: String,
+    pub mass: f64,
+    pub x: f64,
+    pub y: Option<f64>,
+    pub z: Option<f64>,
+    pub kg: Option<f64>,
+}
+
+/// An opening through which water floods the hull (downflooding).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OpeningSection {
+    pub name: String,
+    pub x: f64,
+    pub y: f64,
+    pub z: Option<f64>,
+    pub kg: Option<f64>,
+}
+
+/// Wind and bilge data for the IS Code weather criterion (2.3).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WeatherSection {
+    pub lateral_area: f64,
+    pub lateral_lever: f64,
+    pub wind_pressure: Option<f64>,
+    pub bilge_keel_area: Option<f64>,
+    pub sharp_bilges: Option<bool>,
 }
 
 /// A hull mesh whose hydrostatics at rest (upright, at the still waterline) give
@@ -145,6 +196,7 @@ pub struct TankSection {
     pub i_l: Option<f64>,
     pub density: Option<f64>,
     pub volume: Option<f64>,
+    pub percent: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -257,9 +257,22 @@ pub(super) fn build_tank(
     if let Some(pp) = particulars {
         check_tank_inside_hull(c, i, t, &centre, pp)?;
     }
-    let volume = c
-        .opt(&f("volume"), t.volume, Check::non_negative)?
-        .unwrap_or(0.0);
+    let volume = match (t.volume, t.percent) {
+        (Some(_), Some(_)) => {
+            return Err(c.fail(
+                &f("percent"),
+                "give the filling as volume or as percent, not both",
+            ));
+        }
+        (_, Some(p)) => {
+            let p = c.non_negative(&f("percent"), p)?;
+            if p > 100.0 {
+                return Err(c.fail(&f("percent"), format!("filling {p} % is above 100 %")));
+            }
+            p / 100.0 * capacity
+        }
+        (v, None) => c.opt(&f("volume"), v, Check::non_negative)?.unwrap_or(0.0),
+    };
     if volume > capacity * (1.0 + 1e-12) {
         return Err(c.fail(
             &f("volume"),

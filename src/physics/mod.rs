@@ -6,6 +6,7 @@
 pub mod ballast;
 pub mod error;
 pub mod frames;
+pub mod large_angle;
 pub mod linalg;
 pub mod mesh;
 pub mod periods;

@@ -50,6 +50,19 @@ impl Waterplane {
         }
     }
 
+    /// No waterplane (a body wholly under water or clear of it).
+    pub fn none() -> Waterplane {
+        Waterplane {
+            area: 0.0,
+            lcf: 0.0,
+            tcf: 0.0,
+            transverse_inertia: 0.0,
+            longitudinal_inertia: 0.0,
+            product_inertia: 0.0,
+            is_upper_bound: false,
+        }
+    }
+
     /// ∬ x dA about CO (m³).
     pub fn first_moment_x(&self) -> f64 {
         self.area * self.lcf

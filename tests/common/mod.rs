@@ -217,3 +217,43 @@ pub fn binary_stl(triangles: &[[[f64; 3]; 3]]) -> Vec<u8> {
     }
     b
 }
+
+/// A closed prism x ∈ [−L/2, L/2] of a polygonal section (y, z) (BODY axes, z
+/// down), the section listed counter-clockwise seen from ahead (+x towards the
+/// viewer: y to the right... i.e. with positive signed area y_i z_{i+1} − z_i y_{i+1}),
+/// `segments` quads along the length on each side, one polygon at each end.
+pub fn prism(section: &[(f64, f64)], l: f64, segments: usize) -> Mesh {
+    let mut m = Parts {
+        vertices: vec![],
+        faces: vec![],
+    };
+    let n = section.len();
+    let signed: f64 = (0..n)
+        .map(|i| {
+            let (a, b) = (section[i], section[(i + 1) % n]);
+            a.0 * b.1 - a.1 * b.0
+        })
+        .sum();
+    let section: Vec<(f64, f64)> = if signed > 0.0 {
+        section.to_vec()
+    } else {
+        section.iter().rev().copied().collect()
+    };
+    let x = |s: usize| -l / 2.0 + l * s as f64 / segments as f64;
+    for s in 0..=segments {
+        for &(y, z) in &section {
+            m.vertices.push(Vector3::new(x(s), y, z));
+        }
+    }
+    let id = |s: usize, k: usize| s * n + k % n;
+    for s in 0..segments {
+        for k in 0..n {
+            m.faces
+                .push(vec![id(s, k), id(s, k + 1), id(s + 1, k + 1), id(s + 1, k)]);
+        }
+    }
+    // Ends: the bow cap's normal is +x with the section's positive area.
+    m.faces.push((0..n).map(|k| id(segments, k)).collect());
+    m.faces.push((0..n).rev().map(|k| id(0, k)).collect());
+    weld(m)
+}

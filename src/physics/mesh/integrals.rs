@@ -93,7 +93,7 @@ fn clip_below_water(points: &[Vector3<f64>], out: &mut Vec<Vector3<f64>>) {
 
 /// ∫_T f dS for the quadratic monomials over a triangle: returns the integrals of
 /// x, y, z, x², y², z², xy (exact) given its area A: ∫x² = A/6 Σ_{i≤j} x_i x_j.
-fn triangle_moments(p: [Vector3<f64>; 3], area: f64) -> [f64; 7] {
+pub(super) fn triangle_moments(p: [Vector3<f64>; 3], area: f64) -> [f64; 7] {
     let lin = |k: usize| area * (p[0][k] + p[1][k] + p[2][k]) / 3.0;
     let quad = |k: usize, l: usize| {
         // Σ_i Σ_j a_i b_j + Σ_i a_i b_i, the exact quadratic rule over a triangle.
@@ -115,7 +115,7 @@ fn triangle_moments(p: [Vector3<f64>; 3], area: f64) -> [f64; 7] {
 
 /// Whether every vertex of a polygon lies within `tolerance` of the plane
 /// through its first vertex with the polygon's (Newell) normal.
-fn is_planar(points: &[Vector3<f64>], tolerance: f64) -> bool {
+pub(super) fn is_planar(points: &[Vector3<f64>], tolerance: f64) -> bool {
     let a = area_vector(points);
     let norm = a.norm();
     if norm == 0.0 {
@@ -360,15 +360,7 @@ pub fn hydrostatics_and_areas(
         Waterplane::from_moments_about_co(area, wp[1], wp[2], wp[3], wp[4], wp[5])
     } else {
         // Fully submerged or clear of the water: no waterplane.
-        Waterplane {
-            area: 0.0,
-            lcf: 0.0,
-            tcf: 0.0,
-            transverse_inertia: 0.0,
-            longitudinal_inertia: 0.0,
-            product_inertia: 0.0,
-            is_upper_bound: false,
-        }
+        Waterplane::none()
     };
     let has_waterline = xmax >= xmin;
     let h = MeshHydrostatics {

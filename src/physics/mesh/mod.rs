@@ -9,6 +9,7 @@
 
 mod equilibrium;
 mod integrals;
+mod lid;
 mod restoring;
 mod tables;
 mod topology;
@@ -18,6 +19,7 @@ pub use integrals::{
     MeshHydrostatics, Position, Quadrature, hydrostatics, hydrostatics_and_areas, rotation,
     waterplane_areas,
 };
+pub use lid::closed_hydrostatics;
 pub use restoring::{fossen_restoring_matrix, wamit_restoring_matrix};
 pub use tables::{HydrostaticRow, hydrostatic_row, hydrostatic_table};
 pub use topology::{MAX_VERTICES, Mesh, MeshReport};

@@ -24,6 +24,9 @@ pub struct Mesh {
     inconsistent_edges: Vec<[u32; 2]>,
     /// Vertices of the open edges along the highest level.
     open_top: Vec<usize>,
+    /// The faces as planar pieces with their BODY-axes integrals, made when
+    /// first asked for (closed-hull hydrostatics).
+    pieces: super::lid::PieceCache,
 }
 
 /// What a mesh check found.
@@ -39,6 +42,8 @@ pub struct MeshReport {
     pub open_edges_below_top: usize,
     /// The midpoint of one such edge.
     pub first_open_below_top_at: Option<Vector3<f64>>,
+    /// The midpoint of the first open edge of all.
+    pub first_open_at: Option<Vector3<f64>>,
     /// Faces with (nearly) zero area, by index.
     pub degenerate_faces: Vec<usize>,
     /// The lowest z (highest point, BODY axes) of any open edge, if there are any.
@@ -98,6 +103,7 @@ impl Mesh {
             open_edges: Vec::new(),
             inconsistent_edges: Vec::new(),
             open_top: Vec::new(),
+            pieces: super::lid::PieceCache::default(),
         };
         mesh.find_edges();
         let (top, tolerance) = mesh.top_level();
@@ -113,6 +119,18 @@ impl Mesh {
             .filter(|&i| mesh.vertices[i].z <= top + tolerance)
             .collect();
         mesh
+    }
+
+    /// Whether every edge is shared by two faces (no open boundary).
+    pub fn is_closed(&self) -> bool {
+        self.open_edges.is_empty()
+    }
+
+    /// The faces as planar pieces with their integrals (computed once).
+    pub(super) fn planar_pieces(&self) -> &super::lid::PlanarPieces {
+        self.pieces
+            .0
+            .get_or_init(|| super::lid::PlanarPieces::of(self))
     }
 
     /// The number of faces.
@@ -267,6 +285,9 @@ impl Mesh {
                 }
             }
             report.open_edges += 1;
+            if report.first_open_at.is_none() {
+                report.first_open_at = Some(at(e));
+            }
             for z in [a.z, b.z] {
                 report.open_edge_top = Some(report.open_edge_top.map_or(z, |t: f64| t.min(z)));
                 report.open_edge_bottom =
@@ -276,6 +297,11 @@ impl Mesh {
         report.inconsistent_edges = self.inconsistent_edges.len();
         report.first_inconsistent_at = self.inconsistent_edges.first().map(at);
         report
+    }
+
+    /// Newell's area vector of face k: its outward normal times its area.
+    pub fn face_area_vector_of(&self, k: usize) -> Vector3<f64> {
+        self.face_area_vector(self.face(k))
     }
 
     /// Newell's area vector of a face (see [`area_vector`]).

@@ -1,0 +1,323 @@
+//! A loading condition from a vessel file, for large-angle stability: the closed
+//! hull mesh, the lightship, the deadweight items, the liquid in the tanks, the
+//! openings and the wind data (`[hull]`, `[lightship]`, `[[item]]`, `[[tank]]`,
+//! `[[opening]]`, `[weather]`; docs/vessel-format.md).
+
+use super::field_check::Check;
+use super::vessel_schema::VesselFile;
+use super::vessel_sections::build_tank;
+use super::{InputError, read_text};
+use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
+use crate::physics::mesh::Mesh;
+use crate::physics::vessel::Tank;
+use nalgebra::Vector3;
+use std::path::{Path, PathBuf};
+
+/// An opening in the hull (BODY axes from CO).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Opening {
+    pub name: String,
+    pub point: Vector3<f64>,
+}
+
+/// A loading condition read and checked.
+#[derive(Debug, Clone)]
+pub struct LoadingCondition {
+    pub name: String,
+    pub mesh_path: PathBuf,
+    pub mesh: Mesh,
+    pub rho: f64,
+    pub g: f64,
+    /// The keel: the mesh's deepest BODY z.
+    pub keel_z: f64,
+    /// Lightship first, then the items, then each tank's liquid.
+    pub items: Vec<LoadItem>,
+    pub tanks: Vec<Tank>,
+    pub openings: Vec<Opening>,
+    pub wind: Option<Wind>,
+}
+
+/// A vessel file's closed hull and water.
+#[derive(Debug, Clone)]
+pub struct ClosedHull {
+    pub mesh_path: PathBuf,
+    pub mesh: Mesh,
+    pub rho: f64,
+    pub g: f64,
+    /// The keel: the mesh's deepest BODY z.
+    pub keel_z: f64,
+}
+
+/// Reads a vessel file's loading condition; the mesh is read relative to it.
+pub fn load_condition(path: &Path) -> Result<LoadingCondition, InputError> {
+    load_condition_text(path, &read_text(path)?)
+}
+
+/// A loading condition from vessel text as if read from `path`.
+pub fn load_condition_text(path: &Path, text: &str) -> Result<LoadingCondition, InputError> {
+    let file: VesselFile = super::parse_document(path, text, "a vessel description")?;
+    build_condition(path, file)
+}
+
+/// Reads only a vessel file's closed hull (for cross curves).
+pub fn load_hull(path: &Path) -> Result<ClosedHull, InputError> {
+    let text = read_text(path)?;
+    let file: VesselFile = super::parse_document(path, &text, "a vessel description")?;
+    build_hull(path, &file)
+}
+
+fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> {
+    let c = Check { path };
+    let hull = file.hull.as_ref().ok_or_else(|| {
+        c.fail(
+            "hull",
+            "missing: large-angle stability needs a closed hull mesh ([hull] mesh = \"…\")",
+        )
+    })?;
+    let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&hull.mesh);
+    if !mesh_path.exists() {
+        return Err(c.fail(
+            "hull.mesh",
+            format!("mesh file {} does not exist", mesh_path.display()),
+        ));
+    }
+    let mesh = super::mesh_file::read_mesh(&mesh_path)?;
+    let report = mesh.check();
+    if report.inconsistent_edges > 0 {
+        let at = report.first_inconsistent_at.unwrap_or_default();
+        return Err(InputError::new(
+            &mesh_path,
+            format!(
+                "the panel normals are inconsistent across {} edges (one near x = {:.3}, y = {:.3}, z = {:.3} m, BODY axes)",
+                report.inconsistent_edges, at.x, at.y, at.z
+            ),
+        ));
+    }
+    if report.open_edges > 0 {
+        let at = report.first_open_at.unwrap_or_default();
+        return Err(InputError::new(
+            &mesh_path,
+            format!(
+                "the mesh is open ({} edges, one near x = {:.3}, y = {:.3}, z = {:.3} m, BODY axes): large-angle stability needs a closed hull with its deck",
+                report.open_edges, at.x, at.y, at.z
+            ),
+        ));
+    }
+    let env = file.environment.as_ref();
+    let rho = c
+        .opt("environment.rho", env.and_then(|e| e.rho), Check::positive)?
+        .unwrap_or(1025.0);
+    let g = c
+        .opt("environment.g", env.and_then(|e| e.g), Check::positive)?
+        .unwrap_or(9.81);
+    let keel_z = mesh
+        .vertices
+        .iter()
+        .map(|v| v.z)
+        .fold(f64::NEG_INFINITY, f64::max);
+    Ok(ClosedHull {
+        mesh_path,
+        mesh,
+        rho,
+        g,
+        keel_z,
+    })
+}
+
+fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, InputError> {
+    let c = Check { path };
+    let ClosedHull {
+        mesh_path,
+        mesh,
+        rho,
+        g,
+        keel_z,
+    } = build_hull(path, &file)?;
+    if !(500.0..=2000.0).contains(&rho) {
+        return Err(c.fail(
+            "environment.rho",
+            format!("water density {rho} kg/m³: expected 500 … 2000 kg/m³ for a loading condition"),
+        ));
+    }
+    let (lo, hi) = mesh.vertices.iter().fold(
+        (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), v| (lo.inf(v), hi.sup(v)),
+    );
+    let depth = hi.z - lo.z;
+    let height = |field: &str, z: Option<f64>, kg: Option<f64>| -> Result<f64, InputError> {
+        match (z, kg) {
+            (Some(z), None) => c.finite(&format!("{field}.z"), z),
+            (None, Some(kg)) => Ok(keel_z - c.finite(&format!("{field}.kg"), kg)?),
+            (Some(_), Some(_)) => Err(c.fail(
+                &format!("{field}.kg"),
+                "give the height as z (m from CO, down) or as kg (m above the keel), not both",
+            )),
+            (None, None) => Err(c.fail(
+                &format!("{field}.z"),
+                "missing: the height as z (m from CO, down) or kg (m above the keel)",
+            )),
+        }
+    };
+    // Masses on board: within the hull's extent and half its size around it.
+    let margin = 0.5 * mesh.size();
+    let on_board = |field: &str, p: Vector3<f64>| -> Result<Vector3<f64>, InputError> {
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            if p[k] < lo[k] - margin || p[k] > hi[k] + margin {
+                return Err(c.fail(
+                    &format!("{field}.{axis}"),
+                    format!(
+                        "{axis} = {:.3} m is far outside the hull ({:.3} … {:.3} m): a mass of the condition must be on board",
+                        p[k], lo[k], hi[k]
+                    ),
+                ));
+            }
+        }
+        Ok(p)
+    };
+    let lightship = file.lightship.as_ref().ok_or_else(|| {
+        c.fail(
+            "lightship",
+            "missing: a loading condition starts from the lightship mass and centre",
+        )
+    })?;
+    let mut items = vec![LoadItem {
+        name: "lightship".into(),
+        mass: c.positive("lightship.mass", lightship.mass)?,
+        centre: Vector3::new(
+            c.finite("lightship.x", lightship.x)?,
+            c.opt("lightship.y", lightship.y, Check::finite)?
+                .unwrap_or(0.0),
+            height("lightship", lightship.z, lightship.kg)?,
+        ),
+        free_surface_moments: [0.0; 2],
+    }];
+    for (i, it) in file.item.iter().enumerate() {
+        let f = |n: &str| format!("item[{i}].{n}");
+        items.push(LoadItem {
+            name: it.name.clone(),
+            mass: c.positive(&f("mass"), it.mass)?,
+            centre: on_board(
+                &format!("item[{i}]"),
+                Vector3::new(
+                    c.finite(&f("x"), it.x)?,
+                    c.opt(&f("y"), it.y, Check::finite)?.unwrap_or(0.0),
+                    height(&format!("item[{i}]"), it.z, it.kg)?,
+                ),
+            )?,
+            free_surface_moments: [0.0; 2],
+        });
+    }
+    let slack = 1e-9 * mesh.size();
+    let mut tanks = Vec::new();
+    for (i, t) in file.tank.iter().enumerate() {
+        let tank = build_tank(&c, i, t, None)?;
+        let half = |v: Option<f64>| v.map_or(0.0, |v| v / 2.0);
+        let (hl, hb, hh) = (half(t.length), half(t.breadth), half(t.height));
+        let inside = tank.centre.x - hl >= lo.x - slack
+            && tank.centre.x + hl <= hi.x + slack
+            && tank.centre.y - hb >= lo.y - slack
+            && tank.centre.y + hb <= hi.y + slack
+            && tank.centre.z - hh >= lo.z - slack
+            && tank.centre.z + hh <= hi.z + slack;
+        if !inside {
+            return Err(c.fail(
+                &format!("tank[{i}].x"),
+                format!(
+                    "tank '{}' reaches outside the hull mesh (x {:.3} … {:.3}, y {:.3} … {:.3}, z {:.3} … {:.3} m)",
+                    tank.name, lo.x, hi.x, lo.y, hi.y, lo.z, hi.z
+                ),
+            ));
+        }
+        if tank.volume > 0.0 {
+            let centre = match t.height {
+                Some(h) => box_liquid_centre(&tank.centre, h, tank.volume, tank.capacity),
+                None => tank.centre,
+            };
+            let moments = if tank.is_slack() {
+                [
+                    tank.density * tank.transverse_surface_inertia,
+                    tank.density * tank.longitudinal_surface_inertia,
+                ]
+            } else {
+                [0.0; 2]
+            };
+            items.push(LoadItem {
+                name: format!("tank {}", tank.name),
+                mass: tank.density * tank.volume,
+                centre,
+                free_surface_moments: moments,
+            });
+        }
+        tanks.push(tank);
+    }
+    let mut openings = Vec::new();
+    for (i, o) in file.opening.iter().enumerate() {
+        let f = |n: &str| format!("opening[{i}].{n}");
+        let point = Vector3::new(
+            c.finite(&f("x"), o.x)?,
+            c.finite(&f("y"), o.y)?,
+            height(&format!("opening[{i}]"), o.z, o.kg)?,
+        );
+        // Within the hull's length and breadth, above the keel, and at most one
+        // hull depth above the deck (vents and air pipes stand above it).
+        let height_field = if o.kg.is_some() { "kg" } else { "z" };
+        let outside = if point.x < lo.x - slack || point.x > hi.x + slack {
+            Some("x")
+        } else if point.y < lo.y - slack || point.y > hi.y + slack {
+            Some("y")
+        } else if point.z > hi.z + slack || point.z < lo.z - depth {
+            Some(height_field)
+        } else {
+            None
+        };
+        if let Some(field) = outside {
+            return Err(c.fail(
+                &f(field),
+                format!(
+                    "opening '{}' at ({:.3}, {:.3}, {:.3}) m is outside the hull (x {:.3} … {:.3}, y {:.3} … {:.3}, z from {:.3} down to the keel at {:.3} m)",
+                    o.name, point.x, point.y, point.z, lo.x, hi.x, lo.y, hi.y, lo.z - depth, hi.z
+                ),
+            ));
+        }
+        openings.push(Opening {
+            name: o.name.clone(),
+            point,
+        });
+    }
+    let wind = file
+        .weather
+        .as_ref()
+        .map(|w| -> Result<Wind, InputError> {
+            Ok(Wind {
+                lateral_area: c.positive("weather.lateral_area", w.lateral_area)?,
+                lateral_lever: c.positive("weather.lateral_lever", w.lateral_lever)?,
+                wind_pressure: c
+                    .opt("weather.wind_pressure", w.wind_pressure, Check::positive)?
+                    .unwrap_or(504.0),
+                bilge_keel_area: c
+                    .opt(
+                        "weather.bilge_keel_area",
+                        w.bilge_keel_area,
+                        Check::non_negative,
+                    )?
+                    .unwrap_or(0.0),
+                sharp_bilges: w.sharp_bilges.unwrap_or(false),
+            })
+        })
+        .transpose()?;
+    Ok(LoadingCondition {
+        name: file.name,
+        mesh_path,
+        mesh,
+        rho,
+        g,
+        keel_z,
+        items,
+        tanks,
+        openings,
+        wind,
+    })
+}

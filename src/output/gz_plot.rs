@@ -1,0 +1,233 @@
+//! The GZ curve and the weather criterion as an SVG figure (plotters).
+
+use crate::physics::large_angle::GzCurve;
+use crate::physics::large_angle::criteria::Weather;
+use plotters::prelude::*;
+use std::path::Path;
+
+/// What the figure shows (angles in degrees, levers in metres).
+pub struct GzFigure {
+    pub title: String,
+    /// (heel, corrected GZ) samples.
+    pub points: Vec<(f64, f64)>,
+    /// GM corrected (m): the slope at 57.3°.
+    pub gm: f64,
+    pub flooding_deg: Option<f64>,
+    pub deck_edge_deg: Option<f64>,
+    pub maximum: Option<(f64, f64)>,
+    pub weather: Option<Weather>,
+    /// The corrected curve (radians), for the weather panel's areas.
+    pub curve: GzCurve,
+}
+
+fn err<E: std::fmt::Display>(e: E) -> String {
+    e.to_string()
+}
+
+/// Draws the GZ curve (with the GM slope, the 30° and 40° marks, the deck-edge
+/// and flooding angles, the area to 40° or flooding shaded) and, when assessed,
+/// the weather criterion (l_w1, l_w2, areas a and b) below it.
+pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
+    let panels = if fig.weather.is_some() { 2 } else { 1 };
+    let root = SVGBackend::new(path, (960, 420 * panels)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(&fig.title, ("sans-serif", 22)).map_err(err)?;
+    let areas = root.split_evenly((panels as usize, 1));
+    let positive: Vec<(f64, f64)> = fig.points.iter().copied().filter(|p| p.0 >= 0.0).collect();
+    let x_max = positive.last().map_or(90.0, |p| p.0);
+    let (mut y_lo, mut y_hi) = positive
+        .iter()
+        .fold((0.0f64, 0.0f64), |(l, h), p| (l.min(p.1), h.max(p.1)));
+    y_hi = y_hi.max(fig.gm.min(2.0 * y_hi.max(0.1)));
+    let pad = 0.08 * (y_hi - y_lo).max(0.05);
+    y_lo -= pad;
+    y_hi += pad;
+    let mut chart = ChartBuilder::on(&areas[0])
+        .margin(14)
+        .x_label_area_size(36)
+        .y_label_area_size(64)
+        .caption("righting lever at free trim", ("sans-serif", 16))
+        .build_cartesian_2d(0.0..x_max, y_lo..y_hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("heel (deg)")
+        .y_desc("GZ corrected (m)")
+        .draw()
+        .map_err(err)?;
+    let limit = fig.flooding_deg.unwrap_or(40.0).min(40.0);
+    let shaded: Vec<(f64, f64)> = (0..=200)
+        .map(|k| limit * k as f64 / 200.0)
+        .map(|d| (d, fig.curve.value(d.to_radians())))
+        .collect();
+    chart
+        .draw_series(AreaSeries::new(shaded, 0.0, BLUE.mix(0.12)))
+        .map_err(err)?
+        .label(format!("area 0-{limit:.1} deg"))
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], BLUE.mix(0.2).filled()));
+    chart
+        .draw_series(LineSeries::new(
+            positive.iter().copied(),
+            BLUE.stroke_width(2),
+        ))
+        .map_err(err)?
+        .label("GZ")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE.stroke_width(2)));
+    let slope_end = 57.3f64.min(x_max);
+    chart
+        .draw_series(DashedLineSeries::new(
+            vec![(0.0, 0.0), (slope_end, fig.gm * slope_end / 57.3)],
+            6,
+            4,
+            BLACK.stroke_width(1),
+        ))
+        .map_err(err)?
+        .label(format!("GM = {:.3} m at 57.3 deg", fig.gm))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK));
+    let mut marks = vec![
+        (30.0, "30 deg".to_string(), RGBColor(120, 120, 120)),
+        (40.0, "40 deg".to_string(), RGBColor(120, 120, 120)),
+    ];
+    if let Some(d) = fig.deck_edge_deg {
+        marks.push((d, format!("deck edge {d:.1} deg"), RGBColor(0, 140, 0)));
+    }
+    if let Some(f) = fig.flooding_deg {
+        marks.push((f, format!("flooding {f:.1} deg"), RGBColor(200, 0, 0)));
+    }
+    // Labels one under another, so that close marks do not overprint.
+    for (i, (x, label, colour)) in marks.into_iter().enumerate() {
+        if x <= x_max {
+            chart
+                .draw_series(LineSeries::new(
+                    vec![(x, y_lo), (x, y_hi)],
+                    colour.stroke_width(1),
+                ))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    label,
+                    (x + 0.5, y_hi - (0.05 + 0.06 * i as f64) * (y_hi - y_lo)),
+                    ("sans-serif", 13).into_font().color(&colour),
+                )))
+                .map_err(err)?;
+        }
+    }
+    if let Some((x, y)) = fig.maximum {
+        chart
+            .draw_series(std::iter::once(Circle::new((x, y), 4, RED.filled())))
+            .map_err(err)?
+            .label(format!("GZ max {y:.3} m at {x:.1} deg"))
+            .legend(|(x, y)| Circle::new((x + 9, y), 4, RED.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
+
+    if let Some(w) = &fig.weather {
+        let (start, end) = fig.curve.range();
+        let from = (w.theta0 - w.theta1 - 3f64.to_radians()).max(start);
+        let to = (w.theta2 + 10f64.to_radians()).min(end);
+        let line: Vec<(f64, f64)> = (0..=400)
+            .map(|k| from + (to - from) * k as f64 / 400.0)
+            .map(|r| (r.to_degrees(), fig.curve.value(r)))
+            .collect();
+        let (lo, hi) = line
+            .iter()
+            .fold((0.0f64, w.lw2), |(l, h), p| (l.min(p.1), h.max(p.1)));
+        let pad = 0.08 * (hi - lo).max(0.05);
+        let mut chart = ChartBuilder::on(&areas[1])
+            .margin(14)
+            .x_label_area_size(36)
+            .y_label_area_size(64)
+            .caption("severe wind and rolling (IS Code 2.3)", ("sans-serif", 16))
+            .build_cartesian_2d(from.to_degrees()..to.to_degrees(), (lo - pad)..(hi + pad))
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("heel (deg)")
+            .y_desc("lever (m)")
+            .draw()
+            .map_err(err)?;
+        let band = |a: f64, b: f64| -> Vec<(f64, f64)> {
+            let mut poly: Vec<(f64, f64)> = (0..=100)
+                .map(|k| a + (b - a) * k as f64 / 100.0)
+                .map(|r| (r.to_degrees(), fig.curve.value(r)))
+                .collect();
+            poly.push((b.to_degrees(), w.lw2));
+            poly.push((a.to_degrees(), w.lw2));
+            poly
+        };
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                band(w.theta0 - w.theta1, w.theta_r),
+                RED.mix(0.25),
+            )))
+            .map_err(err)?
+            .label(format!("area a = {:.4} m rad", w.area_a))
+            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], RED.mix(0.3).filled()));
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                band(w.theta_r, w.theta2),
+                GREEN.mix(0.25),
+            )))
+            .map_err(err)?
+            .label(format!("area b = {:.4} m rad", w.area_b))
+            .legend(|(x, y)| {
+                Rectangle::new([(x, y - 5), (x + 18, y + 5)], GREEN.mix(0.3).filled())
+            });
+        chart
+            .draw_series(LineSeries::new(line.iter().copied(), BLUE.stroke_width(2)))
+            .map_err(err)?
+            .label("GZ")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE.stroke_width(2)));
+        let (x0, x1) = (from.to_degrees(), to.to_degrees());
+        for (level, label, style) in [
+            (
+                w.lw1,
+                format!("lw1 = {:.3} m", w.lw1),
+                BLACK.stroke_width(1),
+            ),
+            (w.lw2, format!("lw2 = {:.3} m", w.lw2), RED.stroke_width(1)),
+        ] {
+            chart
+                .draw_series(LineSeries::new(vec![(x0, level), (x1, level)], style))
+                .map_err(err)?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+        }
+        for (angle, label) in [
+            (w.theta0 - w.theta1, "theta0 - theta1"),
+            (w.theta0, "theta0"),
+            (w.theta2, "theta2"),
+        ] {
+            let x = angle.to_degrees();
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(x, lo - pad), (x, hi + pad)],
+                    4,
+                    4,
+                    RGBColor(90, 90, 90).stroke_width(1),
+                ))
+                .map_err(err)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    label.to_string(),
+                    (x + 0.4, lo - pad + 0.05 * (hi - lo)),
+                    ("sans-serif", 13).into_font(),
+                )))
+                .map_err(err)?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}

@@ -1,0 +1,325 @@
+//! A loading condition assessed end to end: where it floats, its GZ curve at
+//! free trim with the Code's free-surface correction, the angles at which the
+//! curve vanishes, the deck edge and each opening immerse, and the IS Code
+//! criteria. Also the KN cross curves of a hull.
+
+use super::criteria::{
+    Assessment, IS_CODE_2008, RuleResult, Weather, WeatherInput, apply, roll_angle,
+    weather_criterion,
+};
+use super::curve::GzCurve;
+use super::gz::{GzPoint, StabilityCase, deck_vertices, deepest_of, depth_of, level_sinkage};
+use super::loading::{ConditionTotals, LoadItem, condition_totals};
+use crate::physics::PhysicsError;
+use crate::physics::mesh::{Equilibrium, Mesh, Position, find_equilibrium};
+use nalgebra::Vector3;
+
+/// Wind and bilge data for the weather criterion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Wind {
+    /// A (m²) and Z (m).
+    pub lateral_area: f64,
+    pub lateral_lever: f64,
+    /// P (N/m²).
+    pub wind_pressure: f64,
+    /// A_k (m²).
+    pub bilge_keel_area: f64,
+    pub sharp_bilges: bool,
+}
+
+/// What to assess.
+#[derive(Debug, Clone, Copy)]
+pub struct StabilityRequest<'a> {
+    pub mesh: &'a Mesh,
+    pub rho: f64,
+    pub g: f64,
+    /// The keel's BODY z (the baseline for draughts and KG).
+    pub keel_z: f64,
+    pub items: &'a [LoadItem],
+    /// Openings: name and BODY point.
+    pub openings: &'a [(String, Vector3<f64>)],
+    pub wind: Option<&'a Wind>,
+    /// Heel angles (rad, increasing, from 0 or above).
+    pub heels: &'a [f64],
+}
+
+/// Draughts at the ends and middle of the hull's length, on the baseline (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Draughts {
+    pub aft: f64,
+    pub mean: f64,
+    pub fore: f64,
+    /// Trim by the stern, T_aft − T_fore (m).
+    pub trim: f64,
+}
+
+/// An angle where something meets the water, with the floating position there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Immersion {
+    pub name: String,
+    pub point: Option<GzPoint>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct StabilityAnalysis {
+    pub totals: ConditionTotals,
+    /// The free floating position (heel free, loll searched).
+    pub floating: Equilibrium,
+    pub draughts: Draughts,
+    /// Upright at free trim: the curve's start.
+    pub upright: GzPoint,
+    pub upright_draughts: Draughts,
+    /// GM₀ = I_T/∇ − BG at the upright position (m), and with FSM/Δ taken off.
+    pub gm_solid: f64,
+    pub gm_corrected: f64,
+    /// The curve's points, by heel (negative heels only for the weather criterion).
+    pub points: Vec<GzPoint>,
+    /// The corrected curve.
+    pub curve: GzCurve,
+    pub maximum: Option<GzPoint>,
+    pub vanishing: Option<GzPoint>,
+    pub deck_edge: Option<GzPoint>,
+    pub openings: Vec<Immersion>,
+    pub flooding_angle: Option<f64>,
+    pub weather_input: Option<WeatherInput>,
+    pub weather: Option<Result<Weather, PhysicsError>>,
+    pub assessment: Assessment,
+    pub results: Vec<RuleResult>,
+}
+
+/// Draughts on the baseline at the hull's aft end, middle and fore end.
+pub fn draughts(mesh: &Mesh, keel_z: f64, position: &Position) -> Draughts {
+    let (lo, hi) = mesh
+        .vertices
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(v.x), h.max(v.x))
+        });
+    let at = |x: f64| depth_of(&Vector3::new(x, 0.0, keel_z), position);
+    let (aft, fore) = (at(lo), at(hi));
+    Draughts {
+        aft,
+        mean: at(0.5 * (lo + hi)),
+        fore,
+        trim: aft - fore,
+    }
+}
+
+/// The first index k with f(k) and f(k+1) on the two sides of zero, going
+/// from `neg` to `pos` (`rising`: from below zero to zero or above).
+fn first_crossing(points: &[GzPoint], f: &dyn Fn(&GzPoint) -> f64, rising: bool) -> Option<usize> {
+    points.windows(2).position(|w| {
+        let (a, b) = (f(&w[0]), f(&w[1]));
+        if rising {
+            a < 0.0 && b >= 0.0
+        } else {
+            a > 0.0 && b <= 0.0
+        }
+    })
+}
+
+/// Assesses a loading condition on its hull: the floating position, the GZ curve
+/// at free trim (GZ − FSM sin φ/Δ), its maximum and vanishing angle, the
+/// deck-edge and downflooding angles (each solved at the angle itself), and
+/// the IS Code 2008 criteria 2.2 and, with wind data, 2.3.
+pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError> {
+    let totals = condition_totals(req.items);
+    // Whether the hull can carry the condition at all: its whole volume, deep under.
+    let size = req.mesh.size().max(1e-12);
+    let whole = crate::physics::mesh::closed_hydrostatics(
+        req.mesh,
+        &Position {
+            z: 2.0 * size,
+            ..Position::default()
+        },
+    )?
+    .volume;
+    let needed = totals.mass / req.rho;
+    if needed.is_nan() || needed >= whole {
+        return Err(PhysicsError::NoSolution(format!(
+            "the condition displaces {needed:.3} m³ and the whole hull only {whole:.3} m³: it sinks"
+        )));
+    }
+    if needed < 1e-6 * whole {
+        return Err(PhysicsError::NoSolution(format!(
+            "the condition displaces {needed:.3e} m³, under a millionth of the hull's {whole:.3} m³: check the masses and the density"
+        )));
+    }
+    let case = StabilityCase {
+        mesh: req.mesh,
+        mass: totals.mass,
+        rho: req.rho,
+        cg: totals.centre_of_gravity,
+        free_surface_moment: totals.free_surface_moment,
+    };
+    let upright = case.upright()?;
+    let upright_draughts = draughts(req.mesh, req.keel_z, &upright.solution.position);
+    let floating = find_equilibrium(
+        req.mesh,
+        totals.mass,
+        req.rho,
+        &totals.centre_of_gravity,
+        upright.solution.position,
+    )?;
+    let draughts_now = draughts(req.mesh, req.keel_z, &floating.position);
+    let h = &upright.solution.hydrostatics;
+    let gm_solid = h.waterplane.transverse_inertia / h.volume
+        - (h.centre_of_buoyancy.z - upright.solution.cg_earth.z);
+    let gm_corrected = gm_solid - totals.free_surface_correction();
+    // The weather criterion's ship data from the upright hull.
+    let weather_input = req.wind.map(|w| {
+        let d = upright_draughts.mean;
+        WeatherInput {
+            displacement_t: totals.mass / 1000.0,
+            waterline_length: h.waterline_length,
+            breadth: h.waterline_breadth,
+            mean_draught: d,
+            block_coefficient: h.volume / (h.waterline_length * h.waterline_breadth * d),
+            kg: req.keel_z - totals.centre_of_gravity.z,
+            gm: gm_corrected,
+            lateral_area: w.lateral_area,
+            lateral_lever: w.lateral_lever,
+            wind_pressure: w.wind_pressure,
+            bilge_keel_area: w.bilge_keel_area,
+            sharp_bilges: w.sharp_bilges,
+            g: 9.81,
+        }
+    });
+    // To windward of upright as far as θ₁ (and two steps more) for area a.
+    let step = req
+        .heels
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .next()
+        .unwrap_or(1f64.to_radians());
+    let mut heels: Vec<f64> = Vec::new();
+    if let Some(w) = weather_input.as_ref().filter(|w| w.gm > 0.0) {
+        let (theta1, _) = roll_angle(w);
+        let n = (theta1 / step).ceil() as usize + 2;
+        heels.extend((1..=n.min(200)).rev().map(|k| -(k as f64) * step));
+    }
+    heels.extend_from_slice(req.heels);
+    let points = case.curve(&heels)?;
+    let curve = GzCurve::new(
+        points.iter().map(|p| p.heel).collect(),
+        points.iter().map(|p| p.gz_corrected).collect(),
+    )?;
+    let positive = points.partition_point(|p| p.heel < 0.0);
+    let side = &points[positive..];
+    // Maximum: golden sections around the best sample.
+    let maximum = match side
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.gz_corrected.total_cmp(&b.1.gz_corrected))
+    {
+        Some((k, _)) if side.len() >= 2 => {
+            let (a, b) = (k.saturating_sub(1), (k + 1).min(side.len() - 1));
+            Some(case.maximum(&side[a], &side[b])?)
+        }
+        _ => None,
+    };
+    let refine =
+        |f: &dyn Fn(&GzPoint) -> f64, rising: bool| -> Result<Option<GzPoint>, PhysicsError> {
+            match first_crossing(side, f, rising) {
+                Some(k) => Ok(Some(case.refine(f, &side[k], &side[k + 1])?)),
+                None => Ok(None),
+            }
+        };
+    let vanishing = refine(&|p| p.gz_corrected, false)?;
+    let deck = deck_vertices(req.mesh, &upright.solution.position);
+    let deck_edge = if deck.is_empty() {
+        None
+    } else {
+        refine(&|p| deepest_of(req.mesh, &deck, &p.solution.position), true)?
+    };
+    let mut openings = Vec::new();
+    for (name, point) in req.openings {
+        let p = *point;
+        openings.push(Immersion {
+            name: name.clone(),
+            point: refine(&|g| depth_of(&p, &g.solution.position), true)?,
+        });
+    }
+    let flooding_angle = openings
+        .iter()
+        .filter_map(|o| o.point.as_ref().map(|p| p.heel))
+        .reduce(f64::min);
+    let mut assessment = Assessment::of_curve(
+        &curve,
+        gm_corrected,
+        flooding_angle,
+        deck_edge.as_ref().map(|p| p.heel),
+    );
+    if let Some(m) = &maximum {
+        assessment.angle_of_max_gz = m.heel;
+        if m.heel >= 30f64.to_radians() {
+            assessment.max_gz_from_30 = assessment.max_gz_from_30.max(m.gz_corrected);
+        }
+    }
+    let weather = weather_input
+        .as_ref()
+        .map(|w| weather_criterion(&curve, w, flooding_angle));
+    assessment.weather = weather.clone().and_then(Result::ok);
+    let results = apply(IS_CODE_2008, &assessment);
+    Ok(StabilityAnalysis {
+        totals,
+        floating,
+        draughts: draughts_now,
+        upright,
+        upright_draughts,
+        gm_solid,
+        gm_corrected,
+        points,
+        curve,
+        maximum,
+        vanishing,
+        deck_edge,
+        openings,
+        flooding_angle,
+        weather_input,
+        weather,
+        assessment,
+        results,
+    })
+}
+
+/// KN cross curves: for each displacement Δ (kg), the GZ curve at free trim of
+/// the hull with G at the keel under the level-trim centre of buoyancy, so that
+/// KN = GZ + KG sin φ is that GZ (m). Rows follow `heels`, columns the
+/// displacements.
+pub fn cross_curves(
+    mesh: &Mesh,
+    rho: f64,
+    keel_z: f64,
+    displacements: &[f64],
+    heels: &[f64],
+) -> Result<Vec<Vec<f64>>, PhysicsError> {
+    let mut columns = Vec::new();
+    for &mass in displacements {
+        let z = level_sinkage(mesh, mass / rho)?;
+        let h = crate::physics::mesh::hydrostatics(
+            mesh,
+            &Position {
+                z,
+                ..Position::default()
+            },
+            crate::physics::mesh::Quadrature::Exact,
+        )?;
+        let case = StabilityCase {
+            mesh,
+            mass,
+            rho,
+            cg: Vector3::new(h.centre_of_buoyancy.x, 0.0, keel_z),
+            free_surface_moment: 0.0,
+        };
+        columns.push(
+            case.curve(heels)?
+                .into_iter()
+                .map(|p| p.gz)
+                .collect::<Vec<f64>>(),
+        );
+    }
+    Ok((0..heels.len())
+        .map(|k| columns.iter().map(|c| c[k]).collect())
+        .collect())
+}

@@ -1,0 +1,170 @@
+//! The floating position at a fixed heel with trim free: the step from the
+//! notes' metacentric stability to the GZ curve.
+
+use crate::physics::PhysicsError;
+use crate::physics::mesh::{Mesh, MeshHydrostatics, Position, closed_hydrostatics, rotation};
+use nalgebra::{Matrix2, Vector2, Vector3};
+
+/// A body floating at a given heel, sinkage and trim solved for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FreeTrim {
+    pub position: Position,
+    pub hydrostatics: MeshHydrostatics,
+    /// The CG in earth axes (x forward, y starboard, z down, origin on the water).
+    pub cg_earth: Vector3<f64>,
+    pub iterations: usize,
+}
+
+impl FreeTrim {
+    /// GZ = y_B − y_G in earth axes: the righting lever of the heel (positive
+    /// rights a heel to starboard).
+    pub fn righting_lever(&self) -> f64 {
+        self.hydrostatics.centre_of_buoyancy.y - self.cg_earth.y
+    }
+}
+
+/// The most Newton steps a free-trim solution takes, and the most hydrostatic
+/// evaluations (steps, halvings and the search for water together).
+const MAX_STEPS: usize = 100;
+const MAX_EVALUATIONS: usize = 300;
+
+/// Sinkage z and trim θ at heel φ for a body of mass m with its CG at r_g
+/// (BODY axes): ρ∇(z, φ, θ) = m, and CB and CG in one transverse plane
+/// (x_B = x_G in earth axes), so that no trimming moment is left (IS Code
+/// Part A 2.1 notes: the GZ curve at free trim). Newton's method from `start`
+/// on the residual r = [(ρ∇ − m)/m, (x_B − x_G)/L] with the Jacobian of the
+/// current waterplane: ∂∇/∂z = A_wp, ∂∇/∂θ = −∬x dA,
+/// ∂(x_B − x_G)/∂z = (∬x dA − x_B A_wp)/∇,
+/// ∂(x_B − x_G)/∂θ = (z_B − z_G) − (∬x² dA − x_B ∬x dA)/∇ (earth axes; a trim
+/// dθ sinks a waterplane point at x by −x dθ and moves every point aft by
+/// its depth below CO times dθ). The hydrostatics are the closed hull's, by
+/// the lid ([`closed_hydrostatics`]). Steps are limited to 5 % of the mesh size and
+/// 5° and halved until the residual falls; where there is no waterplane the
+/// body moves by whole heave steps towards the surface (or down).
+pub fn free_trim(
+    mesh: &Mesh,
+    mass: f64,
+    rho: f64,
+    r_g: &Vector3<f64>,
+    phi: f64,
+    start: Position,
+) -> Result<FreeTrim, PhysicsError> {
+    let size = mesh.size().max(1e-12);
+    let max_heave_step = 0.05 * size;
+    let max_trim_step = 5f64.to_radians();
+    let evaluations = std::cell::Cell::new(0usize);
+    let eval = |z: f64, theta: f64| -> Result<(FreeTrim, Vector2<f64>), PhysicsError> {
+        evaluations.set(evaluations.get() + 1);
+        if evaluations.get() > MAX_EVALUATIONS {
+            return Err(PhysicsError::NoSolution(format!(
+                "no free-trim position at heel {:.3}° within {MAX_EVALUATIONS} evaluations",
+                phi.to_degrees()
+            )));
+        }
+        let position = Position { z, phi, theta };
+        let h = closed_hydrostatics(mesh, &position)?;
+        let cg_earth = rotation(phi, theta) * r_g + Vector3::new(0.0, 0.0, z);
+        let r = Vector2::new(
+            (rho * h.volume - mass) / mass,
+            (h.centre_of_buoyancy.x - cg_earth.x) / size,
+        );
+        Ok((
+            FreeTrim {
+                position,
+                hydrostatics: h,
+                cg_earth,
+                iterations: 0,
+            },
+            r,
+        ))
+    };
+    let (mut z, mut theta) = (start.z, start.theta);
+    let mut current = eval(z, theta);
+    // Clear of the water: sink until something is wet.
+    let mut tries = 0;
+    while current.is_err() && tries < 200 {
+        z += max_heave_step;
+        current = eval(z, theta);
+        tries += 1;
+    }
+    let (mut state, mut r) = current.map_err(|_| {
+        PhysicsError::NoSolution(format!(
+            "no wet position found at heel {:.3}°",
+            phi.to_degrees()
+        ))
+    })?;
+    for iteration in 0..MAX_STEPS {
+        if !(r.iter().all(|v| v.is_finite()) && z.is_finite() && theta.is_finite()) {
+            return Err(PhysicsError::NonFinite("the free-trim residual".into()));
+        }
+        if r.norm() < 1e-12 {
+            state.iterations = iteration;
+            return Ok(state);
+        }
+        let h = &state.hydrostatics;
+        let wp = &h.waterplane;
+        let step = if wp.area > 1e-9 * size * size {
+            let (a, sx, sxx) = (
+                wp.area,
+                wp.first_moment_x(),
+                wp.longitudinal_inertia_about_co(),
+            );
+            let xb = h.centre_of_buoyancy.x;
+            let jac = Matrix2::new(
+                rho * a / mass,
+                -rho * sx / mass,
+                (sx - xb * a) / (h.volume * size),
+                ((h.centre_of_buoyancy.z - state.cg_earth.z) - (sxx - xb * sx) / h.volume) / size,
+            );
+            jac.try_inverse().map(|inv| -(inv * r))
+        } else {
+            None
+        };
+        let mut step = step.unwrap_or_else(|| {
+            // No waterplane (or a singular one): heave towards the displacement.
+            Vector2::new(
+                if r.x > 0.0 {
+                    -max_heave_step
+                } else {
+                    max_heave_step
+                },
+                0.0,
+            )
+        });
+        let scale = (step.x.abs() / max_heave_step)
+            .max(step.y.abs() / max_trim_step)
+            .max(1.0);
+        step /= scale;
+        let mut factor = 1.0;
+        let mut accepted = false;
+        for _ in 0..30 {
+            if let Ok((next, rn)) = eval(z + factor * step.x, theta + factor * step.y)
+                && (rn.norm() < r.norm() || factor < 1e-8)
+            {
+                z += factor * step.x;
+                theta += factor * step.y;
+                state = next;
+                r = rn;
+                accepted = true;
+                break;
+            }
+            factor *= 0.5;
+        }
+        if !accepted {
+            return Err(PhysicsError::NoSolution(format!(
+                "no free-trim position at heel {:.3}° (residual {:.3e} after {iteration} steps)",
+                phi.to_degrees(),
+                r.norm()
+            )));
+        }
+    }
+    if r.norm() < 1e-9 {
+        state.iterations = MAX_STEPS;
+        return Ok(state);
+    }
+    Err(PhysicsError::NoSolution(format!(
+        "no free-trim position at heel {:.3}° in {MAX_STEPS} steps (residual {:.3e})",
+        phi.to_degrees(),
+        r.norm()
+    )))
+}

@@ -1,0 +1,73 @@
+//! A loading condition: lightship, deadweight items and the liquid in tanks,
+//! summed into the displacement, the centre of gravity and the free-surface
+//! moments.
+
+use nalgebra::Vector3;
+
+/// A mass at a point: the lightship, a deadweight item or a tank's liquid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadItem {
+    pub name: String,
+    /// kg.
+    pub mass: f64,
+    /// Its centre (BODY axes from CO, m).
+    pub centre: Vector3<f64>,
+    /// A liquid's free-surface moments ρ_t i_T and ρ_t i_L (kg·m); zero for a
+    /// solid item or a full or empty tank.
+    pub free_surface_moments: [f64; 2],
+}
+
+/// A loading condition's totals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConditionTotals {
+    /// Δ (kg).
+    pub mass: f64,
+    /// The centre of gravity (BODY axes from CO, m).
+    pub centre_of_gravity: Vector3<f64>,
+    /// Σ ρ_t i_T over the slack tanks (kg·m): the transverse free-surface moment.
+    pub free_surface_moment: f64,
+    /// Σ ρ_t i_L over the slack tanks (kg·m).
+    pub longitudinal_free_surface_moment: f64,
+}
+
+impl ConditionTotals {
+    /// The free-surface correction to GM, FSM/Δ (m): the Code's virtual rise of
+    /// G (IS Code Part A 2.1.4, Part B 3.3; Fossen §4 in mass form).
+    pub fn free_surface_correction(&self) -> f64 {
+        self.free_surface_moment / self.mass
+    }
+}
+
+/// Δ = Σ m_i, r_G = Σ m_i r_i / Δ, FSM = Σ ρ_t i_T.
+pub fn condition_totals(items: &[LoadItem]) -> ConditionTotals {
+    let mass: f64 = items.iter().map(|i| i.mass).sum();
+    let moment: Vector3<f64> = items.iter().map(|i| i.centre * i.mass).sum();
+    ConditionTotals {
+        mass,
+        centre_of_gravity: if mass > 0.0 {
+            moment / mass
+        } else {
+            Vector3::zeros()
+        },
+        free_surface_moment: items.iter().map(|i| i.free_surface_moments[0]).sum(),
+        longitudinal_free_surface_moment: items.iter().map(|i| i.free_surface_moments[1]).sum(),
+    }
+}
+
+/// The liquid in a box-shaped tank of the given height whose centre is at
+/// `centre` (BODY axes, z down), filled to `volume` of `capacity`: its centre
+/// is the tank's in x and y and half the filling's depth above the tank's
+/// bottom, z = z_c + h/2 − (V/C) h/2.
+pub fn box_liquid_centre(
+    centre: &Vector3<f64>,
+    height: f64,
+    volume: f64,
+    capacity: f64,
+) -> Vector3<f64> {
+    let fill = if capacity > 0.0 {
+        volume / capacity
+    } else {
+        0.0
+    };
+    Vector3::new(centre.x, centre.y, centre.z + 0.5 * height * (1.0 - fill))
+}

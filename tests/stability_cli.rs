@@ -1,0 +1,218 @@
+//! `hydro stability` and `hydro cross-curves` as a user meets them: the shipped
+//! closed hulls, exit codes as a CI gate, the output forms, and bad input
+//! refused with one line naming the field (exit 2).
+
+use assert_cmd::Command;
+use std::path::Path;
+
+fn hydro() -> Command {
+    Command::cargo_bin("hydro").unwrap()
+}
+
+fn run(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = hydro().args(args).output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn shipped_conditions_run_and_gate_ci_on_the_criteria() {
+    // The coaster and the Wigley hull pass every criterion; the deck-cargo
+    // barge has its largest GZ below 25° (2.2.3), as barges do: exit 1.
+    for (vessel, code) in [
+        ("vessels/coaster-stability.toml", 0),
+        ("vessels/wigley-stability.toml", 0),
+        ("vessels/box-barge-stability.toml", 1),
+    ] {
+        let (status, out, err) = run(&["stability", vessel, "--format", "json"]);
+        assert_eq!(status, Some(code), "{vessel}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["passed"].as_bool(), Some(code == 0));
+        let criteria = v["criteria"].as_array().unwrap();
+        assert_eq!(criteria.len(), 8);
+        let failed: Vec<&str> = criteria
+            .iter()
+            .filter(|c| c["pass"] == serde_json::Value::Bool(false))
+            .map(|c| c["rule"].as_str().unwrap())
+            .collect();
+        if code == 1 {
+            assert_eq!(failed, ["2.2.3"], "{vessel}");
+        } else {
+            assert!(failed.is_empty(), "{vessel}: {failed:?}");
+        }
+        // Keys carry units; the displacement is the sum of the condition's items.
+        let s = &v["summary"];
+        let items: f64 = v["condition"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|i| i["item"] != "total")
+            .map(|i| i["mass_t"].as_f64().unwrap())
+            .sum();
+        assert!((s["displacement_t"].as_f64().unwrap() - items).abs() < 1e-9 * items);
+        assert!(s["GM_corrected_m"].as_f64().unwrap() > 0.0);
+        let curve = v["gz_curve"].as_array().unwrap();
+        // 0–80° by 1°, and to windward for the weather criterion.
+        assert!(curve.iter().any(|p| p["heel_deg"].as_f64().unwrap() < 0.0));
+        assert_eq!(
+            curve
+                .iter()
+                .filter(|p| p["heel_deg"].as_f64().unwrap() >= 0.0)
+                .count(),
+            81
+        );
+        // KN = GZ + KG sin φ, from the columns themselves.
+        let kg = s["KG_m"].as_f64().unwrap();
+        for p in curve {
+            let (phi, gz, kn) = (
+                p["heel_deg"].as_f64().unwrap().to_radians(),
+                p["GZ_m"].as_f64().unwrap(),
+                p["KN_m"].as_f64().unwrap(),
+            );
+            assert!((kn - gz - kg * phi.sin()).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn csv_is_the_gz_curve_and_the_plot_is_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("gz.svg");
+    let (status, out, err) = run(&[
+        "stability",
+        "vessels/coaster-stability.toml",
+        "--heel",
+        "0:5:60",
+        "--format",
+        "csv",
+        "--plot",
+        plot.to_str().unwrap(),
+    ]);
+    assert_eq!(status, Some(0), "{err}");
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("heel_deg,GZ_m,GZ_corrected_m,KN_m,sinkage_m,trim_deg")
+    );
+    assert!(lines.count() >= 13);
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        svg.contains("<svg") && svg.contains("area b"),
+        "weather panel drawn"
+    );
+    // Only SVG.
+    let (status, _, err) = run(&[
+        "stability",
+        "vessels/coaster-stability.toml",
+        "--plot",
+        "gz.png",
+    ]);
+    assert_eq!(status, Some(2));
+    assert!(err.contains(".svg"), "{err}");
+}
+
+#[test]
+fn cross_curves_of_the_box_follow_the_wall_sided_formula() {
+    // 2000 t on the 60 × 16 m box: T = 2.0325 m, bilge emerges at 14.3°; with G
+    // at the keel KN = sin φ (KB + BM (1 + ½ tan²φ)) up to there.
+    let (status, out, err) = run(&[
+        "cross-curves",
+        "vessels/box-barge-stability.toml",
+        "--displacements",
+        "2000",
+        "--heel",
+        "0:2:14",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(status, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let t = 2000e3 / (1025.0 * 60.0 * 16.0);
+    let (kb, bm) = (t / 2.0, 16.0f64.powi(2) / (12.0 * t));
+    let heels = v["heel_deg"].as_array().unwrap();
+    let kn = v["curves"][0]["KN_m"].as_array().unwrap();
+    for (h, k) in heels.iter().zip(kn) {
+        let phi = h.as_f64().unwrap().to_radians();
+        let expected = phi.sin() * (kb + bm * (1.0 + 0.5 * phi.tan().powi(2)));
+        assert!(
+            (k.as_f64().unwrap() - expected).abs() < 1e-9,
+            "{h}: {k} vs {expected}"
+        );
+    }
+}
+
+/// A copy of a shipped condition with one text replacement, next to its mesh.
+fn mutated(replace: &str, with: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("meshes")).unwrap();
+    std::fs::copy(
+        Path::new("vessels/meshes/coaster.gdf"),
+        dir.path().join("meshes/coaster.gdf"),
+    )
+    .unwrap();
+    let text = std::fs::read_to_string("vessels/coaster-stability.toml").unwrap();
+    assert!(text.contains(replace), "{replace}");
+    let path = dir.path().join("v.toml");
+    std::fs::write(&path, text.replacen(replace, with, 1)).unwrap();
+    (dir, path)
+}
+
+#[test]
+fn bad_conditions_are_refused_naming_the_field() {
+    for (replace, with, expect) in [
+        ("mass = 2600.0e3", "mass = nan", "item[0].mass"),
+        ("percent = 45.0", "percent = 120.0", "tank[0].percent"),
+        ("x = 15.0", "x = 150.0", "opening[0].x"),
+        ("kg = 9.3", "kg = -30.0", "opening[0].kg"),
+        ("y = -6.5", "y = -60.5", "opening[0].y"),
+        (
+            "lateral_area = 690.0",
+            "lateral_area = -1",
+            "weather.lateral_area",
+        ),
+        ("[lightship]", "[lightshipp]", "lightship"),
+        // Found by the mutation harness: each took 15 s before they were refused.
+        ("x = -1.5", "x = 99999999", "item[0].x"),
+        ("rho = 1025.0", "rho = 4294967295", "environment.rho"),
+        (
+            "mesh = \"meshes/coaster.gdf\"",
+            "mesh = \"meshes/none.gdf\"",
+            "hull.mesh",
+        ),
+    ] {
+        let (_dir, path) = mutated(replace, with);
+        let (status, out, err) = run(&["stability", path.to_str().unwrap()]);
+        assert_eq!(status, Some(2), "{with}: {err}");
+        assert!(out.is_empty());
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.contains(expect) && err.contains("v.toml"),
+            "{with}: {err}"
+        );
+    }
+}
+
+#[test]
+fn a_mesh_open_where_the_deck_should_be_is_refused_saying_where() {
+    // The MSS tanker's WAMIT mesh is the wetted hull only, open at the waterline.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("open.toml");
+    let mesh = std::fs::canonicalize("vessels/mss/tanker/tanker.gdf").unwrap();
+    std::fs::write(
+        &path,
+        format!(
+            "name = \"open\"\nkind = \"surface\"\n[hull]\nmesh = \"{}\"\n[lightship]\nmass = 1e8\nx = 0\nz = 0\n",
+            mesh.display()
+        ),
+    )
+    .unwrap();
+    let (status, _, err) = run(&["stability", path.to_str().unwrap()]);
+    assert_eq!(status, Some(2), "{err}");
+    assert!(
+        err.contains("the mesh is open") && err.contains("near x ="),
+        "{err}"
+    );
+}
