@@ -387,6 +387,46 @@ fn mutated_vessel_files() {
     }
 }
 
+/// The supply vessel's ShipX/VERES run: each case rewrites the `.re7` (or the
+/// `.hyd`) and loads the vessel.
+#[test]
+fn mutated_veres_run() {
+    for (k, name) in ["input.re7", "input.hyd"].iter().enumerate() {
+        let dir = tempfile::tempdir().unwrap();
+        for f in ["input.re7", "input.hyd"] {
+            std::fs::copy(
+                root().join("vessels/mss/supply").join(f),
+                dir.path().join(f),
+            )
+            .unwrap();
+        }
+        let vessel_text = std::fs::read_to_string(root().join("vessels/supply.toml"))
+            .unwrap()
+            .replace("mss/supply/input.re7", "input.re7");
+        let vessel_path = dir.path().join("supply.toml");
+        std::fs::write(&vessel_path, vessel_text).unwrap();
+        let target = dir.path().join(name);
+        let original = std::fs::read(&target).unwrap();
+        campaign(
+            name,
+            60 + k as u64,
+            4,
+            &original,
+            &[name, "supply.toml"],
+            &|bytes| {
+                std::fs::write(&target, bytes).unwrap();
+                match load_vessel(&vessel_path) {
+                    Ok(l) => {
+                        exercise_vessel(&l);
+                        Ok(())
+                    }
+                    Err(e) => Err(e.to_string()),
+                }
+            },
+        );
+    }
+}
+
 /// The loading conditions of `hydro stability`: each damaged file is loaded and,
 /// when it loads, assessed end to end (GZ at 0–80° by 10°, refined angles,
 /// the IS Code criteria).

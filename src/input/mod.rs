@@ -3,9 +3,11 @@
 
 pub mod added_mass_table;
 mod field_check;
+mod hydrodynamic_run;
 pub mod loading_condition;
 pub mod mesh_file;
 pub mod scenario;
+pub mod veres;
 mod vessel_dynamics;
 pub mod vessel_file;
 pub mod vessel_schema;

@@ -3,8 +3,8 @@
 
 use super::InputError;
 use super::field_check::Check;
+use super::hydrodynamic_run::HydrodynamicRun;
 use super::vessel_schema::VesselFile;
-use super::wamit_run::WamitRun;
 use crate::physics::periods::AddedMass;
 use crate::physics::vessel::{Dynamics, Vessel, estimated_radii_of_gyration, rigid_body_mass};
 use nalgebra::{Matrix6, Vector3};
@@ -16,14 +16,14 @@ pub(super) fn build_dynamics(
     path: &Path,
     file: &VesselFile,
     vessel: &Vessel,
-    wamit_run: Option<WamitRun>,
+    wamit_run: Option<HydrodynamicRun>,
     notes: &mut Vec<String>,
 ) -> Result<Option<Dynamics>, InputError> {
     let Some(h) = &file.hydrodynamics else {
         return Ok(None);
     };
     let forms = [
-        h.wamit.is_some(),
+        h.wamit.is_some() || h.veres.is_some(),
         h.table.is_some(),
         h.rows.is_some(),
         h.added_mass.is_some(),
@@ -34,7 +34,7 @@ pub(super) fn build_dynamics(
     if forms != 1 {
         return Err(c.fail(
             "hydrodynamics",
-            format!("expected exactly one of wamit, table, rows and added_mass (found {forms})"),
+            format!("expected exactly one of wamit (or veres), table, rows and added_mass (found {forms})"),
         ));
     }
     let m = vessel.mass;

@@ -4,6 +4,7 @@
 //! are built in `vessel_sections`, `vessel_dynamics` and `wamit_run`.
 
 use super::field_check::Check;
+use super::veres::read_veres;
 use super::vessel_dynamics::build_dynamics;
 use super::vessel_schema::{BallastSection, KbEstimate, KindName, TypeName, VesselFile};
 use super::vessel_sections::{
@@ -65,14 +66,32 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         return Err(c.fail("name", "expected a non-empty name"));
     }
     let hydro = file.hydrodynamics.as_ref();
-    let wamit_run = match hydro.and_then(|h| h.wamit.as_deref()) {
-        Some(base) => {
-            let run = read_wamit(path, base, file.environment.as_ref())?;
-            notes.extend(run.notes.iter().cloned());
-            Some(run)
+    let wamit_run = match (
+        hydro.and_then(|h| h.wamit.as_deref()),
+        hydro.and_then(|h| h.veres.as_deref()),
+    ) {
+        (Some(base), None) => Some(read_wamit(path, base, file.environment.as_ref())?),
+        (None, Some(re7)) => {
+            let speed = c
+                .opt(
+                    "hydrodynamics.speed",
+                    hydro.and_then(|h| h.speed),
+                    Check::non_negative,
+                )?
+                .unwrap_or(0.0);
+            Some(read_veres(path, re7, speed, file.environment.as_ref())?)
         }
-        None => None,
+        (Some(_), Some(_)) => {
+            return Err(c.fail(
+                "hydrodynamics.veres",
+                "give one run: wamit or veres, not both",
+            ));
+        }
+        (None, None) => None,
     };
+    if let Some(run) = &wamit_run {
+        notes.extend(run.notes.iter().cloned());
+    }
     let default_env = Environment::default();
     let rho = match (file.environment.as_ref().and_then(|e| e.rho), &wamit_run) {
         (Some(r), _) => c.positive("environment.rho", r)?,

@@ -226,6 +226,10 @@ pub struct InertiaSection {
 pub struct HydrodynamicsSection {
     /// Base path (no extension) of a WAMIT run, relative to the vessel file.
     pub wamit: Option<String>,
+    /// A ShipX/VERES `.re7` (with its `.hyd` beside it), relative to the vessel file.
+    pub veres: Option<String>,
+    /// The VERES run's speed to take (m/s), default 0: the nearest in the file.
+    pub speed: Option<f64>,
     /// CSV table of A_ij(ω), B_ij(ω), relative to the vessel file.
     pub table: Option<String>,
     /// Inline rows: `omega` plus any of `a11`..`a66`, `b11`..`b66`.

@@ -1,34 +1,17 @@
 //! A WAMIT run named by a vessel file: its `.out`, `.frc`, `.1` and `.hst` read
 //! and put together into dimensional data in BODY axes.
 
+use super::hydrodynamic_run::HydrodynamicRun;
 use super::vessel_schema::EnvironmentSection;
 use super::{InputError, read_text, wamit};
-use crate::physics::periods::FrequencyTable;
 use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
-
-/// What a WAMIT run gives a vessel, SI units, BODY axes about CO.
-pub(super) struct WamitRun {
-    pub(super) rho: f64,
-    pub(super) g: f64,
-    pub(super) mass: f64,
-    pub(super) volume: f64,
-    pub(super) cg: Vector3<f64>,
-    pub(super) cb: Vector3<f64>,
-    pub(super) restoring: Matrix6<f64>,
-    pub(super) rigid_body_mass: Matrix6<f64>,
-    pub(super) table: FrequencyTable,
-    pub(super) external_damping: Matrix6<f64>,
-    pub(super) external_stiffness: Matrix6<f64>,
-    /// Defaults taken, for the user.
-    pub(super) notes: Vec<String>,
-}
 
 pub(super) fn read_wamit(
     vessel_path: &Path,
     base: &str,
     env: Option<&EnvironmentSection>,
-) -> Result<WamitRun, InputError> {
+) -> Result<HydrodynamicRun, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new("."));
     let stem = dir.join(base);
     // The run's file with this extension, which must exist.
@@ -135,7 +118,7 @@ pub(super) fn read_wamit(
         }
     };
     let (table, _infinite) = wamit::dimensional_table(&coefficients, rho, ulen);
-    Ok(WamitRun {
+    Ok(HydrodynamicRun {
         rho,
         g,
         mass,

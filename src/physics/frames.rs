@@ -44,6 +44,14 @@ pub fn wamit_axes_signs() -> Vector6<f64> {
     Vector6::new(1.0, -1.0, -1.0, 1.0, -1.0, -1.0)
 }
 
+/// ShipX/VERES axes (x aft, y to starboard, z up, origin on the waterline
+/// above the CG) to BODY axes: X_body = T X_veres T with T = diag(−1, 1, −1,
+/// −1, 1, −1) (MSS `veres2vessel`). The map is its own inverse.
+pub fn veres_to_body(x: &Matrix6<f64>) -> Matrix6<f64> {
+    let t = Matrix6::from_diagonal(&Vector6::new(-1.0, 1.0, -1.0, -1.0, 1.0, -1.0));
+    t * x * t
+}
+
 /// A point in WAMIT axes (z up, y to port) in BODY axes.
 pub fn wamit_point_to_body(p: &Vector3<f64>) -> Vector3<f64> {
     Vector3::new(p.x, -p.y, -p.z)

@@ -1,0 +1,22 @@
+//! What a hydrodynamic run (WAMIT, ShipX/VERES) gives a vessel: the one
+//! format-neutral type its readers fill.
+
+use crate::physics::periods::FrequencyTable;
+use nalgebra::{Matrix6, Vector3};
+
+/// A run's data, SI units, BODY axes about CO.
+pub(super) struct HydrodynamicRun {
+    pub(super) rho: f64,
+    pub(super) g: f64,
+    pub(super) mass: f64,
+    pub(super) volume: f64,
+    pub(super) cg: Vector3<f64>,
+    pub(super) cb: Vector3<f64>,
+    pub(super) restoring: Matrix6<f64>,
+    pub(super) rigid_body_mass: Matrix6<f64>,
+    pub(super) table: FrequencyTable,
+    pub(super) external_damping: Matrix6<f64>,
+    pub(super) external_stiffness: Matrix6<f64>,
+    /// Defaults taken, for the user.
+    pub(super) notes: Vec<String>,
+}

@@ -1,0 +1,348 @@
+//! ShipX/VERES strip-theory output: the hydrodynamic coefficients file `.re7`
+//! (version 1 or 2, as MSS `read_veres_ABC` reads it) and the run's data check
+//! `.hyd` (KB and LCB), put together into dimensional data in BODY axes about CO.
+//!
+//! `.re7`: six title lines; ρ g; Lpp B T; LCG VCG (LCG from midships, positive
+//! aft; VCG above the baseline); version 2 only: a line `-1 2`; NVEL NHEAD NFREQ
+//! NDOF; the 6×6 rigid-body mass matrix; then for each speed a line starting
+//! with the speed (m/s), for each heading a line with the heading (deg), and for
+//! each frequency a line with ω (rad/s), the 6×6 added mass A, (version 2: an
+//! additional A), damping B, (additional B), restoring C, (additional C), each
+//! row by row, and a line of viscous roll damping. The matrices are in VERES
+//! axes: x aft, y to starboard, z up, origin on the waterline vertically above
+//! the CG (the mass matrix's off-diagonal terms are m z_g with z_g = VCG − T,
+//! and no x lever); that origin is at x = −LCG from CO (midships) in BODY axes.
+//! A, B and C do not depend on the heading; the 90° heading is taken (as MSS),
+//! else the first.
+
+use super::hydrodynamic_run::HydrodynamicRun;
+use super::vessel_schema::EnvironmentSection;
+use super::{InputError, finite_number, read_text};
+use crate::physics::frames::{matrix_about_origin, veres_to_body};
+use crate::physics::periods::FrequencyTable;
+use nalgebra::{Matrix6, Vector3};
+use std::path::{Path, PathBuf};
+
+/// A `.re7` read: header values and, for the chosen speed and heading, the
+/// matrices per frequency (VERES axes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Re7 {
+    pub rho: f64,
+    pub g: f64,
+    pub lpp: f64,
+    pub breadth: f64,
+    pub draught: f64,
+    /// LCG from midships, positive aft (m); VCG above the baseline (m).
+    pub lcg: f64,
+    pub vcg: f64,
+    pub mass: Matrix6<f64>,
+    pub speeds: Vec<f64>,
+    pub speed: f64,
+    pub heading_deg: f64,
+    pub omega: Vec<f64>,
+    pub added_mass: Vec<Matrix6<f64>>,
+    pub damping: Vec<Matrix6<f64>>,
+    pub restoring: Vec<Matrix6<f64>>,
+}
+
+/// Numbered lines, for errors that say where.
+struct Lines<'a> {
+    path: &'a Path,
+    lines: Vec<&'a str>,
+    at: usize,
+}
+
+impl<'a> Lines<'a> {
+    fn next(&mut self, what: &str) -> Result<(usize, &'a str), InputError> {
+        let k = self.at;
+        let line = self.lines.get(k).ok_or_else(|| {
+            InputError::new(self.path, format!("file ends early: expected {what}")).at_line(k + 1)
+        })?;
+        self.at += 1;
+        Ok((k + 1, line))
+    }
+    fn numbers(&mut self, want: usize, what: &str) -> Result<Vec<f64>, InputError> {
+        let (n, line) = self.next(what)?;
+        let v: Vec<f64> = line
+            .split_whitespace()
+            .map(|t| finite_number(t.as_bytes()))
+            .collect::<Option<_>>()
+            .ok_or_else(|| {
+                InputError::new(self.path, format!("{what}: expected finite numbers")).at_line(n)
+            })?;
+        if v.len() < want {
+            return Err(InputError::new(
+                self.path,
+                format!("{what}: expected {want} numbers, found {}", v.len()),
+            )
+            .at_line(n));
+        }
+        Ok(v)
+    }
+    fn matrix(&mut self, what: &str) -> Result<Matrix6<f64>, InputError> {
+        let mut m = Matrix6::zeros();
+        for i in 0..6 {
+            let row = self.numbers(6, &format!("{what}, row {}", i + 1))?;
+            for j in 0..6 {
+                m[(i, j)] = row[j];
+            }
+        }
+        Ok(m)
+    }
+}
+
+/// Reads a `.re7`, keeping the speed nearest `speed` (m/s).
+pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError> {
+    let mut l = Lines {
+        path,
+        lines: text.lines().collect(),
+        at: 6,
+    };
+    if l.lines.len() < 7 {
+        return Err(InputError::new(
+            path,
+            "file ends early: expected the six title lines of a VERES .re7",
+        ));
+    }
+    let positive = |v: f64, what: &str, line: usize| -> Result<f64, InputError> {
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(
+                InputError::new(path, format!("{what} = {v}: expected a positive number"))
+                    .at_line(line),
+            )
+        }
+    };
+    let rg = l.numbers(2, "rho g")?;
+    let (rho, g) = (positive(rg[0], "rho", 7)?, positive(rg[1], "g", 7)?);
+    let lbt = l.numbers(3, "Lpp B T")?;
+    let (lpp, breadth, draught) = (
+        positive(lbt[0], "Lpp", 8)?,
+        positive(lbt[1], "B", 8)?,
+        positive(lbt[2], "T", 8)?,
+    );
+    let cg = l.numbers(2, "LCG VCG")?;
+    // Version 2 has a line `-1 2` here; version 1 goes on with the counts.
+    let (n, line) = l.next("NVEL NHEAD NFREQ NDOF")?;
+    let first: Vec<&str> = line.split_whitespace().collect();
+    if first.len() == 2 {
+        // the version line
+    } else {
+        l.at -= 1;
+    }
+    let counts = l.numbers(4, "NVEL NHEAD NFREQ NDOF")?;
+    let count = |v: f64, what: &str, max: f64| -> Result<usize, InputError> {
+        if v >= 1.0 && v <= max && v.fract() == 0.0 {
+            Ok(v as usize)
+        } else {
+            Err(InputError::new(
+                path,
+                format!("{what} = {v}: expected a whole number 1 … {max}"),
+            )
+            .at_line(n + 1))
+        }
+    };
+    let (nvel, nhead, nfreq) = (
+        count(counts[0], "NVEL", 1000.0)?,
+        count(counts[1], "NHEAD", 1000.0)?,
+        count(counts[2], "NFREQ", 10000.0)?,
+    );
+    if counts[3] != 6.0 {
+        return Err(
+            InputError::new(path, format!("NDOF = {}: expected 6", counts[3])).at_line(n + 1),
+        );
+    }
+    let version2 = first.len() == 2;
+    let mass = l.matrix("the rigid-body mass matrix")?;
+    // The parser takes finite numbers only, so plain comparisons do.
+    if mass[(0, 0)] <= 0.0 {
+        return Err(InputError::new(
+            path,
+            "the rigid-body mass matrix: expected a positive mass M11",
+        ));
+    }
+    let per_frequency = 1 + if version2 { 36 } else { 18 } + 1;
+    let needed = l.at + nvel * (1 + nhead * (1 + nfreq * per_frequency));
+    if l.lines.len() < needed {
+        return Err(InputError::new(
+            path,
+            format!(
+                "file ends early: {nvel} speeds × {nhead} headings × {nfreq} frequencies need {needed} lines, found {}",
+                l.lines.len()
+            ),
+        ));
+    }
+    let mut speeds = Vec::with_capacity(nvel);
+    let mut chosen: Option<(usize, Re7Block)> = None;
+    for v in 0..nvel {
+        let s = l.numbers(1, "the speed")?[0];
+        speeds.push(s);
+        let mut blocks: Vec<Re7Block> = Vec::with_capacity(nhead);
+        for _ in 0..nhead {
+            let heading = l.numbers(1, "the heading")?[0];
+            let mut b = Re7Block {
+                heading,
+                omega: Vec::with_capacity(nfreq),
+                added_mass: Vec::with_capacity(nfreq),
+                damping: Vec::with_capacity(nfreq),
+                restoring: Vec::with_capacity(nfreq),
+            };
+            for _ in 0..nfreq {
+                let omega = l.numbers(1, "the frequency")?[0];
+                let a = l.matrix("the added mass A")?;
+                if version2 {
+                    l.matrix("the additional added mass")?;
+                }
+                let d = l.matrix("the damping B")?;
+                if version2 {
+                    l.matrix("the additional damping")?;
+                }
+                let c = l.matrix("the restoring C")?;
+                if version2 {
+                    l.matrix("the additional restoring")?;
+                }
+                l.numbers(1, "the viscous roll damping")?;
+                b.omega.push(omega);
+                b.added_mass.push(a);
+                b.damping.push(d);
+                b.restoring.push(c);
+            }
+            blocks.push(b);
+        }
+        let nearer = chosen
+            .as_ref()
+            .is_none_or(|(k, _)| (s - speed).abs() < (speeds[*k] - speed).abs());
+        if nearer {
+            let k = blocks.iter().position(|b| b.heading == 90.0).unwrap_or(0);
+            chosen = Some((v, blocks.swap_remove(k)));
+        }
+    }
+    let (k, b) = chosen.ok_or_else(|| InputError::new(path, "no speed found"))?;
+    // Frequencies increasing and positive.
+    if b.omega.iter().any(|&w| w <= 0.0) || b.omega.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(InputError::new(
+            path,
+            "the frequencies must be positive and increase",
+        ));
+    }
+    Ok(Re7 {
+        rho,
+        g,
+        lpp,
+        breadth,
+        draught,
+        lcg: cg[0],
+        vcg: cg[1],
+        mass,
+        speed: speeds[k],
+        speeds,
+        heading_deg: b.heading,
+        omega: b.omega,
+        added_mass: b.added_mass,
+        damping: b.damping,
+        restoring: b.restoring,
+    })
+}
+
+struct Re7Block {
+    heading: f64,
+    omega: Vec<f64>,
+    added_mass: Vec<Matrix6<f64>>,
+    damping: Vec<Matrix6<f64>>,
+    restoring: Vec<Matrix6<f64>>,
+}
+
+/// KB (m above the baseline) and LCB (m from the aft perpendicular) of a `.hyd`
+/// data check, from its `KB` and `LCB` lines (the last number on each).
+pub fn parse_hyd(path: &Path, text: &str) -> Result<(f64, f64), InputError> {
+    let find = |key: &str| -> Result<f64, InputError> {
+        text.lines()
+            .enumerate()
+            .find(|(_, l)| l.contains(key))
+            .and_then(|(_, l)| {
+                l.split_whitespace()
+                    .rev()
+                    .find_map(|t| finite_number(t.trim_end_matches('*').as_bytes()))
+            })
+            .ok_or_else(|| InputError::new(path, format!("no '{key}' line with a number found")))
+    };
+    Ok((find("KB")?, find("LCB")?))
+}
+
+/// A VERES run named by a vessel file (`hydrodynamics.veres`, the `.re7`; the
+/// `.hyd` beside it, same stem, gives the centre of buoyancy).
+pub(super) fn read_veres(
+    vessel_path: &Path,
+    re7: &str,
+    speed: f64,
+    env: Option<&EnvironmentSection>,
+) -> Result<HydrodynamicRun, InputError> {
+    let dir = vessel_path.parent().unwrap_or(Path::new("."));
+    let re7_path = dir.join(re7);
+    if !re7_path.exists() {
+        return Err(InputError::new(
+            vessel_path,
+            format!("VERES file {} does not exist", re7_path.display()),
+        )
+        .in_field("hydrodynamics.veres"));
+    }
+    let r = parse_re7(&re7_path, &read_text(&re7_path)?, speed)?;
+    let hyd_path: PathBuf = re7_path.with_extension("hyd");
+    let (kb, lcb_from_ap) = if hyd_path.exists() {
+        parse_hyd(&hyd_path, &read_text(&hyd_path)?)?
+    } else {
+        return Err(InputError::new(
+            vessel_path,
+            format!(
+                "VERES data check {} does not exist: it gives the centre of buoyancy (KB, LCB)",
+                hyd_path.display()
+            ),
+        )
+        .in_field("hydrodynamics.veres"));
+    };
+    let lcb_range = -0.5 * r.lpp..=1.5 * r.lpp;
+    if !(kb > 0.0 && kb <= r.draught && lcb_range.contains(&lcb_from_ap)) {
+        return Err(InputError::new(
+            &hyd_path,
+            format!(
+                "KB = {kb} m, LCB = {lcb_from_ap} m: expected 0 < KB ≤ T = {} m and LCB within the length (Lpp = {} m, from the aft perpendicular)",
+                r.draught, r.lpp
+            ),
+        ));
+    }
+    let mut notes = Vec::new();
+    if r.speeds.len() > 1 || r.speed != speed {
+        notes.push(format!(
+            "{}: speed {} m/s of {:?} taken",
+            re7_path.display(),
+            r.speed,
+            r.speeds
+        ));
+    }
+    // VERES's origin, on the waterline above the CG, from CO (midships): x = −LCG.
+    let origin = Vector3::new(-r.lcg, 0.0, 0.0);
+    let to_co = |m: &Matrix6<f64>| matrix_about_origin(&veres_to_body(m), &origin);
+    let rho = env.and_then(|e| e.rho).unwrap_or(r.rho);
+    let g = env.and_then(|e| e.g).unwrap_or(r.g);
+    let mass = r.mass[(0, 0)];
+    let table = FrequencyTable {
+        omega: r.omega.clone(),
+        added_mass: r.added_mass.iter().map(to_co).collect(),
+        damping: r.damping.iter().map(to_co).collect(),
+    };
+    Ok(HydrodynamicRun {
+        rho,
+        g,
+        mass,
+        volume: mass / r.rho,
+        cg: Vector3::new(-r.lcg, 0.0, r.draught - r.vcg),
+        cb: Vector3::new(lcb_from_ap - r.lpp / 2.0, 0.0, r.draught - kb),
+        restoring: to_co(&r.restoring[0]),
+        rigid_body_mass: to_co(&r.mass),
+        table,
+        external_damping: Matrix6::zeros(),
+        external_stiffness: Matrix6::zeros(),
+        notes,
+    })
+}
