@@ -427,6 +427,66 @@ fn mutated_veres_run() {
     }
 }
 
+/// WEC-Sim's sphere from NEMOH: each case rewrites one file of the result
+/// folder and loads the vessel.
+#[test]
+fn mutated_nemoh_run() {
+    let source = root().join("vessels/wecsim/sphere-nemoh");
+    for (k, name) in [
+        "Nemoh.cal",
+        "Results/RadiationCoefficients.tec",
+        "Mechanics/Kh.dat",
+        "Mechanics/Inertia.dat",
+        "Mesh/Hydrostatics.dat",
+    ]
+    .iter()
+    .enumerate()
+    {
+        let dir = tempfile::tempdir().unwrap();
+        let run = dir.path().join("run");
+        for sub in ["", "Mechanics", "Mesh", "Results"] {
+            std::fs::create_dir_all(run.join(sub)).unwrap();
+            for e in std::fs::read_dir(source.join(sub)).unwrap() {
+                let e = e.unwrap();
+                if e.file_type().unwrap().is_file() {
+                    std::fs::copy(e.path(), run.join(sub).join(e.file_name())).unwrap();
+                }
+            }
+        }
+        let vessel_path = dir.path().join("sphere.toml");
+        std::fs::write(
+            &vessel_path,
+            "name = \"sphere\"\nkind = \"surface\"\n[hydrodynamics]\nnemoh = \"run\"\n",
+        )
+        .unwrap();
+        let target = run.join(name);
+        let original = std::fs::read(&target).unwrap();
+        let file_name = Path::new(name)
+            .file_name()
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .to_string();
+        campaign(
+            name,
+            80 + k as u64,
+            8,
+            &original,
+            &[&file_name, "sphere.toml", "run"],
+            &|bytes| {
+                std::fs::write(&target, bytes).unwrap();
+                match load_vessel(&vessel_path) {
+                    Ok(l) => {
+                        exercise_vessel(&l);
+                        Ok(())
+                    }
+                    Err(e) => Err(e.to_string()),
+                }
+            },
+        );
+    }
+}
+
 /// The loading conditions of `hydro stability`: each damaged file is loaded and,
 /// when it loads, assessed end to end (GZ at 0–80° by 10°, refined angles,
 /// the IS Code criteria).

@@ -6,6 +6,7 @@ mod field_check;
 mod hydrodynamic_run;
 pub mod loading_condition;
 pub mod mesh_file;
+pub mod nemoh;
 pub mod scenario;
 pub mod veres;
 mod vessel_dynamics;

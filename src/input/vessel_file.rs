@@ -4,6 +4,7 @@
 //! are built in `vessel_sections`, `vessel_dynamics` and `wamit_run`.
 
 use super::field_check::Check;
+use super::nemoh::read_nemoh;
 use super::veres::read_veres;
 use super::vessel_dynamics::build_dynamics;
 use super::vessel_schema::{BallastSection, KbEstimate, KindName, TypeName, VesselFile};
@@ -66,12 +67,14 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         return Err(c.fail("name", "expected a non-empty name"));
     }
     let hydro = file.hydrodynamics.as_ref();
-    let wamit_run = match (
+    let runs = [
         hydro.and_then(|h| h.wamit.as_deref()),
         hydro.and_then(|h| h.veres.as_deref()),
-    ) {
-        (Some(base), None) => Some(read_wamit(path, base, file.environment.as_ref())?),
-        (None, Some(re7)) => {
+        hydro.and_then(|h| h.nemoh.as_deref()),
+    ];
+    let wamit_run = match runs {
+        [Some(base), None, None] => Some(read_wamit(path, base, file.environment.as_ref())?),
+        [None, Some(re7), None] => {
             let speed = c
                 .opt(
                     "hydrodynamics.speed",
@@ -81,13 +84,11 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
                 .unwrap_or(0.0);
             Some(read_veres(path, re7, speed, file.environment.as_ref())?)
         }
-        (Some(_), Some(_)) => {
-            return Err(c.fail(
-                "hydrodynamics.veres",
-                "give one run: wamit or veres, not both",
-            ));
+        [None, None, Some(folder)] => Some(read_nemoh(path, folder, file.environment.as_ref())?),
+        [None, None, None] => None,
+        _ => {
+            return Err(c.fail("hydrodynamics", "give one run: wamit, veres or nemoh"));
         }
-        (None, None) => None,
     };
     if let Some(run) = &wamit_run {
         notes.extend(run.notes.iter().cloned());

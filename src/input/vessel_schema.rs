@@ -230,6 +230,8 @@ pub struct HydrodynamicsSection {
     pub veres: Option<String>,
     /// The VERES run's speed to take (m/s), default 0: the nearest in the file.
     pub speed: Option<f64>,
+    /// A NEMOH (v2 or v3) result folder, relative to the vessel file.
+    pub nemoh: Option<String>,
     /// CSV table of A_ij(ω), B_ij(ω), relative to the vessel file.
     pub table: Option<String>,
     /// Inline rows: `omega` plus any of `a11`..`a66`, `b11`..`b66`.

@@ -1,0 +1,344 @@
+//! NEMOH (v2 and v3) result folders: `Nemoh.cal` (ρ, g, the bodies and the
+//! point the rotations are about), the hydrostatic stiffness `Mechanics/Kh.dat`
+//! (v3) or `Mesh/KH.dat` (v2), the inertia `Mechanics/Inertia.dat` (6×6, v3) or
+//! `Mesh/Inertia_hull.dat` (3×3, v2, the mass then ρ∇), `Mesh/Hydrostatics.dat`
+//! (centres of buoyancy and gravity, displacement), and the radiation
+//! coefficients `Results/RadiationCoefficients.tec` (a zone per body DOF k, a
+//! row per ω: ω, then A_jk, B_jk for j = 1…6). NEMOH's axes have z up and y
+//! to port (as WAMIT's), its origin on the free surface; its matrices are about
+//! the point the rotations of `Nemoh.cal` are about. They are turned into BODY
+//! axes about CO: X = H(r)ᵀ T X T H(r), T = diag(1, −1, −1, 1, −1, −1), r that
+//! point in BODY axes.
+
+use super::hydrodynamic_run::HydrodynamicRun;
+use super::vessel_schema::EnvironmentSection;
+use super::{InputError, finite_number, read_text};
+use crate::physics::frames::{matrix_about_origin, wamit_point_to_body, wamit_to_body};
+use crate::physics::periods::FrequencyTable;
+use nalgebra::{Matrix3, Matrix6, Vector3};
+use std::path::{Path, PathBuf};
+
+/// The numbers of a line, or the line's number on a token that is not one.
+fn numbers(path: &Path, n: usize, line: &str) -> Result<Vec<f64>, InputError> {
+    line.split_whitespace()
+        .map(|t| finite_number(t.as_bytes()))
+        .collect::<Option<Vec<f64>>>()
+        .ok_or_else(|| InputError::new(path, "expected finite numbers").at_line(n))
+}
+
+/// The leading numbers of a line (NEMOH puts comments after them).
+fn leading(line: &str) -> Vec<f64> {
+    line.split_whitespace()
+        .map_while(|t| finite_number(t.as_bytes()))
+        .collect()
+}
+
+/// What `Nemoh.cal` says: ρ, g, the number of bodies, and body 1's point of
+/// rotation (NEMOH axes).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NemohCal {
+    pub rho: f64,
+    pub g: f64,
+    pub bodies: usize,
+    pub rotation_point: Vector3<f64>,
+}
+
+pub fn parse_nemoh_cal(path: &Path, text: &str) -> Result<NemohCal, InputError> {
+    let lines: Vec<&str> = text.lines().collect();
+    let value = |k: usize, what: &str| -> Result<f64, InputError> {
+        lines
+            .get(k)
+            .and_then(|l| leading(l).first().copied())
+            .ok_or_else(|| InputError::new(path, format!("expected {what}")).at_line(k + 1))
+    };
+    let rho = value(1, "RHO (kg/m³)")?;
+    let g = value(2, "G (m/s²)")?;
+    for (v, what, k) in [(rho, "RHO", 2), (g, "G", 3)] {
+        if v <= 0.0 {
+            return Err(
+                InputError::new(path, format!("{what} = {v}: expected a positive number"))
+                    .at_line(k),
+            );
+        }
+    }
+    let bodies = value(6, "the number of bodies")?;
+    if !(bodies >= 1.0 && bodies.fract() == 0.0 && bodies <= 100.0) {
+        return Err(InputError::new(
+            path,
+            format!("{bodies} bodies: expected a whole number 1 … 100"),
+        )
+        .at_line(7));
+    }
+    // Body 1: mesh, points/panels, the DOF count, then one line a DOF:
+    // type (1 translation, 2 rotation), direction, point.
+    let ndof = value(10, "body 1's number of degrees of freedom")?;
+    if !(1.0..=6.0).contains(&ndof) || ndof.fract() != 0.0 {
+        return Err(
+            InputError::new(path, format!("{ndof} degrees of freedom: expected 1 … 6")).at_line(11),
+        );
+    }
+    let mut point: Option<Vector3<f64>> = None;
+    for k in 11..11 + ndof as usize {
+        let v = lines.get(k).map(|l| leading(l)).unwrap_or_default();
+        if v.len() < 7 {
+            return Err(InputError::new(
+                path,
+                "a degree of freedom: expected type, direction and point (7 numbers)",
+            )
+            .at_line(k + 1));
+        }
+        if v[0] == 2.0 {
+            let p = Vector3::new(v[4], v[5], v[6]);
+            if let Some(q) = point
+                && (q - p).norm() > 1e-9
+            {
+                return Err(InputError::new(
+                    path,
+                    "the rotations are about different points: hydro needs one",
+                )
+                .at_line(k + 1));
+            }
+            point = Some(p);
+        }
+    }
+    Ok(NemohCal {
+        rho,
+        g,
+        bodies: bodies as usize,
+        rotation_point: point.unwrap_or_else(Vector3::zeros),
+    })
+}
+
+/// A matrix of `n` rows of `n` numbers at the start of a file.
+fn square<const N: usize>(path: &Path, text: &str) -> Result<[[f64; N]; N], InputError> {
+    let mut m = [[0.0; N]; N];
+    let mut rows = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    for row in m.iter_mut() {
+        let (n, line) = rows.next().ok_or_else(|| {
+            InputError::new(
+                path,
+                format!("file ends early: expected {N} rows of {N} numbers"),
+            )
+        })?;
+        let v = numbers(path, n + 1, line)?;
+        if v.len() < N {
+            return Err(
+                InputError::new(path, format!("expected {N} numbers, found {}", v.len()))
+                    .at_line(n + 1),
+            );
+        }
+        row.copy_from_slice(&v[..N]);
+    }
+    Ok(m)
+}
+
+pub fn parse_matrix6(path: &Path, text: &str) -> Result<Matrix6<f64>, InputError> {
+    let m = square::<6>(path, text)?;
+    Ok(Matrix6::from_fn(|i, j| m[i][j]))
+}
+
+/// `Mesh/Hydrostatics.dat`: the centre of buoyancy (XF, YF, ZF), of gravity
+/// (XG, YG, ZG) and the displacement (m³).
+pub fn parse_hydrostatics(
+    path: &Path,
+    text: &str,
+) -> Result<(Vector3<f64>, Vector3<f64>, f64), InputError> {
+    // A line `XF =  -0.000 - XG =   0.000`: the numbers after each `=`.
+    let pair = |key: &str| -> Result<(f64, f64), InputError> {
+        let (n, line) = text
+            .lines()
+            .enumerate()
+            .find(|(_, l)| l.trim_start().starts_with(key))
+            .ok_or_else(|| InputError::new(path, format!("no '{key} =' line found")))?;
+        let v: Vec<f64> = line
+            .split('=')
+            .skip(1)
+            .filter_map(|part| {
+                part.split_whitespace()
+                    .next()
+                    .and_then(|t| finite_number(t.as_bytes()))
+            })
+            .collect();
+        if v.len() < 2 {
+            return Err(InputError::new(path, format!("{key}: expected two values")).at_line(n + 1));
+        }
+        Ok((v[0], v[1]))
+    };
+    let (xf, xg) = pair("XF")?;
+    let (yf, yg) = pair("YF")?;
+    let (zf, zg) = pair("ZF")?;
+    let (n, line) = text
+        .lines()
+        .enumerate()
+        .find(|(_, l)| l.trim_start().starts_with("Displacement"))
+        .ok_or_else(|| InputError::new(path, "no 'Displacement =' line found"))?;
+    let volume = line
+        .split('=')
+        .nth(1)
+        .and_then(|p| p.split_whitespace().next())
+        .and_then(|t| finite_number(t.as_bytes()))
+        .filter(|&v| v > 0.0)
+        .ok_or_else(|| {
+            InputError::new(path, "Displacement: expected a positive volume (m³)").at_line(n + 1)
+        })?;
+    Ok((Vector3::new(xf, yf, zf), Vector3::new(xg, yg, zg), volume))
+}
+
+/// `RadiationCoefficients.tec`: ω and A, B (NEMOH axes) per frequency.
+pub fn parse_radiation(path: &Path, text: &str) -> Result<FrequencyTable, InputError> {
+    let mut zones: Vec<Vec<(f64, [f64; 12])>> = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let t = line.trim_start();
+        if t.starts_with("Zone") {
+            zones.push(Vec::new());
+            continue;
+        }
+        if t.is_empty() || t.starts_with("VARIABLES") || t.starts_with('"') {
+            continue;
+        }
+        let Some(zone) = zones.last_mut() else {
+            return Err(InputError::new(path, "numbers before the first Zone").at_line(n + 1));
+        };
+        let v = numbers(path, n + 1, line)?;
+        if v.len() < 13 {
+            return Err(InputError::new(
+                path,
+                format!("expected ω and 12 coefficients, found {} numbers", v.len()),
+            )
+            .at_line(n + 1));
+        }
+        let mut ab = [0.0; 12];
+        ab.copy_from_slice(&v[1..13]);
+        zone.push((v[0], ab));
+    }
+    if zones.len() != 6 {
+        return Err(InputError::new(
+            path,
+            format!(
+                "{} zones: expected 6 (one body, six degrees of freedom)",
+                zones.len()
+            ),
+        ));
+    }
+    let omega: Vec<f64> = zones[0].iter().map(|r| r.0).collect();
+    if omega.is_empty()
+        || zones
+            .iter()
+            .any(|z| z.len() != omega.len() || z.iter().zip(&omega).any(|(r, w)| r.0 != *w))
+    {
+        return Err(InputError::new(
+            path,
+            "the zones do not list the same frequencies",
+        ));
+    }
+    if omega.iter().any(|&w| w <= 0.0) || omega.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(InputError::new(
+            path,
+            "the frequencies must be positive and increase",
+        ));
+    }
+    let mut added_mass = vec![Matrix6::zeros(); omega.len()];
+    let mut damping = vec![Matrix6::zeros(); omega.len()];
+    for (k, zone) in zones.iter().enumerate() {
+        for (f, (_, ab)) in zone.iter().enumerate() {
+            for j in 0..6 {
+                added_mass[f][(j, k)] = ab[2 * j];
+                damping[f][(j, k)] = ab[2 * j + 1];
+            }
+        }
+    }
+    Ok(FrequencyTable {
+        omega,
+        added_mass,
+        damping,
+    })
+}
+
+/// A NEMOH result folder named by a vessel file (`hydrodynamics.nemoh`).
+pub(super) fn read_nemoh(
+    vessel_path: &Path,
+    folder: &str,
+    env: Option<&EnvironmentSection>,
+) -> Result<HydrodynamicRun, InputError> {
+    let dir = vessel_path.parent().unwrap_or(Path::new(".")).join(folder);
+    let first = |names: &[&str]| -> Result<PathBuf, InputError> {
+        names
+            .iter()
+            .map(|n| dir.join(n))
+            .find(|p| p.exists())
+            .ok_or_else(|| {
+                InputError::new(
+                    vessel_path,
+                    format!(
+                        "NEMOH folder {}: none of {} exists",
+                        dir.display(),
+                        names.join(", ")
+                    ),
+                )
+                .in_field("hydrodynamics.nemoh")
+            })
+    };
+    let read = |p: &PathBuf| read_text(p).map(|t| (p.clone(), t));
+    let (cal_path, cal_text) = read(&first(&["Nemoh.cal"])?)?;
+    let cal = parse_nemoh_cal(&cal_path, &cal_text)?;
+    if cal.bodies != 1 {
+        return Err(InputError::new(
+            &cal_path,
+            format!("{} bodies: hydro reads one-body NEMOH runs", cal.bodies),
+        ));
+    }
+    let (kh_path, kh_text) = read(&first(&["Mechanics/Kh.dat", "Mesh/KH.dat"])?)?;
+    let stiffness = parse_matrix6(&kh_path, &kh_text)?;
+    let (hs_path, hs_text) = read(&first(&["Mesh/Hydrostatics.dat"])?)?;
+    let (cb, cg, volume) = parse_hydrostatics(&hs_path, &hs_text)?;
+    let rho = env.and_then(|e| e.rho).unwrap_or(cal.rho);
+    let g = env.and_then(|e| e.g).unwrap_or(cal.g);
+    let point = wamit_point_to_body(&cal.rotation_point);
+    let inertia_path = first(&["Mechanics/Inertia.dat", "Mesh/Inertia_hull.dat"])?;
+    let (ip, it) = read(&inertia_path)?;
+    let mass_matrix = if inertia_path.ends_with("Inertia.dat") {
+        parse_matrix6(&ip, &it)?
+    } else {
+        // v2: the 3×3 inertia about the CG, the mass ρ∇.
+        let i = square::<3>(&ip, &it)?;
+        let mut m = Matrix6::zeros();
+        let mass = cal.rho * volume;
+        for k in 0..3 {
+            m[(k, k)] = mass;
+        }
+        m.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&Matrix3::from_fn(|r, c| i[r][c]));
+        m
+    };
+    let mass = mass_matrix[(0, 0)];
+    if mass <= 0.0 {
+        return Err(InputError::new(
+            &ip,
+            "expected a positive mass in the first row",
+        ));
+    }
+    let (tec_path, tec_text) = read(&first(&["Results/RadiationCoefficients.tec"])?)?;
+    let radiation = parse_radiation(&tec_path, &tec_text)?;
+    let to_co = |m: &Matrix6<f64>| matrix_about_origin(&wamit_to_body(m), &point);
+    Ok(HydrodynamicRun {
+        rho,
+        g,
+        mass,
+        volume,
+        cg: wamit_point_to_body(&cg),
+        cb: wamit_point_to_body(&cb),
+        restoring: to_co(&stiffness),
+        rigid_body_mass: to_co(&mass_matrix),
+        table: FrequencyTable {
+            omega: radiation.omega.clone(),
+            added_mass: radiation.added_mass.iter().map(to_co).collect(),
+            damping: radiation.damping.iter().map(to_co).collect(),
+        },
+        external_damping: Matrix6::zeros(),
+        external_stiffness: Matrix6::zeros(),
+        notes: Vec::new(),
+    })
+}

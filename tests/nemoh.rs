@@ -1,0 +1,202 @@
+//! NEMOH (issue 11): WEC-Sim's floating sphere from its NEMOH v3 result folder,
+//! against the run's own statements (Mesh/Hydrostatics.dat), a second reading
+//! of its radiation coefficients, and the same sphere solved by WAMIT.
+
+use assert_cmd::Command;
+use hydro::input::vessel_file::load_vessel;
+use hydro::physics::Vector3;
+use hydro::physics::restoring::restoring_matrix;
+use std::path::Path;
+
+fn periods_json(vessel: &str) -> serde_json::Value {
+    let out = Command::cargo_bin("hydro")
+        .unwrap()
+        .args(["periods", vessel, "--format", "json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+#[test]
+fn sphere_matches_nemohs_own_statements() {
+    let l = load_vessel(Path::new("vessels/sphere-nemoh.toml")).unwrap();
+    let v = &l.vessel;
+    // Hydrostatics.dat: ZF = −1.874, ZG = −2.000 (z up), displacement 261.3639 m³,
+    // waterplane area 78.48785 m², mass 261 363.9 kg; ρ 1000, g 9.81 (Nemoh.cal).
+    assert_eq!(v.environment.rho, 1000.0);
+    assert!((v.mass - 261363.9).abs() < 1e-6 * v.mass);
+    assert!((v.centre_of_gravity - Vector3::new(0.0, 0.0, 2.0)).norm() < 1e-9);
+    let cb = v.centre_of_buoyancy.unwrap();
+    assert!((cb - Vector3::new(0.0, 0.0, 1.874)).norm() < 1e-9, "{cb}");
+    let g = restoring_matrix(v).unwrap();
+    // Heave stiffness ρ g A_wp (to the 7 digits both are printed with). Kh is
+    // about the CG; moved 2 m up the vertical through G and B to CO, the roll
+    // stiffness of a freely floating body (W = B) does not change.
+    assert!(
+        (g[(2, 2)] / (1000.0 * 9.81 * 78.48785) - 1.0).abs() < 5e-6,
+        "{}",
+        g[(2, 2)]
+    );
+    assert!((g[(3, 3)] - 0.5128180e7).abs() < 1.0, "{}", g[(3, 3)]);
+    // ... and that is ρ g ∇ GM with GM = 2 m (the sphere's centre is its metacentre).
+    assert!((g[(3, 3)] / (1000.0 * 9.81 * 261.3639 * 2.0) - 1.0).abs() < 2e-3);
+}
+
+#[test]
+fn decoupled_heave_equals_a_second_reading_of_the_radiation_coefficients() {
+    let text =
+        std::fs::read_to_string("vessels/wecsim/sphere-nemoh/Results/RadiationCoefficients.tec")
+            .unwrap();
+    // Zone 3 (heave motion): ω and A_33 in columns 1 and 6 (A_j3, B_j3 pairs).
+    let mut zone = 0;
+    let (mut omega, mut a33) = (Vec::new(), Vec::new());
+    for line in text.lines() {
+        if line.starts_with("Zone") {
+            zone += 1;
+            continue;
+        }
+        if zone == 3 {
+            let v: Vec<f64> = line
+                .split_whitespace()
+                .map(|t| t.parse().unwrap())
+                .collect();
+            omega.push(v[0]);
+            a33.push(v[5]);
+        }
+    }
+    let (m, c33) = (261363.9, 0.7699646e6);
+    let f = |w: f64| {
+        let j = omega.partition_point(|&o| o <= w).clamp(1, omega.len() - 1);
+        let t = (w - omega[j - 1]) / (omega[j] - omega[j - 1]);
+        w * w * (m + a33[j - 1] * (1.0 - t) + a33[j] * t) - c33
+    };
+    let (mut lo, mut hi) = (omega[0], omega[omega.len() - 1]);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if f(mid) < 0.0 { lo = mid } else { hi = mid }
+    }
+    let expected = 2.0 * std::f64::consts::PI / (0.5 * (lo + hi));
+    let t = periods_json("vessels/sphere-nemoh.toml")["decoupled"]["heave"]["T_s"]
+        .as_f64()
+        .unwrap();
+    assert!((t / expected - 1.0).abs() < 1e-6, "{t} vs {expected}");
+}
+
+#[test]
+fn the_same_sphere_solved_by_nemoh_and_by_wamit_has_the_same_periods() {
+    // Two BEM codes, two meshes of the same sphere: the coupled periods (which
+    // do not depend on the reference point: WAMIT's origin is at the CG,
+    // NEMOH's matrices are moved to the waterline) agree within 0.5 %.
+    let nemoh = periods_json("vessels/sphere-nemoh.toml");
+    let wamit = periods_json("vessels/sphere-wamit.toml");
+    for mode in ["heave", "roll", "pitch"] {
+        let pick = |v: &serde_json::Value| {
+            v["coupled"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|m| m["mode"] == mode)
+                .unwrap()["T_s"]
+                .as_f64()
+                .unwrap()
+        };
+        let (a, b) = (pick(&nemoh), pick(&wamit));
+        assert!(
+            (a / b - 1.0).abs() < 5e-3,
+            "{mode}: NEMOH {a} s, WAMIT {b} s"
+        );
+    }
+}
+
+#[test]
+fn bad_nemoh_folders_are_refused_naming_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let copy = |from: &Path, to: &Path| {
+        std::fs::create_dir_all(to).unwrap();
+        for e in std::fs::read_dir(from).unwrap() {
+            let e = e.unwrap();
+            let target = to.join(e.file_name());
+            if e.file_type().unwrap().is_dir() {
+                std::fs::create_dir_all(&target).unwrap();
+                for f in std::fs::read_dir(e.path()).unwrap() {
+                    let f = f.unwrap();
+                    std::fs::copy(f.path(), target.join(f.file_name())).unwrap();
+                }
+            } else {
+                std::fs::copy(e.path(), target).unwrap();
+            }
+        }
+    };
+    let run = dir.path().join("run");
+    copy(Path::new("vessels/wecsim/sphere-nemoh"), &run);
+    std::fs::write(
+        dir.path().join("v.toml"),
+        "name = \"s\"\nkind = \"surface\"\n[hydrodynamics]\nnemoh = \"run\"\n",
+    )
+    .unwrap();
+    let go = || {
+        let out = Command::cargo_bin("hydro")
+            .unwrap()
+            .args(["periods", dir.path().join("v.toml").to_str().unwrap()])
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let tec = run.join("Results/RadiationCoefficients.tec");
+    let original = std::fs::read_to_string(&tec).unwrap();
+    let cal = run.join("Nemoh.cal");
+    let original_cal = std::fs::read_to_string(&cal).unwrap();
+    for (file, text, expect) in [
+        (
+            &tec,
+            original.lines().take(900).collect::<Vec<_>>().join("\n"),
+            "zones",
+        ),
+        (
+            &tec,
+            original.replacen("0.1332222E+06", "x", 1),
+            "RadiationCoefficients.tec:9",
+        ),
+        (
+            &cal,
+            original_cal.replacen(
+                "1\t\t\t\t! Number of bodies",
+                "2\t\t\t\t! Number of bodies",
+                1,
+            ),
+            "2 bodies",
+        ),
+        (
+            &cal,
+            original_cal.replacen("1000.000000", "-1000", 1),
+            "RHO",
+        ),
+    ] {
+        std::fs::write(file, &text).unwrap();
+        let (code, err) = go();
+        assert_eq!(code, Some(2), "{expect}: {err}");
+        assert!(err.contains(expect), "{expect}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        std::fs::write(&tec, &original).unwrap();
+        std::fs::write(&cal, &original_cal).unwrap();
+    }
+    // Neither Mechanics/Kh.dat nor Mesh/KH.dat.
+    std::fs::remove_file(run.join("Mechanics/Kh.dat")).unwrap();
+    let (code, err) = go();
+    assert_eq!(code, Some(0), "the v2 file Mesh/KH.dat serves: {err}");
+    std::fs::remove_file(run.join("Mesh/KH.dat")).unwrap();
+    let (code, err) = go();
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("hydrodynamics.nemoh") && err.contains("KH.dat"),
+        "{err}"
+    );
+}
