@@ -194,6 +194,13 @@ fn exercise_vessel(loaded: &LoadedVessel) {
     }
 }
 
+/// Loads a vessel file and, when it loads, runs everything that applies to it.
+fn load_and_exercise(path: &Path) -> Result<(), String> {
+    let l = load_vessel(path).map_err(|e| e.to_string())?;
+    exercise_vessel(&l);
+    Ok(())
+}
+
 fn exercise_mesh(m: &Mesh) {
     let _ = m.check();
     for position in [
@@ -415,13 +422,7 @@ fn mutated_veres_run() {
             &[name, "supply.toml"],
             &|bytes| {
                 std::fs::write(&target, bytes).unwrap();
-                match load_vessel(&vessel_path) {
-                    Ok(l) => {
-                        exercise_vessel(&l);
-                        Ok(())
-                    }
-                    Err(e) => Err(e.to_string()),
-                }
+                load_and_exercise(&vessel_path)
             },
         );
     }
@@ -475,13 +476,7 @@ fn mutated_nemoh_run() {
             &[&file_name, "sphere.toml", "run"],
             &|bytes| {
                 std::fs::write(&target, bytes).unwrap();
-                match load_vessel(&vessel_path) {
-                    Ok(l) => {
-                        exercise_vessel(&l);
-                        Ok(())
-                    }
-                    Err(e) => Err(e.to_string()),
-                }
+                load_and_exercise(&vessel_path)
             },
         );
     }
@@ -565,13 +560,7 @@ fn wamit_campaign(ext: &str, salt: u64) {
             &[&file_name, &vessel_name],
             &|bytes| {
                 std::fs::write(&target, bytes).unwrap();
-                match load_vessel(&vessel_path) {
-                    Ok(l) => {
-                        exercise_vessel(&l);
-                        Ok(())
-                    }
-                    Err(e) => Err(e.to_string()),
-                }
+                load_and_exercise(&vessel_path)
             },
         );
     }
