@@ -482,6 +482,37 @@ fn mutated_nemoh_run() {
     }
 }
 
+/// WEC-Sim's sphere from Capytaine's NetCDF-3 dataset: each case rewrites the
+/// dataset's bytes and loads the vessel.
+#[test]
+fn mutated_capytaine_dataset() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(dir.path().join("run")).unwrap();
+    let target = dir.path().join("run/sphere_hydrodynamics.nc");
+    std::fs::copy(
+        root().join("vessels/wecsim/sphere-capytaine/sphere_hydrodynamics.nc"),
+        &target,
+    )
+    .unwrap();
+    let vessel_path = dir.path().join("sphere.toml");
+    let vessel = std::fs::read_to_string(root().join("vessels/sphere-capytaine.toml"))
+        .unwrap()
+        .replace("wecsim/sphere-capytaine/", "run/");
+    std::fs::write(&vessel_path, vessel).unwrap();
+    let original = std::fs::read(&target).unwrap();
+    campaign(
+        "sphere_hydrodynamics.nc",
+        90,
+        2,
+        &original,
+        &["sphere_hydrodynamics.nc"],
+        &|bytes| {
+            std::fs::write(&target, bytes).unwrap();
+            load_and_exercise(&vessel_path)
+        },
+    );
+}
+
 /// The loading conditions of `hydro stability`: each damaged file is loaded and,
 /// when it loads, assessed end to end (GZ at 0–80° by 10°, refined angles,
 /// the IS Code criteria).

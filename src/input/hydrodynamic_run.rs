@@ -10,8 +10,9 @@ pub(super) struct HydrodynamicRun {
     pub(super) g: f64,
     pub(super) mass: f64,
     pub(super) volume: f64,
-    pub(super) cg: Vector3<f64>,
-    pub(super) cb: Vector3<f64>,
+    /// The centres of gravity and buoyancy, where the run states them.
+    pub(super) cg: Option<Vector3<f64>>,
+    pub(super) cb: Option<Vector3<f64>>,
     pub(super) restoring: Matrix6<f64>,
     pub(super) rigid_body_mass: Matrix6<f64>,
     pub(super) table: FrequencyTable,

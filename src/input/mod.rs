@@ -2,11 +2,13 @@
 //! the file, the field or line, and what was expected.
 
 pub mod added_mass_table;
+mod capytaine;
 mod field_check;
 mod hydrodynamic_run;
 pub mod loading_condition;
 pub mod mesh_file;
 pub mod nemoh;
+pub mod netcdf_classic;
 pub mod scenario;
 pub mod veres;
 mod vessel_dynamics;

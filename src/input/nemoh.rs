@@ -328,8 +328,8 @@ pub(super) fn read_nemoh(
         g,
         mass,
         volume,
-        cg: wamit_point_to_body(&cg),
-        cb: wamit_point_to_body(&cb),
+        cg: Some(wamit_point_to_body(&cg)),
+        cb: Some(wamit_point_to_body(&cb)),
         restoring: to_co(&stiffness),
         rigid_body_mass: to_co(&mass_matrix),
         table: FrequencyTable {

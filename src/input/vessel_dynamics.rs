@@ -23,7 +23,7 @@ pub(super) fn build_dynamics(
         return Ok(None);
     };
     let forms = [
-        h.wamit.is_some() || h.veres.is_some() || h.nemoh.is_some(),
+        h.wamit.is_some() || h.veres.is_some() || h.nemoh.is_some() || h.capytaine.is_some(),
         h.table.is_some(),
         h.rows.is_some(),
         h.added_mass.is_some(),
@@ -34,7 +34,7 @@ pub(super) fn build_dynamics(
     if forms != 1 {
         return Err(c.fail(
             "hydrodynamics",
-            format!("expected exactly one of wamit (or veres, nemoh), table, rows and added_mass (found {forms})"),
+            format!("expected exactly one of wamit (or veres, nemoh, capytaine), table, rows and added_mass (found {forms})"),
         ));
     }
     let m = vessel.mass;

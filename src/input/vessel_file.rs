@@ -3,6 +3,7 @@
 //! [`super::vessel_schema`], documented in `docs/vessel-format.md`; the sections
 //! are built in `vessel_sections`, `vessel_dynamics` and `wamit_run`.
 
+use super::capytaine::read_capytaine;
 use super::field_check::Check;
 use super::nemoh::read_nemoh;
 use super::veres::read_veres;
@@ -71,10 +72,11 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         hydro.and_then(|h| h.wamit.as_deref()),
         hydro.and_then(|h| h.veres.as_deref()),
         hydro.and_then(|h| h.nemoh.as_deref()),
+        hydro.and_then(|h| h.capytaine.as_deref()),
     ];
     let wamit_run = match runs {
-        [Some(base), None, None] => Some(read_wamit(path, base, file.environment.as_ref())?),
-        [None, Some(re7), None] => {
+        [Some(base), None, None, None] => Some(read_wamit(path, base, file.environment.as_ref())?),
+        [None, Some(re7), None, None] => {
             let speed = c
                 .opt(
                     "hydrodynamics.speed",
@@ -84,8 +86,16 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
                 .unwrap_or(0.0);
             Some(read_veres(path, re7, speed, file.environment.as_ref())?)
         }
-        [None, None, Some(folder)] => Some(read_nemoh(path, folder, file.environment.as_ref())?),
-        [None, None, None] => None,
+        [None, None, Some(folder), None] => {
+            Some(read_nemoh(path, folder, file.environment.as_ref())?)
+        }
+        [None, None, None, Some(dataset)] => Some(read_capytaine(
+            path,
+            dataset,
+            hydro.and_then(|h| h.rotation_centre),
+            file.environment.as_ref(),
+        )?),
+        [None, None, None, None] => None,
         _ => {
             return Err(c.fail("hydrodynamics", "give one run: wamit, veres or nemoh"));
         }
@@ -230,7 +240,12 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
             };
             Vector3::new(x, y, z)
         }
-        (None, Some(w)) => w.cg,
+        (None, Some(w)) => w.cg.ok_or_else(|| {
+            c.fail(
+                "gravity",
+                "missing section: the hydrodynamic run does not state the centre of gravity",
+            )
+        })?,
         (None, None) => {
             return Err(c.fail(
                 "gravity",
@@ -296,7 +311,7 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
                 };
             Some(Vector3::new(x, y, z))
         }
-        (None, Some(w)) => Some(w.cb),
+        (None, Some(w)) => w.cb,
         (None, None) => hull.as_ref().map(|h| h.centre_of_buoyancy),
     };
     if waterplane.is_none()
@@ -308,7 +323,12 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
             volume,
             mass * g,
             &cg,
-            cb.as_ref().unwrap_or(&w.cb),
+            &cb.or(w.cb).ok_or_else(|| {
+                c.fail(
+                    "buoyancy",
+                    "missing section: the hydrodynamic run does not state the centre of buoyancy",
+                )
+            })?,
         ));
     }
     let area_table = match wp_section.and_then(|w| w.area_table.as_ref()) {

@@ -232,6 +232,10 @@ pub struct HydrodynamicsSection {
     pub speed: Option<f64>,
     /// A NEMOH (v2 or v3) result folder, relative to the vessel file.
     pub nemoh: Option<String>,
+    /// A Capytaine dataset (NetCDF-3), relative to the vessel file.
+    pub capytaine: Option<String>,
+    /// The point a Capytaine body's rotations are about (Capytaine's axes, z up, m).
+    pub rotation_centre: Option<[f64; 3]>,
     /// CSV table of A_ij(ω), B_ij(ω), relative to the vessel file.
     pub table: Option<String>,
     /// Inline rows: `omega` plus any of `a11`..`a66`, `b11`..`b66`.

@@ -1,0 +1,231 @@
+//! A reader for NetCDF-3 classic and 64-bit-offset files (the format Capytaine's
+//! datasets are written in when exported without HDF5): the header's
+//! dimensions, attributes and variables, and a variable's values as f64 or
+//! bytes. Every count and offset is checked against the file's length before it
+//! is used, so a damaged file is an error, never a huge allocation. Record
+//! (unlimited) variables are not read. Format: Unidata, "The NetCDF Classic
+//! Format Specification".
+
+/// A variable's place in the file.
+#[derive(Debug, Clone, PartialEq)]
+struct Variable {
+    name: String,
+    dims: Vec<usize>,
+    nc_type: u32,
+    begin: u64,
+}
+
+/// A parsed header over the file's bytes.
+#[derive(Debug)]
+pub struct NetcdfFile<'a> {
+    bytes: &'a [u8],
+    dims: Vec<(String, usize)>,
+    vars: Vec<Variable>,
+}
+
+/// Why a file is not a NetCDF-3 dataset this reader takes.
+pub type NetcdfError = String;
+
+struct Cursor<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl<'a> Cursor<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], NetcdfError> {
+        let end = self.at.checked_add(n).filter(|&e| e <= self.bytes.len());
+        let end = end.ok_or_else(|| format!("the header ends early (byte {})", self.at))?;
+        let s = &self.bytes[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn u32(&mut self) -> Result<u32, NetcdfError> {
+        let b = self.take(4)?;
+        Ok(u32::from_be_bytes([b[0], b[1], b[2], b[3]]))
+    }
+    fn u64(&mut self) -> Result<u64, NetcdfError> {
+        let b = self.take(8)?;
+        Ok(u64::from_be_bytes([
+            b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7],
+        ]))
+    }
+    /// A count that must fit in what is left of the file at `unit` bytes each.
+    fn count(&mut self, unit: usize) -> Result<usize, NetcdfError> {
+        let n = self.u32()? as usize;
+        if n.saturating_mul(unit.max(1)) > self.bytes.len() - self.at {
+            return Err(format!(
+                "a count of {n} at byte {} is larger than the file",
+                self.at - 4
+            ));
+        }
+        Ok(n)
+    }
+    fn name(&mut self) -> Result<String, NetcdfError> {
+        let n = self.count(1)?;
+        let s = self.take(n)?;
+        self.take((4 - n % 4) % 4)?;
+        String::from_utf8(s.to_vec()).map_err(|_| "a name that is not UTF-8".to_string())
+    }
+    /// An attribute list: skipped (names and values are not needed here).
+    fn skip_attributes(&mut self) -> Result<(), NetcdfError> {
+        let tag = self.u32()?;
+        let n = self.count(12)?;
+        if tag == 0 && n == 0 {
+            return Ok(());
+        }
+        if tag != 0x0C {
+            return Err(format!(
+                "expected an attribute list at byte {}",
+                self.at - 8
+            ));
+        }
+        for _ in 0..n {
+            self.name()?;
+            let size = type_size(self.u32()?)?;
+            let count = self.count(size)?;
+            let len = count * size;
+            self.take(len + (4 - len % 4) % 4)?;
+        }
+        Ok(())
+    }
+}
+
+fn type_size(nc_type: u32) -> Result<usize, NetcdfError> {
+    match nc_type {
+        1 | 2 => Ok(1), // byte, char
+        3 => Ok(2),     // short
+        4 | 5 => Ok(4), // int, float
+        6 => Ok(8),     // double
+        t => Err(format!("unknown data type {t}")),
+    }
+}
+
+impl<'a> NetcdfFile<'a> {
+    pub fn parse(bytes: &'a [u8]) -> Result<NetcdfFile<'a>, NetcdfError> {
+        let mut c = Cursor { bytes, at: 0 };
+        let magic = c.take(4)?;
+        let offset64 = match magic {
+            b"CDF\x01" => false,
+            b"CDF\x02" => true,
+            _ => return Err("not a NetCDF-3 file (no 'CDF' 1 or 2 at its start)".into()),
+        };
+        let _numrecs = c.u32()?;
+        let mut dims = Vec::new();
+        let tag = c.u32()?;
+        let n = c.count(8)?;
+        if !(tag == 0 && n == 0) {
+            if tag != 0x0A {
+                return Err("expected the dimension list".into());
+            }
+            for _ in 0..n {
+                let name = c.name()?;
+                let len = c.u32()? as usize;
+                dims.push((name, len));
+            }
+        }
+        c.skip_attributes()?;
+        let mut vars = Vec::new();
+        let tag = c.u32()?;
+        let n = c.count(16)?;
+        if !(tag == 0 && n == 0) {
+            if tag != 0x0B {
+                return Err("expected the variable list".into());
+            }
+            for _ in 0..n {
+                let name = c.name()?;
+                let ndims = c.count(4)?;
+                let mut shape = Vec::with_capacity(ndims);
+                for _ in 0..ndims {
+                    let id = c.u32()? as usize;
+                    let (_, len) = dims.get(id).ok_or_else(|| {
+                        format!("variable '{name}': dimension {id} is not defined")
+                    })?;
+                    shape.push(*len);
+                }
+                c.skip_attributes()?;
+                let nc_type = c.u32()?;
+                type_size(nc_type)?;
+                let _vsize = c.u32()?;
+                let begin = if offset64 {
+                    c.u64()?
+                } else {
+                    u64::from(c.u32()?)
+                };
+                vars.push(Variable {
+                    name,
+                    dims: shape,
+                    nc_type,
+                    begin,
+                });
+            }
+        }
+        Ok(NetcdfFile { bytes, dims, vars })
+    }
+
+    /// A dimension's length.
+    pub fn dim(&self, name: &str) -> Option<usize> {
+        self.dims.iter().find(|d| d.0 == name).map(|d| d.1)
+    }
+
+    fn var(&self, name: &str) -> Result<(&Variable, &'a [u8], usize), NetcdfError> {
+        let v = self
+            .vars
+            .iter()
+            .find(|v| v.name == name)
+            .ok_or_else(|| format!("no variable '{name}'"))?;
+        if v.dims.contains(&0) && !v.dims.is_empty() {
+            return Err(format!(
+                "variable '{name}' is a record variable, which this reader does not read"
+            ));
+        }
+        let count = v
+            .dims
+            .iter()
+            .try_fold(1usize, |a, &d| a.checked_mul(d))
+            .ok_or_else(|| format!("variable '{name}': too large"))?;
+        let size = type_size(v.nc_type)?;
+        let start =
+            usize::try_from(v.begin).map_err(|_| format!("variable '{name}': offset too large"))?;
+        let end = count
+            .checked_mul(size)
+            .and_then(|n| start.checked_add(n))
+            .filter(|&e| e <= self.bytes.len())
+            .ok_or_else(|| format!("variable '{name}' runs past the end of the file"))?;
+        Ok((v, &self.bytes[start..end], count))
+    }
+
+    /// A numeric variable's values, as f64, in the file's (C) order.
+    pub fn f64s(&self, name: &str) -> Result<Vec<f64>, NetcdfError> {
+        let (v, data, count) = self.var(name)?;
+        let mut out = Vec::with_capacity(count);
+        match v.nc_type {
+            6 => out.extend(
+                data.chunks_exact(8)
+                    .map(|b| f64::from_be_bytes([b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7]])),
+            ),
+            5 => out.extend(
+                data.chunks_exact(4)
+                    .map(|b| f64::from(f32::from_be_bytes([b[0], b[1], b[2], b[3]]))),
+            ),
+            4 => out.extend(
+                data.chunks_exact(4)
+                    .map(|b| f64::from(i32::from_be_bytes([b[0], b[1], b[2], b[3]]))),
+            ),
+            3 => out.extend(
+                data.chunks_exact(2)
+                    .map(|b| f64::from(i16::from_be_bytes([b[0], b[1]]))),
+            ),
+            _ => return Err(format!("variable '{name}' is not numeric")),
+        }
+        Ok(out)
+    }
+
+    /// A character (or byte) variable's bytes, and its last dimension's length.
+    pub fn chars(&self, name: &str) -> Result<(Vec<u8>, usize), NetcdfError> {
+        let (v, data, _) = self.var(name)?;
+        if v.nc_type > 2 {
+            return Err(format!("variable '{name}' is not text"));
+        }
+        Ok((data.to_vec(), v.dims.last().copied().unwrap_or(1)))
+    }
+}

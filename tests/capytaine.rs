@@ -1,0 +1,121 @@
+//! Capytaine (issue 11): WEC-Sim's sphere from Capytaine's own NetCDF-3 dataset,
+//! against the same sphere solved by NEMOH (same mesh, the same Delhommeau
+//! Green function), and its refusals.
+
+use assert_cmd::Command;
+
+fn run(vessel: &str) -> (Option<i32>, serde_json::Value, String) {
+    let out = Command::cargo_bin("hydro")
+        .unwrap()
+        .args(["periods", vessel, "--format", "json"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    let json = serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null);
+    (out.status.code(), json, err)
+}
+
+fn coupled(v: &serde_json::Value, mode: &str) -> f64 {
+    v["coupled"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["mode"] == mode)
+        .unwrap()["T_s"]
+        .as_f64()
+        .unwrap()
+}
+
+#[test]
+fn capytaine_and_nemoh_give_the_sphere_the_same_periods() {
+    let (code, cpt, err) = run("vessels/sphere-capytaine.toml");
+    assert_eq!(code, Some(0), "{err}");
+    // Capytaine left three frequencies unsolved (NaN): skipped, said so.
+    assert!(err.contains("3 of 420 frequencies"), "{err}");
+    let (_, nemoh, _) = run("vessels/sphere-nemoh.toml");
+    // Heave depends on m, A33(ω) and C33 only: the two codes agree closely.
+    let (a, b) = (coupled(&cpt, "heave"), coupled(&nemoh, "heave"));
+    assert!(
+        (a / b - 1.0).abs() < 1e-4,
+        "heave: Capytaine {a} s, NEMOH {b} s"
+    );
+    // Capytaine's dataset carries its own inertia (I_x = 1.299e6 kg m²); with
+    // NEMOH's (2.78e6) given in the vessel file, roll and pitch agree too.
+    let dir = tempfile::tempdir().unwrap();
+    let data =
+        std::fs::canonicalize("vessels/wecsim/sphere-capytaine/sphere_hydrodynamics.nc").unwrap();
+    let text = std::fs::read_to_string("vessels/sphere-capytaine.toml")
+        .unwrap()
+        .replace(
+            "wecsim/sphere-capytaine/sphere_hydrodynamics.nc",
+            data.to_str().unwrap(),
+        )
+        + "\n[inertia]\nix = 2781834.0\niy = 2781836.0\niz = 4346973.0\n";
+    let path = dir.path().join("v.toml");
+    std::fs::write(&path, text).unwrap();
+    let (code, with_inertia, err) = run(path.to_str().unwrap());
+    assert_eq!(code, Some(0), "{err}");
+    for mode in ["roll", "pitch"] {
+        let (a, b) = (coupled(&with_inertia, mode), coupled(&nemoh, mode));
+        assert!(
+            (a / b - 1.0).abs() < 5e-3,
+            "{mode}: Capytaine {a} s, NEMOH {b} s"
+        );
+    }
+}
+
+#[test]
+fn capytaine_runs_without_what_the_dataset_lacks_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let data =
+        std::fs::canonicalize("vessels/wecsim/sphere-capytaine/sphere_hydrodynamics.nc").unwrap();
+    let base = std::fs::read_to_string("vessels/sphere-capytaine.toml")
+        .unwrap()
+        .replace(
+            "wecsim/sphere-capytaine/sphere_hydrodynamics.nc",
+            data.to_str().unwrap(),
+        );
+    let garbage = dir.path().join("garbage.nc");
+    std::fs::write(&garbage, b"CDF\x02 this is not a dataset").unwrap();
+    for (text, expect) in [
+        (
+            base.replace("rotation_centre = [0.0, 0.0, -2.0]", ""),
+            "hydrodynamics.rotation_centre",
+        ),
+        (base.replace("[gravity]\nz = 2.0", ""), "gravity"),
+        (
+            base.replace(data.to_str().unwrap(), garbage.to_str().unwrap()),
+            "garbage.nc",
+        ),
+    ] {
+        let path = dir.path().join("v.toml");
+        std::fs::write(&path, text).unwrap();
+        let (code, _, err) = run(path.to_str().unwrap());
+        assert_eq!(code, Some(2), "{expect}: {err}");
+        assert!(err.contains(expect), "{expect}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+    }
+}
+
+#[test]
+fn a_damaged_netcdf_header_is_an_error_not_an_allocation() {
+    use hydro::input::netcdf_classic::NetcdfFile;
+    // Found by the mutation harness: a damaged count once asked the (since
+    // replaced) reader for 36 GB and aborted the process.
+    let mut bytes = b"CDF\x02".to_vec();
+    bytes.extend(0u32.to_be_bytes()); // numrecs
+    bytes.extend(0x0Au32.to_be_bytes()); // dimension list
+    bytes.extend(0x7FFF_FFFFu32.to_be_bytes()); // a huge count
+    let err = NetcdfFile::parse(&bytes).unwrap_err();
+    assert!(err.contains("larger than the file"), "{err}");
+    // The shipped dataset: every value of `omega` read here equals the
+    // 0.02 … 8.4 rad/s grid NEMOH's Nemoh.cal asked for (420 steps).
+    let data = std::fs::read("vessels/wecsim/sphere-capytaine/sphere_hydrodynamics.nc").unwrap();
+    let nc = NetcdfFile::parse(&data).unwrap();
+    let omega = nc.f64s("omega").unwrap();
+    assert_eq!(omega.len(), 420);
+    for (k, w) in omega.iter().enumerate() {
+        assert!((w - 0.02 * (k + 1) as f64).abs() < 1e-9, "{k}: {w}");
+    }
+    assert_eq!(nc.f64s("rho").unwrap(), vec![1000.0]);
+}
