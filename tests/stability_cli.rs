@@ -216,3 +216,12 @@ fn a_mesh_open_where_the_deck_should_be_is_refused_saying_where() {
         "{err}"
     );
 }
+
+#[test]
+fn other_commands_on_a_loading_condition_say_which_command_takes_it() {
+    for cmd in ["gm", "periods", "restoring"] {
+        let (status, _, err) = run(&[cmd, "vessels/coaster-stability.toml"]);
+        assert_eq!(status, Some(2), "{cmd}: {err}");
+        assert!(err.contains("hydro stability"), "{cmd}: {err}");
+    }
+}

@@ -246,6 +246,12 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
                 "missing section: the hydrodynamic run does not state the centre of gravity",
             )
         })?,
+        (None, None) if file.lightship.is_some() => {
+            return Err(c.fail(
+                "gravity",
+                "missing section: this file describes a loading condition ([lightship], items, tanks), which `hydro stability` and `hydro cross-curves` take; the other commands need the centre of gravity as [gravity]",
+            ));
+        }
         (None, None) => {
             return Err(c.fail(
                 "gravity",
