@@ -105,8 +105,9 @@ pub fn draughts(mesh: &Mesh, keel_z: f64, position: &Position) -> Draughts {
     }
 }
 
-/// The first index k with f(k) and f(k+1) on the two sides of zero, going
-/// from `neg` to `pos` (`rising`: from below zero to zero or above).
+/// The first index k at which f changes sign between points k and k + 1:
+/// from below zero to zero or above when `rising`, else from above zero to
+/// zero or below.
 fn first_crossing(points: &[GzPoint], f: &dyn Fn(&GzPoint) -> f64, rising: bool) -> Option<usize> {
     points.windows(2).position(|w| {
         let (a, b) = (f(&w[0]), f(&w[1]));

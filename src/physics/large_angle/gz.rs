@@ -52,8 +52,9 @@ impl StabilityCase<'_> {
         self.at(0.0, Position::default())
     }
 
-    /// The GZ curve at the given heels (rad, any order): solved outwards from
-    /// upright, each heel started from its neighbour's solution.
+    /// The GZ curve at the given heels (rad, any order; the points come back in
+    /// that order): solved outwards from upright on each side, each heel
+    /// started from its neighbour's solution.
     pub fn curve(&self, heels: &[f64]) -> Result<Vec<GzPoint>, PhysicsError> {
         let upright = self.upright()?;
         let mut order: Vec<usize> = (0..heels.len()).collect();
