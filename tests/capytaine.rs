@@ -119,3 +119,61 @@ fn a_damaged_netcdf_header_is_an_error_not_an_allocation() {
     }
     assert_eq!(nc.f64s("rho").unwrap(), vec![1000.0]);
 }
+
+#[test]
+fn capytaines_wamit_format_export_reads_without_frc_or_out() {
+    // Solved and exported by Capytaine 3.0.0 (scripts/capytaine-periods.sh):
+    // .1 and .hst only, no ω = 0 or ∞ rows; the vessel file gives the body.
+    let (code, v, err) = run("tests/data/capytaine-sphere/sphere.toml");
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("no .out or .frc"), "{err}");
+    let (_, nemoh, _) = run("vessels/sphere-nemoh.toml");
+    for mode in ["heave", "roll", "pitch"] {
+        let (a, b) = (coupled(&v, mode), coupled(&nemoh, mode));
+        assert!(
+            (a / b - 1.0).abs() < 5e-3,
+            "{mode}: Capytaine {a} s, NEMOH {b} s"
+        );
+    }
+}
+
+#[test]
+fn a_wamit_run_cut_to_its_coefficients_gives_the_full_runs_periods() {
+    // WEC-Sim's WAMIT sphere with only its .1 (ω = 0 and ∞ rows removed, as an
+    // export writes it) and .hst, the body given as the .frc and .out would:
+    // the same coupled periods as the full run.
+    let dir = tempfile::tempdir().unwrap();
+    let one = std::fs::read_to_string("vessels/wecsim/sphere-wamit/sphere.1").unwrap();
+    let cut: String = one
+        .lines()
+        .filter(|l| {
+            // Fortran exponents (1.0D+02) read as Rust's.
+            let token = l
+                .split_whitespace()
+                .next()
+                .unwrap_or("")
+                .replace(['D', 'd'], "E");
+            token.parse::<f64>().map_or(true, |per| per > 0.0)
+        })
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(cut.len() < one.len());
+    std::fs::write(dir.path().join("sphere.1"), cut).unwrap();
+    std::fs::copy(
+        "vessels/wecsim/sphere-wamit/sphere.hst",
+        dir.path().join("sphere.hst"),
+    )
+    .unwrap();
+    let full = std::fs::read_to_string("vessels/sphere-wamit.toml").unwrap();
+    let text =
+        full.replace("wecsim/sphere-wamit/sphere", "sphere") + "\n[buoyancy]\nz = -0.126361\n";
+    let path = dir.path().join("v.toml");
+    std::fs::write(&path, text).unwrap();
+    let (code, cut_run, err) = run(path.to_str().unwrap());
+    assert_eq!(code, Some(0), "{err}");
+    let (_, full_run, _) = run("vessels/sphere-wamit.toml");
+    for mode in ["heave", "roll", "pitch"] {
+        let (a, b) = (coupled(&cut_run, mode), coupled(&full_run, mode));
+        assert!((a / b - 1.0).abs() < 1e-9, "{mode}: {a} vs {b}");
+    }
+}

@@ -275,8 +275,7 @@ fn missing_wamit_file_is_named() {
     assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
-        stderr.contains("nothing/here.out does not exist")
-            && stderr.contains("hydrodynamics.wamit"),
+        stderr.contains("nothing/here.1 does not exist") && stderr.contains("hydrodynamics.wamit"),
         "{stderr}"
     );
 }

@@ -154,12 +154,12 @@ pub(super) fn read_capytaine(
     Ok(HydrodynamicRun {
         rho,
         g,
-        mass,
-        volume: mass / rho_file,
+        mass: Some(mass),
+        volume: Some(mass / rho_file),
         cg: None,
         cb: None,
         restoring: to_co(&stiffness),
-        rigid_body_mass: to_co(&mass_matrix),
+        rigid_body_mass: Some(to_co(&mass_matrix)),
         table: FrequencyTable {
             omega: rows.iter().map(|r| r.0).collect(),
             added_mass: rows.iter().map(|r| r.1).collect(),

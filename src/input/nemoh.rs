@@ -326,12 +326,12 @@ pub(super) fn read_nemoh(
     Ok(HydrodynamicRun {
         rho,
         g,
-        mass,
-        volume,
+        mass: Some(mass),
+        volume: Some(volume),
         cg: Some(wamit_point_to_body(&cg)),
         cb: Some(wamit_point_to_body(&cb)),
         restoring: to_co(&stiffness),
-        rigid_body_mass: to_co(&mass_matrix),
+        rigid_body_mass: Some(to_co(&mass_matrix)),
         table: FrequencyTable {
             omega: radiation.omega.clone(),
             added_mass: radiation.added_mass.iter().map(to_co).collect(),

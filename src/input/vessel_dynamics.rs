@@ -82,7 +82,15 @@ pub(super) fn build_dynamics(
             let (inertia, est) = radii_or_inertia(notes)?;
             (rigid_body_mass(m, &vessel.centre_of_gravity, inertia), est)
         } else {
-            (w.rigid_body_mass, false)
+            match w.rigid_body_mass {
+                Some(m) => (m, false),
+                None => {
+                    return Err(c.fail(
+                        "inertia",
+                        "missing section: the hydrodynamic run states no mass matrix (no .frc): give ix, iy, iz or r44, r55, r66",
+                    ));
+                }
+            }
         };
         return Ok(Some(Dynamics {
             rigid_body_mass,

@@ -181,9 +181,17 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         .or(hull.as_ref().map(|h| h.volume));
     let mass_in = given_mass.or(weight.map(|w| w / g));
     let (mass, volume) = match (kind, mass_in, volume_in, &wamit_run) {
-        (_, None, None, Some(w)) => (w.mass, w.volume),
-        (_, Some(m), None, Some(w)) => (m, w.volume),
-        (_, None, Some(v), Some(w)) => (w.mass, v),
+        (_, None, None, Some(w)) => match (w.mass, w.volume) {
+            (Some(m), Some(v)) => (m, v),
+            _ => {
+                return Err(c.fail(
+                    "particulars.mass",
+                    "missing: the hydrodynamic run states no mass (no .frc or .out)",
+                ));
+            }
+        },
+        (_, Some(m), None, Some(w)) => (m, w.volume.unwrap_or(m / rho)),
+        (_, None, Some(v), Some(w)) => (w.mass.unwrap_or(rho * v), v),
         (Kind::Surface, Some(m), Some(v), _) => {
             let from_volume = rho * v;
             if (m - from_volume).abs() > 1e-3 * from_volume {

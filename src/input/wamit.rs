@@ -44,10 +44,10 @@ fn dof_index(path: &Path, line: usize, value: f64) -> Result<usize, InputError> 
 /// Added mass Ā and damping B̄ of a WAMIT `.1` file, non-dimensional, WAMIT axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AddedMassFile {
-    /// Ā at ω = 0 (PER = −1).
-    pub zero_frequency: Matrix6<f64>,
+    /// Ā at ω = 0 (PER = −1); a WAMIT run has it, another code's export may not.
+    pub zero_frequency: Option<Matrix6<f64>>,
     /// Ā at ω = ∞ (PER = 0).
-    pub infinite_frequency: Matrix6<f64>,
+    pub infinite_frequency: Option<Matrix6<f64>>,
     /// (period in s, Ā, B̄) for every positive period, in file order.
     pub periods: Vec<(f64, Matrix6<f64>, Matrix6<f64>)>,
 }
@@ -60,6 +60,20 @@ type PeriodBlock = (f64, Matrix6<f64>, Matrix6<f64>, Vec<(usize, usize)>);
 /// row, a duplicated row, a DOF over 6, a negative diagonal Ā, and a file without
 /// both the ω = 0 (PER = −1) and ω = ∞ (PER = 0) rows.
 pub fn parse_added_mass(path: &Path, text: &str) -> Result<AddedMassFile, InputError> {
+    parse_added_mass_rows(path, text, true)
+}
+
+/// [`parse_added_mass`] for a WAMIT-format export of another code (Capytaine
+/// writes only positive periods): the ω = 0 and ω = ∞ rows are optional.
+pub fn parse_added_mass_export(path: &Path, text: &str) -> Result<AddedMassFile, InputError> {
+    parse_added_mass_rows(path, text, false)
+}
+
+fn parse_added_mass_rows(
+    path: &Path,
+    text: &str,
+    require_limits: bool,
+) -> Result<AddedMassFile, InputError> {
     let mut order: Vec<u64> = Vec::new();
     let mut blocks: HashMap<u64, PeriodBlock> = HashMap::new();
     let mut seen_data = false;
@@ -158,8 +172,13 @@ pub fn parse_added_mass(path: &Path, text: &str) -> Result<AddedMassFile, InputE
             .map(|b| b.1)
             .ok_or_else(|| InputError::new(path, format!("no rows with PER = {period} ({what}); WAMIT must be run with periods -1 0 p1 p2 ...")))
     };
-    let zero_frequency = take(-1.0, "ω = 0")?;
-    let infinite_frequency = take(0.0, "ω = ∞")?;
+    let limit = |period: f64, what: &str| match take(period, what) {
+        Ok(m) => Ok(Some(m)),
+        Err(_) if !require_limits => Ok(None),
+        Err(e) => Err(e),
+    };
+    let zero_frequency = limit(-1.0, "ω = 0")?;
+    let infinite_frequency = limit(0.0, "ω = ∞")?;
     let periods = order
         .iter()
         .map(|k| &blocks[k])
@@ -186,14 +205,17 @@ pub fn dimensional_table(
     file: &AddedMassFile,
     rho: f64,
     ulen: f64,
-) -> (FrequencyTable, Matrix6<f64>) {
+) -> (FrequencyTable, Option<Matrix6<f64>>) {
     let scale = |m: &Matrix6<f64>, factor: f64| {
         let dim =
             Matrix6::from_fn(|i, j| m[(i, j)] * factor * ulen.powi(added_mass_scale_power(i, j)));
         wamit_to_body(&dim)
     };
-    let mut rows: Vec<(f64, Matrix6<f64>, Matrix6<f64>)> =
-        vec![(0.0, scale(&file.zero_frequency, rho), Matrix6::zeros())];
+    let mut rows: Vec<(f64, Matrix6<f64>, Matrix6<f64>)> = file
+        .zero_frequency
+        .iter()
+        .map(|z| (0.0, scale(z, rho), Matrix6::zeros()))
+        .collect();
     for (period, a, b) in &file.periods {
         let omega = 2.0 * std::f64::consts::PI / period;
         rows.push((omega, scale(a, rho), scale(b, rho * omega)));
@@ -204,7 +226,7 @@ pub fn dimensional_table(
         added_mass: rows.iter().map(|r| r.1).collect(),
         damping: rows.iter().map(|r| r.2).collect(),
     };
-    (table, scale(&file.infinite_frequency, rho))
+    (table, file.infinite_frequency.map(|m| scale(&m, rho)))
 }
 
 /// Reads a WAMIT `.hst` file: rows `I J C̄`, non-dimensional, WAMIT axes;
@@ -585,6 +607,6 @@ mod tests {
         let text = "title line\r\n -1 3 3 1.0\r\n 0 3 3 0.5\r\n 10.0 3 3 0.7 0.1\r\n";
         let f = parse_added_mass(Path::new("x.1"), text).unwrap();
         assert_eq!(f.periods.len(), 1);
-        assert_eq!(f.zero_frequency[(2, 2)], 1.0);
+        assert_eq!(f.zero_frequency.unwrap()[(2, 2)], 1.0);
     }
 }

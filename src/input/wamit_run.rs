@@ -32,6 +32,14 @@ pub(super) fn read_wamit(
         let t = read_text(&p)?;
         Ok((p, t))
     };
+    // A WAMIT-format export of another code (Capytaine's: `.1`, `.3`, `.hst`)
+    // has no run log and no force control file: the coefficients alone, the
+    // body's mass, centres and inertia from the vessel file.
+    let log = PathBuf::from(format!("{}.out", stem.display()));
+    let control = PathBuf::from(format!("{}.frc", stem.display()));
+    if !log.exists() && !control.exists() {
+        return coefficients_only(vessel_path, &stem, env, &read);
+    }
     // Only the head of the (long) run log is read.
     let out_path = existing("out")?;
     let summary = wamit::read_out(&out_path)?;
@@ -121,15 +129,62 @@ pub(super) fn read_wamit(
     Ok(HydrodynamicRun {
         rho,
         g,
-        mass,
-        volume,
+        mass: Some(mass),
+        volume: Some(volume),
         cg: Some(cg),
         cb: Some(cb),
         restoring: wamit::dimensional_restoring(&hst, rho, g, ulen),
-        rigid_body_mass: mrb,
+        rigid_body_mass: Some(mrb),
         table,
         external_damping: damping,
         external_stiffness: stiffness,
+        notes,
+    })
+}
+
+/// Reads one of the run's files by extension: its path and text.
+type RunFileReader<'a> = dyn Fn(&str) -> Result<(PathBuf, String), InputError> + 'a;
+
+/// A run of `.1` and `.hst` only (no `.out`, no `.frc`): ρ and g from the
+/// vessel file's environment (else 1025 kg/m³ and 9.81 m/s², said in a note),
+/// the length scale 1.
+fn coefficients_only(
+    vessel_path: &Path,
+    stem: &Path,
+    env: Option<&EnvironmentSection>,
+    read: &RunFileReader<'_>,
+) -> Result<HydrodynamicRun, InputError> {
+    let (one_path, one_text) = read("1")?;
+    let coefficients = wamit::parse_added_mass_export(&one_path, &one_text)?;
+    let (hst_path, hst_text) = read("hst")?;
+    let hst = wamit::parse_hst(&hst_path, &hst_text)?;
+    let mut notes = vec![format!(
+        "{}: no .out or .frc beside the .1 and .hst (a WAMIT-format export): mass, centres and inertia come from {}",
+        stem.display(),
+        vessel_path.display()
+    )];
+    let defaults = crate::physics::vessel::Environment::default();
+    let rho = env.and_then(|e| e.rho).unwrap_or_else(|| {
+        notes.push(format!(
+            "no water density given: ρ = {} kg/m³",
+            defaults.rho
+        ));
+        defaults.rho
+    });
+    let g = env.and_then(|e| e.g).unwrap_or(defaults.g);
+    let (table, _infinite) = wamit::dimensional_table(&coefficients, rho, 1.0);
+    Ok(HydrodynamicRun {
+        rho,
+        g,
+        mass: None,
+        volume: None,
+        cg: None,
+        cb: None,
+        restoring: wamit::dimensional_restoring(&hst, rho, g, 1.0),
+        rigid_body_mass: None,
+        table,
+        external_damping: Matrix6::zeros(),
+        external_stiffness: Matrix6::zeros(),
         notes,
     })
 }
