@@ -513,6 +513,40 @@ fn mutated_capytaine_dataset() {
     );
 }
 
+/// WEC-Sim's two-body RM3 run, body 1: each case rewrites the `.1` or `.hst`.
+#[test]
+fn mutated_multi_body_run() {
+    for (k, ext) in ["1", "hst"].iter().enumerate() {
+        let dir = tempfile::tempdir().unwrap();
+        for e in ["1", "hst"] {
+            std::fs::copy(
+                root().join(format!("vessels/wecsim/rm3/rm3.{e}")),
+                dir.path().join(format!("rm3.{e}")),
+            )
+            .unwrap();
+        }
+        let vessel_path = dir.path().join("rm3.toml");
+        let vessel = std::fs::read_to_string(root().join("vessels/rm3-body1.toml"))
+            .unwrap()
+            .replace("wecsim/rm3/rm3", "rm3");
+        std::fs::write(&vessel_path, vessel).unwrap();
+        let target = dir.path().join(format!("rm3.{ext}"));
+        let original = std::fs::read(&target).unwrap();
+        let name = format!("rm3.{ext}");
+        campaign(
+            &name,
+            100 + k as u64,
+            8,
+            &original,
+            &[&name, "rm3.toml"],
+            &|bytes| {
+                std::fs::write(&target, bytes).unwrap();
+                load_and_exercise(&vessel_path)
+            },
+        );
+    }
+}
+
 /// The loading conditions of `hydro stability`: each damaged file is loaded and,
 /// when it loads, assessed end to end (GZ at 0–80° by 10°, refined angles,
 /// the IS Code criteria).

@@ -75,7 +75,19 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         hydro.and_then(|h| h.capytaine.as_deref()),
     ];
     let wamit_run = match runs {
-        [Some(base), None, None, None] => Some(read_wamit(path, base, file.environment.as_ref())?),
+        [Some(base), None, None, None] => {
+            let body = match hydro.and_then(|h| h.body) {
+                Some(k) if (1.0..=100.0).contains(&k) && k.fract() == 0.0 => Some(k as usize),
+                Some(k) => {
+                    return Err(c.fail(
+                        "hydrodynamics.body",
+                        format!("expected a body number 1, 2, …, got {k}"),
+                    ));
+                }
+                None => None,
+            };
+            Some(read_wamit(path, base, file.environment.as_ref(), body)?)
+        }
         [None, Some(re7), None, None] => {
             let speed = c
                 .opt(

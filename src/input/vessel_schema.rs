@@ -226,6 +226,8 @@ pub struct InertiaSection {
 pub struct HydrodynamicsSection {
     /// Base path (no extension) of a WAMIT run, relative to the vessel file.
     pub wamit: Option<String>,
+    /// Body k (1-based) of a multi-body WAMIT run, the others held fixed.
+    pub body: Option<f64>,
     /// A ShipX/VERES `.re7` (with its `.hyd` beside it), relative to the vessel file.
     pub veres: Option<String>,
     /// The VERES run's speed to take (m/s), default 0: the nearest in the file.

@@ -33,11 +33,28 @@ fn field_error(path: &Path, line: usize, field: usize, token: &str) -> InputErro
     .at_line(line)
 }
 
-fn dof_index(path: &Path, line: usize, value: f64) -> Result<usize, InputError> {
-    if value.fract() == 0.0 && (1.0..=6.0).contains(&value) {
-        Ok(value as usize - 1)
-    } else {
-        Err(InputError::new(path, format!("DOF index {value} is not one of 1..6")).at_line(line))
+/// A row's DOF index (1-based in the file) as 0..6 of the body read, `None`
+/// for a row of another body of a multi-body run (6 indices a body).
+fn dof_index(
+    path: &Path,
+    line: usize,
+    value: f64,
+    body: Option<usize>,
+) -> Result<Option<usize>, InputError> {
+    let whole = value.fract() == 0.0 && (1.0..=600.0).contains(&value);
+    match body {
+        None if whole && value <= 6.0 => Ok(Some(value as usize - 1)),
+        None if whole => Err(InputError::new(
+            path,
+            format!("DOF index {value} is not one of 1..6: a run of several bodies? give hydrodynamics.body"),
+        )
+        .at_line(line)),
+        Some(k) if whole => {
+            let first = 6 * (k - 1);
+            let i = value as usize - 1;
+            Ok((first..first + 6).contains(&i).then(|| i - first))
+        }
+        _ => Err(InputError::new(path, format!("DOF index {value} is not one of 1..6")).at_line(line)),
     }
 }
 
@@ -60,19 +77,25 @@ type PeriodBlock = (f64, Matrix6<f64>, Matrix6<f64>, Vec<(usize, usize)>);
 /// row, a duplicated row, a DOF over 6, a negative diagonal Ā, and a file without
 /// both the ω = 0 (PER = −1) and ω = ∞ (PER = 0) rows.
 pub fn parse_added_mass(path: &Path, text: &str) -> Result<AddedMassFile, InputError> {
-    parse_added_mass_rows(path, text, true)
+    parse_added_mass_rows(path, text, true, None)
 }
 
 /// [`parse_added_mass`] for a WAMIT-format export of another code (Capytaine
 /// writes only positive periods): the ω = 0 and ω = ∞ rows are optional.
-pub fn parse_added_mass_export(path: &Path, text: &str) -> Result<AddedMassFile, InputError> {
-    parse_added_mass_rows(path, text, false)
+/// With `body = Some(k)`, body k's rows of a multi-body run (DOFs 6k−5 … 6k).
+pub fn parse_added_mass_export(
+    path: &Path,
+    text: &str,
+    body: Option<usize>,
+) -> Result<AddedMassFile, InputError> {
+    parse_added_mass_rows(path, text, false, body)
 }
 
 fn parse_added_mass_rows(
     path: &Path,
     text: &str,
     require_limits: bool,
+    body: Option<usize>,
 ) -> Result<AddedMassFile, InputError> {
     let mut order: Vec<u64> = Vec::new();
     let mut blocks: HashMap<u64, PeriodBlock> = HashMap::new();
@@ -116,8 +139,12 @@ fn parse_added_mass_rows(
             )
             .at_line(line_no));
         }
-        let i = dof_index(path, line_no, values[1])?;
-        let j = dof_index(path, line_no, values[2])?;
+        let (Some(i), Some(j)) = (
+            dof_index(path, line_no, values[1], body)?,
+            dof_index(path, line_no, values[2], body)?,
+        ) else {
+            continue; // another body's row
+        };
         let (a, b) = (values[3], values.get(4).copied().unwrap_or(0.0));
         if i == j && a < 0.0 {
             return Err(InputError::new(
@@ -165,6 +192,15 @@ fn parse_added_mass_rows(
             )
             .at_line(last_line));
         }
+    }
+    if blocks.is_empty() {
+        return Err(InputError::new(
+            path,
+            match body {
+                Some(k) => format!("no rows for body {k} (DOFs {} … {})", 6 * k - 5, 6 * k),
+                None => "no coefficient rows (PER I J A B)".to_string(),
+            },
+        ));
     }
     let take = |period: f64, what: &str| {
         blocks
@@ -232,9 +268,19 @@ pub fn dimensional_table(
 /// Reads a WAMIT `.hst` file: rows `I J C̄`, non-dimensional, WAMIT axes;
 /// header lines before the first row (a run with NUMHDR = 1) are skipped.
 pub fn parse_hst(path: &Path, text: &str) -> Result<Matrix6<f64>, InputError> {
+    parse_hst_body(path, text, None)
+}
+
+/// [`parse_hst`] for body k of a multi-body run (`Some(k)`).
+pub fn parse_hst_body(
+    path: &Path,
+    text: &str,
+    body: Option<usize>,
+) -> Result<Matrix6<f64>, InputError> {
     let mut c = Matrix6::zeros();
     let mut seen = [[false; 6]; 6];
     let mut any = false;
+    let mut found = false;
     for (idx, raw) in text.lines().enumerate() {
         let line_no = idx + 1;
         let line = raw.trim();
@@ -253,8 +299,14 @@ pub fn parse_hst(path: &Path, text: &str) -> Result<Matrix6<f64>, InputError> {
             )
             .at_line(line_no));
         }
-        let i = dof_index(path, line_no, values[0])?;
-        let j = dof_index(path, line_no, values[1])?;
+        let (Some(i), Some(j)) = (
+            dof_index(path, line_no, values[0], body)?,
+            dof_index(path, line_no, values[1], body)?,
+        ) else {
+            any = true;
+            continue; // another body's row
+        };
+        found = true;
         if seen[i][j] {
             return Err(InputError::new(
                 path,
@@ -268,6 +320,12 @@ pub fn parse_hst(path: &Path, text: &str) -> Result<Matrix6<f64>, InputError> {
     }
     if !any {
         return Err(InputError::new(path, "no rows (I J C) found"));
+    }
+    if let (Some(k), false) = (body, found) {
+        return Err(InputError::new(
+            path,
+            format!("no rows for body {k} (DOFs {} … {})", 6 * k - 5, 6 * k),
+        ));
     }
     Ok(c)
 }

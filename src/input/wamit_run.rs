@@ -7,10 +7,13 @@ use super::{InputError, read_text, wamit};
 use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
 
+/// `body`: body k (1-based) of a multi-body run, the others held fixed; its
+/// mass, centres and inertia then come from the vessel file.
 pub(super) fn read_wamit(
     vessel_path: &Path,
     base: &str,
     env: Option<&EnvironmentSection>,
+    body: Option<usize>,
 ) -> Result<HydrodynamicRun, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new("."));
     let stem = dir.join(base);
@@ -37,8 +40,8 @@ pub(super) fn read_wamit(
     // body's mass, centres and inertia from the vessel file.
     let log = PathBuf::from(format!("{}.out", stem.display()));
     let control = PathBuf::from(format!("{}.frc", stem.display()));
-    if !log.exists() && !control.exists() {
-        return coefficients_only(vessel_path, &stem, env, &read);
+    if body.is_some() || (!log.exists() && !control.exists()) {
+        return coefficients_only(vessel_path, &stem, env, &read, body);
     }
     // Only the head of the (long) run log is read.
     let out_path = existing("out")?;
@@ -153,16 +156,24 @@ fn coefficients_only(
     stem: &Path,
     env: Option<&EnvironmentSection>,
     read: &RunFileReader<'_>,
+    body: Option<usize>,
 ) -> Result<HydrodynamicRun, InputError> {
     let (one_path, one_text) = read("1")?;
-    let coefficients = wamit::parse_added_mass_export(&one_path, &one_text)?;
+    let coefficients = wamit::parse_added_mass_export(&one_path, &one_text, body)?;
     let (hst_path, hst_text) = read("hst")?;
-    let hst = wamit::parse_hst(&hst_path, &hst_text)?;
-    let mut notes = vec![format!(
-        "{}: no .out or .frc beside the .1 and .hst (a WAMIT-format export): mass, centres and inertia come from {}",
-        stem.display(),
-        vessel_path.display()
-    )];
+    let hst = wamit::parse_hst_body(&hst_path, &hst_text, body)?;
+    let mut notes = vec![match body {
+        Some(k) => format!(
+            "{}: body {k} alone, the other bodies held fixed (their couplings left out); its mass, centres and inertia come from {}",
+            stem.display(),
+            vessel_path.display()
+        ),
+        None => format!(
+            "{}: no .out or .frc beside the .1 and .hst (a WAMIT-format export): mass, centres and inertia come from {}",
+            stem.display(),
+            vessel_path.display()
+        ),
+    }];
     let defaults = crate::physics::vessel::Environment::default();
     let rho = env.and_then(|e| e.rho).unwrap_or_else(|| {
         notes.push(format!(
