@@ -248,6 +248,39 @@ impl PanelSums {
     }
 }
 
+/// The mesh's vertices at a floating position, in earth axes.
+fn earth_vertices(mesh: &Mesh, position: &Position) -> Vec<Vector3<f64>> {
+    let r = rotation(position.phi, position.theta);
+    let offset = Vector3::new(0.0, 0.0, position.z);
+    mesh.vertices.par_iter().map(|v| r * v + offset).collect()
+}
+
+/// Folds each fixed chunk of [`CHUNK`] faces into its own state, in parallel;
+/// `add` gets each face's points (earth axes, in order) and a scratch buffer.
+/// The states come back in chunk order, so sums over them do not depend on
+/// the number of threads.
+fn fold_face_chunks<T: Send>(
+    mesh: &Mesh,
+    earth: &[Vector3<f64>],
+    init: impl Fn() -> T + Sync,
+    add: impl Fn(&mut T, &[Vector3<f64>], &mut Vec<Vector3<f64>>) + Sync,
+) -> Vec<T> {
+    (0..mesh.face_count().div_ceil(CHUNK))
+        .into_par_iter()
+        .map(|c| {
+            let mut state = init();
+            let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
+            let mut scratch: Vec<Vector3<f64>> = Vec::with_capacity(10);
+            for k in c * CHUNK..((c + 1) * CHUNK).min(mesh.face_count()) {
+                pts.clear();
+                pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
+                add(&mut state, &pts, &mut scratch);
+            }
+            state
+        })
+        .collect()
+}
+
 impl Mesh {
     /// The depth of the mesh's deepest point below the water at a position
     /// (earth z of its deepest vertex), 0 if it is all above.
@@ -281,9 +314,7 @@ pub fn hydrostatics_and_areas(
     quadrature: Quadrature,
     sinkages: &[f64],
 ) -> Result<(MeshHydrostatics, Vec<Option<f64>>), PhysicsError> {
-    let r = rotation(position.phi, position.theta);
-    let offset = Vector3::new(0.0, 0.0, position.z);
-    let earth: Vec<Vector3<f64>> = mesh.vertices.par_iter().map(|v| r * v + offset).collect();
+    let earth = earth_vertices(mesh, position);
     let size = mesh.size().max(1e-12);
     if let Some(&deepest) = mesh
         .open_top_vertices()
@@ -298,46 +329,36 @@ pub fn hydrostatics_and_areas(
         }
     }
     let flat_tolerance = 1e-12 * size;
-    // Fixed chunks summed in order: the same numbers on any number of threads.
-    let chunks: Vec<(PanelSums, LevelAreas)> = (0..mesh.face_count().div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut sums = PanelSums::new();
-            let mut areas = LevelAreas::new(sinkages);
-            let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
-            let mut clipped: Vec<Vector3<f64>> = Vec::with_capacity(10);
-            for k in c * CHUNK..((c + 1) * CHUNK).min(mesh.face_count()) {
-                pts.clear();
-                pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
-                areas.add_face(&pts, flat_tolerance, &mut clipped);
-                // Faces wholly above the water contribute nothing.
-                if pts.iter().all(|p| p.z < 0.0) {
-                    continue;
-                }
-                // A non-planar panel is integrated exactly as the triangles of a fan
-                // from its first vertex (each with its own normal), not flattened
-                // onto its mean plane; WAMIT's one-point rule keeps the flat panel,
-                // as WAMIT does.
-                if quadrature == Quadrature::Exact
-                    && pts.len() > 3
-                    && !is_planar(&pts, flat_tolerance)
-                {
-                    for k in 1..pts.len() - 1 {
-                        let tri = [pts[0], pts[k], pts[k + 1]];
-                        sums.add_panel(&tri, &mut clipped, quadrature, size);
-                    }
-                } else {
-                    sums.add_panel(&pts, &mut clipped, quadrature, size);
-                }
+    let chunks = fold_face_chunks(
+        mesh,
+        &earth,
+        || (PanelSums::new(), LevelAreas::new(sinkages)),
+        |(sums, areas), pts, clipped| {
+            areas.add_face(pts, flat_tolerance, clipped);
+            // Faces wholly above the water contribute nothing.
+            if pts.iter().all(|p| p.z < 0.0) {
+                return;
             }
-            (sums, areas)
-        })
-        .collect();
+            // A non-planar panel is integrated exactly as the triangles of a fan
+            // from its first vertex (each with its own normal), not flattened
+            // onto its mean plane; WAMIT's one-point rule keeps the flat panel,
+            // as WAMIT does.
+            if quadrature == Quadrature::Exact && pts.len() > 3 && !is_planar(pts, flat_tolerance) {
+                for k in 1..pts.len() - 1 {
+                    let tri = [pts[0], pts[k], pts[k + 1]];
+                    sums.add_panel(&tri, clipped, quadrature, size);
+                }
+            } else {
+                sums.add_panel(pts, clipped, quadrature, size);
+            }
+        },
+    );
+    let (panel_sums, level_parts): (Vec<PanelSums>, Vec<LevelAreas>) = chunks.into_iter().unzip();
     let mut sums = PanelSums::new();
-    for (c, _) in &chunks {
+    for c in &panel_sums {
         sums.merge(c);
     }
-    let areas = level_areas(&chunks, sinkages, mesh, &earth);
+    let areas = level_areas(&level_parts, sinkages, mesh, &earth);
     let PanelSums {
         volumes: [vx, vy, vz],
         moments: [mx, my, mz],
@@ -455,8 +476,8 @@ impl<'a> LevelAreas<'a> {
 
 /// Each level's area from the chunks' parts, summed in order; `None` where the
 /// level leaves the hull dry or puts an open top under water.
-fn level_areas<T>(
-    chunks: &[(T, LevelAreas)],
+fn level_areas(
+    chunks: &[LevelAreas],
     sinkages: &[f64],
     mesh: &Mesh,
     earth: &[Vector3<f64>],
@@ -469,9 +490,9 @@ fn level_areas<T>(
         .fold(f64::NEG_INFINITY, f64::max);
     (0..sinkages.len())
         .map(|level| {
-            let wet = chunks.iter().any(|c| c.1.wet[level]);
+            let wet = chunks.iter().any(|c| c.wet[level]);
             let submerged_top = top_depth + sinkages[level] > 1e-6 * size;
-            let area: f64 = chunks.iter().map(|c| c.1.area[level]).sum();
+            let area: f64 = chunks.iter().map(|c| c.area[level]).sum();
             // As in `hydrostatics`: an area at round-off level is no waterplane.
             let area = if area.abs() > 1e-12 * size * size {
                 area
@@ -490,23 +511,13 @@ fn level_areas<T>(
 /// non-planar one as its fan triangles, as in [`hydrostatics`]). `None` where
 /// the level leaves the hull dry or puts an open top under water.
 pub fn waterplane_areas(mesh: &Mesh, position: &Position, sinkages: &[f64]) -> Vec<Option<f64>> {
-    let r = rotation(position.phi, position.theta);
-    let offset = Vector3::new(0.0, 0.0, position.z);
-    let earth: Vec<Vector3<f64>> = mesh.vertices.par_iter().map(|v| r * v + offset).collect();
+    let earth = earth_vertices(mesh, position);
     let flat_tolerance = 1e-12 * mesh.size().max(1e-12);
-    let chunks: Vec<((), LevelAreas)> = (0..mesh.face_count().div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut areas = LevelAreas::new(sinkages);
-            let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
-            let mut clipped: Vec<Vector3<f64>> = Vec::with_capacity(10);
-            for k in c * CHUNK..((c + 1) * CHUNK).min(mesh.face_count()) {
-                pts.clear();
-                pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
-                areas.add_face(&pts, flat_tolerance, &mut clipped);
-            }
-            ((), areas)
-        })
-        .collect();
+    let chunks = fold_face_chunks(
+        mesh,
+        &earth,
+        || LevelAreas::new(sinkages),
+        |areas, pts, clipped| areas.add_face(pts, flat_tolerance, clipped),
+    );
     level_areas(&chunks, sinkages, mesh, &earth)
 }
