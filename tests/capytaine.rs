@@ -2,6 +2,8 @@
 //! against the same sphere solved by NEMOH (same mesh, the same Delhommeau
 //! Green function), and its refusals.
 
+mod common;
+
 use assert_cmd::Command;
 
 fn run(vessel: &str) -> (Option<i32>, serde_json::Value, String) {
@@ -176,4 +178,13 @@ fn a_wamit_run_cut_to_its_coefficients_gives_the_full_runs_periods() {
         let (a, b) = (coupled(&cut_run, mode), coupled(&full_run, mode));
         assert!((a / b - 1.0).abs() < 1e-9, "{mode}: {a} vs {b}");
     }
+}
+
+#[test]
+fn capytaines_matrices_are_moved_to_the_sphere_centre() {
+    // The dataset's own inertia about the CG (read with scipy).
+    common::check_moved_to_the_sphere_centre(
+        "vessels/sphere-capytaine.toml",
+        [1298997.758289422, 1298997.758289422, 1955937.5143174436],
+    );
 }

@@ -2,6 +2,8 @@
 //! against the run's own statements (Mesh/Hydrostatics.dat), a second reading
 //! of its radiation coefficients, and the same sphere solved by WAMIT.
 
+mod common;
+
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector3;
@@ -198,5 +200,13 @@ fn bad_nemoh_folders_are_refused_naming_the_file() {
     assert!(
         err.contains("hydrodynamics.nemoh") && err.contains("KH.dat"),
         "{err}"
+    );
+}
+
+#[test]
+fn nemohs_matrices_are_moved_to_the_sphere_centre() {
+    common::check_moved_to_the_sphere_centre(
+        "vessels/sphere-nemoh.toml",
+        [0.2781834e7, 0.2781836e7, 0.4346973e7],
     );
 }

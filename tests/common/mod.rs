@@ -257,3 +257,58 @@ pub fn prism(section: &[(f64, f64)], l: f64, segments: usize) -> Mesh {
     m.faces.push((0..n).rev().map(|k| id(0, k)).collect());
     weld(m)
 }
+
+/// About the sphere's centre (CO, on the waterline) every pressure force passes
+/// through the centre: the rotational added mass and its couplings vanish (to
+/// the mesh's faceting), which they do not about the CG 2 m below, where NEMOH,
+/// and Capytaine, give them. The mass matrix about CO is Fossen's M_RB with
+/// r_g = (0, 0, 2 m), written out here. Together these test the move from the
+/// run's point of rotation to CO.
+pub fn check_moved_to_the_sphere_centre(vessel: &str, inertia: [f64; 3]) {
+    use hydro::physics::periods::AddedMass;
+    let l = hydro::input::vessel_file::load_vessel(std::path::Path::new(vessel)).unwrap();
+    let d = l.dynamics.unwrap();
+    let m = l.vessel.mass;
+    let zg = 2.0;
+    let mrb = d.rigid_body_mass;
+    let expected = [
+        (0, 0, m),
+        (0, 4, m * zg),
+        (1, 3, -m * zg),
+        (3, 3, inertia[0] + m * zg * zg),
+        (4, 4, inertia[1] + m * zg * zg),
+        (5, 5, inertia[2]),
+        (0, 3, 0.0),
+        (2, 4, 0.0),
+    ];
+    for (i, j, v) in expected {
+        assert!(
+            (mrb[(i, j)] - v).abs() <= 1e-6 * m * 25.0,
+            "{vessel}: M{}{} {} vs {v}",
+            i + 1,
+            j + 1,
+            mrb[(i, j)]
+        );
+    }
+    let AddedMass::Table(t) = &d.added_mass else {
+        panic!("{vessel}: expected a table")
+    };
+    for a in &t.added_mass {
+        let scale = a[(0, 0)].abs().max(1.0);
+        assert!(
+            a[(0, 4)].abs() < 2e-2 * scale * 5.0,
+            "{vessel}: A15 {}",
+            a[(0, 4)]
+        );
+        assert!(
+            a[(4, 4)].abs() < 2e-2 * scale * 25.0,
+            "{vessel}: A55 {}",
+            a[(4, 4)]
+        );
+        assert!(
+            a[(3, 3)].abs() < 2e-2 * scale * 25.0,
+            "{vessel}: A44 {}",
+            a[(3, 3)]
+        );
+    }
+}
