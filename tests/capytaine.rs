@@ -4,29 +4,8 @@
 
 mod common;
 
-use assert_cmd::Command;
 
-fn run(vessel: &str) -> (Option<i32>, serde_json::Value, String) {
-    let out = Command::cargo_bin("hydro")
-        .unwrap()
-        .args(["periods", vessel, "--format", "json"])
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    let json = serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null);
-    (out.status.code(), json, err)
-}
-
-fn coupled(v: &serde_json::Value, mode: &str) -> f64 {
-    v["coupled"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|m| m["mode"] == mode)
-        .unwrap()["T_s"]
-        .as_f64()
-        .unwrap()
-}
+use common::{coupled_period as coupled, periods_run as run};
 
 #[test]
 fn capytaine_and_nemoh_give_the_sphere_the_same_periods() {

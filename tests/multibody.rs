@@ -1,20 +1,9 @@
 //! Multi-body WAMIT runs (issue 11): WEC-Sim's RM3 two-body point absorber, one
 //! run of both bodies (12 × 12), each body taken alone with the other fixed.
 
-use assert_cmd::Command;
+mod common;
 
-fn periods(vessel: &str) -> (Option<i32>, serde_json::Value, String) {
-    let out = Command::cargo_bin("hydro")
-        .unwrap()
-        .args(["periods", vessel, "--format", "json"])
-        .output()
-        .unwrap();
-    (
-        out.status.code(),
-        serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::periods_run as periods;
 
 /// Body k's heave from the run read plainly: ω² = ρ g C̄_hh / (m + ρ Ā_hh(ω)),
 /// h = 6(k − 1) + 3, Ā linear in ω between the positive periods, by bisection.

@@ -11,17 +11,9 @@ use hydro::physics::restoring::restoring_matrix;
 use std::path::Path;
 
 fn periods_json(vessel: &str) -> serde_json::Value {
-    let out = Command::cargo_bin("hydro")
-        .unwrap()
-        .args(["periods", vessel, "--format", "json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    let (code, json, err) = common::periods_run(vessel);
+    assert_eq!(code, Some(0), "{err}");
+    json
 }
 
 #[test]
@@ -97,16 +89,7 @@ fn the_same_sphere_solved_by_nemoh_and_by_wamit_has_the_same_periods() {
     let nemoh = periods_json("vessels/sphere-nemoh.toml");
     let wamit = periods_json("vessels/sphere-wamit.toml");
     for mode in ["heave", "roll", "pitch"] {
-        let pick = |v: &serde_json::Value| {
-            v["coupled"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .find(|m| m["mode"] == mode)
-                .unwrap()["T_s"]
-                .as_f64()
-                .unwrap()
-        };
+        let pick = |v: &serde_json::Value| common::coupled_period(v, mode);
         let (a, b) = (pick(&nemoh), pick(&wamit));
         assert!(
             (a / b - 1.0).abs() < 5e-3,

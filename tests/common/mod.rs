@@ -312,3 +312,27 @@ pub fn check_moved_to_the_sphere_centre(vessel: &str, inertia: [f64; 3]) {
         );
     }
 }
+
+/// `hydro periods VESSEL --format json`: exit status, JSON (null if none), stderr.
+pub fn periods_run(vessel: &str) -> (Option<i32>, serde_json::Value, String) {
+    let out = assert_cmd::Command::cargo_bin("hydro")
+        .unwrap()
+        .args(["periods", vessel, "--format", "json"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    let json = serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null);
+    (out.status.code(), json, err)
+}
+
+/// The period (s) of the coupled mode named `mode` in a `periods` JSON.
+pub fn coupled_period(v: &serde_json::Value, mode: &str) -> f64 {
+    v["coupled"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["mode"] == mode)
+        .unwrap()["T_s"]
+        .as_f64()
+        .unwrap()
+}
