@@ -4,7 +4,6 @@
 
 mod common;
 
-
 use common::{coupled_period as coupled, periods_run as run};
 
 #[test]

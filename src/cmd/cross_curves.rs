@@ -64,13 +64,6 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
             "KN_m": rows.iter().map(|r| r[k]).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
     });
-    emit(
-        &Report {
-            tables: vec![table],
-            csv: None,
-            json,
-        },
-        &args.output,
-    )?;
+    emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }

@@ -257,14 +257,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
             note_line("MCT 1 cm uses GM_L ≈ BM_L; give --kg for GM_L = KB + BM_L − KG");
         }
         let json = json!({"mesh": name, "rho": args.rho, "keel_z_m": keel_depth, "rows": rows});
-        emit(
-            &Report {
-                tables: vec![table],
-                csv: None,
-                json,
-            },
-            &args.output,
-        )?;
+        emit(&Report::new(vec![table], json), &args.output)?;
         return Ok(Outcome::Done);
     }
 
@@ -387,13 +380,6 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
             ));
         }
     }
-    emit(
-        &Report {
-            tables,
-            csv: None,
-            json,
-        },
-        &args.output,
-    )?;
+    emit(&Report::new(tables, json), &args.output)?;
     Ok(Outcome::Done)
 }

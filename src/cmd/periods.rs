@@ -286,14 +286,7 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         "decoupled": Value::Object(decoupled_json),
         "coupled": coupled_json,
     });
-    emit(
-        &Report {
-            tables: vec![table],
-            csv: None,
-            json,
-        },
-        &args.output,
-    )?;
+    emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }
 
@@ -371,13 +364,6 @@ fn run_sweep(
         rows_json.push(obj);
     }
     let json = json!({"vessel": vessel.name, "sweep": param, "rows": rows_json});
-    emit(
-        &Report {
-            tables: vec![table],
-            csv: None,
-            json,
-        },
-        &args.output,
-    )?;
+    emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }

@@ -80,13 +80,6 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
         rows.push(json!({"r": r, "omega_rad_s": r * mode.omega, "amplitude_ratio": amplitude, "phase_deg": phase.to_degrees()}));
     }
     let json = json!({"vessel": loaded.vessel.name, "dof": name, "omega_0_rad_s": mode.omega, "T_0_s": mode.period, "zeta": zeta, "rows": rows});
-    emit(
-        &Report {
-            tables: vec![table],
-            csv: None,
-            json,
-        },
-        &args.output,
-    )?;
+    emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }

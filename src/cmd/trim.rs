@@ -199,11 +199,7 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
         "feasible": solution.feasible,
     });
     emit(
-        &Report {
-            tables: vec![tanks, reached, residual_table],
-            csv: None,
-            json,
-        },
+        &Report::new(vec![tanks, reached, residual_table], json),
         &args.output,
     )?;
     Ok(if solution.feasible {

@@ -78,6 +78,15 @@ pub struct Report {
 }
 
 impl Report {
+    /// A report whose CSV form is its first table.
+    pub fn new(tables: Vec<Table>, json: serde_json::Value) -> Report {
+        Report {
+            tables,
+            csv: None,
+            json,
+        }
+    }
+
     /// The first non-finite number anywhere in the report, if any: a result must
     /// never print NaN or inf.
     pub fn first_non_finite(&self) -> Option<String> {
