@@ -10,12 +10,7 @@
 #   bash scripts/capytaine-periods.sh [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-venv=target/capytaine-venv
-if [ ! -x "$venv/bin/python" ]; then
-  python3 -m venv "$venv"
-  "$venv/bin/pip" install --quiet capytaine
-fi
-cargo build --release --quiet
+source scripts/capytaine-venv.sh
 out=${1:-$(mktemp -d)}
 mkdir -p "$out"
 "$venv/bin/python" - "$out" <<'PY'

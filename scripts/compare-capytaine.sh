@@ -6,12 +6,7 @@
 #   bash scripts/compare-capytaine.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-venv=target/capytaine-venv
-if [ ! -x "$venv/bin/python" ]; then
-  python3 -m venv "$venv"
-  "$venv/bin/pip" install --quiet capytaine
-fi
-cargo build --release --quiet
+source scripts/capytaine-venv.sh
 work=$(mktemp -d)
 # A Wigley hull of about 100 000 panels, written as a WAMIT .gdf (z up, y to port).
 "$venv/bin/python" - "$work/wigley.gdf" <<'PY'

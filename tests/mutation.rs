@@ -596,6 +596,92 @@ fn mutated_loading_conditions() {
     }
 }
 
+/// A vessel file of several loading conditions (Capytaine's barge at three
+/// draughts): each damaged file is loaded and, when it loads, its problem
+/// interpolated halfway between each pair of conditions and solved.
+#[test]
+fn mutated_hydrodynamic_conditions() {
+    use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
+    use hydro::physics::periods::{OscillationProblem, coupled_modes};
+    let dir = tempfile::tempdir().unwrap();
+    copy_dir(
+        &root().join("vessels/capytaine-barge"),
+        &dir.path().join("capytaine-barge"),
+    );
+    let path = dir.path().join("barge-drafts.toml");
+    campaign(
+        "barge-drafts.toml",
+        60,
+        4,
+        &read("vessels/barge-drafts.toml"),
+        &["barge-drafts.toml", "barge-T"],
+        &|bytes| {
+            let text = String::from_utf8_lossy(bytes);
+            let l = load_vessel_text(&path, &text).map_err(|e| e.to_string())?;
+            exercise_vessel(&l);
+            let set: Vec<LoadingCondition> = l
+                .conditions
+                .iter()
+                .map(|c| {
+                    let g = restoring_matrix(&c.vessel)
+                        .map_err(|e| format!("{}: {e}", path.display()))?;
+                    Ok(LoadingCondition {
+                        draft: c.draft,
+                        problem: OscillationProblem::new(&g, &c.dynamics),
+                    })
+                })
+                .collect::<Result<_, String>>()?;
+            for pair in set.windows(2) {
+                let p = problem_at_draft(&set, 0.5 * (pair[0].draft + pair[1].draft))
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+                let _ = coupled_modes(&p);
+            }
+            Ok(())
+        },
+    );
+}
+
+/// `hydro export`'s WAMIT files of the tanker (a `.frc` of alternative 2 and no
+/// `.out`) and the vessel file written beside them: each case damages one.
+#[test]
+fn mutated_exported_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let prefix = dir.path().join("tanker");
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_hydro"))
+        .args(["export", "vessels/tanker.toml", "--to", "wamit", "--out"])
+        .arg(&prefix)
+        .current_dir(root())
+        .output()
+        .unwrap();
+    assert!(status.status.success());
+    let vessel_path = dir.path().join("tanker.toml");
+    for (k, ext) in ["frc", "toml"].iter().enumerate() {
+        let target = dir.path().join(format!("tanker.{ext}"));
+        let original = std::fs::read(&target).unwrap();
+        let name = format!("tanker.{ext}");
+        campaign(
+            &format!("exported {name}"),
+            70 + k as u64,
+            6,
+            &original,
+            &[&name, "tanker.toml"],
+            &|bytes| {
+                std::fs::write(&target, bytes).unwrap();
+                load_and_exercise(&vessel_path)
+            },
+        );
+        std::fs::write(&target, &original).unwrap();
+    }
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), to.join(e.file_name())).unwrap();
+    }
+}
+
 /// The tanker's and semi-submersible's WAMIT runs, copied into a temporary
 /// folder; each case rewrites one file and loads the vessel.
 fn wamit_campaign(ext: &str, salt: u64) {

@@ -237,8 +237,10 @@ fn bad_wamit_files_name_file_and_line() {
         ),
         (
             "1",
-            Box::new(|t: &str| replace_line(t, 50, "  0.105000E+01     3     3  -1.0  1.0")),
-            "tanker.1:50: diagonal added mass A33",
+            // Its own row (line 44, A33 = 1.89e5) made −1: beyond the 1e-6 of
+            // the translational scale allowed for round-off.
+            Box::new(|t: &str| replace_line(t, 44, "  0.105000E+01     3     3  -1.0  1.0")),
+            "tanker.1:44: diagonal added mass A33",
         ),
         (
             "frc",

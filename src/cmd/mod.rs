@@ -2,6 +2,7 @@
 
 mod cross_curves;
 mod example;
+mod export;
 mod gm;
 mod hull;
 mod periods;
@@ -63,6 +64,9 @@ enum Command {
     /// KN cross curves of a closed hull mesh over a list of displacements
     #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     CrossCurves(cross_curves::CrossCurvesArgs),
+    /// Write a vessel's restoring matrix, mass and added mass as WAMIT files (.hst, .frc, .1)
+    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    Export(export::ExportArgs),
     /// Print a complete example vessel file (or list them)
     #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
     Example(example::ExampleArgs),
@@ -95,6 +99,7 @@ pub fn run() -> ExitCode {
         Command::Hull(a) => hull::run(a),
         Command::Stability(a) => stability::run(a),
         Command::CrossCurves(a) => cross_curves::run(a),
+        Command::Export(a) => export::run(a),
         Command::Example(a) => example::run(a),
     };
     match result {

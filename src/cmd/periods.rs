@@ -6,6 +6,7 @@ use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::vessel_file::LoadedVessel;
 use hydro::output::{Cell, Report, Table};
+use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
 use hydro::physics::periods::{
     AddedMass, DOF_NAMES, MODE_NAMES, NaturalMode, OSCILLATING_DOFS, OscillationProblem,
     centre_of_flotation, centre_of_gravity, coupled_modes, decoupled_mode, decoupling_point,
@@ -38,9 +39,14 @@ pub struct PeriodsArgs {
     #[arg(long, default_value_t = 0.5)]
     pub start: f64,
     /// Load conditions: PARAM=START:STEP:END with PARAM one of gm_t (m),
-    /// r44, r55, r66 (radii of gyration about the CG, m); prints one row a value
+    /// r44, r55, r66 (radii of gyration about the CG, m), or draft (m) between
+    /// the file's [[hydrodynamics.condition]] entries; prints one row a value
     #[arg(long)]
     pub sweep: Option<String>,
+    /// Draught (m) between the file's loading conditions, whose data are
+    /// interpolated linearly in draught; default the first condition listed
+    #[arg(long, allow_hyphen_values = true)]
+    pub draft: Option<f64>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -51,9 +57,54 @@ pub fn problem(loaded: &LoadedVessel) -> anyhow::Result<OscillationProblem> {
     let dynamics = loaded
         .dynamics
         .as_ref()
-        .with_context(|| format!("{path}: hydrodynamics: missing section; natural periods need added-mass data (wamit, table, rows or added_mass)"))?;
+        .with_context(|| format!("{path}: hydrodynamics: no added-mass data; natural periods need them (wamit with its .1, veres, nemoh, capytaine, table, rows or added_mass)"))?;
     let g = restoring_matrix(&loaded.vessel).with_context(|| path.clone())?;
     Ok(OscillationProblem::new(&g, dynamics))
+}
+
+/// The file's loading conditions, each as its oscillation problem about CO.
+fn loading_conditions(loaded: &LoadedVessel) -> anyhow::Result<Vec<LoadingCondition>> {
+    loaded
+        .conditions
+        .iter()
+        .map(|c| {
+            let g = restoring_matrix(&c.vessel).with_context(|| {
+                format!(
+                    "{}: hydrodynamics.condition[{}]",
+                    loaded.path.display(),
+                    c.index
+                )
+            })?;
+            Ok(LoadingCondition {
+                draft: c.draft,
+                problem: OscillationProblem::new(&g, &c.dynamics),
+            })
+        })
+        .collect()
+}
+
+/// The problem at `--draft`, or the first condition's when none is asked for.
+fn problem_for_draft(
+    loaded: &LoadedVessel,
+    draft: Option<f64>,
+) -> anyhow::Result<(OscillationProblem, Option<f64>)> {
+    let path = loaded.path.display();
+    if loaded.conditions.is_empty() {
+        anyhow::ensure!(
+            draft.is_none(),
+            "--draft: {path} holds one loading condition; --draft picks between [[hydrodynamics.condition]] entries"
+        );
+        return Ok((problem(loaded)?, None));
+    }
+    let set = loading_conditions(loaded)?;
+    let first = loaded
+        .conditions
+        .iter()
+        .find(|c| c.index == 0)
+        .expect("condition 0 exists");
+    let draft = draft.unwrap_or(first.draft);
+    let p = problem_at_draft(&set, draft).with_context(|| format!("{path}: --draft {draft}"))?;
+    Ok((p, Some(draft)))
 }
 
 /// The point the decoupled periods are computed about, by name.
@@ -167,10 +218,33 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         "--start: expected a positive frequency in rad/s"
     );
     let loaded = load(&args.vessel)?;
-    let base = problem(&loaded)?;
+    if let Some(sweep) = &args.sweep
+        && sweep
+            .split_once('=')
+            .is_some_and(|(p, _)| p.trim() == "draft")
+    {
+        anyhow::ensure!(
+            args.draft.is_none(),
+            "--draft and --sweep draft=…: give one"
+        );
+        return run_draft_sweep(&args, &loaded, sweep);
+    }
+    let (base, draft) = problem_for_draft(&loaded, args.draft)?;
     let (about_name, point) = decoupled_point(&base, args.about)?;
     if let Some(sweep) = &args.sweep {
         return run_sweep(&args, &loaded, &base, &point, sweep);
+    }
+    if let Some(d) = draft {
+        let drafts: Vec<String> = loaded
+            .conditions
+            .iter()
+            .map(|c| format!("{}", c.draft))
+            .collect();
+        note_line(&format!(
+            "{} loading conditions (draughts {} m); periods at {d} m (choose with --draft, or --sweep draft=START:STEP:END)",
+            drafts.len(),
+            drafts.join(", ")
+        ));
     }
     let periods = solve(&base, &point, args.start);
     if let Some(e) = periods.first_non_finite() {
@@ -214,8 +288,13 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
     }
     let mut table = Table::new(
         format!(
-            "{} — natural periods (decoupled about {about_name} at x = {:.3} m, z = {:.3} m; coupled 6-DOF)",
-            loaded.vessel.name, point.x, point.z
+            "{}{} — natural periods (decoupled about {about_name} at x = {:.3} m, z = {:.3} m; coupled 6-DOF)",
+            loaded.vessel.name,
+            draft
+                .map(|d| format!(" at draught {d} m"))
+                .unwrap_or_default(),
+            point.x,
+            point.z
         ),
         &[
             "method",
@@ -276,7 +355,7 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
             .collect(),
         Err(e) => json!({"error": e.to_string()}),
     };
-    let json = json!({
+    let mut json = json!({
         "vessel": loaded.vessel.name,
         "decoupled_about": about_name,
         "decoupled_about_point_m": [point.x, point.y, point.z],
@@ -286,6 +365,9 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         "decoupled": Value::Object(decoupled_json),
         "coupled": coupled_json,
     });
+    if let Some(d) = draft {
+        json["draft_m"] = json!(d);
+    }
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }
@@ -312,24 +394,15 @@ fn run_sweep(
             "GM_T_m".to_string()
         }
         "r44" | "r55" | "r66" => format!("R{}_m", &param[1..]),
-        "draft" => anyhow::bail!(
-            "--sweep draft: not supported yet (the added-mass data belong to one draft); sweep gm_t, r44, r55 or r66"
-        ),
         other => {
-            anyhow::bail!("--sweep: unknown parameter '{other}': expected gm_t, r44, r55 or r66")
+            anyhow::bail!(
+                "--sweep: unknown parameter '{other}': expected gm_t, r44, r55, r66 or draft"
+            )
         }
     };
     let mut table = Table::new(
         format!("{} — natural periods against {}", vessel.name, column),
-        &[
-            &column,
-            "T_heave_decoupled_s",
-            "T_roll_decoupled_s",
-            "T_pitch_decoupled_s",
-            "T_heave_coupled_s",
-            "T_roll_coupled_s",
-            "T_pitch_coupled_s",
-        ],
+        &[&[column.as_str()][..], &PERIOD_COLUMNS].concat(),
     );
     let mut rows_json = Vec::new();
     for v in values {
@@ -349,21 +422,83 @@ fn run_sweep(
         }
         let mut row: Vec<Cell> = vec![v.into()];
         let mut obj = json!({ column.clone(): v });
-        for (k, m) in periods.decoupled.iter().enumerate() {
-            let t = m.as_ref().ok().map(|m| m.period);
-            row.push(t.into());
-            obj[format!("T_{}_decoupled_s", MODE_NAMES[k])] = json!(t);
-        }
-        let coupled = periods.coupled.as_deref().unwrap_or(&[]);
-        for (k, &d) in OSCILLATING_DOFS.iter().enumerate() {
-            let t = mode_nearest(coupled, d, args.start).map(|m| m.period);
-            row.push(t.into());
-            obj[format!("T_{}_coupled_s", MODE_NAMES[k])] = json!(t);
-        }
+        period_cells(&periods, args.start, &mut row, &mut obj);
         table.push(row);
         rows_json.push(obj);
     }
     let json = json!({"vessel": vessel.name, "sweep": param, "rows": rows_json});
+    emit(&Report::new(vec![table], json), &args.output)?;
+    Ok(Outcome::Done)
+}
+
+/// The coupled periods of the modes nearest heave, roll and pitch, and the
+/// decoupled ones, as cells and JSON fields of one sweep row.
+fn period_cells(periods: &Periods, start: f64, row: &mut Vec<Cell>, obj: &mut Value) {
+    for (k, m) in periods.decoupled.iter().enumerate() {
+        let t = m.as_ref().ok().map(|m| m.period);
+        row.push(t.into());
+        obj[format!("T_{}_decoupled_s", MODE_NAMES[k])] = json!(t);
+    }
+    let coupled = periods.coupled.as_deref().unwrap_or(&[]);
+    for (k, &d) in OSCILLATING_DOFS.iter().enumerate() {
+        let t = mode_nearest(coupled, d, start).map(|m| m.period);
+        row.push(t.into());
+        obj[format!("T_{}_coupled_s", MODE_NAMES[k])] = json!(t);
+    }
+}
+
+const PERIOD_COLUMNS: [&str; 6] = [
+    "T_heave_decoupled_s",
+    "T_roll_decoupled_s",
+    "T_pitch_decoupled_s",
+    "T_heave_coupled_s",
+    "T_roll_coupled_s",
+    "T_pitch_coupled_s",
+];
+
+/// `--sweep draft=A:STEP:B`: periods between the file's loading conditions, the
+/// data interpolated linearly in draught (`physics::conditions`); the decoupled
+/// ones about each draught's own CF (or `--about`).
+fn run_draft_sweep(
+    args: &PeriodsArgs,
+    loaded: &LoadedVessel,
+    sweep: &str,
+) -> anyhow::Result<Outcome> {
+    let path = loaded.path.display();
+    anyhow::ensure!(
+        !loaded.conditions.is_empty(),
+        "--sweep draft: {path} has one loading condition; give [[hydrodynamics.condition]] entries, each a draft with its own data"
+    );
+    let (_, range) = sweep.split_once('=').expect("checked by the caller");
+    let drafts = parse_range("--sweep", range)?;
+    let set = loading_conditions(loaded)?;
+    let mut columns = vec!["draft_m", "mass_t"];
+    columns.extend(PERIOD_COLUMNS);
+    let mut table = Table::new(
+        format!(
+            "{} — natural periods against draught (data linear in draught between {} conditions)",
+            loaded.vessel.name,
+            set.len()
+        ),
+        &columns,
+    );
+    let mut rows_json = Vec::new();
+    for t in drafts {
+        let p = problem_at_draft(&set, t).with_context(|| format!("{path}: --sweep draft"))?;
+        let (_, point) =
+            decoupled_point(&p, args.about).with_context(|| format!("--sweep draft: at {t} m"))?;
+        let periods = solve(&p, &point, args.start);
+        if let Some(e) = periods.first_non_finite() {
+            anyhow::bail!("{path}: draft = {t} m: {e}");
+        }
+        let mass_t = p.rigid_body_mass[(0, 0)] / 1000.0;
+        let mut row: Vec<Cell> = vec![t.into(), mass_t.into()];
+        let mut obj = json!({"draft_m": t, "mass_t": mass_t});
+        period_cells(&periods, args.start, &mut row, &mut obj);
+        table.push(row);
+        rows_json.push(obj);
+    }
+    let json = json!({"vessel": loaded.vessel.name, "sweep": "draft", "rows": rows_json});
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }

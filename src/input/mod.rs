@@ -11,6 +11,7 @@ pub mod nemoh;
 pub mod netcdf_classic;
 pub mod scenario;
 pub mod veres;
+mod vessel_conditions;
 mod vessel_dynamics;
 pub mod vessel_file;
 pub mod vessel_schema;

@@ -38,48 +38,12 @@ pub(super) fn build_dynamics(
         ));
     }
     let m = vessel.mass;
-    let radii_or_inertia = |notes: &mut Vec<String>| -> Result<([f64; 3], bool), InputError> {
-        if let Some(i) = &file.inertia {
-            let pick = |r: Option<f64>,
-                        inertia: Option<f64>,
-                        rn: &str,
-                        iname: &str|
-             -> Result<f64, InputError> {
-                match (r, inertia) {
-                    (Some(r), None) => Ok(m * c.positive(&format!("inertia.{rn}"), r)?.powi(2)),
-                    (None, Some(v)) => c.positive(&format!("inertia.{iname}"), v),
-                    _ => Err(c.fail(
-                        &format!("inertia.{rn}"),
-                        format!("expected exactly one of {rn} (m) and {iname} (kg m²)"),
-                    )),
-                }
-            };
-            return Ok((
-                [
-                    pick(i.r44, i.ix, "r44", "ix")?,
-                    pick(i.r55, i.iy, "r55", "iy")?,
-                    pick(i.r66, i.iz, "r66", "iz")?,
-                ],
-                false,
-            ));
-        }
-        let pp = vessel.particulars.ok_or_else(|| {
-            c.fail(
-                "inertia",
-                "missing: no inertia given and no lpp, beam to estimate it",
-            )
-        })?;
-        let r = estimated_radii_of_gyration(vessel.vessel_type, pp.length, pp.beam)
-            .ok_or_else(|| c.fail("inertia", "missing: give r44, r55, r66 (or ix, iy, iz), or a type (tanker, offshore, semisub) to estimate them"))?;
-        notes.push(format!(
-            "inertia estimated from radii of gyration by vessel type: R44 = {:.2} m, R55 = {:.2} m, R66 = {:.2} m",
-            r[0], r[1], r[2]
-        ));
-        Ok(([m * r[0] * r[0], m * r[1] * r[1], m * r[2] * r[2]], true))
-    };
     if let Some(w) = wamit_run {
+        if w.table.omega.is_empty() {
+            return Ok(None); // a run of hydrostatics only (its notes say so)
+        }
         let (rigid_body_mass, estimate) = if file.inertia.is_some() {
-            let (inertia, est) = radii_or_inertia(notes)?;
+            let (inertia, est) = principal_inertia(c, file, vessel, notes)?;
             (rigid_body_mass(m, &vessel.centre_of_gravity, inertia), est)
         } else {
             match w.rigid_body_mass {
@@ -100,7 +64,7 @@ pub(super) fn build_dynamics(
             external_stiffness: w.external_stiffness,
         }));
     }
-    let (inertia, estimate) = radii_or_inertia(notes)?;
+    let (inertia, estimate) = principal_inertia(c, file, vessel, notes)?;
     let mrb = rigid_body_mass(m, &vessel.centre_of_gravity, inertia);
     let added_mass = if let Some(a) = &h.added_mass {
         let mut am = Matrix6::zeros();
@@ -164,4 +128,71 @@ pub(super) fn build_dynamics(
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
     }))
+}
+
+/// The principal moments of inertia about the CG (kg m²) from `[inertia]`, or
+/// estimated from the radii of gyration by vessel type (reference §5, said in
+/// a note); `true` when estimated.
+fn principal_inertia(
+    c: &Check,
+    file: &VesselFile,
+    vessel: &Vessel,
+    notes: &mut Vec<String>,
+) -> Result<([f64; 3], bool), InputError> {
+    let m = vessel.mass;
+    if let Some(i) = &file.inertia {
+        let pick = |r: Option<f64>,
+                    inertia: Option<f64>,
+                    rn: &str,
+                    iname: &str|
+         -> Result<f64, InputError> {
+            match (r, inertia) {
+                (Some(r), None) => Ok(m * c.positive(&format!("inertia.{rn}"), r)?.powi(2)),
+                (None, Some(v)) => c.positive(&format!("inertia.{iname}"), v),
+                _ => Err(c.fail(
+                    &format!("inertia.{rn}"),
+                    format!("expected exactly one of {rn} (m) and {iname} (kg m²)"),
+                )),
+            }
+        };
+        return Ok((
+            [
+                pick(i.r44, i.ix, "r44", "ix")?,
+                pick(i.r55, i.iy, "r55", "iy")?,
+                pick(i.r66, i.iz, "r66", "iz")?,
+            ],
+            false,
+        ));
+    }
+    let pp = vessel.particulars.ok_or_else(|| {
+        c.fail(
+            "inertia",
+            "missing: no inertia given and no lpp, beam to estimate it",
+        )
+    })?;
+    let r = estimated_radii_of_gyration(vessel.vessel_type, pp.length, pp.beam)
+            .ok_or_else(|| c.fail("inertia", "missing: give r44, r55, r66 (or ix, iy, iz), or a type (tanker, offshore, semisub) to estimate them"))?;
+    notes.push(format!(
+            "inertia estimated from radii of gyration by vessel type: R44 = {:.2} m, R55 = {:.2} m, R66 = {:.2} m",
+            r[0], r[1], r[2]
+        ));
+    Ok(([m * r[0] * r[0], m * r[1] * r[1], m * r[2] * r[2]], true))
+}
+
+/// M_RB about CO from `[inertia]` for a file without a `[hydrodynamics]`
+/// section (`hydro export` writes it), or `None` when the file gives none.
+pub(super) fn rigid_body_mass_from_inertia(
+    c: &Check,
+    file: &VesselFile,
+    vessel: &Vessel,
+) -> Result<Option<Matrix6<f64>>, InputError> {
+    if file.inertia.is_none() {
+        return Ok(None);
+    }
+    let (inertia, _) = principal_inertia(c, file, vessel, &mut Vec::new())?;
+    Ok(Some(rigid_body_mass(
+        vessel.mass,
+        &vessel.centre_of_gravity,
+        inertia,
+    )))
 }

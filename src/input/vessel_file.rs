@@ -7,7 +7,8 @@ use super::capytaine::read_capytaine;
 use super::field_check::Check;
 use super::nemoh::read_nemoh;
 use super::veres::read_veres;
-use super::vessel_dynamics::build_dynamics;
+use super::vessel_conditions::{build_conditions, check_single_condition};
+use super::vessel_dynamics::{build_dynamics, rigid_body_mass_from_inertia};
 use super::vessel_schema::{BallastSection, KbEstimate, KindName, TypeName, VesselFile};
 use super::vessel_sections::{
     build_area_table, build_tank, build_waterplane, check_ballast, hull_hydrostatics,
@@ -18,7 +19,7 @@ use crate::physics::stability::morrish_kb;
 use crate::physics::vessel::{
     Dynamics, Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType,
 };
-use nalgebra::Vector3;
+use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
 
 /// A vessel file read and checked: the physics description plus what the ballast
@@ -31,6 +32,23 @@ pub struct LoadedVessel {
     pub ballast: Option<BallastSection>,
     /// Notes for the user (estimates made, defaults taken).
     pub notes: Vec<String>,
+    /// Loading conditions (`[[hydrodynamics.condition]]`) by increasing draught;
+    /// empty for a file of one condition. `vessel` and `dynamics` are then the
+    /// first condition listed.
+    pub conditions: Vec<LoadedCondition>,
+    /// M_RB about CO: the dynamics' or, without them, from `[inertia]`.
+    pub rigid_body_mass: Option<Matrix6<f64>>,
+}
+
+/// One loading condition of a vessel file.
+#[derive(Debug, Clone)]
+pub struct LoadedCondition {
+    /// Its place in the file (0-based), for messages.
+    pub index: usize,
+    /// Draught T (m).
+    pub draft: f64,
+    pub vessel: Vessel,
+    pub dynamics: Dynamics,
 }
 
 /// Parses vessel text; the format follows the file name's extension.
@@ -51,8 +69,14 @@ pub fn load_vessel_text(path: &Path, text: &str) -> Result<LoadedVessel, InputEr
     build_vessel(path, file)
 }
 
-fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputError> {
+pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputError> {
     let c = Check { path };
+    if let Some(h) = &file.hydrodynamics {
+        if !h.condition.is_empty() {
+            return build_conditions(path, file);
+        }
+        check_single_condition(&c, h)?;
+    }
     let mut notes = Vec::new();
     let kind = match file.kind {
         KindName::Surface => Kind::Surface,
@@ -340,8 +364,10 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         (None, Some(w)) => w.cb,
         (None, None) => hull.as_ref().map(|h| h.centre_of_buoyancy),
     };
+    // A submerged body's run has no waterplane (C33 = 0) to recover.
     if waterplane.is_none()
         && let Some(w) = &wamit_run
+        && w.restoring[(2, 2)] > 0.0
     {
         waterplane = Some(crate::physics::restoring::waterplane_from_restoring_matrix(
             &w.restoring,
@@ -404,6 +430,10 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         restoring_matrix: wamit_run.as_ref().map(|w| w.restoring),
     };
     let dynamics = build_dynamics(&c, path, &file, &vessel, wamit_run, &mut notes)?;
+    let rigid_body_mass = match &dynamics {
+        Some(d) => Some(d.rigid_body_mass),
+        None => rigid_body_mass_from_inertia(&c, &file, &vessel)?,
+    };
     if let Some(b) = &file.ballast {
         check_ballast(&c, b, vessel.tanks.len())?;
     }
@@ -413,5 +443,7 @@ fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputErro
         dynamics,
         ballast: file.ballast,
         notes,
+        conditions: Vec::new(),
+        rigid_body_mass,
     })
 }

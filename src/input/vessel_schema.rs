@@ -4,7 +4,7 @@
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct VesselFile {
     pub name: String,
@@ -34,7 +34,7 @@ pub struct VesselFile {
 }
 
 /// The empty ship: a loading condition's first mass (`hydro stability`).
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct LightshipSection {
     pub mass: f64,
@@ -45,7 +45,7 @@ pub struct LightshipSection {
 }
 
 /// A deadweight item of a loading condition.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct ItemSection {
     pub name: String,
@@ -57,7 +57,7 @@ pub struct ItemSection {
 }
 
 /// An opening through which water floods the hull (downflooding).
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct OpeningSection {
     pub name: String,
@@ -68,7 +68,7 @@ pub struct OpeningSection {
 }
 
 /// Wind and bilge data for the IS Code weather criterion (2.3).
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct WeatherSection {
     pub lateral_area: f64,
@@ -80,7 +80,7 @@ pub struct WeatherSection {
 
 /// A hull mesh whose hydrostatics at rest (upright, at the still waterline) give
 /// the volume, centre of buoyancy and waterplane.
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct HullSection {
     /// `.gdf` or `.stl`, relative to the vessel file.
@@ -112,14 +112,14 @@ pub enum TypeName {
     Other,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct EnvironmentSection {
     pub rho: Option<f64>,
     pub g: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct ParticularsSection {
     pub lpp: Option<f64>,
@@ -132,7 +132,7 @@ pub struct ParticularsSection {
     pub buoyancy: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct GravitySection {
     pub x: Option<f64>,
@@ -141,7 +141,7 @@ pub struct GravitySection {
     pub kg: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct BuoyancySection {
     pub x: Option<f64>,
@@ -157,7 +157,7 @@ pub enum KbEstimate {
     Morrish,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct WaterplaneSection {
     pub area: Option<f64>,
@@ -174,14 +174,14 @@ pub struct WaterplaneSection {
     pub area_table: Option<Vec<[f64; 2]>>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct MetacentricSection {
     pub gm_t: Option<f64>,
     pub gm_l: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct TankSection {
     pub name: String,
@@ -199,7 +199,7 @@ pub struct TankSection {
     pub percent: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct LoadSection {
     pub name: String,
@@ -210,7 +210,7 @@ pub struct LoadSection {
     pub z: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct InertiaSection {
     pub r44: Option<f64>,
@@ -221,7 +221,7 @@ pub struct InertiaSection {
     pub iz: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct HydrodynamicsSection {
     /// Base path (no extension) of a WAMIT run, relative to the vessel file.
@@ -243,9 +243,22 @@ pub struct HydrodynamicsSection {
     /// Inline rows: `omega` plus any of `a11`..`a66`, `b11`..`b66`.
     pub rows: Option<Vec<BTreeMap<String, f64>>>,
     pub added_mass: Option<ConstantAddedMass>,
+    /// Several loading conditions (`[[hydrodynamics.condition]]`), each a draught
+    /// with its own data; then the data fields above stay empty.
+    #[serde(default)]
+    pub condition: Vec<HydrodynamicsSection>,
+    /// A condition's draught (m); only inside a condition.
+    pub draft: Option<f64>,
+    /// A condition's own sections, replacing the file's for that condition.
+    pub particulars: Option<ParticularsSection>,
+    pub gravity: Option<GravitySection>,
+    pub buoyancy: Option<BuoyancySection>,
+    pub waterplane: Option<WaterplaneSection>,
+    pub metacentric: Option<MetacentricSection>,
+    pub inertia: Option<InertiaSection>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, Clone)]
 #[serde(deny_unknown_fields)]
 pub struct ConstantAddedMass {
     pub a33: Option<f64>,

@@ -101,6 +101,7 @@ fn parse_added_mass_rows(
     let mut blocks: HashMap<u64, PeriodBlock> = HashMap::new();
     let mut seen_data = false;
     let mut last_line = 0;
+    let mut negative_diagonal: Vec<(u64, usize, f64, usize)> = Vec::new();
     for (idx, raw) in text.lines().enumerate() {
         let line_no = idx + 1;
         last_line = line_no;
@@ -147,11 +148,7 @@ fn parse_added_mass_rows(
         };
         let (a, b) = (values[3], values.get(4).copied().unwrap_or(0.0));
         if i == j && a < 0.0 {
-            return Err(InputError::new(
-                path,
-                format!("diagonal added mass A{}{} = {a} is negative", i + 1, j + 1),
-            )
-            .at_line(line_no));
+            negative_diagonal.push((period.to_bits(), i, a, line_no));
         }
         let key = period.to_bits();
         let block = blocks.entry(key).or_insert_with(|| {
@@ -175,6 +172,30 @@ fn parse_added_mass_rows(
     }
     if !seen_data {
         return Err(InputError::new(path, "no data rows (PER I J A B) found"));
+    }
+    // A diagonal added mass below zero is a sign error or damage, unless it is
+    // the round-off of a vanishing one: a sphere's roll about its centre, moved
+    // there from data printed to 7 digits, comes out at −1e-3 m⁵ (Ā44, with
+    // Ā33 = 131 m³). Allowed within 1e-6 of the period's scale for its kind:
+    // the largest translational diagonal T (m³ at ULEN = 1) for a translation,
+    // the larger of the largest rotational one and T^(5/3) for a rotation.
+    for &(key, i, a, line_no) in &negative_diagonal {
+        let block = &blocks[&key].1;
+        let largest =
+            |r: std::ops::Range<usize>| r.map(|k| block[(k, k)].abs()).fold(0.0, f64::max);
+        let translation = largest(0..3);
+        let scale = if i < 3 {
+            translation
+        } else {
+            largest(3..6).max(translation.powf(5.0 / 3.0))
+        };
+        if a < -1e-6 * scale || scale.is_nan() || scale == 0.0 {
+            return Err(InputError::new(
+                path,
+                format!("diagonal added mass A{0}{0} = {a} is negative", i + 1),
+            )
+            .at_line(line_no));
+        }
     }
     // A file cut short at a row boundary leaves its last period with fewer pairs.
     if order.len() >= 2 {
@@ -631,6 +652,32 @@ fn parse_out_lines<S: AsRef<str>>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn negative_diagonal_round_off_is_kept_and_sign_errors_refused() {
+        // A sphere about its centre: translations 68.7, 68.7, 131 m³, rotations
+        // round-off near zero (−1.1e-3, −1.8e-4 m⁵): allowed, since T^(5/3) =
+        // 3.4e3 m⁵ sets the rotational scale.
+        let rows = |a11: &str, a44: &str| {
+            format!(
+                "2.0 1 1 {a11} 0\n2.0 2 2 68.7 0\n2.0 3 3 131.4 0\n2.0 4 4 {a44} 0\n2.0 5 5 -1.8e-4 0\n"
+            )
+        };
+        let path = Path::new("s.1");
+        let ok = parse_added_mass_export(path, &rows("68.7", "-1.14e-3"), None).unwrap();
+        assert_eq!(ok.periods[0].1[(3, 3)], -1.14e-3);
+        // A sign error of a translation, or a rotation beyond round-off.
+        let e = parse_added_mass_export(path, &rows("-68.7", "-1.14e-3"), None).unwrap_err();
+        assert!(
+            e.to_string().contains("s.1:1: diagonal added mass A11"),
+            "{e}"
+        );
+        let e = parse_added_mass_export(path, &rows("68.7", "-0.1"), None).unwrap_err();
+        assert!(
+            e.to_string().contains("s.1:4: diagonal added mass A44"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn scale_powers() {

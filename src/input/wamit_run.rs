@@ -40,8 +40,9 @@ pub(super) fn read_wamit(
     // body's mass, centres and inertia from the vessel file.
     let log = PathBuf::from(format!("{}.out", stem.display()));
     let control = PathBuf::from(format!("{}.frc", stem.display()));
-    if body.is_some() || (!log.exists() && !control.exists()) {
-        return coefficients_only(vessel_path, &stem, env, &read, body);
+    if body.is_some() || !log.exists() {
+        let control = (body.is_none() && control.exists()).then_some(control);
+        return coefficients_only(vessel_path, &stem, env, &read, body, control);
     }
     // Only the head of the (long) run log is read.
     let out_path = existing("out")?;
@@ -148,21 +149,52 @@ pub(super) fn read_wamit(
 /// Reads one of the run's files by extension: its path and text.
 type RunFileReader<'a> = dyn Fn(&str) -> Result<(PathBuf, String), InputError> + 'a;
 
-/// A run of `.1` and `.hst` only (no `.out`, no `.frc`): ρ and g from the
-/// vessel file's environment (else 1025 kg/m³ and 9.81 m/s², said in a note),
-/// the length scale 1.
+/// A run of `.1` and `.hst` without a `.out` (a WAMIT-format export of
+/// another code, or `hydro export`'s): ρ and g from the vessel file's
+/// environment, else the `.frc`'s ρ, else 1025 kg/m³ and 9.81 m/s² (said in a
+/// note); the length scale 1. A `.frc` of alternative 2 beside them gives the
+/// mass matrix, CG and external matrices; the displaced volume is then m/ρ.
 fn coefficients_only(
     vessel_path: &Path,
     stem: &Path,
     env: Option<&EnvironmentSection>,
     read: &RunFileReader<'_>,
     body: Option<usize>,
+    control: Option<PathBuf>,
 ) -> Result<HydrodynamicRun, InputError> {
-    let (one_path, one_text) = read("1")?;
-    let coefficients = wamit::parse_added_mass_export(&one_path, &one_text, body)?;
+    let frc = match &control {
+        Some(p) => match wamit::parse_frc(p, &read_text(p)?)? {
+            wamit::ForceControl::Radii { .. } => {
+                return Err(InputError::new(
+                    p,
+                    "alternative 1 (VCG and radii of gyration) needs the run's .out for the displaced volume, and there is none beside it; write alternative 2 (the mass matrix)",
+                ));
+            }
+            wamit::ForceControl::Matrices {
+                rho,
+                centre_of_gravity,
+                mass,
+                damping,
+                stiffness,
+            } => Some((rho, centre_of_gravity, mass, damping, stiffness)),
+        },
+        None => None,
+    };
+    // `hydro export` of a vessel without A(ω) writes no `.1`: hydrostatics only.
+    let coefficients = if frc.is_some() && !Path::new(&format!("{}.1", stem.display())).exists() {
+        None
+    } else {
+        let (one_path, one_text) = read("1")?;
+        Some(wamit::parse_added_mass_export(&one_path, &one_text, body)?)
+    };
     let (hst_path, hst_text) = read("hst")?;
     let hst = wamit::parse_hst_body(&hst_path, &hst_text, body)?;
     let mut notes = vec![match body {
+        None if frc.is_some() => format!(
+            "{}: no .out beside the .frc: the displaced volume (m/ρ unless given) and the centre of buoyancy come from {}",
+            stem.display(),
+            vessel_path.display()
+        ),
         Some(k) => format!(
             "{}: body {k} alone, the other bodies held fixed (their couplings left out); its mass, centres and inertia come from {}",
             stem.display(),
@@ -175,27 +207,55 @@ fn coefficients_only(
         ),
     }];
     let defaults = crate::physics::vessel::Environment::default();
-    let rho = env.and_then(|e| e.rho).unwrap_or_else(|| {
-        notes.push(format!(
-            "no water density given: ρ = {} kg/m³",
+    let rho = env
+        .and_then(|e| e.rho)
+        .or(frc.as_ref().map(|f| f.0))
+        .unwrap_or_else(|| {
+            notes.push(format!(
+                "no water density given: ρ = {} kg/m³",
+                defaults.rho
+            ));
             defaults.rho
-        ));
-        defaults.rho
-    });
+        });
     let g = env.and_then(|e| e.g).unwrap_or(defaults.g);
-    let (table, _infinite) = wamit::dimensional_table(&coefficients, rho, 1.0);
+    let table = match &coefficients {
+        Some(c) => wamit::dimensional_table(c, rho, 1.0).0,
+        None => {
+            notes.push(format!(
+                "{}: no .1, so no added mass: hydrostatics only",
+                stem.display()
+            ));
+            crate::physics::periods::FrequencyTable {
+                omega: Vec::new(),
+                added_mass: Vec::new(),
+                damping: Vec::new(),
+            }
+        }
+    };
+    use crate::physics::frames::{wamit_point_to_body, wamit_to_body};
+    let body_axes = |m: Option<Matrix6<f64>>| m.map(|m| wamit_to_body(&m));
+    let (cg, mrb, damping, stiffness) = match frc {
+        Some((_, cg, mass, damping, stiffness)) => (
+            Some(wamit_point_to_body(&cg)),
+            body_axes(mass),
+            body_axes(damping),
+            body_axes(stiffness),
+        ),
+        None => (None, None, None, None),
+    };
+    let mass = mrb.map(|m| m[(0, 0)]);
     Ok(HydrodynamicRun {
         rho,
         g,
-        mass: None,
-        volume: None,
-        cg: None,
+        mass,
+        volume: mass.map(|m| m / rho),
+        cg,
         cb: None,
         restoring: wamit::dimensional_restoring(&hst, rho, g, 1.0),
-        rigid_body_mass: None,
+        rigid_body_mass: mrb,
         table,
-        external_damping: Matrix6::zeros(),
-        external_stiffness: Matrix6::zeros(),
+        external_damping: damping.unwrap_or_else(Matrix6::zeros),
+        external_stiffness: stiffness.unwrap_or_else(Matrix6::zeros),
         notes,
     })
 }

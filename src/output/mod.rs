@@ -6,6 +6,7 @@ pub mod gz_plot;
 mod json_format;
 pub mod plot;
 mod table_format;
+pub mod wamit_files;
 
 use std::io::Write;
 

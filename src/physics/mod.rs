@@ -4,6 +4,7 @@
 //! z down; DOF order surge, sway, heave, roll, pitch, yaw; SI units, angles in radians.
 
 pub mod ballast;
+pub mod conditions;
 pub mod error;
 pub mod frames;
 pub mod large_angle;

@@ -315,9 +315,14 @@ pub fn check_moved_to_the_sphere_centre(vessel: &str, inertia: [f64; 3]) {
 
 /// `hydro periods VESSEL --format json`: exit status, JSON (null if none), stderr.
 pub fn periods_run(vessel: &str) -> (Option<i32>, serde_json::Value, String) {
+    hydro_run(&["periods", vessel, "--format", "json"])
+}
+
+/// Runs `hydro ARGS`: exit status, stdout as JSON (null if it is not), stderr.
+pub fn hydro_run(args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
     let out = assert_cmd::Command::cargo_bin("hydro")
         .unwrap()
-        .args(["periods", vessel, "--format", "json"])
+        .args(args)
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr).into_owned();

@@ -1,0 +1,223 @@
+//! `hydro export`: a vessel's hydrostatics and inertia as WAMIT files (`.hst`,
+//! `.frc` alternative 2, and `.1` when it has A(ω)), with a vessel file that
+//! reads them back, so a `hydro` condition feeds WAMIT, Capytaine or OrcaFlex.
+
+use super::{Outcome, OutputArgs, emit, load, note_line};
+use anyhow::Context;
+use clap::{Args, ValueEnum};
+use hydro::output::wamit_files::{added_mass_text, frc_text, hst_text};
+use hydro::output::{Cell, Report, Table};
+use hydro::physics::periods::AddedMass;
+use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::vessel::{Kind, VesselType, estimated_radii_of_gyration, rigid_body_mass};
+use nalgebra::Matrix6;
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Target {
+    /// WAMIT: PREFIX.hst, PREFIX.frc (alternative 2), PREFIX.1 and PREFIX.toml
+    Wamit,
+}
+
+#[derive(Args)]
+pub struct ExportArgs {
+    /// Vessel file (.toml or .json)
+    pub vessel: PathBuf,
+    /// File format to write
+    #[arg(long, value_enum)]
+    pub to: Target,
+    /// Path and base name of the files to write (PREFIX.hst, …); existing files
+    /// of those names are replaced
+    #[arg(long, value_name = "PREFIX")]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// TOML's basic string: quotes and backslashes escaped.
+fn toml_string(s: &str) -> String {
+    serde_json::to_string(s).expect("a string serialises")
+}
+
+pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
+    let Target::Wamit = args.to;
+    let loaded = load(&args.vessel)?;
+    let path = loaded.path.display().to_string();
+    let v = &loaded.vessel;
+    if !loaded.conditions.is_empty() {
+        note_line(&format!(
+            "{path} holds {} loading conditions; exporting the first listed (draught {} m)",
+            loaded.conditions.len(),
+            loaded
+                .conditions
+                .iter()
+                .find(|c| c.index == 0)
+                .map_or(0.0, |c| c.draft)
+        ));
+    }
+    let g = restoring_matrix(v).with_context(|| path.clone())?;
+    if !v.tanks.is_empty() || !v.loads.is_empty() {
+        note_line(
+            "the tanks' free surfaces and the suspended loads are not part of G: the .hst holds the intact restoring matrix (`hydro gm` gives their corrections)",
+        );
+    }
+    let env = v.environment;
+    let mass_matrix: Option<Matrix6<f64>> = loaded.rigid_body_mass.or_else(|| {
+        let pp = v.particulars?;
+        let r = estimated_radii_of_gyration(v.vessel_type, pp.length, pp.beam)?;
+        note_line(&format!(
+            "no inertia given: the .frc's mass matrix uses radii of gyration estimated by vessel type (R44 = {:.2} m, R55 = {:.2} m, R66 = {:.2} m)",
+            r[0], r[1], r[2]
+        ));
+        let m = v.mass;
+        Some(rigid_body_mass(
+            m,
+            &v.centre_of_gravity,
+            [m * r[0] * r[0], m * r[1] * r[1], m * r[2] * r[2]],
+        ))
+    });
+    if mass_matrix.is_none() {
+        note_line(
+            "no inertia given and none to estimate (no type, lpp and beam): the .frc has no mass matrix (IMASS = 0); give [inertia] to write it",
+        );
+    }
+    let dynamics = loaded.dynamics.as_ref();
+    let zero = Matrix6::zeros();
+    let table = match dynamics.map(|d| &d.added_mass) {
+        Some(AddedMass::Table(t)) => Some(t),
+        Some(AddedMass::Constant { .. }) => {
+            note_line("the added mass is constant, not a table over frequency: no .1 written");
+            None
+        }
+        None => None,
+    };
+    let stem = args
+        .out
+        .file_name()
+        .and_then(|s| s.to_str())
+        .with_context(|| format!("--out {}: expected a file name prefix", args.out.display()))?;
+    let with = |ext: &str| PathBuf::from(format!("{}.{ext}", args.out.display()));
+    let mut files: Vec<(PathBuf, String, &str)> = vec![
+        (
+            with("hst"),
+            hst_text(&g, env.rho, env.g),
+            "restoring matrix G about CO, C/(ρ g L^k)",
+        ),
+        (
+            with("frc"),
+            frc_text(
+                &v.name,
+                env.rho,
+                &v.centre_of_gravity,
+                mass_matrix.as_ref(),
+                dynamics.map_or(&zero, |d| &d.external_damping),
+                dynamics.map_or(&zero, |d| &d.external_stiffness),
+            ),
+            "alternative 2: ρ, CG, mass, external damping and stiffness",
+        ),
+    ];
+    if let Some(t) = table {
+        files.push((
+            with("1"),
+            added_mass_text(t, env.rho),
+            "added mass and damping A/ρ, B/(ρω) at each period",
+        ));
+    }
+    files.push((
+        with("toml"),
+        companion_vessel(&loaded, stem, mass_matrix.is_some(), table.is_some()),
+        "vessel file reading the files above",
+    ));
+    let mut report = Table::new(
+        format!(
+            "{} — exported for WAMIT (BODY → WAMIT axes, ULEN = 1)",
+            v.name
+        ),
+        &["file", "contents"],
+    );
+    for (file, text, contents) in &files {
+        write_file(file, text)?;
+        report.push(vec![
+            Cell::from(file.display().to_string()),
+            Cell::from(*contents),
+        ]);
+    }
+    let json = json!({
+        "vessel": v.name,
+        "format": "wamit",
+        "files": files.iter().map(|(f, _, c)| json!({"file": f.display().to_string(), "contents": c})).collect::<Vec<_>>(),
+    });
+    emit(&Report::new(vec![report], json), &args.output)?;
+    Ok(Outcome::Done)
+}
+
+fn write_file(file: &Path, text: &str) -> anyhow::Result<()> {
+    std::fs::write(file, text).with_context(|| format!("cannot write {}", file.display()))
+}
+
+/// A vessel file that reads the exported run back: what WAMIT's files do not
+/// hold (the displaced volume, the centre of buoyancy, the main dimensions).
+fn companion_vessel(
+    loaded: &hydro::input::vessel_file::LoadedVessel,
+    stem: &str,
+    has_mass_matrix: bool,
+    has_added_mass: bool,
+) -> String {
+    let v = &loaded.vessel;
+    let mut s = format!(
+        "# Written by `hydro export --to wamit` from {}: the restoring matrix\n\
+         # ({stem}.hst), mass, CG and external matrices ({stem}.frc){} are read back\n\
+         # from the files beside this one; the volume and centre of buoyancy are here.\n",
+        loaded.path.display(),
+        if has_added_mass {
+            format!(" and added mass ({stem}.1)")
+        } else {
+            String::new()
+        },
+    );
+    s += &format!("name = {}\n", toml_string(&v.name));
+    s += &format!(
+        "kind = \"{}\"\n",
+        match v.kind {
+            Kind::Surface => "surface",
+            Kind::Underwater => "underwater",
+        }
+    );
+    let vessel_type = match v.vessel_type {
+        VesselType::Tanker => Some("tanker"),
+        VesselType::Offshore => Some("offshore"),
+        VesselType::Semisub => Some("semisub"),
+        VesselType::Other => None,
+    };
+    if let Some(t) = vessel_type {
+        s += &format!("type = \"{t}\"\n");
+    }
+    let env = v.environment;
+    s += &format!("\n[environment]\nrho = {:?}\ng = {:?}\n", env.rho, env.g);
+    s += &format!(
+        "\n[particulars]\nmass = {:?}\nvolume = {:?}\n",
+        v.mass, v.volume
+    );
+    if let Some(p) = v.particulars {
+        s += &format!(
+            "lpp = {:?}\nbeam = {:?}\ndraft = {:?}\n",
+            p.length, p.beam, p.draft
+        );
+    }
+    if !has_mass_matrix {
+        let cg = v.centre_of_gravity;
+        s += &format!(
+            "\n[gravity]\nx = {:?}\ny = {:?}\nz = {:?}\n",
+            cg.x, cg.y, cg.z
+        );
+    }
+    if let Some(cb) = v.centre_of_buoyancy {
+        s += &format!(
+            "\n[buoyancy]   # m from CO, BODY axes (z down)\nx = {:?}\ny = {:?}\nz = {:?}\n",
+            cb.x, cb.y, cb.z
+        );
+    }
+    s += &format!("\n[hydrodynamics]\nwamit = {}\n", toml_string(stem));
+    s
+}

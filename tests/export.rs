@@ -1,0 +1,187 @@
+//! `hydro export --to wamit` (issue 11): read → export → read is the identity
+//! on every shipped vessel (to the printed round-trip digits), and the `.hst`
+//! written from the tanker's hull mesh is the tanker's own WAMIT `.hst` within
+//! the mesh tolerances.
+
+mod common;
+
+use std::path::Path;
+
+use common::hydro_run as hydro;
+
+fn numbers(v: &serde_json::Value, path: &str, out: &mut Vec<(String, f64)>) {
+    match v {
+        serde_json::Value::Number(n) => out.push((path.to_string(), n.as_f64().unwrap())),
+        serde_json::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                numbers(x, &format!("{path}[{i}]"), out);
+            }
+        }
+        serde_json::Value::Object(o) => {
+            for (k, x) in o {
+                numbers(x, &format!("{path}.{k}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Every number of two reports equal to `rel` relative, or within `abs` (the
+/// writer's zeroing of round-off below 1e-14 of a matrix's largest entry).
+fn assert_same(what: &str, a: &serde_json::Value, b: &serde_json::Value, skip: &[&str]) {
+    let (mut x, mut y) = (Vec::new(), Vec::new());
+    numbers(a, "", &mut x);
+    numbers(b, "", &mut y);
+    let keep = |v: Vec<(String, f64)>| -> Vec<(String, f64)> {
+        v.into_iter()
+            .filter(|(p, _)| !skip.iter().any(|s| p.contains(s)))
+            .collect()
+    };
+    let (x, y) = (keep(x), keep(y));
+    assert_eq!(
+        x.iter().map(|p| &p.0).collect::<Vec<_>>(),
+        y.iter().map(|p| &p.0).collect::<Vec<_>>(),
+        "{what}: different fields"
+    );
+    let scale = x.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+    for ((p, u), (_, w)) in x.iter().zip(&y) {
+        let ok = (u - w).abs() <= 1e-12 * u.abs().max(w.abs()) || (u - w).abs() <= 1e-14 * scale;
+        assert!(ok, "{what}{p}: {u} vs {w}");
+    }
+}
+
+#[test]
+fn read_export_read_is_the_identity_on_every_shipped_vessel() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut exported = 0;
+    for entry in std::fs::read_dir("vessels").unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let name = path.file_stem().unwrap().to_str().unwrap().to_string();
+        let vessel = path.to_str().unwrap();
+        let prefix = dir.path().join(&name);
+        let (code, _, err) = hydro(&[
+            "export",
+            vessel,
+            "--to",
+            "wamit",
+            "--out",
+            prefix.to_str().unwrap(),
+        ]);
+        let text = std::fs::read_to_string(&path).unwrap();
+        if text.contains("[lightship]") {
+            // A loading condition for `hydro stability` has no [gravity].
+            assert_eq!(code, Some(2), "{name}: {err}");
+            assert!(err.contains("hydro stability"), "{name}: {err}");
+            continue;
+        }
+        assert_eq!(code, Some(0), "{name}: {err}");
+        exported += 1;
+        let back = format!("{}.toml", prefix.display());
+        // Tanks' free surfaces and suspended loads stay out of WAMIT's files
+        // (the exporter says so); the intact quantities must survive.
+        let skip: &[&str] = &["FSC", "eff", "suspended_load", "loads", "pass", "draft_m"];
+        for command in ["restoring", "gm", "periods"] {
+            let (ca, a, ea) = hydro(&[command, vessel, "--format", "json"]);
+            let (cb, b, eb) = hydro(&[command, &back, "--format", "json"]);
+            if ca == Some(0) || ca == Some(1) {
+                let constant_added_mass =
+                    command == "periods" && !Path::new(&format!("{}.1", prefix.display())).exists();
+                if constant_added_mass {
+                    // Constant added mass has no table to write as a .1.
+                    assert!(err.contains("no .1 written"), "{name}: {err}");
+                    assert_eq!(cb, Some(2), "{name}: {eb}");
+                    continue;
+                }
+                assert!(cb == Some(0) || cb == Some(1), "{name} {command}: {eb}");
+                assert_same(&format!("{name} {command}"), &a, &b, skip);
+            } else {
+                // What the original cannot do, the export cannot either.
+                assert_eq!(cb, ca, "{name} {command}: {ea} / {eb}");
+            }
+        }
+    }
+    assert!(exported >= 14, "{exported}");
+}
+
+/// Non-dimensional (I, J) → C̄ of a `.hst`, read here with a plain split.
+fn hst(path: &Path) -> std::collections::HashMap<(usize, usize), f64> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            let t: Vec<&str> = l.split_whitespace().collect();
+            Some((
+                (t.first()?.parse().ok()?, t.get(1)?.parse().ok()?),
+                t.get(2)?.parse().ok()?,
+            ))
+        })
+        .collect()
+}
+
+#[test]
+fn tanker_mesh_hst_is_the_wamit_runs_hst() {
+    // The tanker's panels integrated one point a panel, as WAMIT does, with the
+    // run's CG: C̄33, C̄35, C̄44, C̄55 of WAMIT's own .hst to 1e-4 (the mesh
+    // tolerance of issue 5, where GM_T agreed to 1e-4). WAMIT's .hst also holds
+    // C̄46 = 374.6 (the −ρ g ∇ x_b + m g x_g term of a body not quite in
+    // equilibrium), 4e-4 of C̄44, which Fossen's G leaves out.
+    let dir = tempfile::tempdir().unwrap();
+    let mesh = std::fs::canonicalize("vessels/mss/tanker/tanker.gdf").unwrap();
+    let text = std::fs::read_to_string("vessels/tanker-mesh.toml")
+        .unwrap()
+        .replace("mss/tanker/tanker.gdf", mesh.to_str().unwrap())
+        .replace("quadrature = \"exact\"", "quadrature = \"wamit\"");
+    let vessel = dir.path().join("tanker-mesh.toml");
+    std::fs::write(&vessel, text).unwrap();
+    let prefix = dir.path().join("tanker");
+    let (code, _, err) = hydro(&[
+        "export",
+        vessel.to_str().unwrap(),
+        "--to",
+        "wamit",
+        "--out",
+        prefix.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let ours = hst(&dir.path().join("tanker.hst"));
+    let wamit = hst(Path::new("vessels/mss/tanker/tanker.hst"));
+    for pair in [(3, 3), (3, 5), (5, 3), (4, 4), (5, 5)] {
+        let (a, b) = (ours[&pair], wamit[&pair]);
+        assert!((a / b - 1.0).abs() < 1e-4, "{pair:?}: {a} vs {b}");
+    }
+    // Every other entry small against the diagonal it couples.
+    for (&(i, j), &v) in &ours {
+        if [(3, 3), (3, 5), (5, 3), (4, 4), (5, 5)].contains(&(i, j)) {
+            continue;
+        }
+        let scale = (ours[&(i, i)] * ours[&(j, j)]).abs().sqrt();
+        assert!(v.abs() < 2e-4 * scale, "({i}, {j}) = {v}");
+    }
+}
+
+#[test]
+fn export_errors_name_the_place() {
+    let (code, _, err) = hydro(&[
+        "export",
+        "vessels/tanker.toml",
+        "--to",
+        "wamit",
+        "--out",
+        "/nonexistent-dir/t",
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("cannot write /nonexistent-dir/t.hst"), "{err}");
+    let (code, _, err) = hydro(&[
+        "export",
+        "vessels/tanker.toml",
+        "--to",
+        "aqwa",
+        "--out",
+        "x",
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains("wamit"), "{err}");
+}
