@@ -121,7 +121,7 @@ fn capytaines_wamit_format_export_reads_without_frc_or_out() {
 fn a_wamit_run_cut_to_its_coefficients_gives_the_full_runs_periods() {
     // WEC-Sim's WAMIT sphere with only its .1 (ω = 0 and ∞ rows removed, as an
     // export writes it) and .hst, the body given as the .frc and .out would:
-    // the same coupled periods as the full run.
+    // the same coupled periods as the full run (the .pot's XBODY read in both).
     let dir = tempfile::tempdir().unwrap();
     let one = std::fs::read_to_string("vessels/wecsim/sphere-wamit/sphere.1").unwrap();
     let cut: String = one
@@ -139,14 +139,17 @@ fn a_wamit_run_cut_to_its_coefficients_gives_the_full_runs_periods() {
         .collect();
     assert!(cut.len() < one.len());
     std::fs::write(dir.path().join("sphere.1"), cut).unwrap();
-    std::fs::copy(
-        "vessels/wecsim/sphere-wamit/sphere.hst",
-        dir.path().join("sphere.hst"),
-    )
-    .unwrap();
+    for ext in ["hst", "pot"] {
+        std::fs::copy(
+            format!("vessels/wecsim/sphere-wamit/sphere.{ext}"),
+            dir.path().join(format!("sphere.{ext}")),
+        )
+        .unwrap();
+    }
+    // The .out's CB (z up, about the body origin 2 m under the water), about CO.
     let full = std::fs::read_to_string("vessels/sphere-wamit.toml").unwrap();
     let text =
-        full.replace("wecsim/sphere-wamit/sphere", "sphere") + "\n[buoyancy]\nz = -0.126361\n";
+        full.replace("wecsim/sphere-wamit/sphere", "sphere") + "\n[buoyancy]\nz = 1.873639\n";
     let path = dir.path().join("v.toml");
     std::fs::write(&path, text).unwrap();
     let (code, cut_run, err) = run(path.to_str().unwrap());

@@ -84,8 +84,11 @@ fn decoupled_heave_equals_a_second_reading_of_the_radiation_coefficients() {
 #[test]
 fn the_same_sphere_solved_by_nemoh_and_by_wamit_has_the_same_periods() {
     // Two BEM codes, two meshes of the same sphere: the coupled periods (which
-    // do not depend on the reference point: WAMIT's origin is at the CG,
-    // NEMOH's matrices are moved to the waterline) agree within 0.5 %.
+    // do not depend on the reference point) agree within 0.5 %. The decoupled
+    // ones do depend on it: about the CF on the waterline for both only if
+    // WAMIT's run is moved from its body origin at the CG (XBODY z = −2 m in
+    // sphere.pot) to CO, as NEMOH's is moved from its point of rotation;
+    // before the move WAMIT's decoupled roll was 4.63 s against NEMOH's 5.43 s.
     let nemoh = periods_json("vessels/sphere-nemoh.toml");
     let wamit = periods_json("vessels/sphere-wamit.toml");
     for mode in ["heave", "roll", "pitch"] {
@@ -95,6 +98,61 @@ fn the_same_sphere_solved_by_nemoh_and_by_wamit_has_the_same_periods() {
             (a / b - 1.0).abs() < 5e-3,
             "{mode}: NEMOH {a} s, WAMIT {b} s"
         );
+        let pick = |v: &serde_json::Value| v["decoupled"][mode]["T_s"].as_f64().unwrap();
+        let (a, b) = (pick(&nemoh), pick(&wamit));
+        assert!(
+            (a / b - 1.0).abs() < 5e-3,
+            "decoupled {mode}: NEMOH {a} s, WAMIT {b} s"
+        );
+    }
+}
+
+#[test]
+fn wamits_run_is_moved_from_its_body_origin_to_the_sphere_centre() {
+    // XBODY of sphere.pot puts WAMIT's origin at the CG; moved to CO (the
+    // sphere's centre on the waterline) the rotational added mass vanishes and
+    // M_RB is Fossen's with r_g = (0, 0, 2 m), as for NEMOH's run.
+    common::check_moved_to_the_sphere_centre(
+        "vessels/sphere-wamit.toml",
+        [2781834.0, 2781836.0, 4346973.0],
+    );
+}
+
+#[test]
+fn bad_body_origins_are_refused_naming_the_pot() {
+    let dir = tempfile::tempdir().unwrap();
+    for ext in ["1", "hst", "frc", "out"] {
+        std::fs::copy(
+            format!("vessels/wecsim/sphere-wamit/sphere.{ext}"),
+            dir.path().join(format!("sphere.{ext}")),
+        )
+        .unwrap();
+    }
+    let pot = std::fs::read_to_string("vessels/wecsim/sphere-wamit/sphere.pot").unwrap();
+    let vessel = std::fs::read_to_string("vessels/sphere-wamit.toml")
+        .unwrap()
+        .replace("wecsim/sphere-wamit/sphere", "sphere");
+    let path = dir.path().join("v.toml");
+    std::fs::write(&path, vessel).unwrap();
+    for (edit, expected) in [
+        (
+            pot.replace("0.0 0.0 -2.0 0.0", "0.0 0.0 -2.0 30.0"),
+            "XBODY(4) = 0",
+        ),
+        (
+            pot.replace("0.0 0.0 -2.0 0.0", "0.0 0.0 minus2 0.0"),
+            "sphere.pot:10: field 3",
+        ),
+        (
+            pot.replace("0.0 0.0 -2.0 0.0", "0.0 0.0"),
+            "sphere.pot:10: field 3: expected a finite number, got 'XBODY(1-4)'",
+        ),
+    ] {
+        std::fs::write(dir.path().join("sphere.pot"), edit).unwrap();
+        let (code, _, err) = common::periods_run(path.to_str().unwrap());
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains(expected), "{expected}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
     }
 }
 

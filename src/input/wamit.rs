@@ -360,6 +360,52 @@ pub fn dimensional_restoring(c: &Matrix6<f64>, rho: f64, g: f64, ulen: f64) -> M
     wamit_to_body(&dim)
 }
 
+/// The body origins of a WAMIT `.pot` (XBODY(1–4): x, y, z in WAMIT's global
+/// axes, z up from the free surface, and the yaw of the body axes in degrees),
+/// one a body, in order. Each is read from the line after the body's geometry
+/// file name (a name ending in `.gdf`, as WAMIT's v6 format has it); a `.pot`
+/// of the older format names no geometry file, and gives no origins.
+pub fn parse_pot_origins(path: &Path, text: &str) -> Result<Vec<[f64; 4]>, InputError> {
+    let lines: Vec<(usize, &str)> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty())
+        .collect();
+    let mut origins = Vec::new();
+    for (k, (_, line)) in lines.iter().enumerate() {
+        let names_geometry = line
+            .split_whitespace()
+            .next()
+            .is_some_and(|t| t.to_ascii_lowercase().ends_with(".gdf"));
+        if !names_geometry {
+            continue;
+        }
+        let Some(&(line_no, next)) = lines.get(k + 1) else {
+            return Err(InputError::new(
+                path,
+                "file ends early: expected XBODY(1-4) after the geometry file",
+            )
+            .at_line(lines.last().map_or(1, |l| l.0)));
+        };
+        let values = leading_numbers(next);
+        if values.len() < 4 {
+            let token = next.split_whitespace().nth(values.len()).unwrap_or("");
+            return Err(if token.is_empty() {
+                InputError::new(
+                    path,
+                    format!("expected XBODY(1-4) (4 numbers), found {}", values.len()),
+                )
+                .at_line(line_no)
+            } else {
+                field_error(path, line_no, values.len() + 1, token)
+            });
+        }
+        origins.push([values[0], values[1], values[2], values[3]]);
+    }
+    Ok(origins)
+}
+
 /// A WAMIT force control file.
 #[derive(Debug, Clone, PartialEq)]
 #[allow(clippy::large_enum_variant)] // read once per run; boxing buys nothing

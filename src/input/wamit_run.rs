@@ -8,8 +8,53 @@ use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
 
 /// `body`: body k (1-based) of a multi-body run, the others held fixed; its
-/// mass, centres and inertia then come from the vessel file.
+/// mass, centres and inertia then come from the vessel file. With the run's
+/// `.pot` beside it, the body origin XBODY it states is honoured: the run is
+/// moved from there to CO on the free surface above (the vessel file's
+/// sections are then about CO too); without one, the origin is CO.
 pub(super) fn read_wamit(
+    vessel_path: &Path,
+    base: &str,
+    env: Option<&EnvironmentSection>,
+    body: Option<usize>,
+) -> Result<HydrodynamicRun, InputError> {
+    let run = read_wamit_files(vessel_path, base, env, body)?;
+    let dir = vessel_path.parent().unwrap_or(Path::new("."));
+    let pot = PathBuf::from(format!("{}.pot", dir.join(base).display()));
+    if !pot.exists() {
+        return Ok(run);
+    }
+    let origins = wamit::parse_pot_origins(&pot, &read_text(&pot)?)?;
+    let k = body.unwrap_or(1);
+    let Some(&[x, y, z, yaw]) = origins.get(k - 1) else {
+        if origins.is_empty() {
+            return Ok(run); // the older format: no geometry files, no XBODY
+        }
+        return Err(InputError::new(
+            &pot,
+            format!("XBODY: body {k} wanted, the file places {}", origins.len()),
+        ));
+    };
+    if !(x.is_finite() && y.is_finite() && z.is_finite()) || yaw != 0.0 {
+        return Err(InputError::new(
+            &pot,
+            format!(
+                "XBODY = {x} {y} {z} {yaw}: expected a finite origin with body axes parallel to the global ones (XBODY(4) = 0)"
+            ),
+        ));
+    }
+    let origin = crate::physics::frames::wamit_point_to_body(&Vector3::new(x, y, z));
+    let mut run = run.moved_to_co(&origin);
+    if origin != Vector3::zeros() {
+        run.notes.push(format!(
+            "{}: the body origin XBODY = ({x}, {y}, {z}) m is moved to CO on the free surface; the vessel file's centres are about CO",
+            pot.display()
+        ));
+    }
+    Ok(run)
+}
+
+fn read_wamit_files(
     vessel_path: &Path,
     base: &str,
     env: Option<&EnvironmentSection>,
