@@ -93,3 +93,56 @@ fn a_multi_body_run_needs_a_body_and_a_body_that_exists() {
         assert_eq!(err.lines().count(), 1, "{err}");
     }
 }
+
+#[test]
+fn each_bodys_mass_and_hydrostatics_are_the_run_logs() {
+    // rm3.out.head (the body parameters of WAMIT's log) per body: XBODY,
+    // volumes, CB and the restoring coefficients C(3,3), C(4,4), C(5,5), read
+    // here by label. The vessel files' masses are ρ∇, their CB is the log's
+    // moved by XBODY to CO, and G from each body's own .hst block is the log's
+    // (printed to 5 digits).
+    let log = std::fs::read_to_string("vessels/wecsim/rm3/rm3.out.head").unwrap();
+    let after = |line: &str, label: &str| -> Vec<f64> {
+        line.split_once(label)
+            .map(|(_, r)| {
+                r.split_whitespace()
+                    .filter_map(|t| t.parse().ok())
+                    .collect()
+            })
+            .unwrap_or_default()
+    };
+    let bodies: Vec<&str> = log.split("Body number: N=").skip(1).collect();
+    assert_eq!(bodies.len(), 2);
+    for (k, text) in bodies.iter().enumerate() {
+        let line = |label: &str| text.lines().find(|l| l.contains(label)).unwrap();
+        let zbody = after(line("ZBODY ="), "ZBODY =")[0];
+        let vol = after(line("Volumes"), "(VOLX,VOLY,VOLZ):");
+        let cb = after(line("Center of Buoyancy"), "(Xb,Yb,Zb):");
+        let c33 = after(line("C(3,3),C(3,4),C(3,5):"), "C(3,5):")[0];
+        let c44 = after(line("C(4,4),C(4,5),C(4,6):"), "C(4,6):")[0];
+        let c55 = after(line("C(5,5),C(5,6):"), "C(5,6):")[0];
+        let vessel = format!("vessels/rm3-body{}.toml", k + 1);
+        let l = hydro::input::vessel_file::load_vessel(std::path::Path::new(&vessel)).unwrap();
+        let v = &l.vessel;
+        let volume = (vol[0] + vol[1] + vol[2]) / 3.0;
+        assert!(
+            (v.mass / (1000.0 * volume) - 1.0).abs() < 2e-6,
+            "{vessel}: m {}",
+            v.mass
+        );
+        // WAMIT z up about the body origin at ZBODY: BODY z down about CO.
+        let cb_co = -(cb[2] + zbody);
+        let got = v.centre_of_buoyancy.unwrap().z;
+        assert!((got - cb_co).abs() < 1e-6, "{vessel}: z_B {got} vs {cb_co}");
+        let g = hydro::physics::restoring::restoring_matrix(v).unwrap();
+        let rho_g = 1000.0 * 9.81;
+        for (d, stated) in [(2, c33), (3, c44), (4, c55)] {
+            let ours = g[(d, d)] / rho_g;
+            assert!(
+                (ours / stated - 1.0).abs() < 5e-5,
+                "{vessel}: C{0}{0} {ours} vs {stated}",
+                d + 1
+            );
+        }
+    }
+}

@@ -108,6 +108,93 @@ fn the_same_sphere_solved_by_nemoh_and_by_wamit_has_the_same_periods() {
 }
 
 #[test]
+fn both_runs_state_a_half_immersed_sphere_of_radius_5() {
+    // C33 = ρ g π R² and ∇ = (2/3) π R³ for R = 5 m, within the faceting of
+    // each code's mesh (both under 0.2 %), and WAMIT's and NEMOH's heave periods
+    // within 2 % of each other (measured: 0.2 %; NEMOH's run is at 50 m depth,
+    // WAMIT's in deep water).
+    let (rho, g, r) = (1000.0, 9.81, 5.0);
+    let pi = std::f64::consts::PI;
+    for vessel in ["vessels/sphere-nemoh.toml", "vessels/sphere-wamit.toml"] {
+        let l = load_vessel(Path::new(vessel)).unwrap();
+        let c = restoring_matrix(&l.vessel).unwrap();
+        let c33 = rho * g * pi * r * r;
+        assert!(
+            (c[(2, 2)] / c33 - 1.0).abs() < 2e-3,
+            "{vessel}: C33 {}",
+            c[(2, 2)]
+        );
+        let volume = 2.0 / 3.0 * pi * r.powi(3);
+        assert!(
+            (l.vessel.volume / volume - 1.0).abs() < 2e-3,
+            "{vessel}: ∇ {}",
+            l.vessel.volume
+        );
+    }
+    let t = |v: &str| {
+        periods_json(v)["decoupled"]["heave"]["T_s"]
+            .as_f64()
+            .unwrap()
+    };
+    let (nemoh, wamit) = (
+        t("vessels/sphere-nemoh.toml"),
+        t("vessels/sphere-wamit.toml"),
+    );
+    assert!((nemoh / wamit - 1.0).abs() < 0.02, "{nemoh} vs {wamit}");
+}
+
+#[test]
+fn wamit_sphere_heave_equals_a_fixed_point_iteration_on_its_own_file() {
+    // ω ← √(C33 / (m + A33(ω))) on sphere.1 and sphere.hst read here (A33 =
+    // ρ Ā33 at ULEN = 1, linear in ω between the positive periods), from 1 rad/s
+    // to a fixed point: a different method from hydro's bracketing root search.
+    let number = |t: &str| t.replace(['D', 'd'], "E").parse::<f64>();
+    let rows_of = |file: &str| -> Vec<Vec<f64>> {
+        std::fs::read_to_string(file)
+            .unwrap()
+            .lines()
+            .filter_map(|l| {
+                l.split_whitespace()
+                    .map(number)
+                    .collect::<Result<Vec<_>, _>>()
+                    .ok()
+            })
+            .collect()
+    };
+    let mut a33: Vec<(f64, f64)> = rows_of("vessels/wecsim/sphere-wamit/sphere.1")
+        .into_iter()
+        .filter(|v| v.len() >= 4 && v[0] > 0.0 && v[1] == 3.0 && v[2] == 3.0)
+        .map(|v| (2.0 * std::f64::consts::PI / v[0], 1000.0 * v[3]))
+        .collect();
+    a33.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let c33 = rows_of("vessels/wecsim/sphere-wamit/sphere.hst")
+        .into_iter()
+        .find(|v| v.len() == 3 && v[0] == 3.0 && v[1] == 3.0)
+        .unwrap()[2]
+        * 1000.0
+        * 9.81;
+    let m = 261363.9;
+    let added = |w: f64| {
+        let j = a33.partition_point(|r| r.0 <= w).clamp(1, a33.len() - 1);
+        let t = (w - a33[j - 1].0) / (a33[j].0 - a33[j - 1].0);
+        a33[j - 1].1 * (1.0 - t) + a33[j].1 * t
+    };
+    let mut w = 1.0;
+    for _ in 0..200 {
+        w = (c33 / (m + added(w))).sqrt();
+    }
+    assert!(
+        (w * w * (m + added(w)) / c33 - 1.0).abs() < 1e-12,
+        "not converged"
+    );
+    let expected = 2.0 * std::f64::consts::PI / w;
+    let got = periods_json("vessels/sphere-wamit.toml")["decoupled"]["heave"]["T_s"]
+        .as_f64()
+        .unwrap();
+    assert!((got / expected - 1.0).abs() < 1e-6, "{got} vs {expected}");
+}
+
+#[test]
 fn wamits_run_is_moved_from_its_body_origin_to_the_sphere_centre() {
     // XBODY of sphere.pot puts WAMIT's origin at the CG; moved to CO (the
     // sphere's centre on the waterline) the rotational added mass vanishes and
@@ -119,9 +206,53 @@ fn wamits_run_is_moved_from_its_body_origin_to_the_sphere_centre() {
 }
 
 #[test]
-fn bad_body_origins_are_refused_naming_the_pot() {
+fn the_run_log_states_the_body_origin_too() {
+    // Without the .pot, the .out's `XBODY = … ZBODY = -2.0000` line moves the
+    // run: the same periods to the last digit.
     let dir = tempfile::tempdir().unwrap();
     for ext in ["1", "hst", "frc", "out"] {
+        std::fs::copy(
+            format!("vessels/wecsim/sphere-wamit/sphere.{ext}"),
+            dir.path().join(format!("sphere.{ext}")),
+        )
+        .unwrap();
+    }
+    let vessel = std::fs::read_to_string("vessels/sphere-wamit.toml")
+        .unwrap()
+        .replace("wecsim/sphere-wamit/sphere", "sphere");
+    let path = dir.path().join("v.toml");
+    std::fs::write(&path, vessel).unwrap();
+    let (code, alone, err) = common::periods_run(path.to_str().unwrap());
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("sphere.out: the body origin XBODY = (0, 0, -2) m"),
+        "{err}"
+    );
+    assert_eq!(
+        alone["decoupled"],
+        periods_json("vessels/sphere-wamit.toml")["decoupled"]
+    );
+    // A damaged origin line is named by line.
+    let out = std::fs::read_to_string(dir.path().join("sphere.out")).unwrap();
+    std::fs::write(
+        dir.path().join("sphere.out"),
+        out.replace("ZBODY =   -2.0000", "ZBODY =   minus"),
+    )
+    .unwrap();
+    let (code, _, err) = common::periods_run(path.to_str().unwrap());
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("sphere.out:471: ZBODY: expected 1 finite numbers"),
+        "{err}"
+    );
+}
+
+#[test]
+fn bad_body_origins_are_refused_naming_the_pot() {
+    // The run's coefficients alone (no .out, whose XBODY line would be used):
+    // the .pot is then the only statement of the origin.
+    let dir = tempfile::tempdir().unwrap();
+    for ext in ["1", "hst"] {
         std::fs::copy(
             format!("vessels/wecsim/sphere-wamit/sphere.{ext}"),
             dir.path().join(format!("sphere.{ext}")),
@@ -131,7 +262,8 @@ fn bad_body_origins_are_refused_naming_the_pot() {
     let pot = std::fs::read_to_string("vessels/wecsim/sphere-wamit/sphere.pot").unwrap();
     let vessel = std::fs::read_to_string("vessels/sphere-wamit.toml")
         .unwrap()
-        .replace("wecsim/sphere-wamit/sphere", "sphere");
+        .replace("wecsim/sphere-wamit/sphere", "sphere")
+        + "\n[buoyancy]\nz = 1.873639\n";
     let path = dir.path().join("v.toml");
     std::fs::write(&path, vessel).unwrap();
     for (edit, expected) in [

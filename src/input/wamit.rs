@@ -558,6 +558,8 @@ pub struct RunSummary {
     /// Centre of gravity, WAMIT axes. A run with `.frc` alternative 1 may state
     /// only the VCG: X and Y are then zero, as that alternative means.
     pub centre_of_gravity: Option<Vector3<f64>>,
+    /// The body origin in global axes: XBODY, YBODY, ZBODY (m) and PHIBODY (°).
+    pub body_origin: Option<[f64; 4]>,
 }
 
 impl RunSummary {
@@ -667,6 +669,17 @@ fn parse_out_lines<S: AsRef<str>>(
         {
             let v = parse(rest, 3, "Center of Buoyancy")?;
             s.centre_of_buoyancy = Some(Vector3::new(v[0], v[1], v[2]));
+        }
+        if s.body_origin.is_none() && raw.trim_start().starts_with("XBODY =") {
+            let mut v = [0.0; 4];
+            for (k, label) in ["XBODY =", "YBODY =", "ZBODY =", "PHIBODY ="]
+                .iter()
+                .enumerate()
+            {
+                let rest = after(raw, label).unwrap_or_default();
+                v[k] = parse(rest, 1, label.trim_end_matches(" ="))?[0];
+            }
+            s.body_origin = Some(v);
         }
         if s.centre_of_gravity.is_none()
             && let Some(rest) = after(raw, "(Xg,Yg,Zg):")

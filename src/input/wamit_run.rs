@@ -18,26 +18,34 @@ pub(super) fn read_wamit(
     env: Option<&EnvironmentSection>,
     body: Option<usize>,
 ) -> Result<HydrodynamicRun, InputError> {
-    let run = read_wamit_files(vessel_path, base, env, body)?;
-    let dir = vessel_path.parent().unwrap_or(Path::new("."));
-    let pot = PathBuf::from(format!("{}.pot", dir.join(base).display()));
-    if !pot.exists() {
-        return Ok(run);
-    }
-    let origins = wamit::parse_pot_origins(&pot, &read_text(&pot)?)?;
-    let k = body.unwrap_or(1);
-    let Some(&[x, y, z, yaw]) = origins.get(k - 1) else {
-        if origins.is_empty() {
-            return Ok(run); // the older format: no geometry files, no XBODY
+    let (run, stated) = read_wamit_files(vessel_path, base, env, body)?;
+    // The run log states the origin of a one-body run; otherwise the `.pot`.
+    let (source, origin) = match stated {
+        Some(s) => s,
+        None => {
+            let dir = vessel_path.parent().unwrap_or(Path::new("."));
+            let pot = PathBuf::from(format!("{}.pot", dir.join(base).display()));
+            if !pot.exists() {
+                return Ok(run);
+            }
+            let origins = wamit::parse_pot_origins(&pot, &read_text(&pot)?)?;
+            let k = body.unwrap_or(1);
+            match origins.get(k - 1) {
+                Some(&o) => (pot, o),
+                None if origins.is_empty() => return Ok(run), // older format: no XBODY
+                None => {
+                    return Err(InputError::new(
+                        &pot,
+                        format!("XBODY: body {k} wanted, the file places {}", origins.len()),
+                    ));
+                }
+            }
         }
-        return Err(InputError::new(
-            &pot,
-            format!("XBODY: body {k} wanted, the file places {}", origins.len()),
-        ));
     };
+    let [x, y, z, yaw] = origin;
     if !(x.is_finite() && y.is_finite() && z.is_finite()) || yaw != 0.0 {
         return Err(InputError::new(
-            &pot,
+            &source,
             format!(
                 "XBODY = {x} {y} {z} {yaw}: expected a finite origin with body axes parallel to the global ones (XBODY(4) = 0)"
             ),
@@ -48,18 +56,21 @@ pub(super) fn read_wamit(
     if origin != Vector3::zeros() {
         run.notes.push(format!(
             "{}: the body origin XBODY = ({x}, {y}, {z}) m is moved to CO on the free surface; the vessel file's centres are about CO",
-            pot.display()
+            source.display()
         ));
     }
     Ok(run)
 }
+
+/// A run and, when its `.out` states it, the body origin (the `.out`'s path).
+type RunWithOrigin = (HydrodynamicRun, Option<(PathBuf, [f64; 4])>);
 
 fn read_wamit_files(
     vessel_path: &Path,
     base: &str,
     env: Option<&EnvironmentSection>,
     body: Option<usize>,
-) -> Result<HydrodynamicRun, InputError> {
+) -> Result<RunWithOrigin, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new("."));
     let stem = dir.join(base);
     // The run's file with this extension, which must exist.
@@ -87,7 +98,10 @@ fn read_wamit_files(
     let control = PathBuf::from(format!("{}.frc", stem.display()));
     if body.is_some() || !log.exists() {
         let control = (body.is_none() && control.exists()).then_some(control);
-        return coefficients_only(vessel_path, &stem, env, &read, body, control);
+        return Ok((
+            coefficients_only(vessel_path, &stem, env, &read, body, control)?,
+            None,
+        ));
     }
     // Only the head of the (long) run log is read.
     let out_path = existing("out")?;
@@ -175,7 +189,8 @@ fn read_wamit_files(
         }
     };
     let (table, _infinite) = wamit::dimensional_table(&coefficients, rho, ulen);
-    Ok(HydrodynamicRun {
+    let origin = summary.body_origin.map(|o| (out_path.clone(), o));
+    let run = HydrodynamicRun {
         rho,
         g,
         mass: Some(mass),
@@ -188,7 +203,8 @@ fn read_wamit_files(
         external_damping: damping,
         external_stiffness: stiffness,
         notes,
-    })
+    };
+    Ok((run, origin))
 }
 
 /// Reads one of the run's files by extension: its path and text.
