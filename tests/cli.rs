@@ -213,3 +213,67 @@ fn help_documents_exit_status_and_degrees() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("Exit status") && text.contains("degrees"));
 }
+
+/// Every worked example at the end of a subcommand's `--help` runs (from the
+/// repository root) and ends with status 0 or 1: `cat FILE | hydro …` feeds
+/// the file to standard input, `> FILE` is captured instead, `/tmp/` is a
+/// temporary folder.
+#[test]
+fn every_help_example_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let top = hydro().arg("--help").output().unwrap();
+    let top = String::from_utf8(top.stdout).unwrap();
+    let commands: Vec<String> = top
+        .split("Commands:")
+        .nth(1)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
+        .filter(|c| c != "help")
+        .collect();
+    assert!(commands.len() >= 13, "{commands:?}");
+    let mut ran = 0;
+    for command in &commands {
+        let help = hydro().args([command, "--help"]).output().unwrap();
+        let help = String::from_utf8(help.stdout).unwrap();
+        let examples: Vec<&str> = help
+            .split("Examples:")
+            .nth(1)
+            .unwrap_or_else(|| panic!("{command} --help has no examples"))
+            .lines()
+            .skip(1)
+            .map(str::trim)
+            .take_while(|l| !l.is_empty())
+            .collect();
+        assert!(!examples.is_empty(), "{command}");
+        for example in examples {
+            let (stdin, rest) = match example.split_once(" | ") {
+                Some((cat, rest)) if cat.starts_with("cat ") => {
+                    (Some(std::fs::read(cat[4..].trim()).unwrap()), rest)
+                }
+                _ => (None, example),
+            };
+            let rest = rest.split(" | ").next().unwrap();
+            let rest = rest.split(" > ").next().unwrap();
+            let rest = rest.replace("/tmp/", &format!("{}/", dir.path().display()));
+            let words: Vec<&str> = rest.split_whitespace().collect();
+            assert_eq!(words[0], "hydro", "{example}");
+            let mut cmd = hydro();
+            cmd.args(&words[1..]);
+            if let Some(bytes) = stdin {
+                cmd.write_stdin(bytes);
+            }
+            let out = cmd.output().unwrap();
+            assert!(
+                matches!(out.status.code(), Some(0) | Some(1)),
+                "{example}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            assert!(!out.stdout.is_empty(), "{example}: no output");
+            ran += 1;
+        }
+    }
+    assert!(ran >= 25, "{ran}");
+}

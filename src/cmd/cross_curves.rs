@@ -4,7 +4,7 @@
 use super::{Outcome, OutputArgs, emit, parse_range};
 use anyhow::Context;
 use clap::Args;
-use hydro::input::loading_condition::load_hull;
+use hydro::input::loading_condition::{load_hull, load_hull_text};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::large_angle::cross_curves;
 use serde_json::json;
@@ -35,7 +35,10 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
         "--heel: expected angles from 0° up to at most 90°, got '{}'",
         args.heel
     );
-    let hull = load_hull(&args.vessel)?;
+    let hull = match super::stdin_document(&args.vessel)? {
+        Some((name, text)) => load_hull_text(&name, &text)?,
+        None => load_hull(&args.vessel)?,
+    };
     let name = args.vessel.display().to_string();
     let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
     let masses: Vec<f64> = args.displacements.iter().map(|d| d * 1000.0).collect();

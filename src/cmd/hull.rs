@@ -5,6 +5,8 @@ use super::{Outcome, OutputArgs, emit, note_line, parse_range, radians, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::mesh_file::read_mesh;
+use hydro::input::vessel_file::parse_vessel_text;
+use hydro::input::vessel_schema::QuadratureName;
 use hydro::output::{Cell, Format, Report, Table};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
@@ -25,7 +27,9 @@ pub enum Rule {
 
 #[derive(Args)]
 pub struct HullArgs {
-    /// Mesh file: WAMIT .gdf or STL (x forward, y to port, z up, origin at CO on the waterline)
+    /// Mesh file: WAMIT .gdf or STL (x forward, y to port, z up, origin at CO on
+    /// the waterline); or a vessel file (.toml, .json, `-` for standard input)
+    /// with a [hull] section, whose mass, CG, ρ and g are then used
     pub mesh: PathBuf,
     /// Heave (sinkage) z, metres (positive down); the start for --equilibrium
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -51,15 +55,15 @@ pub struct HullArgs {
     /// KG (m above the keel) for MCT 1 cm in --drafts; without it GM_L ≈ BM_L
     #[arg(long)]
     pub kg: Option<f64>,
-    /// Quadrature of the waterplane moments
-    #[arg(long, value_enum, default_value_t = Rule::Exact)]
-    pub rule: Rule,
-    /// Water density, kg/m³
-    #[arg(long, default_value_t = 1025.0)]
-    pub rho: f64,
-    /// Gravity, m/s²
-    #[arg(long, default_value_t = 9.81)]
-    pub g: f64,
+    /// Quadrature of the waterplane moments [default: exact, or the vessel file's]
+    #[arg(long, value_enum)]
+    pub rule: Option<Rule>,
+    /// Water density, kg/m³ [default: 1025, or the vessel file's]
+    #[arg(long)]
+    pub rho: Option<f64>,
+    /// Gravity, m/s² [default: 9.81, or the vessel file's]
+    #[arg(long)]
+    pub g: Option<f64>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -168,16 +172,85 @@ fn matrix_table(title: String, m: &nalgebra::Matrix6<f64>) -> Table {
     t
 }
 
-pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
+/// What a vessel file with a [hull] section gives `hull`: the mesh, its rule,
+/// and the body's mass, CG, ρ and g.
+struct VesselHull {
+    mesh: PathBuf,
+    rule: Rule,
+    mass: f64,
+    cg: Vector3<f64>,
+    rho: f64,
+    g: f64,
+}
+
+fn is_vessel_file(path: &std::path::Path) -> bool {
+    path == std::path::Path::new("-")
+        || path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("json"))
+}
+
+fn vessel_hull(path: &std::path::Path) -> anyhow::Result<VesselHull> {
+    let (name, text) = match super::stdin_document(path)? {
+        Some(d) => d,
+        None => (path.to_path_buf(), hydro::input::read_text(path)?),
+    };
+    let file = parse_vessel_text(&name, &text)?;
+    let section = file.hull.as_ref().with_context(|| {
+        format!(
+            "{}: hull: missing section: `hydro hull` on a vessel file needs [hull] mesh = \"…\" (or give the mesh file itself)",
+            name.display()
+        )
+    })?;
+    let mesh = name
+        .parent()
+        .unwrap_or(std::path::Path::new("."))
+        .join(&section.mesh);
+    let rule = match section.quadrature {
+        Some(QuadratureName::Wamit) => Rule::Wamit,
+        _ => Rule::Exact,
+    };
+    let loaded = super::load_document(&name, &text)?;
+    let v = &loaded.vessel;
+    Ok(VesselHull {
+        mesh,
+        rule,
+        mass: v.mass,
+        cg: v.centre_of_gravity,
+        rho: v.environment.rho,
+        g: v.environment.g,
+    })
+}
+
+pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
+    if is_vessel_file(&args.mesh) {
+        let from = vessel_hull(&args.mesh)?;
+        args.mesh = from.mesh;
+        args.rule = args.rule.or(Some(from.rule));
+        args.rho = args.rho.or(Some(from.rho));
+        args.g = args.g.or(Some(from.g));
+        args.mass = args.mass.or(Some(from.mass));
+        if args.cg.is_none() {
+            args.cg = Some(format!("{:?},{:?},{:?}", from.cg.x, from.cg.y, from.cg.z));
+        }
+    }
+    let rho = args.rho.unwrap_or(1025.0);
+    let g = args.g.unwrap_or(9.81);
     anyhow::ensure!(
-        args.rho.is_finite() && args.rho > 0.0 && args.g.is_finite() && args.g > 0.0,
+        rho.is_finite() && rho > 0.0 && g.is_finite() && g > 0.0,
         "--rho and --g must be positive"
     );
     anyhow::ensure!(args.z.is_finite(), "--z: expected a finite heave in metres");
     let name = args.mesh.display().to_string();
+    anyhow::ensure!(
+        args.mesh != std::path::Path::new("-"),
+        "-: a mesh cannot be read from standard input (give the .gdf or .stl file)"
+    );
     let mesh = read_mesh(&args.mesh)?;
     check_mesh(&mesh, &name)?;
-    let quadrature = match args.rule {
+    let rule = args.rule.unwrap_or(Rule::Exact);
+    let quadrature = match rule {
         Rule::Exact => Quadrature::Exact,
         Rule::Wamit => Quadrature::Centroid,
     };
@@ -191,7 +264,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         .iter()
         .map(|v| v.z)
         .fold(f64::NEG_INFINITY, f64::max);
-    let rho_g = args.rho * args.g;
+    let rho_g = rho * g;
 
     if let Some(range) = &args.drafts {
         let drafts = parse_range("--drafts", range)?;
@@ -202,7 +275,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         let mut table = Table::new(
             format!(
                 "{name} — hydrostatic table (keel at z = {keel_depth:.4} m, rho = {} kg/m3)",
-                args.rho
+                rho
             ),
             &[
                 "draft_m",
@@ -223,7 +296,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
             ],
         );
         let mut rows = Vec::new();
-        let computed = hydrostatic_table(&mesh, &drafts, keel_depth, args.rho, args.kg, quadrature);
+        let computed = hydrostatic_table(&mesh, &drafts, keel_depth, rho, args.kg, quadrature);
         for (t, r) in drafts.iter().zip(computed) {
             let r = r.with_context(|| format!("{name}: draft {t} m"))?;
             let values = [
@@ -256,7 +329,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         if args.kg.is_none() {
             note_line("MCT 1 cm uses GM_L ≈ BM_L; give --kg for GM_L = KB + BM_L − KG");
         }
-        let json = json!({"mesh": name, "rho": args.rho, "keel_z_m": keel_depth, "rows": rows});
+        let json = json!({"mesh": name, "rho_kg_m3": rho, "keel_z_m": keel_depth, "rows": rows});
         emit(&Report::new(vec![table], json), &args.output)?;
         return Ok(Outcome::Done);
     }
@@ -272,8 +345,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
     if args.equilibrium {
         let mass = args.mass.context("--equilibrium needs --mass")?;
         let cg = cg.context("--equilibrium needs --cg X,Y,Z")?;
-        let eq =
-            find_equilibrium(&mesh, mass, args.rho, &cg, position).with_context(|| name.clone())?;
+        let eq = find_equilibrium(&mesh, mass, rho, &cg, position).with_context(|| name.clone())?;
         position = eq.position;
         if eq.loll {
             warn(&format!(
@@ -316,7 +388,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
                 ""
             },
             position.theta.to_degrees(),
-            match args.rule {
+            match rule {
                 Rule::Exact => "exact",
                 Rule::Wamit => "WAMIT one-point",
             }
@@ -324,7 +396,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         &["quantity", "value", "unit"],
     );
     let keel = (position.phi == 0.0 && position.theta == 0.0).then_some(keel_depth + position.z);
-    let rows = hydrostatics_rows(&h, args.rho, keel);
+    let rows = hydrostatics_rows(&h, rho, keel);
     let mut hydro_json = serde_json::Map::new();
     for (q, v, u) in &rows {
         summary.push(vec![(*q).into(), (*v).into(), (*u).into()]);
@@ -357,7 +429,7 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         json["area_table"] = json!(area_rows);
     }
     if let (Some(mass), Some(cg)) = (args.mass, cg) {
-        let c_body = wamit_restoring_matrix(&h, rho_g, mass * args.g, &cg);
+        let c_body = wamit_restoring_matrix(&h, rho_g, mass * g, &cg);
         let c_wamit = wamit_to_body(&c_body);
         let (fossen, gm_t, gm_l) = fossen_restoring_matrix(&h, rho_g, &cg);
         tables.push(matrix_table(
@@ -372,7 +444,14 @@ pub fn run(args: HullArgs) -> anyhow::Result<Outcome> {
         json["G"] = matrix_json(&fossen);
         json["GM_T_m"] = json!(gm_t);
         json["GM_L_m"] = json!(gm_l);
-        let imbalance = (args.rho * h.volume - mass) / mass;
+        let mut stability = Table::new(
+            "metacentric heights for the given mass and CG",
+            &["quantity", "value", "unit"],
+        );
+        stability.push(vec!["GM_T".into(), gm_t.into(), "m".into()]);
+        stability.push(vec!["GM_L".into(), gm_l.into(), "m".into()]);
+        tables.push(stability);
+        let imbalance = (rho * h.volume - mass) / mass;
         if imbalance.abs() > 1e-3 && !args.equilibrium {
             warn(&format!(
                 "rho * volume differs from --mass by {:.3} %: the body is not floating freely at this position (try --equilibrium)",

@@ -14,61 +14,126 @@ mod trim;
 
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand};
-use hydro::input::vessel_file::{LoadedVessel, load_vessel};
+use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use hydro::output::{Format, Report, exporter};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-const EXIT_HELP: &str = "\
-Exit status:
+/// The end of every `--help`: exit status and units.
+macro_rules! exit_help {
+    () => {
+        "Exit status:
   0  done
   1  a requested check failed (a stability criterion; a trim or pretrim setpoint not reached)
   2  bad usage or bad input (the message names the file, the field or line)
 
-Units: SI (m, kg, N, s); angles on the command line are in degrees.";
+Units: SI (m, kg, N, s); angles on the command line are in degrees.
+A file argument of `-` reads standard input."
+    };
+}
+
+/// A subcommand's `--help` ending: worked examples (run from the repository
+/// root; `tests/cli.rs` runs each), then [`exit_help`].
+macro_rules! examples {
+    ($($example:literal),+ $(,)?) => {
+        concat!("Examples:\n", $("  ", $example, "\n",)+ "\n", exit_help!())
+    };
+}
+
+const EXIT_HELP: &str = exit_help!();
 
 /// Hydrostatics of marine craft after Fossen, Guidance and Control of Vehicles, Ch. 4.
 #[derive(Parser)]
 #[command(name = "hydro", version, about, after_help = EXIT_HELP)]
-struct Cli {
+pub struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Say nothing on stderr but errors (no notes, no warnings)
+    #[arg(short, long, global = true)]
+    quiet: bool,
+    /// Format of a file read from standard input (`-`); default: JSON if it
+    /// starts with `{`, else TOML
+    #[arg(long, global = true, value_enum, value_name = "FORMAT")]
+    input_format: Option<InputFormat>,
+}
+
+/// The format of a document read from standard input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum InputFormat {
+    Toml,
+    Json,
+}
+
+static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+static INPUT_FORMAT: std::sync::OnceLock<Option<InputFormat>> = std::sync::OnceLock::new();
+
+/// A file argument of `-` is standard input: its text, and the name it goes by
+/// in messages and for its format (`<stdin>.toml` or `<stdin>.json`; files it
+/// names are found from the working directory). Any other path: `None`.
+pub fn stdin_document(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> {
+    if path != Path::new("-") {
+        return Ok(None);
+    }
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+        .context("<stdin>: cannot read standard input as UTF-8 text")?;
+    let format = INPUT_FORMAT.get().copied().flatten().unwrap_or_else(|| {
+        if text.trim_start().starts_with('{') {
+            InputFormat::Json
+        } else {
+            InputFormat::Toml
+        }
+    });
+    let name = match format {
+        InputFormat::Toml => "<stdin>.toml",
+        InputFormat::Json => "<stdin>.json",
+    };
+    Ok(Some((PathBuf::from(name), text)))
 }
 
 #[derive(Subcommand)]
 enum Command {
     /// Linear restoring matrix G and, at an attitude, the nonlinear g(η)
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro restoring vessels/tanker.toml", "hydro restoring vessels/ship.toml --about cf", "hydro restoring vessels/box-barge.toml --z 0.2 --phi 5 --format json"), allow_negative_numbers = true)]
     Restoring(restoring::RestoringArgs),
     /// Metacentric heights, free-surface and suspended-load corrections, criteria
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro gm vessels/box-barge.toml", "hydro gm vessels/ship.toml --gmt-min 1.0 --format csv", "cat vessels/asymmetric.toml | hydro gm -"), allow_negative_numbers = true)]
     Gm(gm::GmArgs),
     /// Natural periods in heave, roll and pitch, decoupled and coupled
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro periods vessels/tanker.toml", "hydro periods vessels/semisub.toml --sweep gm_t=1:1:8", "hydro periods vessels/barge-drafts.toml --sweep draft=2:0.25:4"), allow_negative_numbers = true)]
     Periods(periods::PeriodsArgs),
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro response vessels/tanker.toml --dof roll", "hydro response vessels/box-barge.toml --dof heave --zeta 0.1 --ratios 0:0.1:2"), allow_negative_numbers = true)]
     Response(response::ResponseArgs),
     /// Ballast volumes for a desired heave, roll and pitch (Example 4.3 by default)
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro trim --z 0 --phi 2 --theta 0", "hydro trim vessels/semisub-ballast.toml --z -0.5 --phi 0 --theta 1 --format json"), allow_negative_numbers = true)]
     Trim(trim::TrimArgs),
     /// Simulated automatic pretrimming with pumps under PID feedback
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro pretrim --scenario vessels/scenarios/rocket-transfer.toml", "hydro pretrim --scenario vessels/scenarios/rocket-transfer.toml --format csv"), allow_negative_numbers = true)]
     Pretrim(pretrim::PretrimArgs),
     /// Hydrostatics from a hull mesh (.gdf, .stl): one position, a table over drafts, or the equilibrium
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro hull vessels/mss/tanker/tanker.gdf", "hydro hull vessels/tanker-mesh.toml --drafts 2:2:10", "hydro hull vessels/meshes/box-barge.gdf --mass 2.0e6 --cg 0,0,0 --equilibrium"), allow_negative_numbers = true)]
     Hull(hull::HullArgs),
     /// Large-angle stability of a loading condition: GZ at free trim, IMO IS Code criteria
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro stability vessels/coaster-stability.toml", "hydro stability vessels/box-barge-stability.toml --heel 0:5:60 --format csv"), allow_negative_numbers = true)]
     Stability(stability::StabilityArgs),
     /// KN cross curves of a closed hull mesh over a list of displacements
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro cross-curves vessels/coaster-stability.toml --displacements 2000,3000,4000"), allow_negative_numbers = true)]
     CrossCurves(cross_curves::CrossCurvesArgs),
     /// Write a vessel's restoring matrix, mass and added mass as WAMIT files (.hst, .frc, .1)
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro export vessels/tanker.toml --to wamit --out /tmp/tanker"), allow_negative_numbers = true)]
     Export(export::ExportArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell)
+    #[command(after_help = examples!("hydro completions bash > ~/.local/share/bash-completion/completions/hydro", "hydro completions zsh > ~/.zfunc/_hydro"))]
+    Completions {
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff) of hydro and its subcommands
+    #[command(after_help = examples!("hydro man | man -l -", "hydro man > ~/.local/share/man/man1/hydro.1"))]
+    Man,
     /// Print a complete example vessel file (or list them)
-    #[command(after_help = EXIT_HELP, allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro example --list", "hydro example ship > ship.toml"), allow_negative_numbers = true)]
     Example(example::ExampleArgs),
 }
 
@@ -89,6 +154,8 @@ pub enum Outcome {
 
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
+    QUIET.store(cli.quiet, std::sync::atomic::Ordering::Relaxed);
+    let _ = INPUT_FORMAT.set(cli.input_format);
     let result = match cli.command {
         Command::Restoring(a) => restoring::run(a),
         Command::Gm(a) => gm::run(a),
@@ -101,6 +168,8 @@ pub fn run() -> ExitCode {
         Command::CrossCurves(a) => cross_curves::run(a),
         Command::Export(a) => export::run(a),
         Command::Example(a) => example::run(a),
+        Command::Completions { shell } => completions(shell),
+        Command::Man => manual(),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
@@ -116,9 +185,46 @@ pub fn run() -> ExitCode {
     }
 }
 
-/// Reads a vessel file and shows its notes on stderr.
+fn completions(shell: clap_complete::Shell) -> anyhow::Result<Outcome> {
+    let mut text = Vec::new();
+    clap_complete::generate(
+        shell,
+        &mut <Cli as clap::CommandFactory>::command(),
+        "hydro",
+        &mut text,
+    );
+    print_text(&String::from_utf8(text).context("completion script")?)?;
+    Ok(Outcome::Done)
+}
+
+/// hydro(1), with each subcommand's page after it (one roff document).
+fn manual() -> anyhow::Result<Outcome> {
+    let command = <Cli as clap::CommandFactory>::command();
+    let mut out = Vec::new();
+    clap_mangen::Man::new(command.clone()).render(&mut out)?;
+    for sub in command.get_subcommands() {
+        let name: &'static str = Box::leak(format!("hydro-{}", sub.get_name()).into_boxed_str());
+        let page = sub.clone().name(name).bin_name(name);
+        clap_mangen::Man::new(page).render(&mut out)?;
+    }
+    print_text(&String::from_utf8(out).context("manual page")?)?;
+    Ok(Outcome::Done)
+}
+
+/// Reads a vessel file (`-`: standard input) and shows its notes on stderr.
 pub fn load(path: &Path) -> anyhow::Result<LoadedVessel> {
-    let loaded = load_vessel(path)?;
+    match stdin_document(path)? {
+        Some((name, text)) => load_document(&name, &text),
+        None => show_notes(load_vessel(path)?),
+    }
+}
+
+/// Checks vessel text read as `name` and shows its notes on stderr.
+pub fn load_document(name: &Path, text: &str) -> anyhow::Result<LoadedVessel> {
+    show_notes(load_vessel_text(name, text)?)
+}
+
+fn show_notes(loaded: LoadedVessel) -> anyhow::Result<LoadedVessel> {
     for note in &loaded.notes {
         note_line(note);
     }
@@ -126,11 +232,15 @@ pub fn load(path: &Path) -> anyhow::Result<LoadedVessel> {
 }
 
 pub fn note_line(text: &str) {
-    eprintln!("hydro: note: {text}");
+    if !QUIET.load(std::sync::atomic::Ordering::Relaxed) {
+        eprintln!("hydro: note: {text}");
+    }
 }
 
 pub fn warn(text: &str) {
-    eprintln!("hydro: warning: {text}");
+    if !QUIET.load(std::sync::atomic::Ordering::Relaxed) {
+        eprintln!("hydro: warning: {text}");
+    }
 }
 
 /// Writes a report to stdout in the chosen format, refusing non-finite numbers.

@@ -4,7 +4,7 @@ use super::trim::vessel_or_built_in;
 use super::{Outcome, OutputArgs, emit, note_line, warn};
 use anyhow::Context;
 use clap::Args;
-use hydro::input::scenario::{ScenarioLoads, load_scenario};
+use hydro::input::scenario::{ScenarioLoads, load_scenario, parse_scenario};
 use hydro::output::plot::{Panel, Series, write_time_series_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector3;
@@ -35,7 +35,10 @@ const DOF: [&str; 3] = ["heave", "roll", "pitch"];
 pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     let loaded = vessel_or_built_in(args.vessel.as_deref())?;
-    let scenario = load_scenario(&args.scenario)?;
+    let scenario = match super::stdin_document(&args.scenario)? {
+        Some((name, text)) => parse_scenario(&name, &text)?,
+        None => load_scenario(&args.scenario)?,
+    };
     let vessel = &loaded.vessel;
     let name = loaded.path.display().to_string();
     let ballast = loaded.ballast.as_ref().with_context(|| {

@@ -4,7 +4,7 @@
 use super::{Outcome, OutputArgs, emit, note_line, parse_range, warn};
 use anyhow::Context;
 use clap::Args;
-use hydro::input::loading_condition::load_condition;
+use hydro::input::loading_condition::{load_condition, load_condition_text};
 use hydro::output::gz_plot::{GzFigure, write_gz_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::large_angle::{StabilityRequest, analyse, criteria::Bound};
@@ -38,7 +38,10 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         args.heel
     );
     let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
-    let condition = load_condition(&args.vessel)?;
+    let condition = match super::stdin_document(&args.vessel)? {
+        Some((name, text)) => load_condition_text(&name, &text)?,
+        None => load_condition(&args.vessel)?,
+    };
     let name = args.vessel.display().to_string();
     let openings: Vec<(String, hydro::physics::Vector3<f64>)> = condition
         .openings

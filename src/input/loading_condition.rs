@@ -61,8 +61,12 @@ pub fn load_condition_text(path: &Path, text: &str) -> Result<LoadingCondition, 
 
 /// Reads only a vessel file's closed hull (for cross curves).
 pub fn load_hull(path: &Path) -> Result<ClosedHull, InputError> {
-    let text = read_text(path)?;
-    let file: VesselFile = super::parse_document(path, &text, "a vessel description")?;
+    load_hull_text(path, &read_text(path)?)
+}
+
+/// [`load_hull`] from vessel text as if read from `path`.
+pub fn load_hull_text(path: &Path, text: &str) -> Result<ClosedHull, InputError> {
+    let file: VesselFile = super::parse_document(path, text, "a vessel description")?;
     build_hull(path, &file)
 }
 
