@@ -293,7 +293,7 @@ fn trim_default_vessel_and_json() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for t in v["tanks"].as_array().unwrap() {
         assert!(
-            (t["volume_m3"].as_f64().unwrap() - 973.1387 / 4.0).abs() < 1e-9,
+            (t["new_volume_m3"].as_f64().unwrap() - 973.1387 / 4.0).abs() < 1e-9,
             "{t}"
         );
     }

@@ -21,7 +21,7 @@ fn json(args: &[&str]) -> serde_json::Value {
 fn restoring_json_has_the_ship_numbers() {
     // Core issue: about CO G33 = 1.651273e7, G35 = G53 = 8.256366e6 (1e-6 relative).
     let v = json(&["restoring", "vessels/ship.toml", "--format", "json"]);
-    let g = |i: usize, j: usize| v["G"][i][j].as_f64().unwrap();
+    let g = |i: usize, j: usize| v["G_SI"][i][j].as_f64().unwrap();
     assert!((g(2, 2) / 1.651273e7 - 1.0).abs() < 1e-6);
     assert!((g(2, 4) / 8.256366e6 - 1.0).abs() < 1e-6 && (g(4, 2) / 8.256366e6 - 1.0).abs() < 1e-6);
     assert!(v.get("g").is_none());
@@ -34,7 +34,7 @@ fn restoring_json_has_the_ship_numbers() {
         "--format",
         "json",
     ]);
-    assert!(v["G"][2][4].as_f64().unwrap().abs() < 1e-6);
+    assert!(v["G_SI"][2][4].as_f64().unwrap().abs() < 1e-6);
 }
 
 #[test]
@@ -63,13 +63,13 @@ fn attitude_gives_g_and_small_angles_match_g_times_eta() {
     let linear: Vec<f64> = (0..6)
         .map(|i| {
             (0..6)
-                .map(|j| v["G"][i][j].as_f64().unwrap() * eta[j])
+                .map(|j| v["G_SI"][i][j].as_f64().unwrap() * eta[j])
                 .sum()
         })
         .collect();
     let scale = linear.iter().map(|x| x * x).sum::<f64>().sqrt();
     for i in 0..6 {
-        let g = v["g"][i].as_f64().unwrap();
+        let g = v["g_SI"][i].as_f64().unwrap();
         assert!(
             (g - linear[i]).abs() <= 1e-3 * scale,
             "row {i}: {g} vs {}",
@@ -100,7 +100,7 @@ fn gm_exit_status_follows_the_criteria() {
     assert_eq!(fail.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&fail.stdout).unwrap();
     assert_eq!(v["pass"], false);
-    assert!((v["GM_T_eff"].as_f64().unwrap() - (19.0 / 6.0 - 1.0 / 6.0)).abs() < 1e-12);
+    assert!((v["GM_T_eff_m"].as_f64().unwrap() - (19.0 / 6.0 - 1.0 / 6.0)).abs() < 1e-12);
 }
 
 #[test]

@@ -557,7 +557,7 @@ fn hull_equilibrium_and_restoring_from_the_cli() {
     ]);
     assert!(v["position"]["z_m"].as_f64().unwrap().abs() < 1e-9);
     // Fossen's G33 = ρ g L B and G44 = ρ g ∇ GM_T with GM_T = BM_T + z_g − z_b.
-    let g = &v["G"];
+    let g = &v["G_SI"];
     assert!(rel(g[2][2].as_f64().unwrap(), 1025.0 * 9.81 * 400.0) < 1e-9);
     let gm_t = 100.0 / 36.0 + (-1.0 - 1.5);
     assert!(rel(g[3][3].as_f64().unwrap(), 1025.0 * 9.81 * 1200.0 * gm_t) < 1e-9);
@@ -577,12 +577,12 @@ fn vessel_file_with_a_mesh_feeds_gm() {
     std::fs::write(&file, text).unwrap();
     let v = hydro_json(&["gm", file.to_str().unwrap(), "--format", "json"]);
     assert!(
-        rel(v["GM_T"].as_f64().unwrap(), 9.982306) < 1e-4,
+        rel(v["GM_T_m"].as_f64().unwrap(), 9.982306) < 1e-4,
         "{}",
-        v["GM_T"]
+        v["GM_T_m"]
     );
     let v = hydro_json(&["gm", "vessels/tanker-mesh.toml", "--format", "json"]);
-    let excess = v["GM_T"].as_f64().unwrap() / 9.982306 - 1.0;
+    let excess = v["GM_T_m"].as_f64().unwrap() / 9.982306 - 1.0;
     assert!(excess > 0.002 && excess < 0.006, "{excess}");
 }
 

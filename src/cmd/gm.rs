@@ -5,7 +5,7 @@ use anyhow::Context;
 use clap::Args;
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::stability::stability;
-use serde_json::json;
+use serde_json::{Value, json};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -68,7 +68,7 @@ pub fn run(args: GmArgs) -> anyhow::Result<Outcome> {
         ("GM_L", Some(h.gm_l)),
         ("FSC_T", Some(s.fsc_t)),
         ("FSC_L", Some(s.fsc_l)),
-        ("suspended_load_loss", Some(s.load_loss)),
+        ("load_loss", Some(s.load_loss)),
         ("GM_T_eff", Some(s.gm_t_eff)),
         ("GM_L_eff", Some(s.gm_l_eff)),
     ];
@@ -149,23 +149,25 @@ pub fn run(args: GmArgs) -> anyhow::Result<Outcome> {
     ]);
     csv.push(row);
 
-    let json = json!({
-        "vessel": vessel.name,
-        "units": "m",
-        "upper_bound": h.is_upper_bound,
-        "KB": h.kb, "KG": h.kg, "BM_T": h.bm_t, "BM_L": h.bm_l, "KM_T": h.km_t, "KM_L": h.km_l,
-        "GM_T": h.gm_t, "GM_L": h.gm_l,
-        "FSC": s.fsc_t, "FSC_L": s.fsc_l,
-        "tanks": s.tanks.iter().map(|t| json!({"name": t.name, "FSC_T": t.transverse, "FSC_L": t.longitudinal})).collect::<Vec<_>>(),
-        "suspended_load_loss": s.load_loss,
-        "loads": s.loads.iter().map(|l| json!({"name": l.name, "loss": l.loss})).collect::<Vec<_>>(),
-        "GM_T_eff": s.gm_t_eff, "GM_L_eff": s.gm_l_eff,
-        "criteria": {
-            "GM_T_min": args.gmt_min, "GM_L_min": args.gml_min,
-            "pass_T": pass_t, "pass_L": pass_l,
-        },
-        "pass": pass_t && pass_l,
-    });
+    // The CSV's columns, then the per-tank and per-load tables as named rows.
+    let mut json = json!({"vessel": vessel.name, "upper_bound": h.is_upper_bound});
+    for object in csv.rows_json() {
+        if let Value::Object(m) = object {
+            json.as_object_mut().expect("an object").extend(m);
+        }
+    }
+    json["tanks"] = json!(
+        s.tanks
+            .iter()
+            .map(|t| json!({"tank": t.name, "FSC_T_m": t.transverse, "FSC_L_m": t.longitudinal}))
+            .collect::<Vec<_>>()
+    );
+    json["loads"] = json!(
+        s.loads
+            .iter()
+            .map(|l| json!({"load": l.name, "loss_m": l.loss}))
+            .collect::<Vec<_>>()
+    );
     emit(
         &Report {
             tables,

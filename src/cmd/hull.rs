@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use hydro::input::mesh_file::read_mesh;
 use hydro::input::vessel_file::parse_vessel_text;
 use hydro::input::vessel_schema::QuadratureName;
-use hydro::output::{Cell, Format, Report, Table};
+use hydro::output::{Cell, Format, Report, Table, number_text};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
 use hydro::physics::mesh::{
@@ -379,15 +379,15 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         .with_context(|| name.clone())?;
     let mut summary = Table::new(
         format!(
-            "{name} — hydrostatics at z = {:.6} m, phi = {:.6} deg{}, theta = {:.6} deg ({} quadrature)",
-            position.z,
-            position.phi.to_degrees(),
+            "{name} — hydrostatics at z = {} m, phi = {} deg{}, theta = {} deg ({} quadrature)",
+            number_text(position.z),
+            number_text(position.phi.to_degrees()),
             if equilibrium.as_ref().is_some_and(|e| e.loll) {
                 " (angle of loll)"
             } else {
                 ""
             },
-            position.theta.to_degrees(),
+            number_text(position.theta.to_degrees()),
             match rule {
                 Rule::Exact => "exact",
                 Rule::Wamit => "WAMIT one-point",
@@ -418,15 +418,13 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
             "waterplane area against further sinkage",
             &["zeta_m", "A_wp_m2"],
         );
-        let mut area_rows = Vec::new();
         for (zeta, area) in sinkages.iter().zip(areas) {
             if let Some(area) = area {
                 area_table.push(vec![(*zeta).into(), area.into()]);
-                area_rows.push(json!([zeta, area]));
             }
         }
+        json["area_table"] = json!(area_table.rows_json());
         tables.push(area_table);
-        json["area_table"] = json!(area_rows);
     }
     if let (Some(mass), Some(cg)) = (args.mass, cg) {
         let c_body = wamit_restoring_matrix(&h, rho_g, mass * g, &cg);
@@ -440,8 +438,8 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
             "Fossen's G at CO, BODY axes (reference §3), SI".into(),
             &fossen,
         ));
-        json["C_wamit"] = matrix_json(&c_wamit);
-        json["G"] = matrix_json(&fossen);
+        json["C_wamit_SI"] = matrix_json(&c_wamit);
+        json["G_SI"] = matrix_json(&fossen);
         json["GM_T_m"] = json!(gm_t);
         json["GM_L_m"] = json!(gm_l);
         let mut stability = Table::new(

@@ -245,6 +245,7 @@ pub fn warn(text: &str) {
 
 /// Writes a report to stdout in the chosen format, refusing non-finite numbers.
 pub fn emit(report: &Report, output: &OutputArgs) -> anyhow::Result<()> {
+    let report = &report.clone().finished();
     if let Some(place) = report.first_non_finite() {
         anyhow::bail!(
             "the result is not a finite number ({place}); check the input for extreme values"

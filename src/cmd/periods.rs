@@ -5,7 +5,7 @@ use super::{Outcome, OutputArgs, emit, load, note_line, parse_range, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::vessel_file::LoadedVessel;
-use hydro::output::{Cell, Report, Table};
+use hydro::output::{Cell, Report, Table, number_text};
 use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
 use hydro::physics::periods::{
     AddedMass, DOF_NAMES, MODE_NAMES, NaturalMode, OSCILLATING_DOFS, OscillationProblem,
@@ -164,13 +164,19 @@ fn mode_json(m: &NaturalMode, index: Option<usize>) -> Value {
         "omega_rad_s": m.omega,
         "zeta": m.damping_ratio,
         "T_damped_s": m.damped_period,
-        "roots": m.roots_found,
     });
     if let Some(i) = index {
-        v["index"] = json!(i);
-        v["mode"] = json!(m.name());
-        v["participation"] = json!({"heave": tidy(m.participation[2]), "roll": tidy(m.participation[3]), "pitch": tidy(m.participation[4])});
+        let mut named = json!({"index": i, "mode": m.name()});
+        named
+            .as_object_mut()
+            .expect("an object")
+            .extend(v.as_object().expect("an object").clone());
+        v = named;
     }
+    for (k, dof) in ["heave", "roll", "pitch"].iter().enumerate() {
+        v[format!("{dof}_share")] = json!(tidy(m.participation[2 + k]));
+    }
+    v["roots"] = json!(m.roots_found);
     v
 }
 
@@ -288,13 +294,13 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
     }
     let mut table = Table::new(
         format!(
-            "{}{} — natural periods (decoupled about {about_name} at x = {:.3} m, z = {:.3} m; coupled 6-DOF)",
+            "{}{} — natural periods (decoupled about {about_name} at x = {} m, z = {} m; coupled 6-DOF)",
             loaded.vessel.name,
             draft
                 .map(|d| format!(" at draught {d} m"))
                 .unwrap_or_default(),
-            point.x,
-            point.z
+            number_text(point.x),
+            number_text(point.z)
         ),
         &[
             "method",
@@ -355,8 +361,11 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
             .collect(),
         Err(e) => json!({"error": e.to_string()}),
     };
-    let mut json = json!({
-        "vessel": loaded.vessel.name,
+    let mut json = json!({"vessel": loaded.vessel.name});
+    if let Some(d) = draft {
+        json["draft_m"] = json!(d);
+    }
+    let rest = json!({
         "decoupled_about": about_name,
         "decoupled_about_point_m": [point.x, point.y, point.z],
         "start_rad_s": args.start,
@@ -365,8 +374,8 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         "decoupled": Value::Object(decoupled_json),
         "coupled": coupled_json,
     });
-    if let Some(d) = draft {
-        json["draft_m"] = json!(d);
+    if let (Some(object), Value::Object(rest)) = (json.as_object_mut(), rest) {
+        object.extend(rest);
     }
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)

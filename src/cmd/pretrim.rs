@@ -274,10 +274,7 @@ pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
             "final_error": {"z_m": final_error.x, "phi_deg": final_error.y.to_degrees(), "theta_deg": final_error.z.to_degrees()},
             "pump_saturated_time_s": ballast.pump.iter().zip(&run.saturated_time).map(|(p, t)| json!({"pump": p.name, "time_s": t})).collect::<Vec<_>>(),
         },
-        "samples": run.samples.iter().map(|s| json!({
-            "t_s": s.t, "z_m": s.eta.x, "phi_deg": s.eta.y.to_degrees(), "theta_deg": s.eta.z.to_degrees(),
-            "volumes_m3": s.volumes.iter().collect::<Vec<_>>(), "flows_m3_s": s.flows.iter().collect::<Vec<_>>(), "commands_m3_s": s.commands.iter().collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
+        "samples": series.rows_json(),
     });
     emit(
         &Report {

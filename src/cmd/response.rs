@@ -3,7 +3,7 @@
 use super::{Outcome, OutputArgs, emit, load, parse_range};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
-use hydro::output::{Report, Table};
+use hydro::output::{Report, Table, number_text};
 use hydro::physics::periods::{OSCILLATING_DOFS, decoupled_mode, forced_response};
 use serde_json::json;
 use std::path::PathBuf;
@@ -59,8 +59,11 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
     let name = ["heave", "roll", "pitch"][which];
     let mut table = Table::new(
         format!(
-            "{} — forced {name}: omega_0 = {:.5} rad/s (T = {:.4} s), zeta = {zeta}",
-            loaded.vessel.name, mode.omega, mode.period
+            "{} — forced {name}: omega_0 = {} rad/s (T = {} s), zeta = {}",
+            loaded.vessel.name,
+            number_text(mode.omega),
+            number_text(mode.period),
+            number_text(zeta)
         ),
         &["r", "omega_rad_s", "amplitude_ratio", "phase_deg"],
     );

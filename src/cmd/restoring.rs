@@ -125,7 +125,7 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
         "vessel": vessel.name,
         "about": about,
         "about_point_m": [point.x, point.y, point.z],
-        "G": (0..6).map(|i| (0..6).map(|j| g[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+        "G_SI": (0..6).map(|i| (0..6).map(|j| g[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
     });
     if let Some(f) = forces {
         let mut t = Table::new(
@@ -149,7 +149,7 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
             ]);
         }
         tables.push(t);
-        json["g"] = json!(f.iter().copied().collect::<Vec<_>>());
+        json["g_SI"] = json!(f.iter().copied().collect::<Vec<_>>());
         json["eta"] = json!({"z_m": args.z.unwrap_or(0.0), "phi_deg": args.phi.unwrap_or(0.0), "theta_deg": args.theta.unwrap_or(0.0)});
     }
     if vessel.waterplane.is_some_and(|w| w.is_upper_bound) {

@@ -199,7 +199,6 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         "openings (downflooding)",
         &["opening", "x_m", "y_m", "z_m", "immersed_at_deg"],
     );
-    let mut openings_json = Vec::new();
     for (o, im) in condition.openings.iter().zip(&a.openings) {
         let at = opt_deg(&im.point);
         openings_table.push(vec![
@@ -209,7 +208,6 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
             o.point.z.into(),
             at.into(),
         ]);
-        openings_json.push(json!({"name": o.name, "x_m": o.point.x, "y_m": o.point.y, "z_m": o.point.z, "immersed_at_deg": at}));
     }
 
     let mut criteria = Table::new(
@@ -287,7 +285,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         }).collect::<Vec<_>>(),
         "summary": summary_json,
         "gz_curve": curve_json,
-        "openings": openings_json,
+        "openings": openings_table.rows_json(),
         "criteria": criteria_json,
         "passed": !failed,
     });

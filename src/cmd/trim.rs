@@ -135,11 +135,8 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
             "at_limit",
         ],
     );
-    let mut tanks_json = Vec::new();
     for (i, t) in vessel.tanks.iter().enumerate() {
         let new_volume = base[i] + solution.change[i];
-        let change = new_volume - t.volume;
-        let percent = 100.0 * new_volume / t.capacity;
         let at_limit = limit_text(solution.at_limit[i]);
         tanks.push(vec![
             t.name.clone().into(),
@@ -148,16 +145,16 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
             t.centre.z.into(),
             t.volume.into(),
             new_volume.into(),
-            change.into(),
-            percent.into(),
-            Cell::from(at_limit),
+            (new_volume - t.volume).into(),
+            (100.0 * new_volume / t.capacity).into(),
+            if at_limit.is_empty() {
+                Cell::Empty
+            } else {
+                Cell::from(at_limit)
+            },
         ]);
-        tanks_json.push(json!({
-            "name": t.name, "centre_m": [t.centre.x, t.centre.y, t.centre.z],
-            "current_volume_m3": t.volume, "volume_m3": new_volume, "change_m3": change,
-            "percent_full": percent, "at_limit": if at_limit.is_empty() { None } else { Some(at_limit) },
-        }));
     }
+    let tanks_json = tanks.rows_json();
     let mut reached = Table::new(
         if solution.feasible {
             "trim reached (exact)"

@@ -66,6 +66,33 @@ impl Table {
         debug_assert_eq!(row.len(), self.columns.len());
         self.rows.push(row);
     }
+
+    /// The rows as JSON objects keyed by the column names (the CSV header), so
+    /// that the JSON and CSV forms name each value alike.
+    pub fn rows_json(&self) -> Vec<serde_json::Value> {
+        self.rows
+            .iter()
+            .map(|row| {
+                let object: serde_json::Map<String, serde_json::Value> = self
+                    .columns
+                    .iter()
+                    .zip(row)
+                    .map(|(c, cell)| (c.clone(), cell_json(cell)))
+                    .collect();
+                serde_json::Value::Object(object)
+            })
+            .collect()
+    }
+}
+
+fn cell_json(cell: &Cell) -> serde_json::Value {
+    match cell {
+        Cell::Number(v) => serde_json::json!(v),
+        Cell::Integer(i) => serde_json::json!(i),
+        Cell::Text(s) => serde_json::json!(s),
+        Cell::Bool(b) => serde_json::json!(b),
+        Cell::Empty => serde_json::Value::Null,
+    }
 }
 
 /// What a subcommand hands to a writer: tables for people (the first one is also
@@ -88,6 +115,42 @@ impl Report {
         }
     }
 
+    /// The report as printed: values below 1e-12 of their scale are round-off
+    /// and become 0 (so do −0s), in tables per column, in JSON per array or
+    /// object of numbers; the JSON object starts with `hydro_version` and
+    /// `schema_version`.
+    pub fn finished(mut self) -> Report {
+        for t in self.tables.iter_mut().chain(self.csv.as_mut()) {
+            for c in 0..t.columns.len() {
+                let scale = t
+                    .rows
+                    .iter()
+                    .filter_map(|r| match r.get(c) {
+                        Some(Cell::Number(v)) if v.is_finite() => Some(v.abs()),
+                        _ => None,
+                    })
+                    .fold(0.0, f64::max);
+                for r in &mut t.rows {
+                    if let Some(Cell::Number(v)) = r.get_mut(c) {
+                        *v = tidy_number(*v, scale);
+                    }
+                }
+            }
+        }
+        tidy_json(&mut self.json);
+        let mut object = serde_json::Map::new();
+        object.insert("hydro_version".into(), env!("CARGO_PKG_VERSION").into());
+        object.insert("schema_version".into(), SCHEMA_VERSION.into());
+        match std::mem::take(&mut self.json) {
+            serde_json::Value::Object(m) => object.extend(m),
+            other => {
+                object.insert("result".into(), other);
+            }
+        }
+        self.json = serde_json::Value::Object(object);
+        self
+    }
+
     /// The first non-finite number anywhere in the report, if any: a result must
     /// never print NaN or inf.
     pub fn first_non_finite(&self) -> Option<String> {
@@ -103,6 +166,76 @@ impl Report {
             }
         }
         None
+    }
+}
+
+/// The version of the JSON output's layout (`docs/output-format.md`): raised
+/// when a key is renamed or removed.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// 0 for round-off: |v| below 1e-12 of `scale`, and −0.
+fn tidy_number(v: f64, scale: f64) -> f64 {
+    if v.is_finite() && v.abs() <= 1e-12 * scale {
+        0.0
+    } else {
+        v + 0.0
+    }
+}
+
+/// [`tidy_number`] over JSON: the scale of a number is the largest magnitude
+/// among its sibling numbers (of its object, or of its array of numbers; a
+/// matrix: the whole matrix).
+fn tidy_json(v: &mut serde_json::Value) {
+    use serde_json::Value;
+    fn numeric(v: &Value) -> bool {
+        match v {
+            Value::Number(_) => true,
+            Value::Array(a) => a.iter().all(numeric),
+            _ => false,
+        }
+    }
+    fn largest(v: &Value) -> f64 {
+        match v {
+            Value::Number(n) => n.as_f64().map_or(0.0, f64::abs),
+            Value::Array(a) => a.iter().map(largest).fold(0.0, f64::max),
+            _ => 0.0,
+        }
+    }
+    fn apply(v: &mut Value, scale: f64) {
+        match v {
+            // Integers (counts, indices) are exact already.
+            Value::Number(n) if n.is_f64() => {
+                let t = tidy_number(n.as_f64().unwrap_or(0.0), scale);
+                if let Some(m) = serde_json::Number::from_f64(t) {
+                    *n = m;
+                }
+            }
+            Value::Array(a) => a.iter_mut().for_each(|x| apply(x, scale)),
+            _ => {}
+        }
+    }
+    if numeric(v) {
+        let scale = largest(v);
+        apply(v, scale);
+        return;
+    }
+    match v {
+        Value::Object(m) => {
+            let scale = m
+                .values()
+                .filter(|x| x.is_number())
+                .map(largest)
+                .fold(0.0, f64::max);
+            for x in m.values_mut() {
+                if x.is_number() {
+                    apply(x, scale);
+                } else {
+                    tidy_json(x);
+                }
+            }
+        }
+        Value::Array(a) => a.iter_mut().for_each(tidy_json),
+        _ => {}
     }
 }
 
@@ -126,6 +259,12 @@ pub fn exporter(format: Format) -> Box<dyn Exporter> {
         Format::Csv => Box::new(csv_format::CsvExporter),
         Format::Json => Box::new(json_format::JsonExporter),
     }
+}
+
+/// A number in a heading or message: seven significant digits, as the tables
+/// print it, round-off below 1e-12 (in SI units) and −0 as 0.
+pub fn number_text(v: f64) -> String {
+    format_number(tidy_number(v, 1.0), Some(7))
 }
 
 /// Numbers as text for tables and CSV: shortest round-trip form for CSV, a
