@@ -50,6 +50,15 @@ fn examples(file: &str) -> Vec<Example> {
                 current.push_str(l);
                 let c = current.trim().to_string();
                 current.clear();
+                // `cat FILE | hydro …` reads FILE on standard input; `> FILE`
+                // is captured instead.
+                let c = c.split(" > ").next().unwrap().to_string();
+                let c = match c.split_once(" | ") {
+                    Some((cat, rest)) if cat.starts_with("cat ") => {
+                        format!("{rest} <{}", cat[4..].trim())
+                    }
+                    _ => c,
+                };
                 let c = c
                     .strip_prefix("cargo run --release -- ")
                     .or_else(|| c.strip_prefix("hydro "))
@@ -126,6 +135,10 @@ fn readme_examples_run_and_print_what_the_readme_shows() {
         for ex in examples(file) {
             for (k, command) in ex.commands.iter().enumerate() {
                 // Plots go to the temporary folder, not the checkout.
+                let (command, stdin) = match command.rsplit_once(" <") {
+                    Some((c, file)) => (c.to_string(), Some(std::fs::read(file).unwrap())),
+                    None => (command.clone(), None),
+                };
                 let words: Vec<String> = command
                     .split_whitespace()
                     .map(|w| {
@@ -136,11 +149,12 @@ fn readme_examples_run_and_print_what_the_readme_shows() {
                         }
                     })
                     .collect();
-                let out = Command::cargo_bin("hydro")
-                    .unwrap()
-                    .args(&words)
-                    .output()
-                    .unwrap();
+                let mut run = Command::cargo_bin("hydro").unwrap();
+                run.args(&words);
+                if let Some(bytes) = stdin {
+                    run.write_stdin(bytes);
+                }
+                let out = run.output().unwrap();
                 let where_ = format!("{}:{}: hydro {command}", ex.file, ex.line);
                 assert!(
                     matches!(out.status.code(), Some(0) | Some(1)),

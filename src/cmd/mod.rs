@@ -9,6 +9,7 @@ mod periods;
 mod pretrim;
 mod response;
 mod restoring;
+mod schema;
 mod stability;
 mod trim;
 
@@ -123,6 +124,9 @@ enum Command {
     /// Write a vessel's restoring matrix, mass and added mass as WAMIT files (.hst, .frc, .1)
     #[command(after_help = examples!("hydro export vessels/tanker.toml --to wamit --out /tmp/tanker"), allow_negative_numbers = true)]
     Export(export::ExportArgs),
+    /// Print the JSON Schema of the vessel or scenario file (for editors and validators)
+    #[command(after_help = examples!("hydro schema vessel > hydro-vessel.schema.json", "hydro schema scenario"))]
+    Schema(schema::SchemaArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell)
     #[command(after_help = examples!("hydro completions bash > ~/.local/share/bash-completion/completions/hydro", "hydro completions zsh > ~/.zfunc/_hydro"))]
     Completions {
@@ -168,6 +172,7 @@ pub fn run() -> ExitCode {
         Command::CrossCurves(a) => cross_curves::run(a),
         Command::Export(a) => export::run(a),
         Command::Example(a) => example::run(a),
+        Command::Schema(a) => schema::run(a),
         Command::Completions { shell } => completions(shell),
         Command::Man => manual(),
     };

@@ -4,58 +4,83 @@
 use super::{InputError, parse_document, read_text};
 use crate::physics::ballast::{BallastScenario, Controller, deck_load};
 use nalgebra::Vector3;
+use schemars::JsonSchema;
 use serde::Deserialize;
 use std::path::Path;
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct ScenarioFile {
+    /// Length of the run (s).
     duration: f64,
+    /// Integration step (s; default 0.1).
     time_step: Option<f64>,
+    /// Interval between output samples (s; default 1).
     output_step: Option<f64>,
+    /// Gravity g (m/s²; default the vessel's).
     gravity: Option<f64>,
+    /// The PID feedback from z, φ, θ.
     controller: Option<ControllerSection>,
     #[serde(default)]
+    /// Setpoint changes (`[[setpoint]]`).
     setpoint: Vec<SetpointSection>,
     #[serde(default)]
+    /// Step loads (`[[step_load]]`).
     step_load: Vec<StepLoadSection>,
     #[serde(default)]
+    /// Masses moved along a path on deck (`[[moving_mass]]`).
     moving_mass: Vec<MovingMassSection>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct ControllerSection {
+    /// Feedback on (default true); off runs the open loop.
     feedback: Option<bool>,
+    /// Closed-loop time constant τ (s; default 120).
     time_constant: Option<f64>,
+    /// Integral time T_i (s; default 300; 0: no integral action).
     integral_time: Option<f64>,
+    /// Derivative time T_d (s; default 0).
     derivative_time: Option<f64>,
+    /// Settling band of φ and θ (degrees; default 0.05).
     settle_band_deg: Option<f64>,
+    /// Settling band of z (m; default 0.01).
     settle_band_m: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct SetpointSection {
+    /// Time of the change (s).
     t: f64,
+    /// New heave setpoint (m, down).
     z: Option<f64>,
+    /// New roll setpoint (degrees).
     phi: Option<f64>,
+    /// New pitch setpoint (degrees).
     theta: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct StepLoadSection {
+    /// Time the load is placed (s).
     t: f64,
+    /// Mass (kg; negative removes).
     mass: f64,
+    /// x on deck (m, from CO, forward).
     x: f64,
+    /// y on deck (m, to starboard).
     y: f64,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct MovingMassSection {
+    /// Name of the mass.
     name: Option<String>,
+    /// Mass (kg).
     mass: f64,
     /// [t (s), x (m), y (m)] rows, time increasing.
     path: Vec<[f64; 3]>,
@@ -301,4 +326,15 @@ pub fn parse_scenario(path: &Path, text: &str) -> Result<Scenario, InputError> {
         step_loads,
         moving_masses,
     })
+}
+
+/// The JSON Schema of the scenario file (draft 2020-12): `hydro schema scenario`.
+pub fn json_schema() -> serde_json::Value {
+    let mut schema = schemars::schema_for!(ScenarioFile);
+    schema.insert("title".into(), "hydro pretrimming scenario".into());
+    schema.insert(
+        "description".into(),
+        "A pretrimming scenario for `hydro pretrim` (TOML or JSON): times in s, angles in degrees. See docs/scenario-format.md.".into(),
+    );
+    schema.to_value()
 }

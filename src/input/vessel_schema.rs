@@ -1,86 +1,131 @@
 //! The vessel file's schema: the serde types of every section, as written in
 //! `docs/vessel-format.md`. Checking and building happen in `vessel_file`.
 
+use schemars::JsonSchema;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VesselFile {
+    /// The JSON Schema the file follows (`hydro schema vessel`), for editors;
+    /// not read otherwise.
+    #[serde(rename = "$schema")]
+    pub schema: Option<String>,
+    /// The vessel's name, shown in every report title.
     pub name: String,
+    /// `surface` (floating) or `underwater` (submerged vehicle).
     pub kind: KindName,
+    /// Vessel type for estimated radii of gyration: tanker, offshore, semisub, other (default other).
     #[serde(rename = "type")]
     pub vessel_type: Option<TypeName>,
+    /// Water density and gravity (default 1025 kg/m³, 9.81 m/s²).
     pub environment: Option<EnvironmentSection>,
+    /// Main dimensions and displacement.
     pub particulars: Option<ParticularsSection>,
+    /// The centre of gravity.
     pub gravity: Option<GravitySection>,
+    /// The centre of buoyancy.
     pub buoyancy: Option<BuoyancySection>,
+    /// The waterplane: area and moments, an outline, a rectangle or form coefficients.
     pub waterplane: Option<WaterplaneSection>,
+    /// GM given directly (overrides the geometry).
     pub metacentric: Option<MetacentricSection>,
+    /// Tanks, one table each (`[[tank]]`).
     #[serde(default)]
     pub tank: Vec<TankSection>,
+    /// Suspended loads, one table each (`[[load]]`).
     #[serde(default)]
     pub load: Vec<LoadSection>,
+    /// Radii of gyration or moments of inertia about the CG (for `periods`).
     pub inertia: Option<InertiaSection>,
+    /// Added mass and damping (for `periods`, `response`).
     pub hydrodynamics: Option<HydrodynamicsSection>,
+    /// Pumps and their flow matrix (for `pretrim`).
     pub ballast: Option<BallastSection>,
+    /// A hull mesh whose hydrostatics at rest give volume, CB and waterplane.
     pub hull: Option<HullSection>,
+    /// The empty ship of a loading condition (for `stability`).
     pub lightship: Option<LightshipSection>,
+    /// Deadweight items of a loading condition (`[[item]]`).
     #[serde(default)]
     pub item: Vec<ItemSection>,
+    /// Openings through which water floods the hull (`[[opening]]`).
     #[serde(default)]
     pub opening: Vec<OpeningSection>,
+    /// Wind and bilge data for the IS Code weather criterion.
     pub weather: Option<WeatherSection>,
 }
 
 /// The empty ship: a loading condition's first mass (`hydro stability`).
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LightshipSection {
+    /// Mass (kg).
     pub mass: f64,
+    /// x of the CG (m, from CO, forward).
     pub x: f64,
+    /// y of the CG (m, to starboard; default 0).
     pub y: Option<f64>,
+    /// z of the CG (m, from CO, down); or give kg.
     pub z: Option<f64>,
+    /// Height of the CG above the keel (m); or give z.
     pub kg: Option<f64>,
 }
 
 /// A deadweight item of a loading condition.
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ItemSection {
+    /// Name of the item.
     pub name: String,
+    /// Mass (kg).
     pub mass: f64,
+    /// x of its centre (m, from CO, forward).
     pub x: f64,
+    /// y of its centre (m, to starboard; default 0).
     pub y: Option<f64>,
+    /// z of its centre (m, from CO, down); or give kg.
     pub z: Option<f64>,
+    /// Height of its centre above the keel (m); or give z.
     pub kg: Option<f64>,
 }
 
 /// An opening through which water floods the hull (downflooding).
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct OpeningSection {
+    /// Name of the opening.
     pub name: String,
+    /// x (m, from CO, forward).
     pub x: f64,
+    /// y (m, to starboard).
     pub y: f64,
+    /// z (m, from CO, down); or give kg.
     pub z: Option<f64>,
+    /// Height above the keel (m); or give z.
     pub kg: Option<f64>,
 }
 
 /// Wind and bilge data for the IS Code weather criterion (2.3).
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WeatherSection {
+    /// Projected lateral windage area A above the waterline (m²).
     pub lateral_area: f64,
+    /// Height Z of its centre above the centre of the underwater lateral area, or about half the draught above the waterline (m).
     pub lateral_lever: f64,
+    /// Wind pressure P (Pa; default 504).
     pub wind_pressure: Option<f64>,
+    /// Total area of the bilge keels A_k (m²; default 0).
     pub bilge_keel_area: Option<f64>,
+    /// A hull with sharp bilges (k = 0.7; default false).
     pub sharp_bilges: Option<bool>,
 }
 
 /// A hull mesh whose hydrostatics at rest (upright, at the still waterline) give
 /// the volume, centre of buoyancy and waterplane.
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HullSection {
     /// `.gdf` or `.stl`, relative to the vessel file.
@@ -89,21 +134,21 @@ pub struct HullSection {
     pub quadrature: Option<QuadratureName>,
 }
 
-#[derive(Debug, Deserialize, Clone, Copy)]
+#[derive(Debug, Deserialize, Clone, Copy, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum QuadratureName {
     Exact,
     Wamit,
 }
 
-#[derive(Debug, Deserialize, Clone, Copy)]
+#[derive(Debug, Deserialize, Clone, Copy, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum KindName {
     Surface,
     Underwater,
 }
 
-#[derive(Debug, Deserialize, Clone, Copy)]
+#[derive(Debug, Deserialize, Clone, Copy, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum TypeName {
     Tanker,
@@ -112,116 +157,174 @@ pub enum TypeName {
     Other,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EnvironmentSection {
+    /// Water density ρ (kg/m³; default 1025).
     pub rho: Option<f64>,
+    /// Gravity g (m/s²; default 9.81).
     pub g: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ParticularsSection {
+    /// Length between perpendiculars Lpp (m).
     pub lpp: Option<f64>,
+    /// Beam B (m).
     pub beam: Option<f64>,
+    /// Draught T (m).
     pub draft: Option<f64>,
+    /// Displaced volume ∇ (m³).
     pub volume: Option<f64>,
+    /// Displacement mass m (kg).
     pub mass: Option<f64>,
+    /// Block coefficient C_b (∇ = C_b Lpp B T).
     pub block_coefficient: Option<f64>,
+    /// Weight W (N); or give mass.
     pub weight: Option<f64>,
+    /// Buoyancy force B (N); or give volume.
     pub buoyancy: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GravitySection {
+    /// x of the CG (m, from CO, forward; default 0).
     pub x: Option<f64>,
+    /// y of the CG (m, to starboard; default 0).
     pub y: Option<f64>,
+    /// z of the CG (m, from CO, down); or give kg.
     pub z: Option<f64>,
+    /// Height of the CG above the keel (m; needs particulars.draft); or give z.
     pub kg: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BuoyancySection {
+    /// x of the CB (m, from CO, forward; default 0).
     pub x: Option<f64>,
+    /// y of the CB (m, to starboard; default 0).
     pub y: Option<f64>,
+    /// z of the CB (m, from CO, down); or kb or estimate.
     pub z: Option<f64>,
+    /// Height of the CB above the keel (m); or z or estimate.
     pub kb: Option<f64>,
+    /// `morrish`: KB by Morrish's formula (5T/2 − ∇/A_wp)/3.
     pub estimate: Option<KbEstimate>,
 }
 
-#[derive(Debug, Deserialize, Clone, Copy)]
+#[derive(Debug, Deserialize, Clone, Copy, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum KbEstimate {
     Morrish,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct WaterplaneSection {
+    /// Waterplane area A_wp (m²).
     pub area: Option<f64>,
+    /// x of the centre of flotation (m, from CO).
     pub lcf: Option<f64>,
+    /// y of the centre of flotation (m; default 0).
     pub tcf: Option<f64>,
+    /// Transverse second moment I_T about the CF (m⁴).
     pub i_t: Option<f64>,
+    /// Longitudinal second moment I_L about the CF (m⁴).
     pub i_l: Option<f64>,
+    /// Product moment about the CF (m⁴; default 0).
     pub i_xy: Option<f64>,
+    /// Waterline polygon [[x, y], …] (m), counter-clockwise seen from above.
     pub outline: Option<Vec<[f64; 2]>>,
+    /// The outline is the starboard half, mirrored (default false).
     pub half: Option<bool>,
+    /// The waterplane is the Lpp × B rectangle (an upper bound).
     pub rectangle: Option<bool>,
+    /// Waterplane coefficient C_wp (A_wp = C_wp Lpp B).
     pub c_wp: Option<f64>,
+    /// Coefficient of I_L (I_L = C_IL Lpp³ B / 12; default from C_wp).
     pub c_il: Option<f64>,
+    /// A_wp against heave: [[z (m), A_wp (m²)], …] for the nonlinear heave force.
     pub area_table: Option<Vec<[f64; 2]>>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MetacentricSection {
+    /// Transverse metacentric height GM_T (m).
     pub gm_t: Option<f64>,
+    /// Longitudinal metacentric height GM_L (m).
     pub gm_l: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TankSection {
+    /// Name of the tank.
     pub name: String,
+    /// x of the tank's centre (m, from CO, forward).
     pub x: f64,
+    /// y of the tank's centre (m, to starboard).
     pub y: f64,
+    /// z of the tank's centre (m, from CO, down).
     pub z: f64,
+    /// Length of a box tank (m).
     pub length: Option<f64>,
+    /// Breadth of a box tank (m).
     pub breadth: Option<f64>,
+    /// Height of a box tank (m).
     pub height: Option<f64>,
+    /// Capacity (m³; default length × breadth × height).
     pub capacity: Option<f64>,
+    /// Free-surface second moment about the tank's own axis, transverse (m⁴; default l b³/12).
     pub i_t: Option<f64>,
+    /// Same, longitudinal (m⁴; default b l³/12).
     pub i_l: Option<f64>,
+    /// Liquid density ρ_t (kg/m³; default the water's).
     pub density: Option<f64>,
+    /// Liquid volume (m³); or give percent.
     pub volume: Option<f64>,
+    /// Filling as a percentage of capacity; or give volume.
     pub percent: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LoadSection {
+    /// Name of the load.
     pub name: String,
+    /// Mass of the load m_p (kg).
     pub mass: f64,
+    /// Length of the rope from the suspension point h (m).
     pub rope_length: f64,
+    /// x of the suspension point (m, from CO).
     pub x: f64,
+    /// y of the suspension point (m).
     pub y: f64,
+    /// z of the suspension point (m, from CO, down).
     pub z: f64,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InertiaSection {
+    /// Radius of gyration in roll about the CG (m); or ix.
     pub r44: Option<f64>,
+    /// Radius of gyration in pitch about the CG (m); or iy.
     pub r55: Option<f64>,
+    /// Radius of gyration in yaw about the CG (m); or iz.
     pub r66: Option<f64>,
+    /// Roll moment of inertia about the CG (kg m²).
     pub ix: Option<f64>,
+    /// Pitch moment of inertia about the CG (kg m²).
     pub iy: Option<f64>,
+    /// Yaw moment of inertia about the CG (kg m²).
     pub iz: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HydrodynamicsSection {
     /// Base path (no extension) of a WAMIT run, relative to the vessel file.
@@ -242,6 +345,7 @@ pub struct HydrodynamicsSection {
     pub table: Option<String>,
     /// Inline rows: `omega` plus any of `a11`..`a66`, `b11`..`b66`.
     pub rows: Option<Vec<BTreeMap<String, f64>>>,
+    /// Constant added mass about the CF (`[hydrodynamics.added_mass]`).
     pub added_mass: Option<ConstantAddedMass>,
     /// Several loading conditions (`[[hydrodynamics.condition]]`), each a draught
     /// with its own data; then the data fields above stay empty.
@@ -250,35 +354,48 @@ pub struct HydrodynamicsSection {
     /// A condition's draught (m); only inside a condition.
     pub draft: Option<f64>,
     /// A condition's own sections, replacing the file's for that condition.
+    /// A condition's own particulars (inside a condition only).
     pub particulars: Option<ParticularsSection>,
+    /// A condition's own centre of gravity.
     pub gravity: Option<GravitySection>,
+    /// A condition's own centre of buoyancy.
     pub buoyancy: Option<BuoyancySection>,
+    /// A condition's own waterplane.
     pub waterplane: Option<WaterplaneSection>,
+    /// A condition's own metacentric heights.
     pub metacentric: Option<MetacentricSection>,
+    /// A condition's own inertia.
     pub inertia: Option<InertiaSection>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ConstantAddedMass {
+    /// Heave added mass A33 (kg).
     pub a33: Option<f64>,
+    /// Roll added mass A44 (kg m²).
     pub a44: Option<f64>,
+    /// Pitch added mass A55 (kg m²).
     pub a55: Option<f64>,
+    /// A33 as a fraction of the mass.
     pub kappa33: Option<f64>,
+    /// A44 as a fraction of I_x.
     pub kappa44: Option<f64>,
+    /// A55 as a fraction of I_y.
     pub kappa55: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct BallastSection {
     #[serde(default)]
+    /// Pumps (`[[ballast.pump]]`).
     pub pump: Vec<PumpSection>,
     /// L, one row a tank, one column a pump: V̇ = L p.
     pub flow_matrix: Option<Vec<Vec<f64>>>,
 }
 
-#[derive(Debug, Deserialize, Clone)]
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PumpSection {
     pub name: String,
@@ -288,4 +405,16 @@ pub struct PumpSection {
     pub max_reverse_flow: Option<f64>,
     /// Time constant T_j of the pump's first-order dynamics (s).
     pub time_constant: f64,
+}
+
+/// The JSON Schema of the vessel file (draft 2020-12), generated from these
+/// types: what `hydro schema vessel` prints, for editors (Taplo, VS Code).
+pub fn json_schema() -> serde_json::Value {
+    let mut schema = schemars::schema_for!(VesselFile);
+    schema.insert("title".into(), "hydro vessel file".into());
+    schema.insert(
+        "description".into(),
+        "A vessel for hydro (TOML or JSON): SI units, BODY axes from CO on the waterline (x forward, y starboard, z down). See docs/vessel-format.md.".into(),
+    );
+    schema.to_value()
 }

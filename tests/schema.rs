@@ -1,0 +1,81 @@
+//! `hydro schema` (issue 12): the JSON Schemas generated from the readers' types
+//! accept every shipped vessel and scenario and reject the structurally bad
+//! files of tests/bad, as a JSON Schema validator (the `jsonschema` crate)
+//! judges them.
+
+mod common;
+
+fn schema(document: &str) -> jsonschema::Validator {
+    let (code, json, err) = common::hydro_run(&["schema", document]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(jsonschema::meta::is_valid(&json), "not a valid JSON Schema");
+    jsonschema::validator_for(&json).unwrap()
+}
+
+/// A TOML or JSON file as the JSON value a validator sees.
+fn document(path: &std::path::Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap();
+    if path.extension().is_some_and(|e| e == "json") {
+        serde_json::from_str(&text).unwrap()
+    } else {
+        let value: toml::Value = toml::from_str(&text).unwrap();
+        serde_json::to_value(value).unwrap()
+    }
+}
+
+#[test]
+fn every_shipped_vessel_and_scenario_is_valid() {
+    let vessel = schema("vessel");
+    let mut checked = 0;
+    for entry in std::fs::read_dir("vessels").unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let doc = document(&path);
+            let errors: Vec<String> = vessel.iter_errors(&doc).map(|e| e.to_string()).collect();
+            assert!(errors.is_empty(), "{}: {errors:?}", path.display());
+            checked += 1;
+        }
+    }
+    assert!(checked >= 18, "{checked}");
+    // The box barge as JSON, with the "$schema" key editors use.
+    let mut barge = document(std::path::Path::new("vessels/box-barge.toml"));
+    barge["$schema"] = "https://example.org/hydro-vessel.schema.json".into();
+    assert!(vessel.is_valid(&barge));
+    let scenario = schema("scenario");
+    for entry in std::fs::read_dir("vessels/scenarios").unwrap() {
+        let path = entry.unwrap().path();
+        assert!(scenario.is_valid(&document(&path)), "{}", path.display());
+    }
+}
+
+#[test]
+fn structurally_bad_files_are_rejected() {
+    // The bad inputs whose fault is their structure (a misspelt key, a string
+    // for a number, an unknown kind); the others (NaN, a mass that disagrees
+    // with the volume, a self-crossing outline) are the reader's to catch.
+    let vessel = schema("vessel");
+    for name in ["unknown-key.toml", "wrong-type.toml", "unknown-kind.toml"] {
+        let doc = document(&std::path::Path::new("tests/bad").join(name));
+        assert!(!vessel.is_valid(&doc), "{name} passed the schema");
+        // ... and the reader refuses it too (exit 2).
+        let (code, _, _) = common::hydro_run(&["gm", &format!("tests/bad/{name}")]);
+        assert_eq!(code, Some(2), "{name}");
+    }
+    let mut unknown = document(std::path::Path::new("vessels/ship.toml"));
+    unknown["particulars"]["lenght"] = 3.0.into();
+    assert!(!vessel.is_valid(&unknown));
+}
+
+#[test]
+fn descriptions_carry_units_and_defaults() {
+    let (_, json, _) = common::hydro_run(&["schema", "vessel"]);
+    let text = json.to_string();
+    for expected in [
+        "(kg/m³; default 1025)",
+        "Draught T (m)",
+        "(m⁴)",
+        "Heave added mass A33 (kg)",
+    ] {
+        assert!(text.contains(expected), "{expected}");
+    }
+}
