@@ -7,6 +7,7 @@ use clap::{Args, ValueEnum};
 use hydro::input::mesh_file::read_mesh;
 use hydro::input::vessel_file::parse_vessel_text;
 use hydro::input::vessel_schema::QuadratureName;
+use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Cell, Format, Report, Table, number_text};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
@@ -52,6 +53,9 @@ pub struct HullArgs {
     /// Find the floating position for --mass and --cg, starting from --z/--phi/--theta
     #[arg(long)]
     pub equilibrium: bool,
+    /// With --drafts: also draw the hydrostatic curves into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
     /// KG (m above the keel) for MCT 1 cm in --drafts; without it GM_L ≈ BM_L
     #[arg(long)]
     pub kg: Option<f64>,
@@ -235,6 +239,11 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
             args.cg = Some(format!("{:?},{:?},{:?}", from.cg.x, from.cg.y, from.cg.z));
         }
     }
+    super::check_svg_name(args.plot.as_deref())?;
+    anyhow::ensure!(
+        args.plot.is_none() || args.drafts.is_some(),
+        "--plot: draws the hydrostatic curves of --drafts START:STEP:END"
+    );
     let rho = args.rho.unwrap_or(1025.0);
     let g = args.g.unwrap_or(9.81);
     anyhow::ensure!(
@@ -274,7 +283,7 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         );
         let mut table = Table::new(
             format!(
-                "{name} — hydrostatic table (keel at z = {keel_depth:.4} m, rho = {} kg/m3)",
+                "{name} — hydrostatic table (keel at z = {keel_depth:.4} m, ρ = {} kg/m³)",
                 rho
             ),
             &[
@@ -295,7 +304,6 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
                 "C_wp",
             ],
         );
-        let mut rows = Vec::new();
         let computed = hydrostatic_table(&mesh, &drafts, keel_depth, rho, args.kg, quadrature);
         for (t, r) in drafts.iter().zip(computed) {
             let r = r.with_context(|| format!("{name}: draft {t} m"))?;
@@ -316,20 +324,34 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
                 r.block_coefficient,
                 r.waterplane_coefficient,
             ];
-            rows.push(json!(
-                table
-                    .columns
-                    .iter()
-                    .zip(values)
-                    .map(|(c, v)| (c.clone(), json!(v)))
-                    .collect::<serde_json::Map<_, _>>()
-            ));
             table.push(values.iter().map(|&v| Cell::from(v)).collect());
         }
         if args.kg.is_none() {
             note_line("MCT 1 cm uses GM_L ≈ BM_L; give --kg for GM_L = KB + BM_L − KG");
         }
-        let json = json!({"mesh": name, "rho_kg_m3": rho, "keel_z_m": keel_depth, "rows": rows});
+        let json = json!({"mesh": name, "rho_kg_m3": rho, "keel_z_m": keel_depth, "rows": table.rows_json()});
+        if let Some(plot) = &args.plot {
+            let figure = Figure::of_table(
+                &table.title,
+                &table,
+                ("draft_m", "draught above the keel T (m)"),
+                &[
+                    ("Δ (t)", &[("displacement_t", "displacement Δ")]),
+                    (
+                        "height above the keel (m)",
+                        &[("KB_m", "KB"), ("KM_T_m", "KM_T")],
+                    ),
+                    ("x from CO (m)", &[("LCB_m", "LCB"), ("LCF_m", "LCF")]),
+                    ("A_wp (m²)", &[("A_wp_m2", "waterplane area")]),
+                    (
+                        "TPC (t/cm), MCT 1 cm (t·m)",
+                        &[("TPC_t_cm", "TPC"), ("MCT_1cm_t_m", "MCT 1 cm")],
+                    ),
+                ],
+            );
+            write_svg(plot, &figure)
+                .map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+        }
         emit(&Report::new(vec![table], json), &args.output)?;
         return Ok(Outcome::Done);
     }

@@ -5,6 +5,7 @@ use super::{Outcome, OutputArgs, emit, load, note_line, parse_range, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::vessel_file::LoadedVessel;
+use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Cell, Report, Table, number_text};
 use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
 use hydro::physics::periods::{
@@ -47,6 +48,9 @@ pub struct PeriodsArgs {
     /// interpolated linearly in draught; default the first condition listed
     #[arg(long, allow_hyphen_values = true)]
     pub draft: Option<f64>,
+    /// With --sweep: also draw the periods against the swept value into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -222,6 +226,11 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
     anyhow::ensure!(
         args.start.is_finite() && args.start > 0.0,
         "--start: expected a positive frequency in rad/s"
+    );
+    super::check_svg_name(args.plot.as_deref())?;
+    anyhow::ensure!(
+        args.plot.is_none() || args.sweep.is_some(),
+        "--plot: draws a sweep; give --sweep PARAM=START:STEP:END"
     );
     let loaded = load(&args.vessel)?;
     if let Some(sweep) = &args.sweep
@@ -436,6 +445,11 @@ fn run_sweep(
         rows_json.push(obj);
     }
     let json = json!({"vessel": vessel.name, "sweep": param, "rows": rows_json});
+    let x_label = match param {
+        "gm_t" => "GM_T (m)".to_string(),
+        r => format!("radius of gyration R{} (m)", &r[1..]),
+    };
+    plot_sweep(args.plot.as_deref(), &table, (&column, &x_label))?;
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }
@@ -508,6 +522,36 @@ fn run_draft_sweep(
         rows_json.push(obj);
     }
     let json = json!({"vessel": loaded.vessel.name, "sweep": "draft", "rows": rows_json});
+    plot_sweep(args.plot.as_deref(), &table, ("draft_m", "draught T (m)"))?;
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
+}
+
+/// `--plot` of a sweep: the decoupled and coupled periods against the swept value.
+fn plot_sweep(
+    plot: Option<&std::path::Path>,
+    table: &Table,
+    x: (&str, &str),
+) -> anyhow::Result<()> {
+    let Some(plot) = plot else { return Ok(()) };
+    let lines: [(&str, &str); 6] = [
+        ("T_heave_decoupled_s", "heave, decoupled"),
+        ("T_roll_decoupled_s", "roll, decoupled"),
+        ("T_pitch_decoupled_s", "pitch, decoupled"),
+        ("T_heave_coupled_s", "heave, coupled"),
+        ("T_roll_coupled_s", "roll, coupled"),
+        ("T_pitch_coupled_s", "pitch, coupled"),
+    ];
+    let mut figure = Figure::of_table(
+        "natural periods against the load condition",
+        table,
+        x,
+        &[("natural period T (s)", &lines)],
+    );
+    // One colour a DOF; solid decoupled, dashed coupled.
+    for (k, line) in figure.charts[0].lines.iter_mut().enumerate() {
+        line.style = Some((k % 3, k / 3));
+    }
+    figure.title = table.title.clone();
+    write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))
 }

@@ -5,7 +5,7 @@ use super::{Outcome, OutputArgs, emit, note_line, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::scenario::{ScenarioLoads, load_scenario, parse_scenario};
-use hydro::output::plot::{Panel, Series, write_time_series_svg};
+use hydro::output::plot::{Chart, Figure, Line, write_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector3;
 use hydro::physics::ballast::{
@@ -23,7 +23,8 @@ pub struct PretrimArgs {
     /// Scenario file (.toml or .json): duration, controller, setpoints, loads
     #[arg(long)]
     pub scenario: PathBuf,
-    /// Also draw roll, pitch and tank volumes against time into this SVG file
+    /// Also draw the run into this SVG file: roll and pitch with their setpoints,
+    /// load events and settling band, heave when it moves, tank volumes, pump flows
     #[arg(long)]
     pub plot: Option<PathBuf>,
     #[command(flatten)]
@@ -233,35 +234,7 @@ pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
     }
 
     if let Some(plot) = &args.plot {
-        let line =
-            |label: &str, f: &dyn Fn(&hydro::physics::ballast::BallastSample) -> f64| Series {
-                label: label.into(),
-                points: run.samples.iter().map(|s| (s.t, f(s))).collect(),
-            };
-        let panels = [
-            Panel {
-                y_label: "angle (deg)".into(),
-                series: vec![
-                    line("roll phi", &|s| s.eta.y.to_degrees()),
-                    line("pitch theta", &|s| s.eta.z.to_degrees()),
-                ],
-            },
-            Panel {
-                y_label: "volume (m3)".into(),
-                series: vessel
-                    .tanks
-                    .iter()
-                    .enumerate()
-                    .map(|(i, t)| line(&t.name, &|s| s.volumes[i]))
-                    .collect(),
-            },
-        ];
-        write_time_series_svg(
-            plot,
-            &format!("{}: automatic pretrimming", vessel.name),
-            &panels,
-        )
-        .map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+        write_plot(plot, vessel, ballast, &scenario, &run, settling_time)?;
     }
 
     let json = json!({
@@ -289,4 +262,96 @@ pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
     } else {
         Outcome::Done
     })
+}
+
+/// The run as a figure: φ and θ with setpoints, load events and the settling
+/// band; z when it moves; the tank volumes; the pump flows.
+fn write_plot(
+    plot: &std::path::Path,
+    vessel: &hydro::physics::vessel::Vessel,
+    ballast: &hydro::input::vessel_schema::BallastSection,
+    scenario: &hydro::input::scenario::Scenario,
+    run: &hydro::physics::ballast::BallastRun,
+    settling_time: Option<f64>,
+) -> anyhow::Result<()> {
+    let series = |f: &dyn Fn(&hydro::physics::ballast::BallastSample) -> f64| -> Vec<(f64, f64)> {
+        run.samples.iter().map(|s| (s.t, f(s))).collect()
+    };
+    let line = |label: &str, f: &dyn Fn(&hydro::physics::ballast::BallastSample) -> f64| Line {
+        label: label.into(),
+        points: series(f),
+        style: None,
+    };
+    let mut events: Vec<(f64, String)> = scenario
+        .step_loads
+        .iter()
+        .map(|(t, m, _, _)| (*t, format!("{:.0} t placed", m / 1000.0)))
+        .collect();
+    for (m, path) in &scenario.moving_masses {
+        if let (Some(first), Some(last)) = (path.first(), path.last()) {
+            events.push((first[0], format!("{:.0} t starts moving", m / 1000.0)));
+            events.push((last[0], format!("{:.0} t stops", m / 1000.0)));
+        }
+    }
+    if let Some(t) = settling_time {
+        events.push((t, "settled".into()));
+    }
+    let band = scenario.settle_band_angle.to_degrees();
+    let mut charts = vec![Chart {
+        y_label: "φ, θ (°)".into(),
+        lines: vec![
+            line("roll φ", &|s| s.eta.y.to_degrees()),
+            line("pitch θ", &|s| s.eta.z.to_degrees()),
+        ],
+        targets: vec![
+            line("φ setpoint", &|s| s.setpoint.y.to_degrees()),
+            line("θ setpoint", &|s| s.setpoint.z.to_degrees()),
+        ],
+        events: events.clone(),
+        band: Some((-band, band, format!("settling band ±{band}°"))),
+    }];
+    let heave_moves = run
+        .samples
+        .iter()
+        .any(|s| (s.eta.x - run.samples[0].eta.x).abs() > 1e-9 || s.setpoint.x != 0.0);
+    if heave_moves {
+        charts.push(Chart {
+            y_label: "z (m, down)".into(),
+            lines: vec![line("heave z", &|s| s.eta.x)],
+            targets: vec![line("z setpoint", &|s| s.setpoint.x)],
+            events: events.clone(),
+            band: None,
+        });
+    }
+    charts.push(Chart {
+        y_label: "volume (m³)".into(),
+        lines: vessel
+            .tanks
+            .iter()
+            .enumerate()
+            .map(|(i, t)| line(&t.name, &|s| s.volumes[i]))
+            .collect(),
+        events: events.clone(),
+        ..Chart::default()
+    });
+    charts.push(Chart {
+        y_label: "flow (m³/s)".into(),
+        lines: ballast
+            .pump
+            .iter()
+            .enumerate()
+            .map(|(j, p)| line(&p.name, &|s| s.flows[j]))
+            .collect(),
+        events,
+        ..Chart::default()
+    });
+    write_svg(
+        plot,
+        &Figure {
+            title: format!("{}: automatic pretrimming", vessel.name),
+            x_label: "t (s)".into(),
+            charts,
+        },
+    )
+    .map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))
 }

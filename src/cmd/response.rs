@@ -3,6 +3,7 @@
 use super::{Outcome, OutputArgs, emit, load, parse_range};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
+use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Report, Table, number_text};
 use hydro::physics::periods::{OSCILLATING_DOFS, decoupled_mode, forced_response};
 use serde_json::json;
@@ -31,11 +32,15 @@ pub struct ResponseArgs {
     /// Starting frequency for ω₀, rad/s
     #[arg(long, default_value_t = 0.5)]
     pub start: f64,
+    /// Also draw the amplitude ratio and phase against r into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
 
 pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
+    super::check_svg_name(args.plot.as_deref())?;
     let ratios = parse_range("--ratios", &args.ratios)?;
     anyhow::ensure!(
         ratios.iter().all(|r| *r >= 0.0),
@@ -67,7 +72,6 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
         ),
         &["r", "omega_rad_s", "amplitude_ratio", "phase_deg"],
     );
-    let mut rows = Vec::new();
     for r in ratios {
         let (amplitude, phase) = forced_response(r, zeta);
         anyhow::ensure!(
@@ -80,9 +84,23 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
             amplitude.into(),
             phase.to_degrees().into(),
         ]);
-        rows.push(json!({"r": r, "omega_rad_s": r * mode.omega, "amplitude_ratio": amplitude, "phase_deg": phase.to_degrees()}));
     }
-    let json = json!({"vessel": loaded.vessel.name, "dof": name, "omega_0_rad_s": mode.omega, "T_0_s": mode.period, "zeta": zeta, "rows": rows});
+    let json = json!({"vessel": loaded.vessel.name, "dof": name, "omega_0_rad_s": mode.omega, "T_0_s": mode.period, "zeta": zeta, "rows": table.rows_json()});
+    if let Some(plot) = &args.plot {
+        let figure = Figure::of_table(
+            &table.title,
+            &table,
+            ("r", "frequency ratio r = ω/ω₀"),
+            &[
+                (
+                    "amplitude ratio (1)",
+                    &[("amplitude_ratio", "amplitude ratio")],
+                ),
+                ("phase (°)", &[("phase_deg", "phase lag")]),
+            ],
+        );
+        write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+    }
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
 }

@@ -1,8 +1,15 @@
 //! The GZ curve and the weather criterion as an SVG figure (plotters).
 
+use super::plot::{PALETTE, tick_label};
 use crate::physics::large_angle::GzCurve;
 use crate::physics::large_angle::criteria::Weather;
 use plotters::prelude::*;
+
+// Okabe–Ito, as every plot: blue for GZ, vermillion for the weather levers
+// and flooding, bluish green for the deck edge.
+const LINE: RGBColor = PALETTE[0];
+const ACCENT: RGBColor = PALETTE[1];
+const DECK: RGBColor = PALETTE[2];
 use std::path::Path;
 
 /// What the figure shows (angles in degrees, levers in metres).
@@ -44,6 +51,7 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
     y_hi += pad;
     let mut chart = ChartBuilder::on(&areas[0])
         .margin(14)
+        .margin_right(30)
         .x_label_area_size(36)
         .y_label_area_size(64)
         .caption("righting lever at free trim", ("sans-serif", 16))
@@ -51,8 +59,10 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
         .map_err(err)?;
     chart
         .configure_mesh()
-        .x_desc("heel (deg)")
+        .x_desc("heel φ (°)")
         .y_desc("GZ corrected (m)")
+        .x_label_formatter(&|v| tick_label(*v, 10.0))
+        .y_label_formatter(&|v| tick_label(*v, 0.1))
         .draw()
         .map_err(err)?;
     let limit = fig.flooding_deg.unwrap_or(40.0).min(40.0);
@@ -61,18 +71,18 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
         .map(|d| (d, fig.curve.value(d.to_radians())))
         .collect();
     chart
-        .draw_series(AreaSeries::new(shaded, 0.0, BLUE.mix(0.12)))
+        .draw_series(AreaSeries::new(shaded, 0.0, LINE.mix(0.12)))
         .map_err(err)?
-        .label(format!("area 0-{limit:.1} deg"))
-        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], BLUE.mix(0.2).filled()));
+        .label(format!("area 0–{limit:.1}°"))
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], LINE.mix(0.2).filled()));
     chart
         .draw_series(LineSeries::new(
             positive.iter().copied(),
-            BLUE.stroke_width(2),
+            LINE.stroke_width(2),
         ))
         .map_err(err)?
         .label("GZ")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE.stroke_width(2)));
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], LINE.stroke_width(2)));
     let slope_end = 57.3f64.min(x_max);
     chart
         .draw_series(DashedLineSeries::new(
@@ -82,17 +92,17 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
             BLACK.stroke_width(1),
         ))
         .map_err(err)?
-        .label(format!("GM = {:.3} m at 57.3 deg", fig.gm))
+        .label(format!("GM = {:.3} m at 57.3°", fig.gm))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK));
     let mut marks = vec![
-        (30.0, "30 deg".to_string(), RGBColor(120, 120, 120)),
-        (40.0, "40 deg".to_string(), RGBColor(120, 120, 120)),
+        (30.0, "30°".to_string(), RGBColor(120, 120, 120)),
+        (40.0, "40°".to_string(), RGBColor(120, 120, 120)),
     ];
     if let Some(d) = fig.deck_edge_deg {
-        marks.push((d, format!("deck edge {d:.1} deg"), RGBColor(0, 140, 0)));
+        marks.push((d, format!("deck edge {d:.1}°"), DECK));
     }
     if let Some(f) = fig.flooding_deg {
-        marks.push((f, format!("flooding {f:.1} deg"), RGBColor(200, 0, 0)));
+        marks.push((f, format!("flooding {f:.1}°"), ACCENT));
     }
     // Labels one under another, so that close marks do not overprint.
     for (i, (x, label, colour)) in marks.into_iter().enumerate() {
@@ -114,10 +124,10 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
     }
     if let Some((x, y)) = fig.maximum {
         chart
-            .draw_series(std::iter::once(Circle::new((x, y), 4, RED.filled())))
+            .draw_series(std::iter::once(Circle::new((x, y), 4, ACCENT.filled())))
             .map_err(err)?
-            .label(format!("GZ max {y:.3} m at {x:.1} deg"))
-            .legend(|(x, y)| Circle::new((x + 9, y), 4, RED.filled()));
+            .label(format!("GZ max {y:.3} m at {x:.1}°"))
+            .legend(|(x, y)| Circle::new((x + 9, y), 4, ACCENT.filled()));
     }
     chart
         .configure_series_labels()
@@ -141,6 +151,7 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
         let pad = 0.08 * (hi - lo).max(0.05);
         let mut chart = ChartBuilder::on(&areas[1])
             .margin(14)
+            .margin_right(30)
             .x_label_area_size(36)
             .y_label_area_size(64)
             .caption("severe wind and rolling (IS Code 2.3)", ("sans-serif", 16))
@@ -148,8 +159,10 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
             .map_err(err)?;
         chart
             .configure_mesh()
-            .x_desc("heel (deg)")
+            .x_desc("heel φ (°)")
             .y_desc("lever (m)")
+            .x_label_formatter(&|v| tick_label(*v, 10.0))
+            .y_label_formatter(&|v| tick_label(*v, 0.1))
             .draw()
             .map_err(err)?;
         let band = |a: f64, b: f64| -> Vec<(f64, f64)> {
@@ -164,26 +177,26 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
         chart
             .draw_series(std::iter::once(Polygon::new(
                 band(w.theta0 - w.theta1, w.theta_r),
-                RED.mix(0.25),
+                ACCENT.mix(0.25),
             )))
             .map_err(err)?
             .label(format!("area a = {:.4} m rad", w.area_a))
-            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], RED.mix(0.3).filled()));
+            .legend(|(x, y)| {
+                Rectangle::new([(x, y - 5), (x + 18, y + 5)], ACCENT.mix(0.3).filled())
+            });
         chart
             .draw_series(std::iter::once(Polygon::new(
                 band(w.theta_r, w.theta2),
-                GREEN.mix(0.25),
+                DECK.mix(0.25),
             )))
             .map_err(err)?
             .label(format!("area b = {:.4} m rad", w.area_b))
-            .legend(|(x, y)| {
-                Rectangle::new([(x, y - 5), (x + 18, y + 5)], GREEN.mix(0.3).filled())
-            });
+            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], DECK.mix(0.3).filled()));
         chart
-            .draw_series(LineSeries::new(line.iter().copied(), BLUE.stroke_width(2)))
+            .draw_series(LineSeries::new(line.iter().copied(), LINE.stroke_width(2)))
             .map_err(err)?
             .label("GZ")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLUE.stroke_width(2)));
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], LINE.stroke_width(2)));
         let (x0, x1) = (from.to_degrees(), to.to_degrees());
         for (level, label, style) in [
             (
@@ -191,7 +204,11 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
                 format!("lw1 = {:.3} m", w.lw1),
                 BLACK.stroke_width(1),
             ),
-            (w.lw2, format!("lw2 = {:.3} m", w.lw2), RED.stroke_width(1)),
+            (
+                w.lw2,
+                format!("lw2 = {:.3} m", w.lw2),
+                ACCENT.stroke_width(1),
+            ),
         ] {
             chart
                 .draw_series(LineSeries::new(vec![(x0, level), (x1, level)], style))
@@ -200,9 +217,9 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
         }
         for (angle, label) in [
-            (w.theta0 - w.theta1, "theta0 - theta1"),
-            (w.theta0, "theta0"),
-            (w.theta2, "theta2"),
+            (w.theta0 - w.theta1, "θ0 − θ1"),
+            (w.theta0, "θ0"),
+            (w.theta2, "θ2"),
         ] {
             let x = angle.to_degrees();
             chart

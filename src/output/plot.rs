@@ -1,81 +1,344 @@
-//! Time-series plots as SVG (plotters): one panel a quantity group.
+//! Line charts as SVG (plotters), for every command with a curve: one or more
+//! panels stacked on a shared x axis, each with its lines, step lines
+//! (setpoints), vertical event marks and an optional horizontal band. The
+//! colours are Okabe and Ito's colour-blind-safe set, each line also with its
+//! own dash pattern; the legend sits to the right of the data, never on it.
 
 use plotters::prelude::*;
 use std::path::Path;
 
-/// One line of a panel.
-pub struct Series {
+/// Okabe–Ito colours in the order lines take them (yellow, too pale on white,
+/// left out): blue, vermillion, bluish green, reddish purple, orange, sky blue,
+/// black.
+pub const PALETTE: [RGBColor; 7] = [
+    RGBColor(0x00, 0x72, 0xB2),
+    RGBColor(0xD5, 0x5E, 0x00),
+    RGBColor(0x00, 0x9E, 0x73),
+    RGBColor(0xCC, 0x79, 0xA7),
+    RGBColor(0xE6, 0x9F, 0x00),
+    RGBColor(0x56, 0xB4, 0xE9),
+    RGBColor(0x00, 0x00, 0x00),
+];
+
+/// Dash patterns (dash, gap in pixels; none: solid), one a line after the colour.
+const DASHES: [Option<(u32, u32)>; 4] = [None, Some((10, 5)), Some((3, 4)), Some((16, 5))];
+
+/// One line: a label (with its unit where the panel mixes them) and points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Line {
     pub label: String,
     pub points: Vec<(f64, f64)>,
+    /// (colour, dash) indices; `None`: by the line's place in its panel.
+    pub style: Option<(usize, usize)>,
 }
 
-/// One panel: a y-axis label and its lines.
-pub struct Panel {
+/// One panel.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Chart {
+    /// The y axis, with its unit: "φ, θ (°)".
     pub y_label: String,
-    pub series: Vec<Series>,
+    pub lines: Vec<Line>,
+    /// Piecewise-constant targets (setpoints), drawn thin and dashed in the
+    /// colour of the line with the same index.
+    pub targets: Vec<Line>,
+    /// Vertical marks at x with a label (load events).
+    pub events: Vec<(f64, String)>,
+    /// A horizontal band (lo, hi, label), e.g. a settling band.
+    pub band: Option<(f64, f64, String)>,
 }
 
-/// Draws panels stacked vertically against a shared time axis (s) into an SVG file.
-pub fn write_time_series_svg(path: &Path, title: &str, panels: &[Panel]) -> Result<(), String> {
-    let height = 320 * panels.len() as u32;
-    let root = SVGBackend::new(path, (960, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let root = root
-        .titled(title, ("sans-serif", 22))
-        .map_err(|e| e.to_string())?;
-    let areas = root.split_evenly((panels.len(), 1));
-    for (panel, area) in panels.iter().zip(areas.iter()) {
-        let all = panel.series.iter().flat_map(|s| s.points.iter());
-        let (mut t0, mut t1, mut y0, mut y1) = (
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        );
-        for &(t, y) in all {
-            t0 = t0.min(t);
-            t1 = t1.max(t);
-            y0 = y0.min(y);
-            y1 = y1.max(y);
+/// A figure: title, the shared x axis with its unit, the panels top to bottom.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    pub title: String,
+    pub x_label: String,
+    pub charts: Vec<Chart>,
+}
+
+impl Figure {
+    /// A figure of a report's table: x from column `x`, one panel a
+    /// (y label, [(column, line label)]) entry; empty cells are left out.
+    pub fn of_table(
+        title: &str,
+        table: &super::Table,
+        x: (&str, &str),
+        panels: &[(&str, &[(&str, &str)])],
+    ) -> Figure {
+        let index = |name: &str| table.columns.iter().position(|c| c == name);
+        let value = |row: &[super::Cell], k: usize| match row.get(k) {
+            Some(super::Cell::Number(v)) => Some(*v),
+            Some(super::Cell::Integer(i)) => Some(*i as f64),
+            _ => None,
+        };
+        let xi = index(x.0);
+        let charts = panels
+            .iter()
+            .map(|(y_label, columns)| Chart {
+                y_label: y_label.to_string(),
+                lines: columns
+                    .iter()
+                    .filter_map(|(column, label)| {
+                        let (xi, yi) = (xi?, index(column)?);
+                        Some(Line {
+                            style: None,
+                            label: label.to_string(),
+                            points: table
+                                .rows
+                                .iter()
+                                .filter_map(|r| Some((value(r, xi)?, value(r, yi)?)))
+                                .collect(),
+                        })
+                    })
+                    .collect(),
+                ..Chart::default()
+            })
+            .collect();
+        Figure {
+            title: title.to_string(),
+            x_label: x.1.to_string(),
+            charts,
         }
-        if !t0.is_finite() {
-            continue;
-        }
-        if t1 <= t0 {
-            t1 = t0 + 1.0;
-        }
-        let pad = ((y1 - y0) * 0.05).max(1e-6 * y1.abs().max(1.0));
-        let mut chart = ChartBuilder::on(area)
-            .margin(12)
-            .x_label_area_size(36)
-            .y_label_area_size(70)
-            .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad))
-            .map_err(|e| e.to_string())?;
-        chart
-            .configure_mesh()
-            .x_desc("t (s)")
-            .y_desc(panel.y_label.as_str())
-            .draw()
-            .map_err(|e| e.to_string())?;
-        for (k, s) in panel.series.iter().enumerate() {
-            let colour = Palette99::pick(k).to_rgba();
-            chart
-                .draw_series(LineSeries::new(
-                    s.points.iter().copied(),
-                    colour.stroke_width(2),
-                ))
-                .map_err(|e| e.to_string())?
-                .label(s.label.clone())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(2))
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| e.to_string())?;
     }
-    root.present().map_err(|e| e.to_string())
+}
+
+fn err<E: std::fmt::Display>(e: E) -> String {
+    e.to_string()
+}
+
+/// A tick label: as few digits as the tick spacing needs, no trailing `.0`.
+pub fn tick_label(v: f64, step: f64) -> String {
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-(step.log10().floor()) as i32).clamp(0, 8) as usize
+    } else {
+        3
+    };
+    let text = format!("{:.*}", decimals, v + 0.0);
+    let text = if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    };
+    if text == "-0" { "0".into() } else { text }
+}
+
+/// The range of a set of values, padded by 5 % (a flat set gets a unit span).
+fn padded_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(v), h.max(v))
+        });
+    if !lo.is_finite() {
+        return None;
+    }
+    let span = hi - lo;
+    let pad = if span > 1e-12 * hi.abs().max(lo.abs()).max(1e-300) {
+        0.05 * span
+    } else {
+        0.5 * hi.abs().max(1.0)
+    };
+    Some((lo - pad, hi + pad))
+}
+
+/// A style for line k: its colour and dash pattern.
+fn style(k: usize, chosen: Option<(usize, usize)>) -> (RGBColor, Option<(u32, u32)>) {
+    let (c, d) = chosen.unwrap_or((k, k));
+    (PALETTE[c % PALETTE.len()], DASHES[d % DASHES.len()])
+}
+
+/// The title's font size: 20 px, smaller for a long title so that it fits.
+fn title_size(title: &str, width: u32) -> u32 {
+    let chars = title.chars().count().max(1) as f64;
+    (width as f64 / (0.56 * chars)).clamp(11.0, 20.0) as u32
+}
+
+/// Draws the figure into an SVG file at `path`.
+pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
+    let panels = figure.charts.len().max(1);
+    let (width, legend_width) = (1000u32, 230u32);
+    let root = SVGBackend::new(path, (width, 300 * panels as u32 + 40)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let size = title_size(&figure.title, width);
+    let root = root
+        .titled(&figure.title, ("sans-serif", size))
+        .map_err(err)?;
+    let rows = root.split_evenly((panels, 1));
+    for (chart, area) in figure.charts.iter().zip(rows.iter()) {
+        let (plot_area, legend_area) = area.split_horizontally(width - legend_width);
+        let xs = chart
+            .lines
+            .iter()
+            .chain(&chart.targets)
+            .flat_map(|l| l.points.iter().map(|p| p.0))
+            .chain(chart.events.iter().map(|e| e.0));
+        let Some((x0, x1)) = padded_range(xs) else {
+            continue;
+        };
+        // The data's own x range, without padding on the left for curves from 0.
+        let x_lo = chart
+            .lines
+            .iter()
+            .flat_map(|l| l.points.iter().map(|p| p.0))
+            .fold(f64::INFINITY, f64::min);
+        let x_hi = chart
+            .lines
+            .iter()
+            .flat_map(|l| l.points.iter().map(|p| p.0))
+            .fold(f64::NEG_INFINITY, f64::max);
+        let (x0, x1) = if x_lo.is_finite() && x_hi > x_lo {
+            (x_lo, x_hi)
+        } else {
+            (x0, x1)
+        };
+        let ys = chart
+            .lines
+            .iter()
+            .chain(&chart.targets)
+            .flat_map(|l| l.points.iter().map(|p| p.1))
+            .chain(chart.band.iter().flat_map(|b| [b.0, b.1]));
+        let Some((y0, y1)) = padded_range(ys) else {
+            continue;
+        };
+        let mut c = ChartBuilder::on(&plot_area)
+            .margin_top(10)
+            .margin_bottom(4)
+            .margin_left(8)
+            .margin_right(28)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(err)?;
+        let (x_step, y_step) = ((x1 - x0) / 10.0, (y1 - y0) / 8.0);
+        let x_fmt = move |v: &f64| tick_label(*v, x_step);
+        let y_fmt = move |v: &f64| tick_label(*v, y_step);
+        c.configure_mesh()
+            .x_desc(figure.x_label.as_str())
+            .y_desc(chart.y_label.as_str())
+            .x_labels(10)
+            .y_labels(8)
+            .x_label_formatter(&x_fmt)
+            .y_label_formatter(&y_fmt)
+            .label_style(("sans-serif", 14))
+            .axis_desc_style(("sans-serif", 16))
+            .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
+            .draw()
+            .map_err(err)?;
+        let mut legend: Vec<(String, RGBColor, Option<(u32, u32)>, u32)> = Vec::new();
+        if let Some((lo, hi, label)) = &chart.band {
+            let grey = RGBColor(0x99, 0x99, 0x99);
+            c.draw_series(std::iter::once(Rectangle::new(
+                [(x0, *lo), (x1, *hi)],
+                grey.mix(0.18).filled(),
+            )))
+            .map_err(err)?;
+            legend.push((label.clone(), grey, None, 8));
+        }
+        for (x, _) in &chart.events {
+            c.draw_series(DashedLineSeries::new(
+                vec![(*x, y0), (*x, y1)],
+                4,
+                4,
+                RGBColor(0x66, 0x66, 0x66).stroke_width(1),
+            ))
+            .map_err(err)?;
+        }
+        for (k, line) in chart.lines.iter().enumerate() {
+            let (colour, dash) = style(k, line.style);
+            draw_line(&mut c, &line.points, colour, dash, 2)?;
+            legend.push((line.label.clone(), colour, dash, 2));
+        }
+        // Targets thin and dotted, in the colour of their line.
+        for (k, target) in chart.targets.iter().enumerate() {
+            let (colour, _) = style(k, chart.lines.get(k).and_then(|l| l.style));
+            draw_line(&mut c, &target.points, colour, Some((1, 3)), 1)?;
+            legend.push((target.label.clone(), colour, Some((1, 3)), 1));
+        }
+        // The legend, beside the data: one entry a row, and the events below.
+        let mut y = 16;
+        for (label, colour, dash, width) in &legend {
+            let shape = match dash {
+                None => vec![((8, y), (38, y))],
+                Some((on, off)) => {
+                    let mut segments = Vec::new();
+                    let mut x = 8;
+                    while x < 38 {
+                        segments.push(((x, y), ((x + *on as i32).min(38), y)));
+                        x += (on + off) as i32;
+                    }
+                    segments
+                }
+            };
+            for (a, b) in shape {
+                legend_area
+                    .draw(&PathElement::new(
+                        vec![a, b],
+                        colour.stroke_width(*width + 1),
+                    ))
+                    .map_err(err)?;
+            }
+            legend_area
+                .draw(&Text::new(label.clone(), (46, y - 8), ("sans-serif", 15)))
+                .map_err(err)?;
+            y += 22;
+        }
+        for (x, label) in &chart.events {
+            legend_area
+                .draw(&Text::new(
+                    format!("┆ {} at {}", label, tick_label(*x, x_step)),
+                    (8, y - 8),
+                    ("sans-serif", 13)
+                        .into_font()
+                        .color(&RGBColor(0x44, 0x44, 0x44)),
+                ))
+                .map_err(err)?;
+            y += 18;
+        }
+    }
+    root.present().map_err(err)
+}
+
+fn draw_line<DB: DrawingBackend>(
+    c: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    points: &[(f64, f64)],
+    colour: RGBColor,
+    dash: Option<(u32, u32)>,
+    width: u32,
+) -> Result<(), String> {
+    let pts = points
+        .iter()
+        .copied()
+        .filter(|p| p.0.is_finite() && p.1.is_finite());
+    match dash {
+        None => c
+            .draw_series(LineSeries::new(pts, colour.stroke_width(width)))
+            .map(|_| ())
+            .map_err(err),
+        Some((on, off)) => c
+            .draw_series(DashedLineSeries::new(
+                pts,
+                on,
+                off,
+                colour.stroke_width(width),
+            ))
+            .map(|_| ())
+            .map_err(err),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tick_labels_have_no_needless_zeros() {
+        assert_eq!(tick_label(100.0, 20.0), "100");
+        assert_eq!(tick_label(0.30000000000000004, 0.1), "0.3");
+        assert_eq!(tick_label(-0.0, 0.1), "0");
+        assert_eq!(tick_label(2.5, 0.25), "2.5");
+        assert_eq!(tick_label(1e-13, 0.05), "0");
+    }
 }
