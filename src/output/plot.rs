@@ -152,6 +152,9 @@ fn title_size(title: &str, width: u32) -> u32 {
     (width as f64 / (0.56 * chars)).clamp(11.0, 20.0) as u32
 }
 
+/// A legend row: label, colour, dash pattern, stroke width.
+type LegendEntry = (String, RGBColor, Option<(u32, u32)>, u32);
+
 /// Draws the figure into an SVG file at `path`.
 pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
     let panels = figure.charts.len().max(1);
@@ -223,7 +226,7 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
             .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
             .draw()
             .map_err(err)?;
-        let mut legend: Vec<(String, RGBColor, Option<(u32, u32)>, u32)> = Vec::new();
+        let mut legend: Vec<LegendEntry> = Vec::new();
         if let Some((lo, hi, label)) = &chart.band {
             let grey = RGBColor(0x99, 0x99, 0x99);
             c.draw_series(std::iter::once(Rectangle::new(
