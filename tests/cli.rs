@@ -277,3 +277,77 @@ fn every_help_example_runs() {
     }
     assert!(ran >= 25, "{ran}");
 }
+
+/// `hydro example NAME --write DIR` for every example: the copy runs where
+/// written and gives the same JSON as the shipped file (paths aside).
+#[test]
+fn every_example_written_runs_where_written() {
+    let list = hydro().args(["example", "--list"]).output().unwrap();
+    let list = String::from_utf8(list.stdout).unwrap();
+    let names: Vec<&str> = list
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert!(names.len() >= 19, "{names:?}");
+    for name in names {
+        let dir = tempfile::tempdir().unwrap();
+        let out = hydro()
+            .args(["example", name, "--write", dir.path().to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let scenario = name == "rocket-transfer";
+        let file = if scenario {
+            dir.path().join("scenarios/rocket-transfer.toml")
+        } else {
+            dir.path().join(format!("{name}.toml"))
+        };
+        assert!(file.exists(), "{name}");
+        let text = std::fs::read_to_string(&file).unwrap();
+        let command: Vec<String> = if scenario {
+            vec![
+                "pretrim".into(),
+                "--scenario".into(),
+                file.display().to_string(),
+            ]
+        } else if text.contains("[lightship]") {
+            vec![
+                "stability".into(),
+                file.display().to_string(),
+                "--heel".into(),
+                "0:20:60".into(),
+            ]
+        } else if text.contains("[hydrodynamics") {
+            vec!["periods".into(), file.display().to_string()]
+        } else {
+            vec!["restoring".into(), file.display().to_string()]
+        };
+        let shipped: Vec<String> = command
+            .iter()
+            .map(|a| a.replace(dir.path().to_str().unwrap(), "vessels"))
+            .collect();
+        let run = |args: &[String]| {
+            let out = hydro()
+                .args(args)
+                .args(["--format", "json", "-q"])
+                .output()
+                .unwrap();
+            assert!(
+                matches!(out.status.code(), Some(0) | Some(1)),
+                "{name} {args:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            for key in ["vessel", "mesh"] {
+                v.as_object_mut().unwrap().remove(key);
+            }
+            v
+        };
+        assert_eq!(run(&command), run(&shipped), "{name}");
+    }
+}

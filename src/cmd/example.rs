@@ -1,7 +1,13 @@
-//! `hydro example`: complete vessel files to start from (the same as in vessels/).
+//! `hydro example`: every shipped vessel and scenario (the files of vessels/,
+//! embedded at build time), printed, or written with its data files so that it
+//! runs where written.
 
-use super::Outcome;
+use super::{Outcome, note_line, print_text};
+use anyhow::Context;
 use clap::Args;
+use std::path::{Path, PathBuf};
+
+include!(concat!(env!("OUT_DIR"), "/shipped.rs"));
 
 #[derive(Args)]
 pub struct ExampleArgs {
@@ -11,61 +17,168 @@ pub struct ExampleArgs {
     /// List the examples
     #[arg(long)]
     pub list: bool,
+    /// Write the example and the data files it reads into this folder (made if
+    /// missing) instead of printing it
+    #[arg(long, value_name = "DIR")]
+    pub write: Option<PathBuf>,
 }
 
-/// Self-contained examples; the WAMIT vessels (tanker, semisub) need their data
-/// files beside them and are shipped in vessels/ instead.
-const EXAMPLES: [(&str, &str, &str); 5] = [
-    (
-        "box-barge",
-        "box barge 100 x 20 x 5 m with one slack tank",
-        include_str!("../../vessels/box-barge.toml"),
-    ),
-    (
-        "ship",
-        "ship given by form coefficients (Lpp 92 m, C_b 0.75, C_w 0.85)",
-        include_str!("../../vessels/ship.toml"),
-    ),
-    (
-        "semisub-ballast",
-        "semi-submersible of Example 4.3 with four ballast tanks",
-        include_str!("../../vessels/semisub-ballast.toml"),
-    ),
-    (
-        "rov",
-        "neutrally buoyant underwater vehicle",
-        include_str!("../../vessels/rov.toml"),
-    ),
-    (
-        "asymmetric",
-        "barge with an asymmetric waterplane outline and a crane load",
-        include_str!("../../vessels/asymmetric.toml"),
-    ),
-];
+/// An example: its name, its file under vessels/, and a line about it.
+struct Example {
+    name: String,
+    path: &'static str,
+    about: String,
+}
 
-/// The text of an example, by name.
-pub fn example_text(name: &str) -> Option<&'static str> {
-    EXAMPLES.iter().find(|e| e.0 == name).map(|e| e.2)
+fn text(bytes: &[u8]) -> &str {
+    std::str::from_utf8(bytes).unwrap_or("")
+}
+
+/// The vessel files at the top of vessels/ and the scenarios, each described
+/// by its `name` (vessels) or first comment line (scenarios).
+fn examples() -> Vec<Example> {
+    SHIPPED
+        .iter()
+        .filter(|(p, _)| p.ends_with(".toml") && (!p.contains('/') || p.starts_with("scenarios/")))
+        .map(|(p, bytes)| {
+            let t = text(bytes);
+            let vessel_name = if p.starts_with("scenarios/") {
+                None
+            } else {
+                t.lines().find_map(|l| l.strip_prefix("name = "))
+            };
+            let about = vessel_name
+                .map(|n| n.trim().trim_matches('"').to_string())
+                .or_else(|| {
+                    t.lines()
+                        .find_map(|l| l.strip_prefix("# "))
+                        .map(str::to_string)
+                })
+                .unwrap_or_default();
+            let name = p.trim_end_matches(".toml").replace("scenarios/", "");
+            Example {
+                name,
+                path: p,
+                about,
+            }
+        })
+        .collect()
+}
+
+/// The example's own files under vessels/: those it names (a WAMIT run's
+/// files by their base, a folder's contents, a mesh), and the licence, notice
+/// and README files of every folder above them.
+fn data_files(example: &Example) -> Vec<&'static str> {
+    let vessel = text(
+        SHIPPED
+            .iter()
+            .find(|(p, _)| *p == example.path)
+            .map_or(&[][..], |e| e.1),
+    );
+    // The quoted values of the keys that name files.
+    let keys = ["wamit", "veres", "nemoh", "capytaine", "table", "mesh"];
+    let named: Vec<String> = vessel
+        .lines()
+        .flat_map(|l| l.split([',', '{', '}']))
+        .filter_map(|part| {
+            let (key, value) = part.split_once('=')?;
+            keys.contains(&key.trim()).then(|| {
+                value
+                    .split('#')
+                    .next()
+                    .unwrap_or("")
+                    .trim()
+                    .trim_matches('"')
+                    .to_string()
+            })
+        })
+        .filter(|v| !v.is_empty())
+        .collect();
+    let mut files: Vec<&'static str> = Vec::new();
+    for n in &named {
+        let folder = n.rsplit_once('/').map_or("", |(d, _)| d);
+        for (p, _) in SHIPPED {
+            let in_run = p.starts_with(n.as_str())
+                && (p.len() == n.len() || matches!(p.as_bytes()[n.len()], b'.' | b'/'));
+            // The same-stem partner of a named file (a VERES run's .hyd).
+            let stem = n.rsplit_once('.').map_or(n.as_str(), |(s, _)| s);
+            let partner = p.starts_with(stem)
+                && p[stem.len()..].starts_with('.')
+                && !p[stem.len()..].contains('/');
+            let notice = {
+                let (dir, file) = p.rsplit_once('/').unwrap_or(("", p));
+                folder.starts_with(dir)
+                    && ["LICENSE", "NOTICE", "COPYRIGHT", "README.md"].contains(&file)
+            };
+            if (in_run || partner || notice) && !files.contains(p) {
+                files.push(p);
+            }
+        }
+    }
+    files
 }
 
 pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
+    let all = examples();
     if args.list {
-        let width = EXAMPLES.iter().map(|e| e.0.len()).max().unwrap_or(0);
-        let list: String = EXAMPLES
+        let width = all.iter().map(|e| e.name.len()).max().unwrap_or(0);
+        let list: String = all
             .iter()
-            .map(|(name, about, _)| format!("{name:<width$}  {about}\n"))
+            .map(|e| {
+                let data = if data_files(e).is_empty() {
+                    ""
+                } else {
+                    " (with data files: --write DIR)"
+                };
+                format!("{:<width$}  {}{data}\n", e.name, e.about)
+            })
             .collect();
-        super::print_text(&list)?;
+        print_text(&list)?;
         return Ok(Outcome::Done);
     }
     let name = args.name.unwrap_or_default();
-    let text = example_text(&name).ok_or_else(|| {
-        let names: Vec<&str> = EXAMPLES.iter().map(|e| e.0).collect();
+    let example = all.iter().find(|e| e.name == name).ok_or_else(|| {
+        let names: Vec<&str> = all.iter().map(|e| e.name.as_str()).collect();
         anyhow::anyhow!(
             "unknown example '{name}': expected one of {}",
             names.join(", ")
         )
     })?;
-    super::print_text(text)?;
+    let files = data_files(example);
+    let Some(dir) = args.write else {
+        if !files.is_empty() {
+            note_line(&format!(
+                "{name} reads {} data files beside it; `hydro example {name} --write DIR` writes them too",
+                files.len()
+            ));
+        }
+        let bytes = SHIPPED
+            .iter()
+            .find(|(p, _)| *p == example.path)
+            .map_or(&[][..], |e| e.1);
+        print_text(text(bytes))?;
+        return Ok(Outcome::Done);
+    };
+    let mut written = Vec::new();
+    for p in std::iter::once(example.path).chain(files) {
+        let bytes = SHIPPED
+            .iter()
+            .find(|(q, _)| *q == p)
+            .map_or(&[][..], |e| e.1);
+        let target = dir.join(Path::new(p));
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent).with_context(|| {
+                format!(
+                    "--write {}: cannot make {}",
+                    dir.display(),
+                    parent.display()
+                )
+            })?;
+        }
+        std::fs::write(&target, bytes)
+            .with_context(|| format!("cannot write {}", target.display()))?;
+        written.push(target.display().to_string());
+    }
+    print_text(&format!("{}\n", written.join("\n")))?;
     Ok(Outcome::Done)
 }

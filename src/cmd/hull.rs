@@ -201,6 +201,22 @@ fn vessel_hull(path: &std::path::Path) -> anyhow::Result<VesselHull> {
         None => (path.to_path_buf(), hydro::input::read_text(path)?),
     };
     let file = parse_vessel_text(&name, &text)?;
+    if file.lightship.is_some() {
+        // A loading condition: its mesh, and the mass and CG of its items.
+        let condition = hydro::input::loading_condition::load_condition_text(&name, &text)?;
+        let totals = hydro::physics::large_angle::condition_totals(&condition.items);
+        return Ok(VesselHull {
+            mesh: condition.mesh_path,
+            rule: match file.hull.as_ref().and_then(|h| h.quadrature) {
+                Some(QuadratureName::Wamit) => Rule::Wamit,
+                _ => Rule::Exact,
+            },
+            mass: totals.mass,
+            cg: totals.centre_of_gravity,
+            rho: condition.rho,
+            g: condition.g,
+        });
+    }
     let section = file.hull.as_ref().with_context(|| {
         format!(
             "{}: hull: missing section: `hydro hull` on a vessel file needs [hull] mesh = \"…\" (or give the mesh file itself)",

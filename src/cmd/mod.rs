@@ -258,7 +258,11 @@ pub fn emit(report: &Report, output: &OutputArgs) -> anyhow::Result<()> {
     }
     let stdout = std::io::stdout();
     let mut lock = stdout.lock();
-    let written = exporter(output.format)
+    // Tables fit the terminal they are printed on; piped, they stay plain.
+    let width = std::io::IsTerminal::is_terminal(&stdout)
+        .then(|| terminal_size::terminal_size().map(|(w, _)| w.0 as usize))
+        .flatten();
+    let written = exporter(output.format, width)
         .write(report, &mut lock)
         .and_then(|()| std::io::Write::flush(&mut lock));
     quiet_on_closed_pipe(written)

@@ -56,7 +56,27 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
         args.start,
     )
     .with_context(|| format!("{}", args.vessel.display()))?;
-    let zeta = args.zeta.unwrap_or(mode.damping_ratio);
+    let zeta = match args.zeta {
+        Some(z) => z,
+        // A potential damping that vanishes (a sphere's roll about its centre)
+        // comes out of the data as ±1e-8: round-off, taken as 0.
+        None if mode.damping_ratio < 0.0 && mode.damping_ratio > -1e-6 => {
+            super::note_line(&format!(
+                "ζ = {} from the data's damping at ω₀ is round-off of zero; taking ζ = 0 (give --zeta to choose)",
+                number_text(mode.damping_ratio)
+            ));
+            0.0
+        }
+        None => {
+            anyhow::ensure!(
+                mode.damping_ratio >= 0.0,
+                "{}: the data's damping at ω₀ gives ζ = {} < 0 (negative damping); give --zeta",
+                loaded.path.display(),
+                number_text(mode.damping_ratio)
+            );
+            mode.damping_ratio
+        }
+    };
     anyhow::ensure!(
         zeta.is_finite() && zeta >= 0.0,
         "--zeta: expected a damping ratio ≥ 0, got {zeta}"
@@ -76,7 +96,8 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
         let (amplitude, phase) = forced_response(r, zeta);
         anyhow::ensure!(
             amplitude.is_finite(),
-            "undamped resonance at r = {r}: the amplitude is unbounded; give --zeta > 0 or other ratios"
+            "{}: undamped (ζ = 0) resonance at r = {r}: the amplitude is unbounded; give --zeta > 0 or ratios without 1",
+            loaded.path.display()
         );
         table.push(vec![
             r.into(),

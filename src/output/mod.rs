@@ -252,10 +252,12 @@ pub trait Exporter {
     fn write(&self, report: &Report, out: &mut dyn Write) -> std::io::Result<()>;
 }
 
-/// The writer for a format.
-pub fn exporter(format: Format) -> Box<dyn Exporter> {
+/// The writer for a format. `width`: the terminal's columns, when the table
+/// goes to one (a table wider than that is printed one row at a time, a
+/// `column  value` line each); `None` when piped (plain, whatever its width).
+pub fn exporter(format: Format, width: Option<usize>) -> Box<dyn Exporter> {
     match format {
-        Format::Table => Box::new(table_format::TableExporter),
+        Format::Table => Box::new(table_format::TableExporter { width }),
         Format::Csv => Box::new(csv_format::CsvExporter),
         Format::Json => Box::new(json_format::JsonExporter),
     }

@@ -94,12 +94,16 @@ pub fn metacentric_heights(vessel: &Vessel) -> Result<MetacentricHeights, Physic
         (Some(t), Some(zb)) => Some(t - zb),
         _ => None,
     };
-    let bm = vessel.waterplane.map(|wp| {
-        (
+    // A submerged body has no waterplane: BM = 0, so GM_T = GM_L = BG (the
+    // CG's depth below the CB; reference §4, submerged vehicles).
+    let bm = match (vessel.waterplane, vessel.kind) {
+        (Some(wp), _) => Some((
             metacentric_radius(wp.transverse_inertia, vessel.volume),
             metacentric_radius(wp.longitudinal_inertia, vessel.volume),
-        )
-    });
+        )),
+        (None, super::vessel::Kind::Underwater) => Some((0.0, 0.0)),
+        (None, _) => None,
+    };
     let from_geometry = match (bm, zb) {
         (Some((bm_t, bm_l)), Some(zb)) => Some((bm_t + zg - zb, bm_l + zg - zb)),
         _ => None,
