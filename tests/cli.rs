@@ -135,8 +135,30 @@ fn examples_print_the_shipped_files_and_load() {
     let dir = tempfile::tempdir().unwrap();
     for name in names {
         let out = hydro().args(["example", &name]).output().unwrap();
-        let shipped = std::fs::read(Path::new("vessels").join(format!("{name}.toml"))).unwrap();
+        let file = Path::new("vessels").join(format!("{name}.toml"));
+        let file = if file.exists() {
+            file
+        } else {
+            Path::new("vessels/scenarios").join(format!("{name}.toml"))
+        };
+        let shipped = std::fs::read(&file).unwrap();
         assert_eq!(out.stdout, shipped, "{name}");
+        // Self-contained vessels load alone; the others need their data files
+        // (`every_example_written_runs_where_written`).
+        let text = String::from_utf8(shipped).unwrap();
+        let self_contained = [
+            "wamit",
+            "veres",
+            "nemoh",
+            "capytaine",
+            "mesh",
+            "[lightship]",
+        ]
+        .iter()
+        .all(|k| !text.contains(k));
+        if !self_contained || file.starts_with("vessels/scenarios") {
+            continue;
+        }
         let path = dir.path().join(format!("{name}.toml"));
         std::fs::write(&path, &out.stdout).unwrap();
         let code = hydro()
