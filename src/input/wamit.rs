@@ -360,18 +360,22 @@ pub fn dimensional_restoring(c: &Matrix6<f64>, rho: f64, g: f64, ulen: f64) -> M
     wamit_to_body(&dim)
 }
 
+/// The non-blank lines of a text, trimmed, with their 1-based numbers.
+fn numbered_lines(text: &str) -> Vec<(usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty())
+        .collect()
+}
+
 /// The body origins of a WAMIT `.pot` (XBODY(1–4): x, y, z in WAMIT's global
 /// axes, z up from the free surface, and the yaw of the body axes in degrees),
 /// one a body, in order. Each is read from the line after the body's geometry
 /// file name (a name ending in `.gdf`, as WAMIT's v6 format has it); a `.pot`
 /// of the older format names no geometry file, and gives no origins.
 pub fn parse_pot_origins(path: &Path, text: &str) -> Result<Vec<[f64; 4]>, InputError> {
-    let lines: Vec<(usize, &str)> = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty())
-        .collect();
+    let lines = numbered_lines(text);
     let mut origins = Vec::new();
     for (k, (_, line)) in lines.iter().enumerate() {
         let names_geometry = line
@@ -444,12 +448,7 @@ pub fn radii_mass_matrix(mass: f64, vcg: f64, radii: &Matrix3<f64>) -> Matrix6<f
 /// Reads a WAMIT `.frc` file in either alternative. Alternative 2 is told apart by
 /// its fifth line, the one-number IMASS flag, where alternative 1 has a row of radii.
 pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
-    let lines: Vec<(usize, &str)> = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty())
-        .collect();
+    let lines = numbered_lines(text);
     let mut cursor = 1; // line 1 is the title
     let mut next = |count: Option<usize>, what: &str| -> Result<Vec<f64>, InputError> {
         let Some(&(line_no, line)) = lines.get(cursor) else {
