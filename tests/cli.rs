@@ -373,3 +373,125 @@ fn every_example_written_runs_where_written() {
         assert_eq!(run(&command), run(&shipped), "{name}");
     }
 }
+
+/// `-` reads standard input and gives the same report as the file, as TOML,
+/// as JSON (sniffed by its `{`, or named by --input-format), for a vessel, a
+/// loading condition and a scenario; a bad document on stdin is named `<stdin>`.
+#[test]
+fn standard_input_gives_the_same_output_as_the_file() {
+    let same = |args: &[&str], file: &str, input: Vec<u8>, extra: &[&str]| {
+        let from_file = hydro()
+            .args(args)
+            .arg(file)
+            .args(["--format", "json", "-q"])
+            .output()
+            .unwrap();
+        let from_stdin = hydro()
+            .args(args)
+            .arg("-")
+            .args(extra)
+            .args(["--format", "json", "-q"])
+            .write_stdin(input)
+            .output()
+            .unwrap();
+        assert!(
+            from_file.status.success() || from_file.status.code() == Some(1),
+            "{file}"
+        );
+        assert_eq!(
+            from_file.status.code(),
+            from_stdin.status.code(),
+            "{file}: {}",
+            String::from_utf8_lossy(&from_stdin.stderr)
+        );
+        let mut a: serde_json::Value = serde_json::from_slice(&from_file.stdout).unwrap();
+        let mut b: serde_json::Value = serde_json::from_slice(&from_stdin.stdout).unwrap();
+        for v in [&mut a, &mut b] {
+            v.as_object_mut().unwrap().remove("mesh");
+        }
+        assert_eq!(a, b, "{file}");
+    };
+    for v in [
+        "vessels/ship.toml",
+        "vessels/box-barge.toml",
+        "vessels/semisub-ballast.toml",
+    ] {
+        same(&["gm"], v, std::fs::read(v).unwrap(), &[]);
+    }
+    // The same vessel as JSON: sniffed, and named.
+    let barge: toml::Value =
+        toml::from_str(&std::fs::read_to_string("vessels/box-barge.toml").unwrap()).unwrap();
+    let json = serde_json::to_vec(&barge).unwrap();
+    same(&["restoring"], "vessels/box-barge.toml", json.clone(), &[]);
+    same(
+        &["restoring"],
+        "vessels/box-barge.toml",
+        json,
+        &["--input-format", "json"],
+    );
+    // A loading condition (its mesh found from the working directory).
+    let coaster = std::fs::read_to_string("vessels/coaster-stability.toml")
+        .unwrap()
+        .replace("\"meshes/", "\"vessels/meshes/");
+    same(
+        &["stability"],
+        "vessels/coaster-stability.toml",
+        coaster.into_bytes(),
+        &[],
+    );
+    let out = hydro()
+        .args(["gm", "-"])
+        .write_stdin("name = \"x\"\nkind = \"boat\"\n")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).starts_with("hydro: error: <stdin>.toml:2"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// Completion scripts and the manual page are printed and well formed.
+#[test]
+fn completions_and_manual_page() {
+    for shell in ["bash", "zsh", "fish", "elvish", "powershell"] {
+        let out = hydro().args(["completions", shell]).output().unwrap();
+        assert!(out.status.success() && out.stdout.len() > 1000, "{shell}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            text.contains("periods") && text.contains("format"),
+            "{shell}"
+        );
+    }
+    let bash = hydro()
+        .args(["completions", "bash"])
+        .output()
+        .unwrap()
+        .stdout;
+    let dir = tempfile::tempdir().unwrap();
+    let script = dir.path().join("hydro.bash");
+    std::fs::write(&script, bash).unwrap();
+    let check = std::process::Command::new("bash")
+        .arg("-n")
+        .arg(&script)
+        .status()
+        .unwrap();
+    assert!(check.success(), "bash -n rejects the completion script");
+    let man = hydro().arg("man").output().unwrap();
+    let man = String::from_utf8(man.stdout).unwrap();
+    assert!(
+        man.starts_with(".ie") || man.contains(".TH hydro 1"),
+        "{}",
+        &man[..200]
+    );
+    for page in [
+        "hydro-periods",
+        "hydro-stability",
+        "hydro-export",
+        "hydro-schema",
+    ] {
+        assert!(man.contains(&format!(".TH {page} 1")), "no page {page}");
+    }
+    assert!(man.contains("Examples:"), "the pages carry the examples");
+}
