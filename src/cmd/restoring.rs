@@ -3,9 +3,9 @@
 use super::{Outcome, OutputArgs, emit, load, radians};
 use anyhow::Context;
 use clap::Args;
-use hydro::output::{Cell, Report, Table};
+use hydro::output::{Cell, Report, Table, number_text};
 use hydro::physics::frames::matrix_about_point;
-use hydro::physics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::restoring::{restoring_forces, restoring_forces_rotated, restoring_matrix};
 use hydro::physics::{Vector3, Vector6};
 use serde_json::json;
 use std::path::PathBuf;
@@ -26,6 +26,15 @@ pub struct RestoringArgs {
     /// Pitch angle θ for g(η), degrees (positive bow up)
     #[arg(long, allow_hyphen_values = true)]
     pub theta: Option<f64>,
+    /// The attitude for g(η) as a unit quaternion q0,q1,q2,q3 (scalar first,
+    /// BODY → NED), instead of --phi/--theta; within 1e-3 of unit length it is
+    /// normalised (with a note), else refused
+    #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["phi", "theta", "rotation"])]
+    pub quaternion: Option<String>,
+    /// The attitude as a rotation matrix R11,R12,…,R33 (BODY → NED, row by
+    /// row), instead of --phi/--theta; orthonormal with det 1 to 1e-6
+    #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["phi", "theta"])]
+    pub rotation: Option<String>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -78,20 +87,32 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
     let g_co = restoring_matrix(vessel).with_context(context)?;
     let g = matrix_about_point(&g_co, &point);
 
-    let attitude = args.z.is_some() || args.phi.is_some() || args.theta.is_some();
+    let rotation = attitude_matrix(&args)?;
+    let attitude =
+        args.z.is_some() || args.phi.is_some() || args.theta.is_some() || rotation.is_some();
+    let (mut phi_deg, mut theta_deg) = (args.phi.unwrap_or(0.0), args.theta.unwrap_or(0.0));
     let forces = if attitude {
         let z = args.z.unwrap_or(0.0);
         anyhow::ensure!(z.is_finite(), "--z: expected a finite heave in metres");
-        let eta = Vector6::new(
-            0.0,
-            0.0,
-            z,
-            radians("phi", args.phi.unwrap_or(0.0))?,
-            radians("theta", args.theta.unwrap_or(0.0))?,
-            0.0,
-        );
+        let g_eta = match &rotation {
+            Some(r) => {
+                let (phi, theta) = hydro::physics::frames::roll_pitch_of(r);
+                (phi_deg, theta_deg) = (phi.to_degrees(), theta.to_degrees());
+                restoring_forces_rotated(vessel, z, r).with_context(context)?
+            }
+            None => {
+                let eta = Vector6::new(
+                    0.0,
+                    0.0,
+                    z,
+                    radians("phi", phi_deg)?,
+                    radians("theta", theta_deg)?,
+                    0.0,
+                );
+                restoring_forces(vessel, &eta).with_context(context)?
+            }
+        };
         // Generalized forces move like the columns of G: τ_P = H(−r)ᵀ τ_CO.
-        let g_eta = restoring_forces(vessel, &eta).with_context(context)?;
         let h = hydro::physics::frames::transport(&(-point));
         Some(h.transpose() * g_eta)
     } else {
@@ -131,9 +152,9 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
         let mut t = Table::new(
             format!(
                 "g(eta) at z = {} m, phi = {} deg, theta = {} deg",
-                args.z.unwrap_or(0.0),
-                args.phi.unwrap_or(0.0),
-                args.theta.unwrap_or(0.0)
+                number_text(args.z.unwrap_or(0.0)),
+                number_text(phi_deg),
+                number_text(theta_deg)
             ),
             &["dof", "g", "unit"],
         );
@@ -150,7 +171,8 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
         }
         tables.push(t);
         json["g_SI"] = json!(f.iter().copied().collect::<Vec<_>>());
-        json["eta"] = json!({"z_m": args.z.unwrap_or(0.0), "phi_deg": args.phi.unwrap_or(0.0), "theta_deg": args.theta.unwrap_or(0.0)});
+        json["eta"] =
+            json!({"z_m": args.z.unwrap_or(0.0), "phi_deg": phi_deg, "theta_deg": theta_deg});
     }
     if vessel.waterplane.is_some_and(|w| w.is_upper_bound) {
         json["upper_bound"] = json!(true);
@@ -167,4 +189,47 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
         &args.output,
     )?;
     Ok(Outcome::Done)
+}
+
+/// Numbers separated by commas, `count` of them, finite.
+fn numbers(option: &str, text: &str, count: usize, what: &str) -> anyhow::Result<Vec<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| anyhow::anyhow!("--{option}: expected {what}, got '{text}'"))?;
+    anyhow::ensure!(
+        v.len() == count && v.iter().all(|x| x.is_finite()),
+        "--{option}: expected {what} ({count} finite numbers), got '{text}'"
+    );
+    Ok(v)
+}
+
+/// The attitude of --quaternion or --rotation as a rotation matrix.
+fn attitude_matrix(args: &RestoringArgs) -> anyhow::Result<Option<nalgebra::Matrix3<f64>>> {
+    if let Some(text) = &args.quaternion {
+        let q = numbers("quaternion", text, 4, "q0,q1,q2,q3")?;
+        let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        anyhow::ensure!(
+            (norm - 1.0).abs() <= 1e-3,
+            "--quaternion: |q| = {norm}: expected a unit quaternion (within 1e-3 of 1, which is normalised)"
+        );
+        if (norm - 1.0).abs() > 1e-12 {
+            super::note_line(&format!("--quaternion: |q| = {norm}; normalised to 1"));
+        }
+        let q = [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm];
+        return Ok(Some(hydro::physics::frames::rotation_from_quaternion(&q)));
+    }
+    if let Some(text) = &args.rotation {
+        let v = numbers("rotation", text, 9, "R11,R12,…,R33 row by row")?;
+        let r = nalgebra::Matrix3::from_row_slice(&v);
+        let orthogonality = (r * r.transpose() - nalgebra::Matrix3::identity()).amax();
+        anyhow::ensure!(
+            orthogonality <= 1e-6 && (r.determinant() - 1.0).abs() <= 1e-6,
+            "--rotation: expected a rotation (R Rᵀ = I and det R = 1 to 1e-6), got |R Rᵀ − I| = {orthogonality:e}, det R = {}",
+            r.determinant()
+        );
+        return Ok(Some(r));
+    }
+    Ok(None)
 }

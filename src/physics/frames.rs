@@ -57,9 +57,68 @@ pub fn wamit_point_to_body(p: &Vector3<f64>) -> Vector3<f64> {
     Vector3::new(p.x, -p.y, -p.z)
 }
 
+/// The rotation matrix BODY → NED of the zyx Euler angles φ, θ, ψ (Fossen's
+/// R(Θ) = R_z(ψ) R_y(θ) R_x(φ), eq. 2.18).
+pub fn rotation_from_euler(phi: f64, theta: f64, psi: f64) -> Matrix3<f64> {
+    let (sp, cp) = phi.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let (ss, cs) = psi.sin_cos();
+    Matrix3::new(
+        cs * ct,
+        -ss * cp + cs * st * sp,
+        ss * sp + cs * cp * st,
+        ss * ct,
+        cs * cp + sp * st * ss,
+        -cs * sp + st * ss * cp,
+        -st,
+        ct * sp,
+        ct * cp,
+    )
+}
+
+/// The rotation matrix of a unit quaternion q = [η, ε₁, ε₂, ε₃] (scalar first;
+/// Fossen's R(q), eq. 2.72): R = I₃ + 2η S(ε) + 2 S(ε)².
+pub fn rotation_from_quaternion(q: &[f64; 4]) -> Matrix3<f64> {
+    let eps = Vector3::new(q[1], q[2], q[3]);
+    let s = skew(&eps);
+    Matrix3::identity() + s * (2.0 * q[0]) + s * s * 2.0
+}
+
+/// Roll φ and pitch θ of a rotation matrix (rad), from its third row
+/// [R31, R32, R33] = [−sθ, cθ sφ, cθ cφ]; θ within ±90°.
+pub fn roll_pitch_of(r: &Matrix3<f64>) -> (f64, f64) {
+    (
+        r[(2, 1)].atan2(r[(2, 2)]),
+        (-r[(2, 0)]).clamp(-1.0, 1.0).asin(),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quaternion_and_euler_give_one_rotation() {
+        // q from zyx Euler angles by the standard half-angle formula.
+        let (phi, theta, psi) = (0.3_f64, -0.7_f64, 2.1_f64);
+        let (sr, cr) = (phi / 2.0).sin_cos();
+        let (sp, cp) = (theta / 2.0).sin_cos();
+        let (sy, cy) = (psi / 2.0).sin_cos();
+        let q = [
+            cr * cp * cy + sr * sp * sy,
+            sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy,
+        ];
+        let (a, b) = (
+            rotation_from_quaternion(&q),
+            rotation_from_euler(phi, theta, psi),
+        );
+        assert!((a - b).norm() < 1e-14, "{a} vs {b}");
+        assert!((a * a.transpose() - Matrix3::identity()).norm() < 1e-14);
+        let (p, t) = roll_pitch_of(&a);
+        assert!((p - phi).abs() < 1e-14 && (t - theta).abs() < 1e-14);
+    }
 
     #[test]
     fn skew_is_cross_product() {

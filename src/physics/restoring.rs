@@ -217,6 +217,36 @@ pub fn restoring_forces(vessel: &Vessel, eta: &Vector6<f64>) -> Result<Vector6<f
     }
 }
 
+/// g(η) about CO at heave z and the attitude of the rotation matrix R (BODY →
+/// NED), the form that also takes a unit quaternion (reference §2): for an
+/// underwater vehicle with k = [R31, R32, R33] (the third row, gravity's
+/// direction in BODY axes) and m = W r_g − B r_b,
+/// g = [−(W − B) k, −m × k]; for a surface vessel the §3 formulas at
+/// φ = atan2(R32, R33), θ = −asin R31. Yaw does not enter.
+pub fn restoring_forces_rotated(
+    vessel: &Vessel,
+    z: f64,
+    r: &nalgebra::Matrix3<f64>,
+) -> Result<Vector6<f64>, PhysicsError> {
+    match vessel.kind {
+        Kind::Underwater => {
+            let k = Vector3::new(r[(2, 0)], r[(2, 1)], r[(2, 2)]);
+            let net = vessel.weight() - vessel.buoyancy();
+            let m = vessel.centre_of_gravity * vessel.weight()
+                - underwater_centre_of_buoyancy(vessel)? * vessel.buoyancy();
+            let force = -k * net;
+            let moment = -m.cross(&k);
+            Ok(Vector6::new(
+                force.x, force.y, force.z, moment.x, moment.y, moment.z,
+            ))
+        }
+        Kind::Surface => {
+            let (phi, theta) = super::frames::roll_pitch_of(r);
+            restoring_forces(vessel, &Vector6::new(0.0, 0.0, z, phi, theta, 0.0))
+        }
+    }
+}
+
 fn underwater_centre_of_buoyancy(vessel: &Vessel) -> Result<Vector3<f64>, PhysicsError> {
     vessel
         .centre_of_buoyancy
