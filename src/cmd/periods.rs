@@ -9,7 +9,7 @@ use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Cell, Report, Table, number_text};
 use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
 use hydro::physics::periods::{
-    AddedMass, DOF_NAMES, MODE_NAMES, NaturalMode, OSCILLATING_DOFS, OscillationProblem,
+    AddedMass, DOF_NAMES, FREE_DOFS, MODE_NAMES, NaturalMode, OSCILLATING_DOFS, OscillationProblem,
     centre_of_flotation, centre_of_gravity, coupled_modes, decoupled_mode, decoupling_point,
     mode_nearest, restored_dofs,
 };
@@ -130,7 +130,8 @@ pub fn decoupled_point(
 }
 
 struct Periods {
-    decoupled: Vec<Result<NaturalMode, PhysicsError>>,
+    /// (DOF, mode): heave, roll, pitch, then surge, sway, yaw where restored.
+    decoupled: Vec<(usize, Result<NaturalMode, PhysicsError>)>,
     coupled: Result<Vec<NaturalMode>, PhysicsError>,
 }
 
@@ -140,7 +141,7 @@ impl Periods {
     fn first_non_finite(&self) -> Option<&PhysicsError> {
         self.decoupled
             .iter()
-            .filter_map(|m| m.as_ref().err())
+            .filter_map(|(_, m)| m.as_ref().err())
             .chain(self.coupled.as_ref().err())
             .find(|e| matches!(e, PhysicsError::NonFinite(_)))
     }
@@ -149,10 +150,15 @@ impl Periods {
 fn solve(problem: &OscillationProblem, point: &Vector3<f64>, start: f64) -> Periods {
     let at_point = problem.about_point(point);
     Periods {
-        decoupled: OSCILLATING_DOFS
-            .iter()
-            .map(|&d| decoupled_mode(&at_point, d, start))
-            .collect(),
+        decoupled: {
+            // Surge, sway and yaw too where a mooring or controller restores them.
+            let restored = restored_dofs(&problem.restoring);
+            OSCILLATING_DOFS
+                .iter()
+                .chain(FREE_DOFS.iter().filter(|d| restored.contains(d)))
+                .map(|&d| (d, decoupled_mode(&at_point, d, start)))
+                .collect()
+        },
         coupled: coupled_modes(problem),
     }
 }
@@ -200,7 +206,7 @@ fn check_data(problem: &OscillationProblem, periods: &Periods) {
     for (method, m) in periods
         .decoupled
         .iter()
-        .flatten()
+        .filter_map(|(_, m)| m.as_ref().ok())
         .map(|m| ("decoupled", m))
         .chain(coupled.iter().map(|m| ("coupled", m)))
     {
@@ -277,11 +283,9 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
             free.join(", ")
         ));
     }
-    for (k, m) in periods.decoupled.iter().enumerate() {
+    for (dof, m) in &periods.decoupled {
         match m {
-            Err(e) if base.restoring[(OSCILLATING_DOFS[k], OSCILLATING_DOFS[k])] == 0.0 => {
-                note_line(&format!("decoupled {e}"))
-            }
+            Err(e) if base.restoring[(*dof, *dof)] == 0.0 => note_line(&format!("decoupled {e}")),
             Err(e) => warn(&format!("decoupled {e}")),
             Ok(m) if m.roots_found > 1 => note_line(&format!(
                 "decoupled {}: {} solutions in the data's range; reporting the one nearest --start {} rad/s",
@@ -336,8 +340,8 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         row.push(Cell::Integer(m.roots_found as i64));
         row
     };
-    for (k, m) in periods.decoupled.iter().enumerate() {
-        let mut row: Vec<Cell> = vec!["decoupled".into(), Cell::Empty, MODE_NAMES[k].into()];
+    for (dof, m) in &periods.decoupled {
+        let mut row: Vec<Cell> = vec!["decoupled".into(), Cell::Empty, DOF_NAMES[*dof].into()];
         match m {
             Ok(m) => row.extend(mode_cells(m)),
             Err(_) => row.extend(std::iter::repeat_n(Cell::Empty, 8)),
@@ -355,12 +359,12 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         table.push(row);
     }
     let mut decoupled_json = serde_json::Map::new();
-    for (k, m) in periods.decoupled.iter().enumerate() {
+    for (dof, m) in &periods.decoupled {
         let v = match m {
             Ok(m) => mode_json(m, None),
             Err(e) => json!({"error": e.to_string()}),
         };
-        decoupled_json.insert(MODE_NAMES[k].into(), v);
+        decoupled_json.insert(DOF_NAMES[*dof].into(), v);
     }
     let coupled_json: Value = match &periods.coupled {
         Ok(modes) => modes
@@ -457,7 +461,7 @@ fn run_sweep(
 /// The coupled periods of the modes nearest heave, roll and pitch, and the
 /// decoupled ones, as cells and JSON fields of one sweep row.
 fn period_cells(periods: &Periods, start: f64, row: &mut Vec<Cell>, obj: &mut Value) {
-    for (k, m) in periods.decoupled.iter().enumerate() {
+    for (k, (_, m)) in periods.decoupled.iter().take(3).enumerate() {
         let t = m.as_ref().ok().map(|m| m.period);
         row.push(t.into());
         obj[format!("T_{}_decoupled_s", MODE_NAMES[k])] = json!(t);

@@ -4,7 +4,7 @@
 use super::InputError;
 use super::field_check::Check;
 use super::hydrodynamic_run::HydrodynamicRun;
-use super::vessel_schema::VesselFile;
+use super::vessel_schema::{MatrixInput, VesselFile};
 use crate::physics::periods::AddedMass;
 use crate::physics::vessel::{Dynamics, Vessel, estimated_radii_of_gyration, rigid_body_mass};
 use nalgebra::{Matrix6, Vector3};
@@ -38,6 +38,7 @@ pub(super) fn build_dynamics(
         ));
     }
     let m = vessel.mass;
+    let springs = external_springs(c, file)?;
     if let Some(w) = wamit_run {
         if w.table.omega.is_empty() {
             return Ok(None); // a run of hydrostatics only (its notes say so)
@@ -60,8 +61,8 @@ pub(super) fn build_dynamics(
             rigid_body_mass,
             inertia_is_estimate: estimate,
             added_mass: AddedMass::Table(w.table),
-            external_damping: w.external_damping,
-            external_stiffness: w.external_stiffness,
+            external_damping: w.external_damping + springs.1,
+            external_stiffness: w.external_stiffness + springs.0,
         }));
     }
     let (inertia, estimate) = principal_inertia(c, file, vessel, notes)?;
@@ -125,8 +126,8 @@ pub(super) fn build_dynamics(
         rigid_body_mass: mrb,
         inertia_is_estimate: estimate,
         added_mass,
-        external_damping: Matrix6::zeros(),
-        external_stiffness: Matrix6::zeros(),
+        external_damping: springs.1,
+        external_stiffness: springs.0,
     }))
 }
 
@@ -195,4 +196,47 @@ pub(super) fn rigid_body_mass_from_inertia(
         &vessel.centre_of_gravity,
         inertia,
     )))
+}
+
+/// The sum of `[mooring]` and `[control]`: (K_p, D + K_d) about CO.
+fn external_springs(
+    c: &Check,
+    file: &VesselFile,
+) -> Result<(Matrix6<f64>, Matrix6<f64>), InputError> {
+    let mut stiffness = Matrix6::zeros();
+    let mut damping = Matrix6::zeros();
+    for (name, section) in [("mooring", &file.mooring), ("control", &file.control)] {
+        let Some(section) = section else { continue };
+        if let Some(k) = &section.stiffness {
+            stiffness += matrix_input(c, &format!("{name}.stiffness"), k)?;
+        }
+        if let Some(d) = &section.damping {
+            damping += matrix_input(c, &format!("{name}.damping"), d)?;
+        }
+    }
+    Ok((stiffness, damping))
+}
+
+fn matrix_input(c: &Check, field: &str, m: &MatrixInput) -> Result<Matrix6<f64>, InputError> {
+    let matrix = match m {
+        MatrixInput::Diagonal(d) if d.len() == 6 => {
+            Matrix6::from_diagonal(&nalgebra::Vector6::from_column_slice(d))
+        }
+        MatrixInput::Full(rows) if rows.len() == 6 && rows.iter().all(|r| r.len() == 6) => {
+            Matrix6::from_fn(|i, j| rows[i][j])
+        }
+        _ => {
+            return Err(c.fail(
+                field,
+                "expected six diagonal values (surge, sway, heave, roll, pitch, yaw) or a 6 × 6 matrix",
+            ));
+        }
+    };
+    if let Some(v) = matrix.iter().find(|v| !v.is_finite()) {
+        return Err(c.fail(field, format!("expected finite numbers, got {v}")));
+    }
+    if (0..6).any(|i| matrix[(i, i)] < 0.0) {
+        return Err(c.fail(field, "expected diagonal values ≥ 0 (a spring or damper that feeds energy in is not a mooring)"));
+    }
+    Ok(matrix)
 }

@@ -55,6 +55,30 @@ pub struct VesselFile {
     pub opening: Vec<OpeningSection>,
     /// Wind and bilge data for the IS Code weather criterion.
     pub weather: Option<WeatherSection>,
+    /// Mooring lines as linear springs and dampers (K_p, D), about CO.
+    pub mooring: Option<SpringSection>,
+    /// A positioning controller's gains (K_p, K_d), about CO.
+    pub control: Option<SpringSection>,
+}
+
+/// Linear stiffness and damping added to G and D (reference §5: G + K_p,
+/// B + K_d): moorings or a DP controller, BODY axes about CO.
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SpringSection {
+    /// K_p: six diagonal values (N/m for surge, sway, heave; N·m/rad for roll,
+    /// pitch, yaw) or a 6 × 6 matrix.
+    pub stiffness: Option<MatrixInput>,
+    /// D or K_d: six diagonal values (N·s/m, N·m·s/rad) or a 6 × 6 matrix.
+    pub damping: Option<MatrixInput>,
+}
+
+/// Six diagonal values or a full 6 × 6 matrix (rows).
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
+#[serde(untagged)]
+pub enum MatrixInput {
+    Diagonal(Vec<f64>),
+    Full(Vec<Vec<f64>>),
 }
 
 /// The empty ship: a loading condition's first mass (`hydro stability`).

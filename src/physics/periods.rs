@@ -374,7 +374,8 @@ fn no_spring(name: &str, dof: usize, k: f64) -> Option<PhysicsError> {
     Some(PhysicsError::NoSolution(text))
 }
 
-/// Decoupled natural frequency of DOF `dof` (0-based 2, 3 or 4) about the point
+/// Decoupled natural frequency of DOF `dof` (0-based; surge, sway and yaw only
+/// where a mooring or controller restores them) about the point
 /// the problem is written in: the root of ω = √(C_ii / (M_ii + A_ii(ω)))
 /// (reference §5, MSS `natfrequency`), as ω²(M_ii + A_ii(ω)) − C_ii = 0; with
 /// constant added mass the closed form ω = √(C_ii / (M_ii + A_ii)). Of several
@@ -385,11 +386,11 @@ pub fn decoupled_mode(
     start: f64,
 ) -> Result<NaturalMode, PhysicsError> {
     let name = DOF_NAMES.get(dof).copied().unwrap_or("?");
-    if !OSCILLATING_DOFS.contains(&dof) {
+    if dof >= 6 {
         return Err(PhysicsError::InvalidValue {
             what: "DOF".into(),
-            expected: "heave, roll or pitch".into(),
-            got: name.into(),
+            expected: "0 … 5".into(),
+            got: dof.to_string(),
         });
     }
     let k = finite(&format!("C{0}{0}", dof + 1), problem.restoring[(dof, dof)])?;
