@@ -173,6 +173,7 @@ fn mode_json(m: &NaturalMode, index: Option<usize>) -> Value {
         "T_s": m.period,
         "omega_rad_s": m.omega,
         "zeta": m.damping_ratio,
+        "zeta_modal": m.modal_damping_ratio,
         "T_damped_s": m.damped_period,
     });
     if let Some(i) = index {
@@ -322,6 +323,7 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
             "T_s",
             "omega_rad_s",
             "zeta",
+            "zeta_modal",
             "T_damped_s",
             "heave_share",
             "roll_share",
@@ -334,6 +336,7 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
             m.period.into(),
             m.omega.into(),
             m.damping_ratio.into(),
+            m.modal_damping_ratio.into(),
             m.damped_period.into(),
         ];
         row.extend(m.participation[2..5].iter().map(|&p| Cell::from(tidy(p))));
@@ -344,7 +347,7 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         let mut row: Vec<Cell> = vec!["decoupled".into(), Cell::Empty, DOF_NAMES[*dof].into()];
         match m {
             Ok(m) => row.extend(mode_cells(m)),
-            Err(_) => row.extend(std::iter::repeat_n(Cell::Empty, 8)),
+            Err(_) => row.extend(std::iter::repeat_n(Cell::Empty, 9)),
         }
         table.push(row);
     }

@@ -5,6 +5,7 @@
 
 pub mod ballast;
 pub mod conditions;
+pub mod damped_modes;
 pub mod error;
 pub mod frames;
 pub mod large_angle;

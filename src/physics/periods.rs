@@ -185,8 +185,13 @@ pub struct NaturalMode {
     pub omega: f64,
     /// T_n = 2π/ω_n (s).
     pub period: f64,
-    /// ζ, the ratio of damping to critical damping at ω_n.
+    /// ζ, the ratio of damping to critical damping at ω_n: for a coupled mode
+    /// from the damped eigenproblem (`damped_modes`), for a decoupled one
+    /// d/(2 m ω_n), which is the same for one DOF.
     pub damping_ratio: f64,
+    /// ζ of the undamped mode shape, φᵀDφ / (2ω φᵀMφ) (equal to
+    /// `damping_ratio` for a decoupled mode).
+    pub modal_damping_ratio: f64,
     /// T_d = T_n / √(1 − ζ²) (s), `None` when ζ ≥ 1 (no oscillation).
     pub damped_period: Option<f64>,
     /// Share of each DOF in the mode's kinetic energy (sums to 1; zero for the
@@ -447,6 +452,7 @@ pub fn decoupled_mode(
         omega,
         period: 2.0 * std::f64::consts::PI / omega,
         damping_ratio: zeta,
+        modal_damping_ratio: zeta,
         damped_period: damped_period(omega, zeta),
         participation,
         roots_found: roots.len(),
@@ -708,12 +714,27 @@ fn mode_at(
             omega,
         ),
     )?;
+    // The damped eigenproblem at this ω (M, D, G as the undamped root has them).
+    let damped = super::damped_modes::damped_mode_near(
+        &mass,
+        &problem.total_damping(omega),
+        &problem.restoring,
+        omega,
+    )?;
+    let (zeta_qep, period_d) = match damped {
+        Some(d) => (
+            finite("the damped mode's damping ratio", d.damping_ratio)?,
+            Some(finite("the damped period", d.damped_period)?),
+        ),
+        None => (zeta, damped_period(omega, zeta)),
+    };
     Ok(NaturalMode {
         dof,
         omega,
         period: 2.0 * std::f64::consts::PI / omega,
-        damping_ratio: zeta,
-        damped_period: damped_period(omega, zeta),
+        damping_ratio: zeta_qep,
+        modal_damping_ratio: zeta,
+        damped_period: period_d,
         participation,
         roots_found: 1,
         bracket,
