@@ -198,6 +198,15 @@ fn every_commands_json_is_as_documented() {
             &["periods", "vessels/tanker.toml", "--sweep", "r44=15:1:16"],
         ),
         (
+            "periods-sweep-mass",
+            &[
+                "periods",
+                "vessels/box-barge.toml",
+                "--sweep",
+                "mass=8000:2000:12000",
+            ],
+        ),
+        (
             "periods-sweep-draft",
             &[
                 "periods",

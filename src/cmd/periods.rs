@@ -14,7 +14,7 @@ use hydro::physics::periods::{
     mode_nearest, restored_dofs,
 };
 use hydro::physics::restoring::restoring_matrix;
-use hydro::physics::{PhysicsError, Vector3};
+use hydro::physics::{Matrix6, PhysicsError, Vector3};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -40,8 +40,9 @@ pub struct PeriodsArgs {
     #[arg(long, default_value_t = 0.5)]
     pub start: f64,
     /// Load conditions: PARAM=START:STEP:END with PARAM one of gm_t (m),
-    /// r44, r55, r66 (radii of gyration about the CG, m), or draft (m) between
-    /// the file's [[hydrodynamics.condition]] entries; prints one row a value
+    /// r44, r55, r66 (radii of gyration about the CG, m), mass (t; a wall-sided
+    /// vessel loaded at its CG, the draught following from ∇ = m/ρ), or draft
+    /// (m) between the file's [[hydrodynamics.condition]] entries; one row a value
     #[arg(long)]
     pub sweep: Option<String>,
     /// Draught (m) between the file's loading conditions, whose data are
@@ -240,10 +241,16 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         "--plot: draws a sweep; give --sweep PARAM=START:STEP:END"
     );
     let loaded = load(&args.vessel)?;
+    let swept = args
+        .sweep
+        .as_deref()
+        .and_then(|s| s.split_once('='))
+        .map(|(p, _)| p.trim().to_string());
+    if let (Some(sweep), Some("mass")) = (&args.sweep, swept.as_deref()) {
+        return run_mass_sweep(&args, &loaded, sweep);
+    }
     if let Some(sweep) = &args.sweep
-        && sweep
-            .split_once('=')
-            .is_some_and(|(p, _)| p.trim() == "draft")
+        && swept.as_deref() == Some("draft")
     {
         anyhow::ensure!(
             args.draft.is_none(),
@@ -421,7 +428,7 @@ fn run_sweep(
         "r44" | "r55" | "r66" => format!("R{}_m", &param[1..]),
         other => {
             anyhow::bail!(
-                "--sweep: unknown parameter '{other}': expected gm_t, r44, r55, r66 or draft"
+                "--sweep: unknown parameter '{other}': expected gm_t, r44, r55, r66, mass or draft"
             )
         }
     };
@@ -561,4 +568,66 @@ fn plot_sweep(
     }
     figure.title = table.title.clone();
     write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))
+}
+
+/// `--sweep mass=A:STEP:B` (t): the wall-sided vessel reloaded at each mass
+/// (`Vessel::at_mass`: the load at the CG, ∇ = m/ρ, the draught and KB from
+/// the added slice), M_RB scaled with the radii of gyration kept, the added
+/// mass and damping as given.
+fn run_mass_sweep(
+    args: &PeriodsArgs,
+    loaded: &LoadedVessel,
+    sweep: &str,
+) -> anyhow::Result<Outcome> {
+    let path = loaded.path.display();
+    let (_, range) = sweep.split_once('=').expect("checked by the caller");
+    let masses = parse_range("--sweep", range)?;
+    let vessel = &loaded.vessel;
+    let base = problem(loaded)?;
+    let external = loaded
+        .dynamics
+        .as_ref()
+        .map_or_else(Matrix6::zeros, |d| d.external_stiffness);
+    note_line(
+        "--sweep mass: the added mass and damping are kept as the file gives them (at its own draught)",
+    );
+    let mut columns = vec!["mass_t", "draft_m"];
+    columns.extend(PERIOD_COLUMNS);
+    let mut table = Table::new(
+        format!(
+            "{} — natural periods against mass (wall-sided, loaded at the CG)",
+            vessel.name
+        ),
+        &columns,
+    );
+    let mut rows_json = Vec::new();
+    for mass_t in masses {
+        let reloaded = vessel
+            .at_mass(mass_t * 1000.0)
+            .with_context(|| format!("{path}: --sweep mass = {mass_t} t"))?;
+        let g = restoring_matrix(&reloaded).with_context(|| format!("{path}: mass {mass_t} t"))?;
+        let p = base.at_mass(
+            &g,
+            &external,
+            reloaded.mass / vessel.mass,
+            &vessel.centre_of_gravity,
+            &reloaded.centre_of_gravity,
+        );
+        let (_, point) = decoupled_point(&p, args.about)
+            .with_context(|| format!("--sweep mass: at {mass_t} t"))?;
+        let periods = solve(&p, &point, args.start);
+        if let Some(e) = periods.first_non_finite() {
+            anyhow::bail!("{path}: mass = {mass_t} t: {e}");
+        }
+        let draft = reloaded.particulars.map(|p| p.draft);
+        let mut row: Vec<Cell> = vec![mass_t.into(), draft.into()];
+        let mut obj = json!({"mass_t": mass_t, "draft_m": draft});
+        period_cells(&periods, args.start, &mut row, &mut obj);
+        table.push(row);
+        rows_json.push(obj);
+    }
+    let json = json!({"vessel": vessel.name, "sweep": "mass", "rows": rows_json});
+    plot_sweep(args.plot.as_deref(), &table, ("mass_t", "mass m (t)"))?;
+    emit(&Report::new(vec![table], json), &args.output)?;
+    Ok(Outcome::Done)
 }

@@ -128,6 +128,28 @@ impl OscillationProblem {
 }
 
 impl OscillationProblem {
+    /// The problem at another loading: G the reloaded vessel's (`restoring`,
+    /// with the same external stiffness), M_RB about the CG scaled by m/m₀ (the
+    /// radii of gyration kept) and moved from the old CG `from` to the new one
+    /// `to`; added mass and damping kept as they are (they belong to the hull's
+    /// shape, not its mass).
+    pub fn at_mass(
+        &self,
+        restoring: &Matrix6<f64>,
+        external_stiffness: &Matrix6<f64>,
+        mass_ratio: f64,
+        from: &Vector3<f64>,
+        to: &Vector3<f64>,
+    ) -> OscillationProblem {
+        let about_cg = matrix_about_point(&self.rigid_body_mass, from) * mass_ratio;
+        OscillationProblem {
+            restoring: restoring + external_stiffness,
+            rigid_body_mass: super::frames::matrix_about_origin(&about_cg, to),
+            added_mass: self.added_mass.clone(),
+            external_damping: self.external_damping,
+        }
+    }
+
     /// The problem of a vessel about CO: G from the hydrostatics plus any external
     /// stiffness, M_RB, A(ω) and B(ω) from its dynamics.
     pub fn new(restoring: &Matrix6<f64>, dynamics: &super::vessel::Dynamics) -> OscillationProblem {

@@ -129,6 +129,64 @@ impl Vessel {
     }
 }
 
+impl Vessel {
+    /// The same wall-sided vessel loaded to mass `mass` (kg), the load placed
+    /// at the CG (KG kept): ∇ = m/ρ, sinkage δ = (∇ − ∇₀)/A_wp (the waterplane
+    /// kept), T = T₀ + δ, and the centre of buoyancy of the added slice,
+    /// KB = (∇₀ KB₀ + (∇ − ∇₀)(T₀ + δ/2)) / ∇, so that BM = I/∇ follows
+    /// (reference §3 and §5: "what happens if you increase the mass?"). CO
+    /// stays on the waterline, so every z from CO moves down by δ. A vessel
+    /// given by GM alone or by a hydrodynamic code's restoring matrix has no
+    /// geometry to reload, and is refused.
+    pub fn at_mass(&self, mass: f64) -> Result<Vessel, super::PhysicsError> {
+        let refuse = |why: &str| super::PhysicsError::InvalidValue {
+            what: "mass sweep".into(),
+            expected: "a surface vessel given by its waterplane and centre of buoyancy".into(),
+            got: why.into(),
+        };
+        if !(mass.is_finite() && mass > 0.0) {
+            return Err(refuse(&format!("mass {mass} kg")));
+        }
+        if self.kind != Kind::Surface {
+            return Err(refuse("an underwater vehicle"));
+        }
+        if self.restoring_matrix.is_some() {
+            return Err(refuse(
+                "a hydrodynamic code's restoring matrix (its data belong to one draught; give [[hydrodynamics.condition]] entries and sweep the draft)",
+            ));
+        }
+        if self.given_gm_t.is_some() || self.given_gm_l.is_some() {
+            return Err(refuse("GM given directly"));
+        }
+        let wp = self.waterplane.ok_or_else(|| refuse("no waterplane"))?;
+        let cb = self
+            .centre_of_buoyancy
+            .ok_or_else(|| refuse("no centre of buoyancy"))?;
+        let volume = mass / self.environment.rho;
+        let added = volume - self.volume;
+        let sinkage = added / wp.area;
+        // The added slice's centroid, from the old CO: at depth δ/2 above
+        // nothing (z = −δ/2, z down), over the waterplane's centroid.
+        let slice = Vector3::new(wp.lcf, wp.tcf, -sinkage / 2.0);
+        let down = Vector3::new(0.0, 0.0, sinkage);
+        let mut v = self.clone();
+        v.mass = mass;
+        v.volume = volume;
+        v.centre_of_buoyancy = Some((cb * self.volume + slice * added) / volume + down);
+        v.centre_of_gravity = self.centre_of_gravity + down;
+        if let Some(p) = &mut v.particulars {
+            p.draft += sinkage;
+        }
+        for t in &mut v.tanks {
+            t.centre += down;
+        }
+        for l in &mut v.loads {
+            l.suspension_point += down;
+        }
+        Ok(v)
+    }
+}
+
 /// What the natural-period problem needs beyond hydrostatics.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dynamics {
