@@ -82,7 +82,7 @@ fn read_export_read_is_the_identity_on_every_shipped_vessel() {
         let back = format!("{}.toml", prefix.display());
         // Tanks' free surfaces and suspended loads stay out of WAMIT's files
         // (the exporter says so); the intact quantities must survive.
-        let skip: &[&str] = &["FSC", "eff", "load_loss", "loads", "pass", "draft_m"];
+        let skip: &[&str] = &["FSC", "eff", "load_loss", "loads", "pass", "draft_m", "g_o"];
         for command in ["restoring", "gm", "periods"] {
             let (ca, a, ea) = hydro(&[command, vessel, "--format", "json"]);
             let (cb, b, eb) = hydro(&[command, &back, "--format", "json"]);

@@ -182,6 +182,7 @@ pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
             "tank",
             "initial_volume_m3",
             "final_volume_m3",
+            "final_level_m",
             "capacity_m3",
         ],
     );
@@ -190,6 +191,10 @@ pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
             t.name.clone().into(),
             t.volume.into(),
             last.volumes[i].into(),
+            t.sounding
+                .as_ref()
+                .and_then(|s| s.level_at(last.volumes[i]))
+                .into(),
             t.capacity.into(),
         ]);
     }

@@ -4,6 +4,7 @@ use super::{Outcome, OutputArgs, emit, load, radians};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::{Cell, Report, Table, number_text};
+use hydro::physics::ballast::ballast_forces;
 use hydro::physics::frames::matrix_about_point;
 use hydro::physics::restoring::{restoring_forces, restoring_forces_rotated, restoring_matrix};
 use hydro::physics::{Vector3, Vector6};
@@ -173,6 +174,27 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
         json["g_SI"] = json!(f.iter().copied().collect::<Vec<_>>());
         json["eta"] =
             json!({"z_m": args.z.unwrap_or(0.0), "phi_deg": phi_deg, "theta_deg": theta_deg});
+    }
+    if !vessel.tanks.is_empty() {
+        // g_o for the current filling (reference §6): ρ_t g [0, 0, ΣV, Σ y V, −Σ x V, 0].
+        let g_o = ballast_forces(&vessel.tanks, vessel.environment.g);
+        let mut t = Table::new(
+            "g_o for the current tank filling (reference §6)",
+            &["dof", "g_o", "unit"],
+        );
+        for (i, v) in g_o.iter().enumerate() {
+            let u = if i < 3 { "N" } else { "N*m" };
+            t.push(vec![DOF[i].into(), (*v).into(), u.into()]);
+            csv.push(vec![
+                "g_o".into(),
+                Cell::Integer(i as i64 + 1),
+                Cell::Empty,
+                (*v).into(),
+                u.into(),
+            ]);
+        }
+        tables.push(t);
+        json["g_o_SI"] = json!(g_o.iter().copied().collect::<Vec<_>>());
     }
     if vessel.waterplane.is_some_and(|w| w.is_upper_bound) {
         json["upper_bound"] = json!(true);

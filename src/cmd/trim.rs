@@ -132,6 +132,7 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
             "new_volume_m3",
             "change_m3",
             "percent_full",
+            "new_level_m",
             "at_limit",
         ],
     );
@@ -147,6 +148,10 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
             new_volume.into(),
             (new_volume - t.volume).into(),
             (100.0 * new_volume / t.capacity).into(),
+            t.sounding
+                .as_ref()
+                .and_then(|s| s.level_at(new_volume))
+                .into(),
             if at_limit.is_empty() {
                 Cell::Empty
             } else {

@@ -310,8 +310,13 @@ pub struct TankSection {
     pub density: Option<f64>,
     /// Liquid volume (m³); or give percent.
     pub volume: Option<f64>,
-    /// Filling as a percentage of capacity; or give volume.
+    /// Filling as a percentage of capacity; or give volume or level.
     pub percent: Option<f64>,
+    /// Filling as the liquid's level above the tank's bottom (m): a box tank's
+    /// volume is length × breadth × level, another tank's from level_table.
+    pub level: Option<f64>,
+    /// Sounding table [[level (m), volume (m³)], …], levels increasing from 0.
+    pub level_table: Option<Vec<[f64; 2]>>,
 }
 
 #[derive(Debug, Deserialize, Clone, JsonSchema)]

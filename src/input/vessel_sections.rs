@@ -7,6 +7,7 @@ use super::vessel_schema::{
     BallastSection, HullSection, QuadratureName, TankSection, WaterplaneSection,
 };
 use crate::physics::stability::rectangular_surface_inertia;
+use crate::physics::vessel::Sounding;
 use crate::physics::vessel::{Particulars, Tank};
 use crate::physics::waterplane::{self, AreaTable, Waterplane};
 use nalgebra::Vector3;
@@ -257,12 +258,70 @@ pub(super) fn build_tank(
     if let Some(pp) = particulars {
         check_tank_inside_hull(c, i, t, &centre, pp)?;
     }
+    let sounding = match (&t.level_table, box_dims) {
+        (Some(rows), _) => {
+            let mut checked: Vec<(f64, f64)> = Vec::with_capacity(rows.len());
+            for (k, [h, v]) in rows.iter().enumerate() {
+                let row = f(&format!("level_table[{k}]"));
+                let (h, v) = (c.non_negative(&row, *h)?, c.non_negative(&row, *v)?);
+                if let Some(&(ph, pv)) = checked.last()
+                    && (h <= ph || v < pv)
+                {
+                    return Err(c.fail(
+                        &row,
+                        "expected levels increasing and volumes not decreasing",
+                    ));
+                }
+                checked.push((h, v));
+            }
+            match (checked.first(), checked.last()) {
+                (Some(&(0.0, 0.0)), Some(&(_, top))) if checked.len() >= 2 => {
+                    if (top - capacity).abs() > 1e-6 * capacity {
+                        return Err(c.fail(
+                            &f("level_table"),
+                            format!("the last row holds {top} m³, not the capacity {capacity} m³"),
+                        ));
+                    }
+                }
+                _ => {
+                    return Err(c.fail(
+                        &f("level_table"),
+                        "expected at least two rows, the first [0, 0] (the empty tank)",
+                    ));
+                }
+            }
+            Some(Sounding { rows: checked })
+        }
+        (None, (Some(l), Some(b), Some(h))) => Some(Sounding {
+            rows: vec![(0.0, 0.0), (h, l * b * h)],
+        }),
+        (None, _) => None,
+    };
+    let given = [t.volume.is_some(), t.percent.is_some(), t.level.is_some()];
+    if given.iter().filter(|&&g| g).count() > 1 {
+        return Err(c.fail(
+            &f("level"),
+            "give the filling as one of volume, percent and level",
+        ));
+    }
     let volume = match (t.volume, t.percent) {
-        (Some(_), Some(_)) => {
-            return Err(c.fail(
-                &f("percent"),
-                "give the filling as volume or as percent, not both",
-            ));
+        _ if t.level.is_some() => {
+            let level = c.non_negative(&f("level"), t.level.unwrap_or(0.0))?;
+            let s = sounding.as_ref().ok_or_else(|| {
+                c.fail(
+                    &f("level"),
+                    "a level needs a box tank (length, breadth, height) or a level_table",
+                )
+            })?;
+            s.volume_at(level).ok_or_else(|| {
+                c.fail(
+                    &f("level"),
+                    format!(
+                        "level {level} m is above the tank's top ({} m)",
+                        s.rows.last().map_or(0.0, |r| r.0)
+                    ),
+                )
+            })?
         }
         (_, Some(p)) => {
             let p = c.non_negative(&f("percent"), p)?;
@@ -289,6 +348,7 @@ pub(super) fn build_tank(
             .unwrap_or(1025.0),
         transverse_surface_inertia: i_t,
         longitudinal_surface_inertia: i_l,
+        sounding,
     })
 }
 

@@ -547,6 +547,15 @@ pub fn summarize(run: &BallastRun, band: &Vector3<f64>) -> RunSummary {
     }
 }
 
+/// The ballast vector of the tanks' current filling (reference §6),
+/// g_o = g Σ ρ_i V_i [0, 0, 1, y_i, −x_i, 0] (each tank's own liquid density).
+pub fn ballast_forces(tanks: &[super::vessel::Tank], g: f64) -> nalgebra::Vector6<f64> {
+    tanks.iter().fold(nalgebra::Vector6::zeros(), |sum, t| {
+        let w = t.density * g * t.volume;
+        sum + nalgebra::Vector6::new(0.0, 0.0, w, w * t.centre.y, -w * t.centre.x, 0.0)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -54,6 +54,9 @@ pub struct Tank {
     pub transverse_surface_inertia: f64,
     /// i_r about the tank's own transverse axis (m⁴), for the longitudinal FSC.
     pub longitudinal_surface_inertia: f64,
+    /// How the liquid's level above the tank's bottom gives its volume, where
+    /// known (a box tank, or a level–volume table).
+    pub sounding: Option<Sounding>,
 }
 
 impl Tank {
@@ -61,6 +64,50 @@ impl Tank {
     pub fn is_slack(&self) -> bool {
         self.volume > 0.0 && self.volume < self.capacity
     }
+}
+
+/// A tank's sounding table: volume against the level above its bottom, linear
+/// between rows (a box tank is the two rows (0, 0), (h, l b h): V = l b h_l,
+/// reference §6's V_i(h_i) = A_i h_i). Levels strictly increasing from 0,
+/// volumes non-decreasing from 0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sounding {
+    /// (level m, volume m³) rows.
+    pub rows: Vec<(f64, f64)>,
+}
+
+impl Sounding {
+    /// V(h), or `None` outside the table.
+    pub fn volume_at(&self, level: f64) -> Option<f64> {
+        interpolate(&self.rows, level, |r| r.0, |r| r.1)
+    }
+    /// h(V): the lowest level holding `volume`, or `None` outside the table.
+    pub fn level_at(&self, volume: f64) -> Option<f64> {
+        interpolate(&self.rows, volume, |r| r.1, |r| r.0)
+    }
+}
+
+fn interpolate(
+    rows: &[(f64, f64)],
+    x: f64,
+    key: impl Fn(&(f64, f64)) -> f64,
+    value: impl Fn(&(f64, f64)) -> f64,
+) -> Option<f64> {
+    let (first, last) = (rows.first()?, rows.last()?);
+    if !(x >= key(first) && x <= key(last)) {
+        return None;
+    }
+    let k = rows.partition_point(|r| key(r) < x);
+    if k == 0 {
+        return Some(value(first));
+    }
+    let (a, b) = (&rows[k - 1], &rows[k]);
+    let span = key(b) - key(a);
+    Some(if span > 0.0 {
+        value(a) + (value(b) - value(a)) * (x - key(a)) / span
+    } else {
+        value(a)
+    })
 }
 
 /// A payload hanging from a rope (reference §4).
