@@ -369,6 +369,7 @@ fn mutated_vessel_files() {
         "semisub-ballast.toml",
         "rov.toml",
         "asymmetric.toml",
+        "moored-barge.toml",
     ]
     .iter()
     .enumerate()
