@@ -31,6 +31,10 @@ fn every_subcommand_on_every_shipped_vessel() {
                 has("[hydrodynamics") && !condition,
             ),
             (
+                vec!["simulate", "--phi", "5", "--duration", "60"],
+                has("[hydrodynamics") && !condition,
+            ),
+            (
                 vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
                 tanks >= 3,
             ),
@@ -91,7 +95,7 @@ fn every_subcommand_on_every_shipped_vessel() {
             ran += 1;
         }
     }
-    assert!(ran >= 180, "{ran}");
+    assert!(ran >= 198, "{ran}");
 }
 
 #[test]

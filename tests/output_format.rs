@@ -219,6 +219,17 @@ fn every_commands_json_is_as_documented() {
             "response",
             &["response", "vessels/tanker.toml", "--dof", "roll"],
         ),
+        (
+            "simulate",
+            &[
+                "simulate",
+                "vessels/box-barge.toml",
+                "--phi",
+                "10",
+                "--duration",
+                "30",
+            ],
+        ),
         ("trim", &["trim", "--z", "0", "--phi", "2", "--theta", "0"]),
         (
             "trim",

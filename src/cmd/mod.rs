@@ -10,6 +10,7 @@ mod pretrim;
 mod response;
 mod restoring;
 mod schema;
+mod simulate;
 mod stability;
 mod trim;
 
@@ -103,6 +104,9 @@ enum Command {
     /// Natural periods in heave, roll and pitch, decoupled and coupled
     #[command(after_help = examples!("hydro periods vessels/tanker.toml", "hydro periods vessels/semisub.toml --sweep gm_t=1:1:8", "hydro periods vessels/barge-drafts.toml --sweep draft=2:0.25:4"), allow_negative_numbers = true)]
     Periods(periods::PeriodsArgs),
+    /// Free decay in time from an initial heave, roll or pitch, with the nonlinear restoring
+    #[command(after_help = examples!("hydro simulate vessels/box-barge.toml --phi 20", "hydro simulate vessels/tanker.toml --z 1 --linear --format csv"), allow_negative_numbers = true)]
+    Simulate(simulate::SimulateArgs),
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
     #[command(after_help = examples!("hydro response vessels/tanker.toml --dof roll", "hydro response vessels/box-barge.toml --dof heave --zeta 0.1 --ratios 0:0.1:2"), allow_negative_numbers = true)]
     Response(response::ResponseArgs),
@@ -165,6 +169,7 @@ pub fn run() -> ExitCode {
         Command::Gm(a) => gm::run(a),
         Command::Periods(a) => periods::run(a),
         Command::Response(a) => response::run(a),
+        Command::Simulate(a) => simulate::run(a),
         Command::Trim(a) => trim::run(a),
         Command::Pretrim(a) => pretrim::run(a),
         Command::Hull(a) => hull::run(a),

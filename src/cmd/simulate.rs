@@ -1,0 +1,239 @@
+//! `hydro simulate`: free decay of the vessel from an initial heave, roll and
+//! pitch, integrated in time with the nonlinear (or linear) restoring forces.
+
+use super::{Outcome, OutputArgs, check_svg_name, emit, load, radians};
+use anyhow::Context;
+use clap::Args;
+use hydro::output::plot::{Chart, Figure, Line, write_svg};
+use hydro::output::{Cell, Report, Table};
+use hydro::physics::Vector6;
+use hydro::physics::periods::{DOF_NAMES, coupled_modes};
+use hydro::physics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::simulate::{
+    MotionProblem, Tolerance, integrate, measured_period_and_decrement,
+};
+use serde_json::json;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct SimulateArgs {
+    /// Vessel file (.toml or .json) with a [hydrodynamics] section
+    pub vessel: PathBuf,
+    /// Initial heave z, metres (positive down)
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub z: f64,
+    /// Initial roll φ, degrees
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub phi: f64,
+    /// Initial pitch θ, degrees
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub theta: f64,
+    /// Length of the run, s [default: 20 periods of the slowest restored mode]
+    #[arg(long)]
+    pub duration: Option<f64>,
+    /// Interval between output samples, s [default: the fastest period / 100]
+    #[arg(long)]
+    pub output_step: Option<f64>,
+    /// Frequency at which A(ω) and B(ω) are taken, rad/s [default: the coupled
+    /// mode nearest the DOF the initial condition excites most]
+    #[arg(long)]
+    pub omega: Option<f64>,
+    /// Linear restoring G η instead of the nonlinear g(η)
+    #[arg(long)]
+    pub linear: bool,
+    /// Relative tolerance of the integrator's local error
+    #[arg(long, default_value_t = 1e-9)]
+    pub rtol: f64,
+    /// Also draw the motion into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
+    check_svg_name(args.plot.as_deref())?;
+    anyhow::ensure!(args.z.is_finite(), "--z: expected a finite heave in metres");
+    anyhow::ensure!(
+        args.rtol > 0.0 && args.rtol < 1e-2,
+        "--rtol: expected a relative tolerance between 0 and 0.01"
+    );
+    let loaded = load(&args.vessel)?;
+    let path = loaded.path.display().to_string();
+    let problem = super::periods::problem(&loaded)?;
+    let vessel = &loaded.vessel;
+    let start = Vector6::new(
+        0.0,
+        0.0,
+        args.z,
+        radians("phi", args.phi)?,
+        radians("theta", args.theta)?,
+        0.0,
+    );
+    anyhow::ensure!(
+        start.amax() > 0.0,
+        "give an initial --z, --phi or --theta to decay from"
+    );
+    let modes = coupled_modes(&problem).with_context(|| path.clone())?;
+    anyhow::ensure!(!modes.is_empty(), "{path}: no restored mode to oscillate");
+    let excited = (2..5)
+        .max_by(|&a, &b| {
+            (start[a] * problem.restoring[(a, a)].sqrt())
+                .abs()
+                .total_cmp(&(start[b] * problem.restoring[(b, b)].sqrt()).abs())
+        })
+        .unwrap_or(2);
+    let omega = match args.omega {
+        Some(w) => {
+            anyhow::ensure!(
+                w.is_finite() && w > 0.0,
+                "--omega: expected a positive frequency in rad/s"
+            );
+            w
+        }
+        None => modes
+            .iter()
+            .filter(|m| m.dof == excited)
+            .chain(modes.iter())
+            .next()
+            .map(|m| m.omega)
+            .expect("a mode"),
+    };
+    let slowest = modes.iter().map(|m| m.period).fold(0.0, f64::max);
+    let fastest = modes.iter().map(|m| m.period).fold(f64::INFINITY, f64::min);
+    let duration = args.duration.unwrap_or(20.0 * slowest);
+    let output_step = args.output_step.unwrap_or(fastest / 100.0);
+    anyhow::ensure!(
+        duration > 0.0
+            && duration.is_finite()
+            && output_step > 0.0
+            && duration / output_step <= 1e6,
+        "--duration and --output-step: expected positive times with at most 10⁶ samples"
+    );
+    let added = problem
+        .added_mass
+        .added_mass_at(omega)
+        .with_context(|| format!("{path}: ω = {omega} rad/s lies outside the added-mass data"))?;
+    let dynamics = loaded.dynamics.as_ref().expect("problem() checked");
+    let external = dynamics.external_stiffness;
+    let linear_g = restoring_matrix(vessel).with_context(|| path.clone())? + external;
+    let nonlinear = |eta: &Vector6<f64>| -> Result<Vector6<f64>, hydro::physics::PhysicsError> {
+        Ok(restoring_forces(vessel, eta)? + external * eta)
+    };
+    let linear = |eta: &Vector6<f64>| -> Result<Vector6<f64>, hydro::physics::PhysicsError> {
+        Ok(linear_g * eta)
+    };
+    let motion = MotionProblem {
+        mass: problem.rigid_body_mass + added,
+        damping: problem.added_mass.damping_at(omega) + problem.external_damping,
+        restoring: if args.linear { &linear } else { &nonlinear },
+    };
+    let tolerance = Tolerance {
+        relative: args.rtol,
+        absolute_position: args.rtol * start.amax(),
+        absolute_velocity: args.rtol * start.amax() * omega,
+    };
+    let trace = integrate(
+        &motion,
+        (start, Vector6::zeros()),
+        duration,
+        output_step,
+        tolerance,
+    )
+    .with_context(|| path.clone())?;
+    let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
+    let mut summary = Table::new(
+        format!(
+            "{} — free decay ({} restoring, A and B at ω = {} rad/s, {} steps)",
+            vessel.name,
+            if args.linear { "linear" } else { "nonlinear" },
+            hydro::output::number_text(omega),
+            trace.steps
+        ),
+        &["dof", "measured_period_s", "log_decrement", "max_abs"],
+    );
+    let scale = [
+        1.0,
+        1.0,
+        1.0,
+        180.0 / std::f64::consts::PI,
+        180.0 / std::f64::consts::PI,
+        180.0 / std::f64::consts::PI,
+    ];
+    for d in 0..6 {
+        let x: Vec<f64> = trace.samples.iter().map(|s| s.eta[d]).collect();
+        let max = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        if max <= 1e-9 * start.amax() {
+            continue;
+        }
+        let (period, decrement) = measured_period_and_decrement(&t, &x);
+        summary.push(vec![
+            DOF_NAMES[d].into(),
+            period.into(),
+            decrement.into(),
+            Cell::from(max * scale[d]),
+        ]);
+    }
+    let mut series = Table::new(
+        "time series",
+        &[
+            "t_s",
+            "x_m",
+            "y_m",
+            "z_m",
+            "phi_deg",
+            "theta_deg",
+            "psi_deg",
+        ],
+    );
+    for s in &trace.samples {
+        let mut row: Vec<Cell> = vec![s.t.into()];
+        row.extend((0..6).map(|d| Cell::from(s.eta[d] * scale[d])));
+        series.push(row);
+    }
+    if let Some(plot) = &args.plot {
+        let line = |d: usize, label: &str| Line {
+            label: label.into(),
+            points: trace
+                .samples
+                .iter()
+                .map(|s| (s.t, s.eta[d] * scale[d]))
+                .collect(),
+            style: None,
+        };
+        let figure = Figure {
+            title: summary.title.clone(),
+            x_label: "t (s)".into(),
+            charts: vec![
+                Chart {
+                    y_label: "heave z (m)".into(),
+                    lines: vec![line(2, "heave z")],
+                    ..Chart::default()
+                },
+                Chart {
+                    y_label: "φ, θ (°)".into(),
+                    lines: vec![line(3, "roll φ"), line(4, "pitch θ")],
+                    ..Chart::default()
+                },
+            ],
+        };
+        write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+    }
+    let json = json!({
+        "vessel": vessel.name,
+        "restoring": if args.linear { "linear" } else { "nonlinear" },
+        "omega_rad_s": omega,
+        "steps": trace.steps,
+        "summary": summary.rows_json(),
+        "samples": series.rows_json(),
+    });
+    emit(
+        &Report {
+            tables: vec![summary],
+            csv: Some(series),
+            json,
+        },
+        &args.output,
+    )?;
+    Ok(Outcome::Done)
+}

@@ -1,0 +1,249 @@
+//! Motion in time (reference §1's equation of motion, slide 2, without wind,
+//! waves or control forces): M η̈ + D η̇ + g(η) = 0 about CO, small velocities
+//! (ν ≈ η̇, C(ν) ≈ 0), with M = M_RB + A(ω) and D = B(ω) + B_ext held at one
+//! frequency ω and g(η) linear (G η) or the nonlinear restoring of §2/§3 plus
+//! the external springs K_p η. Integrated by the Dormand–Prince 5(4) pair with
+//! an error-controlled step.
+
+use super::PhysicsError;
+use nalgebra::{Matrix6, Vector6};
+
+/// The state: η and η̇.
+pub type State = (Vector6<f64>, Vector6<f64>);
+
+/// g(η) as a function of η.
+pub type RestoringFunction<'a> = &'a dyn Fn(&Vector6<f64>) -> Result<Vector6<f64>, PhysicsError>;
+
+/// What drives one run.
+pub struct MotionProblem<'a> {
+    pub mass: Matrix6<f64>,
+    pub damping: Matrix6<f64>,
+    /// g(η), the restoring force (it sits on the left-hand side).
+    pub restoring: RestoringFunction<'a>,
+}
+
+/// One output sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    pub t: f64,
+    pub eta: Vector6<f64>,
+    pub velocity: Vector6<f64>,
+}
+
+/// The run: samples every `output_step` from 0 to `duration`, and the number
+/// of integration steps taken (accepted and rejected).
+pub struct Trace {
+    pub samples: Vec<Sample>,
+    pub steps: usize,
+}
+
+/// Step control: the local error of the 5th-order solution against the 4th,
+/// per component |e_i| / (atol + rtol |y_i|), kept ≤ 1 in the max norm.
+#[derive(Debug, Clone, Copy)]
+pub struct Tolerance {
+    pub relative: f64,
+    pub absolute_position: f64,
+    pub absolute_velocity: f64,
+}
+
+/// The step limit: a run needing more is refused rather than left running.
+pub const MAX_STEPS: usize = 5_000_000;
+
+fn acceleration(
+    p: &MotionProblem,
+    inverse_mass: &Matrix6<f64>,
+    eta: &Vector6<f64>,
+    velocity: &Vector6<f64>,
+) -> Result<Vector6<f64>, PhysicsError> {
+    let g = (p.restoring)(eta)?;
+    let a = -inverse_mass * (p.damping * velocity + g);
+    if a.iter().all(|v| v.is_finite()) {
+        Ok(a)
+    } else {
+        Err(PhysicsError::NonFinite("the acceleration".into()))
+    }
+}
+
+/// Integrates from `start` over `duration` seconds (Dormand–Prince 5(4),
+/// FSAL, step grown or shrunk by 0.9 (1/err)^(1/5) within [0.2, 5]), landing
+/// exactly on each output time.
+pub fn integrate(
+    p: &MotionProblem,
+    start: State,
+    duration: f64,
+    output_step: f64,
+    tol: Tolerance,
+) -> Result<Trace, PhysicsError> {
+    if !(duration > 0.0 && output_step > 0.0 && duration.is_finite() && output_step.is_finite()) {
+        return Err(PhysicsError::InvalidValue {
+            what: "duration and output step".into(),
+            expected: "positive, finite times".into(),
+            got: format!("{duration} s, {output_step} s"),
+        });
+    }
+    let inverse_mass = p
+        .mass
+        .try_inverse()
+        .ok_or_else(|| PhysicsError::Singular("M_RB + A is singular".into()))?;
+    // Butcher tableau of Dormand and Prince (1980); the system is autonomous,
+    // so the stage times do not enter.
+    const A: [[f64; 6]; 7] = [
+        [0.0; 6],
+        [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+        [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+        [
+            19372.0 / 6561.0,
+            -25360.0 / 2187.0,
+            64448.0 / 6561.0,
+            -212.0 / 729.0,
+            0.0,
+            0.0,
+        ],
+        [
+            9017.0 / 3168.0,
+            -355.0 / 33.0,
+            46732.0 / 5247.0,
+            49.0 / 176.0,
+            -5103.0 / 18656.0,
+            0.0,
+        ],
+        [
+            35.0 / 384.0,
+            0.0,
+            500.0 / 1113.0,
+            125.0 / 192.0,
+            -2187.0 / 6784.0,
+            11.0 / 84.0,
+        ],
+    ];
+    const B5: [f64; 7] = [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+        0.0,
+    ];
+    const B4: [f64; 7] = [
+        5179.0 / 57600.0,
+        0.0,
+        7571.0 / 16695.0,
+        393.0 / 640.0,
+        -92097.0 / 339200.0,
+        187.0 / 2100.0,
+        1.0 / 40.0,
+    ];
+    let f = |s: &State| -> Result<State, PhysicsError> {
+        Ok((s.1, acceleration(p, &inverse_mass, &s.0, &s.1)?))
+    };
+    let combine = |s: &State, k: &[State], w: &[f64], h: f64| -> State {
+        let mut out = *s;
+        for (ki, wi) in k.iter().zip(w) {
+            if *wi != 0.0 {
+                out.0 += ki.0 * (h * wi);
+                out.1 += ki.1 * (h * wi);
+            }
+        }
+        out
+    };
+    let mut samples = vec![Sample {
+        t: 0.0,
+        eta: start.0,
+        velocity: start.1,
+    }];
+    let mut state = start;
+    let mut t = 0.0;
+    let mut h = output_step.min(duration) / 10.0;
+    let mut k1 = f(&state)?;
+    let mut steps = 0;
+    let outputs = (duration / output_step + 1e-9).floor() as usize;
+    for n in 1..=outputs {
+        let target = n as f64 * output_step;
+        while t < target - 1e-12 * target.max(1.0) {
+            steps += 1;
+            if steps > MAX_STEPS {
+                return Err(PhysicsError::NoSolution(format!(
+                    "the integration needed more than {MAX_STEPS} steps by t = {t:.3} s"
+                )));
+            }
+            let h_step = h.min(target - t);
+            let mut k: Vec<State> = Vec::with_capacity(7);
+            k.push(k1);
+            for stage in 1..7 {
+                let s = combine(&state, &k, &A[stage][..stage], h_step);
+                k.push(f(&s)?);
+            }
+            let fifth = combine(&state, &k, &B5, h_step);
+            let fourth = combine(&state, &k, &B4, h_step);
+            let mut err: f64 = 0.0;
+            for i in 0..6 {
+                let ep = (fifth.0[i] - fourth.0[i]).abs()
+                    / (tol.absolute_position
+                        + tol.relative * fifth.0[i].abs().max(state.0[i].abs()));
+                let ev = (fifth.1[i] - fourth.1[i]).abs()
+                    / (tol.absolute_velocity
+                        + tol.relative * fifth.1[i].abs().max(state.1[i].abs()));
+                err = err.max(ep).max(ev);
+            }
+            if !err.is_finite() {
+                return Err(PhysicsError::NonFinite(
+                    "the integration error estimate".into(),
+                ));
+            }
+            let factor = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            };
+            if err <= 1.0 {
+                t += h_step;
+                state = fifth;
+                k1 = k[6]; // first same as last
+            }
+            h = (h_step * factor).max(1e-12 * output_step);
+        }
+        t = target;
+        samples.push(Sample {
+            t,
+            eta: state.0,
+            velocity: state.1,
+        });
+    }
+    Ok(Trace { samples, steps })
+}
+
+/// Upward zero crossings of x(t) (linear between samples) and the positive
+/// peaks (parabola through the three samples around each maximum).
+pub fn crossings_and_peaks(t: &[f64], x: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut crossings = Vec::new();
+    let mut peaks = Vec::new();
+    for k in 1..x.len() {
+        if x[k - 1] < 0.0 && x[k] >= 0.0 {
+            crossings.push(t[k - 1] + (t[k] - t[k - 1]) * (-x[k - 1]) / (x[k] - x[k - 1]));
+        }
+        if k + 1 < x.len() && x[k] > x[k - 1] && x[k] >= x[k + 1] && x[k] > 0.0 {
+            let (a, b, c) = (x[k - 1], x[k], x[k + 1]);
+            let denom = a - 2.0 * b + c;
+            peaks.push(if denom != 0.0 {
+                b - (a - c) * (a - c) / (8.0 * denom)
+            } else {
+                b
+            });
+        }
+    }
+    (crossings, peaks)
+}
+
+/// The period measured from the mean spacing of the upward zero crossings, and
+/// the logarithmic decrement δ = ln(x_k / x_{k+1}) averaged over successive
+/// peaks (reference §5: δ = 2πζ/√(1 − ζ²) for a linear oscillator).
+pub fn measured_period_and_decrement(t: &[f64], x: &[f64]) -> (Option<f64>, Option<f64>) {
+    let (crossings, peaks) = crossings_and_peaks(t, x);
+    let period = (crossings.len() >= 2)
+        .then(|| (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64);
+    let decrement = (peaks.len() >= 2 && peaks.iter().all(|&p| p > 0.0))
+        .then(|| (peaks[0] / peaks[peaks.len() - 1]).ln() / (peaks.len() - 1) as f64);
+    (period, decrement)
+}

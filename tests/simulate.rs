@@ -1,0 +1,167 @@
+//! `hydro simulate` (issue 13): free decay against the damped oscillator's
+//! closed form, and the nonlinear box against energy conservation and the
+//! period its restoring curve predicts (an energy integral computed here).
+
+mod common;
+
+use hydro::input::vessel_file::load_vessel;
+use hydro::physics::Vector6;
+use hydro::physics::periods::OscillationProblem;
+use hydro::physics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::simulate::{
+    MotionProblem, Tolerance, integrate, measured_period_and_decrement,
+};
+use std::f64::consts::PI;
+
+fn damped_barge() -> (tempfile::TempDir, std::path::PathBuf) {
+    // The box barge with a heave damper d33 (its heave is decoupled: CG and CF
+    // on the midship section's centreline).
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("damped.toml");
+    let text = std::fs::read_to_string("vessels/box-barge.toml").unwrap()
+        + "\n[mooring]\ndamping = [0, 0, 2.0e6, 0, 0, 0]\n";
+    std::fs::write(&path, text).unwrap();
+    (dir, path)
+}
+
+#[test]
+fn linear_free_decay_is_the_damped_oscillators() {
+    let (_dir, path) = damped_barge();
+    let l = load_vessel(&path).unwrap();
+    let m = l.vessel.mass;
+    let (a33, c33, d33) = (m, 1025.0 * 9.81 * 100.0 * 20.0, 2.0e6);
+    let w0 = (c33 / (m + a33)).sqrt();
+    let zeta = d33 / (2.0 * (m + a33) * w0);
+    let wd = w0 * (1.0 - zeta * zeta).sqrt();
+    let x0 = 0.3;
+    let (code, json, err) = common::hydro_run(&[
+        "simulate",
+        path.to_str().unwrap(),
+        "--z",
+        "0.3",
+        "--linear",
+        "--duration",
+        "120",
+        "--output-step",
+        "0.01",
+        "--rtol",
+        "1e-11",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let samples = json["samples"].as_array().unwrap();
+    let mut worst: f64 = 0.0;
+    for s in samples {
+        let t = s["t_s"].as_f64().unwrap();
+        let expected = x0
+            * (-zeta * w0 * t).exp()
+            * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
+        worst = worst.max((s["z_m"].as_f64().unwrap() - expected).abs());
+    }
+    assert!(worst < 1e-6 * x0, "largest error {worst} m");
+    let heave = json["summary"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["dof"] == "heave")
+        .unwrap();
+    let period = heave["measured_period_s"].as_f64().unwrap();
+    assert!(
+        (period / (2.0 * PI / wd) - 1.0).abs() < 1e-4,
+        "{period} vs {}",
+        2.0 * PI / wd
+    );
+    let delta = heave["log_decrement"].as_f64().unwrap();
+    let expected = 2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt();
+    assert!(
+        (delta / expected - 1.0).abs() < 1e-4,
+        "{delta} vs {expected}"
+    );
+}
+
+#[test]
+fn nonlinear_box_roll_conserves_energy_and_has_its_energy_period() {
+    // The box barge from 30° heel, no damping, g(η) of reference §3: roll with
+    // sway (free) riding along. V = ρg∇GM_T sin²φ / 2; the period is
+    // T = 4 ∫₀^φ₀ dφ / √(2 (V(φ₀) − V(φ)) / I), I = M44 − M24²/M22 (the sway
+    // momentum is conserved), integrated here with φ = φ₀ sin u.
+    let l = load_vessel(std::path::Path::new("vessels/box-barge.toml")).unwrap();
+    let v = &l.vessel;
+    let d = l.dynamics.clone().unwrap();
+    let g = restoring_matrix(v).unwrap();
+    let p = OscillationProblem::new(&g, &d);
+    let mass = p.rigid_body_mass + d.added_mass.added_mass_at(1.0).unwrap();
+    let rgv_gm = g[(3, 3)]; // ρ g ∇ GM_T (CF at CO, so G44 is it)
+    let restoring = |eta: &Vector6<f64>| restoring_forces(v, eta);
+    let motion = MotionProblem {
+        mass,
+        damping: nalgebra::Matrix6::zeros(),
+        restoring: &restoring,
+    };
+    let phi0 = 30f64.to_radians();
+    let inertia = mass[(3, 3)] - mass[(1, 3)] * mass[(1, 3)] / mass[(1, 1)];
+    let potential = |phi: f64| rgv_gm * phi.sin().powi(2) / 2.0;
+    let n = 4000;
+    let h = (PI / 2.0) / n as f64;
+    let f = |u: f64| {
+        let phi = phi0 * u.sin();
+        let gap = potential(phi0) - potential(phi);
+        if gap <= 0.0 {
+            // The limit at the turning point: √(I φ₀ / V'(φ₀)).
+            (inertia * phi0 / (rgv_gm * phi0.sin() * phi0.cos())).sqrt()
+        } else {
+            phi0 * u.cos() / (2.0 * gap / inertia).sqrt()
+        }
+    };
+    let simpson: f64 = (0..=n)
+        .map(|k| {
+            let w = if k == 0 || k == n {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            w * f(k as f64 * h)
+        })
+        .sum::<f64>()
+        * h
+        / 3.0;
+    let expected = 4.0 * simpson;
+    let linear = 2.0 * PI * (inertia / rgv_gm).sqrt();
+    let start = Vector6::new(0.0, 0.0, 0.0, phi0, 0.0, 0.0);
+    let tol = Tolerance {
+        relative: 1e-11,
+        absolute_position: 1e-12,
+        absolute_velocity: 1e-12,
+    };
+    let trace = integrate(
+        &motion,
+        (start, Vector6::zeros()),
+        100.0 * expected,
+        expected / 200.0,
+        tol,
+    )
+    .unwrap();
+    let energy = |s: &hydro::physics::simulate::Sample| {
+        0.5 * (s.velocity.transpose() * mass * s.velocity)[0] + potential(s.eta[3])
+    };
+    let e0 = energy(&trace.samples[0]);
+    let drift = trace
+        .samples
+        .iter()
+        .map(|s| (energy(s) / e0 - 1.0).abs())
+        .fold(0.0, f64::max);
+    assert!(drift < 1e-6, "energy drift {drift}");
+    let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
+    let x: Vec<f64> = trace.samples.iter().map(|s| s.eta[3]).collect();
+    let (period, _) = measured_period_and_decrement(&t, &x);
+    let period = period.unwrap();
+    assert!(
+        (period / expected - 1.0).abs() < 1e-4,
+        "{period} vs {expected}"
+    );
+    // Softening (sin φ cos φ < φ): longer than the linear period, as predicted.
+    assert!(period > linear * 1.01, "{period} vs linear {linear}");
+}
