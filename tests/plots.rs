@@ -135,6 +135,10 @@ fn every_plot_is_a_readable_picture() {
             &["forced roll", "amplitude ratio", "phase lag", "ω/ω₀"],
         ),
         (
+            &["simulate", "vessels/tanker.toml", "--z", "1", "--phi", "5"],
+            &["free decay", "heave z", "roll φ", "pitch θ", "t (s)"],
+        ),
+        (
             &["stability", "vessels/coaster-stability.toml"],
             &[
                 "GZ at free trim",
