@@ -97,7 +97,9 @@ fn nonlinear_box_roll_conserves_energy_and_has_its_energy_period() {
     let motion = MotionProblem {
         mass,
         damping: nalgebra::Matrix6::zeros(),
+        quadratic_roll_damping: 0.0,
         restoring: &restoring,
+        forcing: None,
     };
     let phi0 = 30f64.to_radians();
     let inertia = mass[(3, 3)] - mass[(1, 3)] * mass[(1, 3)] / mass[(1, 1)];
@@ -164,4 +166,102 @@ fn nonlinear_box_roll_conserves_energy_and_has_its_energy_period() {
     );
     // Softening (sin φ cos φ < φ): longer than the linear period, as predicted.
     assert!(period > linear * 1.01, "{period} vs linear {linear}");
+}
+
+#[test]
+fn a_forced_oscillator_settles_to_the_response_amplitude() {
+    // The damped barge's heave forced by F sin ωt from rest at r = ω/ω₀ = 0.8
+    // and 1.3: after the transient (e^(−ζω₀t) below 1e-6) the amplitude is
+    // (F/k) / √((1 − r²)² + (2ζr)²) (reference §5).
+    let (_dir, path) = damped_barge();
+    let l = load_vessel(&path).unwrap();
+    let m = l.vessel.mass;
+    let (a33, c33, d33) = (m, 1025.0 * 9.81 * 100.0 * 20.0, 2.0e6);
+    let w0 = (c33 / (m + a33)).sqrt();
+    let zeta = d33 / (2.0 * (m + a33) * w0);
+    let f = 1.0e6;
+    let settle = 14.0 / (zeta * w0); // e^(−14) ≈ 8e-7
+    for r in [0.8, 1.3] {
+        let omega = r * w0;
+        let duration = settle + 40.0 * 2.0 * PI / omega;
+        let (code, json, err) = common::hydro_run(&[
+            "simulate",
+            path.to_str().unwrap(),
+            "--linear",
+            "--force",
+            &format!("heave:{f}:{omega}"),
+            "--duration",
+            &format!("{duration}"),
+            "--output-step",
+            &format!("{}", 2.0 * PI / omega / 400.0),
+            "--rtol",
+            "1e-11",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        let heave = json["summary"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["dof"] == "heave")
+            .unwrap();
+        let got = heave["steady_amplitude"].as_f64().unwrap();
+        let expected = (f / c33) / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+        assert!(
+            (got / expected - 1.0).abs() < 1e-4,
+            "r = {r}: {got} vs {expected}"
+        );
+        // The steady motion's period is the forcing's.
+        let period = heave["measured_period_s"].as_f64().unwrap();
+        assert!((period / (2.0 * PI / omega) - 1.0).abs() < 1e-3, "{period}");
+    }
+}
+
+#[test]
+fn quadratic_roll_damping_takes_energy_faster_at_large_amplitude() {
+    // The box barge has no linear damping; with d_q |φ̇| φ̇ alone a cycle
+    // loses (8/3) d_q ω² φ_a³ of the ½ I ω² φ_a² it holds, so the decrement is
+    // δ ≈ (8/3) d_q φ_a / I (I = M44 − M24²/M22, sway condensed) while δ is
+    // small: 10× the heel, about 10× the decrement.
+    let dq = 2.0e7;
+    let run = |phi: f64| -> f64 {
+        let (code, json, err) = common::hydro_run(&[
+            "simulate",
+            "vessels/box-barge.toml",
+            "--phi",
+            &phi.to_string(),
+            "--linear",
+            "--roll-damping-quadratic",
+            &dq.to_string(),
+            "--duration",
+            "20",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        json["summary"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["dof"] == "roll")
+            .unwrap()["log_decrement"]
+            .as_f64()
+            .unwrap()
+    };
+    let l = load_vessel(std::path::Path::new("vessels/box-barge.toml")).unwrap();
+    let d = l.dynamics.clone().unwrap();
+    let mass = d.rigid_body_mass + d.added_mass.added_mass_at(1.0).unwrap();
+    let inertia = mass[(3, 3)] - mass[(1, 3)] * mass[(1, 3)] / mass[(1, 1)];
+    let small = run(2.0);
+    let expected = 8.0 / 3.0 * dq * 2f64.to_radians() / inertia;
+    assert!(
+        (small / expected - 1.0).abs() < 0.03,
+        "{small} vs {expected}"
+    );
+    let large = run(20.0);
+    assert!(
+        large > 8.0 * small && large < 11.0 * small,
+        "{small} vs {large}"
+    );
 }

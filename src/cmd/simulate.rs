@@ -41,6 +41,13 @@ pub struct SimulateArgs {
     /// Linear restoring G η instead of the nonlinear g(η)
     #[arg(long)]
     pub linear: bool,
+    /// A harmonic force DOF:AMPLITUDE:OMEGA, τ = F sin ωt on one DOF (surge,
+    /// sway, heave in N; roll, pitch, yaw in N·m; ω in rad/s)
+    #[arg(long, value_name = "DOF:F:OMEGA")]
+    pub force: Option<String>,
+    /// A quadratic roll damping moment d_q |φ̇| φ̇, d_q in N·m·s²/rad²
+    #[arg(long, default_value_t = 0.0)]
+    pub roll_damping_quadratic: f64,
     /// Relative tolerance of the integrator's local error
     #[arg(long, default_value_t = 1e-9)]
     pub rtol: f64,
@@ -70,9 +77,41 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         radians("theta", args.theta)?,
         0.0,
     );
+    let forcing = match &args.force {
+        Some(text) => {
+            let parts: Vec<&str> = text.split(':').collect();
+            let [dof, amplitude, frequency] = parts[..] else {
+                anyhow::bail!(
+                    "--force: expected DOF:AMPLITUDE:OMEGA, e.g. heave:1e6:0.6, got '{text}'"
+                )
+            };
+            let d = DOF_NAMES.iter().position(|n| *n == dof).with_context(|| {
+                format!(
+                    "--force: unknown DOF '{dof}': expected one of {}",
+                    DOF_NAMES.join(", ")
+                )
+            })?;
+            let f: f64 = amplitude
+                .parse()
+                .map_err(|_| anyhow::anyhow!("--force: amplitude '{amplitude}' is not a number"))?;
+            let w: f64 = frequency
+                .parse()
+                .map_err(|_| anyhow::anyhow!("--force: ω '{frequency}' is not a number"))?;
+            anyhow::ensure!(
+                f.is_finite() && w.is_finite() && w > 0.0,
+                "--force: expected a finite amplitude and a positive ω"
+            );
+            Some((d, f, w))
+        }
+        None => None,
+    };
     anyhow::ensure!(
-        start.amax() > 0.0,
-        "give an initial --z, --phi or --theta to decay from"
+        args.roll_damping_quadratic.is_finite() && args.roll_damping_quadratic >= 0.0,
+        "--roll-damping-quadratic: expected a coefficient ≥ 0 (N·m·s²/rad²)"
+    );
+    anyhow::ensure!(
+        start.amax() > 0.0 || forcing.is_some(),
+        "give an initial --z, --phi or --theta to decay from, or a --force"
     );
     let modes = coupled_modes(&problem).with_context(|| path.clone())?;
     anyhow::ensure!(!modes.is_empty(), "{path}: no restored mode to oscillate");
@@ -83,6 +122,11 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
                 .total_cmp(&(start[b] * problem.restoring[(b, b)].sqrt()).abs())
         })
         .unwrap_or(2);
+    // Forced from rest: the forced DOF is the excited one.
+    let excited = match forcing {
+        Some((d, _, _)) if start.amax() == 0.0 => d,
+        _ => excited,
+    };
     let omega = match args.omega {
         Some(w) => {
             anyhow::ensure!(
@@ -123,15 +167,39 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let linear = |eta: &Vector6<f64>| -> Result<Vector6<f64>, hydro::physics::PhysicsError> {
         Ok(linear_g * eta)
     };
+    let force = |t: f64| {
+        let mut tau = Vector6::zeros();
+        if let Some((d, f, w)) = forcing {
+            tau[d] = f * (w * t).sin();
+        }
+        tau
+    };
     let motion = MotionProblem {
         mass: problem.rigid_body_mass + added,
         damping: problem.added_mass.damping_at(omega) + problem.external_damping,
+        quadratic_roll_damping: args.roll_damping_quadratic,
         restoring: if args.linear { &linear } else { &nonlinear },
+        forcing: if forcing.is_some() {
+            Some(&force)
+        } else {
+            None
+        },
     };
+    // Absolute tolerances from the motion's scale: the start, or the static
+    // response F/G_ii to the force.
+    let static_response = forcing.map_or(0.0, |(d, f, _)| {
+        let k = linear_g[(d, d)];
+        if k > 0.0 {
+            (f / k).abs()
+        } else {
+            f.abs() / (motion.mass[(d, d)] * omega * omega)
+        }
+    });
+    let motion_scale = start.amax().max(static_response).max(1e-12);
     let tolerance = Tolerance {
         relative: args.rtol,
-        absolute_position: args.rtol * start.amax(),
-        absolute_velocity: args.rtol * start.amax() * omega,
+        absolute_position: args.rtol * motion_scale,
+        absolute_velocity: args.rtol * motion_scale * omega,
     };
     let trace = integrate(
         &motion,
@@ -144,13 +212,24 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
     let mut summary = Table::new(
         format!(
-            "{} — free decay ({} restoring, A and B at ω = {} rad/s, {} steps)",
+            "{} — {} ({} restoring, A and B at ω = {} rad/s, {} steps)",
             vessel.name,
+            if forcing.is_some() {
+                "forced motion"
+            } else {
+                "free decay"
+            },
             if args.linear { "linear" } else { "nonlinear" },
             hydro::output::number_text(omega),
             trace.steps
         ),
-        &["dof", "measured_period_s", "log_decrement", "max_abs"],
+        &[
+            "dof",
+            "measured_period_s",
+            "log_decrement",
+            "max_abs",
+            "steady_amplitude",
+        ],
     );
     let scale = [
         1.0,
@@ -167,11 +246,21 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             continue;
         }
         let (period, decrement) = measured_period_and_decrement(&t, &x);
+        // Half the peak-to-peak range over the run's last quarter: the steady
+        // amplitude once a forced motion's transient has died away.
+        let tail = &x[x.len() * 3 / 4..];
+        let (lo, hi) = tail
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                (l.min(*v), h.max(*v))
+            });
+        let steady = forcing.is_some().then(|| 0.5 * (hi - lo) * scale[d]);
         summary.push(vec![
             DOF_NAMES[d].into(),
             period.into(),
             decrement.into(),
             Cell::from(max * scale[d]),
+            steady.into(),
         ]);
     }
     let mut series = Table::new(

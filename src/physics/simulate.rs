@@ -14,12 +14,19 @@ pub type State = (Vector6<f64>, Vector6<f64>);
 /// g(η) as a function of η.
 pub type RestoringFunction<'a> = &'a dyn Fn(&Vector6<f64>) -> Result<Vector6<f64>, PhysicsError>;
 
-/// What drives one run.
+/// τ(t), an external force on the right-hand side.
+pub type ForcingFunction<'a> = &'a dyn Fn(f64) -> Vector6<f64>;
+
+/// What drives one run: M η̈ + D η̇ + d_q |φ̇| φ̇ + g(η) = τ(t).
 pub struct MotionProblem<'a> {
     pub mass: Matrix6<f64>,
     pub damping: Matrix6<f64>,
+    /// d_q, a quadratic roll damping moment d_q |φ̇| φ̇ (N·m·s²/rad²), 0 for none.
+    pub quadratic_roll_damping: f64,
     /// g(η), the restoring force (it sits on the left-hand side).
     pub restoring: RestoringFunction<'a>,
+    /// τ(t), if the body is forced.
+    pub forcing: Option<ForcingFunction<'a>>,
 }
 
 /// One output sample.
@@ -52,11 +59,15 @@ pub const MAX_STEPS: usize = 5_000_000;
 fn acceleration(
     p: &MotionProblem,
     inverse_mass: &Matrix6<f64>,
+    t: f64,
     eta: &Vector6<f64>,
     velocity: &Vector6<f64>,
 ) -> Result<Vector6<f64>, PhysicsError> {
     let g = (p.restoring)(eta)?;
-    let a = -inverse_mass * (p.damping * velocity + g);
+    let mut damping = p.damping * velocity;
+    damping[3] += p.quadratic_roll_damping * velocity[3].abs() * velocity[3];
+    let force = p.forcing.map_or_else(Vector6::zeros, |f| f(t));
+    let a = inverse_mass * (force - damping - g);
     if a.iter().all(|v| v.is_finite()) {
         Ok(a)
     } else {
@@ -85,8 +96,8 @@ pub fn integrate(
         .mass
         .try_inverse()
         .ok_or_else(|| PhysicsError::Singular("M_RB + A is singular".into()))?;
-    // Butcher tableau of Dormand and Prince (1980); the system is autonomous,
-    // so the stage times do not enter.
+    // Butcher tableau of Dormand and Prince (1980).
+    const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
     const A: [[f64; 6]; 7] = [
         [0.0; 6],
         [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -135,8 +146,8 @@ pub fn integrate(
         187.0 / 2100.0,
         1.0 / 40.0,
     ];
-    let f = |s: &State| -> Result<State, PhysicsError> {
-        Ok((s.1, acceleration(p, &inverse_mass, &s.0, &s.1)?))
+    let f = |t: f64, s: &State| -> Result<State, PhysicsError> {
+        Ok((s.1, acceleration(p, &inverse_mass, t, &s.0, &s.1)?))
     };
     let combine = |s: &State, k: &[State], w: &[f64], h: f64| -> State {
         let mut out = *s;
@@ -156,7 +167,7 @@ pub fn integrate(
     let mut state = start;
     let mut t = 0.0;
     let mut h = output_step.min(duration) / 10.0;
-    let mut k1 = f(&state)?;
+    let mut k1 = f(0.0, &state)?;
     let mut steps = 0;
     let outputs = (duration / output_step + 1e-9).floor() as usize;
     for n in 1..=outputs {
@@ -173,7 +184,7 @@ pub fn integrate(
             k.push(k1);
             for stage in 1..7 {
                 let s = combine(&state, &k, &A[stage][..stage], h_step);
-                k.push(f(&s)?);
+                k.push(f(t + C[stage] * h_step, &s)?);
             }
             let fifth = combine(&state, &k, &B5, h_step);
             let fourth = combine(&state, &k, &B4, h_step);
