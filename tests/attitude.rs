@@ -127,3 +127,33 @@ fn the_command_line_takes_quaternions_and_rotation_matrices() {
     assert_eq!(code, Some(0));
     assert!(err.contains("normalised"), "{err}");
 }
+
+#[test]
+fn simulate_starts_from_a_quaternion_as_from_its_euler_angles() {
+    let q = quaternion(10f64.to_radians(), 3f64.to_radians(), 0.0);
+    let qtext = format!("{:?},{:?},{:?},{:?}", q[0], q[1], q[2], q[3]);
+    let run = |attitude: &[&str]| -> Vec<f64> {
+        let mut all = vec!["simulate", "vessels/box-barge.toml", "--duration", "30"];
+        all.extend(attitude);
+        all.extend(["--format", "json"]);
+        let (code, json, err) = common::hydro_run(&all);
+        assert_eq!(code, Some(0), "{err}");
+        json["samples"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|s| ["phi_deg", "theta_deg", "psi_deg"].map(|k| s[k].as_f64().unwrap()))
+            .collect()
+    };
+    let (a, b) = (
+        run(&["--quaternion", &qtext]),
+        run(&["--phi", "10", "--theta", "3"]),
+    );
+    assert_eq!(a.len(), b.len());
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-9, "largest difference {worst}°");
+}

@@ -334,3 +334,46 @@ pub fn parse_range(name: &str, text: &str) -> anyhow::Result<Vec<f64>> {
     );
     Ok((0..=n).map(|k| start + step * k as f64).collect())
 }
+
+/// Numbers separated by commas, `count` of them, finite (option `--{option}`).
+fn numbers(option: &str, text: &str, count: usize, what: &str) -> anyhow::Result<Vec<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| anyhow::anyhow!("--{option}: expected {what}, got '{text}'"))?;
+    anyhow::ensure!(
+        v.len() == count && v.iter().all(|x| x.is_finite()),
+        "--{option}: expected {what} ({count} finite numbers), got '{text}'"
+    );
+    Ok(v)
+}
+
+/// `--quaternion q0,q1,q2,q3` (scalar first) as a rotation matrix: within
+/// 1e-3 of unit length it is normalised (with a note), else refused.
+pub fn quaternion_rotation(text: &str) -> anyhow::Result<nalgebra::Matrix3<f64>> {
+    let q = numbers("quaternion", text, 4, "q0,q1,q2,q3")?;
+    let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    anyhow::ensure!(
+        (norm - 1.0).abs() <= 1e-3,
+        "--quaternion: |q| = {norm}: expected a unit quaternion (within 1e-3 of 1, which is normalised)"
+    );
+    if (norm - 1.0).abs() > 1e-12 {
+        note_line(&format!("--quaternion: |q| = {norm}; normalised to 1"));
+    }
+    let q = [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm];
+    Ok(hydro::physics::frames::rotation_from_quaternion(&q))
+}
+
+/// `--rotation R11,…,R33` (row by row): orthonormal with det 1 to 1e-6.
+pub fn rotation_matrix_option(text: &str) -> anyhow::Result<nalgebra::Matrix3<f64>> {
+    let v = numbers("rotation", text, 9, "R11,R12,…,R33 row by row")?;
+    let r = nalgebra::Matrix3::from_row_slice(&v);
+    let orthogonality = (r * r.transpose() - nalgebra::Matrix3::identity()).amax();
+    anyhow::ensure!(
+        orthogonality <= 1e-6 && (r.determinant() - 1.0).abs() <= 1e-6,
+        "--rotation: expected a rotation (R Rᵀ = I and det R = 1 to 1e-6), got |R Rᵀ − I| = {orthogonality:e}, det R = {}",
+        r.determinant()
+    );
+    Ok(r)
+}

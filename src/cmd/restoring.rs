@@ -213,45 +213,13 @@ pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
     Ok(Outcome::Done)
 }
 
-/// Numbers separated by commas, `count` of them, finite.
-fn numbers(option: &str, text: &str, count: usize, what: &str) -> anyhow::Result<Vec<f64>> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| anyhow::anyhow!("--{option}: expected {what}, got '{text}'"))?;
-    anyhow::ensure!(
-        v.len() == count && v.iter().all(|x| x.is_finite()),
-        "--{option}: expected {what} ({count} finite numbers), got '{text}'"
-    );
-    Ok(v)
-}
-
 /// The attitude of --quaternion or --rotation as a rotation matrix.
 fn attitude_matrix(args: &RestoringArgs) -> anyhow::Result<Option<nalgebra::Matrix3<f64>>> {
     if let Some(text) = &args.quaternion {
-        let q = numbers("quaternion", text, 4, "q0,q1,q2,q3")?;
-        let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-        anyhow::ensure!(
-            (norm - 1.0).abs() <= 1e-3,
-            "--quaternion: |q| = {norm}: expected a unit quaternion (within 1e-3 of 1, which is normalised)"
-        );
-        if (norm - 1.0).abs() > 1e-12 {
-            super::note_line(&format!("--quaternion: |q| = {norm}; normalised to 1"));
-        }
-        let q = [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm];
-        return Ok(Some(hydro::physics::frames::rotation_from_quaternion(&q)));
+        return Ok(Some(super::quaternion_rotation(text)?));
     }
     if let Some(text) = &args.rotation {
-        let v = numbers("rotation", text, 9, "R11,R12,…,R33 row by row")?;
-        let r = nalgebra::Matrix3::from_row_slice(&v);
-        let orthogonality = (r * r.transpose() - nalgebra::Matrix3::identity()).amax();
-        anyhow::ensure!(
-            orthogonality <= 1e-6 && (r.determinant() - 1.0).abs() <= 1e-6,
-            "--rotation: expected a rotation (R Rᵀ = I and det R = 1 to 1e-6), got |R Rᵀ − I| = {orthogonality:e}, det R = {}",
-            r.determinant()
-        );
-        return Ok(Some(r));
+        return Ok(Some(super::rotation_matrix_option(text)?));
     }
     Ok(None)
 }

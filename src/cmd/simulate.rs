@@ -28,6 +28,10 @@ pub struct SimulateArgs {
     /// Initial pitch θ, degrees
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub theta: f64,
+    /// The initial attitude as a unit quaternion q0,q1,q2,q3 (scalar first),
+    /// instead of --phi/--theta (its yaw too)
+    #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["phi", "theta"])]
+    pub quaternion: Option<String>,
     /// Length of the run, s [default: 20 periods of the slowest restored mode]
     #[arg(long)]
     pub duration: Option<f64>,
@@ -69,14 +73,15 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
     let vessel = &loaded.vessel;
-    let start = Vector6::new(
-        0.0,
-        0.0,
-        args.z,
-        radians("phi", args.phi)?,
-        radians("theta", args.theta)?,
-        0.0,
-    );
+    let (phi, theta, psi) = match &args.quaternion {
+        Some(text) => hydro::physics::frames::euler_of(&super::quaternion_rotation(text)?),
+        None => (
+            radians("phi", args.phi)?,
+            radians("theta", args.theta)?,
+            0.0,
+        ),
+    };
+    let start = Vector6::new(0.0, 0.0, args.z, phi, theta, psi);
     let forcing = match &args.force {
         Some(text) => {
             let parts: Vec<&str> = text.split(':').collect();
@@ -111,7 +116,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     );
     anyhow::ensure!(
         start.amax() > 0.0 || forcing.is_some(),
-        "give an initial --z, --phi or --theta to decay from, or a --force"
+        "give an initial --z, --phi, --theta or --quaternion to decay from, or a --force"
     );
     let modes = coupled_modes(&problem).with_context(|| path.clone())?;
     anyhow::ensure!(!modes.is_empty(), "{path}: no restored mode to oscillate");

@@ -84,6 +84,13 @@ pub fn rotation_from_quaternion(q: &[f64; 4]) -> Matrix3<f64> {
     Matrix3::identity() + s * (2.0 * q[0]) + s * s * 2.0
 }
 
+/// The zyx Euler angles (φ, θ, ψ) of a rotation matrix (rad), θ within ±90°:
+/// the inverse of [`rotation_from_euler`].
+pub fn euler_of(r: &Matrix3<f64>) -> (f64, f64, f64) {
+    let (phi, theta) = roll_pitch_of(r);
+    (phi, theta, r[(1, 0)].atan2(r[(0, 0)]))
+}
+
 /// Roll φ and pitch θ of a rotation matrix (rad), from its third row
 /// [R31, R32, R33] = [−sθ, cθ sφ, cθ cφ]; θ within ±90°.
 pub fn roll_pitch_of(r: &Matrix3<f64>) -> (f64, f64) {
@@ -118,6 +125,8 @@ mod tests {
         assert!((a * a.transpose() - Matrix3::identity()).norm() < 1e-14);
         let (p, t) = roll_pitch_of(&a);
         assert!((p - phi).abs() < 1e-14 && (t - theta).abs() < 1e-14);
+        let (_, _, y) = euler_of(&a);
+        assert!((y - psi).abs() < 1e-14);
     }
 
     #[test]
