@@ -75,25 +75,27 @@ fn data_files(example: &Example) -> Vec<&'static str> {
             .find(|(p, _)| *p == example.path)
             .map_or(&[][..], |e| e.1),
     );
-    // The quoted values of the keys that name files.
-    let keys = ["wamit", "veres", "nemoh", "capytaine", "table", "mesh"];
-    let named: Vec<String> = vessel
-        .lines()
-        .flat_map(|l| l.split([',', '{', '}']))
-        .filter_map(|part| {
-            let (key, value) = part.split_once('=')?;
-            keys.contains(&key.trim()).then(|| {
-                value
-                    .split('#')
-                    .next()
-                    .unwrap_or("")
-                    .trim()
-                    .trim_matches('"')
-                    .to_string()
-            })
-        })
-        .filter(|v| !v.is_empty())
-        .collect();
+    // The values of the keys that name files, wherever they sit (a section,
+    // an inline table, a loading condition), read by the TOML parser.
+    fn collect(value: &toml::Value, out: &mut Vec<String>) {
+        const KEYS: [&str; 6] = ["wamit", "veres", "nemoh", "capytaine", "table", "mesh"];
+        match value {
+            toml::Value::Table(t) => {
+                for (k, v) in t {
+                    match v {
+                        toml::Value::String(s) if KEYS.contains(&k.as_str()) => out.push(s.clone()),
+                        other => collect(other, out),
+                    }
+                }
+            }
+            toml::Value::Array(a) => a.iter().for_each(|v| collect(v, out)),
+            _ => {}
+        }
+    }
+    let mut named = Vec::new();
+    if let Ok(document) = toml::from_str::<toml::Table>(vessel) {
+        collect(&toml::Value::Table(document), &mut named);
+    }
     let mut files: Vec<&'static str> = Vec::new();
     for n in &named {
         let folder = n.rsplit_once('/').map_or("", |(d, _)| d);
