@@ -24,14 +24,19 @@ fn damped_barge() -> (tempfile::TempDir, std::path::PathBuf) {
     (dir, path)
 }
 
+/// The damped barge's heave: (stiffness, ω₀, ζ), written out from the box's
+/// particulars, the file's κ33 = 1 (A33 = m) and the damper.
+fn heave_oscillator(path: &std::path::Path) -> (f64, f64, f64) {
+    let m = load_vessel(path).unwrap().vessel.mass;
+    let (mass, c33, d33) = (2.0 * m, 1025.0 * 9.81 * 100.0 * 20.0, 2.0e6);
+    let w0 = (c33 / mass).sqrt();
+    (c33, w0, d33 / (2.0 * mass * w0))
+}
+
 #[test]
 fn linear_free_decay_is_the_damped_oscillators() {
     let (_dir, path) = damped_barge();
-    let l = load_vessel(&path).unwrap();
-    let m = l.vessel.mass;
-    let (a33, c33, d33) = (m, 1025.0 * 9.81 * 100.0 * 20.0, 2.0e6);
-    let w0 = (c33 / (m + a33)).sqrt();
-    let zeta = d33 / (2.0 * (m + a33) * w0);
+    let (_, w0, zeta) = heave_oscillator(&path);
     let wd = w0 * (1.0 - zeta * zeta).sqrt();
     let x0 = 0.3;
     let (code, json, err) = common::hydro_run(&[
@@ -174,11 +179,7 @@ fn a_forced_oscillator_settles_to_the_response_amplitude() {
     // and 1.3: after the transient (e^(−ζω₀t) below 1e-6) the amplitude is
     // (F/k) / √((1 − r²)² + (2ζr)²) (reference §5).
     let (_dir, path) = damped_barge();
-    let l = load_vessel(&path).unwrap();
-    let m = l.vessel.mass;
-    let (a33, c33, d33) = (m, 1025.0 * 9.81 * 100.0 * 20.0, 2.0e6);
-    let w0 = (c33 / (m + a33)).sqrt();
-    let zeta = d33 / (2.0 * (m + a33) * w0);
+    let (c33, w0, zeta) = heave_oscillator(&path);
     let f = 1.0e6;
     let settle = 14.0 / (zeta * w0); // e^(−14) ≈ 8e-7
     for r in [0.8, 1.3] {

@@ -10,7 +10,7 @@ use hydro::physics::Vector6;
 use hydro::physics::periods::{DOF_NAMES, coupled_modes};
 use hydro::physics::restoring::{restoring_forces, restoring_matrix};
 use hydro::physics::simulate::{
-    MotionProblem, Tolerance, integrate, measured_period_and_decrement,
+    MotionProblem, Tolerance, integrate, measured_period_and_decrement, steady_amplitude,
 };
 use serde_json::json;
 use std::path::PathBuf;
@@ -251,15 +251,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             continue;
         }
         let (period, decrement) = measured_period_and_decrement(&t, &x);
-        // Half the peak-to-peak range over the run's last quarter: the steady
-        // amplitude once a forced motion's transient has died away.
-        let tail = &x[x.len() * 3 / 4..];
-        let (lo, hi) = tail
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-                (l.min(*v), h.max(*v))
-            });
-        let steady = forcing.is_some().then(|| 0.5 * (hi - lo) * scale[d]);
+        let steady = forcing.is_some().then(|| steady_amplitude(&x) * scale[d]);
         summary.push(vec![
             DOF_NAMES[d].into(),
             period.into(),

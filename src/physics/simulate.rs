@@ -258,3 +258,18 @@ pub fn measured_period_and_decrement(t: &[f64], x: &[f64]) -> (Option<f64>, Opti
         .then(|| (peaks[0] / peaks[peaks.len() - 1]).ln() / (peaks.len() - 1) as f64);
     (period, decrement)
 }
+
+/// Half the peak-to-peak range over the trace's last quarter: the steady
+/// amplitude of a forced motion once its transient has died away.
+pub fn steady_amplitude(x: &[f64]) -> f64 {
+    let tail = &x[x.len() * 3 / 4..];
+    if tail.is_empty() {
+        return 0.0;
+    }
+    let (lo, hi) = tail
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(*v), h.max(*v))
+        });
+    0.5 * (hi - lo)
+}
