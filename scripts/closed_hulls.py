@@ -4,6 +4,8 @@ files (file axes: x forward, y to port, z up, origin on the design waterline
 amidships). Pure Python, deterministic: `python3 scripts/closed_hulls.py`.
 
 - box-barge.gdf: a box 60 x 16 x 5 m, design draught 2.5 m.
+- barge-40x10.gdf: a box 40 x 10 x 6 m, design draught 3 m: the barge of
+  vessels/capytaine-barge/ (Capytaine's barge-T3 run) closed by a deck.
 - wigley-freeboard.gdf: the Wigley hull y = B/2 (1 - (2x/L)^2)(1 - (z/T)^2),
   L = 100, B = 10, T = 6.25 m, continued wall-sided 3 m above the waterline
   (the breadth at z = 0), closed by a flat deck.
@@ -103,6 +105,13 @@ def box_barge():
     return station_hull(xs, secs)
 
 
+def barge_40x10():
+    l, b, d, t = 40.0, 10.0, 6.0, 3.0
+    xs = [-l / 2 + l * k / 20 for k in range(21)]
+    secs = [section(b / 2, -t, d - t, 0.0) for _ in xs]
+    return station_hull(xs, secs)
+
+
 def wigley():
     l, b, t, freeboard = 100.0, 10.0, 6.25, 3.0
     nx, nz = 60, 14
@@ -157,6 +166,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     for name, title, panels in (
         ("box-barge.gdf", "Box barge 60 x 16 x 5 m, closed (hydro)", box_barge()),
+        ("barge-40x10.gdf", "Box barge 40 x 10 x 6 m, design draught 3 m, closed (hydro)", barge_40x10()),
         ("wigley-freeboard.gdf", "Wigley hull L=100 B=10 T=6.25, 3 m freeboard, closed (hydro)", wigley()),
         ("coaster.gdf", "Parametric coaster L=90 B=15 D=8 T=5.5, closed (hydro)", coaster()),
     ):

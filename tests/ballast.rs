@@ -299,6 +299,110 @@ fn trim_default_vessel_and_json() {
     }
 }
 
+fn trim_json(args: &[&str]) -> serde_json::Value {
+    let out = hydro()
+        .arg("trim")
+        .args(args)
+        .args(["--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn changes(v: &serde_json::Value) -> Vec<f64> {
+    v["tanks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["change_m3"].as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn trim_with_a_known_disturbance_is_example_4_3_for_g_eta_minus_w() {
+    // Reference §6: G₃₄₅ η = g_o(V) + w, so H ΔV = G₃₄₅ η_d − w; Example 4.3's
+    // closed form on that right-hand side.
+    let v = semisub().vessel;
+    let (x, y, rho_g) = (40.0, 30.0, v.rho_g());
+    let g = g345();
+    let w = Vector3::new(3.0e6, -2.5e7, 4.0e7);
+    let eta = Vector3::new(0.2, 1f64.to_radians(), -0.5f64.to_radians());
+    let rhs = g * eta - w;
+    let closed = [
+        [1.0, -1.0 / y, 1.0 / x],
+        [1.0, -1.0 / y, -1.0 / x],
+        [1.0, 1.0 / y, -1.0 / x],
+        [1.0, 1.0 / y, 1.0 / x],
+    ];
+    let json = trim_json(&[
+        "--z",
+        "0.2",
+        "--phi",
+        "1",
+        "--theta",
+        "-0.5",
+        "--disturbance",
+        "3.0e6,-2.5e7,4.0e7",
+    ]);
+    for (i, (row, got)) in closed.iter().zip(changes(&json)).enumerate() {
+        let expected = (row[0] * rhs.x + row[1] * rhs.y + row[2] * rhs.z) / (4.0 * rho_g);
+        assert!(
+            (got - expected).abs() <= 1e-9 * expected.abs().max(1.0),
+            "tank {i}: {got} vs {expected}"
+        );
+    }
+    assert!((json["achieved"]["phi_deg"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    assert_eq!(json["disturbance"]["roll_N_m"].as_f64().unwrap(), -2.5e7);
+}
+
+#[test]
+fn a_deck_load_is_balanced_by_ballast_of_its_weight_and_moments() {
+    // Holding η = 0 under a mass m at (x, y): the tanks give up water of the
+    // same weight and moments, ρΣΔV = −m, ρΣyΔV = −m y, ρΣxΔV = −m x, and
+    // --deck-load is --disturbance m g [1, y, −x].
+    let v = semisub().vessel;
+    let (m, xl, yl) = (2.0e5, 30.0, 10.0);
+    let json = trim_json(&["--deck-load", "2.0e5,30,10"]);
+    let dv = changes(&json);
+    let centres: Vec<_> = v.tanks.iter().map(|t| t.centre).collect();
+    let rho = v.environment.rho;
+    let total: f64 = dv.iter().sum();
+    let moment_y: f64 = dv.iter().zip(&centres).map(|(d, c)| d * c.y).sum();
+    let moment_x: f64 = dv.iter().zip(&centres).map(|(d, c)| d * c.x).sum();
+    assert!((rho * total + m).abs() < 1e-9 * m, "{total}");
+    assert!(
+        (rho * moment_y + m * yl).abs() < 1e-9 * m * yl,
+        "{moment_y}"
+    );
+    assert!(
+        (rho * moment_x + m * xl).abs() < 1e-9 * m * xl,
+        "{moment_x}"
+    );
+    let g = v.environment.g;
+    let w = format!("{},{},{}", m * g, m * g * yl, -m * g * xl);
+    let same = trim_json(&["--disturbance", &w]);
+    assert_eq!(changes(&same), dv);
+    // Two deck loads add: half the mass twice is the same.
+    let halves = trim_json(&["--deck-load", "1.0e5,30,10", "--deck-load", "1.0e5,30,10"]);
+    for (a, b) in changes(&halves).iter().zip(&dv) {
+        assert!((a - b).abs() < 1e-9 * b.abs().max(1.0), "{a} vs {b}");
+    }
+    // A malformed value is one line naming the option, exit 2.
+    let out = hydro()
+        .args(["trim", "--deck-load", "2e5,30"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--deck-load: expected MASS,X,Y"), "{err}");
+}
+
 #[test]
 fn pretrim_cli_writes_csv_and_plot() {
     let dir = tempfile::tempdir().unwrap();

@@ -20,6 +20,8 @@ fn every_subcommand_on_every_shipped_vessel() {
         let has = |section: &str| text.contains(section);
         let condition = has("[lightship]");
         let tanks = text.matches("[[tank]]").count();
+        // A closed hull (the WAMIT tanker's panels stop at the waterline).
+        let closed_hull = has("[hull]") && !has("tanker.gdf");
         let vessel = path.to_str().unwrap();
         let out = dir.path().join("export");
         let commands: Vec<(Vec<&str>, bool)> = vec![
@@ -56,7 +58,7 @@ fn every_subcommand_on_every_shipped_vessel() {
                     "--heel",
                     "0:20:60",
                 ],
-                condition,
+                condition || closed_hull,
             ),
             (
                 vec!["export", "--to", "wamit", "--out", out.to_str().unwrap()],

@@ -17,7 +17,7 @@ use hydro::input::scenario::load_scenario;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use hydro::physics::Vector3;
 use hydro::physics::ballast::{ballast_matrix, heave_roll_pitch_block, trim_volumes};
-use hydro::physics::mesh::{Mesh, Position, Quadrature, hydrostatics};
+use hydro::physics::mesh::{Mesh, Position, Quadrature, hydrostatics, mesh_restoring_forces};
 use hydro::physics::periods::{
     OSCILLATING_DOFS, OscillationProblem, coupled_modes, decoupled_mode, decoupling_point,
 };
@@ -191,6 +191,17 @@ fn exercise_vessel(loaded: &LoadedVessel) {
         let lower = DVector::from_vec(v.tanks.iter().map(|t| -t.volume).collect());
         let upper = DVector::from_vec(v.tanks.iter().map(|t| t.capacity - t.volume).collect());
         let _ = trim_volumes(&h, &y, &lower, &upper);
+    }
+    if let Some(hull) = &loaded.hull {
+        for (z, phi, theta) in [(0.0, 0.0, 0.0), (0.5, 0.6, 0.1), (-1.0, -1.2, 0.3)] {
+            let _ = mesh_restoring_forces(
+                &hull.mesh,
+                v.rho_g(),
+                v.weight(),
+                &v.centre_of_gravity,
+                &Position { z, phi, theta },
+            );
+        }
     }
 }
 
@@ -370,6 +381,7 @@ fn mutated_vessel_files() {
         "rov.toml",
         "asymmetric.toml",
         "moored-barge.toml",
+        "barge-mesh.toml",
     ]
     .iter()
     .enumerate()

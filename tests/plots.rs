@@ -25,7 +25,12 @@ fn read_svg(path: &std::path::Path) -> Svg {
         "not an SVG"
     );
     let head = raw.split('>').next().unwrap();
-    let width: f64 = attribute(head, "width").unwrap().parse().unwrap();
+    // Coordinates are in the viewBox's units (the drawing may be finer than
+    // the canvas it is shown on).
+    let width: f64 = match attribute(head, "viewBox") {
+        Some(b) => b.split(' ').nth(2).unwrap().parse().unwrap(),
+        None => attribute(head, "width").unwrap().parse().unwrap(),
+    };
     let mut texts = Vec::new();
     for piece in raw.split("<text").skip(1) {
         let (tag, rest) = piece.split_once('>').unwrap();

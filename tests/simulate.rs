@@ -44,7 +44,8 @@ fn linear_free_decay_is_the_damped_oscillators() {
         path.to_str().unwrap(),
         "--z",
         "0.3",
-        "--linear",
+        "--restoring",
+        "linear",
         "--duration",
         "120",
         "--output-step",
@@ -109,33 +110,8 @@ fn nonlinear_box_roll_conserves_energy_and_has_its_energy_period() {
     let phi0 = 30f64.to_radians();
     let inertia = mass[(3, 3)] - mass[(1, 3)] * mass[(1, 3)] / mass[(1, 1)];
     let potential = |phi: f64| rgv_gm * phi.sin().powi(2) / 2.0;
-    let n = 4000;
-    let h = (PI / 2.0) / n as f64;
-    let f = |u: f64| {
-        let phi = phi0 * u.sin();
-        let gap = potential(phi0) - potential(phi);
-        if gap <= 0.0 {
-            // The limit at the turning point: √(I φ₀ / V'(φ₀)).
-            (inertia * phi0 / (rgv_gm * phi0.sin() * phi0.cos())).sqrt()
-        } else {
-            phi0 * u.cos() / (2.0 * gap / inertia).sqrt()
-        }
-    };
-    let simpson: f64 = (0..=n)
-        .map(|k| {
-            let w = if k == 0 || k == n {
-                1.0
-            } else if k % 2 == 1 {
-                4.0
-            } else {
-                2.0
-            };
-            w * f(k as f64 * h)
-        })
-        .sum::<f64>()
-        * h
-        / 3.0;
-    let expected = 4.0 * simpson;
+    let expected =
+        common::energy_integral_period(phi0, inertia, potential, rgv_gm * phi0.sin() * phi0.cos());
     let linear = 2.0 * PI * (inertia / rgv_gm).sqrt();
     let start = Vector6::new(0.0, 0.0, 0.0, phi0, 0.0, 0.0);
     let tol = Tolerance {
@@ -188,7 +164,8 @@ fn a_forced_oscillator_settles_to_the_response_amplitude() {
         let (code, json, err) = common::hydro_run(&[
             "simulate",
             path.to_str().unwrap(),
-            "--linear",
+            "--restoring",
+            "linear",
             "--force",
             &format!("heave:{f}:{omega}"),
             "--duration",
@@ -232,7 +209,8 @@ fn quadratic_roll_damping_takes_energy_faster_at_large_amplitude() {
             "vessels/box-barge.toml",
             "--phi",
             &phi.to_string(),
-            "--linear",
+            "--restoring",
+            "linear",
             "--roll-damping-quadratic",
             &dq.to_string(),
             "--duration",

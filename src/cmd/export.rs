@@ -5,6 +5,7 @@
 use super::{Outcome, OutputArgs, emit, load, note_line};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
+use hydro::input::vessel_schema::QuadratureName;
 use hydro::output::wamit_files::{added_mass_text, frc_text, hst_text};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::periods::AddedMass;
@@ -124,9 +125,38 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             "added mass and damping A/ρ, B/(ρω) at each period",
         ));
     }
+    // The hull mesh, if the vessel has one, is copied beside the files (a
+    // WAMIT run keeps its geometry in a .gdf too) so that the companion file
+    // reads the same waterplane, CB and restoring in time.
+    let mesh_copy = match &loaded.hull {
+        Some(hull) => {
+            let ext = hull
+                .path
+                .extension()
+                .and_then(|e| e.to_str())
+                .unwrap_or("gdf")
+                .to_ascii_lowercase();
+            let target = with(&ext);
+            std::fs::copy(&hull.path, &target).with_context(|| {
+                format!(
+                    "cannot copy the hull mesh {} to {}",
+                    hull.path.display(),
+                    target.display()
+                )
+            })?;
+            Some((target, ext))
+        }
+        None => None,
+    };
     files.push((
         with("toml"),
-        companion_vessel(&loaded, stem, mass_matrix.is_some(), table.is_some()),
+        companion_vessel(
+            &loaded,
+            stem,
+            mass_matrix.is_some(),
+            table.is_some(),
+            mesh_copy.as_ref().map(|(_, ext)| ext.as_str()),
+        ),
         "vessel file reading the files above",
     ));
     let mut report = Table::new(
@@ -136,17 +166,23 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         ),
         &["file", "contents"],
     );
-    for (file, text, contents) in &files {
+    for (file, text, _) in &files {
         write_file(file, text)?;
-        report.push(vec![
-            Cell::from(file.display().to_string()),
-            Cell::from(*contents),
-        ]);
+    }
+    let mut listed: Vec<(String, &str)> = files
+        .iter()
+        .map(|(f, _, c)| (f.display().to_string(), *c))
+        .collect();
+    if let Some((target, _)) = &mesh_copy {
+        listed.push((target.display().to_string(), "hull mesh, copied"));
+    }
+    for (file, contents) in &listed {
+        report.push(vec![Cell::from(file.as_str()), Cell::from(*contents)]);
     }
     let json = json!({
         "vessel": v.name,
         "format": "wamit",
-        "files": files.iter().map(|(f, _, c)| json!({"file": f.display().to_string(), "contents": c})).collect::<Vec<_>>(),
+        "files": listed.iter().map(|(f, c)| json!({"file": f, "contents": c})).collect::<Vec<_>>(),
     });
     emit(&Report::new(vec![report], json), &args.output)?;
     Ok(Outcome::Done)
@@ -163,6 +199,7 @@ fn companion_vessel(
     stem: &str,
     has_mass_matrix: bool,
     has_added_mass: bool,
+    mesh_extension: Option<&str>,
 ) -> String {
     let v = &loaded.vessel;
     let mut s = format!(
@@ -217,6 +254,21 @@ fn companion_vessel(
             "\n[buoyancy]   # m from CO, BODY axes (z down)\nx = {:?}\ny = {:?}\nz = {:?}\n",
             cb.x, cb.y, cb.z
         );
+    }
+    if let (Some(ext), Some(hull)) = (mesh_extension, &loaded.hull) {
+        s += &format!(
+            "\n[hull]\nmesh = {}\n",
+            toml_string(&format!("{stem}.{ext}"))
+        );
+        if let Some(q) = hull.quadrature {
+            s += &format!(
+                "quadrature = \"{}\"\n",
+                match q {
+                    QuadratureName::Exact => "exact",
+                    QuadratureName::Wamit => "wamit",
+                }
+            );
+        }
     }
     s += &format!("\n[hydrodynamics]\nwamit = {}\n", toml_string(stem));
     s

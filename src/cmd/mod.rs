@@ -105,13 +105,13 @@ enum Command {
     #[command(after_help = examples!("hydro periods vessels/tanker.toml", "hydro periods vessels/semisub.toml --sweep gm_t=1:1:8", "hydro periods vessels/barge-drafts.toml --sweep draft=2:0.25:4"), allow_negative_numbers = true)]
     Periods(periods::PeriodsArgs),
     /// Free decay in time from an initial heave, roll or pitch, with the nonlinear restoring
-    #[command(after_help = examples!("hydro simulate vessels/box-barge.toml --phi 20", "hydro simulate vessels/tanker.toml --z 1 --linear --format csv"), allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro simulate vessels/box-barge.toml --phi 20", "hydro simulate vessels/tanker.toml --z 1 --restoring linear --format csv"), allow_negative_numbers = true)]
     Simulate(simulate::SimulateArgs),
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
     #[command(after_help = examples!("hydro response vessels/tanker.toml --dof roll", "hydro response vessels/box-barge.toml --dof heave --zeta 0.1 --ratios 0:0.1:2"), allow_negative_numbers = true)]
     Response(response::ResponseArgs),
     /// Ballast volumes for a desired heave, roll and pitch (Example 4.3 by default)
-    #[command(after_help = examples!("hydro trim --z 0 --phi 2 --theta 0", "hydro trim vessels/semisub-ballast.toml --z -0.5 --phi 0 --theta 1 --format json"), allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro trim --z 0 --phi 2 --theta 0", "hydro trim --deck-load 200e3,30,10", "hydro trim vessels/semisub-ballast.toml --z -0.5 --phi 0 --theta 1 --format json"), allow_negative_numbers = true)]
     Trim(trim::TrimArgs),
     /// Simulated automatic pretrimming with pumps under PID feedback
     #[command(after_help = examples!("hydro pretrim --scenario vessels/scenarios/rocket-transfer.toml", "hydro pretrim --scenario vessels/scenarios/rocket-transfer.toml --format csv"), allow_negative_numbers = true)]

@@ -7,6 +7,7 @@ use clap::Args;
 use hydro::output::plot::{Chart, Figure, Line, write_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector6;
+use hydro::physics::mesh::{Position, mesh_restoring_forces};
 use hydro::physics::periods::{DOF_NAMES, coupled_modes};
 use hydro::physics::restoring::{restoring_forces, restoring_matrix};
 use hydro::physics::simulate::{
@@ -42,9 +43,11 @@ pub struct SimulateArgs {
     /// mode nearest the DOF the initial condition excites most]
     #[arg(long)]
     pub omega: Option<f64>,
-    /// Linear restoring G η instead of the nonlinear g(η)
-    #[arg(long)]
-    pub linear: bool,
+    /// g(η): `mesh`, exact from the vessel's hull mesh at every attitude (the
+    /// default when the vessel has one); `formulas`, the nonlinear forms of
+    /// reference §2/§3 (the default otherwise); `linear`, G η
+    #[arg(long, value_enum)]
+    pub restoring: Option<RestoringKind>,
     /// A harmonic force DOF:AMPLITUDE:OMEGA, τ = F sin ωt on one DOF (surge,
     /// sway, heave in N; roll, pitch, yaw in N·m; ω in rad/s)
     #[arg(long, value_name = "DOF:F:OMEGA")]
@@ -60,6 +63,33 @@ pub struct SimulateArgs {
     pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub output: OutputArgs,
+}
+
+/// Which restoring force the motion feels.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum RestoringKind {
+    Mesh,
+    Formulas,
+    Linear,
+}
+
+impl RestoringKind {
+    /// The option's value, also the JSON `restoring` value.
+    fn name(self) -> &'static str {
+        match self {
+            RestoringKind::Mesh => "mesh",
+            RestoringKind::Formulas => "formulas",
+            RestoringKind::Linear => "linear",
+        }
+    }
+
+    fn title(self) -> &'static str {
+        match self {
+            RestoringKind::Mesh => "restoring from the hull mesh",
+            RestoringKind::Formulas => "nonlinear restoring of §2/§3",
+            RestoringKind::Linear => "linear restoring",
+        }
+    }
 }
 
 pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
@@ -166,6 +196,57 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let dynamics = loaded.dynamics.as_ref().expect("problem() checked");
     let external = dynamics.external_stiffness;
     let linear_g = restoring_matrix(vessel).with_context(|| path.clone())? + external;
+    let kind = match (args.restoring, &loaded.hull) {
+        (Some(RestoringKind::Mesh), None) => {
+            anyhow::bail!("--restoring mesh: {path} has no [hull] mesh; use formulas or linear")
+        }
+        (Some(k), _) => k,
+        (None, Some(_)) => RestoringKind::Mesh,
+        (None, None) => RestoringKind::Formulas,
+    };
+    if let (RestoringKind::Mesh, Some(hull)) = (kind, &loaded.hull) {
+        let mesh = &hull.mesh;
+        // At η = 0 the mesh need not float exactly as the file's mass and CG
+        // say (0.1 % in mass is accepted): the motion is then about the
+        // mesh's own equilibrium. Say how far from it the start is.
+        let at_rest = mesh_restoring_forces(
+            mesh,
+            vessel.rho_g(),
+            vessel.weight(),
+            &vessel.centre_of_gravity,
+            &Position::default(),
+        )
+        .with_context(|| path.clone())?;
+        let block = linear_g.fixed_view::<3, 3>(2, 2).into_owned();
+        let offset = block
+            .lu()
+            .solve(&-at_rest.fixed_rows::<3>(2).into_owned())
+            .unwrap_or_default();
+        if offset.iter().any(|o| o.abs() > 1e-4) {
+            super::note_line(&format!(
+                "{path}: at η = 0 the hull mesh is not in equilibrium with this mass and CG; it floats near z = {:.3} m, φ = {:.3}°, θ = {:.3}° (linear estimate) and the motion is about there",
+                offset[0],
+                offset[1].to_degrees(),
+                offset[2].to_degrees()
+            ));
+        }
+    }
+    let mesh_forces = |eta: &Vector6<f64>| -> Result<Vector6<f64>, hydro::physics::PhysicsError> {
+        let mesh = &loaded.hull.as_ref().expect("checked above").mesh;
+        let position = Position {
+            z: eta[2],
+            phi: eta[3],
+            theta: eta[4],
+        };
+        let g = mesh_restoring_forces(
+            mesh,
+            vessel.rho_g(),
+            vessel.weight(),
+            &vessel.centre_of_gravity,
+            &position,
+        )?;
+        Ok(g + external * eta)
+    };
     let nonlinear = |eta: &Vector6<f64>| -> Result<Vector6<f64>, hydro::physics::PhysicsError> {
         Ok(restoring_forces(vessel, eta)? + external * eta)
     };
@@ -183,7 +264,11 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         mass: problem.rigid_body_mass + added,
         damping: problem.added_mass.damping_at(omega) + problem.external_damping,
         quadratic_roll_damping: args.roll_damping_quadratic,
-        restoring: if args.linear { &linear } else { &nonlinear },
+        restoring: match kind {
+            RestoringKind::Mesh => &mesh_forces,
+            RestoringKind::Formulas => &nonlinear,
+            RestoringKind::Linear => &linear,
+        },
         forcing: if forcing.is_some() {
             Some(&force)
         } else {
@@ -213,18 +298,23 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         output_step,
         tolerance,
     )
-    .with_context(|| path.clone())?;
+    .with_context(|| match kind {
+        RestoringKind::Mesh => format!(
+            "{path}: the hull mesh's restoring force (`--restoring formulas` takes the §3 formulas instead)"
+        ),
+        _ => path.clone(),
+    })?;
     let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
     let mut summary = Table::new(
         format!(
-            "{} — {} ({} restoring, A and B at ω = {} rad/s, {} steps)",
+            "{} — {} ({}, A and B at ω = {} rad/s, {} steps)",
             vessel.name,
             if forcing.is_some() {
                 "forced motion"
             } else {
                 "free decay"
             },
-            if args.linear { "linear" } else { "nonlinear" },
+            kind.title(),
             hydro::output::number_text(omega),
             trace.steps
         ),
@@ -244,12 +334,18 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         180.0 / std::f64::consts::PI,
         180.0 / std::f64::consts::PI,
     ];
-    for d in 0..6 {
+    // A DOF moves when it leaves round-off: 1e-9 of the motion's scale.
+    let moves: Vec<bool> = (0..6)
+        .map(|d| {
+            trace
+                .samples
+                .iter()
+                .any(|s| s.eta[d].abs() > 1e-9 * motion_scale)
+        })
+        .collect();
+    for d in (0..6).filter(|&d| moves[d]) {
         let x: Vec<f64> = trace.samples.iter().map(|s| s.eta[d]).collect();
         let max = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        if max <= 1e-9 * start.amax() {
-            continue;
-        }
         let (period, decrement) = measured_period_and_decrement(&t, &x);
         let steady = forcing.is_some().then(|| steady_amplitude(&x) * scale[d]);
         summary.push(vec![
@@ -290,24 +386,32 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         let figure = Figure {
             title: summary.title.clone(),
             x_label: "t (s)".into(),
-            charts: vec![
+            // Only what moves: a flat line of round-off says nothing.
+            charts: [
                 Chart {
                     y_label: "heave z (m)".into(),
-                    lines: vec![line(2, "heave z")],
+                    lines: moves[2].then(|| line(2, "heave z")).into_iter().collect(),
                     ..Chart::default()
                 },
                 Chart {
                     y_label: "φ, θ (°)".into(),
-                    lines: vec![line(3, "roll φ"), line(4, "pitch θ")],
+                    lines: [(3, "roll φ"), (4, "pitch θ")]
+                        .into_iter()
+                        .filter(|&(d, _)| moves[d])
+                        .map(|(d, label)| line(d, label))
+                        .collect(),
                     ..Chart::default()
                 },
-            ],
+            ]
+            .into_iter()
+            .filter(|c| !c.lines.is_empty())
+            .collect(),
         };
         write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
     }
     let json = json!({
         "vessel": vessel.name,
-        "restoring": if args.linear { "linear" } else { "nonlinear" },
+        "restoring": kind.name(),
         "omega_rad_s": omega,
         "steps": trace.steps,
         "summary": summary.rows_json(),

@@ -6,7 +6,7 @@ use clap::Args;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel_text};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector3;
-use hydro::physics::ballast::{ballast_matrix, heave_roll_pitch_block, trim_volumes};
+use hydro::physics::ballast::{ballast_matrix, deck_load, heave_roll_pitch_block, trim_volumes};
 use hydro::physics::restoring::restoring_matrix;
 use nalgebra::DVector;
 use serde_json::json;
@@ -29,6 +29,14 @@ pub struct TrimArgs {
     /// changes from the condition the file describes
     #[arg(long)]
     pub from_empty: bool,
+    /// A known disturbance w = W3,W4,W5 in the equilibrium G₃₄₅ η = g_o + w
+    /// (reference §6): heave force N (down), roll and pitch moments N·m
+    #[arg(long, value_name = "W3,W4,W5", allow_hyphen_values = true)]
+    pub disturbance: Option<String>,
+    /// A mass put on deck, MASS,X,Y (kg, m from CO): w = m g [1, y, −x];
+    /// may be repeated, and adds to --disturbance
+    #[arg(long, value_name = "KG,X,Y", allow_hyphen_values = true)]
+    pub deck_load: Vec<String>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -84,9 +92,14 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
     } else {
         (-&current, &capacity - &current, current.clone())
     };
-    let wanted = g345 * eta_d;
+    let w = known_disturbance(&args, vessel.environment.g)?;
+    // G₃₄₅ η_d = g_o(ΔV) + w: the tanks carry what the disturbance does not.
+    let wanted = g345 * eta_d - w;
     let solution = trim_volumes(&h, &wanted, &lower, &upper).with_context(|| name.clone())?;
-    let achieved = g345_inverse * solution.achieved_load;
+    // Round-off of the solve (1e-17 m where nothing should move) is 0.
+    let scale = (g345_inverse * w).abs() + (g345_inverse * wanted).abs() + eta_d.abs();
+    let achieved = (g345_inverse * (solution.achieved_load + w))
+        .zip_map(&scale, |a, s| if a.abs() <= 1e-12 * s { 0.0 } else { a });
     let residual = wanted - solution.achieved_load;
     if !solution.feasible {
         let limited: Vec<&str> = vessel
@@ -186,8 +199,10 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
         achieved.z.to_degrees().into(),
         "deg".into(),
     ]);
-    let mut residual_table =
-        Table::new("residual G345 eta_d - H dV", &["quantity", "value", "unit"]);
+    let mut residual_table = Table::new(
+        "residual G345 eta_d - w - H dV",
+        &["quantity", "value", "unit"],
+    );
     residual_table.push(vec!["heave force".into(), residual.x.into(), "N".into()]);
     residual_table.push(vec!["roll moment".into(), residual.y.into(), "N*m".into()]);
     residual_table.push(vec!["pitch moment".into(), residual.z.into(), "N*m".into()]);
@@ -197,16 +212,51 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
         "tanks": tanks_json,
         "desired": {"z_m": args.z, "phi_deg": args.phi, "theta_deg": args.theta},
         "achieved": {"z_m": achieved.x, "phi_deg": achieved.y.to_degrees(), "theta_deg": achieved.z.to_degrees()},
+        "disturbance": {"heave_N": w.x, "roll_N_m": w.y, "pitch_N_m": w.z},
         "residual": {"heave_N": residual.x, "roll_N_m": residual.y, "pitch_N_m": residual.z},
         "feasible": solution.feasible,
     });
-    emit(
-        &Report::new(vec![tanks, reached, residual_table], json),
-        &args.output,
-    )?;
+    let mut tables = vec![tanks, reached];
+    if w != Vector3::zeros() {
+        let mut table = Table::new("known disturbance w", &["quantity", "value", "unit"]);
+        table.push(vec!["heave force".into(), w.x.into(), "N".into()]);
+        table.push(vec!["roll moment".into(), w.y.into(), "N*m".into()]);
+        table.push(vec!["pitch moment".into(), w.z.into(), "N*m".into()]);
+        tables.push(table);
+    }
+    tables.push(residual_table);
+    emit(&Report::new(tables, json), &args.output)?;
     Ok(if solution.feasible {
         Outcome::Done
     } else {
         Outcome::CheckFailed
     })
+}
+
+/// w from `--disturbance` and every `--deck-load` (reference §6's deck-load
+/// convention, [`deck_load`]).
+fn known_disturbance(args: &TrimArgs, gravity: f64) -> anyhow::Result<Vector3<f64>> {
+    let numbers = |option: &str, text: &str, what: &str| -> anyhow::Result<[f64; 3]> {
+        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+        let values: Vec<f64> = parts
+            .iter()
+            .map(|p| p.parse::<f64>().ok().filter(|v| v.is_finite()))
+            .collect::<Option<_>>()
+            .with_context(|| format!("{option}: expected {what}, got '{text}'"))?;
+        <[f64; 3]>::try_from(values)
+            .map_err(|_| anyhow::anyhow!("{option}: expected {what}, got '{text}'"))
+    };
+    let mut w = match &args.disturbance {
+        Some(text) => Vector3::from(numbers(
+            "--disturbance",
+            text,
+            "three finite numbers W3,W4,W5 (N, N*m, N*m)",
+        )?),
+        None => Vector3::zeros(),
+    };
+    for text in &args.deck_load {
+        let [mass, x, y] = numbers("--deck-load", text, "MASS,X,Y (kg, m, m)")?;
+        w += deck_load(mass, gravity, x, y);
+    }
+    Ok(w)
 }

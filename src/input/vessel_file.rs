@@ -38,6 +38,18 @@ pub struct LoadedVessel {
     pub conditions: Vec<LoadedCondition>,
     /// M_RB about CO: the dynamics' or, without them, from `[inertia]`.
     pub rigid_body_mass: Option<Matrix6<f64>>,
+    /// The hull mesh of `[hull]`, for restoring forces exact at any attitude.
+    pub hull: Option<HullMesh>,
+}
+
+/// A vessel's hull mesh as read, and where from.
+#[derive(Debug, Clone)]
+pub struct HullMesh {
+    /// The mesh file, as found from the vessel file.
+    pub path: PathBuf,
+    /// `[hull].quadrature` as the file gave it.
+    pub quadrature: Option<super::vessel_schema::QuadratureName>,
+    pub mesh: crate::physics::mesh::Mesh,
 }
 
 /// One loading condition of a vessel file.
@@ -207,9 +219,17 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         }
         _ => None,
     };
-    let hull = match &file.hull {
-        Some(h) => Some(hull_hydrostatics(path, h)?),
-        None => None,
+    let (hull_mesh, hull) = match &file.hull {
+        Some(h) => {
+            let (mesh_path, mesh, at_rest) = hull_hydrostatics(path, h)?;
+            let hull_mesh = HullMesh {
+                path: mesh_path,
+                quadrature: h.quadrature,
+                mesh,
+            };
+            (Some(hull_mesh), Some(at_rest))
+        }
+        None => (None, None),
     };
     let volume_in = given_volume
         .or(block_volume)
@@ -361,7 +381,8 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
                 };
             Some(Vector3::new(x, y, z))
         }
-        (None, Some(w)) => w.cb,
+        // The run's own CB first (its .hst was built on it), else the mesh's.
+        (None, Some(w)) => w.cb.or(hull.as_ref().map(|h| h.centre_of_buoyancy)),
         (None, None) => hull.as_ref().map(|h| h.centre_of_buoyancy),
     };
     // A submerged body's run has no waterplane (C33 = 0) to recover.
@@ -445,5 +466,6 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         notes,
         conditions: Vec::new(),
         rigid_body_mass,
+        hull: hull_mesh,
     })
 }

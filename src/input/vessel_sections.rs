@@ -13,10 +13,19 @@ use crate::physics::waterplane::{self, AreaTable, Waterplane};
 use nalgebra::Vector3;
 use std::path::Path;
 
+/// The hull mesh a vessel file names (its path, the mesh checked) and its
+/// hydrostatics at rest.
 pub(super) fn hull_hydrostatics(
     path: &Path,
     h: &HullSection,
-) -> Result<crate::physics::mesh::MeshHydrostatics, InputError> {
+) -> Result<
+    (
+        std::path::PathBuf,
+        crate::physics::mesh::Mesh,
+        crate::physics::mesh::MeshHydrostatics,
+    ),
+    InputError,
+> {
     use crate::physics::mesh::{Position, Quadrature, hydrostatics};
     let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&h.mesh);
     if !mesh_path.exists() {
@@ -41,8 +50,9 @@ pub(super) fn hull_hydrostatics(
         QuadratureName::Exact => Quadrature::Exact,
         QuadratureName::Wamit => Quadrature::Centroid,
     };
-    hydrostatics(&mesh, &Position::default(), quadrature)
-        .map_err(|e| InputError::new(&mesh_path, e.to_string()))
+    let at_rest = hydrostatics(&mesh, &Position::default(), quadrature)
+        .map_err(|e| InputError::new(&mesh_path, e.to_string()))?;
+    Ok((mesh_path, mesh, at_rest))
 }
 
 pub(super) fn build_waterplane(

@@ -155,13 +155,33 @@ fn title_size(title: &str, width: u32) -> u32 {
 /// A legend row: label, colour, dash pattern, stroke width.
 type LegendEntry = (String, RGBColor, Option<(u32, u32)>, u32);
 
+/// Drawn at this many times the figure's size and shown at 1/S by the SVG's
+/// viewBox: plotters places points on whole pixels, and at 1 a smooth curve
+/// comes out visibly jagged.
+const S: u32 = 4;
+
 /// Draws the figure into an SVG file at `path`.
 pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
     let panels = figure.charts.len().max(1);
-    let (width, legend_width) = (1000u32, 230u32);
-    let root = SVGBackend::new(path, (width, 300 * panels as u32 + 40)).into_drawing_area();
+    let (width, height) = (1000u32, 300 * panels as u32 + 40);
+    let mut svg = String::new();
+    draw(&mut svg, figure, (width, height))?;
+    // The canvas stays at its size; the drawing inside is S times finer.
+    let head = format!("<svg width=\"{}\" height=\"{}\"", width * S, height * S);
+    let svg = svg.replacen(
+        &head,
+        &format!("<svg width=\"{width}\" height=\"{height}\""),
+        1,
+    );
+    std::fs::write(path, svg).map_err(|e| e.to_string())
+}
+
+fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Result<(), String> {
+    let panels = figure.charts.len().max(1);
+    let (width, legend_width) = (width * S, 230 * S);
+    let root = SVGBackend::with_string(svg, (width, height * S)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
-    let size = title_size(&figure.title, width);
+    let size = title_size(&figure.title, width / S) * S;
     let root = root
         .titled(&figure.title, ("sans-serif", size))
         .map_err(err)?;
@@ -203,12 +223,12 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
             continue;
         };
         let mut c = ChartBuilder::on(&plot_area)
-            .margin_top(10)
-            .margin_bottom(4)
-            .margin_left(8)
-            .margin_right(28)
-            .x_label_area_size(40)
-            .y_label_area_size(80)
+            .margin_top(10 * S)
+            .margin_bottom(4 * S)
+            .margin_left(8 * S)
+            .margin_right(28 * S)
+            .x_label_area_size(40 * S)
+            .y_label_area_size(80 * S)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(err)?;
         let (x_step, y_step) = ((x1 - x0) / 10.0, (y1 - y0) / 8.0);
@@ -221,9 +241,12 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
             .y_labels(8)
             .x_label_formatter(&x_fmt)
             .y_label_formatter(&y_fmt)
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .light_line_style(RGBColor(0xEE, 0xEE, 0xEE))
+            .label_style(("sans-serif", 14 * S))
+            .axis_desc_style(("sans-serif", 16 * S))
+            .light_line_style(RGBColor(0xEE, 0xEE, 0xEE).stroke_width(S))
+            .bold_line_style(BLACK.mix(0.2).stroke_width(S))
+            .axis_style(BLACK.stroke_width(S))
+            .set_all_tick_mark_size(5 * S)
             .draw()
             .map_err(err)?;
         let mut legend: Vec<LegendEntry> = Vec::new();
@@ -239,9 +262,9 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
         for (x, _) in &chart.events {
             c.draw_series(DashedLineSeries::new(
                 vec![(*x, y0), (*x, y1)],
-                4,
-                4,
-                RGBColor(0x66, 0x66, 0x66).stroke_width(1),
+                4 * S,
+                4 * S,
+                RGBColor(0x66, 0x66, 0x66).stroke_width(S),
             ))
             .map_err(err)?;
         }
@@ -257,16 +280,17 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
             legend.push((target.label.clone(), colour, Some((1, 3)), 1));
         }
         // The legend, beside the data: one entry a row, and the events below.
-        let mut y = 16;
+        let s = S as i32;
+        let mut y = 16 * s;
         for (label, colour, dash, width) in &legend {
             let shape = match dash {
-                None => vec![((8, y), (38, y))],
+                None => vec![((8 * s, y), (38 * s, y))],
                 Some((on, off)) => {
                     let mut segments = Vec::new();
-                    let mut x = 8;
-                    while x < 38 {
-                        segments.push(((x, y), ((x + *on as i32).min(38), y)));
-                        x += (on + off) as i32;
+                    let mut x = 8 * s;
+                    while x < 38 * s {
+                        segments.push(((x, y), ((x + *on as i32 * s).min(38 * s), y)));
+                        x += (on + off) as i32 * s;
                     }
                     segments
                 }
@@ -275,26 +299,30 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
                 legend_area
                     .draw(&PathElement::new(
                         vec![a, b],
-                        colour.stroke_width(*width + 1),
+                        colour.stroke_width((*width + 1) * S),
                     ))
                     .map_err(err)?;
             }
             legend_area
-                .draw(&Text::new(label.clone(), (46, y - 8), ("sans-serif", 15)))
+                .draw(&Text::new(
+                    label.clone(),
+                    (46 * s, y - 8 * s),
+                    ("sans-serif", 15 * S),
+                ))
                 .map_err(err)?;
-            y += 22;
+            y += 22 * s;
         }
         for (x, label) in &chart.events {
             legend_area
                 .draw(&Text::new(
                     format!("┆ {} at {}", label, tick_label(*x, x_step)),
-                    (8, y - 8),
-                    ("sans-serif", 13)
+                    (8 * s, y - 8 * s),
+                    ("sans-serif", 13 * S)
                         .into_font()
                         .color(&RGBColor(0x44, 0x44, 0x44)),
                 ))
                 .map_err(err)?;
-            y += 18;
+            y += 18 * s;
         }
     }
     root.present().map_err(err)
@@ -317,15 +345,15 @@ fn draw_line<DB: DrawingBackend>(
         .filter(|p| p.0.is_finite() && p.1.is_finite());
     match dash {
         None => c
-            .draw_series(LineSeries::new(pts, colour.stroke_width(width)))
+            .draw_series(LineSeries::new(pts, colour.stroke_width(width * S)))
             .map(|_| ())
             .map_err(err),
         Some((on, off)) => c
             .draw_series(DashedLineSeries::new(
                 pts,
-                on,
-                off,
-                colour.stroke_width(width),
+                on * S,
+                off * S,
+                colour.stroke_width(width * S),
             ))
             .map(|_| ())
             .map_err(err),

@@ -341,3 +341,42 @@ pub fn coupled_period(v: &serde_json::Value, mode: &str) -> f64 {
         .as_f64()
         .unwrap()
 }
+
+/// The period of I φ̈ + V'(φ) = 0 let go from φ₀ (V even, V(0) = 0), by the
+/// energy integral T = 4 ∫₀^φ₀ dφ / √(2 (V(φ₀) − V(φ)) / I) with φ = φ₀ sin u
+/// (Simpson, 2000 intervals); at the turning point the integrand's limit
+/// √(I φ₀ / V'(φ₀)), `moment_at_start` = V'(φ₀).
+pub fn energy_integral_period(
+    phi0: f64,
+    inertia: f64,
+    potential: impl Fn(f64) -> f64,
+    moment_at_start: f64,
+) -> f64 {
+    use std::f64::consts::PI;
+    let n = 2000;
+    let h = (PI / 2.0) / n as f64;
+    let v0 = potential(phi0);
+    let integrand = |u: f64| {
+        let gap = v0 - potential(phi0 * u.sin());
+        if u >= PI / 2.0 - 1e-12 || gap <= 0.0 {
+            (inertia * phi0 / moment_at_start).sqrt()
+        } else {
+            phi0 * u.cos() / (2.0 * gap / inertia).sqrt()
+        }
+    };
+    let simpson: f64 = (0..=n)
+        .map(|k| {
+            let weight = if k == 0 || k == n {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            weight * integrand(k as f64 * h)
+        })
+        .sum::<f64>()
+        * h
+        / 3.0;
+    4.0 * simpson
+}

@@ -6,7 +6,6 @@ use super::topology::{Mesh, area_vector};
 use crate::physics::PhysicsError;
 use crate::physics::waterplane::Waterplane;
 use nalgebra::{Matrix3, Vector3};
-use rayon::prelude::*;
 
 /// Faces a parallel task integrates; the chunks' sums are added in order.
 const CHUNK: usize = 4096;
@@ -252,7 +251,7 @@ impl PanelSums {
 fn earth_vertices(mesh: &Mesh, position: &Position) -> Vec<Vector3<f64>> {
     let r = rotation(position.phi, position.theta);
     let offset = Vector3::new(0.0, 0.0, position.z);
-    mesh.vertices.par_iter().map(|v| r * v + offset).collect()
+    super::map_vertices(&mesh.vertices, |v| r * v + offset)
 }
 
 /// Folds each fixed chunk of [`CHUNK`] faces into its own state, in parallel;
@@ -265,20 +264,17 @@ fn fold_face_chunks<T: Send>(
     init: impl Fn() -> T + Sync,
     add: impl Fn(&mut T, &[Vector3<f64>], &mut Vec<Vector3<f64>>) + Sync,
 ) -> Vec<T> {
-    (0..mesh.face_count().div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut state = init();
-            let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
-            let mut scratch: Vec<Vector3<f64>> = Vec::with_capacity(10);
-            for k in c * CHUNK..((c + 1) * CHUNK).min(mesh.face_count()) {
-                pts.clear();
-                pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
-                add(&mut state, &pts, &mut scratch);
-            }
-            state
-        })
-        .collect()
+    super::map_chunks(mesh.face_count().div_ceil(CHUNK), |c| {
+        let mut state = init();
+        let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(8);
+        let mut scratch: Vec<Vector3<f64>> = Vec::with_capacity(10);
+        for k in c * CHUNK..((c + 1) * CHUNK).min(mesh.face_count()) {
+            pts.clear();
+            pts.extend(mesh.face(k).iter().map(|&i| earth[i as usize]));
+            add(&mut state, &pts, &mut scratch);
+        }
+        state
+    })
 }
 
 impl Mesh {
@@ -286,10 +282,9 @@ impl Mesh {
     /// (earth z of its deepest vertex), 0 if it is all above.
     pub fn depth_below_water(&self, position: &Position) -> f64 {
         let r = rotation(position.phi, position.theta);
-        self.vertices
-            .par_iter()
-            .map(|v| (r * v).z + position.z)
-            .reduce(|| 0.0, f64::max)
+        super::map_vertices(&self.vertices, |v| (r * v).z + position.z)
+            .into_iter()
+            .fold(0.0, f64::max)
     }
 }
 

@@ -17,7 +17,6 @@ use super::topology::{Mesh, area_vector};
 use crate::physics::PhysicsError;
 use crate::physics::waterplane::Waterplane;
 use nalgebra::Vector3;
-use rayon::prelude::*;
 
 /// The mesh's faces as planar pieces (a non-planar face as its fan triangles,
 /// as in the exact rule), each with its BODY-axes integrals.
@@ -143,74 +142,71 @@ pub fn closed_hydrostatics(
         r.row(2).transpose(),
     );
     let t = position.z;
-    let depth: Vec<f64> = mesh.vertices.par_iter().map(|v| r3.dot(v) + t).collect();
+    let depth: Vec<f64> = super::map_vertices(&mesh.vertices, |v| r3.dot(v) + t);
     let size = mesh.size().max(1e-12);
-    let chunks: Vec<Sums> = (0..pieces.len().div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut s = Sums::default();
-            let mut clipped: Vec<(Vector3<f64>, bool)> = Vec::with_capacity(10);
-            let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(10);
-            for k in c * CHUNK..((c + 1) * CHUNK).min(pieces.len()) {
-                let idx = pieces.piece(k);
-                let (lo, hi) = idx
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &i| {
-                        let d = depth[i as usize];
-                        (l.min(d), h.max(d))
-                    });
-                if lo > 0.0 {
-                    s.volume += pieces.volume[k];
-                    for q in 0..3 {
-                        s.moment[q] += pieces.moment[k][q];
-                    }
-                    s.wetted += pieces.area[k];
-                    continue;
+    let chunks: Vec<Sums> = super::map_chunks(pieces.len().div_ceil(CHUNK), |c| {
+        let mut s = Sums::default();
+        let mut clipped: Vec<(Vector3<f64>, bool)> = Vec::with_capacity(10);
+        let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(10);
+        for k in c * CHUNK..((c + 1) * CHUNK).min(pieces.len()) {
+            let idx = pieces.piece(k);
+            let (lo, hi) = idx
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &i| {
+                    let d = depth[i as usize];
+                    (l.min(d), h.max(d))
+                });
+            if lo > 0.0 {
+                s.volume += pieces.volume[k];
+                for q in 0..3 {
+                    s.moment[q] += pieces.moment[k][q];
                 }
-                // Dry, or lying in the water plane itself (part of the lid).
-                if hi < 0.0 || (lo == 0.0 && hi == 0.0) {
-                    continue;
+                s.wetted += pieces.area[k];
+                continue;
+            }
+            // Dry, or lying in the water plane itself (part of the lid).
+            if hi < 0.0 || (lo == 0.0 && hi == 0.0) {
+                continue;
+            }
+            // Clip to the wet side, marking the points on the plane.
+            clipped.clear();
+            let n = idx.len();
+            for i in 0..n {
+                let (a, b) = (
+                    idx[i] as usize,
+                    idx[if i + 1 == n { 0 } else { i + 1 }] as usize,
+                );
+                let (da, db) = (depth[a], depth[b]);
+                if da >= 0.0 {
+                    clipped.push((mesh.vertices[a], da == 0.0));
                 }
-                // Clip to the wet side, marking the points on the plane.
-                clipped.clear();
-                let n = idx.len();
-                for i in 0..n {
-                    let (a, b) = (
-                        idx[i] as usize,
-                        idx[if i + 1 == n { 0 } else { i + 1 }] as usize,
-                    );
-                    let (da, db) = (depth[a], depth[b]);
-                    if da >= 0.0 {
-                        clipped.push((mesh.vertices[a], da == 0.0));
-                    }
-                    if (da >= 0.0) != (db >= 0.0) && da != 0.0 && db != 0.0 {
-                        let u = da / (da - db);
-                        let p = mesh.vertices[a] + (mesh.vertices[b] - mesh.vertices[a]) * u;
-                        clipped.push((p, true));
-                    }
-                }
-                if clipped.len() < 3 {
-                    continue;
-                }
-                pts.clear();
-                pts.extend(clipped.iter().map(|c| c.0));
-                let (area, volume, moment) = polygon_integrals(&pts, &pieces.normal[k]);
-                s.volume += volume;
-                for (total, m) in s.moment.iter_mut().zip(moment) {
-                    *total += m;
-                }
-                s.wetted += area;
-                let m = clipped.len();
-                for i in 0..m {
-                    let j = if i + 1 == m { 0 } else { i + 1 };
-                    if clipped[i].1 && clipped[j].1 {
-                        s.segments.push([clipped[i].0, clipped[j].0]);
-                    }
+                if (da >= 0.0) != (db >= 0.0) && da != 0.0 && db != 0.0 {
+                    let u = da / (da - db);
+                    let p = mesh.vertices[a] + (mesh.vertices[b] - mesh.vertices[a]) * u;
+                    clipped.push((p, true));
                 }
             }
-            s
-        })
-        .collect();
+            if clipped.len() < 3 {
+                continue;
+            }
+            pts.clear();
+            pts.extend(clipped.iter().map(|c| c.0));
+            let (area, volume, moment) = polygon_integrals(&pts, &pieces.normal[k]);
+            s.volume += volume;
+            for (total, m) in s.moment.iter_mut().zip(moment) {
+                *total += m;
+            }
+            s.wetted += area;
+            let m = clipped.len();
+            for i in 0..m {
+                let j = if i + 1 == m { 0 } else { i + 1 };
+                if clipped[i].1 && clipped[j].1 {
+                    s.segments.push([clipped[i].0, clipped[j].0]);
+                }
+            }
+        }
+        s
+    });
     let mut volume = 0.0;
     let mut moment = [0.0; 3];
     let mut wetted = 0.0;

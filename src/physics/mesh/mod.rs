@@ -14,12 +14,41 @@ mod restoring;
 mod tables;
 mod topology;
 
+use nalgebra::Vector3;
+use rayon::prelude::*;
+
+/// Below this many vertices the per-vertex work is done on the calling thread:
+/// handing a small job to rayon's pool costs a futex wake and wait a call, more
+/// than it saves, and a time integration or GZ curve makes thousands of calls.
+const PARALLEL_VERTICES: usize = 32_768;
+
+/// `f` of every vertex, in order: in parallel for a large mesh.
+fn map_vertices<R: Send>(
+    vertices: &[Vector3<f64>],
+    f: impl Fn(&Vector3<f64>) -> R + Sync + Send,
+) -> Vec<R> {
+    if vertices.len() < PARALLEL_VERTICES {
+        vertices.iter().map(f).collect()
+    } else {
+        vertices.par_iter().map(f).collect()
+    }
+}
+
+/// `f` of every chunk index 0..n, in order: in parallel when there are several.
+fn map_chunks<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T> {
+    if n <= 1 {
+        (0..n).map(f).collect()
+    } else {
+        (0..n).into_par_iter().map(f).collect()
+    }
+}
+
 pub use equilibrium::{Equilibrium, find_equilibrium};
 pub use integrals::{
     MeshHydrostatics, Position, Quadrature, hydrostatics, hydrostatics_and_areas, rotation,
     waterplane_areas,
 };
 pub use lid::closed_hydrostatics;
-pub use restoring::{fossen_restoring_matrix, wamit_restoring_matrix};
+pub use restoring::{fossen_restoring_matrix, mesh_restoring_forces, wamit_restoring_matrix};
 pub use tables::{HydrostaticRow, hydrostatic_row, hydrostatic_table};
 pub use topology::{MAX_VERTICES, Mesh, MeshReport};

@@ -55,3 +55,31 @@ pub fn fossen_restoring_matrix(
     );
     (g, gm_t, gm_l)
 }
+
+/// g(η) of a floating body exactly from its hull mesh, at heave z, roll φ and
+/// pitch θ (rad; yaw does not enter): Fossen's eq. (4.6) (reference §2),
+/// g = −[Rᵀ(f_g + f_b); r_g × Rᵀf_g + r_b × Rᵀf_b] with f_g = [0, 0, W] and
+/// f_b = −[0, 0, ρg∇(η)], where ∇(η) and r_b(η) (BODY axes) are the volume
+/// and centroid of the hull below the water at this position. Unlike the §3
+/// formulas it holds at any angle the mesh is closed for: wall-sided or not,
+/// deck edge immersed, bilge emerged.
+pub fn mesh_restoring_forces(
+    mesh: &super::Mesh,
+    rho_g: f64,
+    weight: f64,
+    r_g: &Vector3<f64>,
+    position: &super::Position,
+) -> Result<nalgebra::Vector6<f64>, crate::physics::PhysicsError> {
+    let h = super::closed_hydrostatics(mesh, position)?;
+    // The CB in earth axes through the point above CO; back to BODY axes.
+    let r = super::rotation(position.phi, position.theta);
+    let r_b = r.transpose() * (h.centre_of_buoyancy - Vector3::new(0.0, 0.0, position.z));
+    Ok(crate::physics::restoring::underwater_restoring_forces(
+        weight,
+        rho_g * h.volume,
+        r_g,
+        &r_b,
+        position.phi,
+        position.theta,
+    ))
+}
