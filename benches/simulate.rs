@@ -1,11 +1,14 @@
 //! 1000 s of the tanker's free decay from z = 1 m, φ = 5°: nonlinear restoring,
-//! Dormand–Prince 5(4) at rtol 1e-9, a sample each 0.1 s.
+//! Dormand–Prince 5(4) at rtol 1e-9, a sample each 0.1 s; and the same with the
+//! Cummins equation (RK4 at 0.05 s, 60 s of memory), and its retardation
+//! functions alone.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector6;
-use hydro::physics::periods::OscillationProblem;
+use hydro::physics::periods::{AddedMass, OscillationProblem};
 use hydro::physics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::retardation::{CumminsProblem, integrate_cummins, retardation};
 use hydro::physics::simulate::{MotionProblem, Tolerance, integrate};
 use std::hint::black_box;
 use std::path::Path;
@@ -41,6 +44,25 @@ fn benches(c: &mut Criterion) {
                 tol,
             )
             .unwrap()
+        })
+    });
+    let AddedMass::Table(table) = &d.added_mass else {
+        panic!("the tanker has a table")
+    };
+    c.bench_function("retardation functions, 60 s at 0.025 s (tanker)", |b| {
+        b.iter(|| retardation(black_box(table), 0.025, 60.0).unwrap())
+    });
+    let kernel = retardation(table, 0.025, 60.0).unwrap();
+    let cummins = CumminsProblem {
+        mass: p.rigid_body_mass + kernel.added_mass_infinity,
+        damping: p.external_damping,
+        retardation: &kernel,
+        restoring: &restoring,
+        forcing: None,
+    };
+    c.bench_function("simulate 1000 s Cummins free decay (tanker)", |b| {
+        b.iter(|| {
+            integrate_cummins(&cummins, black_box((start, Vector6::zeros())), 1000.0, 0.1).unwrap()
         })
     });
 }

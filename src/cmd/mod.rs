@@ -105,7 +105,7 @@ enum Command {
     #[command(after_help = examples!("hydro periods vessels/tanker.toml", "hydro periods vessels/semisub.toml --sweep gm_t=1:1:8", "hydro periods vessels/barge-drafts.toml --sweep draft=2:0.25:4"), allow_negative_numbers = true)]
     Periods(periods::PeriodsArgs),
     /// Free decay in time from an initial heave, roll or pitch, with the nonlinear restoring
-    #[command(after_help = examples!("hydro simulate vessels/box-barge.toml --phi 20", "hydro simulate vessels/tanker.toml --z 1 --restoring linear --format csv"), allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro simulate vessels/box-barge.toml --phi 20", "hydro simulate vessels/tanker.toml --z 1 --restoring linear --format csv", "hydro simulate vessels/tanker.toml --z 1 --cummins"), allow_negative_numbers = true)]
     Simulate(simulate::SimulateArgs),
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
     #[command(after_help = examples!("hydro response vessels/tanker.toml --dof roll", "hydro response vessels/box-barge.toml --dof heave --zeta 0.1 --ratios 0:0.1:2"), allow_negative_numbers = true)]

@@ -1,5 +1,7 @@
 //! `hydro simulate`: free decay of the vessel from an initial heave, roll and
-//! pitch, integrated in time with the nonlinear (or linear) restoring forces.
+//! pitch, or its motion under a harmonic force, integrated in time with the
+//! restoring forces of the hull mesh, the §2/§3 formulas or G η, and A, B held
+//! at one frequency or (`--cummins`) through the retardation functions.
 
 use super::{Outcome, OutputArgs, check_svg_name, emit, load, radians};
 use anyhow::Context;
@@ -8,8 +10,10 @@ use hydro::output::plot::{Chart, Figure, Line, write_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector6;
 use hydro::physics::mesh::{Position, mesh_restoring_forces};
+use hydro::physics::periods::AddedMass;
 use hydro::physics::periods::{DOF_NAMES, coupled_modes};
 use hydro::physics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::retardation::{CumminsProblem, integrate_cummins, retardation};
 use hydro::physics::simulate::{
     MotionProblem, Tolerance, integrate, measured_period_and_decrement, steady_amplitude,
 };
@@ -55,6 +59,14 @@ pub struct SimulateArgs {
     /// A quadratic roll damping moment d_q |φ̇| φ̇, d_q in N·m·s²/rad²
     #[arg(long, default_value_t = 0.0)]
     pub roll_damping_quadratic: f64,
+    /// Frequency-dependent A(ω) and B(ω) through the Cummins equation: A(∞)
+    /// and the retardation functions K(t) from the table (instead of A and B
+    /// held at one ω)
+    #[arg(long, conflicts_with_all = ["omega", "roll_damping_quadratic"])]
+    pub cummins: bool,
+    /// How far back the memory of the Cummins equation reaches, s
+    #[arg(long, default_value_t = 60.0, requires = "cummins")]
+    pub memory: f64,
     /// Relative tolerance of the integrator's local error
     #[arg(long, default_value_t = 1e-9)]
     pub rtol: f64,
@@ -291,23 +303,70 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         absolute_position: args.rtol * motion_scale,
         absolute_velocity: args.rtol * motion_scale * omega,
     };
-    let trace = integrate(
-        &motion,
-        (start, Vector6::zeros()),
-        duration,
-        output_step,
-        tolerance,
-    )
-    .with_context(|| match kind {
+    let context = || match kind {
         RestoringKind::Mesh => format!(
             "{path}: the hull mesh's restoring force (`--restoring formulas` takes the §3 formulas instead)"
         ),
         _ => path.clone(),
-    })?;
+    };
+    let (trace, radiation) = if args.cummins {
+        let AddedMass::Table(table) = &problem.added_mass else {
+            anyhow::bail!(
+                "--cummins: {path} gives a constant added mass; the Cummins equation needs A(ω) and B(ω) over frequency (a hydrodynamic run or a table)"
+            )
+        };
+        anyhow::ensure!(
+            args.memory.is_finite() && args.memory > 0.0 && args.memory <= 3600.0,
+            "--memory: expected a positive time up to 3600 s"
+        );
+        // RK4 at a step of a 200th of the fastest period, a whole number of
+        // steps an output sample; the kernel at half steps.
+        let per_sample = (output_step / (fastest / 200.0)).ceil().max(1.0);
+        let h = output_step / per_sample;
+        // The memory reaches no further back than the run is long, and each step
+        // sums over all of it: bound the work so that every run ends soon.
+        let memory = args.memory.min(duration);
+        let work = (duration / h) * (memory / h);
+        anyhow::ensure!(
+            work <= 5e7,
+            "--memory {} s over a {duration} s run at a step of {h:.4} s needs {work:.1e} kernel products; shorten --memory (K(t) has mostly decayed within a minute) or --duration",
+            args.memory
+        );
+        let retardation = retardation(table, h / 2.0, memory).with_context(|| path.clone())?;
+        if retardation.added_mass_infinity_spread > 0.05 {
+            super::note_line(&format!(
+                "{path}: A(∞) by Ogilvie's relation varies by {:.1} % of its largest term across the table's frequencies: its A(ω) and B(ω) are not quite consistent, or B(ω) is cut off early",
+                100.0 * retardation.added_mass_infinity_spread
+            ));
+        }
+        let cummins = CumminsProblem {
+            mass: problem.rigid_body_mass + retardation.added_mass_infinity,
+            damping: problem.external_damping,
+            retardation: &retardation,
+            restoring: motion.restoring,
+            forcing: motion.forcing,
+        };
+        let trace = integrate_cummins(&cummins, (start, Vector6::zeros()), duration, output_step)
+            .with_context(context)?;
+        (trace, format!("Cummins, K(t) over {memory} s"))
+    } else {
+        let trace = integrate(
+            &motion,
+            (start, Vector6::zeros()),
+            duration,
+            output_step,
+            tolerance,
+        )
+        .with_context(context)?;
+        (
+            trace,
+            format!("A and B at ω = {} rad/s", hydro::output::number_text(omega)),
+        )
+    };
     let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
     let mut summary = Table::new(
         format!(
-            "{} — {} ({}, A and B at ω = {} rad/s, {} steps)",
+            "{} — {} ({}, {}, {} steps)",
             vessel.name,
             if forcing.is_some() {
                 "forced motion"
@@ -315,7 +374,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
                 "free decay"
             },
             kind.title(),
-            hydro::output::number_text(omega),
+            radiation,
             trace.steps
         ),
         &[
@@ -412,7 +471,8 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let json = json!({
         "vessel": vessel.name,
         "restoring": kind.name(),
-        "omega_rad_s": omega,
+        "radiation": if args.cummins { "cummins" } else { "constant" },
+        "omega_rad_s": if args.cummins { serde_json::Value::Null } else { json!(omega) },
         "steps": trace.steps,
         "summary": summary.rows_json(),
         "samples": series.rows_json(),

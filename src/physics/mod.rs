@@ -13,6 +13,7 @@ pub mod linalg;
 pub mod mesh;
 pub mod periods;
 pub mod restoring;
+pub mod retardation;
 pub mod simulate;
 pub mod stability;
 pub mod vessel;

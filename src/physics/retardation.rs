@@ -1,0 +1,302 @@
+//! Motion in time with frequency-dependent added mass and damping: the
+//! Cummins equation (Cummins 1962; Fossen's *Handbook*, §5.3),
+//!
+//!   [M_RB + A(∞)] η̈ + ∫₀ᵗ K(t − τ) η̇(τ) dτ + D_ext η̇ + g(η) = τ(t),
+//!
+//! with the retardation functions K(t) = (2/π) ∫₀^∞ B(ω) cos(ωt) dω and A(∞)
+//! from Ogilvie's relation A(ω) = A(∞) − (1/ω) ∫₀^∞ K(t) sin(ωt) dt. A
+//! frequency-domain table gives both: B(ω) is taken piecewise linear between its
+//! frequencies (from B = 0 at ω = 0 when the table starts above 0) and zero
+//! beyond its last, and K is integrated exactly for that B.
+
+use super::PhysicsError;
+use super::periods::FrequencyTable;
+use super::simulate::{ForcingFunction, RestoringFunction, Sample, State, Trace};
+use nalgebra::{Matrix6, Vector6};
+
+/// K(t) on a uniform grid t_j = j·dt, j = 0 … n, and A(∞).
+#[derive(Debug, Clone)]
+pub struct Retardation {
+    pub dt: f64,
+    pub kernel: Vec<Matrix6<f64>>,
+    /// A(∞) by Ogilvie's relation, the mean over the table's frequencies.
+    pub added_mass_infinity: Matrix6<f64>,
+    /// The largest |A(∞) estimate − mean| over the frequencies, relative to
+    /// the largest diagonal entry of A(∞): how consistent A and B are.
+    pub added_mass_infinity_spread: f64,
+}
+
+/// ∫ B(ω) cos(ωt) dω over one segment where B runs linearly from b0 at w0 to
+/// b1 at w1 (each entry of the 6×6 matrices), exactly: by parts,
+/// [B sin(ωt)/t + B' cos(ωt)/t²]. For ωt small across the segment the
+/// cancellation of that form is avoided by Simpson's rule, exact to
+/// O((w1 − w0)⁵ t⁴).
+fn segment_cosine(w0: f64, w1: f64, b0: &Matrix6<f64>, b1: &Matrix6<f64>, t: f64) -> Matrix6<f64> {
+    let width = w1 - w0;
+    if t * width < 1e-2 {
+        let mid = (b0 + b1) * 0.5;
+        let wm = 0.5 * (w0 + w1);
+        return (b0 * (w0 * t).cos() + mid * (4.0 * (wm * t).cos()) + b1 * (w1 * t).cos())
+            * (width / 6.0);
+    }
+    let slope = (b1 - b0) / width;
+    let (s0, c0) = (w0 * t).sin_cos();
+    let (s1, c1) = (w1 * t).sin_cos();
+    (b1 * s1 - b0 * s0) / t + slope * ((c1 - c0) / (t * t))
+}
+
+/// The table's frequencies and damping, from ω = 0 (B = 0 there when the
+/// table starts above it).
+fn damping_from_zero(table: &FrequencyTable) -> (Vec<f64>, Vec<Matrix6<f64>>) {
+    let mut omega = table.omega.clone();
+    let mut damping = table.damping.clone();
+    if omega.first().is_some_and(|&w| w > 0.0) {
+        omega.insert(0, 0.0);
+        damping.insert(0, Matrix6::zeros());
+    }
+    (omega, damping)
+}
+
+/// K(t) = (2/π) ∫₀^ω_max B(ω) cos(ωt) dω for the piecewise-linear B of the
+/// table (the module doc).
+pub fn retardation_function(table: &FrequencyTable, t: f64) -> Matrix6<f64> {
+    let (omega, damping) = damping_from_zero(table);
+    let mut k = Matrix6::zeros();
+    for s in 1..omega.len() {
+        k += segment_cosine(omega[s - 1], omega[s], &damping[s - 1], &damping[s], t);
+    }
+    k * (2.0 / std::f64::consts::PI)
+}
+
+/// K(t) on t = 0, dt, …, up to `duration`, and A(∞) by Ogilvie's relation at
+/// every frequency of the table above 0 (the integral over the kernel's grid
+/// by the trapezoidal rule), averaged.
+pub fn retardation(
+    table: &FrequencyTable,
+    dt: f64,
+    duration: f64,
+) -> Result<Retardation, PhysicsError> {
+    if table.damping.is_empty() || table.omega.len() < 2 {
+        return Err(PhysicsError::InvalidValue {
+            what: "hydrodynamic data".into(),
+            expected: "a table of A(ω) and B(ω) at two frequencies or more (the retardation functions come from B(ω))".into(),
+            got: format!("{} frequencies", table.omega.len()),
+        });
+    }
+    if !(dt > 0.0 && duration > dt && (duration / dt) <= 1e6) {
+        return Err(PhysicsError::InvalidValue {
+            what: "retardation grid".into(),
+            expected: "0 < dt < duration, at most 10⁶ steps".into(),
+            got: format!("dt = {dt} s, duration = {duration} s"),
+        });
+    }
+    let n = (duration / dt).ceil() as usize;
+    let kernel: Vec<Matrix6<f64>> = (0..=n)
+        .map(|j| retardation_function(table, j as f64 * dt))
+        .collect();
+    if kernel.iter().any(|k| k.iter().any(|v| !v.is_finite())) {
+        return Err(PhysicsError::NonFinite("the retardation functions".into()));
+    }
+    let estimates: Vec<Matrix6<f64>> = table
+        .omega
+        .iter()
+        .zip(&table.added_mass)
+        .filter(|(w, _)| **w > 0.0)
+        .map(|(&w, a)| {
+            let mut integral = Matrix6::zeros();
+            for (j, k) in kernel.iter().enumerate() {
+                let weight = if j == 0 || j == n { 0.5 } else { 1.0 };
+                integral += k * (weight * (w * j as f64 * dt).sin());
+            }
+            a + integral * (dt / w)
+        })
+        .collect();
+    let mean = estimates.iter().sum::<Matrix6<f64>>() / estimates.len() as f64;
+    let scale = (0..6).map(|i| mean[(i, i)].abs()).fold(0.0, f64::max);
+    let spread = estimates
+        .iter()
+        .map(|e| (e - mean).amax())
+        .fold(0.0, f64::max)
+        / scale.max(1e-300);
+    Ok(Retardation {
+        dt,
+        kernel,
+        added_mass_infinity: mean,
+        added_mass_infinity_spread: spread,
+    })
+}
+
+/// What drives a Cummins run: [M_RB + A(∞)] η̈ + μ(t) + D η̇ + g(η) = τ(t),
+/// μ(t) = ∫₀ᵗ K(t − τ) η̇(τ) dτ (only as much of the past as the kernel holds).
+pub struct CumminsProblem<'a> {
+    /// M_RB + A(∞).
+    pub mass: Matrix6<f64>,
+    /// Damping besides the radiation's (external, moorings, viscous).
+    pub damping: Matrix6<f64>,
+    pub retardation: &'a Retardation,
+    pub restoring: RestoringFunction<'a>,
+    pub forcing: Option<ForcingFunction<'a>>,
+}
+
+/// The kernel as the integrator reads it: each entry K_ij that is not zero,
+/// at whole steps (K(m h)) and half steps (K((m + ½) h)), each stored
+/// backwards, so that the memory sum runs forwards through both the kernel and
+/// the history.
+struct Memory {
+    entries: Vec<(usize, usize, Vec<f64>, Vec<f64>)>,
+    /// ν_j(t_k), a history per DOF.
+    history: [Vec<f64>; 6],
+}
+
+/// Σ a_k b_k in four interleaved sums (which the compiler keeps in vector
+/// registers; one running sum would be a chain of dependent additions).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (a4, b4) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = a4
+        .remainder()
+        .iter()
+        .zip(b4.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in a4.zip(b4) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+impl Memory {
+    fn new(r: &Retardation, capacity: usize) -> Memory {
+        let mut entries = Vec::new();
+        for i in 0..6 {
+            for j in 0..6 {
+                if r.kernel.iter().any(|k| k[(i, j)] != 0.0) {
+                    let backwards = |skip: usize| -> Vec<f64> {
+                        let mut v: Vec<f64> = r
+                            .kernel
+                            .iter()
+                            .skip(skip)
+                            .step_by(2)
+                            .map(|k| k[(i, j)])
+                            .collect();
+                        v.reverse();
+                        v
+                    };
+                    entries.push((i, j, backwards(0), backwards(1)));
+                }
+            }
+        }
+        Memory {
+            entries,
+            history: std::array::from_fn(|_| Vec::with_capacity(capacity)),
+        }
+    }
+
+    fn push(&mut self, v: &Vector6<f64>) {
+        for (d, h) in self.history.iter_mut().enumerate() {
+            h.push(v[d]);
+        }
+    }
+
+    /// ∫₀^t_n K(t_n + c h − τ) ν(τ) dτ, c = `half`/2 ∈ {0, ½, 1}, by the
+    /// trapezoidal rule over the stored velocities ν(t_0) … ν(t_n) as far back
+    /// as the kernel reaches: K((n − k + c) h) is K(m h) with m = n − k (+ 1
+    /// for c = 1), or K((m + ½) h) for c = ½.
+    fn past(&self, half: usize, h: f64) -> Vector6<f64> {
+        let n = self.history[0].len() - 1;
+        let mut mu = Vector6::zeros();
+        for (i, j, whole, halves) in &self.entries {
+            // Backwards: the last entry is m = 0 (m = 1 for c = 1).
+            let kernel = match half {
+                0 => &whole[..],
+                1 => &halves[..],
+                _ => &whole[..whole.len().saturating_sub(1)],
+            };
+            let len = (n + 1).min(kernel.len());
+            if len < 2 {
+                continue;
+            }
+            let k = &kernel[kernel.len() - len..];
+            let v = &self.history[*j][n + 1 - len..=n];
+            let ends = 0.5 * (k[0] * v[0] + k[len - 1] * v[len - 1]);
+            mu[*i] += (dot(k, v) - ends) * h;
+        }
+        mu
+    }
+}
+
+/// Integrates a Cummins problem from `start` with the classical fourth-order
+/// Runge–Kutta method at the kernel's step dt (fixed: the memory is kept at
+/// those times), the convolution by the trapezoidal rule over the stored
+/// velocities plus the part of the step the stage reaches (the kernel is
+/// sampled at half steps for the midpoint stages, so `retardation.dt` must be
+/// half the step). Samples every `output_step`, a whole number of steps.
+pub fn integrate_cummins(
+    p: &CumminsProblem,
+    start: State,
+    duration: f64,
+    output_step: f64,
+) -> Result<Trace, PhysicsError> {
+    let r = p.retardation;
+    let h = 2.0 * r.dt;
+    let every = (output_step / h).round().max(1.0) as usize;
+    if !(duration > 0.0 && duration.is_finite()) || duration / h > 1e7 {
+        return Err(PhysicsError::InvalidValue {
+            what: "duration".into(),
+            expected: "a positive time of at most 10⁷ steps".into(),
+            got: format!("{duration} s at a step of {h} s"),
+        });
+    }
+    let inverse_mass = p
+        .mass
+        .try_inverse()
+        .ok_or_else(|| PhysicsError::Singular("M_RB + A(∞) is singular".into()))?;
+    let steps = (duration / h).round() as usize;
+    let mut memory = Memory::new(r, steps + 1);
+    memory.push(&start.1);
+    let mut samples = vec![Sample {
+        t: 0.0,
+        eta: start.0,
+        velocity: start.1,
+    }];
+    let mut state = start;
+    for n in 0..steps {
+        let t = n as f64 * h;
+        // The past's share of μ at t_n, t_n + h/2 and t_n + h; the stage adds
+        // the last part, [t_n, t_n + c h], by the trapezoid with its own ν.
+        let past = [memory.past(0, h), memory.past(1, h), memory.past(2, h)];
+        let newest = state.1;
+        let accel = |tau: f64, s: &State, half: usize| {
+            let c = half as f64 / 2.0;
+            let mu = past[half] + (r.kernel[half] * newest + r.kernel[0] * s.1) * (0.5 * c * h);
+            let g = (p.restoring)(&s.0)?;
+            let force = p.forcing.map_or_else(Vector6::zeros, |f| f(tau));
+            let a = inverse_mass * (force - mu - p.damping * s.1 - g);
+            if a.iter().all(|x| x.is_finite()) {
+                Ok((s.1, a))
+            } else {
+                Err(PhysicsError::NonFinite("the acceleration".into()))
+            }
+        };
+        let add = |s: &State, k: &State, f: f64| (s.0 + k.0 * f, s.1 + k.1 * f);
+        let k1 = accel(t, &state, 0)?;
+        let k2 = accel(t + h / 2.0, &add(&state, &k1, h / 2.0), 1)?;
+        let k3 = accel(t + h / 2.0, &add(&state, &k2, h / 2.0), 1)?;
+        let k4 = accel(t + h, &add(&state, &k3, h), 2)?;
+        state = (
+            state.0 + (k1.0 + (k2.0 + k3.0) * 2.0 + k4.0) * (h / 6.0),
+            state.1 + (k1.1 + (k2.1 + k3.1) * 2.0 + k4.1) * (h / 6.0),
+        );
+        memory.push(&state.1);
+        if (n + 1) % every == 0 {
+            samples.push(Sample {
+                t: (n + 1) as f64 * h,
+                eta: state.0,
+                velocity: state.1,
+            });
+        }
+    }
+    Ok(Trace { samples, steps })
+}
