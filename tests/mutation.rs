@@ -19,9 +19,11 @@ use hydro::physics::Vector3;
 use hydro::physics::ballast::{ballast_matrix, heave_roll_pitch_block, trim_volumes};
 use hydro::physics::mesh::{Mesh, Position, Quadrature, hydrostatics, mesh_restoring_forces};
 use hydro::physics::periods::{
-    OSCILLATING_DOFS, OscillationProblem, coupled_modes, decoupled_mode, decoupling_point,
+    AddedMass, OSCILLATING_DOFS, OscillationProblem, coupled_modes, decoupled_mode,
+    decoupling_point,
 };
 use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::retardation::retardation;
 use hydro::physics::stability::stability;
 use nalgebra::DVector;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -183,6 +185,9 @@ fn exercise_vessel(loaded: &LoadedVessel) {
             let _ = decoupled_mode(&at, dof, 0.5);
         }
         let _ = coupled_modes(&p);
+        if let AddedMass::Table(t) = &d.added_mass {
+            let _ = retardation(t, 0.05, 10.0);
+        }
     }
     if v.tanks.len() >= 3 {
         let centres: Vec<Vector3<f64>> = v.tanks.iter().map(|t| t.centre).collect();
@@ -616,6 +621,7 @@ fn mutated_loading_conditions() {
 fn mutated_hydrodynamic_conditions() {
     use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
     use hydro::physics::periods::{OscillationProblem, coupled_modes};
+    use hydro::physics::retardation::retardation;
     let dir = tempfile::tempdir().unwrap();
     copy_dir(
         &root().join("vessels/capytaine-barge"),
