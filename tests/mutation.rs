@@ -621,7 +621,6 @@ fn mutated_loading_conditions() {
 fn mutated_hydrodynamic_conditions() {
     use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
     use hydro::physics::periods::{OscillationProblem, coupled_modes};
-    use hydro::physics::retardation::retardation;
     let dir = tempfile::tempdir().unwrap();
     copy_dir(
         &root().join("vessels/capytaine-barge"),
