@@ -334,10 +334,39 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         );
         let retardation = retardation(table, h / 2.0, memory).with_context(|| path.clone())?;
         if retardation.added_mass_infinity_spread > 0.05 {
-            super::note_line(&format!(
-                "{path}: A(∞) by Ogilvie's relation varies by {:.1} % of its largest term across the table's frequencies: its A(ω) and B(ω) are not quite consistent, or B(ω) is cut off early",
-                100.0 * retardation.added_mass_infinity_spread
-            ));
+            // How much of B(ω) the table's last frequency leaves out: its
+            // diagonal there against its peak.
+            let last = table.damping.last().expect("a table with damping");
+            let tail = (0..6)
+                .map(|i| {
+                    let peak = table
+                        .damping
+                        .iter()
+                        .map(|b| b[(i, i)].abs())
+                        .fold(0.0, f64::max);
+                    if peak > 0.0 {
+                        last[(i, i)].abs() / peak
+                    } else {
+                        0.0
+                    }
+                })
+                .fold(0.0, f64::max);
+            let text = format!(
+                "{path}: A(∞) by Ogilvie's relation varies by {:.1} % of its largest term across the table's frequencies, and B(ω) still has {:.0} % of its peak at the last, ω = {} rad/s: {}",
+                100.0 * retardation.added_mass_infinity_spread,
+                100.0 * tail,
+                hydro::output::number_text(*table.omega.last().expect("a table")),
+                if retardation.added_mass_infinity_spread > 0.1 {
+                    "the Cummins form is unreliable with these data (compare `hydro periods`, or drop --cummins)"
+                } else {
+                    "A(ω) and B(ω) are not quite consistent, or B(ω) is cut off early"
+                }
+            );
+            if retardation.added_mass_infinity_spread > 0.1 {
+                super::warn(&text);
+            } else {
+                super::note_line(&text);
+            }
         }
         let cummins = CumminsProblem {
             mass: problem.rigid_body_mass + retardation.added_mass_infinity,
