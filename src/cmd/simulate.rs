@@ -13,9 +13,12 @@ use hydro::physics::mesh::{Position, mesh_restoring_forces};
 use hydro::physics::periods::AddedMass;
 use hydro::physics::periods::{DOF_NAMES, coupled_modes};
 use hydro::physics::restoring::{restoring_forces, restoring_matrix};
-use hydro::physics::retardation::{CumminsProblem, integrate_cummins, retardation};
+use hydro::physics::retardation::{
+    CumminsProblem, damping_cut_off, integrate_cummins, retardation,
+};
 use hydro::physics::simulate::{
-    MotionProblem, Tolerance, integrate, measured_period_and_decrement, steady_amplitude,
+    MotionProblem, Tolerance, integrate, measured_period_and_decrement, static_offset,
+    steady_amplitude,
 };
 use serde_json::json;
 use std::path::PathBuf;
@@ -229,11 +232,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             &Position::default(),
         )
         .with_context(|| path.clone())?;
-        let block = linear_g.fixed_view::<3, 3>(2, 2).into_owned();
-        let offset = block
-            .lu()
-            .solve(&-at_rest.fixed_rows::<3>(2).into_owned())
-            .unwrap_or_default();
+        let offset = static_offset(&at_rest, &linear_g).unwrap_or_default();
         if offset.iter().any(|o| o.abs() > 1e-4) {
             super::note_line(&format!(
                 "{path}: at η = 0 the hull mesh is not in equilibrium with this mass and CG; it floats near z = {:.3} m, φ = {:.3}°, θ = {:.3}° (linear estimate) and the motion is about there",
@@ -334,23 +333,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         );
         let retardation = retardation(table, h / 2.0, memory).with_context(|| path.clone())?;
         if retardation.added_mass_infinity_spread > 0.05 {
-            // How much of B(ω) the table's last frequency leaves out: its
-            // diagonal there against its peak.
-            let last = table.damping.last().expect("a table with damping");
-            let tail = (0..6)
-                .map(|i| {
-                    let peak = table
-                        .damping
-                        .iter()
-                        .map(|b| b[(i, i)].abs())
-                        .fold(0.0, f64::max);
-                    if peak > 0.0 {
-                        last[(i, i)].abs() / peak
-                    } else {
-                        0.0
-                    }
-                })
-                .fold(0.0, f64::max);
+            let tail = damping_cut_off(table);
             let text = format!(
                 "{path}: A(∞) by Ogilvie's relation varies by {:.1} % of its largest term across the table's frequencies, and B(ω) still has {:.0} % of its peak at the last, ω = {} rad/s: {}",
                 100.0 * retardation.added_mass_infinity_spread,

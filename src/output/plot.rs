@@ -176,6 +176,8 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
     std::fs::write(path, svg).map_err(|e| e.to_string())
 }
 
+/// Draws the figure of canvas size (width, height) into `svg`, at S times
+/// that size.
 fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Result<(), String> {
     let panels = figure.charts.len().max(1);
     let (width, legend_width) = (width * S, 230 * S);

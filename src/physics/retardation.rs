@@ -57,6 +57,29 @@ fn damping_from_zero(table: &FrequencyTable) -> (Vec<f64>, Vec<Matrix6<f64>>) {
     (omega, damping)
 }
 
+/// How much of B(ω) a table leaves out at its high end: the largest diagonal
+/// B_ii at its last frequency over that entry's peak (0 for a table whose
+/// damping has died away, 1 for one cut off at its peak).
+pub fn damping_cut_off(table: &FrequencyTable) -> f64 {
+    let Some(last) = table.damping.last() else {
+        return 0.0;
+    };
+    (0..6)
+        .map(|i| {
+            let peak = table
+                .damping
+                .iter()
+                .map(|b| b[(i, i)].abs())
+                .fold(0.0, f64::max);
+            if peak > 0.0 {
+                last[(i, i)].abs() / peak
+            } else {
+                0.0
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
 /// K(t) = (2/π) ∫₀^ω_max B(ω) cos(ωt) dω for the piecewise-linear B of the
 /// table (the module doc).
 pub fn retardation_function(table: &FrequencyTable, t: f64) -> Matrix6<f64> {
@@ -299,4 +322,28 @@ pub fn integrate_cummins(
         }
     }
     Ok(Trace { samples, steps })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cut_off_is_the_last_damping_over_its_peak() {
+        let entry = |v: f64| {
+            let mut m = Matrix6::zeros();
+            m[(3, 3)] = v;
+            m
+        };
+        let mut table = FrequencyTable {
+            omega: vec![0.5, 1.0, 2.0],
+            added_mass: vec![Matrix6::zeros(); 3],
+            damping: vec![entry(1.0), entry(4.0), entry(1.0)],
+        };
+        assert_eq!(damping_cut_off(&table), 0.25);
+        table.damping[2] = entry(4.0);
+        assert_eq!(damping_cut_off(&table), 1.0);
+        table.damping.clear();
+        assert_eq!(damping_cut_off(&table), 0.0);
+    }
 }

@@ -225,6 +225,14 @@ pub fn integrate(
     Ok(Trace { samples, steps })
 }
 
+/// Where a body whose restoring force at η = 0 is g(0) comes to rest, to first
+/// order: the heave, roll and pitch δ of G₃₄₅ δ = −g₃₄₅(0) (reference §3's
+/// linear restoring); `None` when that block of G is singular.
+pub fn static_offset(at_rest: &Vector6<f64>, g: &Matrix6<f64>) -> Option<nalgebra::Vector3<f64>> {
+    let block = g.fixed_view::<3, 3>(2, 2).into_owned();
+    block.lu().solve(&-at_rest.fixed_rows::<3>(2).into_owned())
+}
+
 /// Upward zero crossings of x(t) (linear between samples) and the positive
 /// peaks (parabola through the three samples around each maximum).
 pub fn crossings_and_peaks(t: &[f64], x: &[f64]) -> (Vec<f64>, Vec<f64>) {
@@ -272,4 +280,26 @@ pub fn steady_amplitude(x: &[f64]) -> f64 {
             (l.min(*v), h.max(*v))
         });
     0.5 * (hi - lo)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_static_offset_solves_the_heave_roll_pitch_block() {
+        // G₃₄₅ with a heave–pitch coupling; δ = −G₃₄₅⁻¹ g(0), checked by
+        // putting it back: G₃₄₅ δ + g(0) = 0.
+        let mut g = Matrix6::zeros();
+        g[(2, 2)] = 2.0e7;
+        g[(3, 3)] = 5.0e8;
+        g[(4, 4)] = 9.0e9;
+        g[(2, 4)] = 1.0e8;
+        g[(4, 2)] = 1.0e8;
+        let at_rest = Vector6::new(3.0, -1.0, 4.0e5, 2.0e6, -3.0e7, 8.0);
+        let d = static_offset(&at_rest, &g).unwrap();
+        let back = g.fixed_view::<3, 3>(2, 2) * d + at_rest.fixed_rows::<3>(2);
+        assert!(back.amax() < 1e-9 * 3.0e7, "{back}");
+        assert!(static_offset(&at_rest, &Matrix6::zeros()).is_none());
+    }
 }

@@ -282,9 +282,16 @@ impl Mesh {
     /// (earth z of its deepest vertex), 0 if it is all above.
     pub fn depth_below_water(&self, position: &Position) -> f64 {
         let r = rotation(position.phi, position.theta);
-        super::map_vertices(&self.vertices, |v| (r * v).z + position.z)
-            .into_iter()
-            .fold(0.0, f64::max)
+        let depth = |v: &Vector3<f64>| (r * v).z + position.z;
+        if self.vertices.len() < super::PARALLEL_VERTICES {
+            self.vertices.iter().map(depth).fold(0.0, f64::max)
+        } else {
+            use rayon::prelude::*;
+            self.vertices
+                .par_iter()
+                .map(depth)
+                .reduce(|| 0.0, f64::max)
+        }
     }
 }
 
