@@ -131,3 +131,61 @@ fn restoring_prints_g_o_of_the_filling() {
         );
     }
 }
+
+/// Every number of two JSON reports, in order, with the keys they sit under.
+fn numbers(v: &serde_json::Value, path: &str, out: &mut Vec<(String, f64)>) {
+    match v {
+        serde_json::Value::Number(n) => out.push((path.to_string(), n.as_f64().unwrap())),
+        serde_json::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                numbers(x, &format!("{path}[{i}]"), out);
+            }
+        }
+        serde_json::Value::Object(o) => {
+            for (k, x) in o {
+                numbers(x, &format!("{path}.{k}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+#[test]
+fn a_loading_condition_by_level_is_the_same_condition_by_percent() {
+    // box-barge-stability.toml's slack tank (10 × 14 × 1.2 m, 50 % full)
+    // written as level = 0.6 m: `hydro stability` gives every number again
+    // (GZ curve, criteria, free-surface moment) to 1e-12.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("vessels/box-barge-stability.toml")
+        .unwrap()
+        .replace("percent = 50.0", "level = 0.6");
+    assert!(text.contains("level = 0.6"));
+    let by_level = dir.path().join("by-level.toml");
+    std::fs::write(&by_level, text).unwrap();
+    std::fs::create_dir(dir.path().join("meshes")).unwrap();
+    std::fs::copy(
+        "vessels/meshes/box-barge.gdf",
+        dir.path().join("meshes/box-barge.gdf"),
+    )
+    .unwrap();
+    let run = |path: &str| {
+        let (code, json, err) = common::hydro_run(&["stability", path, "--format", "json"]);
+        assert!(matches!(code, Some(0) | Some(1)), "{err}");
+        let mut out = Vec::new();
+        numbers(&json, "", &mut out);
+        out
+    };
+    let (a, b) = (
+        run("vessels/box-barge-stability.toml"),
+        run(by_level.to_str().unwrap()),
+    );
+    assert!(a.len() > 100, "{} numbers", a.len());
+    assert_eq!(a.len(), b.len());
+    for ((p, x), (q, y)) in a.iter().zip(&b) {
+        assert_eq!(p, q);
+        assert!(
+            (x - y).abs() <= 1e-12 * x.abs().max(y.abs()).max(1.0),
+            "{p}: {x} vs {y}"
+        );
+    }
+}
