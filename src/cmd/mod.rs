@@ -104,7 +104,7 @@ enum Command {
     /// Natural periods in heave, roll and pitch, decoupled and coupled
     #[command(after_help = examples!("hydro periods vessels/tanker.toml", "hydro periods vessels/semisub.toml --sweep gm_t=1:1:8", "hydro periods vessels/barge-drafts.toml --sweep draft=2:0.25:4"), allow_negative_numbers = true)]
     Periods(periods::PeriodsArgs),
-    /// Free decay in time from an initial heave, roll or pitch, with the nonlinear restoring
+    /// Motion in time: free decay or a harmonic force, with the restoring of the hull mesh or of §2/§3, A and B at one ω or by the Cummins equation
     #[command(after_help = examples!("hydro simulate vessels/box-barge.toml --phi 20", "hydro simulate vessels/tanker.toml --z 1 --restoring linear --format csv", "hydro simulate vessels/tanker.toml --z 1 --cummins"), allow_negative_numbers = true)]
     Simulate(simulate::SimulateArgs),
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀

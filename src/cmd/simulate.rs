@@ -70,7 +70,8 @@ pub struct SimulateArgs {
     /// How far back the memory of the Cummins equation reaches, s
     #[arg(long, default_value_t = 60.0, requires = "cummins")]
     pub memory: f64,
-    /// Relative tolerance of the integrator's local error
+    /// Relative tolerance of the integrator's local error (Dormand–Prince;
+    /// --cummins steps at a fixed 200th of the fastest period instead)
     #[arg(long, default_value_t = 1e-9)]
     pub rtol: f64,
     /// Also draw the motion into this SVG file
