@@ -287,10 +287,7 @@ impl Mesh {
             self.vertices.iter().map(depth).fold(0.0, f64::max)
         } else {
             use rayon::prelude::*;
-            self.vertices
-                .par_iter()
-                .map(depth)
-                .reduce(|| 0.0, f64::max)
+            self.vertices.par_iter().map(depth).reduce(|| 0.0, f64::max)
         }
     }
 }
