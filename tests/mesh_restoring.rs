@@ -418,3 +418,43 @@ fn simulate_takes_the_mesh_restoring_by_default_and_says_so() {
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("no [hull] mesh"), "{err}");
 }
+
+#[test]
+fn an_open_mesh_leaves_the_restoring_to_the_formulas_and_says_so() {
+    // The MSS tanker's WAMIT panels stop at the waterline: any heel puts that
+    // open edge under water, so by default the §3 formulas restore (with a
+    // note), and `--restoring mesh` is refused at the first step with a hint.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("vessels");
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root.join("tanker-mesh.toml"))
+        .unwrap()
+        .replace(
+            "\"mss/tanker/tanker.gdf\"",
+            &format!("{:?}", root.join("mss/tanker/tanker.gdf")),
+        )
+        + &format!(
+            "\n[hydrodynamics]\nwamit = {:?}\n",
+            root.join("mss/tanker/tanker")
+        );
+    let path = dir.path().join("tanker-open-mesh.toml");
+    std::fs::write(&path, text).unwrap();
+    let vessel = path.to_str().unwrap();
+    let (code, json, err) = common::hydro_run(&[
+        "simulate",
+        vessel,
+        "--phi",
+        "3",
+        "--duration",
+        "30",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(json["restoring"], "formulas");
+    assert!(err.contains("the hull mesh is open"), "{err}");
+    let (code, _, err) =
+        common::hydro_run(&["simulate", vessel, "--phi", "3", "--restoring", "mesh"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("--restoring formulas"), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+}

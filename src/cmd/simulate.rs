@@ -51,8 +51,8 @@ pub struct SimulateArgs {
     #[arg(long)]
     pub omega: Option<f64>,
     /// g(η): `mesh`, exact from the vessel's hull mesh at every attitude (the
-    /// default when the vessel has one); `formulas`, the nonlinear forms of
-    /// reference §2/§3 (the default otherwise); `linear`, G η
+    /// default when the vessel has a closed one); `formulas`, the nonlinear
+    /// forms of reference §2/§3 (the default otherwise); `linear`, G η
     #[arg(long, value_enum)]
     pub restoring: Option<RestoringKind>,
     /// A harmonic force DOF:AMPLITUDE:OMEGA, τ = F sin ωt on one DOF (surge,
@@ -217,7 +217,13 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             anyhow::bail!("--restoring mesh: {path} has no [hull] mesh; use formulas or linear")
         }
         (Some(k), _) => k,
-        (None, Some(_)) => RestoringKind::Mesh,
+        (None, Some(hull)) if hull.mesh.is_closed() => RestoringKind::Mesh,
+        (None, Some(_)) => {
+            super::note_line(&format!(
+                "{path}: the hull mesh is open (the wetted surface only, as a WAMIT run's): the restoring comes from the §2/§3 formulas; `--restoring mesh` takes it from the mesh while its open edge stays above the water"
+            ));
+            RestoringKind::Formulas
+        }
         (None, None) => RestoringKind::Formulas,
     };
     if let (RestoringKind::Mesh, Some(hull)) = (kind, &loaded.hull) {
