@@ -1,5 +1,5 @@
 //! Motion in time with frequency-dependent added mass and damping: the
-//! Cummins equation (Cummins 1962; Fossen's *Handbook*, §5.3),
+//! Cummins equation (Cummins 1962, with Ogilvie's 1964 relations),
 //!
 //!   [M_RB + A(∞)] η̈ + ∫₀ᵗ K(t − τ) η̇(τ) dτ + D_ext η̇ + g(η) = τ(t),
 //!
