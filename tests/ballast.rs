@@ -1,6 +1,8 @@
 //! Ballast against reference §6: Example 4.3's closed form, the bounded solution,
 //! and the pretrimming simulation's invariants.
 
+mod common;
+
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::ballast::{
@@ -300,19 +302,12 @@ fn trim_default_vessel_and_json() {
 }
 
 fn trim_json(args: &[&str]) -> serde_json::Value {
-    let out = hydro()
-        .arg("trim")
-        .args(args)
-        .args(["--format", "json"])
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    let mut all = vec!["trim"];
+    all.extend_from_slice(args);
+    all.extend(["--format", "json"]);
+    let (code, json, err) = common::hydro_run(&all);
+    assert_eq!(code, Some(0), "{err}");
+    json
 }
 
 fn changes(v: &serde_json::Value) -> Vec<f64> {

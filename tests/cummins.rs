@@ -173,14 +173,7 @@ fn a_forced_cummins_run_settles_to_the_frequency_domain_response() {
         ]);
         assert_eq!(code, Some(0), "{err}");
         assert_eq!(json["radiation"], "cummins");
-        let steady = json["summary"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|r| r["dof"] == "heave")
-            .unwrap()["steady_amplitude"]
-            .as_f64()
-            .unwrap();
+        let steady = common::simulate_summary(&json, "heave", "steady_amplitude");
         let a = d.added_mass.added_mass_at(omega).unwrap();
         let b = d.added_mass.damping_at(omega) + d.external_damping;
         let m = d.rigid_body_mass + a;

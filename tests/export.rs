@@ -9,29 +9,10 @@ use std::path::Path;
 
 use common::hydro_run as hydro;
 
-fn numbers(v: &serde_json::Value, path: &str, out: &mut Vec<(String, f64)>) {
-    match v {
-        serde_json::Value::Number(n) => out.push((path.to_string(), n.as_f64().unwrap())),
-        serde_json::Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                numbers(x, &format!("{path}[{i}]"), out);
-            }
-        }
-        serde_json::Value::Object(o) => {
-            for (k, x) in o {
-                numbers(x, &format!("{path}.{k}"), out);
-            }
-        }
-        _ => {}
-    }
-}
-
 /// Every number of two reports equal to `rel` relative, or within `abs` (the
 /// writer's zeroing of round-off below 1e-14 of a matrix's largest entry).
 fn assert_same(what: &str, a: &serde_json::Value, b: &serde_json::Value, skip: &[&str]) {
-    let (mut x, mut y) = (Vec::new(), Vec::new());
-    numbers(a, "", &mut x);
-    numbers(b, "", &mut y);
+    let (x, y) = (common::json_numbers(a), common::json_numbers(b));
     let keep = |v: Vec<(String, f64)>| -> Vec<(String, f64)> {
         v.into_iter()
             .filter(|(p, _)| !skip.iter().any(|s| p.contains(s)))

@@ -132,24 +132,6 @@ fn restoring_prints_g_o_of_the_filling() {
     }
 }
 
-/// Every number of two JSON reports, in order, with the keys they sit under.
-fn numbers(v: &serde_json::Value, path: &str, out: &mut Vec<(String, f64)>) {
-    match v {
-        serde_json::Value::Number(n) => out.push((path.to_string(), n.as_f64().unwrap())),
-        serde_json::Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
-                numbers(x, &format!("{path}[{i}]"), out);
-            }
-        }
-        serde_json::Value::Object(o) => {
-            for (k, x) in o {
-                numbers(x, &format!("{path}.{k}"), out);
-            }
-        }
-        _ => {}
-    }
-}
-
 #[test]
 fn a_loading_condition_by_level_is_the_same_condition_by_percent() {
     // box-barge-stability.toml's slack tank (10 × 14 × 1.2 m, 50 % full)
@@ -171,9 +153,7 @@ fn a_loading_condition_by_level_is_the_same_condition_by_percent() {
     let run = |path: &str| {
         let (code, json, err) = common::hydro_run(&["stability", path, "--format", "json"]);
         assert!(matches!(code, Some(0) | Some(1)), "{err}");
-        let mut out = Vec::new();
-        numbers(&json, "", &mut out);
-        out
+        common::json_numbers(&json)
     };
     let (a, b) = (
         run("vessels/box-barge-stability.toml"),

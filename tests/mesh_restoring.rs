@@ -388,16 +388,7 @@ fn simulate_takes_the_mesh_restoring_by_default_and_says_so() {
     assert_eq!(mesh["restoring"], "mesh");
     let formulas = run(&["--restoring", "formulas"]);
     assert_eq!(formulas["restoring"], "formulas");
-    let period = |j: &serde_json::Value| {
-        j["summary"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|r| r["dof"] == "roll")
-            .unwrap()["measured_period_s"]
-            .as_f64()
-            .unwrap()
-    };
+    let period = |j: &serde_json::Value| common::simulate_summary(j, "roll", "measured_period_s");
     // At 50° the hull is far from the small-angle formulas: the deck-edge
     // softening makes the two periods differ by more than 10 %.
     assert!(

@@ -66,19 +66,13 @@ fn linear_free_decay_is_the_damped_oscillators() {
         worst = worst.max((s["z_m"].as_f64().unwrap() - expected).abs());
     }
     assert!(worst < 1e-6 * x0, "largest error {worst} m");
-    let heave = json["summary"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|r| r["dof"] == "heave")
-        .unwrap();
-    let period = heave["measured_period_s"].as_f64().unwrap();
+    let period = common::simulate_summary(&json, "heave", "measured_period_s");
     assert!(
         (period / (2.0 * PI / wd) - 1.0).abs() < 1e-4,
         "{period} vs {}",
         2.0 * PI / wd
     );
-    let delta = heave["log_decrement"].as_f64().unwrap();
+    let delta = common::simulate_summary(&json, "heave", "log_decrement");
     let expected = 2.0 * PI * zeta / (1.0 - zeta * zeta).sqrt();
     assert!(
         (delta / expected - 1.0).abs() < 1e-4,
@@ -178,20 +172,14 @@ fn a_forced_oscillator_settles_to_the_response_amplitude() {
             "json",
         ]);
         assert_eq!(code, Some(0), "{err}");
-        let heave = json["summary"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|r| r["dof"] == "heave")
-            .unwrap();
-        let got = heave["steady_amplitude"].as_f64().unwrap();
+        let got = common::simulate_summary(&json, "heave", "steady_amplitude");
         let expected = (f / c33) / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
         assert!(
             (got / expected - 1.0).abs() < 1e-4,
             "r = {r}: {got} vs {expected}"
         );
         // The steady motion's period is the forcing's.
-        let period = heave["measured_period_s"].as_f64().unwrap();
+        let period = common::simulate_summary(&json, "heave", "measured_period_s");
         assert!((period / (2.0 * PI / omega) - 1.0).abs() < 1e-3, "{period}");
     }
 }
@@ -219,14 +207,7 @@ fn quadratic_roll_damping_takes_energy_faster_at_large_amplitude() {
             "json",
         ]);
         assert_eq!(code, Some(0), "{err}");
-        json["summary"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|r| r["dof"] == "roll")
-            .unwrap()["log_decrement"]
-            .as_f64()
-            .unwrap()
+        common::simulate_summary(&json, "roll", "log_decrement")
     };
     let l = load_vessel(std::path::Path::new("vessels/box-barge.toml")).unwrap();
     let d = l.dynamics.clone().unwrap();

@@ -84,6 +84,11 @@ pub fn damping_cut_off(table: &FrequencyTable) -> f64 {
 /// table (the module doc).
 pub fn retardation_function(table: &FrequencyTable, t: f64) -> Matrix6<f64> {
     let (omega, damping) = damping_from_zero(table);
+    kernel_at(&omega, &damping, t)
+}
+
+/// [`retardation_function`] on the table already started at ω = 0.
+fn kernel_at(omega: &[f64], damping: &[Matrix6<f64>], t: f64) -> Matrix6<f64> {
     let mut k = Matrix6::zeros();
     for s in 1..omega.len() {
         k += segment_cosine(omega[s - 1], omega[s], &damping[s - 1], &damping[s], t);
@@ -114,8 +119,9 @@ pub fn retardation(
         });
     }
     let n = (duration / dt).ceil() as usize;
+    let (omega, damping) = damping_from_zero(table);
     let kernel: Vec<Matrix6<f64>> = (0..=n)
-        .map(|j| retardation_function(table, j as f64 * dt))
+        .map(|j| kernel_at(&omega, &damping, j as f64 * dt))
         .collect();
     if kernel.iter().any(|k| k.iter().any(|v| !v.is_finite())) {
         return Err(PhysicsError::NonFinite("the retardation functions".into()));

@@ -330,6 +330,42 @@ pub fn hydro_run(args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
     (out.status.code(), json, err)
 }
 
+/// `key` of the summary row of DOF `dof` in a `simulate` JSON.
+pub fn simulate_summary(v: &serde_json::Value, dof: &str, key: &str) -> f64 {
+    v["summary"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["dof"] == dof)
+        .unwrap_or_else(|| panic!("no summary row for {dof}"))[key]
+        .as_f64()
+        .unwrap()
+}
+
+/// Every number of a JSON report, in order, with the keys it sits under
+/// (`.a[2].b`).
+pub fn json_numbers(v: &serde_json::Value) -> Vec<(String, f64)> {
+    fn walk(v: &serde_json::Value, path: &str, out: &mut Vec<(String, f64)>) {
+        match v {
+            serde_json::Value::Number(n) => out.push((path.to_string(), n.as_f64().unwrap())),
+            serde_json::Value::Array(a) => {
+                for (i, x) in a.iter().enumerate() {
+                    walk(x, &format!("{path}[{i}]"), out);
+                }
+            }
+            serde_json::Value::Object(o) => {
+                for (k, x) in o {
+                    walk(x, &format!("{path}.{k}"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    walk(v, "", &mut out);
+    out
+}
+
 /// The period (s) of the coupled mode named `mode` in a `periods` JSON.
 pub fn coupled_period(v: &serde_json::Value, mode: &str) -> f64 {
     v["coupled"]
