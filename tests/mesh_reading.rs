@@ -1,6 +1,8 @@
 //! The fast mesh path (issue 9) against plain second methods written here: the
-//! chunked, two-core GDF parser against `str::parse`, the two-half weld
-//! against a first-appearance weld by exact coordinates, the parallel
+//! chunked, two-core GDF parser against `str::parse`, the two-half streaming
+//! weld against a first-appearance weld by exact coordinates whatever the
+//! file's line layout, nearly equal vertices joined by the tolerance, GDF
+//! mirrors and NPAN against the panels written out, the parallel
 //! integrals against a one-thread run, the one-pass A_wp(ζ) table against
 //! `hydrostatics` at each sinkage, the fused hydrostatics-and-areas pass
 //! against the two passes apart, the two-half binary STL read against the
@@ -109,6 +111,155 @@ fn chunked_parallel_gdf_reading_equals_the_plain_way() {
         assert_eq!(mesh.face_count(), plain.face_count());
         assert!(mesh.faces().eq(plain.faces()), "faces differ");
     }
+}
+
+/// The panels of [`wigley_gdf`] in file axes, 4 points a panel.
+fn wigley_panels(nx: usize, nz: usize) -> Vec<[[f64; 3]; 4]> {
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, nx, nz);
+    m.faces()
+        .map(|f| {
+            let mut p: Vec<[f64; 3]> = f
+                .iter()
+                .map(|&i| {
+                    let v = m.vertices[i as usize];
+                    [v.x, -v.y, -v.z]
+                })
+                .collect();
+            while p.len() < 4 {
+                p.push(p[p.len() - 1]);
+            }
+            [p[0], p[1], p[2], p[3]]
+        })
+        .collect()
+}
+
+/// GDF text of `panels` with `isy` and `npan` in the header and the numbers
+/// written `per_line` to a line (9 decimals), then `tail`.
+fn gdf_text(panels: &[[[f64; 3]; 4]], isy: u8, npan: usize, per_line: usize, tail: &str) -> String {
+    let mut s = format!("Wigley\n1.0 9.81\n0 {isy}\n{npan}\n");
+    let numbers = panels.iter().flatten().flatten();
+    for (k, c) in numbers.enumerate() {
+        s += &format!("{c:.9}");
+        s.push(if (k + 1) % per_line == 0 { '\n' } else { ' ' });
+    }
+    s + tail
+}
+
+/// The numbers of `panels` as [`gdf_text`] writes them (9 decimals).
+fn as_written(panels: &[[[f64; 3]; 4]]) -> Vec<f64> {
+    let numbers = panels.iter().flatten().flatten();
+    numbers
+        .map(|c| format!("{c:.9}").parse().unwrap())
+        .collect()
+}
+
+fn assert_same_mesh(a: &Mesh, b: &Mesh, what: &str) {
+    assert_eq!(a.vertices.len(), b.vertices.len(), "{what}: vertex count");
+    for (p, q) in a.vertices.iter().zip(&b.vertices) {
+        assert_eq!(
+            p.map(f64::to_bits),
+            q.map(f64::to_bits),
+            "{what}: {p} vs {q}"
+        );
+    }
+    assert!(a.faces().eq(b.faces()), "{what}: faces differ");
+}
+
+fn read_text(text: &str, name: &str) -> Mesh {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(name);
+    std::fs::write(&path, text).unwrap();
+    let from_file = read_mesh(&path).unwrap();
+    assert_same_mesh(&from_file, &parse_gdf(&path, text).unwrap(), name);
+    from_file
+}
+
+#[test]
+fn gdf_read_in_two_halves_whatever_its_line_layout() {
+    // Over the 1 MiB for two halves. The second half is parsed as if its first
+    // line began a vertex; with 1, 2, 4, 5 or 12 numbers a line that holds in
+    // some layouts and not in others (the first half then reads on), and the
+    // cases below include both, which the test checks from the same rule.
+    let panels = wigley_panels(120, 60);
+    let plain = plain_weld(&as_written(&panels), 4);
+    let mut aligned = [0, 0];
+    for per_line in [1, 2, 4, 5, 12] {
+        for pad in 0..3 {
+            let text = gdf_text(&panels, 0, panels.len(), per_line, &" ".repeat(pad));
+            let text = text.replacen("Wigley", &format!("Wigley{}", "x".repeat(pad)), 1);
+            let body = text.match_indices('\n').nth(3).unwrap().0 + 1;
+            assert!(text.len() - body > 1 << 20);
+            let middle = body + (text.len() - body) / 2;
+            let mid = middle + text[middle..].find('\n').unwrap() + 1;
+            let before = text[body..mid].split_whitespace().count();
+            aligned[usize::from(before % 3 == 0)] += 1;
+            let mesh = read_text(&text, "layout.gdf");
+            assert_same_mesh(&mesh, &plain, &format!("{per_line} a line, pad {pad}"));
+        }
+    }
+    assert!(aligned[0] > 0 && aligned[1] > 0, "{aligned:?}");
+}
+
+#[test]
+fn nearly_equal_vertices_are_welded_by_the_tolerance() {
+    // Some zeros written as 1e-9 (within the 1e-9 × 50 m tolerance, far from a
+    // cell's edge) and some as −0, in both halves: the exact weld sees new
+    // vertices there, the tolerance weld joins them, and the mesh is the one
+    // with plain zeros (each vertex where it first appears).
+    let panels = wigley_panels(120, 60);
+    let text = gdf_text(&panels, 0, panels.len(), 3, "");
+    let plain = plain_weld(&as_written(&panels), 4);
+    let mut changed = 0;
+    let lines: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(k, line)| {
+            let mut t: Vec<&str> = line.split(' ').collect();
+            if k > 4 && k % 7 == 0 && t.len() == 3 && t[1].parse::<f64>() == Ok(0.0) {
+                changed += 1;
+                // The zero's other sign, or 1e-9.
+                t[1] = match (k % 2, t[1].starts_with('-')) {
+                    (0, _) => "0.000000001",
+                    (_, true) => "0.000000000",
+                    (_, false) => "-0.000000000",
+                };
+            }
+            t.join(" ")
+        })
+        .collect();
+    assert!(changed > 20, "{changed}");
+    let mesh = read_text(&(lines.join("\n") + "\n"), "near.gdf");
+    assert!(mesh.is_closed());
+    assert_eq!(mesh.vertices.len(), plain.vertices.len());
+    assert!(mesh.faces().eq(plain.faces()), "faces differ");
+    for (p, q) in mesh.vertices.iter().zip(&plain.vertices) {
+        assert!((p - q).norm() <= 1e-9, "{p} vs {q}");
+    }
+}
+
+#[test]
+fn gdf_mirrors_and_panels_beyond_npan() {
+    let panels = wigley_panels(120, 60);
+    // ISY = 1: the panels, then their mirror images about y = 0 in reversed
+    // order, as one file of both written out.
+    let mirrored: Vec<[[f64; 3]; 4]> = panels
+        .iter()
+        .map(|p| {
+            let mut q = p.map(|[x, y, z]| [x, -y, z]);
+            q.reverse();
+            q
+        })
+        .collect();
+    let both: Vec<[[f64; 3]; 4]> = panels.iter().chain(&mirrored).copied().collect();
+    let half = read_text(&gdf_text(&panels, 1, panels.len(), 3, ""), "half.gdf");
+    let whole = read_text(&gdf_text(&both, 0, both.len(), 3, ""), "whole.gdf");
+    assert_same_mesh(&half, &whole, "mirrored");
+    // NPAN smaller than the panels written, and lines after them that are not
+    // numbers: only the first NPAN panels count.
+    let npan = panels.len() * 3 / 4;
+    let text = gdf_text(&panels, 0, npan, 3, "end of panels\n");
+    let plain = plain_weld(&as_written(&panels[..npan]), 4);
+    assert_same_mesh(&read_text(&text, "more.gdf"), &plain, "NPAN");
 }
 
 #[test]

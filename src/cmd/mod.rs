@@ -5,6 +5,7 @@ mod example;
 mod export;
 mod gm;
 mod hull;
+mod memory;
 mod periods;
 mod pretrim;
 mod response;
@@ -161,6 +162,7 @@ pub enum Outcome {
 }
 
 pub fn run() -> ExitCode {
+    memory::keep_freed_memory();
     let cli = Cli::parse();
     QUIET.store(cli.quiet, std::sync::atomic::Ordering::Relaxed);
     let _ = INPUT_FORMAT.set(cli.input_format);

@@ -1,10 +1,9 @@
 //! WAMIT low-order geometry (`.gdf`), parsed as it is read.
 
-use super::weld::{largest_magnitude, weld};
+use super::exact_weld::ExactWelder;
+use super::{ReadAt, read_onto};
 use crate::input::{InputError, finite_number};
 use crate::physics::mesh::Mesh;
-use rayon::prelude::*;
-use std::io::Read;
 use std::path::Path;
 
 /// 10^k for the exact fast path of [`plain_decimal`].
@@ -86,15 +85,19 @@ fn plain_decimal(s: &[u8]) -> Option<(f64, usize)> {
     Some((if negative { -v } else { v }, i))
 }
 
-/// Appends the numbers of `text`, up to `limit` in `out` in all, and returns
-/// the newlines passed; on a token that is not a finite number, returns its
-/// byte offset in `text`.
-fn numbers_in(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize, usize> {
+/// Parses numbers from `text[*pos..]` into `out` until it holds `max` or the
+/// text ends, leaving `*pos` after the last one; on a token that is not a
+/// finite number, returns its offset in `text`.
+fn parse_numbers(
+    text: &[u8],
+    pos: &mut usize,
+    max: usize,
+    out: &mut Vec<f64>,
+) -> Result<(), usize> {
     let end = text.len();
-    let (mut i, mut lines) = (0, 0);
-    while out.len() < limit {
+    let mut i = *pos;
+    while out.len() < max {
         while i < end && text[i].is_ascii_whitespace() {
-            lines += usize::from(text[i] == b'\n');
             i += 1;
         }
         if i == end {
@@ -110,46 +113,105 @@ fn numbers_in(text: &[u8], limit: usize, out: &mut Vec<f64>) -> Result<usize, us
         while i < end && !text[i].is_ascii_whitespace() {
             i += 1;
         }
-        out.push(finite_number(&text[s..i]).ok_or(s)?);
+        match finite_number(&text[s..i]) {
+            Some(v) => out.push(v),
+            None => {
+                *pos = s;
+                return Err(s);
+            }
+        }
     }
-    Ok(lines)
+    *pos = i;
+    Ok(())
 }
 
-/// Parses `text` into `out` (up to `limit` numbers in all) on both cores when
-/// it is long: it is split at whitespace near its middle, the first half parsed
-/// straight into `out` while the second goes into `scratch`. Returns the
-/// newlines passed, or the byte offset of the first bad token.
-fn parse_numbers(
-    text: &[u8],
+/// Bytes read from a GDF at a time by each reading thread: the text is parsed
+/// chunk by chunk, so neither the file nor its coordinates are held in memory.
+const GDF_CHUNK: usize = 4 << 20;
+
+/// Files with at least this many bytes of panels are read in two halves at once.
+const TWO_HALVES: u64 = 1 << 20;
+
+/// Numbers parsed at a time before they are welded (a multiple of 3).
+const BATCH: usize = 3 * 512;
+
+/// The parse of one stretch of the panel numbers: welded as they come.
+struct Stretch {
+    welder: ExactWelder,
+    /// Numbers parsed and not yet welded (fewer than a point's 3).
+    batch: Vec<f64>,
+    /// Numbers parsed in all, and the most wanted.
+    count: usize,
     limit: usize,
-    out: &mut Vec<f64>,
-    scratch: &mut Vec<f64>,
-) -> Result<usize, usize> {
-    if text.len() < 1 << 20 {
-        return numbers_in(text, limit, out);
+    /// The file offset of a token that is not a number, where parsing stopped.
+    bad_token: Option<u64>,
+}
+
+impl Stretch {
+    fn new(limit: usize, welder: ExactWelder) -> Self {
+        Stretch {
+            welder,
+            batch: Vec::with_capacity(BATCH + 3),
+            count: 0,
+            limit,
+            bad_token: None,
+        }
     }
-    let mut mid = text.len() / 2;
-    while mid < text.len() && !text[mid].is_ascii_whitespace() {
-        mid += 1;
+
+    /// Parses and welds the bytes `[from, to)` of `source`, a chunk at a time,
+    /// until the limit or a bad token.
+    fn read(
+        &mut self,
+        path: &Path,
+        source: &(impl ReadAt + ?Sized),
+        from: u64,
+        to: u64,
+    ) -> Result<(), InputError> {
+        let mut buf: Vec<u8> = Vec::with_capacity(GDF_CHUNK + 4096);
+        // The file offset of buf[0], and how far the file has been read.
+        let (mut offset, mut read_to) = (from, from);
+        while self.count < self.limit && self.bad_token.is_none() {
+            let want = (to - read_to).min(GDF_CHUNK as u64) as usize;
+            let got = read_onto(path, source, &mut buf, read_to, want)?;
+            read_to += got as u64;
+            let more = got > 0 && read_to < to;
+            // Parse up to the last whitespace, so no number is cut in two.
+            let cut = if more {
+                buf.iter()
+                    .rposition(|b| b.is_ascii_whitespace())
+                    .unwrap_or(0)
+            } else {
+                buf.len()
+            };
+            self.parse(&buf[..cut], offset);
+            if !more {
+                break;
+            }
+            buf.drain(..cut);
+            offset += cut as u64;
+        }
+        Ok(())
     }
-    let (head, tail) = text.split_at(mid);
-    // A number takes at least two bytes with its separator.
-    out.reserve((head.len() / 2).min(limit - out.len()));
-    scratch.clear();
-    let (first, second) = rayon::join(
-        || numbers_in(head, limit, out),
-        || numbers_in(tail, limit, scratch),
-    );
-    let lines = first?;
-    if out.len() >= limit {
-        return Ok(lines);
-    }
-    let room = limit - out.len();
-    out.extend(scratch.iter().take(room));
-    match second {
-        Err(at) if scratch.len() < room => Err(mid + at),
-        Err(_) => Ok(lines),
-        Ok(more) => Ok(lines + more),
+
+    /// Parses and welds the numbers of `text` (at file offset `offset`).
+    fn parse(&mut self, text: &[u8], offset: u64) {
+        let mut pos = 0;
+        while self.count < self.limit {
+            let before = self.batch.len();
+            let max = before + BATCH.min(self.limit - self.count);
+            let parsed = parse_numbers(text, &mut pos, max, &mut self.batch);
+            self.count += self.batch.len() - before;
+            let whole = self.batch.len() / 3 * 3;
+            self.welder.add(&self.batch[..whole]);
+            self.batch.drain(..whole);
+            if let Err(at) = parsed {
+                self.bad_token = Some(offset + at as u64);
+                return;
+            }
+            if self.batch.len() + whole < max {
+                return; // the text is used up
+            }
+        }
     }
 }
 
@@ -159,68 +221,165 @@ fn parse_numbers(
 /// ULEN only scales WAMIT's non-dimensional outputs, not its geometry (WAMIT
 /// manual; Capytaine and meshmagick read GDF files the same way).
 pub fn parse_gdf(path: &Path, text: &str) -> Result<Mesh, InputError> {
-    read_gdf_stream(path, text.as_bytes(), text.len())
+    read_gdf(path, text.as_bytes(), text.len() as u64)
 }
 
-/// A GDF read from `source` (`length` bytes long, if known) as it is read.
-pub(super) fn read_gdf_stream(
+/// A GDF of `length` bytes read from `source`. A large one is read in two
+/// halves at once, split at a line break, each half parsed and welded by
+/// exact coordinates as it is read ([`ExactWelder`]). The second half is
+/// parsed as if its first line began a vertex, as it does wherever a file
+/// keeps its vertices whole on their lines (every writer we know); when the
+/// first half's count says otherwise, the first half's reader reads on
+/// through the second itself.
+pub(super) fn read_gdf(
     path: &Path,
-    source: impl Read,
-    length: usize,
+    source: &(impl ReadAt + ?Sized),
+    length: u64,
 ) -> Result<Mesh, InputError> {
-    let (coordinates, panels, mirrors) = read_gdf(path, source, length)?;
-    weld_gdf(path, &coordinates, panels, &mirrors)
-}
-
-fn weld_gdf(path: &Path, c: &[f64], panels: usize, mirrors: &[usize]) -> Result<Mesh, InputError> {
-    let point = |k: usize, v: usize| {
-        let b = 12 * k + 3 * v;
-        [c[b], c[b + 1], c[b + 2]]
+    let (npan, mirrors, body) = read_header(path, source)?;
+    let limit = 12 * npan;
+    // A header may claim more panels than the file holds: reserve no more than
+    // its length could hold (a point takes six bytes with its separators).
+    let points = (4 * npan).min((length / 6) as usize + 16);
+    let half = length.saturating_sub(body) / 2;
+    let middle = if length.saturating_sub(body) >= TWO_HALVES {
+        line_start_after(path, source, body + half)?
+    } else {
+        None
     };
-    let size = largest_magnitude(c[..12 * panels].par_iter().copied());
-    weld(path, panels, 4, &point, size, mirrors)
-}
-
-/// Bytes read from a GDF at a time: the text is parsed chunk by chunk, so only
-/// the coordinates, never the whole file, are held in memory.
-const GDF_CHUNK: usize = 4 << 20;
-
-/// Reads more of `source` into `buf` (at most `GDF_CHUNK`); false at its end.
-/// (`read_to_end` fills the spare capacity without zeroing it first.)
-fn fill(path: &Path, source: &mut impl Read, buf: &mut Vec<u8>) -> Result<bool, InputError> {
-    let start = buf.len();
-    buf.reserve(GDF_CHUNK);
-    source
-        .by_ref()
-        .take(GDF_CHUNK as u64)
-        .read_to_end(buf)
-        .map_err(|e| InputError::new(path, format!("cannot read file: {e}")))?;
-    Ok(buf.len() > start)
-}
-
-fn newlines(bytes: &[u8]) -> usize {
-    bytes.iter().filter(|&&b| b == b'\n').count()
-}
-
-/// The coordinates (12 a panel), the panel count and the mirror axes of a GDF
-/// read from `source`.
-fn read_gdf(
-    path: &Path,
-    mut source: impl Read,
-    length: usize,
-) -> Result<(Vec<f64>, usize, Vec<usize>), InputError> {
-    let mut buf: Vec<u8> = Vec::new();
-    let mut more = fill(path, &mut source, &mut buf)?;
-    while more && newlines(&buf) < 4 {
-        more = fill(path, &mut source, &mut buf)?;
+    // A closed mesh of quadrilaterals has about one vertex a panel; the first
+    // half's welder takes the second's points and vertices too.
+    let mut first = Stretch::new(limit, ExactWelder::new(points / 8, points / 4, points));
+    let (first_read, second) = match middle {
+        None => (first.read(path, source, body, length), None),
+        Some(mid) => {
+            let mut second =
+                Stretch::new(limit, ExactWelder::new(points / 8, points / 8, points / 2));
+            let (a, b) = rayon::join(
+                || first.read(path, source, body, mid),
+                || second.read(path, source, mid, length),
+            );
+            (a, Some((mid, b.map(|()| second))))
+        }
+    };
+    first_read?;
+    let welder = match second {
+        _ if first.count == limit || first.bad_token.is_some() => first.welder,
+        None => first.welder,
+        // The second half began within a vertex: read it on from the first.
+        Some((mid, _)) if !first.count.is_multiple_of(3) => {
+            first.read(path, source, mid, length)?;
+            first.welder
+        }
+        Some((_, second)) => {
+            let second = second?;
+            let room = limit - first.count;
+            first.count += second.count.min(room);
+            if second.count < room {
+                first.bad_token = second.bad_token;
+            }
+            first.welder.then(second.welder, room / 3)
+        }
+    };
+    if let Some(at) = first.bad_token {
+        let mut window = Vec::new();
+        read_onto(path, source, &mut window, at, 64)?;
+        let token: String = String::from_utf8_lossy(&window)
+            .split_whitespace()
+            .next()
+            .unwrap_or("")
+            .chars()
+            .take(40)
+            .collect();
+        return Err(
+            InputError::new(path, format!("expected a vertex coordinate, got '{token}'"))
+                .at_line(1 + newlines_before(path, source, at)?),
+        );
     }
-    if buf.iter().all(|b| b.is_ascii_whitespace()) {
+    if first.count < limit {
+        let ends_with_newline = {
+            let mut last = Vec::new();
+            read_onto(path, source, &mut last, length.saturating_sub(1), 1)?;
+            last == b"\n"
+        };
+        let lines = 1 + newlines_before(path, source, length)?;
+        return Err(InputError::new(
+            path,
+            format!(
+                "file ends early: NPAN = {npan} needs {limit} coordinates, found {}",
+                first.count
+            ),
+        )
+        .at_line(lines.saturating_sub(usize::from(ends_with_newline))));
+    }
+    debug_assert_eq!(welder.points(), 4 * npan);
+    welder.into_mesh(path, 4, &mirrors)
+}
+
+/// The offset just after the first line break at or after `at`, if one comes
+/// within 64 KiB.
+fn line_start_after(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    at: u64,
+) -> Result<Option<u64>, InputError> {
+    let mut window = Vec::new();
+    read_onto(path, source, &mut window, at, 64 << 10)?;
+    Ok(window
+        .iter()
+        .position(|&b| b == b'\n')
+        .map(|k| at + k as u64 + 1))
+}
+
+/// The line breaks in the first `end` bytes of `source` (for error messages).
+fn newlines_before(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    end: u64,
+) -> Result<usize, InputError> {
+    let (mut count, mut offset, mut buf) = (0, 0u64, Vec::new());
+    while offset < end {
+        buf.clear();
+        let got = read_onto(
+            path,
+            source,
+            &mut buf,
+            offset,
+            GDF_CHUNK.min((end - offset) as usize),
+        )?;
+        if got == 0 {
+            break;
+        }
+        count += buf.iter().filter(|&&b| b == b'\n').count();
+        offset += got as u64;
+    }
+    Ok(count)
+}
+
+/// NPAN, the mirror axes and the offset of the first panel from the four
+/// header lines.
+fn read_header(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+) -> Result<(usize, Vec<usize>, u64), InputError> {
+    // Four lines, and text beyond blank lines (or the whole file).
+    let (mut buf, mut breaks, mut blank) = (Vec::new(), 0, true);
+    loop {
+        let offset = buf.len() as u64;
+        let got = read_onto(path, source, &mut buf, offset, 64 << 10)?;
+        let read = &buf[buf.len() - got..];
+        breaks += read.iter().filter(|&&b| b == b'\n').count();
+        blank &= read.iter().all(|b| b.is_ascii_whitespace());
+        if got == 0 || (breaks >= 4 && !blank) {
+            break;
+        }
+    }
+    if blank {
         return Err(InputError::new(
             path,
             "empty file: expected a WAMIT .gdf geometry",
         ));
     }
-    // The four header lines and where the coordinates start.
     let mut lines: Vec<String> = Vec::with_capacity(4);
     let mut body = 0;
     for line in buf.split_inclusive(|&b| b == b'\n').take(4) {
@@ -272,57 +431,5 @@ fn read_gdf(
         )
         .at_line(4));
     }
-    let npan = npan as usize;
-    let want = 12 * npan;
-    // A header may claim more panels than the file holds: reserve no more than
-    // its length could hold (a number takes two bytes with its separator).
-    let mut coordinates: Vec<f64> = Vec::with_capacity(want.min(length / 2));
-    let mut scratch: Vec<f64> = Vec::new();
-    let mut line = 1 + newlines(&buf[..body]);
-    let mut pos = body;
-    loop {
-        // Parse up to the last whitespace, so no number is cut in two.
-        let cut = if more {
-            buf[pos..]
-                .iter()
-                .rposition(|b| b.is_ascii_whitespace())
-                .map_or(pos, |k| pos + k)
-        } else {
-            buf.len()
-        };
-        let region = &buf[pos..cut];
-        let parsed = parse_numbers(region, want, &mut coordinates, &mut scratch);
-        if let Err(at) = parsed {
-            let token: String = String::from_utf8_lossy(&region[at..])
-                .split_whitespace()
-                .next()
-                .unwrap_or("")
-                .chars()
-                .take(40)
-                .collect();
-            return Err(InputError::new(
-                path,
-                format!("expected a vertex coordinate, got '{token}'"),
-            )
-            .at_line(line + newlines(&region[..at])));
-        }
-        line += parsed.unwrap_or(0);
-        if coordinates.len() >= want || !more {
-            break;
-        }
-        buf.drain(..cut);
-        pos = 0;
-        more = fill(path, &mut source, &mut buf)?;
-    }
-    if coordinates.len() < want {
-        return Err(InputError::new(
-            path,
-            format!(
-                "file ends early: NPAN = {npan} needs {want} coordinates, found {}",
-                coordinates.len()
-            ),
-        )
-        .at_line(line.saturating_sub(usize::from(buf.ends_with(b"\n")))));
-    }
-    Ok((coordinates, npan, mirrors))
+    Ok((npan as usize, mirrors, body as u64))
 }

@@ -3,10 +3,14 @@
 //! CO on the still waterline) and turned into BODY axes (x, −y, −z), a rotation
 //! that keeps the outward normals outward.
 //!
-//! Each reader parses straight into flat arrays (no allocation per panel) and
-//! welds vertices through one hash table (`weld`); the mesh's edge topology is
-//! then found once, by a counting sort of its edges.
+//! A `.gdf` or binary STL is read in two halves at once, a few MiB at a time,
+//! each half welded by exact coordinates as it is parsed (`exact_weld`), so
+//! neither the file nor its coordinates are held whole; the result is the
+//! tolerance weld's (`weld`), which an ASCII STL goes through directly. No
+//! allocation per panel; the mesh's edge topology is then found once, by a
+//! counting sort of its edges.
 
+mod exact_weld;
 mod gdf;
 mod stl;
 mod weld;
@@ -18,31 +22,57 @@ use super::InputError;
 use crate::physics::mesh::Mesh;
 use std::path::Path;
 
-/// A whole file; a large one read in two halves at once (on Unix), so the
-/// kernel's copy and the page faults of the buffer are shared by both cores.
-fn read_whole(path: &Path) -> std::io::Result<Vec<u8>> {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::FileExt;
-        let file = std::fs::File::open(path)?;
-        let length = file.metadata()?.len() as usize;
-        if length >= 8 << 20 {
-            let mut bytes = vec![0u8; length];
-            let (head, tail) = bytes.split_at_mut(length / 2);
-            let (a, b) = rayon::join(
-                || file.read_exact_at(head, 0),
-                || file.read_exact_at(tail, (length / 2) as u64),
-            );
-            a?;
-            b?;
-            return Ok(bytes);
+/// Where a file's bytes come from: read at an offset, so that two threads can
+/// read its two halves at once.
+trait ReadAt: Sync {
+    fn read_at(&self, buf: &mut [u8], offset: u64) -> std::io::Result<usize>;
+}
+
+impl ReadAt for [u8] {
+    fn read_at(&self, buf: &mut [u8], offset: u64) -> std::io::Result<usize> {
+        let from = (offset as usize).min(self.len());
+        let n = buf.len().min(self.len() - from);
+        buf[..n].copy_from_slice(&self[from..from + n]);
+        Ok(n)
+    }
+}
+
+#[cfg(unix)]
+impl ReadAt for std::fs::File {
+    fn read_at(&self, buf: &mut [u8], offset: u64) -> std::io::Result<usize> {
+        std::os::unix::fs::FileExt::read_at(self, buf, offset)
+    }
+}
+
+fn cannot_read(path: &Path, e: std::io::Error) -> InputError {
+    InputError::new(path, format!("cannot read file: {e}"))
+}
+
+/// Reads `len` bytes at `offset` (fewer at the end of the file) onto `buf`.
+fn read_onto(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    buf: &mut Vec<u8>,
+    offset: u64,
+    len: usize,
+) -> Result<usize, InputError> {
+    let start = buf.len();
+    buf.resize(start + len, 0);
+    let mut got = 0;
+    while got < len {
+        match source.read_at(&mut buf[start + got..], offset + got as u64) {
+            Ok(0) => break,
+            Ok(n) => got += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(cannot_read(path, e)),
         }
     }
-    std::fs::read(path)
+    buf.truncate(start + got);
+    Ok(got)
 }
 
 /// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format. A
-/// GDF is parsed as it is read; an STL is read in one go.
+/// GDF or binary STL is welded as it is read; an ASCII STL is read in one go.
 pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
     let cannot = |e: std::io::Error| InputError::new(path, format!("cannot read file: {e}"));
     match path
@@ -51,12 +81,30 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
         .map(|e| e.to_ascii_lowercase())
         .as_deref()
     {
+        #[cfg(unix)]
         Some("gdf") => {
             let file = std::fs::File::open(path).map_err(cannot)?;
-            let length = file.metadata().map_or(0, |m| m.len()) as usize;
-            gdf::read_gdf_stream(path, file, length)
+            let length = file.metadata().map_err(cannot)?.len();
+            gdf::read_gdf(path, &file, length)
         }
-        Some("stl") => parse_stl(path, &read_whole(path).map_err(cannot)?),
+        #[cfg(not(unix))]
+        Some("gdf") => {
+            let bytes = std::fs::read(path).map_err(cannot)?;
+            gdf::read_gdf(path, bytes.as_slice(), bytes.len() as u64)
+        }
+        #[cfg(unix)]
+        Some("stl") => {
+            let file = std::fs::File::open(path).map_err(cannot)?;
+            let length = file.metadata().map_err(cannot)?.len();
+            let mut head = Vec::new();
+            read_onto(path, &file, &mut head, 0, 84)?;
+            match stl::binary_triangles(&head, length) {
+                Some(n) => stl::read_binary_stl(path, &file, n),
+                None => parse_stl(path, &std::fs::read(path).map_err(cannot)?),
+            }
+        }
+        #[cfg(not(unix))]
+        Some("stl") => parse_stl(path, &std::fs::read(path).map_err(cannot)?),
         other => Err(InputError::new(
             path,
             format!(

@@ -36,9 +36,32 @@ struct CellTable {
     len: usize,
 }
 
-const EMPTY: u32 = u32::MAX;
+/// The vertex number no vertex has: an empty slot, a vertex not found.
+pub(super) const EMPTY: u32 = u32::MAX;
 
-fn cell_hash(cell: &[i32; 3]) -> u64 {
+/// The numbers of a second stretch's vertices (in their order) in the first's
+/// numbering: `found[i]` where the first has the vertex, else the next new
+/// number, the vertex then appended to the first's `vertices`. (Numbers past
+/// u32 saturate; the readers refuse meshes of more than `MAX_VERTICES`.)
+pub(super) fn renumber_onto(
+    found: &[u32],
+    second: &[Vector3<f64>],
+    vertices: &mut Vec<Vector3<f64>>,
+) -> Vec<u32> {
+    found
+        .iter()
+        .zip(second)
+        .map(|(&i, v)| {
+            if i != EMPTY {
+                return i;
+            }
+            vertices.push(*v);
+            (vertices.len() - 1).min(EMPTY as usize - 1) as u32
+        })
+        .collect()
+}
+
+pub(super) fn cell_hash(cell: &[i32; 3]) -> u64 {
     let [a, b, c] = cell.map(|v| v as u32 as u64);
     (a.wrapping_mul(0x9E37_79B9_7F4A_7C15)
         ^ b.wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
@@ -124,16 +147,9 @@ impl Welder {
             indices: Vec::with_capacity(panels * per_panel),
         }
     }
-    /// The grid cell of a point: each coordinate over the tolerance, rounded
-    /// half away from zero (a truncating conversion after adding ±½, which
-    /// compiles to one instruction where `round` is a library call). With the
-    /// tolerance 1e-9 of the largest coordinate, a cell fits in 32 bits.
+    /// The grid cell of a point (see [`cell`]).
     fn cell(&self, p: &Vector3<f64>) -> [i32; 3] {
-        let cell = |v: f64| {
-            let q = v * self.inverse_tolerance;
-            (q + 0.5f64.copysign(q)) as i32
-        };
-        [cell(p.x), cell(p.y), cell(p.z)]
+        cell([p.x, p.y, p.z], self.inverse_tolerance)
     }
     /// The number of the vertex at `p`, a new one if none is within a cell.
     fn vertex(&mut self, p: Vector3<f64>) -> u32 {
@@ -163,22 +179,47 @@ impl Welder {
     /// Adds a face from its points (BODY axes); one with fewer than three
     /// distinct vertices is dropped.
     fn face(&mut self, points: &[Vector3<f64>]) {
-        let start = self.indices.len();
-        for p in points {
-            let i = self.vertex(*p);
-            if self.indices.len() == start || self.indices.last() != Some(&i) {
-                self.indices.push(i);
-            }
+        let mut numbers = [0u32; 4];
+        for (n, p) in numbers.iter_mut().zip(points) {
+            *n = self.vertex(*p);
         }
-        while self.indices.len() > start + 1 && self.indices.last() == Some(&self.indices[start]) {
-            self.indices.pop();
-        }
-        if self.indices.len() - start >= 3 {
+        let (kept, len) = face_vertices(&numbers[..points.len()]);
+        if len > 0 {
+            self.indices.extend_from_slice(&kept[..len]);
             self.offsets.push(self.indices.len() as u32);
-        } else {
-            self.indices.truncate(start);
         }
     }
+}
+
+/// The grid cell of a point: each coordinate over the tolerance, rounded half
+/// away from zero (a truncating conversion after adding ±½, which compiles to
+/// one instruction where `round` is a library call). With the tolerance 1e-9
+/// of the largest coordinate, a cell fits in 32 bits. A point and its mirror
+/// image have opposite cells, so axes that differ by signs weld alike.
+pub(super) fn cell(p: [f64; 3], inverse_tolerance: f64) -> [i32; 3] {
+    p.map(|v| {
+        let q = v * inverse_tolerance;
+        (q + 0.5f64.copysign(q)) as i32
+    })
+}
+
+/// The vertices a face keeps of a panel's (at most 4, in order) and how many:
+/// repeated vertices in a row (and a last vertex equal to the first) are
+/// dropped, and a face left with fewer than three is dropped whole (0). The
+/// one rule every reader's weld follows (WAMIT writes triangles as
+/// quadrilaterals with a repeated vertex).
+pub(super) fn face_vertices(panel: &[u32]) -> ([u32; 4], usize) {
+    let (mut kept, mut len) = ([0u32; 4], 0);
+    for &i in panel {
+        if len == 0 || kept[len - 1] != i {
+            kept[len] = i;
+            len += 1;
+        }
+    }
+    while len > 1 && kept[len - 1] == kept[0] {
+        len -= 1;
+    }
+    (kept, if len >= 3 { len } else { 0 })
 }
 
 fn to_body(p: [f64; 3]) -> Vector3<f64> {
@@ -209,7 +250,7 @@ const LOOK_AHEAD: usize = 12;
 /// Asks the processor to bring the memory at `p` into its cache. A hint only:
 /// it never faults and changes no value, whatever the address.
 #[inline(always)]
-fn prefetch<T>(p: *const T) {
+pub(super) fn prefetch<T>(p: *const T) {
     #[cfg(target_arch = "x86_64")]
     // SAFETY: PREFETCHT0 has no architectural effect (no fault, no store) for
     // any address; the intrinsic is `unsafe` only for its target feature, SSE,
@@ -325,18 +366,8 @@ where
             })
         })
         .collect();
-    let renumber: Vec<u32> = found
-        .iter()
-        .zip(&second.vertices)
-        .map(|(&i, v)| {
-            if i != EMPTY {
-                return i;
-            }
-            first.vertices.push(*v);
-            // Beyond 2^31 vertices the mesh is refused below.
-            (first.vertices.len() - 1) as u32
-        })
-        .collect();
+    // Beyond 2^31 vertices the mesh is refused below.
+    let renumber = renumber_onto(&found, &second.vertices, &mut first.vertices);
     if first.vertices.len() >= MAX_VERTICES {
         return Err(InputError::new(
             path,
