@@ -4,47 +4,12 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use hydro::input::mesh_file::{parse_gdf, parse_stl};
-use hydro::physics::mesh::{Mesh, Position, Quadrature, hydrostatics, waterplane_areas};
+use hydro::physics::mesh::{Position, Quadrature, hydrostatics, waterplane_areas};
 use std::hint::black_box;
 use std::path::Path;
 
 #[path = "../tests/common/mod.rs"]
 mod common;
-
-/// The mesh's faces in the z-up convention of the files (x, −y, −z).
-fn file_points(m: &Mesh, f: &[u32]) -> Vec<[f64; 3]> {
-    f.iter()
-        .map(|&i| {
-            let v = m.vertices[i as usize];
-            [v.x, -v.y, -v.z]
-        })
-        .collect()
-}
-
-fn gdf_text(m: &Mesh) -> String {
-    let mut s = format!("Wigley\n1.0 9.81\n0 0\n{}\n", m.face_count());
-    for f in m.faces() {
-        let mut p = file_points(m, f);
-        while p.len() < 4 {
-            p.push(p[p.len() - 1]);
-        }
-        for v in p {
-            s += &format!("{:.9} {:.9} {:.9}\n", v[0], v[1], v[2]);
-        }
-    }
-    s
-}
-
-fn stl_bytes(m: &Mesh) -> Vec<u8> {
-    let mut tris = Vec::new();
-    for f in m.faces() {
-        let p = file_points(m, f);
-        for k in 1..p.len() - 1 {
-            tris.push([p[0], p[k], p[k + 1]]);
-        }
-    }
-    common::binary_stl(&tris)
-}
 
 fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("mesh");
@@ -54,8 +19,8 @@ fn benches(c: &mut Criterion) {
     for (nx, nz) in [(100, 50), (316, 158), (1000, 500)] {
         let mesh = common::wigley(100.0, 10.0, 6.25, 3.0, nx, nz);
         let panels = mesh.face_count();
-        let gdf = gdf_text(&mesh);
-        let stl = stl_bytes(&mesh);
+        let gdf = common::gdf_text(&mesh);
+        let stl = common::stl_bytes(&mesh);
         let position = Position {
             z: 0.2,
             phi: 3f64.to_radians(),

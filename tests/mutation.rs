@@ -783,6 +783,49 @@ fn mutated_gdf_meshes() {
     }
 }
 
+#[test]
+fn mutated_meshes_read_in_two_halves() {
+    // Large enough for two halves (a GDF of 2.3 MB, a binary STL of 206 000
+    // triangles, 10 MB): the split, the second half's guessed start, the join
+    // and the weld check all meet the damage. Fewer cases: each is large.
+    let mesh = common::wigley(100.0, 10.0, 6.25, 3.0, 120, 60);
+    let gdf = common::gdf_text(&mesh);
+    assert!(gdf.len() > 2 << 20);
+    let path = PathBuf::from("two-halves.gdf");
+    campaign(
+        "two-halves.gdf",
+        40,
+        5,
+        gdf.as_bytes(),
+        &["two-halves.gdf"],
+        &|bytes| match parse_gdf(&path, &String::from_utf8_lossy(bytes)) {
+            Ok(m) => {
+                exercise_mesh(&m);
+                Ok(())
+            }
+            Err(e) => Err(e.to_string()),
+        },
+    );
+    let big = common::wigley(100.0, 10.0, 6.25, 3.0, 400, 128);
+    let stl = common::stl_bytes(&big);
+    assert!(stl.len() > 8 << 20); // 160 000 triangles: two halves
+    let path = PathBuf::from("two-halves.stl");
+    campaign(
+        "two-halves.stl",
+        41,
+        10,
+        &stl,
+        &["two-halves.stl"],
+        &|bytes| match parse_stl(&path, bytes) {
+            Ok(m) => {
+                exercise_mesh(&m);
+                Ok(())
+            }
+            Err(e) => Err(e.to_string()),
+        },
+    );
+}
+
 /// The semi-submersible's mesh as STL, ASCII and binary (no STL is shipped).
 fn stl_of(gdf: &str, binary: bool) -> Vec<u8> {
     let m = parse_gdf(Path::new("x.gdf"), gdf).unwrap();

@@ -201,6 +201,44 @@ pub fn wigley(l: f64, b: f64, t: f64, freeboard: f64, nx: usize, nz: usize) -> M
     weld(m)
 }
 
+/// A face's points in the z-up file axes of GDF and STL (x, −y, −z).
+pub fn file_points(m: &Mesh, f: &[u32]) -> Vec<[f64; 3]> {
+    f.iter()
+        .map(|&i| {
+            let v = m.vertices[i as usize];
+            [v.x, -v.y, -v.z]
+        })
+        .collect()
+}
+
+/// A mesh as GDF text: 4 vertices a panel (a triangle's last repeated), a
+/// vertex a line with 9 decimals.
+pub fn gdf_text(m: &Mesh) -> String {
+    let mut s = format!("Wigley\n1.0 9.81\n0 0\n{}\n", m.face_count());
+    for f in m.faces() {
+        let mut p = file_points(m, f);
+        while p.len() < 4 {
+            p.push(p[p.len() - 1]);
+        }
+        for v in p {
+            s += &format!("{:.9} {:.9} {:.9}\n", v[0], v[1], v[2]);
+        }
+    }
+    s
+}
+
+/// A mesh as binary STL, each face fanned into triangles.
+pub fn stl_bytes(m: &Mesh) -> Vec<u8> {
+    let mut tris = Vec::new();
+    for f in m.faces() {
+        let p = file_points(m, f);
+        for k in 1..p.len() - 1 {
+            tris.push([p[0], p[k], p[k + 1]]);
+        }
+    }
+    binary_stl(&tris)
+}
+
 /// A binary STL of triangles given in the file's z-up axes: 80-byte header,
 /// count, 50 bytes a triangle (zero normal, f32 vertices, zero attribute).
 pub fn binary_stl(triangles: &[[[f64; 3]; 3]]) -> Vec<u8> {
