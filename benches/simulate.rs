@@ -56,6 +56,7 @@ fn benches(c: &mut Criterion) {
     let cummins = CumminsProblem {
         mass: p.rigid_body_mass + kernel.added_mass_infinity,
         damping: p.external_damping,
+        quadratic_roll_damping: 0.0,
         retardation: &kernel,
         restoring: &restoring,
         forcing: None,

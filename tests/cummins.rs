@@ -1,8 +1,9 @@
 //! The Cummins equation (issue 13's bonus): the retardation functions against
 //! a closed form, A(∞) by Ogilvie's relation against WAMIT's own infinite-
 //! frequency added mass, the memory integrator against the state-space form of
-//! an exponential kernel, and a forced run against the frequency-domain
-//! response with the same A(ω), B(ω).
+//! an exponential kernel (with a quadratic roll damping too, against the
+//! augmented system by Dormand–Prince), and a forced run against the
+//! frequency-domain response with the same A(ω), B(ω).
 
 mod common;
 
@@ -12,6 +13,7 @@ use hydro::physics::periods::{AddedMass, FrequencyTable};
 use hydro::physics::retardation::{
     CumminsProblem, Retardation, integrate_cummins, retardation, retardation_function,
 };
+use hydro::physics::simulate::{MotionProblem, Tolerance, integrate};
 use nalgebra::{Complex, Matrix3, Matrix6};
 use std::f64::consts::PI;
 
@@ -108,6 +110,7 @@ fn exponential_kernel_error(h: f64) -> f64 {
     let p = CumminsProblem {
         mass,
         damping: Matrix6::zeros(),
+        quadratic_roll_damping: 0.0,
         retardation: &r,
         restoring: &restoring,
         forcing: None,
@@ -125,6 +128,84 @@ fn exponential_kernel_error(h: f64) -> f64 {
             (s.eta[2] - expected[0]).abs()
         })
         .fold(0.0, f64::max)
+}
+
+#[test]
+fn quadratic_roll_damping_with_memory_equals_the_augmented_system() {
+    // Roll alone from φ₀ = 25°: I φ̈ + ∫ k e^{−a(t−τ)} φ̇ dτ + d_q |φ̇| φ̇ + c φ = 0.
+    // With μ' = −a μ + k φ̇ as a second-order DOF's velocity (surge: unit mass,
+    // damping a, coupled −k to roll's velocity; roll feels μ through D₄₁ = 1)
+    // the same equation is M η̈ + D η̇ + d_q |φ̇| φ̇ + g = 0, which the
+    // Dormand–Prince integrator of the constant-coefficient runs solves with
+    // no memory integral at all.
+    let (inertia, c, k, a, d_q) = (5.0e8, 8.0e8, 2.0e8, 0.6, 1.5e9);
+    let (h, duration): (f64, f64) = (0.005, 30.0);
+    let kernel: Vec<Matrix6<f64>> = (0..=(duration / (h / 2.0)).round() as usize)
+        .map(|j| {
+            let mut e = Matrix6::zeros();
+            e[(3, 3)] = k * (-a * j as f64 * h / 2.0).exp();
+            e
+        })
+        .collect();
+    let r = Retardation {
+        dt: h / 2.0,
+        kernel,
+        added_mass_infinity: Matrix6::zeros(),
+        added_mass_infinity_spread: 0.0,
+    };
+    let mut mass = Matrix6::identity();
+    mass[(3, 3)] = inertia;
+    let restoring = |eta: &Vector6<f64>| {
+        let mut g = Vector6::zeros();
+        g[3] = c * eta[3];
+        Ok(g)
+    };
+    let mut start = Vector6::zeros();
+    start[3] = 25f64.to_radians();
+    let cummins = |d_q: f64| {
+        let p = CumminsProblem {
+            mass,
+            damping: Matrix6::zeros(),
+            quadratic_roll_damping: d_q,
+            retardation: &r,
+            restoring: &restoring,
+            forcing: None,
+        };
+        integrate_cummins(&p, (start, Vector6::zeros()), duration, 0.1).unwrap()
+    };
+    let mut damping = Matrix6::zeros();
+    damping[(0, 0)] = a;
+    damping[(0, 3)] = -k;
+    damping[(3, 0)] = 1.0;
+    let augmented = MotionProblem {
+        mass,
+        damping,
+        quadratic_roll_damping: d_q,
+        restoring: &restoring,
+        forcing: None,
+    };
+    let tol = Tolerance {
+        relative: 1e-11,
+        absolute_position: 1e-13,
+        absolute_velocity: 1e-13,
+    };
+    let reference = integrate(&augmented, (start, Vector6::zeros()), duration, 0.1, tol).unwrap();
+    let worst = |trace: &hydro::physics::simulate::Trace| {
+        trace
+            .samples
+            .iter()
+            .zip(&reference.samples)
+            .map(|(s, e)| {
+                assert!((s.t - e.t).abs() < 1e-9);
+                (s.eta[3] - e.eta[3]).abs() / start[3]
+            })
+            .fold(0.0, f64::max)
+    };
+    let with = worst(&cummins(d_q));
+    let without = worst(&cummins(0.0));
+    assert!(with < 1e-5, "largest roll error {with} of φ₀");
+    // The quadratic term matters at this size: leaving it out is far off.
+    assert!(without > 100.0 * with, "{without} vs {with}");
 }
 
 #[test]
@@ -189,4 +270,30 @@ fn a_forced_cummins_run_settles_to_the_frequency_domain_response() {
             "ω = {omega}: {steady} m vs {expected} m"
         );
     }
+}
+
+#[test]
+fn cummins_takes_the_quadratic_roll_damping_from_the_command_line() {
+    // The tanker rolled to 10°: the quadratic term adds to the roll decrement
+    // (the term itself is checked against the augmented system above).
+    let decrement = |d_q: &str| {
+        let (code, json, err) = common::hydro_run(&[
+            "simulate",
+            "vessels/tanker.toml",
+            "--phi",
+            "10",
+            "--cummins",
+            "--roll-damping-quadratic",
+            d_q,
+            "--duration",
+            "200",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        assert_eq!(json["radiation"], "cummins");
+        common::simulate_summary(&json, "roll", "log_decrement")
+    };
+    let (without, with) = (decrement("0"), decrement("3e10"));
+    assert!(with > without * 1.05, "{with} vs {without}");
 }

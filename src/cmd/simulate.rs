@@ -65,7 +65,7 @@ pub struct SimulateArgs {
     /// Frequency-dependent A(ω) and B(ω) through the Cummins equation: A(∞)
     /// and the retardation functions K(t) from the table (instead of A and B
     /// held at one ω)
-    #[arg(long, conflicts_with_all = ["omega", "roll_damping_quadratic"])]
+    #[arg(long, conflicts_with = "omega")]
     pub cummins: bool,
     /// How far back the memory of the Cummins equation reaches, s
     #[arg(long, default_value_t = 60.0, requires = "cummins")]
@@ -361,6 +361,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         let cummins = CumminsProblem {
             mass: problem.rigid_body_mass + retardation.added_mass_infinity,
             damping: problem.external_damping,
+            quadratic_roll_damping: args.roll_damping_quadratic,
             retardation: &retardation,
             restoring: motion.restoring,
             forcing: motion.forcing,

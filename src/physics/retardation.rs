@@ -11,7 +11,7 @@
 
 use super::PhysicsError;
 use super::periods::FrequencyTable;
-use super::simulate::{ForcingFunction, RestoringFunction, Sample, State, Trace};
+use super::simulate::{ForcingFunction, RestoringFunction, Sample, State, Trace, damping_force};
 use nalgebra::{Matrix6, Vector6};
 
 /// K(t) on a uniform grid t_j = j·dt, j = 0 … n, and A(∞).
@@ -155,13 +155,16 @@ pub fn retardation(
     })
 }
 
-/// What drives a Cummins run: [M_RB + A(∞)] η̈ + μ(t) + D η̇ + g(η) = τ(t),
-/// μ(t) = ∫₀ᵗ K(t − τ) η̇(τ) dτ (only as much of the past as the kernel holds).
+/// What drives a Cummins run: [M_RB + A(∞)] η̈ + μ(t) + D η̇ + d_q |φ̇| φ̇ +
+/// g(η) = τ(t), μ(t) = ∫₀ᵗ K(t − τ) η̇(τ) dτ (only as much of the past as the
+/// kernel holds).
 pub struct CumminsProblem<'a> {
     /// M_RB + A(∞).
     pub mass: Matrix6<f64>,
     /// Damping besides the radiation's (external, moorings, viscous).
     pub damping: Matrix6<f64>,
+    /// d_q, a quadratic roll damping moment d_q |φ̇| φ̇ (N·m·s²/rad²), 0 for none.
+    pub quadratic_roll_damping: f64,
     pub retardation: &'a Retardation,
     pub restoring: RestoringFunction<'a>,
     pub forcing: Option<ForcingFunction<'a>>,
@@ -302,7 +305,8 @@ pub fn integrate_cummins(
             let mu = past[half] + (r.kernel[half] * newest + r.kernel[0] * s.1) * (0.5 * c * h);
             let g = (p.restoring)(&s.0)?;
             let force = p.forcing.map_or_else(Vector6::zeros, |f| f(tau));
-            let a = inverse_mass * (force - mu - p.damping * s.1 - g);
+            let damping = damping_force(&p.damping, p.quadratic_roll_damping, &s.1);
+            let a = inverse_mass * (force - mu - damping - g);
             if a.iter().all(|x| x.is_finite()) {
                 Ok((s.1, a))
             } else {

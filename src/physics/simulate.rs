@@ -56,6 +56,17 @@ pub struct Tolerance {
 /// The step limit: a run needing more is refused rather than left running.
 pub const MAX_STEPS: usize = 5_000_000;
 
+/// The damping force D η̇ + d_q |φ̇| φ̇ (the quadratic term on roll only).
+pub fn damping_force(
+    linear: &Matrix6<f64>,
+    quadratic_roll: f64,
+    velocity: &Vector6<f64>,
+) -> Vector6<f64> {
+    let mut force = linear * velocity;
+    force[3] += quadratic_roll * velocity[3].abs() * velocity[3];
+    force
+}
+
 fn acceleration(
     p: &MotionProblem,
     inverse_mass: &Matrix6<f64>,
@@ -64,8 +75,7 @@ fn acceleration(
     velocity: &Vector6<f64>,
 ) -> Result<Vector6<f64>, PhysicsError> {
     let g = (p.restoring)(eta)?;
-    let mut damping = p.damping * velocity;
-    damping[3] += p.quadratic_roll_damping * velocity[3].abs() * velocity[3];
+    let damping = damping_force(&p.damping, p.quadratic_roll_damping, velocity);
     let force = p.forcing.map_or_else(Vector6::zeros, |f| f(t));
     let a = inverse_mass * (force - damping - g);
     if a.iter().all(|v| v.is_finite()) {
