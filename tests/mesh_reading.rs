@@ -263,6 +263,65 @@ fn gdf_mirrors_and_panels_beyond_npan() {
 }
 
 #[test]
+fn ascii_stl_read_in_two_halves_equals_the_plain_weld_and_names_bad_lines() {
+    // Over the 2 MiB for two halves, CRLF line ends, numbers with exponents.
+    let m = common::wigley(100.0, 10.0, 6.25, 3.0, 120, 60);
+    let mut text = String::from("solid wigley\r\n");
+    let mut numbers = Vec::new();
+    for f in m.faces() {
+        let p = common::file_points(&m, f);
+        for k in 1..p.len() - 1 {
+            text += "  facet normal 0 0 0\r\n    outer loop\r\n";
+            for v in [p[0], p[k], p[k + 1]] {
+                text += &format!("      vertex {:e} {:e} {:e}\r\n", v[0], v[1], v[2]);
+                numbers.extend(v);
+            }
+            text += "    endloop\r\n  endfacet\r\n";
+        }
+    }
+    text += "endsolid wigley\r\n";
+    assert!(text.len() > 2 << 20, "{} bytes", text.len());
+    let plain = plain_weld(&numbers, 3);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("w.stl");
+    std::fs::write(&path, &text).unwrap();
+    for mesh in [
+        read_mesh(&path).unwrap(),
+        parse_stl(&path, text.as_bytes()).unwrap(),
+    ] {
+        assert_same_mesh(&mesh, &plain, "ASCII STL");
+    }
+    // A bad vertex in either half, or a facet left short, is named by its line
+    // (1-based, as an editor counts).
+    let lines: Vec<&str> = text.split("\r\n").collect();
+    // The last facet's second vertex line (1-based).
+    let second_vertex = lines.iter().rposition(|l| l.contains("vertex")).unwrap();
+    for (at, bad, says) in [
+        (20, "      vertex 1 2", "vertex: expected 3 finite numbers"),
+        (
+            lines.len() * 3 / 4,
+            "      vertex 1 2 nan",
+            "vertex: expected 3 finite numbers",
+        ),
+        (
+            second_vertex,
+            "      endloop",
+            "a facet has 1 vertices: expected 3",
+        ),
+    ] {
+        let mut broken = lines.clone();
+        broken[at - 1] = bad;
+        let err = parse_stl(&path, broken.join("\r\n").as_bytes())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains(&format!("w.stl:{at}")) && err.contains(says),
+            "line {at}: {err}"
+        );
+    }
+}
+
+#[test]
 fn a_bad_token_deep_in_a_large_gdf_names_its_line() {
     // The line counted across chunks and halves: line 1 + 4 header lines + 4
     // lines a panel; the bad token stands on the line it replaces.

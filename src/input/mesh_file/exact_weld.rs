@@ -195,14 +195,23 @@ impl ExactWelder {
         }
     }
 
+    /// The weld without its last `dropped` points (and the vertices only they
+    /// had: numbered by first appearance, those are the last), `None` if the
+    /// weld is left without a point.
+    pub(super) fn keep_points(mut self, dropped: usize) -> Option<ExactWelder> {
+        let kept = self.ids.len().checked_sub(dropped)?;
+        self.ids.truncate(kept);
+        let used = self.ids.iter().max().map_or(0, |&m| m as usize + 1);
+        self.vertices.truncate(used);
+        (kept > 0).then_some(self)
+    }
+
     /// This stretch followed by `next` (welded apart) as one exact weld: `next`'s
     /// first `points` points, its vertices numbered on after this one's in
     /// their order of first appearance, those this stretch has taking its
     /// numbers: the numbering one welder over both would give.
     pub(super) fn then(mut self, mut next: ExactWelder, points: usize) -> ExactWelder {
         next.ids.truncate(points);
-        // Numbering by first appearance: the vertices of the kept points are
-        // the first ones.
         let used = next.ids.iter().max().map_or(0, |&m| m as usize + 1);
         next.vertices.truncate(used);
         let table = &self.table;

@@ -3,12 +3,11 @@
 //! CO on the still waterline) and turned into BODY axes (x, −y, −z), a rotation
 //! that keeps the outward normals outward.
 //!
-//! A `.gdf` or binary STL is read in two halves at once, a few MiB at a time,
-//! each half welded by exact coordinates as it is parsed (`exact_weld`), so
-//! neither the file nor its coordinates are held whole; the result is the
-//! tolerance weld's (`weld`), which an ASCII STL goes through directly. No
-//! allocation per panel; the mesh's edge topology is then found once, by a
-//! counting sort of its edges.
+//! Every format is read in two halves at once, a few MiB at a time, each half
+//! welded by exact coordinates as it is parsed (`exact_weld`), so neither the
+//! file nor its coordinates are held whole; the result is the tolerance weld's
+//! (`weld`). No allocation per panel; the mesh's edge topology is then found
+//! once, by a counting sort of its edges.
 
 mod exact_weld;
 mod gdf;
@@ -71,8 +70,8 @@ fn read_onto(
     Ok(got)
 }
 
-/// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format. A
-/// GDF or binary STL is welded as it is read; an ASCII STL is read in one go.
+/// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format,
+/// welded as it is read.
 pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
     let cannot = |e: std::io::Error| InputError::new(path, format!("cannot read file: {e}"));
     match path
@@ -100,7 +99,7 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
             read_onto(path, &file, &mut head, 0, 84)?;
             match stl::binary_triangles(&head, length) {
                 Some(n) => stl::read_binary_stl(path, &file, n),
-                None => parse_stl(path, &std::fs::read(path).map_err(cannot)?),
+                None => stl::read_ascii_stl(path, &file, length),
             }
         }
         #[cfg(not(unix))]

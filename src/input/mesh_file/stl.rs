@@ -88,9 +88,167 @@ pub(super) fn read_binary_stl(
 /// triangle count, 50 bytes a triangle). Facet normals are ignored; the vertex
 /// order gives the outward normal, as the format requires.
 pub fn parse_stl(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
-    if let Some(n) = binary_triangles(bytes, bytes.len() as u64) {
-        return read_binary_stl(path, bytes, n);
+    match binary_triangles(bytes, bytes.len() as u64) {
+        Some(n) => read_binary_stl(path, bytes, n),
+        None => read_ascii_stl(path, bytes, bytes.len() as u64),
     }
+}
+
+/// Files with at least this many bytes are read in two halves at once.
+const ASCII_TWO_HALVES: u64 = 2 << 20;
+
+/// Bytes of an ASCII STL read at a time by each reading thread.
+const ASCII_CHUNK: usize = 4 << 20;
+
+/// An ASCII STL of `length` bytes read from `source`: a large one in two
+/// halves at once (split after an `endloop` line, where no facet is open),
+/// each welded by exact coordinates as it is read. A file that does not read
+/// cleanly this way (not UTF-8, not starting with `solid`, a bad vertex or
+/// facet, no facet) is read whole by [`ascii_stl_whole`], which names the
+/// problem and its line as it always has.
+pub(super) fn read_ascii_stl(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    length: u64,
+) -> Result<Mesh, InputError> {
+    let mut head = Vec::new();
+    read_onto(path, source, &mut head, 0, 4096.min(length as usize))?;
+    // The head up to a character the 4096 bytes may have cut.
+    let head = match std::str::from_utf8(&head) {
+        Ok(text) => text,
+        Err(e) => std::str::from_utf8(&head[..e.valid_up_to()]).unwrap_or_default(),
+    };
+    let starts_with_solid = head.trim_start().starts_with("solid");
+    if starts_with_solid && let Some(welder) = ascii_stretches(path, source, length)? {
+        return welder.into_mesh(path, 3, &[]);
+    }
+    let mut bytes = Vec::new();
+    read_onto(path, source, &mut bytes, 0, length as usize)?;
+    ascii_stl_whole(path, &bytes)
+}
+
+/// The welded points of a clean ASCII STL, or `None` where it is not clean.
+fn ascii_stretches(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    length: u64,
+) -> Result<Option<ExactWelder>, InputError> {
+    // A facet takes 150–300 bytes as CAD programs write it (3 points, about
+    // one new vertex): room reserved for more, the table sized for fewer
+    // (it grows; its slots are written at once, reserved room is not).
+    let points = (length / 50) as usize;
+    let middle = if length >= ASCII_TWO_HALVES {
+        after_endloop(path, source, length / 2)?
+    } else {
+        None
+    };
+    let read =
+        |from: u64, to: u64, points: usize| -> Result<Option<(ExactWelder, usize)>, InputError> {
+            let welder = ExactWelder::new(points / 24, points / 4, points);
+            ascii_stretch(path, source, from, to, welder)
+        };
+    let (first, second) = match middle {
+        None => (read(0, length, points)?, None),
+        Some(mid) => {
+            let (a, b) = rayon::join(|| read(0, mid, points), || read(mid, length, points / 2));
+            (a?, Some(b?))
+        }
+    };
+    Ok(match (first, second) {
+        (Some((welder, open)), None) => welder.keep_points(open),
+        // The split follows an endloop: the first half ends with no facet open.
+        (Some((first, 0)), Some(Some((second, open)))) => {
+            let kept = second.points() - open;
+            first.then(second, kept).keep_points(0)
+        }
+        _ => None,
+    })
+}
+
+/// The offset just after the first `endloop` line that begins at or after
+/// `at`, if one comes within 64 KiB.
+fn after_endloop(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    at: u64,
+) -> Result<Option<u64>, InputError> {
+    let mut window = Vec::new();
+    read_onto(path, source, &mut window, at, 64 << 10)?;
+    // From the first whole line on, lines that end in the window.
+    let Some(first) = window.iter().position(|&b| b == b'\n') else {
+        return Ok(None);
+    };
+    let mut start = first + 1;
+    while let Some(k) = window[start..].iter().position(|&b| b == b'\n') {
+        let line = &window[start..start + k];
+        let token = std::str::from_utf8(line)
+            .ok()
+            .and_then(|l| l.split_whitespace().next());
+        start += k + 1;
+        if token == Some("endloop") {
+            return Ok(Some(at + start as u64));
+        }
+    }
+    Ok(None)
+}
+
+/// Reads and welds the lines of `[from, to)`, a chunk at a time, as
+/// [`ascii_stl_whole`] reads them; `None` at anything it would refuse. Also
+/// returns how many vertices follow the last `endloop`.
+fn ascii_stretch(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    from: u64,
+    to: u64,
+    mut welder: ExactWelder,
+) -> Result<Option<(ExactWelder, usize)>, InputError> {
+    let (mut buf, mut batch) = (Vec::with_capacity(ASCII_CHUNK + 4096), Vec::new());
+    let (mut read_to, mut in_loop) = (from, 0);
+    loop {
+        let want = (to - read_to).min(ASCII_CHUNK as u64) as usize;
+        let got = read_onto(path, source, &mut buf, read_to, want)?;
+        read_to += got as u64;
+        let more = got > 0 && read_to < to;
+        // Whole lines only: a cut after a line break splits no character.
+        let cut = if more {
+            buf.iter().rposition(|&b| b == b'\n').map_or(0, |k| k + 1)
+        } else {
+            buf.len()
+        };
+        let Ok(text) = std::str::from_utf8(&buf[..cut]) else {
+            return Ok(None);
+        };
+        for line in text.lines() {
+            let mut tokens = line.split_whitespace();
+            match tokens.next() {
+                Some("vertex") => {
+                    let start = batch.len();
+                    batch.extend(tokens.map_while(|t| finite_number(t.as_bytes())).take(4));
+                    if batch.len() - start != 3 {
+                        return Ok(None);
+                    }
+                    in_loop += 1;
+                }
+                Some("endloop") if in_loop != 3 => return Ok(None),
+                Some("endloop") => in_loop = 0,
+                _ => {}
+            }
+            if batch.len() >= 3 * 512 {
+                welder.add(&batch);
+                batch.clear();
+            }
+        }
+        welder.add(&batch);
+        batch.clear();
+        if !more {
+            return Ok(Some((welder, in_loop)));
+        }
+        buf.drain(..cut);
+    }
+}
+
+/// An ASCII STL read whole: every problem named with its line.
+fn ascii_stl_whole(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
     let text = std::str::from_utf8(bytes).map_err(|_| {
         InputError::new(
             path,
