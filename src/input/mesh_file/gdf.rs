@@ -1,7 +1,7 @@
 //! WAMIT low-order geometry (`.gdf`), parsed as it is read.
 
 use super::exact_weld::ExactWelder;
-use super::{ReadAt, read_onto};
+use super::{ReadAt, read_onto, split_near};
 use crate::input::{InputError, finite_number};
 use crate::physics::mesh::Mesh;
 use std::path::Path;
@@ -243,7 +243,8 @@ pub(super) fn read_gdf(
     let points = (4 * npan).min((length / 6) as usize + 16);
     let half = length.saturating_sub(body) / 2;
     let middle = if length.saturating_sub(body) >= TWO_HALVES {
-        line_start_after(path, source, body + half)?
+        // After the line break that ends the line holding the middle.
+        split_near(path, source, body + half, |_| true)?
     } else {
         None
     };
@@ -314,21 +315,6 @@ pub(super) fn read_gdf(
     }
     debug_assert_eq!(welder.points(), 4 * npan);
     welder.into_mesh(path, 4, &mirrors)
-}
-
-/// The offset just after the first line break at or after `at`, if one comes
-/// within 64 KiB.
-fn line_start_after(
-    path: &Path,
-    source: &(impl ReadAt + ?Sized),
-    at: u64,
-) -> Result<Option<u64>, InputError> {
-    let mut window = Vec::new();
-    read_onto(path, source, &mut window, at, 64 << 10)?;
-    Ok(window
-        .iter()
-        .position(|&b| b == b'\n')
-        .map(|k| at + k as u64 + 1))
 }
 
 /// The line breaks in the first `end` bytes of `source` (for error messages).

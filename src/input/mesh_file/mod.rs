@@ -70,6 +70,30 @@ fn read_onto(
     Ok(got)
 }
 
+/// Where a file may be split in two halves near `at`: the offset just after
+/// the first line, of those ending within 64 KiB of it, that `split_after`
+/// takes (given the line, or `None` for the first, which began before `at`).
+fn split_near(
+    path: &Path,
+    source: &(impl ReadAt + ?Sized),
+    at: u64,
+    split_after: impl Fn(Option<&[u8]>) -> bool,
+) -> Result<Option<u64>, InputError> {
+    let mut window = Vec::new();
+    read_onto(path, source, &mut window, at, 64 << 10)?;
+    let mut start = None;
+    let mut from = 0;
+    while let Some(k) = window[from..].iter().position(|&b| b == b'\n') {
+        let line = start.map(|s: usize| &window[s..from + k]);
+        from += k + 1;
+        if split_after(line) {
+            return Ok(Some(at + from as u64));
+        }
+        start = Some(from);
+    }
+    Ok(None)
+}
+
 /// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format,
 /// welded as it is read.
 pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {

@@ -2,7 +2,7 @@
 
 use super::exact_weld::ExactWelder;
 use super::weld::{largest_magnitude, weld};
-use super::{ReadAt, read_onto};
+use super::{ReadAt, read_onto, split_near};
 use crate::input::{InputError, finite_number};
 use crate::physics::mesh::Mesh;
 use rayon::prelude::*;
@@ -138,7 +138,13 @@ fn ascii_stretches(
     // (it grows; its slots are written at once, reserved room is not).
     let points = (length / 50) as usize;
     let middle = if length >= ASCII_TWO_HALVES {
-        after_endloop(path, source, length / 2)?
+        // After a whole `endloop` line: no facet is open there.
+        let endloop = |line: Option<&[u8]>| {
+            line.and_then(|l| std::str::from_utf8(l).ok())
+                .and_then(|l| l.split_whitespace().next())
+                == Some("endloop")
+        };
+        split_near(path, source, length / 2, endloop)?
     } else {
         None
     };
@@ -163,33 +169,6 @@ fn ascii_stretches(
         }
         _ => None,
     })
-}
-
-/// The offset just after the first `endloop` line that begins at or after
-/// `at`, if one comes within 64 KiB.
-fn after_endloop(
-    path: &Path,
-    source: &(impl ReadAt + ?Sized),
-    at: u64,
-) -> Result<Option<u64>, InputError> {
-    let mut window = Vec::new();
-    read_onto(path, source, &mut window, at, 64 << 10)?;
-    // From the first whole line on, lines that end in the window.
-    let Some(first) = window.iter().position(|&b| b == b'\n') else {
-        return Ok(None);
-    };
-    let mut start = first + 1;
-    while let Some(k) = window[start..].iter().position(|&b| b == b'\n') {
-        let line = &window[start..start + k];
-        let token = std::str::from_utf8(line)
-            .ok()
-            .and_then(|l| l.split_whitespace().next());
-        start += k + 1;
-        if token == Some("endloop") {
-            return Ok(Some(at + start as u64));
-        }
-    }
-    Ok(None)
 }
 
 /// Reads and welds the lines of `[from, to)`, a chunk at a time, as
@@ -219,19 +198,8 @@ fn ascii_stretch(
             return Ok(None);
         };
         for line in text.lines() {
-            let mut tokens = line.split_whitespace();
-            match tokens.next() {
-                Some("vertex") => {
-                    let start = batch.len();
-                    batch.extend(tokens.map_while(|t| finite_number(t.as_bytes())).take(4));
-                    if batch.len() - start != 3 {
-                        return Ok(None);
-                    }
-                    in_loop += 1;
-                }
-                Some("endloop") if in_loop != 3 => return Ok(None),
-                Some("endloop") => in_loop = 0,
-                _ => {}
+            if ascii_line(line, &mut batch, &mut in_loop).is_err() {
+                return Ok(None);
             }
             if batch.len() >= 3 * 512 {
                 welder.add(&batch);
@@ -245,6 +213,32 @@ fn ascii_stretch(
         }
         buf.drain(..cut);
     }
+}
+
+/// What one line of an ASCII STL adds: a `vertex` line its 3 numbers to
+/// `coordinates`; an `endloop` line the check that its facet had 3 vertices;
+/// any other line (`solid`, `facet normal`, `outer loop`, `endfacet`, …)
+/// nothing, as the format's normals are not used. `in_loop` counts the
+/// vertices since the last `endloop`. The message of a line the format does
+/// not allow.
+fn ascii_line(line: &str, coordinates: &mut Vec<f64>, in_loop: &mut usize) -> Result<(), String> {
+    let mut tokens = line.split_whitespace();
+    match tokens.next() {
+        Some("vertex") => {
+            let start = coordinates.len();
+            coordinates.extend(tokens.map_while(|t| finite_number(t.as_bytes())).take(4));
+            if coordinates.len() - start != 3 {
+                return Err("vertex: expected 3 finite numbers".into());
+            }
+            *in_loop += 1;
+        }
+        Some("endloop") if *in_loop != 3 => {
+            return Err(format!("a facet has {in_loop} vertices: expected 3"));
+        }
+        Some("endloop") => *in_loop = 0,
+        _ => {}
+    }
+    Ok(())
 }
 
 /// An ASCII STL read whole: every problem named with its line.
@@ -264,30 +258,8 @@ fn ascii_stl_whole(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
     let mut coordinates: Vec<f64> = Vec::new();
     let mut in_loop = 0;
     for (k, line) in text.lines().enumerate() {
-        let mut tokens = line.split_whitespace();
-        match tokens.next() {
-            Some("vertex") => {
-                let start = coordinates.len();
-                coordinates.extend(tokens.map_while(|t| finite_number(t.as_bytes())).take(4));
-                if coordinates.len() - start != 3 {
-                    return Err(
-                        InputError::new(path, "vertex: expected 3 finite numbers").at_line(k + 1)
-                    );
-                }
-                in_loop += 1;
-            }
-            Some("endloop") => {
-                if in_loop != 3 {
-                    return Err(InputError::new(
-                        path,
-                        format!("a facet has {in_loop} vertices: expected 3"),
-                    )
-                    .at_line(k + 1));
-                }
-                in_loop = 0;
-            }
-            _ => {}
-        }
+        ascii_line(line, &mut coordinates, &mut in_loop)
+            .map_err(|message| InputError::new(path, message).at_line(k + 1))?;
     }
     // Vertices after the last complete facet belong to no triangle.
     coordinates.truncate(coordinates.len() - 3 * in_loop);
