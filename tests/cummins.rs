@@ -82,14 +82,22 @@ fn ogilvies_infinite_frequency_added_mass_is_wamits() {
     }
 }
 
-/// The largest error over 25 s of the heave decay below at step h.
-fn exponential_kernel_error(h: f64) -> f64 {
-    let (m, c, k, a) = (2.0e6, 2.0e7, 1.5e6, 0.8);
-    let memory = 30.0;
+/// g(η) of a linear spring on one DOF.
+type Spring = Box<dyn Fn(&Vector6<f64>) -> Result<Vector6<f64>, hydro::physics::PhysicsError>>;
+
+/// One DOF with mass `m`, a spring `c` and the kernel K = k e^{−at} sampled
+/// at half steps of `h` over `memory` seconds (A(∞) = 0); the other DOFs have
+/// unit mass and no force, so they stay at rest.
+fn one_dof_with_exponential_kernel(
+    dof: usize,
+    (m, c, k, a): (f64, f64, f64, f64),
+    h: f64,
+    memory: f64,
+) -> (Retardation, Matrix6<f64>, Spring) {
     let kernel: Vec<Matrix6<f64>> = (0..=(memory / (h / 2.0)).round() as usize)
         .map(|j| {
             let mut e = Matrix6::zeros();
-            e[(2, 2)] = k * (-a * j as f64 * h / 2.0).exp();
+            e[(dof, dof)] = k * (-a * j as f64 * h / 2.0).exp();
             e
         })
         .collect();
@@ -99,14 +107,20 @@ fn exponential_kernel_error(h: f64) -> f64 {
         added_mass_infinity: Matrix6::zeros(),
         added_mass_infinity_spread: 0.0,
     };
-    // The other DOFs: unit mass, no force (they stay at rest).
     let mut mass = Matrix6::identity();
-    mass[(2, 2)] = m;
-    let restoring = |eta: &Vector6<f64>| {
+    mass[(dof, dof)] = m;
+    let restoring: Spring = Box::new(move |eta: &Vector6<f64>| {
         let mut g = Vector6::zeros();
-        g[2] = c * eta[2];
+        g[dof] = c * eta[dof];
         Ok(g)
-    };
+    });
+    (r, mass, restoring)
+}
+
+/// The largest error over 25 s of the heave decay below at step h.
+fn exponential_kernel_error(h: f64) -> f64 {
+    let (m, c, k, a) = (2.0e6, 2.0e7, 1.5e6, 0.8);
+    let (r, mass, restoring) = one_dof_with_exponential_kernel(2, (m, c, k, a), h, 30.0);
     let p = CumminsProblem {
         mass,
         damping: Matrix6::zeros(),
@@ -139,27 +153,8 @@ fn quadratic_roll_damping_with_memory_equals_the_augmented_system() {
     // Dormand–Prince integrator of the constant-coefficient runs solves with
     // no memory integral at all.
     let (inertia, c, k, a, d_q) = (5.0e8, 8.0e8, 2.0e8, 0.6, 1.5e9);
-    let (h, duration): (f64, f64) = (0.005, 30.0);
-    let kernel: Vec<Matrix6<f64>> = (0..=(duration / (h / 2.0)).round() as usize)
-        .map(|j| {
-            let mut e = Matrix6::zeros();
-            e[(3, 3)] = k * (-a * j as f64 * h / 2.0).exp();
-            e
-        })
-        .collect();
-    let r = Retardation {
-        dt: h / 2.0,
-        kernel,
-        added_mass_infinity: Matrix6::zeros(),
-        added_mass_infinity_spread: 0.0,
-    };
-    let mut mass = Matrix6::identity();
-    mass[(3, 3)] = inertia;
-    let restoring = |eta: &Vector6<f64>| {
-        let mut g = Vector6::zeros();
-        g[3] = c * eta[3];
-        Ok(g)
-    };
+    let (h, duration) = (0.005, 30.0);
+    let (r, mass, restoring) = one_dof_with_exponential_kernel(3, (inertia, c, k, a), h, duration);
     let mut start = Vector6::zeros();
     start[3] = 25f64.to_radians();
     let cummins = |d_q: f64| {
