@@ -54,12 +54,12 @@ fn benches(c: &mut Criterion) {
     });
     let kernel = retardation(table, 0.025, 60.0).unwrap();
     let cummins = CumminsProblem {
-        mass: p.rigid_body_mass + kernel.added_mass_infinity,
-        damping: p.external_damping,
-        quadratic_roll_damping: 0.0,
+        motion: MotionProblem {
+            mass: p.rigid_body_mass + kernel.added_mass_infinity,
+            damping: p.external_damping,
+            ..motion
+        },
         retardation: &kernel,
-        restoring: &restoring,
-        forcing: None,
     };
     c.bench_function("simulate 1000 s Cummins free decay (tanker)", |b| {
         b.iter(|| {

@@ -122,12 +122,14 @@ fn exponential_kernel_error(h: f64) -> f64 {
     let (m, c, k, a) = (2.0e6, 2.0e7, 1.5e6, 0.8);
     let (r, mass, restoring) = one_dof_with_exponential_kernel(2, (m, c, k, a), h, 30.0);
     let p = CumminsProblem {
-        mass,
-        damping: Matrix6::zeros(),
-        quadratic_roll_damping: 0.0,
+        motion: MotionProblem {
+            mass,
+            damping: Matrix6::zeros(),
+            quadratic_roll_damping: 0.0,
+            restoring: &restoring,
+            forcing: None,
+        },
         retardation: &r,
-        restoring: &restoring,
-        forcing: None,
     };
     let mut start = Vector6::zeros();
     start[2] = 1.0;
@@ -159,12 +161,14 @@ fn quadratic_roll_damping_with_memory_equals_the_augmented_system() {
     start[3] = 25f64.to_radians();
     let cummins = |d_q: f64| {
         let p = CumminsProblem {
-            mass,
-            damping: Matrix6::zeros(),
-            quadratic_roll_damping: d_q,
+            motion: MotionProblem {
+                mass,
+                damping: Matrix6::zeros(),
+                quadratic_roll_damping: d_q,
+                restoring: &restoring,
+                forcing: None,
+            },
             retardation: &r,
-            restoring: &restoring,
-            forcing: None,
         };
         integrate_cummins(&p, (start, Vector6::zeros()), duration, 0.1).unwrap()
     };

@@ -359,12 +359,12 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             }
         }
         let cummins = CumminsProblem {
-            mass: problem.rigid_body_mass + retardation.added_mass_infinity,
-            damping: problem.external_damping,
-            quadratic_roll_damping: args.roll_damping_quadratic,
+            motion: MotionProblem {
+                mass: problem.rigid_body_mass + retardation.added_mass_infinity,
+                damping: problem.external_damping,
+                ..motion
+            },
             retardation: &retardation,
-            restoring: motion.restoring,
-            forcing: motion.forcing,
         };
         let trace = integrate_cummins(&cummins, (start, Vector6::zeros()), duration, output_step)
             .with_context(context)?;

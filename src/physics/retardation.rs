@@ -11,7 +11,7 @@
 
 use super::PhysicsError;
 use super::periods::FrequencyTable;
-use super::simulate::{ForcingFunction, RestoringFunction, Sample, State, Trace, damping_force};
+use super::simulate::{MotionProblem, Sample, State, Trace, acceleration, inverse_mass};
 use nalgebra::{Matrix6, Vector6};
 
 /// K(t) on a uniform grid t_j = j·dt, j = 0 … n, and A(∞).
@@ -159,15 +159,10 @@ pub fn retardation(
 /// g(η) = τ(t), μ(t) = ∫₀ᵗ K(t − τ) η̇(τ) dτ (only as much of the past as the
 /// kernel holds).
 pub struct CumminsProblem<'a> {
-    /// M_RB + A(∞).
-    pub mass: Matrix6<f64>,
-    /// Damping besides the radiation's (external, moorings, viscous).
-    pub damping: Matrix6<f64>,
-    /// d_q, a quadratic roll damping moment d_q |φ̇| φ̇ (N·m·s²/rad²), 0 for none.
-    pub quadratic_roll_damping: f64,
+    /// The equation without the memory: its mass is M_RB + A(∞), its damping
+    /// what there is besides the radiation's (external, moorings, viscous).
+    pub motion: MotionProblem<'a>,
     pub retardation: &'a Retardation,
-    pub restoring: RestoringFunction<'a>,
-    pub forcing: Option<ForcingFunction<'a>>,
 }
 
 /// The kernel as the integrator reads it: each entry K_ij that is not zero,
@@ -281,10 +276,7 @@ pub fn integrate_cummins(
             got: format!("{duration} s at a step of {h} s"),
         });
     }
-    let inverse_mass = p
-        .mass
-        .try_inverse()
-        .ok_or_else(|| PhysicsError::Singular("M_RB + A(∞) is singular".into()))?;
+    let inverse_mass = inverse_mass(&p.motion, "M_RB + A(∞)")?;
     let steps = (duration / h).round() as usize;
     let mut memory = Memory::new(r, steps + 1);
     memory.push(&start.1);
@@ -303,15 +295,8 @@ pub fn integrate_cummins(
         let accel = |tau: f64, s: &State, half: usize| {
             let c = half as f64 / 2.0;
             let mu = past[half] + (r.kernel[half] * newest + r.kernel[0] * s.1) * (0.5 * c * h);
-            let g = (p.restoring)(&s.0)?;
-            let force = p.forcing.map_or_else(Vector6::zeros, |f| f(tau));
-            let damping = damping_force(&p.damping, p.quadratic_roll_damping, &s.1);
-            let a = inverse_mass * (force - mu - damping - g);
-            if a.iter().all(|x| x.is_finite()) {
-                Ok((s.1, a))
-            } else {
-                Err(PhysicsError::NonFinite("the acceleration".into()))
-            }
+            let a = acceleration(&p.motion, &inverse_mass, tau, &s.0, &s.1, &mu)?;
+            Ok::<_, PhysicsError>((s.1, a))
         };
         let add = |s: &State, k: &State, f: f64| (s.0 + k.0 * f, s.1 + k.1 * f);
         let k1 = accel(t, &state, 0)?;

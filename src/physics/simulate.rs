@@ -67,17 +67,28 @@ pub fn damping_force(
     force
 }
 
-fn acceleration(
+/// M⁻¹, or the error that M is singular (`what` names M).
+pub(super) fn inverse_mass(p: &MotionProblem, what: &str) -> Result<Matrix6<f64>, PhysicsError> {
+    p.mass
+        .try_inverse()
+        .ok_or_else(|| PhysicsError::Singular(format!("{what} is singular")))
+}
+
+/// η̈ = M⁻¹ (τ(t) − μ − D η̇ − d_q |φ̇| φ̇ − g(η)), with `memory` the force μ
+/// of a Cummins run (zero for the constant-coefficient one); non-finite values
+/// are an error.
+pub(super) fn acceleration(
     p: &MotionProblem,
     inverse_mass: &Matrix6<f64>,
     t: f64,
     eta: &Vector6<f64>,
     velocity: &Vector6<f64>,
+    memory: &Vector6<f64>,
 ) -> Result<Vector6<f64>, PhysicsError> {
     let g = (p.restoring)(eta)?;
     let damping = damping_force(&p.damping, p.quadratic_roll_damping, velocity);
     let force = p.forcing.map_or_else(Vector6::zeros, |f| f(t));
-    let a = inverse_mass * (force - damping - g);
+    let a = inverse_mass * (force - memory - damping - g);
     if a.iter().all(|v| v.is_finite()) {
         Ok(a)
     } else {
@@ -102,10 +113,7 @@ pub fn integrate(
             got: format!("{duration} s, {output_step} s"),
         });
     }
-    let inverse_mass = p
-        .mass
-        .try_inverse()
-        .ok_or_else(|| PhysicsError::Singular("M_RB + A is singular".into()))?;
+    let inverse_mass = inverse_mass(p, "M_RB + A")?;
     // Butcher tableau of Dormand and Prince (1980).
     const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
     const A: [[f64; 6]; 7] = [
@@ -157,7 +165,10 @@ pub fn integrate(
         1.0 / 40.0,
     ];
     let f = |t: f64, s: &State| -> Result<State, PhysicsError> {
-        Ok((s.1, acceleration(p, &inverse_mass, t, &s.0, &s.1)?))
+        Ok((
+            s.1,
+            acceleration(p, &inverse_mass, t, &s.0, &s.1, &Vector6::zeros())?,
+        ))
     };
     let combine = |s: &State, k: &[State], w: &[f64], h: f64| -> State {
         let mut out = *s;
