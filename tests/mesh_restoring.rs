@@ -58,19 +58,26 @@ fn wet_section(poly: &[(f64, f64)], a: f64, b: f64, c: f64) -> (f64, f64, f64) {
     }
 }
 
+/// The box's buoyancy ρg ∇ and the wet section's centroid (u, z) in the
+/// plane of its `width` (the section carried along `length`), the water where
+/// s u + c z + z₀ > 0.
+fn box_section_buoyancy(width: f64, length: f64, s: f64, c: f64, z0: f64) -> (f64, f64, f64) {
+    let rect = [
+        (-width / 2.0, -(D - T)),
+        (width / 2.0, -(D - T)),
+        (width / 2.0, T),
+        (-width / 2.0, T),
+    ];
+    let (area, u_b, z_b) = wet_section(&rect, s, c, z0);
+    (RHO_G * length * area, u_b, z_b)
+}
+
 /// g(η) at heave z and heel φ (θ = 0) from the cross-section: the water is
 /// where the earth depth sφ y + cφ z + z₀ > 0 (BODY y starboard, z down);
 /// then Fossen's eq. (4.6) written out with y_g = 0.
 fn heel_reference(weight: f64, z_g: f64, z0: f64, phi: f64) -> Vector6<f64> {
-    let rect = [
-        (-B / 2.0, -(D - T)),
-        (B / 2.0, -(D - T)),
-        (B / 2.0, T),
-        (-B / 2.0, T),
-    ];
-    let (area, y_b, z_b) = wet_section(&rect, phi.sin(), phi.cos(), z0);
-    let buoyancy = RHO_G * L * area;
     let (sp, cp) = phi.sin_cos();
+    let (buoyancy, y_b, z_b) = box_section_buoyancy(B, L, sp, cp, z0);
     let net = weight - buoyancy;
     Vector6::new(
         0.0,
@@ -85,15 +92,8 @@ fn heel_reference(weight: f64, z_g: f64, z0: f64, phi: f64) -> Vector6<f64> {
 /// g(η) at heave z and trim θ (φ = 0) from the length-wise section (x, z):
 /// earth depth −sθ x + cθ z + z₀ > 0.
 fn trim_reference(weight: f64, z_g: f64, z0: f64, theta: f64) -> Vector6<f64> {
-    let rect = [
-        (-L / 2.0, -(D - T)),
-        (L / 2.0, -(D - T)),
-        (L / 2.0, T),
-        (-L / 2.0, T),
-    ];
-    let (area, x_b, z_b) = wet_section(&rect, -theta.sin(), theta.cos(), z0);
-    let buoyancy = RHO_G * B * area;
     let (st, ct) = theta.sin_cos();
+    let (buoyancy, x_b, z_b) = box_section_buoyancy(L, B, -st, ct, z0);
     let net = weight - buoyancy;
     Vector6::new(
         net * st,
