@@ -154,7 +154,12 @@ fn export_errors_name_the_place() {
         "/nonexistent-dir/t",
     ]);
     assert_eq!(code, Some(2));
-    assert!(err.contains("cannot write /nonexistent-dir/t.hst"), "{err}");
+    assert!(
+        err.contains(
+            "/nonexistent-dir/t.hst: cannot write: the folder /nonexistent-dir does not exist"
+        ),
+        "{err}"
+    );
     let (code, _, err) = hydro(&[
         "export",
         "vessels/tanker.toml",

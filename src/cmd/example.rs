@@ -5,6 +5,7 @@
 use super::{Outcome, note_line, print_text};
 use anyhow::Context;
 use clap::Args;
+use hydro::output::file_write::{Existing, write_all_or_none};
 use std::path::{Path, PathBuf};
 
 include!(concat!(env!("OUT_DIR"), "/shipped.rs"));
@@ -21,6 +22,9 @@ pub struct ExampleArgs {
     /// missing) instead of printing it
     #[arg(long, value_name = "DIR")]
     pub write: Option<PathBuf>,
+    /// With --write: replace files that exist already (refused without it)
+    #[arg(long, requires = "write")]
+    pub force: bool,
 }
 
 /// An example: its name, its file under vessels/, and a line about it.
@@ -161,7 +165,7 @@ pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
         print_text(text(bytes))?;
         return Ok(Outcome::Done);
     };
-    let mut written = Vec::new();
+    let mut set: Vec<(PathBuf, &[u8])> = Vec::new();
     for p in std::iter::once(example.path).chain(files) {
         let bytes = SHIPPED
             .iter()
@@ -177,10 +181,16 @@ pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
                 )
             })?;
         }
-        std::fs::write(&target, bytes)
-            .with_context(|| format!("cannot write {}", target.display()))?;
-        written.push(target.display().to_string());
+        set.push((target, bytes));
     }
+    // Starter files are the user's to edit: kept unless --force.
+    let existing = if args.force {
+        Existing::Replace
+    } else {
+        Existing::Keep
+    };
+    write_all_or_none(&set, existing).context("--write")?;
+    let written: Vec<String> = set.iter().map(|(t, _)| t.display().to_string()).collect();
     print_text(&format!("{}\n", written.join("\n")))?;
     Ok(Outcome::Done)
 }

@@ -5,7 +5,9 @@
 use super::{Outcome, OutputArgs, emit, load, note_line};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
+use hydro::input::file_access::{SizeLimit, read_bytes};
 use hydro::input::vessel_schema::QuadratureName;
+use hydro::output::file_write::{Existing, write_all_or_none};
 use hydro::output::wamit_files::{added_mass_text, frc_text, hst_text};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::periods::AddedMass;
@@ -28,8 +30,10 @@ pub struct ExportArgs {
     /// File format to write
     #[arg(long, value_enum)]
     pub to: Target,
-    /// Path and base name of the files to write (PREFIX.hst, …); existing files
-    /// of those names are replaced
+    /// Path and base name of the files to write (PREFIX.hst, …), or a folder
+    /// (the vessel file's name is the base name). Existing files of those
+    /// names are replaced, all together once every one is complete; a file
+    /// the vessel reads is never replaced (refused)
     #[arg(long, value_name = "PREFIX")]
     pub out: PathBuf,
     #[command(flatten)]
@@ -93,12 +97,14 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         }
         None => None,
     };
-    let stem = args
-        .out
+    let prefix = output_prefix(&args.out, &loaded.path)?;
+    let stem = prefix
         .file_name()
         .and_then(|s| s.to_str())
-        .with_context(|| format!("--out {}: expected a file name prefix", args.out.display()))?;
-    let with = |ext: &str| PathBuf::from(format!("{}.{ext}", args.out.display()));
+        .with_context(|| format!("--out {}: expected a file name prefix", args.out.display()))?
+        .to_string();
+    let stem = stem.as_str();
+    let with = |ext: &str| PathBuf::from(format!("{}.{ext}", prefix.display()));
     let mut files: Vec<(PathBuf, String, &str)> = vec![
         (
             with("hst"),
@@ -136,15 +142,8 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
                 .and_then(|e| e.to_str())
                 .unwrap_or("gdf")
                 .to_ascii_lowercase();
-            let target = with(&ext);
-            std::fs::copy(&hull.path, &target).with_context(|| {
-                format!(
-                    "cannot copy the hull mesh {} to {}",
-                    hull.path.display(),
-                    target.display()
-                )
-            })?;
-            Some((target, ext))
+            let bytes = read_bytes(&hull.path, SizeLimit::Mesh)?;
+            Some((with(&ext), ext, bytes))
         }
         None => None,
     };
@@ -155,7 +154,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             stem,
             mass_matrix.is_some(),
             table.is_some(),
-            mesh_copy.as_ref().map(|(_, ext)| ext.as_str()),
+            mesh_copy.as_ref().map(|(_, ext, _)| ext.as_str()),
         ),
         "vessel file reading the files above",
     ));
@@ -166,14 +165,19 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         ),
         &["file", "contents"],
     );
-    for (file, text, _) in &files {
-        write_file(file, text)?;
+    let mut set: Vec<(PathBuf, &[u8])> = files
+        .iter()
+        .map(|(f, text, _)| (f.clone(), text.as_bytes()))
+        .collect();
+    if let Some((target, _, bytes)) = &mesh_copy {
+        set.push((target.clone(), bytes));
     }
+    write_all_or_none(&set, Existing::Replace).context("--out")?;
     let mut listed: Vec<(String, &str)> = files
         .iter()
         .map(|(f, _, c)| (f.display().to_string(), *c))
         .collect();
-    if let Some((target, _)) = &mesh_copy {
+    if let Some((target, _, _)) = &mesh_copy {
         listed.push((target.display().to_string(), "hull mesh, copied"));
     }
     for (file, contents) in &listed {
@@ -188,8 +192,19 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
     Ok(Outcome::Done)
 }
 
-fn write_file(file: &Path, text: &str) -> anyhow::Result<()> {
-    std::fs::write(file, text).with_context(|| format!("cannot write {}", file.display()))
+/// The path and base name of the exported files: `--out` as given, or, when
+/// it names a folder (or ends in a separator), the vessel file's stem in it.
+fn output_prefix(out: &Path, vessel: &Path) -> anyhow::Result<PathBuf> {
+    let names_folder = out.is_dir() || out.as_os_str().to_string_lossy().ends_with(['/', '\\']);
+    if !names_folder {
+        return Ok(out.to_path_buf());
+    }
+    let stem = vessel
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| !s.starts_with('<'))
+        .unwrap_or("vessel");
+    Ok(out.join(stem))
 }
 
 /// A vessel file that reads the exported run back: what WAMIT's files do not

@@ -365,8 +365,7 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
                     ),
                 ],
             );
-            write_svg(plot, &figure)
-                .map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+            write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
         }
         emit(&Report::new(vec![table], json), &args.output)?;
         return Ok(Outcome::Done);

@@ -17,6 +17,7 @@ mod trim;
 
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand};
+use hydro::input::file_access::{self, SizeLimit};
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use hydro::output::{Format, Report, exporter};
 use std::path::{Path, PathBuf};
@@ -77,9 +78,9 @@ pub fn stdin_document(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> 
     if path != Path::new("-") {
         return Ok(None);
     }
-    let mut text = String::new();
-    std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
-        .context("<stdin>: cannot read standard input as UTF-8 text")?;
+    let stdin_name = Path::new("<stdin>");
+    let bytes = file_access::read_stream(stdin_name, std::io::stdin(), SizeLimit::Document)?;
+    let text = file_access::text_of(stdin_name, bytes)?;
     let format = INPUT_FORMAT.get().copied().flatten().unwrap_or_else(|| {
         if text.trim_start().starts_with('{') {
             InputFormat::Json

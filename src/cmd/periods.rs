@@ -567,7 +567,7 @@ fn plot_sweep(
         line.style = Some((k % 3, k / 3));
     }
     figure.title = table.title.clone();
-    write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))
+    write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))
 }
 
 /// `--sweep mass=A:STEP:B` (t): the wall-sided vessel reloaded at each mass

@@ -358,5 +358,5 @@ fn write_plot(
             charts,
         },
     )
-    .map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))
+    .map_err(|e| anyhow::anyhow!("--plot {e}"))
 }

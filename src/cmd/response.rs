@@ -120,7 +120,7 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
                 ("phase (°)", &[("phase_deg", "phase lag")]),
             ],
         );
-        write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+        write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)

@@ -486,7 +486,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             .filter(|c| !c.lines.is_empty())
             .collect(),
         };
-        write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+        write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
     let json = json!({
         "vessel": vessel.name,

@@ -272,8 +272,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
             },
             curve: a.curve.clone(),
         };
-        write_gz_svg(plot, &figure)
-            .map_err(|e| anyhow::anyhow!("--plot {}: {e}", plot.display()))?;
+        write_gz_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
 
     let json = json!({

@@ -50,7 +50,7 @@ pub(super) fn read_capytaine(
         );
     }
     let bad = |what: String| InputError::new(&path, what);
-    let bytes = std::fs::read(&path).map_err(|e| bad(format!("cannot read file: {e}")))?;
+    let bytes = super::file_access::read_bytes(&path, super::file_access::SizeLimit::Data)?;
     let nc = NetcdfFile::parse(&bytes).map_err(|e| bad(format!("not a NetCDF-3 dataset: {e}")))?;
     let (nw, nr, ni) = (
         nc.dim("omega"),

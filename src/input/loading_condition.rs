@@ -6,7 +6,7 @@
 use super::field_check::Check;
 use super::vessel_schema::VesselFile;
 use super::vessel_sections::build_tank;
-use super::{InputError, read_text};
+use super::{InputError, read_document_text};
 use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
 use crate::physics::mesh::Mesh;
 use crate::physics::vessel::Tank;
@@ -50,7 +50,7 @@ pub struct ClosedHull {
 
 /// Reads a vessel file's loading condition; the mesh is read relative to it.
 pub fn load_condition(path: &Path) -> Result<LoadingCondition, InputError> {
-    load_condition_text(path, &read_text(path)?)
+    load_condition_text(path, &read_document_text(path)?)
 }
 
 /// A loading condition from vessel text as if read from `path`.
@@ -61,7 +61,7 @@ pub fn load_condition_text(path: &Path, text: &str) -> Result<LoadingCondition, 
 
 /// Reads only a vessel file's closed hull (for cross curves).
 pub fn load_hull(path: &Path) -> Result<ClosedHull, InputError> {
-    load_hull_text(path, &read_text(path)?)
+    load_hull_text(path, &read_document_text(path)?)
 }
 
 /// [`load_hull`] from vessel text as if read from `path`.

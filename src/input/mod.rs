@@ -4,6 +4,7 @@
 pub mod added_mass_table;
 mod capytaine;
 mod field_check;
+pub mod file_access;
 mod hydrodynamic_run;
 pub mod loading_condition;
 pub mod mesh_file;
@@ -78,19 +79,16 @@ impl fmt::Display for InputError {
 
 impl std::error::Error for InputError {}
 
-/// Reads a whole file as UTF-8 text, naming the file when it cannot.
+/// Reads a whole hydrodynamic data file as UTF-8 text under the data files'
+/// size bound ([`file_access::SizeLimit::Data`]), naming the file when it cannot.
 pub fn read_text(path: &Path) -> Result<String, InputError> {
-    let bytes =
-        std::fs::read(path).map_err(|e| InputError::new(path, format!("cannot read file: {e}")))?;
-    String::from_utf8(bytes).map_err(|e| {
-        InputError::new(
-            path,
-            format!(
-                "not a text file (invalid UTF-8 at byte {})",
-                e.utf8_error().valid_up_to()
-            ),
-        )
-    })
+    file_access::read_text(path, file_access::SizeLimit::Data)
+}
+
+/// Reads a vessel, scenario or loading-condition document under the
+/// documents' size bound.
+pub fn read_document_text(path: &Path) -> Result<String, InputError> {
+    file_access::read_text(path, file_access::SizeLimit::Document)
 }
 
 /// A finite number token: decimal, or with a Fortran `D` exponent (WAMIT

@@ -1,7 +1,7 @@
 //! The pretrimming scenario file (TOML or JSON): duration, controller, setpoint
 //! changes, step loads and masses moved along a path on deck. Angles in degrees.
 
-use super::{InputError, parse_document, read_text};
+use super::{InputError, parse_document, read_document_text};
 use crate::physics::ballast::{BallastScenario, Controller, deck_load};
 use nalgebra::Vector3;
 use schemars::JsonSchema;
@@ -164,7 +164,7 @@ impl BallastScenario for ScenarioLoads<'_> {
 
 /// Reads and checks a scenario file.
 pub fn load_scenario(path: &Path) -> Result<Scenario, InputError> {
-    parse_scenario(path, &read_text(path)?)
+    parse_scenario(path, &read_document_text(path)?)
 }
 
 /// Parses and checks scenario text as if read from `path`.

@@ -14,7 +14,7 @@ use super::vessel_sections::{
     build_area_table, build_tank, build_waterplane, check_ballast, hull_hydrostatics,
 };
 use super::wamit_run::read_wamit;
-use super::{InputError, read_text};
+use super::{InputError, read_document_text};
 use crate::physics::stability::morrish_kb;
 use crate::physics::vessel::{
     Dynamics, Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType,
@@ -71,7 +71,7 @@ pub fn parse_vessel_text(path: &Path, text: &str) -> Result<VesselFile, InputErr
 /// Reads, parses and checks a vessel file; WAMIT and table files it names are
 /// read relative to it.
 pub fn load_vessel(path: &Path) -> Result<LoadedVessel, InputError> {
-    let text = read_text(path)?;
+    let text = read_document_text(path)?;
     load_vessel_text(path, &text)
 }
 

@@ -585,18 +585,22 @@ pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
 /// states (a run log is megabytes long; its header is the first few kilobytes).
 pub fn read_out(path: &Path) -> Result<RunSummary, InputError> {
     use std::io::BufRead;
-    let file = std::fs::File::open(path)
-        .map_err(|e| InputError::new(path, format!("cannot read file: {e}")))?;
-    let lines = std::io::BufReader::new(file).lines().map(|l| {
-        l.map_err(|e| {
-            let what = if e.kind() == std::io::ErrorKind::InvalidData {
-                "not a text file (invalid UTF-8)".to_string()
-            } else {
-                format!("cannot read file: {e}")
-            };
-            InputError::new(path, what)
-        })
-    });
+    use std::io::Read;
+    let limit = super::file_access::SizeLimit::Data;
+    let file = super::file_access::open(path)?.file;
+    // The bound ends a read of a device or a pipe; a line is cut there too.
+    let lines = std::io::BufReader::new(file.take(limit.bytes()))
+        .lines()
+        .map(|l| {
+            l.map_err(|e| {
+                let what = if e.kind() == std::io::ErrorKind::InvalidData {
+                    "not a text file (invalid UTF-8)".to_string()
+                } else {
+                    format!("cannot read file: {e}")
+                };
+                InputError::new(path, what)
+            })
+        });
     parse_out_lines(path, lines)
 }
 

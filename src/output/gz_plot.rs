@@ -35,8 +35,14 @@ fn err<E: std::fmt::Display>(e: E) -> String {
 /// and flooding angles, the area to 40° or flooding shaded) and, when assessed,
 /// the weather criterion (l_w1, l_w2, areas a and b) below it.
 pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
+    let mut svg = String::new();
+    draw_gz(&mut svg, fig).map_err(|e| format!("{}: {e}", path.display()))?;
+    super::file_write::write_atomically(path, svg.as_bytes()).map_err(|e| e.to_string())
+}
+
+fn draw_gz(svg: &mut String, fig: &GzFigure) -> Result<(), String> {
     let panels = if fig.weather.is_some() { 2 } else { 1 };
-    let root = SVGBackend::new(path, (960, 420 * panels)).into_drawing_area();
+    let root = SVGBackend::with_string(svg, (960, 420 * panels)).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     let root = root.titled(&fig.title, ("sans-serif", 22)).map_err(err)?;
     let areas = root.split_evenly((panels as usize, 1));

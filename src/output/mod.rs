@@ -2,6 +2,7 @@
 //! JSON, one file per format behind the [`Exporter`] trait.
 
 mod csv_format;
+pub mod file_write;
 pub mod gz_plot;
 mod json_format;
 pub mod plot;

@@ -165,7 +165,7 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
     let panels = figure.charts.len().max(1);
     let (width, height) = (1000u32, 300 * panels as u32 + 40);
     let mut svg = String::new();
-    draw(&mut svg, figure, (width, height))?;
+    draw(&mut svg, figure, (width, height)).map_err(|e| format!("{}: {e}", path.display()))?;
     // The canvas stays at its size; the drawing inside is S times finer.
     let head = format!("<svg width=\"{}\" height=\"{}\"", width * S, height * S);
     let svg = svg.replacen(
@@ -173,7 +173,7 @@ pub fn write_svg(path: &Path, figure: &Figure) -> Result<(), String> {
         &format!("<svg width=\"{width}\" height=\"{height}\""),
         1,
     );
-    std::fs::write(path, svg).map_err(|e| e.to_string())
+    super::file_write::write_atomically(path, svg.as_bytes()).map_err(|e| e.to_string())
 }
 
 /// Draws the figure of canvas size (width, height) into `svg`, at S times

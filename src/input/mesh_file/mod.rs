@@ -18,6 +18,9 @@ pub use gdf::parse_gdf;
 pub use stl::parse_stl;
 
 use super::InputError;
+#[cfg(not(unix))]
+use super::file_access::read_bytes;
+use super::file_access::{SizeLimit, open_regular};
 use crate::physics::mesh::Mesh;
 use std::path::Path;
 
@@ -97,7 +100,6 @@ fn split_near(
 /// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format,
 /// welded as it is read.
 pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
-    let cannot = |e: std::io::Error| InputError::new(path, format!("cannot read file: {e}"));
     match path
         .extension()
         .and_then(|e| e.to_str())
@@ -106,19 +108,17 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
     {
         #[cfg(unix)]
         Some("gdf") => {
-            let file = std::fs::File::open(path).map_err(cannot)?;
-            let length = file.metadata().map_err(cannot)?.len();
+            let (file, length) = open_regular(path, SizeLimit::Mesh)?;
             gdf::read_gdf(path, &file, length)
         }
         #[cfg(not(unix))]
         Some("gdf") => {
-            let bytes = std::fs::read(path).map_err(cannot)?;
+            let bytes = read_bytes(path, SizeLimit::Mesh)?;
             gdf::read_gdf(path, bytes.as_slice(), bytes.len() as u64)
         }
         #[cfg(unix)]
         Some("stl") => {
-            let file = std::fs::File::open(path).map_err(cannot)?;
-            let length = file.metadata().map_err(cannot)?.len();
+            let (file, length) = open_regular(path, SizeLimit::Mesh)?;
             let mut head = Vec::new();
             read_onto(path, &file, &mut head, 0, 84)?;
             match stl::binary_triangles(&head, length) {
@@ -127,7 +127,7 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
             }
         }
         #[cfg(not(unix))]
-        Some("stl") => parse_stl(path, &std::fs::read(path).map_err(cannot)?),
+        Some("stl") => parse_stl(path, &read_bytes(path, SizeLimit::Mesh)?),
         other => Err(InputError::new(
             path,
             format!(
