@@ -16,7 +16,7 @@ fn box_barge_periods_follow_the_closed_forms_at_each_mass() {
         "periods",
         "vessels/box-barge.toml",
         "--sweep",
-        "mass=6000:1500:15000",
+        "mass=6000t:1500t:15000t",
         "--format",
         "json",
     ]);
@@ -54,7 +54,7 @@ fn a_run_of_one_draught_is_not_reloaded() {
         "periods",
         "vessels/tanker.toml",
         "--sweep",
-        "mass=90000:1000:92000",
+        "mass=90000t:1000t:92000t",
     ]);
     assert_eq!(code, Some(2));
     assert!(
@@ -68,4 +68,25 @@ fn a_run_of_one_draught_is_not_reloaded() {
         "mass=-5:1:0",
     ]);
     assert_eq!(code, Some(2), "{err}");
+}
+
+#[test]
+fn a_bare_mass_is_kilograms_and_t_written_is_tonnes() {
+    // One mass unit (issue 20): 6e6 is kg, as in every file; 6000t the same.
+    let sweep = |range: &str| {
+        let (code, json, err) = common::hydro_run(&[
+            "periods",
+            "vessels/box-barge.toml",
+            "--sweep",
+            range,
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        json
+    };
+    let tonnes = sweep("mass=6000t:1500t:15000t");
+    assert_eq!(sweep("mass=6e6:1.5e6:15e6"), tonnes);
+    assert_eq!(sweep("mass=6e6kg:1.5e6kg:15e6kg"), tonnes);
+    assert_eq!(tonnes["rows"][0]["mass_t"].as_f64(), Some(6000.0));
 }

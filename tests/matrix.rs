@@ -54,7 +54,7 @@ fn every_subcommand_on_every_shipped_vessel() {
                 vec![
                     "cross-curves",
                     "--displacements",
-                    "1000",
+                    "1000t",
                     "--heel",
                     "0:20:60",
                 ],

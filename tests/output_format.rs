@@ -203,7 +203,7 @@ fn every_commands_json_is_as_documented() {
                 "periods",
                 "vessels/box-barge.toml",
                 "--sweep",
-                "mass=8000:2000:12000",
+                "mass=8000t:2000t:12000t",
             ],
         ),
         (
@@ -279,7 +279,7 @@ fn every_commands_json_is_as_documented() {
                 "cross-curves",
                 "vessels/coaster-stability.toml",
                 "--displacements",
-                "2000,3000",
+                "2000t,3000t",
             ],
         ),
         (

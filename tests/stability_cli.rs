@@ -122,7 +122,7 @@ fn cross_curves_of_the_box_follow_the_wall_sided_formula() {
         "cross-curves",
         "vessels/box-barge-stability.toml",
         "--displacements",
-        "2000",
+        "2000t",
         "--heel",
         "0:2:14",
         "--format",

@@ -1,11 +1,12 @@
 //! `hydro cross-curves`: KN cross curves of a closed hull mesh over a list of
 //! displacements.
 
-use super::{Outcome, OutputArgs, emit, parse_range};
+use super::{Outcome, OutputArgs, emit, parse_mass, parse_range};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::loading_condition::{load_hull, load_hull_text};
 use hydro::output::{Cell, Report, Table};
+use hydro::physics::large_angle::GZ_HEELS;
 use hydro::physics::large_angle::cross_curves;
 use serde_json::json;
 use std::path::PathBuf;
@@ -14,22 +15,25 @@ use std::path::PathBuf;
 pub struct CrossCurvesArgs {
     /// Vessel file (.toml or .json) with a closed [hull] mesh
     pub vessel: PathBuf,
-    /// Displacements, tonnes, comma-separated (e.g. 2000,3000,4000)
+    /// Displacements, comma-separated: kg, or tonnes with `t` written
+    /// (2000t,3000t,4000t)
     #[arg(long, required = true, value_delimiter = ',')]
-    pub displacements: Vec<f64>,
+    pub displacements: Vec<String>,
     /// Heel angles START:STEP:END, degrees (from 0 up to at most 90)
-    #[arg(long, default_value = "0:5:80")]
+    #[arg(long, default_value = "0:5:80", allow_hyphen_values = true)]
     pub heel: String,
     #[command(flatten)]
     pub output: OutputArgs,
 }
 
 pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
-    anyhow::ensure!(
-        args.displacements.iter().all(|d| d.is_finite() && *d > 0.0),
-        "--displacements: expected positive displacements in tonnes"
-    );
-    let heels_deg = parse_range("--heel", &args.heel)?;
+    let masses: Vec<f64> = args
+        .displacements
+        .iter()
+        .map(|d| parse_mass("--displacements", d))
+        .collect::<anyhow::Result<_>>()?;
+    let displacements_t: Vec<f64> = masses.iter().map(|m| m / 1000.0).collect();
+    let heels_deg = parse_range("--heel", &args.heel, GZ_HEELS)?;
     anyhow::ensure!(
         heels_deg[0] >= 0.0 && *heels_deg.last().unwrap_or(&0.0) <= 90.0,
         "--heel: expected angles from 0° up to at most 90°, got '{}'",
@@ -41,11 +45,10 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
     };
     let name = args.vessel.display().to_string();
     let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
-    let masses: Vec<f64> = args.displacements.iter().map(|d| d * 1000.0).collect();
     let rows = cross_curves(&hull.mesh, hull.rho, hull.keel_z, &masses, &heels)
         .with_context(|| name.clone())?;
     let columns: Vec<String> = std::iter::once("heel_deg".to_string())
-        .chain(args.displacements.iter().map(|d| format!("KN_m_at_{d}t")))
+        .chain(displacements_t.iter().map(|d| format!("KN_m_at_{d}t")))
         .collect();
     let column_refs: Vec<&str> = columns.iter().map(String::as_str).collect();
     let mut table = Table::new(
@@ -62,7 +65,7 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
     let json = json!({
         "vessel": name,
         "heel_deg": heels_deg,
-        "curves": args.displacements.iter().enumerate().map(|(k, d)| json!({
+        "curves": displacements_t.iter().enumerate().map(|(k, d)| json!({
             "displacement_t": d,
             "KN_m": rows.iter().map(|r| r[k]).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),

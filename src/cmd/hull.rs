@@ -11,6 +11,7 @@ use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Cell, Format, Report, Table, number_text};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
+use hydro::physics::mesh::TABLE_ROWS;
 use hydro::physics::mesh::{
     Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, fossen_restoring_matrix,
     hydrostatic_table, hydrostatics_and_areas, wamit_restoring_matrix,
@@ -42,10 +43,11 @@ pub struct HullArgs {
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub theta: f64,
     /// Hydrostatic table over drafts START:STEP:END, metres above the keel
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub drafts: Option<String>,
-    /// Mass of the body, kg (for the restoring matrices and --equilibrium)
-    #[arg(long)]
+    /// Mass of the body: kg, or tonnes with `t` written (6000t) (for the
+    /// restoring matrices and --equilibrium)
+    #[arg(long, value_parser = super::mass_value)]
     pub mass: Option<f64>,
     /// Centre of gravity X,Y,Z in metres from CO, BODY axes (z down)
     #[arg(long, allow_hyphen_values = true)]
@@ -198,12 +200,15 @@ fn is_vessel_file(path: &std::path::Path) -> bool {
 fn vessel_hull(path: &std::path::Path) -> anyhow::Result<VesselHull> {
     let (name, text) = match super::stdin_document(path)? {
         Some(d) => d,
-        None => (path.to_path_buf(), hydro::input::read_text(path)?),
+        None => (path.to_path_buf(), hydro::input::read_document_text(path)?),
     };
     let file = parse_vessel_text(&name, &text)?;
     if file.lightship.is_some() {
         // A loading condition: its mesh, and the mass and CG of its items.
         let condition = hydro::input::loading_condition::load_condition_text(&name, &text)?;
+        for warning in &condition.warnings {
+            super::warn(warning);
+        }
         let totals = hydro::physics::large_angle::condition_totals(&condition.items);
         return Ok(VesselHull {
             mesh: condition.mesh_path,
@@ -292,7 +297,7 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
     let rho_g = rho * g;
 
     if let Some(range) = &args.drafts {
-        let drafts = parse_range("--drafts", range)?;
+        let drafts = parse_range("--drafts", range, TABLE_ROWS)?;
         anyhow::ensure!(
             drafts.iter().all(|&t| t > 0.0),
             "--drafts: drafts must be positive"

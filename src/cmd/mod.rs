@@ -20,6 +20,7 @@ use clap::{Args, Parser, Subcommand};
 use hydro::input::file_access::{self, SizeLimit};
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use hydro::output::{Format, Report, exporter};
+use hydro::physics::WorkBound;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -125,7 +126,7 @@ enum Command {
     #[command(after_help = examples!("hydro stability vessels/coaster-stability.toml", "hydro stability vessels/box-barge-stability.toml --heel 0:5:60 --format csv"), allow_negative_numbers = true)]
     Stability(stability::StabilityArgs),
     /// KN cross curves of a closed hull mesh over a list of displacements
-    #[command(after_help = examples!("hydro cross-curves vessels/coaster-stability.toml --displacements 2000,3000,4000"), allow_negative_numbers = true)]
+    #[command(after_help = examples!("hydro cross-curves vessels/coaster-stability.toml --displacements 2000t,3000t,4000t"), allow_negative_numbers = true)]
     CrossCurves(cross_curves::CrossCurvesArgs),
     /// Write a vessel's restoring matrix, mass and added mass as WAMIT files (.hst, .frc, .1)
     #[command(after_help = examples!("hydro export vessels/tanker.toml --to wamit --out /tmp/tanker"), allow_negative_numbers = true)]
@@ -164,7 +165,10 @@ pub enum Outcome {
 
 pub fn run() -> ExitCode {
     memory::keep_freed_memory();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_error(e),
+    };
     QUIET.store(cli.quiet, std::sync::atomic::Ordering::Relaxed);
     let _ = INPUT_FORMAT.set(cli.input_format);
     let result = match cli.command {
@@ -188,13 +192,68 @@ pub fn run() -> ExitCode {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
         Ok(Outcome::CheckFailed) => ExitCode::from(1),
         Err(e) => {
-            let message: String = format!("{e:#}")
-                .split_whitespace()
-                .collect::<Vec<_>>()
-                .join(" ");
-            eprintln!("hydro: error: {message}");
+            eprintln!("hydro: error: {}", one_line(&format!("{e:#}")));
             ExitCode::from(2)
         }
+    }
+}
+
+/// The most of a message shown: an echoed value (a 200 MB CSV header line,
+/// a 100 000-character option) is cut to fit one readable line.
+const MESSAGE_CHARS: usize = 600;
+
+/// A message folded onto one line and cut to [`MESSAGE_CHARS`] characters.
+fn one_line(message: &str) -> String {
+    let folded: String = message.split_whitespace().collect::<Vec<_>>().join(" ");
+    if folded.chars().count() <= MESSAGE_CHARS {
+        return folded;
+    }
+    let kept: String = folded.chars().take(MESSAGE_CHARS).collect();
+    format!("{kept}… (message cut at {MESSAGE_CHARS} characters)")
+}
+
+/// Help and version go to stdout as clap prints them; a usage error is one
+/// line on stderr (clap's error and its tip, without the usage block), exit 2.
+fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        let _ = e.print();
+        return ExitCode::from(e.exit_code() as u8);
+    }
+    let rendered = e.render().to_string();
+    let mut parts = rendered
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"));
+    let first = parts.next().unwrap_or("bad usage");
+    let first = first.strip_prefix("error: ").unwrap_or(first);
+    let mut line = first.to_string();
+    for tip in parts {
+        line += "; ";
+        line += tip;
+    }
+    let bin = std::env::args().nth(1).unwrap_or_default();
+    let help = if Cli::command_names().contains(&bin.as_str()) {
+        format!("hydro {bin} --help")
+    } else {
+        "hydro --help".to_string()
+    };
+    eprintln!("hydro: error: {} (see `{help}`)", one_line(&line));
+    ExitCode::from(2)
+}
+
+impl Cli {
+    fn command_names() -> Vec<&'static str> {
+        <Cli as clap::CommandFactory>::command()
+            .get_subcommands()
+            .map(|s| -> &'static str { Box::leak(s.get_name().to_string().into_boxed_str()) })
+            .collect()
     }
 }
 
@@ -240,6 +299,9 @@ pub fn load_document(name: &Path, text: &str) -> anyhow::Result<LoadedVessel> {
 fn show_notes(loaded: LoadedVessel) -> anyhow::Result<LoadedVessel> {
     for note in &loaded.notes {
         note_line(note);
+    }
+    for warning in &loaded.warnings {
+        warn(warning);
     }
     Ok(loaded)
 }
@@ -316,25 +378,90 @@ pub fn radians(name: &str, degrees: f64) -> anyhow::Result<f64> {
     Ok(degrees.to_radians())
 }
 
-/// A range START:STEP:END (inclusive, STEP > 0).
-pub fn parse_range(name: &str, text: &str) -> anyhow::Result<Vec<f64>> {
+/// A range START:STEP:END (inclusive, STEP > 0) of at most `bound.most`
+/// values, refused at once past that.
+pub fn parse_range(name: &str, text: &str, bound: WorkBound) -> anyhow::Result<Vec<f64>> {
+    parse_range_of(name, text, bound, |p| p.parse::<f64>().ok())
+}
+
+/// A range of masses START:STEP:END, each in kg or with `t` written
+/// (`6000t:1500t:15000t`), returned in kg.
+pub fn parse_mass_range(name: &str, text: &str, bound: WorkBound) -> anyhow::Result<Vec<f64>> {
+    parse_range_of(name, text, bound, mass_in_kg)
+}
+
+/// A mass typed on the command line: kg as every file and option takes it,
+/// or tonnes with `t` written after the number (`6000t`); `kg` may be
+/// written too. The one mass unit of the README's table of units.
+pub fn parse_mass(option: &str, text: &str) -> anyhow::Result<f64> {
+    let kg = mass_in_kg(text).filter(|m| *m > 0.0).ok_or_else(|| {
+        anyhow::anyhow!(
+            "{option}: expected a positive mass in kg, or in tonnes with `t` written (6000t), got '{}'",
+            cut(text)
+        )
+    })?;
+    Ok(kg)
+}
+
+/// [`parse_mass`] as a clap value parser (its error is clap's one line).
+pub fn mass_value(text: &str) -> Result<f64, String> {
+    mass_in_kg(text).filter(|m| *m > 0.0).ok_or_else(|| {
+        "expected a positive mass in kg, or in tonnes with `t` written (6000t)".to_string()
+    })
+}
+
+fn mass_in_kg(text: &str) -> Option<f64> {
+    let t = text.trim();
+    let (number, scale) = if let Some(n) = t.strip_suffix("kg") {
+        (n, 1.0)
+    } else if let Some(n) = t.strip_suffix('t') {
+        (n, 1000.0)
+    } else {
+        (t, 1.0)
+    };
+    let v = number.trim().parse::<f64>().ok()? * scale;
+    v.is_finite().then_some(v)
+}
+
+/// An echoed value cut to 60 characters.
+pub fn cut(text: &str) -> String {
+    if text.chars().count() <= 60 {
+        return text.to_string();
+    }
+    format!("{}…", text.chars().take(60).collect::<String>())
+}
+
+fn parse_range_of(
+    name: &str,
+    text: &str,
+    WorkBound { most, each }: WorkBound,
+    part: impl Fn(&str) -> Option<f64>,
+) -> anyhow::Result<Vec<f64>> {
     let parts: Vec<f64> = text
         .split(':')
-        .map(|p| p.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| anyhow::anyhow!("{name}: expected START:STEP:END numbers, got '{text}'"))?;
+        .map(|p| part(p.trim()))
+        .collect::<Option<_>>()
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "{name}: expected START:STEP:END numbers, got '{}'",
+                cut(text)
+            )
+        })?;
     let [start, step, end] = parts[..] else {
-        anyhow::bail!("{name}: expected START:STEP:END, got '{text}'")
+        anyhow::bail!("{name}: expected START:STEP:END, got '{}'", cut(text))
     };
     anyhow::ensure!(
         start.is_finite() && end.is_finite() && step.is_finite() && step > 0.0 && end >= start,
-        "{name}: expected START ≤ END and STEP > 0, got '{text}'"
+        "{name}: expected START ≤ END and STEP > 0, got '{}'",
+        cut(text)
     );
-    let n = ((end - start) / step + 1e-9).floor() as usize;
+    let steps = ((end - start) / step + 1e-9).floor();
     anyhow::ensure!(
-        n <= 100_000,
-        "{name}: {n} steps is too many (at most 100000)"
+        steps < most as f64,
+        "{name}: {} values (each {each}) would not end in seconds: at most {most}; widen STEP",
+        steps + 1.0
     );
+    let n = steps as usize;
     Ok((0..=n).map(|k| start + step * k as f64).collect())
 }
 

@@ -1,13 +1,14 @@
 //! `hydro periods`: natural periods, decoupled about the CF (the CG under water,
 //! or CO) and coupled.
 
-use super::{Outcome, OutputArgs, emit, load, note_line, parse_range, warn};
+use super::{Outcome, OutputArgs, emit, load, note_line, parse_mass_range, parse_range, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::vessel_file::LoadedVessel;
 use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Cell, Report, Table, number_text};
 use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
+use hydro::physics::periods::SWEEP_ROWS;
 use hydro::physics::periods::{
     AddedMass, DOF_NAMES, FREE_DOFS, MODE_NAMES, NaturalMode, OSCILLATING_DOFS, OscillationProblem,
     centre_of_flotation, centre_of_gravity, coupled_modes, decoupled_mode, decoupling_point,
@@ -414,7 +415,7 @@ fn run_sweep(
     let (param, range) = sweep
         .split_once('=')
         .context("--sweep: expected PARAM=START:STEP:END, e.g. gm_t=1:0.5:10")?;
-    let values = parse_range("--sweep", range)?;
+    let values = parse_range("--sweep", range, SWEEP_ROWS)?;
     let vessel = &loaded.vessel;
     let param = param.trim();
     let column = match param {
@@ -507,7 +508,7 @@ fn run_draft_sweep(
         "--sweep draft: {path} has one loading condition; give [[hydrodynamics.condition]] entries, each a draft with its own data"
     );
     let (_, range) = sweep.split_once('=').expect("checked by the caller");
-    let drafts = parse_range("--sweep", range)?;
+    let drafts = parse_range("--sweep", range, SWEEP_ROWS)?;
     let set = loading_conditions(loaded)?;
     let mut columns = vec!["draft_m", "mass_t"];
     columns.extend(PERIOD_COLUMNS);
@@ -570,7 +571,7 @@ fn plot_sweep(
     write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))
 }
 
-/// `--sweep mass=A:STEP:B` (t): the wall-sided vessel reloaded at each mass
+/// `--sweep mass=A:STEP:B` (kg, or t written): the wall-sided vessel reloaded at each mass
 /// (`Vessel::at_mass`: the load at the CG, ∇ = m/ρ, the draught and KB from
 /// the added slice), M_RB scaled with the radii of gyration kept, the added
 /// mass and damping as given.
@@ -581,7 +582,7 @@ fn run_mass_sweep(
 ) -> anyhow::Result<Outcome> {
     let path = loaded.path.display();
     let (_, range) = sweep.split_once('=').expect("checked by the caller");
-    let masses = parse_range("--sweep", range)?;
+    let masses = parse_mass_range("--sweep mass", range, SWEEP_ROWS)?;
     let vessel = &loaded.vessel;
     let base = problem(loaded)?;
     let external = loaded
@@ -601,9 +602,10 @@ fn run_mass_sweep(
         &columns,
     );
     let mut rows_json = Vec::new();
-    for mass_t in masses {
+    for mass_kg in masses {
+        let mass_t = mass_kg / 1000.0;
         let reloaded = vessel
-            .at_mass(mass_t * 1000.0)
+            .at_mass(mass_kg)
             .with_context(|| format!("{path}: --sweep mass = {mass_t} t"))?;
         let g = restoring_matrix(&reloaded).with_context(|| format!("{path}: mass {mass_t} t"))?;
         let p = base.at_mass(

@@ -5,6 +5,7 @@ use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Report, Table, number_text};
+use hydro::physics::periods::RESPONSE_POINTS;
 use hydro::physics::periods::{OSCILLATING_DOFS, decoupled_mode, forced_response};
 use serde_json::json;
 use std::path::PathBuf;
@@ -27,7 +28,7 @@ pub struct ResponseArgs {
     #[arg(long)]
     pub zeta: Option<f64>,
     /// Frequency ratios r = ω/ω₀ as START:STEP:END
-    #[arg(long, default_value = "0:0.05:3")]
+    #[arg(long, default_value = "0:0.05:3", allow_hyphen_values = true)]
     pub ratios: String,
     /// Starting frequency for ω₀, rad/s
     #[arg(long, default_value_t = 0.5)]
@@ -41,7 +42,7 @@ pub struct ResponseArgs {
 
 pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
-    let ratios = parse_range("--ratios", &args.ratios)?;
+    let ratios = parse_range("--ratios", &args.ratios, RESPONSE_POINTS)?;
     anyhow::ensure!(
         ratios.iter().all(|r| *r >= 0.0),
         "--ratios: frequency ratios must be ≥ 0"

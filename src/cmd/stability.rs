@@ -7,6 +7,7 @@ use clap::Args;
 use hydro::input::loading_condition::{load_condition, load_condition_text};
 use hydro::output::gz_plot::{GzFigure, write_gz_svg};
 use hydro::output::{Cell, Report, Table};
+use hydro::physics::large_angle::GZ_HEELS;
 use hydro::physics::large_angle::{StabilityRequest, analyse, criteria::Bound};
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -16,7 +17,7 @@ pub struct StabilityArgs {
     /// Vessel file (.toml or .json) with [hull], [lightship], items, tanks, openings, [weather]
     pub vessel: PathBuf,
     /// Heel angles START:STEP:END, degrees (from 0 up to at most 90)
-    #[arg(long, default_value = "0:1:80")]
+    #[arg(long, default_value = "0:1:80", allow_hyphen_values = true)]
     pub heel: String,
     /// Also draw the GZ curve and the weather criterion into this SVG file
     #[arg(long)]
@@ -31,7 +32,7 @@ fn deg(v: f64) -> f64 {
 
 pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
-    let heels_deg = parse_range("--heel", &args.heel)?;
+    let heels_deg = parse_range("--heel", &args.heel, GZ_HEELS)?;
     anyhow::ensure!(
         heels_deg.len() >= 2 && heels_deg[0] >= 0.0 && *heels_deg.last().unwrap_or(&0.0) <= 90.0,
         "--heel: expected at least two angles from 0° up to at most 90°, got '{}'",
@@ -42,6 +43,9 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         Some((name, text)) => load_condition_text(&name, &text)?,
         None => load_condition(&args.vessel)?,
     };
+    for warning in &condition.warnings {
+        super::warn(warning);
+    }
     let name = args.vessel.display().to_string();
     let openings: Vec<(String, hydro::physics::Vector3<f64>)> = condition
         .openings

@@ -9,6 +9,8 @@ use super::vessel_sections::build_tank;
 use super::{InputError, read_document_text};
 use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
 use crate::physics::mesh::Mesh;
+use crate::physics::mesh::enclosed_volume;
+use crate::physics::plausibility::{Verdict, density_verdict, displacement_against_hull};
 use crate::physics::vessel::Tank;
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
@@ -35,6 +37,9 @@ pub struct LoadingCondition {
     pub tanks: Vec<Tank>,
     pub openings: Vec<Opening>,
     pub wind: Option<Wind>,
+    /// Numbers possible but unusual (a tank of 300 kg/m³, a condition of
+    /// 1 % of the hull's volume), for the command to show.
+    pub warnings: Vec<String>,
 }
 
 /// A vessel file's closed hull and water.
@@ -257,6 +262,28 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         }
         tanks.push(tank);
     }
+    let mut warnings = Vec::new();
+    let mut judge = |field: &str, verdict: Verdict| match verdict {
+        Verdict::Plausible => Ok(()),
+        Verdict::Unusual(why) => {
+            warnings.push(format!("{}: {field}: {why}", path.display()));
+            Ok(())
+        }
+        Verdict::Refuse(why) => Err(c.fail(field, why)),
+    };
+    for (i, t) in tanks.iter().enumerate() {
+        let field = format!("tank[{i}].density");
+        judge(&field, density_verdict(t.density, &field))?;
+    }
+    if let Ok(whole) = enclosed_volume(&mesh) {
+        let mass: f64 = items.iter().map(|i| i.mass).sum();
+        let field = if file.item.is_empty() && tanks.is_empty() {
+            "lightship.mass"
+        } else {
+            "lightship.mass (with the items and tanks)"
+        };
+        judge(field, displacement_against_hull(mass, rho, whole))?;
+    }
     let mut openings = Vec::new();
     for (i, o) in file.opening.iter().enumerate() {
         let f = |n: &str| format!("opening[{i}].{n}");
@@ -323,5 +350,6 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         tanks,
         openings,
         wind,
+        warnings,
     })
 }

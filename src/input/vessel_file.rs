@@ -15,6 +15,10 @@ use super::vessel_sections::{
 };
 use super::wamit_run::read_wamit;
 use super::{InputError, read_document_text};
+use crate::physics::plausibility::{
+    Verdict, block_coefficient_verdict, density_verdict, mass_against_displacement,
+    water_density_verdict,
+};
 use crate::physics::stability::morrish_kb;
 use crate::physics::vessel::{
     Dynamics, Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType,
@@ -32,6 +36,9 @@ pub struct LoadedVessel {
     pub ballast: Option<BallastSection>,
     /// Notes for the user (estimates made, defaults taken).
     pub notes: Vec<String>,
+    /// Warnings: numbers possible but unusual against the vessel's own
+    /// geometry (a block coefficient of 0.02, a tank of 300 kg/m³).
+    pub warnings: Vec<String>,
     /// Loading conditions (`[[hydrodynamics.condition]]`) by increasing draught;
     /// empty for a file of one condition. `vessel` and `dynamics` are then the
     /// first condition listed.
@@ -432,6 +439,53 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         });
     }
 
+    let mut warnings = Vec::new();
+    let mut judge = |field: &str, verdict: Verdict| match verdict {
+        Verdict::Plausible => Ok(()),
+        Verdict::Unusual(why) => {
+            warnings.push(format!("{}: {field}: {why}", path.display()));
+            Ok(())
+        }
+        Verdict::Refuse(why) => Err(c.fail(field, why)),
+    };
+    if file.environment.as_ref().and_then(|e| e.rho).is_some() {
+        judge("environment.rho", water_density_verdict(rho))?;
+    }
+    let mass_field = if given_mass.is_some() {
+        "particulars.mass"
+    } else if weight.is_some() {
+        "particulars.weight"
+    } else {
+        "particulars.volume"
+    };
+    let volume_from_geometry = hull.is_some() || (wamit_run.is_some() && given_volume.is_none());
+    if kind == Kind::Surface
+        && !volume_from_geometry
+        && let Some(pp) = particulars
+    {
+        judge(
+            mass_field,
+            block_coefficient_verdict(volume, pp.length, pp.beam, pp.draft),
+        )?;
+    }
+    if let (Some(m), Some(run_volume), Kind::Surface) =
+        (mass_in, wamit_run.as_ref().and_then(|w| w.volume), kind)
+    {
+        judge(
+            mass_field,
+            mass_against_displacement(
+                m,
+                rho,
+                run_volume,
+                "the hydrodynamic run's displaced volume",
+            ),
+        )?;
+    }
+    for (i, t) in tanks.iter().enumerate() {
+        let field = format!("tank[{i}].density");
+        judge(&field, density_verdict(t.density, &field))?;
+    }
+
     let vessel = Vessel {
         name: file.name.clone(),
         kind,
@@ -464,6 +518,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         dynamics,
         ballast: file.ballast,
         notes,
+        warnings,
         conditions: Vec::new(),
         rigid_body_mass,
         hull: hull_mesh,

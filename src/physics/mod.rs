@@ -12,6 +12,7 @@ pub mod large_angle;
 pub mod linalg;
 pub mod mesh;
 pub mod periods;
+pub mod plausibility;
 pub mod restoring;
 pub mod retardation;
 pub mod simulate;
@@ -20,4 +21,12 @@ pub mod vessel;
 pub mod waterplane;
 
 pub use error::PhysicsError;
+
+/// How many values a computation takes before it would no longer end in a
+/// few seconds, and what one value costs (for the message that refuses more).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WorkBound {
+    pub most: usize,
+    pub each: &'static str,
+}
 pub use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};

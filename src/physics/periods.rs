@@ -867,3 +867,16 @@ mod tests {
         assert!(damped_period(1.0, 1.0).is_none());
     }
 }
+
+/// Rows of a periods sweep: each a coupled eigenvalue search, about 0.9 ms
+/// for the tanker (2 000 rows: 1.8 s).
+pub const SWEEP_ROWS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 2_000,
+    each: "a coupled eigenvalue search",
+};
+
+/// Frequency ratios of a response curve: each a closed form.
+pub const RESPONSE_POINTS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 100_000,
+    each: "a closed-form amplitude",
+};

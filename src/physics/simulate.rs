@@ -53,8 +53,30 @@ pub struct Tolerance {
     pub absolute_velocity: f64,
 }
 
-/// The step limit: a run needing more is refused rather than left running.
-pub const MAX_STEPS: usize = 5_000_000;
+/// The step limit: a run needing more is refused rather than left running
+/// (a step costs about 2 µs: 2 M steps are 4 s).
+pub const MAX_STEPS: usize = 2_000_000;
+
+/// Every 10 000 steps, the steps the whole run would take at the rate so far:
+/// a run that would pass [`MAX_STEPS`] (a forcing of 1e308 rad/s, a mass of
+/// 1e40 kg against its stiffness) is refused within milliseconds, saying how
+/// many it would need, instead of running to the limit.
+fn check_step_budget(steps: usize, t: f64, duration: f64) -> Result<(), PhysicsError> {
+    if steps > MAX_STEPS {
+        return Err(PhysicsError::NoSolution(format!(
+            "the integration needed more than {MAX_STEPS} steps by t = {t:.3} s; shorten --duration or check the input for extreme values"
+        )));
+    }
+    if steps % 10_000 == 0 {
+        let projected = steps as f64 * duration / t.max(f64::MIN_POSITIVE);
+        if projected > MAX_STEPS as f64 {
+            return Err(PhysicsError::NoSolution(format!(
+                "the integration would need about {projected:.3e} steps for {duration:.3} s (at most {MAX_STEPS}; {steps} took it to t = {t:.4e} s): the time scale is too short for the duration; shorten --duration or check the input for extreme values (a forcing frequency, a mass or a stiffness)"
+            )));
+        }
+    }
+    Ok(())
+}
 
 /// The damping force D η̇ + d_q |φ̇| φ̇ (the quadratic term on roll only).
 pub fn damping_force(
@@ -195,11 +217,7 @@ pub fn integrate(
         let target = n as f64 * output_step;
         while t < target - 1e-12 * target.max(1.0) {
             steps += 1;
-            if steps > MAX_STEPS {
-                return Err(PhysicsError::NoSolution(format!(
-                    "the integration needed more than {MAX_STEPS} steps by t = {t:.3} s"
-                )));
-            }
+            check_step_budget(steps, t, duration)?;
             let h_step = h.min(target - t);
             let mut k: Vec<State> = Vec::with_capacity(7);
             k.push(k1);

@@ -12,6 +12,7 @@ use super::gz::{GzPoint, StabilityCase, deck_vertices, deepest_of, depth_of, lev
 use super::loading::{ConditionTotals, LoadItem, condition_totals};
 use crate::physics::PhysicsError;
 use crate::physics::mesh::{Equilibrium, Mesh, Position, find_equilibrium};
+use crate::physics::plausibility::{Verdict, displacement_against_hull};
 use nalgebra::Vector3;
 
 /// Wind and bilge data for the weather criterion.
@@ -295,8 +296,28 @@ pub fn cross_curves(
     displacements: &[f64],
     heels: &[f64],
 ) -> Result<Vec<Vec<f64>>, PhysicsError> {
+    let points = displacements.len().saturating_mul(heels.len());
+    if points > super::GZ_HEELS.most {
+        return Err(PhysicsError::InvalidValue {
+            what: "--displacements × --heel".into(),
+            expected: format!(
+                "at most {} points (each {}) so that the run ends in seconds; fewer displacements or a wider STEP",
+                super::GZ_HEELS.most,
+                super::GZ_HEELS.each
+            ),
+            got: format!("{} × {} = {points}", displacements.len(), heels.len()),
+        });
+    }
+    let whole = crate::physics::mesh::enclosed_volume(mesh)?;
     let mut columns = Vec::new();
     for &mass in displacements {
+        if let Verdict::Refuse(why) = displacement_against_hull(mass, rho, whole) {
+            return Err(PhysicsError::InvalidValue {
+                what: "displacement".into(),
+                expected: "a mass the closed hull can float (kg; 2000t for tonnes)".into(),
+                got: why,
+            });
+        }
         let z = level_sinkage(mesh, mass / rho)?;
         let h = crate::physics::mesh::hydrostatics(
             mesh,

@@ -18,3 +18,10 @@ pub use curve::GzCurve;
 pub use free_trim::{FreeTrim, free_trim};
 pub use gz::{GzPoint, StabilityCase, deck_vertices, deepest_of, depth_of, level_sinkage};
 pub use loading::{ConditionTotals, LoadItem, box_liquid_centre, condition_totals};
+
+/// Heels of one GZ curve: each is a free-trim solve, about 0.5 ms on the
+/// 10 000-panel coaster (5 000 heels: 2.5 s).
+pub const GZ_HEELS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 5_000,
+    each: "a GZ solve at free trim",
+};

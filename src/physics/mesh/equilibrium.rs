@@ -48,6 +48,7 @@ pub fn find_equilibrium(
     r_g: &Vector3<f64>,
     start: Position,
 ) -> Result<Equilibrium, PhysicsError> {
+    refuse_what_cannot_float(mesh, mass, rho)?;
     let first = newton(mesh, mass, rho, r_g, start);
     if let Ok(eq) = &first
         && eq.roll_stable
@@ -73,6 +74,29 @@ pub fn find_equilibrium(
         }
     }
     first
+}
+
+/// A closed body floats only while m < ρ V_hull (Archimedes, the whole hull
+/// submerged); a mass past that is refused before any search, which would
+/// otherwise sink step by step to its bound.
+fn refuse_what_cannot_float(mesh: &Mesh, mass: f64, rho: f64) -> Result<(), PhysicsError> {
+    if !(mass.is_finite() && mass > 0.0 && rho.is_finite() && rho > 0.0) {
+        return Err(PhysicsError::InvalidValue {
+            what: "mass and ρ".into(),
+            expected: "finite positive numbers".into(),
+            got: format!("{mass} kg, {rho} kg/m³"),
+        });
+    }
+    if !mesh.is_closed() {
+        return Ok(());
+    }
+    let whole = super::lid::enclosed_volume(mesh)? * rho;
+    if mass >= whole {
+        return Err(PhysicsError::NoSolution(format!(
+            "mass {mass:.6e} kg is more than ρ V_hull = {whole:.6e} kg, the hull wholly submerged: she cannot float (masses are in kg; write 6000t for tonnes)"
+        )));
+    }
+    Ok(())
 }
 
 /// The roll stiffness at an equilibrium with heave and trim left free: the

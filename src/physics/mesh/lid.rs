@@ -123,6 +123,23 @@ struct Sums {
 
 const CHUNK: usize = 4096;
 
+/// The volume a closed mesh encloses: [`closed_hydrostatics`] with every
+/// point under water (z is down: sunk by the mesh's size below its highest
+/// point). The most any condition on this hull can displace is ρ times it.
+pub fn enclosed_volume(mesh: &Mesh) -> Result<f64, PhysicsError> {
+    let highest = mesh
+        .vertices
+        .iter()
+        .map(|v| v.z)
+        .fold(f64::INFINITY, f64::min);
+    let submerged = Position {
+        z: mesh.size() - highest,
+        phi: 0.0,
+        theta: 0.0,
+    };
+    Ok(closed_hydrostatics(mesh, &submerged)?.volume)
+}
+
 /// Hydrostatics of a closed mesh at a floating position (see the module doc);
 /// a mesh with open edges is handed to [`hydrostatics`], which refuses the
 /// positions that would flood its open top. The three volume estimates are the

@@ -48,7 +48,7 @@ pub use integrals::{
     MeshHydrostatics, Position, Quadrature, hydrostatics, hydrostatics_and_areas, rotation,
     waterplane_areas,
 };
-pub use lid::closed_hydrostatics;
+pub use lid::{closed_hydrostatics, enclosed_volume};
 pub use restoring::{fossen_restoring_matrix, mesh_restoring_forces, wamit_restoring_matrix};
-pub use tables::{HydrostaticRow, hydrostatic_row, hydrostatic_table};
+pub use tables::{HydrostaticRow, TABLE_ROWS, hydrostatic_row, hydrostatic_table};
 pub use topology::{MAX_VERTICES, Mesh, MeshReport};

@@ -95,3 +95,10 @@ pub fn hydrostatic_table(
         .map(|&t| hydrostatic_row(mesh, t, keel, rho, kg, quadrature))
         .collect()
 }
+
+/// Rows of a hydrostatic table: about 0.25 ms each on the 10 000-panel
+/// coaster (10 000 rows: 2.5 s).
+pub const TABLE_ROWS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 10_000,
+    each: "a hydrostatic row",
+};
