@@ -771,6 +771,19 @@ pub fn mode_nearest(modes: &[NaturalMode], dof: usize, start: f64) -> Option<&Na
         .min_by(|a, b| (a.omega - start).abs().total_cmp(&(b.omega - start).abs()))
 }
 
+/// Rows of a periods sweep: each a coupled eigenvalue search, about 0.9 ms
+/// for the tanker (2 000 rows: 1.8 s).
+pub const SWEEP_ROWS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 2_000,
+    each: "a coupled eigenvalue search",
+};
+
+/// Frequency ratios of a response curve: each a closed form.
+pub const RESPONSE_POINTS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 100_000,
+    each: "a closed-form amplitude",
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -867,16 +880,3 @@ mod tests {
         assert!(damped_period(1.0, 1.0).is_none());
     }
 }
-
-/// Rows of a periods sweep: each a coupled eigenvalue search, about 0.9 ms
-/// for the tanker (2 000 rows: 1.8 s).
-pub const SWEEP_ROWS: crate::physics::WorkBound = crate::physics::WorkBound {
-    most: 2_000,
-    each: "a coupled eigenvalue search",
-};
-
-/// Frequency ratios of a response curve: each a closed form.
-pub const RESPONSE_POINTS: crate::physics::WorkBound = crate::physics::WorkBound {
-    most: 100_000,
-    each: "a closed-form amplitude",
-};

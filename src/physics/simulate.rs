@@ -67,7 +67,7 @@ fn check_step_budget(steps: usize, t: f64, duration: f64) -> Result<(), PhysicsE
             "the integration needed more than {MAX_STEPS} steps by t = {t:.3} s; shorten --duration or check the input for extreme values"
         )));
     }
-    if steps % 10_000 == 0 {
+    if steps.is_multiple_of(10_000) {
         let projected = steps as f64 * duration / t.max(f64::MIN_POSITIVE);
         if projected > MAX_STEPS as f64 {
             return Err(PhysicsError::NoSolution(format!(

@@ -1,0 +1,286 @@
+//! Issue 20, "nothing silent": plausible mistakes (tonnes for kilograms, t/m³
+//! for kg/m³), work that would not end in seconds, and usage errors each end
+//! in one line naming the field or option, exit 2, at once.
+
+mod common;
+
+use std::time::{Duration, Instant};
+
+/// (exit code, stderr, time taken) of a run with the given arguments.
+fn timed(args: &[&str]) -> (Option<i32>, String, Duration) {
+    let start = Instant::now();
+    let (code, _, err) = common::hydro_run(args);
+    (code, err, start.elapsed())
+}
+
+fn refused_in_one_line(args: &[&str], needles: &[&str]) {
+    let (code, err, took) = timed(args);
+    assert_eq!(code, Some(2), "{args:?}: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: '{n}' not in: {err}");
+    }
+    assert!(took < Duration::from_secs(2), "{args:?} took {took:?}");
+}
+
+/// Fossen's ship of coefficients (92 × 21 × 6 m, C_B 0.75) with its mass
+/// written in the given way and a tank of the given density.
+fn ship(mass: &str, tank_density: f64) -> tempfile::NamedTempFile {
+    let text = format!(
+        "name = \"ship\"\nkind = \"surface\"\n[particulars]\nlpp = 92.0\nbeam = 21.0\ndraft = 6.0\n{mass}\n\
+         [gravity]\nz = -1.0\n[buoyancy]\nkb = 3.2\n[waterplane]\nc_wp = 0.85\nc_il = 0.7\n\
+         [[tank]]\nname = \"ballast\"\nx = 0.0\ny = 0.0\nz = 2.0\nlength = 10.0\nbreadth = 10.0\nheight = 2.0\nvolume = 100.0\ndensity = {tank_density:?}\n"
+    );
+    let file = tempfile::Builder::new().suffix(".toml").tempfile().unwrap();
+    std::fs::write(file.path(), text).unwrap();
+    file
+}
+
+#[test]
+fn a_mass_in_tonnes_where_kilograms_are_expected_is_refused() {
+    // ∇ = C_B L B T = 8694 m³: ρ∇ = 8.91e6 kg, written as 8911 (tonnes meant).
+    let right = ship("mass = 8.91135e6", 1025.0);
+    let (code, _, err) = common::hydro_run(&["gm", right.path().to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(!err.contains("warning"), "{err}");
+    let tonnes = ship("mass = 8911.35", 1025.0);
+    refused_in_one_line(
+        &["gm", tonnes.path().to_str().unwrap()],
+        &["particulars.mass", "C_B = 0.0008", "masses are in kg"],
+    );
+    // A volume given in litres is as far off, the other way.
+    let litres = ship("volume = 8.694e6", 1025.0);
+    refused_in_one_line(
+        &["gm", litres.path().to_str().unwrap()],
+        &["particulars.volume", "C_B"],
+    );
+    // Unusual but possible: a warning that names both numbers, exit 0.
+    let light = ship("mass = 2.0e5", 1025.0);
+    let (code, _, err) = common::hydro_run(&["gm", light.path().to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("warning") && err.contains("C_B = 0.0168"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_density_in_tonnes_per_cubic_metre_is_refused() {
+    let f = ship("mass = 8.91135e6", 1.025);
+    refused_in_one_line(
+        &["gm", f.path().to_str().unwrap()],
+        &["tank[0].density", "1.025 kg/m³", "sea water 1025"],
+    );
+    let odd = ship("mass = 8.91135e6", 300.0);
+    let (code, _, err) = common::hydro_run(&["gm", odd.path().to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("warning") && err.contains("tank[0].density = 300"),
+        "{err}"
+    );
+}
+
+#[test]
+fn masses_a_hull_cannot_float_are_refused_at_once() {
+    // The coaster's closed hull displaces 8991 t wholly submerged.
+    refused_in_one_line(
+        &[
+            "hull",
+            "vessels/meshes/coaster.gdf",
+            "--mass",
+            "3e7",
+            "--cg",
+            "0,0,-1",
+            "--equilibrium",
+        ],
+        &["coaster.gdf", "cannot float"],
+    );
+    refused_in_one_line(
+        &[
+            "cross-curves",
+            "vessels/coaster-stability.toml",
+            "--displacements",
+            "2000",
+        ],
+        &["coaster-stability.toml", "2.000 t", "2000t for tonnes"],
+    );
+    // A loading condition whose masses are 1e19 kg.
+    let text = std::fs::read_to_string("vessels/coaster-stability.toml")
+        .unwrap()
+        .replacen("[lightship]", "[lightship]\n# heavy", 1);
+    let heavy = regex_mass(&text, "1.0e19");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("heavy.toml");
+    std::fs::write(&path, heavy).unwrap();
+    std::fs::create_dir(dir.path().join("meshes")).unwrap();
+    std::fs::copy(
+        "vessels/meshes/coaster.gdf",
+        dir.path().join("meshes/coaster.gdf"),
+    )
+    .unwrap();
+    refused_in_one_line(
+        &["stability", path.to_str().unwrap()],
+        &["lightship.mass", "cannot float"],
+    );
+}
+
+/// The vessel text with the lightship's mass replaced.
+fn regex_mass(text: &str, mass: &str) -> String {
+    let start = text.find("[lightship]").unwrap();
+    let at = start + text[start..].find("mass").unwrap();
+    let end = at + text[at..].find('\n').unwrap();
+    format!("{}mass = {mass}{}", &text[..at], &text[end..])
+}
+
+#[test]
+fn the_tonne_may_be_written_on_the_command_line() {
+    let (code, tonnes, err) = common::hydro_run(&[
+        "hull",
+        "vessels/meshes/box-barge.gdf",
+        "--mass",
+        "2000t",
+        "--cg",
+        "0,0,0",
+        "--equilibrium",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let (_, kilograms, _) = common::hydro_run(&[
+        "hull",
+        "vessels/meshes/box-barge.gdf",
+        "--mass",
+        "2e6",
+        "--cg",
+        "0,0,0",
+        "--equilibrium",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(tonnes, kilograms);
+    refused_in_one_line(
+        &[
+            "hull",
+            "vessels/meshes/box-barge.gdf",
+            "--mass",
+            "2000 tons",
+        ],
+        &["--mass", "6000t"],
+    );
+}
+
+#[test]
+fn work_that_would_not_end_in_seconds_is_refused_naming_its_option() {
+    refused_in_one_line(
+        &[
+            "stability",
+            "vessels/coaster-stability.toml",
+            "--heel",
+            "0:0.001:80",
+        ],
+        &["--heel", "80001 values", "at most 5000"],
+    );
+    refused_in_one_line(
+        &[
+            "periods",
+            "vessels/tanker.toml",
+            "--sweep",
+            "gm_t=1:0.0001:10",
+        ],
+        &["--sweep", "at most 2000"],
+    );
+    refused_in_one_line(
+        &[
+            "hull",
+            "vessels/meshes/coaster.gdf",
+            "--drafts",
+            "0.001:0.00001:10",
+        ],
+        &["--drafts", "at most 10000"],
+    );
+    let many: Vec<String> = (0..400).map(|i| format!("{}t", 2000 + i)).collect();
+    let list = many.join(",");
+    refused_in_one_line(
+        &[
+            "cross-curves",
+            "vessels/coaster-stability.toml",
+            "--displacements",
+            &list,
+        ],
+        &["--displacements × --heel", "400 × 17"],
+    );
+    refused_in_one_line(
+        &[
+            "simulate",
+            "vessels/tanker.toml",
+            "--force",
+            "heave:1e6:1e308",
+            "--restoring",
+            "linear",
+        ],
+        &["tanker.toml", "steps", "at most 2000000"],
+    );
+}
+
+#[test]
+fn usage_errors_are_one_line_and_negative_ranges_parse() {
+    for args in [
+        vec!["restoring", "vessels/tanker.toml", "--z", "-inf"],
+        vec!["restoring", "vessels/tanker.toml", "--bogus"],
+        vec![
+            "stability",
+            "vessels/coaster-stability.toml",
+            "--heel",
+            "-80:10:0",
+        ],
+        vec!["nosuch"],
+    ] {
+        refused_in_one_line(&args, &["hydro: error:"]);
+    }
+    // A negative range reaches the range's own check, not clap's flag parser.
+    refused_in_one_line(
+        &[
+            "stability",
+            "vessels/coaster-stability.toml",
+            "--heel",
+            "-80:10:0",
+        ],
+        &["--heel: expected at least two angles from 0°"],
+    );
+    let (code, _, err) = common::hydro_run(&[
+        "response",
+        "vessels/box-barge.toml",
+        "--dof",
+        "heave",
+        "--ratios",
+        "-1:0.5:2",
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(!err.contains("unexpected argument"), "{err}");
+}
+
+#[test]
+fn echoed_values_are_cut() {
+    let long = "1".repeat(100_000);
+    let (code, _, err) = common::hydro_run(&[
+        "stability",
+        "vessels/coaster-stability.toml",
+        "--heel",
+        &long,
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(err.len() < 1000, "{} characters", err.len());
+    let junk = format!("{long}:x");
+    let (code, _, err) = common::hydro_run(&[
+        "periods",
+        "vessels/tanker.toml",
+        "--sweep",
+        &format!("gm_t={junk}"),
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(err.len() < 1000, "{} characters", err.len());
+}
