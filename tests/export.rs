@@ -61,21 +61,15 @@ fn read_export_read_is_the_identity_on_every_shipped_vessel() {
         assert_eq!(code, Some(0), "{name}: {err}");
         exported += 1;
         let back = format!("{}.toml", prefix.display());
-        // Tanks' free surfaces and suspended loads stay out of WAMIT's files
-        // (the exporter says so); the intact quantities must survive.
-        let skip: &[&str] = &["FSC", "eff", "load_loss", "loads", "pass", "draft_m", "g_o"];
+        // Nothing is skipped (issue 20): the tanks, loads, ballast and a
+        // constant added mass travel in the companion file. A file of several
+        // loading conditions exports its first: the report of one condition
+        // has no `draft_m` (the condition chosen) to print.
+        let skip: &[&str] = &["draft_m"];
         for command in ["restoring", "gm", "periods"] {
             let (ca, a, ea) = hydro(&[command, vessel, "--format", "json"]);
             let (cb, b, eb) = hydro(&[command, &back, "--format", "json"]);
             if ca == Some(0) || ca == Some(1) {
-                let constant_added_mass =
-                    command == "periods" && !Path::new(&format!("{}.1", prefix.display())).exists();
-                if constant_added_mass {
-                    // Constant added mass has no table to write as a .1.
-                    assert!(err.contains("no .1 written"), "{name}: {err}");
-                    assert_eq!(cb, Some(2), "{name}: {eb}");
-                    continue;
-                }
                 assert!(cb == Some(0) || cb == Some(1), "{name} {command}: {eb}");
                 assert_same(&format!("{name} {command}"), &a, &b, skip);
             } else {
@@ -170,4 +164,53 @@ fn export_errors_name_the_place() {
     ]);
     assert_eq!(code, Some(2));
     assert!(err.contains("wamit"), "{err}");
+}
+
+#[test]
+fn an_exported_run_cut_short_is_refused() {
+    // Issue 20: a `.1` cut at a period boundary (30 of its periods) read
+    // back with exit 0; the companion's counts now show it is incomplete.
+    let dir = tempfile::tempdir().unwrap();
+    let prefix = dir.path().join("t");
+    let (code, _, err) = hydro(&[
+        "export",
+        "vessels/tanker.toml",
+        "--to",
+        "wamit",
+        "--out",
+        prefix.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let one = dir.path().join("t.1");
+    let text = std::fs::read_to_string(&one).unwrap();
+    // Periods as WAMIT writes them: a run of rows with one first number.
+    let mut periods: Vec<&str> = text
+        .lines()
+        .map(|l| l.split_whitespace().next().unwrap())
+        .collect();
+    periods.dedup();
+    let companion = std::fs::read_to_string(dir.path().join("t.toml")).unwrap();
+    assert!(
+        companion.contains(&format!("periods_in_1 = {}", periods.len())),
+        "{companion}"
+    );
+    assert!(
+        companion.contains(&format!("rows_in_1 = {}", text.lines().count())),
+        "{companion}"
+    );
+    let back = dir.path().join("t.toml");
+    let (code, _, err) = hydro(&["periods", back.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let kept: Vec<&str> = text
+        .lines()
+        .filter(|l| periods[..30].contains(&l.split_whitespace().next().unwrap()))
+        .collect();
+    std::fs::write(&one, kept.join("\n") + "\n").unwrap();
+    let (code, _, err) = hydro(&["periods", back.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("t.1 has") && err.contains("incomplete") && err.contains("t.toml: hydrodynamics.exported.rows_in_1"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
 }

@@ -6,10 +6,12 @@ use super::{Outcome, OutputArgs, emit, load, note_line};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::file_access::{SizeLimit, read_bytes};
-use hydro::input::vessel_schema::QuadratureName;
+use hydro::input::vessel_schema::{ExportedCounts, QuadratureName};
+use hydro::input::wamit::row_and_period_counts;
 use hydro::output::file_write::{Existing, write_all_or_none};
 use hydro::output::wamit_files::{added_mass_text, frc_text, hst_text};
 use hydro::output::{Cell, Report, Table};
+use hydro::physics::frames::matrix_about_point;
 use hydro::physics::periods::AddedMass;
 use hydro::physics::restoring::restoring_matrix;
 use hydro::physics::vessel::{Kind, VesselType, estimated_radii_of_gyration, rigid_body_mass};
@@ -64,7 +66,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
     let g = restoring_matrix(v).with_context(|| path.clone())?;
     if !v.tanks.is_empty() || !v.loads.is_empty() {
         note_line(
-            "the tanks' free surfaces and the suspended loads are not part of G: the .hst holds the intact restoring matrix (`hydro gm` gives their corrections)",
+            "the tanks' free surfaces and the suspended loads are not part of G: the .hst holds the intact restoring matrix, and the companion file keeps the tanks and loads (`hydro gm` on it gives their corrections)",
         );
     }
     let env = v.environment;
@@ -89,13 +91,15 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
     }
     let dynamics = loaded.dynamics.as_ref();
     let zero = Matrix6::zeros();
-    let table = match dynamics.map(|d| &d.added_mass) {
-        Some(AddedMass::Table(t)) => Some(t),
-        Some(AddedMass::Constant { .. }) => {
-            note_line("the added mass is constant, not a table over frequency: no .1 written");
-            None
+    let (table, constant) = match dynamics.map(|d| &d.added_mass) {
+        Some(AddedMass::Table(t)) => (Some(t), None),
+        Some(AddedMass::Constant { added_mass, .. }) => {
+            note_line(
+                "the added mass is constant, not a table over frequency: no .1 written; the companion file keeps it as [hydrodynamics.added_mass]",
+            );
+            (None, Some(constant_about_cf(v, added_mass)))
         }
-        None => None,
+        None => (None, None),
     };
     let prefix = output_prefix(&args.out, &loaded.path)?;
     let stem = prefix
@@ -147,15 +151,29 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         }
         None => None,
     };
+    let counts = |ext: &str| {
+        files
+            .iter()
+            .find(|(f, _, _)| f.extension().is_some_and(|e| e == ext))
+            .map(|(_, text, _)| row_and_period_counts(text))
+    };
+    let exported = ExportedCounts {
+        periods_in_1: counts("1").map(|c| c.1),
+        rows_in_1: counts("1").map(|c| c.0),
+        rows_in_hst: counts("hst").map(|c| c.0),
+    };
+    let carried = carried_sections(&loaded.path)?;
+    let mut companion = companion_vessel(
+        &loaded,
+        stem,
+        mass_matrix.is_some(),
+        table.is_some(),
+        mesh_copy.as_ref().map(|(_, ext, _)| ext.as_str()),
+    );
+    companion += &exported_sections(&exported, constant, &carried);
     files.push((
         with("toml"),
-        companion_vessel(
-            &loaded,
-            stem,
-            mass_matrix.is_some(),
-            table.is_some(),
-            mesh_copy.as_ref().map(|(_, ext, _)| ext.as_str()),
-        ),
+        companion,
         "vessel file reading the files above",
     ));
     let mut report = Table::new(
@@ -205,6 +223,77 @@ fn output_prefix(out: &Path, vessel: &Path) -> anyhow::Result<PathBuf> {
         .filter(|s| !s.starts_with('<'))
         .unwrap_or("vessel");
     Ok(out.join(stem))
+}
+
+/// Constant added mass (about CO) as the a33, a44, a55 about the CF that
+/// the vessel file reads (the diagonal it was given as).
+fn constant_about_cf(v: &hydro::physics::vessel::Vessel, about_co: &Matrix6<f64>) -> [f64; 3] {
+    let cf = v
+        .waterplane
+        .map(|w| nalgebra::Vector3::new(w.lcf, w.tcf, 0.0))
+        .unwrap_or_else(nalgebra::Vector3::zeros);
+    let about_cf = matrix_about_point(about_co, &cf);
+    [about_cf[(2, 2)], about_cf[(3, 3)], about_cf[(4, 4)]]
+}
+
+/// The sections of the vessel file that WAMIT's files cannot hold, copied
+/// as they are: tanks (their free surfaces), suspended loads, the ballast
+/// system, given metacentric heights. Empty for standard input (nothing to
+/// read again; said in a note).
+fn carried_sections(path: &Path) -> anyhow::Result<toml::Table> {
+    const CARRIED: [&str; 4] = ["tank", "load", "ballast", "metacentric"];
+    let is_json = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    if path.to_string_lossy().starts_with("<stdin>") {
+        note_line(
+            "a vessel from standard input: its tanks, loads and ballast are not carried into the companion file",
+        );
+        return Ok(toml::Table::new());
+    }
+    let text = hydro::input::read_document_text(path)?;
+    let whole: toml::Table = if is_json {
+        let value: serde_json::Value = serde_json::from_str(&text)
+            .with_context(|| format!("{}: reading it again", path.display()))?;
+        toml::Table::try_from(value).with_context(|| format!("{}: as TOML", path.display()))?
+    } else {
+        text.parse::<toml::Table>()
+            .with_context(|| format!("{}: reading it again", path.display()))?
+    };
+    Ok(whole
+        .into_iter()
+        .filter(|(k, _)| CARRIED.contains(&k.as_str()))
+        .collect())
+}
+
+/// The companion's tail: the counts of what was written, the constant added
+/// mass, and the carried sections.
+fn exported_sections(
+    counts: &ExportedCounts,
+    constant: Option<[f64; 3]>,
+    carried: &toml::Table,
+) -> String {
+    let mut s = String::from(
+        "\n[hydrodynamics.exported]   # what hydro export wrote: a file with other counts is refused as cut short\n",
+    );
+    let mut count = |name: &str, v: Option<usize>| {
+        if let Some(v) = v {
+            s += &format!("{name} = {v}\n");
+        }
+    };
+    count("periods_in_1", counts.periods_in_1);
+    count("rows_in_1", counts.rows_in_1);
+    count("rows_in_hst", counts.rows_in_hst);
+    if let Some([a33, a44, a55]) = constant {
+        s += &format!(
+            "\n[hydrodynamics.added_mass]   # constant, about the CF (kg, kg·m²)\na33 = {a33:?}\na44 = {a44:?}\na55 = {a55:?}\n"
+        );
+    }
+    if !carried.is_empty() {
+        s += "\n# Copied from the vessel file as it was: what WAMIT's files cannot hold.\n";
+        s += &toml::to_string(carried).expect("a TOML table serialises");
+    }
+    s
 }
 
 /// A vessel file that reads the exported run back: what WAMIT's files do not

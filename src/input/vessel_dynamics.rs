@@ -4,7 +4,7 @@
 use super::InputError;
 use super::field_check::Check;
 use super::hydrodynamic_run::HydrodynamicRun;
-use super::vessel_schema::{MatrixInput, VesselFile};
+use super::vessel_schema::{ConstantAddedMass, MatrixInput, VesselFile};
 use crate::physics::periods::AddedMass;
 use crate::physics::vessel::{Dynamics, Vessel, estimated_radii_of_gyration, rigid_body_mass};
 use nalgebra::{Matrix6, Vector3};
@@ -22,11 +22,14 @@ pub(super) fn build_dynamics(
     let Some(h) = &file.hydrodynamics else {
         return Ok(None);
     };
+    // A run of hydrostatics only (`hydro export` of a vessel whose added
+    // mass is constant) takes its added mass from [hydrodynamics.added_mass].
+    let hydrostatics_only = wamit_run.as_ref().is_some_and(|w| w.table.omega.is_empty());
     let forms = [
         h.wamit.is_some() || h.veres.is_some() || h.nemoh.is_some() || h.capytaine.is_some(),
         h.table.is_some(),
         h.rows.is_some(),
-        h.added_mass.is_some(),
+        h.added_mass.is_some() && !hydrostatics_only,
     ]
     .iter()
     .filter(|&&f| f)
@@ -40,9 +43,11 @@ pub(super) fn build_dynamics(
     let m = vessel.mass;
     let springs = external_springs(c, file)?;
     if let Some(w) = wamit_run {
-        if w.table.omega.is_empty() {
-            return Ok(None); // a run of hydrostatics only (its notes say so)
-        }
+        let added_mass = match (&h.added_mass, w.table.omega.is_empty()) {
+            (Some(a), true) => constant_added_mass(c, a, None, vessel)?,
+            (None, true) => return Ok(None), // a run of hydrostatics only (its notes say so)
+            (_, false) => AddedMass::Table(w.table),
+        };
         let (rigid_body_mass, estimate) = if file.inertia.is_some() {
             let (inertia, est) = principal_inertia(c, file, vessel, notes)?;
             (rigid_body_mass(m, &vessel.centre_of_gravity, inertia), est)
@@ -60,7 +65,7 @@ pub(super) fn build_dynamics(
         return Ok(Some(Dynamics {
             rigid_body_mass,
             inertia_is_estimate: estimate,
-            added_mass: AddedMass::Table(w.table),
+            added_mass,
             external_damping: w.external_damping + springs.1,
             external_stiffness: w.external_stiffness + springs.0,
         }));
@@ -68,43 +73,7 @@ pub(super) fn build_dynamics(
     let (inertia, estimate) = principal_inertia(c, file, vessel, notes)?;
     let mrb = rigid_body_mass(m, &vessel.centre_of_gravity, inertia);
     let added_mass = if let Some(a) = &h.added_mass {
-        let mut am = Matrix6::zeros();
-        let masses = [m, inertia[0], inertia[1]];
-        for (k, (value, kappa, name)) in [
-            (a.a33, a.kappa33, "33"),
-            (a.a44, a.kappa44, "44"),
-            (a.a55, a.kappa55, "55"),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            let d = 2 + k;
-            am[(d, d)] = match (value, kappa) {
-                (Some(v), None) => {
-                    c.non_negative(&format!("hydrodynamics.added_mass.a{name}"), v)?
-                }
-                (None, Some(r)) => {
-                    masses[k]
-                        * c.non_negative(&format!("hydrodynamics.added_mass.kappa{name}"), r)?
-                }
-                (None, None) => 0.0,
-                _ => {
-                    return Err(c.fail(
-                        &format!("hydrodynamics.added_mass.a{name}"),
-                        format!("give a{name} or kappa{name}, not both"),
-                    ));
-                }
-            };
-        }
-        // Constant added mass is given about the CF, where the decoupled equations hold.
-        let cf = vessel
-            .waterplane
-            .map(|w| Vector3::new(w.lcf, w.tcf, 0.0))
-            .unwrap_or_else(Vector3::zeros);
-        AddedMass::Constant {
-            added_mass: crate::physics::frames::matrix_about_origin(&am, &cf),
-            damping: Matrix6::zeros(),
-        }
+        constant_added_mass(c, a, Some([m, inertia[0], inertia[1]]), vessel)?
     } else if let Some(rows) = &h.rows {
         AddedMass::Table(super::added_mass_table::table_from_rows(
             path,
@@ -239,4 +208,57 @@ fn matrix_input(c: &Check, field: &str, m: &MatrixInput) -> Result<Matrix6<f64>,
         return Err(c.fail(field, "expected diagonal values ≥ 0 (a spring or damper that feeds energy in is not a mooring)"));
     }
     Ok(matrix)
+}
+
+/// Constant added mass (`[hydrodynamics.added_mass]`), given about the CF
+/// as a33, a44, a55 or as fractions κ of m, I_x, I_y (`masses`; `None` beside
+/// a hydrodynamic run, whose inertia is a matrix: then only a33, a44, a55).
+fn constant_added_mass(
+    c: &Check,
+    a: &ConstantAddedMass,
+    masses: Option<[f64; 3]>,
+    vessel: &Vessel,
+) -> Result<AddedMass, InputError> {
+    let mut am = Matrix6::zeros();
+    for (k, (value, kappa, name)) in [
+        (a.a33, a.kappa33, "33"),
+        (a.a44, a.kappa44, "44"),
+        (a.a55, a.kappa55, "55"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let d = 2 + k;
+        am[(d, d)] = match (value, kappa) {
+            (Some(v), None) => c.non_negative(&format!("hydrodynamics.added_mass.a{name}"), v)?,
+            (None, Some(r)) => {
+                let field = format!("hydrodynamics.added_mass.kappa{name}");
+                let Some(masses) = masses else {
+                    return Err(c.fail(
+                        &field,
+                        format!(
+                            "beside a hydrodynamic run give a{name} (kg or kg·m²), not a fraction"
+                        ),
+                    ));
+                };
+                masses[k] * c.non_negative(&field, r)?
+            }
+            (None, None) => 0.0,
+            _ => {
+                return Err(c.fail(
+                    &format!("hydrodynamics.added_mass.a{name}"),
+                    format!("give a{name} or kappa{name}, not both"),
+                ));
+            }
+        };
+    }
+    // Constant added mass is given about the CF, where the decoupled equations hold.
+    let cf = vessel
+        .waterplane
+        .map(|w| Vector3::new(w.lcf, w.tcf, 0.0))
+        .unwrap_or_else(Vector3::zeros);
+    Ok(AddedMass::Constant {
+        added_mass: crate::physics::frames::matrix_about_origin(&am, &cf),
+        damping: Matrix6::zeros(),
+    })
 }

@@ -129,7 +129,13 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
                 }
                 None => None,
             };
-            Some(read_wamit(path, base, file.environment.as_ref(), body)?)
+            Some(read_wamit(
+                path,
+                base,
+                file.environment.as_ref(),
+                body,
+                hydro.and_then(|h| h.exported),
+            )?)
         }
         [None, Some(re7), None, None] => {
             let speed = c

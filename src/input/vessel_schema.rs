@@ -374,8 +374,13 @@ pub struct HydrodynamicsSection {
     pub table: Option<String>,
     /// Inline rows: `omega` plus any of `a11`..`a66`, `b11`..`b66`.
     pub rows: Option<Vec<BTreeMap<String, f64>>>,
-    /// Constant added mass about the CF (`[hydrodynamics.added_mass]`).
+    /// Constant added mass about the CF (`[hydrodynamics.added_mass]`); beside
+    /// `wamit` only when the run has no `.1` (a `hydro export` of a vessel
+    /// with constant added mass), then as a33, a44, a55.
     pub added_mass: Option<ConstantAddedMass>,
+    /// What `hydro export` wrote (`[hydrodynamics.exported]`): a `.1` or
+    /// `.hst` with other counts is refused as cut short.
+    pub exported: Option<ExportedCounts>,
     /// Several loading conditions (`[[hydrodynamics.condition]]`), each a draught
     /// with its own data; then the data fields above stay empty.
     #[serde(default)]
@@ -395,6 +400,18 @@ pub struct HydrodynamicsSection {
     pub metacentric: Option<MetacentricSection>,
     /// A condition's own inertia.
     pub inertia: Option<InertiaSection>,
+}
+
+/// The counts of an exported WAMIT run, for its reader to check.
+#[derive(Debug, Deserialize, Clone, Copy, JsonSchema, PartialEq, Eq)]
+#[serde(deny_unknown_fields)]
+pub struct ExportedCounts {
+    /// Periods in the `.1` (PER = −1 and PER = 0 rows each count as one).
+    pub periods_in_1: Option<usize>,
+    /// Rows in the `.1`.
+    pub rows_in_1: Option<usize>,
+    /// Rows in the `.hst`.
+    pub rows_in_hst: Option<usize>,
 }
 
 #[derive(Debug, Deserialize, Clone, JsonSchema)]

@@ -574,6 +574,23 @@ impl RunSummary {
     }
 }
 
+/// The rows of a WAMIT coefficient file (non-blank lines) and its periods
+/// (runs of one first token: WAMIT and `hydro export` write a period's rows
+/// together), for an export's completeness check.
+pub fn row_and_period_counts(text: &str) -> (usize, usize) {
+    let mut rows = 0;
+    let mut periods = 0;
+    let mut last: Option<&str> = None;
+    for first in text.lines().filter_map(|l| l.split_whitespace().next()) {
+        rows += 1;
+        if last != Some(first) {
+            periods += 1;
+            last = Some(first);
+        }
+    }
+    (rows, periods)
+}
+
 /// Reads the header of a WAMIT `.out` file (first occurrence of each value).
 /// Gravity, length scale and density must be finite and positive; a
 /// `Center of Gravity` line may hold the three coordinates or the VCG alone.

@@ -2,7 +2,7 @@
 //! and put together into dimensional data in BODY axes.
 
 use super::hydrodynamic_run::HydrodynamicRun;
-use super::vessel_schema::EnvironmentSection;
+use super::vessel_schema::{EnvironmentSection, ExportedCounts};
 use super::{InputError, read_text, wamit};
 use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
@@ -17,8 +17,9 @@ pub(super) fn read_wamit(
     base: &str,
     env: Option<&EnvironmentSection>,
     body: Option<usize>,
+    exported: Option<ExportedCounts>,
 ) -> Result<HydrodynamicRun, InputError> {
-    let (run, stated) = read_wamit_files(vessel_path, base, env, body)?;
+    let (run, stated) = read_wamit_files(vessel_path, base, env, body, exported)?;
     // The run log states the origin of a one-body run; otherwise the `.pot`.
     let (source, origin) = match stated {
         Some(s) => s,
@@ -70,6 +71,7 @@ fn read_wamit_files(
     base: &str,
     env: Option<&EnvironmentSection>,
     body: Option<usize>,
+    exported: Option<ExportedCounts>,
 ) -> Result<RunWithOrigin, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new("."));
     let stem = dir.join(base);
@@ -89,6 +91,7 @@ fn read_wamit_files(
     let read = |e: &str| -> Result<(PathBuf, String), InputError> {
         let p = existing(e)?;
         let t = read_text(&p)?;
+        check_exported_counts(vessel_path, &p, e, &t, exported)?;
         Ok((p, t))
     };
     // A WAMIT-format export of another code (Capytaine's: `.1`, `.3`, `.hst`)
@@ -205,6 +208,48 @@ fn read_wamit_files(
         notes,
     };
     Ok((run, origin))
+}
+
+/// A file `hydro export` wrote has the counts its companion states, else it
+/// was cut short (a full disk, a copy broken off): refused, naming both.
+fn check_exported_counts(
+    vessel_path: &Path,
+    path: &Path,
+    extension: &str,
+    text: &str,
+    exported: Option<ExportedCounts>,
+) -> Result<(), InputError> {
+    let Some(counts) = exported else {
+        return Ok(());
+    };
+    let (expected_rows, expected_periods) = match extension {
+        "1" => (counts.rows_in_1, counts.periods_in_1),
+        "hst" => (counts.rows_in_hst, None),
+        _ => return Ok(()),
+    };
+    let (found_rows, found_periods) = wamit::row_and_period_counts(text);
+    let cut = |what: &str, field: &str, found: usize, expected: usize| {
+        InputError::new(
+            vessel_path,
+            format!(
+                "{} has {found} {what}, but {expected} were written: it is incomplete (cut short?); export it again",
+                path.display()
+            ),
+        )
+        .in_field(&format!("hydrodynamics.exported.{field}"))
+    };
+    if let Some(expected) = expected_rows
+        && expected != found_rows
+    {
+        let field = if extension == "1" { "rows_in_1" } else { "rows_in_hst" };
+        return Err(cut("rows", field, found_rows, expected));
+    }
+    if let Some(expected) = expected_periods
+        && expected != found_periods
+    {
+        return Err(cut("periods", "periods_in_1", found_periods, expected));
+    }
+    Ok(())
 }
 
 /// Reads one of the run's files by extension: its path and text.
