@@ -209,7 +209,9 @@ fn an_exported_run_cut_short_is_refused() {
     let (code, _, err) = hydro(&["periods", back.to_str().unwrap()]);
     assert_eq!(code, Some(2), "{err}");
     assert!(
-        err.contains("t.1 has") && err.contains("incomplete") && err.contains("t.toml: hydrodynamics.exported.rows_in_1"),
+        err.contains("t.1 has")
+            && err.contains("incomplete")
+            && err.contains("t.toml: hydrodynamics.exported.rows_in_1"),
         "{err}"
     );
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");

@@ -284,3 +284,115 @@ fn echoed_values_are_cut() {
     assert_eq!(code, Some(2));
     assert!(err.len() < 1000, "{} characters", err.len());
 }
+
+#[test]
+fn extreme_option_values_are_refused_naming_the_option() {
+    for (args, option) in [
+        (
+            vec!["restoring", "vessels/box-barge.toml", "--z", "1e308"],
+            "--z",
+        ),
+        (
+            vec!["restoring", "vessels/box-barge.toml", "--z", "-inf"],
+            "--z",
+        ),
+        (
+            vec![
+                "hull",
+                "vessels/meshes/box-barge.gdf",
+                "--mass",
+                "1e308",
+                "--cg",
+                "0,0,0",
+            ],
+            "--mass",
+        ),
+        (
+            vec![
+                "hull",
+                "vessels/meshes/box-barge.gdf",
+                "--mass",
+                "1e-308",
+                "--cg",
+                "0,0,0",
+            ],
+            "--mass",
+        ),
+        (
+            vec!["hull", "vessels/meshes/box-barge.gdf", "--g", "1e308"],
+            "--g",
+        ),
+        (
+            vec!["hull", "vessels/meshes/box-barge.gdf", "--rho", "1.025"],
+            "--rho",
+        ),
+        (
+            vec![
+                "hull",
+                "vessels/meshes/box-barge.gdf",
+                "--kg",
+                "nan",
+                "--drafts",
+                "1:1:3",
+            ],
+            "--kg",
+        ),
+        (
+            vec![
+                "response",
+                "vessels/tanker.toml",
+                "--dof",
+                "roll",
+                "--start",
+                "-1e308",
+            ],
+            "--start",
+        ),
+        (
+            vec![
+                "response",
+                "vessels/tanker.toml",
+                "--dof",
+                "roll",
+                "--start",
+                "inf",
+            ],
+            "--start",
+        ),
+        (
+            vec!["gm", "vessels/ship.toml", "--gmt-min", "-1"],
+            "--gmt-min",
+        ),
+        (
+            vec!["simulate", "vessels/box-barge.toml", "--duration", "1e308"],
+            "--duration",
+        ),
+    ] {
+        refused_in_one_line(&args, &[option]);
+    }
+}
+
+#[test]
+fn a_run_whose_own_mass_contradicts_its_volume_is_named() {
+    // The tanker's .frc mass entry written as 3.4e38 kg (the .out states ∇).
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("mss/tanker");
+    std::fs::create_dir_all(&run).unwrap();
+    for ext in ["1", "frc", "hst", "out", "pot", "gdf"] {
+        let from = format!("vessels/mss/tanker/tanker.{ext}");
+        if std::path::Path::new(&from).exists() {
+            std::fs::copy(&from, run.join(format!("tanker.{ext}"))).unwrap();
+        }
+    }
+    std::fs::copy("vessels/tanker.toml", dir.path().join("tanker.toml")).unwrap();
+    let frc = run.join("tanker.frc");
+    let text = std::fs::read_to_string(&frc)
+        .unwrap()
+        .replacen("94620210.00", "3.4e38", 1);
+    std::fs::write(&frc, text).unwrap();
+    let vessel = dir.path().join("tanker.toml");
+    refused_in_one_line(
+        &["periods", vessel.to_str().unwrap()],
+        &["tanker.toml", "mss/tanker/tanker", "ρ∇"],
+    );
+}

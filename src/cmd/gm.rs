@@ -13,10 +13,10 @@ pub struct GmArgs {
     /// Vessel file (.toml or .json)
     pub vessel: PathBuf,
     /// Smallest acceptable effective GM_T, metres
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, value_parser = super::values::non_negative)]
     pub gmt_min: f64,
     /// Smallest acceptable effective GM_L, metres
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = 100.0, value_parser = super::values::non_negative)]
     pub gml_min: f64,
     #[command(flatten)]
     pub output: OutputArgs,

@@ -34,13 +34,13 @@ pub struct HullArgs {
     /// with a [hull] section, whose mass, CG, ρ and g are then used
     pub mesh: PathBuf,
     /// Heave (sinkage) z, metres (positive down); the start for --equilibrium
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::metres)]
     pub z: f64,
     /// Heel φ, degrees (positive starboard down)
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub phi: f64,
     /// Trim θ, degrees (positive bow up)
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub theta: f64,
     /// Hydrostatic table over drafts START:STEP:END, metres above the keel
     #[arg(long, allow_hyphen_values = true)]
@@ -59,16 +59,16 @@ pub struct HullArgs {
     #[arg(long)]
     pub plot: Option<PathBuf>,
     /// KG (m above the keel) for MCT 1 cm in --drafts; without it GM_L ≈ BM_L
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::metres, allow_hyphen_values = true)]
     pub kg: Option<f64>,
     /// Quadrature of the waterplane moments [default: exact, or the vessel file's]
     #[arg(long, value_enum)]
     pub rule: Option<Rule>,
     /// Water density, kg/m³ [default: 1025, or the vessel file's]
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::water_density)]
     pub rho: Option<f64>,
     /// Gravity, m/s² [default: 9.81, or the vessel file's]
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::gravity)]
     pub g: Option<f64>,
     #[command(flatten)]
     pub output: OutputArgs,

@@ -14,6 +14,7 @@ mod schema;
 mod simulate;
 mod stability;
 mod trim;
+mod values;
 
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand};
@@ -394,21 +395,29 @@ pub fn parse_mass_range(name: &str, text: &str, bound: WorkBound) -> anyhow::Res
 /// or tonnes with `t` written after the number (`6000t`); `kg` may be
 /// written too. The one mass unit of the README's table of units.
 pub fn parse_mass(option: &str, text: &str) -> anyhow::Result<f64> {
-    let kg = mass_in_kg(text).filter(|m| *m > 0.0).ok_or_else(|| {
-        anyhow::anyhow!(
-            "{option}: expected a positive mass in kg, or in tonnes with `t` written (6000t), got '{}'",
-            cut(text)
-        )
-    })?;
+    let kg = mass_in_kg(text)
+        .filter(|m| (MASS_RANGE_KG.0..=MASS_RANGE_KG.1).contains(m))
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "{option}: expected a mass in kg from 1e-3 to 1e12, or in tonnes with `t` written (6000t), got '{}'",
+                cut(text)
+            )
+        })?;
     Ok(kg)
 }
 
 /// [`parse_mass`] as a clap value parser (its error is clap's one line).
 pub fn mass_value(text: &str) -> Result<f64, String> {
-    mass_in_kg(text).filter(|m| *m > 0.0).ok_or_else(|| {
-        "expected a positive mass in kg, or in tonnes with `t` written (6000t)".to_string()
-    })
+    mass_in_kg(text)
+        .filter(|m| (MASS_RANGE_KG.0..=MASS_RANGE_KG.1).contains(m))
+        .ok_or_else(|| {
+            "expected a mass in kg from 1e-3 to 1e12, or in tonnes with `t` written (6000t)"
+                .to_string()
+        })
 }
+
+/// Masses a body can have: a model of a gram to ten times the largest ship.
+const MASS_RANGE_KG: (f64, f64) = (1e-3, 1e12);
 
 fn mass_in_kg(text: &str) -> Option<f64> {
     let t = text.trim();

@@ -38,7 +38,7 @@ pub struct PeriodsArgs {
     #[arg(long, value_enum)]
     pub about: Option<About>,
     /// Starting frequency, rad/s: of several solutions the nearest is reported
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, value_parser = super::values::frequency)]
     pub start: f64,
     /// Load conditions: PARAM=START:STEP:END with PARAM one of gm_t (m),
     /// r44, r55, r66 (radii of gyration about the CG, m), mass (t; a wall-sided
@@ -48,7 +48,7 @@ pub struct PeriodsArgs {
     pub sweep: Option<String>,
     /// Draught (m) between the file's loading conditions, whose data are
     /// interpolated linearly in draught; default the first condition listed
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::values::metres)]
     pub draft: Option<f64>,
     /// With --sweep: also draw the periods against the swept value into this SVG file
     #[arg(long)]

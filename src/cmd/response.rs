@@ -25,13 +25,13 @@ pub struct ResponseArgs {
     #[arg(long, value_enum)]
     pub dof: Dof,
     /// Damping ratio ζ (default: the one computed at ω₀ from the vessel's damping)
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::damping_ratio)]
     pub zeta: Option<f64>,
     /// Frequency ratios r = ω/ω₀ as START:STEP:END
     #[arg(long, default_value = "0:0.05:3", allow_hyphen_values = true)]
     pub ratios: String,
     /// Starting frequency for ω₀, rad/s
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, value_parser = super::values::frequency)]
     pub start: f64,
     /// Also draw the amplitude ratio and phase against r into this SVG file
     #[arg(long)]

@@ -19,13 +19,13 @@ pub struct RestoringArgs {
     #[arg(long, default_value = "co", allow_hyphen_values = true)]
     pub about: String,
     /// Heave z for g(η), metres (positive down)
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::metres, allow_hyphen_values = true)]
     pub z: Option<f64>,
     /// Roll angle φ for g(η), degrees (positive starboard down)
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub phi: Option<f64>,
     /// Pitch angle θ for g(η), degrees (positive bow up)
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub theta: Option<f64>,
     /// The attitude for g(η) as a unit quaternion q0,q1,q2,q3 (scalar first,
     /// BODY → NED), instead of --phi/--theta; within 1e-3 of unit length it is

@@ -28,27 +28,27 @@ pub struct SimulateArgs {
     /// Vessel file (.toml or .json) with a [hydrodynamics] section
     pub vessel: PathBuf,
     /// Initial heave z, metres (positive down)
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::metres)]
     pub z: f64,
     /// Initial roll φ, degrees
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub phi: f64,
     /// Initial pitch θ, degrees
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub theta: f64,
     /// The initial attitude as a unit quaternion q0,q1,q2,q3 (scalar first),
     /// instead of --phi/--theta (its yaw too)
     #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["phi", "theta"])]
     pub quaternion: Option<String>,
     /// Length of the run, s [default: 20 periods of the slowest restored mode]
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::seconds)]
     pub duration: Option<f64>,
     /// Interval between output samples, s [default: the fastest period / 100]
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::seconds)]
     pub output_step: Option<f64>,
     /// Frequency at which A(ω) and B(ω) are taken, rad/s [default: the coupled
     /// mode nearest the DOF the initial condition excites most]
-    #[arg(long)]
+    #[arg(long, value_parser = super::values::frequency)]
     pub omega: Option<f64>,
     /// g(η): `mesh`, exact from the vessel's hull mesh at every attitude (the
     /// default when the vessel has a closed one); `formulas`, the nonlinear
@@ -60,7 +60,7 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "DOF:F:OMEGA")]
     pub force: Option<String>,
     /// A quadratic roll damping moment d_q |φ̇| φ̇, d_q in N·m·s²/rad²
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, value_parser = super::values::non_negative)]
     pub roll_damping_quadratic: f64,
     /// Frequency-dependent A(ω) and B(ω) through the Cummins equation: A(∞)
     /// and the retardation functions K(t) from the table (instead of A and B
@@ -68,11 +68,11 @@ pub struct SimulateArgs {
     #[arg(long, conflicts_with = "omega")]
     pub cummins: bool,
     /// How far back the memory of the Cummins equation reaches, s
-    #[arg(long, default_value_t = 60.0, requires = "cummins")]
+    #[arg(long, default_value_t = 60.0, requires = "cummins", value_parser = super::values::seconds)]
     pub memory: f64,
     /// Relative tolerance of the integrator's local error (Dormand–Prince;
     /// --cummins steps at a fixed 200th of the fastest period instead)
-    #[arg(long, default_value_t = 1e-9)]
+    #[arg(long, default_value_t = 1e-9, value_parser = super::values::tolerance)]
     pub rtol: f64,
     /// Also draw the motion into this SVG file
     #[arg(long)]

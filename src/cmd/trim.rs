@@ -17,13 +17,13 @@ pub struct TrimArgs {
     /// Vessel file with tanks (default: the built-in Example 4.3 semi-submersible)
     pub vessel: Option<PathBuf>,
     /// Desired heave z, metres (positive down)
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::metres)]
     pub z: f64,
     /// Desired roll φ, degrees (positive starboard down)
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub phi: f64,
     /// Desired pitch θ, degrees (positive bow up)
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub theta: f64,
     /// Absolute form of the notes: η_d and volumes from empty tanks, instead of
     /// changes from the condition the file describes

@@ -43,11 +43,12 @@ pub(super) fn read_capytaine(
         )
         .in_field("hydrodynamics.rotation_centre")
     })?;
-    if centre.iter().any(|v| !v.is_finite()) {
-        return Err(
-            InputError::new(vessel_path, "expected three finite numbers (m)")
-                .in_field("hydrodynamics.rotation_centre"),
-        );
+    if centre.iter().any(|v| !(v.is_finite() && v.abs() <= 1e5)) {
+        return Err(InputError::new(
+            vessel_path,
+            "expected three finite numbers (m) within ±100 km",
+        )
+        .in_field("hydrodynamics.rotation_centre"));
     }
     let bad = |what: String| InputError::new(&path, what);
     let bytes = super::file_access::read_bytes(&path, super::file_access::SizeLimit::Data)?;

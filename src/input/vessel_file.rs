@@ -474,11 +474,22 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
             block_coefficient_verdict(volume, pp.length, pp.beam, pp.draft),
         )?;
     }
-    if let (Some(m), Some(run_volume), Kind::Surface) =
-        (mass_in, wamit_run.as_ref().and_then(|w| w.volume), kind)
-    {
+    // A given mass, or the run's own (a `.frc` mass of 3.4e38), against the
+    // run's displaced volume.
+    let run_mass = wamit_run.as_ref().and_then(|w| w.mass);
+    let run_name = runs.iter().flatten().next().copied().unwrap_or("");
+    let run_field = format!("hydrodynamics (the mass and volume of the run {run_name})");
+    let (checked_mass, checked_field) = match (mass_in, run_mass) {
+        (Some(m), _) => (Some(m), mass_field),
+        (None, m) => (m, run_field.as_str()),
+    };
+    if let (Some(m), Some(run_volume), Kind::Surface) = (
+        checked_mass,
+        wamit_run.as_ref().and_then(|w| w.volume),
+        kind,
+    ) {
         judge(
-            mass_field,
+            checked_field,
             mass_against_displacement(
                 m,
                 rho,

@@ -241,7 +241,11 @@ fn check_exported_counts(
     if let Some(expected) = expected_rows
         && expected != found_rows
     {
-        let field = if extension == "1" { "rows_in_1" } else { "rows_in_hst" };
+        let field = if extension == "1" {
+            "rows_in_1"
+        } else {
+            "rows_in_hst"
+        };
         return Err(cut("rows", field, found_rows, expected));
     }
     if let Some(expected) = expected_periods

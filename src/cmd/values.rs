@@ -1,0 +1,112 @@
+//! clap value parsers for the command line's numbers: each refuses what no
+//! run can use (NaN, ±inf, a heave of 1e308 m, a gravity of 0) in clap's one
+//! line, naming the option, before any work is done. The bounds are wide:
+//! they stop numbers that would overflow, not unusual cases.
+
+/// A finite number.
+pub fn finite(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| "expected a number".to_string())?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err("expected a finite number".into())
+    }
+}
+
+fn within(text: &str, lo: f64, hi: f64, what: &str) -> Result<f64, String> {
+    let v = finite(text)?;
+    if (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("expected {what}"))
+    }
+}
+
+/// A length or position in metres: no vessel reaches 100 km.
+pub fn metres(text: &str) -> Result<f64, String> {
+    within(text, -1e5, 1e5, "a length in metres within ±100 km")
+}
+
+/// An angle in degrees, within a turn either way.
+pub fn degrees(text: &str) -> Result<f64, String> {
+    within(text, -360.0, 360.0, "an angle in degrees within ±360")
+}
+
+/// A number ≥ 0 (a minimum GM, a damping coefficient).
+pub fn non_negative(text: &str) -> Result<f64, String> {
+    within(text, 0.0, 1e30, "a number ≥ 0")
+}
+
+/// A frequency in rad/s: a hull's are between 0.001 and 100.
+pub fn frequency(text: &str) -> Result<f64, String> {
+    within(text, 1e-6, 1e4, "a frequency in rad/s from 1e-6 to 1e4")
+}
+
+/// A time in seconds, up to a year.
+pub fn seconds(text: &str) -> Result<f64, String> {
+    let v = within(
+        text,
+        0.0,
+        3.2e7,
+        "a time in seconds, > 0 and at most a year",
+    )?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err("expected a time in seconds > 0".into())
+    }
+}
+
+/// A relative tolerance in (0, 1).
+pub fn tolerance(text: &str) -> Result<f64, String> {
+    let v = within(text, 1e-15, 0.5, "a relative tolerance from 1e-15 to 0.5")?;
+    Ok(v)
+}
+
+/// A damping ratio ζ: ≥ 0, critically damped at 1.
+pub fn damping_ratio(text: &str) -> Result<f64, String> {
+    within(text, 0.0, 100.0, "a damping ratio from 0 to 100")
+}
+
+/// The density of water, kg/m³, judged as a vessel file's is.
+pub fn water_density(text: &str) -> Result<f64, String> {
+    use hydro::physics::plausibility::{Verdict, water_density_verdict};
+    let v = finite(text)?;
+    match water_density_verdict(v) {
+        Verdict::Refuse(why) => Err(why),
+        _ => Ok(v),
+    }
+}
+
+/// The acceleration of gravity, m/s²: 9.78–9.83 on Earth; 1 to 100 taken.
+pub fn gravity(text: &str) -> Result<f64, String> {
+    within(
+        text,
+        1.0,
+        100.0,
+        "gravity in m/s² from 1 to 100 (9.81 on Earth)",
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn extremes_are_refused_and_ordinary_values_pass() {
+        for bad in ["nan", "inf", "-inf", "1e308", "x"] {
+            assert!(metres(bad).is_err(), "{bad}");
+        }
+        assert_eq!(metres("-2.5"), Ok(-2.5));
+        assert!(degrees("400").is_err());
+        assert!(non_negative("-1").is_err());
+        assert!(frequency("0").is_err() && frequency("1e308").is_err());
+        assert!(seconds("0").is_err());
+        assert!(water_density("1.025").is_err());
+        assert_eq!(water_density("1025"), Ok(1025.0));
+        assert!(gravity("0").is_err() && gravity("1e308").is_err());
+    }
+}
