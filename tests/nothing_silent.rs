@@ -396,3 +396,81 @@ fn a_run_whose_own_mass_contradicts_its_volume_is_named() {
         &["tanker.toml", "mss/tanker/tanker", "ρ∇"],
     );
 }
+
+/// A copy of the WEC-Sim sphere's WAMIT vessel with its text changed.
+fn sphere_variant(dir: &std::path::Path, edit: impl Fn(&str) -> String) -> std::path::PathBuf {
+    let status = std::process::Command::new("cp")
+        .args(["-r", "vessels"])
+        .arg(dir)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let text = std::fs::read_to_string("vessels/sphere-wamit.toml").unwrap();
+    let path = dir.join("vessels/variant.toml");
+    std::fs::write(&path, edit(&text)).unwrap();
+    path
+}
+
+#[test]
+fn a_frc_with_zero_radii_is_refused_unless_inertia_is_given() {
+    let dir = tempfile::tempdir().unwrap();
+    let without = sphere_variant(dir.path(), |t| {
+        let (i, j) = (
+            t.find("[inertia]").unwrap(),
+            t.find("[hydrodynamics]").unwrap(),
+        );
+        format!("{}{}", &t[..i], &t[j..])
+    });
+    refused_in_one_line(
+        &["periods", without.to_str().unwrap()],
+        &["variant.toml", "inertia", "zero radii"],
+    );
+    // As shipped, with [inertia]: the inertia given is used.
+    let (code, _, err) = common::hydro_run(&["periods", "vessels/sphere-wamit.toml"]);
+    assert_eq!(code, Some(0), "{err}");
+}
+
+#[test]
+fn the_vessel_files_mass_replaces_the_runs_in_its_mass_matrix() {
+    // The tanker's own mass gives the run's numbers; 2 % more mass scales
+    // M_RB (CG and radii kept), said in a note, and the heave period rises.
+    let dir = tempfile::tempdir().unwrap();
+    let copy = |mass: Option<f64>| {
+        let text = std::fs::read_to_string("vessels/tanker.toml").unwrap();
+        let text = match mass {
+            Some(m) => text.replace("[particulars]\n", &format!("[particulars]\nmass = {m:?}\n")),
+            None => text,
+        };
+        let p = dir
+            .path()
+            .join(format!("tanker-{}.toml", mass.unwrap_or(0.0)));
+        std::fs::write(&p, text).unwrap();
+        let link = dir.path().join("mss");
+        if !link.exists() {
+            std::os::unix::fs::symlink(std::fs::canonicalize("vessels/mss").unwrap(), link)
+                .unwrap();
+        }
+        p
+    };
+    let heave = |p: &std::path::Path| {
+        let (code, json, err) =
+            common::hydro_run(&["periods", p.to_str().unwrap(), "--format", "json"]);
+        assert_eq!(code, Some(0), "{err}");
+        (
+            json["decoupled"]["heave"]["T_s"].as_f64().unwrap(),
+            json,
+            err,
+        )
+    };
+    let (t0, base, _) = heave(&copy(None));
+    let run_mass = 94620210.0; // the .frc's M11
+    let (t_same, same, err) = heave(&copy(Some(run_mass)));
+    assert_eq!(same, base, "{err}");
+    assert_eq!(t_same, t0);
+    let (t1, _, err) = heave(&copy(Some(1.02 * run_mass)));
+    assert!(
+        err.contains("replaces the run's") && err.contains("warning"),
+        "{err}"
+    );
+    assert!(t1 > t0, "{t1} vs {t0}");
+}

@@ -53,7 +53,7 @@ pub(super) fn build_dynamics(
             (rigid_body_mass(m, &vessel.centre_of_gravity, inertia), est)
         } else {
             match w.rigid_body_mass {
-                Some(m) => (m, false),
+                Some(run_mass) => (run_mass_matrix(c, vessel, run_mass, notes)?, false),
                 None => {
                     return Err(c.fail(
                         "inertia",
@@ -261,4 +261,39 @@ fn constant_added_mass(
         added_mass: crate::physics::frames::matrix_about_origin(&am, &cf),
         damping: Matrix6::zeros(),
     })
+}
+
+/// The run's M_RB (about CO) for this vessel: scaled to the vessel file's
+/// mass where that differs (the run's CG and radii of gyration kept, so that
+/// every entry of M_RB is proportional to m), said in a note; refused where
+/// the run's inertia about the CG is zero (a `.frc` of alternative 1 with
+/// zero radii, as WEC-Sim's sphere writes it), which no body has.
+fn run_mass_matrix(
+    c: &Check,
+    vessel: &Vessel,
+    run: Matrix6<f64>,
+    notes: &mut Vec<String>,
+) -> Result<Matrix6<f64>, InputError> {
+    let run_mass = run[(0, 0)];
+    let about_cg = crate::physics::frames::matrix_about_point(&run, &vessel.centre_of_gravity);
+    let reference = run_mass * (1.0 + vessel.centre_of_gravity.norm_squared());
+    if (3..6).any(|i| about_cg[(i, i)] <= 1e-12 * reference) {
+        return Err(c.fail(
+            "inertia",
+            format!(
+                "missing section: the run's mass matrix has zero inertia about the CG (I_x, I_y, I_z = {:.4e}, {:.4e}, {:.4e} kg m²: a .frc with zero radii of gyration); give [inertia] ix, iy, iz or r44, r55, r66",
+                about_cg[(3, 3)],
+                about_cg[(4, 4)],
+                about_cg[(5, 5)]
+            ),
+        ));
+    }
+    if (vessel.mass - run_mass).abs() <= 1e-9 * run_mass {
+        return Ok(run);
+    }
+    notes.push(format!(
+        "particulars.mass {} kg replaces the run's {run_mass} kg in its mass matrix (its CG and radii of gyration kept)",
+        vessel.mass
+    ));
+    Ok(run * (vessel.mass / run_mass))
 }

@@ -252,10 +252,16 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     let (mass, volume) = match (kind, mass_in, volume_in, &wamit_run) {
         (_, None, None, Some(w)) => match (w.mass, w.volume) {
             (Some(m), Some(v)) => (m, v),
+            _ if hydro.and_then(|h| h.body).is_some() => {
+                return Err(c.fail(
+                    "particulars.mass",
+                    "missing: body k of a multi-body run takes its mass, centres and inertia from the vessel file (the run's .out and .frc state the whole run's)",
+                ));
+            }
             _ => {
                 return Err(c.fail(
                     "particulars.mass",
-                    "missing: the hydrodynamic run states no mass (no .frc or .out)",
+                    "missing: the hydrodynamic run states no mass (no .frc, or an .frc without a mass matrix, and no .out)",
                 ));
             }
         },

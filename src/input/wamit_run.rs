@@ -236,7 +236,7 @@ fn check_exported_counts(
                 path.display()
             ),
         )
-        .in_field(&format!("hydrodynamics.exported.{field}"))
+        .in_field(format!("hydrodynamics.exported.{field}"))
     };
     if let Some(expected) = expected_rows
         && expected != found_rows

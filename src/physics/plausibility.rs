@@ -39,17 +39,18 @@ pub fn block_coefficient_verdict(volume: f64, length: f64, beam: f64, draft: f64
     let said = format!(
         "the displaced volume {volume:.6} m³ is C_B = {cb:.4} of L·B·T = {box_volume:.1} m³ (lpp {length} m, beam {beam} m, draft {draft} m)"
     );
-    judge(cb, BLOCK_USUAL, BLOCK_POSSIBLE, &said)
+    judge(cb, "C_B", BLOCK_USUAL, BLOCK_POSSIBLE, &said)
 }
 
-fn judge(ratio: f64, usual: (f64, f64), possible: (f64, f64), said: &str) -> Verdict {
+/// `what` names the ratio in the message (`C_B`, `m/ρ∇`).
+fn judge(ratio: f64, what: &str, usual: (f64, f64), possible: (f64, f64), said: &str) -> Verdict {
     if ratio < possible.0 || ratio > possible.1 {
         Verdict::Refuse(format!(
             "{said}: no hull is so; masses are in kg (write `t` in a command-line value for tonnes), volumes in m³"
         ))
     } else if ratio < usual.0 || ratio > usual.1 {
         Verdict::Unusual(format!(
-            "{said}: unusual (usual C_B {} to {}); masses are in kg",
+            "{said}: unusual (usual {what} {} to {}); masses are in kg",
             usual.0, usual.1
         ))
     } else {
@@ -66,7 +67,7 @@ pub fn mass_against_displacement(mass: f64, rho: f64, volume: f64, source: &str)
     }
     let ratio = mass / displaced;
     let said = format!("mass {mass} kg is {ratio:.4} × ρ∇ = {displaced:.1} kg of {source}");
-    judge(ratio, (0.99, 1.01), (1.0 / 30.0, 30.0), &said)
+    judge(ratio, "m/ρ∇", (0.99, 1.01), (1.0 / 30.0, 30.0), &said)
 }
 
 /// A loading condition's displacement against the whole volume its closed
@@ -86,7 +87,7 @@ pub fn displacement_against_hull(mass: f64, rho: f64, enclosed_volume: f64) -> V
     if ratio >= 1.0 {
         return Verdict::Refuse(format!("{said}: she cannot float; masses are in kg"));
     }
-    judge(ratio, (0.02, 1.0), (0.002, 1.0), &said)
+    judge(ratio, "Δ/(ρ V_hull)", (0.02, 1.0), (0.002, 1.0), &said)
 }
 
 /// Densities of liquids carried at sea (kg/m³): LNG ≈ 430, fuel and
