@@ -383,3 +383,96 @@ fn nemohs_matrices_are_moved_to_the_sphere_centre() {
         [0.2781834e7, 0.2781836e7, 0.4346973e7],
     );
 }
+
+/// The shipped sphere's NEMOH folder copied to `dir/run`, each name passed
+/// through `rename` (a run made on Windows: `mesh/`, `results/`), with a
+/// vessel file `dir/sphere.toml` of the given extra sections beside it.
+fn sphere_copy(dir: &Path, rename: &dyn Fn(&str) -> String, skip: &[&str], extra: &str) -> String {
+    fn walk(from: &Path, to: &Path, rename: &dyn Fn(&str) -> String, skip: &[&str]) {
+        std::fs::create_dir_all(to).unwrap();
+        for e in std::fs::read_dir(from).unwrap() {
+            let e = e.unwrap();
+            let name = e.file_name().to_string_lossy().into_owned();
+            if skip.contains(&name.as_str()) {
+                continue;
+            }
+            let target = to.join(rename(&name));
+            if e.path().is_dir() {
+                walk(&e.path(), &target, rename, skip);
+            } else {
+                std::fs::copy(e.path(), target).unwrap();
+            }
+        }
+    }
+    walk(
+        Path::new("vessels/wecsim/sphere-nemoh"),
+        &dir.join("run"),
+        rename,
+        skip,
+    );
+    let vessel = dir.join("sphere.toml");
+    std::fs::write(
+        &vessel,
+        format!("name = \"WEC-Sim sphere (NEMOH)\"\nkind = \"surface\"\n{extra}\n[hydrodynamics]\nnemoh = \"run\"\n"),
+    )
+    .unwrap();
+    vessel.to_str().unwrap().to_string()
+}
+
+#[test]
+fn a_run_made_on_windows_reads_as_the_original() {
+    // Issue 20: folders and files in another case are matched as Windows
+    // matches them; every number of `periods` is the same.
+    let dir = tempfile::tempdir().unwrap();
+    let lower = sphere_copy(dir.path(), &|n: &str| n.to_ascii_lowercase(), &[], "");
+    let (code, mut ours, err) = common::hydro_run(&["periods", &lower, "--format", "json"]);
+    assert_eq!(code, Some(0), "{err}");
+    let mut original = periods_json("vessels/sphere-nemoh.toml");
+    for v in [&mut ours, &mut original] {
+        v.as_object_mut().unwrap().remove("vessel");
+    }
+    assert_eq!(ours, original);
+    let upper = tempfile::tempdir().unwrap();
+    let upper = sphere_copy(
+        upper.path(),
+        &|n: &str| n.to_ascii_uppercase().replace(".CAL", ".cal"),
+        &[],
+        "",
+    );
+    let (code, _, err) = common::hydro_run(&["periods", &upper, "--format", "json"]);
+    assert_eq!(code, Some(0), "{err}");
+}
+
+#[test]
+fn a_run_without_an_inertia_file_takes_the_vessel_files_inertia() {
+    let dir = tempfile::tempdir().unwrap();
+    let skip = ["Inertia.dat", "Inertia_hull.dat"];
+    let bare = sphere_copy(dir.path(), &|n: &str| n.to_string(), &skip, "");
+    let (code, _, err) = common::hydro_run(&["periods", &bare]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("sphere.toml") && err.contains("inertia") && err.contains("NEMOH"),
+        "{err}"
+    );
+    // The inertia of the run's own Mechanics/Inertia.dat, given in the file:
+    // the periods of the complete run (its I46 = 1.84 kg m² against
+    // I44 = 2.78e6 is left out: 1e-6 relative).
+    let other = tempfile::tempdir().unwrap();
+    let given = sphere_copy(
+        other.path(),
+        &|n: &str| n.to_string(),
+        &skip,
+        "[inertia]\nix = 2781834.0\niy = 2781836.0\niz = 4346973.0\n",
+    );
+    let (code, ours, err) = common::hydro_run(&["periods", &given, "--format", "json"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("no inertia file"), "{err}");
+    let original = periods_json("vessels/sphere-nemoh.toml");
+    for mode in ["heave", "roll", "pitch"] {
+        let (a, b) = (
+            ours["decoupled"][mode]["T_s"].as_f64().unwrap(),
+            original["decoupled"][mode]["T_s"].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() < 1e-5 * b, "{mode}: {a} vs {b}");
+    }
+}

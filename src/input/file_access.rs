@@ -133,6 +133,39 @@ pub fn mark_read(path: &Path) {
     }
 }
 
+/// A path named as Windows names it, found here: `relative` split at `/`
+/// or `\\`, each part matched exactly or else, as Windows matches, ignoring
+/// ASCII case (a NEMOH run made on Windows has `mesh/` and `results/`, and
+/// its `Nemoh.cal` says `mesh\\cylinder.dat`). `None` when a part matches no
+/// entry, or more than one ignoring case.
+pub fn find_like_windows(base: &Path, relative: &str) -> Option<PathBuf> {
+    let mut at = base.to_path_buf();
+    for part in relative
+        .split(['/', '\\'])
+        .filter(|p| !p.is_empty() && *p != ".")
+    {
+        let exact = at.join(part);
+        if exact.exists() {
+            at = exact;
+            continue;
+        }
+        let mut matches = std::fs::read_dir(&at)
+            .ok()?
+            .filter_map(|e| e.ok())
+            .filter(|e| {
+                e.file_name()
+                    .to_str()
+                    .is_some_and(|n| n.eq_ignore_ascii_case(part))
+            });
+        let found = matches.next()?;
+        if matches.next().is_some() {
+            return None;
+        }
+        at = found.path();
+    }
+    Some(at)
+}
+
 /// An opened input: the file, and its length when it is a regular file.
 pub struct Opened {
     pub file: std::fs::File,
@@ -329,6 +362,23 @@ mod tests {
         let over = vec![b'a'; bound + 1];
         let err = read_stream(Path::new("x"), over.as_slice(), SizeLimit::Document).unwrap_err();
         assert!(err.to_string().contains("more than the 4 MiB"), "{err}");
+    }
+
+    #[test]
+    fn windows_paths_are_found_ignoring_case_and_either_slash() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir_all(dir.path().join("mesh/sub")).unwrap();
+        std::fs::write(dir.path().join("mesh/sub/Cyl.DAT"), "x").unwrap();
+        let want = dir.path().join("mesh/sub/Cyl.DAT");
+        assert_eq!(
+            find_like_windows(dir.path(), "Mesh\\SUB\\cyl.dat"),
+            Some(want.clone())
+        );
+        assert_eq!(
+            find_like_windows(dir.path(), "mesh/sub/Cyl.DAT"),
+            Some(want)
+        );
+        assert_eq!(find_like_windows(dir.path(), "Mesh/none.dat"), None);
     }
 
     #[test]

@@ -10,6 +10,7 @@
 //! axes about CO: X = H(r)ᵀ T X T H(r), T = diag(1, −1, −1, 1, −1, −1), r that
 //! point in BODY axes.
 
+use super::file_access::find_like_windows;
 use super::hydrodynamic_run::HydrodynamicRun;
 use super::vessel_schema::EnvironmentSection;
 use super::{InputError, finite_number, read_text};
@@ -264,22 +265,23 @@ pub(super) fn read_nemoh(
     env: Option<&EnvironmentSection>,
 ) -> Result<HydrodynamicRun, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new(".")).join(folder);
+    // NEMOH's own file names, found as Windows finds them (a run made there
+    // may have `mesh/` and `results/`).
+    let find = |names: &[&str]| -> Option<PathBuf> {
+        names.iter().find_map(|n| find_like_windows(&dir, n))
+    };
     let first = |names: &[&str]| -> Result<PathBuf, InputError> {
-        names
-            .iter()
-            .map(|n| dir.join(n))
-            .find(|p| p.exists())
-            .ok_or_else(|| {
-                InputError::new(
-                    vessel_path,
-                    format!(
-                        "NEMOH folder {}: none of {} exists",
-                        dir.display(),
-                        names.join(", ")
-                    ),
-                )
-                .in_field("hydrodynamics.nemoh")
-            })
+        find(names).ok_or_else(|| {
+            InputError::new(
+                vessel_path,
+                format!(
+                    "NEMOH folder {}: none of {} exists",
+                    dir.display(),
+                    names.join(", ")
+                ),
+            )
+            .in_field("hydrodynamics.nemoh")
+        })
     };
     let read = |p: &PathBuf| read_text(p).map(|t| (p.clone(), t));
     let (cal_path, cal_text) = read(&first(&["Nemoh.cal"])?)?;
@@ -297,9 +299,27 @@ pub(super) fn read_nemoh(
     let rho = env.and_then(|e| e.rho).unwrap_or(cal.rho);
     let g = env.and_then(|e| e.g).unwrap_or(cal.g);
     let point = wamit_point_to_body(&cal.rotation_point);
-    let inertia_path = first(&["Mechanics/Inertia.dat", "Mesh/Inertia_hull.dat"])?;
+    // Without an inertia file (a v2.3 run may have none), the mass is ρ∇ and
+    // the inertia comes from the vessel file's [inertia].
+    let Some(inertia_path) = find(&["Mechanics/Inertia.dat", "Mesh/Inertia_hull.dat"]) else {
+        return without_inertia(NemohParts {
+            dir: &dir,
+            rho,
+            g,
+            volume,
+            cg,
+            cb,
+            stiffness: &stiffness,
+            point: &point,
+            tec: read(&first(&["Results/RadiationCoefficients.tec"])?)?,
+        });
+    };
     let (ip, it) = read(&inertia_path)?;
-    let mass_matrix = if inertia_path.ends_with("Inertia.dat") {
+    let is_v3 = inertia_path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .is_some_and(|n| n.eq_ignore_ascii_case("Inertia.dat"));
+    let mass_matrix = if is_v3 {
         parse_matrix6(&ip, &it)?
     } else {
         // v2: the 3×3 inertia about the CG, the mass ρ∇.
@@ -340,5 +360,47 @@ pub(super) fn read_nemoh(
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
         notes: Vec::new(),
+    })
+}
+
+/// What a NEMOH run without an inertia file still gives.
+struct NemohParts<'a> {
+    dir: &'a Path,
+    rho: f64,
+    g: f64,
+    volume: f64,
+    cg: nalgebra::Vector3<f64>,
+    cb: nalgebra::Vector3<f64>,
+    stiffness: &'a Matrix6<f64>,
+    point: &'a nalgebra::Vector3<f64>,
+    tec: (PathBuf, String),
+}
+
+/// A run with no `Mechanics/Inertia.dat` or `Mesh/Inertia_hull.dat`: the
+/// mass ρ∇ (a floating body's), no mass matrix, so that the vessel file's
+/// `[inertia]` gives it (or its absence is refused, naming `[inertia]`).
+fn without_inertia(parts: NemohParts) -> Result<HydrodynamicRun, InputError> {
+    let radiation = parse_radiation(&parts.tec.0, &parts.tec.1)?;
+    let to_co = |m: &Matrix6<f64>| matrix_about_origin(&wamit_to_body(m), parts.point);
+    Ok(HydrodynamicRun {
+        rho: parts.rho,
+        g: parts.g,
+        mass: Some(parts.rho * parts.volume),
+        volume: Some(parts.volume),
+        cg: Some(wamit_point_to_body(&parts.cg)),
+        cb: Some(wamit_point_to_body(&parts.cb)),
+        restoring: to_co(parts.stiffness),
+        rigid_body_mass: None,
+        table: FrequencyTable {
+            omega: radiation.omega.clone(),
+            added_mass: radiation.added_mass.iter().map(to_co).collect(),
+            damping: radiation.damping.iter().map(to_co).collect(),
+        },
+        external_damping: Matrix6::zeros(),
+        external_stiffness: Matrix6::zeros(),
+        notes: vec![format!(
+            "{}: no inertia file (Mechanics/Inertia.dat, Mesh/Inertia_hull.dat): the mass is ρ∇ and the inertia is the vessel file's [inertia]",
+            parts.dir.display()
+        )],
     })
 }

@@ -57,7 +57,7 @@ pub(super) fn build_dynamics(
                 None => {
                     return Err(c.fail(
                         "inertia",
-                        "missing section: the hydrodynamic run states no mass matrix (no .frc): give ix, iy, iz or r44, r55, r66",
+                        "missing section: the hydrodynamic run states no mass matrix (no .frc, no NEMOH inertia file): give ix, iy, iz or r44, r55, r66",
                     ));
                 }
             }
