@@ -253,7 +253,7 @@ fn a_forced_cummins_run_settles_to_the_frequency_domain_response() {
         ]);
         assert_eq!(code, Some(0), "{err}");
         assert_eq!(json["radiation"], "cummins");
-        let steady = common::simulate_summary(&json, "heave", "steady_amplitude");
+        let steady = common::simulate_summary(&json, "heave", "steady_amplitude_m");
         let a = d.added_mass.added_mass_at(omega).unwrap();
         let b = d.added_mass.damping_at(omega) + d.external_damping;
         let m = d.rigid_body_mass + a;

@@ -474,3 +474,23 @@ fn the_vessel_files_mass_replaces_the_runs_in_its_mass_matrix() {
     );
     assert!(t1 > t0, "{t1} vs {t0}");
 }
+
+#[test]
+fn the_small_angle_restoring_beyond_small_angles_is_a_warning() {
+    let (code, _, err) = common::hydro_run(&[
+        "simulate",
+        "vessels/box-barge.toml",
+        "--phi",
+        "100",
+        "--restoring",
+        "formulas",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("warning: roll reaches") && err.contains("formulas"),
+        "{err}"
+    );
+    let (code, _, err) = common::hydro_run(&["simulate", "vessels/box-barge.toml", "--phi", "10"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(!err.contains("warning"), "{err}");
+}

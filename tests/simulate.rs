@@ -172,7 +172,7 @@ fn a_forced_oscillator_settles_to_the_response_amplitude() {
             "json",
         ]);
         assert_eq!(code, Some(0), "{err}");
-        let got = common::simulate_summary(&json, "heave", "steady_amplitude");
+        let got = common::simulate_summary(&json, "heave", "steady_amplitude_m");
         let expected = (f / c33) / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
         assert!(
             (got / expected - 1.0).abs() < 1e-4,

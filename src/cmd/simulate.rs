@@ -3,7 +3,7 @@
 //! restoring forces of the hull mesh, the §2/§3 formulas or G η, and A, B held
 //! at one frequency or (`--cummins`) through the retardation functions.
 
-use super::{Outcome, OutputArgs, check_svg_name, emit, load, radians};
+use super::{Outcome, OutputArgs, check_svg_name, emit, load, radians, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::plot::{Chart, Figure, Line, write_svg};
@@ -17,8 +17,8 @@ use hydro::physics::retardation::{
     CumminsProblem, damping_cut_off, integrate_cummins, retardation,
 };
 use hydro::physics::simulate::{
-    MotionProblem, Tolerance, integrate, measured_period_and_decrement, static_offset,
-    steady_amplitude,
+    MotionProblem, SMALL_ANGLE_LIMIT_DEG, Tolerance, integrate, largest_rotations,
+    measured_period_and_decrement, static_offset, steady_amplitude,
 };
 use serde_json::json;
 use std::path::PathBuf;
@@ -383,6 +383,17 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             format!("A and B at ω = {} rad/s", hydro::output::number_text(omega)),
         )
     };
+    if kind != RestoringKind::Mesh {
+        let (roll, pitch) = largest_rotations(&trace);
+        let largest = roll.max(pitch).to_degrees();
+        if largest > SMALL_ANGLE_LIMIT_DEG {
+            warn(&format!(
+                "{} reaches {largest:.1}° on the {} restoring, which holds for small angles (to about {SMALL_ANGLE_LIMIT_DEG}°); a closed [hull] mesh gives --restoring mesh, exact at any angle",
+                if roll >= pitch { "roll" } else { "pitch" },
+                kind.name()
+            ));
+        }
+    }
     let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
     let mut summary = Table::new(
         format!(
@@ -401,8 +412,11 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             "dof",
             "measured_period_s",
             "log_decrement",
-            "max_abs",
-            "steady_amplitude",
+            // A translation's in m, a rotation's in degrees: one column each.
+            "max_abs_m",
+            "max_abs_deg",
+            "steady_amplitude_m",
+            "steady_amplitude_deg",
         ],
     );
     let scale = [
@@ -427,12 +441,18 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         let max = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let (period, decrement) = measured_period_and_decrement(&t, &x);
         let steady = forcing.is_some().then(|| steady_amplitude(&x) * scale[d]);
+        let rotation = d >= 3;
+        let (max, steady) = (Some(max * scale[d]), steady);
+        let pick =
+            |v: Option<f64>, here: bool| -> Cell { if here { v.into() } else { Cell::Empty } };
         summary.push(vec![
             DOF_NAMES[d].into(),
             period.into(),
             decrement.into(),
-            Cell::from(max * scale[d]),
-            steady.into(),
+            pick(max, !rotation),
+            pick(max, rotation),
+            pick(steady, !rotation),
+            pick(steady, rotation),
         ]);
     }
     let mut series = Table::new(

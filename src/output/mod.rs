@@ -276,6 +276,9 @@ pub(crate) fn format_number(v: f64, significant: Option<usize>) -> String {
     // An empty float sum is −0 in Rust; a report shows it as 0.
     let v = v + 0.0;
     match significant {
+        // Shortest round-trip digits; very small or large magnitudes in
+        // exponent form (1.17e-20, not twenty zeros).
+        None if v != 0.0 && !(1e-5..1e16).contains(&v.abs()) => format!("{v:e}"),
         None => format!("{v}"),
         Some(s) => {
             if v == 0.0 {
@@ -289,5 +292,24 @@ pub(crate) fn format_number(v: f64, significant: Option<usize>) -> String {
                 format!("{v:.prec$e}", prec = s - 1)
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod number_tests {
+    use super::format_number;
+
+    #[test]
+    fn csv_numbers_round_trip_and_tiny_ones_take_an_exponent() {
+        for v in [
+            1.17e-20, -3.4e-9, 2.5e17, 0.1, 123.456, 1e-5, 9.99e15, 0.0, -0.0,
+        ] {
+            let text = format_number(v, None);
+            assert_eq!(text.parse::<f64>().unwrap(), v + 0.0, "{text}");
+            assert!(text.len() <= 24, "{text}");
+        }
+        assert_eq!(format_number(1.17e-20, None), "1.17e-20");
+        assert_eq!(format_number(0.25, None), "0.25");
+        assert_eq!(format_number(-0.0, None), "0");
     }
 }

@@ -267,6 +267,20 @@ pub fn integrate(
 /// Where a body whose restoring force at η = 0 is g(0) comes to rest, to first
 /// order: the heave, roll and pitch δ of G₃₄₅ δ = −g₃₄₅(0) (reference §3's
 /// linear restoring); `None` when that block of G is singular.
+/// Heel and trim beyond which the restoring of the formulas (§2's G, §3's
+/// wall-sided g(η)) is no longer what the hull feels: the wall-sided
+/// formulas hold while the deck edge and bilge stay out of the waterline,
+/// some 20–30° for a ship; past a right angle they describe no hull.
+pub const SMALL_ANGLE_LIMIT_DEG: f64 = 30.0;
+
+/// The largest |roll| and |pitch| a trace reaches (rad), for the warning
+/// that the restoring formulas were taken beyond [`SMALL_ANGLE_LIMIT_DEG`].
+pub fn largest_rotations(trace: &Trace) -> (f64, f64) {
+    trace.samples.iter().fold((0.0_f64, 0.0_f64), |(r, p), s| {
+        (r.max(s.eta[3].abs()), p.max(s.eta[4].abs()))
+    })
+}
+
 pub fn static_offset(at_rest: &Vector6<f64>, g: &Matrix6<f64>) -> Option<nalgebra::Vector3<f64>> {
     let block = g.fixed_view::<3, 3>(2, 2).into_owned();
     block.lu().solve(&-at_rest.fixed_rows::<3>(2).into_owned())
