@@ -494,4 +494,32 @@ fn completions_and_manual_page() {
         assert!(man.contains(&format!(".TH {page} 1")), "no page {page}");
     }
     assert!(man.contains("Examples:"), "the pages carry the examples");
+    // One page a command into a folder: the same pages as the one document.
+    let dir = tempfile::tempdir().unwrap();
+    let out = hydro()
+        .args(["man", "--dir"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut joined = String::new();
+    let listed = String::from_utf8(out.stdout).unwrap();
+    for file in listed.lines() {
+        let page = std::fs::read_to_string(file).unwrap();
+        let name = std::path::Path::new(file)
+            .file_stem()
+            .unwrap()
+            .to_str()
+            .unwrap();
+        assert!(page.contains(&format!(".TH {name} 1")), "{file}");
+        joined += &page;
+    }
+    assert_eq!(
+        joined, man,
+        "the folder's pages, in order, are the one document"
+    );
 }

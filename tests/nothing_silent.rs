@@ -494,3 +494,17 @@ fn the_small_angle_restoring_beyond_small_angles_is_a_warning() {
     assert_eq!(code, Some(0), "{err}");
     assert!(!err.contains("warning"), "{err}");
 }
+
+#[test]
+fn a_help_example_run_outside_the_checkout_points_to_hydro_example() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(assert_cmd::cargo::cargo_bin!("hydro"))
+        .current_dir(dir.path())
+        .args(["periods", "vessels/tanker.toml"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("hydro example tanker --write DIR"), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+}

@@ -142,8 +142,13 @@ enum Command {
         shell: clap_complete::Shell,
     },
     /// Print the manual page (roff) of hydro and its subcommands
-    #[command(after_help = examples!("hydro man | man -l -", "hydro man > ~/.local/share/man/man1/hydro.1"))]
-    Man,
+    #[command(after_help = examples!("hydro man | man -l -", "hydro man --dir ~/.local/share/man/man1"))]
+    Man {
+        /// Write one page a command into this folder (hydro.1, hydro-periods.1,
+        /// …; existing pages replaced) instead of one document to stdout
+        #[arg(long, value_name = "DIR")]
+        dir: Option<PathBuf>,
+    },
     /// Print a complete example vessel file (or list them)
     #[command(after_help = examples!("hydro example --list", "hydro example ship > ship.toml"), allow_negative_numbers = true)]
     Example(example::ExampleArgs),
@@ -187,7 +192,7 @@ pub fn run() -> ExitCode {
         Command::Example(a) => example::run(a),
         Command::Schema(a) => schema::run(a),
         Command::Completions { shell } => completions(shell),
-        Command::Man => manual(),
+        Command::Man { dir } => manual(dir.as_deref()),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
@@ -270,17 +275,38 @@ fn completions(shell: clap_complete::Shell) -> anyhow::Result<Outcome> {
     Ok(Outcome::Done)
 }
 
-/// hydro(1), with each subcommand's page after it (one roff document).
-fn manual() -> anyhow::Result<Outcome> {
+/// hydro(1) and each subcommand's page: one roff document to stdout, or with
+/// `dir` one file a page (`hydro.1`, `hydro-periods.1`, …), all or none.
+fn manual(dir: Option<&Path>) -> anyhow::Result<Outcome> {
     let command = <Cli as clap::CommandFactory>::command();
-    let mut out = Vec::new();
-    clap_mangen::Man::new(command.clone()).render(&mut out)?;
+    let mut pages: Vec<(String, Vec<u8>)> = Vec::new();
+    let mut page = Vec::new();
+    clap_mangen::Man::new(command.clone()).render(&mut page)?;
+    pages.push(("hydro".into(), page));
     for sub in command.get_subcommands() {
         let name: &'static str = Box::leak(format!("hydro-{}", sub.get_name()).into_boxed_str());
-        let page = sub.clone().name(name).bin_name(name);
-        clap_mangen::Man::new(page).render(&mut out)?;
+        let mut page = Vec::new();
+        clap_mangen::Man::new(sub.clone().name(name).bin_name(name)).render(&mut page)?;
+        pages.push((name.to_string(), page));
     }
-    print_text(&String::from_utf8(out).context("manual page")?)?;
+    let Some(dir) = dir else {
+        let all: Vec<u8> = pages.into_iter().flat_map(|(_, p)| p).collect();
+        print_text(&String::from_utf8(all).context("manual page")?)?;
+        return Ok(Outcome::Done);
+    };
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("--dir {}: cannot make it", dir.display()))?;
+    let files: Vec<(PathBuf, &[u8])> = pages
+        .iter()
+        .map(|(name, page)| (dir.join(format!("{name}.1")), page.as_slice()))
+        .collect();
+    hydro::output::file_write::write_all_or_none(
+        &files,
+        hydro::output::file_write::Existing::Replace,
+    )
+    .context("--dir")?;
+    let list: Vec<String> = files.iter().map(|(p, _)| p.display().to_string()).collect();
+    print_text(&format!("{}\n", list.join("\n")))?;
     Ok(Outcome::Done)
 }
 
@@ -288,8 +314,21 @@ fn manual() -> anyhow::Result<Outcome> {
 pub fn load(path: &Path) -> anyhow::Result<LoadedVessel> {
     match stdin_document(path)? {
         Some((name, text)) => load_document(&name, &text),
-        None => show_notes(load_vessel(path)?),
+        None => show_notes(load_vessel(path).map_err(|e| with_example_hint(path, e))?),
     }
+}
+
+/// The help's examples name `vessels/…` files of the source tree; run
+/// elsewhere, a missing one is pointed to `hydro example`, which writes them.
+fn with_example_hint(path: &Path, e: hydro::input::InputError) -> anyhow::Error {
+    let shipped = path.starts_with("vessels") && !path.exists();
+    if !shipped || !e.message.starts_with("cannot read file") {
+        return e.into();
+    }
+    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("NAME");
+    anyhow::anyhow!(
+        "{e}; the examples' vessels ship inside hydro: `hydro example --list`, and `hydro example {stem} --write DIR` writes one with its data files"
+    )
 }
 
 /// Checks vessel text read as `name` and shows its notes on stderr.

@@ -180,7 +180,9 @@ fn toml_error(path: &Path, text: &str, e: toml::de::Error, field: Option<String>
     err
 }
 
-/// Adds "did you mean" to serde's "unknown field `x`, expected one of ..." message.
+/// Adds "did you mean" to serde's "unknown field `x`, expected one of ..."
+/// message: a field that differs only in case first (`KG` for `kg`), else
+/// the nearest by edit distance when it is near enough.
 fn with_suggestion(message: &str) -> String {
     let Some(rest) = message.strip_prefix("unknown field `") else {
         return message.to_string();
@@ -189,31 +191,17 @@ fn with_suggestion(message: &str) -> String {
         return message.to_string();
     };
     let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-    let best = candidates.iter().min_by_key(|c| edit_distance(unknown, c));
-    match best {
-        Some(b) if edit_distance(unknown, b) <= unknown.len().max(2) / 2 + 1 => {
-            format!("{message}; did you mean `{b}`?")
-        }
-        _ => message.to_string(),
+    let same_but_case = candidates.iter().find(|c| c.eq_ignore_ascii_case(unknown));
+    let nearest = candidates
+        .iter()
+        .map(|c| (strsim::levenshtein(&unknown.to_ascii_lowercase(), c), c))
+        .min_by_key(|(d, _)| *d)
+        .filter(|(d, _)| *d <= unknown.chars().count().max(2) / 2 + 1)
+        .map(|(_, c)| c);
+    match same_but_case.or(nearest) {
+        Some(b) => format!("{message}; did you mean `{b}`?"),
+        None => message.to_string(),
     }
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for i in 1..=a.len() {
-        let mut prev = row[0];
-        row[0] = i;
-        for j in 1..=b.len() {
-            let cur = row[j];
-            row[j] = (row[j] + 1)
-                .min(row[j - 1] + 1)
-                .min(prev + usize::from(a[i - 1] != b[j - 1]));
-            prev = cur;
-        }
-    }
-    row[b.len()]
 }
 
 #[cfg(test)]
@@ -224,5 +212,9 @@ mod tests {
     fn suggestion_for_misspelt_key() {
         let m = with_suggestion("unknown field `densty`, expected one of `rho`, `density`, `g`");
         assert!(m.ends_with("did you mean `density`?"), "{m}");
+        let m = with_suggestion("unknown field `KG`, expected one of `x`, `y`, `z`, `kg`");
+        assert!(m.ends_with("did you mean `kg`?"), "{m}");
+        let m = with_suggestion("unknown field `LPP`, expected one of `lpp`, `beam`");
+        assert!(m.ends_with("did you mean `lpp`?"), "{m}");
     }
 }
