@@ -225,3 +225,36 @@ fn quadratic_roll_damping_takes_energy_faster_at_large_amplitude() {
         "{small} vs {large}"
     );
 }
+
+#[test]
+fn a_forced_run_takes_a_and_b_at_the_forcing_frequency() {
+    // Issue 20: the tanker forced in heave at 0.45 rad/s took A and B at its
+    // heave mode's ω (steady 0.1706 m); the steady response is at the
+    // forcing frequency, so A and B are taken there unless --omega says.
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "vessels/tanker.toml",
+            "--force",
+            "heave:1e7:0.45",
+            "--restoring",
+            "linear",
+            "--format",
+            "json",
+            "-q",
+        ];
+        args.extend_from_slice(extra);
+        let (code, json, err) = common::hydro_run(&args);
+        assert_eq!(code, Some(0), "{err}");
+        json
+    };
+    let default = run(&[]);
+    assert_eq!(default["omega_rad_s"].as_f64(), Some(0.45));
+    assert_eq!(default, run(&["--omega", "0.45"]));
+    let natural = run(&["--omega", "0.65"]);
+    let (a, b) = (
+        common::simulate_summary(&default, "heave", "steady_amplitude_m"),
+        common::simulate_summary(&natural, "heave", "steady_amplitude_m"),
+    );
+    assert!((a - b).abs() > 1e-3 * a, "{a} vs {b}");
+}

@@ -17,8 +17,8 @@ use hydro::physics::retardation::{
     CumminsProblem, damping_cut_off, integrate_cummins, retardation,
 };
 use hydro::physics::simulate::{
-    MotionProblem, SMALL_ANGLE_LIMIT_DEG, Tolerance, integrate, largest_rotations,
-    measured_period_and_decrement, static_offset, steady_amplitude,
+    MotionProblem, SMALL_ANGLE_LIMIT_DEG, Tolerance, coefficient_frequency, excited_dof, integrate,
+    largest_rotations, measured_period_and_decrement, static_offset, steady_amplitude,
 };
 use serde_json::json;
 use std::path::PathBuf;
@@ -166,34 +166,9 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     );
     let modes = coupled_modes(&problem).with_context(|| path.clone())?;
     anyhow::ensure!(!modes.is_empty(), "{path}: no restored mode to oscillate");
-    let excited = (2..5)
-        .max_by(|&a, &b| {
-            (start[a] * problem.restoring[(a, a)].sqrt())
-                .abs()
-                .total_cmp(&(start[b] * problem.restoring[(b, b)].sqrt()).abs())
-        })
-        .unwrap_or(2);
-    // Forced from rest: the forced DOF is the excited one.
-    let excited = match forcing {
-        Some((d, _, _)) if start.amax() == 0.0 => d,
-        _ => excited,
-    };
-    let omega = match args.omega {
-        Some(w) => {
-            anyhow::ensure!(
-                w.is_finite() && w > 0.0,
-                "--omega: expected a positive frequency in rad/s"
-            );
-            w
-        }
-        None => modes
-            .iter()
-            .filter(|m| m.dof == excited)
-            .chain(modes.iter())
-            .next()
-            .map(|m| m.omega)
-            .expect("a mode"),
-    };
+    let excited = excited_dof(&start, &problem.restoring, forcing.map(|f| f.0));
+    let omega = coefficient_frequency(args.omega, forcing.map(|f| f.2), &modes, excited)
+        .expect("modes is not empty");
     let slowest = modes.iter().map(|m| m.period).fold(0.0, f64::max);
     let fastest = modes.iter().map(|m| m.period).fold(f64::INFINITY, f64::min);
     let duration = args.duration.unwrap_or(20.0 * slowest);

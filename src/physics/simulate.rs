@@ -267,6 +267,46 @@ pub fn integrate(
 /// Where a body whose restoring force at η = 0 is g(0) comes to rest, to first
 /// order: the heave, roll and pitch δ of G₃₄₅ δ = −g₃₄₅(0) (reference §3's
 /// linear restoring); `None` when that block of G is singular.
+/// The DOF a run in time excites most: a force's DOF when it starts from
+/// rest, else the one of heave, roll and pitch whose initial offset stores
+/// the most restoring energy (offset × √G_ii).
+pub fn excited_dof(start: &Vector6<f64>, restoring: &Matrix6<f64>, forced: Option<usize>) -> usize {
+    if let Some(d) = forced
+        && start.amax() == 0.0
+    {
+        return d;
+    }
+    (2..5)
+        .max_by(|&a, &b| {
+            (start[a] * restoring[(a, a)].sqrt())
+                .abs()
+                .total_cmp(&(start[b] * restoring[(b, b)].sqrt()).abs())
+        })
+        .unwrap_or(2)
+}
+
+/// The frequency at which constant A(ω) and B(ω) are taken in a run in time
+/// (the equation of motion with frequency-independent coefficients, Fossen
+/// §4's model): the one asked for; else a harmonic force's ω, since the
+/// steady response, and with it the radiation force, is at the forcing
+/// frequency; else the natural frequency of the excited DOF's coupled mode
+/// (free decay oscillates there), else the first mode's.
+pub fn coefficient_frequency(
+    asked: Option<f64>,
+    forcing_omega: Option<f64>,
+    modes: &[crate::physics::periods::NaturalMode],
+    excited: usize,
+) -> Option<f64> {
+    asked.or(forcing_omega).or_else(|| {
+        modes
+            .iter()
+            .filter(|m| m.dof == excited)
+            .chain(modes.iter())
+            .next()
+            .map(|m| m.omega)
+    })
+}
+
 /// Heel and trim beyond which the restoring of the formulas (§2's G, §3's
 /// wall-sided g(η)) is no longer what the hull feels: the wall-sided
 /// formulas hold while the deck edge and bilge stay out of the waterline,
