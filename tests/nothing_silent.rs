@@ -213,16 +213,30 @@ fn work_that_would_not_end_in_seconds_is_refused_naming_its_option() {
         ],
         &["--displacements × --heel", "400 × 17"],
     );
+    // A year of tanker decay: the step count is projected and refused.
+    refused_in_one_line(
+        &[
+            "simulate",
+            "vessels/tanker.toml",
+            "--z",
+            "1",
+            "--duration",
+            "3e7",
+            "--output-step",
+            "100",
+            "--restoring",
+            "linear",
+        ],
+        &["tanker.toml", "steps", "at most 2000000"],
+    );
     refused_in_one_line(
         &[
             "simulate",
             "vessels/tanker.toml",
             "--force",
             "heave:1e6:1e308",
-            "--restoring",
-            "linear",
         ],
-        &["tanker.toml", "steps", "at most 2000000"],
+        &["--force", "OMEGA", "1e4"],
     );
 }
 

@@ -57,8 +57,8 @@ pub struct SimulateArgs {
     pub restoring: Option<RestoringKind>,
     /// A harmonic force DOF:AMPLITUDE:OMEGA, τ = F sin ωt on one DOF (surge,
     /// sway, heave in N; roll, pitch, yaw in N·m; ω in rad/s)
-    #[arg(long, value_name = "DOF:F:OMEGA")]
-    pub force: Option<String>,
+    #[arg(long, value_name = "DOF:F:OMEGA", value_parser = super::values::harmonic_force)]
+    pub force: Option<super::values::HarmonicForce>,
     /// A quadratic roll damping moment d_q |φ̇| φ̇, d_q in N·m·s²/rad²
     #[arg(long, default_value_t = 0.0, value_parser = super::values::non_negative)]
     pub roll_damping_quadratic: f64,
@@ -128,34 +128,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         ),
     };
     let start = Vector6::new(0.0, 0.0, args.z, phi, theta, psi);
-    let forcing = match &args.force {
-        Some(text) => {
-            let parts: Vec<&str> = text.split(':').collect();
-            let [dof, amplitude, frequency] = parts[..] else {
-                anyhow::bail!(
-                    "--force: expected DOF:AMPLITUDE:OMEGA, e.g. heave:1e6:0.6, got '{text}'"
-                )
-            };
-            let d = DOF_NAMES.iter().position(|n| *n == dof).with_context(|| {
-                format!(
-                    "--force: unknown DOF '{dof}': expected one of {}",
-                    DOF_NAMES.join(", ")
-                )
-            })?;
-            let f: f64 = amplitude
-                .parse()
-                .map_err(|_| anyhow::anyhow!("--force: amplitude '{amplitude}' is not a number"))?;
-            let w: f64 = frequency
-                .parse()
-                .map_err(|_| anyhow::anyhow!("--force: ω '{frequency}' is not a number"))?;
-            anyhow::ensure!(
-                f.is_finite() && w.is_finite() && w > 0.0,
-                "--force: expected a finite amplitude and a positive ω"
-            );
-            Some((d, f, w))
-        }
-        None => None,
-    };
+    let forcing = args.force.map(|f| (f.dof, f.amplitude, f.omega));
     anyhow::ensure!(
         args.roll_damping_quadratic.is_finite() && args.roll_damping_quadratic >= 0.0,
         "--roll-damping-quadratic: expected a coefficient ≥ 0 (N·m·s²/rad²)"
@@ -180,10 +153,12 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             && duration / output_step <= 1e6,
         "--duration and --output-step: expected positive times with at most 10⁶ samples"
     );
-    let added = problem
-        .added_mass
-        .added_mass_at(omega)
-        .with_context(|| format!("{path}: ω = {omega} rad/s lies outside the added-mass data"))?;
+    let added = problem.added_mass.added_mass_at(omega).with_context(|| {
+        format!(
+            "{path}: ω = {} rad/s lies outside the added-mass data",
+            hydro::output::number_text(omega)
+        )
+    })?;
     let dynamics = loaded.dynamics.as_ref().expect("problem() checked");
     let external = dynamics.external_stiffness;
     let linear_g = restoring_matrix(vessel).with_context(|| path.clone())? + external;

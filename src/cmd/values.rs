@@ -91,6 +91,36 @@ pub fn gravity(text: &str) -> Result<f64, String> {
     )
 }
 
+/// `--force DOF:AMPLITUDE:OMEGA`: a harmonic force (N) or moment (N·m) on
+/// one DOF, τ = F sin ωt.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HarmonicForce {
+    /// BODY index: 0 surge … 5 yaw.
+    pub dof: usize,
+    pub amplitude: f64,
+    pub omega: f64,
+}
+
+pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
+    use hydro::physics::periods::DOF_NAMES;
+    let parts: Vec<&str> = text.split(':').collect();
+    let [dof, amplitude, omega] = parts[..] else {
+        return Err("expected DOF:AMPLITUDE:OMEGA, e.g. heave:1e6:0.6".into());
+    };
+    let dof = DOF_NAMES
+        .iter()
+        .position(|n| n.eq_ignore_ascii_case(dof.trim()))
+        .ok_or_else(|| format!("expected a DOF, one of {}", DOF_NAMES.join(", ")))?;
+    let amplitude = within(amplitude, -1e13, 1e13, "an amplitude within ±1e13 N (N·m)")
+        .map_err(|e| format!("AMPLITUDE: {e}"))?;
+    let omega = frequency(omega).map_err(|e| format!("OMEGA: {e}"))?;
+    Ok(HarmonicForce {
+        dof,
+        amplitude,
+        omega,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -108,5 +138,10 @@ mod tests {
         assert!(water_density("1.025").is_err());
         assert_eq!(water_density("1025"), Ok(1025.0));
         assert!(gravity("0").is_err() && gravity("1e308").is_err());
+        let f = harmonic_force("Heave:1e6:0.6").unwrap();
+        assert_eq!((f.dof, f.amplitude, f.omega), (2, 1e6, 0.6));
+        assert!(harmonic_force("heave:1e6:1e308").is_err());
+        assert!(harmonic_force("heave:nan:0.5").is_err());
+        assert!(harmonic_force("bow:1:1").is_err());
     }
 }
