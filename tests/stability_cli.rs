@@ -225,3 +225,42 @@ fn other_commands_on_a_loading_condition_say_which_command_takes_it() {
         assert!(err.contains("hydro stability"), "{cmd}: {err}");
     }
 }
+
+#[test]
+fn the_criteria_do_not_move_with_the_printed_heels() {
+    // Issue 20: `--heel 0:1:30` reported area 30–40 = 0 and GZ_max at 30°
+    // (exit 1), and `--heel 0:5:80` moved area 0–30 by 2e-5 m·rad: the
+    // criteria are now judged on one grid whatever is printed.
+    let judged = |heel: &str| {
+        let (status, out, err) = run(&[
+            "stability",
+            "vessels/coaster-stability.toml",
+            "--heel",
+            heel,
+            "--format",
+            "json",
+            "-q",
+        ]);
+        assert!(status == Some(0) || status == Some(1), "{heel}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let scalars: Vec<(String, serde_json::Value)> = v["summary"]
+            .as_object()
+            .unwrap()
+            .iter()
+            .filter(|(_, x)| !x.is_object() && !x.is_array())
+            .map(|(k, x)| (k.clone(), x.clone()))
+            .collect();
+        (
+            status,
+            v["criteria"].clone(),
+            scalars,
+            v["gz_curve"].as_array().unwrap().len(),
+        )
+    };
+    let (status, criteria, summary, rows) = judged("0:1:80");
+    for heel in ["0:1:30", "0:5:80", "0:0.5:60", "0:2:40"] {
+        let (s, c, m, r) = judged(heel);
+        assert_eq!((s, &c, &m), (status, &criteria, &summary), "{heel}");
+        assert_ne!(r, rows, "{heel}: the printed curve follows --heel");
+    }
+}

@@ -124,6 +124,12 @@ fn first_crossing(points: &[GzPoint], f: &dyn Fn(&GzPoint) -> f64, rising: bool)
 /// at free trim (GZ − FSM sin φ/Δ), its maximum and vanishing angle, the
 /// deck-edge and downflooding angles (each solved at the angle itself), and
 /// the IS Code 2008 criteria 2.2 and, with wind data, 2.3.
+/// The grid the criteria are judged on (degrees: first, step, last): the
+/// IS Code's angles (30°, 40°, θ₂ ≤ 50°, GZ_max at 25° or more) all lie
+/// within it, and the maximum, vanishing, deck-edge and flooding angles are
+/// refined between its samples.
+pub const CRITERIA_HEELS_DEG: (f64, f64, f64) = (0.0, 1.0, 80.0);
+
 pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError> {
     let totals = condition_totals(req.items);
     // Whether the hull can carry the condition at all: its whole volume, deep under.
@@ -188,20 +194,39 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         }
     });
     // To windward of upright as far as θ₁ (and two steps more) for area a.
-    let step = req
-        .heels
-        .windows(2)
-        .map(|w| w[1] - w[0])
-        .next()
-        .unwrap_or(1f64.to_radians());
-    let mut heels: Vec<f64> = Vec::new();
-    if let Some(w) = weather_input.as_ref().filter(|w| w.gm > 0.0) {
-        let (theta1, _) = roll_angle(w);
-        let n = (theta1 / step).ceil() as usize + 2;
-        heels.extend((1..=n.min(200)).rev().map(|k| -(k as f64) * step));
-    }
-    heels.extend_from_slice(req.heels);
-    let points = case.curve(&heels)?;
+    let theta1 = weather_input
+        .as_ref()
+        .filter(|w| w.gm > 0.0)
+        .map(|w| roll_angle(w).0);
+    let with_windward = |step: f64, heels: &[f64]| -> Vec<f64> {
+        let mut all: Vec<f64> = Vec::new();
+        if let Some(theta1) = theta1 {
+            let n = (theta1 / step).ceil() as usize + 2;
+            all.extend((1..=n.min(200)).rev().map(|k| -(k as f64) * step));
+        }
+        all.extend_from_slice(heels);
+        all
+    };
+    // The criteria are judged on one grid whatever the printed one, so that
+    // no result moves with --heel and none is cut off by a short range.
+    let criteria_heels: Vec<f64> = (0..=CRITERIA_HEELS_DEG.2 as usize)
+        .map(|k| (k as f64 * CRITERIA_HEELS_DEG.1).to_radians())
+        .collect();
+    let points = case.curve(&with_windward(
+        CRITERIA_HEELS_DEG.1.to_radians(),
+        &criteria_heels,
+    ))?;
+    let printed_points = if req.heels == criteria_heels.as_slice() {
+        points.clone()
+    } else {
+        let step = req
+            .heels
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .next()
+            .unwrap_or(1f64.to_radians());
+        case.curve(&with_windward(step, req.heels))?
+    };
     let curve = GzCurve::new(
         points.iter().map(|p| p.heel).collect(),
         points.iter().map(|p| p.gz_corrected).collect(),
@@ -271,7 +296,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         upright_draughts,
         gm_solid,
         gm_corrected,
-        points,
+        points: printed_points,
         curve,
         maximum,
         vanishing,
