@@ -66,7 +66,11 @@ impl Rng {
     }
 }
 
-const SPECIALS: [&str; 14] = [
+const SPECIALS: [&str; 18] = [
+    "3.4e38",
+    "1e40",
+    "340282366920938463463374607431768211455",
+    "18446744073709551615",
     "0",
     "-0",
     "1e308",
@@ -130,7 +134,23 @@ fn mutate(rng: &mut Rng, input: &[u8]) -> Vec<u8> {
     // Several numbers at once now and then, so that damage combines.
     let rounds = 1 + (rng.below(4) == 0) as usize * 2;
     for _ in 0..rounds {
-        match rng.below(7) {
+        match rng.below(9) {
+            // A long line (issue 20: a 200 MB header line was echoed whole).
+            7 => {
+                let i = rng.below(b.len() + 1);
+                let fill = [b'9', b'x', b' ', b','][rng.below(4)];
+                let long = vec![fill; 1000 + rng.below(200_000)];
+                b.splice(i..i, long);
+            }
+            // One line repeated many times: a count claimed far past the data.
+            8 => {
+                let lines = line_spans(&b);
+                if !lines.is_empty() {
+                    let (s, e) = lines[rng.below(lines.len())];
+                    let copy = b[s..e].repeat(200 + rng.below(2000));
+                    b.splice(s..s, copy);
+                }
+            }
             0 if !b.is_empty() => {
                 let i = rng.below(b.len());
                 b[i] ^= 1 << rng.below(8);

@@ -522,3 +522,84 @@ fn a_help_example_run_outside_the_checkout_points_to_hydro_example() {
     assert!(err.contains("hydro example tanker --write DIR"), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
 }
+
+#[test]
+fn extreme_values_of_every_numeric_option_end_in_seconds() {
+    // Each numeric option of each command, given values no run can use or
+    // that push it to its limits: never a signal, a panic or a hang; exit 2
+    // is one line. (The mutation harness does the same for files.)
+    const VALUES: [&str; 14] = [
+        "nan",
+        "inf",
+        "-inf",
+        "1e308",
+        "-1e308",
+        "1e-308",
+        "0",
+        "-0",
+        "-1",
+        "3.4e38",
+        "1e6",
+        "1e-9",
+        "4294967295",
+        "x",
+    ];
+    let runs: [(&[&str], &[&str]); 7] = [
+        (
+            &["restoring", "vessels/box-barge.toml"],
+            &["--z", "--phi", "--theta"],
+        ),
+        (&["gm", "vessels/ship.toml"], &["--gmt-min", "--gml-min"]),
+        (&["periods", "vessels/tanker.toml"], &["--start"]),
+        (
+            &["response", "vessels/box-barge.toml", "--dof", "heave"],
+            &["--zeta", "--start"],
+        ),
+        (&["trim"], &["--z", "--phi", "--theta"]),
+        (
+            &["hull", "vessels/meshes/box-barge.gdf", "--cg", "0,0,0"],
+            &["--z", "--phi", "--theta", "--mass", "--rho", "--g"],
+        ),
+        (
+            &[
+                "simulate",
+                "vessels/box-barge.toml",
+                "--restoring",
+                "linear",
+                "--z",
+                "0.1",
+            ],
+            &[
+                "--phi",
+                "--duration",
+                "--output-step",
+                "--omega",
+                "--rtol",
+                "--roll-damping-quadratic",
+            ],
+        ),
+    ];
+    let mut count = 0;
+    let mut slowest = Duration::ZERO;
+    for (base, options) in runs {
+        for option in options {
+            for value in VALUES {
+                let mut args: Vec<&str> = base.to_vec();
+                args.extend([*option, value, "-q"]);
+                let (code, err, took) = timed(&args);
+                assert!(matches!(code, Some(0..=2)), "{args:?}: {code:?} {err}");
+                if code == Some(2) {
+                    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+                    assert!(err.len() < 1000, "{args:?}: {err}");
+                }
+                assert!(took < Duration::from_secs(5), "{args:?}: {took:?}");
+                slowest = slowest.max(took);
+                count += 1;
+            }
+        }
+    }
+    eprintln!(
+        "extreme option values: {count} runs, 0 signals, slowest {:.1} ms",
+        slowest.as_secs_f64() * 1e3
+    );
+}
