@@ -2,6 +2,8 @@
 //! closed hulls, exit codes as a CI gate, the output forms, and bad input
 //! refused with one line naming the field (exit 2).
 
+mod common;
+
 use assert_cmd::Command;
 use std::path::Path;
 
@@ -263,4 +265,71 @@ fn the_criteria_do_not_move_with_the_printed_heels() {
         assert_eq!((s, &c, &m), (status, &criteria, &summary), "{heel}");
         assert_ne!(r, rows, "{heel}: the printed curve follows --heel");
     }
+}
+
+/// A 60 × 10 m prism hull, deck at z = −4, moulded baseline at z = 4 (BODY,
+/// down), with a 1 m wide fin (a sonar dome's stand-in) hanging 3 m below it.
+fn finned_condition(dir: &std::path::Path, baseline: Option<f64>) -> std::path::PathBuf {
+    let section = [
+        (-5.0, -4.0),
+        (5.0, -4.0),
+        (5.0, 4.0),
+        (0.5, 4.0),
+        (0.5, 7.0),
+        (-0.5, 7.0),
+        (-0.5, 4.0),
+        (-5.0, 4.0),
+    ];
+    let mesh = common::prism(&section, 60.0, 12);
+    // STL: the ends are one eight-sided polygon each, fanned into
+    // triangles (a GDF panel has four corners); every coordinate is exact in f32.
+    std::fs::write(dir.join("finned.stl"), common::stl_bytes(&mesh)).unwrap();
+    let baseline = baseline.map_or(String::new(), |z| format!("baseline_z = {z:?}\n"));
+    let text = format!(
+        "name = \"finned prism\"\nkind = \"surface\"\n[hull]\nmesh = \"finned.stl\"\n{baseline}\n[lightship]\nmass = {:?}\nx = 0.0\nkg = 3.0\n",
+        1025.0 * 33.0 * 60.0
+    );
+    let path = dir.join("finned.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn heights_and_draughts_are_measured_from_the_moulded_baseline_given() {
+    // Issue 20: KG and draughts were measured from the mesh's lowest point
+    // (DTMB 5415's dome: GM 4.954 m instead of 1.930 m). The section at a
+    // 3 m moulded draught: the box 10 × 3 m² (centroid 1.5 m under the
+    // waterline) and the fin 1 × 3 m² (4.5 m under): A = 33 m²,
+    // z_B = (30·2.5 + 3·5.5)/33, KB = 4 − z_B, BM = B³/(12 A), GM = KB + BM − KG.
+    let dir = tempfile::tempdir().unwrap();
+    let (kb, bm) = (
+        4.0 - (30.0 * 2.5 + 3.0 * 5.5) / 33.0,
+        1000.0 / (12.0 * 33.0),
+    );
+    let gm = kb + bm - 3.0;
+    let path = finned_condition(dir.path(), Some(4.0));
+    let (status, out, err) = run(&["stability", path.to_str().unwrap(), "--format", "json"]);
+    assert!(status == Some(0) || status == Some(1), "{err}");
+    assert!(err.contains("moulded baseline at z = 4"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let s = &v["summary"];
+    let (gm_solid, draught) = (
+        s["GM_solid_m"].as_f64().unwrap(),
+        s["draught_mean_m"].as_f64().unwrap(),
+    );
+    assert!((gm_solid - gm).abs() < 1e-9, "GM {gm_solid} vs {gm}");
+    assert!((draught - 3.0).abs() < 1e-9, "draught {draught}");
+    assert!((s["KG_m"].as_f64().unwrap() - 3.0).abs() < 1e-12);
+    // Without it, from the fin's bottom 3 m lower, as a note says.
+    let path = finned_condition(dir.path(), None);
+    let (_, out, err) = run(&["stability", path.to_str().unwrap(), "--format", "json"]);
+    assert!(err.contains("lowest point, z = 7"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let draught = v["summary"]["draught_mean_m"].as_f64().unwrap();
+    assert!((draught - 6.0).abs() < 1e-9, "{draught}");
+    // A baseline outside the hull is refused naming the field.
+    let path = finned_condition(dir.path(), Some(9.0));
+    let (status, _, err) = run(&["stability", path.to_str().unwrap()]);
+    assert_eq!(status, Some(2), "{err}");
+    assert!(err.contains("hull.baseline_z"), "{err}");
 }

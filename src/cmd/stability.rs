@@ -300,6 +300,8 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         },
         &args.output,
     )?;
+    // Said once the result stands, so that an error stays one line.
+    note_line(&condition.datum);
     Ok(if failed {
         Outcome::CheckFailed
     } else {

@@ -30,8 +30,11 @@ pub struct LoadingCondition {
     pub mesh: Mesh,
     pub rho: f64,
     pub g: f64,
-    /// The keel: the mesh's deepest BODY z.
+    /// The datum of heights and draughts (BODY z): `[hull] baseline_z`, else
+    /// the mesh's deepest point.
     pub keel_z: f64,
+    /// Which datum was taken, for a note.
+    pub datum: String,
     /// Lightship first, then the items, then each tank's liquid.
     pub items: Vec<LoadItem>,
     pub tanks: Vec<Tank>,
@@ -49,8 +52,11 @@ pub struct ClosedHull {
     pub mesh: Mesh,
     pub rho: f64,
     pub g: f64,
-    /// The keel: the mesh's deepest BODY z.
+    /// The datum of heights and draughts (BODY z): `[hull] baseline_z`, else
+    /// the mesh's deepest point.
     pub keel_z: f64,
+    /// Which datum was taken, for a note.
+    pub datum: String,
 }
 
 /// Reads a vessel file's loading condition; the mesh is read relative to it.
@@ -119,17 +125,49 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
     let g = c
         .opt("environment.g", env.and_then(|e| e.g), Check::positive)?
         .unwrap_or(9.81);
-    let keel_z = mesh
+    let lowest = mesh
         .vertices
         .iter()
         .map(|v| v.z)
         .fold(f64::NEG_INFINITY, f64::max);
+    let highest = mesh
+        .vertices
+        .iter()
+        .map(|v| v.z)
+        .fold(f64::INFINITY, f64::min);
+    let (keel_z, datum) = match hull.baseline_z {
+        Some(z) => {
+            let z = c.finite("hull.baseline_z", z)?;
+            if !(highest..=lowest).contains(&z) {
+                return Err(c.fail(
+                    "hull.baseline_z",
+                    format!(
+                        "z = {z} m lies outside the hull mesh (z {highest:.3} … {lowest:.3} m, BODY axes, down)"
+                    ),
+                ));
+            }
+            (
+                z,
+                format!(
+                    "heights and draughts from the moulded baseline at z = {z} m ([hull] baseline_z)"
+                ),
+            )
+        }
+        None => (
+            lowest,
+            format!(
+                "heights and draughts from the mesh's lowest point, z = {} m; give [hull] baseline_z where a dome or keel hangs below the moulded baseline",
+                crate::output::number_text(lowest)
+            ),
+        ),
+    };
     Ok(ClosedHull {
         mesh_path,
         mesh,
         rho,
         g,
         keel_z,
+        datum,
     })
 }
 
@@ -141,6 +179,7 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         rho,
         g,
         keel_z,
+        datum,
     } = build_hull(path, &file)?;
     if !(500.0..=2000.0).contains(&rho) {
         return Err(c.fail(
@@ -346,6 +385,7 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         rho,
         g,
         keel_z,
+        datum,
         items,
         tanks,
         openings,

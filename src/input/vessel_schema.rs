@@ -156,6 +156,10 @@ pub struct HullSection {
     pub mesh: String,
     /// `exact` (default) or `wamit` (one point a panel for the waterplane moments).
     pub quadrature: Option<QuadratureName>,
+    /// The moulded baseline, BODY z (m, down): heights (`kg`) and draughts
+    /// are measured from it. Default: the mesh's lowest point, which is not
+    /// the baseline where a sonar dome, a skeg or a keel hangs below it.
+    pub baseline_z: Option<f64>,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, JsonSchema)]
