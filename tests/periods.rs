@@ -2,6 +2,8 @@
 //! shared/data/mss/README.md (an independent re-implementation of MSS
 //! `natfrequency`), and WAMIT input errors.
 
+mod common;
+
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector3;
@@ -279,5 +281,37 @@ fn missing_wamit_file_is_named() {
     assert!(
         stderr.contains("nothing/here.1 does not exist") && stderr.contains("hydrodynamics.wamit"),
         "{stderr}"
+    );
+}
+
+#[test]
+fn every_sweep_row_keeps_its_coupled_modes() {
+    // Issue 20: at r44 = 0.3 m the box barge's rows showed "-" in every
+    // coupled column, silently. Each row now has them; the one at 0.3 lies on
+    // the smooth curve through its neighbours (cubic extrapolation from
+    // 0.32, 0.34, 0.36, 0.38: error O(h⁴)).
+    let (code, json, err) = common::hydro_run(&[
+        "periods",
+        "vessels/box-barge.toml",
+        "--sweep",
+        "r44=0.3:0.02:0.38",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = json["rows"].as_array().unwrap();
+    let roll: Vec<f64> = rows
+        .iter()
+        .map(|r| {
+            r["T_roll_coupled_s"]
+                .as_f64()
+                .expect("a coupled roll period")
+        })
+        .collect();
+    let extrapolated = 4.0 * roll[1] - 6.0 * roll[2] + 4.0 * roll[3] - roll[4];
+    assert!(
+        (roll[0] - extrapolated).abs() < 1e-5 * roll[0],
+        "{} vs {extrapolated}",
+        roll[0]
     );
 }

@@ -305,6 +305,11 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
             Ok(_) => {}
         }
     }
+    if let Ok(modes) = &periods.coupled {
+        for why in modes.iter().filter_map(|m| m.damped_fallback.as_ref()) {
+            warn(&format!("coupled: {why}"));
+        }
+    }
     match &periods.coupled {
         Err(e) => warn(&format!("coupled: {e}")),
         Ok(modes) if modes.len() < springs.len() => note_line(&format!(
@@ -455,6 +460,7 @@ fn run_sweep(
         }
         let mut row: Vec<Cell> = vec![v.into()];
         let mut obj = json!({ column.clone(): v });
+        warn_row(&format!("{param} = {v}"), &periods);
         period_cells(&periods, args.start, &mut row, &mut obj);
         table.push(row);
         rows_json.push(obj);
@@ -467,6 +473,19 @@ fn run_sweep(
     plot_sweep(args.plot.as_deref(), &table, (&column, &x_label))?;
     emit(&Report::new(vec![table], json), &args.output)?;
     Ok(Outcome::Done)
+}
+
+/// What a sweep row could not give, one warning each, naming the row: the
+/// coupled modes lost, or a mode's ζ left at the modal estimate.
+fn warn_row(row: &str, periods: &Periods) {
+    match &periods.coupled {
+        Err(e) => warn(&format!("--sweep {row}: coupled: {e}")),
+        Ok(modes) => {
+            for why in modes.iter().filter_map(|m| m.damped_fallback.as_ref()) {
+                warn(&format!("--sweep {row}: coupled: {why}"));
+            }
+        }
+    }
 }
 
 /// The coupled periods of the modes nearest heave, roll and pitch, and the
@@ -532,6 +551,7 @@ fn run_draft_sweep(
         let mass_t = p.rigid_body_mass[(0, 0)] / 1000.0;
         let mut row: Vec<Cell> = vec![t.into(), mass_t.into()];
         let mut obj = json!({"draft_m": t, "mass_t": mass_t});
+        warn_row(&format!("draft = {t} m"), &periods);
         period_cells(&periods, args.start, &mut row, &mut obj);
         table.push(row);
         rows_json.push(obj);
@@ -624,6 +644,7 @@ fn run_mass_sweep(
         let draft = reloaded.particulars.map(|p| p.draft);
         let mut row: Vec<Cell> = vec![mass_t.into(), draft.into()];
         let mut obj = json!({"mass_t": mass_t, "draft_m": draft});
+        warn_row(&format!("mass = {mass_t} t"), &periods);
         period_cells(&periods, args.start, &mut row, &mut obj);
         table.push(row);
         rows_json.push(obj);

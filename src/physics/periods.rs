@@ -225,6 +225,10 @@ pub struct NaturalMode {
     /// The rows of the frequency table between which the root lies; `None` for
     /// constant added mass, whose roots are exact.
     pub bracket: Option<(f64, f64)>,
+    /// Why ζ and the damped period are the light-damping estimates from the
+    /// undamped shape rather than the damped eigenproblem's (its iteration
+    /// did not converge), for the command to warn; `None` when solved.
+    pub damped_fallback: Option<String>,
 }
 
 impl NaturalMode {
@@ -479,6 +483,7 @@ pub fn decoupled_mode(
         participation,
         roots_found: roots.len(),
         bracket,
+        damped_fallback: None,
     })
 }
 
@@ -737,12 +742,24 @@ fn mode_at(
         ),
     )?;
     // The damped eigenproblem at this ω (M, D, G as the undamped root has them).
-    let damped = super::damped_modes::damped_mode_near(
-        &mass,
-        &problem.total_damping(omega),
-        &problem.restoring,
-        omega,
-    )?;
+    // Where that eigenproblem fails (its iteration does not converge, as for
+    // an undamped box at some radii), the undamped mode stands and ζ is the
+    // modal estimate, said, rather than the mode lost.
+    let total_damping = problem.total_damping(omega);
+    let damped_problem = if total_damping.iter().all(|&d| d == 0.0) {
+        Ok(None) // undamped: ζ = 0 and the damped period is the period, exactly
+    } else {
+        super::damped_modes::damped_mode_near(&mass, &total_damping, &problem.restoring, omega)
+    };
+    let (damped, damped_fallback) = match damped_problem {
+        Ok(d) => (d, None),
+        Err(e) => (
+            None,
+            Some(format!(
+                "{e}: ζ and the damped period of the mode at ω = {omega:.6} rad/s are the modal estimates φᵀBφ/(2ωφᵀMφ)"
+            )),
+        ),
+    };
     let (zeta_qep, period_d) = match damped {
         Some(d) => (
             finite("the damped mode's damping ratio", d.damping_ratio)?,
@@ -760,6 +777,7 @@ fn mode_at(
         participation,
         roots_found: 1,
         bracket,
+        damped_fallback,
     })
 }
 
