@@ -60,53 +60,34 @@ fn export_refuses_every_input_file_as_its_target() {
         std::fs::read(&vessel).unwrap(),
         std::fs::read(&data).unwrap(),
     );
+    // Exporting the tanker to a prefix that names a file the run reads is
+    // refused in one line naming it, whatever name reaches it.
+    let refused = |out: &str, needle: &str| {
+        let (code, err) = run_in(
+            d,
+            &[
+                "export",
+                "vessels/tanker.toml",
+                "--to",
+                "wamit",
+                "--out",
+                out,
+            ],
+        );
+        assert_eq!(code, Some(2), "{out}: {err}");
+        assert!(
+            err.contains(needle) && err.contains("which this command reads"),
+            "{out}: {err}"
+        );
+        one_line(&err);
+    };
     // Beside the vessel file: PREFIX.toml is the vessel file itself.
-    let (code, err) = run_in(
-        d,
-        &[
-            "export",
-            "vessels/tanker.toml",
-            "--to",
-            "wamit",
-            "--out",
-            "vessels/tanker",
-        ],
-    );
-    assert_eq!(code, Some(2), "{err}");
-    assert!(
-        err.contains("tanker.toml: this is") && err.contains("which this command reads"),
-        "{err}"
-    );
-    one_line(&err);
+    refused("vessels/tanker", "tanker.toml: this is");
     // Over the run it reads: PREFIX.1 is the vessel's own added-mass file.
-    let (code, err) = run_in(
-        d,
-        &[
-            "export",
-            "vessels/tanker.toml",
-            "--to",
-            "wamit",
-            "--out",
-            "vessels/mss/tanker/tanker",
-        ],
-    );
-    assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("which this command reads"), "{err}");
+    refused("vessels/mss/tanker/tanker", "tanker/tanker.");
     // By another name of the same file (a hard link) too.
     std::fs::hard_link(&data, d.join("linked.1")).unwrap();
-    let (code, err) = run_in(
-        d,
-        &[
-            "export",
-            "vessels/tanker.toml",
-            "--to",
-            "wamit",
-            "--out",
-            "linked",
-        ],
-    );
-    assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("linked.1: this is"), "{err}");
+    refused("linked", "linked.1: this is");
     assert_eq!(std::fs::read(&vessel).unwrap(), vessel_before);
     assert_eq!(std::fs::read(&data).unwrap(), data_before);
     // Nothing of the set was written either.

@@ -13,6 +13,24 @@ impl Check<'_> {
     pub(super) fn fail(&self, field: &str, message: impl Into<String>) -> InputError {
         InputError::new(self.path, message).in_field(field)
     }
+    /// A plausibility verdict on `field`: refused as an error naming it, or
+    /// an unusual value added to `warnings` (file and field named).
+    pub(super) fn judge(
+        &self,
+        field: &str,
+        verdict: crate::physics::plausibility::Verdict,
+        warnings: &mut Vec<String>,
+    ) -> Result<(), InputError> {
+        use crate::physics::plausibility::Verdict;
+        match verdict {
+            Verdict::Plausible => Ok(()),
+            Verdict::Unusual(why) => {
+                warnings.push(format!("{}: {field}: {why}", self.path.display()));
+                Ok(())
+            }
+            Verdict::Refuse(why) => Err(self.fail(field, why)),
+        }
+    }
     pub(super) fn finite(&self, field: &str, v: f64) -> Result<f64, InputError> {
         if v.is_finite() {
             Ok(v)

@@ -10,7 +10,7 @@ use super::{InputError, read_document_text};
 use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
 use crate::physics::mesh::Mesh;
 use crate::physics::mesh::enclosed_volume;
-use crate::physics::plausibility::{Verdict, density_verdict, displacement_against_hull};
+use crate::physics::plausibility::{density_verdict, displacement_against_hull};
 use crate::physics::vessel::Tank;
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
@@ -302,14 +302,8 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         tanks.push(tank);
     }
     let mut warnings = Vec::new();
-    let mut judge = |field: &str, verdict: Verdict| match verdict {
-        Verdict::Plausible => Ok(()),
-        Verdict::Unusual(why) => {
-            warnings.push(format!("{}: {field}: {why}", path.display()));
-            Ok(())
-        }
-        Verdict::Refuse(why) => Err(c.fail(field, why)),
-    };
+    let mut judge =
+        |field: &str, verdict| -> Result<(), InputError> { c.judge(field, verdict, &mut warnings) };
     for (i, t) in tanks.iter().enumerate() {
         let field = format!("tank[{i}].density");
         judge(&field, density_verdict(t.density, &field))?;

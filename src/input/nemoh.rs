@@ -301,18 +301,19 @@ pub(super) fn read_nemoh(
     let point = wamit_point_to_body(&cal.rotation_point);
     // Without an inertia file (a v2.3 run may have none), the mass is ρ∇ and
     // the inertia comes from the vessel file's [inertia].
+    let parts = NemohParts {
+        dir: &dir,
+        rho,
+        g,
+        volume,
+        cg,
+        cb,
+        stiffness: &stiffness,
+        point: &point,
+        tec: read(&first(&["Results/RadiationCoefficients.tec"])?)?,
+    };
     let Some(inertia_path) = find(&["Mechanics/Inertia.dat", "Mesh/Inertia_hull.dat"]) else {
-        return without_inertia(NemohParts {
-            dir: &dir,
-            rho,
-            g,
-            volume,
-            cg,
-            cb,
-            stiffness: &stiffness,
-            point: &point,
-            tec: read(&first(&["Results/RadiationCoefficients.tec"])?)?,
-        });
+        return run_of(parts, None);
     };
     let (ip, it) = read(&inertia_path)?;
     let is_v3 = inertia_path
@@ -340,30 +341,10 @@ pub(super) fn read_nemoh(
             "expected a positive mass in the first row",
         ));
     }
-    let (tec_path, tec_text) = read(&first(&["Results/RadiationCoefficients.tec"])?)?;
-    let radiation = parse_radiation(&tec_path, &tec_text)?;
-    let to_co = |m: &Matrix6<f64>| matrix_about_origin(&wamit_to_body(m), &point);
-    Ok(HydrodynamicRun {
-        rho,
-        g,
-        mass: Some(mass),
-        volume: Some(volume),
-        cg: Some(wamit_point_to_body(&cg)),
-        cb: Some(wamit_point_to_body(&cb)),
-        restoring: to_co(&stiffness),
-        rigid_body_mass: Some(to_co(&mass_matrix)),
-        table: FrequencyTable {
-            omega: radiation.omega.clone(),
-            added_mass: radiation.added_mass.iter().map(to_co).collect(),
-            damping: radiation.damping.iter().map(to_co).collect(),
-        },
-        external_damping: Matrix6::zeros(),
-        external_stiffness: Matrix6::zeros(),
-        notes: Vec::new(),
-    })
+    run_of(parts, Some((mass, mass_matrix)))
 }
 
-/// What a NEMOH run without an inertia file still gives.
+/// What a NEMOH run's files give beside its inertia.
 struct NemohParts<'a> {
     dir: &'a Path,
     rho: f64,
@@ -376,21 +357,33 @@ struct NemohParts<'a> {
     tec: (PathBuf, String),
 }
 
-/// A run with no `Mechanics/Inertia.dat` or `Mesh/Inertia_hull.dat`: the
-/// mass ρ∇ (a floating body's), no mass matrix, so that the vessel file's
-/// `[inertia]` gives it (or its absence is refused, naming `[inertia]`).
-fn without_inertia(parts: NemohParts) -> Result<HydrodynamicRun, InputError> {
+/// The run in BODY axes about CO, with its mass and mass matrix (NEMOH's
+/// axes, about the point of rotation); without an inertia file
+/// (`Mechanics/Inertia.dat`, `Mesh/Inertia_hull.dat`: a v2.3 run may have
+/// none) the mass is ρ∇ and no mass matrix is given, so that the vessel
+/// file's `[inertia]` gives it (or its absence is refused, naming it).
+fn run_of(
+    parts: NemohParts,
+    inertia: Option<(f64, Matrix6<f64>)>,
+) -> Result<HydrodynamicRun, InputError> {
     let radiation = parse_radiation(&parts.tec.0, &parts.tec.1)?;
     let to_co = |m: &Matrix6<f64>| matrix_about_origin(&wamit_to_body(m), parts.point);
+    let notes = match inertia {
+        Some(_) => Vec::new(),
+        None => vec![format!(
+            "{}: no inertia file (Mechanics/Inertia.dat, Mesh/Inertia_hull.dat): the mass is ρ∇ and the inertia is the vessel file's [inertia]",
+            parts.dir.display()
+        )],
+    };
     Ok(HydrodynamicRun {
         rho: parts.rho,
         g: parts.g,
-        mass: Some(parts.rho * parts.volume),
+        mass: Some(inertia.map_or(parts.rho * parts.volume, |i| i.0)),
         volume: Some(parts.volume),
         cg: Some(wamit_point_to_body(&parts.cg)),
         cb: Some(wamit_point_to_body(&parts.cb)),
         restoring: to_co(parts.stiffness),
-        rigid_body_mass: None,
+        rigid_body_mass: inertia.map(|i| to_co(&i.1)),
         table: FrequencyTable {
             omega: radiation.omega.clone(),
             added_mass: radiation.added_mass.iter().map(to_co).collect(),
@@ -398,9 +391,6 @@ fn without_inertia(parts: NemohParts) -> Result<HydrodynamicRun, InputError> {
         },
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
-        notes: vec![format!(
-            "{}: no inertia file (Mechanics/Inertia.dat, Mesh/Inertia_hull.dat): the mass is ρ∇ and the inertia is the vessel file's [inertia]",
-            parts.dir.display()
-        )],
+        notes,
     })
 }

@@ -16,8 +16,7 @@ use super::vessel_sections::{
 use super::wamit_run::read_wamit;
 use super::{InputError, read_document_text};
 use crate::physics::plausibility::{
-    Verdict, block_coefficient_verdict, density_verdict, mass_against_displacement,
-    water_density_verdict,
+    block_coefficient_verdict, density_verdict, mass_against_displacement, water_density_verdict,
 };
 use crate::physics::stability::morrish_kb;
 use crate::physics::vessel::{
@@ -452,14 +451,8 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     }
 
     let mut warnings = Vec::new();
-    let mut judge = |field: &str, verdict: Verdict| match verdict {
-        Verdict::Plausible => Ok(()),
-        Verdict::Unusual(why) => {
-            warnings.push(format!("{}: {field}: {why}", path.display()));
-            Ok(())
-        }
-        Verdict::Refuse(why) => Err(c.fail(field, why)),
-    };
+    let mut judge =
+        |field: &str, verdict| -> Result<(), InputError> { c.judge(field, verdict, &mut warnings) };
     if file.environment.as_ref().and_then(|e| e.rho).is_some() {
         judge("environment.rho", water_density_verdict(rho))?;
     }
