@@ -279,7 +279,10 @@ fn every_help_example_runs() {
             };
             let rest = rest.split(" | ").next().unwrap();
             let rest = rest.split(" > ").next().unwrap();
-            let rest = rest.replace("/tmp/", &format!("{}/", dir.path().display()));
+            // Paths an example writes to (/tmp/…, ~/…) go to this test's folder.
+            let rest = rest
+                .replace("/tmp/", &format!("{}/", dir.path().display()))
+                .replace("~/", &format!("{}/", dir.path().display()));
             let words: Vec<&str> = rest.split_whitespace().collect();
             assert_eq!(words[0], "hydro", "{example}");
             let mut cmd = hydro();
