@@ -134,7 +134,7 @@ fn readme_examples_run_and_print_what_the_readme_shows() {
     for file in &files {
         for ex in examples(file) {
             for (k, command) in ex.commands.iter().enumerate() {
-                // Plots go to the temporary folder, not the checkout.
+                // Plots and home-folder paths go to the temporary folder, not the checkout.
                 let (command, stdin) = match command.rsplit_once(" <") {
                     Some((c, file)) => (c.to_string(), Some(std::fs::read(file).unwrap())),
                     None => (command.clone(), None),
@@ -144,6 +144,9 @@ fn readme_examples_run_and_print_what_the_readme_shows() {
                     .map(|w| {
                         if w.ends_with(".svg") {
                             dir.path().join(w).to_str().unwrap().to_string()
+                        } else if let Some(home) = w.strip_prefix("~/") {
+                            // A path in the home folder (`man --dir ~/…`): here too.
+                            dir.path().join(home).to_str().unwrap().to_string()
                         } else {
                             w.to_string()
                         }
