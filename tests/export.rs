@@ -9,6 +9,11 @@ use std::path::Path;
 
 use common::hydro_run as hydro;
 
+/// `hydro export VESSEL --to wamit --out PREFIX`: exit code, JSON, stderr.
+fn export_wamit(vessel: &str, prefix: &str) -> (Option<i32>, serde_json::Value, String) {
+    hydro(&["export", vessel, "--to", "wamit", "--out", prefix])
+}
+
 /// Every number of two reports equal to `rel` relative, or within `abs` (the
 /// writer's zeroing of round-off below 1e-14 of a matrix's largest entry).
 fn assert_same(what: &str, a: &serde_json::Value, b: &serde_json::Value, skip: &[&str]) {
@@ -43,14 +48,7 @@ fn read_export_read_is_the_identity_on_every_shipped_vessel() {
         let name = path.file_stem().unwrap().to_str().unwrap().to_string();
         let vessel = path.to_str().unwrap();
         let prefix = dir.path().join(&name);
-        let (code, _, err) = hydro(&[
-            "export",
-            vessel,
-            "--to",
-            "wamit",
-            "--out",
-            prefix.to_str().unwrap(),
-        ]);
+        let (code, _, err) = export_wamit(vessel, prefix.to_str().unwrap());
         let text = std::fs::read_to_string(&path).unwrap();
         if text.contains("[lightship]") {
             // A loading condition for `hydro stability` has no [gravity].
@@ -112,14 +110,7 @@ fn tanker_mesh_hst_is_the_wamit_runs_hst() {
     let vessel = dir.path().join("tanker-mesh.toml");
     std::fs::write(&vessel, text).unwrap();
     let prefix = dir.path().join("tanker");
-    let (code, _, err) = hydro(&[
-        "export",
-        vessel.to_str().unwrap(),
-        "--to",
-        "wamit",
-        "--out",
-        prefix.to_str().unwrap(),
-    ]);
+    let (code, _, err) = export_wamit(vessel.to_str().unwrap(), prefix.to_str().unwrap());
     assert_eq!(code, Some(0), "{err}");
     let ours = hst(&dir.path().join("tanker.hst"));
     let wamit = hst(Path::new("vessels/mss/tanker/tanker.hst"));
@@ -139,14 +130,7 @@ fn tanker_mesh_hst_is_the_wamit_runs_hst() {
 
 #[test]
 fn export_errors_name_the_place() {
-    let (code, _, err) = hydro(&[
-        "export",
-        "vessels/tanker.toml",
-        "--to",
-        "wamit",
-        "--out",
-        "/nonexistent-dir/t",
-    ]);
+    let (code, _, err) = export_wamit("vessels/tanker.toml", "/nonexistent-dir/t");
     assert_eq!(code, Some(2));
     assert!(
         err.contains(
@@ -172,14 +156,7 @@ fn an_exported_run_cut_short_is_refused() {
     // back with exit 0; the companion's counts now show it is incomplete.
     let dir = tempfile::tempdir().unwrap();
     let prefix = dir.path().join("t");
-    let (code, _, err) = hydro(&[
-        "export",
-        "vessels/tanker.toml",
-        "--to",
-        "wamit",
-        "--out",
-        prefix.to_str().unwrap(),
-    ]);
+    let (code, _, err) = export_wamit("vessels/tanker.toml", prefix.to_str().unwrap());
     assert_eq!(code, Some(0), "{err}");
     let one = dir.path().join("t.1");
     let text = std::fs::read_to_string(&one).unwrap();

@@ -211,7 +211,7 @@ fn work_that_would_not_end_in_seconds_is_refused_naming_its_option() {
             "--displacements",
             &list,
         ],
-        &["--displacements × --heel", "400 × 17"],
+        &["displacements × heels", "400 × 17"],
     );
     // A year of tanker decay: the step count is projected and refused.
     refused_in_one_line(

@@ -10,7 +10,7 @@ use super::{InputError, read_document_text};
 use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
 use crate::physics::mesh::Mesh;
 use crate::physics::mesh::enclosed_volume;
-use crate::physics::plausibility::{density_verdict, displacement_against_hull};
+use crate::physics::plausibility::displacement_against_hull;
 use crate::physics::vessel::Tank;
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
@@ -301,22 +301,8 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         }
         tanks.push(tank);
     }
-    let mut warnings = Vec::new();
-    let mut judge =
-        |field: &str, verdict| -> Result<(), InputError> { c.judge(field, verdict, &mut warnings) };
-    for (i, t) in tanks.iter().enumerate() {
-        let field = format!("tank[{i}].density");
-        judge(&field, density_verdict(t.density, &field))?;
-    }
-    if let Ok(whole) = enclosed_volume(&mesh) {
-        let mass: f64 = items.iter().map(|i| i.mass).sum();
-        let field = if file.item.is_empty() && tanks.is_empty() {
-            "lightship.mass"
-        } else {
-            "lightship.mass (with the items and tanks)"
-        };
-        judge(field, displacement_against_hull(mass, rho, whole))?;
-    }
+    let only_lightship = file.item.is_empty() && tanks.is_empty();
+    let warnings = condition_warnings(&c, &mesh, rho, &items, &tanks, only_lightship)?;
     let mut openings = Vec::new();
     for (i, o) in file.opening.iter().enumerate() {
         let f = |n: &str| format!("opening[{i}].{n}");
@@ -386,4 +372,34 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         wind,
         warnings,
     })
+}
+
+/// A condition's numbers judged against its hull (`physics::plausibility`):
+/// each tank's density, and the whole displacement against ρ V of the closed
+/// hull wholly submerged. Refusals name the field; unusual values are the
+/// warnings returned.
+fn condition_warnings(
+    c: &Check,
+    mesh: &Mesh,
+    rho: f64,
+    items: &[LoadItem],
+    tanks: &[Tank],
+    only_lightship: bool,
+) -> Result<Vec<String>, InputError> {
+    let mut warnings = Vec::new();
+    super::vessel_sections::judge_tank_densities(c, tanks, &mut warnings)?;
+    if let Ok(whole) = enclosed_volume(mesh) {
+        let mass: f64 = items.iter().map(|i| i.mass).sum();
+        let field = if only_lightship {
+            "lightship.mass"
+        } else {
+            "lightship.mass (with the items and tanks)"
+        };
+        c.judge(
+            field,
+            displacement_against_hull(mass, rho, whole),
+            &mut warnings,
+        )?;
+    }
+    Ok(warnings)
 }

@@ -12,11 +12,12 @@ use super::vessel_dynamics::{build_dynamics, rigid_body_mass_from_inertia};
 use super::vessel_schema::{BallastSection, KbEstimate, KindName, TypeName, VesselFile};
 use super::vessel_sections::{
     build_area_table, build_tank, build_waterplane, check_ballast, hull_hydrostatics,
+    judge_tank_densities,
 };
 use super::wamit_run::read_wamit;
 use super::{InputError, read_document_text};
 use crate::physics::plausibility::{
-    block_coefficient_verdict, density_verdict, mass_against_displacement, water_density_verdict,
+    block_coefficient_verdict, mass_against_displacement, water_density_verdict,
 };
 use crate::physics::stability::morrish_kb;
 use crate::physics::vessel::{
@@ -450,57 +451,28 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         });
     }
 
-    let mut warnings = Vec::new();
-    let mut judge =
-        |field: &str, verdict| -> Result<(), InputError> { c.judge(field, verdict, &mut warnings) };
-    if file.environment.as_ref().and_then(|e| e.rho).is_some() {
-        judge("environment.rho", water_density_verdict(rho))?;
-    }
-    let mass_field = if given_mass.is_some() {
-        "particulars.mass"
-    } else if weight.is_some() {
-        "particulars.weight"
-    } else {
-        "particulars.volume"
-    };
-    let volume_from_geometry = hull.is_some() || (wamit_run.is_some() && given_volume.is_none());
-    if kind == Kind::Surface
-        && !volume_from_geometry
-        && let Some(pp) = particulars
-    {
-        judge(
-            mass_field,
-            block_coefficient_verdict(volume, pp.length, pp.beam, pp.draft),
-        )?;
-    }
-    // A given mass, or the run's own (a `.frc` mass of 3.4e38), against the
-    // run's displaced volume.
-    let run_mass = wamit_run.as_ref().and_then(|w| w.mass);
-    let run_name = runs.iter().flatten().next().copied().unwrap_or("");
-    let run_field = format!("hydrodynamics (the mass and volume of the run {run_name})");
-    let (checked_mass, checked_field) = match (mass_in, run_mass) {
-        (Some(m), _) => (Some(m), mass_field),
-        (None, m) => (m, run_field.as_str()),
-    };
-    if let (Some(m), Some(run_volume), Kind::Surface) = (
-        checked_mass,
-        wamit_run.as_ref().and_then(|w| w.volume),
-        kind,
-    ) {
-        judge(
-            checked_field,
-            mass_against_displacement(
-                m,
-                rho,
-                run_volume,
-                "the hydrodynamic run's displaced volume",
-            ),
-        )?;
-    }
-    for (i, t) in tanks.iter().enumerate() {
-        let field = format!("tank[{i}].density");
-        judge(&field, density_verdict(t.density, &field))?;
-    }
+    let warnings = plausibility_warnings(
+        &c,
+        &GivenDisplacement {
+            kind,
+            rho,
+            rho_given: file.environment.as_ref().and_then(|e| e.rho).is_some(),
+            volume,
+            mass_in,
+            mass_field: if given_mass.is_some() {
+                "particulars.mass"
+            } else if weight.is_some() {
+                "particulars.weight"
+            } else {
+                "particulars.volume"
+            },
+            volume_from_geometry: hull.is_some() || (wamit_run.is_some() && given_volume.is_none()),
+            particulars,
+            run: wamit_run.as_ref(),
+            run_name: runs.iter().flatten().next().copied().unwrap_or(""),
+        },
+        &tanks,
+    )?;
 
     let vessel = Vessel {
         name: file.name.clone(),
@@ -539,4 +511,74 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         rigid_body_mass,
         hull: hull_mesh,
     })
+}
+
+/// How a vessel file gave its displacement, for [`plausibility_warnings`].
+struct GivenDisplacement<'a> {
+    kind: Kind,
+    rho: f64,
+    /// `environment.rho` written in the file (a default is not judged).
+    rho_given: bool,
+    volume: f64,
+    /// The mass as given (mass or weight / g), if it was.
+    mass_in: Option<f64>,
+    /// The field the displacement was given in, for the messages.
+    mass_field: &'static str,
+    /// The volume came from a mesh or a hydrodynamic run, not from the user.
+    volume_from_geometry: bool,
+    particulars: Option<Particulars>,
+    run: Option<&'a super::hydrodynamic_run::HydrodynamicRun>,
+    /// The run as the file names it.
+    run_name: &'a str,
+}
+
+/// The vessel's numbers judged against its own geometry
+/// (`physics::plausibility`): water density, C_B of L·B·T, the given mass
+/// (or the run's own) against ρ∇ of the run, and each tank's density.
+/// Refusals are errors naming the field; unusual values are the warnings
+/// returned.
+fn plausibility_warnings(
+    c: &Check,
+    d: &GivenDisplacement,
+    tanks: &[crate::physics::vessel::Tank],
+) -> Result<Vec<String>, InputError> {
+    let mut warnings = Vec::new();
+    let mut judge =
+        |field: &str, verdict| -> Result<(), InputError> { c.judge(field, verdict, &mut warnings) };
+    if d.rho_given {
+        judge("environment.rho", water_density_verdict(d.rho))?;
+    }
+    if d.kind == Kind::Surface
+        && !d.volume_from_geometry
+        && let Some(pp) = d.particulars
+    {
+        judge(
+            d.mass_field,
+            block_coefficient_verdict(d.volume, pp.length, pp.beam, pp.draft),
+        )?;
+    }
+    // A given mass, or the run's own (a `.frc` mass of 3.4e38), against the
+    // run's displaced volume.
+    let run_field = format!(
+        "hydrodynamics (the mass and volume of the run {})",
+        d.run_name
+    );
+    let (mass, field) = match (d.mass_in, d.run.and_then(|w| w.mass)) {
+        (Some(m), _) => (Some(m), d.mass_field),
+        (None, m) => (m, run_field.as_str()),
+    };
+    if let (Some(m), Some(run_volume), Kind::Surface) = (mass, d.run.and_then(|w| w.volume), d.kind)
+    {
+        judge(
+            field,
+            mass_against_displacement(
+                m,
+                d.rho,
+                run_volume,
+                "the hydrodynamic run's displaced volume",
+            ),
+        )?;
+    }
+    judge_tank_densities(c, tanks, &mut warnings)?;
+    Ok(warnings)
 }

@@ -450,3 +450,19 @@ pub(super) fn check_ballast(c: &Check, b: &BallastSection, tanks: usize) -> Resu
     }
     Ok(())
 }
+
+/// Each tank's density judged as a liquid carried at sea's
+/// (`physics::plausibility::density_verdict`): refused naming
+/// `tank[i].density`, or an unusual one added to `warnings`.
+pub(super) fn judge_tank_densities(
+    c: &Check,
+    tanks: &[crate::physics::vessel::Tank],
+    warnings: &mut Vec<String>,
+) -> Result<(), InputError> {
+    for (i, t) in tanks.iter().enumerate() {
+        let field = format!("tank[{i}].density");
+        let verdict = crate::physics::plausibility::density_verdict(t.density, &field);
+        c.judge(&field, verdict, warnings)?;
+    }
+    Ok(())
+}

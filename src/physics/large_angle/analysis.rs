@@ -324,9 +324,9 @@ pub fn cross_curves(
     let points = displacements.len().saturating_mul(heels.len());
     if points > super::GZ_HEELS.most {
         return Err(PhysicsError::InvalidValue {
-            what: "--displacements × --heel".into(),
+            what: "displacements × heels".into(),
             expected: format!(
-                "at most {} points (each {}) so that the run ends in seconds; fewer displacements or a wider STEP",
+                "at most {} points (each {}) so that the run ends in seconds; fewer displacements or a wider heel step",
                 super::GZ_HEELS.most,
                 super::GZ_HEELS.each
             ),
