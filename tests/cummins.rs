@@ -45,6 +45,7 @@ fn retardation_function_of_a_quadratic_damping_curve() {
             .iter()
             .map(|w| entry(b * (1.0 - w / big).powi(2)))
             .collect(),
+        infinite_frequency: None,
     };
     let k0 = 2.0 * b * big / PI / 3.0;
     for t in [0.0, 1e-4, 0.01, 0.3, 1.0, 2.5, 7.0, 20.0, 55.5] {
@@ -66,12 +67,41 @@ fn retardation_function_of_a_quadratic_damping_curve() {
 fn ogilvies_infinite_frequency_added_mass_is_wamits() {
     // The tanker's .1 carries A(∞) (PER = 0), which the periods do not use:
     // A(∞) from its B(ω) and A(ω) by Ogilvie's relation agrees with it.
-    let r = retardation(&tanker_table(), 0.025, 60.0).unwrap();
+    let stated = tanker_table();
+    let mut unstated = stated.clone();
+    unstated.infinite_frequency = None;
+    let r = retardation(&unstated, 0.025, 60.0).unwrap();
+    assert!(!r.added_mass_infinity_stated);
+    // WAMIT's own rows, read here by hand: PER = 0, Ā_ij ρ (ULEN = 1), with
+    // WAMIT's axes (y to port, z up) turned into BODY's (y to starboard, z
+    // down): sway, heave, pitch and yaw change sign, surge and roll do not.
     let text = std::fs::read_to_string("vessels/mss/tanker/tanker.1").unwrap();
-    let file =
-        hydro::input::wamit::parse_added_mass(std::path::Path::new("tanker.1"), &text).unwrap();
-    let (_, wamit) = hydro::input::wamit::dimensional_table(&file, 1025.0, 1.0);
-    let wamit = wamit.expect("PER = 0 rows");
+    let flips = |i: usize| matches!(i, 2 | 3 | 5 | 6) as i32;
+    let mut wamit = Matrix6::zeros();
+    for line in text.lines() {
+        let t: Vec<f64> = line
+            .split_whitespace()
+            .map(|s| s.parse().unwrap())
+            .collect();
+        if t[0] == 0.0 {
+            let (i, j) = (t[1] as usize, t[2] as usize);
+            let sign = if (flips(i) + flips(j)) % 2 == 0 {
+                1.0
+            } else {
+                -1.0
+            };
+            wamit[(i - 1, j - 1)] = sign * t[3] * 1025.0;
+        }
+    }
+    let read = stated.infinite_frequency.expect("PER = 0 rows read");
+    assert!(
+        (read - wamit).amax() <= 1e-12 * wamit.amax(),
+        "{read} vs {wamit}"
+    );
+    // A table that states A(∞) drives the Cummins run with it.
+    let used = retardation(&stated, 0.025, 60.0).unwrap();
+    assert!(used.added_mass_infinity_stated);
+    assert_eq!(used.added_mass_infinity, read);
     for i in 0..6 {
         let (ours, theirs) = (r.added_mass_infinity[(i, i)], wamit[(i, i)]);
         assert!(
@@ -105,6 +135,7 @@ fn one_dof_with_exponential_kernel(
         dt: h / 2.0,
         kernel,
         added_mass_infinity: Matrix6::zeros(),
+        added_mass_infinity_stated: false,
         added_mass_infinity_spread: 0.0,
     };
     let mut mass = Matrix6::identity();

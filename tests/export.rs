@@ -193,3 +193,229 @@ fn an_exported_run_cut_short_is_refused() {
     );
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
 }
+
+/// A WAMIT `.out` read the way WEC-Sim's BEMIO `readWAMIT` reads one, written
+/// here from its description: blank lines dropped; values found by their
+/// labels; after each `Wave period` line, three lines (rule, block title,
+/// column heads), then rows `I J A [B]` until a line of asterisks.
+#[derive(Debug, Default)]
+struct BemioRun {
+    g: f64,
+    /// XBODY, YBODY, ZBODY.
+    origin: [f64; 3],
+    volumes: Vec<f64>,
+    /// Relative to the body origin, WAMIT axes.
+    centre_of_buoyancy: Vec<f64>,
+    c33: f64,
+    c44: f64,
+    c55: f64,
+    a_zero_frequency: std::collections::HashMap<(usize, usize), f64>,
+    a_infinite_frequency: std::collections::HashMap<(usize, usize), f64>,
+    /// (period, (I, J) → (A, B)).
+    periods: Vec<(f64, std::collections::HashMap<(usize, usize), (f64, f64)>)>,
+}
+
+fn numbers_after(line: &str, label: &str) -> Vec<f64> {
+    let rest = &line[line.find(label).unwrap() + label.len()..];
+    rest.split_whitespace()
+        .map_while(|t| t.parse().ok())
+        .collect()
+}
+
+fn read_like_bemio(path: &Path) -> BemioRun {
+    let text = std::fs::read_to_string(path).unwrap();
+    let raw: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).collect();
+    let mut run = BemioRun::default();
+    for (n, line) in raw.iter().enumerate() {
+        if line.contains("Gravity:") {
+            run.g = numbers_after(line, "Gravity:")[0];
+        }
+        if line.contains("XBODY =") {
+            let t: Vec<&str> = line.split_whitespace().collect();
+            run.origin = [
+                t[2].parse().unwrap(),
+                t[5].parse().unwrap(),
+                t[8].parse().unwrap(),
+            ];
+        }
+        if line.contains("Volumes (VOLX,VOLY,VOLZ):") {
+            run.volumes = numbers_after(line, ":");
+        }
+        if line.contains("Center of Buoyancy (Xb,Yb,Zb):") {
+            run.centre_of_buoyancy = numbers_after(line, "(Xb,Yb,Zb):");
+        }
+        if line.contains("Hydrostatic and gravitational") {
+            run.c33 = numbers_after(raw[n + 1], "C(3,5):")[0];
+            run.c44 = numbers_after(raw[n + 2], "C(4,6):")[0];
+            run.c55 = numbers_after(raw[n + 3], "C(5,6):")[0];
+        }
+        if line.contains("Wave period") {
+            let mut rows = std::collections::HashMap::new();
+            let mut i = n + 4;
+            while !raw[i].contains("*****") && !raw[i].contains("EXCITING FORCES") {
+                let t: Vec<f64> = raw[i]
+                    .split_whitespace()
+                    .map(|s| s.parse().unwrap())
+                    .collect();
+                rows.insert(
+                    (t[0] as usize, t[1] as usize),
+                    (t[2], t.get(3).copied().unwrap_or(0.0)),
+                );
+                i += 1;
+            }
+            let a_only = || rows.iter().map(|(&k, &(a, _))| (k, a)).collect();
+            if line.contains("Wave period = infinite") {
+                run.a_zero_frequency = a_only();
+            } else if line.contains("Wave period = zero") {
+                run.a_infinite_frequency = a_only();
+            } else {
+                let period = numbers_after(line, "Wave period (sec) =")[0];
+                run.periods.push((period, rows));
+            }
+        }
+    }
+    run
+}
+
+fn close(what: &str, ours: f64, theirs: f64, rel: f64, abs: f64) {
+    assert!(
+        (ours - theirs).abs() <= rel * theirs.abs() + abs,
+        "{what}: exported {ours}, WAMIT's {theirs}"
+    );
+}
+
+#[test]
+fn exported_run_log_reads_as_bemio_reads_wamits_own() {
+    // The semi-submersible (body origin at CO) and the WEC-Sim sphere (body
+    // origin 2 m under CO, moved to CO by the reader): the `.out` hydro
+    // writes, read BEMIO's way, states what WAMIT's own `.out` of the run
+    // states, to the digits WAMIT printed (5 to 7: rel 1e-4 on the header,
+    // 2e-6 on the coefficients, which the `.1` holds to 7 digits).
+    let dir = tempfile::tempdir().unwrap();
+    for (vessel, own, body_origin_z) in [
+        (
+            "vessels/semisub.toml",
+            "vessels/mss/semisub/semisub.out",
+            0.0,
+        ),
+        (
+            "vessels/sphere-wamit.toml",
+            "vessels/wecsim/sphere-wamit/sphere.out",
+            -2.0,
+        ),
+    ] {
+        let prefix = dir.path().join("run");
+        let (code, _, err) = export_wamit(vessel, prefix.to_str().unwrap());
+        assert_eq!(code, Some(0), "{vessel}: {err}");
+        let ours = read_like_bemio(&dir.path().join("run.out"));
+        let theirs = read_like_bemio(Path::new(own));
+        assert_eq!(theirs.origin[2], body_origin_z, "{own}");
+        assert_eq!(
+            ours.origin, [0.0; 3],
+            "{vessel}: the exported run is about CO"
+        );
+        close(vessel, ours.g, theirs.g, 1e-12, 0.0);
+        let mean = theirs.volumes.iter().sum::<f64>() / 3.0;
+        for v in &ours.volumes {
+            close(&format!("{vessel} volume"), *v, mean, 1e-6, 0.0);
+        }
+        // Global z of B: the origin's z plus B's z from it.
+        close(
+            &format!("{vessel} z_B"),
+            ours.centre_of_buoyancy[2],
+            theirs.origin[2] + theirs.centre_of_buoyancy[2],
+            1e-5,
+            1e-5,
+        );
+        close(&format!("{vessel} C33"), ours.c33, theirs.c33, 1e-4, 0.0);
+        if body_origin_z == 0.0 {
+            close(&format!("{vessel} C44"), ours.c44, theirs.c44, 1e-4, 0.0);
+            close(&format!("{vessel} C55"), ours.c55, theirs.c55, 1e-4, 0.0);
+        }
+        // The same periods and, per period, the same coefficients: all 36
+        // about the same origin, the translations' else.
+        assert!(!theirs.periods.is_empty(), "{own}");
+        assert_eq!(ours.periods.len(), theirs.periods.len(), "{vessel}");
+        let compared = |i: usize, j: usize| body_origin_z == 0.0 || (i <= 3 && j <= 3);
+        let scale = |m: &std::collections::HashMap<(usize, usize), f64>| {
+            m.values().fold(0.0_f64, |s, v| s.max(v.abs()))
+        };
+        for (a, b) in [
+            (&ours.a_zero_frequency, &theirs.a_zero_frequency),
+            (&ours.a_infinite_frequency, &theirs.a_infinite_frequency),
+        ] {
+            assert!(!b.is_empty(), "{own}");
+            for (&(i, j), &v) in b.iter().filter(|((i, j), _)| compared(*i, *j)) {
+                let got = a.get(&(i, j)).copied().unwrap_or(0.0);
+                close(&format!("{vessel} A{i}{j}"), got, v, 2e-6, 1e-9 * scale(b));
+            }
+        }
+        for (period, rows) in &theirs.periods {
+            let (_, mine) = ours
+                .periods
+                .iter()
+                .find(|(p, _)| (p / period - 1.0).abs() < 1e-6)
+                .unwrap_or_else(|| panic!("{vessel}: period {period} s not exported"));
+            let biggest = rows
+                .values()
+                .fold(0.0_f64, |s, v| s.max(v.0.abs()).max(v.1.abs()));
+            for (&(i, j), &(a, b)) in rows.iter().filter(|((i, j), _)| compared(*i, *j)) {
+                let (ga, gb) = mine.get(&(i, j)).copied().unwrap_or((0.0, 0.0));
+                close(
+                    &format!("{vessel} T {period} A{i}{j}"),
+                    ga,
+                    a,
+                    2e-6,
+                    1e-9 * biggest,
+                );
+                close(
+                    &format!("{vessel} T {period} B{i}{j}"),
+                    gb,
+                    b,
+                    2e-6,
+                    1e-9 * biggest,
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn exported_coefficient_file_is_the_runs_own_row_for_row() {
+    // The tanker's .1 read, exported and written again: every (PER, I, J) of
+    // WAMIT's file, the ω = 0 (PER = −1) and ω = ∞ (PER = 0) rows included,
+    // has the same Ā and B̄ in the exported file, read here with a plain split
+    // (to 1e-12: the dimensional scaling undone; zeros may be left out).
+    let dir = tempfile::tempdir().unwrap();
+    let prefix = dir.path().join("tanker");
+    let (code, _, err) = export_wamit("vessels/tanker.toml", prefix.to_str().unwrap());
+    assert_eq!(code, Some(0), "{err}");
+    let rows = |path: &Path| -> std::collections::HashMap<(i64, usize, usize), (f64, f64)> {
+        std::fs::read_to_string(path)
+            .unwrap()
+            .lines()
+            .filter_map(|l| {
+                let t: Vec<f64> = l
+                    .split_whitespace()
+                    .map(|s| s.parse().ok())
+                    .collect::<Option<_>>()?;
+                let key = ((t[0] * 1e6).round() as i64, t[1] as usize, t[2] as usize);
+                Some((key, (t[3], t.get(4).copied().unwrap_or(0.0))))
+            })
+            .collect()
+    };
+    let (ours, theirs) = (
+        rows(&dir.path().join("tanker.1")),
+        rows(Path::new("vessels/mss/tanker/tanker.1")),
+    );
+    assert!(theirs.keys().any(|k| k.0 == 0) && theirs.keys().any(|k| k.0 == -1_000_000));
+    for (key, &(a, b)) in &theirs {
+        let (ga, gb) = ours.get(key).copied().unwrap_or((0.0, 0.0));
+        assert!((ga - a).abs() <= 1e-12 * a.abs(), "{key:?}: A {ga} vs {a}");
+        assert!((gb - b).abs() <= 1e-12 * b.abs(), "{key:?}: B {gb} vs {b}");
+    }
+    assert!(
+        ours.keys().all(|k| theirs.contains_key(k)),
+        "no rows of our own"
+    );
+}

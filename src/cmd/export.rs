@@ -9,7 +9,7 @@ use hydro::input::file_access::{SizeLimit, read_bytes};
 use hydro::input::vessel_schema::{ExportedCounts, QuadratureName};
 use hydro::input::wamit::row_and_period_counts;
 use hydro::output::file_write::{Existing, write_all_or_none};
-use hydro::output::wamit_files::{added_mass_text, frc_text, hst_text};
+use hydro::output::wamit_files::{RunLog, added_mass_text, frc_text, hst_text, run_log_text};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::frames::matrix_about_point;
 use hydro::physics::periods::AddedMass;
@@ -151,6 +151,36 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         }
         None => None,
     };
+    // The run log of a radiation run: it needs the coefficients, the mass
+    // matrix (the reader takes the .frc's, as for a run of WAMIT's own) and
+    // the centre of buoyancy.
+    match (table, mass_matrix.is_some(), v.centre_of_buoyancy) {
+        (Some(t), true, Some(cb)) => {
+            let geometry = mesh_copy
+                .as_ref()
+                .filter(|(_, ext, _)| ext == "gdf")
+                .map(|(target, _, _)| file_name_of(target));
+            files.push((
+                with("out"),
+                run_log_text(&RunLog {
+                    title: &v.name,
+                    geometry_file: geometry.as_deref(),
+                    rho: env.rho,
+                    g: env.g,
+                    volume: v.volume,
+                    centre_of_buoyancy: cb,
+                    centre_of_gravity: v.centre_of_gravity,
+                    restoring: &g,
+                    table: t,
+                }),
+                "run log: g, ∇, CB, CG, restoring and A, B per period (as WEC-Sim's BEMIO reads it)",
+            ));
+        }
+        (Some(_), _, _) => note_line(
+            "no .out written: a WAMIT run log needs the mass matrix and the centre of buoyancy, which the vessel does not give",
+        ),
+        (None, _, _) => {}
+    }
     let counts = |ext: &str| {
         files
             .iter()
@@ -208,6 +238,12 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
     });
     emit(&Report::new(vec![report], json), &args.output)?;
     Ok(Outcome::Done)
+}
+
+/// The last component of a path, as text.
+fn file_name_of(path: &Path) -> String {
+    path.file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned())
 }
 
 /// The path and base name of the exported files: `--out` as given, or, when

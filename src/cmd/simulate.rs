@@ -291,8 +291,13 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         let retardation = retardation(table, h / 2.0, memory).with_context(|| path.clone())?;
         if retardation.added_mass_infinity_spread > 0.05 {
             let tail = damping_cut_off(table);
+            let spread = if retardation.added_mass_infinity_stated {
+                "A(∞) by Ogilvie's relation differs from the run's own A(∞) (PER = 0) by up to"
+            } else {
+                "A(∞) by Ogilvie's relation varies by"
+            };
             let text = format!(
-                "{path}: A(∞) by Ogilvie's relation varies by {:.1} % of its largest term across the table's frequencies, and B(ω) still has {:.0} % of its peak at the last, ω = {} rad/s: {}",
+                "{path}: {spread} {:.1} % of its largest term across the table's frequencies, and B(ω) still has {:.0} % of its peak at the last, ω = {} rad/s: {}",
                 100.0 * retardation.added_mass_infinity_spread,
                 100.0 * tail,
                 hydro::output::number_text(*table.omega.last().expect("a table")),

@@ -54,6 +54,7 @@ impl Builder {
             } else {
                 vec![]
             },
+            infinite_frequency: None,
         })
     }
 }

@@ -165,6 +165,7 @@ pub(super) fn read_capytaine(
             omega: rows.iter().map(|r| r.0).collect(),
             added_mass: rows.iter().map(|r| r.1).collect(),
             damping: rows.iter().map(|r| r.2).collect(),
+            infinite_frequency: None,
         },
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),

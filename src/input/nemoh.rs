@@ -255,6 +255,7 @@ pub fn parse_radiation(path: &Path, text: &str) -> Result<FrequencyTable, InputE
         omega,
         added_mass,
         damping,
+        infinite_frequency: None,
     })
 }
 
@@ -388,6 +389,7 @@ fn run_of(
             omega: radiation.omega.clone(),
             added_mass: radiation.added_mass.iter().map(to_co).collect(),
             damping: radiation.damping.iter().map(to_co).collect(),
+            infinite_frequency: radiation.infinite_frequency.as_ref().map(to_co),
         },
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),

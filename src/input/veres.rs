@@ -330,6 +330,7 @@ pub(super) fn read_veres(
         omega: r.omega.clone(),
         added_mass: r.added_mass.iter().map(to_co).collect(),
         damping: r.damping.iter().map(to_co).collect(),
+        infinite_frequency: None,
     };
     Ok(HydrodynamicRun {
         rho,

@@ -256,13 +256,8 @@ fn added_mass_scale_power(i: usize, j: usize) -> i32 {
 }
 
 /// The dimensional frequency table in BODY axes: A = Ā ρ L^k, B = B̄ ρ ω L^k, rows
-/// at ω = 0 and ω = 2π/PER, sorted by ω. The ω = ∞ row is returned apart: it has
-/// no finite frequency to interpolate at.
-pub fn dimensional_table(
-    file: &AddedMassFile,
-    rho: f64,
-    ulen: f64,
-) -> (FrequencyTable, Option<Matrix6<f64>>) {
+/// at ω = 0 and ω = 2π/PER, sorted by ω; the PER = 0 rows are A(∞).
+pub fn dimensional_table(file: &AddedMassFile, rho: f64, ulen: f64) -> FrequencyTable {
     let scale = |m: &Matrix6<f64>, factor: f64| {
         let dim =
             Matrix6::from_fn(|i, j| m[(i, j)] * factor * ulen.powi(added_mass_scale_power(i, j)));
@@ -282,8 +277,9 @@ pub fn dimensional_table(
         omega: rows.iter().map(|r| r.0).collect(),
         added_mass: rows.iter().map(|r| r.1).collect(),
         damping: rows.iter().map(|r| r.2).collect(),
+        infinite_frequency: file.infinite_frequency.map(|m| scale(&m, rho)),
     };
-    (table, file.infinite_frequency.map(|m| scale(&m, rho)))
+    table
 }
 
 /// Reads a WAMIT `.hst` file: rows `I J C̄`, non-dimensional, WAMIT axes;

@@ -112,7 +112,13 @@ fn read_wamit_files(
     let (frc_path, frc_text) = read("frc")?;
     let frc = wamit::parse_frc(&frc_path, &frc_text)?;
     let (one_path, one_text) = read("1")?;
-    let coefficients = wamit::parse_added_mass(&one_path, &one_text)?;
+    // A run `hydro export` wrote from another code's data (VERES, Capytaine)
+    // has the periods that code computed, without ω = 0 or ω = ∞ perhaps.
+    let coefficients = if exported.is_some() {
+        wamit::parse_added_mass_export(&one_path, &one_text, None)?
+    } else {
+        wamit::parse_added_mass(&one_path, &one_text)?
+    };
     let (hst_path, hst_text) = read("hst")?;
     let hst = wamit::parse_hst(&hst_path, &hst_text)?;
 
@@ -191,7 +197,7 @@ fn read_wamit_files(
             )
         }
     };
-    let (table, _infinite) = wamit::dimensional_table(&coefficients, rho, ulen);
+    let table = wamit::dimensional_table(&coefficients, rho, ulen);
     let origin = summary.body_origin.map(|o| (out_path.clone(), o));
     let run = HydrodynamicRun {
         rho,
@@ -329,7 +335,7 @@ fn coefficients_only(
         });
     let g = env.and_then(|e| e.g).unwrap_or(defaults.g);
     let table = match &coefficients {
-        Some(c) => wamit::dimensional_table(c, rho, 1.0).0,
+        Some(c) => wamit::dimensional_table(c, rho, 1.0),
         None => {
             notes.push(format!(
                 "{}: no .1, so no added mass: hydrostatics only",
@@ -339,6 +345,7 @@ fn coefficients_only(
                 omega: Vec::new(),
                 added_mass: Vec::new(),
                 damping: Vec::new(),
+                infinite_frequency: None,
             }
         }
     };

@@ -1,6 +1,7 @@
 //! WAMIT input and output files written from a vessel (`hydro export --to
 //! wamit`): the `.hst` hydrostatic matrix, the `.frc` force control file
-//! (alternative 2) and the `.1` added-mass and damping file, in WAMIT's axes
+//! (alternative 2), the `.1` added-mass and damping file and the `.out` run
+//! log (its header and coefficient blocks, as WEC-Sim's BEMIO reads it), in WAMIT's axes
 //! (z up, y to port) and non-dimensional form at length scale ULEN = 1 (WAMIT
 //! manual §4), the inverse of what `input::wamit` reads. Numbers are written in
 //! Rust's shortest round-trip form, so reading them back gives the same
@@ -89,39 +90,234 @@ pub fn frc_text(
     s
 }
 
-/// `.1`: rows `PER I J Ā_ij B̄_ij` at each frequency of the table, PER = 2π/ω
-/// (−1 for ω = 0, where B is not written), Ā = A / (ρ L^k), B̄ = B / (ρ ω L^k)
-/// at ULEN = 1; rows in order of increasing period, as WAMIT writes them.
-pub fn added_mass_text(table: &FrequencyTable, rho: f64) -> String {
-    let mut s = String::new();
-    for k in (0..table.omega.len()).rev() {
+/// One period of a coefficient table in WAMIT's non-dimensional form at
+/// ULEN = 1: Ā = A / ρ, B̄ = B / (ρ ω), WAMIT axes.
+struct PeriodRows {
+    /// WAMIT's PER: −1 for ω = 0, 0 for ω = ∞, else 2π/ω (s).
+    period: f64,
+    added_mass: Matrix6<f64>,
+    /// `None` at ω = 0 and ω = ∞, where WAMIT writes no damping.
+    damping: Option<Matrix6<f64>>,
+}
+
+/// The table's periods as WAMIT orders them: ω = 0 (PER = −1), ω = ∞ (PER =
+/// 0), then the wave periods, increasing.
+fn period_rows(table: &FrequencyTable, rho: f64) -> Vec<PeriodRows> {
+    let scaled = |m: &Matrix6<f64>, by: f64| tidy(&wamit_to_body(m)) / by;
+    let mut rows = Vec::new();
+    let zero = table.omega.iter().position(|&w| w == 0.0);
+    if let Some(k) = zero {
+        rows.push(PeriodRows {
+            period: -1.0,
+            added_mass: scaled(&table.added_mass[k], rho),
+            damping: None,
+        });
+    }
+    if let Some(a) = &table.infinite_frequency {
+        rows.push(PeriodRows {
+            period: 0.0,
+            added_mass: scaled(a, rho),
+            damping: None,
+        });
+    }
+    for k in (0..table.omega.len()).rev().filter(|&k| Some(k) != zero) {
         let omega = table.omega[k];
-        let a = tidy(&wamit_to_body(&table.added_mass[k])) / rho;
-        let b = table
-            .damping
-            .get(k)
-            .map(|b| tidy(&wamit_to_body(b)) / (rho * omega));
+        rows.push(PeriodRows {
+            period: 2.0 * PI / omega,
+            added_mass: scaled(&table.added_mass[k], rho),
+            damping: Some(
+                table
+                    .damping
+                    .get(k)
+                    .map_or_else(Matrix6::zeros, |b| scaled(b, rho * omega)),
+            ),
+        });
+    }
+    rows
+}
+
+/// `.1`: rows `PER I J Ā_ij B̄_ij` (B̄ not written at PER = −1, ω = 0, and PER
+/// = 0, ω = ∞), periods in WAMIT's order ([`period_rows`]); the same pairs at
+/// every period (those not zero at some period), as WAMIT writes them, so
+/// that a reader can tell a cut period from a sparse one.
+pub fn added_mass_text(table: &FrequencyTable, rho: f64) -> String {
+    let periods = period_rows(table, rho);
+    let used = |i: usize, j: usize| {
+        periods
+            .iter()
+            .any(|p| p.added_mass[(i, j)] != 0.0 || p.damping.is_some_and(|b| b[(i, j)] != 0.0))
+    };
+    let pairs: Vec<(usize, usize)> = (0..6)
+        .flat_map(|i| (0..6).map(move |j| (i, j)))
+        .filter(|&(i, j)| used(i, j))
+        .collect();
+    let mut s = String::new();
+    for p in &periods {
+        for &(i, j) in &pairs {
+            write!(
+                s,
+                "{:e} {:5} {:5} {:e}",
+                p.period,
+                i + 1,
+                j + 1,
+                p.added_mass[(i, j)]
+            )
+            .unwrap();
+            if let Some(b) = p.damping {
+                write!(s, " {:e}", b[(i, j)]).unwrap();
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
+/// What a `.out` run log states of the body besides its coefficients.
+pub struct RunLog<'a> {
+    pub title: &'a str,
+    /// The geometry file named in the log (BEMIO takes the body's name from it).
+    pub geometry_file: Option<&'a str>,
+    pub rho: f64,
+    pub g: f64,
+    /// ∇ (m³).
+    pub volume: f64,
+    /// r_b and r_g from CO, BODY axes (m).
+    pub centre_of_buoyancy: Vector3<f64>,
+    pub centre_of_gravity: Vector3<f64>,
+    /// G about CO, BODY axes.
+    pub restoring: &'a Matrix6<f64>,
+    pub table: &'a FrequencyTable,
+}
+
+/// `.out`: the run log's header as WAMIT writes it (gravity, length scale,
+/// water depth and density, body origin at CO, volumes, centre of buoyancy,
+/// the hydrostatic and gravitational restoring coefficients C̄ of the `.hst`,
+/// centre of gravity; WAMIT axes, ULEN = 1), then one block per period of the
+/// `.1`'s coefficients (WAMIT manual §4.2), each after a line of asterisks,
+/// and a closing line of them.
+pub fn run_log_text(log: &RunLog) -> String {
+    let signs = wamit_axes_signs();
+    let wamit_point = |p: &Vector3<f64>| {
+        Vector3::new(
+            p.x * signs[0] + 0.0,
+            p.y * signs[1] + 0.0,
+            p.z * signs[2] + 0.0,
+        )
+    };
+    let (cb, cg) = (
+        wamit_point(&log.centre_of_buoyancy),
+        wamit_point(&log.centre_of_gravity),
+    );
+    let c = tidy(&wamit_to_body(log.restoring)) / (log.rho * log.g);
+    let stars = format!(" {}\n", "*".repeat(72));
+    let mut s = String::new();
+    writeln!(
+        s,
+        " {} (hydro export: a WAMIT-format run log, ULEN = 1)",
+        log.title.trim()
+    )
+    .unwrap();
+    s.push('\n');
+    if let Some(g) = log.geometry_file {
+        writeln!(s, " Input from Geometric Data File:         {g}").unwrap();
+    }
+    writeln!(
+        s,
+        " Gravity:     {:e}                Length scale:        1",
+        log.g
+    )
+    .unwrap();
+    writeln!(
+        s,
+        " Water depth:        infinite       Water density:     {:e}",
+        log.rho
+    )
+    .unwrap();
+    s.push('\n');
+    writeln!(
+        s,
+        " XBODY =    0.0000 YBODY =    0.0000 ZBODY =    0.0000 PHIBODY =   0.0"
+    )
+    .unwrap();
+    let v = log.volume;
+    writeln!(s, " Volumes (VOLX,VOLY,VOLZ):     {v:e}  {v:e}  {v:e}").unwrap();
+    writeln!(
+        s,
+        " Center of Buoyancy (Xb,Yb,Zb):     {:e}  {:e}  {:e}",
+        cb.x, cb.y, cb.z
+    )
+    .unwrap();
+    s += " Hydrostatic and gravitational restoring coefficients: \n";
+    writeln!(
+        s,
+        " C(3,3),C(3,4),C(3,5):   {:e}  {:e}  {:e}",
+        c[(2, 2)],
+        c[(2, 3)],
+        c[(2, 4)]
+    )
+    .unwrap();
+    writeln!(
+        s,
+        " C(4,4),C(4,5),C(4,6):   {:e}  {:e}  {:e}",
+        c[(3, 3)],
+        c[(3, 4)],
+        c[(3, 5)]
+    )
+    .unwrap();
+    writeln!(
+        s,
+        "        C(5,5),C(5,6):   {:e}  {:e}",
+        c[(4, 4)],
+        c[(4, 5)]
+    )
+    .unwrap();
+    writeln!(
+        s,
+        " Center of Gravity  (Xg,Yg,Zg):     {:e}  {:e}  {:e}",
+        cg.x, cg.y, cg.z
+    )
+    .unwrap();
+    s.push('\n');
+    for p in period_rows(log.table, log.rho) {
+        s += "\n";
+        s += &stars;
+        s += "\n";
+        match p.period {
+            -1.0 => {
+                s += " Wave period = infinite                                 Wavenumber = zero \n"
+            }
+            0.0 => {
+                s += " Wave period = zero                                 Wavenumber = infinite \n"
+            }
+            t => {
+                // Deep water: k = ω²/g, kL at L = ULEN = 1.
+                let omega = 2.0 * PI / t;
+                writeln!(
+                    s,
+                    " Wave period (sec) =  {t:e}        Wavenumber (kL) =  {:e}",
+                    omega * omega / log.g
+                )
+                .unwrap();
+            }
+        }
+        s += " ------------------------------------------------------------------------\n\n\n";
+        match p.damping {
+            None => s += "    ADDED-MASS COEFFICIENTS\n     I     J         A(I,J)\n\n",
+            Some(_) => {
+                s += "    ADDED-MASS AND DAMPING COEFFICIENTS\n     I     J         A(I,J)         B(I,J)\n\n"
+            }
+        }
         for i in 0..6 {
             for j in 0..6 {
-                let damping = b.map_or(0.0, |b| b[(i, j)]);
-                if a[(i, j)] == 0.0 && damping == 0.0 {
-                    continue;
+                write!(s, " {:5} {:5}   {:e}", i + 1, j + 1, p.added_mass[(i, j)]).unwrap();
+                if let Some(b) = p.damping {
+                    write!(s, "   {:e}", b[(i, j)]).unwrap();
                 }
-                if omega == 0.0 {
-                    writeln!(s, "{:e} {:5} {:5} {:e}", -1.0, i + 1, j + 1, a[(i, j)]).unwrap();
-                } else {
-                    let period = 2.0 * PI / omega;
-                    writeln!(
-                        s,
-                        "{period:e} {:5} {:5} {:e} {damping:e}",
-                        i + 1,
-                        j + 1,
-                        a[(i, j)]
-                    )
-                    .unwrap();
-                }
+                s.push('\n');
             }
         }
     }
+    s += "\n";
+    s += &stars;
     s
 }

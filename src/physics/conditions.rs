@@ -81,6 +81,13 @@ pub fn problem_at_draft(
                 } else {
                     Vec::new()
                 },
+                infinite_frequency: match (x, y) {
+                    (AddedMass::Table(tx), AddedMass::Table(ty)) => tx
+                        .infinite_frequency
+                        .zip(ty.infinite_frequency)
+                        .map(|(ax, ay)| mix(&ax, &ay)),
+                    _ => None,
+                },
                 omega,
             })
         }

@@ -23,6 +23,9 @@ pub struct FrequencyTable {
     pub added_mass: Vec<Matrix6<f64>>,
     /// Empty when the table has no damping.
     pub damping: Vec<Matrix6<f64>>,
+    /// A(∞) as the run states it (WAMIT's PER = 0 rows), apart from the
+    /// table: it has no finite frequency to interpolate at.
+    pub infinite_frequency: Option<Matrix6<f64>>,
 }
 
 impl FrequencyTable {
@@ -82,6 +85,7 @@ impl AddedMass {
                     .map(|a| matrix_about_point(a, r))
                     .collect(),
                 damping: t.damping.iter().map(|b| matrix_about_point(b, r)).collect(),
+                infinite_frequency: t.infinite_frequency.map(|a| matrix_about_point(&a, r)),
             }),
             AddedMass::Constant {
                 added_mass,

@@ -19,10 +19,14 @@ use nalgebra::{Matrix6, Vector6};
 pub struct Retardation {
     pub dt: f64,
     pub kernel: Vec<Matrix6<f64>>,
-    /// A(∞) by Ogilvie's relation, the mean over the table's frequencies.
+    /// A(∞): as the table states it (WAMIT's PER = 0 rows), else by Ogilvie's
+    /// relation, the mean over the table's frequencies.
     pub added_mass_infinity: Matrix6<f64>,
-    /// The largest |A(∞) estimate − mean| over the frequencies, relative to
-    /// the largest diagonal entry of A(∞): how consistent A and B are.
+    /// Whether A(∞) is the table's own (else Ogilvie's estimate).
+    pub added_mass_infinity_stated: bool,
+    /// The largest |Ogilvie's estimate at one frequency − A(∞)| over the
+    /// frequencies, relative to the largest diagonal entry of A(∞): how
+    /// consistent A, B and A(∞) are.
     pub added_mass_infinity_spread: f64,
 }
 
@@ -96,9 +100,10 @@ fn kernel_at(omega: &[f64], damping: &[Matrix6<f64>], t: f64) -> Matrix6<f64> {
     k * (2.0 / std::f64::consts::PI)
 }
 
-/// K(t) on t = 0, dt, …, up to `duration`, and A(∞) by Ogilvie's relation at
-/// every frequency of the table above 0 (the integral over the kernel's grid
-/// by the trapezoidal rule), averaged.
+/// K(t) on t = 0, dt, …, up to `duration`, and A(∞): the table's own when it
+/// states one, else by Ogilvie's relation at every frequency of the table
+/// above 0 (the integral over the kernel's grid by the trapezoidal rule),
+/// averaged.
 pub fn retardation(
     table: &FrequencyTable,
     dt: f64,
@@ -141,16 +146,18 @@ pub fn retardation(
         })
         .collect();
     let mean = estimates.iter().sum::<Matrix6<f64>>() / estimates.len() as f64;
-    let scale = (0..6).map(|i| mean[(i, i)].abs()).fold(0.0, f64::max);
+    let infinity = table.infinite_frequency.unwrap_or(mean);
+    let scale = (0..6).map(|i| infinity[(i, i)].abs()).fold(0.0, f64::max);
     let spread = estimates
         .iter()
-        .map(|e| (e - mean).amax())
+        .map(|e| (e - infinity).amax())
         .fold(0.0, f64::max)
         / scale.max(1e-300);
     Ok(Retardation {
         dt,
         kernel,
-        added_mass_infinity: mean,
+        added_mass_infinity: infinity,
+        added_mass_infinity_stated: table.infinite_frequency.is_some(),
         added_mass_infinity_spread: spread,
     })
 }
