@@ -524,3 +524,134 @@ fn open_loop_moved_mass_from_a_scenario_file() {
     assert!((last["theta_deg"].as_f64().unwrap() - eta.z.to_degrees()).abs() < 1e-9);
     assert!((eta.y - 150_000.0 * 9.81 * 10.0 / g[(1, 1)]).abs() < 1e-12);
 }
+
+/// The least-squares filling of a ballast matrix whose tanks lie on one line,
+/// by a second method: A = W H (W the inverse row norms) has rank 2; an
+/// orthonormal basis Q of its column space by Gram–Schmidt, b = W y projected
+/// on it, and x = Aᵀ Q z with (Qᵀ A Aᵀ Q) z = Qᵀ b, a 2 × 2 system: the
+/// minimum-norm solution of A x = Q Qᵀ b.
+fn line_least_squares(h: &DMatrix<f64>, y: &Vector3<f64>) -> DVector<f64> {
+    let largest = (0..3).map(|r| h.row(r).norm()).fold(0.0, f64::max);
+    let w = DMatrix::from_diagonal(&DVector::from_fn(3, |r, _| {
+        let n = h.row(r).norm();
+        if n > 1e-12 * largest { 1.0 / n } else { 1.0 }
+    }));
+    let a = &w * h;
+    let b = &w * DVector::from_column_slice(y.as_slice());
+    let mut basis: Vec<DVector<f64>> = Vec::new();
+    for c in 0..a.ncols() {
+        let mut v = a.column(c).into_owned();
+        for q in &basis {
+            v -= q * q.dot(&v);
+        }
+        if v.norm() > 1e-8 * a.column(c).norm() && basis.len() < 2 {
+            basis.push(v.normalize());
+        }
+    }
+    assert_eq!(basis.len(), 2, "tanks on one line span a plane of loads");
+    let q = DMatrix::from_columns(&basis);
+    let m = q.transpose() * &a * a.transpose() * &q;
+    let z = m.try_inverse().unwrap() * (q.transpose() * b);
+    a.transpose() * (q * z)
+}
+
+#[test]
+fn tanks_on_one_line_solve_the_reachable_part_and_name_the_rest() {
+    // Tanks that cannot act on heave, roll and pitch independently (issue 20:
+    // the moored barge's two wing tanks, at x = 0, were refused for a pure
+    // roll). Random lines of 2 to 5 tanks, the line through the origin or
+    // not: the filling is the weighted least-squares answer of minimum norm
+    // (a second method: Gram–Schmidt on W H's columns, to 1e-9), the named
+    // direction u is what no tank acts on (uᵀ W H = 0 to 1e-9), and the
+    // answer is exact (feasible) exactly when y has no part along u.
+    let mut seed = 12345_u64;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let rho_g = 1025.0 * 9.81;
+    for case in 0..200 {
+        let n = 2 + case % 4;
+        let (a, b) = (
+            Vector3::new(40.0 * next(), 30.0 * next(), 0.0),
+            Vector3::new(next(), next(), 0.0).normalize(),
+        );
+        let centres: Vec<Vector3<f64>> = (0..n).map(|_| a + b * (60.0 * next())).collect();
+        let h = ballast_matrix(rho_g, &centres);
+        let y = Vector3::new(1e6 * next(), 1e7 * next(), 1e7 * next());
+        let big = DVector::from_element(n, 1e9);
+        let s = trim_volumes(&h, &y, &(-&big), &big).unwrap();
+        assert_eq!(s.out_of_reach.len(), 1, "case {case}: {:?}", s.out_of_reach);
+        let expected = line_least_squares(&h, &y);
+        let scale = expected.amax();
+        assert!(
+            (&s.change - &expected).amax() <= 1e-6 * scale,
+            "case {case}: {} vs {expected}",
+            s.change
+        );
+        let u = s.out_of_reach[0];
+        let w: Vec<f64> = (0..3).map(|r| 1.0 / h.row(r).norm()).collect();
+        for c in 0..n {
+            let along: f64 = (0..3).map(|r| u[r] * w[r] * h[(r, c)]).sum();
+            assert!(along.abs() <= 1e-9, "case {case}: uᵀWH = {along}");
+        }
+        // y with its unreachable part taken out is met exactly.
+        let wy = Vector3::new(y.x * w[0], y.y * w[1], y.z * w[2]);
+        let reachable = wy - u * u.dot(&wy);
+        let y2 = Vector3::new(reachable.x / w[0], reachable.y / w[1], reachable.z / w[2]);
+        let s2 = trim_volumes(&h, &y2, &(-&big), &big).unwrap();
+        assert!(s2.feasible, "case {case}");
+        assert!((s2.achieved_load - y2).norm() <= 1e-9 * y2.norm());
+        assert!(
+            !s.feasible,
+            "case {case}: a random y has a part out of reach"
+        );
+    }
+}
+
+#[test]
+fn moored_barge_rolls_with_two_wing_tanks_and_says_pitch_is_out_of_reach() {
+    // The two wing tanks at y = ±7 m, x = 0: a pure roll of 1° moves
+    // ΔV = ±G44 φ / (2 ρ g · 7) between them (G34 = 0 for the symmetric
+    // barge), exit 0, with a note that no filling makes a pitch moment; 1° of
+    // pitch is out of reach: exit 1, the tanks unchanged, the warning names
+    // the pitch moment.
+    let barge = "vessels/moored-barge.toml";
+    let v = load_vessel(Path::new(barge)).unwrap().vessel;
+    let g = restoring_matrix(&v).unwrap();
+    assert_eq!(g[(2, 3)], 0.0);
+    let out = hydro()
+        .args(["trim", barge, "--phi", "1", "--format", "json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("cannot produce a pitch moment") && err.contains("is met"),
+        "{err}"
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let expected = g[(3, 3)] * 1f64.to_radians() / (2.0 * v.rho_g() * 7.0);
+    let ch = changes(&json);
+    assert!(
+        (ch[0] + expected).abs() <= 1e-9 * expected,
+        "{ch:?} vs ∓{expected}"
+    );
+    assert!(
+        (ch[1] - expected).abs() <= 1e-9 * expected,
+        "{ch:?} vs ±{expected}"
+    );
+    assert_eq!(json["out_of_reach"][0]["pitch"], 1.0);
+    let out = hydro()
+        .args(["trim", barge, "--theta", "1"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("needs a pitch moment, out of the tanks' reach") && err.lines().count() == 1,
+        "{err}"
+    );
+}

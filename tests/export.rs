@@ -194,6 +194,9 @@ fn an_exported_run_cut_short_is_refused() {
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
 }
 
+/// (I, J) → (A, B) of one period.
+type PeriodCoefficients = std::collections::HashMap<(usize, usize), (f64, f64)>;
+
 /// A WAMIT `.out` read the way WEC-Sim's BEMIO `readWAMIT` reads one, written
 /// here from its description: blank lines dropped; values found by their
 /// labels; after each `Wave period` line, three lines (rule, block title,
@@ -212,7 +215,7 @@ struct BemioRun {
     a_zero_frequency: std::collections::HashMap<(usize, usize), f64>,
     a_infinite_frequency: std::collections::HashMap<(usize, usize), f64>,
     /// (period, (I, J) → (A, B)).
-    periods: Vec<(f64, std::collections::HashMap<(usize, usize), (f64, f64)>)>,
+    periods: Vec<(f64, PeriodCoefficients)>,
 }
 
 fn numbers_after(line: &str, label: &str) -> Vec<f64> {

@@ -38,7 +38,7 @@ fn every_subcommand_on_every_shipped_vessel() {
             ),
             (
                 vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
-                tanks >= 3,
+                tanks >= 1 && !condition,
             ),
             (
                 vec![

@@ -679,8 +679,9 @@ fn mutated_hydrodynamic_conditions() {
     );
 }
 
-/// `hydro export`'s WAMIT files of the tanker (a `.frc` of alternative 2 and no
-/// `.out`) and the vessel file written beside them: each case damages one.
+/// `hydro export`'s WAMIT files of the tanker (a `.frc` of alternative 2 and
+/// the `.out` run log it writes) and the vessel file written beside them:
+/// each case damages one.
 #[test]
 fn mutated_exported_run() {
     let dir = tempfile::tempdir().unwrap();
@@ -693,7 +694,7 @@ fn mutated_exported_run() {
         .unwrap();
     assert!(status.status.success());
     let vessel_path = dir.path().join("tanker.toml");
-    for (k, ext) in ["frc", "toml"].iter().enumerate() {
+    for (k, ext) in ["frc", "toml", "out"].iter().enumerate() {
         let target = dir.path().join(format!("tanker.{ext}"));
         let original = std::fs::read(&target).unwrap();
         let name = format!("tanker.{ext}");

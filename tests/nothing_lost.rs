@@ -123,7 +123,13 @@ fn export_to_a_folder_names_the_files_after_the_vessel() {
     names.sort();
     assert_eq!(
         names,
-        ["tanker.1", "tanker.frc", "tanker.hst", "tanker.toml"]
+        [
+            "tanker.1",
+            "tanker.frc",
+            "tanker.hst",
+            "tanker.out",
+            "tanker.toml"
+        ]
     );
     let (code, err) = run_in(d, &["periods", "out/tanker.toml"]);
     assert_eq!(code, Some(0), "{err}");

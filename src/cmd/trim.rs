@@ -101,6 +101,18 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
     let achieved = (g345_inverse * (solution.achieved_load + w))
         .zip_map(&scale, |a, s| if a.abs() <= 1e-12 * s { 0.0 } else { a });
     let residual = wanted - solution.achieved_load;
+    let out_of_reach: Vec<String> = solution.out_of_reach.iter().map(direction_text).collect();
+    if !out_of_reach.is_empty() {
+        let text = format!(
+            "the tanks cannot produce {} (they do not act on heave, roll and pitch independently)",
+            out_of_reach.join(", nor ")
+        );
+        if solution.feasible {
+            note_line(&format!(
+                "{text}; this setpoint needs none of it and is met"
+            ));
+        }
+    }
     if !solution.feasible {
         let limited: Vec<&str> = vessel
             .tanks
@@ -109,12 +121,26 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
             .filter(|(_, l)| **l != 0)
             .map(|(t, _)| t.name.as_str())
             .collect();
+        let why = match (out_of_reach.is_empty(), limited.is_empty()) {
+            (false, true) => format!(
+                "the setpoint needs {}, out of the tanks' reach; the rest is solved by least squares",
+                out_of_reach.join(" and ")
+            ),
+            (false, false) => format!(
+                "the setpoint needs {}, out of the tanks' reach, and tanks at a limit: {}",
+                out_of_reach.join(" and "),
+                limited.join(", ")
+            ),
+            _ => format!(
+                "the tanks cannot reach the trim within their limits (tanks at a limit: {})",
+                limited.join(", ")
+            ),
+        };
         warn(&format!(
-            "the tanks cannot reach the trim within their limits; the best feasible filling reaches z = {:.4} m, phi = {:.4} deg, theta = {:.4} deg (tanks at a limit: {})",
+            "{why}; the best filling reaches z = {:.4} m, phi = {:.4} deg, theta = {:.4} deg",
             achieved.x,
             achieved.y.to_degrees(),
             achieved.z.to_degrees(),
-            limited.join(", ")
         ));
     }
 
@@ -215,6 +241,7 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
         "disturbance": {"heave_N": w.x, "roll_N_m": w.y, "pitch_N_m": w.z},
         "residual": {"heave_N": residual.x, "roll_N_m": residual.y, "pitch_N_m": residual.z},
         "feasible": solution.feasible,
+        "out_of_reach": solution.out_of_reach.iter().map(|d| json!({"heave": d.x, "roll": d.y, "pitch": d.z})).collect::<Vec<_>>(),
     });
     let mut tables = vec![tanks, reached];
     if w != Vector3::zeros() {
@@ -231,6 +258,29 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
     } else {
         Outcome::CheckFailed
     })
+}
+
+/// A direction of (heave force, roll moment, pitch moment), weighted by the
+/// tanks' authority: "a pitch moment" when it is one component, else the
+/// combination.
+fn direction_text(d: &Vector3<f64>) -> String {
+    let names = ["heave force", "roll moment", "pitch moment"];
+    let parts: Vec<(f64, &str)> = d
+        .iter()
+        .zip(names)
+        .filter(|(v, _)| v.abs() > 1e-6)
+        .map(|(v, n)| (*v, n))
+        .collect();
+    match parts[..] {
+        [(_, name)] => format!("a {name}"),
+        _ => {
+            let terms: Vec<String> = parts.iter().map(|(v, n)| format!("{v:.3} {n}")).collect();
+            format!(
+                "the combination {} (each scaled by the tanks' authority over it)",
+                terms.join(" + ").replace("+ -", "- ")
+            )
+        }
+    }
 }
 
 /// w from `--disturbance` and every `--deck-load` (reference §6's deck-load

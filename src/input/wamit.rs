@@ -273,13 +273,12 @@ pub fn dimensional_table(file: &AddedMassFile, rho: f64, ulen: f64) -> Frequency
         rows.push((omega, scale(a, rho), scale(b, rho * omega)));
     }
     rows.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let table = FrequencyTable {
+    FrequencyTable {
         omega: rows.iter().map(|r| r.0).collect(),
         added_mass: rows.iter().map(|r| r.1).collect(),
         damping: rows.iter().map(|r| r.2).collect(),
         infinite_frequency: file.infinite_frequency.map(|m| scale(&m, rho)),
-    };
-    table
+    }
 }
 
 /// Reads a WAMIT `.hst` file: rows `I J C̄`, non-dimensional, WAMIT axes;

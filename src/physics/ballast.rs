@@ -45,6 +45,66 @@ pub struct TrimSolution {
     pub at_limit: Vec<i8>,
     /// H ΔV, the ballast force and moments reached.
     pub achieved_load: Vector3<f64>,
+    /// Directions of (heave force, roll moment, pitch moment), each component
+    /// scaled by the tanks' authority over it and the whole of unit length,
+    /// that no filling can produce: empty when the tanks act on all three
+    /// independently; [0, 0, 1] for tanks all at x = 0 (no pitch moment).
+    pub out_of_reach: Vec<Vector3<f64>>,
+}
+
+/// W = diag(1/‖row_r(H)‖): each of heave, roll and pitch weighted by the
+/// inverse of the tanks' authority over it; a row the tanks cannot act on at
+/// all (zero to round-off) is weighted 1, which it cannot matter to.
+fn authority_weights(h: &DMatrix<f64>) -> DMatrix<f64> {
+    let norms: Vec<f64> = (0..3).map(|r| h.row(r).norm()).collect();
+    let largest = norms.iter().fold(0.0_f64, |m, &v| m.max(v));
+    DMatrix::from_diagonal(&DVector::from_iterator(
+        3,
+        norms
+            .iter()
+            .map(|&v| if v > 1e-12 * largest { 1.0 / v } else { 1.0 }),
+    ))
+}
+
+/// The unit directions of the weighted load space W H cannot reach: the left
+/// singular vectors of W H whose singular values are below 1e-9 of its largest.
+fn unreachable_directions(weighted: &DMatrix<f64>) -> Result<Vec<Vector3<f64>>, PhysicsError> {
+    let svd = super::linalg::svd("the ballast matrix", weighted)?;
+    let (Some(u), largest) = (svd.u.as_ref(), svd.singular_values.max()) else {
+        return Ok(Vec::new());
+    };
+    let mut out: Vec<Vector3<f64>> = (0..3)
+        .filter(|&k| k >= svd.singular_values.len() || svd.singular_values[k] <= 1e-9 * largest)
+        .filter(|&k| k < u.ncols())
+        .map(|k| {
+            let d = Vector3::new(u[(0, k)], u[(1, k)], u[(2, k)]);
+            // Zero round-off and a positive largest component: a direction
+            // is read more easily than its negative.
+            let d = d.map(|v| if v.abs() < 1e-12 { 0.0 } else { v });
+            let big = d
+                .iter()
+                .copied()
+                .fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
+            if big < 0.0 { -d } else { d }
+        })
+        .collect();
+    // Fewer tanks than three: H has fewer columns than rows, its thin SVD
+    // fewer left vectors, and the rest of the space is out of reach too.
+    if u.ncols() < 3 {
+        let basis = DMatrix::from_fn(3, u.ncols(), |r, c| u[(r, c)]);
+        for e in [Vector3::x(), Vector3::y(), Vector3::z()] {
+            let mut rest = DVector::from_column_slice(e.as_slice());
+            rest -= &basis * (basis.transpose() * &rest);
+            for d in &out {
+                let dv = DVector::from_column_slice(d.as_slice());
+                rest -= &dv * dv.dot(&rest);
+            }
+            if rest.norm() > 1e-6 && out.len() + u.ncols() < 3 {
+                out.push(Vector3::new(rest[0], rest[1], rest[2]).normalize());
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// H V as a heave force, roll and pitch moment.
@@ -92,7 +152,9 @@ fn solve_qp(
 
 /// Tank volumes for a desired ballast load y = G₃₄₅ η_d (reference §6), within
 /// bounds lower ≤ ΔV ≤ upper. When the minimum-norm answer H⁺y respects the
-/// bounds it is returned as is. Otherwise a bounded least-squares problem is
+/// bounds it is returned as is (tanks that cannot act on heave, roll and pitch
+/// independently: the least-squares answer (W H)⁺ W y, W as below, with the
+/// directions out of reach named). Otherwise a bounded least-squares problem is
 /// solved with an interior-point QP (clarabel), lexicographically: first meet
 /// H ΔV = y as closely as possible, each of heave, roll and pitch weighted by
 /// the inverse of the tanks' authority over it (the row norm of H); then, among
@@ -104,7 +166,18 @@ pub fn trim_volumes(
     upper: &DVector<f64>,
 ) -> Result<TrimSolution, PhysicsError> {
     let n = h.ncols();
-    let min_norm = minimum_norm_volumes(h, y)?;
+    let w = authority_weights(h);
+    let out_of_reach = unreachable_directions(&(&w * h))?;
+    let min_norm = if out_of_reach.is_empty() {
+        minimum_norm_volumes(h, y)?
+    } else {
+        super::linalg::pseudo_inverse("the ballast matrix", &(&w * h), 1e-9)?
+            * (&w * DVector::from_column_slice(y.as_slice()))
+    };
+    let weighted_residual =
+        |v: &DVector<f64>| (&w * (h * v - DVector::from_column_slice(y.as_slice()))).norm();
+    let t = &w * DVector::from_column_slice(y.as_slice());
+    let tolerance = feasibility_tolerance(&t);
     let slack = |v: f64, scale: f64| v.abs() <= 1e-12 * scale.max(1.0);
     let inside = (0..n).all(|i| {
         min_norm[i] >= lower[i] - 1e-12 * lower[i].abs().max(1.0)
@@ -124,9 +197,10 @@ pub fn trim_volumes(
             .collect();
         return Ok(TrimSolution {
             achieved_load: load(h, &min_norm),
+            feasible: weighted_residual(&min_norm) <= tolerance,
             change: min_norm,
-            feasible: true,
             at_limit,
+            out_of_reach,
         });
     }
     // Dimensionless variables x = ΔV / s and unit-norm residual rows.
@@ -135,10 +209,7 @@ pub fn trim_volumes(
         .chain(upper.iter())
         .fold(0.0f64, |m, v| m.max(v.abs()))
         .max(1e-9);
-    let weights: Vec<f64> = (0..3).map(|r| 1.0 / h.row(r).norm().max(1e-300)).collect();
-    let w = DMatrix::from_diagonal(&DVector::from_vec(weights));
     let m = &w * h * s;
-    let t = &w * DVector::from_column_slice(y.as_slice());
     let identity = DMatrix::<f64>::identity(n, n);
     // Bounds as A x ≤ b: x ≤ upper/s and −x ≤ −lower/s.
     let bounds_a = DMatrix::from_fn(2 * n, n, |r, c| {
@@ -160,7 +231,7 @@ pub fn trim_volumes(
     let x1 = solve_qp(&p1, &q1, &bounds_a, &bounds_b)?;
     let reached = &m * &x1;
     // Stage 2: least water, keeping the reached load (within the solver's accuracy).
-    let tolerance = 1e-7 * t.norm().max(reached.norm()).max(1e-12);
+    let kept = 1e-7 * t.norm().max(reached.norm()).max(1e-12);
     let mut a2 = DMatrix::zeros(2 * n + 6, n);
     let mut b2 = DVector::zeros(2 * n + 6);
     a2.view_mut((0, 0), (2 * n, n)).copy_from(&bounds_a);
@@ -168,8 +239,8 @@ pub fn trim_volumes(
     a2.view_mut((2 * n, 0), (3, n)).copy_from(&m);
     a2.view_mut((2 * n + 3, 0), (3, n)).copy_from(&(-&m));
     for r in 0..3 {
-        b2[2 * n + r] = reached[r] + tolerance;
-        b2[2 * n + 3 + r] = -reached[r] + tolerance;
+        b2[2 * n + r] = reached[r] + kept;
+        b2[2 * n + 3 + r] = -reached[r] + kept;
     }
     let x2 = solve_qp(&identity, &DVector::zeros(n), &a2, &b2).unwrap_or(x1);
     let interior = DVector::from_fn(n, |i, _| (x2[i] * s).clamp(lower[i], upper[i]));
@@ -179,9 +250,6 @@ pub fn trim_volumes(
     // (W H_F)⁺ W (y − H_A ΔV_A), exact and of least water among them. Several
     // bands are tried and the best answer kept: the smallest weighted residual,
     // then the least water.
-    let weighted_residual =
-        |v: &DVector<f64>| (&w * (h * v - DVector::from_column_slice(y.as_slice()))).norm();
-    let tolerance = feasibility_tolerance(&t);
     let mut best = interior.clone();
     for band in [1e-10, 1e-8, 1e-6, 1e-4, 1e-2] {
         let Some(candidate) = polish(h, &w, y, lower, upper, &interior, band * s) else {
@@ -199,6 +267,7 @@ pub fn trim_volumes(
         change: best,
         feasible,
         at_limit,
+        out_of_reach,
     })
 }
 

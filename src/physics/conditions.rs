@@ -154,6 +154,7 @@ mod tests {
                 })
                 .collect(),
             damping: Vec::new(),
+            infinite_frequency: None,
         })
     }
 

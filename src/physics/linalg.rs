@@ -32,6 +32,49 @@ pub fn eigenvalues(what: &str, m: &DMatrix<f64>) -> Result<Vec<(f64, f64)>, Phys
         .collect())
 }
 
+/// The singular value decomposition M = U Σ Vᵀ, both U and Vᵀ, with bounded
+/// sweeps and checked: nalgebra 0.35's iteration can end on a decomposition
+/// that does not recompose M when a singular value is zero (3 × 4 and 3 × 5
+/// ballast matrices of rank 2 did, off by 9e-4 and 0.7 of their norm, at its
+/// default threshold 5ε and at ε; at 1e-14 both were right). Thresholds from
+/// 5ε up to 1e-12 are tried, each on M and on Mᵀ, and the first
+/// decomposition whose U Σ Vᵀ is M to 1e-7 of its norm is kept (nalgebra's
+/// own 3 × 3 path, through AᵀA, recomposes a rank-2 matrix to 5e-9); none is
+/// an error, not an answer.
+pub fn svd(
+    what: &str,
+    m: &DMatrix<f64>,
+) -> Result<SVD<f64, nalgebra::Dyn, nalgebra::Dyn>, PhysicsError> {
+    ensure_finite(what, m)?;
+    let scale = m.norm().max(f64::MIN_POSITIVE);
+    let recomposes = |d: &SVD<f64, nalgebra::Dyn, nalgebra::Dyn>, target: &DMatrix<f64>| {
+        d.clone()
+            .recompose()
+            .is_ok_and(|r| (r - target).norm() <= 1e-7 * scale)
+    };
+    let t = m.transpose();
+    for threshold in [5.0 * f64::EPSILON, 1e-14, 1e-13, 1e-12] {
+        if let Some(d) = SVD::try_new(m.clone(), true, true, threshold, MAX_SWEEPS)
+            && recomposes(&d, m)
+        {
+            return Ok(d);
+        }
+        if let Some(d) = SVD::try_new(t.clone(), true, true, threshold, MAX_SWEEPS)
+            && recomposes(&d, &t)
+        {
+            // M = (U Σ Vᵀ)ᵀ = V Σ Uᵀ.
+            return Ok(SVD {
+                u: d.v_t.map(|v| v.transpose()),
+                v_t: d.u.map(|u| u.transpose()),
+                singular_values: d.singular_values,
+            });
+        }
+    }
+    Err(PhysicsError::Singular(format!(
+        "{what}: the singular value decomposition did not converge to one that recomposes the matrix"
+    )))
+}
+
 /// The `count` unit vectors v that minimise |m v| (the right singular vectors
 /// of the smallest singular values): a basis of the null space of a matrix
 /// whose null space has that dimension. Smallest first.
@@ -40,12 +83,7 @@ pub fn null_vectors(
     m: &DMatrix<f64>,
     count: usize,
 ) -> Result<Vec<nalgebra::DVector<f64>>, PhysicsError> {
-    ensure_finite(what, m)?;
-    let svd = SVD::try_new(m.clone(), false, true, f64::EPSILON, MAX_SWEEPS).ok_or_else(|| {
-        PhysicsError::Singular(format!(
-            "{what}: the singular value iteration did not converge"
-        ))
-    })?;
+    let svd = svd(what, m)?;
     let v_t = svd
         .v_t
         .ok_or_else(|| PhysicsError::Singular(format!("{what}: no singular vectors")))?;
@@ -66,11 +104,7 @@ pub fn pseudo_inverse(
     eps: f64,
 ) -> Result<DMatrix<f64>, PhysicsError> {
     ensure_finite(what, m)?;
-    let svd = SVD::try_new(m.clone(), true, true, f64::EPSILON, MAX_SWEEPS).ok_or_else(|| {
-        PhysicsError::Singular(format!(
-            "{what}: the singular value iteration did not converge"
-        ))
-    })?;
+    let svd = svd(what, m)?;
     let largest = svd.singular_values.max();
     svd.pseudo_inverse(eps * largest.max(f64::MIN_POSITIVE))
         .map_err(|e| PhysicsError::Singular(format!("{what}: {e}")))
@@ -79,6 +113,37 @@ pub fn pseudo_inverse(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_decomposition_that_does_not_recompose_is_not_kept() {
+        // A 3 × 4 ballast matrix of rank 2 (four tanks on one line, rows
+        // weighted to unit norm) on which nalgebra's SVD at its default
+        // threshold recomposes the matrix only to 9e-4.
+        let a = DMatrix::from_column_slice(
+            3,
+            4,
+            &[
+                0.49999999999999994,
+                0.4725274404114776,
+                -0.07396506615123828,
+                0.49999999999999994,
+                -0.21052336108872688,
+                -0.7288198476908214,
+                0.49999999999999994,
+                -0.09336185277806046,
+                -0.6164947120477349,
+                0.49999999999999994,
+                0.8506945967501679,
+                0.2885915255483973,
+            ],
+        );
+        let d = svd("a", &a).unwrap();
+        assert!((d.clone().recompose().unwrap() - &a).norm() <= 1e-11 * a.norm());
+        // The pseudo-inverse is then a Moore–Penrose inverse: A A⁺ A = A.
+        let p = pseudo_inverse("a", &a, 1e-9).unwrap();
+        assert!((&a * &p * &a - &a).norm() <= 1e-11 * a.norm());
+        assert!((&p * &a * &p - &p).norm() <= 1e-11 * p.norm());
+    }
 
     #[test]
     fn nan_is_refused_not_iterated() {

@@ -866,6 +866,7 @@ mod tests {
             omega,
             added_mass,
             damping: vec![],
+            infinite_frequency: None,
         });
         let mode = decoupled_mode(&p, 2, 0.5).unwrap();
         let w = mode.omega;
@@ -881,6 +882,7 @@ mod tests {
             omega,
             added_mass,
             damping: vec![],
+            infinite_frequency: None,
         });
         let err = decoupled_mode(&p, 2, 0.5).unwrap_err();
         assert!(err.to_string().contains("2.0000..3.0000 rad/s"), "{err}");

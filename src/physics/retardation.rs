@@ -341,6 +341,7 @@ mod tests {
             omega: vec![0.5, 1.0, 2.0],
             added_mass: vec![Matrix6::zeros(); 3],
             damping: vec![entry(1.0), entry(4.0), entry(1.0)],
+            infinite_frequency: None,
         };
         assert_eq!(damping_cut_off(&table), 0.25);
         table.damping[2] = entry(4.0);
