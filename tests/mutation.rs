@@ -621,6 +621,7 @@ fn mutated_loading_conditions() {
                     rho: c.rho,
                     g: c.g,
                     keel_z: c.keel_z,
+                    draught_marks: c.datum.marks,
                     items: &c.items,
                     openings: &openings,
                     wind: c.wind.as_ref(),

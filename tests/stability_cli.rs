@@ -270,6 +270,12 @@ fn the_criteria_do_not_move_with_the_printed_heels() {
 /// A 60 × 10 m prism hull, deck at z = −4, moulded baseline at z = 4 (BODY,
 /// down), with a 1 m wide fin (a sonar dome's stand-in) hanging 3 m below it.
 fn finned_condition(dir: &std::path::Path, baseline: Option<f64>) -> std::path::PathBuf {
+    let baseline = baseline.map_or(String::new(), |z| format!("baseline_z = {z:?}\n"));
+    finned_condition_with(dir, &baseline, 0.0)
+}
+
+/// [`finned_condition`] with more `[hull]` lines and the lightship's LCG.
+fn finned_condition_with(dir: &std::path::Path, hull: &str, lcg: f64) -> std::path::PathBuf {
     let section = [
         (-5.0, -4.0),
         (5.0, -4.0),
@@ -284,9 +290,8 @@ fn finned_condition(dir: &std::path::Path, baseline: Option<f64>) -> std::path::
     // STL: the ends are one eight-sided polygon each, fanned into
     // triangles (a GDF panel has four corners); every coordinate is exact in f32.
     std::fs::write(dir.join("finned.stl"), common::stl_bytes(&mesh)).unwrap();
-    let baseline = baseline.map_or(String::new(), |z| format!("baseline_z = {z:?}\n"));
     let text = format!(
-        "name = \"finned prism\"\nkind = \"surface\"\n[hull]\nmesh = \"finned.stl\"\n{baseline}\n[lightship]\nmass = {:?}\nx = 0.0\nkg = 3.0\n",
+        "name = \"finned prism\"\nkind = \"surface\"\n[hull]\nmesh = \"finned.stl\"\n{hull}\n[lightship]\nmass = {:?}\nx = {lcg:?}\nkg = 3.0\n",
         1025.0 * 33.0 * 60.0
     );
     let path = dir.join("finned.toml");
@@ -332,4 +337,146 @@ fn heights_and_draughts_are_measured_from_the_moulded_baseline_given() {
     let (status, _, err) = run(&["stability", path.to_str().unwrap()]);
     assert_eq!(status, Some(2), "{err}");
     assert!(err.contains("hull.baseline_z"), "{err}");
+}
+
+#[test]
+fn hull_tables_measure_from_the_baseline_too() {
+    // `hull --drafts` and its KB, KM from the vessel file's [hull] baseline_z
+    // (or --baseline-z on the bare mesh): at a 3 m moulded draught the finned
+    // prism displaces 33 m² × 60 m with KB = 4 − z_B and KM_T = KB + B³/(12 A)
+    // (the section by hand, as above); from the mesh's lowest point the same
+    // waterline is the 6 m draught, KB 3 m more.
+    let dir = tempfile::tempdir().unwrap();
+    let (kb, bm) = (
+        4.0 - (30.0 * 2.5 + 3.0 * 5.5) / 33.0,
+        1000.0 / (12.0 * 33.0),
+    );
+    let path = finned_condition(dir.path(), Some(4.0));
+    let stl = dir.path().join("finned.stl");
+    let row = |args: &[&str]| {
+        let (status, out, err) = run(args);
+        assert_eq!(status, Some(0), "{args:?}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        (v["rows"][0].clone(), v["baseline_z_m"].as_f64().unwrap())
+    };
+    for (args, baseline, draught) in [
+        (
+            vec!["hull", path.to_str().unwrap(), "--drafts", "3:1:3"],
+            4.0,
+            3.0,
+        ),
+        (
+            vec![
+                "hull",
+                stl.to_str().unwrap(),
+                "--baseline-z",
+                "4",
+                "--drafts",
+                "3:1:3",
+            ],
+            4.0,
+            3.0,
+        ),
+        (
+            vec!["hull", stl.to_str().unwrap(), "--drafts", "6:1:6"],
+            7.0,
+            6.0,
+        ),
+    ] {
+        let mut all = args.clone();
+        all.extend(["--format", "json"]);
+        let (r, z) = row(&all);
+        assert_eq!(z, baseline, "{args:?}");
+        let lift = baseline - 4.0;
+        let number = |k: &str| r[k].as_f64().unwrap();
+        assert!((number("draft_m") - draught).abs() < 1e-12, "{args:?}");
+        assert!(
+            (number("volume_m3") / 1980.0 - 1.0).abs() < 1e-9,
+            "{args:?}: {r}"
+        );
+        assert!((number("KB_m") - (kb + lift)).abs() < 1e-9, "{args:?}: {r}");
+        assert!(
+            (number("KM_T_m") - (kb + lift + bm)).abs() < 1e-9,
+            "{args:?}: {r}"
+        );
+    }
+    let (status, _, err) = run(&[
+        "hull",
+        stl.to_str().unwrap(),
+        "--baseline-z",
+        "-9",
+        "--drafts",
+        "3:1:3",
+    ]);
+    assert_eq!(status, Some(2), "{err}");
+    assert!(
+        err.contains("--baseline-z") && err.contains("within the hull mesh"),
+        "{err}"
+    );
+}
+
+#[test]
+fn draughts_are_read_at_the_perpendiculars_given() {
+    // A trim by the head (LCG 3 m forward): the hull's floating position does
+    // not depend on where draughts are read, and on a prism the keel is a
+    // straight line, so T(x) = T_mid + (x − x_mid) (T_fore − T_aft)/60 from
+    // the draughts at the mesh's ends (x = ∓30). At perpendiculars x = −20
+    // and +28 the draughts are that line's values there (1e-9 m).
+    let dir = tempfile::tempdir().unwrap();
+    let summary = |hull: &str| {
+        let path = finned_condition_with(dir.path(), hull, 3.0);
+        let (status, out, err) = run(&["stability", path.to_str().unwrap(), "--format", "json"]);
+        assert!(status == Some(0) || status == Some(1), "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let s = &v["summary"];
+        let t = |k: &str| s[k].as_f64().unwrap();
+        (
+            t("draught_aft_m"),
+            t("draught_mean_m"),
+            t("draught_fore_m"),
+            t("trim_by_stern_m"),
+            err,
+        )
+    };
+    let (aft, mean, fore, trim, err) = summary("baseline_z = 4.0\n");
+    assert!(
+        err.contains("draughts at the mesh's ends, x = -30 and 30 m"),
+        "{err}"
+    );
+    assert!(trim < -0.01, "trimmed by the head: {trim}");
+    let line = |x: f64| mean + x * (fore - aft) / 60.0;
+    let (pa, pm, pf, pt, err) =
+        summary("baseline_z = 4.0\naft_perpendicular_x = -20.0\nfore_perpendicular_x = 28.0\n");
+    assert!(
+        err.contains("draughts at the perpendiculars, x = -20 and 28 m"),
+        "{err}"
+    );
+    for (what, got, want) in [
+        ("aft", pa, line(-20.0)),
+        ("mean", pm, line(4.0)),
+        ("fore", pf, line(28.0)),
+        ("trim", pt, line(-20.0) - line(28.0)),
+    ] {
+        assert!((got - want).abs() < 1e-9, "{what}: {got} vs {want}");
+    }
+    // Perpendiculars out of order, outside the hull, or one alone: refused.
+    for (hull, field) in [
+        (
+            "aft_perpendicular_x = 20.0\nfore_perpendicular_x = -20.0\n",
+            "hull.aft_perpendicular_x",
+        ),
+        (
+            "aft_perpendicular_x = -31.0\nfore_perpendicular_x = 20.0\n",
+            "hull.aft_perpendicular_x",
+        ),
+        ("aft_perpendicular_x = -20.0\n", "hull.fore_perpendicular_x"),
+    ] {
+        let path = finned_condition_with(dir.path(), hull, 3.0);
+        let (status, _, err) = run(&["stability", path.to_str().unwrap()]);
+        assert_eq!(status, Some(2), "{hull}: {err}");
+        assert!(
+            err.contains(field) && err.trim().lines().count() == 1,
+            "{hull}: {err}"
+        );
+    }
 }

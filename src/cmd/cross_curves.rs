@@ -71,6 +71,6 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
         })).collect::<Vec<_>>(),
     });
     emit(&Report::new(vec![table], json), &args.output)?;
-    super::note_line(&hull.datum);
+    super::note_line(&hull.datum_note);
     Ok(Outcome::Done)
 }

@@ -11,11 +11,11 @@ use hydro::output::plot::{Figure, write_svg};
 use hydro::output::{Cell, Format, Report, Table, number_text};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
-use hydro::physics::mesh::TABLE_ROWS;
 use hydro::physics::mesh::{
     Mesh, MeshHydrostatics, Position, Quadrature, find_equilibrium, fossen_restoring_matrix,
     hydrostatic_table, hydrostatics_and_areas, wamit_restoring_matrix,
 };
+use hydro::physics::mesh::{TABLE_ROWS, hull_datum};
 use serde_json::{Value, json};
 use std::path::PathBuf;
 
@@ -42,9 +42,15 @@ pub struct HullArgs {
     /// Trim θ, degrees (positive bow up)
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = super::values::degrees)]
     pub theta: f64,
-    /// Hydrostatic table over drafts START:STEP:END, metres above the keel
+    /// Hydrostatic table over drafts START:STEP:END, metres above the
+    /// baseline (--baseline-z)
     #[arg(long, allow_hyphen_values = true)]
     pub drafts: Option<String>,
+    /// The moulded baseline, BODY z in metres (down), from which --drafts,
+    /// --kg, KB and KM are measured [default: the vessel file's [hull]
+    /// baseline_z, else the mesh's lowest point]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::values::metres)]
+    pub baseline_z: Option<f64>,
     /// Mass of the body: kg, or tonnes with `t` written (6000t) (for the
     /// restoring matrices and --equilibrium)
     #[arg(long, value_parser = super::mass_value)]
@@ -58,7 +64,7 @@ pub struct HullArgs {
     /// With --drafts: also draw the hydrostatic curves into this SVG file
     #[arg(long)]
     pub plot: Option<PathBuf>,
-    /// KG (m above the keel) for MCT 1 cm in --drafts; without it GM_L ≈ BM_L
+    /// KG (m above the baseline) for MCT 1 cm in --drafts; without it GM_L ≈ BM_L
     #[arg(long, value_parser = super::values::metres, allow_hyphen_values = true)]
     pub kg: Option<f64>,
     /// Quadrature of the waterplane moments [default: exact, or the vessel file's]
@@ -187,6 +193,8 @@ struct VesselHull {
     cg: Vector3<f64>,
     rho: f64,
     g: f64,
+    /// `[hull] baseline_z`, when the file gives it.
+    baseline_z: Option<f64>,
 }
 
 fn is_vessel_file(path: &std::path::Path) -> bool {
@@ -220,6 +228,10 @@ fn vessel_hull(path: &std::path::Path) -> anyhow::Result<VesselHull> {
             cg: totals.centre_of_gravity,
             rho: condition.rho,
             g: condition.g,
+            baseline_z: condition
+                .datum
+                .baseline_given
+                .then_some(condition.datum.baseline_z),
         });
     }
     let section = file.hull.as_ref().with_context(|| {
@@ -245,6 +257,7 @@ fn vessel_hull(path: &std::path::Path) -> anyhow::Result<VesselHull> {
         cg: v.centre_of_gravity,
         rho: v.environment.rho,
         g: v.environment.g,
+        baseline_z: section.baseline_z,
     })
 }
 
@@ -256,6 +269,7 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         args.rho = args.rho.or(Some(from.rho));
         args.g = args.g.or(Some(from.g));
         args.mass = args.mass.or(Some(from.mass));
+        args.baseline_z = args.baseline_z.or(from.baseline_z);
         if args.cg.is_none() {
             args.cg = Some(format!("{:?},{:?},{:?}", from.cg.x, from.cg.y, from.cg.z));
         }
@@ -289,11 +303,9 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         phi: radians("phi", args.phi)?,
         theta: radians("theta", args.theta)?,
     };
-    let keel_depth = mesh
-        .vertices
-        .iter()
-        .map(|v| v.z)
-        .fold(f64::NEG_INFINITY, f64::max);
+    let datum = hull_datum(&mesh, args.baseline_z, None)
+        .with_context(|| format!("{name}: --baseline-z"))?;
+    let keel_depth = datum.baseline_z;
     let rho_g = rho * g;
 
     if let Some(range) = &args.drafts {
@@ -304,7 +316,12 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         );
         let mut table = Table::new(
             format!(
-                "{name} — hydrostatic table (keel at z = {keel_depth:.4} m, ρ = {} kg/m³)",
+                "{name} — hydrostatic table (draughts from the {} at z = {keel_depth:.4} m, ρ = {} kg/m³)",
+                if datum.baseline_given {
+                    "moulded baseline"
+                } else {
+                    "mesh's lowest point"
+                },
                 rho
             ),
             &[
@@ -350,7 +367,7 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         if args.kg.is_none() {
             note_line("MCT 1 cm uses GM_L ≈ BM_L; give --kg for GM_L = KB + BM_L − KG");
         }
-        let json = json!({"mesh": name, "rho_kg_m3": rho, "keel_z_m": keel_depth, "rows": table.rows_json()});
+        let json = json!({"mesh": name, "rho_kg_m3": rho, "baseline_z_m": keel_depth, "rows": table.rows_json()});
         if let Some(plot) = &args.plot {
             let figure = Figure::of_table(
                 &table.title,

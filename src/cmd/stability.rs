@@ -57,6 +57,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         rho: condition.rho,
         g: condition.g,
         keel_z: condition.keel_z,
+        draught_marks: condition.datum.marks,
         items: &condition.items,
         openings: &openings,
         wind: condition.wind.as_ref(),
@@ -301,7 +302,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         &args.output,
     )?;
     // Said once the result stands, so that an error stays one line.
-    note_line(&condition.datum);
+    note_line(&condition.datum_note);
     Ok(if failed {
         Outcome::CheckFailed
     } else {

@@ -7,9 +7,10 @@ use super::field_check::Check;
 use super::vessel_schema::VesselFile;
 use super::vessel_sections::build_tank;
 use super::{InputError, read_document_text};
+use crate::physics::PhysicsError;
 use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
-use crate::physics::mesh::Mesh;
 use crate::physics::mesh::enclosed_volume;
+use crate::physics::mesh::{Datum, Mesh, hull_datum};
 use crate::physics::plausibility::displacement_against_hull;
 use crate::physics::vessel::Tank;
 use nalgebra::Vector3;
@@ -33,8 +34,10 @@ pub struct LoadingCondition {
     /// The datum of heights and draughts (BODY z): `[hull] baseline_z`, else
     /// the mesh's deepest point.
     pub keel_z: f64,
+    /// The baseline and the draught marks (BODY z and x).
+    pub datum: Datum,
     /// Which datum was taken, for a note.
-    pub datum: String,
+    pub datum_note: String,
     /// Lightship first, then the items, then each tank's liquid.
     pub items: Vec<LoadItem>,
     pub tanks: Vec<Tank>,
@@ -55,8 +58,10 @@ pub struct ClosedHull {
     /// The datum of heights and draughts (BODY z): `[hull] baseline_z`, else
     /// the mesh's deepest point.
     pub keel_z: f64,
+    /// The baseline and the draught marks (BODY z and x).
+    pub datum: Datum,
     /// Which datum was taken, for a note.
-    pub datum: String,
+    pub datum_note: String,
 }
 
 /// Reads a vessel file's loading condition; the mesh is read relative to it.
@@ -125,42 +130,40 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
     let g = c
         .opt("environment.g", env.and_then(|e| e.g), Check::positive)?
         .unwrap_or(9.81);
-    let lowest = mesh
-        .vertices
-        .iter()
-        .map(|v| v.z)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let highest = mesh
-        .vertices
-        .iter()
-        .map(|v| v.z)
-        .fold(f64::INFINITY, f64::min);
-    let (keel_z, datum) = match hull.baseline_z {
-        Some(z) => {
-            let z = c.finite("hull.baseline_z", z)?;
-            if !(highest..=lowest).contains(&z) {
-                return Err(c.fail(
-                    "hull.baseline_z",
-                    format!(
-                        "z = {z} m lies outside the hull mesh (z {highest:.3} … {lowest:.3} m, BODY axes, down)"
-                    ),
-                ));
-            }
-            (
-                z,
-                format!(
-                    "heights and draughts from the moulded baseline at z = {z} m ([hull] baseline_z)"
-                ),
-            )
+    let perpendiculars = match (hull.aft_perpendicular_x, hull.fore_perpendicular_x) {
+        (Some(aft), Some(fore)) => Some([
+            c.finite("hull.aft_perpendicular_x", aft)?,
+            c.finite("hull.fore_perpendicular_x", fore)?,
+        ]),
+        (None, None) => None,
+        (Some(_), None) => {
+            return Err(c.fail(
+                "hull.fore_perpendicular_x",
+                "missing: give both perpendiculars, or neither",
+            ));
         }
-        None => (
-            lowest,
-            format!(
-                "heights and draughts from the mesh's lowest point, z = {} m; give [hull] baseline_z where a dome or keel hangs below the moulded baseline",
-                crate::output::number_text(lowest)
-            ),
-        ),
+        (None, Some(_)) => {
+            return Err(c.fail(
+                "hull.aft_perpendicular_x",
+                "missing: give both perpendiculars, or neither",
+            ));
+        }
     };
+    let baseline_z = hull
+        .baseline_z
+        .map(|z| c.finite("hull.baseline_z", z))
+        .transpose()?;
+    let datum = hull_datum(&mesh, baseline_z, perpendiculars).map_err(|e| {
+        let field = match &e {
+            PhysicsError::InvalidValue { what, .. } if what == "perpendiculars" => {
+                "hull.aft_perpendicular_x"
+            }
+            _ => "hull.baseline_z",
+        };
+        c.fail(field, e.to_string())
+    })?;
+    let keel_z = datum.baseline_z;
+    let datum_note = datum_description(&datum);
     Ok(ClosedHull {
         mesh_path,
         mesh,
@@ -168,6 +171,7 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
         g,
         keel_z,
         datum,
+        datum_note,
     })
 }
 
@@ -180,6 +184,7 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         g,
         keel_z,
         datum,
+        datum_note,
     } = build_hull(path, &file)?;
     if !(500.0..=2000.0).contains(&rho) {
         return Err(c.fail(
@@ -366,6 +371,7 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         g,
         keel_z,
         datum,
+        datum_note,
         items,
         tanks,
         openings,
@@ -402,4 +408,36 @@ fn condition_warnings(
         )?;
     }
     Ok(warnings)
+}
+
+/// One line saying which datum was taken, for a note.
+fn datum_description(datum: &Datum) -> String {
+    // Shortest round-trip form: the number as the user wrote it.
+    let number = |v: f64| format!("{}", v + 0.0);
+    let heights = if datum.baseline_given {
+        format!(
+            "heights and draughts from the moulded baseline at z = {} m ([hull] baseline_z)",
+            number(datum.baseline_z)
+        )
+    } else {
+        format!(
+            "heights and draughts from the mesh's lowest point, z = {} m; give [hull] baseline_z where a dome or keel hangs below the moulded baseline",
+            number(datum.baseline_z)
+        )
+    };
+    let [aft, fore] = datum.marks;
+    let marks = if datum.perpendiculars_given {
+        format!(
+            "draughts at the perpendiculars, x = {} and {} m",
+            number(aft),
+            number(fore)
+        )
+    } else {
+        format!(
+            "draughts at the mesh's ends, x = {} and {} m (give [hull] aft_perpendicular_x and fore_perpendicular_x for the perpendiculars)",
+            number(aft),
+            number(fore)
+        )
+    };
+    format!("{heights}; {marks}")
 }

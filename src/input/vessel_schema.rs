@@ -160,6 +160,10 @@ pub struct HullSection {
     /// are measured from it. Default: the mesh's lowest point, which is not
     /// the baseline where a sonar dome, a skeg or a keel hangs below it.
     pub baseline_z: Option<f64>,
+    /// The aft and fore perpendiculars, BODY x (m, forward): draughts are
+    /// read there. Both or neither; default: the mesh's ends.
+    pub aft_perpendicular_x: Option<f64>,
+    pub fore_perpendicular_x: Option<f64>,
 }
 
 #[derive(Debug, Deserialize, Clone, Copy, JsonSchema)]

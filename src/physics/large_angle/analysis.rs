@@ -36,6 +36,9 @@ pub struct StabilityRequest<'a> {
     pub g: f64,
     /// The keel's BODY z (the baseline for draughts and KG).
     pub keel_z: f64,
+    /// BODY x of the aft and fore draught marks: the perpendiculars, or the
+    /// hull's ends ([`crate::physics::mesh::Datum`]).
+    pub draught_marks: [f64; 2],
     pub items: &'a [LoadItem],
     /// Openings: name and BODY point.
     pub openings: &'a [(String, Vector3<f64>)],
@@ -88,19 +91,15 @@ pub struct StabilityAnalysis {
     pub results: Vec<RuleResult>,
 }
 
-/// Draughts on the baseline at the hull's aft end, middle and fore end.
-pub fn draughts(mesh: &Mesh, keel_z: f64, position: &Position) -> Draughts {
-    let (lo, hi) = mesh
-        .vertices
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-            (l.min(v.x), h.max(v.x))
-        });
+/// Draughts on the baseline at the aft and fore marks `marks` (BODY x: the
+/// perpendiculars, or the hull's ends) and midway between them.
+pub fn draughts(keel_z: f64, marks: [f64; 2], position: &Position) -> Draughts {
     let at = |x: f64| depth_of(&Vector3::new(x, 0.0, keel_z), position);
-    let (aft, fore) = (at(lo), at(hi));
+    let [aft_x, fore_x] = marks;
+    let (aft, fore) = (at(aft_x), at(fore_x));
     Draughts {
         aft,
-        mean: at(0.5 * (lo + hi)),
+        mean: at(0.5 * (aft_x + fore_x)),
         fore,
         trim: aft - fore,
     }
@@ -161,7 +160,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         free_surface_moment: totals.free_surface_moment,
     };
     let upright = case.upright()?;
-    let upright_draughts = draughts(req.mesh, req.keel_z, &upright.solution.position);
+    let upright_draughts = draughts(req.keel_z, req.draught_marks, &upright.solution.position);
     let floating = find_equilibrium(
         req.mesh,
         totals.mass,
@@ -169,7 +168,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         &totals.centre_of_gravity,
         upright.solution.position,
     )?;
-    let draughts_now = draughts(req.mesh, req.keel_z, &floating.position);
+    let draughts_now = draughts(req.keel_z, req.draught_marks, &floating.position);
     let h = &upright.solution.hydrostatics;
     let gm_solid = h.waterplane.transverse_inertia / h.volume
         - (h.centre_of_buoyancy.z - upright.solution.cg_earth.z);

@@ -7,6 +7,7 @@
 //! body frame; earth-fixed points are p_e = R(φ, θ) p + [0, 0, z] with
 //! R = R_y(θ) R_x(φ) (Fossen's zyx convention at ψ = 0), water where z_e > 0.
 
+mod datum;
 mod equilibrium;
 mod integrals;
 mod lid;
@@ -43,6 +44,7 @@ fn map_chunks<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T>
     }
 }
 
+pub use datum::{Datum, hull_datum};
 pub use equilibrium::{Equilibrium, find_equilibrium};
 pub use integrals::{
     MeshHydrostatics, Position, Quadrature, hydrostatics, hydrostatics_and_areas, rotation,
