@@ -491,3 +491,46 @@ fn huge_size_claims_are_refused_before_anything_is_allocated() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("more than the 1 MiB"), "{err}");
 }
+
+#[test]
+fn a_mesh_the_machine_cannot_hold_is_refused_up_front() {
+    // A sparse binary STL of 4·10⁷ triangles (2 GB, within the mesh size
+    // limit) read with 1.5 GB of address space (RLIMIT_AS): the memory a
+    // mesh of 1.2·10⁸ points takes is asked for before any is used, and
+    // refused: exit 2 naming the file, not an abort halfway.
+    use std::os::unix::process::CommandExt;
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let n: u64 = 40_000_000;
+    let file = std::fs::File::create(d.join("sparse.stl")).unwrap();
+    let mut head = vec![0u8; 84];
+    head[80..84].copy_from_slice(&(n as u32).to_le_bytes());
+    std::io::Write::write_all(&mut &file, &head).unwrap();
+    file.set_len(84 + 50 * n).unwrap();
+    let mut command = hydro();
+    command.current_dir(d).args(["hull", "sparse.stl"]);
+    let bytes: u64 = 1_500_000_000;
+    // SAFETY: only async-signal-safe calls between fork and exec.
+    unsafe {
+        command.pre_exec(move || {
+            let limit = libc::rlimit {
+                rlim_cur: bytes,
+                rlim_max: bytes,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    let started = Instant::now();
+    let out = command.output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("sparse.stl") && err.contains("120000000 corner points needs about 7.7 GB"),
+        "{err}"
+    );
+    assert!(started.elapsed() < Duration::from_secs(2));
+    one_line(&err);
+}

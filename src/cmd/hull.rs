@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use hydro::input::mesh_file::read_mesh;
 use hydro::input::vessel_file::parse_vessel_text;
 use hydro::input::vessel_schema::QuadratureName;
-use hydro::output::plot::{Figure, write_svg};
+use hydro::output::curves_of_form::{Curve, CurvesOfForm, write_curves_of_form_svg};
 use hydro::output::{Cell, Format, Report, Table, number_text};
 use hydro::physics::Vector3;
 use hydro::physics::frames::wamit_to_body;
@@ -369,25 +369,33 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         }
         let json = json!({"mesh": name, "rho_kg_m3": rho, "baseline_z_m": keel_depth, "rows": table.rows_json()});
         if let Some(plot) = &args.plot {
-            let figure = Figure::of_table(
-                &table.title,
-                &table,
-                ("draft_m", "draught above the keel T (m)"),
-                &[
-                    ("Δ (t)", &[("displacement_t", "displacement Δ")]),
-                    (
-                        "height above the keel (m)",
-                        &[("KB_m", "KB"), ("KM_T_m", "KM_T")],
-                    ),
-                    ("x from CO (m)", &[("LCB_m", "LCB"), ("LCF_m", "LCF")]),
-                    ("A_wp (m²)", &[("A_wp_m2", "waterplane area")]),
-                    (
-                        "TPC (t/cm), MCT 1 cm (t·m)",
-                        &[("TPC_t_cm", "TPC"), ("MCT_1cm_t_m", "MCT 1 cm")],
-                    ),
-                ],
-            );
-            write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+            let curves = [
+                ("displacement_t", "displacement Δ (t)"),
+                ("KB_m", "KB (m)"),
+                ("KM_T_m", "KM_T (m)"),
+                ("BM_L_m", "BM_L (m)"),
+                ("LCB_m", "LCB from CO (m)"),
+                ("LCF_m", "LCF from CO (m)"),
+                ("A_wp_m2", "waterplane area (m²)"),
+                ("TPC_t_cm", "TPC (t/cm)"),
+                ("MCT_1cm_t_m", "MCT 1 cm (t·m)"),
+                ("C_b", "C_B"),
+                ("C_wp", "C_WP"),
+            ];
+            let figure = CurvesOfForm {
+                title: table.title.clone(),
+                draught_label: "draught T (m)".into(),
+                curves: curves
+                    .iter()
+                    .filter_map(|(column, label)| {
+                        Some(Curve {
+                            label: label.to_string(),
+                            points: table.column_pairs("draft_m", column)?,
+                        })
+                    })
+                    .collect(),
+            };
+            write_curves_of_form_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
         }
         emit(&Report::new(vec![table], json), &args.output)?;
         return Ok(Outcome::Done);

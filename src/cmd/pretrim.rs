@@ -5,7 +5,7 @@ use super::{Outcome, OutputArgs, emit, note_line, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::scenario::{ScenarioLoads, load_scenario, parse_scenario};
-use hydro::output::plot::{Chart, Figure, Line, write_svg};
+use hydro::output::plot::{Band, Chart, Figure, Line, write_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::Vector3;
 use hydro::physics::ballast::{
@@ -313,7 +313,10 @@ fn write_plot(
             line("θ setpoint", &|s| s.setpoint.z.to_degrees()),
         ],
         events: events.clone(),
-        band: Some((-band, band, format!("settling band ±{band}°"))),
+        band: Some(Band {
+            half_width: band,
+            label: format!("settling bands ±{band}°"),
+        }),
     }];
     let heave_moves = run
         .samples

@@ -99,7 +99,12 @@ fn draw_gz(svg: &mut String, fig: &GzFigure) -> Result<(), String> {
         ))
         .map_err(err)?
         .label(format!("GM = {:.3} m at 57.3°", fig.gm))
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK));
+        // The legend's sample dashed as the line is: 6 on, 4 off over 18 px.
+        .legend(|(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (6, 0)], BLACK)
+                + PathElement::new(vec![(10, 0), (16, 0)], BLACK)
+        });
     let mut marks = vec![
         (30.0, "30°".to_string(), RGBColor(120, 120, 120)),
         (40.0, "40°".to_string(), RGBColor(120, 120, 120)),

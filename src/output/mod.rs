@@ -2,6 +2,7 @@
 //! JSON, one file per format behind the [`Exporter`] trait.
 
 mod csv_format;
+pub mod curves_of_form;
 pub mod file_write;
 pub mod gz_plot;
 mod json_format;
@@ -66,6 +67,24 @@ impl Table {
     pub fn push(&mut self, row: Vec<Cell>) {
         debug_assert_eq!(row.len(), self.columns.len());
         self.rows.push(row);
+    }
+
+    /// The (x, y) numbers of two columns, row by row, rows where either cell
+    /// is not a number left out; `None` when a column is not in the table.
+    pub fn column_pairs(&self, x: &str, y: &str) -> Option<Vec<(f64, f64)>> {
+        let index = |name: &str| self.columns.iter().position(|c| c == name);
+        let (xi, yi) = (index(x)?, index(y)?);
+        let value = |row: &[Cell], k: usize| match row.get(k) {
+            Some(Cell::Number(v)) => Some(*v),
+            Some(Cell::Integer(i)) => Some(*i as f64),
+            _ => None,
+        };
+        Some(
+            self.rows
+                .iter()
+                .filter_map(|r| Some((value(r, xi)?, value(r, yi)?)))
+                .collect(),
+        )
     }
 
     /// The rows as JSON objects keyed by the column names (the CSV header), so

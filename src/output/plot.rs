@@ -43,8 +43,42 @@ pub struct Chart {
     pub targets: Vec<Line>,
     /// Vertical marks at x with a label (load events).
     pub events: Vec<(f64, String)>,
-    /// A horizontal band (lo, hi, label), e.g. a settling band.
-    pub band: Option<(f64, f64, String)>,
+    /// A band of ± half width about each target (about 0 when there are
+    /// none), e.g. a settling band about the setpoints.
+    pub band: Option<Band>,
+}
+
+/// A tolerance band: ± `half_width` about a target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Band {
+    pub half_width: f64,
+    pub label: String,
+}
+
+/// Lines of one panel that lie on an earlier one (every point within 1e-6 of
+/// the panel's y range): (the later, the earlier) indices, so that the legend
+/// can say that a line hides another.
+fn coinciding(lines: &[Line], y_range: f64) -> Vec<(usize, usize)> {
+    let same = |a: &Line, b: &Line| {
+        a.points.len() == b.points.len()
+            && !a.points.is_empty()
+            && a.points.iter().zip(&b.points).all(|(p, q)| {
+                p.0 == q.0 && (p.1 - q.1).abs() <= 1e-6 * y_range.max(f64::MIN_POSITIVE)
+            })
+    };
+    (1..lines.len())
+        .filter_map(|k| (0..k).find(|&j| same(&lines[k], &lines[j])).map(|j| (k, j)))
+        .collect()
+}
+
+/// The band's outline about one target: the target + half width forward,
+/// then − half width back.
+fn band_outline(target: &[(f64, f64)], half_width: f64) -> Vec<(f64, f64)> {
+    target
+        .iter()
+        .map(|p| (p.0, p.1 + half_width))
+        .chain(target.iter().rev().map(|p| (p.0, p.1 - half_width)))
+        .collect()
 }
 
 /// A figure: title, the shared x axis with its unit, the panels top to bottom.
@@ -64,13 +98,6 @@ impl Figure {
         x: (&str, &str),
         panels: &[(&str, &[(&str, &str)])],
     ) -> Figure {
-        let index = |name: &str| table.columns.iter().position(|c| c == name);
-        let value = |row: &[super::Cell], k: usize| match row.get(k) {
-            Some(super::Cell::Number(v)) => Some(*v),
-            Some(super::Cell::Integer(i)) => Some(*i as f64),
-            _ => None,
-        };
-        let xi = index(x.0);
         let charts = panels
             .iter()
             .map(|(y_label, columns)| Chart {
@@ -78,15 +105,10 @@ impl Figure {
                 lines: columns
                     .iter()
                     .filter_map(|(column, label)| {
-                        let (xi, yi) = (xi?, index(column)?);
                         Some(Line {
                             style: None,
                             label: label.to_string(),
-                            points: table
-                                .rows
-                                .iter()
-                                .filter_map(|r| Some((value(r, xi)?, value(r, yi)?)))
-                                .collect(),
+                            points: table.column_pairs(x.0, column)?,
                         })
                     })
                     .collect(),
@@ -122,7 +144,7 @@ pub fn tick_label(v: f64, step: f64) -> String {
 }
 
 /// The range of a set of values, padded by 5 % (a flat set gets a unit span).
-fn padded_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
+pub(super) fn padded_range(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
@@ -220,7 +242,20 @@ fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Resul
             .iter()
             .chain(&chart.targets)
             .flat_map(|l| l.points.iter().map(|p| p.1))
-            .chain(chart.band.iter().flat_map(|b| [b.0, b.1]));
+            .chain(chart.band.iter().flat_map(|b| {
+                let about: Vec<f64> = if chart.targets.is_empty() {
+                    vec![0.0]
+                } else {
+                    chart
+                        .targets
+                        .iter()
+                        .flat_map(|t| t.points.iter().map(|p| p.1))
+                        .collect()
+                };
+                about
+                    .into_iter()
+                    .flat_map(move |v| [v - b.half_width, v + b.half_width])
+            }));
         let Some((y0, y1)) = padded_range(ys) else {
             continue;
         };
@@ -252,14 +287,29 @@ fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Resul
             .draw()
             .map_err(err)?;
         let mut legend: Vec<LegendEntry> = Vec::new();
-        if let Some((lo, hi, label)) = &chart.band {
+        if let Some(band) = &chart.band {
             let grey = RGBColor(0x99, 0x99, 0x99);
-            c.draw_series(std::iter::once(Rectangle::new(
-                [(x0, *lo), (x1, *hi)],
-                grey.mix(0.18).filled(),
-            )))
-            .map_err(err)?;
-            legend.push((label.clone(), grey, None, 8));
+            let about: Vec<(RGBColor, Vec<(f64, f64)>)> = if chart.targets.is_empty() {
+                vec![(grey, vec![(x0, 0.0), (x1, 0.0)])]
+            } else {
+                chart
+                    .targets
+                    .iter()
+                    .enumerate()
+                    .map(|(k, t)| {
+                        let (colour, _) = style(k, chart.lines.get(k).and_then(|l| l.style));
+                        (colour, t.points.clone())
+                    })
+                    .collect()
+            };
+            for (colour, target) in &about {
+                c.draw_series(std::iter::once(Polygon::new(
+                    band_outline(target, band.half_width),
+                    colour.mix(0.14).filled(),
+                )))
+                .map_err(err)?;
+            }
+            legend.push((band.label.clone(), grey, None, 8));
         }
         for (x, _) in &chart.events {
             c.draw_series(DashedLineSeries::new(
@@ -270,10 +320,24 @@ fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Resul
             ))
             .map_err(err)?;
         }
+        let hidden = coinciding(&chart.lines, y1 - y0);
         for (k, line) in chart.lines.iter().enumerate() {
             let (colour, dash) = style(k, line.style);
             draw_line(&mut c, &line.points, colour, dash, 2)?;
-            legend.push((line.label.clone(), colour, dash, 2));
+            let label = match hidden.iter().find(|(later, _)| *later == k) {
+                // Said in the legend, within its width (26 characters):
+                // by name, or by its row.
+                Some((_, earlier)) => {
+                    let named = format!("{} (on {})", line.label, chart.lines[*earlier].label);
+                    if named.chars().count() <= 26 {
+                        named
+                    } else {
+                        format!("{} (on row {})", line.label, earlier + 1)
+                    }
+                }
+                None => line.label.clone(),
+            };
+            legend.push((label, colour, dash, 2));
         }
         // Targets thin and dotted, in the colour of their line.
         for (k, target) in chart.targets.iter().enumerate() {
@@ -365,6 +429,41 @@ fn draw_line<DB: DrawingBackend>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_band_follows_its_target() {
+        // A setpoint stepping from 0 to 1 at t = 5: the band ±0.1 about it.
+        let target = [(0.0, 0.0), (5.0, 0.0), (5.0, 1.0), (10.0, 1.0)];
+        assert_eq!(
+            band_outline(&target, 0.1),
+            vec![
+                (0.0, 0.1),
+                (5.0, 0.1),
+                (5.0, 1.1),
+                (10.0, 1.1),
+                (10.0, 0.9),
+                (5.0, 0.9),
+                (5.0, -0.1),
+                (0.0, -0.1)
+            ]
+        );
+    }
+
+    #[test]
+    fn a_line_on_an_earlier_one_is_found() {
+        let line = |label: &str, ys: &[f64]| Line {
+            label: label.into(),
+            points: ys.iter().enumerate().map(|(i, &y)| (i as f64, y)).collect(),
+            style: None,
+        };
+        let lines = [
+            line("p1", &[0.0, 1.0, 2.0]),
+            line("p2", &[0.0, -1.0, -2.0]),
+            line("p3", &[0.0, 1.0 + 1e-9, 2.0]),
+            line("p4", &[0.0, 1.1, 2.0]),
+        ];
+        assert_eq!(coinciding(&lines, 4.0), vec![(2, 0)]);
+    }
 
     #[test]
     fn tick_labels_have_no_needless_zeros() {

@@ -241,6 +241,8 @@ pub(super) fn read_gdf(
     // A header may claim more panels than the file holds: reserve no more than
     // its length could hold (a point takes six bytes with its separators).
     let points = (4 * npan).min((length / 6) as usize + 16);
+    // Each mirror plane doubles the panels.
+    super::ensure_room(path, points << mirrors.len())?;
     let half = length.saturating_sub(body) / 2;
     let middle = if length.saturating_sub(body) >= TWO_HALVES {
         // After the line break that ends the line holding the middle.

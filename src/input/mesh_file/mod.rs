@@ -46,6 +46,32 @@ impl ReadAt for std::fs::File {
     }
 }
 
+/// Memory a mesh takes at most while it is read, welded and measured, a
+/// corner point (a 2-million-triangle STL peaked at 36 bytes a point, 218 MB).
+const PEAK_BYTES_PER_POINT: usize = 64;
+
+/// Refuses up front, naming the file, a mesh of `points` corner points that
+/// the machine cannot hold: the memory is asked for fallibly (and given back)
+/// before any is used, so that a lack of it is exit 2, not an abort halfway.
+fn ensure_room(path: &Path, points: usize) -> Result<(), InputError> {
+    let refuse = |bytes: f64| {
+        InputError::new(
+            path,
+            format!(
+                "a mesh of {points} corner points needs about {:.1} GB of memory, which this machine does not give",
+                bytes / 1e9
+            ),
+        )
+    };
+    let bytes = points
+        .checked_mul(PEAK_BYTES_PER_POINT)
+        .ok_or_else(|| refuse(points as f64 * PEAK_BYTES_PER_POINT as f64))?;
+    let mut probe: Vec<u8> = Vec::new();
+    probe
+        .try_reserve_exact(bytes)
+        .map_err(|_| refuse(bytes as f64))
+}
+
 fn cannot_read(path: &Path, e: std::io::Error) -> InputError {
     InputError::new(path, format!("cannot read file: {e}"))
 }

@@ -28,6 +28,7 @@ pub(super) fn read_binary_stl(
     source: &(impl ReadAt + ?Sized),
     n: usize,
 ) -> Result<Mesh, InputError> {
+    super::ensure_room(path, 3 * n)?;
     // The triangles [from, to), welded; or the first whose vertex is not finite.
     // A closed mesh of triangles has about one vertex for two; the first
     // half's welder takes the second's points and vertices too.
@@ -137,6 +138,7 @@ fn ascii_stretches(
     // one new vertex): room reserved for more, the table sized for fewer
     // (it grows; its slots are written at once, reserved room is not).
     let points = (length / 50) as usize;
+    super::ensure_room(path, points)?;
     let middle = if length >= ASCII_TWO_HALVES {
         // After a whole `endloop` line: no facet is open there.
         let endloop = |line: Option<&[u8]>| {
