@@ -15,12 +15,7 @@ checkout=${1:?usage: $0 PATH/TO/navaltoolbox-lib}
 stl="$checkout/rust/tests/data/dtmb5415.stl"
 [ -f "$stl" ] || { echo "$stl: not found" >&2; exit 2; }
 cd "$(dirname "$0")/.."
-venv=target/navaltoolbox-venv
-if [ ! -x "$venv/bin/python" ]; then
-  python3 -m venv "$venv"
-  "$venv/bin/pip" install --quiet navaltoolbox numpy
-fi
-cargo build --release --quiet
+. scripts/navaltoolbox-venv.sh
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 ln -s "$(cd "$(dirname "$stl")" && pwd)/$(basename "$stl")" "$work/dtmb5415.stl"

@@ -16,12 +16,7 @@
 # NavalToolbox into target/navaltoolbox-venv.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-venv=target/navaltoolbox-venv
-if [ ! -x "$venv/bin/python" ]; then
-  python3 -m venv "$venv"
-  "$venv/bin/pip" install --quiet navaltoolbox numpy
-fi
-cargo build --release --quiet
+. scripts/navaltoolbox-venv.sh
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$venv/bin/python" - "$work" <<'PY'

@@ -9,12 +9,7 @@
 #   bash scripts/compare-navaltoolbox.sh --large    # and hydro alone on a 10M-triangle STL
 set -euo pipefail
 cd "$(dirname "$0")/.."
-venv=target/navaltoolbox-venv
-if [ ! -x "$venv/bin/python" ]; then
-  python3 -m venv "$venv"
-  "$venv/bin/pip" install --quiet navaltoolbox numpy
-fi
-cargo build --release --quiet
+. scripts/navaltoolbox-venv.sh
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 sizes="10000 100000 1000000"

@@ -135,9 +135,15 @@ fn export_to_a_folder_names_the_files_after_the_vessel() {
     assert_eq!(code, Some(0), "{err}");
 }
 
-/// Runs hydro with writes past `bytes` failing (RLIMIT_FSIZE, SIGXFSZ
-/// ignored so that the write returns EFBIG): a sink that fails after N bytes.
-fn run_with_file_size_limit(dir: &Path, bytes: u64, args: &[&str]) -> (Option<i32>, String) {
+/// Runs hydro in `dir` under a resource limit (`setrlimit(resource, bytes)`
+/// in the child; SIGXFSZ ignored, so that a write past RLIMIT_FSIZE returns
+/// EFBIG: a sink that fails after N bytes).
+fn run_with_limit(
+    dir: &Path,
+    resource: libc::__rlimit_resource_t,
+    bytes: u64,
+    args: &[&str],
+) -> (Option<i32>, String) {
     use std::os::unix::process::CommandExt;
     let mut command = hydro();
     command.current_dir(dir).args(args);
@@ -149,7 +155,7 @@ fn run_with_file_size_limit(dir: &Path, bytes: u64, args: &[&str]) -> (Option<i3
                 rlim_cur: bytes,
                 rlim_max: bytes,
             };
-            if libc::setrlimit(libc::RLIMIT_FSIZE, &limit) != 0 {
+            if libc::setrlimit(resource, &limit) != 0 {
                 return Err(std::io::Error::last_os_error());
             }
             Ok(())
@@ -160,6 +166,21 @@ fn run_with_file_size_limit(dir: &Path, bytes: u64, args: &[&str]) -> (Option<i3
         out.status.code(),
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
+}
+
+/// Runs hydro with writes past `bytes` failing.
+fn run_with_file_size_limit(dir: &Path, bytes: u64, args: &[&str]) -> (Option<i32>, String) {
+    run_with_limit(dir, libc::RLIMIT_FSIZE, bytes, args)
+}
+
+/// A sparse binary STL of `n` triangles, its length matching its count (all
+/// zeros past the header: nothing on the disk).
+fn sparse_binary_stl(path: &Path, n: u64) {
+    let file = std::fs::File::create(path).unwrap();
+    let mut head = vec![0u8; 84];
+    head[80..84].copy_from_slice(&(n as u32).to_le_bytes());
+    std::io::Write::write_all(&mut &file, &head).unwrap();
+    file.set_len(84 + 50 * n).unwrap();
 }
 
 #[test]
@@ -452,12 +473,7 @@ fn huge_size_claims_are_refused_before_anything_is_allocated() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     // A sparse binary STL whose count of 10⁸ triangles matches its length.
-    let n: u64 = 100_000_000;
-    let file = std::fs::File::create(d.join("sparse.stl")).unwrap();
-    let mut head = vec![0u8; 84];
-    head[80..84].copy_from_slice(&(n as u32).to_le_bytes());
-    std::io::Write::write_all(&mut &file, &head).unwrap();
-    file.set_len(84 + 50 * n).unwrap();
+    sparse_binary_stl(&d.join("sparse.stl"), 100_000_000);
     let (code, err, took) = run_refs(d, &os(&["hull", "sparse.stl"]), 10);
     assert_eq!(code, Some(2), "{err}");
     assert!(
@@ -498,35 +514,12 @@ fn a_mesh_the_machine_cannot_hold_is_refused_up_front() {
     // limit) read with 1.5 GB of address space (RLIMIT_AS): the memory a
     // mesh of 1.2·10⁸ points takes is asked for before any is used, and
     // refused: exit 2 naming the file, not an abort halfway.
-    use std::os::unix::process::CommandExt;
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
-    let n: u64 = 40_000_000;
-    let file = std::fs::File::create(d.join("sparse.stl")).unwrap();
-    let mut head = vec![0u8; 84];
-    head[80..84].copy_from_slice(&(n as u32).to_le_bytes());
-    std::io::Write::write_all(&mut &file, &head).unwrap();
-    file.set_len(84 + 50 * n).unwrap();
-    let mut command = hydro();
-    command.current_dir(d).args(["hull", "sparse.stl"]);
-    let bytes: u64 = 1_500_000_000;
-    // SAFETY: only async-signal-safe calls between fork and exec.
-    unsafe {
-        command.pre_exec(move || {
-            let limit = libc::rlimit {
-                rlim_cur: bytes,
-                rlim_max: bytes,
-            };
-            if libc::setrlimit(libc::RLIMIT_AS, &limit) != 0 {
-                return Err(std::io::Error::last_os_error());
-            }
-            Ok(())
-        });
-    }
+    sparse_binary_stl(&d.join("sparse.stl"), 40_000_000);
     let started = Instant::now();
-    let out = command.output().unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
+    let (code, err) = run_with_limit(d, libc::RLIMIT_AS, 1_500_000_000, &["hull", "sparse.stl"]);
+    assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("sparse.stl") && err.contains("120000000 corner points needs about 7.7 GB"),
         "{err}"
