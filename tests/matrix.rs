@@ -7,67 +7,17 @@ mod common;
 #[test]
 fn every_subcommand_on_every_shipped_vessel() {
     let dir = tempfile::tempdir().unwrap();
-    let mut vessels: Vec<std::path::PathBuf> = std::fs::read_dir("vessels")
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
-    vessels.sort();
+    let vessels = common::shipped_vessels();
     assert!(vessels.len() >= 18);
     let mut ran = 0;
     for path in &vessels {
         let text = std::fs::read_to_string(path).unwrap();
-        let has = |section: &str| text.contains(section);
-        let condition = has("[lightship]");
-        let tanks = text.matches("[[tank]]").count();
-        // A closed hull (the WAMIT tanker's panels stop at the waterline).
-        let closed_hull = has("[hull]") && !has("tanker.gdf");
         let vessel = path.to_str().unwrap();
         let out = dir.path().join("export");
-        let commands: Vec<(Vec<&str>, bool)> = vec![
-            (vec!["restoring"], !condition),
-            (vec!["gm"], !condition),
-            (vec!["periods"], has("[hydrodynamics") && !condition),
-            (
-                vec!["response", "--dof", "roll", "--ratios", "0:0.3:3"],
-                has("[hydrodynamics") && !condition,
-            ),
-            (
-                vec!["simulate", "--phi", "5", "--duration", "60"],
-                has("[hydrodynamics") && !condition,
-            ),
-            (
-                vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
-                tanks >= 1 && !condition,
-            ),
-            (
-                vec![
-                    "pretrim",
-                    "--scenario",
-                    "vessels/scenarios/rocket-transfer.toml",
-                ],
-                has("[ballast]"),
-            ),
-            (vec!["hull"], has("[hull]") || condition),
-            (vec!["stability", "--heel", "0:10:60"], condition),
-            (
-                vec![
-                    "cross-curves",
-                    "--displacements",
-                    "1000t",
-                    "--heel",
-                    "0:20:60",
-                ],
-                condition || closed_hull,
-            ),
-            (
-                vec!["export", "--to", "wamit", "--out", out.to_str().unwrap()],
-                !condition,
-            ),
-        ];
+        let commands = common::subcommands_for(&text, out.to_str().unwrap());
         for (args, makes_sense) in commands {
             let mut all = vec![args[0], vessel];
-            all.extend(&args[1..]);
+            all.extend(args[1..].iter().copied());
             all.push("-q");
             let (code, _, err) = common::hydro_run(&all);
             let what = format!("hydro {}", all.join(" "));

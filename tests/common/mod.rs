@@ -454,3 +454,62 @@ pub fn energy_integral_period(
         / 3.0;
     4.0 * simpson
 }
+
+/// Every subcommand with arguments that exercise it, for a vessel file of
+/// text `text`, and whether it makes sense there (read from the file's
+/// sections): the matrix test's runs, and the output fixture's. `export`
+/// writes under `out`.
+pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)> {
+    let has = |section: &str| text.contains(section);
+    let condition = has("[lightship]");
+    let tanks = text.matches("[[tank]]").count();
+    // A closed hull (the WAMIT tanker's panels stop at the waterline).
+    let closed_hull = has("[hull]") && !has("tanker.gdf");
+    let dynamics = has("[hydrodynamics") && !condition;
+    vec![
+        (vec!["restoring"], !condition),
+        (vec!["gm"], !condition),
+        (vec!["periods"], dynamics),
+        (
+            vec!["response", "--dof", "roll", "--ratios", "0:0.3:3"],
+            dynamics,
+        ),
+        (vec!["simulate", "--phi", "5", "--duration", "60"], dynamics),
+        (
+            vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
+            tanks >= 1 && !condition,
+        ),
+        (
+            vec![
+                "pretrim",
+                "--scenario",
+                "vessels/scenarios/rocket-transfer.toml",
+            ],
+            has("[ballast]"),
+        ),
+        (vec!["hull"], has("[hull]") || condition),
+        (vec!["stability", "--heel", "0:10:60"], condition),
+        (
+            vec![
+                "cross-curves",
+                "--displacements",
+                "1000t",
+                "--heel",
+                "0:20:60",
+            ],
+            condition || closed_hull,
+        ),
+        (vec!["export", "--to", "wamit", "--out", out], !condition),
+    ]
+}
+
+/// The shipped vessel files (`vessels/*.toml`), sorted.
+pub fn shipped_vessels() -> Vec<std::path::PathBuf> {
+    let mut vessels: Vec<std::path::PathBuf> = std::fs::read_dir("vessels")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    vessels.sort();
+    vessels
+}
