@@ -2,8 +2,8 @@
 //! natural-period problems.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use hydro::input::hydrodynamic::wamit::parse_added_mass;
 use hydro::input::vessel_file::load_vessel;
-use hydro::input::wamit::parse_added_mass;
 use hydro::physics::periods::{
     OSCILLATING_DOFS, OscillationProblem, centre_of_flotation, coupled_modes, decoupled_mode,
 };

@@ -79,7 +79,7 @@ fn capytaine_runs_without_what_the_dataset_lacks_are_refused() {
 
 #[test]
 fn a_damaged_netcdf_header_is_an_error_not_an_allocation() {
-    use hydro::input::netcdf_classic::NetcdfFile;
+    use hydro::input::hydrodynamic::netcdf_classic::NetcdfFile;
     // Found by the mutation harness: a damaged count once asked the (since
     // replaced) reader for 36 GB and aborted the process.
     let mut bytes = b"CDF\x02".to_vec();

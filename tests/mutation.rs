@@ -355,7 +355,7 @@ fn mutated_added_mass_table() {
         1,
         csv.as_bytes(),
         &["tanker-table.csv"],
-        &|bytes| match hydro::input::added_mass_table::parse_csv(
+        &|bytes| match hydro::input::hydrodynamic::added_mass_table::parse_csv(
             &path,
             &String::from_utf8_lossy(bytes),
         ) {
@@ -590,7 +590,7 @@ fn mutated_multi_body_run() {
 /// the IS Code criteria).
 #[test]
 fn mutated_loading_conditions() {
-    use hydro::input::loading_condition::load_condition_text;
+    use hydro::input::vessel_file::loading_condition::load_condition_text;
     use hydro::physics::large_angle::{StabilityRequest, analyse};
     let heels: Vec<f64> = (0..=8).map(|k| (10.0 * k as f64).to_radians()).collect();
     for (k, name) in [

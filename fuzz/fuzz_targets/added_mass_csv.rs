@@ -6,5 +6,5 @@ use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
-    let _ = hydro::input::added_mass_table::parse_csv(Path::new("fuzz.csv"), &text);
+    let _ = hydro::input::hydrodynamic::added_mass_table::parse_csv(Path::new("fuzz.csv"), &text);
 });

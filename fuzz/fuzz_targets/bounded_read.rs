@@ -15,6 +15,6 @@ fuzz_target!(|data: &[u8]| {
         assert!(bytes.len() as u64 <= SizeLimit::Document.bytes());
     }
     let text = String::from_utf8_lossy(data);
-    let (rows, periods) = hydro::input::wamit::row_and_period_counts(&text);
+    let (rows, periods) = hydro::input::hydrodynamic::wamit::row_and_period_counts(&text);
     assert!(periods <= rows);
 });

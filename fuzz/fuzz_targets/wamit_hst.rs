@@ -6,5 +6,5 @@ use std::path::Path;
 
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
-    let _ = hydro::input::wamit::parse_hst(Path::new("fuzz.hst"), &text);
+    let _ = hydro::input::hydrodynamic::wamit::parse_hst(Path::new("fuzz.hst"), &text);
 });

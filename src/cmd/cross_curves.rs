@@ -4,7 +4,7 @@
 use super::{Outcome, OutputArgs, emit, parse_mass, parse_range};
 use anyhow::Context;
 use clap::Args;
-use hydro::input::loading_condition::{load_hull, load_hull_text};
+use hydro::input::vessel_file::loading_condition::{load_hull, load_hull_text};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::large_angle::GZ_HEELS;
 use hydro::physics::large_angle::cross_curves;

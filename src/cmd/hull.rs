@@ -6,7 +6,7 @@ use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::mesh_file::read_mesh;
 use hydro::input::vessel_file::parse_vessel_text;
-use hydro::input::vessel_schema::QuadratureName;
+use hydro::input::vessel_file::schema::QuadratureName;
 use hydro::output::curves_of_form::{Curve, CurvesOfForm, write_curves_of_form_svg};
 use hydro::output::{Cell, Format, Report, Table, number_text};
 use hydro::physics::Vector3;
@@ -213,7 +213,8 @@ fn vessel_hull(path: &std::path::Path) -> anyhow::Result<VesselHull> {
     let file = parse_vessel_text(&name, &text)?;
     if file.lightship.is_some() {
         // A loading condition: its mesh, and the mass and CG of its items.
-        let condition = hydro::input::loading_condition::load_condition_text(&name, &text)?;
+        let condition =
+            hydro::input::vessel_file::loading_condition::load_condition_text(&name, &text)?;
         for warning in &condition.warnings {
             super::warn(warning);
         }

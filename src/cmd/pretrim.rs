@@ -274,7 +274,7 @@ pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
 fn write_plot(
     plot: &std::path::Path,
     vessel: &hydro::physics::vessel::Vessel,
-    ballast: &hydro::input::vessel_schema::BallastSection,
+    ballast: &hydro::input::vessel_file::schema::BallastSection,
     scenario: &hydro::input::scenario::Scenario,
     run: &hydro::physics::ballast::BallastRun,
     settling_time: Option<f64>,

@@ -21,7 +21,7 @@ pub struct SchemaArgs {
 
 pub fn run(args: SchemaArgs) -> anyhow::Result<Outcome> {
     let schema = match args.document {
-        Document::Vessel => hydro::input::vessel_schema::json_schema(),
+        Document::Vessel => hydro::input::vessel_file::schema::json_schema(),
         Document::Scenario => hydro::input::scenario::json_schema(),
     };
     print_text(&format!("{}\n", serde_json::to_string_pretty(&schema)?))?;

@@ -4,7 +4,7 @@
 use super::{Outcome, OutputArgs, emit, note_line, parse_range, warn};
 use anyhow::Context;
 use clap::Args;
-use hydro::input::loading_condition::{load_condition, load_condition_text};
+use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
 use hydro::output::gz_plot::{GzFigure, write_gz_svg};
 use hydro::output::{Cell, Report, Table};
 use hydro::physics::large_angle::GZ_HEELS;

@@ -1,24 +1,11 @@
 //! The edges, inbound: readers that turn bytes into checked data. Every error names
 //! the file, the field or line, and what was expected.
 
-pub mod added_mass_table;
-mod capytaine;
-mod field_check;
 pub mod file_access;
-mod hydrodynamic_run;
-pub mod loading_condition;
+pub mod hydrodynamic;
 pub mod mesh_file;
-pub mod nemoh;
-pub mod netcdf_classic;
 pub mod scenario;
-pub mod veres;
-mod vessel_conditions;
-mod vessel_dynamics;
 pub mod vessel_file;
-pub mod vessel_schema;
-mod vessel_sections;
-pub mod wamit;
-mod wamit_run;
 
 use std::fmt;
 use std::path::{Path, PathBuf};

@@ -3,6 +3,7 @@
 //! Frames and signs follow the reference page: BODY axes x forward, y starboard,
 //! z down; DOF order surge, sway, heave, roll, pitch, yaw; SI units, angles in radians.
 
+pub mod added_mass;
 pub mod ballast;
 pub mod conditions;
 pub mod damped_modes;

@@ -241,7 +241,7 @@ pub struct Dynamics {
     pub rigid_body_mass: Matrix6<f64>,
     /// True when the inertia came from radii of gyration by vessel type (§5).
     pub inertia_is_estimate: bool,
-    pub added_mass: super::periods::AddedMass,
+    pub added_mass: super::added_mass::AddedMass,
     /// External linear damping (e.g. a WAMIT `.frc`'s), about CO.
     pub external_damping: Matrix6<f64>,
     /// External linear stiffness (moorings, a WAMIT `.frc`'s), about CO.

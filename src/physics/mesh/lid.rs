@@ -100,17 +100,6 @@ impl PlanarPieces {
     }
 }
 
-/// A lazily made [`PlanarPieces`], ignored by the mesh's comparisons (it is
-/// a function of the mesh).
-#[derive(Debug, Clone, Default)]
-pub(super) struct PieceCache(pub(super) std::sync::OnceLock<PlanarPieces>);
-
-impl PartialEq for PieceCache {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
 /// One chunk's sums.
 #[derive(Default)]
 struct Sums {
@@ -151,7 +140,7 @@ pub fn closed_hydrostatics(
     if !mesh.is_closed() {
         return hydrostatics(mesh, position, Quadrature::Exact);
     }
-    let pieces = mesh.planar_pieces();
+    let pieces = mesh.derived(PlanarPieces::of);
     let r = rotation(position.phi, position.theta);
     let (r1, r2, r3) = (
         r.row(0).transpose(),

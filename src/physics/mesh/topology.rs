@@ -24,9 +24,29 @@ pub struct Mesh {
     inconsistent_edges: Vec<[u32; 2]>,
     /// Vertices of the open edges along the highest level.
     open_top: Vec<usize>,
-    /// The faces as planar pieces with their BODY-axes integrals, made when
-    /// first asked for (closed-hull hydrostatics).
-    pieces: super::lid::PieceCache,
+    /// What another module derives from the mesh once and keeps with it (the
+    /// lid's planar pieces, for closed-hull hydrostatics), made when first
+    /// asked for. Typed by the module that makes it, so that this one names
+    /// none (no import circle).
+    derived: DerivedCache,
+}
+
+/// A lazily made value of one type derived from a mesh, ignored by the
+/// mesh's comparisons (it is a function of the mesh).
+#[derive(Debug, Default)]
+struct DerivedCache(std::sync::OnceLock<Box<dyn std::any::Any + Send + Sync>>);
+
+impl Clone for DerivedCache {
+    // A clone makes its own when asked: the value is a function of the mesh.
+    fn clone(&self) -> Self {
+        DerivedCache::default()
+    }
+}
+
+impl PartialEq for DerivedCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// What a mesh check found.
@@ -103,7 +123,7 @@ impl Mesh {
             open_edges: Vec::new(),
             inconsistent_edges: Vec::new(),
             open_top: Vec::new(),
-            pieces: super::lid::PieceCache::default(),
+            derived: DerivedCache::default(),
         };
         mesh.find_edges();
         let (top, tolerance) = mesh.top_level();
@@ -126,11 +146,17 @@ impl Mesh {
         self.open_edges.is_empty()
     }
 
-    /// The faces as planar pieces with their integrals (computed once).
-    pub(super) fn planar_pieces(&self) -> &super::lid::PlanarPieces {
-        self.pieces
+    /// The value `make` derives from the mesh, made once and kept. One type
+    /// a mesh: the lid's planar pieces are the only one.
+    pub(super) fn derived<T: std::any::Any + Send + Sync>(
+        &self,
+        make: impl FnOnce(&Mesh) -> T,
+    ) -> &T {
+        self.derived
             .0
-            .get_or_init(|| super::lid::PlanarPieces::of(self))
+            .get_or_init(|| Box::new(make(self)))
+            .downcast_ref::<T>()
+            .expect("one type of value derived from a mesh")
     }
 
     /// The number of faces.

@@ -1,7 +1,7 @@
 //! Field checks for the vessel file's builders: each error names the file and
 //! the field.
 
-use super::InputError;
+use crate::input::InputError;
 use std::path::Path;
 
 /// Field checks that name the field.

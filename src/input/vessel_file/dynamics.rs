@@ -1,10 +1,10 @@
 //! The vessel file's dynamics: rigid-body mass from inertia or radii of
 //! gyration, and added mass from a WAMIT run, a table or constants.
 
-use super::InputError;
 use super::field_check::Check;
-use super::hydrodynamic_run::HydrodynamicRun;
-use super::vessel_schema::{ConstantAddedMass, MatrixInput, VesselFile};
+use super::schema::{ConstantAddedMass, MatrixInput, VesselFile};
+use crate::input::InputError;
+use crate::input::hydrodynamic::HydrodynamicRun;
 use crate::physics::periods::AddedMass;
 use crate::physics::vessel::{Dynamics, Vessel, estimated_radii_of_gyration, rigid_body_mass};
 use nalgebra::{Matrix6, Vector3};
@@ -75,11 +75,13 @@ pub(super) fn build_dynamics(
     let added_mass = if let Some(a) = &h.added_mass {
         constant_added_mass(c, a, Some([m, inertia[0], inertia[1]]), vessel)?
     } else if let Some(rows) = &h.rows {
-        AddedMass::Table(super::added_mass_table::table_from_rows(
-            path,
-            "hydrodynamics.rows",
-            rows,
-        )?)
+        AddedMass::Table(
+            crate::input::hydrodynamic::added_mass_table::table_from_rows(
+                path,
+                "hydrodynamics.rows",
+                rows,
+            )?,
+        )
     } else {
         let rel = h.table.as_deref().expect("one form is present");
         let table_path = path.parent().unwrap_or(Path::new(".")).join(rel);
@@ -89,7 +91,9 @@ pub(super) fn build_dynamics(
                 format!("file {} does not exist", table_path.display()),
             ));
         }
-        AddedMass::Table(super::added_mass_table::read_csv(&table_path)?)
+        AddedMass::Table(crate::input::hydrodynamic::added_mass_table::read_csv(
+            &table_path,
+        )?)
     };
     Ok(Some(Dynamics {
         rigid_body_mass: mrb,

@@ -1,78 +1,42 @@
 //! The vessel description file (TOML or JSON, one schema; the extension picks the
 //! parser), checked and turned into a [`Vessel`]. The schema is in
-//! [`super::vessel_schema`], documented in `docs/vessel-format.md`; the sections
+//! [`self::schema`], documented in `docs/vessel-format.md`; the sections
 //! are built in `vessel_sections`, `vessel_dynamics` and `wamit_run`.
 
-use super::capytaine::read_capytaine;
-use super::field_check::Check;
-use super::nemoh::read_nemoh;
-use super::veres::read_veres;
-use super::vessel_conditions::{build_conditions, check_single_condition};
-use super::vessel_dynamics::{build_dynamics, rigid_body_mass_from_inertia};
-use super::vessel_schema::{BallastSection, KbEstimate, KindName, TypeName, VesselFile};
-use super::vessel_sections::{
-    build_area_table, build_tank, build_waterplane, check_ballast, hull_hydrostatics,
-    judge_tank_densities,
-};
-use super::wamit_run::read_wamit;
-use super::{InputError, read_document_text};
+mod conditions;
+mod dynamics;
+mod field_check;
+mod loaded;
+pub mod loading_condition;
+pub mod schema;
+mod sections;
+
+pub use loaded::{HullMesh, LoadedCondition, LoadedVessel};
+
+use crate::input::hydrodynamic::capytaine::read_capytaine;
+use crate::input::hydrodynamic::nemoh::read_nemoh;
+use crate::input::hydrodynamic::veres::read_veres;
+use crate::input::hydrodynamic::wamit_run::read_wamit;
+use crate::input::{InputError, read_document_text};
 use crate::physics::plausibility::{
     block_coefficient_verdict, mass_against_displacement, water_density_verdict,
 };
 use crate::physics::stability::morrish_kb;
-use crate::physics::vessel::{
-    Dynamics, Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType,
+use crate::physics::vessel::{Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType};
+use conditions::{build_conditions, check_single_condition};
+use dynamics::{build_dynamics, rigid_body_mass_from_inertia};
+use field_check::Check;
+use nalgebra::Vector3;
+use schema::{KbEstimate, KindName, TypeName, VesselFile};
+use sections::{
+    build_area_table, build_tank, build_waterplane, check_ballast, hull_hydrostatics,
+    judge_tank_densities,
 };
-use nalgebra::{Matrix6, Vector3};
-use std::path::{Path, PathBuf};
-
-/// A vessel file read and checked: the physics description plus what the ballast
-/// commands need.
-#[derive(Debug, Clone)]
-pub struct LoadedVessel {
-    pub path: PathBuf,
-    pub vessel: Vessel,
-    pub dynamics: Option<Dynamics>,
-    pub ballast: Option<BallastSection>,
-    /// Notes for the user (estimates made, defaults taken).
-    pub notes: Vec<String>,
-    /// Warnings: numbers possible but unusual against the vessel's own
-    /// geometry (a block coefficient of 0.02, a tank of 300 kg/m³).
-    pub warnings: Vec<String>,
-    /// Loading conditions (`[[hydrodynamics.condition]]`) by increasing draught;
-    /// empty for a file of one condition. `vessel` and `dynamics` are then the
-    /// first condition listed.
-    pub conditions: Vec<LoadedCondition>,
-    /// M_RB about CO: the dynamics' or, without them, from `[inertia]`.
-    pub rigid_body_mass: Option<Matrix6<f64>>,
-    /// The hull mesh of `[hull]`, for restoring forces exact at any attitude.
-    pub hull: Option<HullMesh>,
-}
-
-/// A vessel's hull mesh as read, and where from.
-#[derive(Debug, Clone)]
-pub struct HullMesh {
-    /// The mesh file, as found from the vessel file.
-    pub path: PathBuf,
-    /// `[hull].quadrature` as the file gave it.
-    pub quadrature: Option<super::vessel_schema::QuadratureName>,
-    pub mesh: crate::physics::mesh::Mesh,
-}
-
-/// One loading condition of a vessel file.
-#[derive(Debug, Clone)]
-pub struct LoadedCondition {
-    /// Its place in the file (0-based), for messages.
-    pub index: usize,
-    /// Draught T (m).
-    pub draft: f64,
-    pub vessel: Vessel,
-    pub dynamics: Dynamics,
-}
+use std::path::Path;
 
 /// Parses vessel text; the format follows the file name's extension.
 pub fn parse_vessel_text(path: &Path, text: &str) -> Result<VesselFile, InputError> {
-    super::parse_document(path, text, "a vessel description")
+    crate::input::parse_document(path, text, "a vessel description")
 }
 
 /// Reads, parses and checks a vessel file; WAMIT and table files it names are
@@ -92,7 +56,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     let c = Check { path };
     if let Some(h) = &file.hydrodynamics {
         if !h.condition.is_empty() {
-            return build_conditions(path, file);
+            return build_conditions(path, file, &build_vessel);
         }
         check_single_condition(&c, h)?;
     }
@@ -527,7 +491,7 @@ struct GivenDisplacement<'a> {
     /// The volume came from a mesh or a hydrodynamic run, not from the user.
     volume_from_geometry: bool,
     particulars: Option<Particulars>,
-    run: Option<&'a super::hydrodynamic_run::HydrodynamicRun>,
+    run: Option<&'a crate::input::hydrodynamic::HydrodynamicRun>,
     /// The run as the file names it.
     run_name: &'a str,
 }

@@ -10,10 +10,10 @@
 //! axes about CO: X = H(r)ᵀ T X T H(r), T = diag(1, −1, −1, 1, −1, −1), r that
 //! point in BODY axes.
 
-use super::file_access::find_like_windows;
-use super::hydrodynamic_run::HydrodynamicRun;
-use super::vessel_schema::EnvironmentSection;
-use super::{InputError, finite_number, read_text};
+use super::HydrodynamicRun;
+use crate::input::file_access::find_like_windows;
+use crate::input::vessel_file::schema::EnvironmentSection;
+use crate::input::{InputError, finite_number, read_text};
 use crate::physics::frames::{matrix_about_origin, wamit_point_to_body, wamit_to_body};
 use crate::physics::periods::FrequencyTable;
 use nalgebra::{Matrix3, Matrix6, Vector3};
@@ -260,7 +260,7 @@ pub fn parse_radiation(path: &Path, text: &str) -> Result<FrequencyTable, InputE
 }
 
 /// A NEMOH result folder named by a vessel file (`hydrodynamics.nemoh`).
-pub(super) fn read_nemoh(
+pub(crate) fn read_nemoh(
     vessel_path: &Path,
     folder: &str,
     env: Option<&EnvironmentSection>,

@@ -1,9 +1,10 @@
 //! A WAMIT run named by a vessel file: its `.out`, `.frc`, `.1` and `.hst` read
 //! and put together into dimensional data in BODY axes.
 
-use super::hydrodynamic_run::HydrodynamicRun;
-use super::vessel_schema::{EnvironmentSection, ExportedCounts};
-use super::{InputError, read_text, wamit};
+use super::HydrodynamicRun;
+use super::wamit;
+use crate::input::vessel_file::schema::{EnvironmentSection, ExportedCounts};
+use crate::input::{InputError, read_text};
 use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
 
@@ -12,7 +13,7 @@ use std::path::{Path, PathBuf};
 /// `.pot` beside it, the body origin XBODY it states is honoured: the run is
 /// moved from there to CO on the free surface above (the vessel file's
 /// sections are then about CO too); without one, the origin is CO.
-pub(super) fn read_wamit(
+pub(crate) fn read_wamit(
     vessel_path: &Path,
     base: &str,
     env: Option<&EnvironmentSection>,

@@ -15,9 +15,9 @@
 //! A, B and C do not depend on the heading; the 90° heading is taken (as MSS),
 //! else the first.
 
-use super::hydrodynamic_run::HydrodynamicRun;
-use super::vessel_schema::EnvironmentSection;
-use super::{InputError, finite_number, read_text};
+use super::HydrodynamicRun;
+use crate::input::vessel_file::schema::EnvironmentSection;
+use crate::input::{InputError, finite_number, read_text};
 use crate::physics::frames::{matrix_about_origin, veres_to_body};
 use crate::physics::periods::FrequencyTable;
 use nalgebra::{Matrix6, Vector3};
@@ -272,7 +272,7 @@ pub fn parse_hyd(path: &Path, text: &str) -> Result<(f64, f64), InputError> {
 
 /// A VERES run named by a vessel file (`hydrodynamics.veres`, the `.re7`; the
 /// `.hyd` beside it, same stem, gives the centre of buoyancy).
-pub(super) fn read_veres(
+pub(crate) fn read_veres(
     vessel_path: &Path,
     re7: &str,
     speed: f64,

@@ -1,27 +1,37 @@
-//! What a hydrodynamic run (WAMIT, ShipX/VERES) gives a vessel: the one
-//! format-neutral type its readers fill.
+//! Hydrodynamic data from other codes, a file a format: WAMIT (`wamit`, the
+//! run put together in `wamit_run`), ShipX/VERES, NEMOH, Capytaine (its
+//! NetCDF through `netcdf_classic`) and added-mass tables. Each fills the one
+//! format-neutral type here, [`HydrodynamicRun`]: what a run gives a vessel.
+
+pub mod added_mass_table;
+pub(crate) mod capytaine;
+pub mod nemoh;
+pub mod netcdf_classic;
+pub mod veres;
+pub mod wamit;
+pub(crate) mod wamit_run;
 
 use crate::physics::periods::FrequencyTable;
 use nalgebra::{Matrix6, Vector3};
 
 /// A run's data, SI units, BODY axes about CO.
-pub(super) struct HydrodynamicRun {
-    pub(super) rho: f64,
-    pub(super) g: f64,
+pub(crate) struct HydrodynamicRun {
+    pub(crate) rho: f64,
+    pub(crate) g: f64,
     /// The mass and displaced volume, where the run states them (a WAMIT-format
     /// export with only `.1` and `.hst` does not).
-    pub(super) mass: Option<f64>,
-    pub(super) volume: Option<f64>,
+    pub(crate) mass: Option<f64>,
+    pub(crate) volume: Option<f64>,
     /// The centres of gravity and buoyancy, where the run states them.
-    pub(super) cg: Option<Vector3<f64>>,
-    pub(super) cb: Option<Vector3<f64>>,
-    pub(super) restoring: Matrix6<f64>,
-    pub(super) rigid_body_mass: Option<Matrix6<f64>>,
-    pub(super) table: FrequencyTable,
-    pub(super) external_damping: Matrix6<f64>,
-    pub(super) external_stiffness: Matrix6<f64>,
+    pub(crate) cg: Option<Vector3<f64>>,
+    pub(crate) cb: Option<Vector3<f64>>,
+    pub(crate) restoring: Matrix6<f64>,
+    pub(crate) rigid_body_mass: Option<Matrix6<f64>>,
+    pub(crate) table: FrequencyTable,
+    pub(crate) external_damping: Matrix6<f64>,
+    pub(crate) external_stiffness: Matrix6<f64>,
     /// Defaults taken, for the user.
-    pub(super) notes: Vec<String>,
+    pub(crate) notes: Vec<String>,
 }
 
 impl HydrodynamicRun {
@@ -29,7 +39,7 @@ impl HydrodynamicRun {
     /// at `origin` from CO (BODY axes): X_CO = H(r)ᵀ X_P H(r) (reference §3),
     /// points moved by r. For a WAMIT run whose body origin (XBODY) is not on
     /// the free surface.
-    pub(super) fn moved_to_co(mut self, origin: &Vector3<f64>) -> HydrodynamicRun {
+    pub(crate) fn moved_to_co(mut self, origin: &Vector3<f64>) -> HydrodynamicRun {
         use crate::physics::frames::matrix_about_origin;
         let to_co = |m: &Matrix6<f64>| matrix_about_origin(m, origin);
         self.restoring = to_co(&self.restoring);

@@ -4,9 +4,9 @@
 //! `[[opening]]`, `[weather]`; docs/vessel-format.md).
 
 use super::field_check::Check;
-use super::vessel_schema::VesselFile;
-use super::vessel_sections::build_tank;
-use super::{InputError, read_document_text};
+use super::schema::VesselFile;
+use super::sections::build_tank;
+use crate::input::{InputError, read_document_text};
 use crate::physics::PhysicsError;
 use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
 use crate::physics::mesh::enclosed_volume;
@@ -71,7 +71,7 @@ pub fn load_condition(path: &Path) -> Result<LoadingCondition, InputError> {
 
 /// A loading condition from vessel text as if read from `path`.
 pub fn load_condition_text(path: &Path, text: &str) -> Result<LoadingCondition, InputError> {
-    let file: VesselFile = super::parse_document(path, text, "a vessel description")?;
+    let file: VesselFile = crate::input::parse_document(path, text, "a vessel description")?;
     build_condition(path, file)
 }
 
@@ -82,7 +82,7 @@ pub fn load_hull(path: &Path) -> Result<ClosedHull, InputError> {
 
 /// [`load_hull`] from vessel text as if read from `path`.
 pub fn load_hull_text(path: &Path, text: &str) -> Result<ClosedHull, InputError> {
-    let file: VesselFile = super::parse_document(path, text, "a vessel description")?;
+    let file: VesselFile = crate::input::parse_document(path, text, "a vessel description")?;
     build_hull(path, &file)
 }
 
@@ -101,7 +101,7 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
             format!("mesh file {} does not exist", mesh_path.display()),
         ));
     }
-    let mesh = super::mesh_file::read_mesh(&mesh_path)?;
+    let mesh = crate::input::mesh_file::read_mesh(&mesh_path)?;
     let report = mesh.check();
     if report.inconsistent_edges > 0 {
         let at = report.first_inconsistent_at.unwrap_or_default();
@@ -393,7 +393,7 @@ fn condition_warnings(
     only_lightship: bool,
 ) -> Result<Vec<String>, InputError> {
     let mut warnings = Vec::new();
-    super::vessel_sections::judge_tank_densities(c, tanks, &mut warnings)?;
+    super::sections::judge_tank_densities(c, tanks, &mut warnings)?;
     if let Ok(whole) = enclosed_volume(mesh) {
         let mass: f64 = items.iter().map(|i| i.mass).sum();
         let field = if only_lightship {

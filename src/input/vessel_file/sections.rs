@@ -1,11 +1,9 @@
 //! Builders for the vessel file's geometric sections: hull mesh, waterplane,
 //! area table, tanks and ballast, each checked field by field.
 
-use super::InputError;
 use super::field_check::Check;
-use super::vessel_schema::{
-    BallastSection, HullSection, QuadratureName, TankSection, WaterplaneSection,
-};
+use super::schema::{BallastSection, HullSection, QuadratureName, TankSection, WaterplaneSection};
+use crate::input::InputError;
 use crate::physics::stability::rectangular_surface_inertia;
 use crate::physics::vessel::Sounding;
 use crate::physics::vessel::{Particulars, Tank};
@@ -35,7 +33,7 @@ pub(super) fn hull_hydrostatics(
         )
         .in_field("hull.mesh"));
     }
-    let mesh = super::mesh_file::read_mesh(&mesh_path)?;
+    let mesh = crate::input::mesh_file::read_mesh(&mesh_path)?;
     let report = mesh.check();
     if report.inconsistent_edges > 0 {
         return Err(InputError::new(

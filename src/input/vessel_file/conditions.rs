@@ -5,10 +5,10 @@
 //! data and sections in place, so every check and default of one condition
 //! applies to each.
 
-use super::InputError;
 use super::field_check::Check;
-use super::vessel_file::{LoadedCondition, LoadedVessel, build_vessel};
-use super::vessel_schema::{HydrodynamicsSection, VesselFile};
+use super::loaded::{LoadedCondition, LoadedVessel};
+use super::schema::{HydrodynamicsSection, VesselFile};
+use crate::input::InputError;
 use std::path::Path;
 
 /// True when the section holds data of its own (a run, a table, rows, constants)
@@ -67,9 +67,18 @@ pub(super) fn check_single_condition(
     }
 }
 
+/// How one condition's vessel is built (`build_vessel`, passed in so that
+/// this module needs only the types it fills).
+type BuildOne = dyn Fn(&Path, VesselFile) -> Result<LoadedVessel, InputError>;
+
 /// The vessel of the first condition listed (what the commands other than
-/// `periods` see), with every condition sorted by draught.
-pub(super) fn build_conditions(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputError> {
+/// `periods` see), with every condition sorted by draught; each condition's
+/// vessel built by `build`.
+pub(super) fn build_conditions(
+    path: &Path,
+    file: VesselFile,
+    build: &BuildOne,
+) -> Result<LoadedVessel, InputError> {
     let c = Check { path };
     let h = file.hydrodynamics.as_ref().expect("called with conditions");
     if let Some(name) = data_fields(h).first() {
@@ -129,7 +138,7 @@ pub(super) fn build_conditions(path: &Path, file: VesselFile) -> Result<LoadedVe
             }
         }
         f.hydrodynamics = Some(data);
-        let loaded = build_vessel(path, f).map_err(|e| within(e, path, &field))?;
+        let loaded = build(path, f).map_err(|e| within(e, path, &field))?;
         let dynamics = loaded
             .dynamics
             .clone()

@@ -10,10 +10,10 @@
 //! coefficients are not numbers (Capytaine leaves NaN where it did not solve)
 //! are skipped, with a note.
 
-use super::InputError;
-use super::hydrodynamic_run::HydrodynamicRun;
+use super::HydrodynamicRun;
 use super::netcdf_classic::NetcdfFile;
-use super::vessel_schema::EnvironmentSection;
+use crate::input::InputError;
+use crate::input::vessel_file::schema::EnvironmentSection;
 use crate::physics::frames::{matrix_about_origin, wamit_point_to_body, wamit_to_body};
 use crate::physics::periods::FrequencyTable;
 use nalgebra::{Matrix6, Vector3};
@@ -22,7 +22,7 @@ use std::path::Path;
 /// The DOF names Capytaine writes for one rigid body, in order.
 const DOFS: [&str; 6] = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"];
 
-pub(super) fn read_capytaine(
+pub(crate) fn read_capytaine(
     vessel_path: &Path,
     file: &str,
     rotation_centre: Option<[f64; 3]>,
@@ -51,7 +51,8 @@ pub(super) fn read_capytaine(
         .in_field("hydrodynamics.rotation_centre"));
     }
     let bad = |what: String| InputError::new(&path, what);
-    let bytes = super::file_access::read_bytes(&path, super::file_access::SizeLimit::Data)?;
+    let bytes =
+        crate::input::file_access::read_bytes(&path, crate::input::file_access::SizeLimit::Data)?;
     let nc = NetcdfFile::parse(&bytes).map_err(|e| bad(format!("not a NetCDF-3 dataset: {e}")))?;
     let (nw, nr, ni) = (
         nc.dim("omega"),

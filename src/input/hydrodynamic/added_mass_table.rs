@@ -2,7 +2,7 @@
 //! columns `omega_rad_s` and any of `A11`..`A66`, `B11`..`B66` (SI units, BODY axes,
 //! about CO), or the same as inline rows of a vessel file (`omega`, `a33`, ...).
 
-use super::{InputError, read_text};
+use crate::input::{InputError, read_text};
 use crate::physics::periods::FrequencyTable;
 use nalgebra::Matrix6;
 use std::collections::BTreeMap;

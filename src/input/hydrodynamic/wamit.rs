@@ -1,7 +1,7 @@
 //! Readers for WAMIT output (`.1`, `.hst`, `.frc`, `.out`), as described in
 //! `shared/data/mss/README.md`, and their dimensional form in BODY axes.
 
-use super::{InputError, finite_number};
+use crate::input::{InputError, finite_number};
 use crate::physics::frames::{wamit_point_to_body, wamit_to_body};
 use crate::physics::periods::FrequencyTable;
 use nalgebra::{Matrix3, Matrix6, Vector3};
@@ -598,8 +598,8 @@ pub fn parse_out(path: &Path, text: &str) -> Result<RunSummary, InputError> {
 pub fn read_out(path: &Path) -> Result<RunSummary, InputError> {
     use std::io::BufRead;
     use std::io::Read;
-    let limit = super::file_access::SizeLimit::Data;
-    let file = super::file_access::open(path)?.file;
+    let limit = crate::input::file_access::SizeLimit::Data;
+    let file = crate::input::file_access::open(path)?.file;
     // The bound ends a read of a device or a pipe; a line is cut there too.
     let lines = std::io::BufReader::new(file.take(limit.bytes()))
         .lines()

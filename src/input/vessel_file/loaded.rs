@@ -1,0 +1,50 @@
+//! What a vessel file gives the commands once read and checked.
+
+use super::schema::BallastSection;
+use crate::physics::vessel::{Dynamics, Vessel};
+use nalgebra::Matrix6;
+use std::path::PathBuf;
+
+/// A vessel file read and checked: the physics description plus what the ballast
+/// commands need.
+#[derive(Debug, Clone)]
+pub struct LoadedVessel {
+    pub path: PathBuf,
+    pub vessel: Vessel,
+    pub dynamics: Option<Dynamics>,
+    pub ballast: Option<BallastSection>,
+    /// Notes for the user (estimates made, defaults taken).
+    pub notes: Vec<String>,
+    /// Warnings: numbers possible but unusual against the vessel's own
+    /// geometry (a block coefficient of 0.02, a tank of 300 kg/m³).
+    pub warnings: Vec<String>,
+    /// Loading conditions (`[[hydrodynamics.condition]]`) by increasing draught;
+    /// empty for a file of one condition. `vessel` and `dynamics` are then the
+    /// first condition listed.
+    pub conditions: Vec<LoadedCondition>,
+    /// M_RB about CO: the dynamics' or, without them, from `[inertia]`.
+    pub rigid_body_mass: Option<Matrix6<f64>>,
+    /// The hull mesh of `[hull]`, for restoring forces exact at any attitude.
+    pub hull: Option<HullMesh>,
+}
+
+/// A vessel's hull mesh as read, and where from.
+#[derive(Debug, Clone)]
+pub struct HullMesh {
+    /// The mesh file, as found from the vessel file.
+    pub path: PathBuf,
+    /// `[hull].quadrature` as the file gave it.
+    pub quadrature: Option<super::schema::QuadratureName>,
+    pub mesh: crate::physics::mesh::Mesh,
+}
+
+/// One loading condition of a vessel file.
+#[derive(Debug, Clone)]
+pub struct LoadedCondition {
+    /// Its place in the file (0-based), for messages.
+    pub index: usize,
+    /// Draught T (m).
+    pub draft: f64,
+    pub vessel: Vessel,
+    pub dynamics: Dynamics,
+}
