@@ -189,7 +189,7 @@ fn too_large(path: &Path, limit: SizeLimit, size: &str) -> InputError {
 }
 
 /// Opens `path` for reading without ever blocking for good: a directory is
-/// refused, and a named pipe is given [`FIFO_WAIT_MS`] to have a writer that
+/// refused, and a named pipe is given `FIFO_WAIT_MS` (5 s) to have a writer that
 /// writes. The file is recorded as read by this run.
 pub fn open(path: &Path) -> Result<Opened, InputError> {
     let metadata = std::fs::metadata(path).map_err(|e| cannot(path, e))?;

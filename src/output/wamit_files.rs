@@ -137,7 +137,7 @@ fn period_rows(table: &FrequencyTable, rho: f64) -> Vec<PeriodRows> {
 }
 
 /// `.1`: rows `PER I J Ā_ij B̄_ij` (B̄ not written at PER = −1, ω = 0, and PER
-/// = 0, ω = ∞), periods in WAMIT's order ([`period_rows`]); the same pairs at
+/// = 0, ω = ∞), periods in WAMIT's order (`period_rows`); the same pairs at
 /// every period (those not zero at some period), as WAMIT writes them, so
 /// that a reader can tell a cut period from a sparse one.
 pub fn added_mass_text(table: &FrequencyTable, rho: f64) -> String {

@@ -1,7 +1,7 @@
 //! Hydrodynamic data from other codes, a file a format: WAMIT (`wamit`, the
 //! run put together in `wamit_run`), ShipX/VERES, NEMOH, Capytaine (its
 //! NetCDF through `netcdf_classic`) and added-mass tables. Each fills the one
-//! format-neutral type here, [`HydrodynamicRun`]: what a run gives a vessel.
+//! format-neutral type here, `HydrodynamicRun`: what a run gives a vessel.
 
 pub mod added_mass_table;
 pub(crate) mod capytaine;
