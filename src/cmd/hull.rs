@@ -80,19 +80,6 @@ pub struct HullArgs {
     pub output: OutputArgs,
 }
 
-fn parse_cg(text: &str) -> anyhow::Result<Vector3<f64>> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| anyhow::anyhow!("--cg: expected X,Y,Z in metres, got '{text}'"))?;
-    anyhow::ensure!(
-        v.len() == 3 && v.iter().all(|x| x.is_finite()),
-        "--cg: expected X,Y,Z in metres, got '{text}'"
-    );
-    Ok(Vector3::new(v[0], v[1], v[2]))
-}
-
 /// Mesh warnings and errors, said where.
 fn check_mesh(mesh: &Mesh, name: &str) -> anyhow::Result<()> {
     let report = mesh.check();
@@ -402,7 +389,11 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         return Ok(Outcome::Done);
     }
 
-    let cg = args.cg.as_deref().map(parse_cg).transpose()?;
+    let cg = args
+        .cg
+        .as_deref()
+        .map(|t| super::values::point(t).map_err(|e| anyhow::anyhow!("--cg: {e}")))
+        .transpose()?;
     if let Some(m) = args.mass {
         anyhow::ensure!(
             m.is_finite() && m > 0.0,

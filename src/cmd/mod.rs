@@ -513,18 +513,9 @@ fn parse_range_of(
     Ok((0..=n).map(|k| start + step * k as f64).collect())
 }
 
-/// Numbers separated by commas, `count` of them, finite (option `--{option}`).
+/// [`values::numbers`] for option `--{option}`, its error named by it.
 fn numbers(option: &str, text: &str, count: usize, what: &str) -> anyhow::Result<Vec<f64>> {
-    let v: Vec<f64> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| anyhow::anyhow!("--{option}: expected {what}, got '{text}'"))?;
-    anyhow::ensure!(
-        v.len() == count && v.iter().all(|x| x.is_finite()),
-        "--{option}: expected {what} ({count} finite numbers), got '{text}'"
-    );
-    Ok(v)
+    values::numbers(text, count, what).map_err(|e| anyhow::anyhow!("--{option}: {e}"))
 }
 
 /// `--quaternion q0,q1,q2,q3` (scalar first) as a rotation matrix: within

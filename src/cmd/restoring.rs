@@ -59,18 +59,9 @@ fn parse_point(text: &str, cf: Option<Vector3<f64>>) -> anyhow::Result<(String, 
             "CF".into(),
             cf.context("--about cf: the vessel has no waterplane to give the centre of flotation")?,
         )),
-        other => {
-            let v: Vec<f64> = other
-                .split(',')
-                .map(|s| s.trim().parse::<f64>())
-                .collect::<Result<_, _>>()
-                .map_err(|_| {
-                    anyhow::anyhow!("--about: expected co, cf or X,Y,Z in metres, got '{text}'")
-                })?;
-            anyhow::ensure!(
-                v.len() == 3 && v.iter().all(|x| x.is_finite()),
-                "--about: expected co, cf or X,Y,Z in metres, got '{text}'"
-            );
+        _ => {
+            let v = super::values::numbers(text, 3, "co, cf or X,Y,Z in metres")
+                .map_err(|e| anyhow::anyhow!("--about: {e}"))?;
             Ok((
                 format!("{},{},{}", v[0], v[1], v[2]),
                 Vector3::new(v[0], v[1], v[2]),

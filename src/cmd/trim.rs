@@ -287,25 +287,20 @@ fn direction_text(d: &Vector3<f64>) -> String {
 /// convention, [`deck_load`]).
 fn known_disturbance(args: &TrimArgs, gravity: f64) -> anyhow::Result<Vector3<f64>> {
     let numbers = |option: &str, text: &str, what: &str| -> anyhow::Result<[f64; 3]> {
-        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-        let values: Vec<f64> = parts
-            .iter()
-            .map(|p| p.parse::<f64>().ok().filter(|v| v.is_finite()))
-            .collect::<Option<_>>()
-            .with_context(|| format!("{option}: expected {what}, got '{text}'"))?;
-        <[f64; 3]>::try_from(values)
-            .map_err(|_| anyhow::anyhow!("{option}: expected {what}, got '{text}'"))
+        let v = super::values::numbers(text, 3, what)
+            .map_err(|e| anyhow::anyhow!("{option}: {e}"))?;
+        Ok([v[0], v[1], v[2]])
     };
     let mut w = match &args.disturbance {
         Some(text) => Vector3::from(numbers(
             "--disturbance",
             text,
-            "three finite numbers W3,W4,W5 (N, N*m, N*m)",
+            "W3,W4,W5 in N, N*m, N*m",
         )?),
         None => Vector3::zeros(),
     };
     for text in &args.deck_load {
-        let [mass, x, y] = numbers("--deck-load", text, "MASS,X,Y (kg, m, m)")?;
+        let [mass, x, y] = numbers("--deck-load", text, "MASS,X,Y in kg, m, m")?;
         w += deck_load(mass, gravity, x, y);
     }
     Ok(w)

@@ -101,6 +101,28 @@ pub struct HarmonicForce {
     pub omega: f64,
 }
 
+/// `count` finite numbers separated by commas (`what` names them, with their
+/// units: "X,Y,Z in metres"): the one parser of every comma list option.
+pub fn numbers(text: &str, count: usize, what: &str) -> Result<Vec<f64>, String> {
+    let values: Option<Vec<f64>> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect();
+    match values {
+        Some(v) if v.len() == count => Ok(v),
+        _ => Err(format!(
+            "expected {what} ({count} finite numbers), got '{}'",
+            super::cut(text)
+        )),
+    }
+}
+
+/// A point X,Y,Z in metres, BODY axes.
+pub fn point(text: &str) -> Result<nalgebra::Vector3<f64>, String> {
+    let v = numbers(text, 3, "X,Y,Z in metres")?;
+    Ok(nalgebra::Vector3::new(v[0], v[1], v[2]))
+}
+
 pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
     use hydro::physics::periods::DOF_NAMES;
     let parts: Vec<&str> = text.split(':').collect();
