@@ -32,12 +32,18 @@ fn main() -> Result<(), Box<dyn Error>> {
     for (dof, name) in OSCILLATING_DOFS.iter().zip(MODE_NAMES) {
         // The root of ω² (M_ii + A_ii(ω)) = C_ii nearest 0.5 rad/s.
         let mode = decoupled_mode(&about, *dof, 0.5)?;
-        println!("  {name:5}  T = {:.4} s  ζ = {:.4}", mode.period, mode.damping_ratio);
+        println!(
+            "  {name:5}  T = {:.4} s  ζ = {:.4}",
+            mode.period, mode.damping_ratio
+        );
     }
     println!("coupled 6-DOF modes in the data's frequency range:");
     for mode in coupled_modes(&problem)? {
         let name = hydro::physics::periods::DOF_NAMES[mode.dof];
-        println!("  {name:5}  T = {:.4} s  ζ = {:.4}", mode.period, mode.damping_ratio);
+        println!(
+            "  {name:5}  T = {:.4} s  ζ = {:.4}",
+            mode.period, mode.damping_ratio
+        );
     }
     Ok(())
 }

@@ -655,3 +655,45 @@ fn moored_barge_rolls_with_two_wing_tanks_and_says_pitch_is_out_of_reach() {
         "{err}"
     );
 }
+
+#[test]
+fn a_trim_reaches_the_attitude_asked_and_round_off_is_zero() {
+    // The library's whole trim (issue 21: the decisions the command made now
+    // live in `ballast::trim`): for Example 4.3's tanks the attitude reached,
+    // G₃₄₅⁻¹(H ΔV + w), is η_d (to 1e-9 of it) with no residual, the changes
+    // are the closed form's (example_4_3_closed_form above) plus the
+    // disturbance's share; from empty tanks the base is zero; η_d = 0 with no
+    // disturbance reaches exactly 0, not round-off.
+    use hydro::physics::ballast::{TrimRequest, trim};
+    let v = semisub().vessel;
+    let centres: Vec<Vector3<f64>> = v.tanks.iter().map(|t| t.centre).collect();
+    let volumes: Vec<f64> = v.tanks.iter().map(|t| t.volume).collect();
+    let capacities: Vec<f64> = v.tanks.iter().map(|t| t.capacity).collect();
+    let eta = Vector3::new(0.3, 2f64.to_radians(), -1.5f64.to_radians());
+    let w = deck_load(50e3, v.environment.g, 10.0, -5.0);
+    let request = |eta_d: Vector3<f64>, disturbance: Vector3<f64>, from_empty: bool| TrimRequest {
+        g345: g345(),
+        rho_g: v.rho_g(),
+        tank_centres: &centres,
+        volumes: &volumes,
+        capacities: &capacities,
+        from_empty,
+        eta_d,
+        disturbance,
+    };
+    let t = trim(&request(eta, w, false)).unwrap();
+    assert!(t.solution.feasible);
+    assert!(
+        (t.achieved - eta).norm() <= 1e-9 * eta.norm(),
+        "{}",
+        t.achieved
+    );
+    assert!(t.residual.norm() <= 1e-9 * (g345() * eta).norm());
+    let expected = minimum_norm_volumes(&h(), &(g345() * eta - w)).unwrap();
+    assert!((&t.solution.change - &expected).amax() <= 1e-9 * expected.amax());
+    assert_eq!(t.base, DVector::from_column_slice(&volumes));
+    let empty = trim(&request(eta, w, true)).unwrap();
+    assert_eq!(empty.base, DVector::zeros(4));
+    let level = trim(&request(Vector3::zeros(), Vector3::zeros(), false)).unwrap();
+    assert_eq!(level.achieved, Vector3::zeros());
+}

@@ -79,3 +79,55 @@ fn descriptions_carry_units_and_defaults() {
         assert!(text.contains(expected), "{expected}");
     }
 }
+
+#[test]
+fn trims_json_output_is_its_schema() {
+    // `hydro schema output trim` (issue 21: the output's schema from its
+    // typed result): a valid JSON Schema that every trim's JSON meets — an
+    // exact one, a limited one, tanks out of reach, from empty, with a
+    // disturbance — with every key of the output among its properties and
+    // required, in the output's order; and a key the schema does not know
+    // (or a missing one) fails it.
+    let (code, json, err) = common::hydro_run(&["schema", "output", "trim"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(jsonschema::meta::is_valid(&json), "not a valid JSON Schema");
+    let validator = jsonschema::validator_for(&json).unwrap();
+    let properties: Vec<&String> = json["properties"].as_object().unwrap().keys().collect();
+    for args in [
+        &["trim", "--phi", "2"][..],
+        &["trim", "--z", "3", "--phi", "8", "--theta", "2"],
+        &["trim", "vessels/moored-barge.toml", "--theta", "1"],
+        &["trim", "--from-empty", "--z", "0.5"],
+        &[
+            "trim",
+            "--deck-load",
+            "100t,10,5",
+            "--disturbance",
+            "1e5,0,0",
+        ],
+    ] {
+        let mut all = args.to_vec();
+        all.extend(["--format", "json", "-q"]);
+        let (code, v, err) = common::hydro_run(&all);
+        assert!(matches!(code, Some(0) | Some(1)), "{args:?}: {err}");
+        assert!(
+            validator.is_valid(&v),
+            "{args:?}: {:?}",
+            validator.validate(&v).err()
+        );
+        let keys: Vec<&String> = v.as_object().unwrap().keys().collect();
+        assert_eq!(keys, properties, "{args:?}");
+        let mut extra = v.clone();
+        extra["unknown_m"] = 1.0.into();
+        let mut missing = v.clone();
+        missing.as_object_mut().unwrap().remove("residual");
+        assert!(
+            !validator.is_valid(&missing),
+            "{args:?}: a missing key passes"
+        );
+        assert!(
+            !validator.is_valid(&extra),
+            "{args:?}: an unknown key passes"
+        );
+    }
+}

@@ -1,5 +1,6 @@
 //! `hydro schema`: the JSON Schema of the vessel or scenario file, generated
-//! from the readers' own types, for editors (Taplo, VS Code) and validators.
+//! from the readers' own types, for editors (Taplo, VS Code) and validators;
+//! and of a command's JSON output, from its typed result.
 
 use super::{Outcome, print_text};
 use clap::{Args, ValueEnum};
@@ -10,6 +11,14 @@ pub enum Document {
     Vessel,
     /// A pretrimming scenario (`docs/scenario-format.md`)
     Scenario,
+    /// What a command prints with `--format json` (`hydro schema output trim`)
+    Output,
+}
+
+/// Commands whose output is a typed result (the others follow, issue 21).
+#[derive(Clone, Copy, ValueEnum)]
+pub enum TypedCommand {
+    Trim,
 }
 
 #[derive(Args)]
@@ -17,12 +26,22 @@ pub struct SchemaArgs {
     /// Which file's schema
     #[arg(value_enum)]
     pub document: Document,
+    /// With `output`: the command whose output
+    #[arg(value_enum)]
+    pub command: Option<TypedCommand>,
 }
 
 pub fn run(args: SchemaArgs) -> anyhow::Result<Outcome> {
-    let schema = match args.document {
-        Document::Vessel => hydro::input::vessel_file::schema::json_schema(),
-        Document::Scenario => hydro::input::scenario::json_schema(),
+    let schema = match (args.document, args.command) {
+        (Document::Vessel, None) => hydro::input::vessel_file::schema::json_schema(),
+        (Document::Scenario, None) => hydro::input::scenario::json_schema(),
+        (Document::Output, Some(TypedCommand::Trim)) => hydro::output::results::trim::json_schema(),
+        (Document::Output, None) => {
+            anyhow::bail!("schema output: expected the command whose output, one of: trim")
+        }
+        (_, Some(_)) => anyhow::bail!(
+            "schema: a command is named only after `output` (hydro schema output trim)"
+        ),
     };
     print_text(&format!("{}\n", serde_json::to_string_pretty(&schema)?))?;
     Ok(Outcome::Done)

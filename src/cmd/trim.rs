@@ -4,12 +4,11 @@ use super::{Outcome, OutputArgs, emit, load, note_line, radians, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel_text};
-use hydro::output::{Cell, Report, Table};
+use hydro::output::Report;
+use hydro::output::results::trim::{Attitude, TrimMode, TrimOutput};
 use hydro::physics::Vector3;
-use hydro::physics::ballast::{ballast_matrix, deck_load, heave_roll_pitch_block, trim_volumes};
+use hydro::physics::ballast::{TrimRequest, deck_load, heave_roll_pitch_block, trim};
 use hydro::physics::restoring::restoring_matrix;
-use nalgebra::DVector;
-use serde_json::json;
 use std::path::{Path, PathBuf};
 
 #[derive(Args)]
@@ -33,7 +32,8 @@ pub struct TrimArgs {
     /// (reference §6): heave force N (down), roll and pitch moments N·m
     #[arg(long, value_name = "W3,W4,W5", allow_hyphen_values = true)]
     pub disturbance: Option<String>,
-    /// A mass put on deck, MASS,X,Y (kg, m from CO): w = m g [1, y, −x];
+    /// A mass put on deck, MASS,X,Y (kg, or tonnes with `t` written; m from
+    /// CO): w = m g [1, y, −x];
     /// may be repeated, and adds to --disturbance
     #[arg(long, value_name = "KG,X,Y", allow_hyphen_values = true)]
     pub deck_load: Vec<String>,
@@ -75,32 +75,54 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
         radians("theta", args.theta)?,
     );
     let g345 = heave_roll_pitch_block(&restoring_matrix(vessel).with_context(|| name.clone())?);
-    let g345_inverse = g345
-        .try_inverse()
-        .with_context(|| format!("{name}: the heave-roll-pitch block of G is singular"))?;
     let centres: Vec<Vector3<f64>> = vessel.tanks.iter().map(|t| t.centre).collect();
-    let h = ballast_matrix(vessel.rho_g(), &centres);
-    let current = DVector::from_iterator(vessel.tanks.len(), vessel.tanks.iter().map(|t| t.volume));
-    let capacity =
-        DVector::from_iterator(vessel.tanks.len(), vessel.tanks.iter().map(|t| t.capacity));
-    let (lower, upper, base) = if args.from_empty {
-        (
-            DVector::zeros(current.len()),
-            capacity.clone(),
-            DVector::zeros(current.len()),
-        )
-    } else {
-        (-&current, &capacity - &current, current.clone())
-    };
+    let volumes: Vec<f64> = vessel.tanks.iter().map(|t| t.volume).collect();
+    let capacities: Vec<f64> = vessel.tanks.iter().map(|t| t.capacity).collect();
     let w = known_disturbance(&args, vessel.environment.g)?;
-    // G₃₄₅ η_d = g_o(ΔV) + w: the tanks carry what the disturbance does not.
-    let wanted = g345 * eta_d - w;
-    let solution = trim_volumes(&h, &wanted, &lower, &upper).with_context(|| name.clone())?;
-    // Round-off of the solve (1e-17 m where nothing should move) is 0.
-    let scale = (g345_inverse * w).abs() + (g345_inverse * wanted).abs() + eta_d.abs();
-    let achieved = (g345_inverse * (solution.achieved_load + w))
-        .zip_map(&scale, |a, s| if a.abs() <= 1e-12 * s { 0.0 } else { a });
-    let residual = wanted - solution.achieved_load;
+    let result = trim(&TrimRequest {
+        g345,
+        rho_g: vessel.rho_g(),
+        tank_centres: &centres,
+        volumes: &volumes,
+        capacities: &capacities,
+        from_empty: args.from_empty,
+        eta_d,
+        disturbance: w,
+    })
+    .with_context(|| name.clone())?;
+    say_what_was_reached(vessel, &result);
+    let output = TrimOutput::new(
+        vessel,
+        if args.from_empty {
+            TrimMode::FromEmpty
+        } else {
+            TrimMode::Change
+        },
+        Attitude {
+            z_m: args.z,
+            phi_deg: args.phi,
+            theta_deg: args.theta,
+        },
+        &w,
+        &result,
+    );
+    let json = serde_json::to_value(&output)?;
+    let tables = output.tables();
+    emit(&Report::new(tables, json), &args.output)?;
+    Ok(if result.solution.feasible {
+        Outcome::Done
+    } else {
+        Outcome::CheckFailed
+    })
+}
+
+/// What the filling could not do, said: directions out of the tanks' reach
+/// (a note when the setpoint needs none of them), tanks at a limit.
+fn say_what_was_reached(
+    vessel: &hydro::physics::vessel::Vessel,
+    result: &hydro::physics::ballast::Trim,
+) {
+    let (solution, achieved) = (&result.solution, result.achieved);
     let out_of_reach: Vec<String> = solution.out_of_reach.iter().map(direction_text).collect();
     if !out_of_reach.is_empty() {
         let text = format!(
@@ -143,121 +165,6 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
             achieved.z.to_degrees(),
         ));
     }
-
-    let limit_text = |l: i8| match l {
-        -1 => "empty",
-        1 => "full",
-        _ => "",
-    };
-    let mut tanks = Table::new(
-        format!(
-            "{} — ballast for z = {} m, phi = {} deg, theta = {} deg{}",
-            vessel.name,
-            args.z,
-            args.phi,
-            args.theta,
-            if args.from_empty {
-                " (from empty tanks)"
-            } else {
-                ""
-            }
-        ),
-        &[
-            "tank",
-            "x_m",
-            "y_m",
-            "z_m",
-            "current_volume_m3",
-            "new_volume_m3",
-            "change_m3",
-            "percent_full",
-            "new_level_m",
-            "at_limit",
-        ],
-    );
-    for (i, t) in vessel.tanks.iter().enumerate() {
-        let new_volume = base[i] + solution.change[i];
-        let at_limit = limit_text(solution.at_limit[i]);
-        tanks.push(vec![
-            t.name.clone().into(),
-            t.centre.x.into(),
-            t.centre.y.into(),
-            t.centre.z.into(),
-            t.volume.into(),
-            new_volume.into(),
-            (new_volume - t.volume).into(),
-            (100.0 * new_volume / t.capacity).into(),
-            t.sounding
-                .as_ref()
-                .and_then(|s| s.level_at(new_volume))
-                .into(),
-            if at_limit.is_empty() {
-                Cell::Empty
-            } else {
-                Cell::from(at_limit)
-            },
-        ]);
-    }
-    let tanks_json = tanks.rows_json();
-    let mut reached = Table::new(
-        if solution.feasible {
-            "trim reached (exact)"
-        } else {
-            "trim reached (best feasible filling)"
-        },
-        &["quantity", "desired", "achieved", "unit"],
-    );
-    reached.push(vec![
-        "z".into(),
-        args.z.into(),
-        achieved.x.into(),
-        "m".into(),
-    ]);
-    reached.push(vec![
-        "phi".into(),
-        args.phi.into(),
-        achieved.y.to_degrees().into(),
-        "deg".into(),
-    ]);
-    reached.push(vec![
-        "theta".into(),
-        args.theta.into(),
-        achieved.z.to_degrees().into(),
-        "deg".into(),
-    ]);
-    let mut residual_table = Table::new(
-        "residual G345 eta_d - w - H dV",
-        &["quantity", "value", "unit"],
-    );
-    residual_table.push(vec!["heave force".into(), residual.x.into(), "N".into()]);
-    residual_table.push(vec!["roll moment".into(), residual.y.into(), "N*m".into()]);
-    residual_table.push(vec!["pitch moment".into(), residual.z.into(), "N*m".into()]);
-    let json = json!({
-        "vessel": vessel.name,
-        "mode": if args.from_empty { "from-empty" } else { "change" },
-        "tanks": tanks_json,
-        "desired": {"z_m": args.z, "phi_deg": args.phi, "theta_deg": args.theta},
-        "achieved": {"z_m": achieved.x, "phi_deg": achieved.y.to_degrees(), "theta_deg": achieved.z.to_degrees()},
-        "disturbance": {"heave_N": w.x, "roll_N_m": w.y, "pitch_N_m": w.z},
-        "residual": {"heave_N": residual.x, "roll_N_m": residual.y, "pitch_N_m": residual.z},
-        "feasible": solution.feasible,
-        "out_of_reach": solution.out_of_reach.iter().map(|d| json!({"heave": d.x, "roll": d.y, "pitch": d.z})).collect::<Vec<_>>(),
-    });
-    let mut tables = vec![tanks, reached];
-    if w != Vector3::zeros() {
-        let mut table = Table::new("known disturbance w", &["quantity", "value", "unit"]);
-        table.push(vec!["heave force".into(), w.x.into(), "N".into()]);
-        table.push(vec!["roll moment".into(), w.y.into(), "N*m".into()]);
-        table.push(vec!["pitch moment".into(), w.z.into(), "N*m".into()]);
-        tables.push(table);
-    }
-    tables.push(residual_table);
-    emit(&Report::new(tables, json), &args.output)?;
-    Ok(if solution.feasible {
-        Outcome::Done
-    } else {
-        Outcome::CheckFailed
-    })
 }
 
 /// A direction of (heave force, roll moment, pitch moment), weighted by the
@@ -287,20 +194,30 @@ fn direction_text(d: &Vector3<f64>) -> String {
 /// convention, [`deck_load`]).
 fn known_disturbance(args: &TrimArgs, gravity: f64) -> anyhow::Result<Vector3<f64>> {
     let numbers = |option: &str, text: &str, what: &str| -> anyhow::Result<[f64; 3]> {
-        let v = super::values::numbers(text, 3, what)
-            .map_err(|e| anyhow::anyhow!("{option}: {e}"))?;
+        let v =
+            super::values::numbers(text, 3, what).map_err(|e| anyhow::anyhow!("{option}: {e}"))?;
         Ok([v[0], v[1], v[2]])
     };
     let mut w = match &args.disturbance {
-        Some(text) => Vector3::from(numbers(
-            "--disturbance",
-            text,
-            "W3,W4,W5 in N, N*m, N*m",
-        )?),
+        Some(text) => Vector3::from(numbers("--disturbance", text, "W3,W4,W5 in N, N*m, N*m")?),
         None => Vector3::zeros(),
     };
     for text in &args.deck_load {
-        let [mass, x, y] = numbers("--deck-load", text, "MASS,X,Y in kg, m, m")?;
+        // The mass as every mass option takes it: kg, or tonnes with `t`.
+        let (mass, at) = text.split_once(',').unwrap_or((text, ""));
+        let mass = super::mass_value(mass.trim())
+            .map_err(|e| anyhow::anyhow!("--deck-load: MASS: {e}"))?;
+        let [x, y, _] = numbers(
+            "--deck-load",
+            &format!("{at},0"),
+            "MASS,X,Y in kg (or t), m, m",
+        )
+        .map_err(|_| {
+            anyhow::anyhow!(
+                "--deck-load: expected MASS,X,Y in kg (or t), m, m, got '{}'",
+                super::cut(text)
+            )
+        })?;
         w += deck_load(mass, gravity, x, y);
     }
     Ok(w)

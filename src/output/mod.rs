@@ -7,6 +7,7 @@ pub mod file_write;
 pub mod gz_plot;
 mod json_format;
 pub mod plot;
+pub mod results;
 mod table_format;
 pub mod wamit_files;
 
@@ -67,6 +68,41 @@ impl Table {
     pub fn push(&mut self, row: Vec<Cell>) {
         debug_assert_eq!(row.len(), self.columns.len());
         self.rows.push(row);
+    }
+
+    /// A table of typed rows: one column a field, named as the row type's
+    /// serde names them (the JSON keys), so that names and units are written
+    /// once, on the type. A number is a `Number` (an integer an `Integer`), a
+    /// string `Text`, `None` an empty cell.
+    pub fn of_rows<T: serde::Serialize>(title: impl Into<String>, rows: &[T]) -> Table {
+        let objects: Vec<serde_json::Map<String, serde_json::Value>> = rows
+            .iter()
+            .map(|r| match serde_json::to_value(r) {
+                Ok(serde_json::Value::Object(o)) => o,
+                _ => serde_json::Map::new(),
+            })
+            .collect();
+        let columns: Vec<String> = objects
+            .first()
+            .map(|o| o.keys().cloned().collect())
+            .unwrap_or_default();
+        let cell = |v: Option<&serde_json::Value>| match v {
+            Some(serde_json::Value::Number(n)) => match n.as_i64() {
+                Some(i) if n.is_i64() || n.is_u64() => Cell::Integer(i),
+                _ => Cell::Number(n.as_f64().unwrap_or(f64::NAN)),
+            },
+            Some(serde_json::Value::String(s)) => Cell::Text(s.clone()),
+            Some(serde_json::Value::Bool(b)) => Cell::Bool(*b),
+            _ => Cell::Empty,
+        };
+        Table {
+            title: title.into(),
+            rows: objects
+                .iter()
+                .map(|o| columns.iter().map(|c| cell(o.get(c))).collect())
+                .collect(),
+            columns,
+        }
     }
 
     /// The (x, y) numbers of two columns, row by row, rows where either cell

@@ -337,6 +337,73 @@ fn polish(
     Some(change)
 }
 
+/// A trim to compute (reference §6): the heave-roll-pitch block G₃₄₅ of the
+/// vessel's restoring matrix, its tanks, and the equilibrium wanted,
+/// G₃₄₅ η_d = g_o(ΔV) + w.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrimRequest<'a> {
+    pub g345: Matrix3<f64>,
+    /// ρ g of the water in the tanks (N/m³).
+    pub rho_g: f64,
+    /// Each tank's centre (BODY axes, from CO, m).
+    pub tank_centres: &'a [Vector3<f64>],
+    /// Each tank's volume now and its capacity (m³).
+    pub volumes: &'a [f64],
+    pub capacities: &'a [f64],
+    /// η_d and volumes from empty tanks, instead of changes from now.
+    pub from_empty: bool,
+    /// z (m), φ, θ (rad).
+    pub eta_d: Vector3<f64>,
+    /// w: heave force (N, down), roll and pitch moments (N·m).
+    pub disturbance: Vector3<f64>,
+}
+
+/// A trim computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trim {
+    /// The volume changes, their limits and the load reached ([`trim_volumes`]).
+    pub solution: TrimSolution,
+    /// What the changes are added to: the volumes now, or zero from empty (m³).
+    pub base: DVector<f64>,
+    /// z (m), φ, θ (rad) reached: G₃₄₅⁻¹ (H ΔV + w), round-off of the solve
+    /// (below 1e-12 of the problem's scale) as 0.
+    pub achieved: Vector3<f64>,
+    /// G₃₄₅ η_d − w − H ΔV (N, N·m, N·m).
+    pub residual: Vector3<f64>,
+}
+
+/// Tank volumes for the trim `req` asks for (reference §6): y = G₃₄₅ η_d − w
+/// carried by the tanks, H ΔV = y within each tank's limits ([`trim_volumes`]),
+/// and the attitude that filling reaches, G₃₄₅ η = H ΔV + w.
+pub fn trim(req: &TrimRequest) -> Result<Trim, PhysicsError> {
+    let g345_inverse = req.g345.try_inverse().ok_or_else(|| {
+        PhysicsError::Singular("the heave-roll-pitch block of G is singular".into())
+    })?;
+    let h = ballast_matrix(req.rho_g, req.tank_centres);
+    let current = DVector::from_column_slice(req.volumes);
+    let capacity = DVector::from_column_slice(req.capacities);
+    let (lower, upper, base) = if req.from_empty {
+        let empty = DVector::zeros(current.len());
+        (empty.clone(), capacity.clone(), empty)
+    } else {
+        (-&current, &capacity - &current, current.clone())
+    };
+    let w = req.disturbance;
+    let wanted = req.g345 * req.eta_d - w;
+    let solution = trim_volumes(&h, &wanted, &lower, &upper)?;
+    // Round-off of the solve (1e-17 m where nothing should move) is 0.
+    let scale = (g345_inverse * w).abs() + (g345_inverse * wanted).abs() + req.eta_d.abs();
+    let achieved = (g345_inverse * (solution.achieved_load + w))
+        .zip_map(&scale, |a, s| if a.abs() <= 1e-12 * s { 0.0 } else { a });
+    let residual = wanted - solution.achieved_load;
+    Ok(Trim {
+        solution,
+        base,
+        achieved,
+        residual,
+    })
+}
+
 /// A pump: first-order flow dynamics T ṗ + p = sat(p_d), with limits that differ
 /// by direction, −max_reverse_flow ≤ p ≤ max_flow (m³/s, reference §6).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,240 @@
+//! `hydro trim`'s result: the tanks' new fillings, the attitude asked for
+//! and reached, the disturbance and the residual (reference §6).
+
+use crate::output::{Cell, Table};
+use crate::physics::Vector3;
+use crate::physics::ballast::Trim;
+use crate::physics::vessel::Vessel;
+use schemars::JsonSchema;
+use serde::Serialize;
+
+/// What `hydro trim` prints.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct TrimOutput {
+    pub vessel: String,
+    pub mode: TrimMode,
+    pub tanks: Vec<TankFilling>,
+    pub desired: Attitude,
+    pub achieved: Attitude,
+    pub disturbance: Loads,
+    pub residual: Loads,
+    /// Whether the attitude asked for is reached exactly.
+    pub feasible: bool,
+    /// Directions of (heave force, roll moment, pitch moment) no filling can
+    /// produce, each component scaled by the tanks' authority over it.
+    pub out_of_reach: Vec<Direction>,
+}
+
+/// Volumes as changes from the condition the file describes, or from empty
+/// tanks.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[serde(rename_all = "kebab-case")]
+pub enum TrimMode {
+    Change,
+    FromEmpty,
+}
+
+/// One tank before and after.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct TankFilling {
+    pub tank: String,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+    pub current_volume_m3: f64,
+    pub new_volume_m3: f64,
+    pub change_m3: f64,
+    pub percent_full: f64,
+    /// Above the tank's bottom, for a box tank or one with a level table.
+    pub new_level_m: Option<f64>,
+    pub at_limit: Option<TankLimit>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum TankLimit {
+    Empty,
+    Full,
+}
+
+/// Heave (m, down), roll and pitch (°).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct Attitude {
+    pub z_m: f64,
+    pub phi_deg: f64,
+    pub theta_deg: f64,
+}
+
+/// A heave force (N, down) and roll and pitch moments (N·m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct Loads {
+    #[serde(rename = "heave_N")]
+    pub heave_n: f64,
+    #[serde(rename = "roll_N_m")]
+    pub roll_n_m: f64,
+    #[serde(rename = "pitch_N_m")]
+    pub pitch_n_m: f64,
+}
+
+/// A direction of loads, dimensionless (see [`TrimOutput::out_of_reach`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct Direction {
+    pub heave: f64,
+    pub roll: f64,
+    pub pitch: f64,
+}
+
+impl Loads {
+    fn of(v: &Vector3<f64>) -> Loads {
+        Loads {
+            heave_n: v.x,
+            roll_n_m: v.y,
+            pitch_n_m: v.z,
+        }
+    }
+}
+
+impl TrimOutput {
+    /// The result of `trim` on `vessel` for `desired` (z in m, angles in
+    /// degrees as given) under the disturbance `disturbance`.
+    pub fn new(
+        vessel: &Vessel,
+        mode: TrimMode,
+        desired: Attitude,
+        disturbance: &Vector3<f64>,
+        trim: &Trim,
+    ) -> TrimOutput {
+        let s = &trim.solution;
+        let tanks = vessel
+            .tanks
+            .iter()
+            .enumerate()
+            .map(|(i, t)| {
+                let new_volume = trim.base[i] + s.change[i];
+                TankFilling {
+                    tank: t.name.clone(),
+                    x_m: t.centre.x,
+                    y_m: t.centre.y,
+                    z_m: t.centre.z,
+                    current_volume_m3: t.volume,
+                    new_volume_m3: new_volume,
+                    change_m3: new_volume - t.volume,
+                    percent_full: 100.0 * new_volume / t.capacity,
+                    new_level_m: t.sounding.as_ref().and_then(|l| l.level_at(new_volume)),
+                    at_limit: match s.at_limit[i] {
+                        -1 => Some(TankLimit::Empty),
+                        1 => Some(TankLimit::Full),
+                        _ => None,
+                    },
+                }
+            })
+            .collect();
+        let a = trim.achieved;
+        TrimOutput {
+            vessel: vessel.name.clone(),
+            mode,
+            tanks,
+            desired,
+            achieved: Attitude {
+                z_m: a.x,
+                phi_deg: a.y.to_degrees(),
+                theta_deg: a.z.to_degrees(),
+            },
+            disturbance: Loads::of(disturbance),
+            residual: Loads::of(&trim.residual),
+            feasible: s.feasible,
+            out_of_reach: s
+                .out_of_reach
+                .iter()
+                .map(|d| Direction {
+                    heave: d.x,
+                    roll: d.y,
+                    pitch: d.z,
+                })
+                .collect(),
+        }
+    }
+
+    /// The tables: the tanks, the attitude asked for and reached, the
+    /// disturbance (when there is one) and the residual.
+    pub fn tables(&self) -> Vec<Table> {
+        let d = self.desired;
+        let tanks = Table::of_rows(
+            format!(
+                "{} — ballast for z = {} m, phi = {} deg, theta = {} deg{}",
+                self.vessel,
+                d.z_m,
+                d.phi_deg,
+                d.theta_deg,
+                match self.mode {
+                    TrimMode::FromEmpty => " (from empty tanks)",
+                    TrimMode::Change => "",
+                }
+            ),
+            &self.tanks,
+        );
+        let mut reached = Table::new(
+            if self.feasible {
+                "trim reached (exact)"
+            } else {
+                "trim reached (best feasible filling)"
+            },
+            &["quantity", "desired", "achieved", "unit"],
+        );
+        let a = self.achieved;
+        for (quantity, want, got, unit) in [
+            ("z", d.z_m, a.z_m, "m"),
+            ("phi", d.phi_deg, a.phi_deg, "deg"),
+            ("theta", d.theta_deg, a.theta_deg, "deg"),
+        ] {
+            reached.push(vec![quantity.into(), want.into(), got.into(), unit.into()]);
+        }
+        let loads = |title: &str, l: &Loads| {
+            let mut t = Table::new(title, &["quantity", "value", "unit"]);
+            for (quantity, value, unit) in [
+                ("heave force", l.heave_n, "N"),
+                ("roll moment", l.roll_n_m, "N*m"),
+                ("pitch moment", l.pitch_n_m, "N*m"),
+            ] {
+                t.push(vec![quantity.into(), Cell::Number(value), unit.into()]);
+            }
+            t
+        };
+        let mut tables = vec![tanks, reached];
+        let w = self.disturbance;
+        if [w.heave_n, w.roll_n_m, w.pitch_n_m] != [0.0; 3] {
+            tables.push(loads("known disturbance w", &w));
+        }
+        tables.push(loads("residual G345 eta_d - w - H dV", &self.residual));
+        tables
+    }
+}
+
+/// The JSON Schema of what `hydro trim --format json` prints: the typed
+/// result with the two keys every report starts with.
+pub fn json_schema() -> serde_json::Value {
+    let mut schema = schemars::schema_for!(TrimOutput).to_value();
+    schema["title"] = "hydro trim output".into();
+    if let Some(properties) = schema["properties"].as_object_mut() {
+        let mut all = serde_json::Map::new();
+        all.insert(
+            "hydro_version".into(),
+            serde_json::json!({"type": "string", "description": "the hydro that printed it"}),
+        );
+        all.insert(
+            "schema_version".into(),
+            serde_json::json!({"type": "integer", "description": "the version of this output's layout"}),
+        );
+        all.extend(std::mem::take(properties));
+        *properties = all;
+    }
+    if let Some(required) = schema["required"].as_array_mut() {
+        required.splice(0..0, ["hydro_version".into(), "schema_version".into()]);
+    }
+    schema
+}
