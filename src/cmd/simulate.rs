@@ -14,11 +14,12 @@ use hydro::physics::periods::AddedMass;
 use hydro::physics::periods::{DOF_NAMES, coupled_modes};
 use hydro::physics::restoring::{restoring_forces, restoring_matrix};
 use hydro::physics::retardation::{
-    CumminsProblem, damping_cut_off, integrate_cummins, retardation,
+    CumminsProblem, cummins_grid, damping_cut_off, integrate_cummins, retardation,
 };
 use hydro::physics::simulate::{
-    MotionProblem, SMALL_ANGLE_LIMIT_DEG, Tolerance, coefficient_frequency, excited_dof, integrate,
-    largest_rotations, measured_period_and_decrement, static_offset, steady_amplitude,
+    MotionProblem, SMALL_ANGLE_LIMIT_DEG, TimeGrid, Tolerance, coefficient_frequency, excited_dof,
+    integrate, largest_rotations, measured_period_and_decrement, static_offset, steady_amplitude,
+    time_grid,
 };
 use serde_json::json;
 use std::path::PathBuf;
@@ -142,17 +143,16 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let excited = excited_dof(&start, &problem.restoring, forcing.map(|f| f.0));
     let omega = coefficient_frequency(args.omega, forcing.map(|f| f.2), &modes, excited)
         .expect("modes is not empty");
-    let slowest = modes.iter().map(|m| m.period).fold(0.0, f64::max);
-    let fastest = modes.iter().map(|m| m.period).fold(f64::INFINITY, f64::min);
-    let duration = args.duration.unwrap_or(20.0 * slowest);
-    let output_step = args.output_step.unwrap_or(fastest / 100.0);
-    anyhow::ensure!(
-        duration > 0.0
-            && duration.is_finite()
-            && output_step > 0.0
-            && duration / output_step <= 1e6,
-        "--duration and --output-step: expected positive times with at most 10⁶ samples"
-    );
+    let periods: Vec<f64> = modes.iter().map(|m| m.period).collect();
+    let fastest = periods.iter().copied().fold(f64::INFINITY, f64::min);
+    let TimeGrid {
+        duration,
+        output_step,
+    } = time_grid(&periods, args.duration, args.output_step).map_err(|_| {
+        anyhow::anyhow!(
+            "--duration and --output-step: expected positive times with at most 10⁶ samples"
+        )
+    })?;
     let added = problem.added_mass.added_mass_at(omega).with_context(|| {
         format!(
             "{path}: ω = {} rad/s lies outside the added-mass data",
@@ -275,19 +275,8 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
             args.memory.is_finite() && args.memory > 0.0 && args.memory <= 3600.0,
             "--memory: expected a positive time up to 3600 s"
         );
-        // RK4 at a step of a 200th of the fastest period, a whole number of
-        // steps an output sample; the kernel at half steps.
-        let per_sample = (output_step / (fastest / 200.0)).ceil().max(1.0);
-        let h = output_step / per_sample;
-        // The memory reaches no further back than the run is long, and each step
-        // sums over all of it: bound the work so that every run ends soon.
-        let memory = args.memory.min(duration);
-        let work = (duration / h) * (memory / h);
-        anyhow::ensure!(
-            work <= 5e7,
-            "--memory {} s over a {duration} s run at a step of {h:.4} s needs {work:.1e} kernel products; shorten --memory (K(t) has mostly decayed within a minute) or --duration",
-            args.memory
-        );
+        let (h, memory) = cummins_grid(output_step, fastest, duration, args.memory)
+            .map_err(|e| anyhow::anyhow!("--memory {} s: {e}", args.memory))?;
         let retardation = retardation(table, h / 2.0, memory).with_context(|| path.clone())?;
         if retardation.added_mass_infinity_spread > 0.05 {
             let tail = damping_cut_off(table);

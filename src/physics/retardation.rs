@@ -162,6 +162,39 @@ pub fn retardation(
     })
 }
 
+/// Kernel products a Cummins run may take (5·10⁷, a few seconds): each
+/// step sums the memory over all of it.
+pub const MAX_KERNEL_PRODUCTS: f64 = 5e7;
+
+/// The integration grid of a Cummins run: RK4 at a step h of a 200th of the
+/// fastest period, a whole number of steps an output sample (the kernel is
+/// sampled at h/2); the memory no longer than the run. Refused, saying how
+/// much work it would take, when (duration/h)(memory/h) exceeds
+/// [`MAX_KERNEL_PRODUCTS`]. Returns (h, memory) in s.
+pub fn cummins_grid(
+    output_step: f64,
+    fastest_period: f64,
+    duration: f64,
+    memory: f64,
+) -> Result<(f64, f64), PhysicsError> {
+    let per_sample = (output_step / (fastest_period / 200.0)).ceil().max(1.0);
+    let h = output_step / per_sample;
+    let memory = memory.min(duration);
+    let work = (duration / h) * (memory / h);
+    if work.is_nan() || work > MAX_KERNEL_PRODUCTS {
+        return Err(PhysicsError::InvalidValue {
+            what: "Cummins run".into(),
+            expected: format!(
+                "at most {MAX_KERNEL_PRODUCTS:.0e} kernel products; shorten the memory (K(t) has mostly decayed within a minute) or the duration"
+            ),
+            got: format!(
+                "a {memory} s memory over a {duration} s run at a step of {h:.4} s: {work:.1e}"
+            ),
+        });
+    }
+    Ok((h, memory))
+}
+
 /// What drives a Cummins run: [M_RB + A(∞)] η̈ + μ(t) + D η̇ + d_q |φ̇| φ̇ +
 /// g(η) = τ(t), μ(t) = ∫₀ᵗ K(t − τ) η̇(τ) dτ (only as much of the past as the
 /// kernel holds).
@@ -329,6 +362,17 @@ pub fn integrate_cummins(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_cummins_step_divides_the_output_step_and_the_work_is_bounded() {
+        // Fastest period 10 s: h ≤ 0.05 s, a whole number of steps in 0.2 s.
+        let (h, memory) = cummins_grid(0.2, 10.0, 100.0, 60.0).unwrap();
+        assert_eq!((h, memory), (0.05, 60.0));
+        // The memory no longer than the run.
+        assert_eq!(cummins_grid(0.2, 10.0, 30.0, 60.0).unwrap().1, 30.0);
+        // (3600/0.05)² = 5.2e9 products: refused.
+        assert!(cummins_grid(0.2, 10.0, 3600.0, 3600.0).is_err());
+    }
 
     #[test]
     fn the_cut_off_is_the_last_damping_over_its_peak() {

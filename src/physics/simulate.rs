@@ -285,6 +285,47 @@ pub fn excited_dof(start: &Vector6<f64>, restoring: &Matrix6<f64>, forced: Optio
         .unwrap_or(2)
 }
 
+/// The time grid of a run: its length and output step (s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeGrid {
+    pub duration: f64,
+    pub output_step: f64,
+}
+
+/// Samples a run may print (10⁶): beyond, the output is not for reading.
+pub const MAX_SAMPLES: f64 = 1e6;
+
+/// The time grid of a run over modes of periods `periods` (s): the duration
+/// asked for, else 20 of the slowest periods (room for the decay to show);
+/// the output step asked for, else a 100th of the fastest period (a smooth
+/// curve). Refused unless both are positive and finite with at most
+/// [`MAX_SAMPLES`] samples.
+pub fn time_grid(
+    periods: &[f64],
+    duration: Option<f64>,
+    output_step: Option<f64>,
+) -> Result<TimeGrid, PhysicsError> {
+    let slowest = periods.iter().copied().fold(0.0, f64::max);
+    let fastest = periods.iter().copied().fold(f64::INFINITY, f64::min);
+    let duration = duration.unwrap_or(20.0 * slowest);
+    let output_step = output_step.unwrap_or(fastest / 100.0);
+    if !(duration > 0.0
+        && duration.is_finite()
+        && output_step > 0.0
+        && duration / output_step <= MAX_SAMPLES)
+    {
+        return Err(PhysicsError::InvalidValue {
+            what: "time grid".into(),
+            expected: "positive times with at most 10⁶ samples".into(),
+            got: format!("duration {duration} s, output step {output_step} s"),
+        });
+    }
+    Ok(TimeGrid {
+        duration,
+        output_step,
+    })
+}
+
 /// The frequency at which constant A(ω) and B(ω) are taken in a run in time
 /// (the equation of motion with frequency-independent coefficients, Fossen
 /// §4's model): the one asked for; else a harmonic force's ω, since the
@@ -378,6 +419,31 @@ pub fn steady_amplitude(x: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_time_grid_defaults_to_twenty_slow_periods_at_a_hundredth_of_the_fast_one() {
+        let g = time_grid(&[8.0, 12.5, 9.0], None, None).unwrap();
+        assert_eq!(
+            g,
+            TimeGrid {
+                duration: 250.0,
+                output_step: 0.08
+            }
+        );
+        let g = time_grid(&[8.0], Some(60.0), Some(0.5)).unwrap();
+        assert_eq!(
+            g,
+            TimeGrid {
+                duration: 60.0,
+                output_step: 0.5
+            }
+        );
+        // 10⁶ samples pass, one more is refused; so is a zero or infinite time.
+        assert!(time_grid(&[1.0], Some(1e6), Some(1.0)).is_ok());
+        assert!(time_grid(&[1.0], Some(1e6 + 1.0), Some(1.0)).is_err());
+        assert!(time_grid(&[1.0], Some(0.0), None).is_err());
+        assert!(time_grid(&[1.0], Some(f64::INFINITY), None).is_err());
+    }
 
     #[test]
     fn the_static_offset_solves_the_heave_roll_pitch_block() {
