@@ -80,33 +80,18 @@ fn descriptions_carry_units_and_defaults() {
     }
 }
 
-#[test]
-fn trims_json_output_is_its_schema() {
-    // `hydro schema output trim` (issue 21: the output's schema from its
-    // typed result): a valid JSON Schema that every trim's JSON meets — an
-    // exact one, a limited one, tanks out of reach, from empty, with a
-    // disturbance — with every key of the output among its properties and
-    // required, in the output's order; and a key the schema does not know
-    // (or a missing one) fails it.
-    let (code, json, err) = common::hydro_run(&["schema", "output", "trim"]);
+/// `hydro schema output COMMAND` (issue 21: an output's schema from its
+/// typed result) is a valid JSON Schema that every run's JSON meets, with
+/// every key of the output among its properties in the output's order; a
+/// key the schema does not know, or one missing, fails it.
+fn output_meets_its_schema(command: &str, runs: &[Vec<&str>]) {
+    let (code, json, err) = common::hydro_run(&["schema", "output", command]);
     assert_eq!(code, Some(0), "{err}");
     assert!(jsonschema::meta::is_valid(&json), "not a valid JSON Schema");
     let validator = jsonschema::validator_for(&json).unwrap();
     let properties: Vec<&String> = json["properties"].as_object().unwrap().keys().collect();
-    for args in [
-        &["trim", "--phi", "2"][..],
-        &["trim", "--z", "3", "--phi", "8", "--theta", "2"],
-        &["trim", "vessels/moored-barge.toml", "--theta", "1"],
-        &["trim", "--from-empty", "--z", "0.5"],
-        &[
-            "trim",
-            "--deck-load",
-            "100t,10,5",
-            "--disturbance",
-            "1e5,0,0",
-        ],
-    ] {
-        let mut all = args.to_vec();
+    for args in runs {
+        let mut all = args.clone();
         all.extend(["--format", "json", "-q"]);
         let (code, v, err) = common::hydro_run(&all);
         assert!(matches!(code, Some(0) | Some(1)), "{args:?}: {err}");
@@ -119,15 +104,51 @@ fn trims_json_output_is_its_schema() {
         assert_eq!(keys, properties, "{args:?}");
         let mut extra = v.clone();
         extra["unknown_m"] = 1.0.into();
-        let mut missing = v.clone();
-        missing.as_object_mut().unwrap().remove("residual");
-        assert!(
-            !validator.is_valid(&missing),
-            "{args:?}: a missing key passes"
-        );
         assert!(
             !validator.is_valid(&extra),
             "{args:?}: an unknown key passes"
         );
+        let mut missing = v.clone();
+        missing.as_object_mut().unwrap().remove("vessel");
+        assert!(
+            !validator.is_valid(&missing),
+            "{args:?}: a missing key passes"
+        );
     }
+}
+
+#[test]
+fn trims_json_output_is_its_schema() {
+    // An exact trim, a limited one, tanks out of reach, from empty, with a
+    // disturbance.
+    output_meets_its_schema(
+        "trim",
+        &[
+            vec!["trim", "--phi", "2"],
+            vec!["trim", "--z", "3", "--phi", "8", "--theta", "2"],
+            vec!["trim", "vessels/moored-barge.toml", "--theta", "1"],
+            vec!["trim", "--from-empty", "--z", "0.5"],
+            vec![
+                "trim",
+                "--deck-load",
+                "100t,10,5",
+                "--disturbance",
+                "1e5,0,0",
+            ],
+        ],
+    );
+}
+
+#[test]
+fn gms_json_output_is_its_schema() {
+    // Every shipped vessel `gm` runs on (tanks, suspended loads, GM given,
+    // an upper bound, an underwater vehicle among them).
+    let vessels: Vec<String> = common::shipped_vessels()
+        .iter()
+        .filter(|p| !std::fs::read_to_string(p).unwrap().contains("[lightship]"))
+        .map(|p| p.to_str().unwrap().to_string())
+        .collect();
+    assert!(vessels.len() >= 15);
+    let runs: Vec<Vec<&str>> = vessels.iter().map(|v| vec!["gm", v.as_str()]).collect();
+    output_meets_its_schema("gm", &runs);
 }

@@ -18,6 +18,7 @@ pub enum Document {
 /// Commands whose output is a typed result (the others follow, issue 21).
 #[derive(Clone, Copy, ValueEnum)]
 pub enum TypedCommand {
+    Gm,
     Trim,
 }
 
@@ -35,9 +36,15 @@ pub fn run(args: SchemaArgs) -> anyhow::Result<Outcome> {
     let schema = match (args.document, args.command) {
         (Document::Vessel, None) => hydro::input::vessel_file::schema::json_schema(),
         (Document::Scenario, None) => hydro::input::scenario::json_schema(),
-        (Document::Output, Some(TypedCommand::Trim)) => hydro::output::results::trim::json_schema(),
+        (Document::Output, Some(command)) => {
+            use hydro::output::results::{gm::GmOutput, output_schema, trim::TrimOutput};
+            match command {
+                TypedCommand::Gm => output_schema::<GmOutput>("gm"),
+                TypedCommand::Trim => output_schema::<TrimOutput>("trim"),
+            }
+        }
         (Document::Output, None) => {
-            anyhow::bail!("schema output: expected the command whose output, one of: trim")
+            anyhow::bail!("schema output: expected the command whose output, one of: gm, trim")
         }
         (_, Some(_)) => anyhow::bail!(
             "schema: a command is named only after `output` (hydro schema output trim)"

@@ -214,27 +214,3 @@ impl TrimOutput {
         tables
     }
 }
-
-/// The JSON Schema of what `hydro trim --format json` prints: the typed
-/// result with the two keys every report starts with.
-pub fn json_schema() -> serde_json::Value {
-    let mut schema = schemars::schema_for!(TrimOutput).to_value();
-    schema["title"] = "hydro trim output".into();
-    if let Some(properties) = schema["properties"].as_object_mut() {
-        let mut all = serde_json::Map::new();
-        all.insert(
-            "hydro_version".into(),
-            serde_json::json!({"type": "string", "description": "the hydro that printed it"}),
-        );
-        all.insert(
-            "schema_version".into(),
-            serde_json::json!({"type": "integer", "description": "the version of this output's layout"}),
-        );
-        all.extend(std::mem::take(properties));
-        *properties = all;
-    }
-    if let Some(required) = schema["required"].as_array_mut() {
-        required.splice(0..0, ["hydro_version".into(), "schema_version".into()]);
-    }
-    schema
-}
