@@ -45,7 +45,7 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
     };
     let name = args.vessel.display().to_string();
     let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
-    let rows = cross_curves(&hull.mesh, hull.rho, hull.keel_z, &masses, &heels)
+    let rows = cross_curves(&hull.mesh, hull.rho, hull.datum.baseline_z, &masses, &heels)
         .with_context(|| name.clone())?;
     let columns: Vec<String> = std::iter::once("heel_deg".to_string())
         .chain(displacements_t.iter().map(|d| format!("KN_m_at_{d}t")))

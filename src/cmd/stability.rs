@@ -56,8 +56,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         mesh: &condition.mesh,
         rho: condition.rho,
         g: condition.g,
-        keel_z: condition.keel_z,
-        draught_marks: condition.datum.marks,
+        datum: condition.datum,
         items: &condition.items,
         openings: &openings,
         wind: condition.wind.as_ref(),
@@ -65,7 +64,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     };
     let a = analyse(&request).with_context(|| name.clone())?;
     let t = &a.totals;
-    let kg = condition.keel_z - t.centre_of_gravity.z;
+    let kg = condition.datum.baseline_z - t.centre_of_gravity.z;
 
     if a.gm_corrected < 0.0 {
         warn(&format!(
@@ -100,7 +99,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
             it.centre.x.into(),
             it.centre.y.into(),
             it.centre.z.into(),
-            (condition.keel_z - it.centre.z).into(),
+            (condition.datum.baseline_z - it.centre.z).into(),
             (it.free_surface_moments[0] / 1000.0).into(),
         ]);
     }

@@ -207,17 +207,13 @@ fn known_disturbance(args: &TrimArgs, gravity: f64) -> anyhow::Result<Vector3<f6
         let (mass, at) = text.split_once(',').unwrap_or((text, ""));
         let mass = super::mass_value(mass.trim())
             .map_err(|e| anyhow::anyhow!("--deck-load: MASS: {e}"))?;
-        let [x, y, _] = numbers(
-            "--deck-load",
-            &format!("{at},0"),
-            "MASS,X,Y in kg (or t), m, m",
-        )
-        .map_err(|_| {
+        let xy = super::values::numbers(at, 2, "X,Y in m").map_err(|_| {
             anyhow::anyhow!(
                 "--deck-load: expected MASS,X,Y in kg (or t), m, m, got '{}'",
                 super::cut(text)
             )
         })?;
+        let (x, y) = (xy[0], xy[1]);
         w += deck_load(mass, gravity, x, y);
     }
     Ok(w)

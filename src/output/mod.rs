@@ -87,9 +87,10 @@ impl Table {
             .map(|o| o.keys().cloned().collect())
             .unwrap_or_default();
         let cell = |v: Option<&serde_json::Value>| match v {
+            // A float stays a float (2.0 is not an integer to serde_json).
             Some(serde_json::Value::Number(n)) => match n.as_i64() {
-                Some(i) if n.is_i64() || n.is_u64() => Cell::Integer(i),
-                _ => Cell::Number(n.as_f64().unwrap_or(f64::NAN)),
+                Some(i) => Cell::Integer(i),
+                None => Cell::Number(n.as_f64().unwrap_or(f64::NAN)),
             },
             Some(serde_json::Value::String(s)) => Cell::Text(s.clone()),
             Some(serde_json::Value::Bool(b)) => Cell::Bool(*b),

@@ -13,6 +13,16 @@ use nalgebra::{Matrix6, Vector3};
 use std::f64::consts::PI;
 use std::fmt::Write;
 
+/// A BODY point in WAMIT's axes (y to port, z up; −0 written as 0).
+fn wamit_point(p: &Vector3<f64>) -> Vector3<f64> {
+    let signs = wamit_axes_signs();
+    Vector3::new(
+        p.x * signs[0] + 0.0,
+        p.y * signs[1] + 0.0,
+        p.z * signs[2] + 0.0,
+    )
+}
+
 /// Entries below this fraction of a matrix's largest are written as 0: they are
 /// the round-off of exactly decoupled DOFs, not data.
 const NOISE: f64 = 1e-14;
@@ -61,12 +71,7 @@ pub fn frc_text(
     damping: &Matrix6<f64>,
     stiffness: &Matrix6<f64>,
 ) -> String {
-    let signs = wamit_axes_signs();
-    let cg = Vector3::new(
-        centre_of_gravity.x * signs[0] + 0.0,
-        centre_of_gravity.y * signs[1] + 0.0,
-        centre_of_gravity.z * signs[2] + 0.0,
-    );
+    let cg = wamit_point(centre_of_gravity);
     let mut s = String::new();
     writeln!(s, "{} (hydro export, .frc alternative 2)", title.trim()).unwrap();
     writeln!(s, "1 0 1 0 0 0 0 0 0   IOPTN(1-9)").unwrap();
@@ -196,14 +201,6 @@ pub struct RunLog<'a> {
 /// `.1`'s coefficients (WAMIT manual §4.2), each after a line of asterisks,
 /// and a closing line of them.
 pub fn run_log_text(log: &RunLog) -> String {
-    let signs = wamit_axes_signs();
-    let wamit_point = |p: &Vector3<f64>| {
-        Vector3::new(
-            p.x * signs[0] + 0.0,
-            p.y * signs[1] + 0.0,
-            p.z * signs[2] + 0.0,
-        )
-    };
     let (cb, cg) = (
         wamit_point(&log.centre_of_buoyancy),
         wamit_point(&log.centre_of_gravity),

@@ -67,15 +67,24 @@ fn authority_weights(h: &DMatrix<f64>) -> DMatrix<f64> {
 }
 
 /// The unit directions of the weighted load space W H cannot reach: the left
-/// singular vectors of W H whose singular values are below 1e-9 of its largest.
+/// singular vectors of W H whose singular values are below 1e-9 of its
+/// largest. Fewer than three tanks are padded with empty columns, so that
+/// the decomposition always has three left vectors.
 fn unreachable_directions(weighted: &DMatrix<f64>) -> Result<Vec<Vector3<f64>>, PhysicsError> {
-    let svd = super::linalg::svd("the ballast matrix", weighted)?;
+    let columns = weighted.ncols().max(3);
+    let padded = DMatrix::from_fn(3, columns, |r, c| {
+        if c < weighted.ncols() {
+            weighted[(r, c)]
+        } else {
+            0.0
+        }
+    });
+    let svd = super::linalg::svd("the ballast matrix", &padded)?;
     let (Some(u), largest) = (svd.u.as_ref(), svd.singular_values.max()) else {
         return Ok(Vec::new());
     };
-    let mut out: Vec<Vector3<f64>> = (0..3)
-        .filter(|&k| k >= svd.singular_values.len() || svd.singular_values[k] <= 1e-9 * largest)
-        .filter(|&k| k < u.ncols())
+    Ok((0..3)
+        .filter(|&k| svd.singular_values[k] <= 1e-9 * largest)
         .map(|k| {
             let d = Vector3::new(u[(0, k)], u[(1, k)], u[(2, k)]);
             // Zero round-off and a positive largest component: a direction
@@ -87,24 +96,7 @@ fn unreachable_directions(weighted: &DMatrix<f64>) -> Result<Vec<Vector3<f64>>, 
                 .fold(0.0_f64, |m, v| if v.abs() > m.abs() { v } else { m });
             if big < 0.0 { -d } else { d }
         })
-        .collect();
-    // Fewer tanks than three: H has fewer columns than rows, its thin SVD
-    // fewer left vectors, and the rest of the space is out of reach too.
-    if u.ncols() < 3 {
-        let basis = DMatrix::from_fn(3, u.ncols(), |r, c| u[(r, c)]);
-        for e in [Vector3::x(), Vector3::y(), Vector3::z()] {
-            let mut rest = DVector::from_column_slice(e.as_slice());
-            rest -= &basis * (basis.transpose() * &rest);
-            for d in &out {
-                let dv = DVector::from_column_slice(d.as_slice());
-                rest -= &dv * dv.dot(&rest);
-            }
-            if rest.norm() > 1e-6 && out.len() + u.ncols() < 3 {
-                out.push(Vector3::new(rest[0], rest[1], rest[2]).normalize());
-            }
-        }
-    }
-    Ok(out)
+        .collect())
 }
 
 /// H V as a heave force, roll and pitch moment.

@@ -31,10 +31,8 @@ pub struct LoadingCondition {
     pub mesh: Mesh,
     pub rho: f64,
     pub g: f64,
-    /// The datum of heights and draughts (BODY z): `[hull] baseline_z`, else
-    /// the mesh's deepest point.
-    pub keel_z: f64,
-    /// The baseline and the draught marks (BODY z and x).
+    /// The datum of heights and draughts: the baseline (BODY z, `[hull]
+    /// baseline_z`, else the mesh's deepest point) and the draught marks.
     pub datum: Datum,
     /// Which datum was taken, for a note.
     pub datum_note: String,
@@ -55,10 +53,8 @@ pub struct ClosedHull {
     pub mesh: Mesh,
     pub rho: f64,
     pub g: f64,
-    /// The datum of heights and draughts (BODY z): `[hull] baseline_z`, else
-    /// the mesh's deepest point.
-    pub keel_z: f64,
-    /// The baseline and the draught marks (BODY z and x).
+    /// The datum of heights and draughts: the baseline (BODY z, `[hull]
+    /// baseline_z`, else the mesh's deepest point) and the draught marks.
     pub datum: Datum,
     /// Which datum was taken, for a note.
     pub datum_note: String,
@@ -162,14 +158,12 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
         };
         c.fail(field, e.to_string())
     })?;
-    let keel_z = datum.baseline_z;
     let datum_note = datum_description(&datum);
     Ok(ClosedHull {
         mesh_path,
         mesh,
         rho,
         g,
-        keel_z,
         datum,
         datum_note,
     })
@@ -182,10 +176,10 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         mesh,
         rho,
         g,
-        keel_z,
         datum,
         datum_note,
     } = build_hull(path, &file)?;
+    let keel_z = datum.baseline_z;
     if !(500.0..=2000.0).contains(&rho) {
         return Err(c.fail(
             "environment.rho",
@@ -369,7 +363,6 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         mesh,
         rho,
         g,
-        keel_z,
         datum,
         datum_note,
         items,

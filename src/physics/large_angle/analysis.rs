@@ -11,7 +11,7 @@ use super::curve::GzCurve;
 use super::gz::{GzPoint, StabilityCase, deck_vertices, deepest_of, depth_of, level_sinkage};
 use super::loading::{ConditionTotals, LoadItem, condition_totals};
 use crate::physics::PhysicsError;
-use crate::physics::mesh::{Equilibrium, Mesh, Position, find_equilibrium};
+use crate::physics::mesh::{Datum, Equilibrium, Mesh, Position, find_equilibrium};
 use crate::physics::plausibility::{Verdict, displacement_against_hull};
 use nalgebra::Vector3;
 
@@ -34,11 +34,9 @@ pub struct StabilityRequest<'a> {
     pub mesh: &'a Mesh,
     pub rho: f64,
     pub g: f64,
-    /// The keel's BODY z (the baseline for draughts and KG).
-    pub keel_z: f64,
-    /// BODY x of the aft and fore draught marks: the perpendiculars, or the
-    /// hull's ends ([`crate::physics::mesh::Datum`]).
-    pub draught_marks: [f64; 2],
+    /// The baseline (BODY z) from which draughts and KG are measured, and
+    /// the draught marks (BODY x: the perpendiculars, or the hull's ends).
+    pub datum: Datum,
     pub items: &'a [LoadItem],
     /// Openings: name and BODY point.
     pub openings: &'a [(String, Vector3<f64>)],
@@ -91,11 +89,11 @@ pub struct StabilityAnalysis {
     pub results: Vec<RuleResult>,
 }
 
-/// Draughts on the baseline at the aft and fore marks `marks` (BODY x: the
+/// Draughts on the datum's baseline at its aft and fore marks (BODY x: the
 /// perpendiculars, or the hull's ends) and midway between them.
-pub fn draughts(keel_z: f64, marks: [f64; 2], position: &Position) -> Draughts {
-    let at = |x: f64| depth_of(&Vector3::new(x, 0.0, keel_z), position);
-    let [aft_x, fore_x] = marks;
+pub fn draughts(datum: &Datum, position: &Position) -> Draughts {
+    let at = |x: f64| depth_of(&Vector3::new(x, 0.0, datum.baseline_z), position);
+    let [aft_x, fore_x] = datum.marks;
     let (aft, fore) = (at(aft_x), at(fore_x));
     Draughts {
         aft,
@@ -160,7 +158,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         free_surface_moment: totals.free_surface_moment,
     };
     let upright = case.upright()?;
-    let upright_draughts = draughts(req.keel_z, req.draught_marks, &upright.solution.position);
+    let upright_draughts = draughts(&req.datum, &upright.solution.position);
     let floating = find_equilibrium(
         req.mesh,
         totals.mass,
@@ -168,7 +166,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         &totals.centre_of_gravity,
         upright.solution.position,
     )?;
-    let draughts_now = draughts(req.keel_z, req.draught_marks, &floating.position);
+    let draughts_now = draughts(&req.datum, &floating.position);
     let h = &upright.solution.hydrostatics;
     let gm_solid = h.waterplane.transverse_inertia / h.volume
         - (h.centre_of_buoyancy.z - upright.solution.cg_earth.z);
@@ -182,7 +180,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
             breadth: h.waterline_breadth,
             mean_draught: d,
             block_coefficient: h.volume / (h.waterline_length * h.waterline_breadth * d),
-            kg: req.keel_z - totals.centre_of_gravity.z,
+            kg: req.datum.baseline_z - totals.centre_of_gravity.z,
             gm: gm_corrected,
             lateral_area: w.lateral_area,
             lateral_lever: w.lateral_lever,
