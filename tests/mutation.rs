@@ -617,10 +617,10 @@ fn mutated_loading_conditions() {
                     .map(|o| (o.name.clone(), o.point))
                     .collect();
                 let request = StabilityRequest {
-                    mesh: &c.mesh,
-                    rho: c.rho,
-                    g: c.g,
-                    datum: c.datum,
+                    mesh: &c.hull.mesh,
+                    rho: c.hull.rho,
+                    g: c.hull.g,
+                    datum: c.hull.datum,
                     items: &c.items,
                     openings: &openings,
                     wind: c.wind.as_ref(),

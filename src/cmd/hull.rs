@@ -207,19 +207,20 @@ fn vessel_hull(path: &std::path::Path) -> anyhow::Result<VesselHull> {
         }
         let totals = hydro::physics::large_angle::condition_totals(&condition.items);
         return Ok(VesselHull {
-            mesh: condition.mesh_path,
+            mesh: condition.hull.mesh_path,
             rule: match file.hull.as_ref().and_then(|h| h.quadrature) {
                 Some(QuadratureName::Wamit) => Rule::Wamit,
                 _ => Rule::Exact,
             },
             mass: totals.mass,
             cg: totals.centre_of_gravity,
-            rho: condition.rho,
-            g: condition.g,
+            rho: condition.hull.rho,
+            g: condition.hull.g,
             baseline_z: condition
+                .hull
                 .datum
                 .baseline_given
-                .then_some(condition.datum.baseline_z),
+                .then_some(condition.hull.datum.baseline_z),
         });
     }
     let section = file.hull.as_ref().with_context(|| {

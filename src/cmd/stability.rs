@@ -53,10 +53,10 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         .map(|o| (o.name.clone(), o.point))
         .collect();
     let request = StabilityRequest {
-        mesh: &condition.mesh,
-        rho: condition.rho,
-        g: condition.g,
-        datum: condition.datum,
+        mesh: &condition.hull.mesh,
+        rho: condition.hull.rho,
+        g: condition.hull.g,
+        datum: condition.hull.datum,
         items: &condition.items,
         openings: &openings,
         wind: condition.wind.as_ref(),
@@ -64,7 +64,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     };
     let a = analyse(&request).with_context(|| name.clone())?;
     let t = &a.totals;
-    let kg = condition.datum.baseline_z - t.centre_of_gravity.z;
+    let kg = condition.hull.datum.baseline_z - t.centre_of_gravity.z;
 
     if a.gm_corrected < 0.0 {
         warn(&format!(
@@ -99,7 +99,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
             it.centre.x.into(),
             it.centre.y.into(),
             it.centre.z.into(),
-            (condition.datum.baseline_z - it.centre.z).into(),
+            (condition.hull.datum.baseline_z - it.centre.z).into(),
             (it.free_surface_moments[0] / 1000.0).into(),
         ]);
     }
@@ -281,7 +281,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
 
     let json = json!({
         "vessel": condition.name,
-        "mesh": condition.mesh_path.display().to_string(),
+        "mesh": condition.hull.mesh_path.display().to_string(),
         "condition": items.rows.iter().map(|r| {
             let v = |k: usize| match &r[k] { Cell::Number(x) => json!(x), Cell::Text(s) => json!(s), _ => Value::Null };
             json!({"item": v(0), "mass_t": v(1), "x_m": v(2), "y_m": v(3), "z_m": v(4), "KG_m": v(5), "FSM_t_m": v(6)})
@@ -301,7 +301,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         &args.output,
     )?;
     // Said once the result stands, so that an error stays one line.
-    note_line(&condition.datum_note);
+    note_line(&condition.hull.datum_note);
     Ok(if failed {
         Outcome::CheckFailed
     } else {

@@ -27,15 +27,8 @@ pub struct Opening {
 #[derive(Debug, Clone)]
 pub struct LoadingCondition {
     pub name: String,
-    pub mesh_path: PathBuf,
-    pub mesh: Mesh,
-    pub rho: f64,
-    pub g: f64,
-    /// The datum of heights and draughts: the baseline (BODY z, `[hull]
-    /// baseline_z`, else the mesh's deepest point) and the draught marks.
-    pub datum: Datum,
-    /// Which datum was taken, for a note.
-    pub datum_note: String,
+    /// Its closed hull, the water, and the datum of heights and draughts.
+    pub hull: ClosedHull,
     /// Lightship first, then the items, then each tank's liquid.
     pub items: Vec<LoadItem>,
     pub tanks: Vec<Tank>,
@@ -171,15 +164,9 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
 
 fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, InputError> {
     let c = Check { path };
-    let ClosedHull {
-        mesh_path,
-        mesh,
-        rho,
-        g,
-        datum,
-        datum_note,
-    } = build_hull(path, &file)?;
-    let keel_z = datum.baseline_z;
+    let hull = build_hull(path, &file)?;
+    let (mesh, rho) = (&hull.mesh, hull.rho);
+    let keel_z = hull.datum.baseline_z;
     if !(500.0..=2000.0).contains(&rho) {
         return Err(c.fail(
             "environment.rho",
@@ -301,7 +288,7 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         tanks.push(tank);
     }
     let only_lightship = file.item.is_empty() && tanks.is_empty();
-    let warnings = condition_warnings(&c, &mesh, rho, &items, &tanks, only_lightship)?;
+    let warnings = condition_warnings(&c, mesh, rho, &items, &tanks, only_lightship)?;
     let mut openings = Vec::new();
     for (i, o) in file.opening.iter().enumerate() {
         let f = |n: &str| format!("opening[{i}].{n}");
@@ -359,12 +346,7 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         .transpose()?;
     Ok(LoadingCondition {
         name: file.name,
-        mesh_path,
-        mesh,
-        rho,
-        g,
-        datum,
-        datum_note,
+        hull,
         items,
         tanks,
         openings,
