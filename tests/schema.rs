@@ -100,8 +100,15 @@ fn output_meets_its_schema(command: &str, runs: &[Vec<&str>]) {
             "{args:?}: {:?}",
             validator.validate(&v).err()
         );
+        // The keys in the schema's order; those the schema does not require
+        // may be absent.
         let keys: Vec<&String> = v.as_object().unwrap().keys().collect();
-        assert_eq!(keys, properties, "{args:?}");
+        let present: Vec<&String> = properties
+            .iter()
+            .copied()
+            .filter(|p| keys.contains(p))
+            .collect();
+        assert_eq!(keys, present, "{args:?}");
         let mut extra = v.clone();
         extra["unknown_m"] = 1.0.into();
         assert!(
@@ -151,4 +158,58 @@ fn gms_json_output_is_its_schema() {
     assert!(vessels.len() >= 15);
     let runs: Vec<Vec<&str>> = vessels.iter().map(|v| vec!["gm", v.as_str()]).collect();
     output_meets_its_schema("gm", &runs);
+}
+
+/// Every typed command's JSON on every shipped vessel it runs on (the output
+/// fixture's matrix) meets its schema.
+#[test]
+fn every_typed_output_of_the_matrix_meets_its_schema() {
+    let out = std::env::temp_dir().join(format!("hydro-schema-{}", std::process::id()));
+    let out = out.to_str().unwrap().to_string();
+    let mut by_command: std::collections::BTreeMap<String, Vec<Vec<String>>> = Default::default();
+    for vessel in common::shipped_vessels() {
+        let text = std::fs::read_to_string(&vessel).unwrap();
+        for (args, applies) in common::subcommands_for(&text, &out) {
+            if !applies || !TYPED.contains(&args[0]) {
+                continue;
+            }
+            let mut run: Vec<String> = args.iter().map(|a| a.to_string()).collect();
+            run.insert(1, vessel.to_str().unwrap().to_string());
+            by_command.entry(args[0].to_string()).or_default().push(run);
+        }
+    }
+    assert!(by_command.len() >= TYPED.len() - 1, "{by_command:?}");
+    for (command, runs) in &by_command {
+        let runs: Vec<Vec<&str>> = runs
+            .iter()
+            .map(|r| r.iter().map(String::as_str).collect())
+            .collect();
+        output_meets_its_schema(command, &runs);
+    }
+}
+
+/// The commands with a typed result that the matrix runs.
+const TYPED: &[&str] = &["gm", "periods", "response", "trim"];
+
+#[test]
+fn sweeps_json_output_is_its_schema() {
+    output_meets_its_schema(
+        "periods-sweep",
+        &[
+            vec!["periods", "vessels/tanker.toml", "--sweep", "gm_t=1:1:3"],
+            vec!["periods", "vessels/tanker.toml", "--sweep", "r44=10:5:20"],
+            vec![
+                "periods",
+                "vessels/box-barge.toml",
+                "--sweep",
+                "mass=6000t:3000t:12000t",
+            ],
+            vec![
+                "periods",
+                "vessels/barge-drafts.toml",
+                "--sweep",
+                "draft=2:0.5:3",
+            ],
+        ],
+    );
 }

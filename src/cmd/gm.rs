@@ -1,9 +1,8 @@
 //! `hydro gm`: metacentric heights and the stability criteria.
 
-use super::{Outcome, OutputArgs, emit, load, warn};
+use super::{Outcome, OutputArgs, emit_output, load, warn};
 use anyhow::Context;
 use clap::Args;
-use hydro::output::Report;
 use hydro::output::results::gm::GmOutput;
 use hydro::physics::stability::stability;
 use std::path::PathBuf;
@@ -47,14 +46,7 @@ pub fn run(args: GmArgs) -> anyhow::Result<Outcome> {
     }
 
     let output = GmOutput::new(&vessel.name, &s, args.gmt_min, args.gml_min);
-    emit(
-        &Report {
-            tables: output.tables(),
-            csv: Some(output.csv()),
-            json: serde_json::to_value(&output)?,
-        },
-        &args.output,
-    )?;
+    emit_output(&output, &args.output)?;
     Ok(if output.summary.pass {
         Outcome::Done
     } else {

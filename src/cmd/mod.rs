@@ -358,6 +358,17 @@ pub fn warn(text: &str) {
     }
 }
 
+/// Prints a library's notes and warnings.
+pub fn notify(notices: &[hydro::physics::Notice]) {
+    use hydro::physics::Notice;
+    for notice in notices {
+        match notice {
+            Notice::Note(text) => note_line(text),
+            Notice::Warning(text) => warn(text),
+        }
+    }
+}
+
 /// Writes a report to stdout in the chosen format, refusing non-finite numbers.
 pub fn emit(report: &Report, output: &OutputArgs) -> anyhow::Result<()> {
     let report = &report.clone().finished();
@@ -376,6 +387,14 @@ pub fn emit(report: &Report, output: &OutputArgs) -> anyhow::Result<()> {
         .write(report, &mut lock)
         .and_then(|()| std::io::Write::flush(&mut lock));
     quiet_on_closed_pipe(written)
+}
+
+/// Writes a command's typed result to stdout in the chosen format.
+pub fn emit_output(
+    result: &impl hydro::output::results::CommandOutput,
+    output: &OutputArgs,
+) -> anyhow::Result<()> {
+    emit(&result.report()?, output)
 }
 
 /// Writes text to stdout.
@@ -424,12 +443,6 @@ pub fn parse_range(name: &str, text: &str, bound: WorkBound) -> anyhow::Result<V
     parse_range_of(name, text, bound, |p| p.parse::<f64>().ok())
 }
 
-/// A range of masses START:STEP:END, each in kg or with `t` written
-/// (`6000t:1500t:15000t`), returned in kg.
-pub fn parse_mass_range(name: &str, text: &str, bound: WorkBound) -> anyhow::Result<Vec<f64>> {
-    parse_range_of(name, text, bound, mass_in_kg)
-}
-
 /// A mass typed on the command line: kg as every file and option takes it,
 /// or tonnes with `t` written after the number (`6000t`); `kg` may be
 /// written too. The one mass unit of the README's table of units.
@@ -458,7 +471,7 @@ pub fn mass_value(text: &str) -> Result<f64, String> {
 /// Masses a body can have: a model of a gram to ten times the largest ship.
 const MASS_RANGE_KG: (f64, f64) = (1e-3, 1e12);
 
-fn mass_in_kg(text: &str) -> Option<f64> {
+pub(crate) fn mass_in_kg(text: &str) -> Option<f64> {
     let t = text.trim();
     let (number, scale) = if let Some(n) = t.strip_suffix("kg") {
         (n, 1.0)
@@ -479,38 +492,45 @@ pub fn cut(text: &str) -> String {
     format!("{}…", text.chars().take(60).collect::<String>())
 }
 
-fn parse_range_of(
-    name: &str,
+/// START:STEP:END (inclusive, STEP > 0) of at most `most` values, each
+/// part read by `part`; the error without the option's name.
+pub(crate) fn range_of(
     text: &str,
     WorkBound { most, each }: WorkBound,
     part: impl Fn(&str) -> Option<f64>,
-) -> anyhow::Result<Vec<f64>> {
+) -> Result<Vec<f64>, String> {
     let parts: Vec<f64> = text
         .split(':')
         .map(|p| part(p.trim()))
         .collect::<Option<_>>()
-        .ok_or_else(|| {
-            anyhow::anyhow!(
-                "{name}: expected START:STEP:END numbers, got '{}'",
-                cut(text)
-            )
-        })?;
+        .ok_or_else(|| format!("expected START:STEP:END numbers, got '{}'", cut(text)))?;
     let [start, step, end] = parts[..] else {
-        anyhow::bail!("{name}: expected START:STEP:END, got '{}'", cut(text))
+        return Err(format!("expected START:STEP:END, got '{}'", cut(text)));
     };
-    anyhow::ensure!(
-        start.is_finite() && end.is_finite() && step.is_finite() && step > 0.0 && end >= start,
-        "{name}: expected START ≤ END and STEP > 0, got '{}'",
-        cut(text)
-    );
+    if !(start.is_finite() && end.is_finite() && step.is_finite() && step > 0.0 && end >= start) {
+        return Err(format!(
+            "expected START ≤ END and STEP > 0, got '{}'",
+            cut(text)
+        ));
+    }
     let steps = ((end - start) / step + 1e-9).floor();
-    anyhow::ensure!(
-        steps < most as f64,
-        "{name}: {} values (each {each}) would not end in seconds: at most {most}; widen STEP",
-        steps + 1.0
-    );
+    if steps >= most as f64 {
+        return Err(format!(
+            "{} values (each {each}) would not end in seconds: at most {most}; widen STEP",
+            steps + 1.0
+        ));
+    }
     let n = steps as usize;
     Ok((0..=n).map(|k| start + step * k as f64).collect())
+}
+
+fn parse_range_of(
+    name: &str,
+    text: &str,
+    bound: WorkBound,
+    part: impl Fn(&str) -> Option<f64>,
+) -> anyhow::Result<Vec<f64>> {
+    range_of(text, bound, part).map_err(|e| anyhow::anyhow!("{name}: {e}"))
 }
 
 /// [`values::numbers`] for option `--{option}`, its error named by it.

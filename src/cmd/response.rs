@@ -1,13 +1,16 @@
 //! `hydro response`: forced response of one DOF of a damped oscillator.
 
-use super::{Outcome, OutputArgs, emit, load, parse_range};
+use super::values::Range;
+use super::{Outcome, OutputArgs, emit_output, load, note_line};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
-use hydro::output::plot::{Figure, write_svg};
-use hydro::output::{Report, Table, number_text};
-use hydro::physics::periods::RESPONSE_POINTS;
-use hydro::physics::periods::{OSCILLATING_DOFS, decoupled_mode, forced_response};
-use serde_json::json;
+use hydro::output::number_text;
+use hydro::output::plot::write_svg;
+use hydro::output::results::response::ResponseOutput;
+use hydro::physics::periods::{
+    OSCILLATING_DOFS, RESPONSE_POINTS, decoupled_mode, forced_response_curve,
+    response_damping_ratio,
+};
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -28,8 +31,9 @@ pub struct ResponseArgs {
     #[arg(long, value_parser = super::values::damping_ratio)]
     pub zeta: Option<f64>,
     /// Frequency ratios r = ω/ω₀ as START:STEP:END
-    #[arg(long, default_value = "0:0.05:3", allow_hyphen_values = true)]
-    pub ratios: String,
+    #[arg(long, default_value = "0:0.05:3", allow_hyphen_values = true,
+          value_parser = super::values::range(RESPONSE_POINTS))]
+    pub ratios: Range,
     /// Starting frequency for ω₀, rad/s
     #[arg(long, default_value_t = 0.5, value_parser = super::values::frequency)]
     pub start: f64,
@@ -42,9 +46,8 @@ pub struct ResponseArgs {
 
 pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
-    let ratios = parse_range("--ratios", &args.ratios, RESPONSE_POINTS)?;
     anyhow::ensure!(
-        ratios.iter().all(|r| *r >= 0.0),
+        args.ratios.0.iter().all(|r| *r >= 0.0),
         "--ratios: frequency ratios must be ≥ 0"
     );
     let loaded = load(&args.vessel)?;
@@ -57,72 +60,31 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
         args.start,
     )
     .with_context(|| format!("{}", args.vessel.display()))?;
-    let zeta = match args.zeta {
-        Some(z) => z,
-        // A potential damping that vanishes (a sphere's roll about its centre)
-        // comes out of the data as ±1e-8: round-off, taken as 0.
-        None if mode.damping_ratio < 0.0 && mode.damping_ratio > -1e-6 => {
-            super::note_line(&format!(
-                "ζ = {} from the data's damping at ω₀ is round-off of zero; taking ζ = 0 (give --zeta to choose)",
-                number_text(mode.damping_ratio)
-            ));
-            0.0
-        }
-        None => {
-            anyhow::ensure!(
-                mode.damping_ratio >= 0.0,
-                "{}: the data's damping at ω₀ gives ζ = {} < 0 (negative damping); give --zeta",
-                loaded.path.display(),
-                number_text(mode.damping_ratio)
-            );
-            mode.damping_ratio
-        }
-    };
-    anyhow::ensure!(
-        zeta.is_finite() && zeta >= 0.0,
-        "--zeta: expected a damping ratio ≥ 0, got {zeta}"
-    );
-    let name = ["heave", "roll", "pitch"][which];
-    let mut table = Table::new(
-        format!(
-            "{} — forced {name}: omega_0 = {} rad/s (T = {} s), zeta = {}",
-            loaded.vessel.name,
-            number_text(mode.omega),
-            number_text(mode.period),
-            number_text(zeta)
-        ),
-        &["r", "omega_rad_s", "amplitude_ratio", "phase_deg"],
-    );
-    for r in ratios {
-        let (amplitude, phase) = forced_response(r, zeta);
-        anyhow::ensure!(
-            amplitude.is_finite(),
-            "{}: undamped (ζ = 0) resonance at r = {r}: the amplitude is unbounded; give --zeta > 0 or ratios without 1",
+    let (zeta, rounded) = response_damping_ratio(mode.damping_ratio, args.zeta)
+        .map_err(|e| anyhow::anyhow!("{}: {e}; give --zeta", loaded.path.display()))?;
+    if let Some(z) = rounded {
+        note_line(&format!(
+            "ζ = {} from the data's damping at ω₀ is round-off of zero; taking ζ = 0 (give --zeta to choose)",
+            number_text(z)
+        ));
+    }
+    let curve = forced_response_curve(mode.omega, zeta, &args.ratios.0).map_err(|e| {
+        anyhow::anyhow!(
+            "{}: {e}; give --zeta > 0 or ratios without 1",
             loaded.path.display()
-        );
-        table.push(vec![
-            r.into(),
-            (r * mode.omega).into(),
-            amplitude.into(),
-            phase.to_degrees().into(),
-        ]);
-    }
-    let json = json!({"vessel": loaded.vessel.name, "dof": name, "omega_0_rad_s": mode.omega, "T_0_s": mode.period, "zeta": zeta, "rows": table.rows_json()});
+        )
+    })?;
+    let name = ["heave", "roll", "pitch"][which];
+    let output = ResponseOutput::new(
+        &loaded.vessel.name,
+        name,
+        (mode.omega, mode.period),
+        zeta,
+        &curve,
+    );
     if let Some(plot) = &args.plot {
-        let figure = Figure::of_table(
-            &table.title,
-            &table,
-            ("r", "frequency ratio r = ω/ω₀"),
-            &[
-                (
-                    "amplitude ratio (1)",
-                    &[("amplitude_ratio", "amplitude ratio")],
-                ),
-                ("phase (°)", &[("phase_deg", "phase lag")]),
-            ],
-        );
-        write_svg(plot, &figure).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+        write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
-    emit(&Report::new(vec![table], json), &args.output)?;
+    emit_output(&output, &args.output)?;
     Ok(Outcome::Done)
 }

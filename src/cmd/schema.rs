@@ -15,37 +15,26 @@ pub enum Document {
     Output,
 }
 
-/// Commands whose output is a typed result (the others follow, issue 21).
-#[derive(Clone, Copy, ValueEnum)]
-pub enum TypedCommand {
-    Gm,
-    Trim,
-}
-
 #[derive(Args)]
 pub struct SchemaArgs {
     /// Which file's schema
     #[arg(value_enum)]
     pub document: Document,
-    /// With `output`: the command whose output
-    #[arg(value_enum)]
-    pub command: Option<TypedCommand>,
+    /// With `output`: the command whose output (periods-sweep: `periods --sweep`)
+    #[arg(value_parser = clap::builder::PossibleValuesParser::new(hydro::output::results::TYPED_COMMANDS))]
+    pub command: Option<String>,
 }
 
 pub fn run(args: SchemaArgs) -> anyhow::Result<Outcome> {
     let schema = match (args.document, args.command) {
         (Document::Vessel, None) => hydro::input::vessel_file::schema::json_schema(),
         (Document::Scenario, None) => hydro::input::scenario::json_schema(),
-        (Document::Output, Some(command)) => {
-            use hydro::output::results::{gm::GmOutput, output_schema, trim::TrimOutput};
-            match command {
-                TypedCommand::Gm => output_schema::<GmOutput>("gm"),
-                TypedCommand::Trim => output_schema::<TrimOutput>("trim"),
-            }
-        }
-        (Document::Output, None) => {
-            anyhow::bail!("schema output: expected the command whose output, one of: gm, trim")
-        }
+        (Document::Output, Some(command)) => hydro::output::results::schema_of(&command)
+            .ok_or_else(|| anyhow::anyhow!("schema output: no schema for '{command}'"))?,
+        (Document::Output, None) => anyhow::bail!(
+            "schema output: expected the command whose output, one of: {}",
+            hydro::output::results::TYPED_COMMANDS.join(", ")
+        ),
         (_, Some(_)) => anyhow::bail!(
             "schema: a command is named only after `output` (hydro schema output trim)"
         ),

@@ -1,10 +1,9 @@
 //! `hydro trim`: ballast volumes for a desired heave, roll and pitch (§6).
 
-use super::{Outcome, OutputArgs, emit, load, note_line, radians, warn};
+use super::{Outcome, OutputArgs, emit_output, load, note_line, radians, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel_text};
-use hydro::output::Report;
 use hydro::output::results::trim::{Attitude, TrimMode, TrimOutput};
 use hydro::physics::Vector3;
 use hydro::physics::ballast::{TrimRequest, deck_load, heave_roll_pitch_block, trim};
@@ -106,9 +105,7 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
         &w,
         &result,
     );
-    let json = serde_json::to_value(&output)?;
-    let tables = output.tables();
-    emit(&Report::new(tables, json), &args.output)?;
+    emit_output(&output, &args.output)?;
     Ok(if result.solution.feasible {
         Outcome::Done
     } else {

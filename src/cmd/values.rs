@@ -143,6 +143,88 @@ pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
     })
 }
 
+/// START:STEP:END, inclusive, STEP > 0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Range(pub Vec<f64>);
+
+/// A clap value parser of a [`Range`] of at most `bound.most` values, refused
+/// at once past that.
+pub fn range(
+    bound: hydro::physics::WorkBound,
+) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
+    move |text| super::range_of(text, bound, |p| p.parse::<f64>().ok()).map(Range)
+}
+
+/// A load sweep `PARAM=START:STEP:END` of `hydro periods`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    pub parameter: SweepParameter,
+    /// The values: m for GM_T, radii and draughts; kg for masses.
+    pub values: Vec<f64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SweepParameter {
+    GmT,
+    R44,
+    R55,
+    R66,
+    Mass,
+    Draft,
+}
+
+impl SweepParameter {
+    /// The name as the option takes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            SweepParameter::GmT => "gm_t",
+            SweepParameter::R44 => "r44",
+            SweepParameter::R55 => "r55",
+            SweepParameter::R66 => "r66",
+            SweepParameter::Mass => "mass",
+            SweepParameter::Draft => "draft",
+        }
+    }
+}
+
+pub fn sweep(text: &str) -> Result<Sweep, String> {
+    use hydro::physics::periods::SWEEP_ROWS;
+    let (name, range) = text
+        .split_once('=')
+        .ok_or("expected PARAM=START:STEP:END, e.g. gm_t=1:0.5:10")?;
+    let parameter = [
+        SweepParameter::GmT,
+        SweepParameter::R44,
+        SweepParameter::R55,
+        SweepParameter::R66,
+        SweepParameter::Mass,
+        SweepParameter::Draft,
+    ]
+    .into_iter()
+    .find(|p| p.name() == name.trim())
+    .ok_or_else(|| {
+        format!(
+            "unknown parameter '{}': expected gm_t, r44, r55, r66, mass or draft",
+            super::cut(name.trim())
+        )
+    })?;
+    let values = match parameter {
+        SweepParameter::Mass => super::range_of(range, SWEEP_ROWS, super::mass_in_kg)?,
+        _ => super::range_of(range, SWEEP_ROWS, |p| p.parse::<f64>().ok())?,
+    };
+    let radius = matches!(
+        parameter,
+        SweepParameter::R44 | SweepParameter::R55 | SweepParameter::R66
+    );
+    if let Some(v) = values.iter().find(|v| radius && **v <= 0.0) {
+        return Err(format!(
+            "{} = {v}: radii must be positive",
+            parameter.name()
+        ));
+    }
+    Ok(Sweep { parameter, values })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -165,5 +247,12 @@ mod tests {
         assert!(harmonic_force("heave:1e6:1e308").is_err());
         assert!(harmonic_force("heave:nan:0.5").is_err());
         assert!(harmonic_force("bow:1:1").is_err());
+        let s = sweep("mass=1t:1t:3t").unwrap();
+        assert_eq!(
+            (s.parameter, s.values),
+            (SweepParameter::Mass, vec![1e3, 2e3, 3e3])
+        );
+        assert!(sweep("r44=-1:1:1").is_err() && sweep("gm=1:1:2").is_err());
+        assert_eq!(sweep("gm_t=-1:1:0").unwrap().values, vec![-1.0, 0.0]);
     }
 }

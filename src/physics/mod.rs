@@ -12,6 +12,7 @@ pub mod frames;
 pub mod large_angle;
 pub mod linalg;
 pub mod mesh;
+pub mod period_study;
 pub mod periods;
 pub mod plausibility;
 pub mod restoring;
@@ -22,6 +23,14 @@ pub mod vessel;
 pub mod waterplane;
 
 pub use error::PhysicsError;
+
+/// Something the user should know about a result: a note (an estimate made,
+/// a default taken) or a warning (the result holds, but trust it less).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Notice {
+    Note(String),
+    Warning(String),
+}
 
 /// How many values a computation takes before it would no longer end in a
 /// few seconds, and what one value costs (for the message that refuses more).

@@ -181,6 +181,82 @@ pub fn forced_response(frequency_ratio: f64, damping_ratio: f64) -> (f64, f64) {
     (1.0 / (re * re + im * im).sqrt(), im.atan2(re))
 }
 
+/// The damping ratio a forced response is drawn at: `given`, else the mode's
+/// own ζ at ω₀ from the data. A potential damping that vanishes (a sphere's
+/// roll about its centre) comes out of the data as ±1e-8: round-off, taken as
+/// 0, and the value replaced is returned beside ζ for a note; a clearly
+/// negative ζ from the data is an error (the response would grow without
+/// bound).
+pub fn response_damping_ratio(
+    mode_zeta: f64,
+    given: Option<f64>,
+) -> Result<(f64, Option<f64>), PhysicsError> {
+    let zeta = match given {
+        Some(z) => (z, None),
+        None if mode_zeta < 0.0 && mode_zeta > -1e-6 => (0.0, Some(mode_zeta)),
+        None if mode_zeta < 0.0 => {
+            return Err(PhysicsError::InvalidValue {
+                what: "the data's damping at ω₀".into(),
+                expected: "ζ ≥ 0 (give a damping ratio)".into(),
+                got: format!("ζ = {mode_zeta} (negative damping)"),
+            });
+        }
+        None => (mode_zeta, None),
+    };
+    if !(zeta.0.is_finite() && zeta.0 >= 0.0) {
+        return Err(PhysicsError::InvalidValue {
+            what: "damping ratio".into(),
+            expected: "ζ ≥ 0".into(),
+            got: zeta.0.to_string(),
+        });
+    }
+    Ok(zeta)
+}
+
+/// One point of a forced response: r = ω/ω₀, ω (rad/s), the amplitude ratio
+/// and the phase lag (rad) of [`forced_response`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResponsePoint {
+    pub ratio: f64,
+    pub omega: f64,
+    pub amplitude: f64,
+    pub phase: f64,
+}
+
+/// The forced response of [`forced_response`] at each of `ratios` ≥ 0, for a
+/// mode of natural frequency `omega_0` (rad/s) and damping ratio `zeta`; an
+/// undamped resonance (ζ = 0 at r = 1) is an error, its amplitude unbounded.
+pub fn forced_response_curve(
+    omega_0: f64,
+    zeta: f64,
+    ratios: &[f64],
+) -> Result<Vec<ResponsePoint>, PhysicsError> {
+    ratios
+        .iter()
+        .map(|&ratio| {
+            if ratio.is_nan() || ratio < 0.0 {
+                return Err(PhysicsError::InvalidValue {
+                    what: "frequency ratio".into(),
+                    expected: "r ≥ 0".into(),
+                    got: ratio.to_string(),
+                });
+            }
+            let (amplitude, phase) = forced_response(ratio, zeta);
+            if !amplitude.is_finite() {
+                return Err(PhysicsError::NoSolution(format!(
+                    "undamped (ζ = 0) resonance at r = {ratio}: the amplitude is unbounded"
+                )));
+            }
+            Ok(ResponsePoint {
+                ratio,
+                omega: ratio * omega_0,
+                amplitude,
+                phase,
+            })
+        })
+        .collect()
+}
+
 /// Points sampled inside each interval of the frequency table when looking for
 /// sign changes, so that two roots between the same two rows are both seen.
 const SAMPLES_PER_INTERVAL: usize = 4;
@@ -728,6 +804,29 @@ pub const RESPONSE_POINTS: crate::physics::WorkBound = crate::physics::WorkBound
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn response_damping_and_curve_follow_the_closed_form() {
+        assert_eq!(response_damping_ratio(0.05, None).unwrap(), (0.05, None));
+        assert_eq!(
+            response_damping_ratio(0.05, Some(0.2)).unwrap(),
+            (0.2, None)
+        );
+        assert_eq!(
+            response_damping_ratio(-1e-9, None).unwrap(),
+            (0.0, Some(-1e-9))
+        );
+        assert!(response_damping_ratio(-0.1, None).is_err());
+        let curve = forced_response_curve(2.0, 0.1, &[0.0, 1.0, 2.0]).unwrap();
+        // At r = 1 the amplitude ratio is 1/(2ζ), the phase 90°.
+        assert!((curve[1].amplitude - 5.0).abs() < 1e-12);
+        assert!((curve[1].phase - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert_eq!(curve[2].omega, 4.0);
+        // At r = 2: 1/√(9 + 0.16).
+        assert!((curve[2].amplitude - 1.0 / 9.16f64.sqrt()).abs() < 1e-12);
+        assert!(forced_response_curve(2.0, 0.0, &[1.0]).is_err());
+        assert!(forced_response_curve(2.0, 0.1, &[-1.0]).is_err());
+    }
 
     fn diagonal_problem(k: [f64; 3], m: [f64; 3], a: [f64; 3]) -> OscillationProblem {
         let mut g = Matrix6::zeros();

@@ -2,6 +2,7 @@
 //! suspended-load corrections, and the GM criteria (reference §4).
 
 use crate::output::Table;
+use crate::output::results::CommandOutput;
 use crate::physics::stability::Stability;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -128,10 +129,12 @@ impl GmOutput {
                 .collect(),
         }
     }
+}
 
+impl CommandOutput for GmOutput {
     /// The tables: the heights, the tanks' and loads' corrections (when
     /// there are any) and the criteria.
-    pub fn tables(&self) -> Vec<Table> {
+    fn tables(&self) -> Vec<Table> {
         let s = &self.summary;
         let bound = if self.upper_bound {
             " (upper bound)"
@@ -190,7 +193,7 @@ impl GmOutput {
     }
 
     /// The CSV: the summary as one row.
-    pub fn csv(&self) -> Table {
-        Table::of_rows("gm", std::slice::from_ref(&self.summary))
+    fn csv(&self) -> Option<Table> {
+        Some(Table::of_rows("gm", std::slice::from_ref(&self.summary)))
     }
 }

@@ -1,11 +1,49 @@
 //! The typed result of a command as it is printed: every output column and
 //! JSON key named once, with its unit, on a serde type (which also gives the
 //! output's JSON Schema, `hydro schema output COMMAND`); the tables are
-//! rendered from the same values. One module a command (so far `gm` and `trim`; the
-//! others still build their report in `cmd/`, issue 21).
+//! rendered from the same values, through [`CommandOutput`]. One module a
+//! command.
 
 pub mod gm;
+pub mod periods;
+pub mod response;
 pub mod trim;
+
+/// A command's typed result: its JSON is the serde form of the type, its
+/// tables and CSV are rendered from the same values.
+pub trait CommandOutput: serde::Serialize + schemars::JsonSchema {
+    /// The tables for people, in order.
+    fn tables(&self) -> Vec<crate::output::Table>;
+
+    /// The CSV form, when it is not the first table.
+    fn csv(&self) -> Option<crate::output::Table> {
+        None
+    }
+
+    /// The report the writers print.
+    fn report(&self) -> Result<crate::output::Report, serde_json::Error> {
+        Ok(crate::output::Report {
+            tables: self.tables(),
+            csv: self.csv(),
+            json: serde_json::to_value(self)?,
+        })
+    }
+}
+
+/// The commands whose output has a schema, by name.
+pub const TYPED_COMMANDS: &[&str] = &["gm", "periods", "periods-sweep", "response", "trim"];
+
+/// The JSON Schema of `command`'s output (a name of [`TYPED_COMMANDS`]).
+pub fn schema_of(command: &str) -> Option<serde_json::Value> {
+    Some(match command {
+        "gm" => output_schema::<gm::GmOutput>(command),
+        "periods" => output_schema::<periods::PeriodsOutput>(command),
+        "periods-sweep" => output_schema::<periods::SweepOutput>("periods --sweep"),
+        "response" => output_schema::<response::ResponseOutput>(command),
+        "trim" => output_schema::<trim::TrimOutput>(command),
+        _ => return None,
+    })
+}
 
 /// The JSON Schema of what a command prints with `--format json`: its typed
 /// result `T`, with the two keys every report starts with.

@@ -1,6 +1,7 @@
 //! `hydro trim`'s result: the tanks' new fillings, the attitude asked for
 //! and reached, the disturbance and the residual (reference §6).
 
+use crate::output::results::CommandOutput;
 use crate::output::{Cell, Table};
 use crate::physics::Vector3;
 use crate::physics::ballast::Trim;
@@ -159,10 +160,12 @@ impl TrimOutput {
                 .collect(),
         }
     }
+}
 
+impl CommandOutput for TrimOutput {
     /// The tables: the tanks, the attitude asked for and reached, the
     /// disturbance (when there is one) and the residual.
-    pub fn tables(&self) -> Vec<Table> {
+    fn tables(&self) -> Vec<Table> {
         let d = self.desired;
         let tanks = Table::of_rows(
             format!(
