@@ -189,7 +189,15 @@ fn every_typed_output_of_the_matrix_meets_its_schema() {
 }
 
 /// The commands with a typed result that the matrix runs.
-const TYPED: &[&str] = &["gm", "periods", "response", "trim"];
+const TYPED: &[&str] = &[
+    "cross-curves",
+    "export",
+    "gm",
+    "periods",
+    "response",
+    "restoring",
+    "trim",
+];
 
 #[test]
 fn sweeps_json_output_is_its_schema() {

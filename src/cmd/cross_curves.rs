@@ -1,14 +1,13 @@
 //! `hydro cross-curves`: KN cross curves of a closed hull mesh over a list of
 //! displacements.
 
-use super::{Outcome, OutputArgs, emit, parse_mass, parse_range};
+use super::{Outcome, OutputArgs, emit_output, parse_mass, parse_range};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::vessel_file::loading_condition::{load_hull, load_hull_text};
-use hydro::output::{Cell, Report, Table};
+use hydro::output::results::cross_curves::CrossCurvesOutput;
 use hydro::physics::large_angle::GZ_HEELS;
 use hydro::physics::large_angle::cross_curves;
-use serde_json::json;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -32,7 +31,6 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
         .iter()
         .map(|d| parse_mass("--displacements", d))
         .collect::<anyhow::Result<_>>()?;
-    let displacements_t: Vec<f64> = masses.iter().map(|m| m / 1000.0).collect();
     let heels_deg = parse_range("--heel", &args.heel, GZ_HEELS)?;
     anyhow::ensure!(
         heels_deg[0] >= 0.0 && *heels_deg.last().unwrap_or(&0.0) <= 90.0,
@@ -45,32 +43,10 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
     };
     let name = args.vessel.display().to_string();
     let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
-    let rows = cross_curves(&hull.mesh, hull.rho, hull.datum.baseline_z, &masses, &heels)
+    let kn = cross_curves(&hull.mesh, hull.rho, hull.datum.baseline_z, &masses, &heels)
         .with_context(|| name.clone())?;
-    let columns: Vec<String> = std::iter::once("heel_deg".to_string())
-        .chain(displacements_t.iter().map(|d| format!("KN_m_at_{d}t")))
-        .collect();
-    let column_refs: Vec<&str> = columns.iter().map(String::as_str).collect();
-    let mut table = Table::new(
-        format!(
-            "{name} — KN cross curves at free trim (G at the keel under the level-trim LCB; KN = GZ + KG sin φ)"
-        ),
-        &column_refs,
-    );
-    for (h, row) in heels_deg.iter().zip(&rows) {
-        let mut cells = vec![Cell::from(*h)];
-        cells.extend(row.iter().map(|&v| Cell::from(v)));
-        table.push(cells);
-    }
-    let json = json!({
-        "vessel": name,
-        "heel_deg": heels_deg,
-        "curves": displacements_t.iter().enumerate().map(|(k, d)| json!({
-            "displacement_t": d,
-            "KN_m": rows.iter().map(|r| r[k]).collect::<Vec<_>>(),
-        })).collect::<Vec<_>>(),
-    });
-    emit(&Report::new(vec![table], json), &args.output)?;
+    let output = CrossCurvesOutput::new(&name, &masses, &heels_deg, &kn);
+    emit_output(&output, &args.output)?;
     super::note_line(&hull.datum_note);
     Ok(Outcome::Done)
 }

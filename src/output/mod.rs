@@ -9,6 +9,7 @@ mod json_format;
 pub mod plot;
 pub mod results;
 mod table_format;
+pub mod wamit_export;
 pub mod wamit_files;
 
 use std::io::Write;

@@ -257,6 +257,66 @@ fn underwater_centre_of_buoyancy(vessel: &Vessel) -> Result<Vector3<f64>, Physic
         })
 }
 
+/// An attitude for g(η): heave z (m, down) with roll and pitch (rad), or
+/// with a rotation matrix (BODY → NED).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Attitude {
+    Angles {
+        z: f64,
+        phi: f64,
+        theta: f64,
+    },
+    Rotated {
+        z: f64,
+        rotation: nalgebra::Matrix3<f64>,
+    },
+}
+
+/// What `hydro restoring` computes: G about a point, g(η) moved to it at an
+/// attitude, and the ballast vector of the tanks' current filling.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RestoringAtPoint {
+    /// G about the point, G_P = H(−r)ᵀ G_CO H(−r) (reference §3).
+    pub matrix: Matrix6<f64>,
+    /// g(η) about the point, τ_P = H(−r)ᵀ τ_CO, with the attitude's (z, φ, θ).
+    pub forces: Option<(Vector6<f64>, [f64; 3])>,
+    /// g_o of the tanks' current filling (reference §6), when there are tanks.
+    pub ballast: Option<Vector6<f64>>,
+}
+
+/// G of `vessel` about the point at `point` from CO, and at `attitude` its
+/// g(η) about the same point (generalized forces move like G's columns):
+/// [`restoring_matrix`], [`restoring_forces`] or [`restoring_forces_rotated`],
+/// and [`super::ballast::ballast_forces`].
+pub fn restoring_at_point(
+    vessel: &Vessel,
+    point: &Vector3<f64>,
+    attitude: Option<Attitude>,
+) -> Result<RestoringAtPoint, PhysicsError> {
+    let g_co = restoring_matrix(vessel)?;
+    let forces = match attitude {
+        None => None,
+        Some(Attitude::Angles { z, phi, theta }) => Some((
+            restoring_forces(vessel, &Vector6::new(0.0, 0.0, z, phi, theta, 0.0))?,
+            [z, phi, theta],
+        )),
+        Some(Attitude::Rotated { z, rotation }) => {
+            let (phi, theta) = super::frames::roll_pitch_of(&rotation);
+            Some((
+                restoring_forces_rotated(vessel, z, &rotation)?,
+                [z, phi, theta],
+            ))
+        }
+    };
+    let h = transport(&(-point));
+    Ok(RestoringAtPoint {
+        matrix: super::frames::matrix_about_point(&g_co, point),
+        forces: forces.map(|(f, eta)| (h.transpose() * f, eta)),
+        ballast: (!vessel.tanks.is_empty())
+            .then(|| super::ballast::ballast_forces(&vessel.tanks, vessel.environment.g)),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -265,6 +265,29 @@ pub fn estimated_radii_of_gyration(
     }
 }
 
+/// M_RB about CO: `given`, else [`rigid_body_mass`] with the radii of
+/// gyration [`estimated_radii_of_gyration`] by vessel type (returned beside
+/// it, R44, R55, R66 in m); `None` when neither is possible.
+pub fn rigid_body_mass_or_estimate(
+    v: &Vessel,
+    given: Option<Matrix6<f64>>,
+) -> Option<(Matrix6<f64>, Option<[f64; 3]>)> {
+    if let Some(m) = given {
+        return Some((m, None));
+    }
+    let pp = v.particulars?;
+    let r = estimated_radii_of_gyration(v.vessel_type, pp.length, pp.beam)?;
+    let m = v.mass;
+    Some((
+        rigid_body_mass(
+            m,
+            &v.centre_of_gravity,
+            [m * r[0] * r[0], m * r[1] * r[1], m * r[2] * r[2]],
+        ),
+        Some(r),
+    ))
+}
+
 /// M_RB about CO of a body of mass m with CG at r_g and principal moments of
 /// inertia I_x, I_y, I_z about the CG: diag(m, m, m, I_x, I_y, I_z) moved from the
 /// CG by X_CO = H(r_g)ᵀ X_CG H(r_g) (reference §3, §5 with I = m R²).

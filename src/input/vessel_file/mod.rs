@@ -3,6 +3,7 @@
 //! [`self::schema`], documented in `docs/vessel-format.md`; the sections
 //! are built in `vessel_sections`, `vessel_dynamics` and `wamit_run`.
 
+mod carried;
 mod conditions;
 mod dynamics;
 mod field_check;
@@ -11,6 +12,7 @@ pub mod loading_condition;
 pub mod schema;
 mod sections;
 
+pub use carried::carried_sections;
 pub use loaded::{HullMesh, LoadedCondition, LoadedVessel};
 
 use crate::input::hydrodynamic::capytaine::read_capytaine;

@@ -4,9 +4,12 @@
 //! rendered from the same values, through [`CommandOutput`]. One module a
 //! command.
 
+pub mod cross_curves;
+pub mod export;
 pub mod gm;
 pub mod periods;
 pub mod response;
+pub mod restoring;
 pub mod trim;
 
 /// A command's typed result: its JSON is the serde form of the type, its
@@ -31,15 +34,27 @@ pub trait CommandOutput: serde::Serialize + schemars::JsonSchema {
 }
 
 /// The commands whose output has a schema, by name.
-pub const TYPED_COMMANDS: &[&str] = &["gm", "periods", "periods-sweep", "response", "trim"];
+pub const TYPED_COMMANDS: &[&str] = &[
+    "cross-curves",
+    "export",
+    "gm",
+    "periods",
+    "periods-sweep",
+    "response",
+    "restoring",
+    "trim",
+];
 
 /// The JSON Schema of `command`'s output (a name of [`TYPED_COMMANDS`]).
 pub fn schema_of(command: &str) -> Option<serde_json::Value> {
     Some(match command {
+        "cross-curves" => output_schema::<cross_curves::CrossCurvesOutput>(command),
+        "export" => output_schema::<export::ExportOutput>(command),
         "gm" => output_schema::<gm::GmOutput>(command),
         "periods" => output_schema::<periods::PeriodsOutput>(command),
         "periods-sweep" => output_schema::<periods::SweepOutput>("periods --sweep"),
         "response" => output_schema::<response::ResponseOutput>(command),
+        "restoring" => output_schema::<restoring::RestoringOutput>(command),
         "trim" => output_schema::<trim::TrimOutput>(command),
         _ => return None,
     })

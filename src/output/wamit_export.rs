@@ -1,0 +1,301 @@
+//! `hydro export --to wamit`: the files that hold a vessel's hydrostatics,
+//! inertia and (when it has them) A(ω), B(ω) as WAMIT writes them (`.hst`,
+//! `.frc` alternative 2, `.1`, the run log `.out`), the hull mesh copied
+//! beside them, and a companion vessel file that reads them back. What is
+//! written is decided here, from plain data; the files are written together
+//! by [`crate::output::file_write::write_all_or_none`].
+
+use crate::input::hydrodynamic::wamit::row_and_period_counts;
+use crate::input::vessel_file::LoadedVessel;
+use crate::input::vessel_file::schema::{ExportedCounts, QuadratureName};
+use crate::output::wamit_files::{RunLog, added_mass_text, frc_text, hst_text, run_log_text};
+use crate::physics::frames::matrix_about_point;
+use crate::physics::periods::AddedMass;
+use crate::physics::vessel::{Kind, VesselType};
+use nalgebra::Matrix6;
+use std::path::{Path, PathBuf};
+
+/// What the export starts from besides the vessel.
+pub struct ExportSource<'a> {
+    pub loaded: &'a LoadedVessel,
+    /// G about CO.
+    pub restoring: &'a Matrix6<f64>,
+    /// M_RB about CO, given or estimated; `None`: the `.frc` has IMASS = 0.
+    pub mass_matrix: Option<&'a Matrix6<f64>>,
+    /// The hull mesh's bytes and its extension (lower case), to copy.
+    pub mesh: Option<(&'a [u8], &'a str)>,
+    /// The vessel file's sections WAMIT's files cannot hold, copied as they are.
+    pub carried: &'a toml::Table,
+}
+
+/// One file of the export.
+pub struct ExportedFile {
+    pub path: PathBuf,
+    pub bytes: Vec<u8>,
+    /// What it holds, for the report.
+    pub contents: &'static str,
+}
+
+/// The files of an export, and notes on what was left out and why.
+pub struct ExportPlan {
+    pub files: Vec<ExportedFile>,
+    pub notes: Vec<String>,
+}
+
+/// The files exported under `prefix` (the path and base name `stem` of
+/// every file), in the order they are reported.
+pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
+    let loaded = source.loaded;
+    let v = &loaded.vessel;
+    let env = v.environment;
+    let stem = prefix
+        .file_name()
+        .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    let stem = stem.as_str();
+    let with = |ext: &str| PathBuf::from(format!("{}.{ext}", prefix.display()));
+    let mut notes = vec![];
+    let dynamics = loaded.dynamics.as_ref();
+    let zero = Matrix6::zeros();
+    let (table, constant) = match dynamics.map(|d| &d.added_mass) {
+        Some(AddedMass::Table(t)) => (Some(t), None),
+        Some(AddedMass::Constant { added_mass, .. }) => {
+            notes.push(
+                "the added mass is constant, not a table over frequency: no .1 written; the companion file keeps it as [hydrodynamics.added_mass]".to_string(),
+            );
+            (None, Some(constant_about_cf(v, added_mass)))
+        }
+        None => (None, None),
+    };
+    let text = |path: PathBuf, text: String, contents| ExportedFile {
+        path,
+        bytes: text.into_bytes(),
+        contents,
+    };
+    let mut files = vec![
+        text(
+            with("hst"),
+            hst_text(source.restoring, env.rho, env.g),
+            "restoring matrix G about CO, C/(ρ g L^k)",
+        ),
+        text(
+            with("frc"),
+            frc_text(
+                &v.name,
+                env.rho,
+                &v.centre_of_gravity,
+                source.mass_matrix,
+                dynamics.map_or(&zero, |d| &d.external_damping),
+                dynamics.map_or(&zero, |d| &d.external_stiffness),
+            ),
+            "alternative 2: ρ, CG, mass, external damping and stiffness",
+        ),
+    ];
+    if let Some(t) = table {
+        files.push(text(
+            with("1"),
+            added_mass_text(t, env.rho),
+            "added mass and damping A/ρ, B/(ρω) at each period",
+        ));
+    }
+    // The hull mesh is copied beside the files (a WAMIT run keeps its
+    // geometry in a .gdf too) so that the companion file reads the same
+    // waterplane, CB and restoring in time.
+    let mesh_copy = source.mesh.map(|(_, ext)| with(ext));
+    // The run log of a radiation run: it needs the coefficients, the mass
+    // matrix (the reader takes the .frc's, as for a run of WAMIT's own) and
+    // the centre of buoyancy.
+    match (table, source.mass_matrix.is_some(), v.centre_of_buoyancy) {
+        (Some(t), true, Some(cb)) => {
+            let geometry = source
+                .mesh
+                .filter(|(_, ext)| *ext == "gdf")
+                .and(mesh_copy.as_deref())
+                .map(file_name_of);
+            files.push(text(
+                with("out"),
+                run_log_text(&RunLog {
+                    title: &v.name,
+                    geometry_file: geometry.as_deref(),
+                    rho: env.rho,
+                    g: env.g,
+                    volume: v.volume,
+                    centre_of_buoyancy: cb,
+                    centre_of_gravity: v.centre_of_gravity,
+                    restoring: source.restoring,
+                    table: t,
+                }),
+                "run log: g, ∇, CB, CG, restoring and A, B per period (as WEC-Sim's BEMIO reads it)",
+            ));
+        }
+        (Some(_), _, _) => notes.push(
+            "no .out written: a WAMIT run log needs the mass matrix and the centre of buoyancy, which the vessel does not give".to_string(),
+        ),
+        (None, _, _) => {}
+    }
+    let counts = |ext: &str| {
+        files
+            .iter()
+            .find(|f| f.path.extension().is_some_and(|e| e == ext))
+            .map(|f| row_and_period_counts(&String::from_utf8_lossy(&f.bytes)))
+    };
+    let exported = ExportedCounts {
+        periods_in_1: counts("1").map(|c| c.1),
+        rows_in_1: counts("1").map(|c| c.0),
+        rows_in_hst: counts("hst").map(|c| c.0),
+    };
+    let mut companion = companion_vessel(
+        loaded,
+        stem,
+        source.mass_matrix.is_some(),
+        table.is_some(),
+        source.mesh.map(|(_, ext)| ext),
+    );
+    companion += &exported_sections(&exported, constant, source.carried);
+    files.push(text(
+        with("toml"),
+        companion,
+        "vessel file reading the files above",
+    ));
+    if let (Some(path), Some((bytes, _))) = (mesh_copy, source.mesh) {
+        files.push(ExportedFile {
+            path,
+            bytes: bytes.to_vec(),
+            contents: "hull mesh, copied",
+        });
+    }
+    ExportPlan { files, notes }
+}
+
+/// TOML's basic string: quotes and backslashes escaped.
+fn toml_string(s: &str) -> String {
+    serde_json::to_string(s).expect("a string serialises")
+}
+
+/// The last component of a path, as text.
+fn file_name_of(path: &Path) -> String {
+    path.file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+}
+
+/// Constant added mass (about CO) as the a33, a44, a55 about the CF that
+/// the vessel file reads (the diagonal it was given as).
+fn constant_about_cf(v: &crate::physics::vessel::Vessel, about_co: &Matrix6<f64>) -> [f64; 3] {
+    let cf = v
+        .waterplane
+        .map(|w| nalgebra::Vector3::new(w.lcf, w.tcf, 0.0))
+        .unwrap_or_else(nalgebra::Vector3::zeros);
+    let about_cf = matrix_about_point(about_co, &cf);
+    [about_cf[(2, 2)], about_cf[(3, 3)], about_cf[(4, 4)]]
+}
+
+/// The companion's tail: the counts of what was written, the constant added
+/// mass, and the carried sections.
+fn exported_sections(
+    counts: &ExportedCounts,
+    constant: Option<[f64; 3]>,
+    carried: &toml::Table,
+) -> String {
+    let mut s = String::from(
+        "\n[hydrodynamics.exported]   # what hydro export wrote: a file with other counts is refused as cut short\n",
+    );
+    let mut count = |name: &str, v: Option<usize>| {
+        if let Some(v) = v {
+            s += &format!("{name} = {v}\n");
+        }
+    };
+    count("periods_in_1", counts.periods_in_1);
+    count("rows_in_1", counts.rows_in_1);
+    count("rows_in_hst", counts.rows_in_hst);
+    if let Some([a33, a44, a55]) = constant {
+        s += &format!(
+            "\n[hydrodynamics.added_mass]   # constant, about the CF (kg, kg·m²)\na33 = {a33:?}\na44 = {a44:?}\na55 = {a55:?}\n"
+        );
+    }
+    if !carried.is_empty() {
+        s += "\n# Copied from the vessel file as it was: what WAMIT's files cannot hold.\n";
+        s += &toml::to_string(carried).expect("a TOML table serialises");
+    }
+    s
+}
+
+/// A vessel file that reads the exported run back: what WAMIT's files do not
+/// hold (the displaced volume, the centre of buoyancy, the main dimensions).
+fn companion_vessel(
+    loaded: &LoadedVessel,
+    stem: &str,
+    has_mass_matrix: bool,
+    has_added_mass: bool,
+    mesh_extension: Option<&str>,
+) -> String {
+    let v = &loaded.vessel;
+    let mut s = format!(
+        "# Written by `hydro export --to wamit` from {}: the restoring matrix\n\
+         # ({stem}.hst), mass, CG and external matrices ({stem}.frc){} are read back\n\
+         # from the files beside this one; the volume and centre of buoyancy are here.\n",
+        loaded.path.display(),
+        if has_added_mass {
+            format!(" and added mass ({stem}.1)")
+        } else {
+            String::new()
+        },
+    );
+    s += &format!("name = {}\n", toml_string(&v.name));
+    s += &format!(
+        "kind = \"{}\"\n",
+        match v.kind {
+            Kind::Surface => "surface",
+            Kind::Underwater => "underwater",
+        }
+    );
+    let vessel_type = match v.vessel_type {
+        VesselType::Tanker => Some("tanker"),
+        VesselType::Offshore => Some("offshore"),
+        VesselType::Semisub => Some("semisub"),
+        VesselType::Other => None,
+    };
+    if let Some(t) = vessel_type {
+        s += &format!("type = \"{t}\"\n");
+    }
+    let env = v.environment;
+    s += &format!("\n[environment]\nrho = {:?}\ng = {:?}\n", env.rho, env.g);
+    s += &format!(
+        "\n[particulars]\nmass = {:?}\nvolume = {:?}\n",
+        v.mass, v.volume
+    );
+    if let Some(p) = v.particulars {
+        s += &format!(
+            "lpp = {:?}\nbeam = {:?}\ndraft = {:?}\n",
+            p.length, p.beam, p.draft
+        );
+    }
+    if !has_mass_matrix {
+        let cg = v.centre_of_gravity;
+        s += &format!(
+            "\n[gravity]\nx = {:?}\ny = {:?}\nz = {:?}\n",
+            cg.x, cg.y, cg.z
+        );
+    }
+    if let Some(cb) = v.centre_of_buoyancy {
+        s += &format!(
+            "\n[buoyancy]   # m from CO, BODY axes (z down)\nx = {:?}\ny = {:?}\nz = {:?}\n",
+            cb.x, cb.y, cb.z
+        );
+    }
+    if let (Some(ext), Some(hull)) = (mesh_extension, &loaded.hull) {
+        s += &format!(
+            "\n[hull]\nmesh = {}\n",
+            toml_string(&format!("{stem}.{ext}"))
+        );
+        if let Some(q) = hull.quadrature {
+            s += &format!(
+                "quadrature = \"{}\"\n",
+                match q {
+                    QuadratureName::Exact => "exact",
+                    QuadratureName::Wamit => "wamit",
+                }
+            );
+        }
+    }
+    s += &format!("\n[hydrodynamics]\nwamit = {}\n", toml_string(stem));
+    s
+}
