@@ -60,10 +60,24 @@ pub fn seconds(text: &str) -> Result<f64, String> {
     }
 }
 
-/// A relative tolerance in (0, 1).
-pub fn tolerance(text: &str) -> Result<f64, String> {
-    let v = within(text, 1e-15, 0.5, "a relative tolerance from 1e-15 to 0.5")?;
-    Ok(v)
+/// An integrator's relative tolerance, below 0.01.
+pub fn integration_tolerance(text: &str) -> Result<f64, String> {
+    within(
+        text,
+        1e-15,
+        0.0099,
+        "a relative tolerance from 1e-15 to below 0.01",
+    )
+}
+
+/// The memory of a Cummins run, s: up to an hour.
+pub fn memory(text: &str) -> Result<f64, String> {
+    let v = within(text, 0.0, 3600.0, "a positive time up to 3600 s")?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err("expected a positive time up to 3600 s".into())
+    }
 }
 
 /// A damping ratio ζ: ≥ 0, critically damped at 1.
@@ -93,13 +107,7 @@ pub fn gravity(text: &str) -> Result<f64, String> {
 
 /// `--force DOF:AMPLITUDE:OMEGA`: a harmonic force (N) or moment (N·m) on
 /// one DOF, τ = F sin ωt.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct HarmonicForce {
-    /// BODY index: 0 surge … 5 yaw.
-    pub dof: usize,
-    pub amplitude: f64,
-    pub omega: f64,
-}
+pub use hydro::physics::time_domain::HarmonicForce;
 
 /// `count` finite numbers separated by commas (`what` names them, with their
 /// units: "X,Y,Z in metres"): the one parser of every comma list option.

@@ -647,6 +647,56 @@ pub struct RunSummary {
     pub settling_time: Option<f64>,
 }
 
+/// How a pretrimming run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PretrimStatus {
+    /// No feedback: nothing to settle.
+    OpenLoop,
+    Settled,
+    /// Not settled, a pump saturated at the end: the setpoint is out of reach.
+    Saturated,
+    NotSettled,
+}
+
+impl PretrimStatus {
+    pub fn text(self) -> &'static str {
+        match self {
+            PretrimStatus::OpenLoop => "open loop",
+            PretrimStatus::Settled => "settled",
+            PretrimStatus::Saturated => {
+                "saturated: setpoint not reachable with these pumps and tanks"
+            }
+            PretrimStatus::NotSettled => "not settled within the duration",
+        }
+    }
+
+    /// A closed loop that did not settle: the check asked for failed.
+    pub fn failed(self) -> bool {
+        matches!(self, PretrimStatus::Saturated | PretrimStatus::NotSettled)
+    }
+}
+
+/// The summary of a run ([`summarize`]) and how it ended; an open-loop run
+/// has no settling time.
+pub fn pretrim_outcome(
+    run: &BallastRun,
+    band: &Vector3<f64>,
+    feedback: bool,
+) -> (RunSummary, PretrimStatus) {
+    let mut summary = summarize(run, band);
+    let status = if !feedback {
+        summary.settling_time = None;
+        PretrimStatus::OpenLoop
+    } else if summary.settled {
+        PretrimStatus::Settled
+    } else if run.saturated_at_end {
+        PretrimStatus::Saturated
+    } else {
+        PretrimStatus::NotSettled
+    };
+    (summary, status)
+}
+
 /// Largest excursions, final error and settling time of a run; `band` is the
 /// settling band of heave (m), roll and pitch (rad). Only DOFs the pumps control
 /// count for settling.

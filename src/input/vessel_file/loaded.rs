@@ -48,3 +48,51 @@ pub struct LoadedCondition {
     pub vessel: Vessel,
     pub dynamics: Dynamics,
 }
+
+impl LoadedVessel {
+    /// The ballast system of `[ballast]` and the tanks as the plant the
+    /// pretrimming simulation drives, with G (about CO) of the vessel.
+    pub fn ballast_plant(
+        &self,
+        restoring: &nalgebra::Matrix6<f64>,
+    ) -> Result<crate::physics::ballast::BallastPlant, crate::input::InputError> {
+        use crate::input::InputError;
+        use crate::physics::ballast::{BallastPlant, Pump, ballast_matrix, heave_roll_pitch_block};
+        use nalgebra::{DMatrix, DVector};
+        let ballast = self.ballast.as_ref().ok_or_else(|| {
+            InputError::new(
+                &self.path,
+                "missing section; pretrimming needs pumps and a flow_matrix",
+            )
+            .in_field("ballast")
+        })?;
+        if ballast.pump.is_empty() {
+            return Err(InputError::new(&self.path, "no pumps").in_field("ballast.pump"));
+        }
+        let flow = ballast.flow_matrix.as_ref().ok_or_else(|| {
+            InputError::new(&self.path, "missing (one row a tank, one column a pump)")
+                .in_field("ballast.flow_matrix")
+        })?;
+        let vessel = &self.vessel;
+        let (n, m) = (vessel.tanks.len(), ballast.pump.len());
+        Ok(BallastPlant {
+            g345: heave_roll_pitch_block(restoring),
+            h: ballast_matrix(
+                vessel.rho_g(),
+                &vessel.tanks.iter().map(|t| t.centre).collect::<Vec<_>>(),
+            ),
+            flow_matrix: DMatrix::from_fn(n, m, |i, j| flow[i][j]),
+            pumps: ballast
+                .pump
+                .iter()
+                .map(|p| Pump {
+                    max_flow: p.max_flow,
+                    max_reverse_flow: p.max_reverse_flow.unwrap_or(p.max_flow),
+                    time_constant: p.time_constant,
+                })
+                .collect(),
+            capacity: DVector::from_iterator(n, vessel.tanks.iter().map(|t| t.capacity)),
+            initial_volume: DVector::from_iterator(n, vessel.tanks.iter().map(|t| t.volume)),
+        })
+    }
+}

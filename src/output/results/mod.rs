@@ -8,8 +8,10 @@ pub mod cross_curves;
 pub mod export;
 pub mod gm;
 pub mod periods;
+pub mod pretrim;
 pub mod response;
 pub mod restoring;
+pub mod simulate;
 pub mod trim;
 
 /// A command's typed result: its JSON is the serde form of the type, its
@@ -53,8 +55,10 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "gm" => output_schema::<gm::GmOutput>(command),
         "periods" => output_schema::<periods::PeriodsOutput>(command),
         "periods-sweep" => output_schema::<periods::SweepOutput>("periods --sweep"),
+        "pretrim" => output_schema::<pretrim::PretrimOutput>(command),
         "response" => output_schema::<response::ResponseOutput>(command),
         "restoring" => output_schema::<restoring::RestoringOutput>(command),
+        "simulate" => output_schema::<simulate::SimulateOutput>(command),
         "trim" => output_schema::<trim::TrimOutput>(command),
         _ => return None,
     })

@@ -1,0 +1,227 @@
+//! `hydro simulate`'s result: the motion in time, summarised per DOF, and
+//! its samples (the CSV).
+
+use crate::output::plot::{Chart, Figure, Line};
+use crate::output::results::CommandOutput;
+use crate::output::{Table, number_text};
+use crate::physics::Notice;
+use crate::physics::periods::DOF_NAMES;
+use crate::physics::time_domain::{CumminsConsistency, RestoringModel, RunResult};
+use schemars::JsonSchema;
+use serde::Serialize;
+
+/// What `hydro simulate` prints.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct SimulateOutput {
+    pub vessel: String,
+    /// mesh, formulas or linear.
+    pub restoring: String,
+    /// constant (A and B at one ω) or cummins.
+    pub radiation: String,
+    /// The ω of A and B; `null` with Cummins.
+    pub omega_rad_s: Option<f64>,
+    /// Integration steps, accepted and rejected.
+    pub steps: usize,
+    /// The DOFs that move.
+    pub summary: Vec<DofRow>,
+    pub samples: Vec<SampleRow>,
+    /// The summary table's title.
+    #[serde(skip)]
+    pub title: String,
+}
+
+/// One DOF's motion: a translation's values in m, a rotation's in degrees
+/// (one column each).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct DofRow {
+    pub dof: String,
+    pub measured_period_s: Option<f64>,
+    pub log_decrement: Option<f64>,
+    pub max_abs_m: Option<f64>,
+    pub max_abs_deg: Option<f64>,
+    pub steady_amplitude_m: Option<f64>,
+    pub steady_amplitude_deg: Option<f64>,
+}
+
+/// One output sample of η (BODY index order).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct SampleRow {
+    pub t_s: f64,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+    pub phi_deg: f64,
+    pub theta_deg: f64,
+    pub psi_deg: f64,
+}
+
+/// Radians to degrees as the samples have always been scaled (180/π, one
+/// rounding), so the printed digits stay as they were.
+fn degrees(v: f64) -> f64 {
+    v * (180.0 / std::f64::consts::PI)
+}
+
+/// The title of a restoring model.
+fn title(model: RestoringModel) -> &'static str {
+    match model {
+        RestoringModel::Mesh => "restoring from the hull mesh",
+        RestoringModel::Formulas => "nonlinear restoring of §2/§3",
+        RestoringModel::Linear => "linear restoring",
+    }
+}
+
+impl SimulateOutput {
+    pub fn new(
+        vessel: &str,
+        model: RestoringModel,
+        forced: bool,
+        run: &RunResult,
+    ) -> SimulateOutput {
+        let radiation = match (run.omega, run.memory) {
+            (Some(omega), _) => format!("A and B at ω = {} rad/s", number_text(omega)),
+            (None, memory) => format!("Cummins, K(t) over {} s", memory.unwrap_or(0.0)),
+        };
+        let scaled = |d: usize, v: f64| if d >= 3 { degrees(v) } else { v };
+        let split = |d: usize, v: Option<f64>| {
+            let v = v.map(|v| scaled(d, v));
+            if d >= 3 { (None, v) } else { (v, None) }
+        };
+        SimulateOutput {
+            vessel: vessel.to_string(),
+            restoring: model.name().into(),
+            radiation: if run.memory.is_some() {
+                "cummins"
+            } else {
+                "constant"
+            }
+            .into(),
+            omega_rad_s: run.omega,
+            steps: run.trace.steps,
+            summary: run
+                .summary
+                .iter()
+                .map(|s| {
+                    let (max_abs_m, max_abs_deg) = split(s.dof, Some(s.max_abs));
+                    let (steady_amplitude_m, steady_amplitude_deg) =
+                        split(s.dof, s.steady_amplitude);
+                    DofRow {
+                        dof: DOF_NAMES[s.dof].into(),
+                        measured_period_s: s.period,
+                        log_decrement: s.decrement,
+                        max_abs_m,
+                        max_abs_deg,
+                        steady_amplitude_m,
+                        steady_amplitude_deg,
+                    }
+                })
+                .collect(),
+            samples: run
+                .trace
+                .samples
+                .iter()
+                .map(|s| SampleRow {
+                    t_s: s.t,
+                    x_m: s.eta[0],
+                    y_m: s.eta[1],
+                    z_m: s.eta[2],
+                    phi_deg: degrees(s.eta[3]),
+                    theta_deg: degrees(s.eta[4]),
+                    psi_deg: degrees(s.eta[5]),
+                })
+                .collect(),
+            title: format!(
+                "{vessel} — {} ({}, {radiation}, {} steps)",
+                if forced {
+                    "forced motion"
+                } else {
+                    "free decay"
+                },
+                title(model),
+                run.trace.steps
+            ),
+        }
+    }
+
+    /// Heave, and roll and pitch, against time: only what moves (a flat line
+    /// of round-off says nothing).
+    pub fn figure(&self) -> Figure {
+        let moves = |dof: &str| self.summary.iter().any(|s| s.dof == dof);
+        let line = |value: fn(&SampleRow) -> f64, label: &str| Line {
+            label: label.into(),
+            points: self.samples.iter().map(|s| (s.t_s, value(s))).collect(),
+            style: None,
+        };
+        let mut rotations = vec![];
+        if moves("roll") {
+            rotations.push(line(|s| s.phi_deg, "roll φ"));
+        }
+        if moves("pitch") {
+            rotations.push(line(|s| s.theta_deg, "pitch θ"));
+        }
+        Figure {
+            title: self.title.clone(),
+            x_label: "t (s)".into(),
+            charts: [
+                Chart {
+                    y_label: "heave z (m)".into(),
+                    lines: moves("heave")
+                        .then(|| line(|s| s.z_m, "heave z"))
+                        .into_iter()
+                        .collect(),
+                    ..Chart::default()
+                },
+                Chart {
+                    y_label: "φ, θ (°)".into(),
+                    lines: rotations,
+                    ..Chart::default()
+                },
+            ]
+            .into_iter()
+            .filter(|c| !c.lines.is_empty())
+            .collect(),
+        }
+    }
+}
+
+impl CommandOutput for SimulateOutput {
+    fn tables(&self) -> Vec<Table> {
+        vec![Table::of_rows(self.title.clone(), &self.summary)]
+    }
+
+    /// The samples.
+    fn csv(&self) -> Option<Table> {
+        Some(Table::of_rows("time series", &self.samples))
+    }
+}
+
+/// What a Cummins run's data consistency is worth saying: a note, or a
+/// warning when the Cummins form is unreliable with them.
+pub fn consistency_notice(c: &CumminsConsistency) -> Option<Notice> {
+    if !c.worth_saying() {
+        return None;
+    }
+    let what = if c.stated {
+        "A(∞) by Ogilvie's relation differs from the run's own A(∞) (PER = 0) by up to"
+    } else {
+        "A(∞) by Ogilvie's relation varies by"
+    };
+    let text = format!(
+        "{what} {:.1} % of its largest term across the table's frequencies, and B(ω) still has {:.0} % of its peak at the last, ω = {} rad/s: {}",
+        100.0 * c.spread,
+        100.0 * c.tail,
+        number_text(c.last_omega),
+        if c.unreliable() {
+            "the Cummins form is unreliable with these data (compare `hydro periods`, or drop --cummins)"
+        } else {
+            "A(ω) and B(ω) are not quite consistent, or B(ω) is cut off early"
+        }
+    );
+    Some(if c.unreliable() {
+        Notice::Warning(text)
+    } else {
+        Notice::Note(text)
+    })
+}
