@@ -1,7 +1,7 @@
 //! `hydro cross-curves`: KN cross curves of a closed hull mesh over a list of
 //! displacements.
 
-use super::{Outcome, OutputArgs, emit_output, parse_mass, parse_range};
+use super::{Outcome, OutputArgs, emit_output, parse_mass};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::vessel_file::loading_condition::{load_hull, load_hull_text};
@@ -19,8 +19,9 @@ pub struct CrossCurvesArgs {
     #[arg(long, required = true, value_delimiter = ',')]
     pub displacements: Vec<String>,
     /// Heel angles START:STEP:END, degrees (from 0 up to at most 90)
-    #[arg(long, default_value = "0:5:80", allow_hyphen_values = true)]
-    pub heel: String,
+    #[arg(long, default_value = "0:5:80", allow_hyphen_values = true,
+          value_parser = super::values::heels(GZ_HEELS, 1))]
+    pub heel: super::values::Range,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -31,12 +32,7 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
         .iter()
         .map(|d| parse_mass("--displacements", d))
         .collect::<anyhow::Result<_>>()?;
-    let heels_deg = parse_range("--heel", &args.heel, GZ_HEELS)?;
-    anyhow::ensure!(
-        heels_deg[0] >= 0.0 && *heels_deg.last().unwrap_or(&0.0) <= 90.0,
-        "--heel: expected angles from 0° up to at most 90°, got '{}'",
-        args.heel
-    );
+    let heels_deg = &args.heel.0;
     let hull = match super::stdin_document(&args.vessel)? {
         Some((name, text)) => load_hull_text(&name, &text)?,
         None => load_hull(&args.vessel)?,
@@ -45,7 +41,7 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
     let heels: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
     let kn = cross_curves(&hull.mesh, hull.rho, hull.datum.baseline_z, &masses, &heels)
         .with_context(|| name.clone())?;
-    let output = CrossCurvesOutput::new(&name, &masses, &heels_deg, &kn);
+    let output = CrossCurvesOutput::new(&name, &masses, heels_deg, &kn);
     emit_output(&output, &args.output)?;
     super::note_line(&hull.datum_note);
     Ok(Outcome::Done)

@@ -163,6 +163,30 @@ pub fn range(
     move |text| super::range_of(text, bound, |p| p.parse::<f64>().ok()).map(Range)
 }
 
+/// A clap value parser of a [`Range`] of heel angles in degrees: at least
+/// `fewest` of them, from 0° up to at most 90°.
+pub fn heels(
+    bound: hydro::physics::WorkBound,
+    fewest: usize,
+) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
+    move |text| {
+        let Range(heels) = range(bound)(text)?;
+        if heels.len() >= fewest && heels[0] >= 0.0 && heels.last().is_some_and(|h| *h <= 90.0) {
+            Ok(Range(heels))
+        } else if fewest > 1 {
+            Err(format!(
+                "expected at least {fewest} angles from 0° up to at most 90°, got '{}'",
+                super::cut(text)
+            ))
+        } else {
+            Err(format!(
+                "expected angles from 0° up to at most 90°, got '{}'",
+                super::cut(text)
+            ))
+        }
+    }
+}
+
 /// A load sweep `PARAM=START:STEP:END` of `hydro periods`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {

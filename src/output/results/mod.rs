@@ -12,6 +12,7 @@ pub mod pretrim;
 pub mod response;
 pub mod restoring;
 pub mod simulate;
+pub mod stability;
 pub mod trim;
 
 /// A command's typed result: its JSON is the serde form of the type, its
@@ -59,6 +60,7 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "response" => output_schema::<response::ResponseOutput>(command),
         "restoring" => output_schema::<restoring::RestoringOutput>(command),
         "simulate" => output_schema::<simulate::SimulateOutput>(command),
+        "stability" => output_schema::<stability::StabilityOutput>(command),
         "trim" => output_schema::<trim::TrimOutput>(command),
         _ => return None,
     })

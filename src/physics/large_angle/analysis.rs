@@ -65,6 +65,8 @@ pub struct Immersion {
 #[derive(Debug, Clone, PartialEq)]
 pub struct StabilityAnalysis {
     pub totals: ConditionTotals,
+    /// KG: the CG's height above the datum's baseline (m).
+    pub kg: f64,
     /// The free floating position (heel free, loll searched).
     pub floating: Equilibrium,
     pub draughts: Draughts,
@@ -87,6 +89,18 @@ pub struct StabilityAnalysis {
     pub weather: Option<Result<Weather, PhysicsError>>,
     pub assessment: Assessment,
     pub results: Vec<RuleResult>,
+}
+
+impl StabilityAnalysis {
+    /// Whether no criterion failed (those not assessed do not fail).
+    pub fn passed(&self) -> bool {
+        self.results.iter().all(|r| r.pass != Some(false))
+    }
+}
+
+/// KN = GZ + KG sin φ: the righting lever with G at the baseline (m).
+pub fn kn(gz: f64, kg: f64, heel: f64) -> f64 {
+    gz + kg * heel.sin()
 }
 
 /// Draughts on the datum's baseline at its aft and fore marks (BODY x: the
@@ -286,6 +300,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
     assessment.weather = weather.clone().and_then(Result::ok);
     let results = apply(IS_CODE_2008, &assessment);
     Ok(StabilityAnalysis {
+        kg: req.datum.baseline_z - totals.centre_of_gravity.z,
         totals,
         floating,
         draughts: draughts_now,

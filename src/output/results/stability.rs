@@ -1,0 +1,388 @@
+//! `hydro stability`'s result: a loading condition on its hull mesh, where
+//! it floats, its GZ curve at free trim, the openings and the IMO 2008 IS
+//! Code criteria (reference §7, `is-code.md`).
+
+use crate::output::gz_plot::GzFigure;
+use crate::output::results::CommandOutput;
+use crate::output::Table;
+use crate::physics::Vector3;
+use crate::physics::large_angle::criteria::Bound;
+use crate::physics::large_angle::{GzPoint, LoadItem, StabilityAnalysis, kn};
+use schemars::JsonSchema;
+use serde::Serialize;
+
+/// What `hydro stability` prints.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct StabilityOutput {
+    pub vessel: String,
+    /// The hull mesh file.
+    pub mesh: String,
+    /// The items, then their total.
+    pub condition: Vec<ItemRow>,
+    pub summary: StabilitySummary,
+    pub gz_curve: Vec<GzRow>,
+    pub openings: Vec<OpeningRow>,
+    pub criteria: Vec<CriterionRow>,
+    /// No criterion failed.
+    pub passed: bool,
+}
+
+/// One item of the condition (or their total).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct ItemRow {
+    pub item: String,
+    pub mass_t: f64,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+    /// Above the baseline.
+    #[serde(rename = "KG_m")]
+    pub kg_m: f64,
+    /// Transverse free-surface moment.
+    #[serde(rename = "FSM_t_m")]
+    pub fsm_t_m: f64,
+}
+
+/// The condition's particulars and the curve's landmarks; each key is the
+/// quantity with its unit (`_m_rad`: m·rad), `null` where the curve does
+/// not reach it.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct StabilitySummary {
+    pub displacement_t: f64,
+    #[serde(rename = "KG_m")]
+    pub kg_m: f64,
+    #[serde(rename = "LCG_m")]
+    pub lcg_m: f64,
+    #[serde(rename = "TCG_m")]
+    pub tcg_m: f64,
+    #[serde(rename = "FSC_m")]
+    pub fsc_m: f64,
+    #[serde(rename = "GM_solid_m")]
+    pub gm_solid_m: f64,
+    #[serde(rename = "GM_corrected_m")]
+    pub gm_corrected_m: f64,
+    pub draught_aft_m: f64,
+    pub draught_mean_m: f64,
+    pub draught_fore_m: f64,
+    pub trim_by_stern_m: f64,
+    pub heel_deg: f64,
+    #[serde(rename = "GZ_max_m")]
+    pub gz_max_m: Option<f64>,
+    #[serde(rename = "angle_of_GZ_max_deg")]
+    pub angle_of_gz_max_deg: Option<f64>,
+    pub angle_of_vanishing_stability_deg: Option<f64>,
+    pub deck_edge_immersion_deg: Option<f64>,
+    pub downflooding_angle_deg: Option<f64>,
+    pub area_0_30_m_rad: f64,
+    pub area_0_40_or_flooding_m_rad: f64,
+    pub area_30_40_or_flooding_m_rad: f64,
+    /// The weather criterion's values, when it was assessed.
+    #[serde(flatten)]
+    pub weather: Option<WeatherSummary>,
+}
+
+/// The severe wind and rolling criterion (IS Code 2.3).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct WeatherSummary {
+    pub lw1_m: f64,
+    pub lw2_m: f64,
+    pub roll_period_s: f64,
+    pub theta0_deg: f64,
+    pub theta1_deg: f64,
+    pub theta2_deg: f64,
+    pub area_a_m_rad: f64,
+    pub area_b_m_rad: f64,
+}
+
+/// One heel of the curve.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct GzRow {
+    pub heel_deg: f64,
+    #[serde(rename = "GZ_m")]
+    pub gz_m: f64,
+    /// GZ − FSM sin φ / Δ.
+    #[serde(rename = "GZ_corrected_m")]
+    pub gz_corrected_m: f64,
+    /// GZ + KG sin φ.
+    #[serde(rename = "KN_m")]
+    pub kn_m: f64,
+    pub sinkage_m: f64,
+    pub trim_deg: f64,
+}
+
+/// An opening and the heel at which it is immersed (`null`: not within the
+/// curve).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct OpeningRow {
+    pub opening: String,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+    pub immersed_at_deg: Option<f64>,
+}
+
+/// One criterion: `required_<unit>` and `attained_<unit>` with the rule's
+/// unit (m_rad, m, deg); `pass` `null` when not assessed.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+pub struct CriterionRow {
+    pub rule: String,
+    pub criterion: String,
+    /// `>=` or `<=`.
+    pub bound: String,
+    #[serde(flatten)]
+    pub values: serde_json::Map<String, serde_json::Value>,
+    pub pass: Option<bool>,
+    #[serde(skip)]
+    unit: String,
+}
+
+/// What the report says of the condition besides the analysis.
+pub struct StabilityCase<'a> {
+    pub name: &'a str,
+    pub mesh: &'a str,
+    pub baseline_z: f64,
+    pub items: &'a [LoadItem],
+    pub openings: &'a [(String, Vector3<f64>)],
+}
+
+fn heel(p: &Option<GzPoint>) -> Option<f64> {
+    p.as_ref().map(|p| p.heel.to_degrees())
+}
+
+impl StabilityOutput {
+    pub fn new(case: &StabilityCase, a: &StabilityAnalysis) -> StabilityOutput {
+        let t = &a.totals;
+        let item = |name: &str, mass: f64, c: &Vector3<f64>, fsm: f64| ItemRow {
+            item: name.to_string(),
+            mass_t: mass / 1000.0,
+            x_m: c.x,
+            y_m: c.y,
+            z_m: c.z,
+            kg_m: case.baseline_z - c.z,
+            fsm_t_m: fsm / 1000.0,
+        };
+        let mut condition: Vec<ItemRow> = case
+            .items
+            .iter()
+            .map(|it| item(&it.name, it.mass, &it.centre, it.free_surface_moments[0]))
+            .collect();
+        condition.push(item(
+            "total",
+            t.mass,
+            &t.centre_of_gravity,
+            t.free_surface_moment,
+        ));
+        let deg = f64::to_degrees;
+        let summary = StabilitySummary {
+            displacement_t: t.mass / 1000.0,
+            kg_m: a.kg,
+            lcg_m: t.centre_of_gravity.x,
+            tcg_m: t.centre_of_gravity.y,
+            fsc_m: t.free_surface_correction(),
+            gm_solid_m: a.gm_solid,
+            gm_corrected_m: a.gm_corrected,
+            draught_aft_m: a.draughts.aft,
+            draught_mean_m: a.draughts.mean,
+            draught_fore_m: a.draughts.fore,
+            trim_by_stern_m: a.draughts.trim,
+            heel_deg: deg(a.floating.position.phi),
+            gz_max_m: a.maximum.as_ref().map(|p| p.gz_corrected),
+            angle_of_gz_max_deg: heel(&a.maximum),
+            angle_of_vanishing_stability_deg: heel(&a.vanishing),
+            deck_edge_immersion_deg: heel(&a.deck_edge),
+            downflooding_angle_deg: a.flooding_angle.map(deg),
+            area_0_30_m_rad: a.assessment.area_0_30,
+            area_0_40_or_flooding_m_rad: a.assessment.area_0_40,
+            area_30_40_or_flooding_m_rad: a.assessment.area_30_40,
+            weather: match &a.weather {
+                Some(Ok(w)) => Some(WeatherSummary {
+                    lw1_m: w.lw1,
+                    lw2_m: w.lw2,
+                    roll_period_s: w.roll_period,
+                    theta0_deg: deg(w.theta0),
+                    theta1_deg: deg(w.theta1),
+                    theta2_deg: deg(w.theta2),
+                    area_a_m_rad: w.area_a,
+                    area_b_m_rad: w.area_b,
+                }),
+                _ => None,
+            },
+        };
+        let gz_curve = a
+            .points
+            .iter()
+            .map(|p| GzRow {
+                heel_deg: deg(p.heel),
+                gz_m: p.gz,
+                gz_corrected_m: p.gz_corrected,
+                kn_m: kn(p.gz, a.kg, p.heel),
+                sinkage_m: p.solution.position.z,
+                trim_deg: deg(p.solution.position.theta),
+            })
+            .collect();
+        let openings = case
+            .openings
+            .iter()
+            .zip(&a.openings)
+            .map(|((name, point), im)| OpeningRow {
+                opening: name.clone(),
+                x_m: point.x,
+                y_m: point.y,
+                z_m: point.z,
+                immersed_at_deg: heel(&im.point),
+            })
+            .collect();
+        let criteria = a
+            .results
+            .iter()
+            .map(|r| {
+                let mut values = serde_json::Map::new();
+                values.insert(format!("required_{}", r.unit), r.required.into());
+                values.insert(format!("attained_{}", r.unit), r.attained.into());
+                CriterionRow {
+                    rule: r.id.into(),
+                    criterion: r.text.into(),
+                    bound: match r.bound {
+                        Bound::AtLeast => ">=",
+                        Bound::AtMost => "<=",
+                    }
+                    .into(),
+                    values,
+                    pass: r.pass,
+                    unit: r.unit.into(),
+                }
+            })
+            .collect();
+        StabilityOutput {
+            vessel: case.name.to_string(),
+            mesh: case.mesh.to_string(),
+            condition,
+            summary,
+            gz_curve,
+            openings,
+            criteria,
+            passed: a.passed(),
+        }
+    }
+
+}
+
+/// The GZ curve and the weather criterion of condition `name` as drawn.
+pub fn stability_figure(name: &str, a: &StabilityAnalysis) -> GzFigure {
+    let deg = f64::to_degrees;
+    GzFigure {
+        title: format!("{name}: GZ at free trim"),
+        points: a
+            .points
+            .iter()
+            .map(|p| (deg(p.heel), p.gz_corrected))
+            .collect(),
+        gm: a.gm_corrected,
+        flooding_deg: a.flooding_angle.map(deg),
+        deck_edge_deg: heel(&a.deck_edge),
+        maximum: a.maximum.as_ref().map(|p| (deg(p.heel), p.gz_corrected)),
+        weather: match &a.weather {
+            Some(Ok(w)) => Some(w.clone()),
+            _ => None,
+        },
+        curve: a.curve.clone(),
+    }
+}
+
+/// A summary key split into its quantity and unit (`area_0_30_m_rad` →
+/// `area_0_30`, `m_rad`).
+fn quantity_and_unit(key: &str) -> (&str, &str) {
+    ["_m_rad", "_deg", "_t", "_m", "_s"]
+        .iter()
+        .find_map(|u| key.strip_suffix(u).map(|q| (q, &u[1..])))
+        .unwrap_or((key, ""))
+}
+
+impl CommandOutput for StabilityOutput {
+    /// The condition, the summary, the curve, the openings and the criteria.
+    fn tables(&self) -> Vec<Table> {
+        let mut summary = Table::new(
+            format!(
+                "{} — stability at free trim (GZ corrected: GZ − FSM sin φ / Δ)",
+                self.vessel
+            ),
+            &["quantity", "value", "unit"],
+        );
+        if let Ok(serde_json::Value::Object(values)) = serde_json::to_value(&self.summary) {
+            for (key, value) in &values {
+                let (quantity, unit) = quantity_and_unit(key);
+                summary.push(vec![quantity.into(), value.as_f64().into(), unit.into()]);
+            }
+        }
+        let mut criteria = Table::new(
+            "IMO 2008 Intact Stability Code, Part A 2.2 and 2.3",
+            &[
+                "rule",
+                "criterion",
+                "bound",
+                "required",
+                "attained",
+                "unit",
+                "result",
+            ],
+        );
+        for r in &self.criteria {
+            let value = |k: &str| {
+                r.values
+                    .get(&format!("{k}_{}", r.unit))
+                    .and_then(|v| v.as_f64())
+            };
+            criteria.push(vec![
+                r.rule.as_str().into(),
+                r.criterion.as_str().into(),
+                r.bound.as_str().into(),
+                value("required").into(),
+                value("attained").into(),
+                r.unit.as_str().into(),
+                match r.pass {
+                    Some(true) => "pass",
+                    Some(false) => "FAIL",
+                    None => "not assessed",
+                }
+                .into(),
+            ]);
+        }
+        vec![
+            Table::of_rows(format!("{} — loading condition", self.vessel), &self.condition),
+            summary,
+            self.curve_table(),
+            Table::of_rows("openings (downflooding)", &self.openings),
+            criteria,
+        ]
+    }
+
+    /// The GZ curve.
+    fn csv(&self) -> Option<Table> {
+        Some(self.curve_table())
+    }
+}
+
+impl StabilityOutput {
+    fn curve_table(&self) -> Table {
+        Table::of_rows(format!("{} — GZ curve", self.vessel), &self.gz_curve)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quantity_and_unit;
+
+    #[test]
+    fn summary_keys_split_at_their_unit() {
+        assert_eq!(quantity_and_unit("area_0_30_m_rad"), ("area_0_30", "m_rad"));
+        assert_eq!(quantity_and_unit("displacement_t"), ("displacement", "t"));
+        assert_eq!(quantity_and_unit("GZ_max_m"), ("GZ_max", "m"));
+        assert_eq!(quantity_and_unit("theta0_deg"), ("theta0", "deg"));
+        assert_eq!(quantity_and_unit("roll_period_s"), ("roll_period", "s"));
+    }
+}
