@@ -263,7 +263,7 @@ fn usage_errors_are_one_line_and_negative_ranges_parse() {
             "--heel",
             "-80:10:0",
         ],
-        &["--heel: expected at least two angles from 0°"],
+        &["--heel <HEEL>", "expected at least 2 angles from 0°"],
     );
     let (code, _, err) = common::hydro_run(&[
         "response",

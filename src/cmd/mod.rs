@@ -21,7 +21,6 @@ use clap::{Args, Parser, Subcommand};
 use hydro::input::file_access::{self, SizeLimit};
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use hydro::output::{Format, Report, exporter};
-use hydro::physics::WorkBound;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -437,12 +436,6 @@ pub fn radians(name: &str, degrees: f64) -> anyhow::Result<f64> {
     Ok(degrees.to_radians())
 }
 
-/// A range START:STEP:END (inclusive, STEP > 0) of at most `bound.most`
-/// values, refused at once past that.
-pub fn parse_range(name: &str, text: &str, bound: WorkBound) -> anyhow::Result<Vec<f64>> {
-    parse_range_of(name, text, bound, |p| p.parse::<f64>().ok())
-}
-
 /// A mass typed on the command line: kg as every file and option takes it,
 /// or tonnes with `t` written after the number (`6000t`); `kg` may be
 /// written too. The one mass unit of the README's table of units.
@@ -490,47 +483,6 @@ pub fn cut(text: &str) -> String {
         return text.to_string();
     }
     format!("{}…", text.chars().take(60).collect::<String>())
-}
-
-/// START:STEP:END (inclusive, STEP > 0) of at most `most` values, each
-/// part read by `part`; the error without the option's name.
-pub(crate) fn range_of(
-    text: &str,
-    WorkBound { most, each }: WorkBound,
-    part: impl Fn(&str) -> Option<f64>,
-) -> Result<Vec<f64>, String> {
-    let parts: Vec<f64> = text
-        .split(':')
-        .map(|p| part(p.trim()))
-        .collect::<Option<_>>()
-        .ok_or_else(|| format!("expected START:STEP:END numbers, got '{}'", cut(text)))?;
-    let [start, step, end] = parts[..] else {
-        return Err(format!("expected START:STEP:END, got '{}'", cut(text)));
-    };
-    if !(start.is_finite() && end.is_finite() && step.is_finite() && step > 0.0 && end >= start) {
-        return Err(format!(
-            "expected START ≤ END and STEP > 0, got '{}'",
-            cut(text)
-        ));
-    }
-    let steps = ((end - start) / step + 1e-9).floor();
-    if steps >= most as f64 {
-        return Err(format!(
-            "{} values (each {each}) would not end in seconds: at most {most}; widen STEP",
-            steps + 1.0
-        ));
-    }
-    let n = steps as usize;
-    Ok((0..=n).map(|k| start + step * k as f64).collect())
-}
-
-fn parse_range_of(
-    name: &str,
-    text: &str,
-    bound: WorkBound,
-    part: impl Fn(&str) -> Option<f64>,
-) -> anyhow::Result<Vec<f64>> {
-    range_of(text, bound, part).map_err(|e| anyhow::anyhow!("{name}: {e}"))
 }
 
 /// [`values::numbers`] for option `--{option}`, its error named by it.

@@ -151,6 +151,46 @@ pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
     })
 }
 
+/// START:STEP:END (inclusive, STEP > 0) of at most `most` values, each
+/// part read by `part`; the error without the option's name.
+pub(crate) fn range_of(
+    text: &str,
+    hydro::physics::WorkBound { most, each }: hydro::physics::WorkBound,
+    part: impl Fn(&str) -> Option<f64>,
+) -> Result<Vec<f64>, String> {
+    let parts: Vec<f64> = text
+        .split(':')
+        .map(|p| part(p.trim()))
+        .collect::<Option<_>>()
+        .ok_or_else(|| {
+            format!(
+                "expected START:STEP:END numbers, got '{}'",
+                super::cut(text)
+            )
+        })?;
+    let [start, step, end] = parts[..] else {
+        return Err(format!(
+            "expected START:STEP:END, got '{}'",
+            super::cut(text)
+        ));
+    };
+    if !(start.is_finite() && end.is_finite() && step.is_finite() && step > 0.0 && end >= start) {
+        return Err(format!(
+            "expected START ≤ END and STEP > 0, got '{}'",
+            super::cut(text)
+        ));
+    }
+    let steps = ((end - start) / step + 1e-9).floor();
+    if steps >= most as f64 {
+        return Err(format!(
+            "{} values (each {each}) would not end in seconds: at most {most}; widen STEP",
+            steps + 1.0
+        ));
+    }
+    let n = steps as usize;
+    Ok((0..=n).map(|k| start + step * k as f64).collect())
+}
+
 /// START:STEP:END, inclusive, STEP > 0.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Range(pub Vec<f64>);
@@ -160,7 +200,7 @@ pub struct Range(pub Vec<f64>);
 pub fn range(
     bound: hydro::physics::WorkBound,
 ) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
-    move |text| super::range_of(text, bound, |p| p.parse::<f64>().ok()).map(Range)
+    move |text| range_of(text, bound, |p| p.parse::<f64>().ok()).map(Range)
 }
 
 /// A clap value parser of a [`Range`] of heel angles in degrees: at least
@@ -183,6 +223,20 @@ pub fn heels(
                 "expected angles from 0° up to at most 90°, got '{}'",
                 super::cut(text)
             ))
+        }
+    }
+}
+
+/// A clap value parser of a [`Range`] of draughts in metres, each > 0.
+pub fn drafts(
+    bound: hydro::physics::WorkBound,
+) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
+    move |text| {
+        let Range(drafts) = range(bound)(text)?;
+        if drafts.iter().all(|&t| t > 0.0) {
+            Ok(Range(drafts))
+        } else {
+            Err("drafts must be positive".into())
         }
     }
 }
@@ -241,8 +295,8 @@ pub fn sweep(text: &str) -> Result<Sweep, String> {
         )
     })?;
     let values = match parameter {
-        SweepParameter::Mass => super::range_of(range, SWEEP_ROWS, super::mass_in_kg)?,
-        _ => super::range_of(range, SWEEP_ROWS, |p| p.parse::<f64>().ok())?,
+        SweepParameter::Mass => range_of(range, SWEEP_ROWS, super::mass_in_kg)?,
+        _ => range_of(range, SWEEP_ROWS, |p| p.parse::<f64>().ok())?,
     };
     let radius = matches!(
         parameter,

@@ -7,12 +7,14 @@ mod carried;
 mod conditions;
 mod dynamics;
 mod field_check;
+mod hull_source;
 mod loaded;
 pub mod loading_condition;
 pub mod schema;
 mod sections;
 
 pub use carried::carried_sections;
+pub use hull_source::{HullSource, hull_source};
 pub use loaded::{HullMesh, LoadedCondition, LoadedVessel};
 
 use crate::input::hydrodynamic::capytaine::read_capytaine;

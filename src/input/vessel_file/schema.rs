@@ -166,7 +166,7 @@ pub struct HullSection {
     pub fore_perpendicular_x: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone, Copy, JsonSchema)]
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum QuadratureName {
     Exact,

@@ -7,6 +7,7 @@
 pub mod cross_curves;
 pub mod export;
 pub mod gm;
+pub mod hull;
 pub mod periods;
 pub mod pretrim;
 pub mod response;
@@ -36,6 +37,15 @@ pub trait CommandOutput: serde::Serialize + schemars::JsonSchema {
     }
 }
 
+/// Heave (m, down), roll and pitch (°): an attitude as every output gives it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, schemars::JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct Attitude {
+    pub z_m: f64,
+    pub phi_deg: f64,
+    pub theta_deg: f64,
+}
+
 /// The commands whose output has a schema, by name.
 pub const TYPED_COMMANDS: &[&str] = &[
     "cross-curves",
@@ -54,6 +64,8 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "cross-curves" => output_schema::<cross_curves::CrossCurvesOutput>(command),
         "export" => output_schema::<export::ExportOutput>(command),
         "gm" => output_schema::<gm::GmOutput>(command),
+        "hull" => output_schema::<hull::HullOutput>(command),
+        "hull-drafts" => output_schema::<hull::HullTableOutput>("hull --drafts"),
         "periods" => output_schema::<periods::PeriodsOutput>(command),
         "periods-sweep" => output_schema::<periods::SweepOutput>("periods --sweep"),
         "pretrim" => output_schema::<pretrim::PretrimOutput>(command),
@@ -88,4 +100,44 @@ pub fn output_schema<T: schemars::JsonSchema>(command: &str) -> serde_json::Valu
         required.splice(0..0, ["hydro_version".into(), "schema_version".into()]);
     }
     schema
+}
+
+/// A key of a quantity with its unit split in two (`area_0_30_m_rad` →
+/// `area_0_30`, `m_rad`; `GZ_max_m` → `GZ_max`, `m`), for tables of
+/// `quantity, value, unit` rows rendered from a typed summary; a key without
+/// a unit is a ratio, `1`.
+pub fn quantity_and_unit(key: &str) -> (&str, &str) {
+    ["_m_rad", "_deg", "_m4", "_m3", "_m2", "_t", "_m", "_s"]
+        .iter()
+        .find_map(|u| key.strip_suffix(u).map(|q| (q, &u[1..])))
+        .unwrap_or((key, "1"))
+}
+
+/// `quantity, value, unit` rows of every number of a typed summary, in its
+/// keys' order (`null` an empty cell).
+pub fn quantity_table(title: String, summary: &impl serde::Serialize) -> crate::output::Table {
+    let mut table = crate::output::Table::new(title, &["quantity", "value", "unit"]);
+    if let Ok(serde_json::Value::Object(values)) = serde_json::to_value(summary) {
+        for (key, value) in &values {
+            let (quantity, unit) = quantity_and_unit(key);
+            table.push(vec![quantity.into(), value.as_f64().into(), unit.into()]);
+        }
+    }
+    table
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quantity_and_unit;
+
+    #[test]
+    fn keys_split_at_their_unit() {
+        assert_eq!(quantity_and_unit("area_0_30_m_rad"), ("area_0_30", "m_rad"));
+        assert_eq!(quantity_and_unit("displacement_t"), ("displacement", "t"));
+        assert_eq!(quantity_and_unit("GZ_max_m"), ("GZ_max", "m"));
+        assert_eq!(quantity_and_unit("theta0_deg"), ("theta0", "deg"));
+        assert_eq!(quantity_and_unit("roll_period_s"), ("roll_period", "s"));
+        assert_eq!(quantity_and_unit("I_T_m4"), ("I_T", "m4"));
+        assert_eq!(quantity_and_unit("volume_spread"), ("volume_spread", "1"));
+    }
 }

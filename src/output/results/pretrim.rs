@@ -3,7 +3,7 @@
 
 use crate::input::scenario::Scenario;
 use crate::output::plot::{Band, Chart, Figure, Line};
-use crate::output::results::CommandOutput;
+use crate::output::results::{Attitude, CommandOutput};
 use crate::output::{Cell, Table};
 use crate::physics::ballast::{BallastRun, BallastSample, PretrimStatus, RunSummary};
 use crate::physics::vessel::Vessel;
@@ -49,13 +49,6 @@ pub struct PretrimSummary {
     pub pump_saturated_time_s: Vec<PumpTime>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
-#[schemars(deny_unknown_fields)]
-pub struct Attitude {
-    pub z_m: f64,
-    pub phi_deg: f64,
-    pub theta_deg: f64,
-}
 
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]

@@ -1,7 +1,7 @@
 //! `hydro restoring`'s result: G about a point and, at an attitude, g(η)
 //! (reference §2, §3), with the tanks' ballast vector g_o (§6).
 
-use crate::output::results::CommandOutput;
+use crate::output::results::{Attitude, CommandOutput};
 use crate::output::{Cell, Table, number_text};
 use crate::physics::Vector3;
 use crate::physics::restoring::RestoringAtPoint;
@@ -23,7 +23,7 @@ pub struct RestoringOutput {
     #[serde(rename = "g_SI", skip_serializing_if = "Option::is_none")]
     pub forces_si: Option<[f64; 6]>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub eta: Option<Eta>,
+    pub eta: Option<Attitude>,
     /// g_o of the tanks' current filling (N, N·m).
     #[serde(rename = "g_o_SI", skip_serializing_if = "Option::is_none")]
     pub ballast_si: Option<[f64; 6]>,
@@ -32,14 +32,6 @@ pub struct RestoringOutput {
     pub upper_bound: Option<bool>,
 }
 
-/// The attitude of g(η).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
-#[schemars(deny_unknown_fields)]
-pub struct Eta {
-    pub z_m: f64,
-    pub phi_deg: f64,
-    pub theta_deg: f64,
-}
 
 const DOF: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
@@ -72,7 +64,7 @@ impl RestoringOutput {
             about_point_m: [point.x, point.y, point.z],
             g_si: std::array::from_fn(|i| std::array::from_fn(|j| r.matrix[(i, j)])),
             forces_si: r.forces.as_ref().map(|(f, _)| six(f)),
-            eta: r.forces.as_ref().map(|(_, [z, phi, theta])| Eta {
+            eta: r.forces.as_ref().map(|(_, [z, phi, theta])| Attitude {
                 z_m: *z,
                 phi_deg: phi.to_degrees(),
                 theta_deg: theta.to_degrees(),

@@ -2,9 +2,9 @@
 //! it floats, its GZ curve at free trim, the openings and the IMO 2008 IS
 //! Code criteria (reference §7, `is-code.md`).
 
+use crate::output::Table;
 use crate::output::gz_plot::GzFigure;
 use crate::output::results::CommandOutput;
-use crate::output::Table;
 use crate::physics::Vector3;
 use crate::physics::large_angle::criteria::Bound;
 use crate::physics::large_angle::{GzPoint, LoadItem, StabilityAnalysis, kn};
@@ -269,7 +269,6 @@ impl StabilityOutput {
             passed: a.passed(),
         }
     }
-
 }
 
 /// The GZ curve and the weather criterion of condition `name` as drawn.
@@ -294,31 +293,16 @@ pub fn stability_figure(name: &str, a: &StabilityAnalysis) -> GzFigure {
     }
 }
 
-/// A summary key split into its quantity and unit (`area_0_30_m_rad` →
-/// `area_0_30`, `m_rad`).
-fn quantity_and_unit(key: &str) -> (&str, &str) {
-    ["_m_rad", "_deg", "_t", "_m", "_s"]
-        .iter()
-        .find_map(|u| key.strip_suffix(u).map(|q| (q, &u[1..])))
-        .unwrap_or((key, ""))
-}
-
 impl CommandOutput for StabilityOutput {
     /// The condition, the summary, the curve, the openings and the criteria.
     fn tables(&self) -> Vec<Table> {
-        let mut summary = Table::new(
+        let summary = super::quantity_table(
             format!(
                 "{} — stability at free trim (GZ corrected: GZ − FSM sin φ / Δ)",
                 self.vessel
             ),
-            &["quantity", "value", "unit"],
+            &self.summary,
         );
-        if let Ok(serde_json::Value::Object(values)) = serde_json::to_value(&self.summary) {
-            for (key, value) in &values {
-                let (quantity, unit) = quantity_and_unit(key);
-                summary.push(vec![quantity.into(), value.as_f64().into(), unit.into()]);
-            }
-        }
         let mut criteria = Table::new(
             "IMO 2008 Intact Stability Code, Part A 2.2 and 2.3",
             &[
@@ -353,7 +337,10 @@ impl CommandOutput for StabilityOutput {
             ]);
         }
         vec![
-            Table::of_rows(format!("{} — loading condition", self.vessel), &self.condition),
+            Table::of_rows(
+                format!("{} — loading condition", self.vessel),
+                &self.condition,
+            ),
             summary,
             self.curve_table(),
             Table::of_rows("openings (downflooding)", &self.openings),
@@ -370,19 +357,5 @@ impl CommandOutput for StabilityOutput {
 impl StabilityOutput {
     fn curve_table(&self) -> Table {
         Table::of_rows(format!("{} — GZ curve", self.vessel), &self.gz_curve)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::quantity_and_unit;
-
-    #[test]
-    fn summary_keys_split_at_their_unit() {
-        assert_eq!(quantity_and_unit("area_0_30_m_rad"), ("area_0_30", "m_rad"));
-        assert_eq!(quantity_and_unit("displacement_t"), ("displacement", "t"));
-        assert_eq!(quantity_and_unit("GZ_max_m"), ("GZ_max", "m"));
-        assert_eq!(quantity_and_unit("theta0_deg"), ("theta0", "deg"));
-        assert_eq!(quantity_and_unit("roll_period_s"), ("roll_period", "s"));
     }
 }

@@ -1,6 +1,7 @@
 //! `hydro trim`'s result: the tanks' new fillings, the attitude asked for
 //! and reached, the disturbance and the residual (reference §6).
 
+pub use crate::output::results::Attitude;
 use crate::output::results::CommandOutput;
 use crate::output::{Cell, Table};
 use crate::physics::Vector3;
@@ -60,14 +61,6 @@ pub enum TankLimit {
     Full,
 }
 
-/// Heave (m, down), roll and pitch (°).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
-#[schemars(deny_unknown_fields)]
-pub struct Attitude {
-    pub z_m: f64,
-    pub phi_deg: f64,
-    pub theta_deg: f64,
-}
 
 /// A heave force (N, down) and roll and pitch moments (N·m).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]

@@ -9,8 +9,8 @@ pub mod gz;
 pub mod loading;
 
 pub use analysis::{
-    Draughts, Immersion, StabilityAnalysis, StabilityRequest, Wind, analyse, cross_curves, draughts,
-    kn,
+    Draughts, Immersion, StabilityAnalysis, StabilityRequest, Wind, analyse, cross_curves,
+    draughts, kn,
 };
 pub use criteria::{
     Assessment, IS_CODE_2008, Rule, RuleResult, WeatherInput, apply, weather_criterion,

@@ -9,6 +9,7 @@
 
 mod datum;
 mod equilibrium;
+mod hull_state;
 mod integrals;
 mod lid;
 mod restoring;
@@ -46,6 +47,7 @@ fn map_chunks<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T>
 
 pub use datum::{Datum, hull_datum};
 pub use equilibrium::{Equilibrium, find_equilibrium};
+pub use hull_state::{HullNotice, HullRequest, HullRestoring, HullState, hull_state};
 pub use integrals::{
     MeshHydrostatics, Position, Quadrature, hydrostatics, hydrostatics_and_areas, rotation,
     waterplane_areas,
