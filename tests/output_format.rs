@@ -165,6 +165,50 @@ fn documented() -> Vec<(String, Vec<Key>)> {
         .collect()
 }
 
+/// The `keys` blocks are generated from the typed results' schemas
+/// (`hydro::output::results::key_line`): a block that differs from its type
+/// is stale and fails here; `HYDRO_WRITE_DOCS=1 cargo test --test
+/// output_format` rewrites them (issue 21).
+#[test]
+fn the_documents_keys_are_generated_from_the_types() {
+    use hydro::output::results::{TYPED_COMMANDS, key_line, schema_of};
+    let path = "docs/output-format.md";
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut out = String::new();
+    let mut rest = text.as_str();
+    let mut named = vec![];
+    while let Some(at) = rest.find("```keys ") {
+        let (before, block) = rest.split_at(at);
+        out += before;
+        let header_end = block.find('\n').unwrap();
+        let name = block["```keys ".len()..header_end].trim().to_string();
+        let body_end = header_end + block[header_end..].find("```").unwrap();
+        let schema =
+            schema_of(&name).unwrap_or_else(|| panic!("block {name}: no such typed command"));
+        let generated = key_line(&schema);
+        if std::env::var_os("HYDRO_WRITE_DOCS").is_none() {
+            assert_eq!(
+                block[header_end..body_end].trim(),
+                generated,
+                "{path}: block {name} is stale (HYDRO_WRITE_DOCS=1 rewrites it)"
+            );
+        }
+        out += &format!("```keys {name}\n{generated}\n");
+        rest = &block[body_end..];
+        named.push(name);
+    }
+    out += rest;
+    for command in TYPED_COMMANDS {
+        assert!(
+            named.iter().any(|n| n == command),
+            "{path}: no block for {command}"
+        );
+    }
+    if std::env::var_os("HYDRO_WRITE_DOCS").is_some() {
+        std::fs::write(path, out).unwrap();
+    }
+}
+
 #[test]
 fn every_commands_json_is_as_documented() {
     let runs: &[(&str, &[&str])] = &[
@@ -198,7 +242,7 @@ fn every_commands_json_is_as_documented() {
             &["periods", "vessels/tanker.toml", "--sweep", "r44=15:1:16"],
         ),
         (
-            "periods-sweep-mass",
+            "periods-sweep",
             &[
                 "periods",
                 "vessels/box-barge.toml",
@@ -207,7 +251,7 @@ fn every_commands_json_is_as_documented() {
             ],
         ),
         (
-            "periods-sweep-draft",
+            "periods-sweep",
             &[
                 "periods",
                 "vessels/barge-drafts.toml",

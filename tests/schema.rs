@@ -115,8 +115,10 @@ fn output_meets_its_schema(command: &str, runs: &[Vec<&str>]) {
             !validator.is_valid(&extra),
             "{args:?}: an unknown key passes"
         );
+        // The first key after the version keys (`vessel`, or `mesh`).
+        let first = json["required"][2].as_str().unwrap();
         let mut missing = v.clone();
-        missing.as_object_mut().unwrap().remove("vessel");
+        missing.as_object_mut().unwrap().remove(first);
         assert!(
             !validator.is_valid(&missing),
             "{args:?}: a missing key passes"
@@ -170,7 +172,7 @@ fn every_typed_output_of_the_matrix_meets_its_schema() {
     for vessel in common::shipped_vessels() {
         let text = std::fs::read_to_string(&vessel).unwrap();
         for (args, applies) in common::subcommands_for(&text, &out) {
-            if !applies || !TYPED.contains(&args[0]) {
+            if !applies || !hydro::output::results::TYPED_COMMANDS.contains(&args[0]) {
                 continue;
             }
             let mut run: Vec<String> = args.iter().map(|a| a.to_string()).collect();
@@ -178,7 +180,14 @@ fn every_typed_output_of_the_matrix_meets_its_schema() {
             by_command.entry(args[0].to_string()).or_default().push(run);
         }
     }
-    assert!(by_command.len() >= TYPED.len() - 1, "{by_command:?}");
+    // Every typed command but the second forms of two (`hull --drafts`,
+    // `periods --sweep`, checked on their own below) is in the matrix.
+    assert_eq!(
+        by_command.len(),
+        hydro::output::results::TYPED_COMMANDS.len() - 2,
+        "{:?}",
+        by_command.keys()
+    );
     for (command, runs) in &by_command {
         let runs: Vec<Vec<&str>> = runs
             .iter()
@@ -188,16 +197,16 @@ fn every_typed_output_of_the_matrix_meets_its_schema() {
     }
 }
 
-/// The commands with a typed result that the matrix runs.
-const TYPED: &[&str] = &[
-    "cross-curves",
-    "export",
-    "gm",
-    "periods",
-    "response",
-    "restoring",
-    "trim",
-];
+#[test]
+fn hull_tables_json_output_is_its_schema() {
+    output_meets_its_schema(
+        "hull-drafts",
+        &[
+            vec!["hull", "vessels/meshes/box-barge.gdf", "--drafts", "1:1:4"],
+            vec!["hull", "vessels/tanker-mesh.toml", "--drafts", "2:2:10"],
+        ],
+    );
+}
 
 #[test]
 fn sweeps_json_output_is_its_schema() {

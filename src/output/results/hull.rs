@@ -43,7 +43,6 @@ pub struct HullOutput {
     title: String,
 }
 
-
 /// The hydrostatics at the position (earth axes through the point above
 /// CO); KB and KM when upright.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]

@@ -51,10 +51,15 @@ pub const TYPED_COMMANDS: &[&str] = &[
     "cross-curves",
     "export",
     "gm",
+    "hull",
+    "hull-drafts",
     "periods",
     "periods-sweep",
+    "pretrim",
     "response",
     "restoring",
+    "simulate",
+    "stability",
     "trim",
 ];
 
@@ -81,7 +86,14 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
 /// The JSON Schema of what a command prints with `--format json`: its typed
 /// result `T`, with the two keys every report starts with.
 pub fn output_schema<T: schemars::JsonSchema>(command: &str) -> serde_json::Value {
-    let mut schema = schemars::schema_for!(T).to_value();
+    // The serialize contract: a key that may be left out (serde's
+    // `skip_serializing_if`) is optional, an `Option` always written (as
+    // `null` when absent) is required.
+    let mut schema = schemars::generate::SchemaSettings::default()
+        .for_serialize()
+        .into_generator()
+        .into_root_schema_for::<T>()
+        .to_value();
     schema["title"] = format!("hydro {command} output").into();
     if let Some(properties) = schema["properties"].as_object_mut() {
         let mut all = serde_json::Map::new();
@@ -99,6 +111,87 @@ pub fn output_schema<T: schemars::JsonSchema>(command: &str) -> serde_json::Valu
     if let Some(required) = schema["required"].as_array_mut() {
         required.splice(0..0, ["hydro_version".into(), "schema_version".into()]);
     }
+    schema
+}
+
+/// The keys of an output's JSON as `docs/output-format.md` lists them, from
+/// its schema: keys in order; `key?` may be absent, `key{…}` is an object with
+/// those keys, `key[…]` an array of objects with those keys, `key[]` an array
+/// of numbers, strings or arrays; a key with `<…>` stands for one key per
+/// tank, pump or swept value. Of alternatives (a mode or its error), the first.
+pub fn key_line(schema: &serde_json::Value) -> String {
+    use serde_json::Value;
+    fn resolve<'a>(root: &'a Value, s: &'a Value) -> &'a Value {
+        if let Some(name) = s["$ref"].as_str().and_then(|r| r.strip_prefix("#/$defs/")) {
+            return resolve(root, &root["$defs"][name]);
+        }
+        if let Some(first) = s["anyOf"]
+            .as_array()
+            .and_then(|a| a.iter().find(|x| x["type"] != "null"))
+        {
+            return resolve(root, first);
+        }
+        s
+    }
+    fn is_array(s: &Value) -> bool {
+        s["type"] == "array"
+            || s["type"]
+                .as_array()
+                .is_some_and(|t| t.iter().any(|x| x == "array"))
+    }
+    fn keys(root: &Value, object: &Value) -> Vec<String> {
+        let required: Vec<&str> = object["required"]
+            .as_array()
+            .map(|r| r.iter().filter_map(Value::as_str).collect())
+            .unwrap_or_default();
+        let Some(properties) = object["properties"].as_object() else {
+            return vec![];
+        };
+        properties
+            .iter()
+            .map(|(name, property)| {
+                let p = resolve(root, property);
+                let shape = if p["properties"].is_object() {
+                    format!("{{{}}}", keys(root, p).join(" "))
+                } else if is_array(p) {
+                    let items = resolve(root, &p["items"]);
+                    if items["properties"].is_object() {
+                        format!("[{}]", keys(root, items).join(" "))
+                    } else {
+                        "[]".into()
+                    }
+                } else {
+                    String::new()
+                };
+                let optional = if required.contains(&name.as_str()) || name.contains('<') {
+                    ""
+                } else {
+                    "?"
+                };
+                format!("{name}{shape}{optional}")
+            })
+            .collect()
+    }
+    keys(schema, schema).join(" ")
+}
+
+/// The schema of keys that stand for one key each of a tank, a pump or a
+/// swept value (`V_<tank>_m3`): a placeholder property per pattern, in
+/// order, for [`key_line`], and the pattern itself for validators.
+pub fn pattern_keys(patterns: &[(&str, &str)]) -> schemars::Schema {
+    let mut properties = serde_json::Map::new();
+    let mut pattern_properties = serde_json::Map::new();
+    for (placeholder, pattern) in patterns {
+        properties.insert(
+            (*placeholder).into(),
+            serde_json::json!({"description": format!("one key of the form {placeholder}")}),
+        );
+        pattern_properties.insert((*pattern).into(), serde_json::json!({}));
+    }
+    let mut schema = schemars::Schema::default();
+    schema.insert("type".into(), "object".into());
+    schema.insert("properties".into(), properties.into());
+    schema.insert("patternProperties".into(), pattern_properties.into());
     schema
 }
 

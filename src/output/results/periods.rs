@@ -285,9 +285,9 @@ pub struct SweepOutput {
 /// roll and pitch, and the coupled modes nearest them (`null` where there is
 /// none).
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
-#[schemars(deny_unknown_fields)]
 pub struct SweepRow {
     #[serde(flatten)]
+    #[schemars(schema_with = "swept_keys")]
     pub swept: Swept,
     #[serde(rename = "T_heave_decoupled_s")]
     pub t_heave_decoupled_s: Option<f64>,
@@ -303,8 +303,14 @@ pub struct SweepRow {
     pub t_pitch_coupled_s: Option<f64>,
 }
 
+/// The swept value's keys: `GM_T_m`, `R44_m`, `R55_m` or `R66_m`; `mass_t`
+/// and `draft_m`; or `draft_m` and `mass_t`.
+fn swept_keys(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    super::pattern_keys(&[("<swept>", "^(GM_T_m|R44_m|R55_m|R66_m|mass_t|draft_m)$")])
+}
+
 /// The value a sweep row is at.
-#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Swept {
     GmT {

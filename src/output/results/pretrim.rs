@@ -49,7 +49,6 @@ pub struct PretrimSummary {
     pub pump_saturated_time_s: Vec<PumpTime>,
 }
 
-
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct PumpTime {
@@ -69,7 +68,16 @@ pub struct PretrimSample {
     pub phi_setpoint_deg: f64,
     pub theta_setpoint_deg: f64,
     #[serde(flatten)]
+    #[schemars(schema_with = "per_tank_and_pump")]
     pub per_tank_and_pump: serde_json::Map<String, serde_json::Value>,
+}
+
+fn per_tank_and_pump(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+    super::pattern_keys(&[
+        ("V_<tank>_m3", "^V_.+_m3$"),
+        ("flow_<pump>_m3_s", "^flow_.+_m3_s$"),
+        ("command_<pump>_m3_s", "^command_.+_m3_s$"),
+    ])
 }
 
 /// A pump's limits and time at them.

@@ -32,7 +32,6 @@ pub struct RestoringOutput {
     pub upper_bound: Option<bool>,
 }
 
-
 const DOF: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 
 /// The SI unit of G_ij: force or moment per metre or per radian.

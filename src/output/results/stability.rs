@@ -127,18 +127,74 @@ pub struct OpeningRow {
 }
 
 /// One criterion: `required_<unit>` and `attained_<unit>` with the rule's
-/// unit (m_rad, m, deg); `pass` `null` when not assessed.
+/// unit (m_rad, m, deg; `null` when not assessed); `pass` `null` when not
+/// assessed.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
 pub struct CriterionRow {
     pub rule: String,
     pub criterion: String,
     /// `>=` or `<=`.
     pub bound: String,
     #[serde(flatten)]
-    pub values: serde_json::Map<String, serde_json::Value>,
+    pub values: CriterionValues,
     pub pass: Option<bool>,
     #[serde(skip)]
     unit: String,
+}
+
+/// The required and attained values in the rule's unit: one pair is
+/// written, the others left out.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, JsonSchema)]
+pub struct CriterionValues {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub required_m_rad: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub attained_m_rad: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub required_m: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub attained_m: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub required_deg: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub attained_deg: Option<Option<f64>>,
+}
+
+impl CriterionValues {
+    /// `required` and `attained` in `unit`.
+    fn of(unit: &str, required: Option<f64>, attained: Option<f64>) -> CriterionValues {
+        let (r, a) = (Some(required), Some(attained));
+        match unit {
+            "m_rad" => CriterionValues {
+                required_m_rad: r,
+                attained_m_rad: a,
+                ..Default::default()
+            },
+            "m" => CriterionValues {
+                required_m: r,
+                attained_m: a,
+                ..Default::default()
+            },
+            _ => CriterionValues {
+                required_deg: r,
+                attained_deg: a,
+                ..Default::default()
+            },
+        }
+    }
+
+    /// The pair that is written.
+    fn pair(&self) -> (Option<f64>, Option<f64>) {
+        [
+            (self.required_m_rad, self.attained_m_rad),
+            (self.required_m, self.attained_m),
+            (self.required_deg, self.attained_deg),
+        ]
+        .into_iter()
+        .find_map(|(r, a)| Some((r?, a?)))
+        .unwrap_or((None, None))
+    }
 }
 
 /// What the report says of the condition besides the analysis.
@@ -241,9 +297,8 @@ impl StabilityOutput {
             .results
             .iter()
             .map(|r| {
-                let mut values = serde_json::Map::new();
-                values.insert(format!("required_{}", r.unit), r.required.into());
-                values.insert(format!("attained_{}", r.unit), r.attained.into());
+                debug_assert!(["m_rad", "m", "deg"].contains(&r.unit), "{}", r.unit);
+                let values = CriterionValues::of(r.unit, r.required, r.attained);
                 CriterionRow {
                     rule: r.id.into(),
                     criterion: r.text.into(),
@@ -316,17 +371,13 @@ impl CommandOutput for StabilityOutput {
             ],
         );
         for r in &self.criteria {
-            let value = |k: &str| {
-                r.values
-                    .get(&format!("{k}_{}", r.unit))
-                    .and_then(|v| v.as_f64())
-            };
+            let (required, attained) = r.values.pair();
             criteria.push(vec![
                 r.rule.as_str().into(),
                 r.criterion.as_str().into(),
                 r.bound.as_str().into(),
-                value("required").into(),
-                value("attained").into(),
+                required.into(),
+                attained.into(),
                 r.unit.as_str().into(),
                 match r.pass {
                     Some(true) => "pass",
@@ -357,5 +408,22 @@ impl CommandOutput for StabilityOutput {
 impl StabilityOutput {
     fn curve_table(&self) -> Table {
         Table::of_rows(format!("{} — GZ curve", self.vessel), &self.gz_curve)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::CriterionValues;
+    use crate::physics::large_angle::IS_CODE_2008;
+
+    #[test]
+    fn every_rules_unit_has_its_pair_of_keys() {
+        for rule in IS_CODE_2008 {
+            let v = CriterionValues::of(rule.unit, Some(1.0), Some(2.0));
+            assert_eq!(v.pair(), (Some(1.0), Some(2.0)), "{}", rule.id);
+            let json = serde_json::to_value(&v).unwrap();
+            assert_eq!(json[format!("required_{}", rule.unit)], 1.0, "{}", rule.id);
+            assert_eq!(json.as_object().unwrap().len(), 2, "{}", rule.id);
+        }
     }
 }

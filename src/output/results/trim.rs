@@ -61,7 +61,6 @@ pub enum TankLimit {
     Full,
 }
 
-
 /// A heave force (N, down) and roll and pitch moments (N·m).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
