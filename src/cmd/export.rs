@@ -6,10 +6,11 @@ use super::{Outcome, OutputArgs, emit_output, load, note_line};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::file_access::{SizeLimit, read_bytes};
-use hydro::input::vessel_file::carried_sections;
+use hydro::input::vessel_file::{LoadedVessel, carried_sections};
 use hydro::output::file_write::{Existing, write_all_or_none};
 use hydro::output::results::export::ExportOutput;
 use hydro::output::wamit_export::{ExportSource, wamit_export};
+use hydro::physics::Matrix6;
 use hydro::physics::restoring::restoring_matrix;
 use hydro::physics::vessel::rigid_body_mass_or_estimate;
 use std::path::{Path, PathBuf};
@@ -59,38 +60,13 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             "the tanks' free surfaces and the suspended loads are not part of G: the .hst holds the intact restoring matrix, and the companion file keeps the tanks and loads (`hydro gm` on it gives their corrections)",
         );
     }
-    let (mass_matrix, estimated) = match rigid_body_mass_or_estimate(v, loaded.rigid_body_mass) {
-        Some((m, radii)) => (Some(m), radii),
-        None => (None, None),
-    };
-    if let Some(r) = estimated {
-        note_line(&format!(
-            "no inertia given: the .frc's mass matrix uses radii of gyration estimated by vessel type (R44 = {:.2} m, R55 = {:.2} m, R66 = {:.2} m)",
-            r[0], r[1], r[2]
-        ));
-    }
-    if mass_matrix.is_none() {
-        note_line(
-            "no inertia given and none to estimate (no type, lpp and beam): the .frc has no mass matrix (IMASS = 0); give [inertia] to write it",
-        );
-    }
+    let mass_matrix = mass_matrix(&loaded);
     let prefix = output_prefix(&args.out, &loaded.path)?;
     prefix
         .file_name()
         .and_then(|s| s.to_str())
         .with_context(|| format!("--out {}: expected a file name prefix", args.out.display()))?;
-    let mesh = match &loaded.hull {
-        Some(hull) => {
-            let ext = hull
-                .path
-                .extension()
-                .and_then(|e| e.to_str())
-                .unwrap_or("gdf")
-                .to_ascii_lowercase();
-            Some((read_bytes(&hull.path, SizeLimit::Mesh)?, ext))
-        }
-        None => None,
-    };
+    let mesh = hull_mesh(&loaded)?;
     let carried = carried_sections(&loaded.path)?.unwrap_or_else(|| {
         note_line(
             "a vessel from standard input: its tanks, loads and ballast are not carried into the companion file",
@@ -116,6 +92,45 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
     write_all_or_none(&set, Existing::Replace).context("--out")?;
     emit_output(&ExportOutput::new(&v.name, &plan), &args.output)?;
     Ok(Outcome::Done)
+}
+
+/// M_RB for the `.frc`: given, or estimated by vessel type (said), or none
+/// (said: IMASS = 0).
+fn mass_matrix(loaded: &LoadedVessel) -> Option<Matrix6<f64>> {
+    let (mass_matrix, estimated) =
+        match rigid_body_mass_or_estimate(&loaded.vessel, loaded.rigid_body_mass) {
+            Some((m, radii)) => (Some(m), radii),
+            None => (None, None),
+        };
+    if let Some(r) = estimated {
+        note_line(&format!(
+            "no inertia given: the .frc's mass matrix uses radii of gyration estimated by vessel type (R44 = {:.2} m, R55 = {:.2} m, R66 = {:.2} m)",
+            r[0], r[1], r[2]
+        ));
+    }
+    if mass_matrix.is_none() {
+        note_line(
+            "no inertia given and none to estimate (no type, lpp and beam): the .frc has no mass matrix (IMASS = 0); give [inertia] to write it",
+        );
+    }
+    mass_matrix
+}
+
+/// The hull mesh's bytes and its extension (lower case), to copy beside the
+/// files.
+fn hull_mesh(loaded: &LoadedVessel) -> anyhow::Result<Option<(Vec<u8>, String)>> {
+    Ok(match &loaded.hull {
+        Some(hull) => {
+            let ext = hull
+                .path
+                .extension()
+                .and_then(|e| e.to_str())
+                .unwrap_or("gdf")
+                .to_ascii_lowercase();
+            Some((read_bytes(&hull.path, SizeLimit::Mesh)?, ext))
+        }
+        None => None,
+    })
 }
 
 /// The path and base name of the exported files: `--out` as given, or, when

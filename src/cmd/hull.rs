@@ -12,7 +12,8 @@ use hydro::output::Format;
 use hydro::output::curves_of_form::write_curves_of_form_svg;
 use hydro::output::results::hull::{HullOutput, HullTableOutput, hull_notice, mesh_check};
 use hydro::physics::mesh::{
-    HullRequest, Position, Quadrature, TABLE_ROWS, hull_datum, hull_state, hydrostatic_table,
+    Datum, HullRequest, Mesh, Position, Quadrature, TABLE_ROWS, hull_datum, hull_state,
+    hydrostatic_table,
 };
 use hydro::physics::{Notice, Vector3};
 use std::path::PathBuf;
@@ -137,24 +138,7 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
     let datum = hull_datum(&mesh, args.baseline_z, None)
         .with_context(|| format!("{name}: --baseline-z"))?;
     if let Some(drafts) = &args.drafts {
-        let rows = hydrostatic_table(&mesh, &drafts.0, datum.baseline_z, rho, args.kg, quadrature);
-        let rows = drafts
-            .0
-            .iter()
-            .zip(rows)
-            .map(|(t, r)| r.with_context(|| format!("{name}: draft {t} m")))
-            .collect::<anyhow::Result<Vec<_>>>()?;
-        if args.kg.is_none() {
-            note_line("MCT 1 cm uses GM_L ≈ BM_L; give --kg for GM_L = KB + BM_L − KG");
-        }
-        let output =
-            HullTableOutput::new(&name, rho, (datum.baseline_z, datum.baseline_given), &rows);
-        if let Some(plot) = &args.plot {
-            write_curves_of_form_svg(plot, &output.figure())
-                .map_err(|e| anyhow::anyhow!("--plot {e}"))?;
-        }
-        emit_output(&output, &args.output)?;
-        return Ok(Outcome::Done);
+        return run_table(&args, &mesh, &name, drafts, (&datum, quadrature), rho);
     }
     anyhow::ensure!(
         !args.equilibrium || args.mass.is_some(),
@@ -197,5 +181,33 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
         &HullOutput::new(&name, rule_name, rho, &state, with_areas),
         &args.output,
     )?;
+    Ok(Outcome::Done)
+}
+
+/// `--drafts`: the hydrostatic table over draughts from the baseline.
+fn run_table(
+    args: &HullArgs,
+    mesh: &Mesh,
+    name: &str,
+    drafts: &Range,
+    (datum, quadrature): (&Datum, Quadrature),
+    rho: f64,
+) -> anyhow::Result<Outcome> {
+    let rows = hydrostatic_table(mesh, &drafts.0, datum.baseline_z, rho, args.kg, quadrature);
+    let rows = drafts
+        .0
+        .iter()
+        .zip(rows)
+        .map(|(t, r)| r.with_context(|| format!("{name}: draft {t} m")))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    if args.kg.is_none() {
+        note_line("MCT 1 cm uses GM_L ≈ BM_L; give --kg for GM_L = KB + BM_L − KG");
+    }
+    let output = HullTableOutput::new(name, rho, (datum.baseline_z, datum.baseline_given), &rows);
+    if let Some(plot) = &args.plot {
+        write_curves_of_form_svg(plot, &output.figure())
+            .map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+    }
+    emit_output(&output, &args.output)?;
     Ok(Outcome::Done)
 }

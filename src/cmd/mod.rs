@@ -368,6 +368,18 @@ pub fn notify(notices: &[hydro::physics::Notice]) {
     }
 }
 
+/// Prints a library's notes and warnings about `name` (a file), each
+/// starting with it.
+pub fn notify_named(name: &str, notices: &[hydro::physics::Notice]) {
+    use hydro::physics::Notice;
+    for notice in notices {
+        match notice {
+            Notice::Note(text) => note_line(&format!("{name}: {text}")),
+            Notice::Warning(text) => warn(&format!("{name}: {text}")),
+        }
+    }
+}
+
 /// Writes a report to stdout in the chosen format, refusing non-finite numbers.
 pub fn emit(report: &Report, output: &OutputArgs) -> anyhow::Result<()> {
     let report = &report.clone().finished();

@@ -3,20 +3,18 @@
 //! restoring forces of the hull mesh, the §2/§3 formulas or G η, and A, B held
 //! at one frequency or (`--cummins`) through the retardation functions.
 
-use super::{Outcome, OutputArgs, check_svg_name, emit_output, load, note_line, notify, warn};
+use super::{Outcome, OutputArgs, check_svg_name, emit_output, load, notify, notify_named};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::number_text;
 use hydro::output::plot::write_svg;
 use hydro::output::results::simulate::{SimulateOutput, consistency_notice};
 use hydro::physics::frames::euler_of;
-use hydro::physics::mesh::{Position, mesh_restoring_forces};
-use hydro::physics::restoring::{restoring_forces, restoring_matrix};
-use hydro::physics::simulate::RestoringFunction;
 use hydro::physics::time_domain::{
-    self, Radiation, RestoringModel, RunError, RunRequest, mesh_equilibrium_notice, restoring_model,
+    self, Radiation, RestoringModel, RunError, RunRequest, VesselRestoring,
+    mesh_equilibrium_notice, restoring_model,
 };
-use hydro::physics::{Matrix6, Notice, PhysicsError, Vector6};
+use hydro::physics::{Matrix6, Vector6};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -101,63 +99,30 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
     let vessel = &loaded.vessel;
-    let start = match &args.quaternion {
-        Some(text) => {
-            let (phi, theta, psi) = euler_of(&super::quaternion_rotation(text)?);
-            Vector6::new(0.0, 0.0, args.z, phi, theta, psi)
-        }
-        None => Vector6::new(
-            0.0,
-            0.0,
-            args.z,
-            args.phi.to_radians(),
-            args.theta.to_radians(),
-            0.0,
-        ),
-    };
     let mesh = loaded.hull.as_ref().map(|h| &h.mesh);
     let (model, note) = restoring_model(args.restoring.map(RestoringKind::model), mesh)
         .map_err(|e| anyhow::anyhow!("--restoring mesh: {path} has {e}"))?;
+    notify_named(&path, note.as_slice());
     let external = loaded
         .dynamics
         .as_ref()
         .map_or_else(Matrix6::zeros, |d| d.external_stiffness);
-    let linear_g = restoring_matrix(vessel).with_context(|| path.clone())? + external;
-    let at = |eta: &Vector6<f64>| Position {
-        z: eta[2],
-        phi: eta[3],
-        theta: eta[4],
-    };
-    let mesh_forces = |eta: &Vector6<f64>| -> Result<Vector6<f64>, PhysicsError> {
-        let mesh = mesh.expect("the mesh model has a mesh");
-        let g = mesh_restoring_forces(
-            mesh,
-            vessel.rho_g(),
-            vessel.weight(),
-            &vessel.centre_of_gravity,
-            &at(eta),
-        )?;
-        Ok(g + external * eta)
-    };
-    let formulas = |eta: &Vector6<f64>| -> Result<Vector6<f64>, PhysicsError> {
-        Ok(restoring_forces(vessel, eta)? + external * eta)
-    };
-    let linear = |eta: &Vector6<f64>| -> Result<Vector6<f64>, PhysicsError> { Ok(linear_g * eta) };
-    notify_about(&path, note);
-    let restoring: RestoringFunction = match model {
-        RestoringModel::Mesh => {
-            let at_rest = mesh_forces(&Vector6::zeros()).with_context(|| path.clone())?;
-            notify_about(&path, mesh_equilibrium_notice(&at_rest, &linear_g));
-            &mesh_forces
-        }
-        RestoringModel::Formulas => &formulas,
-        RestoringModel::Linear => &linear,
-    };
+    let restoring = VesselRestoring::new(vessel, mesh, external).with_context(|| path.clone())?;
+    if model == RestoringModel::Mesh {
+        let at_rest = restoring
+            .forces(model, &Vector6::zeros())
+            .with_context(|| path.clone())?;
+        notify_named(
+            &path,
+            mesh_equilibrium_notice(&at_rest, &restoring.linear).as_slice(),
+        );
+    }
+    let forces = |eta: &Vector6<f64>| restoring.forces(model, eta);
     let request = RunRequest {
         problem: &problem,
-        linear_restoring: linear_g,
-        restoring: (model, restoring),
-        start,
+        linear_restoring: restoring.linear,
+        restoring: (model, &forces),
+        start: start(&args)?,
         forcing: args.force,
         quadratic_roll_damping: args.roll_damping_quadratic,
         omega: args.omega,
@@ -173,10 +138,8 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         rtol: args.rtol,
     };
     let result = time_domain::run(&request).map_err(|e| run_error(e, &path, &args, model))?;
-    notify_about(
-        &path,
-        result.consistency.as_ref().and_then(consistency_notice),
-    );
+    let consistency = result.consistency.as_ref().and_then(consistency_notice);
+    notify_named(&path, consistency.as_slice());
     notify(&result.notices);
     let output = SimulateOutput::new(&vessel.name, model, args.force.is_some(), &result);
     if let Some(plot) = &args.plot {
@@ -186,13 +149,13 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     Ok(Outcome::Done)
 }
 
-/// A notice about the vessel file, named.
-fn notify_about(path: &str, notice: Option<Notice>) {
-    match notice {
-        Some(Notice::Note(text)) => note_line(&format!("{path}: {text}")),
-        Some(Notice::Warning(text)) => warn(&format!("{path}: {text}")),
-        None => {}
-    }
+/// η at t = 0: heave, and roll and pitch or the quaternion's attitude.
+fn start(args: &SimulateArgs) -> anyhow::Result<Vector6<f64>> {
+    let (phi, theta, psi) = match &args.quaternion {
+        Some(text) => euler_of(&super::quaternion_rotation(text)?),
+        None => (args.phi.to_radians(), args.theta.to_radians(), 0.0),
+    };
+    Ok(Vector6::new(0.0, 0.0, args.z, phi, theta, psi))
 }
 
 /// A run's error in the words of the options that lead to it.

@@ -1,7 +1,7 @@
 //! `hydro stability`: a loading condition on its closed hull mesh: where it
 //! floats, the GZ curve at free trim, and the IMO 2008 IS Code criteria.
 
-use super::{Outcome, OutputArgs, emit_output, note_line, warn};
+use super::{Outcome, OutputArgs, emit_output, note_line, notify_named};
 use anyhow::Context;
 use clap::Args;
 use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
@@ -54,27 +54,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     };
     let a = analyse(&request).with_context(|| name.clone())?;
 
-    if a.gm_corrected < 0.0 {
-        warn(&format!(
-            "{name}: GM corrected for free surfaces is {:.4} m: unstable upright",
-            a.gm_corrected
-        ));
-    }
-    if a.floating.loll {
-        warn(&format!(
-            "{name}: the condition floats at an angle of loll, φ = {:.3}°",
-            a.floating.position.phi.to_degrees()
-        ));
-    }
-    if condition.wind.is_none() {
-        note_line(&format!(
-            "{name}: no [weather] section: the weather criterion (IS Code 2.3) is not assessed"
-        ));
-    }
-    if let Some(Err(e)) = &a.weather {
-        warn(&format!("{name}: weather criterion: {e}"));
-    }
-
+    notify_named(&name, &a.notices());
     if let Some(plot) = &args.plot {
         write_gz_svg(plot, &stability_figure(&condition.name, &a))
             .map_err(|e| anyhow::anyhow!("--plot {e}"))?;

@@ -97,6 +97,65 @@ pub fn restoring_model(
     }
 }
 
+/// g(η) about CO of a vessel by each [`RestoringModel`], the external
+/// springs K_p η added: the hull mesh's exact forces at the attitude
+/// ([`super::mesh::mesh_restoring_forces`]), the §2/§3 formulas
+/// ([`super::restoring::restoring_forces`]) or (G + K_p) η.
+pub struct VesselRestoring<'a> {
+    pub vessel: &'a super::vessel::Vessel,
+    pub mesh: Option<&'a super::mesh::Mesh>,
+    pub external_stiffness: Matrix6<f64>,
+    /// G + K_p about CO.
+    pub linear: Matrix6<f64>,
+}
+
+impl<'a> VesselRestoring<'a> {
+    pub fn new(
+        vessel: &'a super::vessel::Vessel,
+        mesh: Option<&'a super::mesh::Mesh>,
+        external_stiffness: Matrix6<f64>,
+    ) -> Result<VesselRestoring<'a>, PhysicsError> {
+        Ok(VesselRestoring {
+            vessel,
+            mesh,
+            external_stiffness,
+            linear: super::restoring::restoring_matrix(vessel)? + external_stiffness,
+        })
+    }
+
+    /// g(η) by `model`; the mesh's without a mesh is an error.
+    pub fn forces(
+        &self,
+        model: RestoringModel,
+        eta: &Vector6<f64>,
+    ) -> Result<Vector6<f64>, PhysicsError> {
+        let v = self.vessel;
+        let springs = self.external_stiffness * eta;
+        match model {
+            RestoringModel::Mesh => {
+                let mesh = self.mesh.ok_or_else(|| {
+                    PhysicsError::NoSolution("no hull mesh for the mesh's restoring".into())
+                })?;
+                let at = super::mesh::Position {
+                    z: eta[2],
+                    phi: eta[3],
+                    theta: eta[4],
+                };
+                let g = super::mesh::mesh_restoring_forces(
+                    mesh,
+                    v.rho_g(),
+                    v.weight(),
+                    &v.centre_of_gravity,
+                    &at,
+                )?;
+                Ok(g + springs)
+            }
+            RestoringModel::Formulas => Ok(super::restoring::restoring_forces(v, eta)? + springs),
+            RestoringModel::Linear => Ok(self.linear * eta),
+        }
+    }
+}
+
 /// A note when the hull mesh at η = 0 is not in equilibrium with the file's
 /// mass and CG (0.1 % in mass is accepted): the motion is then about the
 /// mesh's own equilibrium, near the linear estimate G⁻¹ g(0).

@@ -17,6 +17,7 @@ pub use carried::carried_sections;
 pub use hull_source::{HullSource, hull_source};
 pub use loaded::{HullMesh, LoadedCondition, LoadedVessel};
 
+use crate::input::hydrodynamic::HydrodynamicRun;
 use crate::input::hydrodynamic::capytaine::read_capytaine;
 use crate::input::hydrodynamic::nemoh::read_nemoh;
 use crate::input::hydrodynamic::veres::read_veres;
@@ -79,127 +80,21 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         return Err(c.fail("name", "expected a non-empty name"));
     }
     let hydro = file.hydrodynamics.as_ref();
-    let runs = [
-        hydro.and_then(|h| h.wamit.as_deref()),
-        hydro.and_then(|h| h.veres.as_deref()),
-        hydro.and_then(|h| h.nemoh.as_deref()),
-        hydro.and_then(|h| h.capytaine.as_deref()),
-    ];
-    let wamit_run = match runs {
-        [Some(base), None, None, None] => {
-            let body = match hydro.and_then(|h| h.body) {
-                Some(k) if (1.0..=100.0).contains(&k) && k.fract() == 0.0 => Some(k as usize),
-                Some(k) => {
-                    return Err(c.fail(
-                        "hydrodynamics.body",
-                        format!("expected a body number 1, 2, …, got {k}"),
-                    ));
-                }
-                None => None,
-            };
-            Some(read_wamit(
-                path,
-                base,
-                file.environment.as_ref(),
-                body,
-                hydro.and_then(|h| h.exported),
-            )?)
-        }
-        [None, Some(re7), None, None] => {
-            let speed = c
-                .opt(
-                    "hydrodynamics.speed",
-                    hydro.and_then(|h| h.speed),
-                    Check::non_negative,
-                )?
-                .unwrap_or(0.0);
-            Some(read_veres(path, re7, speed, file.environment.as_ref())?)
-        }
-        [None, None, Some(folder), None] => {
-            Some(read_nemoh(path, folder, file.environment.as_ref())?)
-        }
-        [None, None, None, Some(dataset)] => Some(read_capytaine(
-            path,
-            dataset,
-            hydro.and_then(|h| h.rotation_centre),
-            file.environment.as_ref(),
-        )?),
-        [None, None, None, None] => None,
-        _ => {
-            return Err(c.fail("hydrodynamics", "give one run: wamit, veres or nemoh"));
-        }
-    };
+    let (wamit_run, run_name) = hydrodynamic_run(&c, path, &file)?;
     if let Some(run) = &wamit_run {
         notes.extend(run.notes.iter().cloned());
     }
-    let default_env = Environment::default();
-    let rho = match (file.environment.as_ref().and_then(|e| e.rho), &wamit_run) {
-        (Some(r), _) => c.positive("environment.rho", r)?,
-        (None, Some(w)) => w.rho,
-        (None, None) => default_env.rho,
-    };
-    let g = match (file.environment.as_ref().and_then(|e| e.g), &wamit_run) {
-        (Some(g), _) => c.positive("environment.g", g)?,
-        (None, Some(w)) => w.g,
-        (None, None) => default_env.g,
-    };
-    let environment = Environment { rho, g };
-
-    let p = file.particulars.as_ref();
-    let length = c.opt("particulars.lpp", p.and_then(|p| p.lpp), Check::positive)?;
-    let beam = c.opt("particulars.beam", p.and_then(|p| p.beam), Check::positive)?;
-    let draft = c.opt(
-        "particulars.draft",
-        p.and_then(|p| p.draft),
-        Check::positive,
-    )?;
-    let particulars = match (length, beam, draft) {
-        (Some(length), Some(beam), Some(draft)) => Some(Particulars {
-            length,
-            beam,
-            draft,
-        }),
-        _ => None,
-    };
-    let given_volume = c.opt(
-        "particulars.volume",
-        p.and_then(|p| p.volume),
-        Check::positive,
-    )?;
-    let given_mass = c.opt("particulars.mass", p.and_then(|p| p.mass), Check::positive)?;
-    let block = c.opt(
-        "particulars.block_coefficient",
-        p.and_then(|p| p.block_coefficient),
-        Check::positive,
-    )?;
-    let weight = c.opt(
-        "particulars.weight",
-        p.and_then(|p| p.weight),
-        Check::positive,
-    )?;
-    let buoyancy_force = c.opt(
-        "particulars.buoyancy",
-        p.and_then(|p| p.buoyancy),
-        Check::positive,
-    )?;
-    if let Some(cb) = block
-        && cb > 1.0
-    {
-        return Err(c.fail(
-            "particulars.block_coefficient",
-            format!("expected a number in (0, 1], got {cb}"),
-        ));
-    }
-    let block_volume = match (block, particulars) {
-        (Some(cb), Some(pp)) => Some(cb * pp.length * pp.beam * pp.draft),
-        (Some(_), None) => {
-            return Err(c.fail(
-                "particulars.block_coefficient",
-                "needs lpp, beam and draft to give the volume",
-            ));
-        }
-        _ => None,
-    };
+    let environment = environment(&c, &file, wamit_run.as_ref())?;
+    let Environment { rho, g } = environment;
+    let GivenParticulars {
+        particulars,
+        draft,
+        given_volume,
+        given_mass,
+        block_volume,
+        weight,
+        buoyancy_force,
+    } = given_particulars(&c, &file)?;
     let (hull_mesh, hull) = match &file.hull {
         Some(h) => {
             let (mesh_path, mesh, at_rest) = hull_hydrostatics(path, h)?;
@@ -217,161 +112,28 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         .or(buoyancy_force.map(|b| b / (rho * g)))
         .or(hull.as_ref().map(|h| h.volume));
     let mass_in = given_mass.or(weight.map(|w| w / g));
-    let (mass, volume) = match (kind, mass_in, volume_in, &wamit_run) {
-        (_, None, None, Some(w)) => match (w.mass, w.volume) {
-            (Some(m), Some(v)) => (m, v),
-            _ if hydro.and_then(|h| h.body).is_some() => {
-                return Err(c.fail(
-                    "particulars.mass",
-                    "missing: body k of a multi-body run takes its mass, centres and inertia from the vessel file (the run's .out and .frc state the whole run's)",
-                ));
-            }
-            _ => {
-                return Err(c.fail(
-                    "particulars.mass",
-                    "missing: the hydrodynamic run states no mass (no .frc, or an .frc without a mass matrix, and no .out)",
-                ));
-            }
-        },
-        (_, Some(m), None, Some(w)) => (m, w.volume.unwrap_or(m / rho)),
-        (_, None, Some(v), Some(w)) => (w.mass.unwrap_or(rho * v), v),
-        (Kind::Surface, Some(m), Some(v), _) => {
-            let from_volume = rho * v;
-            if (m - from_volume).abs() > 1e-3 * from_volume {
-                return Err(c.fail(
-                    "particulars.mass",
-                    format!("mass {m} kg and volume {v} m³ disagree by more than 0.1 % (ρ∇ = {from_volume:.1} kg); with a hull mesh, `hydro hull --equilibrium` finds where it floats"),
-                ));
-            }
-            (m, v)
-        }
-        (Kind::Underwater, Some(m), Some(v), _) => (m, v),
-        (Kind::Surface, Some(m), None, None) => (m, m / rho),
-        (Kind::Surface, None, Some(v), None) => (rho * v, v),
-        (Kind::Underwater, _, _, None) => {
-            return Err(c.fail("particulars", "an underwater vehicle needs both its mass (or weight) and its volume (or buoyancy)"));
-        }
-        (Kind::Surface, None, None, None) => {
-            return Err(c.fail(
-                "particulars",
-                "expected the displacement as volume, mass or block_coefficient",
-            ));
-        }
-    };
+    let body = hydro.and_then(|h| h.body);
+    let (mass, volume) = mass_and_volume(
+        &c,
+        kind,
+        (mass_in, volume_in),
+        wamit_run.as_ref(),
+        rho,
+        body,
+    )?;
 
-    // Centre of gravity.
-    let height = |field: &str, value: f64, from_keel: &str| -> Result<f64, InputError> {
-        let t = draft.ok_or_else(|| {
-            c.fail(
-                field,
-                format!("{from_keel} needs particulars.draft to place it from CO"),
-            )
-        })?;
-        Ok(t - c.finite(field, value)?)
-    };
-    let cg = match (&file.gravity, &wamit_run) {
-        (Some(gs), _) => {
-            let x = c.opt("gravity.x", gs.x, Check::finite)?.unwrap_or(0.0);
-            let y = c.opt("gravity.y", gs.y, Check::finite)?.unwrap_or(0.0);
-            let z = match (gs.z, gs.kg) {
-                (Some(_), Some(_)) => {
-                    return Err(c.fail(
-                        "gravity",
-                        "give either z (from CO, down) or kg (above the keel), not both",
-                    ));
-                }
-                (Some(z), None) => c.finite("gravity.z", z)?,
-                (None, Some(kg)) => height("gravity.kg", kg, "kg")?,
-                (None, None) => {
-                    return Err(c.fail(
-                        "gravity",
-                        "expected z (from CO, down) or kg (above the keel)",
-                    ));
-                }
-            };
-            Vector3::new(x, y, z)
-        }
-        (None, Some(w)) => w.cg.ok_or_else(|| {
-            c.fail(
-                "gravity",
-                "missing section: the hydrodynamic run does not state the centre of gravity",
-            )
-        })?,
-        (None, None) if file.lightship.is_some() => {
-            return Err(c.fail(
-                "gravity",
-                "missing section: this file describes a loading condition ([lightship], items, tanks), which `hydro stability` and `hydro cross-curves` take; the other commands need the centre of gravity as [gravity]",
-            ));
-        }
-        (None, None) => {
-            return Err(c.fail(
-                "gravity",
-                "missing section: expected the centre of gravity (x, y and z or kg)",
-            ));
-        }
-    };
-
+    let cg = centre_of_gravity(&c, &file, draft, wamit_run.as_ref())?;
     // Waterplane (needed by the Morrish estimate of KB).
     let wp_section = file.waterplane.as_ref();
-    let mut waterplane = match (wp_section, &hull) {
-        (Some(_), Some(_)) => {
-            return Err(c.fail(
-                "waterplane",
-                "give either a waterplane or a hull mesh, not both",
-            ));
-        }
-        (Some(w), None) => Some(build_waterplane(&c, w, particulars)?),
-        (None, Some(h)) => Some(h.waterplane),
-        (None, None) => None,
-    };
-    if let (Some(wp), Some(pp)) = (&waterplane, particulars)
-        && wp.lcf.abs() > pp.length / 2.0
-    {
-        return Err(c.fail(
-            "waterplane",
-            format!(
-                "the centre of flotation x = {:.3} m lies outside the hull length",
-                wp.lcf
-            ),
-        ));
-    }
-
-    let cb = match (&file.buoyancy, &wamit_run) {
-        (Some(bs), _) => {
-            let x = c.opt("buoyancy.x", bs.x, Check::finite)?.unwrap_or(0.0);
-            let y = c.opt("buoyancy.y", bs.y, Check::finite)?.unwrap_or(0.0);
-            let z =
-                match (bs.z, bs.kb, bs.estimate) {
-                    (Some(z), None, None) => c.finite("buoyancy.z", z)?,
-                    (None, Some(kb), None) => height("buoyancy.kb", kb, "kb")?,
-                    (None, None, Some(KbEstimate::Morrish)) => {
-                        let t = draft.ok_or_else(|| {
-                            c.fail(
-                                "buoyancy.estimate",
-                                "the Morrish estimate needs particulars.draft",
-                            )
-                        })?;
-                        let area = waterplane.map(|w| w.area).ok_or_else(|| {
-                            c.fail(
-                                "buoyancy.estimate",
-                                "the Morrish estimate needs the waterplane area",
-                            )
-                        })?;
-                        notes.push("KB estimated by Morrish's formula (5T/2 − ∇/A_wp)/3".into());
-                        t - morrish_kb(t, volume, area)
-                    }
-                    (None, None, None) => return Err(c.fail(
-                        "buoyancy",
-                        "expected z (from CO, down), kb (above the keel) or estimate = \"morrish\"",
-                    )),
-                    _ => return Err(c.fail("buoyancy", "give only one of z, kb and estimate")),
-                };
-            Some(Vector3::new(x, y, z))
-        }
-        // The run's own CB first (its .hst was built on it), else the mesh's.
-        (None, Some(w)) => w.cb.or(hull.as_ref().map(|h| h.centre_of_buoyancy)),
-        (None, None) => hull.as_ref().map(|h| h.centre_of_buoyancy),
-    };
+    let mut waterplane = given_waterplane(&c, &file, hull.as_ref(), particulars)?;
+    let cb = centre_of_buoyancy(
+        &c,
+        &file,
+        (draft, volume, waterplane.as_ref()),
+        wamit_run.as_ref(),
+        hull.as_ref(),
+        &mut notes,
+    )?;
     // A submerged body's run has no waterplane (C33 = 0) to recover.
     if waterplane.is_none()
         && let Some(w) = &wamit_run
@@ -404,21 +166,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     for (i, t) in file.tank.iter().enumerate() {
         tanks.push(build_tank(&c, i, t, particulars)?);
     }
-    let mut loads = Vec::new();
-    for (i, l) in file.load.iter().enumerate() {
-        let f = |name: &str| format!("load[{i}].{name}");
-        loads.push(SuspendedLoad {
-            name: l.name.clone(),
-            mass: c.positive(&f("mass"), l.mass)?,
-            rope_length: c.positive(&f("rope_length"), l.rope_length)?,
-            suspension_point: Vector3::new(
-                c.finite(&f("x"), l.x)?,
-                c.finite(&f("y"), l.y)?,
-                c.finite(&f("z"), l.z)?,
-            ),
-        });
-    }
-
+    let loads = suspended_loads(&c, &file)?;
     let warnings = plausibility_warnings(
         &c,
         &GivenDisplacement {
@@ -437,7 +185,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
             volume_from_geometry: hull.is_some() || (wamit_run.is_some() && given_volume.is_none()),
             particulars,
             run: wamit_run.as_ref(),
-            run_name: runs.iter().flatten().next().copied().unwrap_or(""),
+            run_name,
         },
         &tanks,
     )?;
@@ -549,4 +297,403 @@ fn plausibility_warnings(
     }
     judge_tank_densities(c, tanks, &mut warnings)?;
     Ok(warnings)
+}
+
+/// The hydrodynamic run the file names (one of wamit, veres, nemoh,
+/// capytaine), read, and the name it was given by.
+fn hydrodynamic_run<'f>(
+    c: &Check,
+    path: &Path,
+    file: &'f VesselFile,
+) -> Result<(Option<HydrodynamicRun>, &'f str), InputError> {
+    let hydro = file.hydrodynamics.as_ref();
+    let runs = [
+        hydro.and_then(|h| h.wamit.as_deref()),
+        hydro.and_then(|h| h.veres.as_deref()),
+        hydro.and_then(|h| h.nemoh.as_deref()),
+        hydro.and_then(|h| h.capytaine.as_deref()),
+    ];
+    let wamit_run = match runs {
+        [Some(base), None, None, None] => {
+            let body = match hydro.and_then(|h| h.body) {
+                Some(k) if (1.0..=100.0).contains(&k) && k.fract() == 0.0 => Some(k as usize),
+                Some(k) => {
+                    return Err(c.fail(
+                        "hydrodynamics.body",
+                        format!("expected a body number 1, 2, …, got {k}"),
+                    ));
+                }
+                None => None,
+            };
+            Some(read_wamit(
+                path,
+                base,
+                file.environment.as_ref(),
+                body,
+                hydro.and_then(|h| h.exported),
+            )?)
+        }
+        [None, Some(re7), None, None] => {
+            let speed = c
+                .opt(
+                    "hydrodynamics.speed",
+                    hydro.and_then(|h| h.speed),
+                    Check::non_negative,
+                )?
+                .unwrap_or(0.0);
+            Some(read_veres(path, re7, speed, file.environment.as_ref())?)
+        }
+        [None, None, Some(folder), None] => {
+            Some(read_nemoh(path, folder, file.environment.as_ref())?)
+        }
+        [None, None, None, Some(dataset)] => Some(read_capytaine(
+            path,
+            dataset,
+            hydro.and_then(|h| h.rotation_centre),
+            file.environment.as_ref(),
+        )?),
+        [None, None, None, None] => None,
+        _ => {
+            return Err(c.fail("hydrodynamics", "give one run: wamit, veres or nemoh"));
+        }
+    };
+    Ok((
+        wamit_run,
+        runs.iter().flatten().next().copied().unwrap_or(""),
+    ))
+}
+
+/// ρ and g: the file's, else the run's, else sea water and standard gravity.
+fn environment(
+    c: &Check,
+    file: &VesselFile,
+    run: Option<&HydrodynamicRun>,
+) -> Result<Environment, InputError> {
+    let default_env = Environment::default();
+    let rho = match (file.environment.as_ref().and_then(|e| e.rho), &run) {
+        (Some(r), _) => c.positive("environment.rho", r)?,
+        (None, Some(w)) => w.rho,
+        (None, None) => default_env.rho,
+    };
+    let g = match (file.environment.as_ref().and_then(|e| e.g), &run) {
+        (Some(g), _) => c.positive("environment.g", g)?,
+        (None, Some(w)) => w.g,
+        (None, None) => default_env.g,
+    };
+    Ok(Environment { rho, g })
+}
+
+/// The mass (kg) and volume (m³) from what the file gives (`given`: mass
+/// and volume, either maybe absent) and the run states: they must agree to
+/// 0.1 % on a surface vessel, and an underwater vehicle needs both.
+fn mass_and_volume(
+    c: &Check,
+    kind: Kind,
+    (mass_in, volume_in): (Option<f64>, Option<f64>),
+    run: Option<&HydrodynamicRun>,
+    rho: f64,
+    body: Option<f64>,
+) -> Result<(f64, f64), InputError> {
+    Ok(match (kind, mass_in, volume_in, run) {
+        (_, None, None, Some(w)) => match (w.mass, w.volume) {
+            (Some(m), Some(v)) => (m, v),
+            _ if body.is_some() => {
+                return Err(c.fail(
+                    "particulars.mass",
+                    "missing: body k of a multi-body run takes its mass, centres and inertia from the vessel file (the run's .out and .frc state the whole run's)",
+                ));
+            }
+            _ => {
+                return Err(c.fail(
+                    "particulars.mass",
+                    "missing: the hydrodynamic run states no mass (no .frc, or an .frc without a mass matrix, and no .out)",
+                ));
+            }
+        },
+        (_, Some(m), None, Some(w)) => (m, w.volume.unwrap_or(m / rho)),
+        (_, None, Some(v), Some(w)) => (w.mass.unwrap_or(rho * v), v),
+        (Kind::Surface, Some(m), Some(v), _) => {
+            let from_volume = rho * v;
+            if (m - from_volume).abs() > 1e-3 * from_volume {
+                return Err(c.fail(
+                    "particulars.mass",
+                    format!("mass {m} kg and volume {v} m³ disagree by more than 0.1 % (ρ∇ = {from_volume:.1} kg); with a hull mesh, `hydro hull --equilibrium` finds where it floats"),
+                ));
+            }
+            (m, v)
+        }
+        (Kind::Underwater, Some(m), Some(v), _) => (m, v),
+        (Kind::Surface, Some(m), None, None) => (m, m / rho),
+        (Kind::Surface, None, Some(v), None) => (rho * v, v),
+        (Kind::Underwater, _, _, None) => {
+            return Err(c.fail("particulars", "an underwater vehicle needs both its mass (or weight) and its volume (or buoyancy)"));
+        }
+        (Kind::Surface, None, None, None) => {
+            return Err(c.fail(
+                "particulars",
+                "expected the displacement as volume, mass or block_coefficient",
+            ));
+        }
+    })
+}
+
+/// The centre of gravity: `[gravity]` (z from CO, or kg above the keel with
+/// the draught), else the run's.
+fn centre_of_gravity(
+    c: &Check,
+    file: &VesselFile,
+    draft: Option<f64>,
+    run: Option<&HydrodynamicRun>,
+) -> Result<Vector3<f64>, InputError> {
+    let height = |field: &str, value: f64, from_keel: &str| {
+        height_from_keel(c, draft, field, value, from_keel)
+    };
+    Ok(match (&file.gravity, run) {
+        (Some(gs), _) => {
+            let x = c.opt("gravity.x", gs.x, Check::finite)?.unwrap_or(0.0);
+            let y = c.opt("gravity.y", gs.y, Check::finite)?.unwrap_or(0.0);
+            let z = match (gs.z, gs.kg) {
+                (Some(_), Some(_)) => {
+                    return Err(c.fail(
+                        "gravity",
+                        "give either z (from CO, down) or kg (above the keel), not both",
+                    ));
+                }
+                (Some(z), None) => c.finite("gravity.z", z)?,
+                (None, Some(kg)) => height("gravity.kg", kg, "kg")?,
+                (None, None) => {
+                    return Err(c.fail(
+                        "gravity",
+                        "expected z (from CO, down) or kg (above the keel)",
+                    ));
+                }
+            };
+            Vector3::new(x, y, z)
+        }
+        (None, Some(w)) => w.cg.ok_or_else(|| {
+            c.fail(
+                "gravity",
+                "missing section: the hydrodynamic run does not state the centre of gravity",
+            )
+        })?,
+        (None, None) if file.lightship.is_some() => {
+            return Err(c.fail(
+                "gravity",
+                "missing section: this file describes a loading condition ([lightship], items, tanks), which `hydro stability` and `hydro cross-curves` take; the other commands need the centre of gravity as [gravity]",
+            ));
+        }
+        (None, None) => {
+            return Err(c.fail(
+                "gravity",
+                "missing section: expected the centre of gravity (x, y and z or kg)",
+            ));
+        }
+    })
+}
+
+/// The centre of buoyancy: `[buoyancy]` (z, kb with the draught, or
+/// Morrish's estimate, noted), else the run's own (its .hst was built on
+/// it), else the hull mesh's.
+fn centre_of_buoyancy(
+    c: &Check,
+    file: &VesselFile,
+    (draft, volume, waterplane): (
+        Option<f64>,
+        f64,
+        Option<&crate::physics::waterplane::Waterplane>,
+    ),
+    run: Option<&HydrodynamicRun>,
+    hull: Option<&crate::physics::mesh::MeshHydrostatics>,
+    notes: &mut Vec<String>,
+) -> Result<Option<Vector3<f64>>, InputError> {
+    let height = |field: &str, value: f64, from_keel: &str| {
+        height_from_keel(c, draft, field, value, from_keel)
+    };
+    Ok(match (&file.buoyancy, run) {
+        (Some(bs), _) => {
+            let x = c.opt("buoyancy.x", bs.x, Check::finite)?.unwrap_or(0.0);
+            let y = c.opt("buoyancy.y", bs.y, Check::finite)?.unwrap_or(0.0);
+            let z =
+                match (bs.z, bs.kb, bs.estimate) {
+                    (Some(z), None, None) => c.finite("buoyancy.z", z)?,
+                    (None, Some(kb), None) => height("buoyancy.kb", kb, "kb")?,
+                    (None, None, Some(KbEstimate::Morrish)) => {
+                        let t = draft.ok_or_else(|| {
+                            c.fail(
+                                "buoyancy.estimate",
+                                "the Morrish estimate needs particulars.draft",
+                            )
+                        })?;
+                        let area = waterplane.map(|w| w.area).ok_or_else(|| {
+                            c.fail(
+                                "buoyancy.estimate",
+                                "the Morrish estimate needs the waterplane area",
+                            )
+                        })?;
+                        notes.push("KB estimated by Morrish's formula (5T/2 − ∇/A_wp)/3".into());
+                        t - morrish_kb(t, volume, area)
+                    }
+                    (None, None, None) => return Err(c.fail(
+                        "buoyancy",
+                        "expected z (from CO, down), kb (above the keel) or estimate = \"morrish\"",
+                    )),
+                    _ => return Err(c.fail("buoyancy", "give only one of z, kb and estimate")),
+                };
+            Some(Vector3::new(x, y, z))
+        }
+        // The run's own CB first (its .hst was built on it), else the mesh's.
+        (None, Some(w)) => w.cb.or(hull.map(|h| h.centre_of_buoyancy)),
+        (None, None) => hull.map(|h| h.centre_of_buoyancy),
+    })
+}
+
+/// The suspended loads of `[[load]]`.
+fn suspended_loads(c: &Check, file: &VesselFile) -> Result<Vec<SuspendedLoad>, InputError> {
+    let mut loads = Vec::new();
+    for (i, l) in file.load.iter().enumerate() {
+        let f = |name: &str| format!("load[{i}].{name}");
+        loads.push(SuspendedLoad {
+            name: l.name.clone(),
+            mass: c.positive(&f("mass"), l.mass)?,
+            rope_length: c.positive(&f("rope_length"), l.rope_length)?,
+            suspension_point: Vector3::new(
+                c.finite(&f("x"), l.x)?,
+                c.finite(&f("y"), l.y)?,
+                c.finite(&f("z"), l.z)?,
+            ),
+        });
+    }
+    Ok(loads)
+}
+
+/// A height `value` above the keel (`field`, named `from_keel` in the
+/// message) as BODY z from CO: T − h, which needs the draught.
+fn height_from_keel(
+    c: &Check,
+    draft: Option<f64>,
+    field: &str,
+    value: f64,
+    from_keel: &str,
+) -> Result<f64, InputError> {
+    let t = draft.ok_or_else(|| {
+        c.fail(
+            field,
+            format!("{from_keel} needs particulars.draft to place it from CO"),
+        )
+    })?;
+    Ok(t - c.finite(field, value)?)
+}
+
+/// What `[particulars]` gives, each field checked.
+struct GivenParticulars {
+    /// Lpp, beam and draught, when all three are given.
+    particulars: Option<Particulars>,
+    draft: Option<f64>,
+    given_volume: Option<f64>,
+    given_mass: Option<f64>,
+    /// C_B L B T.
+    block_volume: Option<f64>,
+    weight: Option<f64>,
+    buoyancy_force: Option<f64>,
+}
+
+fn given_particulars(c: &Check, file: &VesselFile) -> Result<GivenParticulars, InputError> {
+    let p = file.particulars.as_ref();
+    let length = c.opt("particulars.lpp", p.and_then(|p| p.lpp), Check::positive)?;
+    let beam = c.opt("particulars.beam", p.and_then(|p| p.beam), Check::positive)?;
+    let draft = c.opt(
+        "particulars.draft",
+        p.and_then(|p| p.draft),
+        Check::positive,
+    )?;
+    let particulars = match (length, beam, draft) {
+        (Some(length), Some(beam), Some(draft)) => Some(Particulars {
+            length,
+            beam,
+            draft,
+        }),
+        _ => None,
+    };
+    let given_volume = c.opt(
+        "particulars.volume",
+        p.and_then(|p| p.volume),
+        Check::positive,
+    )?;
+    let given_mass = c.opt("particulars.mass", p.and_then(|p| p.mass), Check::positive)?;
+    let block = c.opt(
+        "particulars.block_coefficient",
+        p.and_then(|p| p.block_coefficient),
+        Check::positive,
+    )?;
+    let weight = c.opt(
+        "particulars.weight",
+        p.and_then(|p| p.weight),
+        Check::positive,
+    )?;
+    let buoyancy_force = c.opt(
+        "particulars.buoyancy",
+        p.and_then(|p| p.buoyancy),
+        Check::positive,
+    )?;
+    if let Some(cb) = block
+        && cb > 1.0
+    {
+        return Err(c.fail(
+            "particulars.block_coefficient",
+            format!("expected a number in (0, 1], got {cb}"),
+        ));
+    }
+    let block_volume = match (block, particulars) {
+        (Some(cb), Some(pp)) => Some(cb * pp.length * pp.beam * pp.draft),
+        (Some(_), None) => {
+            return Err(c.fail(
+                "particulars.block_coefficient",
+                "needs lpp, beam and draft to give the volume",
+            ));
+        }
+        _ => None,
+    };
+    Ok(GivenParticulars {
+        particulars,
+        draft,
+        given_volume,
+        given_mass,
+        block_volume,
+        weight,
+        buoyancy_force,
+    })
+}
+
+/// The waterplane of `[waterplane]` or of the hull mesh (not both), its
+/// centre of flotation within the hull's length.
+fn given_waterplane(
+    c: &Check,
+    file: &VesselFile,
+    hull: Option<&crate::physics::mesh::MeshHydrostatics>,
+    particulars: Option<Particulars>,
+) -> Result<Option<crate::physics::waterplane::Waterplane>, InputError> {
+    let waterplane = match (file.waterplane.as_ref(), hull) {
+        (Some(_), Some(_)) => {
+            return Err(c.fail(
+                "waterplane",
+                "give either a waterplane or a hull mesh, not both",
+            ));
+        }
+        (Some(w), None) => Some(build_waterplane(c, w, particulars)?),
+        (None, Some(h)) => Some(h.waterplane),
+        (None, None) => None,
+    };
+    if let (Some(wp), Some(pp)) = (&waterplane, particulars)
+        && wp.lcf.abs() > pp.length / 2.0
+    {
+        return Err(c.fail(
+            "waterplane",
+            format!(
+                "the centre of flotation x = {:.3} m lies outside the hull length",
+                wp.lcf
+            ),
+        ));
+    }
+
+    Ok(waterplane)
 }

@@ -92,6 +92,34 @@ pub struct StabilityAnalysis {
 }
 
 impl StabilityAnalysis {
+    /// What the user should know: negative corrected GM, an angle of loll,
+    /// no weather criterion (no wind given), or one that could not be
+    /// assessed.
+    pub fn notices(&self) -> Vec<crate::physics::Notice> {
+        use crate::physics::Notice;
+        let mut notices = vec![];
+        if self.gm_corrected < 0.0 {
+            notices.push(Notice::Warning(format!(
+                "GM corrected for free surfaces is {:.4} m: unstable upright",
+                self.gm_corrected
+            )));
+        }
+        if self.floating.loll {
+            notices.push(Notice::Warning(format!(
+                "the condition floats at an angle of loll, φ = {:.3}°",
+                self.floating.position.phi.to_degrees()
+            )));
+        }
+        match &self.weather {
+            None => notices.push(Notice::Note(
+                "no [weather] section: the weather criterion (IS Code 2.3) is not assessed".into(),
+            )),
+            Some(Err(e)) => notices.push(Notice::Warning(format!("weather criterion: {e}"))),
+            Some(Ok(_)) => {}
+        }
+        notices
+    }
+
     /// Whether no criterion failed (those not assessed do not fail).
     pub fn passed(&self) -> bool {
         self.results.iter().all(|r| r.pass != Some(false))
