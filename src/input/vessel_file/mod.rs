@@ -66,16 +66,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         check_single_condition(&c, h)?;
     }
     let mut notes = Vec::new();
-    let kind = match file.kind {
-        KindName::Surface => Kind::Surface,
-        KindName::Underwater => Kind::Underwater,
-    };
-    let vessel_type = match file.vessel_type.unwrap_or(TypeName::Other) {
-        TypeName::Tanker => VesselType::Tanker,
-        TypeName::Offshore => VesselType::Offshore,
-        TypeName::Semisub => VesselType::Semisub,
-        TypeName::Other => VesselType::Other,
-    };
+    let (kind, vessel_type) = kind_and_type(&file);
     if file.name.trim().is_empty() {
         return Err(c.fail("name", "expected a non-empty name"));
     }
@@ -95,18 +86,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         weight,
         buoyancy_force,
     } = given_particulars(&c, &file)?;
-    let (hull_mesh, hull) = match &file.hull {
-        Some(h) => {
-            let (mesh_path, mesh, at_rest) = hull_hydrostatics(path, h)?;
-            let hull_mesh = HullMesh {
-                path: mesh_path,
-                quadrature: h.quadrature,
-                mesh,
-            };
-            (Some(hull_mesh), Some(at_rest))
-        }
-        None => (None, None),
-    };
+    let (hull_mesh, hull) = hull_at_rest(path, &file)?;
     let volume_in = given_volume
         .or(block_volume)
         .or(buoyancy_force.map(|b| b / (rho * g)))
@@ -134,24 +114,8 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         hull.as_ref(),
         &mut notes,
     )?;
-    // A submerged body's run has no waterplane (C33 = 0) to recover.
-    if waterplane.is_none()
-        && let Some(w) = &wamit_run
-        && w.restoring[(2, 2)] > 0.0
-    {
-        waterplane = Some(crate::physics::restoring::waterplane_from_restoring_matrix(
-            &w.restoring,
-            rho * g,
-            volume,
-            mass * g,
-            &cg,
-            &cb.or(w.cb).ok_or_else(|| {
-                c.fail(
-                    "buoyancy",
-                    "missing section: the hydrodynamic run does not state the centre of buoyancy",
-                )
-            })?,
-        ));
+    if waterplane.is_none() {
+        waterplane = run_waterplane(&c, wamit_run.as_ref(), (rho * g, volume, mass * g), &cg, cb)?;
     }
     let area_table = match wp_section.and_then(|w| w.area_table.as_ref()) {
         Some(rows) => Some(build_area_table(&c, rows, waterplane.as_ref())?),
@@ -696,4 +660,73 @@ fn given_waterplane(
     }
 
     Ok(waterplane)
+}
+
+/// The waterplane behind a run's restoring matrix, when the file gives none
+/// (reference §3); a submerged body's run has none (C33 = 0) to recover.
+fn run_waterplane(
+    c: &Check,
+    run: Option<&HydrodynamicRun>,
+    (rho_g, volume, weight): (f64, f64, f64),
+    cg: &Vector3<f64>,
+    cb: Option<Vector3<f64>>,
+) -> Result<Option<crate::physics::waterplane::Waterplane>, InputError> {
+    let Some(w) = run.filter(|w| w.restoring[(2, 2)] > 0.0) else {
+        return Ok(None);
+    };
+    Ok(Some(
+        crate::physics::restoring::waterplane_from_restoring_matrix(
+            &w.restoring,
+            rho_g,
+            volume,
+            weight,
+            cg,
+            &cb.or(w.cb).ok_or_else(|| {
+                c.fail(
+                    "buoyancy",
+                    "missing section: the hydrodynamic run does not state the centre of buoyancy",
+                )
+            })?,
+        ),
+    ))
+}
+
+/// The vessel's kind and type as the physics names them.
+fn kind_and_type(file: &VesselFile) -> (Kind, VesselType) {
+    let kind = match file.kind {
+        KindName::Surface => Kind::Surface,
+        KindName::Underwater => Kind::Underwater,
+    };
+    let vessel_type = match file.vessel_type.unwrap_or(TypeName::Other) {
+        TypeName::Tanker => VesselType::Tanker,
+        TypeName::Offshore => VesselType::Offshore,
+        TypeName::Semisub => VesselType::Semisub,
+        TypeName::Other => VesselType::Other,
+    };
+    (kind, vessel_type)
+}
+
+/// The hull mesh of `[hull]` and its hydrostatics at rest (η = 0).
+fn hull_at_rest(
+    path: &Path,
+    file: &VesselFile,
+) -> Result<
+    (
+        Option<HullMesh>,
+        Option<crate::physics::mesh::MeshHydrostatics>,
+    ),
+    InputError,
+> {
+    Ok(match &file.hull {
+        Some(h) => {
+            let (mesh_path, mesh, at_rest) = hull_hydrostatics(path, h)?;
+            let hull_mesh = HullMesh {
+                path: mesh_path,
+                quadrature: h.quadrature,
+                mesh,
+            };
+            (Some(hull_mesh), Some(at_rest))
+        }
+        None => (None, None),
+    })
 }

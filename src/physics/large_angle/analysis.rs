@@ -171,27 +171,7 @@ pub const CRITERIA_HEELS_DEG: (f64, f64, f64) = (0.0, 1.0, 80.0);
 
 pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError> {
     let totals = condition_totals(req.items);
-    // Whether the hull can carry the condition at all: its whole volume, deep under.
-    let size = req.mesh.size().max(1e-12);
-    let whole = crate::physics::mesh::closed_hydrostatics(
-        req.mesh,
-        &Position {
-            z: 2.0 * size,
-            ..Position::default()
-        },
-    )?
-    .volume;
-    let needed = totals.mass / req.rho;
-    if needed.is_nan() || needed >= whole {
-        return Err(PhysicsError::NoSolution(format!(
-            "the condition displaces {needed:.3} m³ and the whole hull only {whole:.3} m³: it sinks"
-        )));
-    }
-    if needed < 1e-6 * whole {
-        return Err(PhysicsError::NoSolution(format!(
-            "the condition displaces {needed:.3e} m³, under a millionth of the hull's {whole:.3} m³: check the masses and the density"
-        )));
-    }
+    hull_can_carry(req.mesh, totals.mass, req.rho)?;
     let case = StabilityCase {
         mesh: req.mesh,
         mass: totals.mass,
@@ -272,40 +252,12 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
     )?;
     let positive = points.partition_point(|p| p.heel < 0.0);
     let side = &points[positive..];
-    // Maximum: golden sections around the best sample.
-    let maximum = match side
-        .iter()
-        .enumerate()
-        .max_by(|a, b| a.1.gz_corrected.total_cmp(&b.1.gz_corrected))
-    {
-        Some((k, _)) if side.len() >= 2 => {
-            let (a, b) = (k.saturating_sub(1), (k + 1).min(side.len() - 1));
-            Some(case.maximum(&side[a], &side[b])?)
-        }
-        _ => None,
-    };
-    let refine =
-        |f: &dyn Fn(&GzPoint) -> f64, rising: bool| -> Result<Option<GzPoint>, PhysicsError> {
-            match first_crossing(side, f, rising) {
-                Some(k) => Ok(Some(case.refine(f, &side[k], &side[k + 1])?)),
-                None => Ok(None),
-            }
-        };
-    let vanishing = refine(&|p| p.gz_corrected, false)?;
-    let deck = deck_vertices(req.mesh, &upright.solution.position);
-    let deck_edge = if deck.is_empty() {
-        None
-    } else {
-        refine(&|p| deepest_of(req.mesh, &deck, &p.solution.position), true)?
-    };
-    let mut openings = Vec::new();
-    for (name, point) in req.openings {
-        let p = *point;
-        openings.push(Immersion {
-            name: name.clone(),
-            point: refine(&|g| depth_of(&p, &g.solution.position), true)?,
-        });
-    }
+    let Landmarks {
+        maximum,
+        vanishing,
+        deck_edge,
+        openings,
+    } = landmarks(&case, req, side, &upright.solution.position)?;
     let flooding_angle = openings
         .iter()
         .filter_map(|o| o.point.as_ref().map(|p| p.heel))
@@ -347,6 +299,94 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         weather,
         assessment,
         results,
+    })
+}
+
+/// Whether the hull can carry `mass` (kg) at density `rho` at all: its
+/// whole volume, deep under, must exceed the displacement (and the
+/// displacement be more than a millionth of it: else the masses or the
+/// density are off).
+fn hull_can_carry(mesh: &Mesh, mass: f64, rho: f64) -> Result<(), PhysicsError> {
+    let size = mesh.size().max(1e-12);
+    let whole = crate::physics::mesh::closed_hydrostatics(
+        mesh,
+        &Position {
+            z: 2.0 * size,
+            ..Position::default()
+        },
+    )?
+    .volume;
+    let needed = mass / rho;
+    if needed.is_nan() || needed >= whole {
+        return Err(PhysicsError::NoSolution(format!(
+            "the condition displaces {needed:.3} m³ and the whole hull only {whole:.3} m³: it sinks"
+        )));
+    }
+    if needed < 1e-6 * whole {
+        return Err(PhysicsError::NoSolution(format!(
+            "the condition displaces {needed:.3e} m³, under a millionth of the hull's {whole:.3} m³: check the masses and the density"
+        )));
+    }
+    Ok(())
+}
+
+/// The curve's landmarks: its maximum, the angle of vanishing stability,
+/// the deck edge's immersion and each opening's.
+struct Landmarks {
+    maximum: Option<GzPoint>,
+    vanishing: Option<GzPoint>,
+    deck_edge: Option<GzPoint>,
+    openings: Vec<Immersion>,
+}
+
+/// The landmarks of the positive side `side` of the curve of `case`, each
+/// refined between the samples around it: the maximum by golden sections,
+/// the crossings by bisection.
+fn landmarks(
+    case: &StabilityCase,
+    req: &StabilityRequest,
+    side: &[GzPoint],
+    upright: &Position,
+) -> Result<Landmarks, PhysicsError> {
+    // Maximum: golden sections around the best sample.
+    let maximum = match side
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.gz_corrected.total_cmp(&b.1.gz_corrected))
+    {
+        Some((k, _)) if side.len() >= 2 => {
+            let (a, b) = (k.saturating_sub(1), (k + 1).min(side.len() - 1));
+            Some(case.maximum(&side[a], &side[b])?)
+        }
+        _ => None,
+    };
+    let refine =
+        |f: &dyn Fn(&GzPoint) -> f64, rising: bool| -> Result<Option<GzPoint>, PhysicsError> {
+            match first_crossing(side, f, rising) {
+                Some(k) => Ok(Some(case.refine(f, &side[k], &side[k + 1])?)),
+                None => Ok(None),
+            }
+        };
+    let vanishing = refine(&|p| p.gz_corrected, false)?;
+    let deck = deck_vertices(req.mesh, upright);
+    let deck_edge = if deck.is_empty() {
+        None
+    } else {
+        refine(&|p| deepest_of(req.mesh, &deck, &p.solution.position), true)?
+    };
+    let mut openings = Vec::new();
+    for (name, point) in req.openings {
+        let p = *point;
+        openings.push(Immersion {
+            name: name.clone(),
+            point: refine(&|g| depth_of(&p, &g.solution.position), true)?,
+        });
+    }
+    Ok(Landmarks {
+        maximum,
+        vanishing,
+        deck_edge,
+        openings,
     })
 }
 
