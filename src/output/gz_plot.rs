@@ -40,12 +40,11 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
     super::file_write::write_atomically(path, svg.as_bytes()).map_err(|e| e.to_string())
 }
 
-fn draw_gz(svg: &mut String, fig: &GzFigure) -> Result<(), String> {
-    let panels = if fig.weather.is_some() { 2 } else { 1 };
-    let root = SVGBackend::with_string(svg, (960, 420 * panels)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let root = root.titled(&fig.title, ("sans-serif", 22)).map_err(err)?;
-    let areas = root.split_evenly((panels as usize, 1));
+type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
+
+/// The GZ curve with the GM slope, the 30° and 40° marks, the deck-edge and
+/// flooding angles, and the area to 40° or flooding shaded.
+fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
     let positive: Vec<(f64, f64)> = fig.points.iter().copied().filter(|p| p.0 >= 0.0).collect();
     let x_max = positive.last().map_or(90.0, |p| p.0);
     let (mut y_lo, mut y_hi) = positive
@@ -55,7 +54,7 @@ fn draw_gz(svg: &mut String, fig: &GzFigure) -> Result<(), String> {
     let pad = 0.08 * (y_hi - y_lo).max(0.05);
     y_lo -= pad;
     y_hi += pad;
-    let mut chart = ChartBuilder::on(&areas[0])
+    let mut chart = ChartBuilder::on(area)
         .margin(14)
         .margin_right(30)
         .x_label_area_size(36)
@@ -148,114 +147,128 @@ fn draw_gz(svg: &mut String, fig: &GzFigure) -> Result<(), String> {
         .draw()
         .map_err(err)?;
 
-    if let Some(w) = &fig.weather {
-        let (start, end) = fig.curve.range();
-        let from = (w.theta0 - w.theta1 - 3f64.to_radians()).max(start);
-        let to = (w.theta2 + 10f64.to_radians()).min(end);
-        let line: Vec<(f64, f64)> = (0..=400)
-            .map(|k| from + (to - from) * k as f64 / 400.0)
+    Ok(())
+}
+
+/// The weather criterion: l_w1, l_w2, the areas a and b, and θ0 − θ1, θ0, θ2.
+fn draw_weather_panel(area: &Area, fig: &GzFigure, w: &Weather) -> Result<(), String> {
+    let (start, end) = fig.curve.range();
+    let from = (w.theta0 - w.theta1 - 3f64.to_radians()).max(start);
+    let to = (w.theta2 + 10f64.to_radians()).min(end);
+    let line: Vec<(f64, f64)> = (0..=400)
+        .map(|k| from + (to - from) * k as f64 / 400.0)
+        .map(|r| (r.to_degrees(), fig.curve.value(r)))
+        .collect();
+    let (lo, hi) = line
+        .iter()
+        .fold((0.0f64, w.lw2), |(l, h), p| (l.min(p.1), h.max(p.1)));
+    let pad = 0.08 * (hi - lo).max(0.05);
+    let mut chart = ChartBuilder::on(area)
+        .margin(14)
+        .margin_right(30)
+        .x_label_area_size(36)
+        .y_label_area_size(64)
+        .caption("severe wind and rolling (IS Code 2.3)", ("sans-serif", 16))
+        .build_cartesian_2d(from.to_degrees()..to.to_degrees(), (lo - pad)..(hi + pad))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("heel φ (°)")
+        .y_desc("lever (m)")
+        .x_label_formatter(&|v| tick_label(*v, 10.0))
+        .y_label_formatter(&|v| tick_label(*v, 0.1))
+        .draw()
+        .map_err(err)?;
+    let band = |a: f64, b: f64| -> Vec<(f64, f64)> {
+        let mut poly: Vec<(f64, f64)> = (0..=100)
+            .map(|k| a + (b - a) * k as f64 / 100.0)
             .map(|r| (r.to_degrees(), fig.curve.value(r)))
             .collect();
-        let (lo, hi) = line
-            .iter()
-            .fold((0.0f64, w.lw2), |(l, h), p| (l.min(p.1), h.max(p.1)));
-        let pad = 0.08 * (hi - lo).max(0.05);
-        let mut chart = ChartBuilder::on(&areas[1])
-            .margin(14)
-            .margin_right(30)
-            .x_label_area_size(36)
-            .y_label_area_size(64)
-            .caption("severe wind and rolling (IS Code 2.3)", ("sans-serif", 16))
-            .build_cartesian_2d(from.to_degrees()..to.to_degrees(), (lo - pad)..(hi + pad))
+        poly.push((b.to_degrees(), w.lw2));
+        poly.push((a.to_degrees(), w.lw2));
+        poly
+    };
+    chart
+        .draw_series(std::iter::once(Polygon::new(
+            band(w.theta0 - w.theta1, w.theta_r),
+            ACCENT.mix(0.25),
+        )))
+        .map_err(err)?
+        .label(format!("area a = {:.4} m rad", w.area_a))
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], ACCENT.mix(0.3).filled()));
+    chart
+        .draw_series(std::iter::once(Polygon::new(
+            band(w.theta_r, w.theta2),
+            DECK.mix(0.25),
+        )))
+        .map_err(err)?
+        .label(format!("area b = {:.4} m rad", w.area_b))
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], DECK.mix(0.3).filled()));
+    chart
+        .draw_series(LineSeries::new(line.iter().copied(), LINE.stroke_width(2)))
+        .map_err(err)?
+        .label("GZ")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], LINE.stroke_width(2)));
+    let (x0, x1) = (from.to_degrees(), to.to_degrees());
+    for (level, label, style) in [
+        (
+            w.lw1,
+            format!("lw1 = {:.3} m", w.lw1),
+            BLACK.stroke_width(1),
+        ),
+        (
+            w.lw2,
+            format!("lw2 = {:.3} m", w.lw2),
+            ACCENT.stroke_width(1),
+        ),
+    ] {
+        chart
+            .draw_series(LineSeries::new(vec![(x0, level), (x1, level)], style))
+            .map_err(err)?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+    }
+    for (angle, label) in [
+        (w.theta0 - w.theta1, "θ0 − θ1"),
+        (w.theta0, "θ0"),
+        (w.theta2, "θ2"),
+    ] {
+        let x = angle.to_degrees();
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(x, lo - pad), (x, hi + pad)],
+                4,
+                4,
+                RGBColor(90, 90, 90).stroke_width(1),
+            ))
             .map_err(err)?;
         chart
-            .configure_mesh()
-            .x_desc("heel φ (°)")
-            .y_desc("lever (m)")
-            .x_label_formatter(&|v| tick_label(*v, 10.0))
-            .y_label_formatter(&|v| tick_label(*v, 0.1))
-            .draw()
-            .map_err(err)?;
-        let band = |a: f64, b: f64| -> Vec<(f64, f64)> {
-            let mut poly: Vec<(f64, f64)> = (0..=100)
-                .map(|k| a + (b - a) * k as f64 / 100.0)
-                .map(|r| (r.to_degrees(), fig.curve.value(r)))
-                .collect();
-            poly.push((b.to_degrees(), w.lw2));
-            poly.push((a.to_degrees(), w.lw2));
-            poly
-        };
-        chart
-            .draw_series(std::iter::once(Polygon::new(
-                band(w.theta0 - w.theta1, w.theta_r),
-                ACCENT.mix(0.25),
+            .draw_series(std::iter::once(Text::new(
+                label.to_string(),
+                (x + 0.4, lo - pad + 0.05 * (hi - lo)),
+                ("sans-serif", 13).into_font(),
             )))
-            .map_err(err)?
-            .label(format!("area a = {:.4} m rad", w.area_a))
-            .legend(|(x, y)| {
-                Rectangle::new([(x, y - 5), (x + 18, y + 5)], ACCENT.mix(0.3).filled())
-            });
-        chart
-            .draw_series(std::iter::once(Polygon::new(
-                band(w.theta_r, w.theta2),
-                DECK.mix(0.25),
-            )))
-            .map_err(err)?
-            .label(format!("area b = {:.4} m rad", w.area_b))
-            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], DECK.mix(0.3).filled()));
-        chart
-            .draw_series(LineSeries::new(line.iter().copied(), LINE.stroke_width(2)))
-            .map_err(err)?
-            .label("GZ")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], LINE.stroke_width(2)));
-        let (x0, x1) = (from.to_degrees(), to.to_degrees());
-        for (level, label, style) in [
-            (
-                w.lw1,
-                format!("lw1 = {:.3} m", w.lw1),
-                BLACK.stroke_width(1),
-            ),
-            (
-                w.lw2,
-                format!("lw2 = {:.3} m", w.lw2),
-                ACCENT.stroke_width(1),
-            ),
-        ] {
-            chart
-                .draw_series(LineSeries::new(vec![(x0, level), (x1, level)], style))
-                .map_err(err)?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
-        }
-        for (angle, label) in [
-            (w.theta0 - w.theta1, "θ0 − θ1"),
-            (w.theta0, "θ0"),
-            (w.theta2, "θ2"),
-        ] {
-            let x = angle.to_degrees();
-            chart
-                .draw_series(DashedLineSeries::new(
-                    vec![(x, lo - pad), (x, hi + pad)],
-                    4,
-                    4,
-                    RGBColor(90, 90, 90).stroke_width(1),
-                ))
-                .map_err(err)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    label.to_string(),
-                    (x + 0.4, lo - pad + 0.05 * (hi - lo)),
-                    ("sans-serif", 13).into_font(),
-                )))
-                .map_err(err)?;
-        }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
             .map_err(err)?;
+    }
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
+    Ok(())
+}
+
+fn draw_gz(svg: &mut String, fig: &GzFigure) -> Result<(), String> {
+    let panels = if fig.weather.is_some() { 2 } else { 1 };
+    let root = SVGBackend::with_string(svg, (960, 420 * panels)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(&fig.title, ("sans-serif", 22)).map_err(err)?;
+    let areas = root.split_evenly((panels as usize, 1));
+    draw_curve_panel(&areas[0], fig)?;
+    if let Some(w) = &fig.weather {
+        draw_weather_panel(&areas[1], fig, w)?;
     }
     root.present().map_err(err)
 }
