@@ -212,51 +212,7 @@ fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Resul
     let rows = root.split_evenly((panels, 1));
     for (chart, area) in figure.charts.iter().zip(rows.iter()) {
         let (plot_area, legend_area) = area.split_horizontally(width - legend_width);
-        let xs = chart
-            .lines
-            .iter()
-            .chain(&chart.targets)
-            .flat_map(|l| l.points.iter().map(|p| p.0))
-            .chain(chart.events.iter().map(|e| e.0));
-        let Some((x0, x1)) = padded_range(xs) else {
-            continue;
-        };
-        // The data's own x range, without padding on the left for curves from 0.
-        let x_lo = chart
-            .lines
-            .iter()
-            .flat_map(|l| l.points.iter().map(|p| p.0))
-            .fold(f64::INFINITY, f64::min);
-        let x_hi = chart
-            .lines
-            .iter()
-            .flat_map(|l| l.points.iter().map(|p| p.0))
-            .fold(f64::NEG_INFINITY, f64::max);
-        let (x0, x1) = if x_lo.is_finite() && x_hi > x_lo {
-            (x_lo, x_hi)
-        } else {
-            (x0, x1)
-        };
-        let ys = chart
-            .lines
-            .iter()
-            .chain(&chart.targets)
-            .flat_map(|l| l.points.iter().map(|p| p.1))
-            .chain(chart.band.iter().flat_map(|b| {
-                let about: Vec<f64> = if chart.targets.is_empty() {
-                    vec![0.0]
-                } else {
-                    chart
-                        .targets
-                        .iter()
-                        .flat_map(|t| t.points.iter().map(|p| p.1))
-                        .collect()
-                };
-                about
-                    .into_iter()
-                    .flat_map(move |v| [v - b.half_width, v + b.half_width])
-            }));
-        let Some((y0, y1)) = padded_range(ys) else {
+        let Some(((x0, x1), (y0, y1))) = chart_ranges(chart) else {
             continue;
         };
         let mut c = ChartBuilder::on(&plot_area)
@@ -345,53 +301,114 @@ fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Resul
             draw_line(&mut c, &target.points, colour, Some((1, 3)), 1)?;
             legend.push((target.label.clone(), colour, Some((1, 3)), 1));
         }
-        // The legend, beside the data: one entry a row, and the events below.
-        let s = S as i32;
-        let mut y = 16 * s;
-        for (label, colour, dash, width) in &legend {
-            let shape = match dash {
-                None => vec![((8 * s, y), (38 * s, y))],
-                Some((on, off)) => {
-                    let mut segments = Vec::new();
-                    let mut x = 8 * s;
-                    while x < 38 * s {
-                        segments.push(((x, y), ((x + *on as i32 * s).min(38 * s), y)));
-                        x += (on + off) as i32 * s;
-                    }
-                    segments
-                }
-            };
-            for (a, b) in shape {
-                legend_area
-                    .draw(&PathElement::new(
-                        vec![a, b],
-                        colour.stroke_width((*width + 1) * S),
-                    ))
-                    .map_err(err)?;
-            }
-            legend_area
-                .draw(&Text::new(
-                    label.clone(),
-                    (46 * s, y - 8 * s),
-                    ("sans-serif", 15 * S),
-                ))
-                .map_err(err)?;
-            y += 22 * s;
-        }
-        for (x, label) in &chart.events {
-            legend_area
-                .draw(&Text::new(
-                    format!("┆ {} at {}", label, tick_label(*x, x_step)),
-                    (8 * s, y - 8 * s),
-                    ("sans-serif", 13 * S)
-                        .into_font()
-                        .color(&RGBColor(0x44, 0x44, 0x44)),
-                ))
-                .map_err(err)?;
-            y += 18 * s;
-        }
+        draw_legend(&legend_area, &legend, &chart.events, x_step)?;
     }
     root.present().map_err(err)
+}
+
+/// The x and y ranges of a chart: x the lines' own (no padding left of
+/// curves from 0), y padded around lines, targets and bands; `None` for a
+/// chart with nothing to draw.
+fn chart_ranges(chart: &Chart) -> Option<((f64, f64), (f64, f64))> {
+    let xs = chart
+        .lines
+        .iter()
+        .chain(&chart.targets)
+        .flat_map(|l| l.points.iter().map(|p| p.0))
+        .chain(chart.events.iter().map(|e| e.0));
+    let (x0, x1) = padded_range(xs)?;
+    // The data's own x range, without padding on the left for curves from 0.
+    let x_lo = chart
+        .lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p.0))
+        .fold(f64::INFINITY, f64::min);
+    let x_hi = chart
+        .lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p.0))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let (x0, x1) = if x_lo.is_finite() && x_hi > x_lo {
+        (x_lo, x_hi)
+    } else {
+        (x0, x1)
+    };
+    let ys = chart
+        .lines
+        .iter()
+        .chain(&chart.targets)
+        .flat_map(|l| l.points.iter().map(|p| p.1))
+        .chain(chart.band.iter().flat_map(|b| {
+            let about: Vec<f64> = if chart.targets.is_empty() {
+                vec![0.0]
+            } else {
+                chart
+                    .targets
+                    .iter()
+                    .flat_map(|t| t.points.iter().map(|p| p.1))
+                    .collect()
+            };
+            about
+                .into_iter()
+                .flat_map(move |v| [v - b.half_width, v + b.half_width])
+        }));
+    let (y0, y1) = padded_range(ys)?;
+    Some(((x0, x1), (y0, y1)))
+}
+
+/// The legend beside the data: one entry a row, and the events below.
+fn draw_legend(
+    legend_area: &DrawingArea<SVGBackend, plotters::coord::Shift>,
+    legend: &[LegendEntry],
+    events: &[(f64, String)],
+    x_step: f64,
+) -> Result<(), String> {
+    // The legend, beside the data: one entry a row, and the events below.
+    let s = S as i32;
+    let mut y = 16 * s;
+    for (label, colour, dash, width) in legend {
+        let shape = match dash {
+            None => vec![((8 * s, y), (38 * s, y))],
+            Some((on, off)) => {
+                let mut segments = Vec::new();
+                let mut x = 8 * s;
+                while x < 38 * s {
+                    segments.push(((x, y), ((x + *on as i32 * s).min(38 * s), y)));
+                    x += (on + off) as i32 * s;
+                }
+                segments
+            }
+        };
+        for (a, b) in shape {
+            legend_area
+                .draw(&PathElement::new(
+                    vec![a, b],
+                    colour.stroke_width((*width + 1) * S),
+                ))
+                .map_err(err)?;
+        }
+        legend_area
+            .draw(&Text::new(
+                label.clone(),
+                (46 * s, y - 8 * s),
+                ("sans-serif", 15 * S),
+            ))
+            .map_err(err)?;
+        y += 22 * s;
+    }
+    for (x, label) in events {
+        legend_area
+            .draw(&Text::new(
+                format!("┆ {} at {}", label, tick_label(*x, x_step)),
+                (8 * s, y - 8 * s),
+                ("sans-serif", 13 * S)
+                    .into_font()
+                    .color(&RGBColor(0x44, 0x44, 0x44)),
+            ))
+            .map_err(err)?;
+        y += 18 * s;
+    }
+    Ok(())
 }
 
 fn draw_line<DB: DrawingBackend>(
