@@ -168,6 +168,7 @@ pub fn load_scenario(path: &Path) -> Result<Scenario, InputError> {
 }
 
 /// Parses and checks scenario text as if read from `path`.
+/// Its length is its format: one block a section of the scenario file.
 pub fn parse_scenario(path: &Path, text: &str) -> Result<Scenario, InputError> {
     let file: ScenarioFile = parse_document(path, text, "a pretrimming scenario")?;
     let fail = |field: &str, message: String| InputError::new(path, message).in_field(field);

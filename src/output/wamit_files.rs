@@ -200,6 +200,8 @@ pub struct RunLog<'a> {
 /// centre of gravity; WAMIT axes, ULEN = 1), then one block per period of the
 /// `.1`'s coefficients (WAMIT manual §4.2), each after a line of asterisks,
 /// and a closing line of them.
+///
+/// Its length is its format: the `.out`'s header lines one after another.
 pub fn run_log_text(log: &RunLog) -> String {
     let (cb, cg) = (
         wamit_point(&log.centre_of_buoyancy),

@@ -22,6 +22,8 @@ use std::path::Path;
 /// The DOF names Capytaine writes for one rigid body, in order.
 const DOFS: [&str; 6] = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"];
 
+/// Its length is its format: the dataset's dimensions and variables, each
+/// checked against the others.
 pub(crate) fn read_capytaine(
     vessel_path: &Path,
     file: &str,

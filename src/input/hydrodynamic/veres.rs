@@ -92,6 +92,8 @@ impl<'a> Lines<'a> {
 }
 
 /// Reads a `.re7`, keeping the speed nearest `speed` (m/s).
+/// Its length is its format: the `.re7`'s header, then per speed and
+/// heading its blocks of M, A, B, C and the roll line, in file order.
 pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError> {
     let mut l = Lines {
         path,

@@ -91,6 +91,8 @@ pub fn parse_added_mass_export(
     parse_added_mass_rows(path, text, false, body)
 }
 
+/// The rows of a WAMIT `.1` (or `.hst`): PER, I, J and the coefficients,
+/// each checked where it stands. Its length is its format.
 fn parse_added_mass_rows(
     path: &Path,
     text: &str,
@@ -616,6 +618,8 @@ pub fn read_out(path: &Path) -> Result<RunSummary, InputError> {
     parse_out_lines(path, lines)
 }
 
+/// The `.out`'s header values and per period its coefficient blocks, in
+/// file order. Its length is its format.
 fn parse_out_lines<S: AsRef<str>>(
     path: &Path,
     lines: impl Iterator<Item = Result<S, InputError>>,
