@@ -1,6 +1,20 @@
 //! Ballast (reference §6): tank volumes for a desired heave, roll and pitch, the
 //! best feasible filling when the tanks' limits bind, and automatic pretrimming
 //! with pumps under feedback.
+//!
+//! The ballast vector of one tank of 100 m³ of sea water 10 m to starboard
+//! and 5 m forward (reference §6): g_o = ρ g V [0, 0, 1, y, −x, 0].
+//!
+//! ```
+//! use hydro::physics::ballast::ballast_matrix;
+//! use hydro::physics::Vector3;
+//!
+//! let h = ballast_matrix(1025.0 * 9.81, &[Vector3::new(5.0, 10.0, 2.0)]);
+//! let g_o = &h * nalgebra::DVector::from_element(1, 100.0);
+//! let w = 1025.0 * 9.81 * 100.0;
+//! assert!((g_o[0] - w).abs() < 1e-6 && (g_o[1] - 10.0 * w).abs() < 1e-6);
+//! assert!((g_o[2] + 5.0 * w).abs() < 1e-6);
+//! ```
 
 use super::PhysicsError;
 use clarabel::algebra::CscMatrix;

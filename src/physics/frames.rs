@@ -1,5 +1,18 @@
 //! Reference points and axes: the skew-symmetric matrix, the transport matrix H(r),
 //! moving 6×6 matrices between points, and WAMIT to BODY axes (reference §3).
+//!
+//! A mass at the origin seen from 2 m aft: the surge force of a unit yaw
+//! acceleration is zero, the sway force m·2:
+//!
+//! ```
+//! use hydro::physics::frames::matrix_about_point;
+//! use hydro::physics::{Matrix6, Vector3};
+//!
+//! let m = Matrix6::from_diagonal(&nalgebra::Vector6::new(1.0, 1.0, 1.0, 0.0, 0.0, 0.0));
+//! let about = matrix_about_point(&m, &Vector3::new(-2.0, 0.0, 0.0));
+//! assert!((about[(1, 5)].abs() - 2.0).abs() < 1e-12);
+//! assert!((about[(5, 5)] - 4.0).abs() < 1e-12); // m r²
+//! ```
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 

@@ -1,4 +1,17 @@
 //! Restoring forces g(η) and the linear restoring matrix G (reference §2 and §3).
+//!
+//! A neutrally buoyant underwater body with its CG 0.1 m below its CB has
+//! G44 = G55 = W · BG_z and nothing else (reference §2):
+//!
+//! ```
+//! use hydro::physics::Vector3;
+//! use hydro::physics::restoring::underwater_restoring_matrix;
+//!
+//! let w = 1000.0;
+//! let g = underwater_restoring_matrix(w, w, &Vector3::new(0.0, 0.0, 0.1), &Vector3::zeros());
+//! assert!((g[(3, 3)] - 100.0).abs() < 1e-12 && (g[(4, 4)] - 100.0).abs() < 1e-12);
+//! assert_eq!(g[(2, 2)], 0.0);
+//! ```
 
 use super::PhysicsError;
 use super::frames::{matrix_about_origin, transport};

@@ -1,4 +1,33 @@
 //! Metacentric heights, free-surface correction and suspended loads (reference §4).
+//!
+//! A box barge 100 × 20 m at 5 m draught, KG 6 m: BM_L = L²/(12T) = 166.7 m,
+//! GM_L = KB + BM_L − KG = 163.2 m.
+//!
+//! ```
+//! use hydro::input::vessel_file::load_vessel_text;
+//! use hydro::physics::stability::stability;
+//! use std::path::Path;
+//!
+//! let text = r#"
+//! name = "Box barge"
+//! kind = "surface"
+//! [particulars]
+//! lpp = 100.0
+//! beam = 20.0
+//! draft = 5.0
+//! volume = 10000.0
+//! [gravity]
+//! kg = 6.0
+//! [buoyancy]
+//! kb = 2.5
+//! [waterplane]
+//! half = true
+//! outline = [[-50.0, 0.0], [-50.0, 10.0], [50.0, 10.0], [50.0, 0.0]]
+//! "#;
+//! let loaded = load_vessel_text(Path::new("barge.toml"), text).unwrap();
+//! let h = stability(&loaded.vessel).unwrap().heights;
+//! assert!((h.gm_l - (2.5 + 10_000.0 / 60.0 - 6.0)).abs() < 1e-9);
+//! ```
 
 use super::PhysicsError;
 use super::vessel::{Tank, Vessel};

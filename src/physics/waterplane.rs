@@ -1,6 +1,17 @@
 //! Waterplane properties: area, centre of flotation and second moments
 //! (reference §3–§4), from an outline polygon, from form coefficients, or as the
 //! rectangular upper bound.
+//!
+//! A rectangle 100 × 20 m: A = L B, I_T = L B³/12, I_L = B L³/12.
+//!
+//! ```
+//! use hydro::physics::waterplane::from_polygon;
+//!
+//! let w = from_polygon(&[[-50.0, -10.0], [50.0, -10.0], [50.0, 10.0], [-50.0, 10.0]]).unwrap();
+//! assert!((w.area - 2000.0).abs() < 1e-9);
+//! assert!((w.transverse_inertia - 100.0 * 8000.0 / 12.0).abs() < 1e-6);
+//! assert!((w.longitudinal_inertia - 20.0 * 1e6 / 12.0).abs() < 1e-6);
+//! ```
 
 use super::PhysicsError;
 

@@ -2,6 +2,35 @@
 //! parser), checked and turned into a [`Vessel`]. The schema is in
 //! [`self::schema`], documented in `docs/vessel-format.md`; the sections
 //! are built in `vessel_sections`, `vessel_dynamics` and `wamit_run`.
+//!
+//! ```
+//! use hydro::input::vessel_file::load_vessel_text;
+//! use std::path::Path;
+//!
+//! let text = r#"
+//! name = "Box barge"
+//! kind = "surface"
+//! [particulars]
+//! lpp = 100.0
+//! beam = 20.0
+//! draft = 5.0
+//! volume = 10000.0
+//! [gravity]
+//! kg = 6.0
+//! [buoyancy]
+//! kb = 2.5
+//! [waterplane]
+//! half = true
+//! outline = [[-50.0, 0.0], [-50.0, 10.0], [50.0, 10.0], [50.0, 0.0]]
+//! "#;
+//! let loaded = load_vessel_text(Path::new("barge.toml"), text).unwrap();
+//! // The mass follows from ρ∇ with the default sea water.
+//! assert!((loaded.vessel.mass - 1025.0 * 10_000.0).abs() < 1e-6);
+//! // A mistake is one line naming the field.
+//! let bad = text.replace("kg = 6.0", "kg = \"six\"");
+//! let e = load_vessel_text(Path::new("barge.toml"), &bad).unwrap_err();
+//! assert!(e.to_string().contains("gravity.kg"), "{e}");
+//! ```
 
 mod carried;
 mod conditions;

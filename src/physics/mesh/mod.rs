@@ -6,6 +6,35 @@
 //! normals. A floating position is the heave z (down), heel φ and trim θ of the
 //! body frame; earth-fixed points are p_e = R(φ, θ) p + [0, 0, z] with
 //! R = R_y(θ) R_x(φ) (Fossen's zyx convention at ψ = 0), water where z_e > 0.
+//!
+//! A closed box 40 × 10 m, 4 m below the waterline and 2 m above: ∇ = L B T,
+//! the centre of buoyancy T/2 down, BM_T = B²/(12 T).
+//!
+//! ```
+//! use hydro::physics::mesh::{Mesh, Position, closed_hydrostatics};
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t, f) = (40.0, 10.0, 4.0, 2.0);
+//! let v = |i: usize| {
+//!     let x = if i & 1 == 0 { -l / 2.0 } else { l / 2.0 };
+//!     let y = if i & 2 == 0 { -b / 2.0 } else { b / 2.0 };
+//!     let z = if i & 4 == 0 { -f } else { t };
+//!     Vector3::new(x, y, z)
+//! };
+//! // Each face counter-clockwise seen from outside (BODY axes are
+//! // right-handed with z down).
+//! let faces = vec![
+//!     vec![5, 7, 6, 4], vec![2, 3, 1, 0], // bottom (z = t), top (z = −f)
+//!     vec![1, 5, 4, 0], vec![6, 7, 3, 2], // port, starboard
+//!     vec![4, 6, 2, 0], vec![3, 7, 5, 1], // aft, fore
+//! ];
+//! let mesh = Mesh::new((0..8).map(v).collect(), faces);
+//! let h = closed_hydrostatics(&mesh, &Position::default()).unwrap();
+//! assert!((h.volume - l * b * t).abs() < 1e-9);
+//! assert!((h.centre_of_buoyancy.z - t / 2.0).abs() < 1e-9);
+//! let bm_t = h.waterplane.transverse_inertia / h.volume;
+//! assert!((bm_t - b * b / (12.0 * t)).abs() < 1e-9);
+//! ```
 
 mod datum;
 mod equilibrium;
