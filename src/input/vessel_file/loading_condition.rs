@@ -180,21 +180,8 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         ),
         |(lo, hi), v| (lo.inf(v), hi.sup(v)),
     );
-    let depth = hi.z - lo.z;
-    let height = |field: &str, z: Option<f64>, kg: Option<f64>| -> Result<f64, InputError> {
-        match (z, kg) {
-            (Some(z), None) => c.finite(&format!("{field}.z"), z),
-            (None, Some(kg)) => Ok(keel_z - c.finite(&format!("{field}.kg"), kg)?),
-            (Some(_), Some(_)) => Err(c.fail(
-                &format!("{field}.kg"),
-                "give the height as z (m from CO, down) or as kg (m above the keel), not both",
-            )),
-            (None, None) => Err(c.fail(
-                &format!("{field}.z"),
-                "missing: the height as z (m from CO, down) or kg (m above the keel)",
-            )),
-        }
-    };
+    let height =
+        |field: &str, z: Option<f64>, kg: Option<f64>| item_height(&c, keel_z, field, z, kg);
     // Masses on board: within the hull's extent and half its size around it.
     let margin = 0.5 * mesh.size();
     let on_board = |field: &str, p: Vector3<f64>| -> Result<Vector3<f64>, InputError> {
@@ -245,105 +232,11 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         });
     }
     let slack = 1e-9 * mesh.size();
-    let mut tanks = Vec::new();
-    for (i, t) in file.tank.iter().enumerate() {
-        let tank = build_tank(&c, i, t, None)?;
-        let half = |v: Option<f64>| v.map_or(0.0, |v| v / 2.0);
-        let (hl, hb, hh) = (half(t.length), half(t.breadth), half(t.height));
-        let inside = tank.centre.x - hl >= lo.x - slack
-            && tank.centre.x + hl <= hi.x + slack
-            && tank.centre.y - hb >= lo.y - slack
-            && tank.centre.y + hb <= hi.y + slack
-            && tank.centre.z - hh >= lo.z - slack
-            && tank.centre.z + hh <= hi.z + slack;
-        if !inside {
-            return Err(c.fail(
-                &format!("tank[{i}].x"),
-                format!(
-                    "tank '{}' reaches outside the hull mesh (x {:.3} … {:.3}, y {:.3} … {:.3}, z {:.3} … {:.3} m)",
-                    tank.name, lo.x, hi.x, lo.y, hi.y, lo.z, hi.z
-                ),
-            ));
-        }
-        if tank.volume > 0.0 {
-            let centre = match t.height {
-                Some(h) => box_liquid_centre(&tank.centre, h, tank.volume, tank.capacity),
-                None => tank.centre,
-            };
-            let moments = if tank.is_slack() {
-                [
-                    tank.density * tank.transverse_surface_inertia,
-                    tank.density * tank.longitudinal_surface_inertia,
-                ]
-            } else {
-                [0.0; 2]
-            };
-            items.push(LoadItem {
-                name: format!("tank {}", tank.name),
-                mass: tank.density * tank.volume,
-                centre,
-                free_surface_moments: moments,
-            });
-        }
-        tanks.push(tank);
-    }
+    let tanks = condition_tanks(&c, &file, (lo, hi, slack), &mut items)?;
     let only_lightship = file.item.is_empty() && tanks.is_empty();
     let warnings = condition_warnings(&c, mesh, rho, &items, &tanks, only_lightship)?;
-    let mut openings = Vec::new();
-    for (i, o) in file.opening.iter().enumerate() {
-        let f = |n: &str| format!("opening[{i}].{n}");
-        let point = Vector3::new(
-            c.finite(&f("x"), o.x)?,
-            c.finite(&f("y"), o.y)?,
-            height(&format!("opening[{i}]"), o.z, o.kg)?,
-        );
-        // Within the hull's length and breadth, above the keel, and at most one
-        // hull depth above the deck (vents and air pipes stand above it).
-        let height_field = if o.kg.is_some() { "kg" } else { "z" };
-        let outside = if point.x < lo.x - slack || point.x > hi.x + slack {
-            Some("x")
-        } else if point.y < lo.y - slack || point.y > hi.y + slack {
-            Some("y")
-        } else if point.z > hi.z + slack || point.z < lo.z - depth {
-            Some(height_field)
-        } else {
-            None
-        };
-        if let Some(field) = outside {
-            return Err(c.fail(
-                &f(field),
-                format!(
-                    "opening '{}' at ({:.3}, {:.3}, {:.3}) m is outside the hull (x {:.3} … {:.3}, y {:.3} … {:.3}, z from {:.3} down to the keel at {:.3} m)",
-                    o.name, point.x, point.y, point.z, lo.x, hi.x, lo.y, hi.y, lo.z - depth, hi.z
-                ),
-            ));
-        }
-        openings.push(Opening {
-            name: o.name.clone(),
-            point,
-        });
-    }
-    let wind = file
-        .weather
-        .as_ref()
-        .map(|w| -> Result<Wind, InputError> {
-            Ok(Wind {
-                lateral_area: c.positive("weather.lateral_area", w.lateral_area)?,
-                lateral_lever: c.positive("weather.lateral_lever", w.lateral_lever)?,
-                wind_pressure: c
-                    .opt("weather.wind_pressure", w.wind_pressure, Check::positive)?
-                    .unwrap_or(504.0),
-                bilge_keel_area: c
-                    .opt(
-                        "weather.bilge_keel_area",
-                        w.bilge_keel_area,
-                        Check::non_negative,
-                    )?
-                    .unwrap_or(0.0),
-                sharp_bilges: w.sharp_bilges.unwrap_or(false),
-            })
-        })
-        .transpose()?;
+    let openings = condition_openings(&c, &file, (lo, hi, slack), &height)?;
+    let wind = condition_wind(&c, &file)?;
     Ok(LoadingCondition {
         name: file.name,
         hull,
@@ -415,4 +308,153 @@ fn datum_description(datum: &Datum) -> String {
         )
     };
     format!("{heights}; {marks}")
+}
+
+/// A height by field, z and kg, as [`item_height`] reads it.
+type ItemHeight<'a> = dyn Fn(&str, Option<f64>, Option<f64>) -> Result<f64, InputError> + 'a;
+
+/// A height as BODY z (m from CO, down): `z`, or `kg` above the keel at
+/// `keel_z`; one of the two.
+fn item_height(
+    c: &Check,
+    keel_z: f64,
+    field: &str,
+    z: Option<f64>,
+    kg: Option<f64>,
+) -> Result<f64, InputError> {
+    match (z, kg) {
+        (Some(z), None) => c.finite(&format!("{field}.z"), z),
+        (None, Some(kg)) => Ok(keel_z - c.finite(&format!("{field}.kg"), kg)?),
+        (Some(_), Some(_)) => Err(c.fail(
+            &format!("{field}.kg"),
+            "give the height as z (m from CO, down) or as kg (m above the keel), not both",
+        )),
+        (None, None) => Err(c.fail(
+            &format!("{field}.z"),
+            "missing: the height as z (m from CO, down) or kg (m above the keel)",
+        )),
+    }
+}
+
+/// The tanks of `[[tank]]`, each within the hull's extent (`lo`, `hi`, to
+/// `slack`), and the liquid of each that holds any as an item (its free
+/// surface's moments when slack).
+fn condition_tanks(
+    c: &Check,
+    file: &VesselFile,
+    (lo, hi, slack): (Vector3<f64>, Vector3<f64>, f64),
+    items: &mut Vec<LoadItem>,
+) -> Result<Vec<Tank>, InputError> {
+    let mut tanks = Vec::new();
+    for (i, t) in file.tank.iter().enumerate() {
+        let tank = build_tank(c, i, t, None)?;
+        let half = |v: Option<f64>| v.map_or(0.0, |v| v / 2.0);
+        let (hl, hb, hh) = (half(t.length), half(t.breadth), half(t.height));
+        let inside = tank.centre.x - hl >= lo.x - slack
+            && tank.centre.x + hl <= hi.x + slack
+            && tank.centre.y - hb >= lo.y - slack
+            && tank.centre.y + hb <= hi.y + slack
+            && tank.centre.z - hh >= lo.z - slack
+            && tank.centre.z + hh <= hi.z + slack;
+        if !inside {
+            return Err(c.fail(
+                &format!("tank[{i}].x"),
+                format!(
+                    "tank '{}' reaches outside the hull mesh (x {:.3} … {:.3}, y {:.3} … {:.3}, z {:.3} … {:.3} m)",
+                    tank.name, lo.x, hi.x, lo.y, hi.y, lo.z, hi.z
+                ),
+            ));
+        }
+        if tank.volume > 0.0 {
+            let centre = match t.height {
+                Some(h) => box_liquid_centre(&tank.centre, h, tank.volume, tank.capacity),
+                None => tank.centre,
+            };
+            let moments = if tank.is_slack() {
+                [
+                    tank.density * tank.transverse_surface_inertia,
+                    tank.density * tank.longitudinal_surface_inertia,
+                ]
+            } else {
+                [0.0; 2]
+            };
+            items.push(LoadItem {
+                name: format!("tank {}", tank.name),
+                mass: tank.density * tank.volume,
+                centre,
+                free_surface_moments: moments,
+            });
+        }
+        tanks.push(tank);
+    }
+    Ok(tanks)
+}
+
+/// The openings of `[[opening]]`: within the hull's length and breadth,
+/// above the keel, and at most one hull depth above the deck (vents and air
+/// pipes stand above it).
+fn condition_openings(
+    c: &Check,
+    file: &VesselFile,
+    (lo, hi, slack): (Vector3<f64>, Vector3<f64>, f64),
+    height: &ItemHeight,
+) -> Result<Vec<Opening>, InputError> {
+    let depth = hi.z - lo.z;
+    let mut openings = Vec::new();
+    for (i, o) in file.opening.iter().enumerate() {
+        let f = |n: &str| format!("opening[{i}].{n}");
+        let point = Vector3::new(
+            c.finite(&f("x"), o.x)?,
+            c.finite(&f("y"), o.y)?,
+            height(&format!("opening[{i}]"), o.z, o.kg)?,
+        );
+        let height_field = if o.kg.is_some() { "kg" } else { "z" };
+        let outside = if point.x < lo.x - slack || point.x > hi.x + slack {
+            Some("x")
+        } else if point.y < lo.y - slack || point.y > hi.y + slack {
+            Some("y")
+        } else if point.z > hi.z + slack || point.z < lo.z - depth {
+            Some(height_field)
+        } else {
+            None
+        };
+        if let Some(field) = outside {
+            return Err(c.fail(
+                &f(field),
+                format!(
+                    "opening '{}' at ({:.3}, {:.3}, {:.3}) m is outside the hull (x {:.3} … {:.3}, y {:.3} … {:.3}, z from {:.3} down to the keel at {:.3} m)",
+                    o.name, point.x, point.y, point.z, lo.x, hi.x, lo.y, hi.y, lo.z - depth, hi.z
+                ),
+            ));
+        }
+        openings.push(Opening {
+            name: o.name.clone(),
+            point,
+        });
+    }
+    Ok(openings)
+}
+
+/// The wind of `[weather]` for the IS Code's weather criterion.
+fn condition_wind(c: &Check, file: &VesselFile) -> Result<Option<Wind>, InputError> {
+    file.weather
+        .as_ref()
+        .map(|w| -> Result<Wind, InputError> {
+            Ok(Wind {
+                lateral_area: c.positive("weather.lateral_area", w.lateral_area)?,
+                lateral_lever: c.positive("weather.lateral_lever", w.lateral_lever)?,
+                wind_pressure: c
+                    .opt("weather.wind_pressure", w.wind_pressure, Check::positive)?
+                    .unwrap_or(504.0),
+                bilge_keel_area: c
+                    .opt(
+                        "weather.bilge_keel_area",
+                        w.bilge_keel_area,
+                        Check::non_negative,
+                    )?
+                    .unwrap_or(0.0),
+                sharp_bilges: w.sharp_bilges.unwrap_or(false),
+            })
+        })
+        .transpose()
 }
