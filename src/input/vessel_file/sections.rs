@@ -217,8 +217,31 @@ pub(super) fn build_tank(
         c.finite(&f("y"), t.y)?,
         c.finite(&f("z"), t.z)?,
     );
-    let box_dims = (t.length, t.breadth, t.height);
-    let (capacity, i_t, i_l) = match box_dims {
+    let (capacity, i_t, i_l) = tank_capacity(c, i, t)?;
+    if let Some(pp) = particulars {
+        check_tank_inside_hull(c, i, t, &centre, pp)?;
+    }
+    let sounding = tank_sounding(c, i, t, capacity)?;
+    let volume = tank_volume(c, i, t, sounding.as_ref(), capacity)?;
+    Ok(Tank {
+        name: t.name.clone(),
+        centre,
+        capacity,
+        volume,
+        density: c
+            .opt(&f("density"), t.density, Check::positive)?
+            .unwrap_or(1025.0),
+        transverse_surface_inertia: i_t,
+        longitudinal_surface_inertia: i_l,
+        sounding,
+    })
+}
+
+/// A tank's capacity (m³) and free-surface moments of inertia i_T, i_L
+/// (m⁴): of a box from its sizes, else as given.
+fn tank_capacity(c: &Check, i: usize, t: &TankSection) -> Result<(f64, f64, f64), InputError> {
+    let f = |name: &str| format!("tank[{i}].{name}");
+    Ok(match (t.length, t.breadth, t.height) {
         (Some(l), Some(b), Some(h)) => {
             let (l, b, h) = (
                 c.positive(&f("length"), l)?,
@@ -262,11 +285,19 @@ pub(super) fn build_tank(
                 "a rectangular tank needs all of length, breadth and height",
             ));
         }
-    };
-    if let Some(pp) = particulars {
-        check_tank_inside_hull(c, i, t, &centre, pp)?;
-    }
-    let sounding = match (&t.level_table, box_dims) {
+    })
+}
+
+/// A tank's level table: as given (levels increasing, volumes not
+/// decreasing, from [0, 0] to the capacity), or a box's two rows.
+fn tank_sounding(
+    c: &Check,
+    i: usize,
+    t: &TankSection,
+    capacity: f64,
+) -> Result<Option<Sounding>, InputError> {
+    let f = |name: &str| format!("tank[{i}].{name}");
+    Ok(match (&t.level_table, (t.length, t.breadth, t.height)) {
         (Some(rows), _) => {
             let mut checked: Vec<(f64, f64)> = Vec::with_capacity(rows.len());
             for (k, [h, v]) in rows.iter().enumerate() {
@@ -304,7 +335,19 @@ pub(super) fn build_tank(
             rows: vec![(0.0, 0.0), (h, l * b * h)],
         }),
         (None, _) => None,
-    };
+    })
+}
+
+/// A tank's filling (m³): by volume, percent or level (one of them), at
+/// most its capacity.
+fn tank_volume(
+    c: &Check,
+    i: usize,
+    t: &TankSection,
+    sounding: Option<&Sounding>,
+    capacity: f64,
+) -> Result<f64, InputError> {
+    let f = |name: &str| format!("tank[{i}].{name}");
     let given = [t.volume.is_some(), t.percent.is_some(), t.level.is_some()];
     if given.iter().filter(|&&g| g).count() > 1 {
         return Err(c.fail(
@@ -315,7 +358,7 @@ pub(super) fn build_tank(
     let volume = match (t.volume, t.percent) {
         _ if t.level.is_some() => {
             let level = c.non_negative(&f("level"), t.level.unwrap_or(0.0))?;
-            let s = sounding.as_ref().ok_or_else(|| {
+            let s = sounding.ok_or_else(|| {
                 c.fail(
                     &f("level"),
                     "a level needs a box tank (length, breadth, height) or a level_table",
@@ -346,18 +389,7 @@ pub(super) fn build_tank(
             format!("current volume {volume} m³ is above the capacity {capacity} m³"),
         ));
     }
-    Ok(Tank {
-        name: t.name.clone(),
-        centre,
-        capacity,
-        volume,
-        density: c
-            .opt(&f("density"), t.density, Check::positive)?
-            .unwrap_or(1025.0),
-        transverse_surface_inertia: i_t,
-        longitudinal_surface_inertia: i_l,
-        sounding,
-    })
+    Ok(volume)
 }
 
 /// The tank's box (centre ± half its sizes; the centre alone when no sizes are
