@@ -189,112 +189,134 @@ fn sweep_output(
     loaded: &LoadedVessel,
     sweep: &Sweep,
 ) -> anyhow::Result<SweepOutput> {
-    let path = loaded.path.display();
-    let vessel = &loaded.vessel;
-    let name = sweep.parameter.name();
-    let start = args.start;
     let (title, rows) = match sweep.parameter {
-        SweepParameter::Mass => {
-            note_line(
-                "--sweep mass: the added mass and damping are kept as the file gives them (at its own draught)",
-            );
-            let external = loaded
-                .dynamics
-                .as_ref()
-                .map_or_else(Matrix6::zeros, |d| d.external_stiffness);
-            let points = sweep_mass(
-                &problem(loaded)?,
-                vessel,
-                &external,
-                &sweep.values,
-                args.about.map(About::point),
-                start,
-            );
-            let rows = sweep_rows(
-                &loaded.path,
-                &points,
-                &sweep.values,
-                |m| format!("mass = {} t", m / 1000.0),
-                |p| &p.periods,
-            )?;
-            (
-                format!(
-                    "{} — natural periods against mass (wall-sided, loaded at the CG)",
-                    vessel.name
-                ),
-                rows.iter().map(|p| SweepRow::of_mass(p, start)).collect(),
-            )
-        }
-        SweepParameter::Draft => {
-            anyhow::ensure!(
-                args.draft.is_none(),
-                "--draft and --sweep draft=…: give one"
-            );
-            anyhow::ensure!(
-                !loaded.conditions.is_empty(),
-                "--sweep draft: {path} has one loading condition; give [[hydrodynamics.condition]] entries, each a draft with its own data"
-            );
-            let set = loading_conditions(loaded)?;
-            let points = sweep_draft(&set, &sweep.values, args.about.map(About::point), start);
-            let rows = sweep_rows(
-                &loaded.path,
-                &points,
-                &sweep.values,
-                |t| format!("draft = {t} m"),
-                |p| &p.periods,
-            )?;
-            (
-                format!(
-                    "{} — natural periods against draught (data linear in draught between {} conditions)",
-                    vessel.name,
-                    set.len()
-                ),
-                rows.iter().map(|p| SweepRow::of_draft(p, start)).collect(),
-            )
-        }
-        parameter => {
-            let (base, _) = problem_for_draft(loaded, args.draft)?;
-            let (_, point) = decoupled_point(&base, args.about)?;
-            let (load, column, swept): (LoadParameter, &str, fn(f64) -> Swept) = match parameter {
-                SweepParameter::GmT => {
-                    (LoadParameter::TransverseMetacentricHeight, "GM_T_m", |v| {
-                        Swept::GmT { gm_t_m: v }
-                    })
-                }
-                SweepParameter::R44 => (LoadParameter::RadiusOfGyration(3), "R44_m", |v| {
-                    Swept::R44 { r44_m: v }
-                }),
-                SweepParameter::R55 => (LoadParameter::RadiusOfGyration(4), "R55_m", |v| {
-                    Swept::R55 { r55_m: v }
-                }),
-                _ => (LoadParameter::RadiusOfGyration(5), "R66_m", |v| {
-                    Swept::R66 { r66_m: v }
-                }),
-            };
-            let periods = sweep_load_parameter(&base, vessel, &point, load, &sweep.values, start)
-                .with_context(|| format!("--sweep {name}"))?;
-            let rows = sweep_rows(
-                &loaded.path,
-                &periods,
-                &sweep.values,
-                |v| format!("{name} = {v}"),
-                |p| p,
-            )?;
-            (
-                format!("{} — natural periods against {column}", vessel.name),
-                rows.iter()
-                    .zip(&sweep.values)
-                    .map(|(p, &v)| SweepRow::new(swept(v), p, start))
-                    .collect(),
-            )
-        }
+        SweepParameter::Mass => mass_sweep(args, loaded, &sweep.values)?,
+        SweepParameter::Draft => draft_sweep(args, loaded, &sweep.values)?,
+        parameter => load_sweep(args, loaded, parameter, &sweep.values)?,
     };
     Ok(SweepOutput {
-        vessel: vessel.name.clone(),
-        sweep: name.to_string(),
+        vessel: loaded.vessel.name.clone(),
+        sweep: sweep.parameter.name().to_string(),
         title,
         rows,
     })
+}
+
+/// A sweep's title and rows.
+type SweepTable = (String, Vec<SweepRow>);
+
+/// `--sweep mass`: the wall-sided vessel reloaded at each mass (kg).
+fn mass_sweep(
+    args: &PeriodsArgs,
+    loaded: &LoadedVessel,
+    masses: &[f64],
+) -> anyhow::Result<SweepTable> {
+    let (vessel, start) = (&loaded.vessel, args.start);
+    note_line(
+        "--sweep mass: the added mass and damping are kept as the file gives them (at its own draught)",
+    );
+    let external = loaded
+        .dynamics
+        .as_ref()
+        .map_or_else(Matrix6::zeros, |d| d.external_stiffness);
+    let points = sweep_mass(
+        &problem(loaded)?,
+        vessel,
+        &external,
+        masses,
+        args.about.map(About::point),
+        start,
+    );
+    let rows = sweep_rows(
+        &loaded.path,
+        &points,
+        masses,
+        |m| format!("mass = {} t", m / 1000.0),
+        |p| &p.periods,
+    )?;
+    Ok((
+        format!(
+            "{} — natural periods against mass (wall-sided, loaded at the CG)",
+            vessel.name
+        ),
+        rows.iter().map(|p| SweepRow::of_mass(p, start)).collect(),
+    ))
+}
+
+/// `--sweep draft`: between the file's loading conditions.
+fn draft_sweep(
+    args: &PeriodsArgs,
+    loaded: &LoadedVessel,
+    drafts: &[f64],
+) -> anyhow::Result<SweepTable> {
+    let (vessel, start, path) = (&loaded.vessel, args.start, loaded.path.display());
+    anyhow::ensure!(
+        args.draft.is_none(),
+        "--draft and --sweep draft=…: give one"
+    );
+    anyhow::ensure!(
+        !loaded.conditions.is_empty(),
+        "--sweep draft: {path} has one loading condition; give [[hydrodynamics.condition]] entries, each a draft with its own data"
+    );
+    let set = loading_conditions(loaded)?;
+    let points = sweep_draft(&set, drafts, args.about.map(About::point), start);
+    let rows = sweep_rows(
+        &loaded.path,
+        &points,
+        drafts,
+        |t| format!("draft = {t} m"),
+        |p| &p.periods,
+    )?;
+    Ok((
+        format!(
+            "{} — natural periods against draught (data linear in draught between {} conditions)",
+            vessel.name,
+            set.len()
+        ),
+        rows.iter().map(|p| SweepRow::of_draft(p, start)).collect(),
+    ))
+}
+
+/// `--sweep gm_t|r44|r55|r66`: a load parameter set on the file's problem.
+fn load_sweep(
+    args: &PeriodsArgs,
+    loaded: &LoadedVessel,
+    parameter: SweepParameter,
+    values: &[f64],
+) -> anyhow::Result<SweepTable> {
+    let (vessel, start, name) = (&loaded.vessel, args.start, parameter.name());
+    let (base, _) = problem_for_draft(loaded, args.draft)?;
+    let (_, point) = decoupled_point(&base, args.about)?;
+    let (load, column, swept): (LoadParameter, &str, fn(f64) -> Swept) = match parameter {
+        SweepParameter::GmT => (LoadParameter::TransverseMetacentricHeight, "GM_T_m", |v| {
+            Swept::GmT { gm_t_m: v }
+        }),
+        SweepParameter::R44 => (LoadParameter::RadiusOfGyration(3), "R44_m", |v| {
+            Swept::R44 { r44_m: v }
+        }),
+        SweepParameter::R55 => (LoadParameter::RadiusOfGyration(4), "R55_m", |v| {
+            Swept::R55 { r55_m: v }
+        }),
+        _ => (LoadParameter::RadiusOfGyration(5), "R66_m", |v| {
+            Swept::R66 { r66_m: v }
+        }),
+    };
+    let periods = sweep_load_parameter(&base, vessel, &point, load, values, start)
+        .with_context(|| format!("--sweep {name}"))?;
+    let rows = sweep_rows(
+        &loaded.path,
+        &periods,
+        values,
+        |v| format!("{name} = {v}"),
+        |p| p,
+    )?;
+    Ok((
+        format!("{} — natural periods against {column}", vessel.name),
+        rows.iter()
+            .zip(values)
+            .map(|(p, &v)| SweepRow::new(swept(v), p, start))
+            .collect(),
+    ))
 }
 
 /// The rows of a sweep, each row's coupled-mode warnings printed in turn;
