@@ -323,29 +323,14 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
     let mut consistency = None;
     let (trace, memory) = match request.radiation {
         Radiation::Cummins { memory } => {
-            let AddedMass::Table(table) = &problem.added_mass else {
-                return Err(RunError::ConstantAddedMass);
-            };
-            let (h, memory) = cummins_grid(output_step, fastest, duration, memory)
-                .map_err(RunError::CumminsGrid)?;
-            let retardation = retardation(table, h / 2.0, memory).map_err(RunError::Retardation)?;
-            consistency = Some(CumminsConsistency {
-                spread: retardation.added_mass_infinity_spread,
-                stated: retardation.added_mass_infinity_stated,
-                tail: damping_cut_off(table),
-                last_omega: *table.omega.last().unwrap_or(&0.0),
-            });
-            let cummins = CumminsProblem {
-                motion: MotionProblem {
-                    mass: problem.rigid_body_mass + retardation.added_mass_infinity,
-                    damping: problem.external_damping,
-                    ..motion
-                },
-                retardation: &retardation,
-            };
-            let trace =
-                integrate_cummins(&cummins, (start, Vector6::zeros()), duration, output_step)
-                    .map_err(RunError::Integration)?;
+            let (trace, memory, c) = run_cummins(
+                problem,
+                &motion,
+                start,
+                (duration, output_step, fastest),
+                memory,
+            )?;
+            consistency = Some(c);
             (trace, Some(memory))
         }
         Radiation::Constant => {
@@ -385,6 +370,42 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
         consistency,
         notices,
     })
+}
+
+/// A Cummins run of `motion` (its restoring, forcing and quadratic damping)
+/// with [M_RB + A(∞)] and K(t) over `memory` s of the problem's table, on the
+/// grid of [`cummins_grid`] for (duration, output step, fastest period); the
+/// memory taken (s) and how well the table's A, B and A(∞) agree.
+fn run_cummins(
+    problem: &super::periods::OscillationProblem,
+    motion: &MotionProblem,
+    start: Vector6<f64>,
+    (duration, output_step, fastest): (f64, f64, f64),
+    memory: f64,
+) -> Result<(Trace, f64, CumminsConsistency), RunError> {
+    let AddedMass::Table(table) = &problem.added_mass else {
+        return Err(RunError::ConstantAddedMass);
+    };
+    let (h, memory) =
+        cummins_grid(output_step, fastest, duration, memory).map_err(RunError::CumminsGrid)?;
+    let retardation = retardation(table, h / 2.0, memory).map_err(RunError::Retardation)?;
+    let consistency = CumminsConsistency {
+        spread: retardation.added_mass_infinity_spread,
+        stated: retardation.added_mass_infinity_stated,
+        tail: damping_cut_off(table),
+        last_omega: *table.omega.last().unwrap_or(&0.0),
+    };
+    let cummins = CumminsProblem {
+        motion: MotionProblem {
+            mass: problem.rigid_body_mass + retardation.added_mass_infinity,
+            damping: problem.external_damping,
+            ..*motion
+        },
+        retardation: &retardation,
+    };
+    let trace = integrate_cummins(&cummins, (start, Vector6::zeros()), duration, output_step)
+        .map_err(RunError::Integration)?;
+    Ok((trace, memory, consistency))
 }
 
 /// The motion's scale for the absolute tolerances and for what counts as
