@@ -101,36 +101,10 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
     // geometry in a .gdf too) so that the companion file reads the same
     // waterplane, CB and restoring in time.
     let mesh_copy = source.mesh.map(|(_, ext)| with(ext));
-    // The run log of a radiation run: it needs the coefficients, the mass
-    // matrix (the reader takes the .frc's, as for a run of WAMIT's own) and
-    // the centre of buoyancy.
-    match (table, source.mass_matrix.is_some(), v.centre_of_buoyancy) {
-        (Some(t), true, Some(cb)) => {
-            let geometry = source
-                .mesh
-                .filter(|(_, ext)| *ext == "gdf")
-                .and(mesh_copy.as_deref())
-                .map(file_name_of);
-            files.push(text(
-                with("out"),
-                run_log_text(&RunLog {
-                    title: &v.name,
-                    geometry_file: geometry.as_deref(),
-                    rho: env.rho,
-                    g: env.g,
-                    volume: v.volume,
-                    centre_of_buoyancy: cb,
-                    centre_of_gravity: v.centre_of_gravity,
-                    restoring: source.restoring,
-                    table: t,
-                }),
-                "run log: g, ∇, CB, CG, restoring and A, B per period (as WEC-Sim's BEMIO reads it)",
-            ));
-        }
-        (Some(_), _, _) => notes.push(
-            "no .out written: a WAMIT run log needs the mass matrix and the centre of buoyancy, which the vessel does not give".to_string(),
-        ),
-        (None, _, _) => {}
+    match run_log(source, table, &with, mesh_copy.as_deref()) {
+        Ok(Some(file)) => files.push(file),
+        Ok(None) => {}
+        Err(why) => notes.push(why),
     }
     let counts = |ext: &str| {
         files
@@ -164,6 +138,49 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
         });
     }
     ExportPlan { files, notes }
+}
+
+/// The run log of a radiation run: it needs the coefficients, the mass
+/// matrix (the reader takes the `.frc`'s, as for a run of WAMIT's own) and
+/// the centre of buoyancy; `Err` says why there is none, `Ok(None)`: no
+/// coefficients to log.
+fn run_log(
+    source: &ExportSource,
+    table: Option<&crate::physics::added_mass::FrequencyTable>,
+    with: &dyn Fn(&str) -> PathBuf,
+    mesh_copy: Option<&Path>,
+) -> Result<Option<ExportedFile>, String> {
+    let v = &source.loaded.vessel;
+    let env = v.environment;
+    match (table, source.mass_matrix.is_some(), v.centre_of_buoyancy) {
+        (Some(t), true, Some(cb)) => {
+            let geometry = source
+                .mesh
+                .filter(|(_, ext)| *ext == "gdf")
+                .and(mesh_copy)
+                .map(file_name_of);
+            Ok(Some(ExportedFile {
+                path: with("out"),
+                bytes: run_log_text(&RunLog {
+                    title: &v.name,
+                    geometry_file: geometry.as_deref(),
+                    rho: env.rho,
+                    g: env.g,
+                    volume: v.volume,
+                    centre_of_buoyancy: cb,
+                    centre_of_gravity: v.centre_of_gravity,
+                    restoring: source.restoring,
+                    table: t,
+                })
+                .into_bytes(),
+                contents: "run log: g, ∇, CB, CG, restoring and A, B per period (as WEC-Sim's BEMIO reads it)",
+            }))
+        }
+        (Some(_), _, _) => Err(
+            "no .out written: a WAMIT run log needs the mass matrix and the centre of buoyancy, which the vessel does not give".to_string(),
+        ),
+        (None, _, _) => Ok(None),
+    }
 }
 
 /// TOML's basic string: quotes and backslashes escaped.
