@@ -1,5 +1,20 @@
 //! The edges, outbound: a report and the writers that print it as a table, CSV or
 //! JSON, one file per format behind the [`Exporter`] trait.
+//!
+//! ```
+//! use hydro::output::{Format, Report, Table, exporter};
+//!
+//! let mut t = Table::new("heights", &["quantity", "value_m"]);
+//! t.push(vec!["GM_T".into(), 3.1666666666666665.into()]);
+//! t.push(vec!["round-off".into(), 1e-17.into()]);
+//! let report = Report::new(vec![t], serde_json::json!({"GM_T_m": 3.1666666666666665}))
+//!     .finished();
+//! let mut csv = Vec::new();
+//! exporter(Format::Csv, None).write(&report, &mut csv).unwrap();
+//! // Units in the header, shortest round-trip digits, round-off as 0.
+//! assert_eq!(String::from_utf8(csv).unwrap(), "quantity,value_m\nGM_T,3.1666666666666665\nround-off,0\n");
+//! assert_eq!(report.json["schema_version"], 1);
+//! ```
 
 mod csv_format;
 pub mod curves_of_form;

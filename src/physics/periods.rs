@@ -1,5 +1,33 @@
 //! Natural periods in heave, roll and pitch (reference §5): decoupled 1-DOF with
 //! frequency-dependent added mass, coupled 6-DOF, damping and forced response.
+//!
+//! Roll of a body with G44 = 4·10⁶ N·m/rad, I44 = 2·10⁵ kg·m² and A44 = 10⁴
+//! kg·m²: ω = √(G44/(I44 + A44)) and T = 2π/ω, and at resonance the
+//! amplitude ratio of a forced oscillator is 1/(2ζ).
+//!
+//! ```
+//! use hydro::physics::added_mass::AddedMass;
+//! use hydro::physics::periods::{OscillationProblem, decoupled_mode, forced_response};
+//! use hydro::physics::Matrix6;
+//!
+//! let mut g = Matrix6::zeros();
+//! g[(3, 3)] = 4e6;
+//! let mut m = Matrix6::identity() * 1e4;
+//! m[(3, 3)] = 2e5;
+//! let mut a = Matrix6::zeros();
+//! a[(3, 3)] = 1e4;
+//! let problem = OscillationProblem {
+//!     restoring: g,
+//!     rigid_body_mass: m,
+//!     added_mass: AddedMass::Constant { added_mass: a, damping: Matrix6::zeros() },
+//!     external_damping: Matrix6::zeros(),
+//! };
+//! let roll = decoupled_mode(&problem, 3, 0.5).unwrap();
+//! let omega = (4e6f64 / 2.1e5).sqrt();
+//! assert!((roll.omega - omega).abs() < 1e-9 * omega);
+//! assert!((roll.period - 2.0 * std::f64::consts::PI / omega).abs() < 1e-9);
+//! assert!((forced_response(1.0, 0.05).0 - 10.0).abs() < 1e-12);
+//! ```
 
 use super::PhysicsError;
 use super::frames::matrix_about_point;

@@ -1,5 +1,19 @@
 //! The checked, plain description of a vessel that every physics module works on.
 //! Readers in `input` build it; nothing here reads files.
+//!
+//! M_RB about CO of 1000 kg with its CG 2 m below CO and I_xx = 500 kg·m²
+//! about the CG: the parallel-axis term adds m z_g² to roll, and a surge
+//! acceleration pitches it by m z_g.
+//!
+//! ```
+//! use hydro::physics::vessel::rigid_body_mass;
+//! use hydro::physics::Vector3;
+//!
+//! let m = rigid_body_mass(1000.0, &Vector3::new(0.0, 0.0, 2.0), [500.0, 500.0, 800.0]);
+//! assert!((m[(3, 3)] - (500.0 + 1000.0 * 4.0)).abs() < 1e-9);
+//! assert!((m[(0, 4)] - 1000.0 * 2.0).abs() < 1e-9);
+//! assert_eq!(m[(5, 5)], 800.0);
+//! ```
 
 use super::waterplane::{AreaTable, Waterplane};
 use nalgebra::{Matrix6, Vector3};
