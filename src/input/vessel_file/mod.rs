@@ -106,21 +106,15 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     }
     let environment = environment(&c, &file, wamit_run.as_ref())?;
     let Environment { rho, g } = environment;
-    let GivenParticulars {
-        particulars,
-        draft,
-        given_volume,
-        given_mass,
-        block_volume,
-        weight,
-        buoyancy_force,
-    } = given_particulars(&c, &file)?;
+    let given = given_particulars(&c, &file)?;
+    let (particulars, draft) = (given.particulars, given.draft);
     let (hull_mesh, hull) = hull_at_rest(path, &file)?;
-    let volume_in = given_volume
-        .or(block_volume)
-        .or(buoyancy_force.map(|b| b / (rho * g)))
+    let volume_in = given
+        .volume
+        .or(given.block_volume)
+        .or(given.buoyancy_force.map(|b| b / (rho * g)))
         .or(hull.as_ref().map(|h| h.volume));
-    let mass_in = given_mass.or(weight.map(|w| w / g));
+    let mass_in = given.mass.or(given.weight.map(|w| w / g));
     let body = hydro.and_then(|h| h.body);
     let (mass, volume) = mass_and_volume(
         &c,
@@ -168,14 +162,14 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
             rho_given: file.environment.as_ref().and_then(|e| e.rho).is_some(),
             volume,
             mass_in,
-            mass_field: if given_mass.is_some() {
+            mass_field: if given.mass.is_some() {
                 "particulars.mass"
-            } else if weight.is_some() {
+            } else if given.weight.is_some() {
                 "particulars.weight"
             } else {
                 "particulars.volume"
             },
-            volume_from_geometry: hull.is_some() || (wamit_run.is_some() && given_volume.is_none()),
+            volume_from_geometry: hull.is_some() || (wamit_run.is_some() && given.volume.is_none()),
             particulars,
             run: wamit_run.as_ref(),
             run_name,
@@ -582,8 +576,8 @@ struct GivenParticulars {
     /// Lpp, beam and draught, when all three are given.
     particulars: Option<Particulars>,
     draft: Option<f64>,
-    given_volume: Option<f64>,
-    given_mass: Option<f64>,
+    volume: Option<f64>,
+    mass: Option<f64>,
     /// C_B L B T.
     block_volume: Option<f64>,
     weight: Option<f64>,
@@ -649,8 +643,8 @@ fn given_particulars(c: &Check, file: &VesselFile) -> Result<GivenParticulars, I
     Ok(GivenParticulars {
         particulars,
         draft,
-        given_volume,
-        given_mass,
+        volume: given_volume,
+        mass: given_mass,
         block_volume,
         weight,
         buoyancy_force,
