@@ -511,23 +511,12 @@ pub fn simulate_pretrimming(
     time_step: f64,
     output_step: f64,
 ) -> Result<BallastRun, PhysicsError> {
-    let n = plant.capacity.len();
     let m = plant.pumps.len();
     let g_inverse = plant.g345.try_inverse().ok_or_else(|| {
         PhysicsError::Singular("the heave-roll-pitch block of G is singular".into())
     })?;
-    let hl = &plant.h * &plant.flow_matrix;
-    let row_scale: Vec<f64> = (0..3).map(|r| hl.row(r).norm()).collect();
-    let reference = (0..3).map(|r| plant.h.row(r).norm()).fold(0.0, f64::max);
-    let controllable = [0, 1, 2].map(|r| row_scale[r] > 1e-9 * reference);
-    let scaled = DMatrix::from_fn(3, m, |r, c| {
-        if controllable[r] {
-            hl[(r, c)] / row_scale[r]
-        } else {
-            0.0
-        }
-    });
-    let allocation = super::linalg::pseudo_inverse("pump allocation", &scaled, 1e-9)?;
+    let allocation = PumpAllocation::of(plant)?;
+    let controllable = allocation.controllable;
 
     let equilibrium = |v: &DVector<f64>, t: f64| {
         g_inverse * (load(&plant.h, &(v - &plant.initial_volume)) + scenario.disturbance(t))
@@ -549,8 +538,7 @@ pub fn simulate_pretrimming(
         let eta_rate = (eta_now - eta) / time_step;
         eta = eta_now;
         let error = setpoint - eta;
-        let mut commands = DVector::zeros(m);
-        if controller.feedback {
+        let commands = if controller.feedback {
             let mut rate = Vector3::<f64>::zeros();
             for d in 0..3 {
                 if controllable[d] {
@@ -565,16 +553,10 @@ pub fn simulate_pretrimming(
                 }
             }
             // The load rate H L p that makes η follow: G₃₄₅ times the η rate.
-            let load_rate = plant.g345 * rate;
-            let target = DVector::from_fn(3, |r, _| {
-                if controllable[r] {
-                    load_rate[r] / row_scale[r]
-                } else {
-                    0.0
-                }
-            });
-            commands = &allocation * target;
-        }
+            allocation.commands(&(plant.g345 * rate))
+        } else {
+            DVector::zeros(m)
+        };
         if step % output_every == 0 || step == steps {
             samples.push(BallastSample {
                 t,
@@ -588,50 +570,14 @@ pub fn simulate_pretrimming(
         if step == steps {
             break;
         }
-        // Pumps: exact first-order step towards the saturated command.
-        saturated_now = false;
-        for j in 0..m {
-            let pump = plant.pumps[j];
-            let target = pump.saturate(commands[j]);
-            if (target - commands[j]).abs()
-                > 1e-12 * pump.max_flow.max(pump.max_reverse_flow).max(1e-12)
-            {
-                saturated_time[j] += time_step;
-                saturated_now = true;
-            }
-            flows[j] += (1.0 - (-time_step / pump.time_constant).exp()) * (target - flows[j]);
-        }
-        // Tanks: block pumps that push into a full or empty tank, then scale.
-        let mut delivered = flows.clone();
-        for j in 0..m {
-            for i in 0..n {
-                let into = plant.flow_matrix[(i, j)] * delivered[j];
-                if (into > 0.0 && volumes[i] >= plant.capacity[i])
-                    || (into < 0.0 && volumes[i] <= 0.0)
-                {
-                    delivered[j] = 0.0;
-                }
-            }
-        }
-        let rate = &plant.flow_matrix * &delivered;
-        let mut alpha: f64 = 1.0;
-        for i in 0..n {
-            let change = rate[i] * time_step;
-            if change > 0.0 {
-                alpha = alpha.min((plant.capacity[i] - volumes[i]) / change);
-            } else if change < 0.0 {
-                alpha = alpha.min(volumes[i] / -change);
-            }
-        }
-        let alpha = alpha.clamp(0.0, 1.0);
-        if alpha < 1.0 || (&delivered - &flows).norm() > 0.0 {
-            saturated_now = true;
-        }
-        flows = delivered * alpha;
-        volumes += &plant.flow_matrix * &flows * time_step;
-        for i in 0..n {
-            volumes[i] = volumes[i].clamp(0.0, plant.capacity[i]);
-        }
+        saturated_now = step_pumps_and_tanks(
+            plant,
+            &commands,
+            time_step,
+            &mut flows,
+            &mut volumes,
+            &mut saturated_time,
+        );
         if controller.feedback && !saturated_now {
             for d in 0..3 {
                 if controllable[d] {
@@ -646,6 +592,110 @@ pub fn simulate_pretrimming(
         controllable,
         saturated_at_end: saturated_now,
     })
+}
+
+/// The allocation of load-rate commands to the pumps: the pseudo-inverse of
+/// H L with each row scaled to unit norm, the DOFs the pumps cannot reach left
+/// out.
+struct PumpAllocation {
+    controllable: [bool; 3],
+    row_scale: [f64; 3],
+    matrix: DMatrix<f64>,
+}
+
+impl PumpAllocation {
+    fn of(plant: &BallastPlant) -> Result<PumpAllocation, PhysicsError> {
+        let hl = &plant.h * &plant.flow_matrix;
+        let row_scale = [0, 1, 2].map(|r| hl.row(r).norm());
+        let reference = (0..3).map(|r| plant.h.row(r).norm()).fold(0.0, f64::max);
+        let controllable = [0, 1, 2].map(|r| row_scale[r] > 1e-9 * reference);
+        let scaled = DMatrix::from_fn(3, plant.pumps.len(), |r, c| {
+            if controllable[r] {
+                hl[(r, c)] / row_scale[r]
+            } else {
+                0.0
+            }
+        });
+        let matrix = super::linalg::pseudo_inverse("pump allocation", &scaled, 1e-9)?;
+        Ok(PumpAllocation {
+            controllable,
+            row_scale,
+            matrix,
+        })
+    }
+
+    /// Pump commands (m³/s) for a heave-force and roll- and pitch-moment rate.
+    fn commands(&self, load_rate: &Vector3<f64>) -> DVector<f64> {
+        let target = DVector::from_fn(3, |r, _| {
+            if self.controllable[r] {
+                load_rate[r] / self.row_scale[r]
+            } else {
+                0.0
+            }
+        });
+        &self.matrix * target
+    }
+}
+
+/// One time step of the pumps and tanks: each pump's flow takes an exact
+/// first-order step towards its saturated command; a pump that pushes into a
+/// full or empty tank is blocked, and when the step would carry a tank past a
+/// limit every flow is scaled back together. True when any pump is saturated
+/// or blocked (the controller then stops integrating).
+fn step_pumps_and_tanks(
+    plant: &BallastPlant,
+    commands: &DVector<f64>,
+    time_step: f64,
+    flows: &mut DVector<f64>,
+    volumes: &mut DVector<f64>,
+    saturated_time: &mut [f64],
+) -> bool {
+    let n = plant.capacity.len();
+    let m = plant.pumps.len();
+    // Pumps: exact first-order step towards the saturated command.
+    let mut saturated_now = false;
+    for j in 0..m {
+        let pump = plant.pumps[j];
+        let target = pump.saturate(commands[j]);
+        if (target - commands[j]).abs()
+            > 1e-12 * pump.max_flow.max(pump.max_reverse_flow).max(1e-12)
+        {
+            saturated_time[j] += time_step;
+            saturated_now = true;
+        }
+        flows[j] += (1.0 - (-time_step / pump.time_constant).exp()) * (target - flows[j]);
+    }
+    // Tanks: block pumps that push into a full or empty tank, then scale.
+    let mut delivered = flows.clone();
+    for j in 0..m {
+        for i in 0..n {
+            let into = plant.flow_matrix[(i, j)] * delivered[j];
+            if (into > 0.0 && volumes[i] >= plant.capacity[i]) || (into < 0.0 && volumes[i] <= 0.0)
+            {
+                delivered[j] = 0.0;
+            }
+        }
+    }
+    let rate = &plant.flow_matrix * &delivered;
+    let mut alpha: f64 = 1.0;
+    for i in 0..n {
+        let change = rate[i] * time_step;
+        if change > 0.0 {
+            alpha = alpha.min((plant.capacity[i] - volumes[i]) / change);
+        } else if change < 0.0 {
+            alpha = alpha.min(volumes[i] / -change);
+        }
+    }
+    let alpha = alpha.clamp(0.0, 1.0);
+    if alpha < 1.0 || (&delivered - &*flows).norm() > 0.0 {
+        saturated_now = true;
+    }
+    *flows = delivered * alpha;
+    *volumes += &plant.flow_matrix * &*flows * time_step;
+    for i in 0..n {
+        volumes[i] = volumes[i].clamp(0.0, plant.capacity[i]);
+    }
+    saturated_now
 }
 
 /// What a pretrimming run came to.

@@ -118,6 +118,72 @@ pub(super) fn acceleration(
     }
 }
 
+// Butcher tableau of Dormand and Prince (1980).
+const DP_C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+const DP_A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+const DP_B5: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+const DP_B4: [f64; 7] = [
+    5179.0 / 57600.0,
+    0.0,
+    7571.0 / 16695.0,
+    393.0 / 640.0,
+    -92097.0 / 339200.0,
+    187.0 / 2100.0,
+    1.0 / 40.0,
+];
+
+/// The step's error norm: the largest of the fifth- and fourth-order
+/// solutions' difference in each position and velocity, over the absolute
+/// plus relative tolerance.
+fn error_norm(fifth: &State, fourth: &State, state: &State, tol: &Tolerance) -> f64 {
+    let mut err: f64 = 0.0;
+    for i in 0..6 {
+        let ep = (fifth.0[i] - fourth.0[i]).abs()
+            / (tol.absolute_position + tol.relative * fifth.0[i].abs().max(state.0[i].abs()));
+        let ev = (fifth.1[i] - fourth.1[i]).abs()
+            / (tol.absolute_velocity + tol.relative * fifth.1[i].abs().max(state.1[i].abs()));
+        err = err.max(ep).max(ev);
+    }
+    err
+}
+
 /// Integrates from `start` over `duration` seconds (Dormand–Prince 5(4),
 /// FSAL, step grown or shrunk by 0.9 (1/err)^(1/5) within [0.2, 5]), landing
 /// exactly on each output time.
@@ -136,56 +202,6 @@ pub fn integrate(
         });
     }
     let inverse_mass = inverse_mass(p, "M_RB + A")?;
-    // Butcher tableau of Dormand and Prince (1980).
-    const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
-    const A: [[f64; 6]; 7] = [
-        [0.0; 6],
-        [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
-        [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
-        [
-            19372.0 / 6561.0,
-            -25360.0 / 2187.0,
-            64448.0 / 6561.0,
-            -212.0 / 729.0,
-            0.0,
-            0.0,
-        ],
-        [
-            9017.0 / 3168.0,
-            -355.0 / 33.0,
-            46732.0 / 5247.0,
-            49.0 / 176.0,
-            -5103.0 / 18656.0,
-            0.0,
-        ],
-        [
-            35.0 / 384.0,
-            0.0,
-            500.0 / 1113.0,
-            125.0 / 192.0,
-            -2187.0 / 6784.0,
-            11.0 / 84.0,
-        ],
-    ];
-    const B5: [f64; 7] = [
-        35.0 / 384.0,
-        0.0,
-        500.0 / 1113.0,
-        125.0 / 192.0,
-        -2187.0 / 6784.0,
-        11.0 / 84.0,
-        0.0,
-    ];
-    const B4: [f64; 7] = [
-        5179.0 / 57600.0,
-        0.0,
-        7571.0 / 16695.0,
-        393.0 / 640.0,
-        -92097.0 / 339200.0,
-        187.0 / 2100.0,
-        1.0 / 40.0,
-    ];
     let f = |t: f64, s: &State| -> Result<State, PhysicsError> {
         Ok((
             s.1,
@@ -222,21 +238,12 @@ pub fn integrate(
             let mut k: Vec<State> = Vec::with_capacity(7);
             k.push(k1);
             for stage in 1..7 {
-                let s = combine(&state, &k, &A[stage][..stage], h_step);
-                k.push(f(t + C[stage] * h_step, &s)?);
+                let s = combine(&state, &k, &DP_A[stage][..stage], h_step);
+                k.push(f(t + DP_C[stage] * h_step, &s)?);
             }
-            let fifth = combine(&state, &k, &B5, h_step);
-            let fourth = combine(&state, &k, &B4, h_step);
-            let mut err: f64 = 0.0;
-            for i in 0..6 {
-                let ep = (fifth.0[i] - fourth.0[i]).abs()
-                    / (tol.absolute_position
-                        + tol.relative * fifth.0[i].abs().max(state.0[i].abs()));
-                let ev = (fifth.1[i] - fourth.1[i]).abs()
-                    / (tol.absolute_velocity
-                        + tol.relative * fifth.1[i].abs().max(state.1[i].abs()));
-                err = err.max(ep).max(ev);
-            }
+            let fifth = combine(&state, &k, &DP_B5, h_step);
+            let fourth = combine(&state, &k, &DP_B4, h_step);
+            let err = error_norm(&fifth, &fourth, &state, &tol);
             if !err.is_finite() {
                 return Err(PhysicsError::NonFinite(
                     "the integration error estimate".into(),

@@ -143,6 +143,56 @@ fn read_wamit_files(
         .centre_of_buoyancy_body()
         .ok_or_else(|| InputError::new(&out_path, "no 'Center of Buoyancy' line found"))?
         * ulen;
+    let BodyFromControl {
+        rho,
+        cg,
+        mass,
+        mrb,
+        damping,
+        stiffness,
+    } = body_from_control(frc, &frc_path, env, &summary, &out_path, volume, &mut notes)?;
+    let table = wamit::dimensional_table(&coefficients, rho, ulen);
+    let origin = summary.body_origin.map(|o| (out_path.clone(), o));
+    let run = HydrodynamicRun {
+        rho,
+        g,
+        mass: Some(mass),
+        volume: Some(volume),
+        cg: Some(cg),
+        cb: Some(cb),
+        restoring: wamit::dimensional_restoring(&hst, rho, g, ulen),
+        rigid_body_mass: Some(mrb),
+        table,
+        external_damping: damping,
+        external_stiffness: stiffness,
+        notes,
+    };
+    Ok((run, origin))
+}
+
+/// The body's water density, centre of gravity, mass, mass matrix and
+/// external matrices in BODY axes.
+struct BodyFromControl {
+    rho: f64,
+    cg: Vector3<f64>,
+    mass: f64,
+    mrb: Matrix6<f64>,
+    damping: Matrix6<f64>,
+    stiffness: Matrix6<f64>,
+}
+
+/// What the force control file gives of the body: alternative 2 states the
+/// matrices, alternative 1 the VCG and radii of gyration with the mass ρ∇ (ρ
+/// from the vessel file, else the run log, else the default, said in a note).
+fn body_from_control(
+    frc: wamit::ForceControl,
+    frc_path: &Path,
+    env: Option<&EnvironmentSection>,
+    summary: &wamit::RunSummary,
+    out_path: &Path,
+    volume: f64,
+    notes: &mut Vec<String>,
+) -> Result<BodyFromControl, InputError> {
     let (rho, cg, mass, mrb, damping, stiffness) = match frc {
         wamit::ForceControl::Matrices {
             rho,
@@ -154,7 +204,7 @@ fn read_wamit_files(
             let rho = env.and_then(|e| e.rho).unwrap_or(rho);
             let m = mass.ok_or_else(|| {
                 InputError::new(
-                    &frc_path,
+                    frc_path,
                     "the mass matrix flag is 0: hydro needs the body's mass matrix",
                 )
             })?;
@@ -198,23 +248,14 @@ fn read_wamit_files(
             )
         }
     };
-    let table = wamit::dimensional_table(&coefficients, rho, ulen);
-    let origin = summary.body_origin.map(|o| (out_path.clone(), o));
-    let run = HydrodynamicRun {
+    Ok(BodyFromControl {
         rho,
-        g,
-        mass: Some(mass),
-        volume: Some(volume),
-        cg: Some(cg),
-        cb: Some(cb),
-        restoring: wamit::dimensional_restoring(&hst, rho, g, ulen),
-        rigid_body_mass: Some(mrb),
-        table,
-        external_damping: damping,
-        external_stiffness: stiffness,
-        notes,
-    };
-    Ok((run, origin))
+        cg,
+        mass,
+        mrb,
+        damping,
+        stiffness,
+    })
 }
 
 /// A file `hydro export` wrote has the counts its companion states, else it

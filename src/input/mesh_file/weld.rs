@@ -262,6 +262,49 @@ pub(super) fn prefetch<T>(p: *const T) {
     let _ = p;
 }
 
+/// The copies of the panel stream the reflections ask for, each as (sign per
+/// axis, vertex order reversed): each reflection doubles them.
+fn mirror_copies(mirrors: &[usize]) -> Vec<([f64; 3], bool)> {
+    let mut copies: Vec<([f64; 3], bool)> = vec![([1.0; 3], false)];
+    for &axis in mirrors {
+        let mirrored: Vec<([f64; 3], bool)> = copies
+            .iter()
+            .map(|(s, rev)| {
+                let mut s = *s;
+                s[axis] = -s[axis];
+                (s, !rev)
+            })
+            .collect();
+        copies.extend(mirrored);
+    }
+    copies
+}
+
+/// The number `first` has given each of `vertices` (in order; `EMPTY`
+/// where it has none, as [`Welder`]'s table answers), looked up on both
+/// cores with the table's cells prefetched ahead.
+fn numbers_in(first: &Welder, vertices: &[Vector3<f64>]) -> Vec<u32> {
+    vertices
+        .par_chunks(4096)
+        .flat_map_iter(|chunk| {
+            let hashes: Vec<([i32; 3], u64)> = chunk
+                .iter()
+                .map(|v| {
+                    let cell = first.cell(v);
+                    (cell, cell_hash(&cell))
+                })
+                .collect();
+            let table = &first.table;
+            (0..hashes.len()).map(move |k| {
+                if let Some(&(_, ahead)) = hashes.get(k + 4 * LOOK_AHEAD) {
+                    table.prefetch(ahead);
+                }
+                table.get(hashes[k].0, hashes[k].1)
+            })
+        })
+        .collect()
+}
+
 /// Welds `panels` panels of `per_panel` points each, `point(panel, vertex)` in
 /// file axes and no coordinate larger than `size` (> 0), into a mesh in BODY
 /// axes. `mirrors` lists the reflections the file asks for (GDF symmetry
@@ -286,19 +329,7 @@ where
     if size == 0.0 {
         return Err(InputError::new(path, "all vertices are at the origin"));
     }
-    // Each reflection doubles the panels: (sign per axis, reversed order).
-    let mut copies: Vec<([f64; 3], bool)> = vec![([1.0; 3], false)];
-    for &axis in mirrors {
-        let mirrored: Vec<([f64; 3], bool)> = copies
-            .iter()
-            .map(|(s, rev)| {
-                let mut s = *s;
-                s[axis] = -s[axis];
-                (s, !rev)
-            })
-            .collect();
-        copies.extend(mirrored);
-    }
+    let copies = mirror_copies(mirrors);
     let total = panels * copies.len();
     let tolerance = 1e-9 * size;
     // The points of panel n of the whole stream, in BODY axes.
@@ -346,26 +377,7 @@ where
     // The second half's vertices, in order, into the first's numbering: those
     // the first half has take its numbers (looked up on both cores), the others
     // new numbers after its own, in order.
-    let found: Vec<u32> = second
-        .vertices
-        .par_chunks(4096)
-        .flat_map_iter(|chunk| {
-            let hashes: Vec<([i32; 3], u64)> = chunk
-                .iter()
-                .map(|v| {
-                    let cell = first.cell(v);
-                    (cell, cell_hash(&cell))
-                })
-                .collect();
-            let table = &first.table;
-            (0..hashes.len()).map(move |k| {
-                if let Some(&(_, ahead)) = hashes.get(k + 4 * LOOK_AHEAD) {
-                    table.prefetch(ahead);
-                }
-                table.get(hashes[k].0, hashes[k].1)
-            })
-        })
-        .collect();
+    let found = numbers_in(&first, &second.vertices);
     // Beyond 2^31 vertices the mesh is refused below.
     let renumber = renumber_onto(&found, &second.vertices, &mut first.vertices);
     if first.vertices.len() >= MAX_VERTICES {

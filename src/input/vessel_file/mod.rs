@@ -56,11 +56,13 @@ use crate::physics::plausibility::{
     block_coefficient_verdict, mass_against_displacement, water_density_verdict,
 };
 use crate::physics::stability::morrish_kb;
-use crate::physics::vessel::{Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType};
+use crate::physics::vessel::{
+    Dynamics, Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType,
+};
 use conditions::{build_conditions, check_single_condition};
 use dynamics::{build_dynamics, rigid_body_mass_from_inertia};
 use field_check::Check;
-use nalgebra::Vector3;
+use nalgebra::{Matrix6, Vector3};
 use schema::{KbEstimate, KindName, TypeName, VesselFile};
 use sections::{
     build_area_table, build_tank, build_waterplane, check_ballast, hull_hydrostatics,
@@ -109,12 +111,8 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     let given = given_particulars(&c, &file)?;
     let (particulars, draft) = (given.particulars, given.draft);
     let (hull_mesh, hull) = hull_at_rest(path, &file)?;
-    let volume_in = given
-        .volume
-        .or(given.block_volume)
-        .or(given.buoyancy_force.map(|b| b / (rho * g)))
-        .or(hull.as_ref().map(|h| h.volume));
-    let mass_in = given.mass.or(given.weight.map(|w| w / g));
+    let volume_in = given.volume_in(rho, g).or(hull.as_ref().map(|h| h.volume));
+    let mass_in = given.mass_in(g);
     let body = hydro.and_then(|h| h.body);
     let (mass, volume) = mass_and_volume(
         &c,
@@ -126,33 +124,25 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     )?;
 
     let cg = centre_of_gravity(&c, &file, draft, wamit_run.as_ref())?;
-    // Waterplane (needed by the Morrish estimate of KB).
-    let wp_section = file.waterplane.as_ref();
-    let mut waterplane = given_waterplane(&c, &file, hull.as_ref(), particulars)?;
-    let cb = centre_of_buoyancy(
+    let Centres {
+        waterplane,
+        cb,
+        area_table,
+    } = waterplane_and_buoyancy(
         &c,
         &file,
-        (draft, volume, waterplane.as_ref()),
-        wamit_run.as_ref(),
-        hull.as_ref(),
+        (hull.as_ref(), wamit_run.as_ref()),
+        (particulars, draft, volume),
+        (rho * g, mass * g, &cg),
         &mut notes,
     )?;
-    if waterplane.is_none() {
-        waterplane = run_waterplane(&c, wamit_run.as_ref(), (rho * g, volume, mass * g), &cg, cb)?;
-    }
-    let area_table = match wp_section.and_then(|w| w.area_table.as_ref()) {
-        Some(rows) => Some(build_area_table(&c, rows, waterplane.as_ref())?),
-        None => None,
-    };
-
     let m = file.metacentric.as_ref();
     let given_gm_t = c.opt("metacentric.gm_t", m.and_then(|m| m.gm_t), Check::finite)?;
     let given_gm_l = c.opt("metacentric.gm_l", m.and_then(|m| m.gm_l), Check::finite)?;
 
-    let mut tanks = Vec::new();
-    for (i, t) in file.tank.iter().enumerate() {
-        tanks.push(build_tank(&c, i, t, particulars)?);
-    }
+    let tanks = (file.tank.iter().enumerate())
+        .map(|(i, t)| build_tank(&c, i, t, particulars))
+        .collect::<Result<Vec<_>, _>>()?;
     let loads = suspended_loads(&c, &file)?;
     let warnings = plausibility_warnings(
         &c,
@@ -162,13 +152,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
             rho_given: file.environment.as_ref().and_then(|e| e.rho).is_some(),
             volume,
             mass_in,
-            mass_field: if given.mass.is_some() {
-                "particulars.mass"
-            } else if given.weight.is_some() {
-                "particulars.weight"
-            } else {
-                "particulars.volume"
-            },
+            mass_field: given.mass_field(),
             volume_from_geometry: hull.is_some() || (wamit_run.is_some() && given.volume.is_none()),
             particulars,
             run: wamit_run.as_ref(),
@@ -195,11 +179,8 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         loads,
         restoring_matrix: wamit_run.as_ref().map(|w| w.restoring),
     };
-    let dynamics = build_dynamics(&c, path, &file, &vessel, wamit_run, &mut notes)?;
-    let rigid_body_mass = match &dynamics {
-        Some(d) => Some(d.rigid_body_mass),
-        None => rigid_body_mass_from_inertia(&c, &file, &vessel)?,
-    };
+    let (dynamics, rigid_body_mass) =
+        dynamics_and_inertia(&c, &file, &vessel, wamit_run, &mut notes)?;
     if let Some(b) = &file.ballast {
         check_ballast(&c, b, vessel.tanks.len())?;
     }
@@ -214,6 +195,67 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         rigid_body_mass,
         hull: hull_mesh,
     })
+}
+
+/// The waterplane, the centre of buoyancy and the area table of a vessel.
+struct Centres {
+    waterplane: Option<crate::physics::waterplane::Waterplane>,
+    cb: Option<Vector3<f64>>,
+    area_table: Option<crate::physics::waterplane::AreaTable>,
+}
+
+/// The waterplane (given, from the hull, else from the run's C33, C44, C55),
+/// the centre of buoyancy (which the Morrish estimate takes from the given
+/// waterplane) and the area table checked against the waterplane.
+fn waterplane_and_buoyancy(
+    c: &Check,
+    file: &VesselFile,
+    (hull, run): (
+        Option<&crate::physics::mesh::MeshHydrostatics>,
+        Option<&HydrodynamicRun>,
+    ),
+    (particulars, draft, volume): (Option<Particulars>, Option<f64>, f64),
+    (rho_g, weight, cg): (f64, f64, &Vector3<f64>),
+    notes: &mut Vec<String>,
+) -> Result<Centres, InputError> {
+    let mut waterplane = given_waterplane(c, file, hull, particulars)?;
+    let cb = centre_of_buoyancy(
+        c,
+        file,
+        (draft, volume, waterplane.as_ref()),
+        run,
+        hull,
+        notes,
+    )?;
+    if waterplane.is_none() {
+        waterplane = run_waterplane(c, run, (rho_g, volume, weight), cg, cb)?;
+    }
+    let area_table = match file.waterplane.as_ref().and_then(|w| w.area_table.as_ref()) {
+        Some(rows) => Some(build_area_table(c, rows, waterplane.as_ref())?),
+        None => None,
+    };
+    Ok(Centres {
+        waterplane,
+        cb,
+        area_table,
+    })
+}
+
+/// The vessel's dynamics (from its run or its `[dynamics]`) and its
+/// rigid-body mass matrix: the dynamics' own, else from the given inertia.
+fn dynamics_and_inertia(
+    c: &Check,
+    file: &VesselFile,
+    vessel: &Vessel,
+    run: Option<HydrodynamicRun>,
+    notes: &mut Vec<String>,
+) -> Result<(Option<Dynamics>, Option<Matrix6<f64>>), InputError> {
+    let dynamics = build_dynamics(c, c.path, file, vessel, run, notes)?;
+    let rigid_body_mass = match &dynamics {
+        Some(d) => Some(d.rigid_body_mass),
+        None => rigid_body_mass_from_inertia(c, file, vessel)?,
+    };
+    Ok((dynamics, rigid_body_mass))
 }
 
 /// How a vessel file gave its displacement, for [`plausibility_warnings`].
@@ -582,6 +624,32 @@ struct GivenParticulars {
     block_volume: Option<f64>,
     weight: Option<f64>,
     buoyancy_force: Option<f64>,
+}
+
+impl GivenParticulars {
+    /// The displaced volume as the particulars give it: directly, as
+    /// C_B L B T, or as a buoyancy force ρ g ∇.
+    fn volume_in(&self, rho: f64, g: f64) -> Option<f64> {
+        self.volume
+            .or(self.block_volume)
+            .or(self.buoyancy_force.map(|b| b / (rho * g)))
+    }
+
+    /// The mass as the particulars give it: directly or as a weight m g.
+    fn mass_in(&self, g: f64) -> Option<f64> {
+        self.mass.or(self.weight.map(|w| w / g))
+    }
+
+    /// The field a warning on the displacement names.
+    fn mass_field(&self) -> &'static str {
+        if self.mass.is_some() {
+            "particulars.mass"
+        } else if self.weight.is_some() {
+            "particulars.weight"
+        } else {
+            "particulars.volume"
+        }
+    }
 }
 
 fn given_particulars(c: &Check, file: &VesselFile) -> Result<GivenParticulars, InputError> {

@@ -11,7 +11,9 @@ use super::curve::GzCurve;
 use super::gz::{GzPoint, StabilityCase, deck_vertices, deepest_of, depth_of, level_sinkage};
 use super::loading::{ConditionTotals, LoadItem, condition_totals};
 use crate::physics::PhysicsError;
-use crate::physics::mesh::{Datum, Equilibrium, Mesh, Position, find_equilibrium};
+use crate::physics::mesh::{
+    Datum, Equilibrium, Mesh, MeshHydrostatics, Position, find_equilibrium,
+};
 use crate::physics::plausibility::{Verdict, displacement_against_hull};
 use nalgebra::Vector3;
 
@@ -159,16 +161,16 @@ fn first_crossing(points: &[GzPoint], f: &dyn Fn(&GzPoint) -> f64, rising: bool)
     })
 }
 
-/// Assesses a loading condition on its hull: the floating position, the GZ curve
-/// at free trim (GZ − FSM sin φ/Δ), its maximum and vanishing angle, the
-/// deck-edge and downflooding angles (each solved at the angle itself), and
-/// the IS Code 2008 criteria 2.2 and, with wind data, 2.3.
 /// The grid the criteria are judged on (degrees: first, step, last): the
 /// IS Code's angles (30°, 40°, θ₂ ≤ 50°, GZ_max at 25° or more) all lie
 /// within it, and the maximum, vanishing, deck-edge and flooding angles are
 /// refined between its samples.
 pub const CRITERIA_HEELS_DEG: (f64, f64, f64) = (0.0, 1.0, 80.0);
 
+/// Assesses a loading condition on its hull: the floating position, the GZ curve
+/// at free trim (GZ − FSM sin φ/Δ), its maximum and vanishing angle, the
+/// deck-edge and downflooding angles (each solved at the angle itself), and
+/// the IS Code 2008 criteria 2.2 and, with wind data, 2.3.
 pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError> {
     let totals = condition_totals(req.items);
     hull_can_carry(req.mesh, totals.mass, req.rho)?;
@@ -193,59 +195,15 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
     let gm_solid = h.waterplane.transverse_inertia / h.volume
         - (h.centre_of_buoyancy.z - upright.solution.cg_earth.z);
     let gm_corrected = gm_solid - totals.free_surface_correction();
-    // The weather criterion's ship data from the upright hull.
-    let weather_input = req.wind.map(|w| {
-        let d = upright_draughts.mean;
-        WeatherInput {
-            displacement_t: totals.mass / 1000.0,
-            waterline_length: h.waterline_length,
-            breadth: h.waterline_breadth,
-            mean_draught: d,
-            block_coefficient: h.volume / (h.waterline_length * h.waterline_breadth * d),
-            kg: req.datum.baseline_z - totals.centre_of_gravity.z,
-            gm: gm_corrected,
-            lateral_area: w.lateral_area,
-            lateral_lever: w.lateral_lever,
-            wind_pressure: w.wind_pressure,
-            bilge_keel_area: w.bilge_keel_area,
-            sharp_bilges: w.sharp_bilges,
-            g: 9.81,
-        }
-    });
+    let weather_input = req
+        .wind
+        .map(|w| weather_ship_data(req, &totals, h, upright_draughts.mean, gm_corrected, w));
     // To windward of upright as far as θ₁ (and two steps more) for area a.
     let theta1 = weather_input
         .as_ref()
         .filter(|w| w.gm > 0.0)
         .map(|w| roll_angle(w).0);
-    let with_windward = |step: f64, heels: &[f64]| -> Vec<f64> {
-        let mut all: Vec<f64> = Vec::new();
-        if let Some(theta1) = theta1 {
-            let n = (theta1 / step).ceil() as usize + 2;
-            all.extend((1..=n.min(200)).rev().map(|k| -(k as f64) * step));
-        }
-        all.extend_from_slice(heels);
-        all
-    };
-    // The criteria are judged on one grid whatever the printed one, so that
-    // no result moves with --heel and none is cut off by a short range.
-    let criteria_heels: Vec<f64> = (0..=CRITERIA_HEELS_DEG.2 as usize)
-        .map(|k| (k as f64 * CRITERIA_HEELS_DEG.1).to_radians())
-        .collect();
-    let points = case.curve(&with_windward(
-        CRITERIA_HEELS_DEG.1.to_radians(),
-        &criteria_heels,
-    ))?;
-    let printed_points = if req.heels == criteria_heels.as_slice() {
-        points.clone()
-    } else {
-        let step = req
-            .heels
-            .windows(2)
-            .map(|w| w[1] - w[0])
-            .next()
-            .unwrap_or(1f64.to_radians());
-        case.curve(&with_windward(step, req.heels))?
-    };
+    let (points, printed_points) = criteria_and_printed_points(&case, req.heels, theta1)?;
     let curve = GzCurve::new(
         points.iter().map(|p| p.heel).collect(),
         points.iter().map(|p| p.gz_corrected).collect(),
@@ -300,6 +258,72 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         assessment,
         results,
     })
+}
+
+/// The weather criterion's ship data from the upright hull at mean draught
+/// `d`, with the corrected GM.
+fn weather_ship_data(
+    req: &StabilityRequest,
+    totals: &ConditionTotals,
+    h: &MeshHydrostatics,
+    d: f64,
+    gm_corrected: f64,
+    w: &Wind,
+) -> WeatherInput {
+    WeatherInput {
+        displacement_t: totals.mass / 1000.0,
+        waterline_length: h.waterline_length,
+        breadth: h.waterline_breadth,
+        mean_draught: d,
+        block_coefficient: h.volume / (h.waterline_length * h.waterline_breadth * d),
+        kg: req.datum.baseline_z - totals.centre_of_gravity.z,
+        gm: gm_corrected,
+        lateral_area: w.lateral_area,
+        lateral_lever: w.lateral_lever,
+        wind_pressure: w.wind_pressure,
+        bilge_keel_area: w.bilge_keel_area,
+        sharp_bilges: w.sharp_bilges,
+        g: 9.81,
+    }
+}
+
+/// The GZ points the criteria are judged on ([`CRITERIA_HEELS_DEG`]) and the
+/// ones printed at `heels` (the same points when the grids agree), each with
+/// the heels to windward as far as θ₁ and two steps more when there is one.
+/// The criteria are judged on one grid whatever the printed one, so that no
+/// result moves with --heel and none is cut off by a short range.
+fn criteria_and_printed_points(
+    case: &StabilityCase<'_>,
+    heels: &[f64],
+    theta1: Option<f64>,
+) -> Result<(Vec<GzPoint>, Vec<GzPoint>), PhysicsError> {
+    let with_windward = |step: f64, heels: &[f64]| -> Vec<f64> {
+        let mut all: Vec<f64> = Vec::new();
+        if let Some(theta1) = theta1 {
+            let n = (theta1 / step).ceil() as usize + 2;
+            all.extend((1..=n.min(200)).rev().map(|k| -(k as f64) * step));
+        }
+        all.extend_from_slice(heels);
+        all
+    };
+    let criteria_heels: Vec<f64> = (0..=CRITERIA_HEELS_DEG.2 as usize)
+        .map(|k| (k as f64 * CRITERIA_HEELS_DEG.1).to_radians())
+        .collect();
+    let points = case.curve(&with_windward(
+        CRITERIA_HEELS_DEG.1.to_radians(),
+        &criteria_heels,
+    ))?;
+    let printed_points = if heels == criteria_heels.as_slice() {
+        points.clone()
+    } else {
+        let step = heels
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .next()
+            .unwrap_or(1f64.to_radians());
+        case.curve(&with_windward(step, heels))?
+    };
+    Ok((points, printed_points))
 }
 
 /// Whether the hull can carry `mass` (kg) at density `rho` at all: its

@@ -28,6 +28,48 @@ impl FreeTrim {
 const MAX_STEPS: usize = 100;
 const MAX_EVALUATIONS: usize = 300;
 
+/// The Newton step in (z, θ) from `state` with residual `r`, by the current
+/// waterplane's Jacobian (see [`free_trim`]); where there is no waterplane,
+/// or it is singular, a whole heave step towards the displacement.
+fn newton_step(
+    state: &FreeTrim,
+    r: &Vector2<f64>,
+    mass: f64,
+    rho: f64,
+    size: f64,
+    max_heave_step: f64,
+) -> Vector2<f64> {
+    let h = &state.hydrostatics;
+    let wp = &h.waterplane;
+    let step = if wp.area > 1e-9 * size * size {
+        let (a, sx, sxx) = (
+            wp.area,
+            wp.first_moment_x(),
+            wp.longitudinal_inertia_about_co(),
+        );
+        let xb = h.centre_of_buoyancy.x;
+        let jac = Matrix2::new(
+            rho * a / mass,
+            -rho * sx / mass,
+            (sx - xb * a) / (h.volume * size),
+            ((h.centre_of_buoyancy.z - state.cg_earth.z) - (sxx - xb * sx) / h.volume) / size,
+        );
+        jac.try_inverse().map(|inv| -(inv * r))
+    } else {
+        None
+    };
+    step.unwrap_or_else(|| {
+        Vector2::new(
+            if r.x > 0.0 {
+                -max_heave_step
+            } else {
+                max_heave_step
+            },
+            0.0,
+        )
+    })
+}
+
 /// Sinkage z and trim θ at heel φ for a body of mass m with its CG at r_g
 /// (BODY axes): ρ∇(z, φ, θ) = m, and CB and CG in one transverse plane
 /// (x_B = x_G in earth axes), so that no trimming moment is left (IS Code
@@ -101,36 +143,7 @@ pub fn free_trim(
             state.iterations = iteration;
             return Ok(state);
         }
-        let h = &state.hydrostatics;
-        let wp = &h.waterplane;
-        let step = if wp.area > 1e-9 * size * size {
-            let (a, sx, sxx) = (
-                wp.area,
-                wp.first_moment_x(),
-                wp.longitudinal_inertia_about_co(),
-            );
-            let xb = h.centre_of_buoyancy.x;
-            let jac = Matrix2::new(
-                rho * a / mass,
-                -rho * sx / mass,
-                (sx - xb * a) / (h.volume * size),
-                ((h.centre_of_buoyancy.z - state.cg_earth.z) - (sxx - xb * sx) / h.volume) / size,
-            );
-            jac.try_inverse().map(|inv| -(inv * r))
-        } else {
-            None
-        };
-        let mut step = step.unwrap_or_else(|| {
-            // No waterplane (or a singular one): heave towards the displacement.
-            Vector2::new(
-                if r.x > 0.0 {
-                    -max_heave_step
-                } else {
-                    max_heave_step
-                },
-                0.0,
-            )
-        });
+        let mut step = newton_step(&state, &r, mass, rho, size, max_heave_step);
         let scale = (step.x.abs() / max_heave_step)
             .max(step.y.abs() / max_trim_step)
             .max(1.0);

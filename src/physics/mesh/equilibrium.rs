@@ -112,46 +112,32 @@ fn roll_stiffness(jac: &Matrix3<f64>) -> Option<f64> {
     Some(jac[(1, 1)] - (c * inv * b)[0])
 }
 
-/// Newton's method for [`find_equilibrium`] from one start.
-fn newton(
-    mesh: &Mesh,
+/// The problem [`newton`] solves: a body of `mass` with its CG at `r_g`
+/// (BODY axes) on `mesh` in water of density `rho`.
+struct FloatingBody<'a> {
+    mesh: &'a Mesh,
     mass: f64,
     rho: f64,
-    r_g: &Vector3<f64>,
-    start: Position,
-) -> Result<Equilibrium, PhysicsError> {
-    let size = mesh.size();
-    let max_heave_step = 0.1 * size;
-    let max_angle_step = 5f64.to_radians();
-    let eval = |p: &Position| -> Result<(MeshHydrostatics, Vector3<f64>), PhysicsError> {
-        let h = hydrostatics(mesh, p, Quadrature::Exact)?;
-        let cg = rotation(p.phi, p.theta) * r_g + Vector3::new(0.0, 0.0, p.z);
-        let r = equilibrium_residual(&h, mass, rho, &cg, size);
+    r_g: &'a Vector3<f64>,
+    size: f64,
+}
+
+impl FloatingBody<'_> {
+    /// The hydrostatics and the equilibrium residual at `p`.
+    fn eval(&self, p: &Position) -> Result<(MeshHydrostatics, Vector3<f64>), PhysicsError> {
+        let h = hydrostatics(self.mesh, p, Quadrature::Exact)?;
+        let r = self.residual(&h, p);
         Ok((h, r))
-    };
-    let mut p = start;
-    let (mut h, mut r) = match eval(&p) {
-        Ok(v) => v,
-        Err(_) => {
-            // Out of the water: sink until something is wet.
-            let mut q = p;
-            let mut found = None;
-            for _ in 0..100 {
-                q.z += max_heave_step;
-                if let Ok(v) = eval(&q) {
-                    found = Some(v);
-                    break;
-                }
-            }
-            p = q;
-            found.ok_or_else(|| {
-                PhysicsError::NoSolution("no wet position found from the start".into())
-            })?
-        }
-    };
-    // Jacobian by forward differences.
-    let jacobian = |p: &Position, r: &Vector3<f64>| -> Result<Matrix3<f64>, PhysicsError> {
-        let steps = [1e-6 * size, 1e-7, 1e-7];
+    }
+
+    fn residual(&self, h: &MeshHydrostatics, p: &Position) -> Vector3<f64> {
+        let cg = rotation(p.phi, p.theta) * self.r_g + Vector3::new(0.0, 0.0, p.z);
+        equilibrium_residual(h, self.mass, self.rho, &cg, self.size)
+    }
+
+    /// The residual's Jacobian by forward differences.
+    fn jacobian(&self, p: &Position, r: &Vector3<f64>) -> Result<Matrix3<f64>, PhysicsError> {
+        let steps = [1e-6 * self.size, 1e-7, 1e-7];
         let mut jac = Matrix3::zeros();
         for k in 0..3 {
             let mut q = *p;
@@ -160,41 +146,77 @@ fn newton(
                 1 => q.phi += steps[1],
                 _ => q.theta += steps[2],
             }
-            let (_, rq) = eval(&q)?;
+            let (_, rq) = self.eval(&q)?;
             jac.set_column(k, &((rq - r) / steps[k]));
         }
         Ok(jac)
-    };
-    let converged = |p: Position, h: MeshHydrostatics, iterations: usize| {
-        let stable = jacobian(
-            &p,
-            &equilibrium_residual(
-                &h,
-                mass,
-                rho,
-                &(rotation(p.phi, p.theta) * r_g + Vector3::new(0.0, 0.0, p.z)),
-                size,
-            ),
-        )
-        .ok()
-        .and_then(|j| roll_stiffness(&j))
-        .is_some_and(|k| k > 0.0);
-        Ok(Equilibrium {
+    }
+
+    /// The first wet position at or below `start`: out of the water, the body
+    /// sinks by `heave_step` until something is wet (at most 100 steps).
+    fn wet_start(
+        &self,
+        start: Position,
+        heave_step: f64,
+    ) -> Result<(Position, MeshHydrostatics, Vector3<f64>), PhysicsError> {
+        let mut q = start;
+        for _ in 0..=100 {
+            if let Ok((h, r)) = self.eval(&q) {
+                return Ok((q, h, r));
+            }
+            q.z += heave_step;
+        }
+        Err(PhysicsError::NoSolution(
+            "no wet position found from the start".into(),
+        ))
+    }
+
+    /// The equilibrium found at `p`, with whether it is stable in roll.
+    fn converged(&self, p: Position, h: MeshHydrostatics, iterations: usize) -> Equilibrium {
+        let stable = self
+            .jacobian(&p, &self.residual(&h, &p))
+            .ok()
+            .and_then(|j| roll_stiffness(&j))
+            .is_some_and(|k| k > 0.0);
+        Equilibrium {
             position: p,
             hydrostatics: h,
             iterations,
             roll_stable: stable,
             loll: false,
-        })
+        }
+    }
+}
+
+/// Newton's method for [`find_equilibrium`] from one start, its steps bounded
+/// (0.1 of the hull's size in heave, 5° in the angles) and halved until the
+/// residual falls; at most 200 steps.
+fn newton(
+    mesh: &Mesh,
+    mass: f64,
+    rho: f64,
+    r_g: &Vector3<f64>,
+    start: Position,
+) -> Result<Equilibrium, PhysicsError> {
+    let size = mesh.size();
+    let body = FloatingBody {
+        mesh,
+        mass,
+        rho,
+        r_g,
+        size,
     };
+    let max_heave_step = 0.1 * size;
+    let max_angle_step = 5f64.to_radians();
+    let (mut p, mut h, mut r) = body.wet_start(start, max_heave_step)?;
     for iteration in 0..200 {
         if !(r.iter().all(|v| v.is_finite()) && p.z.is_finite()) {
             return Err(PhysicsError::NonFinite("the equilibrium residual".into()));
         }
         if r.norm() < 1e-12 {
-            return converged(p, h, iteration);
+            return Ok(body.converged(p, h, iteration));
         }
-        let jac = jacobian(&p, &r)?;
+        let jac = body.jacobian(&p, &r)?;
         let no_waterplane = h.waterplane.area <= 1e-9 * size * size;
         let mut step = match jac.try_inverse() {
             Some(inv) if !no_waterplane => -(inv * r),
@@ -225,7 +247,7 @@ fn newton(
                 phi: p.phi + factor * step.y,
                 theta: p.theta + factor * step.z,
             };
-            if let Ok((hq, rq)) = eval(&q)
+            if let Ok((hq, rq)) = body.eval(&q)
                 && (rq.norm() < r.norm() || no_waterplane || factor < 1e-6)
             {
                 p = q;
@@ -244,7 +266,7 @@ fn newton(
         }
     }
     if r.norm() < 1e-9 {
-        return converged(p, h, 200);
+        return Ok(body.converged(p, h, 200));
     }
     Err(PhysicsError::NoSolution(format!(
         "no equilibrium found in 200 steps (residual {:.3e})",

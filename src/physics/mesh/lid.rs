@@ -151,67 +151,12 @@ pub fn closed_hydrostatics(
     let depth: Vec<f64> = super::map_vertices(&mesh.vertices, |v| r3.dot(v) + t);
     let size = mesh.size().max(1e-12);
     let chunks: Vec<Sums> = super::map_chunks(pieces.len().div_ceil(CHUNK), |c| {
-        let mut s = Sums::default();
-        let mut clipped: Vec<(Vector3<f64>, bool)> = Vec::with_capacity(10);
-        let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(10);
-        for k in c * CHUNK..((c + 1) * CHUNK).min(pieces.len()) {
-            let idx = pieces.piece(k);
-            let (lo, hi) = idx
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &i| {
-                    let d = depth[i as usize];
-                    (l.min(d), h.max(d))
-                });
-            if lo > 0.0 {
-                s.volume += pieces.volume[k];
-                for q in 0..3 {
-                    s.moment[q] += pieces.moment[k][q];
-                }
-                s.wetted += pieces.area[k];
-                continue;
-            }
-            // Dry, or lying in the water plane itself (part of the lid).
-            if hi < 0.0 || (lo == 0.0 && hi == 0.0) {
-                continue;
-            }
-            // Clip to the wet side, marking the points on the plane.
-            clipped.clear();
-            let n = idx.len();
-            for i in 0..n {
-                let (a, b) = (
-                    idx[i] as usize,
-                    idx[if i + 1 == n { 0 } else { i + 1 }] as usize,
-                );
-                let (da, db) = (depth[a], depth[b]);
-                if da >= 0.0 {
-                    clipped.push((mesh.vertices[a], da == 0.0));
-                }
-                if (da >= 0.0) != (db >= 0.0) && da != 0.0 && db != 0.0 {
-                    let u = da / (da - db);
-                    let p = mesh.vertices[a] + (mesh.vertices[b] - mesh.vertices[a]) * u;
-                    clipped.push((p, true));
-                }
-            }
-            if clipped.len() < 3 {
-                continue;
-            }
-            pts.clear();
-            pts.extend(clipped.iter().map(|c| c.0));
-            let (area, volume, moment) = polygon_integrals(&pts, &pieces.normal[k]);
-            s.volume += volume;
-            for (total, m) in s.moment.iter_mut().zip(moment) {
-                *total += m;
-            }
-            s.wetted += area;
-            let m = clipped.len();
-            for i in 0..m {
-                let j = if i + 1 == m { 0 } else { i + 1 };
-                if clipped[i].1 && clipped[j].1 {
-                    s.segments.push([clipped[i].0, clipped[j].0]);
-                }
-            }
-        }
-        s
+        wet_sums(
+            mesh,
+            &pieces,
+            &depth,
+            c * CHUNK..((c + 1) * CHUNK).min(pieces.len()),
+        )
     });
     let mut volume = 0.0;
     let mut moment = [0.0; 3];
@@ -223,40 +168,14 @@ pub fn closed_hydrostatics(
         }
         wetted += s.wetted;
     }
-    // The lid: outward normal up (−r3 in BODY axes), traversed against the
-    // wetted faces' waterline edges; a fan from O, the plane's point nearest CO.
-    let lid_normal = -r3;
-    let origin = -t * r3;
-    let earth = |p: &Vector3<f64>| Vector3::new(r1.dot(p), r2.dot(p), 0.0);
-    let origin_e = earth(&origin);
-    let mut lid_q = [0.0; 3];
-    let mut wp = [0.0; 6];
-    let (mut xr, mut yr) = (
-        (f64::INFINITY, f64::NEG_INFINITY),
-        (f64::INFINITY, f64::NEG_INFINITY),
+    let lid = LidSums::of(
+        chunks.iter().flat_map(|s| s.segments.iter()),
+        [r1, r2, r3],
+        t,
     );
-    for [p, q] in chunks.iter().flat_map(|s| s.segments.iter()) {
-        let s = 0.5 * (q - origin).cross(&(p - origin)).dot(&lid_normal);
-        let m = triangle_moments([origin, *q, *p], s);
-        for c in 0..3 {
-            lid_q[c] += m[3 + c];
-        }
-        let (pe, qe) = (earth(p), earth(q));
-        let me = triangle_moments([origin_e, qe, pe], s);
-        wp[0] += s;
-        wp[1] += me[0];
-        wp[2] += me[1];
-        wp[3] += me[3];
-        wp[4] += me[4];
-        wp[5] += me[6];
-        for e in [pe, qe] {
-            xr = (xr.0.min(e.x), xr.1.max(e.x));
-            yr = (yr.0.min(e.y), yr.1.max(e.y));
-        }
-    }
-    volume += lid_normal.dot(&origin) * wp[0] / 3.0;
-    for c in 0..3 {
-        moment[c] += 0.5 * lid_normal[c] * lid_q[c];
+    volume += lid.volume;
+    for (total, m) in moment.iter_mut().zip(lid.moment) {
+        *total += m;
     }
     if volume.is_nan() || volume <= 1e-12 * size.powi(3) {
         return Err(PhysicsError::NoSolution(
@@ -265,11 +184,13 @@ pub fn closed_hydrostatics(
         ));
     }
     let centre_body = Vector3::new(moment[0], moment[1], moment[2]) / volume;
+    let wp = lid.waterplane;
     let waterplane = if wp[0] > 1e-12 * size * size {
         Waterplane::from_moments_about_co(wp[0], wp[1], wp[2], wp[3], wp[4], wp[5])
     } else {
         Waterplane::none()
     };
+    let (xr, yr) = (lid.x_range, lid.y_range);
     let has_waterline = xr.1 >= xr.0;
     Ok(MeshHydrostatics {
         volumes: [volume; 3],
@@ -281,4 +202,140 @@ pub fn closed_hydrostatics(
         waterline_breadth: if has_waterline { yr.1 - yr.0 } else { 0.0 },
         draft: depth.iter().copied().fold(0.0, f64::max),
     })
+}
+
+/// The sums of the pieces `range` under the water at vertex depths `depth`:
+/// a piece wholly wet adds its precomputed integrals, a piece the water cuts
+/// is clipped to its wet side, and the clipped edges on the plane are kept
+/// as waterline segments for the lid.
+fn wet_sums(
+    mesh: &Mesh,
+    pieces: &PlanarPieces,
+    depth: &[f64],
+    range: std::ops::Range<usize>,
+) -> Sums {
+    let mut s = Sums::default();
+    let mut clipped: Vec<(Vector3<f64>, bool)> = Vec::with_capacity(10);
+    let mut pts: Vec<Vector3<f64>> = Vec::with_capacity(10);
+    for k in range {
+        let idx = pieces.piece(k);
+        let (lo, hi) = idx
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &i| {
+                let d = depth[i as usize];
+                (l.min(d), h.max(d))
+            });
+        if lo > 0.0 {
+            s.volume += pieces.volume[k];
+            for q in 0..3 {
+                s.moment[q] += pieces.moment[k][q];
+            }
+            s.wetted += pieces.area[k];
+            continue;
+        }
+        // Dry, or lying in the water plane itself (part of the lid).
+        if hi < 0.0 || (lo == 0.0 && hi == 0.0) {
+            continue;
+        }
+        // Clip to the wet side, marking the points on the plane.
+        clipped.clear();
+        let n = idx.len();
+        for i in 0..n {
+            let (a, b) = (
+                idx[i] as usize,
+                idx[if i + 1 == n { 0 } else { i + 1 }] as usize,
+            );
+            let (da, db) = (depth[a], depth[b]);
+            if da >= 0.0 {
+                clipped.push((mesh.vertices[a], da == 0.0));
+            }
+            if (da >= 0.0) != (db >= 0.0) && da != 0.0 && db != 0.0 {
+                let u = da / (da - db);
+                let p = mesh.vertices[a] + (mesh.vertices[b] - mesh.vertices[a]) * u;
+                clipped.push((p, true));
+            }
+        }
+        if clipped.len() < 3 {
+            continue;
+        }
+        pts.clear();
+        pts.extend(clipped.iter().map(|c| c.0));
+        let (area, volume, moment) = polygon_integrals(&pts, &pieces.normal[k]);
+        s.volume += volume;
+        for (total, m) in s.moment.iter_mut().zip(moment) {
+            *total += m;
+        }
+        s.wetted += area;
+        let m = clipped.len();
+        for i in 0..m {
+            let j = if i + 1 == m { 0 } else { i + 1 };
+            if clipped[i].1 && clipped[j].1 {
+                s.segments.push([clipped[i].0, clipped[j].0]);
+            }
+        }
+    }
+    s
+}
+
+/// The lid's share of the closed-surface integrals and the waterplane's
+/// moments, from the waterline segments.
+struct LidSums {
+    /// ⅓∫r·n dS over the lid.
+    volume: f64,
+    /// ½∫(x² n_x, y² n_y, z² n_z) dS over the lid.
+    moment: [f64; 3],
+    /// Area and first and second moments about CO in the plane's axes, as
+    /// [`Waterplane::from_moments_about_co`] takes them.
+    waterplane: [f64; 6],
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+}
+
+impl LidSums {
+    /// The lid: outward normal up (−r3 in BODY axes), traversed against the
+    /// wetted faces' waterline edges; a fan from O, the plane's point nearest
+    /// CO. `rows` are the rotation's rows, `t` the heave.
+    fn of<'a>(
+        segments: impl Iterator<Item = &'a [Vector3<f64>; 2]>,
+        rows: [Vector3<f64>; 3],
+        t: f64,
+    ) -> LidSums {
+        let [r1, r2, r3] = rows;
+        let lid_normal = -r3;
+        let origin = -t * r3;
+        let earth = |p: &Vector3<f64>| Vector3::new(r1.dot(p), r2.dot(p), 0.0);
+        let origin_e = earth(&origin);
+        let mut lid_q = [0.0; 3];
+        let mut wp = [0.0; 6];
+        let (mut xr, mut yr) = (
+            (f64::INFINITY, f64::NEG_INFINITY),
+            (f64::INFINITY, f64::NEG_INFINITY),
+        );
+        for [p, q] in segments {
+            let s = 0.5 * (q - origin).cross(&(p - origin)).dot(&lid_normal);
+            let m = triangle_moments([origin, *q, *p], s);
+            for c in 0..3 {
+                lid_q[c] += m[3 + c];
+            }
+            let (pe, qe) = (earth(p), earth(q));
+            let me = triangle_moments([origin_e, qe, pe], s);
+            wp[0] += s;
+            wp[1] += me[0];
+            wp[2] += me[1];
+            wp[3] += me[3];
+            wp[4] += me[4];
+            wp[5] += me[6];
+            for e in [pe, qe] {
+                xr = (xr.0.min(e.x), xr.1.max(e.x));
+                yr = (yr.0.min(e.y), yr.1.max(e.y));
+            }
+        }
+        LidSums {
+            volume: lid_normal.dot(&origin) * wp[0] / 3.0,
+            moment: [0, 1, 2].map(|c| 0.5 * lid_normal[c] * lid_q[c]),
+            waterplane: wp,
+            x_range: xr,
+            y_range: yr,
+        }
+    }
 }
