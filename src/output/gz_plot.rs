@@ -3,6 +3,7 @@
 use super::plot::{PALETTE, tick_label};
 use crate::physics::large_angle::GzCurve;
 use crate::physics::large_angle::criteria::Weather;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 // Okabe–Ito, as every plot: blue for GZ, vermillion for the weather levers
@@ -42,6 +43,49 @@ pub fn write_gz_svg(path: &Path, fig: &GzFigure) -> Result<(), String> {
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 
+type Panel<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A panel's chart: its caption, its ranges (heel in degrees, lever in
+/// metres), and its grid labelled every 10° and 0.1 m.
+fn panel_chart<'a, 'b>(
+    area: &'a Area<'b>,
+    caption: &str,
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+    y_desc: &str,
+) -> Result<Panel<'a, 'b>, String> {
+    let mut chart = ChartBuilder::on(area)
+        .margin(14)
+        .margin_right(30)
+        .x_label_area_size(36)
+        .y_label_area_size(64)
+        .caption(caption, ("sans-serif", 16))
+        .build_cartesian_2d(x, y)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("heel φ (°)")
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| tick_label(*v, 10.0))
+        .y_label_formatter(&|v| tick_label(*v, 0.1))
+        .draw()
+        .map_err(err)?;
+    Ok(chart)
+}
+
+/// The panel's legend at `position`, on a near-white ground.
+fn draw_series_labels<'a, 'b: 'a>(
+    chart: &mut Panel<'a, 'b>,
+    position: SeriesLabelPosition,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)
+}
+
 /// The GZ curve with the GM slope, the 30° and 40° marks, the deck-edge and
 /// flooding angles, and the area to 40° or flooding shaded.
 fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
@@ -54,22 +98,12 @@ fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
     let pad = 0.08 * (y_hi - y_lo).max(0.05);
     y_lo -= pad;
     y_hi += pad;
-    let mut chart = ChartBuilder::on(area)
-        .margin(14)
-        .margin_right(30)
-        .x_label_area_size(36)
-        .y_label_area_size(64)
-        .caption("righting lever at free trim", ("sans-serif", 16))
-        .build_cartesian_2d(0.0..x_max, y_lo..y_hi)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("heel φ (°)")
-        .y_desc("GZ corrected (m)")
-        .x_label_formatter(&|v| tick_label(*v, 10.0))
-        .y_label_formatter(&|v| tick_label(*v, 0.1))
-        .draw()
-        .map_err(err)?;
+    let mut chart = panel_chart(
+        area,
+        "righting lever at free trim",
+        (0.0..x_max, y_lo..y_hi),
+        "GZ corrected (m)",
+    )?;
     let limit = fig.flooding_deg.unwrap_or(40.0).min(40.0);
     let shaded: Vec<(f64, f64)> = (0..=200)
         .map(|k| limit * k as f64 / 200.0)
@@ -139,13 +173,7 @@ fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
             .label(format!("GZ max {y:.3} m at {x:.1}°"))
             .legend(|(x, y)| Circle::new((x + 9, y), 4, ACCENT.filled()));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    draw_series_labels(&mut chart, SeriesLabelPosition::LowerLeft)?;
 
     Ok(())
 }
@@ -163,22 +191,12 @@ fn draw_weather_panel(area: &Area, fig: &GzFigure, w: &Weather) -> Result<(), St
         .iter()
         .fold((0.0f64, w.lw2), |(l, h), p| (l.min(p.1), h.max(p.1)));
     let pad = 0.08 * (hi - lo).max(0.05);
-    let mut chart = ChartBuilder::on(area)
-        .margin(14)
-        .margin_right(30)
-        .x_label_area_size(36)
-        .y_label_area_size(64)
-        .caption("severe wind and rolling (IS Code 2.3)", ("sans-serif", 16))
-        .build_cartesian_2d(from.to_degrees()..to.to_degrees(), (lo - pad)..(hi + pad))
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("heel φ (°)")
-        .y_desc("lever (m)")
-        .x_label_formatter(&|v| tick_label(*v, 10.0))
-        .y_label_formatter(&|v| tick_label(*v, 0.1))
-        .draw()
-        .map_err(err)?;
+    let mut chart = panel_chart(
+        area,
+        "severe wind and rolling (IS Code 2.3)",
+        (from.to_degrees()..to.to_degrees(), (lo - pad)..(hi + pad)),
+        "lever (m)",
+    )?;
     let band = |a: f64, b: f64| -> Vec<(f64, f64)> {
         let mut poly: Vec<(f64, f64)> = (0..=100)
             .map(|k| a + (b - a) * k as f64 / 100.0)
@@ -250,13 +268,7 @@ fn draw_weather_panel(area: &Area, fig: &GzFigure, w: &Weather) -> Result<(), St
             )))
             .map_err(err)?;
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
+    draw_series_labels(&mut chart, SeriesLabelPosition::UpperLeft)?;
     Ok(())
 }
 

@@ -280,20 +280,7 @@ fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Resul
         for (k, line) in chart.lines.iter().enumerate() {
             let (colour, dash) = style(k, line.style);
             draw_line(&mut c, &line.points, colour, dash, 2)?;
-            let label = match hidden.iter().find(|(later, _)| *later == k) {
-                // Said in the legend, within its width (26 characters):
-                // by name, or by its row.
-                Some((_, earlier)) => {
-                    let named = format!("{} (on {})", line.label, chart.lines[*earlier].label);
-                    if named.chars().count() <= 26 {
-                        named
-                    } else {
-                        format!("{} (on row {})", line.label, earlier + 1)
-                    }
-                }
-                None => line.label.clone(),
-            };
-            legend.push((label, colour, dash, 2));
+            legend.push((legend_label(&chart.lines, &hidden, k), colour, dash, 2));
         }
         // Targets thin and dotted, in the colour of their line.
         for (k, target) in chart.targets.iter().enumerate() {
@@ -304,6 +291,24 @@ fn draw(svg: &mut String, figure: &Figure, (width, height): (u32, u32)) -> Resul
         draw_legend(&legend_area, &legend, &chart.events, x_step)?;
     }
     root.present().map_err(err)
+}
+
+/// Line `k`'s legend label; a line that lies on an earlier one
+/// (`hidden`: (later, earlier) pairs) says so within the legend's width (26
+/// characters): by the earlier one's name, or by its row.
+fn legend_label(lines: &[Line], hidden: &[(usize, usize)], k: usize) -> String {
+    let line = &lines[k];
+    match hidden.iter().find(|(later, _)| *later == k) {
+        Some((_, earlier)) => {
+            let named = format!("{} (on {})", line.label, lines[*earlier].label);
+            if named.chars().count() <= 26 {
+                named
+            } else {
+                format!("{} (on row {})", line.label, earlier + 1)
+            }
+        }
+        None => line.label.clone(),
+    }
 }
 
 /// The x and y ranges of a chart: x the lines' own (no padding left of

@@ -215,41 +215,8 @@ pub fn trim_volumes(
         .chain(upper.iter())
         .fold(0.0f64, |m, v| m.max(v.abs()))
         .max(1e-9);
-    let m = &w * h * s;
-    let identity = DMatrix::<f64>::identity(n, n);
-    // Bounds as A x ≤ b: x ≤ upper/s and −x ≤ −lower/s.
-    let bounds_a = DMatrix::from_fn(2 * n, n, |r, c| {
-        if r < n {
-            identity[(r, c)]
-        } else {
-            -identity[(r - n, c)]
-        }
-    });
-    let bounds_b = DVector::from_fn(2 * n, |r, _| {
-        if r < n {
-            upper[r] / s
-        } else {
-            -lower[r - n] / s
-        }
-    });
-    let p1 = m.transpose() * &m;
-    let q1 = -(m.transpose() * &t);
-    let x1 = solve_qp(&p1, &q1, &bounds_a, &bounds_b)?;
-    let reached = &m * &x1;
-    // Stage 2: least water, keeping the reached load (within the solver's accuracy).
-    let kept = 1e-7 * t.norm().max(reached.norm()).max(1e-12);
-    let mut a2 = DMatrix::zeros(2 * n + 6, n);
-    let mut b2 = DVector::zeros(2 * n + 6);
-    a2.view_mut((0, 0), (2 * n, n)).copy_from(&bounds_a);
-    b2.rows_mut(0, 2 * n).copy_from(&bounds_b);
-    a2.view_mut((2 * n, 0), (3, n)).copy_from(&m);
-    a2.view_mut((2 * n + 3, 0), (3, n)).copy_from(&(-&m));
-    for r in 0..3 {
-        b2[2 * n + r] = reached[r] + kept;
-        b2[2 * n + 3 + r] = -reached[r] + kept;
-    }
-    let x2 = solve_qp(&identity, &DVector::zeros(n), &a2, &b2).unwrap_or(x1);
-    let interior = DVector::from_fn(n, |i, _| (x2[i] * s).clamp(lower[i], upper[i]));
+    let interior = lexicographic_qp(&(&w * h * s), &t, &(lower / s), &(upper / s))? * s;
+    let interior = DVector::from_fn(n, |i, _| interior[i].clamp(lower[i], upper[i]));
     // An interior-point answer approaches its active bounds only to within the
     // solver's tolerance. Polish it on the active set: tanks within a band of a
     // limit are put on it, and the free tanks take the lexicographic answer
@@ -275,6 +242,44 @@ pub fn trim_volumes(
         at_limit,
         out_of_reach,
     })
+}
+
+/// The two stages of [`trim_volumes`]' bounded problem in dimensionless
+/// variables lower ≤ x ≤ upper: first min ‖M x − t‖², then, keeping the load
+/// M x reached (within the solver's accuracy), min ‖x‖² (least water).
+fn lexicographic_qp(
+    m: &DMatrix<f64>,
+    t: &DVector<f64>,
+    lower: &DVector<f64>,
+    upper: &DVector<f64>,
+) -> Result<DVector<f64>, PhysicsError> {
+    let n = m.ncols();
+    let identity = DMatrix::<f64>::identity(n, n);
+    // Bounds as A x ≤ b: x ≤ upper and −x ≤ −lower.
+    let bounds_a = DMatrix::from_fn(2 * n, n, |r, c| {
+        if r < n {
+            identity[(r, c)]
+        } else {
+            -identity[(r - n, c)]
+        }
+    });
+    let bounds_b = DVector::from_fn(2 * n, |r, _| if r < n { upper[r] } else { -lower[r - n] });
+    let p1 = m.transpose() * m;
+    let q1 = -(m.transpose() * t);
+    let x1 = solve_qp(&p1, &q1, &bounds_a, &bounds_b)?;
+    let reached = m * &x1;
+    let kept = 1e-7 * t.norm().max(reached.norm()).max(1e-12);
+    let mut a2 = DMatrix::zeros(2 * n + 6, n);
+    let mut b2 = DVector::zeros(2 * n + 6);
+    a2.view_mut((0, 0), (2 * n, n)).copy_from(&bounds_a);
+    b2.rows_mut(0, 2 * n).copy_from(&bounds_b);
+    a2.view_mut((2 * n, 0), (3, n)).copy_from(m);
+    a2.view_mut((2 * n + 3, 0), (3, n)).copy_from(&(-m));
+    for r in 0..3 {
+        b2[2 * n + r] = reached[r] + kept;
+        b2[2 * n + 3 + r] = -reached[r] + kept;
+    }
+    Ok(solve_qp(&identity, &DVector::zeros(n), &a2, &b2).unwrap_or(x1))
 }
 
 /// What "the trim is met" means: the weighted residual ‖W (H ΔV − y)‖ within

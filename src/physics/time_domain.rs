@@ -319,7 +319,6 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
         &motion.mass,
         omega,
     );
-    let mut notices = vec![];
     let mut consistency = None;
     let (trace, memory) = match request.radiation {
         Radiation::Cummins { memory } => {
@@ -350,17 +349,7 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
             (trace, None)
         }
     };
-    if model != RestoringModel::Mesh {
-        let (roll, pitch) = largest_rotations(&trace);
-        let largest = roll.max(pitch).to_degrees();
-        if largest > SMALL_ANGLE_LIMIT_DEG {
-            notices.push(Notice::Warning(format!(
-                "{} reaches {largest:.1}° on the {} restoring, which holds for small angles (to about {SMALL_ANGLE_LIMIT_DEG}°); a closed [hull] mesh gives --restoring mesh, exact at any angle",
-                if roll >= pitch { "roll" } else { "pitch" },
-                model.name()
-            )));
-        }
-    }
+    let notices = small_angle_notice(model, &trace).into_iter().collect();
     let summary = summarise(&trace, motion_scale, forcing.is_some());
     Ok(RunResult {
         trace,
@@ -369,6 +358,23 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
         summary,
         consistency,
         notices,
+    })
+}
+
+/// A warning when a restoring of formulas (small angles) was taken past
+/// [`SMALL_ANGLE_LIMIT_DEG`] in roll or pitch.
+fn small_angle_notice(model: RestoringModel, trace: &Trace) -> Option<Notice> {
+    if model == RestoringModel::Mesh {
+        return None;
+    }
+    let (roll, pitch) = largest_rotations(trace);
+    let largest = roll.max(pitch).to_degrees();
+    (largest > SMALL_ANGLE_LIMIT_DEG).then(|| {
+        Notice::Warning(format!(
+            "{} reaches {largest:.1}° on the {} restoring, which holds for small angles (to about {SMALL_ANGLE_LIMIT_DEG}°); a closed [hull] mesh gives --restoring mesh, exact at any angle",
+            if roll >= pitch { "roll" } else { "pitch" },
+            model.name()
+        ))
     })
 }
 

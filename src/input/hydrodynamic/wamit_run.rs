@@ -133,12 +133,7 @@ fn read_wamit_files(
         None => need(summary.gravity, "Gravity:")?,
     };
     let volume = need(summary.volume(), "Volumes (VOLX,VOLY,VOLZ):")? * ulen.powi(3);
-    if !(volume > 0.0 && volume.is_finite()) {
-        return Err(InputError::new(
-            &out_path,
-            format!("Volumes: expected a positive displaced volume, got {volume} m³"),
-        ));
-    }
+    let volume = positive_volume(&out_path, volume)?;
     let cb = summary
         .centre_of_buoyancy_body()
         .ok_or_else(|| InputError::new(&out_path, "no 'Center of Buoyancy' line found"))?
@@ -168,6 +163,18 @@ fn read_wamit_files(
         notes,
     };
     Ok((run, origin))
+}
+
+/// The displaced volume the run log states (m³), which must be positive.
+fn positive_volume(out_path: &Path, volume: f64) -> Result<f64, InputError> {
+    if volume > 0.0 && volume.is_finite() {
+        Ok(volume)
+    } else {
+        Err(InputError::new(
+            out_path,
+            format!("Volumes: expected a positive displaced volume, got {volume} m³"),
+        ))
+    }
 }
 
 /// The body's water density, centre of gravity, mass, mass matrix and
@@ -307,6 +314,33 @@ fn check_exported_counts(
 /// Reads one of the run's files by extension: its path and text.
 type RunFileReader<'a> = dyn Fn(&str) -> Result<(PathBuf, String), InputError> + 'a;
 
+/// The note that says where a run without its `.out` takes what WAMIT did
+/// not write.
+fn data_source_note(
+    vessel_path: &Path,
+    stem: &Path,
+    body: Option<usize>,
+    has_control: bool,
+) -> String {
+    match body {
+        None if has_control => format!(
+            "{}: no .out beside the .frc: the displaced volume (m/ρ unless given) and the centre of buoyancy come from {}",
+            stem.display(),
+            vessel_path.display()
+        ),
+        Some(k) => format!(
+            "{}: body {k} alone, the other bodies held fixed (their couplings left out); its mass, centres and inertia come from {}",
+            stem.display(),
+            vessel_path.display()
+        ),
+        None => format!(
+            "{}: no .out or .frc beside the .1 and .hst (a WAMIT-format export): mass, centres and inertia come from {}",
+            stem.display(),
+            vessel_path.display()
+        ),
+    }
+}
+
 /// A run of `.1` and `.hst` without a `.out` (a WAMIT-format export of
 /// another code, or `hydro export`'s): ρ and g from the vessel file's
 /// environment, else the `.frc`'s ρ, else 1025 kg/m³ and 9.81 m/s² (said in a
@@ -347,23 +381,7 @@ fn coefficients_only(
     };
     let (hst_path, hst_text) = read("hst")?;
     let hst = wamit::parse_hst_body(&hst_path, &hst_text, body)?;
-    let mut notes = vec![match body {
-        None if frc.is_some() => format!(
-            "{}: no .out beside the .frc: the displaced volume (m/ρ unless given) and the centre of buoyancy come from {}",
-            stem.display(),
-            vessel_path.display()
-        ),
-        Some(k) => format!(
-            "{}: body {k} alone, the other bodies held fixed (their couplings left out); its mass, centres and inertia come from {}",
-            stem.display(),
-            vessel_path.display()
-        ),
-        None => format!(
-            "{}: no .out or .frc beside the .1 and .hst (a WAMIT-format export): mass, centres and inertia come from {}",
-            stem.display(),
-            vessel_path.display()
-        ),
-    }];
+    let mut notes = vec![data_source_note(vessel_path, stem, body, frc.is_some())];
     let defaults = crate::physics::vessel::Environment::default();
     let rho = env
         .and_then(|e| e.rho)

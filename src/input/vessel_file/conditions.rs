@@ -93,51 +93,7 @@ pub(super) fn build_conditions(
     let mut said: Vec<String> = Vec::new();
     for (k, cond) in h.condition.iter().enumerate() {
         let field = format!("hydrodynamics.condition[{k}]");
-        let draft = cond.draft.ok_or_else(|| {
-            c.fail(
-                &format!("{field}.draft"),
-                "missing: expected the condition's draught (m)",
-            )
-        })?;
-        let draft = c.positive(&format!("{field}.draft"), draft)?;
-        if !cond.condition.is_empty() {
-            return Err(c.fail(
-                &format!("{field}.condition"),
-                "a condition cannot hold conditions",
-            ));
-        }
-        let mut f = file.clone();
-        let mut data = cond.clone();
-        macro_rules! take_section {
-            ($($name:ident),*) => {$(
-                if let Some(s) = data.$name.take() {
-                    f.$name = Some(s);
-                }
-            )*};
-        }
-        take_section!(
-            particulars,
-            gravity,
-            buoyancy,
-            waterplane,
-            metacentric,
-            inertia
-        );
-        data.draft = None;
-        // The condition's draught is the file's for it (heights above the keel
-        // are measured from it).
-        if let Some(p) = f.particulars.as_mut() {
-            match (p.draft, &cond.particulars) {
-                (Some(d), Some(_)) if d != draft => {
-                    return Err(c.fail(
-                        &format!("{field}.particulars.draft"),
-                        format!("{d} m differs from the condition's draft {draft} m"),
-                    ));
-                }
-                _ => p.draft = Some(draft),
-            }
-        }
-        f.hydrodynamics = Some(data);
+        let (f, draft) = condition_file(&c, &file, &field, cond)?;
         let loaded = build(path, f).map_err(|e| within(e, path, &field))?;
         let dynamics = loaded
             .dynamics
@@ -185,6 +141,63 @@ pub(super) fn build_conditions(
     conditions.sort_by(|a, b| a.draft.total_cmp(&b.draft));
     base.conditions = conditions;
     Ok(base)
+}
+
+/// The vessel file of one condition: the file with the condition's sections
+/// in place of its own and its draught as the particulars' draught, and that
+/// draught.
+fn condition_file(
+    c: &Check,
+    file: &VesselFile,
+    field: &str,
+    cond: &HydrodynamicsSection,
+) -> Result<(VesselFile, f64), InputError> {
+    let draft = cond.draft.ok_or_else(|| {
+        c.fail(
+            &format!("{field}.draft"),
+            "missing: expected the condition's draught (m)",
+        )
+    })?;
+    let draft = c.positive(&format!("{field}.draft"), draft)?;
+    if !cond.condition.is_empty() {
+        return Err(c.fail(
+            &format!("{field}.condition"),
+            "a condition cannot hold conditions",
+        ));
+    }
+    let mut f = file.clone();
+    let mut data = cond.clone();
+    macro_rules! take_section {
+        ($($name:ident),*) => {$(
+            if let Some(s) = data.$name.take() {
+                f.$name = Some(s);
+            }
+        )*};
+    }
+    take_section!(
+        particulars,
+        gravity,
+        buoyancy,
+        waterplane,
+        metacentric,
+        inertia
+    );
+    data.draft = None;
+    // The condition's draught is the file's for it (heights above the keel
+    // are measured from it).
+    if let Some(p) = f.particulars.as_mut() {
+        match (p.draft, &cond.particulars) {
+            (Some(d), Some(_)) if d != draft => {
+                return Err(c.fail(
+                    &format!("{field}.particulars.draft"),
+                    format!("{d} m differs from the condition's draft {draft} m"),
+                ));
+            }
+            _ => p.draft = Some(draft),
+        }
+    }
+    f.hydrodynamics = Some(data);
+    Ok((f, draft))
 }
 
 /// An error of condition `field`'s build names the condition, when it is the

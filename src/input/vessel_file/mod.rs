@@ -101,7 +101,6 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     if file.name.trim().is_empty() {
         return Err(c.fail("name", "expected a non-empty name"));
     }
-    let hydro = file.hydrodynamics.as_ref();
     let (wamit_run, run_name) = hydrodynamic_run(&c, path, &file)?;
     if let Some(run) = &wamit_run {
         notes.extend(run.notes.iter().cloned());
@@ -111,18 +110,11 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     let given = given_particulars(&c, &file)?;
     let (particulars, draft) = (given.particulars, given.draft);
     let (hull_mesh, hull) = hull_at_rest(path, &file)?;
-    let volume_in = given.volume_in(rho, g).or(hull.as_ref().map(|h| h.volume));
     let mass_in = given.mass_in(g);
-    let body = hydro.and_then(|h| h.body);
-    let (mass, volume) = mass_and_volume(
-        &c,
-        kind,
-        (mass_in, volume_in),
-        wamit_run.as_ref(),
-        rho,
-        body,
-    )?;
-
+    let volume_in = given.volume_in(rho, g).or(hull.as_ref().map(|h| h.volume));
+    let body = file.hydrodynamics.as_ref().and_then(|h| h.body);
+    let run = wamit_run.as_ref();
+    let (mass, volume) = mass_and_volume(&c, kind, (mass_in, volume_in), run, rho, body)?;
     let cg = centre_of_gravity(&c, &file, draft, wamit_run.as_ref())?;
     let Centres {
         waterplane,
@@ -136,10 +128,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         (rho * g, mass * g, &cg),
         &mut notes,
     )?;
-    let m = file.metacentric.as_ref();
-    let given_gm_t = c.opt("metacentric.gm_t", m.and_then(|m| m.gm_t), Check::finite)?;
-    let given_gm_l = c.opt("metacentric.gm_l", m.and_then(|m| m.gm_l), Check::finite)?;
-
+    let (given_gm_t, given_gm_l) = given_metacentric_heights(&c, &file)?;
     let tanks = (file.tank.iter().enumerate())
         .map(|(i, t)| build_tank(&c, i, t, particulars))
         .collect::<Result<Vec<_>, _>>()?;
@@ -195,6 +184,18 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         rigid_body_mass,
         hull: hull_mesh,
     })
+}
+
+/// GM_T and GM_L as the file states them (`[metacentric]`), to compare.
+fn given_metacentric_heights(
+    c: &Check,
+    file: &VesselFile,
+) -> Result<(Option<f64>, Option<f64>), InputError> {
+    let m = file.metacentric.as_ref();
+    Ok((
+        c.opt("metacentric.gm_t", m.and_then(|m| m.gm_t), Check::finite)?,
+        c.opt("metacentric.gm_l", m.and_then(|m| m.gm_l), Check::finite)?,
+    ))
 }
 
 /// The waterplane, the centre of buoyancy and the area table of a vessel.

@@ -53,6 +53,57 @@ pub(super) fn hull_hydrostatics(
     Ok((mesh_path, mesh, at_rest))
 }
 
+/// The direct form: area, I_T and I_L given (LCF, TCF and I_xy optional).
+fn direct_waterplane(c: &Check, w: &WaterplaneSection) -> Result<Waterplane, InputError> {
+    let need = |field: &str, v: Option<f64>| {
+        v.ok_or_else(|| {
+            c.fail(
+                &format!("waterplane.{field}"),
+                "missing: the direct form needs area, i_t and i_l",
+            )
+        })
+    };
+    Ok(Waterplane {
+        area: c.positive("waterplane.area", need("area", w.area)?)?,
+        lcf: c
+            .opt("waterplane.lcf", w.lcf, Check::finite)?
+            .unwrap_or(0.0),
+        tcf: c
+            .opt("waterplane.tcf", w.tcf, Check::finite)?
+            .unwrap_or(0.0),
+        transverse_inertia: c.positive("waterplane.i_t", need("i_t", w.i_t)?)?,
+        longitudinal_inertia: c.positive("waterplane.i_l", need("i_l", w.i_l)?)?,
+        product_inertia: c
+            .opt("waterplane.i_xy", w.i_xy, Check::finite)?
+            .unwrap_or(0.0),
+        is_upper_bound: false,
+    })
+}
+
+/// The outline form: a polygon (x, y), or its starboard half when `half`.
+fn outline_waterplane(
+    c: &Check,
+    points: &[[f64; 2]],
+    half: bool,
+) -> Result<Waterplane, InputError> {
+    for (i, p) in points.iter().enumerate() {
+        c.finite(&format!("waterplane.outline[{i}]"), p[0])?;
+        c.finite(&format!("waterplane.outline[{i}]"), p[1])?;
+        if half && p[1] < 0.0 {
+            return Err(c.fail(
+                &format!("waterplane.outline[{i}]"),
+                format!("a starboard half needs y ≥ 0, got {}", p[1]),
+            ));
+        }
+    }
+    let full = if half {
+        waterplane::mirror_starboard_half(points)
+    } else {
+        points.to_vec()
+    };
+    waterplane::from_polygon(&full).map_err(|e| c.fail("waterplane.outline", e.to_string()))
+}
+
 pub(super) fn build_waterplane(
     c: &Check,
     w: &WaterplaneSection,
@@ -81,48 +132,10 @@ pub(super) fn build_waterplane(
         })
     };
     if direct {
-        let need = |field: &str, v: Option<f64>| {
-            v.ok_or_else(|| {
-                c.fail(
-                    &format!("waterplane.{field}"),
-                    "missing: the direct form needs area, i_t and i_l",
-                )
-            })
-        };
-        return Ok(Waterplane {
-            area: c.positive("waterplane.area", need("area", w.area)?)?,
-            lcf: c
-                .opt("waterplane.lcf", w.lcf, Check::finite)?
-                .unwrap_or(0.0),
-            tcf: c
-                .opt("waterplane.tcf", w.tcf, Check::finite)?
-                .unwrap_or(0.0),
-            transverse_inertia: c.positive("waterplane.i_t", need("i_t", w.i_t)?)?,
-            longitudinal_inertia: c.positive("waterplane.i_l", need("i_l", w.i_l)?)?,
-            product_inertia: c
-                .opt("waterplane.i_xy", w.i_xy, Check::finite)?
-                .unwrap_or(0.0),
-            is_upper_bound: false,
-        });
+        return direct_waterplane(c, w);
     }
     if let Some(points) = &w.outline {
-        for (i, p) in points.iter().enumerate() {
-            c.finite(&format!("waterplane.outline[{i}]"), p[0])?;
-            c.finite(&format!("waterplane.outline[{i}]"), p[1])?;
-            if w.half == Some(true) && p[1] < 0.0 {
-                return Err(c.fail(
-                    &format!("waterplane.outline[{i}]"),
-                    format!("a starboard half needs y ≥ 0, got {}", p[1]),
-                ));
-            }
-        }
-        let full = if w.half == Some(true) {
-            waterplane::mirror_starboard_half(points)
-        } else {
-            points.clone()
-        };
-        return waterplane::from_polygon(&full)
-            .map_err(|e| c.fail("waterplane.outline", e.to_string()));
+        return outline_waterplane(c, points, w.half == Some(true));
     }
     if rectangle {
         let pp = need_pp("rectangle")?;

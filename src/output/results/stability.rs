@@ -6,7 +6,7 @@ use crate::output::Table;
 use crate::output::gz_plot::GzFigure;
 use crate::output::results::CommandOutput;
 use crate::physics::Vector3;
-use crate::physics::large_angle::criteria::Bound;
+use crate::physics::large_angle::criteria::{Bound, RuleResult, Weather};
 use crate::physics::large_angle::{GzPoint, LoadItem, StabilityAnalysis, kn};
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -210,6 +210,40 @@ fn heel(p: &Option<GzPoint>) -> Option<f64> {
     p.as_ref().map(|p| p.heel.to_degrees())
 }
 
+impl WeatherSummary {
+    fn of(w: &Weather) -> WeatherSummary {
+        let deg = f64::to_degrees;
+        WeatherSummary {
+            lw1_m: w.lw1,
+            lw2_m: w.lw2,
+            roll_period_s: w.roll_period,
+            theta0_deg: deg(w.theta0),
+            theta1_deg: deg(w.theta1),
+            theta2_deg: deg(w.theta2),
+            area_a_m_rad: w.area_a,
+            area_b_m_rad: w.area_b,
+        }
+    }
+}
+
+impl CriterionRow {
+    fn of(r: &RuleResult) -> CriterionRow {
+        debug_assert!(["m_rad", "m", "deg"].contains(&r.unit), "{}", r.unit);
+        CriterionRow {
+            rule: r.id.into(),
+            criterion: r.text.into(),
+            bound: match r.bound {
+                Bound::AtLeast => ">=",
+                Bound::AtMost => "<=",
+            }
+            .into(),
+            values: CriterionValues::of(r.unit, r.required, r.attained),
+            pass: r.pass,
+            unit: r.unit.into(),
+        }
+    }
+}
+
 impl StabilityOutput {
     pub fn new(case: &StabilityCase, a: &StabilityAnalysis) -> StabilityOutput {
         let t = &a.totals;
@@ -256,16 +290,7 @@ impl StabilityOutput {
             area_0_40_or_flooding_m_rad: a.assessment.area_0_40,
             area_30_40_or_flooding_m_rad: a.assessment.area_30_40,
             weather: match &a.weather {
-                Some(Ok(w)) => Some(WeatherSummary {
-                    lw1_m: w.lw1,
-                    lw2_m: w.lw2,
-                    roll_period_s: w.roll_period,
-                    theta0_deg: deg(w.theta0),
-                    theta1_deg: deg(w.theta1),
-                    theta2_deg: deg(w.theta2),
-                    area_a_m_rad: w.area_a,
-                    area_b_m_rad: w.area_b,
-                }),
+                Some(Ok(w)) => Some(WeatherSummary::of(w)),
                 _ => None,
             },
         };
@@ -293,26 +318,7 @@ impl StabilityOutput {
                 immersed_at_deg: heel(&im.point),
             })
             .collect();
-        let criteria = a
-            .results
-            .iter()
-            .map(|r| {
-                debug_assert!(["m_rad", "m", "deg"].contains(&r.unit), "{}", r.unit);
-                let values = CriterionValues::of(r.unit, r.required, r.attained);
-                CriterionRow {
-                    rule: r.id.into(),
-                    criterion: r.text.into(),
-                    bound: match r.bound {
-                        Bound::AtLeast => ">=",
-                        Bound::AtMost => "<=",
-                    }
-                    .into(),
-                    values,
-                    pass: r.pass,
-                    unit: r.unit.into(),
-                }
-            })
-            .collect();
+        let criteria = a.results.iter().map(CriterionRow::of).collect();
         StabilityOutput {
             vessel: case.name.to_string(),
             mesh: case.mesh.to_string(),

@@ -153,7 +153,7 @@ pub fn closed_hydrostatics(
     let chunks: Vec<Sums> = super::map_chunks(pieces.len().div_ceil(CHUNK), |c| {
         wet_sums(
             mesh,
-            &pieces,
+            pieces,
             &depth,
             c * CHUNK..((c + 1) * CHUNK).min(pieces.len()),
         )
