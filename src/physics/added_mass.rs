@@ -1,6 +1,25 @@
 //! Hydrodynamic coefficients as the natural-period, motion and Cummins
 //! problems read them: added mass A(ω) and potential damping B(ω) over
 //! frequency (with A(∞) where the run states it), or constant (reference §5).
+//!
+//! A table of two frequencies is linear between them and refused outside:
+//!
+//! ```
+//! use hydro::physics::added_mass::{AddedMass, FrequencyTable};
+//! use hydro::physics::Matrix6;
+//!
+//! let table = AddedMass::Table(FrequencyTable {
+//!     omega: vec![0.5, 1.5],
+//!     added_mass: vec![Matrix6::identity() * 2.0e6, Matrix6::identity() * 1.0e6],
+//!     damping: Vec::new(),
+//!     infinite_frequency: None,
+//! });
+//! let a = table.added_mass_at(1.0).unwrap();
+//! assert!((a[(2, 2)] - 1.5e6).abs() < 1e-6);
+//! assert_eq!(table.added_mass_at(2.0), None);
+//! // A table without damping has B = 0.
+//! assert_eq!(table.damping_at(1.0), Matrix6::zeros());
+//! ```
 
 use super::frames::matrix_about_point;
 use nalgebra::{Matrix6, Vector3};

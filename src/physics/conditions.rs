@@ -1,6 +1,32 @@
 //! Several loading conditions of one vessel, each with its own hydrodynamic
 //! data, and the oscillation problem between them (MSS `loadcond` draws the
 //! periods of such a set against the draught).
+//!
+//! Between conditions at 5 m and 7 m the problem at 6 m is their mean:
+//!
+//! ```
+//! use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
+//! use hydro::physics::periods::{AddedMass, OscillationProblem};
+//! use hydro::physics::Matrix6;
+//!
+//! let condition = |draft: f64, c33: f64| LoadingCondition {
+//!     draft,
+//!     problem: OscillationProblem {
+//!         restoring: Matrix6::from_diagonal_element(c33),
+//!         rigid_body_mass: Matrix6::identity() * 1.0e7,
+//!         added_mass: AddedMass::Constant {
+//!             added_mass: Matrix6::zeros(),
+//!             damping: Matrix6::zeros(),
+//!         },
+//!         external_damping: Matrix6::zeros(),
+//!     },
+//! };
+//! let conditions = [condition(5.0, 2.0e7), condition(7.0, 3.0e7)];
+//! let p = problem_at_draft(&conditions, 6.0).unwrap();
+//! assert!((p.restoring[(2, 2)] - 2.5e7).abs() < 1e-6);
+//! // Outside the conditions nothing is extrapolated.
+//! assert!(problem_at_draft(&conditions, 8.0).is_err());
+//! ```
 
 use super::PhysicsError;
 use super::periods::{AddedMass, FrequencyTable, OscillationProblem};

@@ -1,6 +1,24 @@
 //! The damped eigenproblem of reference §5 (slide 19), (G − ω² M + jω D) a = 0
 //! with D = B + B_V + K_d and G = C + K_p, solved as the quadratic eigenvalue
 //! problem (λ² M + λ D + G) x = 0 in its state-space companion form.
+//!
+//! One DOF, m = 2, k = 8 (ω_n = 2 rad/s) and d = 2ζω_n m with ζ = 0.1: λ =
+//! −ζω_n ± jω_n √(1 − ζ²):
+//!
+//! ```
+//! use hydro::physics::damped_modes::quadratic_eigenvalues;
+//! use nalgebra::DMatrix;
+//!
+//! let (m, k, zeta) = (2.0, 8.0, 0.1);
+//! let omega = (k / m as f64).sqrt();
+//! let d = 2.0 * zeta * omega * m;
+//! let one = |v: f64| DMatrix::from_element(1, 1, v);
+//! let lambdas = quadratic_eigenvalues(&one(m), &one(d), &one(k)).unwrap();
+//! for (re, im) in lambdas {
+//!     assert!((re + zeta * omega).abs() < 1e-12);
+//!     assert!((im.abs() - omega * (1.0 - zeta * zeta).sqrt()).abs() < 1e-12);
+//! }
+//! ```
 
 use super::PhysicsError;
 use super::linalg;

@@ -1,6 +1,20 @@
 //! Linear algebra that always ends: nalgebra's decompositions run until they
 //! converge unless told otherwise, and a NaN never converges. Every solver here
 //! checks its input is finite and bounds its iterations.
+//!
+//! A NaN is refused at once instead of iterating for ever; a wide matrix's
+//! pseudo-inverse is a right inverse:
+//!
+//! ```
+//! use hydro::physics::linalg::{eigenvalues, pseudo_inverse};
+//! use nalgebra::DMatrix;
+//!
+//! let m = DMatrix::from_row_slice(2, 3, &[1.0, 2.0, 3.0, -1.0, 0.5, 4.0]);
+//! let p = pseudo_inverse("m", &m, 1e-12).unwrap();
+//! assert!((&m * &p - DMatrix::identity(2, 2)).norm() < 1e-12);
+//! let broken = DMatrix::from_row_slice(2, 2, &[f64::NAN, 0.0, 0.0, 1.0]);
+//! assert!(eigenvalues("broken", &broken).is_err());
+//! ```
 
 use super::PhysicsError;
 use nalgebra::{DMatrix, SVD, Schur};

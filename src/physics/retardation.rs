@@ -8,6 +8,27 @@
 //! frequency-domain table gives both: B(ω) is taken piecewise linear between its
 //! frequencies (from B = 0 at ω = 0 when the table starts above 0) and zero
 //! beyond its last, and K is integrated exactly for that B.
+//!
+//! With B constant up to ω_c = 1 rad/s and zero beyond, K(t) = (2/π) B sin(ω_c t)/t:
+//!
+//! ```
+//! use hydro::physics::added_mass::FrequencyTable;
+//! use hydro::physics::retardation::retardation_function;
+//! use hydro::physics::Matrix6;
+//!
+//! let b = 1.0e5;
+//! let table = FrequencyTable {
+//!     omega: vec![0.0, 1.0],
+//!     added_mass: vec![Matrix6::identity(); 2],
+//!     damping: vec![Matrix6::identity() * b; 2],
+//!     infinite_frequency: None,
+//! };
+//! for t in [0.5, 2.0, 7.0] {
+//!     let k = retardation_function(&table, t);
+//!     let exact = 2.0 / std::f64::consts::PI * b * f64::sin(t) / t;
+//!     assert!((k[(2, 2)] - exact).abs() < 1e-9 * b);
+//! }
+//! ```
 
 use super::PhysicsError;
 use super::periods::FrequencyTable;

@@ -4,6 +4,32 @@
 //! frequency ω and g(η) linear (G η) or the nonlinear restoring of §2/§3 plus
 //! the external springs K_p η. Integrated by the Dormand–Prince 5(4) pair with
 //! an error-controlled step.
+//!
+//! An undamped heave oscillator, M = 1, G = ω², let go from z = 1 m, follows z = cos ωt:
+//!
+//! ```
+//! use hydro::physics::simulate::{MotionProblem, Tolerance, integrate};
+//! use hydro::physics::{Matrix6, PhysicsError, Vector6};
+//!
+//! let omega = 0.5;
+//! let g = Matrix6::from_diagonal_element(omega * omega);
+//! let restoring = |eta: &Vector6<f64>| -> Result<Vector6<f64>, PhysicsError> { Ok(g * eta) };
+//! let problem = MotionProblem {
+//!     mass: Matrix6::identity(),
+//!     damping: Matrix6::zeros(),
+//!     quadratic_roll_damping: 0.0,
+//!     restoring: &restoring,
+//!     forcing: None,
+//! };
+//! let mut start = Vector6::zeros();
+//! start[2] = 1.0;
+//! let tolerance = Tolerance { relative: 1e-10, absolute_position: 1e-12, absolute_velocity: 1e-12 };
+//! let trace = integrate(&problem, (start, Vector6::zeros()), 30.0, 0.5, tolerance).unwrap();
+//! assert_eq!(trace.samples.len(), 61);
+//! for s in &trace.samples {
+//!     assert!((s.eta[2] - (omega * s.t).cos()).abs() < 1e-8);
+//! }
+//! ```
 
 use super::PhysicsError;
 use nalgebra::{Matrix6, Vector6};

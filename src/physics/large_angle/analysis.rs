@@ -2,6 +2,41 @@
 //! free trim with the Code's free-surface correction, the angles at which the
 //! curve vanishes, the deck edge and each opening immerse, and the IS Code
 //! criteria. Also the KN cross curves of a hull.
+//!
+//! A box barge's condition: GM = KB + BM_T − KG and the IS Code's rules judged:
+//!
+//! ```
+//! use hydro::physics::large_angle::{LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::mesh::{Mesh, hull_datum};
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t, kg, rho) = (60.0, 12.0, 3.0, 4.0, 1025.0);
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -4.0), Vector3::new(l / 2.0, b / 2.0, t));
+//! let items = [LoadItem {
+//!     name: "lightship".into(),
+//!     mass: rho * l * b * t,
+//!     centre: Vector3::new(0.0, 0.0, t - kg),
+//!     free_surface_moments: [0.0; 2],
+//! }];
+//! let heels: Vec<f64> = (0..=80).map(|d| (d as f64).to_radians()).collect();
+//! let a = analyse(&StabilityRequest {
+//!     mesh: &mesh,
+//!     rho,
+//!     g: 9.81,
+//!     datum: hull_datum(&mesh, None, None).unwrap(),
+//!     items: &items,
+//!     openings: &[],
+//!     wind: None,
+//!     heels: &heels,
+//! })
+//! .unwrap();
+//! let gm = t / 2.0 + b * b / (12.0 * t) - kg;
+//! assert!((a.gm_corrected - gm).abs() < 1e-9);
+//! assert!((a.kg - kg).abs() < 1e-12);
+//! let gm_rule = a.results.iter().find(|r| r.id == "2.2.4").unwrap();
+//! assert!((gm_rule.attained.unwrap() - gm).abs() < 1e-9);
+//! assert_eq!(gm_rule.pass, Some(gm >= 0.15));
+//! ```
 
 use super::criteria::{
     Assessment, IS_CODE_2008, RuleResult, Weather, WeatherInput, apply, roll_angle,

@@ -2,6 +2,23 @@
 //! Intact Stability Code, Part A 2.2 (general) and 2.3 (severe wind and rolling),
 //! as restated in the reference page `is-code.md`. Another rule set is another
 //! table of [`Rule`]s over the same [`Assessment`].
+//!
+//! The first rule of IS Code 2.2.1 on GZ = 0.5 sin 2φ: an area to 30° of
+//! (1 − cos 60°)/4 = 0.125 m·rad against the 0.055 required:
+//!
+//! ```
+//! use hydro::physics::large_angle::GzCurve;
+//! use hydro::physics::large_angle::criteria::{Assessment, IS_CODE_2008, apply};
+//!
+//! let angles: Vec<f64> = (0..=90).map(|d| (d as f64).to_radians()).collect();
+//! let levers: Vec<f64> = angles.iter().map(|a| 0.5 * (2.0 * a).sin()).collect();
+//! let curve = GzCurve::new(angles, levers).unwrap();
+//! let results = apply(IS_CODE_2008, &Assessment::of_curve(&curve, 1.0, None, None));
+//! let first = &results[0];
+//! assert_eq!((first.id, first.unit), ("2.2.1", "m_rad"));
+//! assert!((first.attained.unwrap() - 0.125).abs() < 1e-7);
+//! assert_eq!((first.required, first.pass), (Some(0.055), Some(true)));
+//! ```
 
 use super::curve::GzCurve;
 use crate::physics::PhysicsError;

@@ -1,6 +1,21 @@
 //! A righting-lever curve given as samples GZ(φ_k): values between the samples,
 //! areas, intercepts with a heeling lever, and the maximum, from the piecewise
 //! cubic through each interval's four nearest samples.
+//!
+//! GZ = sin 2φ sampled every degree: its area to 30° is (1 − cos 60°)/2 and
+//! its maximum 1 at 45°:
+//!
+//! ```
+//! use hydro::physics::large_angle::GzCurve;
+//!
+//! let angles: Vec<f64> = (0..=90).map(|d| (d as f64).to_radians()).collect();
+//! let levers: Vec<f64> = angles.iter().map(|a| (2.0 * a).sin()).collect();
+//! let curve = GzCurve::new(angles, levers).unwrap();
+//! let area = curve.area(0.0, 30f64.to_radians());
+//! assert!((area - 0.25).abs() < 1e-7);
+//! let (at, largest) = curve.maximum(0.0, 90f64.to_radians());
+//! assert!((at - 45f64.to_radians()).abs() < 1e-4 && (largest - 1.0).abs() < 1e-7);
+//! ```
 
 use crate::physics::PhysicsError;
 

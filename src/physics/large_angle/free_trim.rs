@@ -1,5 +1,23 @@
 //! The floating position at a fixed heel with trim free: the step from the
 //! notes' metacentric stability to the GZ curve.
+//!
+//! A box heeled about its centreline neither sinks nor trims (its immersed and
+//! emerged wedges are equal and it is symmetric fore and aft):
+//!
+//! ```
+//! use hydro::physics::large_angle::free_trim;
+//! use hydro::physics::mesh::{Mesh, Position};
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t, rho) = (40.0, 10.0, 4.0, 1025.0);
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -2.0), Vector3::new(l / 2.0, b / 2.0, t));
+//! let mass = rho * l * b * t;
+//! let cg = Vector3::new(0.0, 0.0, 1.0);
+//! let start = Position { z: 0.3, ..Position::default() };
+//! let f = free_trim(&mesh, mass, rho, &cg, 15f64.to_radians(), start).unwrap();
+//! assert!(f.position.z.abs() < 1e-9 && f.position.theta.abs() < 1e-9);
+//! assert!((rho * f.hydrostatics.volume - mass).abs() < 1e-9 * mass);
+//! ```
 
 use crate::physics::PhysicsError;
 use crate::physics::mesh::{Mesh, MeshHydrostatics, Position, closed_hydrostatics, rotation};

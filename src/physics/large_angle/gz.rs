@@ -2,6 +2,32 @@
 //! condition, KN cross curves, and the angles at which the curve, the deck edge
 //! or an opening meets the water, each found by solving the floating position
 //! at the angle itself.
+//!
+//! A box is wall-sided until its deck edge or bilge meets the water, so its GZ
+//! is the wall-sided formula GZ = sin φ (GM + ½ BM tan² φ) exactly:
+//!
+//! ```
+//! use hydro::physics::large_angle::StabilityCase;
+//! use hydro::physics::mesh::{Mesh, Position};
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t, freeboard, kg, rho) = (40.0, 10.0, 4.0, 2.0, 3.0, 1025.0);
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -freeboard), Vector3::new(l / 2.0, b / 2.0, t));
+//! let case = StabilityCase {
+//!     mesh: &mesh,
+//!     mass: rho * l * b * t,
+//!     rho,
+//!     cg: Vector3::new(0.0, 0.0, t - kg),
+//!     free_surface_moment: 0.0,
+//! };
+//! let (kb, bm) = (t / 2.0, b * b / (12.0 * t));
+//! for degrees in [5.0f64, 10.0, 20.0] {
+//!     let phi = degrees.to_radians();
+//!     let p = case.at(phi, Position::default()).unwrap();
+//!     let wall_sided = phi.sin() * (kb + bm - kg + 0.5 * bm * phi.tan().powi(2));
+//!     assert!((p.gz - wall_sided).abs() < 1e-9);
+//! }
+//! ```
 
 use super::free_trim::{FreeTrim, free_trim};
 use crate::physics::PhysicsError;

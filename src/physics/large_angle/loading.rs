@@ -1,6 +1,31 @@
 //! A loading condition: lightship, deadweight items and the liquid in tanks,
 //! summed into the displacement, the centre of gravity and the free-surface
 //! moments.
+//!
+//! Lightship and a half-full box tank: the totals, the tank's liquid centre a
+//! quarter of its height below the tank's centre, and FSM/Δ:
+//!
+//! ```
+//! use hydro::physics::large_angle::{LoadItem, box_liquid_centre, condition_totals};
+//! use hydro::physics::Vector3;
+//!
+//! let tank_centre = Vector3::new(10.0, 0.0, 2.0);
+//! let liquid = box_liquid_centre(&tank_centre, 4.0, 50.0, 100.0);
+//! assert_eq!(liquid, Vector3::new(10.0, 0.0, 3.0));
+//! let item = |name: &str, mass: f64, centre: Vector3<f64>, fsm: f64| LoadItem {
+//!     name: name.into(),
+//!     mass,
+//!     centre,
+//!     free_surface_moments: [fsm, 0.0],
+//! };
+//! let totals = condition_totals(&[
+//!     item("lightship", 900.0e3, Vector3::new(0.0, 0.0, -1.0), 0.0),
+//!     item("ballast", 100.0e3, liquid, 2.0e5),
+//! ]);
+//! assert_eq!(totals.mass, 1.0e6);
+//! assert!((totals.centre_of_gravity - Vector3::new(1.0, 0.0, -0.6)).norm() < 1e-12);
+//! assert!((totals.free_surface_correction() - 0.2).abs() < 1e-12);
+//! ```
 
 use nalgebra::Vector3;
 

@@ -1,5 +1,30 @@
 //! Large-angle stability: a loading condition, the GZ curve of a hull mesh at
 //! free trim, KN cross curves, and stability criteria (the IMO 2008 IS Code).
+//!
+//! KN = GZ + KG sin φ is the hull's alone: two centres of gravity on a box
+//! barge give two GZ at 20° and one KN.
+//!
+//! ```
+//! use hydro::physics::large_angle::{StabilityCase, kn};
+//! use hydro::physics::mesh::{Mesh, Position};
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t, freeboard, rho) = (60.0, 12.0, 3.0, 3.0, 1025.0);
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -freeboard), Vector3::new(l / 2.0, b / 2.0, t));
+//! let heel = 20f64.to_radians();
+//! let kn_of = |kg: f64| {
+//!     let case = StabilityCase {
+//!         mesh: &mesh,
+//!         mass: rho * l * b * t,
+//!         rho,
+//!         cg: Vector3::new(0.0, 0.0, t - kg),
+//!         free_surface_moment: 0.0,
+//!     };
+//!     let p = case.at(heel, Position::default()).unwrap();
+//!     kn(p.gz, kg, heel)
+//! };
+//! assert!((kn_of(3.0) - kn_of(5.0)).abs() < 1e-9);
+//! ```
 
 pub mod analysis;
 pub mod criteria;

@@ -15,20 +15,9 @@
 //! use hydro::physics::Vector3;
 //!
 //! let (l, b, t, f) = (40.0, 10.0, 4.0, 2.0);
-//! let v = |i: usize| {
-//!     let x = if i & 1 == 0 { -l / 2.0 } else { l / 2.0 };
-//!     let y = if i & 2 == 0 { -b / 2.0 } else { b / 2.0 };
-//!     let z = if i & 4 == 0 { -f } else { t };
-//!     Vector3::new(x, y, z)
-//! };
-//! // Each face counter-clockwise seen from outside (BODY axes are
-//! // right-handed with z down).
-//! let faces = vec![
-//!     vec![5, 7, 6, 4], vec![2, 3, 1, 0], // bottom (z = t), top (z = −f)
-//!     vec![1, 5, 4, 0], vec![6, 7, 3, 2], // port, starboard
-//!     vec![4, 6, 2, 0], vec![3, 7, 5, 1], // aft, fore
-//! ];
-//! let mesh = Mesh::new((0..8).map(v).collect(), faces);
+//! // From the keel (z = t, BODY z is down) to the deck (z = −f).
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -f), Vector3::new(l / 2.0, b / 2.0, t));
+//! assert!(mesh.is_closed());
 //! let h = closed_hydrostatics(&mesh, &Position::default()).unwrap();
 //! assert!((h.volume - l * b * t).abs() < 1e-9);
 //! assert!((h.centre_of_buoyancy.z - t / 2.0).abs() < 1e-9);

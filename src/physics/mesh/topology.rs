@@ -101,6 +101,28 @@ impl Mesh {
         Mesh::from_flat(vertices, offsets, indices)
     }
 
+    /// The box lo ≤ r ≤ hi (BODY axes, z down) as six quadrilaterals, each
+    /// counter-clockwise seen from outside: a closed mesh with outward normals,
+    /// the primitive a box barge or a box tank is made of.
+    pub fn cuboid(lo: Vector3<f64>, hi: Vector3<f64>) -> Mesh {
+        let corner = |i: usize| {
+            Vector3::new(
+                if i & 1 == 0 { lo.x } else { hi.x },
+                if i & 2 == 0 { lo.y } else { hi.y },
+                if i & 4 == 0 { lo.z } else { hi.z },
+            )
+        };
+        let faces = vec![
+            vec![5, 7, 6, 4], // bottom (z = hi.z)
+            vec![2, 3, 1, 0], // top (z = lo.z)
+            vec![1, 5, 4, 0], // port (y = lo.y)
+            vec![6, 7, 3, 2], // starboard (y = hi.y)
+            vec![4, 6, 2, 0], // aft (x = lo.x)
+            vec![3, 7, 5, 1], // fore (x = hi.x)
+        ];
+        Mesh::new((0..8).map(corner).collect(), faces)
+    }
+
     /// A mesh from flat arrays: `offsets` starts at 0 and ends at
     /// `indices.len()`, every index is below `vertices.len()`, which is below
     /// [`MAX_VERTICES`] (the readers ensure all three).
