@@ -1,5 +1,20 @@
 //! The edges, inbound: readers that turn bytes into checked data. Every error names
 //! the file, the field or line, and what was expected.
+//!
+//! An error names the file, the line and the field, on one line whatever the
+//! parser below said; numbers in WAMIT's Fortran `D` exponent are read, NaN is not:
+//!
+//! ```
+//! use hydro::input::{InputError, finite_number};
+//! use std::path::Path;
+//!
+//! let e = InputError::new(Path::new("tanker.toml"), "expected a positive\n number")
+//!     .at_line(12)
+//!     .in_field("particulars.lpp");
+//! assert_eq!(e.to_string(), "tanker.toml:12: particulars.lpp: expected a positive number");
+//! assert_eq!(finite_number(b"1.5D+02"), Some(150.0));
+//! assert_eq!(finite_number(b"NaN"), None);
+//! ```
 
 pub mod file_access;
 pub mod hydrodynamic;

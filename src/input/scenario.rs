@@ -1,5 +1,30 @@
 //! The pretrimming scenario file (TOML or JSON): duration, controller, setpoint
 //! changes, step loads and masses moved along a path on deck. Angles in degrees.
+//!
+//! ```
+//! use hydro::input::scenario::parse_scenario;
+//! use std::path::Path;
+//!
+//! let text = r#"
+//! duration = 600.0
+//! time_step = 0.1
+//! output_step = 5.0
+//! [controller]
+//! feedback = true
+//! time_constant = 60.0
+//! [[setpoint]]
+//! t = 100.0
+//! z = 0.0
+//! phi = 1.0
+//! theta = 0.0
+//! "#;
+//! let s = parse_scenario(Path::new("s.toml"), text).unwrap();
+//! assert_eq!(s.duration, 600.0);
+//! // Angles in degrees in the file, radians inside.
+//! assert!((s.setpoints[0].1.y - 1f64.to_radians()).abs() < 1e-15);
+//! let e = parse_scenario(Path::new("s.toml"), "duration = -1.0\ntime_step = 0.1\noutput_step = 5.0\n");
+//! assert!(e.unwrap_err().to_string().contains("duration"));
+//! ```
 
 use super::{InputError, parse_document, read_document_text};
 use crate::physics::ballast::{BallastScenario, Controller, deck_load};

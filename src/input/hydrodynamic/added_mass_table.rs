@@ -1,6 +1,20 @@
 //! A plain table of added mass A_ij(ω) and damping B_ij(ω): a CSV file with the
 //! columns `omega_rad_s` and any of `A11`..`A66`, `B11`..`B66` (SI units, BODY axes,
 //! about CO), or the same as inline rows of a vessel file (`omega`, `a33`, ...).
+//!
+//! ```
+//! use hydro::input::hydrodynamic::added_mass_table::parse_csv;
+//! use std::path::Path;
+//!
+//! let text = "omega_rad_s,A33,B33\n0.5,2.0e6,1.0e5\n1.0,1.5e6,2.0e5\n";
+//! let table = parse_csv(Path::new("a.csv"), text).unwrap();
+//! assert_eq!(table.omega, [0.5, 1.0]);
+//! assert_eq!(table.added_mass[1][(2, 2)], 1.5e6);
+//! assert_eq!(table.damping[0][(2, 2)], 1.0e5);
+//! // A value that is not a number: the error names the file and line.
+//! let bad = parse_csv(Path::new("a.csv"), "omega_rad_s,A33\n0.5,1\n1.0,x\n");
+//! assert!(bad.unwrap_err().to_string().starts_with("a.csv:3"));
+//! ```
 
 use crate::input::{InputError, read_text};
 use crate::physics::periods::FrequencyTable;

@@ -2,6 +2,30 @@
 //! run put together in `wamit_run`), ShipX/VERES, NEMOH, Capytaine (its
 //! NetCDF through `netcdf_classic`) and added-mass tables. Each fills the one
 //! format-neutral type here, `HydrodynamicRun`: what a run gives a vessel.
+//!
+//! WAMIT's `.1` file is non-dimensional: A_ij = ρ L^k Ā_ij with k = 3 for two
+//! translations (and B_ij = ρ L^k ω B̄_ij). Read and made dimensional, it is the
+//! frequency table every reader fills:
+//!
+//! ```
+//! use hydro::input::hydrodynamic::wamit::{dimensional_table, parse_added_mass};
+//! use std::path::Path;
+//!
+//! let text = "\
+//!  -1.000000E+00   3   3  3.000000E+00
+//!   0.000000E+00   3   3  1.500000E+00
+//!   6.283185E+00   3   3  2.000000E+00  5.000000E-01
+//! ";
+//! let file = parse_added_mass(Path::new("run.1"), text).unwrap();
+//! let (rho, ulen) = (1025.0, 2.0);
+//! let table = dimensional_table(&file, rho, ulen);
+//! // ω = 0, then the period of 2π s; A(∞) apart from the table.
+//! assert!((table.omega[1] - 1.0).abs() < 1e-6);
+//! assert!((table.infinite_frequency.unwrap()[(2, 2)] - rho * 8.0 * 1.5).abs() < 1e-9);
+//! // WAMIT's z is up and BODY's down: heave-heave keeps its sign.
+//! assert!((table.added_mass[1][(2, 2)] - rho * 8.0 * 2.0).abs() < 1e-9);
+//! assert!((table.damping[1][(2, 2)] - rho * 8.0 * table.omega[1] * 0.5).abs() < 1e-6);
+//! ```
 
 pub mod added_mass_table;
 pub(crate) mod capytaine;

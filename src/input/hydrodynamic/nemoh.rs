@@ -9,6 +9,22 @@
 //! the point the rotations of `Nemoh.cal` are about. They are turned into BODY
 //! axes about CO: X = H(r)ᵀ T X T H(r), T = diag(1, −1, −1, 1, −1, −1), r that
 //! point in BODY axes.
+//!
+//! NEMOH's 6 × 6 files (`Kh.dat`, `Inertia.dat`) are six rows of six numbers:
+//!
+//! ```
+//! use hydro::input::hydrodynamic::nemoh::parse_matrix6;
+//! use std::path::Path;
+//!
+//! let mut text = String::new();
+//! for i in 0..6 {
+//!     let row: Vec<String> = (0..6).map(|j| format!("{:e}", if i == j { (i + 1) as f64 } else { 0.0 })).collect();
+//!     text += &(row.join("  ") + "\n");
+//! }
+//! let m = parse_matrix6(Path::new("Kh.dat"), &text).unwrap();
+//! assert_eq!(m[(2, 2)], 3.0);
+//! assert!(parse_matrix6(Path::new("Kh.dat"), "1 2 3\n").is_err());
+//! ```
 
 use super::HydrodynamicRun;
 use crate::input::file_access::find_like_windows;

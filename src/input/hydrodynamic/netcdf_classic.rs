@@ -5,6 +5,42 @@
 //! is used, so a damaged file is an error, never a huge allocation. Record
 //! (unlimited) variables are not read. Format: Unidata, "The NetCDF Classic
 //! Format Specification".
+//!
+//! A classic file of one dimension `omega` (2) and one double variable over it,
+//! written byte by byte after the specification:
+//!
+//! ```
+//! use hydro::input::hydrodynamic::netcdf_classic::NetcdfFile;
+//!
+//! let name = |s: &str| {
+//!     let mut b = (s.len() as u32).to_be_bytes().to_vec();
+//!     b.extend(s.as_bytes());
+//!     b.resize(4 + s.len().div_ceil(4) * 4, 0);
+//!     b
+//! };
+//! let mut bytes = b"CDF\x01".to_vec();
+//! bytes.extend(0u32.to_be_bytes()); // no records
+//! bytes.extend([0, 0, 0, 0x0A, 0, 0, 0, 1]); // one dimension
+//! bytes.extend(name("omega"));
+//! bytes.extend(2u32.to_be_bytes());
+//! bytes.extend([0u8; 8]); // no global attributes
+//! bytes.extend([0, 0, 0, 0x0B, 0, 0, 0, 1]); // one variable
+//! bytes.extend(name("omega"));
+//! bytes.extend(1u32.to_be_bytes()); // of one dimension,
+//! bytes.extend(0u32.to_be_bytes()); // dimension 0
+//! bytes.extend([0u8; 8]); // no attributes
+//! bytes.extend(6u32.to_be_bytes()); // NC_DOUBLE
+//! bytes.extend(16u32.to_be_bytes()); // its size
+//! let begin = bytes.len() as u32 + 4;
+//! bytes.extend(begin.to_be_bytes());
+//! bytes.extend(0.5f64.to_be_bytes());
+//! bytes.extend(1.5f64.to_be_bytes());
+//! let file = NetcdfFile::parse(&bytes).unwrap();
+//! assert_eq!(file.dim("omega"), Some(2));
+//! assert_eq!(file.f64s("omega").unwrap(), [0.5, 1.5]);
+//! // Cut short, it is an error, not a read past the end.
+//! assert!(NetcdfFile::parse(&bytes[..bytes.len() - 8]).and_then(|f| f.f64s("omega")).is_err());
+//! ```
 
 /// A variable's place in the file.
 #[derive(Debug, Clone, PartialEq)]

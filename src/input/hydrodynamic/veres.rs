@@ -14,6 +14,18 @@
 //! and no x lever); that origin is at x = −LCG from CO (midships) in BODY axes.
 //! A, B and C do not depend on the heading; the 90° heading is taken (as MSS),
 //! else the first.
+//!
+//! The `.hyd` data check gives KB and LCB, the last number on their lines:
+//!
+//! ```
+//! use hydro::input::hydrodynamic::veres::parse_hyd;
+//! use std::path::Path;
+//!
+//! let text = " Vertical centre of buoyancy, KB   (m) :     3.412\n Longitudinal centre of buoyancy, LCB (m) :    40.050\n";
+//! assert_eq!(parse_hyd(Path::new("supply.hyd"), text).unwrap(), (3.412, 40.05));
+//! let e = parse_hyd(Path::new("supply.hyd"), "KB 3.4\n").unwrap_err();
+//! assert_eq!(e.to_string(), "supply.hyd: no 'LCB' line with a number found");
+//! ```
 
 use super::HydrodynamicRun;
 use crate::input::vessel_file::schema::EnvironmentSection;

@@ -1,5 +1,19 @@
 //! Readers for WAMIT output (`.1`, `.hst`, `.frc`, `.out`), as described in
 //! `shared/data/mss/README.md`, and their dimensional form in BODY axes.
+//!
+//! The `.hst` is non-dimensional too: C_ij = ρ g L^k Ĉ_ij, k = 2 for heave:
+//!
+//! ```
+//! use hydro::input::hydrodynamic::wamit::{dimensional_restoring, parse_hst};
+//! use std::path::Path;
+//!
+//! let text = "  3   3  4.000000E+02\n  4   4  1.000000E+04\n";
+//! let c = parse_hst(Path::new("run.hst"), text).unwrap();
+//! let (rho, g, ulen) = (1025.0, 9.81, 1.0);
+//! let dimensional = dimensional_restoring(&c, rho, g, ulen);
+//! assert!((dimensional[(2, 2)] - rho * g * 400.0).abs() < 1e-6);
+//! assert!((dimensional[(3, 3)] - rho * g * 1.0e4).abs() < 1e-3);
+//! ```
 
 use crate::input::{InputError, finite_number};
 use crate::physics::frames::{wamit_point_to_body, wamit_to_body};

@@ -8,6 +8,27 @@
 //! file nor its coordinates are held whole; the result is the tolerance weld's
 //! (`weld`). No allocation per panel; the mesh's edge topology is then found
 //! once, by a counting sort of its edges.
+//!
+//! An ASCII STL tetrahedron, z up as CAD writes it: welded into 4 vertices and 4
+//! faces, closed, and in BODY axes (y and z turned over):
+//!
+//! ```
+//! use hydro::input::mesh_file::parse_stl;
+//! use std::path::Path;
+//!
+//! let facet = |a: &str, b: &str, c: &str| {
+//!     format!("facet normal 0 0 0\n outer loop\n  vertex {a}\n  vertex {b}\n  vertex {c}\n endloop\nendfacet\n")
+//! };
+//! let (o, x, y, z) = ("0 0 0", "1 0 0", "0 1 0", "0 0 1");
+//! let text = format!(
+//!     "solid t\n{}{}{}{}endsolid t\n",
+//!     facet(o, y, x), facet(o, x, z), facet(o, z, y), facet(x, y, z)
+//! );
+//! let mesh = parse_stl(Path::new("t.stl"), text.as_bytes()).unwrap();
+//! assert_eq!((mesh.vertices.len(), mesh.faces().count()), (4, 4));
+//! assert!(mesh.is_closed());
+//! assert!(mesh.vertices.iter().any(|v| v.z == -1.0 && v.x == 0.0));
+//! ```
 
 mod exact_weld;
 mod gdf;

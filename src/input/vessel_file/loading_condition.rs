@@ -2,6 +2,23 @@
 //! hull mesh, the lightship, the deadweight items, the liquid in the tanks, the
 //! openings and the wind data (`[hull]`, `[lightship]`, `[[item]]`, `[[tank]]`,
 //! `[[opening]]`, `[weather]`; docs/vessel-format.md).
+//!
+//! The shipped deck-cargo barge: its closed 60 × 16 × 5 m hull encloses L B D,
+//! and the condition is lightship, cargo and a half-full tank:
+//!
+//! ```
+//! use hydro::input::vessel_file::loading_condition::load_condition;
+//! use hydro::physics::mesh::enclosed_volume;
+//! use std::path::Path;
+//!
+//! let path = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge-stability.toml"));
+//! let c = load_condition(path).unwrap();
+//! assert!((enclosed_volume(&c.hull.mesh).unwrap() - 60.0 * 16.0 * 5.0).abs() < 1e-6);
+//! let names: Vec<&str> = c.items.iter().map(|i| i.name.as_str()).collect();
+//! assert_eq!(names, ["lightship", "deck cargo", "tank ballast 1"]);
+//! // 50 % of a 10 × 14 × 1.2 m tank of water at 1025 kg/m³.
+//! assert!((c.items[2].mass - 0.5 * 10.0 * 14.0 * 1.2 * 1025.0).abs() < 1e-6);
+//! ```
 
 use super::field_check::Check;
 use super::schema::VesselFile;

@@ -1,5 +1,16 @@
 //! The vessel file's schema: the serde types of every section, as written in
 //! `docs/vessel-format.md`. Checking and building happen in `vessel_file`.
+//!
+//! The types deserialize a file as written and refuse a misspelt key:
+//!
+//! ```
+//! use hydro::input::vessel_file::schema::VesselFile;
+//!
+//! let file: VesselFile = toml::from_str("name = \"Barge\"\nkind = \"surface\"\n[particulars]\nlpp = 60.0\n").unwrap();
+//! assert_eq!(file.particulars.unwrap().lpp, Some(60.0));
+//! let e = toml::from_str::<VesselFile>("name = \"Barge\"\nkind = \"surface\"\n[particulars]\nlength = 60.0\n");
+//! assert!(e.unwrap_err().to_string().contains("unknown field `length`"));
+//! ```
 
 use schemars::JsonSchema;
 use serde::Deserialize;
