@@ -2,6 +2,31 @@
 //! architects draw them: the draught on the vertical axis, each curve on its
 //! own horizontal scale. One small panel a curve, side by side on the same
 //! draught axis, so that TPC (≈ 10) and MCT 1 cm (≈ 1000) each get a scale.
+//!
+//! A box's curves of form from its hydrostatic table: its waterplane area is L B
+//! at every draught, so that curve is a vertical line.
+//!
+//! ```
+//! use hydro::output::curves_of_form::write_curves_of_form_svg;
+//! use hydro::output::results::hull::HullTableOutput;
+//! use hydro::physics::mesh::{Mesh, Quadrature, hydrostatic_table};
+//! use hydro::physics::Vector3;
+//!
+//! let mesh = Mesh::cuboid(Vector3::new(-20.0, -5.0, -2.0), Vector3::new(20.0, 5.0, 4.0));
+//! let drafts = [2.0, 3.0, 4.0, 5.0];
+//! let rows: Vec<_> = hydrostatic_table(&mesh, &drafts, 4.0, 1025.0, None, Quadrature::Exact)
+//!     .into_iter()
+//!     .collect::<Result<_, _>>()
+//!     .unwrap();
+//! let output = HullTableOutput::new("box.gdf", 1025.0, (4.0, true), &rows);
+//! let figure = output.figure();
+//! let area = figure.curves.iter().find(|c| c.label.starts_with("waterplane area")).unwrap();
+//! assert!(area.points.iter().all(|&(_, a)| (a - 400.0).abs() < 1e-9));
+//! let path = std::env::temp_dir().join(format!("hydro-doc-curves-{}.svg", std::process::id()));
+//! write_curves_of_form_svg(&path, &figure).unwrap();
+//! assert!(std::fs::read_to_string(&path).unwrap().contains("<svg"));
+//! std::fs::remove_file(&path).unwrap();
+//! ```
 
 use super::plot::{PALETTE, padded_range, tick_label};
 use plotters::prelude::*;

@@ -1,4 +1,35 @@
 //! The GZ curve and the weather criterion as an SVG figure (plotters).
+//!
+//! The figure of a box barge's condition: the curve drawn is the analysis's own,
+//! and with no wind data there is no weather panel.
+//!
+//! ```
+//! use hydro::output::gz_plot::write_gz_svg;
+//! use hydro::output::results::stability::stability_figure;
+//! use hydro::physics::large_angle::{LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::mesh::{Mesh, hull_datum};
+//! use hydro::physics::Vector3;
+//!
+//! let mesh = Mesh::cuboid(Vector3::new(-30.0, -6.0, -4.0), Vector3::new(30.0, 6.0, 3.0));
+//! let items = [LoadItem {
+//!     name: "lightship".into(),
+//!     mass: 1025.0 * 60.0 * 12.0 * 3.0,
+//!     centre: Vector3::new(0.0, 0.0, -1.0),
+//!     free_surface_moments: [0.0; 2],
+//! }];
+//! let heels: Vec<f64> = (0..=60).map(|d| (d as f64).to_radians()).collect();
+//! let datum = hull_datum(&mesh, None, None).unwrap();
+//! let request = StabilityRequest { mesh: &mesh, rho: 1025.0, g: 9.81, datum, items: &items, openings: &[], wind: None, heels: &heels };
+//! let a = analyse(&request).unwrap();
+//! let figure = stability_figure("barge", &a);
+//! assert!(figure.weather.is_none());
+//! assert!((figure.gm - a.gm_corrected).abs() < 1e-12);
+//! let path = std::env::temp_dir().join(format!("hydro-doc-gz-{}.svg", std::process::id()));
+//! write_gz_svg(&path, &figure).unwrap();
+//! let svg = std::fs::read_to_string(&path).unwrap();
+//! assert!(svg.contains("righting lever at free trim") && !svg.contains("severe wind"));
+//! std::fs::remove_file(&path).unwrap();
+//! ```
 
 use super::plot::{PALETTE, tick_label};
 use crate::physics::large_angle::GzCurve;

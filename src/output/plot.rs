@@ -3,6 +3,28 @@
 //! (setpoints), vertical event marks and an optional horizontal band. The
 //! colours are Okabe and Ito's colour-blind-safe set, each line also with its
 //! own dash pattern; the legend sits to the right of the data, never on it.
+//!
+//! A figure is plain data, written atomically as SVG; a file that cannot be
+//! written is an error naming it, never a partial file:
+//!
+//! ```
+//! use hydro::output::plot::write_svg;
+//! use hydro::output::results::response::ResponseOutput;
+//! use hydro::physics::periods::forced_response_curve;
+//!
+//! let ratios: Vec<f64> = (0..=40).map(|k| 0.05 * k as f64).collect();
+//! let curve = forced_response_curve(0.5, 0.1, &ratios).unwrap();
+//! let output = ResponseOutput::new("barge", "roll", (0.5, 12.566), 0.1, &curve);
+//! let dir = std::env::temp_dir().join(format!("hydro-doc-plot-{}", std::process::id()));
+//! std::fs::create_dir_all(&dir).unwrap();
+//! let path = dir.join("response.svg");
+//! write_svg(&path, &output.figure()).unwrap();
+//! let svg = std::fs::read_to_string(&path).unwrap();
+//! assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+//! let missing = dir.join("no-such-folder").join("response.svg");
+//! assert!(write_svg(&missing, &output.figure()).unwrap_err().contains("no-such-folder"));
+//! std::fs::remove_dir_all(&dir).unwrap();
+//! ```
 
 use plotters::prelude::*;
 use std::path::Path;

@@ -4,6 +4,24 @@
 //! beside them, and a companion vessel file that reads them back. What is
 //! written is decided here, from plain data; the files are written together
 //! by [`crate::output::file_write::write_all_or_none`].
+//!
+//! The plan names every file by the prefix, so the command can write them all
+//! or none; a vessel without added mass gets no `.1`:
+//!
+//! ```
+//! use hydro::input::vessel_file::load_vessel;
+//! use hydro::output::wamit_export::{ExportSource, wamit_export};
+//! use hydro::physics::restoring::restoring_matrix;
+//! use std::path::Path;
+//!
+//! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
+//! let g = restoring_matrix(&loaded.vessel).unwrap();
+//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new() };
+//! let plan = wamit_export(&source, Path::new("out/barge"));
+//! assert!(plan.files.iter().all(|f| f.path.starts_with("out") && f.path.file_stem().unwrap() == "barge"));
+//! assert!(plan.files.iter().any(|f| f.path.extension().unwrap() == "hst"));
+//! assert!(!plan.files.iter().any(|f| f.path.extension().unwrap() == "1"));
+//! ```
 
 use crate::input::hydrodynamic::wamit::row_and_period_counts;
 use crate::input::vessel_file::LoadedVessel;

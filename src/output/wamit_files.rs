@@ -6,6 +6,33 @@
 //! manual §4), the inverse of what `input::wamit` reads. Numbers are written in
 //! Rust's shortest round-trip form, so reading them back gives the same
 //! doubles before the non-dimensional scaling is undone.
+//!
+//! Written and read back, a frequency table survives WAMIT's non-dimensional
+//! form (ρ and L = 1 m):
+//!
+//! ```
+//! use hydro::input::hydrodynamic::wamit::{dimensional_table, parse_added_mass_export};
+//! use hydro::output::wamit_files::added_mass_text;
+//! use hydro::physics::added_mass::FrequencyTable;
+//! use hydro::physics::Matrix6;
+//! use std::path::Path;
+//!
+//! let rho = 1025.0;
+//! let table = FrequencyTable {
+//!     omega: vec![0.4, 0.8],
+//!     added_mass: vec![Matrix6::identity() * 3.0e6, Matrix6::identity() * 2.5e6],
+//!     damping: vec![Matrix6::identity() * 1.0e5, Matrix6::identity() * 4.0e5],
+//!     infinite_frequency: None,
+//! };
+//! let text = added_mass_text(&table, rho);
+//! let file = parse_added_mass_export(Path::new("barge.1"), &text, None).unwrap();
+//! let back = dimensional_table(&file, rho, 1.0);
+//! for k in 0..2 {
+//!     assert!((back.omega[k] - table.omega[k]).abs() < 1e-9 * table.omega[k]);
+//!     assert!((back.added_mass[k] - table.added_mass[k]).norm() < 1e-6 * table.added_mass[k].norm());
+//!     assert!((back.damping[k] - table.damping[k]).norm() < 1e-6 * table.damping[k].norm());
+//! }
+//! ```
 
 use crate::physics::frames::{wamit_axes_signs, wamit_to_body};
 use crate::physics::periods::FrequencyTable;

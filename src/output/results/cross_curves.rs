@@ -1,5 +1,31 @@
 //! `hydro cross-curves`' result: KN against heel for each displacement, at
 //! free trim (reference §7).
+//!
+//! A box is wall-sided, so with G on the keel KN = sin φ (KB + BM + ½ BM tan² φ):
+//!
+//! ```
+//! use hydro::output::results::cross_curves::CrossCurvesOutput;
+//! use hydro::physics::large_angle::cross_curves;
+//! use hydro::physics::mesh::Mesh;
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t, rho) = (40.0, 10.0, 4.0, 1025.0);
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -3.0), Vector3::new(l / 2.0, b / 2.0, 5.0));
+//! // The keel is at z = 5: this displacement floats at 4 m.
+//! let (keel_z, mass) = (5.0, rho * l * b * t);
+//! let heels_deg = [10.0, 20.0];
+//! let heels: Vec<f64> = heels_deg.iter().map(|d: &f64| d.to_radians()).collect();
+//! let kn = cross_curves(&mesh, rho, keel_z, &[mass], &heels).unwrap();
+//! let output = CrossCurvesOutput::new("box", &[mass], &heels_deg, &kn);
+//! let json = serde_json::to_value(&output).unwrap();
+//! let (kb, bm) = (t / 2.0, b * b / (12.0 * t));
+//! for (k, phi) in heels.iter().enumerate() {
+//!     let wall_sided = phi.sin() * (kb + bm + 0.5 * bm * phi.tan().powi(2));
+//!     let printed = json["curves"][0]["KN_m"][k].as_f64().unwrap();
+//!     assert!((printed - wall_sided).abs() < 1e-9);
+//! }
+//! assert_eq!(json["curves"][0]["displacement_t"], mass / 1000.0);
+//! ```
 
 use crate::output::results::CommandOutput;
 use crate::output::{Cell, Table};

@@ -1,4 +1,31 @@
 //! `hydro export`'s result: the files written and what each holds.
+//!
+//! What `hydro export --to wamit` would write for the box barge, decided from
+//! plain data before any file is touched: the `.hst` among them reads back as
+//! the G it was written from.
+//!
+//! ```
+//! use hydro::input::hydrodynamic::wamit::{dimensional_restoring, parse_hst};
+//! use hydro::input::vessel_file::load_vessel;
+//! use hydro::output::results::export::ExportOutput;
+//! use hydro::output::wamit_export::{ExportSource, wamit_export};
+//! use hydro::physics::restoring::restoring_matrix;
+//! use std::path::Path;
+//!
+//! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
+//! let g = restoring_matrix(&loaded.vessel).unwrap();
+//! let plan = wamit_export(
+//!     &ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new() },
+//!     Path::new("out/barge"),
+//! );
+//! let hst = plan.files.iter().find(|f| f.path.extension().is_some_and(|e| e == "hst")).unwrap();
+//! let env = loaded.vessel.environment;
+//! let read = parse_hst(&hst.path, std::str::from_utf8(&hst.bytes).unwrap()).unwrap();
+//! let back = dimensional_restoring(&read, env.rho, env.g, 1.0);
+//! assert!((back - g).norm() <= 1e-6 * g.norm());
+//! let json = serde_json::to_value(ExportOutput::new(&loaded.vessel.name, &plan)).unwrap();
+//! assert_eq!(json["files"].as_array().unwrap().len(), plan.files.len());
+//! ```
 
 use crate::output::Table;
 use crate::output::results::CommandOutput;

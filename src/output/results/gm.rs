@@ -1,5 +1,26 @@
 //! `hydro gm`'s result: the metacentric heights, their free-surface and
 //! suspended-load corrections, and the GM criteria (reference §4).
+//!
+//! The shipped box barge: GM_L = KB + BM_L − KG with BM_L = L²/(12 T), and the
+//! criteria judged against the minima given:
+//!
+//! ```
+//! use hydro::input::vessel_file::load_vessel;
+//! use hydro::output::results::gm::GmOutput;
+//! use hydro::physics::stability::stability;
+//! use std::path::Path;
+//!
+//! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
+//! let v = &loaded.vessel;
+//! let s = stability(v).unwrap();
+//! let p = v.particulars.unwrap();
+//! let kb = p.draft / 2.0;
+//! let kg = p.draft - v.centre_of_gravity.z;
+//! let gm_l = kb + p.length * p.length / (12.0 * p.draft) - kg;
+//! assert!((s.heights.gm_l - gm_l).abs() < 1e-9 * gm_l);
+//! let json = serde_json::to_value(GmOutput::new(&v.name, &s, 0.15, 1.0)).unwrap();
+//! assert_eq!(json["GM_L_m"], s.heights.gm_l);
+//! ```
 
 use crate::output::Table;
 use crate::output::results::CommandOutput;

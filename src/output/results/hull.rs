@@ -1,6 +1,35 @@
 //! `hydro hull`'s results: a hull mesh's hydrostatics at one position (with
 //! the restoring matrices of a body of given mass and CG), or its
 //! hydrostatic table over draughts (reference §3).
+//!
+//! A box hull at 4 m draught: ∇ = L B T, KB = T/2 and BM_T = B²/(12 T), as
+//! `hydro hull` prints them:
+//!
+//! ```
+//! use hydro::output::results::hull::HullOutput;
+//! use hydro::physics::mesh::{HullRequest, Mesh, Position, Quadrature, hull_state};
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t) = (40.0, 10.0, 4.0);
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -2.0), Vector3::new(l / 2.0, b / 2.0, t));
+//! let state = hull_state(&HullRequest {
+//!     mesh: &mesh,
+//!     rho: 1025.0,
+//!     g: 9.81,
+//!     quadrature: Quadrature::Exact,
+//!     position: Position::default(),
+//!     body: None,
+//!     equilibrium: false,
+//!     baseline_z: t,
+//!     area_table: false,
+//! })
+//! .unwrap();
+//! let json = serde_json::to_value(HullOutput::new("box.gdf", "exact", 1025.0, &state, false)).unwrap();
+//! let h = &json["hydrostatics"];
+//! assert!((h["volume_m3"].as_f64().unwrap() - l * b * t).abs() < 1e-9);
+//! assert!((h["KB_m"].as_f64().unwrap() - t / 2.0).abs() < 1e-12);
+//! assert!((h["BM_T_m"].as_f64().unwrap() - b * b / (12.0 * t)).abs() < 1e-12);
+//! ```
 
 use crate::output::curves_of_form::{Curve, CurvesOfForm};
 use crate::output::results::{Attitude, CommandOutput, quantity_table};

@@ -3,6 +3,21 @@
 //! output's JSON Schema, `hydro schema output COMMAND`); the tables are
 //! rendered from the same values, through [`CommandOutput`]. One module a
 //! command.
+//!
+//! Keys carry their unit, and the tables of `quantity, value, unit` rows split
+//! them back; every output has its schema:
+//!
+//! ```
+//! use hydro::output::results::{TYPED_COMMANDS, quantity_and_unit, schema_of};
+//!
+//! assert_eq!(quantity_and_unit("area_0_30_m_rad"), ("area_0_30", "m_rad"));
+//! assert_eq!(quantity_and_unit("GZ_max_m"), ("GZ_max", "m"));
+//! assert_eq!(quantity_and_unit("zeta"), ("zeta", "1"));
+//! for command in TYPED_COMMANDS {
+//!     assert!(schema_of(command).is_some(), "{command}");
+//! }
+//! assert!(schema_of("no-such-command").is_none());
+//! ```
 
 pub mod cross_curves;
 pub mod export;

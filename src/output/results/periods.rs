@@ -1,6 +1,36 @@
 //! `hydro periods`'s result: the decoupled and coupled natural periods of one
 //! loading condition, or a sweep of them over a load parameter, a mass or a
 //! draught (reference §5).
+//!
+//! The tanker's periods as `hydro periods` prints them: T = 2π/ω in every mode:
+//!
+//! ```
+//! use hydro::input::vessel_file::load_vessel;
+//! use hydro::output::results::periods::{PeriodsOutput, PeriodsSetting};
+//! use hydro::physics::period_study::{decoupled_point, solve};
+//! use hydro::physics::periods::OscillationProblem;
+//! use hydro::physics::restoring::restoring_matrix;
+//! use std::path::Path;
+//!
+//! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/tanker.toml"))).unwrap();
+//! let g = restoring_matrix(&loaded.vessel).unwrap();
+//! let problem = OscillationProblem::new(&g, loaded.dynamics.as_ref().unwrap());
+//! let (about, point) = decoupled_point(&problem, None).unwrap();
+//! let periods = solve(&problem, &point, 0.5);
+//! let setting = PeriodsSetting {
+//!     vessel: &loaded.vessel.name,
+//!     draft: None,
+//!     about: &about,
+//!     point,
+//!     start: 0.5,
+//!     inertia_is_estimate: false,
+//!     without_restoring: Vec::new(),
+//! };
+//! let json = serde_json::to_value(PeriodsOutput::new(setting, &periods)).unwrap();
+//! let roll = &json["decoupled"]["roll"];
+//! let (t, omega) = (roll["T_s"].as_f64().unwrap(), roll["omega_rad_s"].as_f64().unwrap());
+//! assert!((t * omega - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+//! ```
 
 use crate::output::plot::Figure;
 use crate::output::results::CommandOutput;

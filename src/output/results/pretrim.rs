@@ -1,5 +1,33 @@
 //! `hydro pretrim`'s result: a simulated automatic pretrimming run, its
 //! summary, the pumps and tanks, and its time series (reference §6).
+//!
+//! The shipped Sea Launch-style rocket transfer as `hydro pretrim` runs it; the
+//! summary's largest roll is the largest of the samples':
+//!
+//! ```
+//! use hydro::input::scenario::{ScenarioLoads, load_scenario};
+//! use hydro::input::vessel_file::load_vessel;
+//! use hydro::output::results::pretrim::PretrimOutput;
+//! use hydro::physics::ballast::{pretrim_outcome, simulate_pretrimming};
+//! use hydro::physics::restoring::restoring_matrix;
+//! use hydro::physics::Vector3;
+//! use std::path::Path;
+//!
+//! let dir = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels"));
+//! let loaded = load_vessel(&dir.join("semisub-ballast.toml")).unwrap();
+//! let scenario = load_scenario(&dir.join("scenarios/rocket-transfer.toml")).unwrap();
+//! let plant = loaded.ballast_plant(&restoring_matrix(&loaded.vessel).unwrap()).unwrap();
+//! let loads = ScenarioLoads { scenario: &scenario, gravity: loaded.vessel.environment.g };
+//! let run = simulate_pretrimming(&plant, &scenario.controller, &loads, scenario.duration, scenario.time_step, scenario.output_step).unwrap();
+//! let band = Vector3::new(scenario.settle_band_heave, scenario.settle_band_angle, scenario.settle_band_angle);
+//! let (summary, status) = pretrim_outcome(&run, &band, scenario.controller.feedback);
+//! let pumps: Vec<(String, f64, f64)> = plant.pumps.iter().enumerate().map(|(k, p)| (format!("p{k}"), p.max_flow, p.max_reverse_flow)).collect();
+//! let json = serde_json::to_value(PretrimOutput::new(&loaded.vessel, &pumps, &run, &summary, status)).unwrap();
+//! let samples = json["samples"].as_array().unwrap();
+//! assert_eq!(samples.len(), 2400 / 5 + 1);
+//! let largest = samples.iter().map(|s| s["phi_deg"].as_f64().unwrap().abs()).fold(0.0, f64::max);
+//! assert!((json["summary"]["max_abs_phi_deg"].as_f64().unwrap() - largest).abs() < 1e-12);
+//! ```
 
 use crate::input::scenario::Scenario;
 use crate::output::plot::{Band, Chart, Figure, Line};

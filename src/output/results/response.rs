@@ -1,5 +1,22 @@
 //! `hydro response`'s result: the steady forced response of one DOF as a
 //! damped oscillator, against the frequency ratio (reference §5).
+//!
+//! At resonance the amplitude ratio of a damped oscillator is 1/(2ζ) and its
+//! phase lag 90°:
+//!
+//! ```
+//! use hydro::output::results::response::ResponseOutput;
+//! use hydro::physics::periods::forced_response_curve;
+//!
+//! let (omega_0, zeta) = (0.5, 0.05);
+//! let curve = forced_response_curve(omega_0, zeta, &[0.5, 1.0, 2.0]).unwrap();
+//! let period = 2.0 * std::f64::consts::PI / omega_0;
+//! let json = serde_json::to_value(ResponseOutput::new("tanker", "roll", (omega_0, period), zeta, &curve)).unwrap();
+//! let at_resonance = &json["rows"][1];
+//! assert!((at_resonance["amplitude_ratio"].as_f64().unwrap() - 10.0).abs() < 1e-12);
+//! assert!((at_resonance["phase_deg"].as_f64().unwrap() - 90.0).abs() < 1e-12);
+//! assert_eq!(at_resonance["omega_rad_s"], 0.5);
+//! ```
 
 use crate::output::plot::Figure;
 use crate::output::results::CommandOutput;

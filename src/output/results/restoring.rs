@@ -1,5 +1,24 @@
 //! `hydro restoring`'s result: G about a point and, at an attitude, g(η)
 //! (reference §2, §3), with the tanks' ballast vector g_o (§6).
+//!
+//! The shipped box barge's heave stiffness G33 = ρ g A_wp, about CO:
+//!
+//! ```
+//! use hydro::input::vessel_file::load_vessel;
+//! use hydro::output::results::restoring::RestoringOutput;
+//! use hydro::physics::restoring::restoring_at_point;
+//! use hydro::physics::Vector3;
+//! use std::path::Path;
+//!
+//! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
+//! let v = &loaded.vessel;
+//! let co = Vector3::zeros();
+//! let r = restoring_at_point(v, &co, None).unwrap();
+//! let json = serde_json::to_value(RestoringOutput::new(&v.name, ("CO", &co), &r, false)).unwrap();
+//! let a_wp = v.waterplane.unwrap().area;
+//! let g33 = json["G_SI"][2][2].as_f64().unwrap();
+//! assert!((g33 - v.rho_g() * a_wp).abs() < 1e-9 * g33);
+//! ```
 
 use crate::output::results::{Attitude, CommandOutput};
 use crate::output::{Cell, Table, number_text};

@@ -1,5 +1,53 @@
 //! `hydro simulate`'s result: the motion in time, summarised per DOF, and
 //! its samples (the CSV).
+//!
+//! A heave decay as `hydro simulate` prints it: samples on the output grid, z
+//! following 0.1 cos ωt with ω = √(C33/(m + A33)), and the measured period:
+//!
+//! ```
+//! use hydro::output::results::simulate::SimulateOutput;
+//! use hydro::physics::added_mass::AddedMass;
+//! use hydro::physics::periods::OscillationProblem;
+//! use hydro::physics::time_domain::{Radiation, RestoringModel, RunRequest, run};
+//! use hydro::physics::{Matrix6, Vector6};
+//!
+//! let mut g = Matrix6::zeros();
+//! g[(2, 2)] = 15_000.0;
+//! let mut a = Matrix6::zeros();
+//! a[(2, 2)] = 500.0;
+//! let problem = OscillationProblem {
+//!     restoring: g,
+//!     rigid_body_mass: Matrix6::identity() * 1000.0,
+//!     added_mass: AddedMass::Constant { added_mass: a, damping: Matrix6::zeros() },
+//!     external_damping: Matrix6::zeros(),
+//! };
+//! let linear = |eta: &Vector6<f64>| Ok(g * eta);
+//! let request = RunRequest {
+//!     problem: &problem,
+//!     linear_restoring: g,
+//!     restoring: (RestoringModel::Linear, &linear),
+//!     start: Vector6::new(0.0, 0.0, 0.1, 0.0, 0.0, 0.0),
+//!     forcing: None,
+//!     quadratic_roll_damping: 0.0,
+//!     omega: None,
+//!     duration: Some(10.0),
+//!     output_step: Some(0.05),
+//!     radiation: Radiation::Constant,
+//!     rtol: 1e-9,
+//! };
+//! let result = run(&request).unwrap();
+//! let json = serde_json::to_value(SimulateOutput::new("buoy", RestoringModel::Linear, false, &result)).unwrap();
+//! let omega = 10f64.sqrt();
+//! let samples = json["samples"].as_array().unwrap();
+//! assert_eq!(samples.len(), 201);
+//! for s in samples {
+//!     let t = s["t_s"].as_f64().unwrap();
+//!     assert!((s["z_m"].as_f64().unwrap() - 0.1 * (omega * t).cos()).abs() < 1e-7);
+//! }
+//! let heave = json["summary"].as_array().unwrap().iter().find(|r| r["dof"] == "heave").unwrap();
+//! let period = 2.0 * std::f64::consts::PI / omega;
+//! assert!((heave["measured_period_s"].as_f64().unwrap() - period).abs() < 1e-3 * period);
+//! ```
 
 use crate::output::plot::{Chart, Figure, Line};
 use crate::output::results::CommandOutput;

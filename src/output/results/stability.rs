@@ -1,6 +1,38 @@
 //! `hydro stability`'s result: a loading condition on its hull mesh, where
 //! it floats, its GZ curve at free trim, the openings and the IMO 2008 IS
 //! Code criteria (reference §7, `is-code.md`).
+//!
+//! A box barge's condition as `hydro stability` prints it: GM = KB + BM_T − KG
+//! in the summary, and KN = GZ + KG sin φ in every row of the curve:
+//!
+//! ```
+//! use hydro::output::results::stability::{StabilityCase, StabilityOutput};
+//! use hydro::physics::large_angle::{LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::mesh::{Mesh, hull_datum};
+//! use hydro::physics::Vector3;
+//!
+//! let (l, b, t, kg, rho) = (60.0, 12.0, 3.0, 4.0, 1025.0);
+//! let mesh = Mesh::cuboid(Vector3::new(-l / 2.0, -b / 2.0, -4.0), Vector3::new(l / 2.0, b / 2.0, t));
+//! let items = [LoadItem {
+//!     name: "lightship".into(),
+//!     mass: rho * l * b * t,
+//!     centre: Vector3::new(0.0, 0.0, t - kg),
+//!     free_surface_moments: [0.0; 2],
+//! }];
+//! let heels: Vec<f64> = (0..=40).map(|d| (d as f64).to_radians()).collect();
+//! let datum = hull_datum(&mesh, None, None).unwrap();
+//! let request = StabilityRequest { mesh: &mesh, rho, g: 9.81, datum, items: &items, openings: &[], wind: None, heels: &heels };
+//! let a = analyse(&request).unwrap();
+//! let case = StabilityCase { name: "barge", mesh: "box", baseline_z: datum.baseline_z, items: &items, openings: &[] };
+//! let json = serde_json::to_value(StabilityOutput::new(&case, &a)).unwrap();
+//! let gm = t / 2.0 + b * b / (12.0 * t) - kg;
+//! assert!((json["summary"]["GM_corrected_m"].as_f64().unwrap() - gm).abs() < 1e-9);
+//! for row in json["gz_curve"].as_array().unwrap() {
+//!     let phi = row["heel_deg"].as_f64().unwrap().to_radians();
+//!     let kn = row["GZ_m"].as_f64().unwrap() + kg * phi.sin();
+//!     assert!((row["KN_m"].as_f64().unwrap() - kn).abs() < 1e-12);
+//! }
+//! ```
 
 use crate::output::Table;
 use crate::output::gz_plot::GzFigure;

@@ -1,5 +1,42 @@
 //! `hydro trim`'s result: the tanks' new fillings, the attitude asked for
 //! and reached, the disturbance and the residual (reference §6).
+//!
+//! The shipped semi-submersible trimmed to 1° of roll: the fillings reached meet
+//! G₃₄₅ η_d = H ΔV (reference §6), and the output says so:
+//!
+//! ```
+//! use hydro::input::vessel_file::load_vessel;
+//! use hydro::output::results::Attitude;
+//! use hydro::output::results::trim::{TrimMode, TrimOutput};
+//! use hydro::physics::ballast::{TrimRequest, heave_roll_pitch_block, trim};
+//! use hydro::physics::restoring::restoring_matrix;
+//! use hydro::physics::Vector3;
+//! use std::path::Path;
+//!
+//! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/semisub-ballast.toml"))).unwrap();
+//! let v = &loaded.vessel;
+//! let g345 = heave_roll_pitch_block(&restoring_matrix(v).unwrap());
+//! let centres: Vec<Vector3<f64>> = v.tanks.iter().map(|t| t.centre).collect();
+//! let volumes: Vec<f64> = v.tanks.iter().map(|t| t.volume).collect();
+//! let capacities: Vec<f64> = v.tanks.iter().map(|t| t.capacity).collect();
+//! let eta_d = Vector3::new(0.0, 1f64.to_radians(), 0.0);
+//! let result = trim(&TrimRequest {
+//!     g345,
+//!     rho_g: v.rho_g(),
+//!     tank_centres: &centres,
+//!     volumes: &volumes,
+//!     capacities: &capacities,
+//!     from_empty: false,
+//!     eta_d,
+//!     disturbance: Vector3::zeros(),
+//! })
+//! .unwrap();
+//! assert!(result.solution.feasible);
+//! let desired = Attitude { z_m: 0.0, phi_deg: 1.0, theta_deg: 0.0 };
+//! let json = serde_json::to_value(TrimOutput::new(v, TrimMode::Change, desired, &Vector3::zeros(), &result)).unwrap();
+//! assert_eq!(json["feasible"], true);
+//! assert!((json["achieved"]["phi_deg"].as_f64().unwrap() - 1.0).abs() < 1e-6);
+//! ```
 
 pub use crate::output::results::Attitude;
 use crate::output::results::CommandOutput;
