@@ -127,19 +127,7 @@ fn data_files(example: &Example) -> Vec<&'static str> {
 pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
     let all = examples();
     if args.list {
-        let width = all.iter().map(|e| e.name.len()).max().unwrap_or(0);
-        let list: String = all
-            .iter()
-            .map(|e| {
-                let data = if data_files(e).is_empty() {
-                    ""
-                } else {
-                    " (with data files: --write DIR)"
-                };
-                format!("{:<width$}  {}{data}\n", e.name, e.about)
-            })
-            .collect();
-        print_text(&list)?;
+        print_text(&list_text(&all))?;
         return Ok(Outcome::Done);
     }
     let name = args.name.unwrap_or_default();
@@ -158,19 +146,11 @@ pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
                 files.len()
             ));
         }
-        let bytes = SHIPPED
-            .iter()
-            .find(|(p, _)| *p == example.path)
-            .map_or(&[][..], |e| e.1);
-        print_text(text(bytes))?;
+        print_text(text(shipped_bytes(example.path)))?;
         return Ok(Outcome::Done);
     };
     let mut set: Vec<(PathBuf, &[u8])> = Vec::new();
     for p in std::iter::once(example.path).chain(files) {
-        let bytes = SHIPPED
-            .iter()
-            .find(|(q, _)| *q == p)
-            .map_or(&[][..], |e| e.1);
         let target = dir.join(Path::new(p));
         if let Some(parent) = target.parent() {
             std::fs::create_dir_all(parent).with_context(|| {
@@ -181,7 +161,7 @@ pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
                 )
             })?;
         }
-        set.push((target, bytes));
+        set.push((target, shipped_bytes(p)));
     }
     // Starter files are the user's to edit: kept unless --force.
     let existing = if args.force {
@@ -193,4 +173,27 @@ pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
     let written: Vec<String> = set.iter().map(|(t, _)| t.display().to_string()).collect();
     print_text(&format!("{}\n", written.join("\n")))?;
     Ok(Outcome::Done)
+}
+
+/// The bytes of a shipped file (vessels/ relative path).
+fn shipped_bytes(path: &str) -> &'static [u8] {
+    SHIPPED
+        .iter()
+        .find(|(p, _)| *p == path)
+        .map_or(&[][..], |e| e.1)
+}
+
+/// `--list`: a line an example, its name padded, and whether it has data files.
+fn list_text(all: &[Example]) -> String {
+    let width = all.iter().map(|e| e.name.len()).max().unwrap_or(0);
+    all.iter()
+        .map(|e| {
+            let data = if data_files(e).is_empty() {
+                ""
+            } else {
+                " (with data files: --write DIR)"
+            };
+            format!("{:<width$}  {}{data}\n", e.name, e.about)
+        })
+        .collect()
 }

@@ -113,21 +113,37 @@ fn with_vessel_file(mut args: HullArgs) -> anyhow::Result<HullArgs> {
     Ok(args)
 }
 
-pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
-    if is_vessel_file(&args.mesh) {
-        args = with_vessel_file(args)?;
-    }
+/// The options that go together, checked before the mesh is read.
+fn check_combinations(args: &HullArgs) -> anyhow::Result<()> {
     super::check_svg_name(args.plot.as_deref())?;
     anyhow::ensure!(
         args.plot.is_none() || args.drafts.is_some(),
         "--plot: draws the hydrostatic curves of --drafts START:STEP:END"
     );
-    let (rho, g) = (args.rho.unwrap_or(1025.0), args.g.unwrap_or(9.81));
-    let name = args.mesh.display().to_string();
     anyhow::ensure!(
         args.mesh != std::path::Path::new("-"),
         "-: a mesh cannot be read from standard input (give the .gdf or .stl file)"
     );
+    if args.drafts.is_none() {
+        anyhow::ensure!(
+            !args.equilibrium || args.mass.is_some(),
+            "--equilibrium needs --mass"
+        );
+        anyhow::ensure!(
+            !args.equilibrium || args.cg.is_some(),
+            "--equilibrium needs --cg X,Y,Z"
+        );
+    }
+    Ok(())
+}
+
+pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
+    if is_vessel_file(&args.mesh) {
+        args = with_vessel_file(args)?;
+    }
+    check_combinations(&args)?;
+    let (rho, g) = (args.rho.unwrap_or(1025.0), args.g.unwrap_or(9.81));
+    let name = args.mesh.display().to_string();
     let mesh = read_mesh(&args.mesh)?;
     notify(&mesh_check(&name, &mesh.check()).map_err(anyhow::Error::msg)?);
     let rule = args.rule.unwrap_or(Rule::Exact);
@@ -140,14 +156,6 @@ pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
     if let Some(drafts) = &args.drafts {
         return run_table(&args, &mesh, &name, drafts, (&datum, quadrature), rho);
     }
-    anyhow::ensure!(
-        !args.equilibrium || args.mass.is_some(),
-        "--equilibrium needs --mass"
-    );
-    anyhow::ensure!(
-        !args.equilibrium || args.cg.is_some(),
-        "--equilibrium needs --cg X,Y,Z"
-    );
     // The area table is printed by the table and JSON forms only (the CSV is
     // the summary), so computed only then.
     let with_areas = args.output.format != Format::Csv;
