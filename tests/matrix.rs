@@ -37,6 +37,7 @@ fn every_subcommand_on_every_shipped_vessel() {
                     "fewer than 3",
                     "hydro stability",
                     "no added-mass",
+                    "no wave excitation",
                     "open",
                 ];
                 assert!(

@@ -263,6 +263,7 @@ fn every_commands_json_is_as_documented() {
             "response",
             &["response", "vessels/tanker.toml", "--dof", "roll"],
         ),
+        ("rao", &["rao", "vessels/tanker.toml", "--heading", "180"]),
         (
             "simulate",
             &[

@@ -8,6 +8,7 @@ mod hull;
 mod memory;
 mod periods;
 mod pretrim;
+mod rao;
 mod response;
 mod restoring;
 mod schema;
@@ -113,6 +114,9 @@ enum Command {
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
     #[command(after_help = examples!("hydro response vessels/tanker.toml --dof roll", "hydro response vessels/box-barge.toml --dof heave --zeta 0.1 --ratios 0:0.1:2"), allow_negative_numbers = true)]
     Response(response::ResponseArgs),
+    /// Motion RAOs in regular waves: amplitude and phase of every DOF per metre of wave, by heading and frequency
+    #[command(after_help = examples!("hydro rao vessels/tanker.toml --heading 180", "hydro rao vessels/semisub.toml --heading 90,180 --format csv"), allow_negative_numbers = true)]
+    Rao(rao::RaoArgs),
     /// Ballast volumes for a desired heave, roll and pitch (Example 4.3 by default)
     #[command(after_help = examples!("hydro trim --z 0 --phi 2 --theta 0", "hydro trim --deck-load 200e3,30,10", "hydro trim vessels/semisub-ballast.toml --z -0.5 --phi 0 --theta 1 --format json"), allow_negative_numbers = true)]
     Trim(trim::TrimArgs),
@@ -181,6 +185,7 @@ pub fn run() -> ExitCode {
         Command::Gm(a) => gm::run(a),
         Command::Periods(a) => periods::run(a),
         Command::Response(a) => response::run(a),
+        Command::Rao(a) => rao::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Trim(a) => trim::run(a),
         Command::Pretrim(a) => pretrim::run(a),

@@ -45,6 +45,13 @@ pub fn frequency(text: &str) -> Result<f64, String> {
     within(text, 1e-6, 1e4, "a frequency in rad/s from 1e-6 to 1e4")
 }
 
+/// A wave heading in degrees from −360 to 360, as radians in [0, 2π).
+pub fn heading(text: &str) -> Result<f64, String> {
+    let degrees = within(text, -360.0, 360.0, "a heading in degrees from -360 to 360")?;
+    // + 0.0: −0° is 0°.
+    Ok(degrees.to_radians().rem_euclid(2.0 * std::f64::consts::PI) + 0.0)
+}
+
 /// A time in seconds, up to a year.
 pub fn seconds(text: &str) -> Result<f64, String> {
     let v = within(

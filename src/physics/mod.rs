@@ -51,6 +51,7 @@ pub mod stability;
 pub mod time_domain;
 pub mod vessel;
 pub mod waterplane;
+pub mod waves;
 
 pub use error::PhysicsError;
 

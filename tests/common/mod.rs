@@ -475,6 +475,8 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
             dynamics,
         ),
         (vec!["simulate", "--phi", "5", "--duration", "60"], dynamics),
+        // The WAMIT-format runs shipped with their excitation (`.3`).
+        (vec!["rao"], dynamics && has_excitation(text)),
         (
             vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
             tanks >= 1 && !condition,
@@ -501,6 +503,16 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
         ),
         (vec!["export", "--to", "wamit", "--out", out], !condition),
     ]
+}
+
+/// Whether the first WAMIT-format run a vessel file names (`wamit = "…"`,
+/// relative to `vessels/`) has its excitation file `.3` beside it.
+fn has_excitation(text: &str) -> bool {
+    text.lines()
+        .filter_map(|l| l.trim().strip_prefix("wamit = \""))
+        .filter_map(|rest| rest.split('"').next())
+        .next()
+        .is_some_and(|stem| std::path::Path::new(&format!("vessels/{stem}.3")).exists())
 }
 
 /// The shipped vessel files (`vessels/*.toml`), sorted.

@@ -33,6 +33,7 @@ pub mod nemoh;
 pub mod netcdf_classic;
 pub mod veres;
 pub mod wamit;
+pub mod wamit_excitation;
 pub(crate) mod wamit_run;
 
 use crate::physics::periods::FrequencyTable;
@@ -54,6 +55,8 @@ pub(crate) struct HydrodynamicRun {
     pub(crate) table: FrequencyTable,
     pub(crate) external_damping: Matrix6<f64>,
     pub(crate) external_stiffness: Matrix6<f64>,
+    /// X(ω, β) per unit wave amplitude, where the run has it (BODY axes about CO).
+    pub(crate) excitation: Option<wamit_excitation::ExcitationFile>,
     /// Defaults taken, for the user.
     pub(crate) notes: Vec<String>,
 }
@@ -72,6 +75,9 @@ impl HydrodynamicRun {
         self.table.damping = self.table.damping.iter().map(to_co).collect();
         self.external_damping = to_co(&self.external_damping);
         self.external_stiffness = to_co(&self.external_stiffness);
+        if let Some(x) = self.excitation.as_mut() {
+            x.origin = *origin;
+        }
         self.cg = self.cg.map(|p| p + origin);
         self.cb = self.cb.map(|p| p + origin);
         self

@@ -358,6 +358,7 @@ pub(crate) fn read_veres(
         table,
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
+        excitation: None,
         notes,
     })
 }

@@ -24,7 +24,7 @@ use std::path::Path;
 
 /// Parses one line of numbers; Fortran `D` exponents are accepted. On failure
 /// returns the 1-based index of the offending field.
-fn numbers(line: &str) -> Result<Vec<f64>, (usize, String)> {
+pub(super) fn numbers(line: &str) -> Result<Vec<f64>, (usize, String)> {
     line.split_whitespace()
         .enumerate()
         .map(|(i, tok)| finite_number(tok.as_bytes()).ok_or((i + 1, tok.to_string())))
@@ -39,7 +39,7 @@ fn leading_numbers(line: &str) -> Vec<f64> {
         .collect()
 }
 
-fn field_error(path: &Path, line: usize, field: usize, token: &str) -> InputError {
+pub(super) fn field_error(path: &Path, line: usize, field: usize, token: &str) -> InputError {
     InputError::new(
         path,
         format!("field {field}: expected a finite number, got '{token}'"),
@@ -49,7 +49,7 @@ fn field_error(path: &Path, line: usize, field: usize, token: &str) -> InputErro
 
 /// A row's DOF index (1-based in the file) as 0..6 of the body read, `None`
 /// for a row of another body of a multi-body run (6 indices a body).
-fn dof_index(
+pub(super) fn dof_index(
     path: &Path,
     line: usize,
     value: f64,

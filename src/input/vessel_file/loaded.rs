@@ -1,7 +1,10 @@
 //! What a vessel file gives the commands once read and checked.
 
 use super::schema::BallastSection;
+use crate::input::InputError;
+use crate::input::hydrodynamic::wamit_excitation::ExcitationFile;
 use crate::physics::vessel::{Dynamics, Vessel};
+use crate::physics::waves::Excitation;
 use nalgebra::Matrix6;
 use std::path::PathBuf;
 
@@ -26,6 +29,9 @@ pub struct LoadedVessel {
     pub rigid_body_mass: Option<Matrix6<f64>>,
     /// The hull mesh of `[hull]`, for restoring forces exact at any attitude.
     pub hull: Option<HullMesh>,
+    /// The hydrodynamic run's wave excitation file, read on demand
+    /// ([`LoadedVessel::excitation`]).
+    pub excitation_file: Option<ExcitationFile>,
 }
 
 /// A vessel's hull mesh as read, and where from.
@@ -50,6 +56,16 @@ pub struct LoadedCondition {
 }
 
 impl LoadedVessel {
+    /// The wave excitation X(ω, β) of the vessel's hydrodynamic data
+    /// (dimensional, BODY axes about CO), read now; `None` when the data have
+    /// none (a WAMIT run without its `.3`, or another code's run).
+    pub fn excitation(&self) -> Result<Option<Excitation>, InputError> {
+        self.excitation_file
+            .as_ref()
+            .map(ExcitationFile::read)
+            .transpose()
+    }
+
     /// The ballast system of `[ballast]` and the tanks as the plant the
     /// pretrimming simulation drives, with G (about CO) of the vessel.
     pub fn ballast_plant(

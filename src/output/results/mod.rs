@@ -25,6 +25,7 @@ pub mod gm;
 pub mod hull;
 pub mod periods;
 pub mod pretrim;
+pub mod rao;
 pub mod response;
 pub mod restoring;
 pub mod simulate;
@@ -71,6 +72,7 @@ pub const TYPED_COMMANDS: &[&str] = &[
     "periods",
     "periods-sweep",
     "pretrim",
+    "rao",
     "response",
     "restoring",
     "simulate",
@@ -89,6 +91,7 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "periods" => output_schema::<periods::PeriodsOutput>(command),
         "periods-sweep" => output_schema::<periods::SweepOutput>("periods --sweep"),
         "pretrim" => output_schema::<pretrim::PretrimOutput>(command),
+        "rao" => output_schema::<rao::RaoOutput>(command),
         "response" => output_schema::<response::ResponseOutput>(command),
         "restoring" => output_schema::<restoring::RestoringOutput>(command),
         "simulate" => output_schema::<simulate::SimulateOutput>(command),

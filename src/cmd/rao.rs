@@ -1,0 +1,47 @@
+//! `hydro rao`: motion RAOs in regular waves from the run's excitation.
+
+use super::{Outcome, OutputArgs, emit_output, load, note_line};
+use anyhow::Context;
+use clap::Args;
+use hydro::output::results::rao::RaoOutput;
+use hydro::physics::waves::{RaoRequest, rao_study};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct RaoArgs {
+    /// Vessel file (.toml or .json) whose hydrodynamic data hold the wave
+    /// excitation (WAMIT .3 beside the run)
+    pub vessel: PathBuf,
+    /// Headings (deg), the direction the waves travel from the bow towards
+    /// starboard (0 following, 90 to starboard, 180 head seas), comma-separated;
+    /// default: every heading of the data
+    #[arg(long, value_delimiter = ',', value_parser = super::values::heading, allow_hyphen_values = true)]
+    pub heading: Option<Vec<f64>>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
+    let loaded = load(&args.vessel)?;
+    let path = loaded.path.display().to_string();
+    let problem = super::periods::problem(&loaded)?;
+    let excitation = loaded
+        .excitation()?
+        .with_context(|| format!("{path}: hydrodynamics: no wave excitation in the data (WAMIT-format runs: their .3 beside the .1; the VERES, NEMOH and Capytaine readers do not read it yet)"))?;
+    let study = rao_study(&RaoRequest {
+        problem: &problem,
+        excitation: &excitation,
+        headings: args.heading.as_deref(),
+    })
+    .with_context(|| path.clone())?;
+    if study.mirrored {
+        note_line(&format!(
+            "{path}: the hull is symmetric about its centreline: the data's headings are completed by their mirror images"
+        ));
+    }
+    emit_output(
+        &RaoOutput::new(&loaded.vessel.name, &study.raos, study.mirrored),
+        &args.output,
+    )?;
+    Ok(Outcome::Done)
+}

@@ -1,0 +1,226 @@
+//! The first-order wave excitation of a body: X(ω, β) per unit wave
+//! amplitude at the frequencies and headings of a hydrodynamic run.
+
+use super::{Complex, ComplexVector3, ComplexVector6};
+use crate::physics::PhysicsError;
+use crate::physics::periods::{AddedMass, OscillationProblem};
+use nalgebra::{Matrix6, Vector3};
+
+/// X(ω, β): the wave excitation force and moment per metre of wave amplitude
+/// (N/m, N·m/m), BODY axes about CO, in the module's phase and heading
+/// conventions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Excitation {
+    /// ω (rad/s), strictly increasing, finite and positive.
+    pub omega: Vec<f64>,
+    /// β (rad) in [0, 2π), strictly increasing.
+    pub headings: Vec<f64>,
+    /// `force[h][k]`: X at heading h and frequency k.
+    pub force: Vec<Vec<ComplexVector6>>,
+}
+
+/// S = diag(1, −1, 1, −1, 1, −1): the reflection y → −y of a 6-vector.
+const REFLECTION: [f64; 6] = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+
+impl Excitation {
+    /// The data checked: ω increasing and positive, β increasing in [0, 2π),
+    /// one finite vector a heading and frequency.
+    pub fn new(
+        omega: Vec<f64>,
+        headings: Vec<f64>,
+        force: Vec<Vec<ComplexVector6>>,
+    ) -> Result<Excitation, PhysicsError> {
+        let increasing = |v: &[f64]| v.windows(2).all(|w| w[0] < w[1]);
+        let bad = |what: &str, expected: &str, got: String| PhysicsError::InvalidValue {
+            what: what.into(),
+            expected: expected.into(),
+            got,
+        };
+        if omega.is_empty()
+            || !increasing(&omega)
+            || !omega.iter().all(|w| w.is_finite() && *w > 0.0)
+        {
+            return Err(bad(
+                "excitation frequencies",
+                "positive, finite and increasing",
+                format!("{omega:?}"),
+            ));
+        }
+        let full_turn = 2.0 * std::f64::consts::PI;
+        if headings.is_empty()
+            || !increasing(&headings)
+            || !headings.iter().all(|b| (0.0..full_turn).contains(b))
+        {
+            return Err(bad(
+                "excitation headings",
+                "increasing, in [0°, 360°)",
+                format!("{headings:?}"),
+            ));
+        }
+        let shape =
+            force.len() == headings.len() && force.iter().all(|row| row.len() == omega.len());
+        if !shape {
+            return Err(bad(
+                "excitation table",
+                "one vector a heading and frequency",
+                format!("{} headings", force.len()),
+            ));
+        }
+        if !force
+            .iter()
+            .flatten()
+            .flat_map(|x| x.iter())
+            .all(|c| c.re.is_finite() && c.im.is_finite())
+        {
+            return Err(PhysicsError::NonFinite("a wave excitation value".into()));
+        }
+        Ok(Excitation {
+            omega,
+            headings,
+            force,
+        })
+    }
+
+    /// The same excitation about CO when it is about the point at `origin`
+    /// from CO, that point directly above or below CO: the moments gain
+    /// r × F (X_CO = H(r)ᵀ X_P, reference §3). A point off CO horizontally
+    /// would also move the wave's phase reference, k r·d, with k from the
+    /// water depth: `None` then.
+    pub fn moved_to_co(&self, origin: &Vector3<f64>) -> Option<Excitation> {
+        if origin.x != 0.0 || origin.y != 0.0 {
+            return None;
+        }
+        let r = origin.map(|v| Complex::new(v, 0.0));
+        let force = self
+            .force
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|x| {
+                        let f = ComplexVector3::new(x[0], x[1], x[2]);
+                        let m = ComplexVector3::new(x[3], x[4], x[5]) + r.cross(&f);
+                        ComplexVector6::new(f[0], f[1], f[2], m[0], m[1], m[2])
+                    })
+                    .collect()
+            })
+            .collect();
+        Some(Excitation {
+            force,
+            ..self.clone()
+        })
+    }
+
+    /// The headings with, for each heading β the data lack, the mirror image
+    /// of −β: X(−β) = S X(β), S = diag(1, −1, 1, −1, 1, −1). Valid for a body
+    /// symmetric about its centreline plane ([`is_port_starboard_symmetric`]).
+    pub fn mirrored(&self) -> Excitation {
+        let full_turn = 2.0 * std::f64::consts::PI;
+        let same = |a: f64, b: f64| {
+            let d = (a - b).rem_euclid(full_turn);
+            d.min(full_turn - d) < 1e-9
+        };
+        let mut all: Vec<(f64, Vec<ComplexVector6>)> = self
+            .headings
+            .iter()
+            .copied()
+            .zip(self.force.iter().cloned())
+            .collect();
+        for (beta, row) in self.headings.iter().zip(&self.force) {
+            let mirror = (-beta).rem_euclid(full_turn) + 0.0;
+            if !all.iter().any(|(b, _)| same(*b, mirror)) {
+                let reflected = row
+                    .iter()
+                    .map(|x| ComplexVector6::from_fn(|i, _| x[i] * REFLECTION[i]))
+                    .collect();
+                all.push((mirror, reflected));
+            }
+        }
+        all.sort_by(|a, b| a.0.total_cmp(&b.0));
+        Excitation {
+            omega: self.omega.clone(),
+            headings: all.iter().map(|a| a.0).collect(),
+            force: all.into_iter().map(|a| a.1).collect(),
+        }
+    }
+}
+
+/// Whether a problem is symmetric about the centreline plane: no matrix of it
+/// (M_RB, G, B_ext, A(ω) and B(ω) at every frequency) couples the symmetric
+/// DOFs (surge, heave, pitch) with the antisymmetric ones (sway, roll, yaw)
+/// by more than 1e-9 of its largest entry.
+pub fn is_port_starboard_symmetric(problem: &OscillationProblem) -> bool {
+    let decoupled = |m: &Matrix6<f64>| {
+        let scale = m.amax().max(f64::MIN_POSITIVE);
+        (0..6).all(|i| (0..6).all(|j| (i % 2 == j % 2) || m[(i, j)].abs() <= 1e-9 * scale))
+    };
+    let coefficients: Vec<&Matrix6<f64>> = match &problem.added_mass {
+        AddedMass::Table(t) => t
+            .added_mass
+            .iter()
+            .chain(&t.damping)
+            .chain(t.infinite_frequency.as_ref())
+            .collect(),
+        AddedMass::Constant {
+            added_mass,
+            damping,
+        } => vec![added_mass, damping],
+    };
+    [
+        &problem.rigid_body_mass,
+        &problem.restoring,
+        &problem.external_damping,
+    ]
+    .into_iter()
+    .chain(coefficients)
+    .all(decoupled)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vector(values: [f64; 6]) -> ComplexVector6 {
+        ComplexVector6::from_fn(|i, _| Complex::new(values[i], -values[i]))
+    }
+
+    #[test]
+    fn mirroring_adds_the_missing_side_with_the_antisymmetric_dofs_reversed() {
+        let x = vector([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        let e = Excitation::new(
+            vec![0.5],
+            vec![0.0, 1.0, std::f64::consts::PI],
+            vec![vec![x]; 3],
+        )
+        .unwrap();
+        let m = e.mirrored();
+        // 0 and π are their own mirrors; 1 rad gains 2π − 1.
+        assert_eq!(m.headings.len(), 4);
+        assert!((m.headings[3] - (2.0 * std::f64::consts::PI - 1.0)).abs() < 1e-15);
+        let r = m.force[3][0];
+        for i in 0..6 {
+            assert_eq!(r[i], x[i] * REFLECTION[i]);
+        }
+    }
+
+    #[test]
+    fn a_force_below_co_adds_its_moment() {
+        // A surge force of 1 N at 2 m below CO (z down) pitches the bow up:
+        // M_y = (r × F)_y = r_z F_x = 2 N·m.
+        let mut x = ComplexVector6::zeros();
+        x[0] = Complex::new(1.0, 0.5);
+        let e = Excitation::new(vec![0.5], vec![0.0], vec![vec![x]]).unwrap();
+        let moved = e.moved_to_co(&Vector3::new(0.0, 0.0, 2.0)).unwrap();
+        assert_eq!(moved.force[0][0][4], x[0] * 2.0);
+        assert!(e.moved_to_co(&Vector3::new(1.0, 0.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn bad_tables_are_refused() {
+        let x = vector([1.0; 6]);
+        assert!(Excitation::new(vec![1.0, 0.5], vec![0.0], vec![vec![x; 2]]).is_err());
+        assert!(Excitation::new(vec![0.5], vec![7.0], vec![vec![x]]).is_err());
+        assert!(Excitation::new(vec![0.5], vec![0.0], vec![vec![x; 2]]).is_err());
+        let nan = vector([f64::NAN; 6]);
+        assert!(Excitation::new(vec![0.5], vec![0.0], vec![vec![nan]]).is_err());
+    }
+}

@@ -1,0 +1,210 @@
+//! Motion RAOs: the steady response of the linear equation of motion to a
+//! harmonic wave of unit amplitude.
+
+use super::{ComplexVector3, ComplexVector6, Excitation, is_port_starboard_symmetric};
+use crate::physics::PhysicsError;
+use crate::physics::periods::OscillationProblem;
+use nalgebra::{Complex, Matrix6, Vector3};
+
+/// The motion RAO ξ(ω) of `problem` under the excitation `x` (per unit wave
+/// amplitude): [−ω² (M_RB + A(ω)) + iω (B(ω) + B_ext) + G] ξ = X (Fossen
+/// 2021, eq. 10.66 with the frequency-dependent coefficients of §5; G holds
+/// the external springs K_p). Translations in m/m, rotations in rad/m. An
+/// ω outside the added-mass data is an error, not an extrapolation.
+pub fn motion_rao(
+    problem: &OscillationProblem,
+    omega: f64,
+    x: &ComplexVector6,
+) -> Result<ComplexVector6, PhysicsError> {
+    let added = problem.added_mass.added_mass_at(omega).ok_or_else(|| {
+        PhysicsError::NoSolution(format!(
+            "ω = {omega} rad/s lies outside the added-mass data"
+        ))
+    })?;
+    let mass = problem.rigid_body_mass + added;
+    let damping = problem.added_mass.damping_at(omega) + problem.external_damping;
+    let h: Matrix6<Complex<f64>> = Matrix6::from_fn(|i, j| {
+        Complex::new(
+            problem.restoring[(i, j)] - omega * omega * mass[(i, j)],
+            omega * damping[(i, j)],
+        )
+    });
+    let xi = h.lu().solve(x).ok_or_else(|| {
+        PhysicsError::Singular(format!(
+            "the equation of motion at ω = {omega} rad/s is singular (an unrestored, undamped DOF at resonance)"
+        ))
+    })?;
+    if xi.iter().all(|c| c.re.is_finite() && c.im.is_finite()) {
+        Ok(xi)
+    } else {
+        Err(PhysicsError::NonFinite(format!(
+            "the RAO at ω = {omega} rad/s"
+        )))
+    }
+}
+
+/// Motion RAOs at every frequency and heading of an excitation table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionRaos {
+    pub omega: Vec<f64>,
+    pub headings: Vec<f64>,
+    /// `motion[h][k]`: ξ at heading h and frequency k.
+    pub motion: Vec<Vec<ComplexVector6>>,
+}
+
+/// [`motion_rao`] at each (β, ω) of `excitation`.
+pub fn motion_raos(
+    problem: &OscillationProblem,
+    excitation: &Excitation,
+) -> Result<MotionRaos, PhysicsError> {
+    let motion = excitation
+        .force
+        .iter()
+        .map(|row| {
+            row.iter()
+                .zip(&excitation.omega)
+                .map(|(x, &omega)| motion_rao(problem, omega, x))
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(MotionRaos {
+        omega: excitation.omega.clone(),
+        headings: excitation.headings.clone(),
+        motion,
+    })
+}
+
+/// What a RAO table is asked for: the headings (rad, in [0, 2π)) or all the
+/// data's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RaoRequest<'a> {
+    pub problem: &'a OscillationProblem,
+    pub excitation: &'a Excitation,
+    pub headings: Option<&'a [f64]>,
+}
+
+/// The motion RAOs of a request, and whether the data's headings were
+/// mirrored to the other side (a hull symmetric about its centreline).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RaoStudy {
+    pub raos: MotionRaos,
+    pub mirrored: bool,
+}
+
+/// The RAOs of `request` at the data's frequencies: for a hull symmetric
+/// about its centreline ([`is_port_starboard_symmetric`]) the data's headings
+/// are completed by their mirror images first ([`Excitation::mirrored`]); a
+/// heading asked for that the data do not have (within 1e-6 rad) is an error
+/// naming the headings there are.
+pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
+    let symmetric = is_port_starboard_symmetric(request.problem);
+    let excitation = if symmetric {
+        request.excitation.mirrored()
+    } else {
+        request.excitation.clone()
+    };
+    let mirrored = excitation.headings.len() > request.excitation.headings.len();
+    let chosen = match request.headings {
+        None => excitation,
+        Some(wanted) => {
+            let full_turn = 2.0 * std::f64::consts::PI;
+            let index = |beta: f64| {
+                excitation.headings.iter().position(|&b| {
+                    let d = (b - beta).rem_euclid(full_turn);
+                    d.min(full_turn - d) < 1e-6
+                })
+            };
+            let mut headings = Vec::new();
+            let mut force = Vec::new();
+            for &beta in wanted {
+                let Some(k) = index(beta) else {
+                    let there: Vec<String> = excitation
+                        .headings
+                        .iter()
+                        .map(|b| format!("{}", (b.to_degrees() * 1e6).round() / 1e6))
+                        .collect();
+                    return Err(PhysicsError::InvalidValue {
+                        what: "heading".into(),
+                        expected: format!("one of the data's headings ({}°)", there.join(", ")),
+                        got: format!("{}°", beta.to_degrees()),
+                    });
+                };
+                headings.push(excitation.headings[k]);
+                force.push(excitation.force[k].clone());
+            }
+            Excitation {
+                omega: excitation.omega.clone(),
+                headings,
+                force,
+            }
+        }
+    };
+    Ok(RaoStudy {
+        raos: motion_raos(request.problem, &chosen)?,
+        mirrored,
+    })
+}
+
+/// The motion of the point at `r` from CO (BODY axes) for small rotations:
+/// s_P = s + θ × r, θ = (φ, θ, ψ) (Fossen 2021, eq. 10.118). Velocity and
+/// acceleration are iω and −ω² times it.
+pub fn point_motion(xi: &ComplexVector6, r: &Vector3<f64>) -> ComplexVector3 {
+    let s = ComplexVector3::new(xi[0], xi[1], xi[2]);
+    let theta = ComplexVector3::new(xi[3], xi[4], xi[5]);
+    let r = r.map(|v| Complex::new(v, 0.0));
+    s + theta.cross(&r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::added_mass::AddedMass;
+
+    fn oscillator(m: f64, b: f64, c: f64) -> OscillationProblem {
+        OscillationProblem {
+            restoring: Matrix6::identity() * c,
+            rigid_body_mass: Matrix6::identity() * m,
+            added_mass: AddedMass::Constant {
+                added_mass: Matrix6::zeros(),
+                damping: Matrix6::identity() * b,
+            },
+            external_damping: Matrix6::zeros(),
+        }
+    }
+
+    #[test]
+    fn a_damped_oscillator_lags_by_its_closed_form_phase() {
+        // ξ = X / (c − ω² m + iω b): |ξ| = X/√((c − ω²m)² + (ωb)²),
+        // arg ξ = −atan2(ωb, c − ω²m).
+        let (m, b, c, x) = (2.0, 0.6, 8.0, 3.0);
+        let p = oscillator(m, b, c);
+        for omega in [0.5, 2.0, 3.5] {
+            let xi = motion_rao(
+                &p,
+                omega,
+                &ComplexVector6::from_element(Complex::new(x, 0.0)),
+            )
+            .unwrap();
+            let (re, im) = (c - omega * omega * m, omega * b);
+            assert!((xi[3].norm() - x / re.hypot(im)).abs() < 1e-12);
+            assert!((xi[3].arg() + im.atan2(re)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn an_undamped_resonance_is_an_error() {
+        let p = oscillator(2.0, 0.0, 8.0);
+        let x = ComplexVector6::from_element(Complex::new(1.0, 0.0));
+        assert!(motion_rao(&p, 2.0, &x).is_err());
+    }
+
+    #[test]
+    fn a_point_ahead_of_co_pitches_down_by_x_theta() {
+        // A pitch θ (bow up) moves a point x ahead by −x θ in z: up, z being down.
+        let mut xi = ComplexVector6::zeros();
+        xi[4] = Complex::new(0.01, 0.002);
+        let s = point_motion(&xi, &Vector3::new(50.0, 0.0, 0.0));
+        assert_eq!(s[2], -xi[4] * 50.0);
+        assert_eq!(s[0], Complex::new(0.0, 0.0));
+    }
+}

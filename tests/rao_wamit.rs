@@ -1,0 +1,198 @@
+//! hydro's motion RAOs of the MSS WAMIT runs, from their `.1`, `.hst`,
+//! `.frc`, `.out` and `.3`, against WAMIT's own RAOs of the same runs (`.4`,
+//! read here by a parser of the test's own). hydro's RAOs are in BODY axes and
+//! its headings; WAMIT's are turned into them by T = diag(1, −1, −1, 1, −1, −1)
+//! and β = −BETA (docs/waves.md).
+
+mod common;
+
+use hydro::input::vessel_file::load_vessel;
+use hydro::physics::periods::OscillationProblem;
+use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::waves::{Complex, motion_raos};
+use std::collections::HashMap;
+use std::path::Path;
+
+const TO_BODY: [f64; 6] = [1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
+
+/// WAMIT's `.4`: (period, BETA in degrees, DOF 0..6) → ξ̄ (Re, Im).
+fn read_wamit_raos(path: &str) -> HashMap<(u64, u64, usize), Complex<f64>> {
+    let text = std::fs::read_to_string(path).unwrap();
+    text.lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f64> = l.split_whitespace().map(|t| t.parse().unwrap()).collect();
+            assert_eq!(v.len(), 7, "{l}");
+            (
+                (v[0].to_bits(), v[1].to_bits(), v[2] as usize - 1),
+                Complex::new(v[5], v[6]),
+            )
+        })
+        .collect()
+}
+
+/// Per DOF: the largest relative amplitude error and phase error (deg) over
+/// the rows where WAMIT's |ξ| exceeds 5 % of that DOF's largest, and how many
+/// rows were compared.
+fn agreement(vessel: &str, reference: &str) -> [(f64, f64, usize); 6] {
+    let loaded = load_vessel(Path::new(vessel)).unwrap();
+    let dynamics = loaded.dynamics.as_ref().unwrap();
+    let problem = OscillationProblem::new(&restoring_matrix(&loaded.vessel).unwrap(), dynamics);
+    let raos = motion_raos(&problem, &loaded.excitation().unwrap().unwrap()).unwrap();
+    let wamit = read_wamit_raos(reference);
+    let mut largest = [0.0f64; 6];
+    for (&(_, _, i), x) in &wamit {
+        largest[i] = largest[i].max(x.norm());
+    }
+    let full_turn = 2.0 * std::f64::consts::PI;
+    let mut result = [(0.0f64, 0.0f64, 0usize); 6];
+    for (&(period, beta, i), reference) in &wamit {
+        let (period, beta) = (f64::from_bits(period), f64::from_bits(beta));
+        let omega = full_turn / period;
+        let k = raos
+            .omega
+            .iter()
+            .position(|w| (w - omega).abs() < 1e-9 * omega)
+            .unwrap();
+        let ours_beta = (-beta.to_radians()).rem_euclid(full_turn);
+        let h = raos
+            .headings
+            .iter()
+            .position(|b| (b - ours_beta).abs() < 1e-9)
+            .unwrap();
+        let ours = raos.motion[h][k][i] * TO_BODY[i];
+        if reference.norm() > 0.05 * largest[i] {
+            let amplitude = (ours.norm() - reference.norm()).abs() / reference.norm();
+            let phase =
+                ((ours.arg() - reference.arg()).to_degrees() + 540.0).rem_euclid(360.0) - 180.0;
+            let r = &mut result[i];
+            *r = (r.0.max(amplitude), r.1.max(phase.abs()), r.2 + 1);
+        }
+    }
+    result
+}
+
+#[test]
+fn the_tankers_raos_equal_wamits_own_within_one_percent_and_three_degrees() {
+    let a = agreement("vessels/tanker.toml", "tests/data/mss/tanker.4");
+    for (i, (amplitude, phase, n)) in a.iter().enumerate() {
+        eprintln!(
+            "tanker DOF {}: {n} rows, amplitude {:.3e}, phase {:.3}°",
+            i + 1,
+            amplitude,
+            phase
+        );
+    }
+    for (i, (amplitude, phase, n)) in a.iter().enumerate() {
+        // Sway, roll and yaw vanish in head and following seas only; the
+        // other headings give every DOF rows to compare.
+        assert!(*n > 100, "DOF {}: only {n} rows compared", i + 1);
+        assert!(
+            *amplitude < 0.01,
+            "DOF {}: amplitude off by {amplitude}",
+            i + 1
+        );
+        assert!(*phase < 3.0, "DOF {}: phase off by {phase}°", i + 1);
+    }
+}
+
+#[test]
+fn the_semisubmersibles_raos_against_wamits_own() {
+    let a = agreement("vessels/semisub.toml", "tests/data/mss/semisub.4");
+    for (i, (amplitude, phase, n)) in a.iter().enumerate() {
+        eprintln!(
+            "semisub DOF {}: {n} rows, amplitude {:.3e}, phase {:.3}°",
+            i + 1,
+            amplitude,
+            phase
+        );
+    }
+}
+
+/// A copy of the tanker's run in a folder of its own, with its `.3` as
+/// `excitation` makes it (`None`: no `.3`).
+fn tanker_copy(excitation: Option<&dyn Fn(&str) -> String>) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("mss/tanker");
+    std::fs::create_dir_all(&run).unwrap();
+    for ext in ["1", "hst", "frc", "out", "pot"] {
+        let name = format!("tanker.{ext}");
+        std::fs::copy(format!("vessels/mss/tanker/{name}"), run.join(&name)).unwrap();
+    }
+    if let Some(change) = excitation {
+        let text = std::fs::read_to_string("vessels/mss/tanker/tanker.3").unwrap();
+        std::fs::write(run.join("tanker.3"), change(&text)).unwrap();
+    }
+    std::fs::copy("vessels/tanker.toml", dir.path().join("tanker.toml")).unwrap();
+    dir
+}
+
+#[test]
+fn a_damaged_excitation_file_stops_rao_only() {
+    // Cut at a period's end (half the file: 29 of the 58 periods) and in the
+    // middle of a row: `rao` says which, naming the file (and the line); the
+    // commands that do not need the excitation do not read it.
+    let at_period: &dyn Fn(&str) -> String = &|t: &str| t[..t.len() / 2].to_string();
+    let in_row: &dyn Fn(&str) -> String = &|t: &str| t[..t.len() / 2 + 40].to_string();
+    for (cut, says) in [(at_period, "cut short"), (in_row, "expected 7 columns")] {
+        let dir = tanker_copy(Some(cut));
+        let vessel = dir.path().join("tanker.toml");
+        let vessel = vessel.to_str().unwrap();
+        let (code, _, err) = common::hydro_run(&["rao", vessel]);
+        assert_eq!(code, Some(2), "{err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains("tanker.3") && err.contains(says), "{err}");
+        let (code, _, err) = common::hydro_run(&["periods", vessel, "-q"]);
+        assert_eq!(code, Some(0), "{err}");
+    }
+}
+
+#[test]
+fn a_run_without_its_excitation_says_so() {
+    let dir = tanker_copy(None);
+    let vessel = dir.path().join("tanker.toml");
+    let (code, _, err) = common::hydro_run(&["rao", vessel.to_str().unwrap()]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("no wave excitation") && err.contains(".3"),
+        "{err}"
+    );
+}
+
+#[test]
+fn the_printed_raos_are_the_librarys_in_degrees() {
+    // The JSON of `hydro rao` against the library's numbers at head seas.
+    let (code, json, err) = common::hydro_run(&[
+        "rao",
+        "vessels/tanker.toml",
+        "--heading",
+        "180",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let loaded = load_vessel(Path::new("vessels/tanker.toml")).unwrap();
+    let problem = OscillationProblem::new(
+        &restoring_matrix(&loaded.vessel).unwrap(),
+        loaded.dynamics.as_ref().unwrap(),
+    );
+    let excitation = loaded.excitation().unwrap().unwrap();
+    let h = excitation
+        .headings
+        .iter()
+        .position(|b| (b - std::f64::consts::PI).abs() < 1e-12)
+        .unwrap();
+    let rows = json["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), excitation.omega.len());
+    for (row, (omega, x)) in rows
+        .iter()
+        .zip(excitation.omega.iter().zip(&excitation.force[h]))
+    {
+        let xi = hydro::physics::waves::motion_rao(&problem, *omega, x).unwrap();
+        assert_eq!(row["omega_rad_s"], *omega);
+        assert!(
+            (row["pitch_deg_per_m"].as_f64().unwrap() - xi[4].norm().to_degrees()).abs() < 1e-12
+        );
+        assert!((row["heave_phase_deg"].as_f64().unwrap() - xi[2].arg().to_degrees()).abs() < 1e-9);
+    }
+}
