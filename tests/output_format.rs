@@ -265,6 +265,23 @@ fn every_commands_json_is_as_documented() {
         ),
         ("rao", &["rao", "vessels/tanker.toml", "--heading", "180"]),
         (
+            "spectrum",
+            &["spectrum", "--type", "jonswap", "--hs", "4", "--tp", "10"],
+        ),
+        (
+            "motions",
+            &[
+                "motions",
+                "vessels/tanker.toml",
+                "--type",
+                "pm",
+                "--wind",
+                "15",
+                "--heading",
+                "180",
+            ],
+        ),
+        (
             "simulate",
             &[
                 "simulate",

@@ -181,10 +181,11 @@ fn every_typed_output_of_the_matrix_meets_its_schema() {
         }
     }
     // Every typed command but the second forms of two (`hull --drafts`,
-    // `periods --sweep`, checked on their own below) is in the matrix.
+    // `periods --sweep`) and `spectrum`, which reads no vessel (all three
+    // checked on their own below), is in the matrix.
     assert_eq!(
         by_command.len(),
-        hydro::output::results::TYPED_COMMANDS.len() - 2,
+        hydro::output::results::TYPED_COMMANDS.len() - 3,
         "{:?}",
         by_command.keys()
     );
@@ -226,6 +227,44 @@ fn sweeps_json_output_is_its_schema() {
                 "vessels/barge-drafts.toml",
                 "--sweep",
                 "draft=2:0.5:3",
+            ],
+        ],
+    );
+}
+
+#[test]
+fn spectrums_json_output_is_its_schema() {
+    output_meets_its_schema(
+        "spectrum",
+        &[
+            vec!["spectrum", "--type", "jonswap", "--hs", "4", "--tp", "10"],
+            vec![
+                "spectrum",
+                "--type",
+                "modified-pm",
+                "--hs",
+                "3",
+                "--tz",
+                "7",
+            ],
+            vec!["spectrum", "--type", "pm", "--wind", "15"],
+            vec![
+                "spectrum",
+                "--type",
+                "jonswap-fetch",
+                "--wind",
+                "20",
+                "--fetch",
+                "1e5",
+            ],
+            vec![
+                "spectrum",
+                "--type",
+                "two-parameter",
+                "--a",
+                "0.8",
+                "--b",
+                "3",
             ],
         ],
     );

@@ -6,6 +6,7 @@ mod export;
 mod gm;
 mod hull;
 mod memory;
+mod motions;
 mod periods;
 mod pretrim;
 mod rao;
@@ -13,6 +14,7 @@ mod response;
 mod restoring;
 mod schema;
 mod simulate;
+mod spectrum;
 mod stability;
 mod trim;
 mod values;
@@ -117,6 +119,12 @@ enum Command {
     /// Motion RAOs in regular waves: amplitude and phase of every DOF per metre of wave, by heading and frequency
     #[command(after_help = examples!("hydro rao vessels/tanker.toml --heading 180", "hydro rao vessels/semisub.toml --heading 90,180 --format csv"), allow_negative_numbers = true)]
     Rao(rao::RaoArgs),
+    /// Motions in a long-crested irregular sea: response spectra, significant amplitudes, periods and most probable maxima of every DOF
+    #[command(after_help = examples!("hydro motions vessels/tanker.toml --type jonswap --hs 4 --tp 10 --heading 180", "hydro motions vessels/semisub.toml --type modified-pm --hs 6 --tp 12 --heading 90 --duration 3h --format json"), allow_negative_numbers = true)]
+    Motions(motions::MotionsArgs),
+    /// A wave spectrum (Pierson–Moskowitz, modified PM, JONSWAP, …) on a frequency grid, its moments, Hs and periods
+    #[command(after_help = examples!("hydro spectrum --type jonswap --hs 4 --tp 10 --gamma 3.3", "hydro spectrum --type modified-pm --hs 3 --tz 7 --format csv", "hydro spectrum --type pm --wind 15 --plot pm.svg"), allow_negative_numbers = true)]
+    Spectrum(spectrum::SpectrumArgs),
     /// Ballast volumes for a desired heave, roll and pitch (Example 4.3 by default)
     #[command(after_help = examples!("hydro trim --z 0 --phi 2 --theta 0", "hydro trim --deck-load 200e3,30,10", "hydro trim vessels/semisub-ballast.toml --z -0.5 --phi 0 --theta 1 --format json"), allow_negative_numbers = true)]
     Trim(trim::TrimArgs),
@@ -186,6 +194,8 @@ pub fn run() -> ExitCode {
         Command::Periods(a) => periods::run(a),
         Command::Response(a) => response::run(a),
         Command::Rao(a) => rao::run(a),
+        Command::Spectrum(a) => spectrum::run(a),
+        Command::Motions(a) => motions::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Trim(a) => trim::run(a),
         Command::Pretrim(a) => pretrim::run(a),

@@ -40,6 +40,12 @@ pub fn non_negative(text: &str) -> Result<f64, String> {
     within(text, 0.0, 1e30, "a number ≥ 0")
 }
 
+/// A number > 0 and finite (a wave height, a wind speed, a spectrum's A).
+pub fn positive(text: &str) -> Result<f64, String> {
+    let v = within(text, f64::MIN_POSITIVE, 1e30, "a positive number")?;
+    Ok(v)
+}
+
 /// A frequency in rad/s: a hull's are between 0.001 and 100.
 pub fn frequency(text: &str) -> Result<f64, String> {
     within(text, 1e-6, 1e4, "a frequency in rad/s from 1e-6 to 1e4")
@@ -50,6 +56,29 @@ pub fn heading(text: &str) -> Result<f64, String> {
     let degrees = within(text, -360.0, 360.0, "a heading in degrees from -360 to 360")?;
     // + 0.0: −0° is 0°.
     Ok(degrees.to_radians().rem_euclid(2.0 * std::f64::consts::PI) + 0.0)
+}
+
+/// A duration: seconds, or a number with `s`, `min` or `h` (`3h`), up to a year.
+pub fn duration(text: &str) -> Result<f64, String> {
+    let t = text.trim();
+    let (number, scale) = [("min", 60.0), ("h", 3600.0), ("s", 1.0)]
+        .iter()
+        .find_map(|(unit, scale)| t.strip_suffix(unit).map(|n| (n, *scale)))
+        .unwrap_or((t, 1.0));
+    let seconds = finite(number.trim()).map_err(|_| {
+        format!(
+            "expected a duration (seconds, or 3h, 20min), got '{}'",
+            super::cut(text)
+        )
+    })? * scale;
+    if seconds > 0.0 && seconds <= 3.2e7 {
+        Ok(seconds)
+    } else {
+        Err(format!(
+            "expected a duration > 0 and at most a year, got '{}'",
+            super::cut(text)
+        ))
+    }
 }
 
 /// A time in seconds, up to a year.

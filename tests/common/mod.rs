@@ -478,6 +478,20 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
         // The WAMIT-format runs shipped with their excitation (`.3`).
         (vec!["rao"], dynamics && has_excitation(text)),
         (
+            vec![
+                "motions",
+                "--type",
+                "jonswap",
+                "--hs",
+                "3",
+                "--tp",
+                "9",
+                "--heading",
+                "0",
+            ],
+            dynamics && has_excitation(text),
+        ),
+        (
             vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
             tanks >= 1 && !condition,
         ),

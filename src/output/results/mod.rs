@@ -23,12 +23,14 @@ pub mod cross_curves;
 pub mod export;
 pub mod gm;
 pub mod hull;
+pub mod motions;
 pub mod periods;
 pub mod pretrim;
 pub mod rao;
 pub mod response;
 pub mod restoring;
 pub mod simulate;
+pub mod spectrum;
 pub mod stability;
 pub mod trim;
 
@@ -69,6 +71,7 @@ pub const TYPED_COMMANDS: &[&str] = &[
     "gm",
     "hull",
     "hull-drafts",
+    "motions",
     "periods",
     "periods-sweep",
     "pretrim",
@@ -76,6 +79,7 @@ pub const TYPED_COMMANDS: &[&str] = &[
     "response",
     "restoring",
     "simulate",
+    "spectrum",
     "stability",
     "trim",
 ];
@@ -88,6 +92,7 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "gm" => output_schema::<gm::GmOutput>(command),
         "hull" => output_schema::<hull::HullOutput>(command),
         "hull-drafts" => output_schema::<hull::HullTableOutput>("hull --drafts"),
+        "motions" => output_schema::<motions::MotionsOutput>(command),
         "periods" => output_schema::<periods::PeriodsOutput>(command),
         "periods-sweep" => output_schema::<periods::SweepOutput>("periods --sweep"),
         "pretrim" => output_schema::<pretrim::PretrimOutput>(command),
@@ -95,6 +100,7 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "response" => output_schema::<response::ResponseOutput>(command),
         "restoring" => output_schema::<restoring::RestoringOutput>(command),
         "simulate" => output_schema::<simulate::SimulateOutput>(command),
+        "spectrum" => output_schema::<spectrum::SpectrumOutput>(command),
         "stability" => output_schema::<stability::StabilityOutput>(command),
         "trim" => output_schema::<trim::TrimOutput>(command),
         _ => return None,
@@ -218,10 +224,22 @@ pub fn pattern_keys(patterns: &[(&str, &str)]) -> schemars::Schema {
 /// `quantity, value, unit` rows rendered from a typed summary; a key without
 /// a unit is a ratio, `1`.
 pub fn quantity_and_unit(key: &str) -> (&str, &str) {
-    ["_m_rad", "_deg", "_m4", "_m3", "_m2", "_t", "_m", "_s"]
-        .iter()
-        .find_map(|u| key.strip_suffix(u).map(|q| (q, &u[1..])))
-        .unwrap_or((key, "1"))
+    [
+        "_m2_per_s4",
+        "_m2_per_s2",
+        "_m2_per_s",
+        "_m_rad",
+        "_deg",
+        "_m4",
+        "_m3",
+        "_m2",
+        "_t",
+        "_m",
+        "_s",
+    ]
+    .iter()
+    .find_map(|u| key.strip_suffix(u).map(|q| (q, &u[1..])))
+    .unwrap_or((key, "1"))
 }
 
 /// `quantity, value, unit` rows of every number of a typed summary, in its

@@ -39,6 +39,8 @@
 
 mod excitation;
 mod rao;
+pub mod spectrum;
+pub mod statistics;
 
 pub use excitation::{Excitation, is_port_starboard_symmetric};
 pub use nalgebra::Complex;

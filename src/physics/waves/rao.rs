@@ -83,8 +83,8 @@ pub struct RaoRequest<'a> {
     pub headings: Option<&'a [f64]>,
 }
 
-/// The motion RAOs of a request, and whether the data's headings were
-/// mirrored to the other side (a hull symmetric about its centreline).
+/// The motion RAOs of a request, and whether any of its headings is the
+/// mirror image of one of the data's (a hull symmetric about its centreline).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RaoStudy {
     pub raos: MotionRaos,
@@ -103,7 +103,7 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
     } else {
         request.excitation.clone()
     };
-    let mirrored = excitation.headings.len() > request.excitation.headings.len();
+
     let chosen = match request.headings {
         None => excitation,
         Some(wanted) => {
@@ -139,6 +139,14 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
             }
         }
     };
+    // Whether any heading given is a mirror image rather than the data's own.
+    let mirrored = chosen.headings.iter().any(|b| {
+        !request
+            .excitation
+            .headings
+            .iter()
+            .any(|d| (d - b).abs() < 1e-9)
+    });
     Ok(RaoStudy {
         raos: motion_raos(request.problem, &chosen)?,
         mirrored,

@@ -1,0 +1,72 @@
+//! `hydro motions`: a vessel's motions in a long-crested irregular sea.
+
+use super::spectrum::{SeaArgs, spectrum};
+use super::{Outcome, OutputArgs, emit_output, load, note_line, notify};
+use anyhow::Context;
+use clap::Args;
+use hydro::output::plot::write_svg;
+use hydro::output::results::motions::MotionsOutput;
+use hydro::physics::waves::statistics::{MotionsRequest, motions};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct MotionsArgs {
+    /// Vessel file whose hydrodynamic data hold the wave excitation
+    pub vessel: PathBuf,
+    #[command(flatten)]
+    pub sea: SeaArgs,
+    /// Heading (deg): the direction the waves travel, from the bow towards
+    /// starboard (0 following, 180 head seas)
+    #[arg(long, value_parser = super::values::heading, allow_hyphen_values = true)]
+    pub heading: f64,
+    /// Duration of the sea state for the most probable maximum: seconds, or
+    /// with a unit (3h, 20min)
+    #[arg(long, default_value = "3h", value_parser = super::values::duration)]
+    pub duration: f64,
+    /// g (m/s²)
+    #[arg(long, default_value_t = 9.81, value_parser = super::values::positive)]
+    pub g: f64,
+    /// Also draw the wave and response spectra into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
+    super::check_svg_name(args.plot.as_deref())?;
+    let (sea, description) = spectrum(&args.sea)?;
+    let loaded = load(&args.vessel)?;
+    let path = loaded.path.display().to_string();
+    let problem = super::periods::problem(&loaded)?;
+    let excitation = loaded
+        .excitation()?
+        .with_context(|| format!("{path}: hydrodynamics: no wave excitation in the data (WAMIT-format runs: their .3 beside the .1)"))?;
+    let result = motions(&MotionsRequest {
+        problem: &problem,
+        excitation: &excitation,
+        heading: args.heading,
+        spectrum: sea,
+        g: args.g,
+        duration: args.duration,
+    })
+    .with_context(|| path.clone())?;
+    if result.mirrored {
+        note_line(&format!(
+            "{path}: the hull is symmetric about its centreline: the heading is the mirror image of one in the data"
+        ));
+    }
+    notify(&result.notices);
+    let output = MotionsOutput::new(
+        &loaded.vessel.name,
+        &description,
+        args.heading.to_degrees(),
+        args.duration,
+        &result,
+    );
+    if let Some(plot) = &args.plot {
+        write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+    }
+    emit_output(&output, &args.output)?;
+    Ok(Outcome::Done)
+}

@@ -1,0 +1,158 @@
+//! `hydro spectrum`: a wave spectrum, its moments and the sea state they give.
+
+use super::values::Range;
+use super::{Outcome, OutputArgs, emit_output};
+use clap::{Args, ValueEnum};
+use hydro::output::plot::write_svg;
+use hydro::output::results::spectrum::SpectrumOutput;
+use hydro::physics::waves::spectrum::{Period, SPECTRUM_POINTS, Spectrum, sea_state};
+use std::path::PathBuf;
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Family {
+    /// S = A ω⁻⁵ exp(−B ω⁻⁴): --a, --b
+    TwoParameter,
+    /// Pierson–Moskowitz by the wind speed at 19.5 m: --wind
+    Pm,
+    /// Modified Pierson–Moskowitz (ITTC, Bretschneider): --hs and one of --tp, --t1, --tz
+    ModifiedPm,
+    /// JONSWAP (DNV normalisation): --hs, --tp [--gamma]
+    Jonswap,
+    /// JONSWAP by the wind speed at 10 m and the fetch: --wind, --fetch
+    JonswapFetch,
+}
+
+/// A sea state's spectrum and its parameters (also `hydro motions`').
+#[derive(Args)]
+pub struct SeaArgs {
+    /// The spectrum family
+    #[arg(long = "type", value_enum)]
+    pub family: Family,
+    /// Significant wave height Hs (m)
+    #[arg(long, value_parser = super::values::positive)]
+    pub hs: Option<f64>,
+    /// Peak (modal) period Tp = T0 (s)
+    #[arg(long, value_parser = super::values::seconds)]
+    pub tp: Option<f64>,
+    /// Mean period T1 = 2π m0/m1 (s), modified PM only
+    #[arg(long, value_parser = super::values::seconds)]
+    pub t1: Option<f64>,
+    /// Mean zero up-crossing period Tz (s), modified PM only
+    #[arg(long, value_parser = super::values::seconds)]
+    pub tz: Option<f64>,
+    /// JONSWAP peak enhancement γ, 1–20 (default: DNV's from Tp/√Hs)
+    #[arg(long, value_parser = super::values::positive)]
+    pub gamma: Option<f64>,
+    /// Wind speed (m/s): at 19.5 m for pm, at 10 m for jonswap-fetch
+    #[arg(long, value_parser = super::values::positive)]
+    pub wind: Option<f64>,
+    /// Fetch (m), jonswap-fetch only
+    #[arg(long, value_parser = super::values::positive)]
+    pub fetch: Option<f64>,
+    /// A and B of the two-parameter form (m²/s⁴, 1/s⁴)
+    #[arg(long, value_parser = super::values::positive)]
+    pub a: Option<f64>,
+    #[arg(long, value_parser = super::values::positive)]
+    pub b: Option<f64>,
+}
+
+#[derive(Args)]
+pub struct SpectrumArgs {
+    #[command(flatten)]
+    pub sea: SeaArgs,
+    /// Wave frequencies ω (rad/s) as START:STEP:END
+    #[arg(long, default_value = "0.02:0.01:3", value_parser = super::values::range(SPECTRUM_POINTS))]
+    pub omegas: Range,
+    /// g (m/s²)
+    #[arg(long, default_value_t = 9.81, value_parser = super::values::positive)]
+    pub g: f64,
+    /// Also draw S(ω) into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// The value of `--name`, which the family needs.
+fn needed(value: Option<f64>, name: &str, family: &str) -> anyhow::Result<f64> {
+    value.ok_or_else(|| anyhow::anyhow!("--type {family} needs --{name}"))
+}
+
+/// The spectrum the arguments name, and its description.
+pub fn spectrum(args: &SeaArgs) -> anyhow::Result<(Spectrum, String)> {
+    let turn = 2.0 * std::f64::consts::PI;
+    Ok(match args.family {
+        Family::TwoParameter => {
+            let (a, b) = (
+                needed(args.a, "a", "two-parameter")?,
+                needed(args.b, "b", "two-parameter")?,
+            );
+            (
+                Spectrum::TwoParameter { a, b },
+                format!("two-parameter, A {a} m²/s⁴, B {b} 1/s⁴"),
+            )
+        }
+        Family::Pm => {
+            let u = needed(args.wind, "wind", "pm")?;
+            (
+                Spectrum::PiersonMoskowitz { wind_speed: u },
+                format!("Pierson–Moskowitz, U19.5 {u} m/s"),
+            )
+        }
+        Family::ModifiedPm => {
+            let hs = needed(args.hs, "hs", "modified-pm")?;
+            let (period, text) = match (args.tp, args.t1, args.tz) {
+                (Some(t), None, None) => (Period::Modal(t), format!("T0 {t} s")),
+                (None, Some(t), None) => (Period::Mean(t), format!("T1 {t} s")),
+                (None, None, Some(t)) => (Period::ZeroCrossing(t), format!("Tz {t} s")),
+                _ => anyhow::bail!("--type modified-pm needs one of --tp, --t1 and --tz"),
+            };
+            (
+                Spectrum::ModifiedPm { hs, period },
+                format!("modified PM, Hs {hs} m, {text}"),
+            )
+        }
+        Family::Jonswap => {
+            let (hs, tp) = (
+                needed(args.hs, "hs", "jonswap")?,
+                needed(args.tp, "tp", "jonswap")?,
+            );
+            let gamma = args
+                .gamma
+                .map_or("γ by DNV".to_string(), |g| format!("γ {g}"));
+            (
+                Spectrum::Jonswap {
+                    hs,
+                    omega_p: turn / tp,
+                    gamma: args.gamma,
+                },
+                format!("JONSWAP, Hs {hs} m, Tp {tp} s, {gamma}"),
+            )
+        }
+        Family::JonswapFetch => {
+            let (u, f) = (
+                needed(args.wind, "wind", "jonswap-fetch")?,
+                needed(args.fetch, "fetch", "jonswap-fetch")?,
+            );
+            (
+                Spectrum::JonswapFetch {
+                    wind_speed: u,
+                    fetch: f,
+                },
+                format!("JONSWAP, U10 {u} m/s, fetch {f} m"),
+            )
+        }
+    })
+}
+
+pub fn run(args: SpectrumArgs) -> anyhow::Result<Outcome> {
+    super::check_svg_name(args.plot.as_deref())?;
+    let (spectrum, description) = spectrum(&args.sea)?;
+    let sea = sea_state(&spectrum, &args.omegas.0, args.g)?;
+    let output = SpectrumOutput::new(&description, &sea);
+    if let Some(plot) = &args.plot {
+        write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+    }
+    emit_output(&output, &args.output)?;
+    Ok(Outcome::Done)
+}

@@ -1,0 +1,243 @@
+//! Short-term statistics of the motions in an irregular sea: response
+//! spectra S_ξ(ω) = |ξ(ω)|² S(ω) of each DOF (long-crested waves of one
+//! heading), their moments, and the Rayleigh statistics of a narrow-banded
+//! Gaussian response (Fossen 2021, §10.2.1; Ochi 1998, ch. 8).
+
+use super::ComplexVector6;
+use super::spectrum::{Spectrum, spectral_moments};
+use crate::physics::PhysicsError;
+use nalgebra::Complex;
+
+/// The RAO at ω, linear in its real and imaginary parts between the
+/// table's frequencies (as MSS's `waveMotionRAO` interpolates, which keeps
+/// the phase from wrapping); `None` outside the table.
+pub fn rao_at(omega_table: &[f64], raos: &[ComplexVector6], omega: f64) -> Option<ComplexVector6> {
+    let n = omega_table.len();
+    if n == 0 || raos.len() != n || !(omega >= omega_table[0] && omega <= omega_table[n - 1]) {
+        return None;
+    }
+    if n == 1 {
+        return Some(raos[0]);
+    }
+    let k = omega_table.partition_point(|&w| w <= omega).clamp(1, n - 1);
+    let t = (omega - omega_table[k - 1]) / (omega_table[k] - omega_table[k - 1]);
+    Some(raos[k - 1] * Complex::new(1.0 - t, 0.0) + raos[k] * Complex::new(t, 0.0))
+}
+
+/// One DOF's response statistics.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResponseStatistics {
+    /// m₀, m₂, m₄ of the response spectrum (units² · s^−n).
+    pub m0: f64,
+    pub m2: f64,
+    pub m4: f64,
+    /// √m₀.
+    pub rms: f64,
+    /// 2√m₀: the significant (single) amplitude, the mean of the highest
+    /// third of the amplitudes.
+    pub significant_amplitude: f64,
+    /// T_z = 2π √(m₀/m₂) (s).
+    pub zero_crossing_period: Option<f64>,
+    /// √(2 m₀ ln N), N = duration/T_z: the most probable largest amplitude
+    /// in the duration (Rayleigh).
+    pub most_probable_maximum: Option<f64>,
+    /// ε = √(1 − m₂²/(m₀ m₄)), the spectral bandwidth.
+    pub bandwidth: Option<f64>,
+}
+
+/// The statistics of a response spectrum's moments over `duration` s.
+pub fn response_statistics(m0: f64, m2: f64, m4: f64, duration: f64) -> ResponseStatistics {
+    let turn = 2.0 * std::f64::consts::PI;
+    let tz = (m0 > 0.0 && m2 > 0.0).then(|| turn * (m0 / m2).sqrt());
+    let mpm = tz
+        .map(|tz| duration / tz)
+        .filter(|&n| n > 1.0)
+        .map(|n| (2.0 * m0 * n.ln()).sqrt());
+    let bandwidth = (m0 > 0.0 && m4 > 0.0).then(|| (1.0 - m2 * m2 / (m0 * m4)).max(0.0).sqrt());
+    ResponseStatistics {
+        m0,
+        m2,
+        m4,
+        rms: m0.sqrt(),
+        significant_amplitude: 2.0 * m0.sqrt(),
+        zero_crossing_period: tz,
+        most_probable_maximum: mpm,
+        bandwidth,
+    }
+}
+
+/// Frequencies the response spectra are integrated on: each a RAO
+/// interpolation and six products.
+pub const RESPONSE_SPECTRUM_POINTS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 1_000_000,
+    each: "a response spectrum value",
+};
+
+/// The six response spectra |ξ_i(ω)|² S(ω) on `omega` (inside the RAO
+/// table), and the statistics of each over `duration` s. Rotations in rad.
+pub fn response_spectra(
+    spectrum: &Spectrum,
+    g: f64,
+    (omega_table, raos): (&[f64], &[ComplexVector6]),
+    omega: &[f64],
+    duration: f64,
+) -> Result<(Vec<[f64; 6]>, [ResponseStatistics; 6]), PhysicsError> {
+    spectrum.check()?;
+    let values = omega
+        .iter()
+        .map(|&w| {
+            let xi = rao_at(omega_table, raos, w).ok_or_else(|| {
+                PhysicsError::NoSolution(format!(
+                    "ω = {w} rad/s lies outside the RAOs' frequencies ({} to {} rad/s)",
+                    omega_table.first().copied().unwrap_or(f64::NAN),
+                    omega_table.last().copied().unwrap_or(f64::NAN)
+                ))
+            })?;
+            let s = spectrum.density(w, g);
+            Ok(std::array::from_fn(|i| xi[i].norm_sqr() * s))
+        })
+        .collect::<Result<Vec<[f64; 6]>, PhysicsError>>()?;
+    let stats = std::array::from_fn(|i| {
+        let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
+        let [m0, _, m2, m4] = spectral_moments(omega, &column);
+        response_statistics(m0, m2, m4, duration)
+    });
+    Ok((values, stats))
+}
+
+/// What `hydro motions` asks: a vessel's problem and excitation, one
+/// long-crested sea from one heading, and the time the statistics are for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionsRequest<'a> {
+    pub problem: &'a crate::physics::periods::OscillationProblem,
+    pub excitation: &'a super::Excitation,
+    /// β (rad), as [`super::rao_study`] takes it.
+    pub heading: f64,
+    pub spectrum: Spectrum,
+    pub g: f64,
+    /// s.
+    pub duration: f64,
+}
+
+/// The motions in a sea state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motions {
+    /// The integration grid: uniform over the RAOs' frequencies.
+    pub omega: Vec<f64>,
+    /// S(ω) of the waves on the grid.
+    pub wave: Vec<f64>,
+    /// |ξ_i|² S(ω), rotations in rad.
+    pub response: Vec<[f64; 6]>,
+    pub statistics: [ResponseStatistics; 6],
+    /// The waves' own statistics on the grid (their significant amplitude is
+    /// H_s/2 when the grid holds the whole spectrum).
+    pub wave_statistics: ResponseStatistics,
+    /// The share of the spectrum's m₀ (on 0.005 … 10 rad/s) inside the
+    /// RAOs' frequencies: below 0.99 the motions miss part of the sea.
+    pub energy_share: f64,
+    pub mirrored: bool,
+    pub notices: Vec<crate::physics::Notice>,
+}
+
+/// Points of the uniform grid the response spectra are integrated on.
+const GRID_POINTS: usize = 4000;
+
+/// The response spectra and statistics of `request` (long-crested waves):
+/// the RAOs at the data's frequencies ([`super::rao_study`]), interpolated
+/// ([`rao_at`]) onto a uniform grid of 4000 points over them, times S(ω).
+pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
+    let study = super::rao_study(&super::RaoRequest {
+        problem: request.problem,
+        excitation: request.excitation,
+        headings: Some(&[request.heading]),
+    })?;
+    let raos = &study.raos;
+    let (lo, hi) = (raos.omega[0], raos.omega[raos.omega.len() - 1]);
+    if raos.omega.len() < 2 {
+        return Err(PhysicsError::NoSolution(
+            "the RAOs have one frequency: no spectrum can be integrated over them".into(),
+        ));
+    }
+    let omega: Vec<f64> = (0..GRID_POINTS)
+        .map(|k| lo + (hi - lo) * k as f64 / (GRID_POINTS - 1) as f64)
+        .collect();
+    let (response, statistics) = response_spectra(
+        &request.spectrum,
+        request.g,
+        (&raos.omega, &raos.motion[0]),
+        &omega,
+        request.duration,
+    )?;
+    let wave: Vec<f64> = omega
+        .iter()
+        .map(|&w| request.spectrum.density(w, request.g))
+        .collect();
+    let [m0, _, m2, m4] = spectral_moments(&omega, &wave);
+    let wide: Vec<f64> = (0..=9_995).map(|k| 0.005 + k as f64 * 1e-3).collect();
+    let wide_density: Vec<f64> = wide
+        .iter()
+        .map(|&w| request.spectrum.density(w, request.g))
+        .collect();
+    let whole = spectral_moments(&wide, &wide_density)[0];
+    let energy_share = if whole > 0.0 { m0 / whole } else { 0.0 };
+    let mut notices = Vec::new();
+    if energy_share < 0.99 {
+        notices.push(crate::physics::Notice::Warning(format!(
+            "the RAOs' frequencies ({lo:.4} to {hi:.4} rad/s) hold {:.1} % of the sea's energy: the motions miss the rest",
+            100.0 * energy_share
+        )));
+    }
+    Ok(Motions {
+        omega,
+        wave,
+        response,
+        statistics,
+        wave_statistics: response_statistics(m0, m2, m4, request.duration),
+        energy_share,
+        mirrored: study.mirrored,
+        notices,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_flat_rao_of_one_gives_the_waves_own_statistics() {
+        // ξ = 1 at every ω: the response is the wave elevation, whose
+        // significant amplitude is Hs/2.
+        let table = [0.01, 10.0];
+        let raos = [ComplexVector6::from_element(Complex::new(1.0, 0.0)); 2];
+        let omega: Vec<f64> = (1..=99_900).map(|k| 0.01 + k as f64 * 1e-4).collect();
+        let s = Spectrum::ModifiedPm {
+            hs: 4.0,
+            period: super::super::spectrum::Period::Modal(10.0),
+        };
+        let (_, stats) = response_spectra(&s, 9.81, (&table, &raos), &omega, 10_800.0).unwrap();
+        // The grid ends at 10 rad/s: the tail beyond, A/(4·10⁴), is 2e-5 of m₀.
+        assert!((stats[2].significant_amplitude - 2.0).abs() < 1e-4);
+        // MPM in 3 h: √(2 m₀ ln(3 h/T_z)).
+        let st = stats[2];
+        let n = 10_800.0 / st.zero_crossing_period.unwrap();
+        assert!((st.most_probable_maximum.unwrap() - (2.0 * st.m0 * n.ln()).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn interpolation_is_linear_in_re_and_im_and_refuses_outside() {
+        let table = [1.0, 2.0];
+        let a = ComplexVector6::from_element(Complex::new(1.0, 0.0));
+        let b = ComplexVector6::from_element(Complex::new(0.0, 1.0));
+        let mid = rao_at(&table, &[a, b], 1.5).unwrap();
+        assert_eq!(mid[0], Complex::new(0.5, 0.5));
+        assert!(rao_at(&table, &[a, b], 2.5).is_none());
+    }
+
+    #[test]
+    fn a_narrow_band_has_no_bandwidth() {
+        // All energy at one frequency ω: m₂ = ω² m₀, m₄ = ω⁴ m₀, ε = 0.
+        let st = response_statistics(2.0, 2.0 * 0.25, 2.0 * 0.0625, 3600.0);
+        assert!(st.bandwidth.unwrap() < 1e-7);
+        assert!((st.zero_crossing_period.unwrap() - 4.0 * std::f64::consts::PI).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,231 @@
+//! `hydro spectrum` and `hydro motions` end to end, against second
+//! computations written here: the spectra's formulas, and the response
+//! statistics integrated from `hydro rao`'s printed RAOs.
+
+mod common;
+
+use std::f64::consts::PI;
+
+/// DNV-RP-C205's JONSWAP, written out here (§3.5.5).
+fn jonswap(hs: f64, tp: f64, gamma: f64, w: f64) -> f64 {
+    let wp = 2.0 * PI / tp;
+    let pm = 5.0 / 16.0 * hs * hs * wp.powi(4) * w.powi(-5) * (-1.25 * (wp / w).powi(4)).exp();
+    let sigma = if w <= wp { 0.07 } else { 0.09 };
+    (1.0 - 0.287 * gamma.ln())
+        * pm
+        * gamma.powf((-(w - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp())
+}
+
+#[test]
+fn the_printed_spectrum_is_dnvs_jonswap() {
+    let (code, json, err) = common::hydro_run(&[
+        "spectrum", "--type", "jonswap", "--hs", "4", "--tp", "10", "--gamma", "3.3", "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = json["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 299);
+    let peak = rows
+        .iter()
+        .map(|r| r["S_m2_s_per_rad"].as_f64().unwrap())
+        .fold(0.0, f64::max);
+    for row in rows {
+        let w = row["omega_rad_s"].as_f64().unwrap();
+        let s = row["S_m2_s_per_rad"].as_f64().unwrap();
+        // 1e-12 of the peak (the output prints round-off below it as 0).
+        assert!(
+            (s - jonswap(4.0, 10.0, 3.3, w)).abs() <= 1e-12 * peak,
+            "ω = {w}"
+        );
+    }
+    // DNV's normalisation keeps Hs within a few per cent (0.04 % here).
+    let hs = json["summary"]["Hs_m"].as_f64().unwrap();
+    assert!((hs - 4.0).abs() < 0.01, "{hs}");
+}
+
+#[test]
+fn spectrum_arguments_are_checked_in_one_line() {
+    for (args, says) in [
+        (
+            &["spectrum", "--type", "jonswap", "--hs", "4"][..],
+            "needs --tp",
+        ),
+        (
+            &[
+                "spectrum",
+                "--type",
+                "modified-pm",
+                "--hs",
+                "3",
+                "--tp",
+                "9",
+                "--tz",
+                "7",
+            ][..],
+            "one of --tp, --t1 and --tz",
+        ),
+        (
+            &[
+                "spectrum", "--type", "jonswap", "--hs", "4", "--tp", "10", "--gamma", "0.5",
+            ][..],
+            "γ",
+        ),
+        (
+            &["spectrum", "--type", "pm", "--wind", "-3"][..],
+            "positive",
+        ),
+        (
+            &[
+                "spectrum", "--type", "pm", "--wind", "15", "--omegas", "0:1:2",
+            ][..],
+            "positive and increasing",
+        ),
+    ] {
+        let (code, _, err) = common::hydro_run(args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn the_motions_are_the_rao_squared_times_the_spectrum_integrated() {
+    // A second computation from `hydro rao`'s printed amplitudes and phases
+    // at head seas: Re and Im interpolated linearly onto a grid of 20 000
+    // points, |ξ|² S(ω) integrated by Simpson's rule.
+    let (code, rao, err) = common::hydro_run(&[
+        "rao",
+        "vessels/tanker.toml",
+        "--heading",
+        "180",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = rao["rows"].as_array().unwrap();
+    let omega: Vec<f64> = rows
+        .iter()
+        .map(|r| r["omega_rad_s"].as_f64().unwrap())
+        .collect();
+    let xi = |key: &str, phase: &str, scale: f64| -> Vec<(f64, f64)> {
+        rows.iter()
+            .map(|r| {
+                let (a, p) = (
+                    r[key].as_f64().unwrap() * scale,
+                    r[phase].as_f64().unwrap().to_radians(),
+                );
+                (a * p.cos(), a * p.sin())
+            })
+            .collect()
+    };
+    let heave = xi("heave_m_per_m", "heave_phase_deg", 1.0);
+    let pitch = xi("pitch_deg_per_m", "pitch_phase_deg", 1.0);
+    let n = 20_000;
+    let (lo, hi) = (omega[0], omega[omega.len() - 1]);
+    let moment = |table: &[(f64, f64)]| {
+        let value = |w: f64| {
+            let k = omega.partition_point(|&o| o <= w).clamp(1, omega.len() - 1);
+            let t = (w - omega[k - 1]) / (omega[k] - omega[k - 1]);
+            let re = table[k - 1].0 * (1.0 - t) + table[k].0 * t;
+            let im = table[k - 1].1 * (1.0 - t) + table[k].1 * t;
+            (re * re + im * im) * jonswap(4.0, 10.0, 2.0, w)
+        };
+        let h = (hi - lo) / n as f64;
+        (0..=n)
+            .map(|i| {
+                let weight = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                weight * value(lo + i as f64 * h)
+            })
+            .sum::<f64>()
+            * h
+            / 3.0
+    };
+    let (code, m, err) = common::hydro_run(&[
+        "motions",
+        "vessels/tanker.toml",
+        "--type",
+        "jonswap",
+        "--hs",
+        "4",
+        "--tp",
+        "10",
+        "--gamma",
+        "2",
+        "--heading",
+        "180",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let s = &m["summary"];
+    for (key, table) in [
+        ("heave_significant_m", &heave),
+        ("pitch_significant_deg", &pitch),
+    ] {
+        let ours = s[key].as_f64().unwrap();
+        let second = 2.0 * moment(table).sqrt();
+        // The trapezoidal rule on 4000 points against Simpson's on 20 000.
+        assert!(
+            (ours - second).abs() < 1e-4 * second,
+            "{key}: {ours} vs {second}"
+        );
+    }
+    // The most probable maximum in 3 h from the printed m₀ and T_z.
+    let (sig, tz, mpm) = (
+        s["heave_significant_m"].as_f64().unwrap(),
+        s["heave_Tz_s"].as_f64().unwrap(),
+        s["heave_mpm_m"].as_f64().unwrap(),
+    );
+    let m0 = (sig / 2.0).powi(2);
+    assert!((mpm - (2.0 * m0 * (10_800.0 / tz).ln()).sqrt()).abs() < 1e-12);
+}
+
+#[test]
+fn motions_need_the_excitation_and_a_known_heading() {
+    let (code, _, err) = common::hydro_run(&[
+        "motions",
+        "vessels/box-barge.toml",
+        "--type",
+        "pm",
+        "--wind",
+        "10",
+        "--heading",
+        "180",
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("no wave excitation"), "{err}");
+    let (code, _, err) = common::hydro_run(&[
+        "motions",
+        "vessels/tanker.toml",
+        "--type",
+        "pm",
+        "--wind",
+        "10",
+        "--heading",
+        "45",
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("one of the data's headings"), "{err}");
+    let (code, _, err) = common::hydro_run(&[
+        "motions",
+        "vessels/tanker.toml",
+        "--type",
+        "pm",
+        "--wind",
+        "10",
+        "--heading",
+        "180",
+        "--duration",
+        "3 days",
+    ]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("expected a duration"), "{err}");
+}
