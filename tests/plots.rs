@@ -141,6 +141,44 @@ fn every_plot_is_a_readable_picture() {
             &["forced roll", "amplitude ratio", "phase lag", "ω/ω₀"],
         ),
         (
+            &["rao", "vessels/tanker.toml", "--heading", "90,180"],
+            &[
+                "motion RAOs",
+                "β = 90°",
+                "β = 180°",
+                "roll (°/m)",
+                "heave phase (°)",
+                "wave period T (s)",
+            ],
+        ),
+        (
+            &["spectrum", "--type", "jonswap", "--hs", "4", "--tp", "10"],
+            &[
+                "wave spectrum: JONSWAP",
+                "S(ω) (m²·s/rad)",
+                "wave frequency ω (rad/s)",
+            ],
+        ),
+        (
+            &[
+                "motions",
+                "vessels/tanker.toml",
+                "--type",
+                "pm",
+                "--wind",
+                "15",
+                "--heading",
+                "130",
+            ],
+            &[
+                "heading 130°",
+                "waves",
+                "translations (m²·s)",
+                "rotations (deg²·s)",
+                "roll",
+            ],
+        ),
+        (
             &["simulate", "vessels/tanker.toml", "--z", "1", "--phi", "5"],
             &["free decay", "heave z", "roll φ", "pitch θ", "t (s)"],
         ),
@@ -185,6 +223,8 @@ fn plot_options_are_refused_where_there_is_no_curve() {
     for args in [
         &["periods", "vessels/tanker.toml", "--plot", "x.svg"][..],
         &["hull", "vessels/meshes/coaster.gdf", "--plot", "x.svg"][..],
+        // Every heading of the tanker: 36 lines a panel.
+        &["rao", "vessels/tanker.toml", "--plot", "x.svg"][..],
         &[
             "response",
             "vessels/tanker.toml",

@@ -3,6 +3,7 @@
 use super::{Outcome, OutputArgs, emit_output, load, note_line};
 use anyhow::Context;
 use clap::Args;
+use hydro::output::plot::write_svg;
 use hydro::output::results::rao::RaoOutput;
 use hydro::physics::waves::{RaoRequest, rao_study};
 use std::path::PathBuf;
@@ -17,11 +18,20 @@ pub struct RaoArgs {
     /// default: every heading of the data
     #[arg(long, value_delimiter = ',', value_parser = super::values::heading, allow_hyphen_values = true)]
     pub heading: Option<Vec<f64>>,
+    /// Also draw amplitude and phase against the period into this SVG file
+    /// (at most 6 headings: choose them with --heading)
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
 
 pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
+    super::check_svg_name(args.plot.as_deref())?;
+    anyhow::ensure!(
+        args.plot.is_none() || args.heading.as_ref().is_some_and(|h| h.len() <= 6),
+        "--plot draws at most 6 headings: choose them with --heading"
+    );
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
@@ -39,9 +49,10 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
             "{path}: the hull is symmetric about its centreline: the data's headings are completed by their mirror images"
         ));
     }
-    emit_output(
-        &RaoOutput::new(&loaded.vessel.name, &study.raos, study.mirrored),
-        &args.output,
-    )?;
+    let output = RaoOutput::new(&loaded.vessel.name, &study.raos, study.mirrored);
+    if let Some(plot) = &args.plot {
+        write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+    }
+    emit_output(&output, &args.output)?;
     Ok(Outcome::Done)
 }

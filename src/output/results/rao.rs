@@ -21,6 +21,7 @@
 //! ```
 
 use crate::output::Table;
+use crate::output::plot::{Chart, Figure, Line};
 use crate::output::results::CommandOutput;
 use crate::physics::waves::MotionRaos;
 use schemars::JsonSchema;
@@ -96,6 +97,80 @@ impl RaoOutput {
             vessel: vessel.to_string(),
             mirrored_headings: mirrored,
             rows,
+        }
+    }
+}
+
+/// The longest wave period the figure shows (s): swell beyond it is rare,
+/// and the RAOs there tend to their long-wave limits.
+pub const FIGURE_LONGEST_PERIOD_S: f64 = 50.0;
+
+impl RaoOutput {
+    /// Amplitude and phase of each DOF against the wave period up to
+    /// [`FIGURE_LONGEST_PERIOD_S`], a line a heading; phases only where the
+    /// amplitude is 2 % of the DOF's largest or more.
+    pub fn figure(&self) -> Figure {
+        let mut headings: Vec<f64> = Vec::new();
+        for r in &self.rows {
+            if !headings.contains(&r.heading_deg) {
+                headings.push(r.heading_deg);
+            }
+        }
+        type Pick = fn(&RaoRow) -> (f64, f64);
+        let dofs: [(&str, &str, Pick); 6] = [
+            ("surge", "m/m", |r| (r.surge_m_per_m, r.surge_phase_deg)),
+            ("sway", "m/m", |r| (r.sway_m_per_m, r.sway_phase_deg)),
+            ("heave", "m/m", |r| (r.heave_m_per_m, r.heave_phase_deg)),
+            ("roll", "°/m", |r| (r.roll_deg_per_m, r.roll_phase_deg)),
+            ("pitch", "°/m", |r| (r.pitch_deg_per_m, r.pitch_phase_deg)),
+            ("yaw", "°/m", |r| (r.yaw_deg_per_m, r.yaw_phase_deg)),
+        ];
+        // `keep` leaves out points (a phase where the motion is round-off).
+        let lines = |pick: &dyn Fn(&RaoRow) -> f64, keep: &dyn Fn(&RaoRow) -> bool| -> Vec<Line> {
+            headings
+                .iter()
+                .map(|&beta| {
+                    let mut points: Vec<(f64, f64)> = self
+                        .rows
+                        .iter()
+                        .filter(|r| r.heading_deg == beta && r.t_s <= FIGURE_LONGEST_PERIOD_S)
+                        .filter(|r| keep(r))
+                        .map(|r| (r.t_s, pick(r)))
+                        .collect();
+                    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    Line {
+                        label: format!("β = {beta}°"),
+                        points,
+                        style: None,
+                    }
+                })
+                .collect()
+        };
+        let mut charts = Vec::new();
+        for (name, unit, pick) in dofs {
+            charts.push(Chart {
+                y_label: format!("{name} ({unit})"),
+                lines: lines(&|r| pick(r).0, &|_| true),
+                ..Chart::default()
+            });
+        }
+        // Phases where the amplitude is at least 2 % of the DOF's largest
+        // in the figure: below, the phase of a vanishing motion is noise.
+        for (name, _, pick) in dofs {
+            let largest = (self.rows.iter())
+                .filter(|r| r.t_s <= FIGURE_LONGEST_PERIOD_S)
+                .map(|r| pick(r).0)
+                .fold(0.0, f64::max);
+            charts.push(Chart {
+                y_label: format!("{name} phase (°)"),
+                lines: lines(&|r| pick(r).1, &|r| pick(r).0 >= 0.02 * largest),
+                ..Chart::default()
+            });
+        }
+        Figure {
+            title: format!("{}: motion RAOs per metre of wave amplitude", self.vessel),
+            x_label: "wave period T (s)".into(),
+            charts,
         }
     }
 }

@@ -2,6 +2,21 @@
 //! spectra S_ξ(ω) = |ξ(ω)|² S(ω) of each DOF (long-crested waves of one
 //! heading), their moments, and the Rayleigh statistics of a narrow-banded
 //! Gaussian response (Fossen 2021, §10.2.1; Ochi 1998, ch. 8).
+//!
+//! A heave of m₀ = 0.25 m² and m₂ = 0.0625 m²/s² (T_z = 4π s) over three
+//! hours: significant amplitude 2√m₀ = 1 m, and the most probable largest
+//! amplitude √(2 m₀ ln N) with N = 10 800/T_z zero up-crossings:
+//!
+//! ```
+//! use hydro::physics::waves::statistics::response_statistics;
+//!
+//! let s = response_statistics(0.25, 0.0625, 0.0625 * 0.25, 10_800.0);
+//! assert_eq!(s.significant_amplitude, 1.0);
+//! let tz = 4.0 * std::f64::consts::PI;
+//! assert!((s.zero_crossing_period.unwrap() - tz).abs() < 1e-12);
+//! let n: f64 = 10_800.0 / tz;
+//! assert!((s.most_probable_maximum.unwrap() - (0.5 * n.ln()).sqrt()).abs() < 1e-12);
+//! ```
 
 use super::ComplexVector6;
 use super::spectrum::{Spectrum, spectral_moments};
