@@ -196,3 +196,52 @@ fn the_printed_raos_are_the_librarys_in_degrees() {
         assert!((row["heave_phase_deg"].as_f64().unwrap() - xi[2].arg().to_degrees()).abs() < 1e-9);
     }
 }
+
+#[test]
+fn a_points_motion_is_heave_and_pitch_and_roll_combined() {
+    // At r = (100, 10, −20) m (forward, starboard, above CO): s_z = ξ₃ + ξ₄ r_y
+    // − ξ₅ r_x (θ × r, small rotations), rebuilt here from the printed CO rows.
+    let (code, json, err) = common::hydro_run(&[
+        "rao",
+        "vessels/tanker.toml",
+        "--heading",
+        "150",
+        "--point",
+        "100,10,-20",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let co = json["rows"].as_array().unwrap();
+    let point = &json["points"][0];
+    assert_eq!(
+        (point["x_m"].as_f64(), point["z_m"].as_f64()),
+        (Some(100.0), Some(-20.0))
+    );
+    let rows = point["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), co.len());
+    let c = |r: &serde_json::Value, amplitude: &str, phase: &str, scale: f64| {
+        Complex::from_polar(
+            r[amplitude].as_f64().unwrap() * scale,
+            r[phase].as_f64().unwrap().to_radians(),
+        )
+    };
+    let rad = 1f64.to_radians();
+    for (p, r) in rows.iter().zip(co) {
+        let sz = c(r, "heave_m_per_m", "heave_phase_deg", 1.0)
+            + c(r, "roll_deg_per_m", "roll_phase_deg", rad) * 10.0
+            - c(r, "pitch_deg_per_m", "pitch_phase_deg", rad) * 100.0;
+        let printed = p["z_m_per_m"].as_f64().unwrap();
+        assert!(
+            (printed - sz.norm()).abs() < 1e-9 * sz.norm().max(1e-6),
+            "T = {}",
+            p["T_s"]
+        );
+        let omega = p["omega_rad_s"].as_f64().unwrap();
+        assert!(
+            (p["z_acceleration_m_s2_per_m"].as_f64().unwrap() - omega * omega * printed).abs()
+                < 1e-12 * (1.0 + printed)
+        );
+    }
+}

@@ -18,6 +18,10 @@ pub struct RaoArgs {
     /// default: every heading of the data
     #[arg(long, value_delimiter = ',', value_parser = super::values::heading, allow_hyphen_values = true)]
     pub heading: Option<Vec<f64>>,
+    /// Also the motion of the point X,Y,Z (m, BODY axes from CO: x forward,
+    /// y starboard, z down): a crane tip, the bridge; repeat for several
+    #[arg(long, value_parser = super::values::point, allow_hyphen_values = true)]
+    pub point: Vec<hydro::physics::Vector3<f64>>,
     /// Also draw amplitude and phase against the period into this SVG file
     /// (at most 6 headings: choose them with --heading)
     #[arg(long)]
@@ -49,7 +53,12 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
             "{path}: the hull is symmetric about its centreline: the data's headings are completed by their mirror images"
         ));
     }
-    let output = RaoOutput::new(&loaded.vessel.name, &study.raos, study.mirrored);
+    let output = RaoOutput::new(
+        &loaded.vessel.name,
+        &study.raos,
+        study.mirrored,
+        &args.point,
+    );
     if let Some(plot) = &args.plot {
         write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }

@@ -11,7 +11,7 @@
 //! let mut xi = ComplexVector6::zeros();
 //! xi[3] = Complex::new(0.0, -2f64.to_radians());
 //! let raos = MotionRaos { omega: vec![0.5], headings: vec![std::f64::consts::FRAC_PI_2], motion: vec![vec![xi]] };
-//! let output = RaoOutput::new("ship", &raos, false);
+//! let output = RaoOutput::new("ship", &raos, false, &[]);
 //! let json = serde_json::to_value(&output).unwrap();
 //! let row = &json["rows"][0];
 //! assert_eq!(row["heading_deg"], 90.0);
@@ -23,7 +23,8 @@
 use crate::output::Table;
 use crate::output::plot::{Chart, Figure, Line};
 use crate::output::results::CommandOutput;
-use crate::physics::waves::MotionRaos;
+use crate::physics::Vector3;
+use crate::physics::waves::{MotionRaos, point_motion};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -36,6 +37,40 @@ pub struct RaoOutput {
     /// (the hull is symmetric about its centreline).
     pub mirrored_headings: bool,
     pub rows: Vec<RaoRow>,
+    /// The motions of the points asked for (`--point`), in the rows' order.
+    pub points: Vec<PointRaos>,
+}
+
+/// A point's motion per metre of wave amplitude: displacement s = s_CO + θ × r
+/// (small rotations), its vertical velocity and acceleration iω s_z, −ω² s_z.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct PointRaos {
+    /// BODY axes from CO.
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+    pub rows: Vec<PointRow>,
+}
+
+/// One heading and frequency of a point.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct PointRow {
+    pub heading_deg: f64,
+    pub omega_rad_s: f64,
+    #[serde(rename = "T_s")]
+    pub t_s: f64,
+    pub x_m_per_m: f64,
+    pub x_phase_deg: f64,
+    pub y_m_per_m: f64,
+    pub y_phase_deg: f64,
+    pub z_m_per_m: f64,
+    pub z_phase_deg: f64,
+    /// ω |s_z|.
+    pub z_velocity_m_s_per_m: f64,
+    /// ω² |s_z|.
+    pub z_acceleration_m_s2_per_m: f64,
 }
 
 /// One heading and frequency: per DOF the amplitude per metre of wave
@@ -63,8 +98,44 @@ pub struct RaoRow {
     pub yaw_phase_deg: f64,
 }
 
+impl PointRaos {
+    pub fn new(point: &Vector3<f64>, raos: &MotionRaos) -> PointRaos {
+        let mut rows = Vec::new();
+        for (beta, motion) in raos.headings.iter().zip(&raos.motion) {
+            for (&omega, xi) in raos.omega.iter().zip(motion) {
+                let s = point_motion(xi, point);
+                rows.push(PointRow {
+                    heading_deg: beta.to_degrees(),
+                    omega_rad_s: omega,
+                    t_s: 2.0 * std::f64::consts::PI / omega,
+                    x_m_per_m: s[0].norm(),
+                    x_phase_deg: s[0].arg().to_degrees(),
+                    y_m_per_m: s[1].norm(),
+                    y_phase_deg: s[1].arg().to_degrees(),
+                    z_m_per_m: s[2].norm(),
+                    z_phase_deg: s[2].arg().to_degrees(),
+                    z_velocity_m_s_per_m: omega * s[2].norm(),
+                    z_acceleration_m_s2_per_m: omega * omega * s[2].norm(),
+                });
+            }
+        }
+        PointRaos {
+            x_m: point.x,
+            y_m: point.y,
+            z_m: point.z,
+            rows,
+        }
+    }
+}
+
 impl RaoOutput {
-    pub fn new(vessel: &str, raos: &MotionRaos, mirrored: bool) -> RaoOutput {
+    /// The RAOs at CO, and at each of `points` (BODY axes from CO).
+    pub fn new(
+        vessel: &str,
+        raos: &MotionRaos,
+        mirrored: bool,
+        points: &[Vector3<f64>],
+    ) -> RaoOutput {
         let mut rows = Vec::new();
         for (beta, motion) in raos.headings.iter().zip(&raos.motion) {
             for (&omega, xi) in raos.omega.iter().zip(motion) {
@@ -97,6 +168,7 @@ impl RaoOutput {
             vessel: vessel.to_string(),
             mirrored_headings: mirrored,
             rows,
+            points: points.iter().map(|p| PointRaos::new(p, raos)).collect(),
         }
     }
 }
@@ -177,9 +249,19 @@ impl RaoOutput {
 
 impl CommandOutput for RaoOutput {
     fn tables(&self) -> Vec<Table> {
-        vec![Table::of_rows(
+        let mut tables = vec![Table::of_rows(
             format!("{} — motion RAOs per metre of wave amplitude", self.vessel),
             &self.rows,
-        )]
+        )];
+        for p in &self.points {
+            tables.push(Table::of_rows(
+                format!(
+                    "{} — motion of the point ({}, {}, {}) m from CO per metre of wave amplitude",
+                    self.vessel, p.x_m, p.y_m, p.z_m
+                ),
+                &p.rows,
+            ));
+        }
+        tables
     }
 }
