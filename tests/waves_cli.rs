@@ -190,42 +190,30 @@ fn the_motions_are_the_rao_squared_times_the_spectrum_integrated() {
 
 #[test]
 fn motions_need_the_excitation_and_a_known_heading() {
-    let (code, _, err) = common::hydro_run(&[
-        "motions",
-        "vessels/box-barge.toml",
-        "--type",
-        "pm",
-        "--wind",
-        "10",
-        "--heading",
-        "180",
-    ]);
-    assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("no wave excitation"), "{err}");
-    let (code, _, err) = common::hydro_run(&[
-        "motions",
-        "vessels/tanker.toml",
-        "--type",
-        "pm",
-        "--wind",
-        "10",
-        "--heading",
-        "45",
-    ]);
-    assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("one of the data's headings"), "{err}");
-    let (code, _, err) = common::hydro_run(&[
-        "motions",
-        "vessels/tanker.toml",
-        "--type",
-        "pm",
-        "--wind",
-        "10",
-        "--heading",
-        "180",
-        "--duration",
-        "3 days",
-    ]);
-    assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("expected a duration"), "{err}");
+    let sea = ["--type", "pm", "--wind", "10"];
+    for (vessel, more, says) in [
+        (
+            "vessels/box-barge.toml",
+            &["--heading", "180"][..],
+            "no wave excitation",
+        ),
+        (
+            "vessels/tanker.toml",
+            &["--heading", "45"][..],
+            "one of the data's headings",
+        ),
+        (
+            "vessels/tanker.toml",
+            &["--heading", "180", "--duration", "3 days"][..],
+            "expected a duration",
+        ),
+    ] {
+        let mut args = vec!["motions", vessel];
+        args.extend(sea);
+        args.extend(more);
+        let (code, _, err) = common::hydro_run(&args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
 }

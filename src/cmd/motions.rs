@@ -39,9 +39,7 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
-    let excitation = loaded
-        .excitation()?
-        .with_context(|| format!("{path}: hydrodynamics: no wave excitation in the data (WAMIT-format runs: their .3 beside the .1)"))?;
+    let excitation = super::rao::excitation_of(&loaded)?;
     let result = motions(&MotionsRequest {
         problem: &problem,
         excitation: &excitation,
