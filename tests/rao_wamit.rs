@@ -245,3 +245,33 @@ fn a_points_motion_is_heave_and_pitch_and_roll_combined() {
         );
     }
 }
+
+#[test]
+fn a_heading_between_the_datas_is_the_mean_of_its_neighbours_raos() {
+    // The excitation is linear in Re and Im between 40° and 50°, and the
+    // equation of motion is linear: ξ(45°) = (ξ(40°) + ξ(50°))/2 exactly.
+    let loaded = load_vessel(Path::new("vessels/tanker.toml")).unwrap();
+    let problem = OscillationProblem::new(
+        &restoring_matrix(&loaded.vessel).unwrap(),
+        loaded.dynamics.as_ref().unwrap(),
+    );
+    let excitation = loaded.excitation().unwrap().unwrap();
+    let headings = [40f64.to_radians(), 45f64.to_radians(), 50f64.to_radians()];
+    let study = hydro::physics::waves::rao_study(&hydro::physics::waves::RaoRequest {
+        problem: &problem,
+        excitation: &excitation,
+        headings: Some(&headings),
+    })
+    .unwrap();
+    assert_eq!(study.interpolated, [45f64.to_radians()]);
+    let m = &study.raos.motion;
+    for (k, ((a, between), b)) in m[0].iter().zip(&m[1]).zip(&m[2]).enumerate() {
+        for i in 0..6 {
+            let mean = (a[i] + b[i]) * 0.5;
+            assert!(
+                (between[i] - mean).norm() <= 1e-9 * mean.norm().max(1e-12),
+                "ω {k}, DOF {i}"
+            );
+        }
+    }
+}

@@ -197,10 +197,11 @@ fn motions_need_the_excitation_and_a_known_heading() {
             &["--heading", "180"][..],
             "no wave excitation",
         ),
+        // The Capytaine barge was run in waves along +x only.
         (
-            "vessels/tanker.toml",
+            "vessels/barge-drafts.toml",
             &["--heading", "45"][..],
-            "one of the data's headings",
+            "a heading within the data's (0°)",
         ),
         (
             "vessels/tanker.toml",
@@ -211,6 +212,7 @@ fn motions_need_the_excitation_and_a_known_heading() {
         let mut args = vec!["motions", vessel];
         args.extend(sea);
         args.extend(more);
+        args.push("-q");
         let (code, _, err) = common::hydro_run(&args);
         assert_eq!(code, Some(2), "{args:?}: {err}");
         assert_eq!(err.trim().lines().count(), 1, "{err}");

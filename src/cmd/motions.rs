@@ -49,9 +49,14 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         duration: args.duration,
     })
     .with_context(|| path.clone())?;
+    if result.interpolated {
+        note_line(&format!(
+            "{path}: the heading lies between the data's: the excitation interpolated there (linear in its real and imaginary parts)"
+        ));
+    }
     if result.mirrored {
         note_line(&format!(
-            "{path}: the hull is symmetric about its centreline: the heading is the mirror image of one in the data"
+            "{path}: the hull is symmetric about its centreline: the heading is taken from the mirror images of the data's"
         ));
     }
     notify(&result.notices);

@@ -46,6 +46,17 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
         headings: args.heading.as_deref(),
     })
     .with_context(|| path.clone())?;
+    if !study.interpolated.is_empty() {
+        let list: Vec<String> = study
+            .interpolated
+            .iter()
+            .map(|b| format!("{}°", b.to_degrees()))
+            .collect();
+        note_line(&format!(
+            "{path}: heading {} between the data's: the excitation interpolated there (linear in its real and imaginary parts)",
+            list.join(", ")
+        ));
+    }
     if study.mirrored {
         note_line(&format!(
             "{path}: the hull is symmetric about its centreline: the data's headings are completed by their mirror images"

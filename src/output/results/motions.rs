@@ -15,6 +15,7 @@
 //!     wave_statistics: stats,
 //!     energy_share: 1.0,
 //!     mirrored: false,
+//!     interpolated: false,
 //!     notices: Vec::new(),
 //! };
 //! let json = serde_json::to_value(MotionsOutput::new("buoy", "sea", 180.0, 10_800.0, &motions)).unwrap();

@@ -110,6 +110,44 @@ impl Excitation {
         })
     }
 
+    /// X at every frequency for the heading β (rad): the data's own at one of
+    /// its headings (within 1e-6 rad), else linear in the real and imaginary
+    /// parts between the two headings either side (as MSS interpolates RAOs
+    /// in direction), going round through 360° where the data cover the
+    /// circle (the gap across 0° no wider than the widest between them).
+    /// `None` outside the headings of data that do not go round; else the
+    /// force and the data's headings it was taken from (one, or the two
+    /// either side).
+    pub fn at_heading(&self, beta: f64) -> Option<(Vec<ComplexVector6>, Vec<f64>)> {
+        let full_turn = 2.0 * std::f64::consts::PI;
+        let beta = beta.rem_euclid(full_turn);
+        let h = &self.headings;
+        let close = |a: f64, b: f64| {
+            let d = (a - b).rem_euclid(full_turn);
+            d.min(full_turn - d) < 1e-6
+        };
+        if let Some(k) = h.iter().position(|&b| close(b, beta)) {
+            return Some((self.force[k].clone(), vec![h[k]]));
+        }
+        let n = h.len();
+        let widest = h.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        let across_zero = h[0] + full_turn - h[n - 1];
+        let round = n >= 2 && across_zero <= widest + 1e-9;
+        let (lo, hi, t) = match h.iter().position(|&b| b > beta) {
+            Some(0) | None if !round => return None,
+            Some(0) => (n - 1, 0, (beta + full_turn - h[n - 1]) / across_zero),
+            None => (n - 1, 0, (beta - h[n - 1]) / across_zero),
+            Some(k) => (k - 1, k, (beta - h[k - 1]) / (h[k] - h[k - 1])),
+        };
+        let (a, b) = (Complex::new(1.0 - t, 0.0), Complex::new(t, 0.0));
+        let force = self.force[lo]
+            .iter()
+            .zip(&self.force[hi])
+            .map(|(x, y)| x * a + y * b)
+            .collect();
+        Some((force, vec![h[lo], h[hi]]))
+    }
+
     /// The headings with, for each heading β the data lack, the mirror image
     /// of −β: X(−β) = S X(β), S = diag(1, −1, 1, −1, 1, −1). Valid for a body
     /// symmetric about its centreline plane ([`is_port_starboard_symmetric`]).
@@ -212,6 +250,37 @@ mod tests {
         let moved = e.moved_to_co(&Vector3::new(0.0, 0.0, 2.0)).unwrap();
         assert_eq!(moved.force[0][0][4], x[0] * 2.0);
         assert!(e.moved_to_co(&Vector3::new(1.0, 0.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn headings_between_the_datas_are_linear_and_go_round_when_the_data_do() {
+        let deg = |d: f64| d.to_radians();
+        let x = |v: f64| vec![ComplexVector6::from_element(Complex::new(v, -v))];
+        // Every 90°: the circle is covered, 315° lies between 270° and 0°.
+        let e = Excitation::new(
+            vec![0.5],
+            vec![0.0, deg(90.0), deg(180.0), deg(270.0)],
+            vec![x(1.0), x(2.0), x(3.0), x(4.0)],
+        )
+        .unwrap();
+        let (f, from) = e.at_heading(deg(135.0)).unwrap();
+        assert_eq!(from, [deg(90.0), deg(180.0)]);
+        assert!((f[0][0] - Complex::new(2.5, -2.5)).norm() < 1e-12);
+        let (f, _) = e.at_heading(deg(315.0)).unwrap();
+        assert!((f[0][0] - Complex::new(2.5, -2.5)).norm() < 1e-12);
+        assert_eq!(
+            e.at_heading(deg(-90.0)).unwrap(),
+            (x(4.0), vec![deg(270.0)])
+        );
+        // 0°–180° only: nothing beyond.
+        let half = Excitation::new(
+            vec![0.5],
+            vec![0.0, deg(90.0), deg(180.0)],
+            vec![x(1.0), x(2.0), x(3.0)],
+        )
+        .unwrap();
+        assert!(half.at_heading(deg(200.0)).is_none());
+        assert!(half.at_heading(deg(45.0)).is_some());
     }
 
     #[test]

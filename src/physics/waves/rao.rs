@@ -89,13 +89,17 @@ pub struct RaoRequest<'a> {
 pub struct RaoStudy {
     pub raos: MotionRaos,
     pub mirrored: bool,
+    /// The headings (rad) asked for that lie between the data's: their
+    /// excitation is interpolated ([`Excitation::at_heading`]).
+    pub interpolated: Vec<f64>,
 }
 
 /// The RAOs of `request` at the data's frequencies: for a hull symmetric
 /// about its centreline ([`is_port_starboard_symmetric`]) the data's headings
 /// are completed by their mirror images first ([`Excitation::mirrored`]); a
-/// heading asked for that the data do not have (within 1e-6 rad) is an error
-/// naming the headings there are.
+/// heading asked for between the data's takes the excitation interpolated
+/// there ([`Excitation::at_heading`]), one outside them is an error naming
+/// the headings there are.
 pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
     let symmetric = is_port_starboard_symmetric(request.problem);
     let excitation = if symmetric {
@@ -104,20 +108,22 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
         request.excitation.clone()
     };
 
+    let mut interpolated = Vec::new();
+    // Whether a heading given is, or is interpolated from, a mirror image
+    // rather than the data's own.
+    let original = &request.excitation.headings;
+    let own = |b: &f64| original.iter().any(|d| (d - b).abs() < 1e-9);
+    let mut mirrored = false;
     let chosen = match request.headings {
-        None => excitation,
+        None => {
+            mirrored = excitation.headings.len() > original.len();
+            excitation
+        }
         Some(wanted) => {
-            let full_turn = 2.0 * std::f64::consts::PI;
-            let index = |beta: f64| {
-                excitation.headings.iter().position(|&b| {
-                    let d = (b - beta).rem_euclid(full_turn);
-                    d.min(full_turn - d) < 1e-6
-                })
-            };
             let mut headings = Vec::new();
             let mut force = Vec::new();
             for &beta in wanted {
-                let Some(k) = index(beta) else {
+                let Some((x, from)) = excitation.at_heading(beta) else {
                     let there: Vec<String> = excitation
                         .headings
                         .iter()
@@ -125,12 +131,17 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
                         .collect();
                     return Err(PhysicsError::InvalidValue {
                         what: "heading".into(),
-                        expected: format!("one of the data's headings ({}°)", there.join(", ")),
+                        expected: format!("a heading within the data's ({}°)", there.join(", ")),
                         got: format!("{}°", beta.to_degrees()),
                     });
                 };
-                headings.push(excitation.headings[k]);
-                force.push(excitation.force[k].clone());
+                let beta = beta.rem_euclid(2.0 * std::f64::consts::PI);
+                if from.len() > 1 {
+                    interpolated.push(beta);
+                }
+                mirrored |= !from.iter().all(own);
+                headings.push(beta);
+                force.push(x);
             }
             Excitation {
                 omega: excitation.omega.clone(),
@@ -139,17 +150,10 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
             }
         }
     };
-    // Whether any heading given is a mirror image rather than the data's own.
-    let mirrored = chosen.headings.iter().any(|b| {
-        !request
-            .excitation
-            .headings
-            .iter()
-            .any(|d| (d - b).abs() < 1e-9)
-    });
     Ok(RaoStudy {
         raos: motion_raos(request.problem, &chosen)?,
         mirrored,
+        interpolated,
     })
 }
 

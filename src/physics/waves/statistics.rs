@@ -151,6 +151,8 @@ pub struct Motions {
     /// RAOs' frequencies: below 0.99 the motions miss part of the sea.
     pub energy_share: f64,
     pub mirrored: bool,
+    /// The heading lies between the data's: its excitation is interpolated.
+    pub interpolated: bool,
     pub notices: Vec<crate::physics::Notice>,
 }
 
@@ -210,6 +212,7 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
         wave_statistics: response_statistics(m0, m2, m4, request.duration),
         energy_share,
         mirrored: study.mirrored,
+        interpolated: !study.interpolated.is_empty(),
         notices,
     })
 }
