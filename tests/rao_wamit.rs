@@ -275,3 +275,19 @@ fn a_heading_between_the_datas_is_the_mean_of_its_neighbours_raos() {
         }
     }
 }
+
+#[test]
+#[cfg(unix)]
+fn an_endless_excitation_file_is_refused_in_one_line() {
+    // `.3` as /dev/zero: the size bound stops the read; `periods` never reads it.
+    let dir = tanker_copy(None);
+    std::os::unix::fs::symlink("/dev/zero", dir.path().join("mss/tanker/tanker.3")).unwrap();
+    let vessel = dir.path().join("tanker.toml");
+    let vessel = vessel.to_str().unwrap();
+    let (code, _, err) = common::hydro_run(&["rao", vessel, "-q"]);
+    assert_eq!(code, Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("tanker.3") && err.contains("MiB"), "{err}");
+    let (code, _, err) = common::hydro_run(&["periods", vessel, "-q"]);
+    assert_eq!(code, Some(0), "{err}");
+}

@@ -23,9 +23,6 @@ pub struct MotionsArgs {
     /// with a unit (3h, 20min)
     #[arg(long, default_value = "3h", value_parser = super::values::duration)]
     pub duration: f64,
-    /// g (m/s²)
-    #[arg(long, default_value_t = 9.81, value_parser = super::values::positive)]
-    pub g: f64,
     /// Also draw the wave and response spectra into this SVG file
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -45,7 +42,7 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         excitation: &excitation,
         heading: args.heading,
         spectrum: sea,
-        g: args.g,
+        g: args.sea.g,
         duration: args.duration,
     })
     .with_context(|| path.clone())?;

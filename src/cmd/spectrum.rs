@@ -54,6 +54,9 @@ pub struct SeaArgs {
     pub a: Option<f64>,
     #[arg(long, value_parser = super::values::positive)]
     pub b: Option<f64>,
+    /// g (m/s²)
+    #[arg(long, default_value_t = 9.81, value_parser = super::values::positive)]
+    pub g: f64,
 }
 
 #[derive(Args)]
@@ -63,9 +66,6 @@ pub struct SpectrumArgs {
     /// Wave frequencies ω (rad/s) as START:STEP:END
     #[arg(long, default_value = "0.02:0.01:3", value_parser = super::values::range(SPECTRUM_POINTS))]
     pub omegas: Range,
-    /// g (m/s²)
-    #[arg(long, default_value_t = 9.81, value_parser = super::values::positive)]
-    pub g: f64,
     /// Also draw S(ω) into this SVG file
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -80,7 +80,6 @@ fn needed(value: Option<f64>, name: &str, family: &str) -> anyhow::Result<f64> {
 
 /// The spectrum the arguments name, and its description.
 pub fn spectrum(args: &SeaArgs) -> anyhow::Result<(Spectrum, String)> {
-    let turn = 2.0 * std::f64::consts::PI;
     Ok(match args.family {
         Family::TwoParameter => {
             let (a, b) = (
@@ -123,7 +122,7 @@ pub fn spectrum(args: &SeaArgs) -> anyhow::Result<(Spectrum, String)> {
             (
                 Spectrum::Jonswap {
                     hs,
-                    omega_p: turn / tp,
+                    tp,
                     gamma: args.gamma,
                 },
                 format!("JONSWAP, Hs {hs} m, Tp {tp} s, {gamma}"),
@@ -148,7 +147,7 @@ pub fn spectrum(args: &SeaArgs) -> anyhow::Result<(Spectrum, String)> {
 pub fn run(args: SpectrumArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     let (spectrum, description) = spectrum(&args.sea)?;
-    let sea = sea_state(&spectrum, &args.omegas.0, args.g)?;
+    let sea = sea_state(&spectrum, &args.omegas.0, args.sea.g)?;
     let output = SpectrumOutput::new(&description, &sea);
     if let Some(plot) = &args.plot {
         write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;

@@ -29,7 +29,7 @@ pub enum Spectrum {
     /// significant wave height and one period (see [`Period`]):
     /// S = (5/16) H_s² ω₀⁴ ω⁻⁵ exp(−(5/4)(ω₀/ω)⁴) (Fossen 2021, eq. 10.24–10.28).
     ModifiedPm { hs: f64, period: Period },
-    /// JONSWAP by H_s, the peak frequency ω_p and the peak enhancement γ, with
+    /// JONSWAP by H_s, the peak period T_p = 2π/ω_p and the peak enhancement γ, with
     /// DNV's normalisation: S = (1 − 0.287 ln γ) S_PM(ω) γ^exp(−(ω − ω_p)²/(2σ²ω_p²)),
     /// σ = 0.07 for ω ≤ ω_p and 0.09 above, S_PM the modified PM spectrum of
     /// H_s and ω_p (DNV-RP-C205 §3.5.5); γ from T_p/√H_s when not given
@@ -37,7 +37,7 @@ pub enum Spectrum {
     /// then 1).
     Jonswap {
         hs: f64,
-        omega_p: f64,
+        tp: f64,
         gamma: Option<f64>,
     },
     /// JONSWAP by the wind speed U at 10 m and the fetch F (Hasselmann et
@@ -104,9 +104,9 @@ impl Spectrum {
             Spectrum::ModifiedPm { hs, period } => {
                 positive("Hs", hs).and(positive("the period", modal_period(period)))
             }
-            Spectrum::Jonswap { hs, omega_p, gamma } => {
+            Spectrum::Jonswap { hs, tp, gamma } => {
                 positive("Hs", hs)?;
-                positive("ωp", omega_p)?;
+                positive("Tp", tp)?;
                 match gamma {
                     Some(g) if !(g.is_finite() && (1.0..=20.0).contains(&g)) => {
                         Err(PhysicsError::InvalidValue {
@@ -145,9 +145,9 @@ impl Spectrum {
             Spectrum::ModifiedPm { hs, period } => {
                 modified_pm(hs, 2.0 * std::f64::consts::PI / modal_period(period))
             }
-            Spectrum::Jonswap { hs, omega_p, gamma } => {
-                let gamma =
-                    gamma.unwrap_or_else(|| dnv_gamma(hs, 2.0 * std::f64::consts::PI / omega_p));
+            Spectrum::Jonswap { hs, tp, gamma } => {
+                let omega_p = 2.0 * std::f64::consts::PI / tp;
+                let gamma = gamma.unwrap_or_else(|| dnv_gamma(hs, tp));
                 (1.0 - 0.287 * gamma.ln()) * modified_pm(hs, omega_p) * peak(gamma, omega_p)
             }
             Spectrum::JonswapFetch { wind_speed, fetch } => {
@@ -325,7 +325,7 @@ mod tests {
         };
         let j1 = Spectrum::Jonswap {
             hs,
-            omega_p: wp,
+            tp: 10.0,
             gamma: Some(1.0),
         };
         for w in [0.3, 0.6, 0.9, 1.5] {
@@ -335,7 +335,7 @@ mod tests {
         for gamma in [2.0, 3.3, 5.0, 7.0] {
             let j = Spectrum::Jonswap {
                 hs,
-                omega_p: wp,
+                tp: 10.0,
                 gamma: Some(gamma),
             };
             let ratio = 4.0 * m0(&j).sqrt() / hs;
@@ -371,7 +371,7 @@ mod tests {
     fn bad_parameters_are_named() {
         let e = Spectrum::Jonswap {
             hs: 4.0,
-            omega_p: 0.6,
+            tp: 10.0,
             gamma: Some(0.5),
         }
         .check()
