@@ -208,6 +208,9 @@ fn exercise_vessel(loaded: &LoadedVessel) {
         if let AddedMass::Table(t) = &d.added_mass {
             let _ = retardation(t, 0.05, 10.0);
         }
+        if let Ok(x) = loaded.excitation() {
+            let _ = hydro::physics::waves::motion_raos(&p, &x);
+        }
     }
     if v.tanks.len() >= 3 {
         let centres: Vec<Vector3<f64>> = v.tanks.iter().map(|t| t.centre).collect();
@@ -433,12 +436,12 @@ fn mutated_vessel_files() {
 }
 
 /// The supply vessel's ShipX/VERES run: each case rewrites the `.re7` (or the
-/// `.hyd`) and loads the vessel.
+/// `.hyd`, or the `.re8`) and loads the vessel, its RAOs solved.
 #[test]
 fn mutated_veres_run() {
-    for (k, name) in ["input.re7", "input.hyd"].iter().enumerate() {
+    for (k, name) in ["input.re7", "input.hyd", "input.re8"].iter().enumerate() {
         let dir = tempfile::tempdir().unwrap();
-        for f in ["input.re7", "input.hyd"] {
+        for f in ["input.re7", "input.hyd", "input.re8"] {
             std::fs::copy(
                 root().join("vessels/mss/supply").join(f),
                 dir.path().join(f),
@@ -460,7 +463,10 @@ fn mutated_veres_run() {
             &[name, "supply.toml"],
             &|bytes| {
                 std::fs::write(&target, bytes).unwrap();
-                load_and_exercise(&vessel_path)
+                load_and_exercise(&vessel_path)?;
+                // The `.re8` is read on demand: its errors come from here.
+                let l = load_vessel(&vessel_path).map_err(|e| e.to_string())?;
+                l.excitation().map(|_| ()).map_err(|e| e.to_string())
             },
         );
     }

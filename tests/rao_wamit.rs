@@ -38,7 +38,7 @@ fn agreement(vessel: &str, reference: &str) -> [(f64, f64, usize); 6] {
     let loaded = load_vessel(Path::new(vessel)).unwrap();
     let dynamics = loaded.dynamics.as_ref().unwrap();
     let problem = OscillationProblem::new(&restoring_matrix(&loaded.vessel).unwrap(), dynamics);
-    let raos = motion_raos(&problem, &loaded.excitation().unwrap().unwrap()).unwrap();
+    let raos = motion_raos(&problem, &loaded.excitation().unwrap()).unwrap();
     let wamit = read_wamit_raos(reference);
     let mut largest = [0.0f64; 6];
     for (&(_, _, i), x) in &wamit {
@@ -176,7 +176,7 @@ fn the_printed_raos_are_the_librarys_in_degrees() {
         &restoring_matrix(&loaded.vessel).unwrap(),
         loaded.dynamics.as_ref().unwrap(),
     );
-    let excitation = loaded.excitation().unwrap().unwrap();
+    let excitation = loaded.excitation().unwrap();
     let h = excitation
         .headings
         .iter()
@@ -255,7 +255,7 @@ fn a_heading_between_the_datas_is_the_mean_of_its_neighbours_raos() {
         &restoring_matrix(&loaded.vessel).unwrap(),
         loaded.dynamics.as_ref().unwrap(),
     );
-    let excitation = loaded.excitation().unwrap().unwrap();
+    let excitation = loaded.excitation().unwrap();
     let headings = [40f64.to_radians(), 45f64.to_radians(), 50f64.to_radians()];
     let study = hydro::physics::waves::rao_study(&hydro::physics::waves::RaoRequest {
         problem: &problem,

@@ -76,11 +76,13 @@ fn plain_re7() -> (Vec<f64>, Vec<[f64; 2]>, [f64; 2], [f64; 2]) {
         at += 1;
         for _ in 0..nfreq {
             let w = lines[at][0];
+            // A, then the additional A (version 2) that VERES's motions add.
             let am = &lines[at + 1..at + 7];
+            let additional = &lines[at + 7..at + 13];
             let cm = &lines[at + 25..at + 31];
             if heading == 90.0 {
                 omega.push(w);
-                a.push([am[2][2], am[3][3]]);
+                a.push([am[2][2] + additional[2][2], am[3][3] + additional[3][3]]);
                 c = [cm[2][2], cm[3][3]];
             }
             at += 38;

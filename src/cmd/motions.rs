@@ -36,7 +36,7 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
-    let excitation = super::rao::excitation_of(&loaded)?;
+    let excitation = loaded.excitation()?;
     let result = motions(&MotionsRequest {
         problem: &problem,
         excitation: &excitation,

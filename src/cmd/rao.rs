@@ -39,7 +39,7 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
-    let excitation = excitation_of(&loaded)?;
+    let excitation = loaded.excitation()?;
     let study = rao_study(&RaoRequest {
         problem: &problem,
         excitation: &excitation,
@@ -73,16 +73,4 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
     }
     emit_output(&output, &args.output)?;
     Ok(Outcome::Done)
-}
-
-/// The vessel's wave excitation, read now; a vessel without one is refused.
-pub fn excitation_of(
-    loaded: &hydro::input::vessel_file::LoadedVessel,
-) -> anyhow::Result<hydro::physics::waves::Excitation> {
-    loaded.excitation()?.with_context(|| {
-        format!(
-            "{}: hydrodynamics: no wave excitation in the data (WAMIT-format runs: their .3 beside the .1; the VERES, NEMOH and Capytaine readers do not read it yet)",
-            loaded.path.display()
-        )
-    })
 }

@@ -519,14 +519,19 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
     ]
 }
 
-/// Whether the first WAMIT-format run a vessel file names (`wamit = "…"`,
-/// relative to `vessels/`) has its excitation file `.3` beside it.
+/// Whether the run a vessel file names has its excitation file beside it:
+/// the first WAMIT-format run's `.3` (`wamit = "…"`, relative to `vessels/`)
+/// or a VERES run's `.re8` (`veres = "….re7"`).
 fn has_excitation(text: &str) -> bool {
-    text.lines()
-        .filter_map(|l| l.trim().strip_prefix("wamit = \""))
-        .filter_map(|rest| rest.split('"').next())
-        .next()
-        .is_some_and(|stem| std::path::Path::new(&format!("vessels/{stem}.3")).exists())
+    let named = |key: &str| {
+        text.lines()
+            .filter_map(|l| l.trim().strip_prefix(key))
+            .filter_map(|rest| rest.split('"').next().map(str::to_string))
+            .next()
+    };
+    let exists = |p: String| std::path::Path::new(&format!("vessels/{p}")).exists();
+    named("wamit = \"").is_some_and(|stem| exists(format!("{stem}.3")))
+        || named("veres = \"").is_some_and(|re7| exists(re7.replace(".re7", ".re8")))
 }
 
 /// The shipped vessel files (`vessels/*.toml`), sorted.

@@ -172,7 +172,7 @@ pub(crate) fn read_capytaine(
         },
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
-        excitation: None,
+        excitation: super::ExcitationSource::NotRead("Capytaine NetCDF"),
         notes,
     })
 }

@@ -32,6 +32,7 @@ pub(crate) mod capytaine;
 pub mod nemoh;
 pub mod netcdf_classic;
 pub mod veres;
+pub mod veres_excitation;
 pub mod wamit;
 pub mod wamit_excitation;
 pub(crate) mod wamit_run;
@@ -55,8 +56,8 @@ pub(crate) struct HydrodynamicRun {
     pub(crate) table: FrequencyTable,
     pub(crate) external_damping: Matrix6<f64>,
     pub(crate) external_stiffness: Matrix6<f64>,
-    /// X(ω, β) per unit wave amplitude, where the run has it (BODY axes about CO).
-    pub(crate) excitation: Option<wamit_excitation::ExcitationFile>,
+    /// Where the run's X(ω, β) per unit wave amplitude is, or why it has none.
+    pub(crate) excitation: ExcitationSource,
     /// Defaults taken, for the user.
     pub(crate) notes: Vec<String>,
 }
@@ -75,11 +76,54 @@ impl HydrodynamicRun {
         self.table.damping = self.table.damping.iter().map(to_co).collect();
         self.external_damping = to_co(&self.external_damping);
         self.external_stiffness = to_co(&self.external_stiffness);
-        if let Some(x) = self.excitation.as_mut() {
+        if let ExcitationSource::Wamit(x) = &mut self.excitation {
             x.origin = *origin;
         }
         self.cg = self.cg.map(|p| p + origin);
         self.cb = self.cb.map(|p| p + origin);
         self
+    }
+}
+
+/// Where a run's wave excitation is, read when a command asks for it (the
+/// tanker's `.3` is 600 kB, five times the work of the rest of the run), or
+/// why the run has none.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExcitationSource {
+    /// A WAMIT-format run's `.3` (WAMIT's own, or Capytaine's export).
+    Wamit(wamit_excitation::ExcitationFile),
+    /// A VERES run's `.re8`.
+    Veres(veres_excitation::Re8File),
+    /// The run would have it in this file, which is not there.
+    Missing(std::path::PathBuf),
+    /// This format's reader does not read excitation yet.
+    NotRead(&'static str),
+}
+
+impl ExcitationSource {
+    /// X(ω, β), dimensional, BODY axes about CO; a source without one is
+    /// refused, naming the file it would need (`vessel`: the vessel file).
+    pub fn read(
+        &self,
+        vessel: &std::path::Path,
+    ) -> Result<crate::physics::waves::Excitation, crate::input::InputError> {
+        use crate::input::InputError;
+        let none = |why: String| {
+            Err(
+                InputError::new(vessel, format!("no wave excitation: {why}"))
+                    .in_field("hydrodynamics"),
+            )
+        };
+        match self {
+            ExcitationSource::Wamit(f) => f.read(),
+            ExcitationSource::Veres(f) => f.read(),
+            ExcitationSource::Missing(path) => none(format!(
+                "it is read from {}, which does not exist",
+                path.display()
+            )),
+            ExcitationSource::NotRead(format) => none(format!(
+                "the {format} reader does not read it yet (WAMIT-format runs give theirs in the .3 beside the .1, VERES runs in the .re8 beside the .re7)"
+            )),
+        }
     }
 }

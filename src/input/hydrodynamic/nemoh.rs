@@ -409,7 +409,7 @@ fn run_of(
         },
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
-        excitation: None,
+        excitation: super::ExcitationSource::NotRead("NEMOH"),
         notes,
     })
 }

@@ -27,7 +27,8 @@
 //! assert_eq!(e.to_string(), "supply.hyd: no 'LCB' line with a number found");
 //! ```
 
-use super::HydrodynamicRun;
+use super::veres_excitation::Re8File;
+use super::{ExcitationSource, HydrodynamicRun};
 use crate::input::vessel_file::schema::EnvironmentSection;
 use crate::input::{InputError, finite_number, read_text};
 use crate::physics::frames::{matrix_about_origin, veres_to_body};
@@ -55,17 +56,24 @@ pub struct Re7 {
     pub added_mass: Vec<Matrix6<f64>>,
     pub damping: Vec<Matrix6<f64>>,
     pub restoring: Vec<Matrix6<f64>>,
+    /// Version 2's additional A, B and C per frequency (roll-damping tanks,
+    /// bilge keels, the user's own), zero in version 1.
+    pub additional: Vec<[Matrix6<f64>; 3]>,
+    /// The viscous roll damping line per frequency: the linear part, the
+    /// quadratic coefficient, and the quadratic part linearised (N·m·s).
+    pub viscous_roll: Vec<Vec<f64>>,
 }
 
-/// Numbered lines, for errors that say where.
-struct Lines<'a> {
-    path: &'a Path,
-    lines: Vec<&'a str>,
-    at: usize,
+/// Numbered lines, for errors that say where (VERES's files are read line by
+/// line, a record a line).
+pub(super) struct Lines<'a> {
+    pub(super) path: &'a Path,
+    pub(super) lines: Vec<&'a str>,
+    pub(super) at: usize,
 }
 
 impl<'a> Lines<'a> {
-    fn next(&mut self, what: &str) -> Result<(usize, &'a str), InputError> {
+    pub(super) fn next(&mut self, what: &str) -> Result<(usize, &'a str), InputError> {
         let k = self.at;
         let line = self.lines.get(k).ok_or_else(|| {
             InputError::new(self.path, format!("file ends early: expected {what}")).at_line(k + 1)
@@ -73,7 +81,7 @@ impl<'a> Lines<'a> {
         self.at += 1;
         Ok((k + 1, line))
     }
-    fn numbers(&mut self, want: usize, what: &str) -> Result<Vec<f64>, InputError> {
+    pub(super) fn numbers(&mut self, want: usize, what: &str) -> Result<Vec<f64>, InputError> {
         let (n, line) = self.next(what)?;
         let v: Vec<f64> = line
             .split_whitespace()
@@ -103,19 +111,52 @@ impl<'a> Lines<'a> {
     }
 }
 
-/// Reads a `.re7`, keeping the speed nearest `speed` (m/s).
-/// Its length is its format: the `.re7`'s header, then per speed and
-/// heading its blocks of M, A, B, C and the roll line, in file order.
-pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError> {
-    let mut l = Lines {
-        path,
-        lines: text.lines().collect(),
-        at: 6,
-    };
+/// The header VERES's files share: ρ g; Lpp B T; LCG VCG; (`.re7` version 2:
+/// `-1 2`); NVEL NHEAD NFREQ NDOF.
+#[derive(Clone, Copy)]
+pub(super) struct Header {
+    pub(super) rho: f64,
+    pub(super) g: f64,
+    pub(super) lpp: f64,
+    pub(super) breadth: f64,
+    pub(super) draught: f64,
+    pub(super) lcg: f64,
+    pub(super) vcg: f64,
+    pub(super) version2: bool,
+    pub(super) nvel: usize,
+    pub(super) nhead: usize,
+    pub(super) nfreq: usize,
+}
+
+impl Header {
+    /// A size claim the file cannot hold is refused before reading on: from
+    /// the line `l` is at, NVEL speed lines, NHEAD heading lines a speed and
+    /// `per_frequency` lines a frequency.
+    pub(super) fn check_length(&self, l: &Lines, per_frequency: usize) -> Result<(), InputError> {
+        let Header {
+            nvel, nhead, nfreq, ..
+        } = *self;
+        let needed = l.at + nvel * (1 + nhead * (1 + nfreq * per_frequency));
+        if l.lines.len() < needed {
+            return Err(InputError::new(
+                l.path,
+                format!(
+                    "file ends early: {nvel} speeds × {nhead} headings × {nfreq} frequencies need {needed} lines, found {}",
+                    l.lines.len()
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Reads the header after the six title lines (`kind`: `.re7`, `.re8`).
+pub(super) fn read_header(l: &mut Lines, kind: &str) -> Result<Header, InputError> {
+    let path = l.path;
     if l.lines.len() < 7 {
         return Err(InputError::new(
             path,
-            "file ends early: expected the six title lines of a VERES .re7",
+            format!("file ends early: expected the six title lines of a VERES {kind}"),
         ));
     }
     let positive = |v: f64, what: &str, line: usize| -> Result<f64, InputError> {
@@ -139,13 +180,12 @@ pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError>
     let cg = l.numbers(2, "LCG VCG")?;
     // Version 2 has a line `-1 2` here; version 1 goes on with the counts.
     let (n, line) = l.next("NVEL NHEAD NFREQ NDOF")?;
-    let first: Vec<&str> = line.split_whitespace().collect();
-    if first.len() == 2 {
-        // the version line
-    } else {
+    let version2 = line.split_whitespace().count() == 2;
+    if !version2 {
         l.at -= 1;
     }
     let counts = l.numbers(4, "NVEL NHEAD NFREQ NDOF")?;
+    let count_line = if version2 { n + 1 } else { n };
     let count = |v: f64, what: &str, max: f64| -> Result<usize, InputError> {
         if v >= 1.0 && v <= max && v.fract() == 0.0 {
             Ok(v as usize)
@@ -154,7 +194,7 @@ pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError>
                 path,
                 format!("{what} = {v}: expected a whole number 1 … {max}"),
             )
-            .at_line(n + 1))
+            .at_line(count_line))
         }
     };
     let (nvel, nhead, nfreq) = (
@@ -164,10 +204,47 @@ pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError>
     );
     if counts[3] != 6.0 {
         return Err(
-            InputError::new(path, format!("NDOF = {}: expected 6", counts[3])).at_line(n + 1),
+            InputError::new(path, format!("NDOF = {}: expected 6", counts[3])).at_line(count_line),
         );
     }
-    let version2 = first.len() == 2;
+    Ok(Header {
+        rho,
+        g,
+        lpp,
+        breadth,
+        draught,
+        lcg: cg[0],
+        vcg: cg[1],
+        version2,
+        nvel,
+        nhead,
+        nfreq,
+    })
+}
+
+/// Reads a `.re7`, keeping the speed nearest `speed` (m/s).
+/// Its length is its format: the `.re7`'s header, then per speed and
+/// heading its blocks of M, A, B, C and the roll line, in file order.
+pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError> {
+    let mut l = Lines {
+        path,
+        lines: text.lines().collect(),
+        at: 6,
+    };
+    let header = read_header(&mut l, ".re7")?;
+    let Header {
+        rho,
+        g,
+        lpp,
+        breadth,
+        draught,
+        lcg,
+        vcg,
+        version2,
+        nvel,
+        nhead,
+        nfreq,
+    } = header;
     let mass = l.matrix("the rigid-body mass matrix")?;
     // The parser takes finite numbers only, so plain comparisons do.
     if mass[(0, 0)] <= 0.0 {
@@ -176,17 +253,7 @@ pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError>
             "the rigid-body mass matrix: expected a positive mass M11",
         ));
     }
-    let per_frequency = 1 + if version2 { 36 } else { 18 } + 1;
-    let needed = l.at + nvel * (1 + nhead * (1 + nfreq * per_frequency));
-    if l.lines.len() < needed {
-        return Err(InputError::new(
-            path,
-            format!(
-                "file ends early: {nvel} speeds × {nhead} headings × {nfreq} frequencies need {needed} lines, found {}",
-                l.lines.len()
-            ),
-        ));
-    }
+    header.check_length(&l, 1 + if version2 { 36 } else { 18 } + 1)?;
     let mut speeds = Vec::with_capacity(nvel);
     let mut chosen: Option<(usize, Re7Block)> = None;
     for v in 0..nvel {
@@ -201,26 +268,31 @@ pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError>
                 added_mass: Vec::with_capacity(nfreq),
                 damping: Vec::with_capacity(nfreq),
                 restoring: Vec::with_capacity(nfreq),
+                additional: Vec::with_capacity(nfreq),
+                viscous_roll: Vec::with_capacity(nfreq),
             };
             for _ in 0..nfreq {
                 let omega = l.numbers(1, "the frequency")?[0];
+                let mut additional = [Matrix6::zeros(); 3];
                 let a = l.matrix("the added mass A")?;
                 if version2 {
-                    l.matrix("the additional added mass")?;
+                    additional[0] = l.matrix("the additional added mass")?;
                 }
                 let d = l.matrix("the damping B")?;
                 if version2 {
-                    l.matrix("the additional damping")?;
+                    additional[1] = l.matrix("the additional damping")?;
                 }
                 let c = l.matrix("the restoring C")?;
                 if version2 {
-                    l.matrix("the additional restoring")?;
+                    additional[2] = l.matrix("the additional restoring")?;
                 }
-                l.numbers(1, "the viscous roll damping")?;
+                let roll = l.numbers(1, "the viscous roll damping")?;
                 b.omega.push(omega);
                 b.added_mass.push(a);
                 b.damping.push(d);
                 b.restoring.push(c);
+                b.additional.push(additional);
+                b.viscous_roll.push(roll);
             }
             blocks.push(b);
         }
@@ -246,8 +318,8 @@ pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError>
         lpp,
         breadth,
         draught,
-        lcg: cg[0],
-        vcg: cg[1],
+        lcg,
+        vcg,
         mass,
         speed: speeds[k],
         speeds,
@@ -256,6 +328,8 @@ pub fn parse_re7(path: &Path, text: &str, speed: f64) -> Result<Re7, InputError>
         added_mass: b.added_mass,
         damping: b.damping,
         restoring: b.restoring,
+        additional: b.additional,
+        viscous_roll: b.viscous_roll,
     })
 }
 
@@ -265,6 +339,8 @@ struct Re7Block {
     added_mass: Vec<Matrix6<f64>>,
     damping: Vec<Matrix6<f64>>,
     restoring: Vec<Matrix6<f64>>,
+    additional: Vec<[Matrix6<f64>; 3]>,
+    viscous_roll: Vec<Vec<f64>>,
 }
 
 /// KB (m above the baseline) and LCB (m from the aft perpendicular) of a `.hyd`
@@ -334,6 +410,13 @@ pub(crate) fn read_veres(
             r.speeds
         ));
     }
+    let total = TotalCoefficients::of(&r);
+    if total.has_additional {
+        notes.push(format!(
+            "{}: the additional added mass, damping and restoring and the linearised viscous roll damping are included, as VERES's own motions have them",
+            re7_path.display()
+        ));
+    }
     // VERES's origin, on the waterline above the CG, from CO (midships): x = −LCG.
     let origin = Vector3::new(-r.lcg, 0.0, 0.0);
     let to_co = |m: &Matrix6<f64>| matrix_about_origin(&veres_to_body(m), &origin);
@@ -342,9 +425,23 @@ pub(crate) fn read_veres(
     let mass = r.mass[(0, 0)];
     let table = FrequencyTable {
         omega: r.omega.clone(),
-        added_mass: r.added_mass.iter().map(to_co).collect(),
-        damping: r.damping.iter().map(to_co).collect(),
+        added_mass: total.added_mass.iter().map(to_co).collect(),
+        damping: total.damping.iter().map(to_co).collect(),
         infinite_frequency: None,
+    };
+    let re8_path = re7_path.with_extension("re8");
+    let excitation = if re8_path.exists() {
+        ExcitationSource::Veres(Re8File {
+            path: re8_path,
+            speed_index: r.speeds.iter().position(|&s| s == r.speed).unwrap_or(0),
+            speed: r.speed,
+            lcg: r.lcg,
+            vcg: r.vcg,
+            draught: r.draught,
+            run_omega: r.omega.clone(),
+        })
+    } else {
+        ExcitationSource::Missing(re8_path)
     };
     Ok(HydrodynamicRun {
         rho,
@@ -353,12 +450,63 @@ pub(crate) fn read_veres(
         volume: Some(mass / r.rho),
         cg: Some(Vector3::new(-r.lcg, 0.0, r.draught - r.vcg)),
         cb: Some(Vector3::new(lcb_from_ap - r.lpp / 2.0, 0.0, r.draught - kb)),
-        restoring: to_co(&r.restoring[0]),
+        restoring: to_co(&total.restoring),
         rigid_body_mass: Some(to_co(&r.mass)),
         table,
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
-        excitation: None,
+        excitation,
         notes,
     })
+}
+
+/// A VERES run's coefficients as its own motions use them (VERES axes):
+/// A + A_add, B + B_add + B_v (B_v on roll: the viscous roll line's linear
+/// part and linearised quadratic part, each negative value taken as zero as
+/// MSS `read_veres_ABC` does, a limit of Ikeda's method), C + C_add. The
+/// additional matrices are frequency-dependent (a roll-damping tank's A_add
+/// changes sign through its natural frequency): solved with them, the `.re8`
+/// forces give the `.re1` motions to 1e-5; without them roll is 60 % off.
+struct TotalCoefficients {
+    added_mass: Vec<Matrix6<f64>>,
+    damping: Vec<Matrix6<f64>>,
+    restoring: Matrix6<f64>,
+    has_additional: bool,
+}
+
+impl TotalCoefficients {
+    fn of(r: &Re7) -> TotalCoefficients {
+        let viscous = |line: &[f64]| {
+            let part = |k: usize| line.get(k).copied().unwrap_or(0.0).max(0.0);
+            part(0) + part(2)
+        };
+        let added_mass = r
+            .added_mass
+            .iter()
+            .zip(&r.additional)
+            .map(|(a, add)| a + add[0])
+            .collect();
+        let damping = r
+            .damping
+            .iter()
+            .zip(&r.additional)
+            .zip(&r.viscous_roll)
+            .map(|((b, add), roll)| {
+                let mut total = b + add[1];
+                total[(3, 3)] += viscous(roll);
+                total
+            })
+            .collect();
+        let has_additional = r
+            .additional
+            .iter()
+            .any(|add| add.iter().any(|m| m.amax() > 0.0))
+            || r.viscous_roll.iter().any(|l| viscous(l) > 0.0);
+        TotalCoefficients {
+            added_mass,
+            damping,
+            restoring: r.restoring[0] + r.additional[0][2],
+            has_additional,
+        }
+    }
 }

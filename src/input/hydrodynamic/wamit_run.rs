@@ -147,7 +147,7 @@ fn read_wamit_files(
         stiffness,
     } = body_from_control(frc, &frc_path, env, &summary, &out_path, volume, &mut notes)?;
     let table = wamit::dimensional_table(&coefficients, rho, ulen);
-    let excitation = excitation_beside(&stem, (rho, g, ulen), &table.omega)?;
+    let excitation = excitation_beside(&stem, (rho, g, ulen), &table.omega);
     let origin = summary.body_origin.map(|o| (out_path.clone(), o));
     let run = HydrodynamicRun {
         rho,
@@ -267,24 +267,25 @@ fn body_from_control(
     })
 }
 
-/// The run's diffraction excitation (`.3`), when the file is beside it, to
-/// be read when asked for; about the run's origin until it is moved.
+/// The run's diffraction excitation (`.3`), to be read when asked for;
+/// about the run's origin until it is moved.
 fn excitation_beside(
     stem: &Path,
     (rho, g, ulen): (f64, f64, f64),
     table_omega: &[f64],
-) -> Result<Option<super::wamit_excitation::ExcitationFile>, InputError> {
+) -> super::ExcitationSource {
     let path = PathBuf::from(format!("{}.3", stem.display()));
-    Ok(path
-        .exists()
-        .then(|| super::wamit_excitation::ExcitationFile {
-            path,
-            rho,
-            g,
-            ulen,
-            origin: Vector3::zeros(),
-            run_omega: table_omega.iter().copied().filter(|&w| w > 0.0).collect(),
-        }))
+    if !path.exists() {
+        return super::ExcitationSource::Missing(path);
+    }
+    super::ExcitationSource::Wamit(super::wamit_excitation::ExcitationFile {
+        path,
+        rho,
+        g,
+        ulen,
+        origin: Vector3::zeros(),
+        run_omega: table_omega.iter().copied().filter(|&w| w > 0.0).collect(),
+    })
 }
 
 /// A file `hydro export` wrote has the counts its companion states, else it
@@ -445,8 +446,8 @@ fn coefficients_only(
     let mass = mrb.map(|m| m[(0, 0)]);
     // Body k of a multi-body run: its excitation rows are not picked out yet.
     let excitation = match body {
-        None => excitation_beside(stem, (rho, g, 1.0), &table.omega)?,
-        Some(_) => None,
+        None => excitation_beside(stem, (rho, g, 1.0), &table.omega),
+        Some(_) => super::ExcitationSource::NotRead("WAMIT multi-body"),
     };
     Ok(HydrodynamicRun {
         rho,

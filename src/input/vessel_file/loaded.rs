@@ -2,7 +2,7 @@
 
 use super::schema::BallastSection;
 use crate::input::InputError;
-use crate::input::hydrodynamic::wamit_excitation::ExcitationFile;
+use crate::input::hydrodynamic::ExcitationSource;
 use crate::physics::vessel::{Dynamics, Vessel};
 use crate::physics::waves::Excitation;
 use nalgebra::Matrix6;
@@ -29,9 +29,9 @@ pub struct LoadedVessel {
     pub rigid_body_mass: Option<Matrix6<f64>>,
     /// The hull mesh of `[hull]`, for restoring forces exact at any attitude.
     pub hull: Option<HullMesh>,
-    /// The hydrodynamic run's wave excitation file, read on demand
-    /// ([`LoadedVessel::excitation`]).
-    pub excitation_file: Option<ExcitationFile>,
+    /// Where the hydrodynamic run's wave excitation is, read on demand
+    /// ([`LoadedVessel::excitation`]); `None` without a run.
+    pub excitation_source: Option<ExcitationSource>,
 }
 
 /// A vessel's hull mesh as read, and where from.
@@ -57,13 +57,17 @@ pub struct LoadedCondition {
 
 impl LoadedVessel {
     /// The wave excitation X(ω, β) of the vessel's hydrodynamic data
-    /// (dimensional, BODY axes about CO), read now; `None` when the data have
-    /// none (a WAMIT run without its `.3`, or another code's run).
-    pub fn excitation(&self) -> Result<Option<Excitation>, InputError> {
-        self.excitation_file
-            .as_ref()
-            .map(ExcitationFile::read)
-            .transpose()
+    /// (dimensional, BODY axes about CO), read now; a vessel without one is
+    /// refused, naming the file it would need.
+    pub fn excitation(&self) -> Result<Excitation, InputError> {
+        match &self.excitation_source {
+            Some(source) => source.read(&self.path),
+            None => Err(InputError::new(
+                &self.path,
+                "no wave excitation: it comes with the hydrodynamic data (a WAMIT-format run's .3, a VERES run's .re8), and the vessel has none",
+            )
+            .in_field("hydrodynamics")),
+        }
     }
 
     /// The ballast system of `[ballast]` and the tanks as the plant the

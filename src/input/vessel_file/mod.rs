@@ -101,8 +101,8 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     if file.name.trim().is_empty() {
         return Err(c.fail("name", "expected a non-empty name"));
     }
-    let (mut wamit_run, run_name) = hydrodynamic_run(&c, path, &file)?;
-    let excitation_file = wamit_run.as_mut().and_then(|r| r.excitation.take());
+    let (wamit_run, run_name) = hydrodynamic_run(&c, path, &file)?;
+    let excitation_source = wamit_run.as_ref().map(|r| r.excitation.clone());
     if let Some(run) = &wamit_run {
         notes.extend(run.notes.iter().cloned());
     }
@@ -184,7 +184,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
         conditions: Vec::new(),
         rigid_body_mass,
         hull: hull_mesh,
-        excitation_file,
+        excitation_source,
     })
 }
 

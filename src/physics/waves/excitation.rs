@@ -81,33 +81,46 @@ impl Excitation {
         })
     }
 
-    /// The same excitation about CO when it is about the point at `origin`
-    /// from CO, that point directly above or below CO: the moments gain
-    /// r × F (X_CO = H(r)ᵀ X_P, reference §3). A point off CO horizontally
-    /// would also move the wave's phase reference, k r·d, with k from the
-    /// water depth: `None` then.
-    pub fn moved_to_co(&self, origin: &Vector3<f64>) -> Option<Excitation> {
-        if origin.x != 0.0 || origin.y != 0.0 {
-            return None;
-        }
+    /// The same excitation about CO when it is about the point P at `origin`
+    /// from CO, with the incident wave's crest at P at t = 0. The moments gain
+    /// r × F (X_CO = H(r)ᵀ X_P, reference §3), and the phase reference moves
+    /// to CO: the wave whose crest is at CO is e^{−i k·r} times the one whose
+    /// crest is at P, k = k (cos β, sin β, 0) the wave-number vector along the
+    /// waves' travel (a point above or below CO keeps its phases).
+    /// `wave_number(ω)` gives k (rad/m) from the dispersion relation.
+    pub fn moved_to_co(
+        &self,
+        origin: &Vector3<f64>,
+        wave_number: impl Fn(f64) -> Result<f64, PhysicsError>,
+    ) -> Result<Excitation, PhysicsError> {
         let r = origin.map(|v| Complex::new(v, 0.0));
+        let horizontal = origin.x != 0.0 || origin.y != 0.0;
+        let k: Vec<f64> = if horizontal {
+            self.omega
+                .iter()
+                .map(|&w| wave_number(w))
+                .collect::<Result<_, _>>()?
+        } else {
+            vec![0.0; self.omega.len()]
+        };
         let force = self
-            .force
+            .headings
             .iter()
-            .map(|row| {
+            .zip(&self.force)
+            .map(|(beta, row)| {
+                let along = origin.x * beta.cos() + origin.y * beta.sin();
                 row.iter()
-                    .map(|x| {
+                    .zip(&k)
+                    .map(|(x, k)| {
                         let f = ComplexVector3::new(x[0], x[1], x[2]);
                         let m = ComplexVector3::new(x[3], x[4], x[5]) + r.cross(&f);
-                        ComplexVector6::new(f[0], f[1], f[2], m[0], m[1], m[2])
+                        let shift = Complex::from_polar(1.0, -k * along);
+                        ComplexVector6::new(f[0], f[1], f[2], m[0], m[1], m[2]) * shift
                     })
                     .collect()
             })
             .collect();
-        Some(Excitation {
-            force,
-            ..self.clone()
-        })
+        Excitation::new(self.omega.clone(), self.headings.clone(), force)
     }
 
     /// X at every frequency for the heading β (rad): the data's own at one of
@@ -247,9 +260,31 @@ mod tests {
         let mut x = ComplexVector6::zeros();
         x[0] = Complex::new(1.0, 0.5);
         let e = Excitation::new(vec![0.5], vec![0.0], vec![vec![x]]).unwrap();
-        let moved = e.moved_to_co(&Vector3::new(0.0, 0.0, 2.0)).unwrap();
+        let never = |_: f64| -> Result<f64, PhysicsError> { unreachable!() };
+        let moved = e.moved_to_co(&Vector3::new(0.0, 0.0, 2.0), never).unwrap();
         assert_eq!(moved.force[0][0][4], x[0] * 2.0);
-        assert!(e.moved_to_co(&Vector3::new(1.0, 0.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn a_reference_aft_of_co_moves_the_phase_by_the_wave_travel_between() {
+        // Heave force 1 with its crest at P, 10 m aft of CO. In head seas
+        // (β = π, waves travelling aft) the crest reaches CO first, 10 m
+        // sooner along the travel: referred to CO the force lags by k·10.
+        let mut x = ComplexVector6::zeros();
+        x[2] = Complex::new(1.0, 0.0);
+        let pi = std::f64::consts::PI;
+        let e = Excitation::new(vec![1.0], vec![0.5 * pi, pi], vec![vec![x]; 2]).unwrap();
+        let k = 0.1;
+        let moved = e
+            .moved_to_co(&Vector3::new(-10.0, 0.0, 0.0), |_| Ok(k))
+            .unwrap();
+        let head = moved.force[1][0][2];
+        assert!((head - Complex::from_polar(1.0, -k * 10.0)).norm() < 1e-15);
+        // Beam seas: the crest lies along x, no shift; the moment of the
+        // heave force 10 m aft about CO: M_y = r_z F_x − r_x F_z = 10.
+        let beam = moved.force[0][0];
+        assert!((beam[2] - Complex::new(1.0, 0.0)).norm() < 1e-15);
+        assert!((beam[4] - Complex::new(10.0, 0.0)).norm() < 1e-15);
     }
 
     #[test]

@@ -37,11 +37,13 @@
 //! assert!(xi[2].im.abs() < 1e-12);
 //! ```
 
+mod dispersion;
 mod excitation;
 mod rao;
 pub mod spectrum;
 pub mod statistics;
 
+pub use dispersion::wave_number;
 pub use excitation::{Excitation, is_port_starboard_symmetric};
 pub use nalgebra::Complex;
 pub use rao::{MotionRaos, RaoRequest, RaoStudy, motion_rao, motion_raos, point_motion, rao_study};
