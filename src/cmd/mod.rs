@@ -396,8 +396,8 @@ pub fn notify_named(name: &str, notices: &[hydro::physics::Notice]) {
 }
 
 /// Writes a report to stdout in the chosen format, refusing non-finite numbers.
-pub fn emit(report: &Report, output: &OutputArgs) -> anyhow::Result<()> {
-    let report = &report.clone().finished();
+pub fn emit(report: Report, output: &OutputArgs) -> anyhow::Result<()> {
+    let report = &report.finished();
     if let Some(place) = report.first_non_finite() {
         anyhow::bail!(
             "the result is not a finite number ({place}); check the input for extreme values"
@@ -420,7 +420,7 @@ pub fn emit_output(
     result: &impl hydro::output::results::CommandOutput,
     output: &OutputArgs,
 ) -> anyhow::Result<()> {
-    emit(&result.report()?, output)
+    emit(result.report(output.format)?, output)
 }
 
 /// Writes text to stdout.

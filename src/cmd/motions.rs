@@ -1,11 +1,12 @@
 //! `hydro motions`: a vessel's motions in a long-crested irregular sea.
 
 use super::spectrum::{SeaArgs, spectrum};
-use super::{Outcome, OutputArgs, emit_output, load, note_line, notify};
+use super::{Outcome, OutputArgs, emit_output, load, notify, notify_named};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::plot::write_svg;
 use hydro::output::results::motions::MotionsOutput;
+use hydro::physics::waves::heading_notices;
 use hydro::physics::waves::statistics::{MotionsRequest, motions};
 use std::path::PathBuf;
 
@@ -46,16 +47,10 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         duration: args.duration,
     })
     .with_context(|| path.clone())?;
-    if result.interpolated {
-        note_line(&format!(
-            "{path}: the heading lies between the data's: the excitation interpolated there (linear in its real and imaginary parts)"
-        ));
-    }
-    if result.mirrored {
-        note_line(&format!(
-            "{path}: the hull is symmetric about its centreline: the heading is taken from the mirror images of the data's"
-        ));
-    }
+    notify_named(
+        &path,
+        &heading_notices(result.mirrored, result.interpolated),
+    );
     notify(&result.notices);
     let output = MotionsOutput::new(
         &loaded.vessel.name,

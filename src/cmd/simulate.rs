@@ -1,5 +1,5 @@
 //! `hydro simulate`: free decay of the vessel from an initial heave, roll and
-//! pitch, or its motion under a harmonic force, integrated in time with the
+//! pitch, or its motion under a harmonic force or in an irregular sea, integrated in time with the
 //! restoring forces of the hull mesh, the §2/§3 formulas or G η, and A, B held
 //! at one frequency or (`--cummins`) through the retardation functions.
 
@@ -8,12 +8,13 @@ use anyhow::Context;
 use clap::Args;
 use hydro::output::number_text;
 use hydro::output::plot::write_svg;
-use hydro::output::results::simulate::{SimulateOutput, consistency_notice};
+use hydro::output::results::simulate::{Drive, SimulateOutput, consistency_notice};
 use hydro::physics::frames::euler_of;
 use hydro::physics::time_domain::{
-    self, Radiation, RestoringModel, RunError, RunRequest, VesselRestoring,
+    self, Forcing, Radiation, RestoringModel, RunError, RunRequest, VesselRestoring,
     mesh_equilibrium_notice, restoring_model,
 };
+use hydro::physics::waves::irregular::{SEA_COMPONENTS, SeaRequest, irregular_sea};
 use hydro::physics::{Matrix6, Vector6};
 use std::path::PathBuf;
 
@@ -34,8 +35,9 @@ pub struct SimulateArgs {
     /// instead of --phi/--theta (its yaw too)
     #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["phi", "theta"])]
     pub quaternion: Option<String>,
-    /// Length of the run, s [default: 20 periods of the slowest restored mode]
-    #[arg(long, value_parser = super::values::seconds)]
+    /// Length of the run: seconds, or with a unit (3h, 20min) [default: 20
+    /// periods of the slowest restored mode]
+    #[arg(long, value_parser = super::values::duration)]
     pub duration: Option<f64>,
     /// Interval between output samples, s [default: the fastest period / 100]
     #[arg(long, value_parser = super::values::seconds)]
@@ -53,6 +55,20 @@ pub struct SimulateArgs {
     /// sway, heave in N; roll, pitch, yaw in N·m; ω in rad/s)
     #[arg(long, value_name = "DOF:F:OMEGA", value_parser = super::values::harmonic_force)]
     pub force: Option<super::values::HarmonicForce>,
+    /// A long-crested irregular sea FAMILY:HS:TP:HEADING[:GAMMA]: jonswap
+    /// (γ DNV's from Tp/√Hs unless given) or modified-pm, Hs in m, Tp in s,
+    /// the heading in degrees (180 head seas); its first-order excitation
+    /// from the hydrodynamic data's (WAMIT .3, VERES .re8). A and B are
+    /// taken at the spectrum's peak unless --omega or --cummins
+    #[arg(long, value_name = "FAMILY:HS:TP:HEADING", value_parser = super::values::wave_sea, conflicts_with = "force")]
+    pub waves: Option<super::values::WaveSea>,
+    /// The seed of the sea's random frequencies and phases: the same seed,
+    /// the same sea
+    #[arg(long, default_value_t = 1, requires = "waves")]
+    pub seed: u64,
+    /// The number of the sea's harmonic components
+    #[arg(long, default_value_t = 200, requires = "waves", value_parser = super::values::count(SEA_COMPONENTS))]
+    pub components: usize,
     /// A quadratic roll damping moment d_q |φ̇| φ̇, d_q in N·m·s²/rad²
     #[arg(long, default_value_t = 0.0, value_parser = super::values::non_negative)]
     pub roll_damping_quadratic: f64,
@@ -118,12 +134,33 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
         );
     }
     let forces = |eta: &Vector6<f64>| restoring.forces(model, eta);
+    let sea = match args.waves {
+        Some(waves) => {
+            let sea = irregular_sea(&SeaRequest {
+                problem: &problem,
+                excitation: &loaded.excitation()?,
+                spectrum: waves.spectrum,
+                g: vessel.environment.g,
+                heading: waves.heading,
+                components: args.components,
+                seed: args.seed,
+            })
+            .with_context(|| format!("--waves: {path}"))?;
+            notify_named(&path, &sea.notices);
+            Some(sea)
+        }
+        None => None,
+    };
+    let forcing = match &sea {
+        Some(sea) => Some(Forcing::Waves(sea)),
+        None => args.force.map(Forcing::Harmonic),
+    };
     let request = RunRequest {
         problem: &problem,
         linear_restoring: restoring.linear,
         restoring: (model, &forces),
         start: start(&args)?,
-        forcing: args.force,
+        forcing,
         quadratic_roll_damping: args.roll_damping_quadratic,
         omega: args.omega,
         duration: args.duration,
@@ -141,7 +178,12 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     let consistency = result.consistency.as_ref().and_then(consistency_notice);
     notify_named(&path, consistency.as_slice());
     notify(&result.notices);
-    let output = SimulateOutput::new(&vessel.name, model, args.force.is_some(), &result);
+    let drive = match (&sea, &args.force) {
+        (Some(sea), _) => Drive::Waves(sea),
+        (None, Some(_)) => Drive::Harmonic,
+        (None, None) => Drive::Decay,
+    };
+    let output = SimulateOutput::new(&vessel.name, model, drive, &result);
     if let Some(plot) = &args.plot {
         write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
@@ -162,7 +204,7 @@ fn start(args: &SimulateArgs) -> anyhow::Result<Vector6<f64>> {
 fn run_error(e: RunError, path: &str, args: &SimulateArgs, model: RestoringModel) -> anyhow::Error {
     match e {
         RunError::NothingMoves => anyhow::anyhow!(
-            "give an initial --z, --phi, --theta or --quaternion to decay from, or a --force"
+            "give an initial --z, --phi, --theta or --quaternion to decay from, a --force or --waves"
         ),
         RunError::TimeGrid => anyhow::anyhow!(
             "--duration and --output-step: expected positive times with at most 10⁶ samples"

@@ -4,7 +4,7 @@ use super::values::Range;
 use super::{Outcome, OutputArgs, emit_output};
 use clap::{Args, ValueEnum};
 use hydro::output::plot::write_svg;
-use hydro::output::results::spectrum::SpectrumOutput;
+use hydro::output::results::spectrum::{SpectrumOutput, describe};
 use hydro::physics::waves::spectrum::{Period, SPECTRUM_POINTS, Spectrum, sea_state};
 use std::path::PathBuf;
 
@@ -78,70 +78,37 @@ fn needed(value: Option<f64>, name: &str, family: &str) -> anyhow::Result<f64> {
     value.ok_or_else(|| anyhow::anyhow!("--type {family} needs --{name}"))
 }
 
-/// The spectrum the arguments name, and its description.
+/// The spectrum the arguments name, and its description ([`describe`]).
 pub fn spectrum(args: &SeaArgs) -> anyhow::Result<(Spectrum, String)> {
-    Ok(match args.family {
-        Family::TwoParameter => {
-            let (a, b) = (
-                needed(args.a, "a", "two-parameter")?,
-                needed(args.b, "b", "two-parameter")?,
-            );
-            (
-                Spectrum::TwoParameter { a, b },
-                format!("two-parameter, A {a} m²/s⁴, B {b} 1/s⁴"),
-            )
-        }
-        Family::Pm => {
-            let u = needed(args.wind, "wind", "pm")?;
-            (
-                Spectrum::PiersonMoskowitz { wind_speed: u },
-                format!("Pierson–Moskowitz, U19.5 {u} m/s"),
-            )
-        }
+    let spectrum = match args.family {
+        Family::TwoParameter => Spectrum::TwoParameter {
+            a: needed(args.a, "a", "two-parameter")?,
+            b: needed(args.b, "b", "two-parameter")?,
+        },
+        Family::Pm => Spectrum::PiersonMoskowitz {
+            wind_speed: needed(args.wind, "wind", "pm")?,
+        },
         Family::ModifiedPm => {
             let hs = needed(args.hs, "hs", "modified-pm")?;
-            let (period, text) = match (args.tp, args.t1, args.tz) {
-                (Some(t), None, None) => (Period::Modal(t), format!("T0 {t} s")),
-                (None, Some(t), None) => (Period::Mean(t), format!("T1 {t} s")),
-                (None, None, Some(t)) => (Period::ZeroCrossing(t), format!("Tz {t} s")),
+            let period = match (args.tp, args.t1, args.tz) {
+                (Some(t), None, None) => Period::Modal(t),
+                (None, Some(t), None) => Period::Mean(t),
+                (None, None, Some(t)) => Period::ZeroCrossing(t),
                 _ => anyhow::bail!("--type modified-pm needs one of --tp, --t1 and --tz"),
             };
-            (
-                Spectrum::ModifiedPm { hs, period },
-                format!("modified PM, Hs {hs} m, {text}"),
-            )
+            Spectrum::ModifiedPm { hs, period }
         }
-        Family::Jonswap => {
-            let (hs, tp) = (
-                needed(args.hs, "hs", "jonswap")?,
-                needed(args.tp, "tp", "jonswap")?,
-            );
-            let gamma = args
-                .gamma
-                .map_or("γ by DNV".to_string(), |g| format!("γ {g}"));
-            (
-                Spectrum::Jonswap {
-                    hs,
-                    tp,
-                    gamma: args.gamma,
-                },
-                format!("JONSWAP, Hs {hs} m, Tp {tp} s, {gamma}"),
-            )
-        }
-        Family::JonswapFetch => {
-            let (u, f) = (
-                needed(args.wind, "wind", "jonswap-fetch")?,
-                needed(args.fetch, "fetch", "jonswap-fetch")?,
-            );
-            (
-                Spectrum::JonswapFetch {
-                    wind_speed: u,
-                    fetch: f,
-                },
-                format!("JONSWAP, U10 {u} m/s, fetch {f} m"),
-            )
-        }
-    })
+        Family::Jonswap => Spectrum::Jonswap {
+            hs: needed(args.hs, "hs", "jonswap")?,
+            tp: needed(args.tp, "tp", "jonswap")?,
+            gamma: args.gamma,
+        },
+        Family::JonswapFetch => Spectrum::JonswapFetch {
+            wind_speed: needed(args.wind, "wind", "jonswap-fetch")?,
+            fetch: needed(args.fetch, "fetch", "jonswap-fetch")?,
+        },
+    };
+    Ok((spectrum, describe(&spectrum)))
 }
 
 pub fn run(args: SpectrumArgs) -> anyhow::Result<Outcome> {

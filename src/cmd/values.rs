@@ -187,6 +187,62 @@ pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
     })
 }
 
+/// `--waves FAMILY:HS:TP:HEADING[:GAMMA]`: a long-crested sea of a
+/// spectrum family (jonswap, γ DNV's unless given; modified-pm), its Hs (m),
+/// peak period Tp (s) and heading (deg).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaveSea {
+    pub spectrum: hydro::physics::waves::spectrum::Spectrum,
+    /// β (rad) in [0, 2π).
+    pub heading: f64,
+}
+
+pub fn wave_sea(text: &str) -> Result<WaveSea, String> {
+    use hydro::physics::waves::spectrum::{Period, Spectrum};
+    let parts: Vec<&str> = text.split(':').map(str::trim).collect();
+    let usage = "expected FAMILY:HS:TP:HEADING (jonswap:4:10:180, modified-pm:4:10:180; jonswap may end in :GAMMA)";
+    let (family, numbers) = match parts.split_first() {
+        Some((family, rest)) if rest.len() == 3 || rest.len() == 4 => (*family, rest),
+        _ => return Err(format!("{usage}, got '{}'", super::cut(text))),
+    };
+    let hs = positive(numbers[0]).map_err(|e| format!("HS: {e}"))?;
+    let tp = seconds(numbers[1]).map_err(|e| format!("TP: {e}"))?;
+    let heading = heading(numbers[2]).map_err(|e| format!("HEADING: {e}"))?;
+    let gamma = numbers
+        .get(3)
+        .map(|g| within(g, 1.0, 20.0, "a peak enhancement γ from 1 to 20"))
+        .transpose()
+        .map_err(|e| format!("GAMMA: {e}"))?;
+    let spectrum = match family {
+        "jonswap" => Spectrum::Jonswap { hs, tp, gamma },
+        "modified-pm" if gamma.is_none() => Spectrum::ModifiedPm {
+            hs,
+            period: Period::Modal(tp),
+        },
+        "modified-pm" => return Err("modified-pm takes no GAMMA".into()),
+        other => {
+            return Err(format!(
+                "FAMILY: expected jonswap or modified-pm, got '{}'",
+                super::cut(other)
+            ));
+        }
+    };
+    Ok(WaveSea { spectrum, heading })
+}
+
+/// A clap value parser of a count from 1 to the bound's most.
+pub fn count(
+    hydro::physics::WorkBound { most, each }: hydro::physics::WorkBound,
+) -> impl Fn(&str) -> Result<usize, String> + Clone + Send + Sync + 'static {
+    move |text| match text.trim().parse::<usize>() {
+        Ok(n) if (1..=most).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "expected a whole number from 1 to {most} (each {each}), got '{}'",
+            super::cut(text)
+        )),
+    }
+}
+
 /// START:STEP:END (inclusive, STEP > 0) of at most `most` values, each
 /// part read by `part`; the error without the option's name.
 pub(crate) fn range_of(

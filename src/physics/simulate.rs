@@ -293,9 +293,6 @@ pub fn integrate(
     Ok(Trace { samples, steps })
 }
 
-/// Where a body whose restoring force at η = 0 is g(0) comes to rest, to first
-/// order: the heave, roll and pitch δ of G₃₄₅ δ = −g₃₄₅(0) (reference §3's
-/// linear restoring); `None` when that block of G is singular.
 /// The DOF a run in time excites most: a force's DOF when it starts from
 /// rest, else the one of heave, roll and pitch whose initial offset stores
 /// the most restoring energy (offset × √G_ii).
@@ -391,6 +388,9 @@ pub fn largest_rotations(trace: &Trace) -> (f64, f64) {
     })
 }
 
+/// Where a body whose restoring force at η = 0 is g(0) comes to rest, to first
+/// order: the heave, roll and pitch δ of G₃₄₅ δ = −g₃₄₅(0) (reference §3's
+/// linear restoring); `None` when that block of G is singular.
 pub fn static_offset(at_rest: &Vector6<f64>, g: &Matrix6<f64>) -> Option<nalgebra::Vector3<f64>> {
     let block = g.fixed_view::<3, 3>(2, 2).into_owned();
     block.lu().solve(&-at_rest.fixed_rows::<3>(2).into_owned())

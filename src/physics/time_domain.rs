@@ -1,5 +1,5 @@
 //! One run in time as `hydro simulate` makes it: from a request (the start,
-//! a harmonic force, which restoring, A and B at one ω or through the
+//! a harmonic force or an irregular sea, which restoring, A and B at one ω or through the
 //! Cummins equation) to the trace and its summary per DOF. Every choice the
 //! request leaves open is made here: the restoring model, the frequency A and
 //! B are taken at, the time grid, the tolerances and the Cummins step.
@@ -50,6 +50,7 @@ use super::simulate::{
     coefficient_frequency, excited_dof, integrate, largest_rotations,
     measured_period_and_decrement, static_offset, steady_amplitude, time_grid,
 };
+use super::waves::irregular::IrregularSea;
 use super::{Matrix6, Notice, PhysicsError, Vector6};
 
 /// Which restoring force the motion feels.
@@ -123,7 +124,14 @@ impl<'a> VesselRestoring<'a> {
         })
     }
 
-    /// g(η) by `model`; the mesh's without a mesh is an error.
+    /// g(η) by `model`; the mesh's without a mesh is an error. The run
+    /// integrates η with η̇ = ν (small-angle kinematics), so x, y, z are
+    /// displacements in NED: the mesh's and the formulas' force, found in
+    /// BODY axes, is turned into NED (R(Θ) f), where weight and buoyancy are
+    /// vertical and leave surge and sway none, as G's rows have none. Taken
+    /// in BODY axes, its part (W − B) sin θ along x, the heave force
+    /// resolved on a pitched hull, would drive surge with a mean force in
+    /// waves (heave and pitch correlated) that nothing holds.
     pub fn forces(
         &self,
         model: RestoringModel,
@@ -148,12 +156,22 @@ impl<'a> VesselRestoring<'a> {
                     &v.centre_of_gravity,
                     &at,
                 )?;
-                Ok(g + springs)
+                Ok(in_ned(g, eta) + springs)
             }
-            RestoringModel::Formulas => Ok(super::restoring::restoring_forces(v, eta)? + springs),
+            RestoringModel::Formulas => {
+                Ok(in_ned(super::restoring::restoring_forces(v, eta)?, eta) + springs)
+            }
             RestoringModel::Linear => Ok(self.linear * eta),
         }
     }
+}
+
+/// g with its force (the first three entries, BODY axes) turned into NED at
+/// the attitude of η; the moments as they are.
+fn in_ned(g: Vector6<f64>, eta: &Vector6<f64>) -> Vector6<f64> {
+    let r = super::frames::rotation_from_euler(eta[3], eta[4], eta[5]);
+    let f = r * g.fixed_rows::<3>(0);
+    Vector6::new(f[0], f[1], f[2], g[3], g[4], g[5])
 }
 
 /// A note when the hull mesh at η = 0 is not in equilibrium with the file's
@@ -191,6 +209,58 @@ pub struct HarmonicForce {
     pub omega: f64,
 }
 
+/// What drives a run besides its start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Forcing<'a> {
+    Harmonic(HarmonicForce),
+    /// An irregular sea's first-order excitation ([`IrregularSea::force`]).
+    Waves(&'a IrregularSea),
+}
+
+impl Forcing<'_> {
+    /// The force's DOF when it has one.
+    fn dof(&self) -> Option<usize> {
+        match self {
+            Forcing::Harmonic(f) => Some(f.dof),
+            Forcing::Waves(_) => None,
+        }
+    }
+
+    /// The frequency the response is at: a harmonic force's, or the sea's
+    /// peak.
+    fn omega(&self) -> f64 {
+        match self {
+            Forcing::Harmonic(f) => f.omega,
+            Forcing::Waves(sea) => sea.peak_omega,
+        }
+    }
+
+    /// τ(t).
+    fn at(&self, t: f64) -> Vector6<f64> {
+        match self {
+            Forcing::Harmonic(f) => {
+                let mut tau = Vector6::zeros();
+                tau[f.dof] = f.amplitude * (f.omega * t).sin();
+                tau
+            }
+            Forcing::Waves(sea) => sea.force(t),
+        }
+    }
+
+    /// The force's amplitude on each DOF: F on a harmonic force's DOF, Σ|C_k|
+    /// of a sea.
+    fn scale(&self) -> [f64; 6] {
+        match self {
+            Forcing::Harmonic(f) => {
+                let mut scale = [0.0; 6];
+                scale[f.dof] = f.amplitude.abs();
+                scale
+            }
+            Forcing::Waves(sea) => sea.force_scale(),
+        }
+    }
+}
+
 /// What a run starts from.
 pub struct RunRequest<'a> {
     /// The problem about CO (M_RB, A, B, G with the external springs).
@@ -202,7 +272,7 @@ pub struct RunRequest<'a> {
     pub restoring: (RestoringModel, RestoringFunction<'a>),
     /// η at t = 0 (at rest).
     pub start: Vector6<f64>,
-    pub forcing: Option<HarmonicForce>,
+    pub forcing: Option<Forcing<'a>>,
     /// d_q of a moment d_q |φ̇| φ̇ (N·m·s²/rad²).
     pub quadratic_roll_damping: f64,
     /// The ω A and B are taken at (rad/s), else [`coefficient_frequency`].
@@ -233,6 +303,9 @@ pub enum RunError {
     ConstantAddedMass,
     #[error("{0}")]
     CumminsGrid(PhysicsError),
+    /// The sea's force record could not be made (its length).
+    #[error("{0}")]
+    Waves(PhysicsError),
     #[error("{0}")]
     Retardation(PhysicsError),
     /// The integration failed (the restoring function's error, or the step limit).
@@ -240,8 +313,10 @@ pub enum RunError {
     Integration(PhysicsError),
 }
 
-/// One DOF's motion: its measured period and logarithmic decrement, its
-/// largest |value| and, under a force, its steady amplitude (m, or rad).
+/// One DOF's motion: its measured period (in waves the mean zero
+/// up-crossing period) and logarithmic decrement, its largest |value|, under
+/// a harmonic force its steady amplitude, in waves its standard deviation
+/// (m, or rad).
 #[derive(Debug, Clone, PartialEq)]
 pub struct DofSummary {
     pub dof: usize,
@@ -249,6 +324,18 @@ pub struct DofSummary {
     pub decrement: Option<f64>,
     pub max_abs: f64,
     pub steady_amplitude: Option<f64>,
+    pub standard_deviation: Option<f64>,
+}
+
+/// The wave elevation at CO over a run in waves: its samples (m, at the
+/// trace's times) and their statistics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveRecord {
+    pub elevation: Vec<f64>,
+    pub standard_deviation: f64,
+    /// The mean zero up-crossing period (s).
+    pub zero_crossing_period: Option<f64>,
+    pub max_abs: f64,
 }
 
 /// A run's result.
@@ -262,6 +349,8 @@ pub struct RunResult {
     pub summary: Vec<DofSummary>,
     /// Of a Cummins run.
     pub consistency: Option<CumminsConsistency>,
+    /// The sea of a run in waves.
+    pub wave: Option<WaveRecord>,
     /// A warning when the formulas' restoring was taken past small angles.
     pub notices: Vec<Notice>,
 }
@@ -281,8 +370,8 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
     if modes.is_empty() {
         return Err(RunError::NoRestoredMode);
     }
-    let excited = excited_dof(&start, &problem.restoring, forcing.map(|f| f.dof));
-    let omega = coefficient_frequency(request.omega, forcing.map(|f| f.omega), &modes, excited)
+    let excited = excited_dof(&start, &problem.restoring, forcing.and_then(|f| f.dof()));
+    let omega = coefficient_frequency(request.omega, forcing.map(|f| f.omega()), &modes, excited)
         .ok_or(RunError::NoRestoredMode)?;
     let periods: Vec<f64> = modes.iter().map(|m| m.period).collect();
     let fastest = periods.iter().copied().fold(f64::INFINITY, f64::min);
@@ -295,12 +384,15 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
         .added_mass
         .added_mass_at(omega)
         .ok_or(RunError::OutsideData(omega))?;
-    let force = |t: f64| {
-        let mut tau = Vector6::zeros();
-        if let Some(f) = forcing {
-            tau[f.dof] = f.amplitude * (f.omega * t).sin();
-        }
-        tau
+    // A sea's force is summed once on a grid and interpolated at each stage.
+    let record = match forcing {
+        Some(Forcing::Waves(sea)) => Some(sea.force_record(duration).map_err(RunError::Waves)?),
+        _ => None,
+    };
+    let force = |t: f64| match (&record, forcing) {
+        (Some(record), _) => record.at(t),
+        (None, Some(f)) => f.at(t),
+        (None, None) => Vector6::zeros(),
     };
     let (model, restoring) = request.restoring;
     let motion = MotionProblem {
@@ -319,13 +411,14 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
         &motion.mass,
         omega,
     );
+    let initial = initial_state(request, &motion, omega)?;
     let mut consistency = None;
     let (trace, memory) = match request.radiation {
         Radiation::Cummins { memory } => {
             let (trace, memory, c) = run_cummins(
                 problem,
                 &motion,
-                start,
+                initial,
                 (duration, output_step, fastest),
                 memory,
             )?;
@@ -338,27 +431,121 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
                 absolute_position: request.rtol * motion_scale,
                 absolute_velocity: request.rtol * motion_scale * omega,
             };
-            let trace = integrate(
-                &motion,
-                (start, Vector6::zeros()),
-                duration,
-                output_step,
-                tolerance,
-            )
-            .map_err(RunError::Integration)?;
+            let trace = integrate(&motion, initial, duration, output_step, tolerance)
+                .map_err(RunError::Integration)?;
             (trace, None)
         }
     };
-    let notices = small_angle_notice(model, &trace).into_iter().collect();
-    let summary = summarise(&trace, motion_scale, forcing.is_some());
+    let mut notices: Vec<Notice> = small_angle_notice(model, &trace).into_iter().collect();
+    let sea = match forcing {
+        Some(Forcing::Waves(sea)) => Some(sea),
+        _ => None,
+    };
+    if sea.is_some() {
+        notices.extend(drift_notices(&trace, &request.linear_restoring, model));
+    }
+    let harmonic = matches!(forcing, Some(Forcing::Harmonic(_)));
+    let summary = summarise(&trace, motion_scale, harmonic, sea.is_some());
+    let wave = sea.map(|sea| wave_record(sea, &trace, output_step));
     Ok(RunResult {
         trace,
         omega: memory.is_none().then_some(omega),
         memory,
         summary,
         consistency,
+        wave,
         notices,
     })
+}
+
+/// The state a run starts from: at rest at `start`; in waves the sea's
+/// linear steady state added ([`IrregularSea::steady_state`]), of the
+/// equation being integrated: A and B held at ω as `motion` holds them, or
+/// with Cummins A(ω) and B(ω) at each component's frequency.
+fn initial_state(
+    request: &RunRequest,
+    motion: &MotionProblem,
+    omega: f64,
+) -> Result<(Vector6<f64>, Vector6<f64>), RunError> {
+    let Some(Forcing::Waves(sea)) = request.forcing else {
+        return Ok((request.start, Vector6::zeros()));
+    };
+    let p = request.problem;
+    let held = super::periods::OscillationProblem {
+        restoring: p.restoring,
+        rigid_body_mass: p.rigid_body_mass,
+        added_mass: AddedMass::Constant {
+            added_mass: motion.mass - p.rigid_body_mass,
+            damping: p.added_mass.damping_at(omega),
+        },
+        external_damping: p.external_damping,
+    };
+    let problem = match request.radiation {
+        Radiation::Constant => &held,
+        Radiation::Cummins { .. } => p,
+    };
+    let (eta, velocity) = sea
+        .steady_state(|w, force| super::waves::motion_rao(problem, w, force))
+        .map_err(RunError::Waves)?;
+    Ok((request.start + eta, velocity))
+}
+
+/// A warning for each DOF nothing restores (G_ii = 0: surge, sway, yaw of
+/// a free ship) whose record in waves lies further from zero on average than
+/// it oscillates about its mean, by more than a centimetre or a hundredth
+/// of a degree: a mean force (under the nonlinear
+/// restoring, the products of heave and pitch or roll) the damping alone
+/// cannot hold, so that she drifts.
+fn drift_notices(trace: &Trace, g: &Matrix6<f64>, model: RestoringModel) -> Vec<Notice> {
+    (0..6)
+        .filter(|&d| g.row(d).amax() == 0.0 && g.column(d).amax() == 0.0)
+        .filter_map(|d| {
+            let x: Vec<f64> = trace.samples.iter().map(|s| s.eta[d]).collect();
+            let mean = x.iter().sum::<f64>() / x.len() as f64;
+            let spread = standard_deviation(&x);
+            let (scale, unit) = if d >= 3 {
+                (1f64.to_degrees(), "°")
+            } else {
+                (1.0, " m")
+            };
+            (mean.abs() > spread && mean.abs() * scale > 0.01).then(|| {
+                let value = x.last().copied().unwrap_or(0.0) * scale;
+                Notice::Warning(format!(
+                    "{} drifts to {value:.2}{unit} by the end: nothing restores it, and a mean force ({}) is held by the damping alone; a mooring holds her",
+                    super::periods::DOF_NAMES[d],
+                    if model == RestoringModel::Linear {
+                        "of the excitation's low frequencies"
+                    } else {
+                        "the products of heave and rotation in the nonlinear restoring, not in --restoring linear"
+                    }
+                ))
+            })
+        })
+        .collect()
+}
+
+/// The sea's elevation at the trace's times (every `output_step` from 0),
+/// and its statistics.
+fn wave_record(sea: &IrregularSea, trace: &Trace, output_step: f64) -> WaveRecord {
+    let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
+    let elevation = sea.elevation_series(output_step, t.len());
+    let (period, _) = measured_period_and_decrement(&t, &elevation);
+    WaveRecord {
+        standard_deviation: standard_deviation(&elevation),
+        zero_crossing_period: period,
+        max_abs: elevation.iter().fold(0.0_f64, |m, v| m.max(v.abs())),
+        elevation,
+    }
+}
+
+/// The sample standard deviation of `x` about its mean (n − 1).
+fn standard_deviation(x: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    if x.len() < 2 {
+        return 0.0;
+    }
+    let mean = x.iter().sum::<f64>() / n;
+    (x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / (n - 1.0)).sqrt()
 }
 
 /// A warning when a restoring of formulas (small angles) was taken past
@@ -385,7 +572,7 @@ fn small_angle_notice(model: RestoringModel, trace: &Trace) -> Option<Notice> {
 fn run_cummins(
     problem: &super::periods::OscillationProblem,
     motion: &MotionProblem,
-    start: Vector6<f64>,
+    start: (Vector6<f64>, Vector6<f64>),
     (duration, output_step, fastest): (f64, f64, f64),
     memory: f64,
 ) -> Result<(Trace, f64, CumminsConsistency), RunError> {
@@ -409,8 +596,8 @@ fn run_cummins(
         },
         retardation: &retardation,
     };
-    let trace = integrate_cummins(&cummins, (start, Vector6::zeros()), duration, output_step)
-        .map_err(RunError::Integration)?;
+    let trace =
+        integrate_cummins(&cummins, start, duration, output_step).map_err(RunError::Integration)?;
     Ok((trace, memory, consistency))
 }
 
@@ -419,18 +606,25 @@ fn run_cummins(
 /// on a DOF without a spring).
 fn motion_scale(
     start: &Vector6<f64>,
-    forcing: Option<HarmonicForce>,
+    forcing: Option<Forcing>,
     g: &Matrix6<f64>,
     mass: &Matrix6<f64>,
     omega: f64,
 ) -> f64 {
     let static_response = forcing.map_or(0.0, |f| {
-        let k = g[(f.dof, f.dof)];
-        if k > 0.0 {
-            (f.amplitude / k).abs()
-        } else {
-            f.amplitude.abs() / (mass[(f.dof, f.dof)] * omega * omega)
-        }
+        f.scale()
+            .iter()
+            .enumerate()
+            .filter(|(_, force)| **force > 0.0)
+            .map(|(d, force)| {
+                let k = g[(d, d)];
+                if k > 0.0 {
+                    force / k
+                } else {
+                    force / (mass[(d, d)] * omega * omega)
+                }
+            })
+            .fold(0.0, f64::max)
     });
     start.amax().max(static_response).max(1e-12)
 }
@@ -460,17 +654,22 @@ impl CumminsConsistency {
     }
 }
 
-/// The DOFs that leave round-off (1e-9 of the motion's scale), each with its
-/// measured period and decrement, largest |value| and, when forced, steady
-/// amplitude.
-fn summarise(trace: &Trace, motion_scale: f64, forced: bool) -> Vec<DofSummary> {
+/// The DOFs that leave round-off (1e-9 of the motion's scale, in waves
+/// 1e-6), each with its
+/// measured period, largest |value| and: when free, its decrement; under a
+/// harmonic force, its steady amplitude; in waves, its standard deviation.
+fn summarise(trace: &Trace, motion_scale: f64, harmonic: bool, waves: bool) -> Vec<DofSummary> {
     let t: Vec<f64> = trace.samples.iter().map(|s| s.t).collect();
+    // In waves the excitation's own digits (six or seven in a WAMIT or VERES
+    // file) set what is round-off: a DOF the sea leaves to 1e-6 of the
+    // motion does not move.
+    let moving = if waves { 1e-6 } else { 1e-9 };
     (0..6)
         .filter(|&d| {
             trace
                 .samples
                 .iter()
-                .any(|s| s.eta[d].abs() > 1e-9 * motion_scale)
+                .any(|s| s.eta[d].abs() > moving * motion_scale)
         })
         .map(|d| {
             let x: Vec<f64> = trace.samples.iter().map(|s| s.eta[d]).collect();
@@ -478,9 +677,10 @@ fn summarise(trace: &Trace, motion_scale: f64, forced: bool) -> Vec<DofSummary> 
             DofSummary {
                 dof: d,
                 period,
-                decrement,
+                decrement: decrement.filter(|_| !waves),
                 max_abs: x.iter().fold(0.0_f64, |m, v| m.max(v.abs())),
-                steady_amplitude: forced.then(|| steady_amplitude(&x)),
+                steady_amplitude: harmonic.then(|| steady_amplitude(&x)),
+                standard_deviation: waves.then(|| standard_deviation(&x)),
             }
         })
         .collect()

@@ -475,8 +475,12 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
             dynamics,
         ),
         (vec!["simulate", "--phi", "5", "--duration", "60"], dynamics),
-        // The WAMIT-format runs shipped with their excitation (`.3`).
+        // The runs shipped with their excitation (WAMIT's `.3`, VERES's `.re8`).
         (vec!["rao"], dynamics && has_excitation(text)),
+        (
+            vec!["simulate", "--waves", "jonswap:3:9:0", "--duration", "60"],
+            dynamics && has_excitation(text),
+        ),
         (
             vec![
                 "motions",

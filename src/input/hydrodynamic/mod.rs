@@ -33,6 +33,7 @@ pub mod nemoh;
 pub mod netcdf_classic;
 pub mod veres;
 pub mod veres_excitation;
+mod veres_format;
 pub mod wamit;
 pub mod wamit_excitation;
 pub(crate) mod wamit_run;

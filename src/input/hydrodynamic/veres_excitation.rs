@@ -40,7 +40,7 @@
 //! assert_eq!((x[0].re, x[2].re, x[4].re), (-1.0, -2.0, 3.0));
 //! ```
 
-use super::veres::{Header, Lines, read_header};
+use super::veres_format::{Header, Lines, read_header};
 use crate::input::InputError;
 use crate::physics::waves::{Complex, ComplexVector6, Excitation, wave_number};
 use nalgebra::Vector3;

@@ -45,12 +45,27 @@ pub trait CommandOutput: serde::Serialize + schemars::JsonSchema {
         None
     }
 
-    /// The report the writers print.
-    fn report(&self) -> Result<crate::output::Report, serde_json::Error> {
+    /// The report the writer of `format` prints: the tables always (every
+    /// format's numbers are checked finite on them), the CSV form for CSV
+    /// and JSON, the JSON for JSON only, so that a table of a long time
+    /// series' summary does not render the series twice.
+    fn report(
+        &self,
+        format: crate::output::Format,
+    ) -> Result<crate::output::Report, serde_json::Error> {
+        use crate::output::Format;
         Ok(crate::output::Report {
             tables: self.tables(),
-            csv: self.csv(),
-            json: serde_json::to_value(self)?,
+            csv: if format == Format::Table {
+                None
+            } else {
+                self.csv()
+            },
+            json: if format == Format::Json {
+                serde_json::to_value(self)?
+            } else {
+                serde_json::Value::Null
+            },
         })
     }
 }

@@ -5,7 +5,7 @@
 //! following 0.1 cos ωt with ω = √(C33/(m + A33)), and the measured period:
 //!
 //! ```
-//! use hydro::output::results::simulate::SimulateOutput;
+//! use hydro::output::results::simulate::{Drive, SimulateOutput};
 //! use hydro::physics::added_mass::AddedMass;
 //! use hydro::physics::periods::OscillationProblem;
 //! use hydro::physics::time_domain::{Radiation, RestoringModel, RunRequest, run};
@@ -36,7 +36,7 @@
 //!     rtol: 1e-9,
 //! };
 //! let result = run(&request).unwrap();
-//! let json = serde_json::to_value(SimulateOutput::new("buoy", RestoringModel::Linear, false, &result)).unwrap();
+//! let json = serde_json::to_value(SimulateOutput::new("buoy", RestoringModel::Linear, Drive::Decay, &result)).unwrap();
 //! let omega = 10f64.sqrt();
 //! let samples = json["samples"].as_array().unwrap();
 //! assert_eq!(samples.len(), 201);
@@ -55,6 +55,7 @@ use crate::output::{Table, number_text};
 use crate::physics::Notice;
 use crate::physics::periods::DOF_NAMES;
 use crate::physics::time_domain::{CumminsConsistency, RestoringModel, RunResult};
+use crate::physics::waves::irregular::IrregularSea;
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -71,6 +72,9 @@ pub struct SimulateOutput {
     pub omega_rad_s: Option<f64>,
     /// Integration steps, accepted and rejected.
     pub steps: usize,
+    /// The sea of a run in waves; absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sea: Option<SeaRow>,
     /// The DOFs that move.
     pub summary: Vec<DofRow>,
     pub samples: Vec<SampleRow>,
@@ -79,18 +83,24 @@ pub struct SimulateOutput {
     pub title: String,
 }
 
-/// One DOF's motion: a translation's values in m, a rotation's in degrees
-/// (one column each).
+/// One DOF's motion (in waves also the wave elevation at CO, `wave`): a
+/// translation's values in m, a rotation's in degrees (one column each).
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct DofRow {
     pub dof: String,
+    /// The mean spacing of the upward zero crossings: the period of a free
+    /// or forced motion, in waves the mean zero up-crossing period.
     pub measured_period_s: Option<f64>,
     pub log_decrement: Option<f64>,
     pub max_abs_m: Option<f64>,
     pub max_abs_deg: Option<f64>,
     pub steady_amplitude_m: Option<f64>,
     pub steady_amplitude_deg: Option<f64>,
+    /// In waves: the record's standard deviation (its significant amplitude
+    /// is twice it).
+    pub std_dev_m: Option<f64>,
+    pub std_dev_deg: Option<f64>,
 }
 
 /// One output sample of η (BODY index order).
@@ -104,6 +114,68 @@ pub struct SampleRow {
     pub phi_deg: f64,
     pub theta_deg: f64,
     pub psi_deg: f64,
+    /// In waves: the wave elevation at CO, positive up.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub zeta_m: Option<f64>,
+}
+
+/// The irregular sea of a run in waves.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct SeaRow {
+    /// The family and its parameters.
+    pub spectrum: String,
+    /// The direction the waves travel, from the bow towards starboard.
+    pub heading_deg: f64,
+    pub seed: u64,
+    pub components: usize,
+    /// The frequencies the components fill.
+    pub omega_min_rad_s: f64,
+    pub omega_max_rad_s: f64,
+    /// The share of the spectrum's m₀ between them.
+    pub energy_share: f64,
+}
+
+/// What drives a run, for its title.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Drive<'a> {
+    Decay,
+    Harmonic,
+    Waves(&'a IrregularSea),
+}
+
+impl Drive<'_> {
+    fn title(&self) -> String {
+        match self {
+            Drive::Decay => "free decay".into(),
+            Drive::Harmonic => "forced motion".into(),
+            Drive::Waves(sea) => format!(
+                "in waves: {}, heading {}°",
+                super::spectrum::describe(&sea.spectrum),
+                heading_text(sea.heading)
+            ),
+        }
+    }
+
+    fn sea(&self) -> Option<SeaRow> {
+        let Drive::Waves(sea) = self else {
+            return None;
+        };
+        Some(SeaRow {
+            spectrum: super::spectrum::describe(&sea.spectrum),
+            heading_deg: sea.heading.to_degrees(),
+            seed: sea.seed,
+            components: sea.components.len(),
+            omega_min_rad_s: sea.range.0,
+            omega_max_rad_s: sea.range.1,
+            energy_share: sea.energy_share,
+        })
+    }
+}
+
+/// A heading (rad) in degrees as given: 180, 157.5, without trailing zeros.
+fn heading_text(beta: f64) -> String {
+    format!("{}", (beta.to_degrees() * 1e6).round() / 1e6)
 }
 
 /// Radians to degrees as the samples have always been scaled (180/π, one
@@ -125,7 +197,7 @@ impl SimulateOutput {
     pub fn new(
         vessel: &str,
         model: RestoringModel,
-        forced: bool,
+        drive: Drive,
         run: &RunResult,
     ) -> SimulateOutput {
         let radiation = match (run.omega, run.memory) {
@@ -148,13 +220,26 @@ impl SimulateOutput {
             .into(),
             omega_rad_s: run.omega,
             steps: run.trace.steps,
+            sea: drive.sea(),
             summary: run
-                .summary
+                .wave
                 .iter()
-                .map(|s| {
+                .map(|w| DofRow {
+                    dof: "wave".into(),
+                    measured_period_s: w.zero_crossing_period,
+                    log_decrement: None,
+                    max_abs_m: Some(w.max_abs),
+                    max_abs_deg: None,
+                    steady_amplitude_m: None,
+                    steady_amplitude_deg: None,
+                    std_dev_m: Some(w.standard_deviation),
+                    std_dev_deg: None,
+                })
+                .chain(run.summary.iter().map(|s| {
                     let (max_abs_m, max_abs_deg) = split(s.dof, Some(s.max_abs));
                     let (steady_amplitude_m, steady_amplitude_deg) =
                         split(s.dof, s.steady_amplitude);
+                    let (std_dev_m, std_dev_deg) = split(s.dof, s.standard_deviation);
                     DofRow {
                         dof: DOF_NAMES[s.dof].into(),
                         measured_period_s: s.period,
@@ -163,14 +248,17 @@ impl SimulateOutput {
                         max_abs_deg,
                         steady_amplitude_m,
                         steady_amplitude_deg,
+                        std_dev_m,
+                        std_dev_deg,
                     }
-                })
+                }))
                 .collect(),
             samples: run
                 .trace
                 .samples
                 .iter()
-                .map(|s| SampleRow {
+                .enumerate()
+                .map(|(k, s)| SampleRow {
                     t_s: s.t,
                     x_m: s.eta[0],
                     y_m: s.eta[1],
@@ -178,15 +266,12 @@ impl SimulateOutput {
                     phi_deg: degrees(s.eta[3]),
                     theta_deg: degrees(s.eta[4]),
                     psi_deg: degrees(s.eta[5]),
+                    zeta_m: run.wave.as_ref().map(|w| w.elevation[k]),
                 })
                 .collect(),
             title: format!(
                 "{vessel} — {} ({}, {radiation}, {} steps)",
-                if forced {
-                    "forced motion"
-                } else {
-                    "free decay"
-                },
+                drive.title(),
                 title(model),
                 run.trace.steps
             ),
@@ -209,10 +294,27 @@ impl SimulateOutput {
         if moves("pitch") {
             rotations.push(line(|s| s.theta_deg, "pitch θ"));
         }
+        let wave: Vec<(f64, f64)> = self
+            .samples
+            .iter()
+            .filter_map(|s| s.zeta_m.map(|z| (s.t_s, z)))
+            .collect();
         Figure {
             title: self.title.clone(),
             x_label: "t (s)".into(),
             charts: [
+                Chart {
+                    y_label: "wave ζ at CO (m)".into(),
+                    lines: (!wave.is_empty())
+                        .then(|| Line {
+                            label: "wave elevation ζ".into(),
+                            points: wave,
+                            style: None,
+                        })
+                        .into_iter()
+                        .collect(),
+                    ..Chart::default()
+                },
                 Chart {
                     y_label: "heave z (m)".into(),
                     lines: moves("heave")

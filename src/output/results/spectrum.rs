@@ -16,9 +16,34 @@
 use crate::output::Table;
 use crate::output::plot::Figure;
 use crate::output::results::{CommandOutput, quantity_table};
-use crate::physics::waves::spectrum::SeaState;
+use crate::physics::waves::spectrum::{Period, SeaState, Spectrum};
 use schemars::JsonSchema;
 use serde::Serialize;
+
+/// A spectrum's family and parameters in words, with their units.
+pub fn describe(spectrum: &Spectrum) -> String {
+    match *spectrum {
+        Spectrum::TwoParameter { a, b } => format!("two-parameter, A {a} m²/s⁴, B {b} 1/s⁴"),
+        Spectrum::PiersonMoskowitz { wind_speed } => {
+            format!("Pierson–Moskowitz, U19.5 {wind_speed} m/s")
+        }
+        Spectrum::ModifiedPm { hs, period } => {
+            let (name, t) = match period {
+                Period::Modal(t) => ("T0", t),
+                Period::Mean(t) => ("T1", t),
+                Period::ZeroCrossing(t) => ("Tz", t),
+            };
+            format!("modified PM, Hs {hs} m, {name} {t} s")
+        }
+        Spectrum::Jonswap { hs, tp, gamma } => {
+            let gamma = gamma.map_or("γ by DNV".to_string(), |g| format!("γ {g}"));
+            format!("JONSWAP, Hs {hs} m, Tp {tp} s, {gamma}")
+        }
+        Spectrum::JonswapFetch { wind_speed, fetch } => {
+            format!("JONSWAP, U10 {wind_speed} m/s, fetch {fetch} m")
+        }
+    }
+}
 
 /// A spectrum and what it gives.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]

@@ -39,6 +39,7 @@
 
 mod dispersion;
 mod excitation;
+pub mod irregular;
 mod rao;
 pub mod spectrum;
 pub mod statistics;
@@ -46,7 +47,10 @@ pub mod statistics;
 pub use dispersion::wave_number;
 pub use excitation::{Excitation, is_port_starboard_symmetric};
 pub use nalgebra::Complex;
-pub use rao::{MotionRaos, RaoRequest, RaoStudy, motion_rao, motion_raos, point_motion, rao_study};
+pub use rao::{
+    HeadingExcitation, MotionRaos, RaoRequest, RaoStudy, heading_excitation, heading_notices,
+    motion_rao, motion_raos, point_motion, rao_study,
+};
 
 /// A complex 6-vector: an amplitude and phase per DOF.
 pub type ComplexVector6 = nalgebra::SVector<Complex<f64>, 6>;

@@ -94,25 +94,96 @@ pub struct RaoStudy {
     pub interpolated: Vec<f64>,
 }
 
-/// The RAOs of `request` at the data's frequencies: for a hull symmetric
-/// about its centreline ([`is_port_starboard_symmetric`]) the data's headings
-/// are completed by their mirror images first ([`Excitation::mirrored`]); a
-/// heading asked for between the data's takes the excitation interpolated
-/// there ([`Excitation::at_heading`]), one outside them is an error naming
-/// the headings there are.
-pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
-    let symmetric = is_port_starboard_symmetric(request.problem);
-    let excitation = if symmetric {
-        request.excitation.mirrored()
-    } else {
-        request.excitation.clone()
-    };
+/// The excitation of one heading, and where it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeadingExcitation {
+    /// β (rad) in [0, 2π).
+    pub heading: f64,
+    /// X at each of the data's frequencies.
+    pub force: Vec<ComplexVector6>,
+    /// Taken from, or interpolated from, a mirror image of the data's.
+    pub mirrored: bool,
+    /// Interpolated between two of the data's headings.
+    pub interpolated: bool,
+}
 
-    let mut interpolated = Vec::new();
-    // Whether a heading given is, or is interpolated from, a mirror image
-    // rather than the data's own.
-    let original = &request.excitation.headings;
+/// What a study of one heading says about where its excitation came from:
+/// interpolated between the data's headings, taken from their mirror images.
+pub fn heading_notices(mirrored: bool, interpolated: bool) -> Vec<crate::physics::Notice> {
+    use crate::physics::Notice;
+    let mut notices = Vec::new();
+    if interpolated {
+        notices.push(Notice::Note(
+            "the heading lies between the data's: the excitation interpolated there (linear in its real and imaginary parts)".into(),
+        ));
+    }
+    if mirrored {
+        notices.push(Notice::Note(
+            "the hull is symmetric about its centreline: the heading is taken from the mirror images of the data's".into(),
+        ));
+    }
+    notices
+}
+
+/// The headings of `excitation` completed, for a hull symmetric about its
+/// centreline ([`is_port_starboard_symmetric`]), by their mirror images
+/// ([`Excitation::mirrored`]).
+fn completed(problem: &OscillationProblem, excitation: &Excitation) -> Excitation {
+    if is_port_starboard_symmetric(problem) {
+        excitation.mirrored()
+    } else {
+        excitation.clone()
+    }
+}
+
+/// X(ω, β) at every frequency of the data for the heading β (rad): the
+/// data's headings completed by their mirror images ([`completed`]), then
+/// the heading's own or interpolated between its neighbours
+/// ([`Excitation::at_heading`]); a heading outside them is an error naming
+/// the headings there are.
+pub fn heading_excitation(
+    problem: &OscillationProblem,
+    excitation: &Excitation,
+    beta: f64,
+) -> Result<HeadingExcitation, PhysicsError> {
+    at_heading(&completed(problem, excitation), &excitation.headings, beta)
+}
+
+/// [`heading_excitation`] on data already completed; `original` are the
+/// data's own headings.
+fn at_heading(
+    completed: &Excitation,
+    original: &[f64],
+    beta: f64,
+) -> Result<HeadingExcitation, PhysicsError> {
+    let Some((force, from)) = completed.at_heading(beta) else {
+        let there: Vec<String> = completed
+            .headings
+            .iter()
+            .map(|b| format!("{}", (b.to_degrees() * 1e6).round() / 1e6))
+            .collect();
+        return Err(PhysicsError::InvalidValue {
+            what: "heading".into(),
+            expected: format!("a heading within the data's ({}°)", there.join(", ")),
+            got: format!("{}°", beta.to_degrees()),
+        });
+    };
     let own = |b: &f64| original.iter().any(|d| (d - b).abs() < 1e-9);
+    Ok(HeadingExcitation {
+        heading: beta.rem_euclid(2.0 * std::f64::consts::PI),
+        force,
+        mirrored: !from.iter().all(own),
+        interpolated: from.len() > 1,
+    })
+}
+
+/// The RAOs of `request` at the data's frequencies: all the data's headings
+/// completed by their mirror images ([`completed`]), or those asked for
+/// ([`heading_excitation`]).
+pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
+    let excitation = completed(request.problem, request.excitation);
+    let original = &request.excitation.headings;
+    let mut interpolated = Vec::new();
     let mut mirrored = false;
     let chosen = match request.headings {
         None => {
@@ -123,25 +194,13 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
             let mut headings = Vec::new();
             let mut force = Vec::new();
             for &beta in wanted {
-                let Some((x, from)) = excitation.at_heading(beta) else {
-                    let there: Vec<String> = excitation
-                        .headings
-                        .iter()
-                        .map(|b| format!("{}", (b.to_degrees() * 1e6).round() / 1e6))
-                        .collect();
-                    return Err(PhysicsError::InvalidValue {
-                        what: "heading".into(),
-                        expected: format!("a heading within the data's ({}°)", there.join(", ")),
-                        got: format!("{}°", beta.to_degrees()),
-                    });
-                };
-                let beta = beta.rem_euclid(2.0 * std::f64::consts::PI);
-                if from.len() > 1 {
-                    interpolated.push(beta);
+                let h = at_heading(&excitation, original, beta)?;
+                if h.interpolated {
+                    interpolated.push(h.heading);
                 }
-                mirrored |= !from.iter().all(own);
-                headings.push(beta);
-                force.push(x);
+                mirrored |= h.mirrored;
+                headings.push(h.heading);
+                force.push(h.force);
             }
             Excitation {
                 omega: excitation.omega.clone(),

@@ -180,6 +180,78 @@ pub fn spectral_moments(omega: &[f64], density: &[f64]) -> [f64; 4] {
     m
 }
 
+/// How a spectrum's energy spreads over frequency: its cumulative m₀ on
+/// 0.005 … 10 rad/s in steps of 0.001 rad/s (the trapezoidal rule), the
+/// range every sea of ships and offshore structures lies in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EnergyDistribution {
+    omega: Vec<f64>,
+    /// ∫ S from 0.005 rad/s to omega[k].
+    cumulative: Vec<f64>,
+    /// m₀ over the whole grid.
+    pub total: f64,
+    /// The frequency of the largest sample (rad/s).
+    pub peak: f64,
+}
+
+/// The [`EnergyDistribution`] of `spectrum`.
+pub fn energy_distribution(spectrum: &Spectrum, g: f64) -> EnergyDistribution {
+    let omega: Vec<f64> = (0..=9_995).map(|k| 0.005 + k as f64 * 1e-3).collect();
+    let density: Vec<f64> = omega.iter().map(|&w| spectrum.density(w, g)).collect();
+    let mut cumulative = Vec::with_capacity(omega.len());
+    let mut sum = 0.0;
+    cumulative.push(0.0);
+    for k in 1..omega.len() {
+        sum += 0.5 * (omega[k] - omega[k - 1]) * (density[k - 1] + density[k]);
+        cumulative.push(sum);
+    }
+    let peak = density
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(omega[0], |(k, _)| omega[k]);
+    EnergyDistribution {
+        omega,
+        cumulative,
+        total: sum,
+        peak,
+    }
+}
+
+impl EnergyDistribution {
+    /// The frequency below which the share `p` of m₀ lies (linear between
+    /// grid points).
+    pub fn quantile(&self, p: f64) -> f64 {
+        let target = p.clamp(0.0, 1.0) * self.total;
+        let k = self
+            .cumulative
+            .partition_point(|&c| c < target)
+            .clamp(1, self.omega.len() - 1);
+        let (c0, c1) = (self.cumulative[k - 1], self.cumulative[k]);
+        let t = if c1 > c0 {
+            (target - c0) / (c1 - c0)
+        } else {
+            0.0
+        };
+        self.omega[k - 1] + t * (self.omega[k] - self.omega[k - 1])
+    }
+
+    /// The share of m₀ between `lo` and `hi` (rad/s).
+    pub fn share(&self, lo: f64, hi: f64) -> f64 {
+        let below = |w: f64| {
+            let n = self.omega.len();
+            let k = self.omega.partition_point(|&x| x <= w).clamp(1, n - 1);
+            let t = ((w - self.omega[k - 1]) / (self.omega[k] - self.omega[k - 1])).clamp(0.0, 1.0);
+            self.cumulative[k - 1] + t * (self.cumulative[k] - self.cumulative[k - 1])
+        };
+        if self.total > 0.0 {
+            (below(hi) - below(lo)) / self.total
+        } else {
+            0.0
+        }
+    }
+}
+
 /// Frequencies of a spectrum table: each one evaluation of a closed form.
 pub const SPECTRUM_POINTS: crate::physics::WorkBound = crate::physics::WorkBound {
     most: 1_000_000,

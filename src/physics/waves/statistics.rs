@@ -190,12 +190,7 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
         .map(|&w| request.spectrum.density(w, request.g))
         .collect();
     let [m0, _, m2, m4] = spectral_moments(&omega, &wave);
-    let wide: Vec<f64> = (0..=9_995).map(|k| 0.005 + k as f64 * 1e-3).collect();
-    let wide_density: Vec<f64> = wide
-        .iter()
-        .map(|&w| request.spectrum.density(w, request.g))
-        .collect();
-    let whole = spectral_moments(&wide, &wide_density)[0];
+    let whole = super::spectrum::energy_distribution(&request.spectrum, request.g).total;
     let energy_share = if whole > 0.0 { m0 / whole } else { 0.0 };
     let mut notices = Vec::new();
     if energy_share < 0.99 {
