@@ -345,6 +345,17 @@ fn every_commands_json_is_as_documented() {
             ],
         ),
         (
+            "operability",
+            &[
+                "operability",
+                "vessels/tanker.toml",
+                "--scatter",
+                "vessels/scatter-synthetic.csv",
+                "--limit",
+                "roll=4deg",
+            ],
+        ),
+        (
             "export",
             &[
                 "export",

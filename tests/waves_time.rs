@@ -60,17 +60,6 @@ fn excitation(w: f64) -> ComplexVector6 {
     x
 }
 
-/// ∫ f over [a, b] by Simpson's rule on 20 000 intervals.
-fn simpson(a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
-    let n = 20_000;
-    let h = (b - a) / n as f64;
-    let mut sum = f(a) + f(b);
-    for i in 1..n {
-        sum += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
-    }
-    sum * h / 3.0
-}
-
 /// m₀ and m₂ of DOF `i`'s response (of the wave itself for `None`) over
 /// [lo, hi].
 fn moments(i: Option<usize>, lo: f64, hi: f64, hs: f64, tp: f64, gamma: f64) -> (f64, f64) {
@@ -89,8 +78,8 @@ fn moments(i: Option<usize>, lo: f64, hi: f64, hs: f64, tp: f64, gamma: f64) -> 
         }
     };
     (
-        simpson(lo, hi, response),
-        simpson(lo, hi, |w| w * w * response(w)),
+        common::simpson(20_000, lo, hi, response),
+        common::simpson(20_000, lo, hi, |w| w * w * response(w)),
     )
 }
 

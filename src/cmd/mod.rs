@@ -7,6 +7,7 @@ mod gm;
 mod hull;
 mod memory;
 mod motions;
+mod operability;
 mod periods;
 mod pretrim;
 mod rao;
@@ -110,7 +111,7 @@ enum Command {
     /// Natural periods in heave, roll and pitch, decoupled and coupled
     #[command(after_help = examples!("hydro periods vessels/tanker.toml", "hydro periods vessels/semisub.toml --sweep gm_t=1:1:8", "hydro periods vessels/barge-drafts.toml --sweep draft=2:0.25:4"), allow_negative_numbers = true)]
     Periods(periods::PeriodsArgs),
-    /// Motion in time: free decay or a harmonic force, with the restoring of the hull mesh or of §2/§3, A and B at one ω or by the Cummins equation
+    /// Motion in time: free decay, a harmonic force or an irregular sea, with the restoring of the hull mesh or of §2/§3, A and B at one ω or by the Cummins equation
     #[command(after_help = examples!("hydro simulate vessels/box-barge.toml --phi 20", "hydro simulate vessels/tanker.toml --z 1 --restoring linear --format csv", "hydro simulate vessels/tanker.toml --z 1 --cummins"), allow_negative_numbers = true)]
     Simulate(simulate::SimulateArgs),
     /// Amplitude ratio and phase of a forced, damped DOF against ω/ω₀
@@ -122,6 +123,9 @@ enum Command {
     /// Motions in a long-crested irregular sea: response spectra, significant amplitudes, periods and most probable maxima of every DOF
     #[command(after_help = examples!("hydro motions vessels/tanker.toml --type jonswap --hs 4 --tp 10 --heading 180", "hydro motions vessels/semisub.toml --type modified-pm --hs 6 --tp 12 --heading 90 --duration 3h --format json"), allow_negative_numbers = true)]
     Motions(motions::MotionsArgs),
+    /// Operability: per heading, the share of a scatter diagram's sea states in which every motion limit holds
+    #[command(after_help = examples!("hydro operability vessels/tanker.toml --scatter vessels/scatter-synthetic.csv --limit roll=6deg --limit pitch=3deg", "hydro operability vessels/supply.toml --scatter vessels/scatter-synthetic.csv --point bridge=20,0,-15 --limit bridge.az=0.15g:rms --limit roll=4deg:rms --plot operability.svg"), allow_negative_numbers = true)]
+    Operability(operability::OperabilityArgs),
     /// A wave spectrum (Pierson–Moskowitz, modified PM, JONSWAP, …) on a frequency grid, its moments, Hs and periods
     #[command(after_help = examples!("hydro spectrum --type jonswap --hs 4 --tp 10 --gamma 3.3", "hydro spectrum --type modified-pm --hs 3 --tz 7 --format csv", "hydro spectrum --type pm --wind 15 --plot pm.svg"), allow_negative_numbers = true)]
     Spectrum(spectrum::SpectrumArgs),
@@ -196,6 +200,7 @@ pub fn run() -> ExitCode {
         Command::Rao(a) => rao::run(a),
         Command::Spectrum(a) => spectrum::run(a),
         Command::Motions(a) => motions::run(a),
+        Command::Operability(a) => operability::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Trim(a) => trim::run(a),
         Command::Pretrim(a) => pretrim::run(a),

@@ -230,6 +230,191 @@ pub fn wave_sea(text: &str) -> Result<WaveSea, String> {
     Ok(WaveSea { spectrum, heading })
 }
 
+/// `--point NAME=X,Y,Z`: a named point (m, BODY axes from CO).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NamedPoint {
+    pub name: String,
+    pub at: nalgebra::Vector3<f64>,
+}
+
+pub fn named_point(text: &str) -> Result<NamedPoint, String> {
+    let Some((name, at)) = text.split_once('=') else {
+        return Err(format!(
+            "expected NAME=X,Y,Z (bridge=40,0,-25), got '{}'",
+            super::cut(text)
+        ));
+    };
+    let name = name.trim();
+    if name.is_empty()
+        || !name
+            .chars()
+            .all(|c| c.is_alphanumeric() || c == '-' || c == '_')
+    {
+        return Err(format!(
+            "NAME: expected letters, digits, - or _, got '{}'",
+            super::cut(name)
+        ));
+    }
+    Ok(NamedPoint {
+        name: name.to_string(),
+        at: point(at)?,
+    })
+}
+
+/// `--limit QUANTITY=VALUE[UNIT][:STATISTIC]` as written: the quantity's
+/// name (a DOF, or POINT.x|y|z|vx|vy|vz|ax|ay|az), the value in SI (a
+/// rotation's in rad, g as 9.80665 m/s²), its unit's kind and the statistic.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LimitText {
+    pub quantity: String,
+    pub value: f64,
+    /// 0 length, 1 angle, 2 velocity, 3 acceleration.
+    pub kind: u8,
+    pub unit: String,
+    pub statistic: hydro::physics::waves::operability::Statistic,
+}
+
+pub fn limit(text: &str) -> Result<LimitText, String> {
+    use hydro::physics::waves::operability::Statistic;
+    let usage =
+        "expected QUANTITY=VALUE UNIT[:rms|:significant|:mpm] (roll=6deg, bridge.az=0.15g:rms)";
+    let Some((quantity, rest)) = text.split_once('=') else {
+        return Err(format!("{usage}, got '{}'", super::cut(text)));
+    };
+    let (amount, statistic) = match rest.rsplit_once(':') {
+        Some((a, "rms")) => (a, Statistic::Rms),
+        Some((a, "significant")) => (a, Statistic::Significant),
+        Some((a, "mpm")) => (a, Statistic::MostProbableMaximum),
+        Some((_, other)) => {
+            return Err(format!(
+                "STATISTIC: expected rms, significant or mpm, got '{}'",
+                super::cut(other)
+            ));
+        }
+        None => (rest, Statistic::Significant),
+    };
+    let amount = amount.trim();
+    // The unit is what follows the number; the longest suffix first.
+    let units: [(&str, f64, u8); 8] = [
+        ("m/s2", 1.0, 3),
+        ("m/s²", 1.0, 3),
+        ("m/s", 1.0, 2),
+        ("deg", 1f64.to_radians(), 1),
+        ("rad", 1.0, 1),
+        ("°", 1f64.to_radians(), 1),
+        ("g", 9.80665, 3),
+        ("m", 1.0, 0),
+    ];
+    let Some((number, (unit, scale, kind))) = units
+        .iter()
+        .find_map(|u| amount.strip_suffix(u.0).map(|n| (n, *u)))
+    else {
+        return Err(format!(
+            "VALUE: expected a number with its unit (m, deg, rad, m/s, m/s2, g), got '{}'",
+            super::cut(amount)
+        ));
+    };
+    let value = finite(number.trim()).map_err(|_| {
+        format!(
+            "VALUE: expected a number before {unit}, got '{}'",
+            super::cut(number)
+        )
+    })?;
+    if value <= 0.0 {
+        return Err(format!("VALUE: expected a positive limit, got {value}"));
+    }
+    Ok(LimitText {
+        quantity: quantity.trim().to_string(),
+        value: value * scale,
+        kind,
+        unit: unit.to_string(),
+        statistic,
+    })
+}
+
+/// The limits as the library takes them: each quantity's name resolved
+/// against the DOFs and the named points, its unit checked against it.
+pub fn resolve_limits(
+    limits: &[LimitText],
+    points: &[NamedPoint],
+) -> Result<Vec<hydro::physics::waves::operability::Limit>, String> {
+    use hydro::physics::periods::DOF_NAMES;
+    use hydro::physics::waves::operability::{Limit, Quantity};
+    const KINDS: [&str; 4] = [
+        "a length (m)",
+        "an angle (deg, rad)",
+        "a velocity (m/s)",
+        "an acceleration (m/s2, g)",
+    ];
+    limits
+        .iter()
+        .map(|l| {
+            let (quantity, kind) = if let Some(d) = DOF_NAMES.iter().position(|n| *n == l.quantity) {
+                (Quantity::Dof(d), if d >= 3 { 1 } else { 0 })
+            } else if let Some((name, part)) = l.quantity.split_once('.') {
+                let point = points.iter().position(|p| p.name == name).ok_or_else(|| {
+                    format!(
+                        "--limit {}: no --point named '{}' (give --point {name}=X,Y,Z)",
+                        l.quantity,
+                        super::cut(name)
+                    )
+                })?;
+                let (order, axis) = match part {
+                    "x" => (0, 0),
+                    "y" => (0, 1),
+                    "z" => (0, 2),
+                    "vx" => (1, 0),
+                    "vy" => (1, 1),
+                    "vz" => (1, 2),
+                    "ax" => (2, 0),
+                    "ay" => (2, 1),
+                    "az" => (2, 2),
+                    other => {
+                        return Err(format!(
+                            "--limit {}: expected POINT.x|y|z (displacement), vx|vy|vz or ax|ay|az, got '{}'",
+                            l.quantity,
+                            super::cut(other)
+                        ));
+                    }
+                };
+                (Quantity::Point { point, order, axis: axis as usize }, order + if order == 0 { 0 } else { 1 })
+            } else {
+                return Err(format!(
+                    "--limit {}: expected a DOF ({}) or POINT.QUANTITY",
+                    super::cut(&l.quantity),
+                    DOF_NAMES.join(", ")
+                ));
+            };
+            if kind != l.kind {
+                return Err(format!(
+                    "--limit {}: {} is {}, not {}",
+                    l.quantity, l.quantity, KINDS[kind as usize], KINDS[l.kind as usize]
+                ));
+            }
+            Ok(Limit {
+                name: l.quantity.clone(),
+                quantity,
+                statistic: l.statistic,
+                value: l.value,
+            })
+        })
+        .collect()
+}
+
+/// Headings START:STEP:END in degrees (at most 360 of them), as radians.
+pub fn heading_range(text: &str) -> Result<Range, String> {
+    let bound = hydro::physics::WorkBound {
+        most: 360,
+        each: "a heading",
+    };
+    let Range(degrees) = range(bound)(text)?;
+    degrees
+        .iter()
+        .map(|d| heading(&d.to_string()))
+        .collect::<Result<_, _>>()
+        .map(Range)
+}
+
 /// A clap value parser of a count from 1 to the bound's most.
 pub fn count(
     hydro::physics::WorkBound { most, each }: hydro::physics::WorkBound,

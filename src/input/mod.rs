@@ -19,6 +19,7 @@
 pub mod file_access;
 pub mod hydrodynamic;
 pub mod mesh_file;
+pub mod scatter;
 pub mod scenario;
 pub mod vessel_file;
 

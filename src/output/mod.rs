@@ -22,6 +22,7 @@ pub mod file_write;
 pub mod gz_plot;
 mod json_format;
 pub mod plot;
+pub mod polar_plot;
 pub mod results;
 mod table_format;
 pub mod wamit_export;

@@ -483,6 +483,18 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
         ),
         (
             vec![
+                "operability",
+                "--scatter",
+                "vessels/scatter-synthetic.csv",
+                "--limit",
+                "roll=4deg",
+                "--limit",
+                "heave=1m",
+            ],
+            dynamics && has_excitation(text),
+        ),
+        (
+            vec![
                 "motions",
                 "--type",
                 "jonswap",
@@ -547,4 +559,14 @@ pub fn shipped_vessels() -> Vec<std::path::PathBuf> {
         .collect();
     vessels.sort();
     vessels
+}
+
+/// ∫ f over [a, b] by Simpson's rule on `n` (even) intervals.
+pub fn simpson(n: usize, a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
+    let h = (b - a) / n as f64;
+    let mut sum = f(a) + f(b);
+    for i in 1..n {
+        sum += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    sum * h / 3.0
 }

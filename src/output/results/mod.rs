@@ -24,6 +24,7 @@ pub mod export;
 pub mod gm;
 pub mod hull;
 pub mod motions;
+pub mod operability;
 pub mod periods;
 pub mod pretrim;
 pub mod rao;
@@ -87,6 +88,7 @@ pub const TYPED_COMMANDS: &[&str] = &[
     "hull",
     "hull-drafts",
     "motions",
+    "operability",
     "periods",
     "periods-sweep",
     "pretrim",
@@ -108,6 +110,7 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "hull" => output_schema::<hull::HullOutput>(command),
         "hull-drafts" => output_schema::<hull::HullTableOutput>("hull --drafts"),
         "motions" => output_schema::<motions::MotionsOutput>(command),
+        "operability" => output_schema::<operability::OperabilityOutput>(command),
         "periods" => output_schema::<periods::PeriodsOutput>(command),
         "periods-sweep" => output_schema::<periods::SweepOutput>("periods --sweep"),
         "pretrim" => output_schema::<pretrim::PretrimOutput>(command),

@@ -40,6 +40,7 @@
 mod dispersion;
 mod excitation;
 pub mod irregular;
+pub mod operability;
 mod rao;
 pub mod spectrum;
 pub mod statistics;

@@ -1,0 +1,119 @@
+//! `hydro operability`: per heading, the share of a scatter diagram in
+//! which every motion limit holds.
+
+use super::values::{LimitText, NamedPoint, Range};
+use super::{Outcome, OutputArgs, emit_output, load, notify_named};
+use anyhow::Context;
+use clap::{Args, ValueEnum};
+use hydro::input::scatter::{PeriodKind, read_scatter};
+use hydro::output::polar_plot::write_polar_svg;
+use hydro::output::results::operability::OperabilityOutput;
+use hydro::physics::waves::operability::{Family, OperabilityRequest, SeaStateCell, operability};
+use hydro::physics::waves::spectrum::Period;
+use std::path::PathBuf;
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum ScatterFamily {
+    /// JONSWAP by Hs and Tp (γ DNV's from Tp/√Hs unless --gamma)
+    Jonswap,
+    /// Modified Pierson–Moskowitz by Hs and Tp or Tz
+    ModifiedPm,
+}
+
+#[derive(Args)]
+pub struct OperabilityArgs {
+    /// Vessel file whose hydrodynamic data hold the wave excitation
+    pub vessel: PathBuf,
+    /// The scatter diagram: a CSV of Hs rows by Tp (or Tz) columns (docs/operability.md)
+    #[arg(long)]
+    pub scatter: PathBuf,
+    /// A limit QUANTITY=VALUE UNIT[:rms|:significant|:mpm], significant by
+    /// default: a DOF (roll=6deg, heave=1.5m) or a point's displacement,
+    /// velocity or acceleration (bridge.az=0.15g:rms, crane.z=2m); repeat
+    #[arg(long, required = true, value_parser = super::values::limit)]
+    pub limit: Vec<LimitText>,
+    /// A named point NAME=X,Y,Z (m, BODY axes from CO) the limits may name; repeat
+    #[arg(long, value_parser = super::values::named_point, allow_hyphen_values = true)]
+    pub point: Vec<NamedPoint>,
+    /// Headings START:STEP:END in degrees (the direction the waves travel,
+    /// from the bow towards starboard; 180 head seas) [default: the data's,
+    /// a symmetric hull's completed by their mirror images]
+    #[arg(long, value_parser = super::values::heading_range)]
+    pub headings: Option<Range>,
+    /// The spectrum of the diagram's sea states
+    #[arg(long = "type", value_enum, default_value = "jonswap")]
+    pub family: ScatterFamily,
+    /// JONSWAP peak enhancement γ, 1–20 (default: DNV's from Tp/√Hs)
+    #[arg(long, value_parser = super::values::positive)]
+    pub gamma: Option<f64>,
+    /// Duration of a sea state for most probable maxima: seconds, or 3h, 20min
+    #[arg(long, default_value = "3h", value_parser = super::values::duration)]
+    pub duration: f64,
+    /// Also draw the operability polar into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
+    super::check_svg_name(args.plot.as_deref())?;
+    let limits =
+        super::values::resolve_limits(&args.limit, &args.point).map_err(anyhow::Error::msg)?;
+    let scatter = read_scatter(&args.scatter)?;
+    let scatter_name = args.scatter.display().to_string();
+    let family = match args.family {
+        ScatterFamily::Jonswap => Family::Jonswap { gamma: args.gamma },
+        ScatterFamily::ModifiedPm => Family::ModifiedPm,
+    };
+    let seas = scatter
+        .cells()
+        .into_iter()
+        .map(|(hs, t, probability)| {
+            let period = match scatter.kind {
+                PeriodKind::Peak => Period::Modal(t),
+                PeriodKind::ZeroCrossing => Period::ZeroCrossing(t),
+            };
+            Ok(SeaStateCell {
+                spectrum: family.spectrum(hs, period)?,
+                probability,
+            })
+        })
+        .collect::<Result<Vec<_>, hydro::physics::PhysicsError>>()
+        .with_context(|| format!("{scatter_name}: a Tz diagram takes --type modified-pm"))?;
+    let loaded = load(&args.vessel)?;
+    let path = loaded.path.display().to_string();
+    let problem = super::periods::problem(&loaded)?;
+    let excitation = loaded.excitation()?;
+    let points: Vec<_> = args.point.iter().map(|p| p.at).collect();
+    let study = operability(&OperabilityRequest {
+        problem: &problem,
+        excitation: &excitation,
+        headings: args.headings.as_ref().map(|h| h.0.as_slice()),
+        points: &points,
+        limits: &limits,
+        seas: &seas,
+        g: loaded.vessel.environment.g,
+        duration: args.duration,
+    })
+    .with_context(|| path.clone())?;
+    notify_named(&path, &study.notices);
+    let family_text = match family {
+        Family::Jonswap { gamma: Some(g) } => format!("JONSWAP, γ {g}"),
+        Family::Jonswap { gamma: None } => "JONSWAP, γ by DNV".into(),
+        Family::ModifiedPm => "modified PM".into(),
+    };
+    let output = OperabilityOutput::new(
+        &loaded.vessel.name,
+        &scatter_name,
+        &family_text,
+        args.duration,
+        &limits,
+        &study,
+    );
+    if let Some(plot) = &args.plot {
+        write_polar_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+    }
+    emit_output(&output, &args.output)?;
+    Ok(Outcome::Done)
+}
