@@ -169,3 +169,186 @@ fn capytaines_matrices_are_moved_to_the_sphere_centre() {
         [1298997.758289422, 1298997.758289422, 1955937.5143174436],
     );
 }
+
+#[test]
+fn the_datasets_excitation_is_read_in_hydros_conventions() {
+    // The dataset's own excitation_force, turned into hydro's conventions by
+    // this test's own code: conjugated (Capytaine's e^{−iωt}), axes T =
+    // diag(1, −1, −1, 1, −1, −1), β = −β_capytaine, and the moments moved from
+    // the rotation centre (z = −2 m, Capytaine's axes: 2 m below CO) to CO,
+    // M_CO = M_P + r × F with r = (0, 0, 2) in BODY axes.
+    use hydro::input::hydrodynamic::netcdf_classic::NetcdfFile;
+    use hydro::physics::waves::Complex;
+    let root = env!("CARGO_MANIFEST_DIR");
+    let loaded = hydro::input::vessel_file::load_vessel(std::path::Path::new(&format!(
+        "{root}/vessels/sphere-capytaine.toml"
+    )))
+    .unwrap();
+    let x = loaded.excitation().unwrap();
+    let bytes = std::fs::read(format!(
+        "{root}/vessels/wecsim/sphere-capytaine/sphere_hydrodynamics.nc"
+    ))
+    .unwrap();
+    let nc = NetcdfFile::parse(&bytes).unwrap();
+    let omega = nc.f64s("omega").unwrap();
+    let directions = nc.f64s("wave_direction").unwrap();
+    let shape: Vec<String> = nc
+        .shape("excitation_force")
+        .unwrap()
+        .into_iter()
+        .map(|d| d.0)
+        .collect();
+    // Capytaine puts the real/imaginary dimension first.
+    assert_eq!(
+        shape,
+        ["complex", "omega", "wave_direction", "influenced_dof"]
+    );
+    let total = nc.f64s("excitation_force").unwrap();
+    let diffraction = nc.f64s("diffraction_force").unwrap();
+    let froude_krylov = nc.f64s("Froude_Krylov_force").unwrap();
+    let nd = directions.len();
+    let part = omega.len() * nd * 6;
+    let at = |v: &[f64], k: usize, d: usize, i: usize| {
+        let j = (k * nd + d) * 6 + i;
+        Complex::new(v[j], v[part + j])
+    };
+    let t = [1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
+    let mut checked = 0;
+    for (d, beta) in directions.iter().enumerate() {
+        let h = x
+            .headings
+            .iter()
+            .position(|b| ((b - (-beta).rem_euclid(2.0 * std::f64::consts::PI)).abs()) < 1e-9)
+            .unwrap();
+        for (k, w) in omega.iter().enumerate() {
+            let Some(kk) = x.omega.iter().position(|v| v == w) else {
+                continue; // a frequency Capytaine left unsolved
+            };
+            let f: Vec<Complex<f64>> = (0..6).map(|i| at(&total, k, d, i)).collect();
+            // The dataset's own statement: excitation = diffraction + FK.
+            for i in 0..6 {
+                let sum = at(&diffraction, k, d, i) + at(&froude_krylov, k, d, i);
+                assert!((sum - f[i]).norm() <= 1e-9 * f[2].norm(), "{w} {i}");
+            }
+            let body: Vec<Complex<f64>> = (0..6).map(|i| f[i].conj() * t[i]).collect();
+            let r = [0.0, 0.0, 2.0];
+            let expected = [
+                body[0],
+                body[1],
+                body[2],
+                body[3] + (r[1] * body[2] - r[2] * body[1]),
+                body[4] + (r[2] * body[0] - r[0] * body[2]),
+                body[5] + (r[0] * body[1] - r[1] * body[0]),
+            ];
+            let scale = body.iter().map(|c| c.norm()).fold(0.0, f64::max);
+            for (i, (got, want)) in x.force[h][kk].iter().zip(&expected).enumerate() {
+                assert!(
+                    (got - want).norm() <= 1e-12 * scale,
+                    "ω {w}, β {beta}, DOF {i}: {got} against {want}"
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 417, "{checked}");
+    // Heave at the lowest frequency: the hydrostatic limit −C33 (z down),
+    // and the RAO −1, the closed form.
+    let c33 = loaded.vessel.restoring_matrix.unwrap()[(2, 2)];
+    let x3 = x.force[0][0][2];
+    assert!(
+        (x3.re / c33 + 1.0).abs() < 1e-2 && x3.im.abs() < 1e-2 * c33,
+        "{x3} against {c33}"
+    );
+    let (code, rao, err) = common::hydro_run(&[
+        "rao",
+        "vessels/sphere-capytaine.toml",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let first = &rao["rows"][0];
+    assert!(
+        (first["heave_m_per_m"].as_f64().unwrap() - 1.0).abs() < 1e-3,
+        "{first}"
+    );
+    assert!(
+        (first["heave_phase_deg"].as_f64().unwrap().abs() - 180.0).abs() < 1e-3,
+        "{first}"
+    );
+}
+
+#[test]
+fn the_spheres_raos_are_capytaines_own() {
+    // Capytaine 3.0's post_pro.rao on the same dataset
+    // (scripts/capytaine_rao.py, tests/data/capytaine/sphere-rao.csv), turned
+    // into hydro's conventions here: conjugated, T = diag(1, −1, −1, 1, −1,
+    // −1), translations moved from the rotation centre (2 m below CO) to CO,
+    // s_CO = s_P + θ × (CO − P) = s_P + (−2θ_y, 2θ_x, 0). Within 1e-6 of the
+    // DOF's largest value.
+    use hydro::physics::waves::Complex;
+    let root = env!("CARGO_MANIFEST_DIR");
+    let text =
+        std::fs::read_to_string(format!("{root}/tests/data/capytaine/sphere-rao.csv")).unwrap();
+    let names = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"];
+    let t = [1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
+    let mut theirs: std::collections::BTreeMap<u64, [Complex<f64>; 6]> = Default::default();
+    for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let w: f64 = f[0].parse().unwrap();
+        assert_eq!(f[1].parse::<f64>().unwrap(), 0.0);
+        let i = names.iter().position(|n| *n == f[2]).unwrap();
+        let x = Complex::new(f[3].parse().unwrap(), f[4].parse().unwrap());
+        theirs
+            .entry(w.to_bits())
+            .or_insert([Complex::new(0.0, 0.0); 6])[i] = x.conj() * t[i];
+    }
+    let (code, rao, err) = common::hydro_run(&[
+        "rao",
+        "vessels/sphere-capytaine.toml",
+        "--heading",
+        "0",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = rao["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), theirs.len());
+    let dof = |r: &serde_json::Value, name: &str, unit: &str, scale: f64| {
+        let amp = r[format!("{name}_{unit}_per_m")].as_f64().unwrap() * scale;
+        Complex::from_polar(
+            amp,
+            r[format!("{name}_phase_deg")]
+                .as_f64()
+                .unwrap()
+                .to_radians(),
+        )
+    };
+    let mut ours = Vec::new();
+    let mut expected = Vec::new();
+    for r in rows {
+        let w = r["omega_rad_s"].as_f64().unwrap();
+        let p = theirs[&w.to_bits()];
+        expected.push([p[0] - p[4] * 2.0, p[1] + p[3] * 2.0, p[2], p[3], p[4], p[5]]);
+        let rad = 1f64.to_radians();
+        ours.push([
+            dof(r, "surge", "m", 1.0),
+            dof(r, "sway", "m", 1.0),
+            dof(r, "heave", "m", 1.0),
+            dof(r, "roll", "deg", rad),
+            dof(r, "pitch", "deg", rad),
+            dof(r, "yaw", "deg", rad),
+        ]);
+    }
+    for i in [0, 2, 4] {
+        let largest = expected.iter().map(|e| e[i].norm()).fold(0.0, f64::max);
+        let worst = ours
+            .iter()
+            .zip(&expected)
+            .map(|(o, e)| (o[i] - e[i]).norm() / largest)
+            .fold(0.0, f64::max);
+        println!("{}: {worst:.2e} of its largest", names[i]);
+        assert!(worst < 1e-6, "{}: {worst:.2e} of its largest", names[i]);
+    }
+}

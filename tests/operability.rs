@@ -269,7 +269,10 @@ fn bad_limits_and_diagrams_are_refused_in_one_line() {
         ),
         (vec!["--scatter", broken, "--limit", "heave=1m"], ":2"),
         (vec!["--scatter", "/dev/zero", "--limit", "heave=1m"], "MiB"),
-        (vec!["--scatter", &vessel, "--limit", "heave=1m"], "expected Hs_m/Tp_s"),
+        (
+            vec!["--scatter", &vessel, "--limit", "heave=1m"],
+            "expected Hs_m/Tp_s",
+        ),
         (
             vec![
                 "--scatter",

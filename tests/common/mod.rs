@@ -548,6 +548,11 @@ fn has_excitation(text: &str) -> bool {
     let exists = |p: String| std::path::Path::new(&format!("vessels/{p}")).exists();
     named("wamit = \"").is_some_and(|stem| exists(format!("{stem}.3")))
         || named("veres = \"").is_some_and(|re7| exists(re7.replace(".re7", ".re8")))
+        // A Capytaine dataset with its diffraction problems solved.
+        || named("capytaine = \"").is_some_and(|nc| {
+            std::fs::read(format!("vessels/{nc}"))
+                .is_ok_and(|b| b.windows(16).any(|w| w == b"excitation_force"))
+        })
 }
 
 /// The shipped vessel files (`vessels/*.toml`), sorted.

@@ -126,6 +126,7 @@ pub(crate) fn read_capytaine(
     let point = wamit_point_to_body(&Vector3::from(centre));
     let to_co = |m: &Matrix6<f64>| matrix_about_origin(&wamit_to_body(m), &point);
     let mut rows: Vec<(f64, Matrix6<f64>, Matrix6<f64>)> = Vec::with_capacity(nw);
+    let mut keep = vec![false; nw];
     let mut skipped = 0;
     for (k, &w) in omega.iter().enumerate() {
         let block = |v: &[f64]| {
@@ -137,6 +138,7 @@ pub(crate) fn read_capytaine(
             skipped += 1;
             continue;
         }
+        keep[k] = true;
         rows.push((w, to_co(&a), to_co(&b)));
     }
     rows.sort_by(|x, y| x.0.total_cmp(&y.0));
@@ -153,6 +155,15 @@ pub(crate) fn read_capytaine(
             path.display()
         ));
     }
+    let excitation = match super::capytaine_excitation::read_excitation(
+        &nc, &path, &omega, &keep, &point,
+    )? {
+        Some(x) => super::ExcitationSource::Read(Box::new(x)),
+        None => super::ExcitationSource::Absent(format!(
+            "{} holds no excitation_force (nor diffraction_force and Froude_Krylov_force): solve the diffraction problems in Capytaine too",
+            path.display()
+        )),
+    };
     let rho = env.and_then(|e| e.rho).unwrap_or(rho_file);
     let g = env.and_then(|e| e.g).unwrap_or(g_file);
     Ok(HydrodynamicRun {
@@ -172,7 +183,7 @@ pub(crate) fn read_capytaine(
         },
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
-        excitation: super::ExcitationSource::NotRead("Capytaine NetCDF"),
+        excitation,
         notes,
     })
 }

@@ -29,6 +29,7 @@
 
 pub mod added_mass_table;
 pub(crate) mod capytaine;
+mod capytaine_excitation;
 pub mod nemoh;
 pub mod netcdf_classic;
 pub mod veres;
@@ -95,8 +96,12 @@ pub enum ExcitationSource {
     Wamit(wamit_excitation::ExcitationFile),
     /// A VERES run's `.re8`.
     Veres(veres_excitation::Re8File),
+    /// Read with the rest of the run (Capytaine's dataset holds it).
+    Read(Box<crate::physics::waves::Excitation>),
     /// The run would have it in this file, which is not there.
     Missing(std::path::PathBuf),
+    /// The run's files hold none, for this reason.
+    Absent(String),
     /// This format's reader does not read excitation yet.
     NotRead(&'static str),
 }
@@ -118,6 +123,8 @@ impl ExcitationSource {
         match self {
             ExcitationSource::Wamit(f) => f.read(),
             ExcitationSource::Veres(f) => f.read(),
+            ExcitationSource::Read(x) => Ok((**x).clone()),
+            ExcitationSource::Absent(why) => none(why.clone()),
             ExcitationSource::Missing(path) => none(format!(
                 "it is read from {}, which does not exist",
                 path.display()

@@ -47,6 +47,8 @@
 struct Variable {
     name: String,
     dims: Vec<usize>,
+    /// The dimensions' names, in the variable's (C) order.
+    dim_names: Vec<String>,
     nc_type: u32,
     begin: u64,
 }
@@ -171,12 +173,14 @@ impl<'a> NetcdfFile<'a> {
                 let name = c.name()?;
                 let ndims = c.count(4)?;
                 let mut shape = Vec::with_capacity(ndims);
+                let mut dim_names = Vec::with_capacity(ndims);
                 for _ in 0..ndims {
                     let id = c.u32()? as usize;
-                    let (_, len) = dims.get(id).ok_or_else(|| {
+                    let (dim, len) = dims.get(id).ok_or_else(|| {
                         format!("variable '{name}': dimension {id} is not defined")
                     })?;
                     shape.push(*len);
+                    dim_names.push(dim.clone());
                 }
                 c.skip_attributes()?;
                 let nc_type = c.u32()?;
@@ -190,12 +194,28 @@ impl<'a> NetcdfFile<'a> {
                 vars.push(Variable {
                     name,
                     dims: shape,
+                    dim_names,
                     nc_type,
                     begin,
                 });
             }
         }
         Ok(NetcdfFile { bytes, dims, vars })
+    }
+
+    /// Whether the file has a variable of this name.
+    pub fn has(&self, name: &str) -> bool {
+        self.vars.iter().any(|v| v.name == name)
+    }
+
+    /// A variable's dimensions, names and lengths, in its (C) order.
+    pub fn shape(&self, name: &str) -> Result<Vec<(String, usize)>, NetcdfError> {
+        let (v, _, _) = self.var(name)?;
+        Ok(v.dim_names
+            .iter()
+            .cloned()
+            .zip(v.dims.iter().copied())
+            .collect())
     }
 
     /// A dimension's length.
