@@ -352,3 +352,183 @@ fn the_spheres_raos_are_capytaines_own() {
         assert!(worst < 1e-6, "{}: {worst:.2e} of its largest", names[i]);
     }
 }
+
+/// Capytaine's RAOs of the barge (scripts/capytaine_barge_rao.py), in hydro's
+/// conventions: conjugated, T = diag(1, −1, −1, 1, −1, −1), β = −β_cpt (deg),
+/// rotations in rad about CO (the rotation centre). Keyed by (β, ω bits).
+fn barge_raos() -> Vec<(f64, f64, [hydro::physics::waves::Complex<f64>; 6])> {
+    use hydro::physics::waves::Complex;
+    let root = env!("CARGO_MANIFEST_DIR");
+    let text = std::fs::read_to_string(format!("{root}/tests/data/capytaine/barge/barge-rao.csv"))
+        .unwrap();
+    let names = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"];
+    let t = [1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
+    let mut out: Vec<(f64, f64, [Complex<f64>; 6])> = Vec::new();
+    for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let (w, b): (f64, f64) = (f[0].parse().unwrap(), f[1].parse().unwrap());
+        let beta = (-b.to_degrees()).rem_euclid(360.0);
+        let i = names.iter().position(|n| *n == f[2]).unwrap();
+        let x = Complex::new(f[3].parse().unwrap(), f[4].parse().unwrap()).conj() * t[i];
+        match out.iter_mut().find(|r| r.0 == beta && r.1 == w) {
+            Some(r) => r.2[i] = x,
+            None => {
+                let mut row = [Complex::new(0.0, 0.0); 6];
+                row[i] = x;
+                out.push((beta, w, row));
+            }
+        }
+    }
+    out
+}
+
+/// `hydro rao` of a vessel file written into `dir` as `text`, at the
+/// headings 0, 270, 315: (β deg, ω, ξ with rotations in rad).
+fn hydro_raos(
+    dir: &std::path::Path,
+    name: &str,
+    text: &str,
+) -> Vec<(f64, f64, [hydro::physics::waves::Complex<f64>; 6])> {
+    use hydro::physics::waves::Complex;
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    let (code, rao, err) = common::hydro_run(&[
+        "rao",
+        path.to_str().unwrap(),
+        "--heading",
+        "0,270,315",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{name}: {err}");
+    let dof = |r: &serde_json::Value, n: &str, unit: &str, scale: f64| {
+        let amp = r[format!("{n}_{unit}_per_m")].as_f64().unwrap() * scale;
+        Complex::from_polar(
+            amp,
+            r[format!("{n}_phase_deg")].as_f64().unwrap().to_radians(),
+        )
+    };
+    let rad = 1f64.to_radians();
+    rao["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["heading_deg"].as_f64().unwrap(),
+                r["omega_rad_s"].as_f64().unwrap(),
+                [
+                    dof(r, "surge", "m", 1.0),
+                    dof(r, "sway", "m", 1.0),
+                    dof(r, "heave", "m", 1.0),
+                    dof(r, "roll", "deg", rad),
+                    dof(r, "pitch", "deg", rad),
+                    dof(r, "yaw", "deg", rad),
+                ],
+            )
+        })
+        .collect()
+}
+
+/// The largest difference of `ours` from `theirs` per DOF, relative to the
+/// DOF's largest value over all headings and frequencies (β and ω matched
+/// within 1e-6 relative: the WAMIT export's periods have 7 digits).
+fn worst(
+    ours: &[(f64, f64, [hydro::physics::waves::Complex<f64>; 6])],
+    theirs: &[(f64, f64, [hydro::physics::waves::Complex<f64>; 6])],
+) -> [f64; 6] {
+    assert_eq!(ours.len(), theirs.len());
+    std::array::from_fn(|i| {
+        let largest = theirs.iter().map(|r| r.2[i].norm()).fold(0.0, f64::max);
+        ours.iter()
+            .map(|o| {
+                let t = theirs
+                    .iter()
+                    .find(|t| (t.0 - o.0).abs() < 1e-6 && (t.1 / o.1 - 1.0).abs() < 1e-6)
+                    .unwrap_or_else(|| panic!("no Capytaine RAO at β {}, ω {}", o.0, o.1));
+                (o.2[i] - t.2[i]).norm() / largest.max(f64::MIN_POSITIVE)
+            })
+            .fold(0.0, f64::max)
+    })
+}
+
+#[test]
+fn a_barge_solved_by_capytaine_has_its_raos_from_the_dataset_and_from_the_wamit_export() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let data = format!("{root}/tests/data/capytaine/barge");
+    let inertia = std::fs::read_to_string(format!("{data}/inertia.txt")).unwrap();
+    let value = |key: &str| {
+        inertia
+            .lines()
+            .find_map(|l| l.strip_prefix(&format!("{key} ")))
+            .unwrap()
+            .to_string()
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let theirs = barge_raos();
+    let from_dataset = hydro_raos(
+        dir.path(),
+        "dataset.toml",
+        &format!(
+            "name = \"barge\"\nkind = \"surface\"\n[gravity]\nz = 0.5\n[buoyancy]\nz = 1.5\n[hydrodynamics]\ncapytaine = \"{data}/barge.nc\"\nrotation_centre = [0.0, 0.0, 0.0]\n"
+        ),
+    );
+    let from_wamit = hydro_raos(
+        dir.path(),
+        "wamit.toml",
+        &format!(
+            "name = \"barge\"\nkind = \"surface\"\n[environment]\nrho = 1025.0\ng = 9.81\n[particulars]\nlpp = 40.0\nbeam = 10.0\ndraft = 3.0\nmass = {}\n[gravity]\nx = 0.0\nkg = 2.5\n[buoyancy]\nz = 1.5\n[inertia]\nr44 = {}\nr55 = {}\nr66 = {}\n[hydrodynamics]\nwamit = \"{data}/barge\"\n",
+            value("mass"),
+            value("r44"),
+            value("r55"),
+            value("r66")
+        ),
+    );
+    let dataset = worst(&from_dataset, &theirs);
+    let wamit = worst(&from_wamit, &theirs);
+    for (i, d) in dataset.iter().enumerate() {
+        assert!(*d < 1e-6, "dataset, DOF {i}: {d:.2e}");
+    }
+    // From the WAMIT export heave and yaw, which couple with nothing here,
+    // agree to the export's seven digits (measured 8.7e-7, 4.9e-7). Surge,
+    // sway, roll and pitch do not (1.3 %, 0.87 %, 8.4 %, 0.39 %): Capytaine
+    // 3.0's export writes the .1 with I the radiating DOF and J the
+    // influenced one, A transposed against WAMIT's A_IJ (the force in mode I
+    // due to motion J), and on this coarse mesh A15 and A51 differ by 11 %.
+    // The export's own line shows it: its (5, 1) is the dataset's
+    // A[influenced Surge, radiating Pitch].
+    for i in [2, 5] {
+        assert!(wamit[i] < 1e-6, "WAMIT export, DOF {i}: {:.2e}", wamit[i]);
+    }
+    let one = std::fs::read_to_string(format!("{data}/barge.1")).unwrap();
+    let entry = |i: &str, j: &str| -> f64 {
+        one.lines()
+            .map(|l| l.split_whitespace().collect::<Vec<_>>())
+            .find(|f| f.len() == 5 && f[0] == "3.695991e+00" && f[1] == i && f[2] == j)
+            .unwrap()[3]
+            .parse()
+            .unwrap()
+    };
+    let nc_bytes = std::fs::read(format!("{data}/barge.nc")).unwrap();
+    let nc = hydro::input::hydrodynamic::netcdf_classic::NetcdfFile::parse(&nc_bytes).unwrap();
+    let shape: Vec<String> = nc
+        .shape("added_mass")
+        .unwrap()
+        .into_iter()
+        .map(|d| d.0)
+        .collect();
+    assert_eq!(shape, ["omega", "influenced_dof", "radiating_dof"]);
+    let a = nc.f64s("added_mass").unwrap();
+    let last = nc.dim("omega").unwrap() - 1; // ω = 1.7 rad/s, T = 3.695991 s
+    let a_surge_pitch = a[last * 36 + 4] / 1025.0; // influenced Surge, radiating Pitch
+    let a_pitch_surge = a[last * 36 + 4 * 6] / 1025.0;
+    assert!((entry("5", "1") / a_surge_pitch - 1.0).abs() < 1e-6);
+    assert!((entry("1", "5") / a_pitch_surge - 1.0).abs() < 1e-6);
+    assert!((a_surge_pitch / a_pitch_surge - 1.0).abs() > 0.05);
+    assert!(
+        wamit[4] > 1e-3,
+        "the transposition shows in pitch: {:.2e}",
+        wamit[4]
+    );
+}

@@ -109,11 +109,29 @@ pub(crate) fn read_capytaine(
         }
     }
     // (influenced = force row i, radiating = motion column j).
+    // Capytaine writes its matrices' DOF dimensions in either order (2.3 put
+    // radiating_dof before influenced_dof in added_mass, 3.0 after): the
+    // strides come from the names.
+    let strides = |name: &str| -> Result<[usize; 3], InputError> {
+        let shape = nc.shape(name).map_err(&bad)?;
+        let mut s = [0usize; 3];
+        let mut stride = 1;
+        for (dim, len) in shape.iter().rev() {
+            let k = ["omega", "influenced_dof", "radiating_dof"]
+                .iter()
+                .position(|d| d == dim)
+                .ok_or_else(|| bad(format!("variable '{name}': unexpected dimension '{dim}'")))?;
+            s[k] = stride;
+            stride *= len;
+        }
+        Ok(s)
+    };
     let square = |v: &[f64], name: &str| -> Result<Matrix6<f64>, InputError> {
         if v.iter().any(|x| !x.is_finite()) {
             return Err(bad(format!("variable '{name}': not a number in it")));
         }
-        Ok(Matrix6::from_fn(|i, j| v[6 * i + j]))
+        let [_, si, sj] = strides(name)?;
+        Ok(Matrix6::from_fn(|i, j| v[i * si + j * sj]))
     };
     let mass_matrix = square(&inertia, "inertia_matrix")?;
     let stiffness = square(&stiffness, "hydrostatic_stiffness")?;
@@ -128,12 +146,16 @@ pub(crate) fn read_capytaine(
     let mut rows: Vec<(f64, Matrix6<f64>, Matrix6<f64>)> = Vec::with_capacity(nw);
     let mut keep = vec![false; nw];
     let mut skipped = 0;
+    let (added_strides, damping_strides) = (strides("added_mass")?, strides("radiation_damping")?);
     for (k, &w) in omega.iter().enumerate() {
-        let block = |v: &[f64]| {
-            // added_mass[omega][radiating j][influenced i] → A_ij.
-            Matrix6::from_fn(|i, j| v[k * 36 + 6 * j + i])
+        let block = |v: &[f64], [sw, si, sj]: [usize; 3]| {
+            // influenced i = force row, radiating j = motion column: A_ij.
+            Matrix6::from_fn(|i, j| v[k * sw + i * si + j * sj])
         };
-        let (a, b) = (block(&added), block(&damping));
+        let (a, b) = (
+            block(&added, added_strides),
+            block(&damping, damping_strides),
+        );
         if !w.is_finite() || a.iter().chain(b.iter()).any(|x| !x.is_finite()) {
             skipped += 1;
             continue;
