@@ -313,33 +313,14 @@ fn the_spheres_raos_are_capytaines_own() {
         "-q",
     ]);
     assert_eq!(code, Some(0), "{err}");
-    let rows = rao["rows"].as_array().unwrap();
+    let rows = rao_rows(&rao);
     assert_eq!(rows.len(), theirs.len());
-    let dof = |r: &serde_json::Value, name: &str, unit: &str, scale: f64| {
-        let amp = r[format!("{name}_{unit}_per_m")].as_f64().unwrap() * scale;
-        Complex::from_polar(
-            amp,
-            r[format!("{name}_phase_deg")]
-                .as_f64()
-                .unwrap()
-                .to_radians(),
-        )
-    };
     let mut ours = Vec::new();
     let mut expected = Vec::new();
-    for r in rows {
-        let w = r["omega_rad_s"].as_f64().unwrap();
+    for (_, w, xi) in rows {
         let p = theirs[&w.to_bits()];
         expected.push([p[0] - p[4] * 2.0, p[1] + p[3] * 2.0, p[2], p[3], p[4], p[5]]);
-        let rad = 1f64.to_radians();
-        ours.push([
-            dof(r, "surge", "m", 1.0),
-            dof(r, "sway", "m", 1.0),
-            dof(r, "heave", "m", 1.0),
-            dof(r, "roll", "deg", rad),
-            dof(r, "pitch", "deg", rad),
-            dof(r, "yaw", "deg", rad),
-        ]);
+        ours.push(xi);
     }
     for i in [0, 2, 4] {
         let largest = expected.iter().map(|e| e[i].norm()).fold(0.0, f64::max);
@@ -389,7 +370,6 @@ fn hydro_raos(
     name: &str,
     text: &str,
 ) -> Vec<(f64, f64, [hydro::physics::waves::Complex<f64>; 6])> {
-    use hydro::physics::waves::Complex;
     let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     let (code, rao, err) = common::hydro_run(&[
@@ -402,6 +382,12 @@ fn hydro_raos(
         "-q",
     ]);
     assert_eq!(code, Some(0), "{name}: {err}");
+    rao_rows(&rao)
+}
+
+/// The rows of a `hydro rao` JSON: (β deg, ω, ξ with rotations in rad).
+fn rao_rows(rao: &serde_json::Value) -> Vec<(f64, f64, [hydro::physics::waves::Complex<f64>; 6])> {
+    use hydro::physics::waves::Complex;
     let dof = |r: &serde_json::Value, n: &str, unit: &str, scale: f64| {
         let amp = r[format!("{n}_{unit}_per_m")].as_f64().unwrap() * scale;
         Complex::from_polar(
