@@ -39,6 +39,7 @@ fn benches(c: &mut Criterion) {
                 problem: &problem,
                 excitation: &excitation,
                 headings: None,
+                omegas: None,
             }))
             .unwrap()
         })

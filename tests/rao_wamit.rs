@@ -261,6 +261,7 @@ fn a_heading_between_the_datas_is_the_mean_of_its_neighbours_raos() {
         problem: &problem,
         excitation: &excitation,
         headings: Some(&headings),
+        omegas: None,
     })
     .unwrap();
     assert_eq!(study.interpolated, [45f64.to_radians()]);
@@ -290,4 +291,41 @@ fn an_endless_excitation_file_is_refused_in_one_line() {
     assert!(err.contains("tanker.3") && err.contains("MiB"), "{err}");
     let (code, _, err) = common::hydro_run(&["periods", vessel, "-q"]);
     assert_eq!(code, Some(0), "{err}");
+}
+
+#[test]
+fn rao_omegas_outside_the_data_are_refused_in_one_line() {
+    for (omegas, expected) in [
+        ("0.01:0.1:1.0", "within the excitation's"),
+        ("0.3:0:1.0", "--omegas"),
+        ("0.3:1e-7:1.0", "--omegas"),
+    ] {
+        let (code, _, err) = common::hydro_run(&[
+            "rao",
+            "vessels/tanker.toml",
+            "--heading",
+            "180",
+            "--omegas",
+            omegas,
+        ]);
+        assert_eq!(code, Some(2), "{omegas}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(expected), "{omegas}: {err}");
+    }
+    // Inside them: one row a frequency asked for.
+    let (code, json, err) = common::hydro_run(&[
+        "rao",
+        "vessels/tanker.toml",
+        "--heading",
+        "180",
+        "--omegas",
+        "0.3:0.05:1.0",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = json["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 15);
+    assert!((rows[3]["omega_rad_s"].as_f64().unwrap() - 0.45).abs() < 1e-12);
 }

@@ -18,6 +18,11 @@ pub struct RaoArgs {
     /// default: every heading of the data
     #[arg(long, value_delimiter = ',', value_parser = super::values::heading, allow_hyphen_values = true)]
     pub heading: Option<Vec<f64>>,
+    /// Frequencies ω (rad/s) as START:STEP:END, within the data's: the
+    /// excitation interpolated there (linear in Re and Im), A and B as
+    /// everywhere [default: the data's own]
+    #[arg(long, value_parser = super::values::range(hydro::physics::waves::RAO_FREQUENCIES))]
+    pub omegas: Option<super::values::Range>,
     /// Also the motion of the point X,Y,Z (m, BODY axes from CO: x forward,
     /// y starboard, z down): a crane tip, the bridge; repeat for several
     #[arg(long, value_parser = super::values::point, allow_hyphen_values = true)]
@@ -44,6 +49,7 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
         problem: &problem,
         excitation: &excitation,
         headings: args.heading.as_deref(),
+        omegas: args.omegas.as_ref().map(|r| r.0.as_slice()),
     })
     .with_context(|| path.clone())?;
     if !study.interpolated.is_empty() {

@@ -123,6 +123,35 @@ impl Excitation {
         Excitation::new(self.omega.clone(), self.headings.clone(), force)
     }
 
+    /// The same excitation at the frequencies `omega` (rad/s), linear in the
+    /// real and imaginary parts between the data's ([`super::statistics::rao_at`],
+    /// as MSS interpolates); a frequency outside the data's is an error
+    /// naming their range.
+    pub fn at_frequencies(&self, omega: &[f64]) -> Result<Excitation, PhysicsError> {
+        let (lo, hi) = (self.omega[0], self.omega[self.omega.len() - 1]);
+        let force = self
+            .force
+            .iter()
+            .map(|row| {
+                omega
+                    .iter()
+                    .map(|&w| {
+                        super::statistics::rao_at(&self.omega, row, w).ok_or_else(|| {
+                            PhysicsError::InvalidValue {
+                                what: "frequency".into(),
+                                expected: format!(
+                                    "a frequency within the excitation's, {lo} to {hi} rad/s"
+                                ),
+                                got: format!("{w} rad/s"),
+                            }
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Excitation::new(omega.to_vec(), self.headings.clone(), force)
+    }
+
     /// X at every frequency for the heading β (rad): the data's own at one of
     /// its headings (within 1e-6 rad), else linear in the real and imaginary
     /// parts between the two headings either side (as MSS interpolates RAOs

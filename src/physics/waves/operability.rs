@@ -283,6 +283,7 @@ pub fn operability(request: &OperabilityRequest) -> Result<Operability, PhysicsE
         problem: request.problem,
         excitation: request.excitation,
         headings: request.headings,
+        omegas: None,
     })?;
     let work = request.seas.len() * study.raos.headings.len() * GRID_POINTS;
     if work > OPERABILITY_WORK.most {

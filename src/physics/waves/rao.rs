@@ -74,13 +74,21 @@ pub fn motion_raos(
     })
 }
 
+/// Frequencies a RAO table may be asked for: each heading's a complex 6 × 6
+/// solve at each.
+pub const RAO_FREQUENCIES: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 10_000,
+    each: "a frequency of RAOs",
+};
+
 /// What a RAO table is asked for: the headings (rad, in [0, 2π)) or all the
-/// data's.
+/// data's, and the frequencies (rad/s) or all the data's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RaoRequest<'a> {
     pub problem: &'a OscillationProblem,
     pub excitation: &'a Excitation,
     pub headings: Option<&'a [f64]>,
+    pub omegas: Option<&'a [f64]>,
 }
 
 /// The motion RAOs of a request, and whether any of its headings is the
@@ -177,9 +185,11 @@ fn at_heading(
     })
 }
 
-/// The RAOs of `request` at the data's frequencies: all the data's headings
-/// completed by their mirror images ([`completed`]), or those asked for
-/// ([`heading_excitation`]).
+/// The RAOs of `request`: all the data's headings completed by their mirror
+/// images ([`completed`]), or those asked for ([`heading_excitation`]); at
+/// the data's frequencies, or those asked for with the excitation
+/// interpolated there ([`Excitation::at_frequencies`]) and A(ω), B(ω) as the
+/// problem interpolates them.
 pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
     let excitation = completed(request.problem, request.excitation);
     let original = &request.excitation.headings;
@@ -208,6 +218,10 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
                 force,
             }
         }
+    };
+    let chosen = match request.omegas {
+        Some(omega) => chosen.at_frequencies(omega)?,
+        None => chosen,
     };
     Ok(RaoStudy {
         raos: motion_raos(request.problem, &chosen)?,
@@ -260,6 +274,45 @@ mod tests {
             assert!((xi[3].norm() - x / re.hypot(im)).abs() < 1e-12);
             assert!((xi[3].arg() + im.atan2(re)).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn between_the_data_the_rao_is_the_interpolated_force_over_the_impedance() {
+        // X linear in ω between 0.5 and 2 rad/s (exactly what the
+        // interpolation makes of two points): ξ = X(ω) / (c − ω²m + iωb).
+        let (m, b, c) = (2.0, 0.6, 8.0);
+        let p = oscillator(m, b, c);
+        let (x0, x1) = (Complex::new(3.0, -1.0), Complex::new(-0.5, 2.0));
+        let excitation = Excitation::new(
+            vec![0.5, 2.0],
+            vec![std::f64::consts::PI],
+            vec![vec![
+                ComplexVector6::from_element(x0),
+                ComplexVector6::from_element(x1),
+            ]],
+        )
+        .unwrap();
+        let omegas = [0.5, 0.8, 1.3, 2.0];
+        let request = |omegas| RaoRequest {
+            problem: &p,
+            excitation: &excitation,
+            headings: None,
+            omegas,
+        };
+        let study = rao_study(&request(Some(&omegas))).unwrap();
+        for (k, &w) in omegas.iter().enumerate() {
+            let x = x0 + (x1 - x0) * Complex::new((w - 0.5) / 1.5, 0.0);
+            let xi = x / Complex::new(c - w * w * m, w * b);
+            let got = study.raos.motion[0][k][2];
+            assert!((got - xi).norm() < 1e-12 * xi.norm(), "{w}: {got} {xi}");
+        }
+        // At the data's own frequencies, the data's RAOs exactly.
+        let own = rao_study(&request(None)).unwrap();
+        let asked = rao_study(&request(Some(&[0.5, 2.0]))).unwrap();
+        assert_eq!(own.raos, asked.raos);
+        // Outside them, refused with the range.
+        let e = rao_study(&request(Some(&[2.5]))).unwrap_err();
+        assert!(e.to_string().contains("0.5 to 2 rad/s"), "{e}");
     }
 
     #[test]

@@ -167,6 +167,7 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
         problem: request.problem,
         excitation: request.excitation,
         headings: Some(&[request.heading]),
+        omegas: None,
     })?;
     let raos = &study.raos;
     let (lo, hi) = (raos.omega[0], raos.omega[raos.omega.len() - 1]);
