@@ -22,6 +22,64 @@ use std::path::Path;
 /// The DOF names Capytaine writes for one rigid body, in order.
 const DOFS: [&str; 6] = ["Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"];
 
+/// A matrix of every frequency: the values and their (omega, influenced,
+/// radiating) strides.
+type PerFrequency<'a> = (&'a [f64], [usize; 3]);
+
+/// (ω, A, B) of one frequency.
+type FrequencyRow = (f64, Matrix6<f64>, Matrix6<f64>);
+
+/// (ω, A, B) at each frequency whose coefficients are numbers, moved by
+/// `to_co`, in the dataset's order; and which frequencies those are.
+fn frequency_rows(
+    omega: &[f64],
+    (added, sa): PerFrequency,
+    (damping, sb): PerFrequency,
+    to_co: impl Fn(&Matrix6<f64>) -> Matrix6<f64>,
+) -> (Vec<FrequencyRow>, Vec<bool>) {
+    let mut rows = Vec::with_capacity(omega.len());
+    let mut keep = vec![false; omega.len()];
+    for (k, &w) in omega.iter().enumerate() {
+        // influenced i = force row, radiating j = motion column: A_ij.
+        let block = |v: &[f64], [sw, si, sj]: [usize; 3]| {
+            Matrix6::from_fn(|i, j| v[k * sw + i * si + j * sj])
+        };
+        let (a, b) = (block(added, sa), block(damping, sb));
+        if w.is_finite() && a.iter().chain(b.iter()).all(|x| x.is_finite()) {
+            keep[k] = true;
+            rows.push((w, to_co(&a), to_co(&b)));
+        }
+    }
+    (rows, keep)
+}
+
+/// The radiating DOF names, a character array (6 × string length): one
+/// rigid body's six in order.
+fn check_dof_names(nc: &NetcdfFile, path: &Path) -> Result<(), InputError> {
+    let Ok((names, width)) = nc.chars("radiating_dof") else {
+        return Ok(());
+    };
+    for (k, want) in DOFS.iter().enumerate() {
+        let got: String = names
+            .get(k * width..(k + 1) * width)
+            .unwrap_or_default()
+            .iter()
+            .take_while(|&&c| c != 0)
+            .map(|&c| c as char)
+            .collect();
+        if got.trim() != *want {
+            return Err(InputError::new(
+                path,
+                format!(
+                    "radiating DOF {} is '{got}': expected {want} (one rigid body's six DOFs in order)",
+                    k + 1
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Its length is its format: the dataset's dimensions and variables, each
 /// checked against the others.
 pub(crate) fn read_capytaine(
@@ -83,24 +141,7 @@ pub(crate) fn read_capytaine(
     let stiffness = f64s("hydrostatic_stiffness", 36)?;
     let rho_file = f64s("rho", 1)?[0];
     let g_file = f64s("g", 1)?[0];
-    // The DOF names, a character array (6 × string length).
-    if let Ok((names, width)) = nc.chars("radiating_dof") {
-        for (k, want) in DOFS.iter().enumerate() {
-            let got: String = names
-                .get(k * width..(k + 1) * width)
-                .unwrap_or_default()
-                .iter()
-                .take_while(|&&c| c != 0)
-                .map(|&c| c as char)
-                .collect();
-            if got.trim() != *want {
-                return Err(bad(format!(
-                    "radiating DOF {} is '{got}': expected {want} (one rigid body's six DOFs in order)",
-                    k + 1
-                )));
-            }
-        }
-    }
+    check_dof_names(&nc, &path)?;
     for (v, what) in [(rho_file, "rho"), (g_file, "g")] {
         if !(v.is_finite() && v > 0.0) {
             return Err(bad(format!(
@@ -108,23 +149,18 @@ pub(crate) fn read_capytaine(
             )));
         }
     }
-    // (influenced = force row i, radiating = motion column j).
-    // Capytaine writes its matrices' DOF dimensions in either order (2.3 put
-    // radiating_dof before influenced_dof in added_mass, 3.0 after): the
-    // strides come from the names.
+    // (influenced = force row i, radiating = motion column j). Capytaine
+    // writes the two DOF dimensions in either order (2.3 put radiating_dof
+    // first in added_mass, 3.0 influenced_dof): the strides come from the
+    // names.
     let strides = |name: &str| -> Result<[usize; 3], InputError> {
-        let shape = nc.shape(name).map_err(&bad)?;
-        let mut s = [0usize; 3];
-        let mut stride = 1;
-        for (dim, len) in shape.iter().rev() {
-            let k = ["omega", "influenced_dof", "radiating_dof"]
-                .iter()
-                .position(|d| d == dim)
-                .ok_or_else(|| bad(format!("variable '{name}': unexpected dimension '{dim}'")))?;
-            s[k] = stride;
-            stride *= len;
-        }
-        Ok(s)
+        nc.strides(name, ["omega", "influenced_dof", "radiating_dof"])
+            .map(|(s, _)| s)
+            .or_else(|_| {
+                nc.strides(name, ["influenced_dof", "radiating_dof"])
+                    .map(|([si, sj], _)| [0, si, sj])
+            })
+            .map_err(&bad)
     };
     let square = |v: &[f64], name: &str| -> Result<Matrix6<f64>, InputError> {
         if v.iter().any(|x| !x.is_finite()) {
@@ -143,26 +179,13 @@ pub(crate) fn read_capytaine(
     }
     let point = wamit_point_to_body(&Vector3::from(centre));
     let to_co = |m: &Matrix6<f64>| matrix_about_origin(&wamit_to_body(m), &point);
-    let mut rows: Vec<(f64, Matrix6<f64>, Matrix6<f64>)> = Vec::with_capacity(nw);
-    let mut keep = vec![false; nw];
-    let mut skipped = 0;
-    let (added_strides, damping_strides) = (strides("added_mass")?, strides("radiation_damping")?);
-    for (k, &w) in omega.iter().enumerate() {
-        let block = |v: &[f64], [sw, si, sj]: [usize; 3]| {
-            // influenced i = force row, radiating j = motion column: A_ij.
-            Matrix6::from_fn(|i, j| v[k * sw + i * si + j * sj])
-        };
-        let (a, b) = (
-            block(&added, added_strides),
-            block(&damping, damping_strides),
-        );
-        if !w.is_finite() || a.iter().chain(b.iter()).any(|x| !x.is_finite()) {
-            skipped += 1;
-            continue;
-        }
-        keep[k] = true;
-        rows.push((w, to_co(&a), to_co(&b)));
-    }
+    let (mut rows, keep) = frequency_rows(
+        &omega,
+        (&added, strides("added_mass")?),
+        (&damping, strides("radiation_damping")?),
+        to_co,
+    );
+    let skipped = keep.iter().filter(|k| !**k).count();
     rows.sort_by(|x, y| x.0.total_cmp(&y.0));
     if rows.len() < 2 || rows[0].0 <= 0.0 || rows.windows(2).any(|r| r[1].0 <= r[0].0) {
         return Err(bad(format!(

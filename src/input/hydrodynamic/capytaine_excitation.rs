@@ -23,7 +23,7 @@ const TO_BODY: [f64; 6] = [1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
 const DIMENSIONS: [&str; 4] = ["omega", "wave_direction", "influenced_dof", "complex"];
 
 /// One excitation variable's values and the strides of its dimensions in
-/// [`DIMENSIONS`]' order.
+/// [`DIMENSIONS`]' order, their lengths checked against `lengths`.
 fn variable(
     nc: &NetcdfFile,
     path: &Path,
@@ -31,30 +31,11 @@ fn variable(
     lengths: [usize; 4],
 ) -> Result<(Vec<f64>, [usize; 4]), InputError> {
     let bad = |what: String| InputError::new(path, what);
-    let shape = nc.shape(name).map_err(&bad)?;
-    let mut strides = [0usize; 4];
-    let mut stride = 1;
-    for (dim, len) in shape.iter().rev() {
-        let k = DIMENSIONS.iter().position(|d| d == dim).ok_or_else(|| {
-            bad(format!(
-                "variable '{name}': dimension '{dim}', expected only {}",
-                DIMENSIONS.join(", ")
-            ))
-        })?;
-        if *len != lengths[k] {
-            return Err(bad(format!(
-                "variable '{name}': dimension '{dim}' of {len}, expected {}",
-                lengths[k]
-            )));
-        }
-        strides[k] = stride;
-        stride *= len;
-    }
-    if shape.len() != 4 {
+    let (strides, found) = nc.strides(name, DIMENSIONS).map_err(&bad)?;
+    if let Some(k) = (0..4).find(|&k| found[k] != lengths[k]) {
         return Err(bad(format!(
-            "variable '{name}': {} dimensions, expected {}",
-            shape.len(),
-            DIMENSIONS.join(", ")
+            "variable '{name}': dimension '{}' of {}, expected {}",
+            DIMENSIONS[k], found[k], lengths[k]
         )));
     }
     Ok((nc.f64s(name).map_err(&bad)?, strides))

@@ -218,6 +218,39 @@ impl<'a> NetcdfFile<'a> {
             .collect())
     }
 
+    /// The strides (in values) of a variable's dimensions named `order`, in
+    /// that order, and their lengths, whatever order the file stores them in;
+    /// a dimension the variable has beyond `order`, or one it lacks, is an
+    /// error.
+    pub fn strides<const N: usize>(
+        &self,
+        name: &str,
+        order: [&str; N],
+    ) -> Result<([usize; N], [usize; N]), NetcdfError> {
+        let shape = self.shape(name)?;
+        if shape.len() != N {
+            return Err(format!(
+                "variable '{name}': {} dimensions, expected {}",
+                shape.len(),
+                order.join(", ")
+            ));
+        }
+        let (mut strides, mut lengths) = ([0usize; N], [0usize; N]);
+        let mut stride = 1;
+        for (dim, len) in shape.iter().rev() {
+            let k = order.iter().position(|d| d == dim).ok_or_else(|| {
+                format!(
+                    "variable '{name}': dimension '{dim}', expected only {}",
+                    order.join(", ")
+                )
+            })?;
+            strides[k] = stride;
+            lengths[k] = *len;
+            stride *= len;
+        }
+        Ok((strides, lengths))
+    }
+
     /// A dimension's length.
     pub fn dim(&self, name: &str) -> Option<usize> {
         self.dims.iter().find(|d| d.0 == name).map(|d| d.1)
