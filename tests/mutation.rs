@@ -480,6 +480,7 @@ fn mutated_nemoh_run() {
     for (k, name) in [
         "Nemoh.cal",
         "Results/RadiationCoefficients.tec",
+        "Results/ExcitationForce.tec",
         "Mechanics/Kh.dat",
         "Mechanics/Inertia.dat",
         "Mesh/Hydrostatics.dat",

@@ -476,3 +476,196 @@ fn a_run_without_an_inertia_file_takes_the_vessel_files_inertia() {
         assert!((a - b).abs() < 1e-5 * b, "{mode}: {a} vs {b}");
     }
 }
+
+/// `hydro rao` of a vessel at heading 0 as (ω, ξ with rotations in rad).
+fn raos_at_heading_0(vessel: &str) -> Vec<(f64, [hydro::physics::waves::Complex<f64>; 6])> {
+    let (code, rao, err) =
+        common::hydro_run(&["rao", vessel, "--heading", "0", "--format", "json", "-q"]);
+    assert_eq!(code, Some(0), "{err}");
+    let rad = 1f64.to_radians();
+    let dof = |r: &serde_json::Value, n: &str, unit: &str, scale: f64| {
+        hydro::physics::waves::Complex::from_polar(
+            r[format!("{n}_{unit}_per_m")].as_f64().unwrap() * scale,
+            r[format!("{n}_phase_deg")].as_f64().unwrap().to_radians(),
+        )
+    };
+    rao["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["omega_rad_s"].as_f64().unwrap(),
+                [
+                    dof(r, "surge", "m", 1.0),
+                    dof(r, "sway", "m", 1.0),
+                    dof(r, "heave", "m", 1.0),
+                    dof(r, "roll", "deg", rad),
+                    dof(r, "pitch", "deg", rad),
+                    dof(r, "yaw", "deg", rad),
+                ],
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn nemohs_excitation_is_its_diffraction_and_froude_krylov_parts() {
+    // NEMOH's own statement: ExcitationForce.tec = DiffractionForce.tec +
+    // FKForce.tec. Without the first, hydro sums the two; the RAOs agree
+    // within 1e-5 of each DOF's largest (each file has 7 digits).
+    let dir = tempfile::tempdir().unwrap();
+    let parts = sphere_copy(
+        dir.path(),
+        &|n: &str| n.to_string(),
+        &["ExcitationForce.tec"],
+        "",
+    );
+    let (whole, summed) = (
+        raos_at_heading_0("vessels/sphere-nemoh.toml"),
+        raos_at_heading_0(&parts),
+    );
+    assert_eq!(whole.len(), 420);
+    assert_eq!(whole.len(), summed.len());
+    for i in [0, 2, 4] {
+        let largest = whole.iter().map(|r| r.1[i].norm()).fold(0.0, f64::max);
+        let worst = whole
+            .iter()
+            .zip(&summed)
+            .map(|(a, b)| (a.1[i] - b.1[i]).norm() / largest)
+            .fold(0.0, f64::max);
+        println!("DOF {}: {worst:.1e} of its largest", i + 1);
+        assert!(worst < 1e-5, "DOF {}: {worst:.1e}", i + 1);
+    }
+    // Neither file: the command says which it needs.
+    let none = sphere_copy(
+        &dir.path().join("none"),
+        &|n: &str| n.to_string(),
+        &["ExcitationForce.tec", "FKForce.tec"],
+        "",
+    );
+    let (code, _, err) = common::hydro_run(&["rao", &none]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("ExcitationForce.tec") && err.lines().count() == 1,
+        "{err}"
+    );
+}
+
+#[test]
+fn the_spheres_heave_excitation_tends_to_its_waterplane_stiffness() {
+    // As ω → 0 the wave is a slow rise of the water level under a fixed body:
+    // X₃ → −C₃₃ (BODY z down; the crest at CO lifts the body), X₁, X₅ → 0.
+    // At NEMOH's lowest frequency (0.02 rad/s, kR ≈ 0.005 at 50 m) within
+    // 1e-3 of C₃₃ from the run's own Kh.dat.
+    let l = load_vessel(Path::new("vessels/sphere-nemoh.toml")).unwrap();
+    let x = l.excitation().unwrap();
+    assert_eq!(x.headings, vec![0.0]);
+    let kh = std::fs::read_to_string("vessels/wecsim/sphere-nemoh/Mechanics/Kh.dat").unwrap();
+    let c33: f64 = kh
+        .lines()
+        .nth(2)
+        .unwrap()
+        .split_whitespace()
+        .nth(2)
+        .unwrap()
+        .parse()
+        .unwrap();
+    let heave = x.force[0][0][2];
+    println!("X3 {heave} against C33 {c33}");
+    assert!((heave + c33).norm() / c33 < 1e-3, "{heave} vs {c33}");
+}
+
+#[test]
+fn nemoh_and_capytaine_give_the_sphere_the_same_excitation() {
+    // The same sphere solved by Capytaine (its dataset, whose reading gives
+    // Capytaine's own post_pro.rao to 5e-16: tests/capytaine.rs) and by
+    // NEMOH on another mesh, each read in its own conventions: surge, heave
+    // and pitch within 1 % of each DOF's largest up to 2 rad/s. Above that
+    // lies the floating hemisphere's first irregular frequency (k R ≈ 2.57,
+    // ω ≈ 2.25 rad/s), where each mesh has its own spurious peak.
+    let nemoh = load_vessel(Path::new("vessels/sphere-nemoh.toml"))
+        .unwrap()
+        .excitation()
+        .unwrap();
+    let capytaine = load_vessel(Path::new("vessels/sphere-capytaine.toml"))
+        .unwrap()
+        .excitation()
+        .unwrap();
+    assert_eq!(
+        (nemoh.headings.clone(), capytaine.headings.clone()),
+        (vec![0.0], vec![0.0])
+    );
+    let mut worst = [0.0f64; 6];
+    let mut compared = 0;
+    for i in [0, 2, 4] {
+        let largest = capytaine.force[0]
+            .iter()
+            .map(|x| x[i].norm())
+            .fold(0.0, f64::max);
+        for (k, w) in capytaine
+            .omega
+            .iter()
+            .enumerate()
+            .filter(|(_, w)| **w <= 2.0)
+        {
+            let j = nemoh
+                .omega
+                .iter()
+                .position(|v| (v / w - 1.0).abs() < 1e-6)
+                .unwrap();
+            let d = (nemoh.force[0][j][i] - capytaine.force[0][k][i]).norm() / largest;
+            worst[i] = worst[i].max(d);
+            compared += 1;
+        }
+    }
+    println!(
+        "{} frequencies; surge {:.2e}, heave {:.2e}, pitch {:.2e}",
+        compared / 3,
+        worst[0],
+        worst[2],
+        worst[4]
+    );
+    assert!(compared / 3 > 90, "{compared}");
+    for i in [0, 2, 4] {
+        assert!(worst[i] < 0.01, "DOF {}: {:.2e}", i + 1, worst[i]);
+    }
+}
+
+#[test]
+fn nemoh_cal_with_moments_elsewhere_or_waves_measured_off_co_is_refused() {
+    // The moments of the generalised forces about another point than the
+    // rotations (line 22 of the shipped Nemoh.cal), and a wave measurement
+    // point off CO: exit 2, one line, naming the file and what to change.
+    let cal = std::fs::read_to_string("vessels/wecsim/sphere-nemoh/Nemoh.cal").unwrap();
+    let lines: Vec<&str> = cal.lines().collect();
+    assert!(
+        lines[21].contains("Moment force in x direction"),
+        "{}",
+        lines[21]
+    );
+    let moved = cal.replacen(
+        lines[21],
+        "2 1. 0. 0. 0. 0. -1.000000\t! Moment force in x",
+        1,
+    );
+    let e = hydro::input::hydrodynamic::nemoh::parse_nemoh_cal(Path::new("Nemoh.cal"), &moved)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("Nemoh.cal:22:") && e.contains("different points"),
+        "{e}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let vessel = sphere_copy(dir.path(), &|n: &str| n.to_string(), &[], "");
+    let off = cal.replacen(lines[4], "1.5\t0.\t! XEFF YEFF", 1);
+    std::fs::write(dir.path().join("run/Nemoh.cal"), off).unwrap();
+    let (code, _, err) = common::hydro_run(&["periods", &vessel, "-q"]);
+    assert_eq!(code, Some(0), "the periods need no excitation: {err}");
+    let (code, _, err) = common::hydro_run(&["rao", &vessel]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("XEFF") && err.trim().lines().count() == 1,
+        "{err}"
+    );
+}

@@ -329,3 +329,34 @@ fn rao_omegas_outside_the_data_are_refused_in_one_line() {
     assert_eq!(rows.len(), 15);
     assert!((rows[3]["omega_rad_s"].as_f64().unwrap() - 0.45).abs() < 1e-12);
 }
+
+#[test]
+fn headings_asked_in_any_order_give_the_same_rows_in_increasing_heading() {
+    // A user's `--heading 180,90,135,90` with `--omegas`: each heading once,
+    // in increasing order, the same numbers as asked in order.
+    let run = |headings: &str| {
+        let (code, json, err) = common::hydro_run(&[
+            "rao",
+            "vessels/tanker.toml",
+            "--heading",
+            headings,
+            "--omegas",
+            "0.3:0.1:0.9",
+            "--format",
+            "json",
+            "-q",
+        ]);
+        assert_eq!(code, Some(0), "{headings}: {err}");
+        json["rows"].clone()
+    };
+    let sorted = run("90,135,180");
+    assert_eq!(run("180,90,135,90"), sorted);
+    let headings: Vec<f64> = sorted
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["heading_deg"].as_f64().unwrap())
+        .collect();
+    assert_eq!(headings.len(), 21);
+    assert!(headings.windows(2).all(|w| w[0] <= w[1]), "{headings:?}");
+}

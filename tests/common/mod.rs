@@ -553,6 +553,7 @@ fn has_excitation(text: &str) -> bool {
             std::fs::read(format!("vessels/{nc}"))
                 .is_ok_and(|b| b.windows(16).any(|w| w == b"excitation_force"))
         })
+        || named("nemoh = \"").is_some_and(|dir| exists(format!("{dir}/Results/ExcitationForce.tec")))
 }
 
 /// The shipped vessel files (`vessels/*.toml`), sorted.

@@ -31,6 +31,7 @@ pub mod added_mass_table;
 pub(crate) mod capytaine;
 mod capytaine_excitation;
 pub mod nemoh;
+pub mod nemoh_excitation;
 pub mod netcdf_classic;
 pub mod veres;
 pub mod veres_excitation;
@@ -96,6 +97,8 @@ pub enum ExcitationSource {
     Wamit(wamit_excitation::ExcitationFile),
     /// A VERES run's `.re8`.
     Veres(veres_excitation::Re8File),
+    /// A NEMOH run's `ExcitationForce.tec` (or its two parts).
+    Nemoh(nemoh_excitation::NemohExcitationFiles),
     /// Read with the rest of the run (Capytaine's dataset holds it).
     Read(Box<crate::physics::waves::Excitation>),
     /// The run would have it in this file, which is not there.
@@ -123,6 +126,7 @@ impl ExcitationSource {
         match self {
             ExcitationSource::Wamit(f) => f.read(),
             ExcitationSource::Veres(f) => f.read(),
+            ExcitationSource::Nemoh(f) => f.read(),
             ExcitationSource::Read(x) => Ok((**x).clone()),
             ExcitationSource::Absent(why) => none(why.clone()),
             ExcitationSource::Missing(path) => none(format!(
@@ -130,7 +134,7 @@ impl ExcitationSource {
                 path.display()
             )),
             ExcitationSource::NotRead(format) => none(format!(
-                "the {format} reader does not read it yet (WAMIT-format runs give theirs in the .3 beside the .1, VERES runs in the .re8 beside the .re7)"
+                "the {format} reader does not read it yet (WAMIT-format runs give theirs in the .3 beside the .1, VERES runs in the .re8 beside the .re7, NEMOH runs in Results/ExcitationForce.tec)"
             )),
         }
     }

@@ -27,6 +27,7 @@
 //! ```
 
 use super::HydrodynamicRun;
+use super::nemoh_excitation::NemohExcitationFiles;
 use crate::input::file_access::find_like_windows;
 use crate::input::vessel_file::schema::EnvironmentSection;
 use crate::input::{InputError, finite_number, read_text};
@@ -50,12 +51,15 @@ fn leading(line: &str) -> Vec<f64> {
         .collect()
 }
 
-/// What `Nemoh.cal` says: ρ, g, the number of bodies, and body 1's point of
-/// rotation (NEMOH axes).
+/// What `Nemoh.cal` says: ρ, g, the wave measurement point (the incident
+/// wave's crest at t = 0), the number of bodies, and body 1's point of
+/// rotation (NEMOH axes), which its moments are taken about too.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NemohCal {
     pub rho: f64,
     pub g: f64,
+    /// XEFF, YEFF (m, NEMOH axes).
+    pub wave_point: (f64, f64),
     pub bodies: usize,
     pub rotation_point: Vector3<f64>,
 }
@@ -94,36 +98,73 @@ pub fn parse_nemoh_cal(path: &Path, text: &str) -> Result<NemohCal, InputError> 
             InputError::new(path, format!("{ndof} degrees of freedom: expected 1 … 6")).at_line(11),
         );
     }
+    let wave_point = lines.get(4).map(|l| leading(l)).unwrap_or_default();
+    if wave_point.len() < 2 {
+        return Err(InputError::new(
+            path,
+            "expected XEFF and YEFF (the wave measurement point, m)",
+        )
+        .at_line(5));
+    }
     let mut point: Option<Vector3<f64>> = None;
-    for k in 11..11 + ndof as usize {
-        let v = lines.get(k).map(|l| leading(l)).unwrap_or_default();
-        if v.len() < 7 {
+    let rotations = rotation_points(path, &lines, 11, ndof as usize, "degree of freedom")?;
+    // The generalised forces follow the DOFs: their count, then one line each
+    // in the same form; their moments are about their own point.
+    let nforces = 11 + ndof as usize;
+    let forces = value(nforces, "body 1's number of generalised forces")?;
+    if !(0.0..=6.0).contains(&forces) || forces.fract() != 0.0 {
+        return Err(
+            InputError::new(path, format!("{forces} generalised forces: expected 0 … 6"))
+                .at_line(nforces + 1),
+        );
+    }
+    let moments = rotation_points(path, &lines, nforces + 1, forces as usize, "force")?;
+    for (k, p) in rotations.into_iter().chain(moments) {
+        if let Some(q) = point
+            && (q - p).norm() > 1e-9
+        {
             return Err(InputError::new(
                 path,
-                "a degree of freedom: expected type, direction and point (7 numbers)",
+                "the rotations and moments are about different points: hydro needs one",
             )
             .at_line(k + 1));
         }
-        if v[0] == 2.0 {
-            let p = Vector3::new(v[4], v[5], v[6]);
-            if let Some(q) = point
-                && (q - p).norm() > 1e-9
-            {
-                return Err(InputError::new(
-                    path,
-                    "the rotations are about different points: hydro needs one",
-                )
-                .at_line(k + 1));
-            }
-            point = Some(p);
-        }
+        point = Some(p);
     }
     Ok(NemohCal {
         rho,
         g,
+        wave_point: (wave_point[0], wave_point[1]),
         bodies: bodies as usize,
         rotation_point: point.unwrap_or_else(Vector3::zeros),
     })
+}
+
+/// The points (NEMOH axes) of the `n` lines from line `first` (0-based) that
+/// are rotations or moments (type 2), with their line's index: each line is
+/// type (1 translation or force, 2 rotation or moment), direction, point.
+fn rotation_points(
+    path: &Path,
+    lines: &[&str],
+    first: usize,
+    n: usize,
+    what: &str,
+) -> Result<Vec<(usize, Vector3<f64>)>, InputError> {
+    let mut points = Vec::new();
+    for k in first..first + n {
+        let v = lines.get(k).map(|l| leading(l)).unwrap_or_default();
+        if v.len() < 7 {
+            return Err(InputError::new(
+                path,
+                format!("a {what}: expected type, direction and point (7 numbers)"),
+            )
+            .at_line(k + 1));
+        }
+        if v[0] == 2.0 {
+            points.push((k, Vector3::new(v[4], v[5], v[6])));
+        }
+    }
+    Ok(points)
 }
 
 /// A matrix of `n` rows of `n` numbers at the start of a file.
@@ -328,6 +369,8 @@ pub(crate) fn read_nemoh(
         stiffness: &stiffness,
         point: &point,
         tec: read(&first(&["Results/RadiationCoefficients.tec"])?)?,
+        excitation: excitation_files(&dir, &find),
+        wave_point: cal.wave_point,
     };
     let Some(inertia_path) = find(&["Mechanics/Inertia.dat", "Mesh/Inertia_hull.dat"]) else {
         return run_of(parts, None);
@@ -372,6 +415,31 @@ struct NemohParts<'a> {
     stiffness: &'a Matrix6<f64>,
     point: &'a nalgebra::Vector3<f64>,
     tec: (PathBuf, String),
+    /// `ExcitationForce.tec`, or its two parts; else why there is none.
+    excitation: Result<Vec<PathBuf>, String>,
+    wave_point: (f64, f64),
+}
+
+/// The files a NEMOH run's excitation is in: `Results/ExcitationForce.tec`,
+/// else `Results/DiffractionForce.tec` and `Results/FKForce.tec` (their sum),
+/// else why the run has none.
+fn excitation_files(
+    dir: &Path,
+    find: &dyn Fn(&[&str]) -> Option<PathBuf>,
+) -> Result<Vec<PathBuf>, String> {
+    if let Some(p) = find(&["Results/ExcitationForce.tec"]) {
+        return Ok(vec![p]);
+    }
+    match (
+        find(&["Results/DiffractionForce.tec"]),
+        find(&["Results/FKForce.tec"]),
+    ) {
+        (Some(d), Some(f)) => Ok(vec![d, f]),
+        _ => Err(format!(
+            "NEMOH folder {} has no Results/ExcitationForce.tec (nor both DiffractionForce.tec and FKForce.tec)",
+            dir.display()
+        )),
+    }
 }
 
 /// The run in BODY axes about CO, with its mass and mass matrix (NEMOH's
@@ -409,7 +477,15 @@ fn run_of(
         },
         external_damping: Matrix6::zeros(),
         external_stiffness: Matrix6::zeros(),
-        excitation: super::ExcitationSource::NotRead("NEMOH"),
+        excitation: match parts.excitation {
+            Ok(files) => super::ExcitationSource::Nemoh(NemohExcitationFiles {
+                files,
+                moment_point: *parts.point,
+                wave_point: parts.wave_point,
+                run_omega: radiation.omega.clone(),
+            }),
+            Err(why) => super::ExcitationSource::Absent(why),
+        },
         notes,
     })
 }

@@ -64,7 +64,7 @@ impl LoadedVessel {
             Some(source) => source.read(&self.path),
             None => Err(InputError::new(
                 &self.path,
-                "no wave excitation: it comes with the hydrodynamic data (a WAMIT-format run's .3, a VERES run's .re8), and the vessel has none",
+                "no wave excitation: it comes with the hydrodynamic data (a WAMIT-format run's .3, a VERES run's .re8, a NEMOH run's Results/ExcitationForce.tec, a Capytaine dataset's excitation_force), and the vessel has none",
             )
             .in_field("hydrodynamics")),
         }

@@ -201,17 +201,22 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
             excitation
         }
         Some(wanted) => {
-            let mut headings = Vec::new();
-            let mut force = Vec::new();
+            let mut rows = Vec::new();
             for &beta in wanted {
                 let h = at_heading(&excitation, original, beta)?;
                 if h.interpolated {
                     interpolated.push(h.heading);
                 }
                 mirrored |= h.mirrored;
-                headings.push(h.heading);
-                force.push(h.force);
+                rows.push((h.heading, h.force));
             }
+            // In increasing heading, each once (the excitation's order),
+            // whatever order the headings were asked in.
+            rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+            rows.dedup_by(|a, b| (a.0 - b.0).abs() < 1e-9);
+            interpolated.sort_by(f64::total_cmp);
+            interpolated.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+            let (headings, force) = rows.into_iter().unzip();
             Excitation {
                 omega: excitation.omega.clone(),
                 headings,
