@@ -279,6 +279,8 @@ fn every_commands_json_is_as_documented() {
                 "15",
                 "--heading",
                 "180",
+                "--point",
+                "bow=150,0,-20",
             ],
         ),
         (

@@ -219,3 +219,137 @@ fn motions_need_the_excitation_and_a_known_heading() {
         assert!(err.contains(says), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn a_points_motions_are_its_rao_squared_times_the_spectrum_integrated() {
+    // A second computation from `hydro rao`'s printed DOF RAOs at head seas:
+    // the point's vertical and longitudinal displacement s + θ × r formed
+    // here (z_P = ξ₃ + φ y − θ x, x_P = ξ₁ + θ z − ψ y), Re and Im
+    // interpolated linearly onto 20 000 points, |·|² ωⁿ S(ω) integrated by
+    // Simpson's rule: displacement, velocity (ω²) and acceleration (ω⁴),
+    // within 1e-4. A point at CO has the DOFs' own statistics (1e-12).
+    let (code, rao, err) = common::hydro_run(&[
+        "rao",
+        "vessels/tanker.toml",
+        "--heading",
+        "180",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = rao["rows"].as_array().unwrap();
+    let omega: Vec<f64> = rows
+        .iter()
+        .map(|r| r["omega_rad_s"].as_f64().unwrap())
+        .collect();
+    let dof = |r: &serde_json::Value, key: &str, scale: f64| -> (f64, f64) {
+        let a = r[format!("{key}_per_m")].as_f64().unwrap() * scale;
+        let p = r[format!("{}_phase_deg", key.split('_').next().unwrap())]
+            .as_f64()
+            .unwrap()
+            .to_radians();
+        (a * p.cos(), a * p.sin())
+    };
+    let (x, y, z) = (150.0, 10.0, -20.0);
+    let rad = 1f64.to_radians();
+    let point: Vec<[(f64, f64); 2]> = rows
+        .iter()
+        .map(|r| {
+            let (s1, s3) = (dof(r, "surge_m", 1.0), dof(r, "heave_m", 1.0));
+            let (ph, th, ps) = (
+                dof(r, "roll_deg", rad),
+                dof(r, "pitch_deg", rad),
+                dof(r, "yaw_deg", rad),
+            );
+            let zp = (s3.0 + ph.0 * y - th.0 * x, s3.1 + ph.1 * y - th.1 * x);
+            let xp = (s1.0 + th.0 * z - ps.0 * y, s1.1 + th.1 * z - ps.1 * y);
+            [xp, zp]
+        })
+        .collect();
+    let (lo, hi) = (omega[0], omega[omega.len() - 1]);
+    let moment = |axis: usize, power: i32| {
+        let value = |w: f64| {
+            let k = omega.partition_point(|&o| o <= w).clamp(1, omega.len() - 1);
+            let t = (w - omega[k - 1]) / (omega[k] - omega[k - 1]);
+            let (a, b) = (point[k - 1][axis], point[k][axis]);
+            let re = a.0 * (1.0 - t) + b.0 * t;
+            let im = a.1 * (1.0 - t) + b.1 * t;
+            (re * re + im * im) * w.powi(power) * jonswap(4.0, 10.0, 3.3, w)
+        };
+        let n = 20_000;
+        let h = (hi - lo) / n as f64;
+        (0..=n)
+            .map(|i| {
+                let weight = match i {
+                    0 => 1.0,
+                    _ if i == n => 1.0,
+                    _ if i % 2 == 1 => 4.0,
+                    _ => 2.0,
+                };
+                weight * value(lo + i as f64 * h)
+            })
+            .sum::<f64>()
+            * h
+            / 3.0
+    };
+    let (code, m, err) = common::hydro_run(&[
+        "motions",
+        "vessels/tanker.toml",
+        "--type",
+        "jonswap",
+        "--hs",
+        "4",
+        "--tp",
+        "10",
+        "--gamma",
+        "3.3",
+        "--heading",
+        "180",
+        "--point",
+        "bow=150,10,-20",
+        "--point",
+        "co=0,0,0",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let bow = &m["points"][0];
+    assert_eq!(bow["name"], "bow");
+    for (key, axis, power) in [
+        ("x.significant_m", 0, 0),
+        ("z.significant_m", 1, 0),
+        ("vz.significant_m_s", 1, 2),
+        ("ax.significant_m_s2", 0, 4),
+        ("az.significant_m_s2", 1, 4),
+    ] {
+        let (group, field) = key.split_once('.').unwrap();
+        let ours = bow[group][field].as_f64().unwrap();
+        let second = 2.0 * moment(axis, power).sqrt();
+        assert!(
+            (ours - second).abs() < 1e-4 * second,
+            "{key}: {ours} vs {second}"
+        );
+    }
+    // The velocity's m₀ is the displacement's m₂: rms_v = 2π rms_s / T_z.
+    let (rms, tz, rms_v) = (
+        bow["z"]["rms_m"].as_f64().unwrap(),
+        bow["z"]["Tz_s"].as_f64().unwrap(),
+        bow["vz"]["rms_m_s"].as_f64().unwrap(),
+    );
+    assert!((rms_v - 2.0 * PI * rms / tz).abs() < 1e-9 * rms_v);
+    let co = &m["points"][1];
+    for (group, dof) in [("x", "surge"), ("y", "sway"), ("z", "heave")] {
+        let (a, b) = (
+            co[group]["significant_m"].as_f64().unwrap(),
+            m["summary"][format!("{dof}_significant_m")]
+                .as_f64()
+                .unwrap(),
+        );
+        assert!(
+            (a - b).abs() <= 1e-12 * b.max(1e-300),
+            "{group}: {a} vs {b}"
+        );
+    }
+}

@@ -24,6 +24,11 @@ pub struct MotionsArgs {
     /// with a unit (3h, 20min)
     #[arg(long, default_value = "3h", value_parser = super::values::duration)]
     pub duration: f64,
+    /// A named point NAME=X,Y,Z (m, BODY axes from CO: x forward, y to
+    /// starboard, z down) whose displacement, velocity and acceleration
+    /// along x, y, z are given too (a crane tip, the bridge); repeat for more
+    #[arg(long, value_parser = super::values::named_point, allow_hyphen_values = true)]
+    pub point: Vec<super::values::NamedPoint>,
     /// Also draw the wave and response spectra into this SVG file
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -33,11 +38,13 @@ pub struct MotionsArgs {
 
 pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
+    super::values::distinct_points(&args.point).map_err(anyhow::Error::msg)?;
     let (sea, description) = spectrum(&args.sea)?;
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
     let excitation = loaded.excitation()?;
+    let points: Vec<_> = args.point.iter().map(|p| p.at).collect();
     let result = motions(&MotionsRequest {
         problem: &problem,
         excitation: &excitation,
@@ -45,6 +52,7 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         spectrum: sea,
         g: args.sea.g,
         duration: args.duration,
+        points: &points,
     })
     .with_context(|| path.clone())?;
     notify_named(
@@ -52,13 +60,15 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         &heading_notices(result.mirrored, result.interpolated),
     );
     notify(&result.notices);
+    let names: Vec<&str> = args.point.iter().map(|p| p.name.as_str()).collect();
     let output = MotionsOutput::new(
         &loaded.vessel.name,
         &description,
         args.heading.to_degrees(),
         args.duration,
         &result,
-    );
+    )
+    .with_points(&names, &points, &result.points);
     if let Some(plot) = &args.plot {
         write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }

@@ -58,6 +58,7 @@ pub struct OperabilityArgs {
 
 pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
+    super::values::distinct_points(&args.point).map_err(anyhow::Error::msg)?;
     let limits =
         super::values::resolve_limits(&args.limit, &args.point).map_err(anyhow::Error::msg)?;
     let scatter = read_scatter(&args.scatter)?;

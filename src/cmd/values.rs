@@ -261,6 +261,20 @@ pub fn named_point(text: &str) -> Result<NamedPoint, String> {
     })
 }
 
+/// The `--point`s, refused when two share a name (a limit or a table would
+/// not say which is meant).
+pub fn distinct_points(points: &[NamedPoint]) -> Result<(), String> {
+    for (k, p) in points.iter().enumerate() {
+        if points[..k].iter().any(|q| q.name == p.name) {
+            return Err(format!(
+                "--point: the name '{}' is given twice: expected each point's own name",
+                p.name
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// `--limit QUANTITY=VALUE[UNIT][:STATISTIC]` as written: the quantity's
 /// name (a DOF, or POINT.x|y|z|vx|vy|vz|ax|ay|az), the value in SI (a
 /// rotation's in rad, g as 9.80665 m/s²), its unit's kind and the statistic.

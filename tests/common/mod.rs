@@ -504,6 +504,8 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
                 "9",
                 "--heading",
                 "0",
+                "--point",
+                "crane=10,5,-8",
             ],
             dynamics && has_excitation(text),
         ),

@@ -12,6 +12,7 @@
 //!     wave: vec![1.0],
 //!     response: vec![[0.0; 6]],
 //!     statistics: [stats; 6],
+//!     points: Vec::new(),
 //!     wave_statistics: stats,
 //!     energy_share: 1.0,
 //!     mirrored: false,
@@ -27,7 +28,7 @@
 use crate::output::Table;
 use crate::output::plot::Figure;
 use crate::output::results::{CommandOutput, quantity_table};
-use crate::physics::waves::statistics::{Motions, ResponseStatistics};
+use crate::physics::waves::statistics::{Motions, PointStatistics, ResponseStatistics};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -43,6 +44,181 @@ pub struct MotionsOutput {
     pub duration_s: f64,
     pub summary: MotionsSummary,
     pub rows: Vec<MotionsRow>,
+    /// The points asked for (`--point`), in their order.
+    pub points: Vec<PointMotions>,
+}
+
+/// A point's motion statistics along BODY x, y, z: its displacement
+/// s + θ × r, velocity and acceleration (statistics as for the DOFs).
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct PointMotions {
+    pub name: String,
+    /// BODY axes from CO.
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+    pub x: DisplacementStatistics,
+    pub y: DisplacementStatistics,
+    pub z: DisplacementStatistics,
+    pub vx: VelocityStatistics,
+    pub vy: VelocityStatistics,
+    pub vz: VelocityStatistics,
+    pub ax: AccelerationStatistics,
+    pub ay: AccelerationStatistics,
+    pub az: AccelerationStatistics,
+}
+
+/// A displacement's significant amplitude, RMS, T_z and most probable
+/// largest amplitude.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct DisplacementStatistics {
+    pub significant_m: f64,
+    pub rms_m: f64,
+    #[serde(rename = "Tz_s")]
+    pub tz_s: Option<f64>,
+    pub mpm_m: Option<f64>,
+}
+
+/// A velocity's statistics, as [`DisplacementStatistics`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct VelocityStatistics {
+    pub significant_m_s: f64,
+    pub rms_m_s: f64,
+    #[serde(rename = "Tz_s")]
+    pub tz_s: Option<f64>,
+    pub mpm_m_s: Option<f64>,
+}
+
+/// An acceleration's statistics, as [`DisplacementStatistics`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(deny_unknown_fields)]
+pub struct AccelerationStatistics {
+    pub significant_m_s2: f64,
+    pub rms_m_s2: f64,
+    #[serde(rename = "Tz_s")]
+    pub tz_s: Option<f64>,
+    pub mpm_m_s2: Option<f64>,
+}
+
+/// (significant, RMS, T_z, MPM) of one response.
+type Four = (f64, f64, Option<f64>, Option<f64>);
+
+impl DisplacementStatistics {
+    fn four(&self) -> Four {
+        (self.significant_m, self.rms_m, self.tz_s, self.mpm_m)
+    }
+}
+
+impl VelocityStatistics {
+    fn four(&self) -> Four {
+        (self.significant_m_s, self.rms_m_s, self.tz_s, self.mpm_m_s)
+    }
+}
+
+impl AccelerationStatistics {
+    fn four(&self) -> Four {
+        (
+            self.significant_m_s2,
+            self.rms_m_s2,
+            self.tz_s,
+            self.mpm_m_s2,
+        )
+    }
+}
+
+fn four(s: &ResponseStatistics) -> Four {
+    (
+        s.significant_amplitude,
+        s.rms,
+        s.zero_crossing_period,
+        s.most_probable_maximum,
+    )
+}
+
+impl PointMotions {
+    fn new(name: &str, at: &nalgebra::Vector3<f64>, p: &PointStatistics) -> PointMotions {
+        let d = |s: &ResponseStatistics| {
+            let (significant_m, rms_m, tz_s, mpm_m) = four(s);
+            DisplacementStatistics {
+                significant_m,
+                rms_m,
+                tz_s,
+                mpm_m,
+            }
+        };
+        let v = |s: &ResponseStatistics| {
+            let (significant_m_s, rms_m_s, tz_s, mpm_m_s) = four(s);
+            VelocityStatistics {
+                significant_m_s,
+                rms_m_s,
+                tz_s,
+                mpm_m_s,
+            }
+        };
+        let a = |s: &ResponseStatistics| {
+            let (significant_m_s2, rms_m_s2, tz_s, mpm_m_s2) = four(s);
+            AccelerationStatistics {
+                significant_m_s2,
+                rms_m_s2,
+                tz_s,
+                mpm_m_s2,
+            }
+        };
+        let [dx, dy, dz] = &p.displacement;
+        let [vx, vy, vz] = &p.velocity;
+        let [ax, ay, az] = &p.acceleration;
+        PointMotions {
+            name: name.to_string(),
+            x_m: at.x,
+            y_m: at.y,
+            z_m: at.z,
+            x: d(dx),
+            y: d(dy),
+            z: d(dz),
+            vx: v(vx),
+            vy: v(vy),
+            vz: v(vz),
+            ax: a(ax),
+            ay: a(ay),
+            az: a(az),
+        }
+    }
+
+    /// A table a point: one row a quantity, its unit, and its statistics.
+    fn table(&self, vessel: &str) -> Table {
+        let mut table = Table::new(
+            format!(
+                "{vessel} — point {} at ({}, {}, {}) m",
+                self.name, self.x_m, self.y_m, self.z_m
+            ),
+            &["quantity", "unit", "significant", "rms", "Tz_s", "mpm"],
+        );
+        let rows: [(&str, &str, Four); 9] = [
+            ("x", "m", self.x.four()),
+            ("y", "m", self.y.four()),
+            ("z", "m", self.z.four()),
+            ("vx", "m/s", self.vx.four()),
+            ("vy", "m/s", self.vy.four()),
+            ("vz", "m/s", self.vz.four()),
+            ("ax", "m/s2", self.ax.four()),
+            ("ay", "m/s2", self.ay.four()),
+            ("az", "m/s2", self.az.four()),
+        ];
+        for (quantity, unit, (significant, rms, tz, mpm)) in rows {
+            table.push(vec![
+                quantity.into(),
+                unit.into(),
+                significant.into(),
+                rms.into(),
+                tz.into(),
+                mpm.into(),
+            ]);
+        }
+        table
+    }
 }
 
 /// The sea on the RAOs' frequencies and each DOF's statistics:
@@ -179,7 +355,25 @@ impl MotionsOutput {
                     s_yaw_deg2_s: r[5] * deg * deg,
                 })
                 .collect(),
+            points: Vec::new(),
         }
+    }
+
+    /// The same with the points `names` at `at` (BODY axes from CO) and
+    /// their statistics.
+    pub fn with_points(
+        mut self,
+        names: &[&str],
+        at: &[nalgebra::Vector3<f64>],
+        statistics: &[PointStatistics],
+    ) -> MotionsOutput {
+        self.points = names
+            .iter()
+            .zip(at)
+            .zip(statistics)
+            .map(|((n, r), p)| PointMotions::new(n, r, p))
+            .collect();
+        self
     }
 
     /// The wave spectrum, and the response spectra of the translations and
@@ -224,22 +418,23 @@ impl MotionsOutput {
 
 impl CommandOutput for MotionsOutput {
     fn tables(&self) -> Vec<Table> {
-        vec![
-            quantity_table(
-                format!(
-                    "{} — motions in {}, heading {}°, {} s",
-                    self.vessel, self.sea, self.heading_deg, self.duration_s
-                ),
-                &self.summary,
+        // The points beside the summary, before the spectra's 4000 rows.
+        let mut tables = vec![quantity_table(
+            format!(
+                "{} — motions in {}, heading {}°, {} s",
+                self.vessel, self.sea, self.heading_deg, self.duration_s
             ),
-            Table::of_rows(
-                format!("{} — wave and response spectra", self.vessel),
-                &self.rows,
-            ),
-        ]
+            &self.summary,
+        )];
+        tables.extend(self.points.iter().map(|p| p.table(&self.vessel)));
+        tables.extend(self.csv());
+        tables
     }
 
     fn csv(&self) -> Option<Table> {
-        self.tables().into_iter().nth(1)
+        Some(Table::of_rows(
+            format!("{} — wave and response spectra", self.vessel),
+            &self.rows,
+        ))
     }
 }

@@ -132,6 +132,21 @@ pub struct MotionsRequest<'a> {
     pub g: f64,
     /// s.
     pub duration: f64,
+    /// Points (m, BODY axes from CO) whose motions are asked for too.
+    pub points: &'a [nalgebra::Vector3<f64>],
+}
+
+/// The statistics of a point's motion along x, y and z: its displacement
+/// s_P = s + θ × r ([`super::point_motion`]), velocity iω s_P and
+/// acceleration −ω² s_P, each from its spectrum |·|² S(ω).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointStatistics {
+    /// m.
+    pub displacement: [ResponseStatistics; 3],
+    /// m/s.
+    pub velocity: [ResponseStatistics; 3],
+    /// m/s².
+    pub acceleration: [ResponseStatistics; 3],
 }
 
 /// The motions in a sea state.
@@ -144,6 +159,8 @@ pub struct Motions {
     /// |ξ_i|² S(ω), rotations in rad.
     pub response: Vec<[f64; 6]>,
     pub statistics: [ResponseStatistics; 6],
+    /// Each requested point's, in the request's order.
+    pub points: Vec<PointStatistics>,
     /// The waves' own statistics on the grid (their significant amplitude is
     /// H_s/2 when the grid holds the whole spectrum).
     pub wave_statistics: ResponseStatistics,
@@ -190,6 +207,22 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
         .iter()
         .map(|&w| request.spectrum.density(w, request.g))
         .collect();
+    let points = if request.points.is_empty() {
+        Vec::new()
+    } else {
+        let xi: Vec<ComplexVector6> = omega
+            .iter()
+            .map(|&w| rao_at(&raos.omega, &raos.motion[0], w))
+            .collect::<Option<_>>()
+            .ok_or_else(|| {
+                PhysicsError::NoSolution("the grid left the RAOs' frequencies".into())
+            })?;
+        request
+            .points
+            .iter()
+            .map(|r| point_statistics(&omega, &wave, &xi, r, request.duration))
+            .collect()
+    };
     let [m0, _, m2, m4] = spectral_moments(&omega, &wave);
     let whole = super::spectrum::energy_distribution(&request.spectrum, request.g).total;
     let energy_share = if whole > 0.0 { m0 / whole } else { 0.0 };
@@ -205,12 +238,50 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
         wave,
         response,
         statistics,
+        points,
         wave_statistics: response_statistics(m0, m2, m4, request.duration),
         energy_share,
         mirrored: study.mirrored,
         interpolated: !study.interpolated.is_empty(),
         notices,
     })
+}
+
+/// The statistics of the point at `r` (BODY axes from CO) from the RAOs
+/// `xi` and the wave spectrum `wave` on the grid `omega`: the displacement
+/// s_P = s + θ × r (Fossen 2021, eq. 10.118), its velocity and acceleration
+/// spectra ω² and ω⁴ times the displacement's.
+fn point_statistics(
+    omega: &[f64],
+    wave: &[f64],
+    xi: &[ComplexVector6],
+    r: &nalgebra::Vector3<f64>,
+    duration: f64,
+) -> PointStatistics {
+    let displacement: Vec<[f64; 3]> = xi
+        .iter()
+        .zip(wave)
+        .map(|(x, s)| {
+            let p = super::point_motion(x, r);
+            std::array::from_fn(|a| p[a].norm_sqr() * s)
+        })
+        .collect();
+    let of = |order: i32| -> [ResponseStatistics; 3] {
+        std::array::from_fn(|a| {
+            let column: Vec<f64> = displacement
+                .iter()
+                .zip(omega)
+                .map(|(d, w)| d[a] * w.powi(2 * order))
+                .collect();
+            let [m0, _, m2, m4] = spectral_moments(omega, &column);
+            response_statistics(m0, m2, m4, duration)
+        })
+    };
+    PointStatistics {
+        displacement: of(0),
+        velocity: of(1),
+        acceleration: of(2),
+    }
 }
 
 #[cfg(test)]
