@@ -142,9 +142,19 @@ fn a_points_vertical_acceleration_is_x_omega_squared_times_pitch() {
 
 #[test]
 fn each_cell_of_the_tanker_is_judged_as_motions_judges_it() {
-    // Roll and pitch significant limits in beam seas (90°): each cell's
-    // statistics from `hydro motions` on its own (4000 frequencies against
-    // operability's 1000: cells within 0.5 % of a limit may go either way).
+    judged_as_motions_judges("jonswap");
+}
+
+#[test]
+fn each_cell_of_a_torsethaugen_diagram_is_judged_as_motions_judges_it() {
+    judged_as_motions_judges("torsethaugen");
+}
+
+/// Roll and pitch significant limits in beam seas (90°) on the tanker in
+/// seas of `family`: each cell's statistics from `hydro motions` on its own
+/// (4000 frequencies against operability's 1000: cells within 0.5 % of a
+/// limit may go either way).
+fn judged_as_motions_judges(family: &str) {
     let root = env!("CARGO_MANIFEST_DIR");
     let vessel = format!("{root}/vessels/tanker.toml");
     let scatter = format!("{root}/vessels/scatter-synthetic.csv");
@@ -160,6 +170,8 @@ fn each_cell_of_the_tanker_is_judged_as_motions_judges_it() {
         "roll=4deg",
         "--limit",
         "pitch=1deg",
+        "--type",
+        family,
         "--format",
         "json",
     ]);
@@ -170,12 +182,16 @@ fn each_cell_of_the_tanker_is_judged_as_motions_judges_it() {
     let (mut sure, mut maybe, mut total) = (0.0, 0.0, 0.0);
     for (hs, tp, p) in d.cells() {
         total += p;
+        if p == 0.0 {
+            // It moves neither share.
+            continue;
+        }
         let (hs, tp) = (hs.to_string(), tp.to_string());
         let (code, m, err) = hydro_run(&[
             "motions",
             &vessel,
             "--type",
-            "jonswap",
+            family,
             "--hs",
             &hs,
             "--tp",
@@ -198,13 +214,13 @@ fn each_cell_of_the_tanker_is_judged_as_motions_judges_it() {
     }
     assert!(
         sure / total - 1e-12 <= share && share <= maybe / total + 1e-12,
-        "{} ≤ {share} ≤ {}",
+        "{family}: {} ≤ {share} ≤ {}",
         sure / total,
         maybe / total
     );
     assert!(
         share > 0.1 && share < 0.99,
-        "{share}: the limits should bite"
+        "{family}: {share}: the limits should bite"
     );
 }
 

@@ -353,3 +353,94 @@ fn a_points_motions_are_its_rao_squared_times_the_spectrum_integrated() {
         );
     }
 }
+
+#[test]
+fn torsethaugens_spectrum_is_msss_own() {
+    // MSS's torsetSpectrum under Octave (scripts/mss-torsethaugen.sh,
+    // tests/data/mss/torsethaugen.csv) at six sea states, wind- and
+    // swell-dominated: within 1e-12 of each spectrum's peak at every ω.
+    let text = std::fs::read_to_string("tests/data/mss/torsethaugen.csv").unwrap();
+    // (Hs, Tp) as the file writes them, and MSS's (ω, S) at each.
+    type Case = ((String, String), Vec<(f64, f64)>);
+    let mut cases: Vec<Case> = Vec::new();
+    for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let key = (f[0].to_string(), f[1].to_string());
+        let value = (f[2].parse().unwrap(), f[3].parse().unwrap());
+        match cases.iter_mut().find(|c| c.0 == key) {
+            Some(c) => c.1.push(value),
+            None => cases.push((key, vec![value])),
+        }
+    }
+    assert_eq!(cases.len(), 6);
+    for ((hs, tp), theirs) in &cases {
+        let (code, json, err) = common::hydro_run(&[
+            "spectrum",
+            "--type",
+            "torsethaugen",
+            "--hs",
+            hs,
+            "--tp",
+            tp,
+            "--omegas",
+            "0.05:0.05:3",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        let ours = json["rows"].as_array().unwrap();
+        assert_eq!(ours.len(), theirs.len());
+        let peak = theirs.iter().map(|t| t.1).fold(0.0, f64::max);
+        for (o, (w, s)) in ours.iter().zip(theirs) {
+            assert!((o["omega_rad_s"].as_f64().unwrap() - w).abs() < 1e-12);
+            let d = (o["S_m2_s_per_rad"].as_f64().unwrap() - s).abs();
+            assert!(d < 1e-12 * peak, "Hs {hs}, Tp {tp}, ω {w}: {d:e}");
+        }
+    }
+}
+
+#[test]
+fn torsethaugens_energy_is_hs_squared_over_16_and_peaks_at_tp() {
+    // The model splits H_s² between its parts exactly; the peak enhancement's
+    // normalisation A_γ is a fit, so m₀ is H_s²/16 within its accuracy (4 %
+    // here; measured +0.2 to +3.2 %, as MSS's, which hydro's equals); the
+    // spectrum peaks at 2π/T_p within the grid and the other part's slope
+    // (1 %).
+    for (hs, tp) in [
+        (2.0, 5.0),
+        (4.0, 8.0),
+        (4.0, 16.0),
+        (8.0, 12.0),
+        (12.0, 20.0),
+    ] {
+        let (code, json, err) = common::hydro_run(&[
+            "spectrum",
+            "--type",
+            "torsethaugen",
+            "--hs",
+            &hs.to_string(),
+            "--tp",
+            &tp.to_string(),
+            "--omegas",
+            "0.01:0.0005:8",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        let s = &json["summary"];
+        let m0 = s["m0_m2"].as_f64().unwrap();
+        println!(
+            "Hs {hs} Tp {tp}: m0 {:.4} of Hs²/16, Tp {}",
+            m0 / (hs * hs / 16.0),
+            s["Tp_s"]
+        );
+        assert!(
+            (m0 / (hs * hs / 16.0) - 1.0).abs() < 0.04,
+            "{hs} {tp}: {m0}"
+        );
+        assert!(
+            (s["Tp_s"].as_f64().unwrap() / tp - 1.0).abs() < 0.01,
+            "{hs} {tp}"
+        );
+    }
+}

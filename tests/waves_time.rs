@@ -265,19 +265,86 @@ fn the_tanker_sea_has_its_significant_wave_height_and_says_where_it_lies() {
 }
 
 #[test]
+fn every_family_of_waves_has_its_spectrums_variance() {
+    // Three hours of the tanker's sea in each family `--waves` takes beside
+    // JONSWAP and modified PM: the sample variance of ζ within 3 % of the
+    // spectrum's m₀ over the components' range, that m₀ from `hydro
+    // spectrum` on a fine grid over the same range (whose Torsethaugen is
+    // MSS's to 1e-12, tests/waves_cli.rs).
+    let root = env!("CARGO_MANIFEST_DIR");
+    let vessel = format!("{root}/vessels/tanker.toml");
+    for (waves, family) in [
+        (
+            "torsethaugen:4:12:180",
+            ["--type", "torsethaugen", "--hs", "4", "--tp", "12"].as_slice(),
+        ),
+        ("pm:15:180", &["--type", "pm", "--wind", "15"]),
+        (
+            "jonswap-fetch:15:100000:180",
+            &[
+                "--type",
+                "jonswap-fetch",
+                "--wind",
+                "15",
+                "--fetch",
+                "100000",
+            ],
+        ),
+    ] {
+        let (code, json, err) = hydro_run(&[
+            "simulate",
+            &vessel,
+            "--waves",
+            waves,
+            "--duration",
+            "3h",
+            "--restoring",
+            "linear",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, Some(0), "{waves}: {err}");
+        let sea = &json["sea"];
+        let (lo, hi) = (
+            sea["omega_min_rad_s"].as_f64().unwrap(),
+            sea["omega_max_rad_s"].as_f64().unwrap(),
+        );
+        let grid = format!("{lo}:{}:{hi}", (hi - lo) / 20_000.0);
+        let mut args = vec!["spectrum", "--omegas", &grid, "--format", "json"];
+        args.extend_from_slice(family);
+        let (code, spectrum, err) = hydro_run(&args);
+        assert_eq!(code, Some(0), "{waves}: {err}");
+        let m0 = spectrum["summary"]["m0_m2"].as_f64().unwrap();
+        let sd = simulate_summary(&json, "wave", "std_dev_m");
+        println!("{waves}: variance {:.4} of m0", sd * sd / m0);
+        assert!(
+            (sd * sd / m0 - 1.0).abs() < 0.03,
+            "{waves}: {} against {m0}",
+            sd * sd
+        );
+    }
+}
+
+#[test]
 fn bad_seas_are_refused_in_one_line() {
     let root = env!("CARGO_MANIFEST_DIR");
     let tanker = format!("{root}/vessels/tanker.toml");
     let barge = format!("{root}/vessels/box-barge.toml");
     for (args, expected) in [
-        (vec!["--waves", "jonswap:4:10"], "FAMILY:HS:TP:HEADING"),
+        (vec!["--waves", "jonswap:4:10"], "jonswap:HS:TP:HEADING"),
         (
             vec!["--waves", "bretschneider:4:10:180"],
-            "FAMILY: expected jonswap or modified-pm",
+            "FAMILY: expected jonswap, modified-pm, torsethaugen, pm or jonswap-fetch",
         ),
+        (vec!["--waves", "pm:15"], "pm:WIND:HEADING"),
+        (vec!["--waves", "jonswap-fetch:15:-3:180"], "FETCH:"),
+        (vec!["--waves", "torsethaugen:4:0:180"], "TP:"),
         (vec!["--waves", "jonswap:-4:10:180"], "HS:"),
         (vec!["--waves", "jonswap:4:10:180:30"], "GAMMA:"),
-        (vec!["--waves", "modified-pm:4:10:180:3"], "takes no GAMMA"),
+        (
+            vec!["--waves", "modified-pm:4:10:180:3"],
+            "modified-pm:HS:TP:HEADING",
+        ),
         (
             vec!["--waves", "jonswap:4:10:180", "--components", "0"],
             "--components",

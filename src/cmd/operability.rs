@@ -18,6 +18,8 @@ pub enum ScatterFamily {
     Jonswap,
     /// Modified Pierson–Moskowitz by Hs and Tp or Tz
     ModifiedPm,
+    /// Torsethaugen's two-peaked wind sea and swell by Hs and Tp
+    Torsethaugen,
 }
 
 #[derive(Args)]
@@ -66,6 +68,7 @@ pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
     let family = match args.family {
         ScatterFamily::Jonswap => Family::Jonswap { gamma: args.gamma },
         ScatterFamily::ModifiedPm => Family::ModifiedPm,
+        ScatterFamily::Torsethaugen => Family::Torsethaugen,
     };
     let seas = scatter
         .cells()
@@ -99,11 +102,7 @@ pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
     })
     .with_context(|| path.clone())?;
     notify_named(&path, &study.notices);
-    let family_text = match family {
-        Family::Jonswap { gamma: Some(g) } => format!("JONSWAP, γ {g}"),
-        Family::Jonswap { gamma: None } => "JONSWAP, γ by DNV".into(),
-        Family::ModifiedPm => "modified PM".into(),
-    };
+    let family_text = hydro::output::results::operability::describe_family(family);
     let output = OperabilityOutput::new(
         &loaded.vessel.name,
         &scatter_name,

@@ -55,12 +55,15 @@ pub struct SimulateArgs {
     /// sway, heave in N; roll, pitch, yaw in N·m; ω in rad/s)
     #[arg(long, value_name = "DOF:F:OMEGA", value_parser = super::values::harmonic_force)]
     pub force: Option<super::values::HarmonicForce>,
-    /// A long-crested irregular sea FAMILY:HS:TP:HEADING[:GAMMA]: jonswap
-    /// (γ DNV's from Tp/√Hs unless given) or modified-pm, Hs in m, Tp in s,
-    /// the heading in degrees (180 head seas); its first-order excitation
-    /// from the hydrodynamic data's (WAMIT .3, VERES .re8). A and B are
-    /// taken at the spectrum's peak unless --omega or --cummins
-    #[arg(long, value_name = "FAMILY:HS:TP:HEADING", value_parser = super::values::wave_sea, conflicts_with = "force")]
+    /// A long-crested irregular sea FAMILY:…:HEADING: jonswap:HS:TP:HEADING[:GAMMA]
+    /// (γ DNV's from Tp/√Hs unless given), modified-pm:HS:TP:HEADING,
+    /// torsethaugen:HS:TP:HEADING, pm:WIND:HEADING (wind at 19.5 m, m/s) or
+    /// jonswap-fetch:WIND:FETCH:HEADING (wind at 10 m, fetch in m); Hs in m,
+    /// Tp in s, the heading in degrees (180 head seas); its first-order
+    /// excitation from the hydrodynamic data's (WAMIT .3, VERES .re8, NEMOH,
+    /// Capytaine). A and B are taken at the spectrum's peak unless --omega or
+    /// --cummins
+    #[arg(long, value_name = "FAMILY:…:HEADING", value_parser = super::values::wave_sea, conflicts_with = "force")]
     pub waves: Option<super::values::WaveSea>,
     /// The seed of the sea's random frequencies and phases: the same seed,
     /// the same sea

@@ -20,6 +20,8 @@ pub enum Family {
     Jonswap,
     /// JONSWAP by the wind speed at 10 m and the fetch: --wind, --fetch
     JonswapFetch,
+    /// Torsethaugen's two-peaked wind sea and swell: --hs, --tp
+    Torsethaugen,
 }
 
 /// A sea state's spectrum and its parameters (also `hydro motions`').
@@ -106,6 +108,10 @@ pub fn spectrum(args: &SeaArgs) -> anyhow::Result<(Spectrum, String)> {
         Family::JonswapFetch => Spectrum::JonswapFetch {
             wind_speed: needed(args.wind, "wind", "jonswap-fetch")?,
             fetch: needed(args.fetch, "fetch", "jonswap-fetch")?,
+        },
+        Family::Torsethaugen => Spectrum::Torsethaugen {
+            hs: needed(args.hs, "hs", "torsethaugen")?,
+            tp: needed(args.tp, "tp", "torsethaugen")?,
         },
     };
     Ok((spectrum, describe(&spectrum)))

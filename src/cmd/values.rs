@@ -187,9 +187,11 @@ pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
     })
 }
 
-/// `--waves FAMILY:HS:TP:HEADING[:GAMMA]`: a long-crested sea of a
-/// spectrum family (jonswap, γ DNV's unless given; modified-pm), its Hs (m),
-/// peak period Tp (s) and heading (deg).
+/// `--waves FAMILY:…:HEADING`: a long-crested sea of a spectrum family and
+/// its heading (deg): `jonswap:HS:TP:HEADING[:GAMMA]` (γ DNV's unless
+/// given), `modified-pm:HS:TP:HEADING`, `torsethaugen:HS:TP:HEADING`,
+/// `pm:WIND:HEADING` (Pierson–Moskowitz by the wind at 19.5 m) and
+/// `jonswap-fetch:WIND:FETCH:HEADING` (the wind at 10 m, the fetch in m).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WaveSea {
     pub spectrum: hydro::physics::waves::spectrum::Spectrum,
@@ -200,32 +202,58 @@ pub struct WaveSea {
 pub fn wave_sea(text: &str) -> Result<WaveSea, String> {
     use hydro::physics::waves::spectrum::{Period, Spectrum};
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
-    let usage = "expected FAMILY:HS:TP:HEADING (jonswap:4:10:180, modified-pm:4:10:180; jonswap may end in :GAMMA)";
-    let (family, numbers) = match parts.split_first() {
-        Some((family, rest)) if rest.len() == 3 || rest.len() == 4 => (*family, rest),
-        _ => return Err(format!("{usage}, got '{}'", super::cut(text))),
+    let usage = "expected FAMILY:…:HEADING: jonswap:HS:TP:HEADING[:GAMMA], modified-pm:HS:TP:HEADING, torsethaugen:HS:TP:HEADING, pm:WIND:HEADING or jonswap-fetch:WIND:FETCH:HEADING";
+    let Some((family, numbers)) = parts.split_first() else {
+        return Err(usage.into());
     };
-    let hs = positive(numbers[0]).map_err(|e| format!("HS: {e}"))?;
-    let tp = seconds(numbers[1]).map_err(|e| format!("TP: {e}"))?;
-    let heading = heading(numbers[2]).map_err(|e| format!("HEADING: {e}"))?;
-    let gamma = numbers
-        .get(3)
-        .map(|g| within(g, 1.0, 20.0, "a peak enhancement γ from 1 to 20"))
-        .transpose()
-        .map_err(|e| format!("GAMMA: {e}"))?;
-    let spectrum = match family {
-        "jonswap" => Spectrum::Jonswap { hs, tp, gamma },
-        "modified-pm" if gamma.is_none() => Spectrum::ModifiedPm {
-            hs,
-            period: Period::Modal(tp),
-        },
-        "modified-pm" => return Err("modified-pm takes no GAMMA".into()),
+    let counts: &[usize] = match *family {
+        "jonswap" => &[3, 4],
+        "modified-pm" | "torsethaugen" | "jonswap-fetch" => &[3],
+        "pm" => &[2],
         other => {
             return Err(format!(
-                "FAMILY: expected jonswap or modified-pm, got '{}'",
+                "FAMILY: expected jonswap, modified-pm, torsethaugen, pm or jonswap-fetch, got '{}'",
                 super::cut(other)
             ));
         }
+    };
+    if !counts.contains(&numbers.len()) {
+        return Err(format!("{usage}, got '{}'", super::cut(text)));
+    }
+    let heading_at = if *family == "jonswap" {
+        2
+    } else {
+        numbers.len() - 1
+    };
+    let heading = heading(numbers[heading_at]).map_err(|e| format!("HEADING: {e}"))?;
+    let hs = || positive(numbers[0]).map_err(|e| format!("HS: {e}"));
+    let tp = || seconds(numbers[1]).map_err(|e| format!("TP: {e}"));
+    let wind = || positive(numbers[0]).map_err(|e| format!("WIND: {e}"));
+    let spectrum = match *family {
+        "jonswap" => Spectrum::Jonswap {
+            hs: hs()?,
+            tp: tp()?,
+            gamma: numbers
+                .get(3)
+                .map(|g| within(g, 1.0, 20.0, "a peak enhancement γ from 1 to 20"))
+                .transpose()
+                .map_err(|e| format!("GAMMA: {e}"))?,
+        },
+        "modified-pm" => Spectrum::ModifiedPm {
+            hs: hs()?,
+            period: Period::Modal(tp()?),
+        },
+        "torsethaugen" => Spectrum::Torsethaugen {
+            hs: hs()?,
+            tp: tp()?,
+        },
+        "pm" => Spectrum::PiersonMoskowitz {
+            wind_speed: wind()?,
+        },
+        _ => Spectrum::JonswapFetch {
+            wind_speed: wind()?,
+            fetch: positive(numbers[1]).map_err(|e| format!("FETCH: {e}"))?,
+        },
     };
     Ok(WaveSea { spectrum, heading })
 }

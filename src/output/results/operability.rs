@@ -28,6 +28,16 @@ use crate::physics::waves::operability::{Limit, Operability, Quantity, Statistic
 use schemars::JsonSchema;
 use serde::Serialize;
 
+/// The spectrum family of a scatter diagram's cells in words.
+pub fn describe_family(family: crate::physics::waves::operability::Family) -> String {
+    use crate::physics::waves::operability::Family;
+    match family {
+        Family::Jonswap { gamma: Some(g) } => format!("JONSWAP, γ {g}"),
+        Family::Jonswap { gamma: None } => "JONSWAP, γ by DNV".into(),
+        Family::ModifiedPm => "modified PM".into(),
+        Family::Torsethaugen => "Torsethaugen".into(),
+    }
+}
 /// What `hydro operability` prints.
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]

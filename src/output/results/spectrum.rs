@@ -42,6 +42,7 @@ pub fn describe(spectrum: &Spectrum) -> String {
         Spectrum::JonswapFetch { wind_speed, fetch } => {
             format!("JONSWAP, U10 {wind_speed} m/s, fetch {fetch} m")
         }
+        Spectrum::Torsethaugen { hs, tp } => format!("Torsethaugen, Hs {hs} m, Tp {tp} s"),
     }
 }
 

@@ -44,6 +44,7 @@ pub mod operability;
 mod rao;
 pub mod spectrum;
 pub mod statistics;
+pub mod torsethaugen;
 
 pub use dispersion::wave_number;
 pub use excitation::{Excitation, is_port_starboard_symmetric};

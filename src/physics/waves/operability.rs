@@ -85,6 +85,8 @@ pub enum Family {
         gamma: Option<f64>,
     },
     ModifiedPm,
+    /// Torsethaugen's wind sea and swell by H_s and T_p.
+    Torsethaugen,
 }
 
 impl Family {
@@ -95,12 +97,15 @@ impl Family {
             (Family::Jonswap { gamma }, Period::Modal(tp)) => {
                 Ok(Spectrum::Jonswap { hs, tp, gamma })
             }
-            (Family::Jonswap { .. }, _) => Err(PhysicsError::InvalidValue {
-                what: "scatter diagram period".into(),
-                expected: "Tp for a JONSWAP sea (a Tz diagram takes the modified PM spectrum)"
-                    .into(),
-                got: "another period".into(),
-            }),
+            (Family::Torsethaugen, Period::Modal(tp)) => Ok(Spectrum::Torsethaugen { hs, tp }),
+            (Family::Jonswap { .. } | Family::Torsethaugen, _) => {
+                Err(PhysicsError::InvalidValue {
+                    what: "scatter diagram period".into(),
+                    expected: "Tp for a JONSWAP or Torsethaugen sea (a Tz diagram takes the modified PM spectrum)"
+                        .into(),
+                    got: "another period".into(),
+                })
+            }
             (Family::ModifiedPm, period) => Ok(Spectrum::ModifiedPm { hs, period }),
         }
     }

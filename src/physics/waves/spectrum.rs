@@ -44,6 +44,9 @@ pub enum Spectrum {
     /// al. 1973, in Ochi 1998 §4.3): x̃ = gF/U², ω₀ = 2π·3.5 (g/U) x̃^−0.33,
     /// α = 0.076 x̃^−0.22, γ = 3.3, S = α g² ω⁻⁵ exp(−(5/4)(ω₀/ω)⁴) γ^r.
     JonswapFetch { wind_speed: f64, fetch: f64 },
+    /// Torsethaugen's two-peaked spectrum of wind sea and swell by H_s and
+    /// the peak period T_p (Torsethaugen 1996; [`super::torsethaugen`]).
+    Torsethaugen { hs: f64, tp: f64 },
 }
 
 /// The period that sets a modified PM spectrum.
@@ -121,6 +124,7 @@ impl Spectrum {
             Spectrum::JonswapFetch { wind_speed, fetch } => {
                 positive("wind speed", wind_speed).and(positive("fetch", fetch))
             }
+            Spectrum::Torsethaugen { hs, tp } => positive("Hs", hs).and(positive("Tp", tp)),
         }
     }
 
@@ -160,6 +164,9 @@ impl Spectrum {
                     * omega.powi(-5)
                     * (-1.25 * (w0 / omega).powi(4)).exp()
                     * peak(3.3, w0)
+            }
+            Spectrum::Torsethaugen { hs, tp } => {
+                super::torsethaugen::Torsethaugen::new(hs, tp, g).density(omega)
             }
         }
     }
