@@ -444,3 +444,97 @@ fn torsethaugens_energy_is_hs_squared_over_16_and_peaks_at_tp() {
         );
     }
 }
+
+#[test]
+fn a_narrow_spreading_tends_to_the_long_crested_sea_and_a_broad_one_rolls_her() {
+    // Head seas on the tanker: with s = 300 (the narrowest taken, its
+    // spread σ ≈ √(2/(s + 1)) = 4.7°) heave and pitch within 2 % of the
+    // long-crested sea's (measured 0.3 and 0.8 %); with s = 1
+    // the waves from the beam roll her, where head seas do not (their
+    // roll is the data's round-off).
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "motions",
+            "vessels/tanker.toml",
+            "--type",
+            "jonswap",
+            "--hs",
+            "4",
+            "--tp",
+            "10",
+            "--heading",
+            "180",
+            "--format",
+            "json",
+            "-q",
+        ];
+        args.extend_from_slice(extra);
+        let (code, json, err) = common::hydro_run(&args);
+        assert_eq!(code, Some(0), "{err}");
+        json
+    };
+    let long = run(&[]);
+    let narrow = run(&["--spreading", "300"]);
+    let broad = run(&["--spreading", "1"]);
+    assert_eq!(long["spreading_s"], serde_json::Value::Null);
+    assert_eq!(narrow["spreading_s"], 300.0);
+    for key in ["heave_significant_m", "pitch_significant_deg"] {
+        let (a, b) = (
+            narrow["summary"][key].as_f64().unwrap(),
+            long["summary"][key].as_f64().unwrap(),
+        );
+        assert!((a / b - 1.0).abs() < 0.02, "{key}: {a} vs {b}");
+    }
+    let roll = |j: &serde_json::Value| j["summary"]["roll_significant_deg"].as_f64().unwrap();
+    assert!(
+        roll(&long) < 1e-6 && roll(&broad) > 0.5,
+        "{} {}",
+        roll(&long),
+        roll(&broad)
+    );
+    // Data that do not go round the circle, and exponents out of range.
+    for (args, expected) in [
+        (
+            vec![
+                "motions",
+                "vessels/sphere-nemoh.toml",
+                "--heading",
+                "0",
+                "--spreading",
+                "2",
+            ],
+            "whole circle",
+        ),
+        (
+            vec![
+                "motions",
+                "vessels/tanker.toml",
+                "--heading",
+                "0",
+                "--spreading",
+                "0",
+            ],
+            "--spreading",
+        ),
+        (
+            vec![
+                "motions",
+                "vessels/tanker.toml",
+                "--heading",
+                "0",
+                "--spreading",
+                "400",
+            ],
+            "--spreading",
+        ),
+    ] {
+        let mut args = args;
+        args.extend_from_slice(&["--type", "jonswap", "--hs", "4", "--tp", "10"]);
+        let (code, _, err) = common::hydro_run(&args);
+        assert_eq!(code, Some(2), "{err}");
+        assert!(
+            err.contains(expected) && err.trim().lines().count() == 1,
+            "{err}"
+        );
+    }
+}

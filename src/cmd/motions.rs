@@ -20,6 +20,11 @@ pub struct MotionsArgs {
     /// starboard (0 following, 180 head seas)
     #[arg(long, value_parser = super::values::heading, allow_hyphen_values = true)]
     pub heading: f64,
+    /// A short-crested sea: the waves' directions spread about the heading
+    /// by cos-2s with this exponent s (D(θ) ∝ cos^2s(θ/2); 1–2 a wind sea,
+    /// 15–75 swell); needs the excitation round the circle of headings
+    #[arg(long, value_parser = super::values::spreading)]
+    pub spreading: Option<f64>,
     /// Duration of the sea state for the most probable maximum: seconds, or
     /// with a unit (3h, 20min)
     #[arg(long, default_value = "3h", value_parser = super::values::duration)]
@@ -53,6 +58,7 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         g: args.sea.g,
         duration: args.duration,
         points: &points,
+        spreading: args.spreading,
     })
     .with_context(|| path.clone())?;
     notify_named(
@@ -65,6 +71,7 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         &loaded.vessel.name,
         &description,
         args.heading.to_degrees(),
+        args.spreading,
         args.duration,
         &result,
     )

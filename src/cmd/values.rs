@@ -51,6 +51,17 @@ pub fn frequency(text: &str) -> Result<f64, String> {
     within(text, 1e-6, 1e4, "a frequency in rad/s from 1e-6 to 1e4")
 }
 
+/// A cos-2s spreading exponent s (1 broad, 15 or more for swell).
+pub fn spreading(text: &str) -> Result<f64, String> {
+    use hydro::physics::waves::spreading::LARGEST_S;
+    within(
+        text,
+        f64::MIN_POSITIVE,
+        LARGEST_S,
+        &format!("a cos-2s exponent s above 0 and at most {LARGEST_S}"),
+    )
+}
+
 /// A wave heading in degrees from −360 to 360, as radians in [0, 2π).
 pub fn heading(text: &str) -> Result<f64, String> {
     let degrees = within(text, -360.0, 360.0, "a heading in degrees from -360 to 360")?;

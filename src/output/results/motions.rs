@@ -19,7 +19,7 @@
 //!     interpolated: false,
 //!     notices: Vec::new(),
 //! };
-//! let json = serde_json::to_value(MotionsOutput::new("buoy", "sea", 180.0, 10_800.0, &motions)).unwrap();
+//! let json = serde_json::to_value(MotionsOutput::new("buoy", "sea", 180.0, None, 10_800.0, &motions)).unwrap();
 //! assert_eq!(json["summary"]["heave_significant_m"], 2.0);
 //! // Rotations in degrees: √1 rad is 57.3°.
 //! assert!((json["summary"]["roll_rms_deg"].as_f64().unwrap() - 1f64.to_degrees()).abs() < 1e-12);
@@ -39,8 +39,12 @@ pub struct MotionsOutput {
     pub vessel: String,
     /// The spectrum and its parameters, as asked for.
     pub sea: String,
-    /// Direction the waves travel, from the bow towards starboard.
+    /// Direction the waves travel, from the bow towards starboard (the mean
+    /// direction of a short-crested sea).
     pub heading_deg: f64,
+    /// The cos-2s spreading exponent of a short-crested sea; `null`
+    /// long-crested.
+    pub spreading_s: Option<f64>,
     pub duration_s: f64,
     pub summary: MotionsSummary,
     pub rows: Vec<MotionsRow>,
@@ -291,6 +295,7 @@ impl MotionsOutput {
         vessel: &str,
         sea: &str,
         heading_deg: f64,
+        spreading_s: Option<f64>,
         duration_s: f64,
         m: &Motions,
     ) -> MotionsOutput {
@@ -311,6 +316,7 @@ impl MotionsOutput {
             vessel: vessel.to_string(),
             sea: sea.to_string(),
             heading_deg,
+            spreading_s,
             duration_s,
             summary: MotionsSummary {
                 hs_m: 2.0 * m.wave_statistics.significant_amplitude,
@@ -376,6 +382,12 @@ impl MotionsOutput {
         self
     }
 
+    /// ", cos-2s spreading s = …" of a short-crested sea, else nothing.
+    fn spread(&self) -> String {
+        self.spreading_s
+            .map_or(String::new(), |s| format!(", cos-2s spreading s = {s}"))
+    }
+
     /// The wave spectrum, and the response spectra of the translations and
     /// of the rotations, over the frequencies where the waves hold energy
     /// (S above 1 % of its peak: the responses are products with it).
@@ -388,8 +400,11 @@ impl MotionsOutput {
         let table = &Table::of_rows("", rows);
         Figure::of_table(
             &format!(
-                "{} in {}, heading {}°",
-                self.vessel, self.sea, self.heading_deg
+                "{} in {}, heading {}°{}",
+                self.vessel,
+                self.sea,
+                self.heading_deg,
+                self.spread()
             ),
             table,
             ("omega_rad_s", "wave frequency ω (rad/s)"),
@@ -421,8 +436,12 @@ impl CommandOutput for MotionsOutput {
         // The points beside the summary, before the spectra's 4000 rows.
         let mut tables = vec![quantity_table(
             format!(
-                "{} — motions in {}, heading {}°, {} s",
-                self.vessel, self.sea, self.heading_deg, self.duration_s
+                "{} — motions in {}, heading {}°{}, {} s",
+                self.vessel,
+                self.sea,
+                self.heading_deg,
+                self.spread(),
+                self.duration_s
             ),
             &self.summary,
         )];

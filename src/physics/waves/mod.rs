@@ -43,6 +43,7 @@ pub mod irregular;
 pub mod operability;
 mod rao;
 pub mod spectrum;
+pub mod spreading;
 pub mod statistics;
 pub mod torsethaugen;
 

@@ -134,6 +134,9 @@ pub struct MotionsRequest<'a> {
     pub duration: f64,
     /// Points (m, BODY axes from CO) whose motions are asked for too.
     pub points: &'a [nalgebra::Vector3<f64>],
+    /// The cos-2s spreading exponent s of a short-crested sea
+    /// ([`super::spreading::cos_2s`]); `None` long-crested.
+    pub spreading: Option<f64>,
 }
 
 /// The statistics of a point's motion along x, y and z: its displacement
@@ -176,15 +179,38 @@ pub struct Motions {
 /// Points of the uniform grid the response spectra are integrated on.
 const GRID_POINTS: usize = 4000;
 
-/// The response spectra and statistics of `request` (long-crested waves):
-/// the RAOs at the data's frequencies ([`super::rao_study`]), interpolated
-/// ([`rao_at`]) onto a uniform grid of 4000 points over them, times S(ω).
+/// The mean heading's directions and their weights: the heading alone, or
+/// spread by cos-2s of exponent `s` ([`super::spreading::cos_2s`]).
+fn directions(heading: f64, spreading: Option<f64>) -> Result<Vec<(f64, f64)>, PhysicsError> {
+    let full_turn = 2.0 * std::f64::consts::PI;
+    Ok(match spreading {
+        None => vec![(heading.rem_euclid(full_turn), 1.0)],
+        Some(s) => super::spreading::cos_2s(s)?
+            .into_iter()
+            .map(|(theta, w)| ((heading + theta).rem_euclid(full_turn), w))
+            .collect(),
+    })
+}
+
+/// The response spectra and statistics of `request`: the RAOs at the data's
+/// frequencies ([`super::rao_study`]) at the mean heading, or at each of its
+/// spread directions, interpolated ([`rao_at`]) onto a uniform grid of 4000
+/// points over them; S_ξ(ω) = S(ω) Σ_j D(θ_j) Δθ |ξ(ω, β + θ_j)|² (long-
+/// crested: the one direction's |ξ|² S).
 pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
+    let directions = directions(request.heading, request.spreading)?;
+    let headings: Vec<f64> = directions.iter().map(|d| d.0).collect();
     let study = super::rao_study(&super::RaoRequest {
         problem: request.problem,
         excitation: request.excitation,
-        headings: Some(&[request.heading]),
+        headings: Some(&headings),
         omegas: None,
+    })
+    .map_err(|e| match (request.spreading, e) {
+        (Some(_), PhysicsError::InvalidValue { expected, got, .. }) => PhysicsError::NoSolution(
+            format!("a short-crested sea spreads round the whole circle of headings: {got} lies outside the excitation's ({expected})"),
+        ),
+        (_, e) => e,
     })?;
     let raos = &study.raos;
     let (lo, hi) = (raos.omega[0], raos.omega[raos.omega.len() - 1]);
@@ -193,36 +219,82 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
             "the RAOs have one frequency: no spectrum can be integrated over them".into(),
         ));
     }
+    // Each heading's weight (the study's headings are sorted).
+    let weights: Vec<f64> = raos
+        .headings
+        .iter()
+        .map(|h| {
+            directions
+                .iter()
+                .filter(|d| (d.0 - h).abs() < 1e-9)
+                .map(|d| d.1)
+                .sum()
+        })
+        .collect();
     let omega: Vec<f64> = (0..GRID_POINTS)
         .map(|k| lo + (hi - lo) * k as f64 / (GRID_POINTS - 1) as f64)
         .collect();
-    let (response, statistics) = response_spectra(
-        &request.spectrum,
-        request.g,
-        (&raos.omega, &raos.motion[0]),
-        &omega,
-        request.duration,
-    )?;
     let wave: Vec<f64> = omega
         .iter()
         .map(|&w| request.spectrum.density(w, request.g))
         .collect();
-    let points = if request.points.is_empty() {
-        Vec::new()
-    } else {
-        let xi: Vec<ComplexVector6> = omega
-            .iter()
-            .map(|&w| rao_at(&raos.omega, &raos.motion[0], w))
-            .collect::<Option<_>>()
-            .ok_or_else(|| {
-                PhysicsError::NoSolution("the grid left the RAOs' frequencies".into())
-            })?;
-        request
-            .points
-            .iter()
-            .map(|r| point_statistics(&omega, &wave, &xi, r, request.duration))
+    let xi: Vec<Vec<ComplexVector6>> = raos
+        .motion
+        .iter()
+        .map(|row| {
+            omega
+                .iter()
+                .map(|&w| rao_at(&raos.omega, row, w))
+                .collect::<Option<Vec<_>>>()
+                .ok_or_else(|| {
+                    PhysicsError::NoSolution("the grid left the RAOs' frequencies".into())
+                })
+        })
+        .collect::<Result<_, _>>()?;
+    // Σ_h w_h f(ξ_h(ω_k)) S(ω_k) on the grid.
+    let spread = |f: &dyn Fn(&ComplexVector6) -> f64| -> Vec<f64> {
+        (0..omega.len())
+            .map(|k| {
+                xi.iter()
+                    .zip(&weights)
+                    .map(|(row, w)| w * f(&row[k]))
+                    .sum::<f64>()
+                    * wave[k]
+            })
             .collect()
     };
+    let columns: Vec<Vec<f64>> = (0..6).map(|i| spread(&|x| x[i].norm_sqr())).collect();
+    let response: Vec<[f64; 6]> = (0..omega.len())
+        .map(|k| std::array::from_fn(|i| columns[i][k]))
+        .collect();
+    let stats = |column: &[f64]| {
+        let [m0, _, m2, m4] = spectral_moments(&omega, column);
+        response_statistics(m0, m2, m4, request.duration)
+    };
+    let statistics = std::array::from_fn(|i| stats(&columns[i]));
+    let points = request
+        .points
+        .iter()
+        .map(|r| {
+            let displacement: [Vec<f64>; 3] =
+                std::array::from_fn(|a| spread(&|x| super::point_motion(x, r)[a].norm_sqr()));
+            let of = |order: i32| -> [ResponseStatistics; 3] {
+                std::array::from_fn(|a| {
+                    let column: Vec<f64> = displacement[a]
+                        .iter()
+                        .zip(&omega)
+                        .map(|(d, w)| d * w.powi(2 * order))
+                        .collect();
+                    stats(&column)
+                })
+            };
+            PointStatistics {
+                displacement: of(0),
+                velocity: of(1),
+                acceleration: of(2),
+            }
+        })
+        .collect();
     let [m0, _, m2, m4] = spectral_moments(&omega, &wave);
     let whole = super::spectrum::energy_distribution(&request.spectrum, request.g).total;
     let energy_share = if whole > 0.0 { m0 / whole } else { 0.0 };
@@ -245,43 +317,6 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
         interpolated: !study.interpolated.is_empty(),
         notices,
     })
-}
-
-/// The statistics of the point at `r` (BODY axes from CO) from the RAOs
-/// `xi` and the wave spectrum `wave` on the grid `omega`: the displacement
-/// s_P = s + θ × r (Fossen 2021, eq. 10.118), its velocity and acceleration
-/// spectra ω² and ω⁴ times the displacement's.
-fn point_statistics(
-    omega: &[f64],
-    wave: &[f64],
-    xi: &[ComplexVector6],
-    r: &nalgebra::Vector3<f64>,
-    duration: f64,
-) -> PointStatistics {
-    let displacement: Vec<[f64; 3]> = xi
-        .iter()
-        .zip(wave)
-        .map(|(x, s)| {
-            let p = super::point_motion(x, r);
-            std::array::from_fn(|a| p[a].norm_sqr() * s)
-        })
-        .collect();
-    let of = |order: i32| -> [ResponseStatistics; 3] {
-        std::array::from_fn(|a| {
-            let column: Vec<f64> = displacement
-                .iter()
-                .zip(omega)
-                .map(|(d, w)| d[a] * w.powi(2 * order))
-                .collect();
-            let [m0, _, m2, m4] = spectral_moments(omega, &column);
-            response_statistics(m0, m2, m4, duration)
-        })
-    };
-    PointStatistics {
-        displacement: of(0),
-        velocity: of(1),
-        acceleration: of(2),
-    }
 }
 
 #[cfg(test)]
@@ -316,6 +351,76 @@ mod tests {
         let mid = rao_at(&table, &[a, b], 1.5).unwrap();
         assert_eq!(mid[0], Complex::new(0.5, 0.5));
         assert!(rao_at(&table, &[a, b], 2.5).is_none());
+    }
+
+    #[test]
+    fn a_spread_sea_weighs_each_direction_by_cos_2s() {
+        // A diagonal body excited by X₁ = cos β, X₂ = sin β, X₃ = 1 (data
+        // every 1°, so that no heading is interpolated): about β = 0 the
+        // spread variances are the long-crested surge's times E[cos² θ] =
+        // (1 + E[cos 2θ])/2, sway's E[sin² θ] times surge's, heave's the
+        // same, with E[cos 2θ] = s(s − 1)/((s + 1)(s + 2)) (1e-10).
+        use crate::physics::added_mass::AddedMass;
+        use crate::physics::periods::OscillationProblem;
+        use nalgebra::Matrix6;
+        let problem = OscillationProblem {
+            restoring: Matrix6::identity() * 4.0,
+            rigid_body_mass: Matrix6::identity(),
+            added_mass: AddedMass::Constant {
+                added_mass: Matrix6::zeros(),
+                damping: Matrix6::identity() * 0.5,
+            },
+            external_damping: Matrix6::zeros(),
+        };
+        let omega: Vec<f64> = (0..60).map(|k| 0.2 + 0.05 * k as f64).collect();
+        let headings: Vec<f64> = (0..360).map(|d| (d as f64).to_radians()).collect();
+        let force = headings
+            .iter()
+            .map(|b| {
+                let mut x = ComplexVector6::zeros();
+                x[0] = Complex::new(b.cos(), 0.0);
+                x[1] = Complex::new(b.sin(), 0.0);
+                x[2] = Complex::new(1.0, 0.0);
+                vec![x; omega.len()]
+            })
+            .collect();
+        let excitation = super::super::Excitation::new(omega, headings, force).unwrap();
+        let run = |spreading: Option<f64>| {
+            motions(&MotionsRequest {
+                problem: &problem,
+                excitation: &excitation,
+                heading: 0.0,
+                spectrum: Spectrum::Jonswap {
+                    hs: 2.0,
+                    tp: 3.0,
+                    gamma: Some(3.3),
+                },
+                g: 9.81,
+                duration: 10_800.0,
+                points: &[],
+                spreading,
+            })
+            .unwrap()
+        };
+        let long = run(None);
+        for s in [1.0, 2.0, 10.0] {
+            let spread = run(Some(s));
+            let cos2 = s * (s - 1.0) / ((s + 1.0) * (s + 2.0));
+            let m0 = |m: &Motions, i: usize| m.statistics[i].m0;
+            let surge = long.statistics[0].m0;
+            assert!(
+                (m0(&spread, 0) / surge - (1.0 + cos2) / 2.0).abs() < 1e-10,
+                "s {s}"
+            );
+            assert!(
+                (m0(&spread, 1) / surge - (1.0 - cos2) / 2.0).abs() < 1e-10,
+                "s {s}"
+            );
+            assert!(
+                (m0(&spread, 2) / long.statistics[2].m0 - 1.0).abs() < 1e-10,
+                "s {s}"
+            );
+        }
     }
 
     #[test]
