@@ -146,3 +146,100 @@ fn each_bodys_mass_and_hydrostatics_are_the_run_logs() {
         }
     }
 }
+
+/// The rows of a WAMIT numeric file (`.1`, `.3`, `.hst`) as numbers, title
+/// lines left out.
+fn rows(path: &str) -> Vec<Vec<f64>> {
+    let number = |t: &str| t.replace(['D', 'd'], "E").parse::<f64>();
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            l.split_whitespace()
+                .map(number)
+                .collect::<Result<Vec<f64>, _>>()
+                .ok()
+        })
+        .filter(|v| !v.is_empty())
+        .collect()
+}
+
+#[test]
+fn each_bodys_heave_rao_is_its_own_excitation_over_its_own_impedance() {
+    // A second computation from the run's own rows: an axisymmetric body's
+    // heave couples to nothing but round-off of its mesh, so with the other
+    // body fixed ξ₃ =
+    // X₃/(C₃₃ − ω²(m + A₃₃) + iωB₃₃), from mode h = 6(k − 1) + 3 of the `.1`
+    // (A = ρĀ, B = ρωB̄), `.hst` (C = ρgC̄) and `.3` (X = ρgX̄, BETA 0), ξ
+    // turned over for BODY's z down. hydro's heave RAO at heading 0 (the
+    // full 6 × 6 solve) equals it within 1e-3 of its largest at every period:
+    // what the one-DOF solve leaves out is the mesh's small couplings
+    // (A₃₁/A₃₃ = 4e-5 against a surge of 1.1 m/m at 0.02 rad/s).
+    use hydro::physics::waves::Complex;
+    let (rho, g) = (1000.0, 9.81);
+    for (k, mass) in [(1usize, 725833.0), (2, 886687.0)] {
+        let h = 6.0 * (k as f64 - 1.0) + 3.0;
+        let one = rows("vessels/wecsim/rm3/rm3.1");
+        let three = rows("vessels/wecsim/rm3/rm3.3");
+        let c = rows("vessels/wecsim/rm3/rm3.hst")
+            .into_iter()
+            .find(|v| v.len() == 3 && v[0] == h && v[1] == h)
+            .unwrap()[2]
+            * rho
+            * g;
+        let ours_json = {
+            let vessel = format!("vessels/rm3-body{k}.toml");
+            let (code, json, err) =
+                common::hydro_run(&["rao", &vessel, "--heading", "0", "--format", "json", "-q"]);
+            assert_eq!(code, Some(0), "{err}");
+            json
+        };
+        let ours = ours_json["rows"].as_array().unwrap();
+        let mut expected = Vec::new();
+        for r in ours {
+            let w = r["omega_rad_s"].as_f64().unwrap();
+            let near = |v: &Vec<f64>| (2.0 * std::f64::consts::PI / v[0] / w - 1.0).abs() < 1e-6;
+            let ab = one
+                .iter()
+                .find(|v| v.len() == 5 && v[0] > 0.0 && v[1] == h && v[2] == h && near(v))
+                .unwrap();
+            let x = three
+                .iter()
+                .find(|v| v.len() == 7 && v[1] == 0.0 && v[2] == h && near(v))
+                .unwrap();
+            let z = Complex::new(c - w * w * (mass + rho * ab[3]), w * rho * w * ab[4]);
+            expected.push(-Complex::new(x[5], x[6]) * rho * g / z);
+        }
+        let largest = expected.iter().map(|x| x.norm()).fold(0.0, f64::max);
+        let worst = ours
+            .iter()
+            .zip(&expected)
+            .map(|(r, e)| {
+                let o = Complex::from_polar(
+                    r["heave_m_per_m"].as_f64().unwrap(),
+                    r["heave_phase_deg"].as_f64().unwrap().to_radians(),
+                );
+                (o - e).norm() / largest
+            })
+            .fold(0.0, f64::max);
+        println!(
+            "body {k}: {} periods, worst {worst:.1e} of the largest",
+            ours.len()
+        );
+        assert!(ours.len() > 200 && worst < 1e-3, "body {k}: {worst:e}");
+    }
+    // Without a body the run's modes 7 … 12 are refused, asking for one.
+    let text = std::fs::read_to_string("vessels/wecsim/rm3/rm3.3").unwrap();
+    let e = hydro::input::hydrodynamic::wamit_excitation::parse_excitation(
+        std::path::Path::new("rm3.3"),
+        &text,
+        (rho, g, 1.0),
+        None,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("hydrodynamics.body") && e.contains("rm3.3:"),
+        "{e}"
+    );
+}

@@ -233,11 +233,16 @@ fn exercise_vessel(loaded: &LoadedVessel) {
     }
 }
 
-/// Loads a vessel file and, when it loads, runs everything that applies to it.
+/// Loads a vessel file and, when it loads, runs everything that applies to
+/// it; a run's wave excitation that does not read is its error (read on
+/// demand, it must name its file too).
 fn load_and_exercise(path: &Path) -> Result<(), String> {
     let l = load_vessel(path).map_err(|e| e.to_string())?;
     exercise_vessel(&l);
-    Ok(())
+    match &l.excitation_source {
+        Some(_) => l.excitation().map(|_| ()).map_err(|e| e.to_string()),
+        None => Ok(()),
+    }
 }
 
 fn exercise_mesh(m: &Mesh) {
@@ -558,12 +563,13 @@ fn mutated_capytaine_dataset() {
     );
 }
 
-/// WEC-Sim's two-body RM3 run, body 1: each case rewrites the `.1` or `.hst`.
+/// WEC-Sim's two-body RM3 run, body 1: each case rewrites the `.1`, `.hst`
+/// or `.3`.
 #[test]
 fn mutated_multi_body_run() {
-    for (k, ext) in ["1", "hst"].iter().enumerate() {
+    for (k, ext) in ["1", "hst", "3"].iter().enumerate() {
         let dir = tempfile::tempdir().unwrap();
-        for e in ["1", "hst"] {
+        for e in ["1", "hst", "3"] {
             std::fs::copy(
                 root().join(format!("vessels/wecsim/rm3/rm3.{e}")),
                 dir.path().join(format!("rm3.{e}")),
@@ -733,7 +739,7 @@ fn copy_dir(from: &Path, to: &Path) {
 fn wamit_campaign(ext: &str, salt: u64) {
     for (vessel, stem) in [("tanker", "tanker"), ("semisub", "semisub")] {
         let dir = tempfile::tempdir().unwrap();
-        for e in ["1", "hst", "frc", "out"] {
+        for e in ["1", "hst", "frc", "out", "3"] {
             std::fs::copy(
                 root().join(format!("vessels/mss/{stem}/{stem}.{e}")),
                 dir.path().join(format!("{stem}.{e}")),
@@ -781,6 +787,11 @@ fn mutated_wamit_frc() {
 #[test]
 fn mutated_wamit_out() {
     wamit_campaign("out", 14);
+}
+
+#[test]
+fn mutated_wamit_excitation() {
+    wamit_campaign("3", 15);
 }
 
 #[test]

@@ -577,58 +577,70 @@ fn the_spheres_heave_excitation_tends_to_its_waterplane_stiffness() {
 }
 
 #[test]
-fn nemoh_and_capytaine_give_the_sphere_the_same_excitation() {
-    // The same sphere solved by Capytaine (its dataset, whose reading gives
-    // Capytaine's own post_pro.rao to 5e-16: tests/capytaine.rs) and by
-    // NEMOH on another mesh, each read in its own conventions: surge, heave
-    // and pitch within 1 % of each DOF's largest up to 2 rad/s. Above that
-    // lies the floating hemisphere's first irregular frequency (k R ≈ 2.57,
-    // ω ≈ 2.25 rad/s), where each mesh has its own spurious peak.
-    let nemoh = load_vessel(Path::new("vessels/sphere-nemoh.toml"))
-        .unwrap()
-        .excitation()
-        .unwrap();
-    let capytaine = load_vessel(Path::new("vessels/sphere-capytaine.toml"))
-        .unwrap()
-        .excitation()
-        .unwrap();
-    assert_eq!(
-        (nemoh.headings.clone(), capytaine.headings.clone()),
-        (vec![0.0], vec![0.0])
-    );
-    let mut worst = [0.0f64; 6];
-    let mut compared = 0;
-    for i in [0, 2, 4] {
-        let largest = capytaine.force[0]
-            .iter()
-            .map(|x| x[i].norm())
-            .fold(0.0, f64::max);
-        for (k, w) in capytaine
-            .omega
-            .iter()
-            .enumerate()
-            .filter(|(_, w)| **w <= 2.0)
-        {
-            let j = nemoh
+fn nemoh_wamit_and_capytaine_give_the_sphere_the_same_excitation() {
+    // The same sphere solved by three codes on three meshes, each read in its
+    // own conventions: Capytaine's dataset (whose reading gives Capytaine's
+    // own post_pro.rao to 5e-16: tests/capytaine.rs), NEMOH's
+    // ExcitationForce.tec and WAMIT's .3 (moments about its XBODY, 2 m down,
+    // moved to CO): surge and heave within 1 % of each one's largest up to
+    // 2 rad/s; pitch, which about the sphere's centre (CO) is only what the
+    // facets leave (the pressure passes through the centre: its largest is
+    // 1e-4 of X₁ R), within 1e-4 of X₁ R, its physical scale. Above that lies the floating hemisphere's first
+    // irregular frequency (k R ≈ 2.57, ω ≈ 2.25 rad/s), where each mesh has
+    // its own spurious peak.
+    let read = |vessel: &str| {
+        load_vessel(Path::new(vessel))
+            .unwrap()
+            .excitation()
+            .unwrap()
+    };
+    let capytaine = read("vessels/sphere-capytaine.toml");
+    assert_eq!(capytaine.headings, vec![0.0]);
+    for vessel in ["vessels/sphere-nemoh.toml", "vessels/sphere-wamit.toml"] {
+        let other = read(vessel);
+        assert_eq!(other.headings, vec![0.0], "{vessel}");
+        let mut worst = [0.0f64; 6];
+        let mut compared = 0;
+        let largest = |i: usize| {
+            capytaine.force[0]
+                .iter()
+                .map(|x| x[i].norm())
+                .fold(0.0, f64::max)
+        };
+        for i in [0, 2, 4] {
+            let scale = if i == 4 { largest(0) * 5.0 } else { largest(i) };
+            for (k, w) in capytaine
                 .omega
                 .iter()
-                .position(|v| (v / w - 1.0).abs() < 1e-6)
-                .unwrap();
-            let d = (nemoh.force[0][j][i] - capytaine.force[0][k][i]).norm() / largest;
-            worst[i] = worst[i].max(d);
-            compared += 1;
+                .enumerate()
+                .filter(|(_, w)| **w <= 2.0)
+            {
+                let j = other
+                    .omega
+                    .iter()
+                    .position(|v| (v / w - 1.0).abs() < 1e-6)
+                    .unwrap_or_else(|| panic!("{vessel}: no ω = {w}"));
+                let d = (other.force[0][j][i] - capytaine.force[0][k][i]).norm() / scale;
+                worst[i] = worst[i].max(d);
+                compared += 1;
+            }
         }
-    }
-    println!(
-        "{} frequencies; surge {:.2e}, heave {:.2e}, pitch {:.2e}",
-        compared / 3,
-        worst[0],
-        worst[2],
-        worst[4]
-    );
-    assert!(compared / 3 > 90, "{compared}");
-    for i in [0, 2, 4] {
-        assert!(worst[i] < 0.01, "DOF {}: {:.2e}", i + 1, worst[i]);
+        println!(
+            "{vessel}: {} frequencies; surge {:.2e}, heave {:.2e}, pitch {:.2e} of X1 R",
+            compared / 3,
+            worst[0],
+            worst[2],
+            worst[4]
+        );
+        assert!(compared / 3 > 90, "{compared}");
+        for (i, limit) in [(0, 0.01), (2, 0.01), (4, 1e-4)] {
+            assert!(
+                worst[i] < limit,
+                "{vessel}: DOF {}: {:.2e}",
+                i + 1,
+                worst[i]
+            );
+        }
     }
 }
 

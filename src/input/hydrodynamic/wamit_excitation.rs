@@ -14,7 +14,7 @@
 //!
 //! // Heave and pitch at a period of 2π s in waves travelling along +x.
 //! let text = "  6.283185E+00  0.0  3  2.0  0.0  2.0  0.0\n  6.283185E+00  0.0  5  3.0  90.0  0.0  3.0\n";
-//! let x = parse_excitation(Path::new("run.3"), text, 1025.0, 9.81, 1.0).unwrap();
+//! let x = parse_excitation(Path::new("run.3"), text, (1025.0, 9.81, 1.0), None).unwrap();
 //! assert!((x.omega[0] - 1.0).abs() < 1e-6);
 //! let rho_g = 1025.0 * 9.81;
 //! // z up in WAMIT, down in BODY axes: heave and pitch change sign.
@@ -40,6 +40,8 @@ pub struct ExcitationFile {
     pub ulen: f64,
     /// The run's body origin from CO (BODY axes, m).
     pub origin: Vector3<f64>,
+    /// Body k (1-based) of a multi-body run: its modes 6(k − 1) + 1 … 6k.
+    pub body: Option<usize>,
     /// The run's positive frequencies (its `.1`'s, rad/s): the excitation
     /// of the same run has the same.
     pub run_omega: Vec<f64>,
@@ -49,7 +51,8 @@ impl ExcitationFile {
     /// The excitation, dimensional, in BODY axes about CO.
     pub fn read(&self) -> Result<Excitation, InputError> {
         let text = read_text(&self.path)?;
-        let about_origin = parse_excitation(&self.path, &text, self.rho, self.g, self.ulen)?;
+        let about_origin =
+            parse_excitation(&self.path, &text, (self.rho, self.g, self.ulen), self.body)?;
         let same = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
         let matches = about_origin.omega.len() == self.run_omega.len()
             && about_origin
@@ -61,8 +64,9 @@ impl ExcitationFile {
             return Err(InputError::new(
                 &self.path,
                 format!(
-                    "has {} periods where the run's .1 has {}, or other ones: is it cut short, or from another run?",
+                    "has {} periods where the run's {} has {}, or other ones: is it cut short, or from another run?",
                     about_origin.omega.len(),
+                    self.path.with_extension("1").display(),
                     self.run_omega.len()
                 ),
             ));
@@ -91,16 +95,17 @@ type Rows = BTreeMap<(u64, u64), [Option<(Complex<f64>, usize)>; 6]>;
 const TO_BODY: [f64; 6] = [1.0, -1.0, -1.0, 1.0, -1.0, -1.0];
 
 /// Reads a `.2` or `.3` file into dimensional excitation in BODY axes (ρ, g
-/// and the length scale L given). Every period must have every heading and
-/// the same DOFs (a DOF WAMIT did not write is zero); a row twice, a
+/// and the length scale L given), of body k's modes 6(k − 1) + 1 … 6k when
+/// `body` is k (a multi-body run; without it a mode above 6 is refused,
+/// asking for `hydrodynamics.body`). Every period must have every heading
+/// and the same DOFs (a DOF WAMIT did not write is zero); a row twice, a
 /// negative period, a heading outside −360°…360° or a short row is refused
 /// with its line.
 pub fn parse_excitation(
     path: &Path,
     text: &str,
-    rho: f64,
-    g: f64,
-    ulen: f64,
+    (rho, g, ulen): (f64, f64, f64),
+    body: Option<usize>,
 ) -> Result<Excitation, InputError> {
     let mut rows = Rows::new();
     let mut periods: Vec<f64> = Vec::new();
@@ -110,8 +115,13 @@ pub fn parse_excitation(
         if raw.trim().is_empty() {
             continue;
         }
-        let values =
-            numbers(raw).map_err(|(field, token)| field_error(path, line_no, field, &token))?;
+        let values = match numbers(raw) {
+            Ok(v) => v,
+            // A title line before the rows (WAMIT's "WAMIT Numeric Output --
+            // Filename …", NUMHDR = 1).
+            Err(_) if rows.is_empty() => continue,
+            Err((field, token)) => return Err(field_error(path, line_no, field, &token)),
+        };
         if values.len() != 7 {
             return Err(InputError::new(
                 path,
@@ -136,7 +146,7 @@ pub fn parse_excitation(
                     .at_line(line_no),
             );
         }
-        let Some(dof) = dof_index(path, line_no, values[2], None)? else {
+        let Some(dof) = dof_index(path, line_no, values[2], body)? else {
             continue;
         };
         if !periods.contains(&period) {
@@ -258,7 +268,7 @@ mod tests {
 ";
 
     fn parse(text: &str) -> Result<Excitation, InputError> {
-        parse_excitation(Path::new("run.3"), text, 1.0, 1.0, 1.0)
+        parse_excitation(Path::new("run.3"), text, (1.0, 1.0, 1.0), None)
     }
 
     #[test]

@@ -147,7 +147,7 @@ fn read_wamit_files(
         stiffness,
     } = body_from_control(frc, &frc_path, env, &summary, &out_path, volume, &mut notes)?;
     let table = wamit::dimensional_table(&coefficients, rho, ulen);
-    let excitation = excitation_beside(&stem, (rho, g, ulen), &table.omega);
+    let excitation = excitation_beside(&stem, (rho, g, ulen), &table.omega, None);
     let origin = summary.body_origin.map(|o| (out_path.clone(), o));
     let run = HydrodynamicRun {
         rho,
@@ -273,6 +273,7 @@ fn excitation_beside(
     stem: &Path,
     (rho, g, ulen): (f64, f64, f64),
     table_omega: &[f64],
+    body: Option<usize>,
 ) -> super::ExcitationSource {
     let path = PathBuf::from(format!("{}.3", stem.display()));
     if !path.exists() {
@@ -284,6 +285,7 @@ fn excitation_beside(
         g,
         ulen,
         origin: Vector3::zeros(),
+        body,
         run_omega: table_omega.iter().copied().filter(|&w| w > 0.0).collect(),
     })
 }
@@ -444,11 +446,7 @@ fn coefficients_only(
         None => (None, None, None, None),
     };
     let mass = mrb.map(|m| m[(0, 0)]);
-    // Body k of a multi-body run: its excitation rows are not picked out yet.
-    let excitation = match body {
-        None => excitation_beside(stem, (rho, g, 1.0), &table.omega),
-        Some(_) => super::ExcitationSource::NotRead("WAMIT multi-body"),
-    };
+    let excitation = excitation_beside(stem, (rho, g, 1.0), &table.omega, body);
     Ok(HydrodynamicRun {
         rho,
         g,
