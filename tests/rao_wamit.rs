@@ -129,22 +129,117 @@ fn tanker_copy(excitation: Option<&dyn Fn(&str) -> String>) -> tempfile::TempDir
 
 #[test]
 fn a_damaged_excitation_file_stops_rao_only() {
-    // Cut at a period's end (half the file: 29 of the 58 periods) and in the
-    // middle of a row: `rao` says which, naming the file (and the line); the
-    // commands that do not need the excitation do not read it.
-    let at_period: &dyn Fn(&str) -> String = &|t: &str| t[..t.len() / 2].to_string();
+    // Cut in the middle of a row: `rao` says so, naming the file and the
+    // line; the commands that do not need the excitation do not read it.
     let in_row: &dyn Fn(&str) -> String = &|t: &str| t[..t.len() / 2 + 40].to_string();
-    for (cut, says) in [(at_period, "cut short"), (in_row, "expected 7 columns")] {
-        let dir = tanker_copy(Some(cut));
+    let dir = tanker_copy(Some(in_row));
+    let vessel = dir.path().join("tanker.toml");
+    let vessel = vessel.to_str().unwrap();
+    let (code, _, err) = common::hydro_run(&["rao", vessel]);
+    assert_eq!(code, Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("tanker.3") && err.contains("expected 7 columns"),
+        "{err}"
+    );
+    let (code, _, err) = common::hydro_run(&["periods", vessel, "-q"]);
+    assert_eq!(code, Some(0), "{err}");
+}
+
+/// `rao` of a tanker copy at head seas as (ω, JSON row), and its stderr.
+fn head_sea_raos(vessel: &str) -> (Vec<(f64, serde_json::Value)>, String) {
+    let (code, json, err) =
+        common::hydro_run(&["rao", vessel, "--heading", "180", "--format", "json"]);
+    assert_eq!(code, Some(0), "{err}");
+    let rows = json["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| (r["omega_rad_s"].as_f64().unwrap(), r.clone()))
+        .collect();
+    (rows, err)
+}
+
+#[test]
+fn an_excitation_on_other_frequencies_than_a_and_b_is_met_inside_their_range() {
+    // The tanker's .3 (58 periods, as its .1): (1) cut to its first 29
+    // periods, (2) every other period and the first period's rows again at 0.5 s,
+    // outside the .1's 1.05–164 s, (3) every period 1 % shorter. Each is
+    // solved where A and B are known, with a note; at the .1's own
+    // frequencies the RAOs are the whole file's exactly; outside, left out.
+    let full = head_sea_raos("vessels/tanker.toml").0;
+    let periods: Vec<String> = {
+        let text = std::fs::read_to_string("vessels/mss/tanker/tanker.3").unwrap();
+        let mut p: Vec<String> = Vec::new();
+        for l in text.lines() {
+            let first = l.split_whitespace().next().unwrap().to_string();
+            if p.last() != Some(&first) {
+                p.push(first);
+            }
+        }
+        p
+    };
+    assert_eq!(periods.len(), 58);
+    let keep_periods = |keep: &dyn Fn(usize) -> bool, t: &str| -> String {
+        t.lines()
+            .filter(|l| {
+                let first = l.split_whitespace().next().unwrap();
+                keep(periods.iter().position(|p| p == first).unwrap())
+            })
+            .map(|l| format!("{l}\n"))
+            .collect()
+    };
+    let first_half: &dyn Fn(&str) -> String = &|t| keep_periods(&|k| k < 29, t);
+    let every_other: &dyn Fn(&str) -> String = &|t| {
+        let mut s = keep_periods(&|k| k % 2 == 0, t);
+        // The first period's rows again at 0.5 s: shorter than any the .1
+        // holds.
+        for l in t
+            .lines()
+            .filter(|l| l.trim_start().starts_with("0.105000E+01"))
+        {
+            s += &l.replacen("0.105000E+01", "0.500000E+00", 1);
+            s += "\n";
+        }
+        s
+    };
+    for (change, rows, says) in [
+        (
+            first_half,
+            29,
+            "holds 29 of the added mass and damping's 58",
+        ),
+        (every_other, 29, "lie outside the added mass and damping's"),
+    ] {
+        let dir = tanker_copy(Some(change));
         let vessel = dir.path().join("tanker.toml");
-        let vessel = vessel.to_str().unwrap();
-        let (code, _, err) = common::hydro_run(&["rao", vessel]);
-        assert_eq!(code, Some(2), "{err}");
-        assert_eq!(err.trim().lines().count(), 1, "{err}");
-        assert!(err.contains("tanker.3") && err.contains(says), "{err}");
-        let (code, _, err) = common::hydro_run(&["periods", vessel, "-q"]);
-        assert_eq!(code, Some(0), "{err}");
+        let (ours, err) = head_sea_raos(vessel.to_str().unwrap());
+        assert!(err.contains(says), "{err}");
+        assert_eq!(ours.len(), rows, "{err}");
+        for (w, row) in &ours {
+            let (_, whole) = full.iter().find(|(v, _)| v == w).expect("a .1 frequency");
+            assert_eq!(row, whole, "ω {w}");
+        }
     }
+    let shorter: &dyn Fn(&str) -> String = &|t| {
+        t.lines()
+            .map(|l| {
+                let (p, rest) = l.trim_start().split_once(' ').unwrap();
+                format!("{:E} {rest}\n", p.parse::<f64>().unwrap() * 0.99)
+            })
+            .collect()
+    };
+    let dir = tanker_copy(Some(shorter));
+    let vessel = dir.path().join("tanker.toml");
+    let (ours, err) = head_sea_raos(vessel.to_str().unwrap());
+    assert!(err.contains("A and B are interpolated there"), "{err}");
+    // The shortest period, 1 % beyond the .1's 1.05 s, is left out (the
+    // longest stays inside: the .1 holds A at ω = 0).
+    assert!(
+        err.contains("1 of the excitation's 58 frequencies lie outside"),
+        "{err}"
+    );
+    assert_eq!(ours.len(), 57);
 }
 
 #[test]
@@ -359,4 +454,36 @@ fn headings_asked_in_any_order_give_the_same_rows_in_increasing_heading() {
         .collect();
     assert_eq!(headings.len(), 21);
     assert!(headings.windows(2).all(|w| w[0] <= w[1]), "{headings:?}");
+}
+
+#[test]
+fn in_long_waves_a_free_ship_heaves_with_the_water_and_pitches_with_its_slope() {
+    // ω → 0: the hull follows the surface, heave → ζ (BODY z down: amplitude
+    // 1, phase 180°) and pitch → the wave slope k ζ, k = ω²/g, leading the
+    // crest at CO by 90° in head seas (the bow rises ahead of the crest). At
+    // the tanker's longest period (164 s, k L = 0.045): heave within 1e-3,
+    // pitch within 1 % and 2°; the semi-submersible's heave at 100 s too.
+    let lowest = |vessel: &str| {
+        let (code, json, err) =
+            common::hydro_run(&["rao", vessel, "--heading", "180", "--format", "json", "-q"]);
+        assert_eq!(code, Some(0), "{err}");
+        json["rows"][0].clone()
+    };
+    let r = lowest("vessels/tanker.toml");
+    let w = r["omega_rad_s"].as_f64().unwrap();
+    let f = |k: &str| r[k].as_f64().unwrap();
+    assert!((f("heave_m_per_m") - 1.0).abs() < 1e-3, "{r}");
+    assert!((f("heave_phase_deg").abs() - 180.0).abs() < 0.1, "{r}");
+    let slope = (w * w / 9.81).to_degrees();
+    assert!(
+        (f("pitch_deg_per_m") / slope - 1.0).abs() < 0.01,
+        "{} vs {slope}",
+        f("pitch_deg_per_m")
+    );
+    assert!((f("pitch_phase_deg") - 90.0).abs() < 2.0, "{r}");
+    let s = lowest("vessels/semisub.toml");
+    assert!(
+        (s["heave_m_per_m"].as_f64().unwrap() - 1.0).abs() < 1e-3,
+        "{s}"
+    );
 }

@@ -330,7 +330,7 @@ fn rao_in(dir: &Path) -> std::process::Output {
 
 #[test]
 fn a_missing_or_damaged_re8_is_named_and_periods_still_run() {
-    let cases: [(Change, &str); 4] = [
+    let cases: [(Change, &str); 3] = [
         (
             None,
             "it is read from mss/supply/input.re8, which does not exist",
@@ -348,10 +348,6 @@ fn a_missing_or_damaged_re8_is_named_and_periods_still_run() {
                 )
             }),
             "input.re8: LCG 6 m, VCG 7.3000002 m, T 6 m, where the .re7 has 5.3859196, 7.3000002, 6",
-        ),
-        (
-            Some(&|t: &str| t.replace("  0.2094395", "  0.2100000")),
-            "input.re8: has 36 frequencies where the .re7 has 36, or other ones",
         ),
     ];
     for (change, expected) in cases {
@@ -373,4 +369,16 @@ fn a_missing_or_damaged_re8_is_named_and_periods_still_run() {
             .unwrap();
         assert!(periods.status.success());
     }
+}
+
+#[test]
+fn an_re8_on_another_frequency_than_the_re7_is_solved_with_a_note() {
+    // One frequency moved (0.2094 → 0.2100 rad/s): A and B are interpolated
+    // there, with a note; the RAOs at the others are the whole file's.
+    let moved: Change = Some(&|t: &str| t.replace("  0.2094395", "  0.2100000"));
+    let dir = supply_copy(moved);
+    let out = rao_in(dir.path());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("1 of the excitation's 36 frequencies are not"), "{stderr}");
 }

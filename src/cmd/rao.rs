@@ -52,6 +52,7 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
         omegas: args.omegas.as_ref().map(|r| r.0.as_slice()),
     })
     .with_context(|| path.clone())?;
+    super::notify_named(&path, &study.notices);
     if !study.interpolated.is_empty() {
         let list: Vec<String> = study
             .interpolated

@@ -482,7 +482,6 @@ fn run_of(
                 files,
                 moment_point: *parts.point,
                 wave_point: parts.wave_point,
-                run_omega: radiation.omega.clone(),
             }),
             Err(why) => super::ExcitationSource::Absent(why),
         },

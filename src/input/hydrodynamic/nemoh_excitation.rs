@@ -155,8 +155,6 @@ pub struct NemohExcitationFiles {
     pub moment_point: Vector3<f64>,
     /// XEFF, YEFF (m, NEMOH axes): where the incident wave's crest is at t = 0.
     pub wave_point: (f64, f64),
-    /// The run's frequencies (its RadiationCoefficients.tec's, rad/s).
-    pub run_omega: Vec<f64>,
 }
 
 impl NemohExcitationFiles {
@@ -169,19 +167,14 @@ impl NemohExcitationFiles {
             .collect::<Result<Vec<_>, _>>()?;
         let (first_path, first) = &tables[0];
         for (p, t) in &tables {
-            let same = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
-            let matches = t.omega.len() == self.run_omega.len()
-                && t.omega
-                    .iter()
-                    .zip(&self.run_omega)
-                    .all(|(a, b)| same(*a, *b));
-            if !matches {
+            if t.omega != first.omega {
                 return Err(InputError::new(
                     p,
                     format!(
-                        "has {} frequencies where RadiationCoefficients.tec has {}, or other ones: is it from another run?",
+                        "has {} frequencies where {} has {}, or other ones: expected the parts of one run",
                         t.omega.len(),
-                        self.run_omega.len()
+                        first_path.display(),
+                        first.omega.len()
                     ),
                 ));
             }
@@ -293,7 +286,6 @@ mod tests {
             files: vec![path],
             moment_point: Vector3::zeros(),
             wave_point: (0.0, 0.0),
-            run_omega: vec![0.5],
         };
         let x = files.read().unwrap();
         // beta 90° (towards NEMOH's +y, port) is 270° in BODY axes.
@@ -303,20 +295,9 @@ mod tests {
         assert!((x.force[0][0][2] + Complex::new(1.0, 0.0)).norm() < 1e-12);
         let off = NemohExcitationFiles {
             wave_point: (1.0, 0.0),
-            ..files.clone()
-        };
-        assert!(off.read().unwrap_err().to_string().contains("XEFF"));
-        let other = NemohExcitationFiles {
-            run_omega: vec![0.6],
             ..files
         };
-        assert!(
-            other
-                .read()
-                .unwrap_err()
-                .to_string()
-                .contains("another run")
-        );
+        assert!(off.read().unwrap_err().to_string().contains("XEFF"));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

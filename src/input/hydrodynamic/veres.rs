@@ -281,7 +281,6 @@ pub(crate) fn read_veres(
             lcg: r.lcg,
             vcg: r.vcg,
             draught: r.draught,
-            run_omega: r.omega.clone(),
         })
     } else {
         ExcitationSource::Missing(re8_path)

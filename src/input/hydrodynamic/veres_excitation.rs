@@ -222,8 +222,6 @@ pub struct Re8File {
     pub lcg: f64,
     pub vcg: f64,
     pub draught: f64,
-    /// The `.re7`'s frequencies (rad/s).
-    pub run_omega: Vec<f64>,
 }
 
 impl Re8File {
@@ -253,22 +251,8 @@ impl Re8File {
                 ),
             ));
         }
-        let omega = &r.excitation.omega;
-        if omega.len() != self.run_omega.len()
-            || omega
-                .iter()
-                .zip(&self.run_omega)
-                .any(|(a, b)| !same(*a, *b))
-        {
-            return Err(InputError::new(
-                &self.path,
-                format!(
-                    "has {} frequencies where the .re7 has {}, or other ones: is it from another run?",
-                    omega.len(),
-                    self.run_omega.len()
-                ),
-            ));
-        }
+        // Other frequencies than the .re7's are met in the RAO solve
+        // (`on_common_frequencies`): interpolated inside, left out outside.
         // The motions' reference point from CO in BODY axes (x forward, z
         // down); the run's own g gives the wave number its phases used.
         let (xmtn, zmtn) = r.reference;

@@ -42,9 +42,6 @@ pub struct ExcitationFile {
     pub origin: Vector3<f64>,
     /// Body k (1-based) of a multi-body run: its modes 6(k − 1) + 1 … 6k.
     pub body: Option<usize>,
-    /// The run's positive frequencies (its `.1`'s, rad/s): the excitation
-    /// of the same run has the same.
-    pub run_omega: Vec<f64>,
 }
 
 impl ExcitationFile {
@@ -53,24 +50,8 @@ impl ExcitationFile {
         let text = read_text(&self.path)?;
         let about_origin =
             parse_excitation(&self.path, &text, (self.rho, self.g, self.ulen), self.body)?;
-        let same = |a: f64, b: f64| (a - b).abs() <= 1e-6 * a.abs().max(b.abs());
-        let matches = about_origin.omega.len() == self.run_omega.len()
-            && about_origin
-                .omega
-                .iter()
-                .zip(&self.run_omega)
-                .all(|(a, b)| same(*a, *b));
-        if !matches {
-            return Err(InputError::new(
-                &self.path,
-                format!(
-                    "has {} periods where the run's {} has {}, or other ones: is it cut short, or from another run?",
-                    about_origin.omega.len(),
-                    self.path.with_extension("1").display(),
-                    self.run_omega.len()
-                ),
-            ));
-        }
+        // Other frequencies than the .1's are met in the RAO solve
+        // (`on_common_frequencies`): interpolated inside, left out outside.
         if self.origin.x != 0.0 || self.origin.y != 0.0 {
             return Err(InputError::new(
                 &self.path,
@@ -118,8 +99,9 @@ pub fn parse_excitation(
         let values = match numbers(raw) {
             Ok(v) => v,
             // A title line before the rows (WAMIT's "WAMIT Numeric Output --
-            // Filename …", NUMHDR = 1).
-            Err(_) if rows.is_empty() => continue,
+            // Filename …", NUMHDR = 1): a word, not a number (NaN, 1e400), in
+            // its first field.
+            Err((1, token)) if rows.is_empty() && token.parse::<f64>().is_err() => continue,
             Err((field, token)) => return Err(field_error(path, line_no, field, &token)),
         };
         if values.len() != 7 {

@@ -147,7 +147,7 @@ fn read_wamit_files(
         stiffness,
     } = body_from_control(frc, &frc_path, env, &summary, &out_path, volume, &mut notes)?;
     let table = wamit::dimensional_table(&coefficients, rho, ulen);
-    let excitation = excitation_beside(&stem, (rho, g, ulen), &table.omega, None);
+    let excitation = excitation_beside(&stem, (rho, g, ulen), None);
     let origin = summary.body_origin.map(|o| (out_path.clone(), o));
     let run = HydrodynamicRun {
         rho,
@@ -272,7 +272,6 @@ fn body_from_control(
 fn excitation_beside(
     stem: &Path,
     (rho, g, ulen): (f64, f64, f64),
-    table_omega: &[f64],
     body: Option<usize>,
 ) -> super::ExcitationSource {
     let path = PathBuf::from(format!("{}.3", stem.display()));
@@ -286,7 +285,6 @@ fn excitation_beside(
         ulen,
         origin: Vector3::zeros(),
         body,
-        run_omega: table_omega.iter().copied().filter(|&w| w > 0.0).collect(),
     })
 }
 
@@ -446,7 +444,7 @@ fn coefficients_only(
         None => (None, None, None, None),
     };
     let mass = mrb.map(|m| m[(0, 0)]);
-    let excitation = excitation_beside(stem, (rho, g, 1.0), &table.omega, body);
+    let excitation = excitation_beside(stem, (rho, g, 1.0), body);
     Ok(HydrodynamicRun {
         rho,
         g,

@@ -351,7 +351,11 @@ pub fn operability(request: &OperabilityRequest) -> Result<Operability, PhysicsE
             tally(result, request, transfer, (&w0, &w2), share);
         }
     }
-    let mut notices = super::heading_notices(study.mirrored, !study.interpolated.is_empty());
+    let mut notices = study.notices.clone();
+    notices.extend(super::heading_notices(
+        study.mirrored,
+        !study.interpolated.is_empty(),
+    ));
     if short / total > 0.01 {
         notices.push(Notice::Warning(format!(
             "sea states holding {:.1} % of the probability have over 1 % of their energy outside the data's frequencies ({lo:.4} to {hi:.4} rad/s): their motions are underestimated",

@@ -100,6 +100,75 @@ pub struct RaoStudy {
     /// The headings (rad) asked for that lie between the data's: their
     /// excitation is interpolated ([`Excitation::at_heading`]).
     pub interpolated: Vec<f64>,
+    /// How the excitation's frequencies met A and B's
+    /// ([`on_common_frequencies`]).
+    pub notices: Vec<crate::physics::Notice>,
+}
+
+/// The excitation at the frequencies where A(ω) and B(ω) are known too: a
+/// frequency of the excitation outside the added-mass table's range is left
+/// out, and where the excitation's frequencies are not the table's, A and B
+/// are interpolated at them (a note says each); an excitation with no
+/// frequency inside the table is an error naming both ranges. Constant
+/// added mass holds at every frequency.
+pub fn on_common_frequencies(
+    problem: &OscillationProblem,
+    excitation: &Excitation,
+) -> Result<(Excitation, Vec<crate::physics::Notice>), PhysicsError> {
+    use crate::physics::Notice;
+    let crate::physics::added_mass::AddedMass::Table(table) = &problem.added_mass else {
+        return Ok((excitation.clone(), Vec::new()));
+    };
+    let (Some(&lo), Some(&hi)) = (table.omega.first(), table.omega.last()) else {
+        return Err(PhysicsError::NoSolution(
+            "the added-mass table is empty".into(),
+        ));
+    };
+    let inside = |w: f64| w >= lo * (1.0 - 1e-9) && w <= hi * (1.0 + 1e-9);
+    let keep: Vec<usize> = (0..excitation.omega.len())
+        .filter(|&k| inside(excitation.omega[k]))
+        .collect();
+    let (x_lo, x_hi) = (
+        excitation.omega[0],
+        excitation.omega[excitation.omega.len() - 1],
+    );
+    if keep.is_empty() {
+        return Err(PhysicsError::NoSolution(format!(
+            "the excitation's frequencies ({x_lo:.4} to {x_hi:.4} rad/s) lie outside the added mass and damping's ({lo:.4} to {hi:.4} rad/s)"
+        )));
+    }
+    let mut notices = Vec::new();
+    let left_out = excitation.omega.len() - keep.len();
+    if left_out > 0 {
+        notices.push(Notice::Note(format!(
+            "{left_out} of the excitation's {} frequencies lie outside the added mass and damping's ({lo:.4} to {hi:.4} rad/s): left out",
+            excitation.omega.len()
+        )));
+    }
+    let omega: Vec<f64> = keep.iter().map(|&k| excitation.omega[k]).collect();
+    let own = |w: f64| table.omega.iter().any(|t| (t - w).abs() <= 1e-6 * w);
+    let between = omega.iter().filter(|&&w| !own(w)).count();
+    if between > 0 {
+        notices.push(Notice::Note(format!(
+            "{between} of the excitation's {} frequencies are not the added mass and damping's: A and B are interpolated there (linear in ω)",
+            omega.len()
+        )));
+    } else if omega.len() < table.omega.iter().filter(|&&w| w > 0.0).count() {
+        notices.push(Notice::Note(format!(
+            "the excitation holds {} of the added mass and damping's {} frequencies: the RAOs are at those",
+            omega.len(),
+            table.omega.iter().filter(|&&w| w > 0.0).count()
+        )));
+    }
+    let force = excitation
+        .force
+        .iter()
+        .map(|row| keep.iter().map(|&k| row[k]).collect())
+        .collect();
+    Ok((
+        Excitation::new(omega, excitation.headings.clone(), force)?,
+        notices,
+    ))
 }
 
 /// The excitation of one heading, and where it came from.
@@ -191,7 +260,8 @@ fn at_heading(
 /// interpolated there ([`Excitation::at_frequencies`]) and A(ω), B(ω) as the
 /// problem interpolates them.
 pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
-    let excitation = completed(request.problem, request.excitation);
+    let (common, notices) = on_common_frequencies(request.problem, request.excitation)?;
+    let excitation = completed(request.problem, &common);
     let original = &request.excitation.headings;
     let mut interpolated = Vec::new();
     let mut mirrored = false;
@@ -232,6 +302,7 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
         raos: motion_raos(request.problem, &chosen)?,
         mirrored,
         interpolated,
+        notices,
     })
 }
 

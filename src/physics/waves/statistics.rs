@@ -298,7 +298,7 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
     let [m0, _, m2, m4] = spectral_moments(&omega, &wave);
     let whole = super::spectrum::energy_distribution(&request.spectrum, request.g).total;
     let energy_share = if whole > 0.0 { m0 / whole } else { 0.0 };
-    let mut notices = Vec::new();
+    let mut notices = study.notices.clone();
     if energy_share < 0.99 {
         notices.push(crate::physics::Notice::Warning(format!(
             "the RAOs' frequencies ({lo:.4} to {hi:.4} rad/s) hold {:.1} % of the sea's energy: the motions miss the rest",
