@@ -313,7 +313,7 @@ fn the_spheres_raos_are_capytaines_own() {
         "-q",
     ]);
     assert_eq!(code, Some(0), "{err}");
-    let rows = rao_rows(&rao);
+    let rows = common::rao_rows(&rao);
     assert_eq!(rows.len(), theirs.len());
     let mut ours = Vec::new();
     let mut expected = Vec::new();
@@ -382,39 +382,7 @@ fn hydro_raos(
         "-q",
     ]);
     assert_eq!(code, Some(0), "{name}: {err}");
-    rao_rows(&rao)
-}
-
-/// The rows of a `hydro rao` JSON: (β deg, ω, ξ with rotations in rad).
-fn rao_rows(rao: &serde_json::Value) -> Vec<(f64, f64, [hydro::physics::waves::Complex<f64>; 6])> {
-    use hydro::physics::waves::Complex;
-    let dof = |r: &serde_json::Value, n: &str, unit: &str, scale: f64| {
-        let amp = r[format!("{n}_{unit}_per_m")].as_f64().unwrap() * scale;
-        Complex::from_polar(
-            amp,
-            r[format!("{n}_phase_deg")].as_f64().unwrap().to_radians(),
-        )
-    };
-    let rad = 1f64.to_radians();
-    rao["rows"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|r| {
-            (
-                r["heading_deg"].as_f64().unwrap(),
-                r["omega_rad_s"].as_f64().unwrap(),
-                [
-                    dof(r, "surge", "m", 1.0),
-                    dof(r, "sway", "m", 1.0),
-                    dof(r, "heave", "m", 1.0),
-                    dof(r, "roll", "deg", rad),
-                    dof(r, "pitch", "deg", rad),
-                    dof(r, "yaw", "deg", rad),
-                ],
-            )
-        })
-        .collect()
+    common::rao_rows(&rao)
 }
 
 /// The largest difference of `ours` from `theirs` per DOF, relative to the

@@ -482,30 +482,9 @@ fn raos_at_heading_0(vessel: &str) -> Vec<(f64, [hydro::physics::waves::Complex<
     let (code, rao, err) =
         common::hydro_run(&["rao", vessel, "--heading", "0", "--format", "json", "-q"]);
     assert_eq!(code, Some(0), "{err}");
-    let rad = 1f64.to_radians();
-    let dof = |r: &serde_json::Value, n: &str, unit: &str, scale: f64| {
-        hydro::physics::waves::Complex::from_polar(
-            r[format!("{n}_{unit}_per_m")].as_f64().unwrap() * scale,
-            r[format!("{n}_phase_deg")].as_f64().unwrap().to_radians(),
-        )
-    };
-    rao["rows"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|r| {
-            (
-                r["omega_rad_s"].as_f64().unwrap(),
-                [
-                    dof(r, "surge", "m", 1.0),
-                    dof(r, "sway", "m", 1.0),
-                    dof(r, "heave", "m", 1.0),
-                    dof(r, "roll", "deg", rad),
-                    dof(r, "pitch", "deg", rad),
-                    dof(r, "yaw", "deg", rad),
-                ],
-            )
-        })
+    common::rao_rows(&rao)
+        .into_iter()
+        .map(|(_, w, xi)| (w, xi))
         .collect()
 }
 

@@ -380,5 +380,8 @@ fn an_re8_on_another_frequency_than_the_re7_is_solved_with_a_note() {
     let out = rao_in(dir.path());
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(0), "{stderr}");
-    assert!(stderr.contains("1 of the excitation's 36 frequencies are not"), "{stderr}");
+    assert!(
+        stderr.contains("1 of the excitation's 36 frequencies are not"),
+        "{stderr}"
+    );
 }

@@ -4,6 +4,7 @@
 
 mod common;
 
+use hydro::physics::waves::Complex;
 use std::f64::consts::PI;
 
 /// DNV-RP-C205's JONSWAP, written out here (§3.5.5).
@@ -14,6 +15,38 @@ fn jonswap(hs: f64, tp: f64, gamma: f64, w: f64) -> f64 {
     (1.0 - 0.287 * gamma.ln())
         * pm
         * gamma.powf((-(w - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp())
+}
+
+/// The tanker's RAOs at head seas from `hydro rao`'s JSON: ω (rad/s) and ξ
+/// (rotations in rad).
+fn tanker_head_sea_raos() -> (Vec<f64>, Vec<[Complex<f64>; 6]>) {
+    let (code, rao, err) = common::hydro_run(&[
+        "rao",
+        "vessels/tanker.toml",
+        "--heading",
+        "180",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    common::rao_rows(&rao)
+        .into_iter()
+        .map(|(_, w, x)| (w, x))
+        .unzip()
+}
+
+/// 2√(∫ |q(ω)|² ωⁿ S(ω) dω), S JONSWAP of Hs 4 m, Tp 10 s and `gamma`, q
+/// linear in Re and Im between the RAOs' frequencies: Simpson's rule on
+/// 20 000 intervals across them.
+fn significant(omega: &[f64], q: &[Complex<f64>], power: i32, gamma: f64) -> f64 {
+    let value = |w: f64| {
+        let k = omega.partition_point(|&o| o <= w).clamp(1, omega.len() - 1);
+        let t = (w - omega[k - 1]) / (omega[k] - omega[k - 1]);
+        let x = q[k - 1] * (1.0 - t) + q[k] * t;
+        x.norm_sqr() * w.powi(power) * jonswap(4.0, 10.0, gamma, w)
+    };
+    2.0 * common::simpson(20_000, omega[0], omega[omega.len() - 1], value).sqrt()
 }
 
 #[test]
@@ -93,60 +126,10 @@ fn the_motions_are_the_rao_squared_times_the_spectrum_integrated() {
     // A second computation from `hydro rao`'s printed amplitudes and phases
     // at head seas: Re and Im interpolated linearly onto a grid of 20 000
     // points, |ξ|² S(ω) integrated by Simpson's rule.
-    let (code, rao, err) = common::hydro_run(&[
-        "rao",
-        "vessels/tanker.toml",
-        "--heading",
-        "180",
-        "--format",
-        "json",
-        "-q",
-    ]);
-    assert_eq!(code, Some(0), "{err}");
-    let rows = rao["rows"].as_array().unwrap();
-    let omega: Vec<f64> = rows
-        .iter()
-        .map(|r| r["omega_rad_s"].as_f64().unwrap())
-        .collect();
-    let xi = |key: &str, phase: &str, scale: f64| -> Vec<(f64, f64)> {
-        rows.iter()
-            .map(|r| {
-                let (a, p) = (
-                    r[key].as_f64().unwrap() * scale,
-                    r[phase].as_f64().unwrap().to_radians(),
-                );
-                (a * p.cos(), a * p.sin())
-            })
-            .collect()
-    };
-    let heave = xi("heave_m_per_m", "heave_phase_deg", 1.0);
-    let pitch = xi("pitch_deg_per_m", "pitch_phase_deg", 1.0);
-    let n = 20_000;
-    let (lo, hi) = (omega[0], omega[omega.len() - 1]);
-    let moment = |table: &[(f64, f64)]| {
-        let value = |w: f64| {
-            let k = omega.partition_point(|&o| o <= w).clamp(1, omega.len() - 1);
-            let t = (w - omega[k - 1]) / (omega[k] - omega[k - 1]);
-            let re = table[k - 1].0 * (1.0 - t) + table[k].0 * t;
-            let im = table[k - 1].1 * (1.0 - t) + table[k].1 * t;
-            (re * re + im * im) * jonswap(4.0, 10.0, 2.0, w)
-        };
-        let h = (hi - lo) / n as f64;
-        (0..=n)
-            .map(|i| {
-                let weight = if i == 0 || i == n {
-                    1.0
-                } else if i % 2 == 1 {
-                    4.0
-                } else {
-                    2.0
-                };
-                weight * value(lo + i as f64 * h)
-            })
-            .sum::<f64>()
-            * h
-            / 3.0
-    };
+    let (omega, xi) = tanker_head_sea_raos();
+    let heave: Vec<Complex<f64>> = xi.iter().map(|x| x[2]).collect();
+    // In degrees, as the summary prints it.
+    let pitch: Vec<Complex<f64>> = xi.iter().map(|x| x[4] * 1f64.to_degrees()).collect();
     let (code, m, err) = common::hydro_run(&[
         "motions",
         "vessels/tanker.toml",
@@ -171,7 +154,7 @@ fn the_motions_are_the_rao_squared_times_the_spectrum_integrated() {
         ("pitch_significant_deg", &pitch),
     ] {
         let ours = s[key].as_f64().unwrap();
-        let second = 2.0 * moment(table).sqrt();
+        let second = significant(&omega, table, 0, 2.0);
         // The trapezoidal rule on 4000 points against Simpson's on 20 000.
         assert!(
             (ours - second).abs() < 1e-4 * second,
@@ -228,71 +211,14 @@ fn a_points_motions_are_its_rao_squared_times_the_spectrum_integrated() {
     // interpolated linearly onto 20 000 points, |·|² ωⁿ S(ω) integrated by
     // Simpson's rule: displacement, velocity (ω²) and acceleration (ω⁴),
     // within 1e-4. A point at CO has the DOFs' own statistics (1e-12).
-    let (code, rao, err) = common::hydro_run(&[
-        "rao",
-        "vessels/tanker.toml",
-        "--heading",
-        "180",
-        "--format",
-        "json",
-        "-q",
-    ]);
-    assert_eq!(code, Some(0), "{err}");
-    let rows = rao["rows"].as_array().unwrap();
-    let omega: Vec<f64> = rows
-        .iter()
-        .map(|r| r["omega_rad_s"].as_f64().unwrap())
-        .collect();
-    let dof = |r: &serde_json::Value, key: &str, scale: f64| -> (f64, f64) {
-        let a = r[format!("{key}_per_m")].as_f64().unwrap() * scale;
-        let p = r[format!("{}_phase_deg", key.split('_').next().unwrap())]
-            .as_f64()
-            .unwrap()
-            .to_radians();
-        (a * p.cos(), a * p.sin())
-    };
+    let (omega, xi) = tanker_head_sea_raos();
     let (x, y, z) = (150.0, 10.0, -20.0);
-    let rad = 1f64.to_radians();
-    let point: Vec<[(f64, f64); 2]> = rows
+    // [x_P, z_P] at each frequency.
+    let point: Vec<[Complex<f64>; 2]> = xi
         .iter()
-        .map(|r| {
-            let (s1, s3) = (dof(r, "surge_m", 1.0), dof(r, "heave_m", 1.0));
-            let (ph, th, ps) = (
-                dof(r, "roll_deg", rad),
-                dof(r, "pitch_deg", rad),
-                dof(r, "yaw_deg", rad),
-            );
-            let zp = (s3.0 + ph.0 * y - th.0 * x, s3.1 + ph.1 * y - th.1 * x);
-            let xp = (s1.0 + th.0 * z - ps.0 * y, s1.1 + th.1 * z - ps.1 * y);
-            [xp, zp]
-        })
+        .map(|q| [q[0] + q[4] * z - q[5] * y, q[2] + q[3] * y - q[4] * x])
         .collect();
-    let (lo, hi) = (omega[0], omega[omega.len() - 1]);
-    let moment = |axis: usize, power: i32| {
-        let value = |w: f64| {
-            let k = omega.partition_point(|&o| o <= w).clamp(1, omega.len() - 1);
-            let t = (w - omega[k - 1]) / (omega[k] - omega[k - 1]);
-            let (a, b) = (point[k - 1][axis], point[k][axis]);
-            let re = a.0 * (1.0 - t) + b.0 * t;
-            let im = a.1 * (1.0 - t) + b.1 * t;
-            (re * re + im * im) * w.powi(power) * jonswap(4.0, 10.0, 3.3, w)
-        };
-        let n = 20_000;
-        let h = (hi - lo) / n as f64;
-        (0..=n)
-            .map(|i| {
-                let weight = match i {
-                    0 => 1.0,
-                    _ if i == n => 1.0,
-                    _ if i % 2 == 1 => 4.0,
-                    _ => 2.0,
-                };
-                weight * value(lo + i as f64 * h)
-            })
-            .sum::<f64>()
-            * h
-            / 3.0
-    };
+    let along = |axis: usize| -> Vec<Complex<f64>> { point.iter().map(|p| p[axis]).collect() };
     let (code, m, err) = common::hydro_run(&[
         "motions",
         "vessels/tanker.toml",
@@ -326,7 +252,7 @@ fn a_points_motions_are_its_rao_squared_times_the_spectrum_integrated() {
     ] {
         let (group, field) = key.split_once('.').unwrap();
         let ours = bow[group][field].as_f64().unwrap();
-        let second = 2.0 * moment(axis, power).sqrt();
+        let second = significant(&omega, &along(axis), power, 3.3);
         assert!(
             (ours - second).abs() < 1e-4 * second,
             "{key}: {ours} vs {second}"

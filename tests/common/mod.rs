@@ -578,3 +578,37 @@ pub fn simpson(n: usize, a: f64, b: f64, f: impl Fn(f64) -> f64) -> f64 {
     }
     sum * h / 3.0
 }
+
+/// The rows of a `hydro rao` JSON: (β deg, ω, ξ with rotations in rad).
+pub fn rao_rows(
+    rao: &serde_json::Value,
+) -> Vec<(f64, f64, [hydro::physics::waves::Complex<f64>; 6])> {
+    use hydro::physics::waves::Complex;
+    let dof = |r: &serde_json::Value, n: &str, unit: &str, scale: f64| {
+        let amp = r[format!("{n}_{unit}_per_m")].as_f64().unwrap() * scale;
+        Complex::from_polar(
+            amp,
+            r[format!("{n}_phase_deg")].as_f64().unwrap().to_radians(),
+        )
+    };
+    let rad = 1f64.to_radians();
+    rao["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["heading_deg"].as_f64().unwrap(),
+                r["omega_rad_s"].as_f64().unwrap(),
+                [
+                    dof(r, "surge", "m", 1.0),
+                    dof(r, "sway", "m", 1.0),
+                    dof(r, "heave", "m", 1.0),
+                    dof(r, "roll", "deg", rad),
+                    dof(r, "pitch", "deg", rad),
+                    dof(r, "yaw", "deg", rad),
+                ],
+            )
+        })
+        .collect()
+}
