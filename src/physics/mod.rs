@@ -48,6 +48,7 @@ pub mod restoring;
 pub mod retardation;
 pub mod simulate;
 pub mod stability;
+pub mod tanks;
 pub mod time_domain;
 pub mod vessel;
 pub mod waterplane;

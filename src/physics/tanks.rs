@@ -1,0 +1,315 @@
+//! Tanks from their geometry: a tank is a closed mesh (a box, a vertical or
+//! horizontal cylinder, a prism of a section polygon, or a mesh file), and its
+//! liquid is the part of it below a free surface that stays parallel to the
+//! sea whatever the heel φ and trim θ: the mesh's hydrostatics below a plane
+//! ([`crate::physics::mesh::hydrostatics`], exact for planar faces), the free
+//! surface being the "waterplane". The liquid's centroid, and the free
+//! surface's area and second moments (i_T, i_L about its own centroid, earth
+//! axes) give the loading computer's sounding tables and the free-surface
+//! moment ρ i_T.
+//!
+//! A box tank of breadth b filled to s and heeled φ: its liquid's centroid
+//! moves by y = b² tan φ/(12 s) across and z = b² tan² φ/(24 s) up, while the
+//! free surface meets neither the top nor the bottom:
+//!
+//! ```
+//! use hydro::physics::tanks::{TankShape, liquid_at, tank_mesh};
+//! use nalgebra::Vector3;
+//!
+//! let shape = TankShape::Box { length: 10.0, breadth: 8.0, height: 6.0 };
+//! let mesh = tank_mesh(&shape, &Vector3::zeros()).unwrap();
+//! let (b, s, phi) = (8.0_f64, 3.0_f64, 10f64.to_radians());
+//! let liquid = liquid_at(&mesh, 10.0 * b * s, phi, 0.0).unwrap();
+//! // Upright the liquid's centroid is s/2 above the bottom (z = 3 − 1.5).
+//! assert!((liquid.centroid.y - b * b * phi.tan() / (12.0 * s)).abs() < 1e-9);
+//! assert!((liquid.centroid.z - (1.5 - b * b * phi.tan().powi(2) / (24.0 * s))).abs() < 1e-9);
+//! ```
+
+use crate::physics::PhysicsError;
+use crate::physics::mesh::{Mesh, Position, Quadrature, hydrostatics};
+use nalgebra::{Matrix3, Vector3};
+
+/// Facets of a cylinder's round side: the circle's area is the polygon's
+/// within (2π/N)²/6 = 2.0e-5 (N = 180).
+pub const CYLINDER_FACETS: usize = 180;
+
+/// A tank's shape, about its centre (BODY axes: x forward, y to starboard,
+/// z down).
+#[derive(Debug, Clone, PartialEq)]
+pub enum TankShape {
+    Box {
+        length: f64,
+        breadth: f64,
+        height: f64,
+    },
+    /// Axis vertical.
+    VerticalCylinder { diameter: f64, height: f64 },
+    /// Axis along x.
+    HorizontalCylinder { diameter: f64, length: f64 },
+    /// A section polygon (y, z) about the centre, extruded along x.
+    Prism {
+        length: f64,
+        section: Vec<(f64, f64)>,
+    },
+}
+
+/// A closed prism: the polygon `section` (in the plane of the two axes `a`,
+/// `b`, as (u, v) pairs) extruded by `length` along the third axis `c`,
+/// about `centre`; the faces outward.
+fn prism(
+    section: &[(f64, f64)],
+    length: f64,
+    axes: (usize, usize, usize),
+    centre: &Vector3<f64>,
+) -> Mesh {
+    let (a, b, c) = axes;
+    // Counter-clockwise in (u, v) for the (a, b, c) right-handed order.
+    let signed: f64 = section
+        .iter()
+        .zip(section.iter().cycle().skip(1))
+        .map(|(p, q)| p.0 * q.1 - q.0 * p.1)
+        .sum();
+    let mut ring: Vec<(f64, f64)> = section.to_vec();
+    if signed < 0.0 {
+        ring.reverse();
+    }
+    let n = ring.len();
+    let point = |(u, v): (f64, f64), w: f64| {
+        let mut p = Vector3::zeros();
+        p[a] = u;
+        p[b] = v;
+        p[c] = w;
+        p + centre
+    };
+    let mut vertices: Vec<Vector3<f64>> = ring.iter().map(|&q| point(q, -length / 2.0)).collect();
+    vertices.extend(ring.iter().map(|&q| point(q, length / 2.0)));
+    let mut faces: Vec<Vec<usize>> = Vec::with_capacity(n + 2);
+    // The end at −length/2 faces −c: its ring clockwise seen from −c.
+    faces.push((0..n).rev().collect());
+    faces.push((n..2 * n).collect());
+    for i in 0..n {
+        let j = (i + 1) % n;
+        faces.push(vec![i, j, n + j, n + i]);
+    }
+    Mesh::new(vertices, faces)
+}
+
+/// A circle of diameter `d` as a polygon of [`CYLINDER_FACETS`] sides.
+fn circle(d: f64) -> Vec<(f64, f64)> {
+    (0..CYLINDER_FACETS)
+        .map(|k| {
+            let t = 2.0 * std::f64::consts::PI * k as f64 / CYLINDER_FACETS as f64;
+            (0.5 * d * t.cos(), 0.5 * d * t.sin())
+        })
+        .collect()
+}
+
+/// The tank's closed mesh in BODY axes, its centre at `centre` from CO; a
+/// size that is not positive and finite, or a section of fewer than three
+/// corners or no area, is an error naming it.
+pub fn tank_mesh(shape: &TankShape, centre: &Vector3<f64>) -> Result<Mesh, PhysicsError> {
+    let positive = |what: &str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(PhysicsError::InvalidValue {
+                what: what.into(),
+                expected: "a positive size (m)".into(),
+                got: format!("{v}"),
+            })
+        }
+    };
+    Ok(match shape {
+        TankShape::Box {
+            length,
+            breadth,
+            height,
+        } => {
+            let half = Vector3::new(
+                positive("length", *length)?,
+                positive("breadth", *breadth)?,
+                positive("height", *height)?,
+            ) / 2.0;
+            Mesh::cuboid(centre - half, centre + half)
+        }
+        TankShape::VerticalCylinder { diameter, height } => prism(
+            &circle(positive("diameter", *diameter)?),
+            positive("height", *height)?,
+            (0, 1, 2),
+            centre,
+        ),
+        TankShape::HorizontalCylinder { diameter, length } => prism(
+            &circle(positive("diameter", *diameter)?),
+            positive("length", *length)?,
+            (1, 2, 0),
+            centre,
+        ),
+        TankShape::Prism { length, section } => {
+            let area: f64 = section
+                .iter()
+                .zip(section.iter().cycle().skip(1))
+                .map(|(p, q)| p.0 * q.1 - q.0 * p.1)
+                .sum::<f64>()
+                / 2.0;
+            if section.len() < 3
+                || !section.iter().all(|p| p.0.is_finite() && p.1.is_finite())
+                || area.abs() < 1e-12
+            {
+                return Err(PhysicsError::InvalidValue {
+                    what: "section".into(),
+                    expected: "a polygon of three or more (y, z) corners enclosing an area".into(),
+                    got: format!("{} corners, area {area} m²", section.len()),
+                });
+            }
+            prism(section, positive("length", *length)?, (1, 2, 0), centre)
+        }
+    })
+}
+
+/// The liquid of a tank at one attitude.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Liquid {
+    /// m³.
+    pub volume: f64,
+    /// The liquid's centroid (BODY axes from CO, m).
+    pub centroid: Vector3<f64>,
+    /// The free surface's area (m²) and second moments about its own
+    /// centroid (m⁴): about the earth axis along the ship (i_T, for heel)
+    /// and across it (i_L, for trim).
+    pub surface_area: f64,
+    pub i_t: f64,
+    pub i_l: f64,
+}
+
+/// R(φ, θ): BODY to earth axes for a heel φ and trim θ (z down).
+fn rotation(phi: f64, theta: f64) -> Matrix3<f64> {
+    crate::physics::frames::rotation_from_euler(phi, theta, 0.0)
+}
+
+/// The liquid below the free surface through the point `through` (BODY
+/// axes) at heel φ and trim θ (rad).
+pub fn liquid_through(
+    mesh: &Mesh,
+    through: &Vector3<f64>,
+    phi: f64,
+    theta: f64,
+) -> Result<Liquid, PhysicsError> {
+    let r = rotation(phi, theta);
+    // The free surface is earth z = 0 when the mesh sinks by z.
+    let z = -(r * through).z;
+    liquid_with_sinkage(mesh, z, phi, theta)
+}
+
+/// The liquid below earth z = 0 with the mesh at `z`, φ, θ.
+fn liquid_with_sinkage(mesh: &Mesh, z: f64, phi: f64, theta: f64) -> Result<Liquid, PhysicsError> {
+    let h = hydrostatics(mesh, &Position { z, phi, theta }, Quadrature::Exact)?;
+    let r = rotation(phi, theta);
+    let centroid = if h.volume > 0.0 {
+        r.transpose() * (h.centre_of_buoyancy - Vector3::new(0.0, 0.0, z))
+    } else {
+        Vector3::zeros()
+    };
+    Ok(Liquid {
+        volume: h.volume.max(0.0),
+        centroid,
+        surface_area: h.waterplane.area,
+        i_t: h.waterplane.transverse_inertia,
+        i_l: h.waterplane.longitudinal_inertia,
+    })
+}
+
+/// Bisections of the free surface's height: each halves the interval, so
+/// 200 reach the last bit of any tank.
+const LEVEL_ITERATIONS: usize = 200;
+
+/// The liquid of `volume` m³ in the tank at heel φ and trim θ (rad): the free
+/// surface found by bisection on its height (the volume below it grows with
+/// it), to the last bit or 200 halvings. A volume above the tank's, or not
+/// a finite positive number, is an error.
+pub fn liquid_at(mesh: &Mesh, volume: f64, phi: f64, theta: f64) -> Result<Liquid, PhysicsError> {
+    let r = rotation(phi, theta);
+    let depths: Vec<f64> = mesh.vertices.iter().map(|v| (r * v).z).collect();
+    let (top, bottom) = depths
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &d| {
+            (lo.min(d), hi.max(d))
+        });
+    // Sinkage −bottom: nothing below the plane; −top: all of it.
+    let (mut empty, mut full) = (-bottom, -top);
+    let whole = liquid_with_sinkage(mesh, full, phi, theta)?.volume;
+    if !(volume.is_finite() && volume >= 0.0 && volume <= whole * (1.0 + 1e-12)) {
+        return Err(PhysicsError::InvalidValue {
+            what: "liquid volume".into(),
+            expected: format!("from 0 to the tank's {whole:.6} m³"),
+            got: format!("{volume} m³"),
+        });
+    }
+    for _ in 0..LEVEL_ITERATIONS {
+        let mid = 0.5 * (empty + full);
+        if mid == empty || mid == full {
+            break;
+        }
+        if liquid_with_sinkage(mesh, mid, phi, theta)?.volume < volume {
+            empty = mid;
+        } else {
+            full = mid;
+        }
+    }
+    liquid_with_sinkage(mesh, 0.5 * (empty + full), phi, theta)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shapes_are_closed_and_hold_their_volumes() {
+        let c = Vector3::new(5.0, -2.0, 3.0);
+        for (shape, volume) in [
+            (
+                TankShape::Box {
+                    length: 4.0,
+                    breadth: 3.0,
+                    height: 2.0,
+                },
+                24.0,
+            ),
+            (
+                TankShape::Prism {
+                    length: 2.0,
+                    section: vec![(0.0, 0.0), (0.0, 2.0), (3.0, 2.0)],
+                },
+                6.0,
+            ),
+        ] {
+            let mesh = tank_mesh(&shape, &c).unwrap();
+            assert!(mesh.is_closed());
+            let full = liquid_at(&mesh, volume, 0.0, 0.0).unwrap();
+            assert!((full.volume - volume).abs() < 1e-9, "{shape:?}");
+        }
+        // A polygon of N sides holds (N/2) R² sin(2π/N) a unit length.
+        let n = CYLINDER_FACETS as f64;
+        let mesh = tank_mesh(
+            &TankShape::HorizontalCylinder {
+                diameter: 2.0,
+                length: 1.0,
+            },
+            &c,
+        )
+        .unwrap();
+        let polygon = n / 2.0 * (2.0 * std::f64::consts::PI / n).sin();
+        let l = liquid_at(&mesh, polygon * 0.999_999, 0.3, 0.1).unwrap();
+        assert!((l.volume / polygon - 0.999_999).abs() < 1e-12);
+        assert!(liquid_at(&mesh, polygon * 1.01, 0.0, 0.0).is_err());
+        assert!(
+            tank_mesh(
+                &TankShape::Prism {
+                    length: 1.0,
+                    section: vec![(0.0, 0.0), (1.0, 1.0)],
+                },
+                &c,
+            )
+            .is_err()
+        );
+    }
+}
