@@ -83,7 +83,7 @@ fn sounding_tables_interpolate_and_bad_levels_are_named() {
         ("level = 3.5", "above the tank's top (3 m)"),
         (
             "level = 1.0\nvolume = 10.0",
-            "one of volume, percent and level",
+            "one of volume, percent, level, ullage and mass",
         ),
     ] {
         let p = write(filling);

@@ -39,6 +39,7 @@ fn every_subcommand_on_every_shipped_vessel() {
                     "no added-mass",
                     "no wave excitation",
                     "open",
+                    "has a shape",
                 ];
                 assert!(
                     reasons.iter().any(|r| err.contains(r)),

@@ -330,6 +330,10 @@ fn every_commands_json_is_as_documented() {
             &["hull", "vessels/meshes/box-barge.gdf", "--drafts", "1:1:4"],
         ),
         (
+            "tanks",
+            &["tanks", "vessels/tank-shapes.toml", "--heel", "10"],
+        ),
+        (
             "stability",
             &["stability", "vessels/coaster-stability.toml"],
         ),

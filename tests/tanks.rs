@@ -41,6 +41,19 @@ fn clipped(section: &[(f64, f64)], phi: f64, c: f64) -> (f64, f64, f64) {
     (ey * k + ez * s, -ey * s + ez * k, area.abs())
 }
 
+/// A box tank's mesh of sizes l × b × h about `centre`.
+fn box_mesh(l: f64, b: f64, h: f64, centre: &Vector3<f64>) -> hydro::physics::mesh::Mesh {
+    tank_mesh(
+        &TankShape::Box {
+            length: l,
+            breadth: b,
+            height: h,
+        },
+        centre,
+    )
+    .unwrap()
+}
+
 /// The level c whose clipped area is `area`, by bisection.
 fn level_for(section: &[(f64, f64)], phi: f64, area: f64) -> f64 {
     let (mut lo, mut hi) = (-100.0, 100.0);
@@ -62,15 +75,7 @@ fn a_box_tanks_liquid_moves_by_the_closed_form_while_the_surface_meets_neither_l
     // bottom), 1e-9, for fillings and heels where s ± (b/2) tan φ stays
     // within the tank's height.
     let (l, b, h) = (12.0, 6.0, 5.0);
-    let mesh = tank_mesh(
-        &TankShape::Box {
-            length: l,
-            breadth: b,
-            height: h,
-        },
-        &Vector3::zeros(),
-    )
-    .unwrap();
+    let mesh = box_mesh(l, b, h, &Vector3::zeros());
     let mut cases = 0;
     for s in [1.0, 2.5, 4.0] {
         for deg in [0.0, 2.0, 5.0, 10.0, 20.0, -15.0] {
@@ -115,15 +120,7 @@ fn beyond_the_lids_and_in_a_cylinder_the_liquid_is_the_sections_polygon_clip() {
         (b / 2.0, h / 2.0),
         (-b / 2.0, h / 2.0),
     ];
-    let mesh = tank_mesh(
-        &TankShape::Box {
-            length: l,
-            breadth: b,
-            height: h,
-        },
-        &Vector3::zeros(),
-    )
-    .unwrap();
+    let mesh = box_mesh(l, b, h, &Vector3::zeros());
     for (fill, deg) in [
         (0.2, 30.0),
         (0.8, 40.0),
@@ -206,15 +203,7 @@ fn heeled_and_trimmed_the_box_liquid_is_the_wedge_of_a_sloping_plane() {
     // centroid x = p L²/(12 s), y = q b²/(12 s) and a height above the
     // bottom (s² + p²L²/12 + q²b²/12)/(2s), 1e-9.
     let (l, b, h, s) = (20.0, 8.0, 6.0, 3.0);
-    let mesh = tank_mesh(
-        &TankShape::Box {
-            length: l,
-            breadth: b,
-            height: h,
-        },
-        &Vector3::new(4.0, -3.0, 2.0),
-    )
-    .unwrap();
+    let mesh = box_mesh(l, b, h, &Vector3::new(4.0, -3.0, 2.0));
     for (phi_deg, theta_deg) in [(5.0, 2.0), (-8.0, 3.0), (12.0, -4.0)] {
         let (phi, theta) = (f64::to_radians(phi_deg), f64::to_radians(theta_deg));
         // Earth z (down) in BODY axes: the third row of R = R_y(θ) R_x(φ).
@@ -241,6 +230,129 @@ fn heeled_and_trimmed_the_box_liquid_is_the_wedge_of_a_sloping_plane() {
         assert!(
             (at.z - (h / 2.0 - above)).abs() < 1e-9,
             "{phi_deg} {theta_deg}: {at}"
+        );
+    }
+}
+
+mod common;
+
+/// `hydro tanks` JSON of a vessel file.
+fn tanks_json(vessel: &str, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec!["tanks", vessel, "--format", "json"];
+    args.extend_from_slice(extra);
+    let (code, json, err) = common::hydro_run(&args);
+    assert_eq!(code, Some(0), "{err}");
+    json
+}
+
+#[test]
+fn the_shipped_tanks_hold_their_shapes_volumes_and_fillings() {
+    // vessels/tank-shapes.toml: each capacity from its shape's own formula
+    // written here (the cylinders' 180-sided polygons: (N/2) R² sin(2π/N)),
+    // the prism's by the shoelace formula times its permeability; each
+    // filling as given by level, ullage, percent or mass, 1e-9.
+    let json = tanks_json("vessels/tank-shapes.toml", &["--step", "0.5"]);
+    let n = CYLINDER_FACETS as f64;
+    let polygon = |d: f64| n / 2.0 * (d / 2.0).powi(2) * (2.0 * std::f64::consts::PI / n).sin();
+    let shoelace: f64 = {
+        let s = [
+            (-6.0, 2.0),
+            (6.0, 2.0),
+            (8.0, 0.0),
+            (8.0, -2.0),
+            (-8.0, -2.0),
+            (-8.0, 0.0),
+        ];
+        (0..6)
+            .map(|i| {
+                let (p, q): ((f64, f64), (f64, f64)) = (s[i], s[(i + 1) % 6]);
+                p.0 * q.1 - q.0 * p.1
+            })
+            .sum::<f64>()
+            .abs()
+            / 2.0
+    };
+    let expected = [
+        ("ballast", 20.0 * 16.0 * 2.0),
+        ("fuel", polygon(3.0) * 12.0),
+        ("water", polygon(4.0) * 4.0),
+        ("hold", 0.9 * shoelace * 24.0),
+    ];
+    let tanks = json["tanks"].as_array().unwrap();
+    assert_eq!(tanks.len(), 4);
+    for (t, (name, capacity)) in tanks.iter().zip(expected) {
+        assert_eq!(t["name"], name);
+        let c = t["capacity_m3"].as_f64().unwrap();
+        assert!(
+            (c - capacity).abs() < 1e-9 * capacity,
+            "{name}: {c} vs {capacity}"
+        );
+        let last = t["rows"].as_array().unwrap().last().unwrap().clone();
+        assert!((last["volume_m3"].as_f64().unwrap() - capacity).abs() < 1e-9 * capacity);
+        assert_eq!(last["ullage_m"], 0.0);
+    }
+    // The box's free-surface moment: ρ l b³/12 (t·m) while slack.
+    let box_row = &tanks[0]["rows"][1];
+    let fsm = 1.025 * 20.0 * 16f64.powi(3) / 12.0;
+    assert!((box_row["fsm_t_t_m"].as_f64().unwrap() - fsm).abs() < 1e-9 * fsm);
+    // The fillings: the fuel's level 1 m is its table's row at 1 m, the
+    // water's ullage 1.5 m a column 2.5 m deep, the hold's 300 t at 1025
+    // kg/m³, the ballast's 50 %.
+    let l =
+        hydro::input::vessel_file::load_vessel(std::path::Path::new("vessels/tank-shapes.toml"))
+            .unwrap();
+    let volume = |k: usize| l.vessel.tanks[k].volume;
+    let fuel_at_1 = tanks[1]["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["sounding_m"] == 1.0)
+        .unwrap()["volume_m3"]
+        .as_f64()
+        .unwrap();
+    assert!((volume(1) - fuel_at_1).abs() < 1e-9 * fuel_at_1);
+    assert!((volume(2) - polygon(4.0) * 2.5).abs() < 1e-9);
+    assert!((volume(3) - 300_000.0 / 1025.0).abs() < 1e-9);
+    assert!((volume(0) - 320.0).abs() < 1e-9);
+}
+
+#[test]
+fn bad_tank_shapes_are_refused_naming_the_field() {
+    let base = std::fs::read_to_string("vessels/tank-shapes.toml").unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    for (from, to, field) in [
+        (
+            "permeability = 0.9",
+            "permeability = 1.5",
+            "tank[3].permeability",
+        ),
+        (
+            "permeability = 0.9",
+            "permeability = 0.0",
+            "tank[3].permeability",
+        ),
+        ("diameter = 3.0\n", "", "tank[1].diameter"),
+        (
+            "section = [[-6.0, 2.0], [6.0, 2.0], [8.0, 0.0], [8.0, -2.0], [-8.0, -2.0], [-8.0, 0.0]]",
+            "section = [[-6.0, 2.0], [6.0, 2.0]]",
+            "tank[3].shape",
+        ),
+        ("ullage = 1.5 ", "ullage = 9.0 ", "tank[2].ullage"),
+        ("shape = \"prism\"", "shape = \"cone\"", "shape"),
+        (
+            "level = 1.0 ",
+            "capacity = 80.0\nlevel = 1.0 ",
+            "tank[1].capacity",
+        ),
+    ] {
+        assert!(base.contains(from), "{from}");
+        let path = dir.path().join("v.toml");
+        std::fs::write(&path, base.replacen(from, to, 1)).unwrap();
+        let (code, _, err) = common::hydro_run(&["tanks", path.to_str().unwrap()]);
+        assert_eq!(code, Some(2), "{to}: {err}");
+        assert!(
+            err.contains(field) && err.trim().lines().count() == 1,
+            "{to}: {err}"
         );
     }
 }

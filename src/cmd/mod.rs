@@ -17,6 +17,7 @@ mod schema;
 mod simulate;
 mod spectrum;
 mod stability;
+mod tanks;
 mod trim;
 mod values;
 
@@ -141,6 +142,9 @@ enum Command {
     /// Large-angle stability of a loading condition: GZ at free trim, IMO IS Code criteria
     #[command(after_help = examples!("hydro stability vessels/coaster-stability.toml", "hydro stability vessels/box-barge-stability.toml --heel 0:5:60 --format csv"), allow_negative_numbers = true)]
     Stability(stability::StabilityArgs),
+    /// Sounding tables of the tanks given by their shape: volume, centroid and free-surface moment against sounding, at a heel and trim
+    #[command(after_help = examples!("hydro tanks vessels/tank-shapes.toml", "hydro tanks vessels/tank-shapes.toml --heel 20 --step 0.25 --format csv"), allow_negative_numbers = true)]
+    Tanks(tanks::TanksArgs),
     /// KN cross curves of a closed hull mesh over a list of displacements
     #[command(after_help = examples!("hydro cross-curves vessels/coaster-stability.toml --displacements 2000t,3000t,4000t"), allow_negative_numbers = true)]
     CrossCurves(cross_curves::CrossCurvesArgs),
@@ -206,6 +210,7 @@ pub fn run() -> ExitCode {
         Command::Pretrim(a) => pretrim::run(a),
         Command::Hull(a) => hull::run(a),
         Command::Stability(a) => stability::run(a),
+        Command::Tanks(a) => tanks::run(a),
         Command::CrossCurves(a) => cross_curves::run(a),
         Command::Export(a) => export::run(a),
         Command::Example(a) => example::run(a),

@@ -53,6 +53,14 @@ pub enum TankShape {
     },
 }
 
+/// A tank's shape and the share of its volume the liquid can take.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TankGeometry {
+    pub shape: TankShape,
+    /// μ in (0, 1].
+    pub permeability: f64,
+}
+
 /// A closed prism: the polygon `section` (in the plane of the two axes `a`,
 /// `b`, as (u, v) pairs) extruded by `length` along the third axis `c`,
 /// about `centre`; the faces outward.
@@ -202,8 +210,33 @@ pub fn liquid_through(
 
 /// The liquid below earth z = 0 with the mesh at `z`, φ, θ.
 fn liquid_with_sinkage(mesh: &Mesh, z: f64, phi: f64, theta: f64) -> Result<Liquid, PhysicsError> {
-    let h = hydrostatics(mesh, &Position { z, phi, theta }, Quadrature::Exact)?;
     let r = rotation(phi, theta);
+    let depth = |v: &Vector3<f64>| (r * v).z;
+    let deepest = mesh
+        .vertices
+        .iter()
+        .map(depth)
+        .fold(f64::NEG_INFINITY, f64::max);
+    if deepest + z <= 0.0 {
+        // The free surface at or below the tank's lowest point: empty, the
+        // first drop's place the mean of the lowest vertices (a flat
+        // bottom's middle upright).
+        let tie = 1e-9 * mesh.size();
+        let lowest: Vec<&Vector3<f64>> = mesh
+            .vertices
+            .iter()
+            .filter(|v| depth(v) >= deepest - tie)
+            .collect();
+        let centroid = lowest.iter().fold(Vector3::zeros(), |a, v| a + **v) / lowest.len() as f64;
+        return Ok(Liquid {
+            volume: 0.0,
+            centroid,
+            surface_area: 0.0,
+            i_t: 0.0,
+            i_l: 0.0,
+        });
+    }
+    let h = hydrostatics(mesh, &Position { z, phi, theta }, Quadrature::Exact)?;
     let centroid = if h.volume > 0.0 {
         r.transpose() * (h.centre_of_buoyancy - Vector3::new(0.0, 0.0, z))
     } else {
@@ -216,6 +249,111 @@ fn liquid_with_sinkage(mesh: &Mesh, z: f64, phi: f64, theta: f64) -> Result<Liqu
         i_t: h.waterplane.transverse_inertia,
         i_l: h.waterplane.longitudinal_inertia,
     })
+}
+
+/// The tank's top and bottom (BODY z, m; z down: top < bottom).
+pub fn top_and_bottom(mesh: &Mesh) -> (f64, f64) {
+    mesh.vertices
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v.z), hi.max(v.z))
+        })
+}
+
+/// The volume the mesh encloses (m³).
+pub fn enclosed_volume(mesh: &Mesh) -> Result<f64, PhysicsError> {
+    let (top, _) = top_and_bottom(mesh);
+    Ok(liquid_with_sinkage(mesh, 1.0 - top, 0.0, 0.0)?.volume)
+}
+
+/// One row of a sounding table: the liquid whose free surface passes
+/// `sounding` m above the tank's bottom at its reference point (the tank's
+/// centre in x and y), measured along the ship's vertical, at one attitude.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SoundingRow {
+    /// m above the bottom, and below the top (the ullage).
+    pub sounding: f64,
+    pub ullage: f64,
+    /// The liquid, its volume times the permeability.
+    pub liquid: Liquid,
+}
+
+/// Soundings a table may be asked for: each one pass over the tank's faces.
+pub const SOUNDINGS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 100_000,
+    each: "a sounding",
+};
+
+/// The sounding table of a tank at heel φ and trim θ (rad): at each of
+/// `soundings` (m above the bottom at `reference`, BODY x and y) the liquid
+/// below the free surface through that point ([`liquid_through`]), its
+/// volume times `permeability`.
+pub fn sounding_table(
+    mesh: &Mesh,
+    permeability: f64,
+    reference: (f64, f64),
+    soundings: &[f64],
+    (phi, theta): (f64, f64),
+) -> Result<Vec<SoundingRow>, PhysicsError> {
+    let (top, bottom) = top_and_bottom(mesh);
+    soundings
+        .iter()
+        .map(|&s| {
+            let through = Vector3::new(reference.0, reference.1, bottom - s);
+            let mut liquid = liquid_through(mesh, &through, phi, theta)?;
+            liquid.volume *= permeability;
+            Ok(SoundingRow {
+                sounding: s,
+                ullage: (bottom - top) - s,
+                liquid,
+            })
+        })
+        .collect()
+}
+
+/// What `hydro tanks` asks: tables of tanks (their geometry and centre,
+/// BODY axes from CO) at heel φ and trim θ (rad), every `step` m of
+/// sounding (else twenty steps a tank).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TanksRequest<'a> {
+    pub tanks: &'a [(&'a TankGeometry, Vector3<f64>)],
+    pub heel: f64,
+    pub trim: f64,
+    pub step: Option<f64>,
+}
+
+/// Each tank's sounding table from its bottom to its top, in the request's
+/// order.
+pub fn tank_tables(request: &TanksRequest) -> Result<Vec<Vec<SoundingRow>>, PhysicsError> {
+    request
+        .tanks
+        .iter()
+        .map(|(g, centre)| {
+            let mesh = tank_mesh(&g.shape, centre)?;
+            let (top, bottom) = top_and_bottom(&mesh);
+            let height = bottom - top;
+            let step = request.step.unwrap_or(height / 20.0);
+            let n = (height / step * (1.0 + 1e-12)).floor() as usize;
+            if n + 1 > SOUNDINGS.most {
+                return Err(PhysicsError::InvalidValue {
+                    what: "sounding step".into(),
+                    expected: format!("at most {} soundings a tank", SOUNDINGS.most),
+                    got: format!("{} for a tank {height} m high", n + 1),
+                });
+            }
+            let mut soundings: Vec<f64> = (0..=n).map(|i| i as f64 * step).collect();
+            if height - soundings[n] > 1e-9 * height {
+                soundings.push(height);
+            }
+            sounding_table(
+                &mesh,
+                g.permeability,
+                (centre.x, centre.y),
+                &soundings,
+                (request.heel, request.trim),
+            )
+        })
+        .collect()
 }
 
 /// Bisections of the free surface's height: each halves the interval, so

@@ -71,6 +71,8 @@ pub struct Tank {
     /// How the liquid's level above the tank's bottom gives its volume, where
     /// known (a box tank, or a level–volume table).
     pub sounding: Option<Sounding>,
+    /// The tank's shape, when the file gives it ([`crate::physics::tanks`]).
+    pub geometry: Option<crate::physics::tanks::TankGeometry>,
 }
 
 impl Tank {

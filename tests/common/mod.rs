@@ -463,6 +463,19 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
     let has = |section: &str| text.contains(section);
     let condition = has("[lightship]");
     let tanks = text.matches("[[tank]]").count();
+    // A tank with a shape: a box's three sizes, or `shape`.
+    let shaped_tank = toml::from_str::<toml::Value>(text).is_ok_and(|v| {
+        v.get("tank")
+            .and_then(|t| t.as_array())
+            .is_some_and(|tanks| {
+                tanks.iter().any(|t| {
+                    t.get("shape").is_some()
+                        || ["length", "breadth", "height"]
+                            .iter()
+                            .all(|k| t.get(k).is_some())
+                })
+            })
+    });
     // A closed hull (the WAMIT tanker's panels stop at the waterline).
     let closed_hull = has("[hull]") && !has("tanker.gdf");
     let dynamics = has("[hydrodynamics") && !condition;
@@ -513,6 +526,7 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
             vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
             tanks >= 1 && !condition,
         ),
+        (vec!["tanks", "--heel", "10"], shaped_tank && !condition),
         (
             vec![
                 "pretrim",

@@ -41,6 +41,7 @@ mod loaded;
 pub mod loading_condition;
 pub mod schema;
 mod sections;
+mod tank_geometry;
 
 pub use carried::carried_sections;
 pub use hull_source::{HullSource, hull_source};

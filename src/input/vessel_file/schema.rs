@@ -336,6 +336,32 @@ pub struct TankSection {
     pub level: Option<f64>,
     /// Sounding table [[level (m), volume (m³)], …], levels increasing from 0.
     pub level_table: Option<Vec<[f64; 2]>>,
+    /// The tank's shape: box (length, breadth, height; the default when the
+    /// three are given), vertical-cylinder (diameter, height),
+    /// horizontal-cylinder (diameter, length; axis along x) or prism
+    /// (section, length along x).
+    pub shape: Option<TankShapeName>,
+    /// Diameter of a cylinder (m).
+    pub diameter: Option<f64>,
+    /// A prism's section [[y, z], …] (m, about the tank's centre, z down).
+    pub section: Option<Vec<[f64; 2]>>,
+    /// The share of the tank's volume the liquid can take (0–1; default 1).
+    pub permeability: Option<f64>,
+    /// Filling as the empty height above the liquid, measured from the
+    /// tank's top (m).
+    pub ullage: Option<f64>,
+    /// Filling as the liquid's mass (kg).
+    pub mass: Option<f64>,
+}
+
+/// A tank's shape by name.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, JsonSchema)]
+#[serde(rename_all = "kebab-case")]
+pub enum TankShapeName {
+    Box,
+    VerticalCylinder,
+    HorizontalCylinder,
+    Prism,
 }
 
 #[derive(Debug, Deserialize, Clone, JsonSchema)]

@@ -230,23 +230,60 @@ pub(super) fn build_tank(
         c.finite(&f("y"), t.y)?,
         c.finite(&f("z"), t.z)?,
     );
-    let (capacity, i_t, i_l) = tank_capacity(c, i, t)?;
+    let geometry = super::tank_geometry::tank_geometry(c, i, t)?;
+    let density = c
+        .opt(&f("density"), t.density, Check::positive)?
+        .unwrap_or(1025.0);
+    let (capacity, i_t, i_l, sounding, volume) = match &geometry {
+        Some(g) if !matches!(g.shape, crate::physics::tanks::TankShape::Box { .. }) => {
+            let shaped = super::tank_geometry::ShapedTank::new(c, i, g, &centre)?;
+            // Checked as any tank's filling; a level or ullage then from the
+            // shape itself rather than the table.
+            let mut volume =
+                tank_volume(c, i, t, Some(&shaped.sounding), shaped.capacity, density)?;
+            if let Some(level) = t.level.or(t.ullage.map(|u| shaped.height - u)) {
+                volume = shaped.volume_at_level(c, i, level)?;
+            }
+            let (i_t, i_l) = shaped.surface_inertias(c, i, volume)?;
+            (shaped.capacity, i_t, i_l, Some(shaped.sounding), volume)
+        }
+        _ => {
+            let permeability = geometry.as_ref().map_or(1.0, |g| g.permeability);
+            let (capacity, i_t, i_l) = tank_capacity(c, i, t)?;
+            let capacity = capacity * permeability;
+            let sounding = tank_sounding(c, i, t, capacity)?.map(|s| Sounding {
+                rows: s
+                    .rows
+                    .iter()
+                    .map(|&(h, v)| {
+                        (
+                            h,
+                            if t.level_table.is_some() {
+                                v
+                            } else {
+                                v * permeability
+                            },
+                        )
+                    })
+                    .collect(),
+            });
+            let volume = tank_volume(c, i, t, sounding.as_ref(), capacity, density)?;
+            (capacity, i_t, i_l, sounding, volume)
+        }
+    };
     if let Some(pp) = particulars {
         check_tank_inside_hull(c, i, t, &centre, pp)?;
     }
-    let sounding = tank_sounding(c, i, t, capacity)?;
-    let volume = tank_volume(c, i, t, sounding.as_ref(), capacity)?;
     Ok(Tank {
         name: t.name.clone(),
         centre,
         capacity,
         volume,
-        density: c
-            .opt(&f("density"), t.density, Check::positive)?
-            .unwrap_or(1025.0),
+        density,
         transverse_surface_inertia: i_t,
         longitudinal_surface_inertia: i_l,
         sounding,
+        geometry,
     })
 }
 
@@ -359,18 +396,46 @@ fn tank_volume(
     t: &TankSection,
     sounding: Option<&Sounding>,
     capacity: f64,
+    density: f64,
 ) -> Result<f64, InputError> {
     let f = |name: &str| format!("tank[{i}].{name}");
-    let given = [t.volume.is_some(), t.percent.is_some(), t.level.is_some()];
+    let given = [
+        t.volume.is_some(),
+        t.percent.is_some(),
+        t.level.is_some(),
+        t.ullage.is_some(),
+        t.mass.is_some(),
+    ];
     if given.iter().filter(|&&g| g).count() > 1 {
         return Err(c.fail(
             &f("level"),
-            "give the filling as one of volume, percent and level",
+            "give the filling as one of volume, percent, level, ullage and mass",
         ));
     }
-    let volume = match (t.volume, t.percent) {
-        _ if t.level.is_some() => {
-            let level = c.non_negative(&f("level"), t.level.unwrap_or(0.0))?;
+    let top = sounding.and_then(|s| s.rows.last()).map(|r| r.0);
+    let level = match (t.level, t.ullage) {
+        (Some(l), _) => Some(c.non_negative(&f("level"), l)?),
+        (_, Some(u)) => {
+            let u = c.non_negative(&f("ullage"), u)?;
+            let top = top.ok_or_else(|| {
+                c.fail(
+                    &f("ullage"),
+                    "an ullage needs the tank's height: give its shape or a level_table",
+                )
+            })?;
+            if u > top {
+                return Err(c.fail(
+                    &f("ullage"),
+                    format!("ullage {u} m is more than the tank's height {top} m"),
+                ));
+            }
+            Some(top - u)
+        }
+        _ => None,
+    };
+    let volume = match (t.volume, t.percent, t.mass) {
+        _ if level.is_some() => {
+            let level = level.unwrap_or(0.0);
             let s = sounding.ok_or_else(|| {
                 c.fail(
                     &f("level"),
@@ -387,14 +452,15 @@ fn tank_volume(
                 )
             })?
         }
-        (_, Some(p)) => {
+        (_, Some(p), _) => {
             let p = c.non_negative(&f("percent"), p)?;
             if p > 100.0 {
                 return Err(c.fail(&f("percent"), format!("filling {p} % is above 100 %")));
             }
             p / 100.0 * capacity
         }
-        (v, None) => c.opt(&f("volume"), v, Check::non_negative)?.unwrap_or(0.0),
+        (_, None, Some(m)) => c.non_negative(&f("mass"), m)? / density,
+        (v, None, None) => c.opt(&f("volume"), v, Check::non_negative)?.unwrap_or(0.0),
     };
     if volume > capacity * (1.0 + 1e-12) {
         return Err(c.fail(

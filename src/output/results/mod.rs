@@ -33,6 +33,7 @@ pub mod restoring;
 pub mod simulate;
 pub mod spectrum;
 pub mod stability;
+pub mod tanks;
 pub mod trim;
 
 /// A command's typed result: its JSON is the serde form of the type, its
@@ -98,6 +99,7 @@ pub const TYPED_COMMANDS: &[&str] = &[
     "simulate",
     "spectrum",
     "stability",
+    "tanks",
     "trim",
 ];
 
@@ -120,6 +122,7 @@ pub fn schema_of(command: &str) -> Option<serde_json::Value> {
         "simulate" => output_schema::<simulate::SimulateOutput>(command),
         "spectrum" => output_schema::<spectrum::SpectrumOutput>(command),
         "stability" => output_schema::<stability::StabilityOutput>(command),
+        "tanks" => output_schema::<tanks::TanksOutput>(command),
         "trim" => output_schema::<trim::TrimOutput>(command),
         _ => return None,
     })

@@ -1,0 +1,180 @@
+//! A `[[tank]]`'s shape as the file gives it, checked: a box (its three
+//! sizes, the default), a vertical or horizontal cylinder, or a prism of a
+//! section polygon, with the permeability of its volume.
+
+use super::field_check::Check;
+use super::schema::{TankSection, TankShapeName};
+use crate::input::InputError;
+use crate::physics::tanks::{TankGeometry, TankShape};
+
+/// The tank's shape, or `None` for a tank given by capacity and i_t alone.
+pub(super) fn tank_geometry(
+    c: &Check,
+    i: usize,
+    t: &TankSection,
+) -> Result<Option<TankGeometry>, InputError> {
+    let f = |name: &str| format!("tank[{i}].{name}");
+    let need = |v: Option<f64>, name: &str, shape: &str| -> Result<f64, InputError> {
+        let v = v.ok_or_else(|| {
+            c.fail(
+                &f(name),
+                format!("missing: a {shape} tank needs its {name} (m)"),
+            )
+        })?;
+        c.positive(&f(name), v)
+    };
+    let refuse = |name: &str, present: bool, shape: &str| -> Result<(), InputError> {
+        if present {
+            Err(c.fail(&f(name), format!("a {shape} tank takes no {name}")))
+        } else {
+            Ok(())
+        }
+    };
+    let boxed = t.length.is_some() && t.breadth.is_some() && t.height.is_some();
+    let shape = match (t.shape, boxed) {
+        (None, false) => {
+            refuse("diameter", t.diameter.is_some(), "capacity-only")?;
+            refuse("section", t.section.is_some(), "capacity-only")?;
+            return Ok(None);
+        }
+        (None, true) | (Some(TankShapeName::Box), _) => TankShape::Box {
+            length: need(t.length, "length", "box")?,
+            breadth: need(t.breadth, "breadth", "box")?,
+            height: need(t.height, "height", "box")?,
+        },
+        (Some(TankShapeName::VerticalCylinder), _) => {
+            refuse("length", t.length.is_some(), "vertical-cylinder")?;
+            refuse("breadth", t.breadth.is_some(), "vertical-cylinder")?;
+            TankShape::VerticalCylinder {
+                diameter: need(t.diameter, "diameter", "vertical-cylinder")?,
+                height: need(t.height, "height", "vertical-cylinder")?,
+            }
+        }
+        (Some(TankShapeName::HorizontalCylinder), _) => {
+            refuse("breadth", t.breadth.is_some(), "horizontal-cylinder")?;
+            refuse("height", t.height.is_some(), "horizontal-cylinder")?;
+            TankShape::HorizontalCylinder {
+                diameter: need(t.diameter, "diameter", "horizontal-cylinder")?,
+                length: need(t.length, "length", "horizontal-cylinder")?,
+            }
+        }
+        (Some(TankShapeName::Prism), _) => {
+            refuse("breadth", t.breadth.is_some(), "prism")?;
+            refuse("height", t.height.is_some(), "prism")?;
+            let section = t.section.as_ref().ok_or_else(|| {
+                c.fail(
+                    &f("section"),
+                    "missing: a prism tank needs its section [[y, z], …] (m)",
+                )
+            })?;
+            for (k, p) in section.iter().enumerate() {
+                c.finite(&f(&format!("section[{k}]")), p[0])?;
+                c.finite(&f(&format!("section[{k}]")), p[1])?;
+            }
+            TankShape::Prism {
+                length: need(t.length, "length", "prism")?,
+                section: section.iter().map(|p| (p[0], p[1])).collect(),
+            }
+        }
+    };
+    let permeability = c
+        .opt(&f("permeability"), t.permeability, Check::positive)?
+        .unwrap_or(1.0);
+    if permeability > 1.0 {
+        return Err(c.fail(
+            &f("permeability"),
+            format!("{permeability}: expected a share of the volume from 0 to 1"),
+        ));
+    }
+    if t.capacity.is_some() || t.i_t.is_some() || t.i_l.is_some() {
+        return Err(c.fail(
+            &f("capacity"),
+            "a tank given by its shape has its capacity and free-surface inertia from it: leave out capacity, i_t and i_l",
+        ));
+    }
+    Ok(Some(TankGeometry {
+        shape,
+        permeability,
+    }))
+}
+
+/// A shaped tank's mesh, capacity (μ times its volume, m³), height (m) and
+/// upright sounding table (201 levels).
+pub(super) struct ShapedTank {
+    mesh: crate::physics::mesh::Mesh,
+    permeability: f64,
+    reference: (f64, f64),
+    pub(super) capacity: f64,
+    pub(super) height: f64,
+    pub(super) sounding: crate::physics::vessel::Sounding,
+}
+
+impl ShapedTank {
+    /// The tank of tank[i]'s geometry `g` about `centre`.
+    pub(super) fn new(
+        c: &Check,
+        i: usize,
+        g: &TankGeometry,
+        centre: &nalgebra::Vector3<f64>,
+    ) -> Result<ShapedTank, InputError> {
+        use crate::physics::tanks::{enclosed_volume, tank_mesh, top_and_bottom};
+        let bad =
+            |e: crate::physics::PhysicsError| c.fail(&format!("tank[{i}].shape"), e.to_string());
+        let mesh = tank_mesh(&g.shape, centre).map_err(bad)?;
+        let capacity = enclosed_volume(&mesh).map_err(bad)? * g.permeability;
+        let (top, bottom) = top_and_bottom(&mesh);
+        let mut tank = ShapedTank {
+            mesh,
+            permeability: g.permeability,
+            reference: (centre.x, centre.y),
+            capacity,
+            height: bottom - top,
+            sounding: crate::physics::vessel::Sounding { rows: Vec::new() },
+        };
+        let levels: Vec<f64> = (0..=200).map(|k| tank.height * k as f64 / 200.0).collect();
+        tank.sounding.rows = levels
+            .iter()
+            .map(|&h| tank.volume_at_level(c, i, h).map(|v| (h, v)))
+            .collect::<Result<_, _>>()?;
+        Ok(tank)
+    }
+
+    /// The permeable volume below a level (m above the bottom, upright).
+    pub(super) fn volume_at_level(
+        &self,
+        c: &Check,
+        i: usize,
+        level: f64,
+    ) -> Result<f64, InputError> {
+        let bad =
+            |e: crate::physics::PhysicsError| c.fail(&format!("tank[{i}].level"), e.to_string());
+        let rows = crate::physics::tanks::sounding_table(
+            &self.mesh,
+            self.permeability,
+            self.reference,
+            &[level],
+            (0.0, 0.0),
+        )
+        .map_err(bad)?;
+        Ok(rows[0].liquid.volume.min(self.capacity))
+    }
+
+    /// The free surface's i_T and i_L upright at `volume` (0 when full or
+    /// empty).
+    pub(super) fn surface_inertias(
+        &self,
+        c: &Check,
+        i: usize,
+        volume: f64,
+    ) -> Result<(f64, f64), InputError> {
+        if !(volume > 0.0 && volume < self.capacity) {
+            return Ok((0.0, 0.0));
+        }
+        let bad =
+            |e: crate::physics::PhysicsError| c.fail(&format!("tank[{i}].volume"), e.to_string());
+        let upright =
+            crate::physics::tanks::liquid_at(&self.mesh, volume / self.permeability, 0.0, 0.0)
+                .map_err(bad)?;
+        Ok((upright.i_t, upright.i_l))
+    }
+}
