@@ -344,6 +344,11 @@ fn bad_tank_shapes_are_refused_naming_the_field() {
             "capacity = 80.0\nlevel = 1.0 ",
             "tank[1].capacity",
         ),
+        (
+            "length = 20.0\nbreadth = 16.0\nheight = 2.0\n",
+            "capacity = 640.0\ni_t = 6826.7\npermeability = 0.5\n",
+            "tank[0].permeability",
+        ),
     ] {
         assert!(base.contains(from), "{from}");
         let path = dir.path().join("v.toml");

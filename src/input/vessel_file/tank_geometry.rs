@@ -35,6 +35,7 @@ pub(super) fn tank_geometry(
         (None, false) => {
             refuse("diameter", t.diameter.is_some(), "capacity-only")?;
             refuse("section", t.section.is_some(), "capacity-only")?;
+            refuse("permeability", t.permeability.is_some(), "capacity-only")?;
             return Ok(None);
         }
         (None, true) | (Some(TankShapeName::Box), _) => TankShape::Box {
