@@ -344,6 +344,11 @@ fn bad_tank_shapes_are_refused_naming_the_field() {
             "capacity = 80.0\nlevel = 1.0 ",
             "tank[1].capacity",
         ),
+        // Outside the hull by the shape's own extent: a 14 m cylinder 5 m to
+        // port of the centreline in a 20 m beam; the hold's bottom under the
+        // keel.
+        ("diameter = 4.0", "diameter = 14.0", "tank[2].y"),
+        ("z = 2.5", "z = 3.5", "tank[3].z"),
         (
             "length = 20.0\nbreadth = 16.0\nheight = 2.0\n",
             "capacity = 640.0\ni_t = 6826.7\npermeability = 0.5\n",

@@ -61,6 +61,42 @@ pub struct TankGeometry {
     pub permeability: f64,
 }
 
+impl TankShape {
+    /// The shape's extent about its centre: the lowest and highest x, y, z
+    /// (BODY axes, m).
+    pub fn extent(&self) -> (Vector3<f64>, Vector3<f64>) {
+        let half = match self {
+            TankShape::Box {
+                length,
+                breadth,
+                height,
+            } => Vector3::new(*length, *breadth, *height) / 2.0,
+            TankShape::VerticalCylinder { diameter, height } => {
+                Vector3::new(*diameter, *diameter, *height) / 2.0
+            }
+            TankShape::HorizontalCylinder { diameter, length } => {
+                Vector3::new(*length, *diameter, *diameter) / 2.0
+            }
+            TankShape::Prism { length, section } => {
+                let (lo, hi) = section.iter().fold(
+                    (
+                        Vector3::new(-length / 2.0, f64::INFINITY, f64::INFINITY),
+                        Vector3::new(length / 2.0, f64::NEG_INFINITY, f64::NEG_INFINITY),
+                    ),
+                    |(lo, hi), &(y, z)| {
+                        (
+                            Vector3::new(lo.x, lo.y.min(y), lo.z.min(z)),
+                            Vector3::new(hi.x, hi.y.max(y), hi.z.max(z)),
+                        )
+                    },
+                );
+                return (lo, hi);
+            }
+        };
+        (-half, half)
+    }
+}
+
 /// A closed prism: the polygon `section` (in the plane of the two axes `a`,
 /// `b`, as (u, v) pairs) extruded by `length` along the third axis `c`,
 /// about `centre`; the faces outward.

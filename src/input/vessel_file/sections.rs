@@ -272,7 +272,16 @@ pub(super) fn build_tank(
         }
     };
     if let Some(pp) = particulars {
-        check_tank_inside_hull(c, i, t, &centre, pp)?;
+        // The shape's own extent, else the box sizes given (or the centre).
+        let extent = geometry
+            .as_ref()
+            .map(|g| g.shape.extent())
+            .unwrap_or_else(|| {
+                let half = |v: Option<f64>| v.map_or(0.0, |v| v / 2.0);
+                let h = Vector3::new(half(t.length), half(t.breadth), half(t.height));
+                (-h, h)
+            });
+        check_tank_inside_hull(c, i, &t.name, (centre + extent.0, centre + extent.1), pp)?;
     }
     Ok(Tank {
         name: t.name.clone(),
@@ -471,52 +480,46 @@ fn tank_volume(
     Ok(volume)
 }
 
-/// The tank's box (centre ± half its sizes; the centre alone when no sizes are
-/// given) must lie within ±Lpp/2 and ±B/2 and not below the keel (z = T).
+/// The tank, from `lo` to `hi` (BODY axes), must lie within ±Lpp/2 and
+/// ±B/2 and not below the keel (z = T).
 fn check_tank_inside_hull(
     c: &Check,
     i: usize,
-    t: &TankSection,
-    centre: &Vector3<f64>,
+    name: &str,
+    (lo, hi): (Vector3<f64>, Vector3<f64>),
     pp: Particulars,
 ) -> Result<(), InputError> {
-    let half = |v: Option<f64>| v.map_or(0.0, |v| v / 2.0);
-    let (hl, hb, hh) = (half(t.length), half(t.breadth), half(t.height));
     // A hair of tolerance for tanks drawn flush with the hull.
     let slack = 1e-9 * pp.length.max(pp.beam);
     let field = |name: &str| format!("tank[{i}].{name}");
-    if centre.x.abs() + hl > pp.length / 2.0 + slack {
+    if lo.x < -pp.length / 2.0 - slack || hi.x > pp.length / 2.0 + slack {
         return Err(c.fail(
             &field("x"),
             format!(
-                "tank '{}' spans x = {} … {} m, outside the hull's length ±{} m (Lpp/2)",
-                t.name,
-                centre.x - hl,
-                centre.x + hl,
+                "tank '{name}' spans x = {} … {} m, outside the hull's length ±{} m (Lpp/2)",
+                lo.x,
+                hi.x,
                 pp.length / 2.0
             ),
         ));
     }
-    if centre.y.abs() + hb > pp.beam / 2.0 + slack {
+    if lo.y < -pp.beam / 2.0 - slack || hi.y > pp.beam / 2.0 + slack {
         return Err(c.fail(
             &field("y"),
             format!(
-                "tank '{}' spans y = {} … {} m, outside the hull's beam ±{} m (B/2)",
-                t.name,
-                centre.y - hb,
-                centre.y + hb,
+                "tank '{name}' spans y = {} … {} m, outside the hull's beam ±{} m (B/2)",
+                lo.y,
+                hi.y,
                 pp.beam / 2.0
             ),
         ));
     }
-    if centre.z + hh > pp.draft + slack {
+    if hi.z > pp.draft + slack {
         return Err(c.fail(
             &field("z"),
             format!(
-                "tank '{}' reaches z = {} m, below the keel at z = {} m (the draft)",
-                t.name,
-                centre.z + hh,
-                pp.draft
+                "tank '{name}' reaches z = {} m, below the keel at z = {} m (the draft)",
+                hi.z, pp.draft
             ),
         ));
     }
