@@ -192,6 +192,105 @@ fn directions(heading: f64, spreading: Option<f64>) -> Result<Vec<(f64, f64)>, P
     })
 }
 
+/// The RAOs of each direction on the uniform grid the spectra are
+/// integrated on, the wave spectrum there, and each direction's weight.
+struct SpreadGrid {
+    omega: Vec<f64>,
+    wave: Vec<f64>,
+    /// `xi[h][k]`: ξ of the study's heading h at omega[k].
+    xi: Vec<Vec<ComplexVector6>>,
+    weights: Vec<f64>,
+}
+
+impl SpreadGrid {
+    fn new(
+        raos: &super::MotionRaos,
+        directions: &[(f64, f64)],
+        spectrum: &Spectrum,
+        g: f64,
+    ) -> Result<SpreadGrid, PhysicsError> {
+        let (lo, hi) = (raos.omega[0], raos.omega[raos.omega.len() - 1]);
+        // Each heading's weight (the study's headings are sorted).
+        let weights = raos
+            .headings
+            .iter()
+            .map(|h| {
+                directions
+                    .iter()
+                    .filter(|d| (d.0 - h).abs() < 1e-9)
+                    .map(|d| d.1)
+                    .sum()
+            })
+            .collect();
+        let omega: Vec<f64> = (0..GRID_POINTS)
+            .map(|k| lo + (hi - lo) * k as f64 / (GRID_POINTS - 1) as f64)
+            .collect();
+        let wave = omega.iter().map(|&w| spectrum.density(w, g)).collect();
+        let xi = raos
+            .motion
+            .iter()
+            .map(|row| {
+                omega
+                    .iter()
+                    .map(|&w| rao_at(&raos.omega, row, w))
+                    .collect::<Option<Vec<_>>>()
+                    .ok_or_else(|| {
+                        PhysicsError::NoSolution("the grid left the RAOs' frequencies".into())
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        Ok(SpreadGrid {
+            omega,
+            wave,
+            xi,
+            weights,
+        })
+    }
+
+    /// Σ_h w_h f(ξ_h(ω_k)) S(ω_k) on the grid: the spectrum of the
+    /// response whose squared transfer function f gives.
+    fn spectrum(&self, f: &dyn Fn(&ComplexVector6) -> f64) -> Vec<f64> {
+        (0..self.omega.len())
+            .map(|k| {
+                self.xi
+                    .iter()
+                    .zip(&self.weights)
+                    .map(|(row, w)| w * f(&row[k]))
+                    .sum::<f64>()
+                    * self.wave[k]
+            })
+            .collect()
+    }
+}
+
+/// The statistics of the point at `r` (BODY axes from CO): its displacement
+/// s + θ × r ([`super::point_motion`]) along x, y, z, and its velocity and
+/// acceleration, whose spectra are ω² and ω⁴ times the displacement's.
+fn point_statistics(
+    grid: &SpreadGrid,
+    r: &nalgebra::Vector3<f64>,
+    duration: f64,
+) -> PointStatistics {
+    let displacement: [Vec<f64>; 3] =
+        std::array::from_fn(|a| grid.spectrum(&|x| super::point_motion(x, r)[a].norm_sqr()));
+    let of = |order: i32| -> [ResponseStatistics; 3] {
+        std::array::from_fn(|a| {
+            let column: Vec<f64> = displacement[a]
+                .iter()
+                .zip(&grid.omega)
+                .map(|(d, w)| d * w.powi(2 * order))
+                .collect();
+            let [m0, _, m2, m4] = spectral_moments(&grid.omega, &column);
+            response_statistics(m0, m2, m4, duration)
+        })
+    };
+    PointStatistics {
+        displacement: of(0),
+        velocity: of(1),
+        acceleration: of(2),
+    }
+}
+
 /// The response spectra and statistics of `request`: the RAOs at the data's
 /// frequencies ([`super::rao_study`]) at the mean heading, or at each of its
 /// spread directions, interpolated ([`rao_at`]) onto a uniform grid of 4000
@@ -219,50 +318,9 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
             "the RAOs have one frequency: no spectrum can be integrated over them".into(),
         ));
     }
-    // Each heading's weight (the study's headings are sorted).
-    let weights: Vec<f64> = raos
-        .headings
-        .iter()
-        .map(|h| {
-            directions
-                .iter()
-                .filter(|d| (d.0 - h).abs() < 1e-9)
-                .map(|d| d.1)
-                .sum()
-        })
-        .collect();
-    let omega: Vec<f64> = (0..GRID_POINTS)
-        .map(|k| lo + (hi - lo) * k as f64 / (GRID_POINTS - 1) as f64)
-        .collect();
-    let wave: Vec<f64> = omega
-        .iter()
-        .map(|&w| request.spectrum.density(w, request.g))
-        .collect();
-    let xi: Vec<Vec<ComplexVector6>> = raos
-        .motion
-        .iter()
-        .map(|row| {
-            omega
-                .iter()
-                .map(|&w| rao_at(&raos.omega, row, w))
-                .collect::<Option<Vec<_>>>()
-                .ok_or_else(|| {
-                    PhysicsError::NoSolution("the grid left the RAOs' frequencies".into())
-                })
-        })
-        .collect::<Result<_, _>>()?;
-    // Σ_h w_h f(ξ_h(ω_k)) S(ω_k) on the grid.
-    let spread = |f: &dyn Fn(&ComplexVector6) -> f64| -> Vec<f64> {
-        (0..omega.len())
-            .map(|k| {
-                xi.iter()
-                    .zip(&weights)
-                    .map(|(row, w)| w * f(&row[k]))
-                    .sum::<f64>()
-                    * wave[k]
-            })
-            .collect()
-    };
+    let grid = SpreadGrid::new(raos, &directions, &request.spectrum, request.g)?;
+    let (omega, wave) = (grid.omega.clone(), grid.wave.clone());
+    let spread = |f: &dyn Fn(&ComplexVector6) -> f64| grid.spectrum(f);
     let columns: Vec<Vec<f64>> = (0..6).map(|i| spread(&|x| x[i].norm_sqr())).collect();
     let response: Vec<[f64; 6]> = (0..omega.len())
         .map(|k| std::array::from_fn(|i| columns[i][k]))
@@ -275,25 +333,7 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
     let points = request
         .points
         .iter()
-        .map(|r| {
-            let displacement: [Vec<f64>; 3] =
-                std::array::from_fn(|a| spread(&|x| super::point_motion(x, r)[a].norm_sqr()));
-            let of = |order: i32| -> [ResponseStatistics; 3] {
-                std::array::from_fn(|a| {
-                    let column: Vec<f64> = displacement[a]
-                        .iter()
-                        .zip(&omega)
-                        .map(|(d, w)| d * w.powi(2 * order))
-                        .collect();
-                    stats(&column)
-                })
-            };
-            PointStatistics {
-                displacement: of(0),
-                velocity: of(1),
-                acceleration: of(2),
-            }
-        })
+        .map(|r| point_statistics(&grid, r, request.duration))
         .collect();
     let [m0, _, m2, m4] = spectral_moments(&omega, &wave);
     let whole = super::spectrum::energy_distribution(&request.spectrum, request.g).total;
