@@ -13,6 +13,9 @@ amidships). Pure Python, deterministic: `python3 scripts/closed_hulls.py`.
   B = 15 m, depth 8 m, design draught 5.5 m; a parallel middle body of 30 % of
   the length, waterlines that narrow to a small bow and a transom stern,
   flat bottom with a 2 m bilge radius, wall sides, flat deck.
+- tank-forepeak.gdf: a tank of vessels/tank-shapes.toml, not a hull: 8 m
+  long (x 40 to 48 m), its rectangular sections 3 m deep (z -1 to -4 m) and
+  narrowing from 12 m aft to 6 m forward, 216 m3.
 """
 import math
 import os
@@ -161,6 +164,13 @@ def coaster():
     return station_hull(xs, secs)
 
 
+def forepeak_tank():
+    x0, x1, top, bottom = 40.0, 48.0, -1.0, -4.0
+    def rect(half):
+        return [(-half, bottom), (half, bottom), (half, top), (-half, top)]
+    return station_hull([x0, x1], [rect(6.0), rect(3.0)])
+
+
 def main():
     out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vessels", "meshes")
     os.makedirs(out, exist_ok=True)
@@ -169,6 +179,7 @@ def main():
         ("barge-40x10.gdf", "Box barge 40 x 10 x 6 m, design draught 3 m, closed (hydro)", barge_40x10()),
         ("wigley-freeboard.gdf", "Wigley hull L=100 B=10 T=6.25, 3 m freeboard, closed (hydro)", wigley()),
         ("coaster.gdf", "Parametric coaster L=90 B=15 D=8 T=5.5, closed (hydro)", coaster()),
+        ("tank-forepeak.gdf", "Forepeak tank x 40-48 m, 12 to 6 m wide, 3 m deep (hydro)", forepeak_tank()),
     ):
         v = check_orientation(panels)
         if v < 0:  # the sections run the other way round: turn every panel

@@ -24,6 +24,8 @@ fn box_case(mesh: &Mesh, l: f64, b: f64, draft: f64, cg: Vector3<f64>) -> Stabil
         rho: RHO,
         cg,
         free_surface_moment: 0.0,
+        liquids: &[],
+        lost: &[],
     }
 }
 
@@ -190,6 +192,8 @@ fn prisms_equal_the_two_dimensional_section_at_every_angle() {
             rho: RHO,
             cg,
             free_surface_moment: 0.0,
+            liquids: &[],
+            lost: &[],
         };
         let heels: Vec<f64> = (0..=80).map(|k| (k as f64).to_radians()).collect();
         let curve = case.curve(&heels).unwrap();

@@ -635,6 +635,8 @@ fn mutated_loading_conditions() {
                     g: c.hull.g,
                     datum: c.hull.datum,
                     items: &c.items,
+                    liquids: &c.liquids,
+                    free_surface: c.free_surface,
                     openings: &openings,
                     wind: c.wind.as_ref(),
                     heels: &heels,

@@ -22,14 +22,18 @@ fn run(args: &[&str]) -> (Option<i32>, String, String) {
 
 #[test]
 fn shipped_conditions_run_and_gate_ci_on_the_criteria() {
-    // The coaster and the Wigley hull pass every criterion; the deck-cargo
-    // barge has its largest GZ below 25° (2.2.3), as barges do: exit 1.
-    for (vessel, code) in [
-        ("vessels/coaster-stability.toml", 0),
-        ("vessels/wigley-stability.toml", 0),
-        ("vessels/box-barge-stability.toml", 1),
+    // The coaster and the Wigley hull pass every criterion. The deck-cargo
+    // barge's wide, shallow slack tank is where the Code's FSM sin φ/Δ
+    // overstates the liquid's shift: by it her largest GZ lies below 25°
+    // (2.2.3) and she fails (exit 1); with the liquid re-levelled (the
+    // default) she passes.
+    for (vessel, fsm, code) in [
+        ("vessels/coaster-stability.toml", "shift", 0),
+        ("vessels/wigley-stability.toml", "shift", 0),
+        ("vessels/box-barge-stability.toml", "shift", 0),
+        ("vessels/box-barge-stability.toml", "code", 1),
     ] {
-        let (status, out, err) = run(&["stability", vessel, "--format", "json"]);
+        let (status, out, err) = run(&["stability", vessel, "--fsm", fsm, "--format", "json"]);
         assert_eq!(status, Some(code), "{vessel}: {err}");
         let v: serde_json::Value = serde_json::from_str(&out).unwrap();
         assert_eq!(v["passed"].as_bool(), Some(code == 0));
@@ -97,7 +101,7 @@ fn csv_is_the_gz_curve_and_the_plot_is_drawn() {
     let mut lines = out.lines();
     assert_eq!(
         lines.next(),
-        Some("heel_deg,GZ_m,GZ_corrected_m,KN_m,sinkage_m,trim_deg")
+        Some("heel_deg,GZ_m,GZ_corrected_m,GZ_fsm_m,KN_m,sinkage_m,trim_deg")
     );
     assert!(lines.count() >= 13);
     let svg = std::fs::read_to_string(&plot).unwrap();

@@ -5,41 +5,8 @@
 use hydro::physics::tanks::{CYLINDER_FACETS, TankShape, liquid_at, tank_mesh};
 use nalgebra::Vector3;
 
-/// The centroid (y, z) and area of the part of the convex polygon `section`
-/// (y, z; z down) below the level z = c of earth axes heeled by φ: the
-/// polygon turned into earth axes (y' = y cos φ − z sin φ, z' = y sin φ +
-/// z cos φ), clipped to z' ≥ c (Sutherland–Hodgman), its centroid turned
-/// back.
-fn clipped(section: &[(f64, f64)], phi: f64, c: f64) -> (f64, f64, f64) {
-    let (s, k) = phi.sin_cos();
-    let earth: Vec<(f64, f64)> = section
-        .iter()
-        .map(|&(y, z)| (y * k - z * s, y * s + z * k))
-        .collect();
-    let mut out = Vec::new();
-    for i in 0..earth.len() {
-        let (a, b) = (earth[i], earth[(i + 1) % earth.len()]);
-        let (ina, inb) = (a.1 >= c, b.1 >= c);
-        if ina {
-            out.push(a);
-        }
-        if ina != inb {
-            let t = (c - a.1) / (b.1 - a.1);
-            out.push((a.0 + t * (b.0 - a.0), c));
-        }
-    }
-    let (mut area, mut cy, mut cz) = (0.0, 0.0, 0.0);
-    for i in 0..out.len() {
-        let (p, q) = (out[i], out[(i + 1) % out.len()]);
-        let cross = p.0 * q.1 - q.0 * p.1;
-        area += cross / 2.0;
-        cy += (p.0 + q.0) * cross / 6.0;
-        cz += (p.1 + q.1) * cross / 6.0;
-    }
-    let (ey, ez) = (cy / area, cz / area);
-    // Back to BODY axes.
-    (ey * k + ez * s, -ey * s + ez * k, area.abs())
-}
+mod common;
+use common::{clipped, level_for};
 
 /// A box tank's mesh of sizes l × b × h about `centre`.
 fn box_mesh(l: f64, b: f64, h: f64, centre: &Vector3<f64>) -> hydro::physics::mesh::Mesh {
@@ -52,21 +19,6 @@ fn box_mesh(l: f64, b: f64, h: f64, centre: &Vector3<f64>) -> hydro::physics::me
         centre,
     )
     .unwrap()
-}
-
-/// The level c whose clipped area is `area`, by bisection.
-fn level_for(section: &[(f64, f64)], phi: f64, area: f64) -> f64 {
-    let (mut lo, mut hi) = (-100.0, 100.0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        // A higher level (smaller z') holds more.
-        if clipped(section, phi, mid).2 > area {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    0.5 * (lo + hi)
 }
 
 #[test]
@@ -234,8 +186,6 @@ fn heeled_and_trimmed_the_box_liquid_is_the_wedge_of_a_sloping_plane() {
     }
 }
 
-mod common;
-
 /// `hydro tanks` JSON of a vessel file.
 fn tanks_json(vessel: &str, extra: &[&str]) -> serde_json::Value {
     let mut args = vec!["tanks", vessel, "--format", "json"];
@@ -277,9 +227,11 @@ fn the_shipped_tanks_hold_their_shapes_volumes_and_fillings() {
         ("fuel", polygon(3.0) * 12.0),
         ("water", polygon(4.0) * 4.0),
         ("hold", 0.9 * shoelace * 24.0),
+        // 8 m long, 3 m deep, 12 m wide aft narrowing to 6 m forward.
+        ("forepeak", 8.0 * 3.0 * (12.0 + 6.0) / 2.0),
     ];
     let tanks = json["tanks"].as_array().unwrap();
-    assert_eq!(tanks.len(), 4);
+    assert_eq!(tanks.len(), 5);
     for (t, (name, capacity)) in tanks.iter().zip(expected) {
         assert_eq!(t["name"], name);
         let c = t["capacity_m3"].as_f64().unwrap();
@@ -314,12 +266,208 @@ fn the_shipped_tanks_hold_their_shapes_volumes_and_fillings() {
     assert!((volume(2) - polygon(4.0) * 2.5).abs() < 1e-9);
     assert!((volume(3) - 300_000.0 / 1025.0).abs() < 1e-9);
     assert!((volume(0) - 320.0).abs() < 1e-9);
+    assert!((volume(4) - 0.6 * 216.0).abs() < 1e-9);
+}
+
+/// A breadth b(x) from 12 m at x = 40 to 6 m at x = 48: the forepeak's.
+fn forepeak_breadth(x: f64) -> f64 {
+    12.0 - 6.0 * (x - 40.0) / 8.0
+}
+
+/// ∫ f over [40, 48] by Simpson's rule on 800 intervals (exact for the
+/// cubics and quartics of the tapered waterplane to round-off).
+fn along_forepeak(f: &dyn Fn(f64) -> f64) -> f64 {
+    let n = 800;
+    let h = 8.0 / n as f64;
+    (0..=n)
+        .map(|k| {
+            let w = if k == 0 || k == n {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            w * f(40.0 + k as f64 * h)
+        })
+        .sum::<f64>()
+        * h
+        / 3.0
+}
+
+#[test]
+fn a_mesh_tank_is_its_shape_whatever_the_file() {
+    // The shipped forepeak (a closed GDF, tapered): upright its liquid's
+    // centroid, i_T and i_L are the waterplane's integrals of b(x), taken
+    // here by Simpson's rule; a box written as a GDF, with its faces
+    // turned inward too, and as an STL is the box shape itself at a heel
+    // and trim (1e-9).
+    let json = tanks_json("vessels/tank-shapes.toml", &["--step", "0.5"]);
+    let forepeak = &json["tanks"][4];
+    assert_eq!(forepeak["shape"], "mesh");
+    let area = along_forepeak(&forepeak_breadth);
+    let x_c = along_forepeak(&|x| x * forepeak_breadth(x)) / area;
+    let i_t = along_forepeak(&|x| forepeak_breadth(x).powi(3) / 12.0);
+    let i_l = along_forepeak(&|x| forepeak_breadth(x) * (x - x_c).powi(2));
+    for row in forepeak["rows"].as_array().unwrap() {
+        let n = |k: &str| row[k].as_f64().unwrap();
+        let s = n("sounding_m");
+        assert!((n("volume_m3") - area * s).abs() < 1e-9 * 216.0, "{s}");
+        assert!((n("z_m") - (4.0 - s / 2.0)).abs() < 1e-9);
+        if s > 0.0 && s < 3.0 {
+            assert!((n("lcg_m") - x_c).abs() < 1e-9);
+            assert!((n("fsm_t_t_m") - 1.025 * i_t).abs() < 1e-9 * i_t);
+            assert!((n("fsm_l_t_m") - 1.025 * i_l).abs() < 1e-9 * i_l);
+        }
+    }
+    // A box tank by shape and by mesh files.
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string("vessels/tank-shapes.toml").unwrap();
+    let head = &base[..base.find("[[tank]]").unwrap()];
+    let (l, b, h, centre) = (6.0, 4.0, 3.0, Vector3::new(10.0, -2.0, 2.5));
+    let mesh = common::closed_box(l, b, centre.z - h / 2.0, centre.z + h / 2.0, 3);
+    let moved = hydro::physics::mesh::Mesh::new(
+        mesh.vertices
+            .iter()
+            .map(|v| v + Vector3::new(centre.x, centre.y, 0.0))
+            .collect(),
+        mesh.faces()
+            .map(|f| f.iter().map(|&i| i as usize).collect())
+            .collect(),
+    );
+    let inward = hydro::physics::mesh::Mesh::new(
+        moved.vertices.clone(),
+        moved
+            .faces()
+            .map(|f| f.iter().rev().map(|&i| i as usize).collect())
+            .collect(),
+    );
+    std::fs::write(dir.path().join("box.gdf"), common::gdf_text(&moved)).unwrap();
+    std::fs::write(dir.path().join("inward.gdf"), common::gdf_text(&inward)).unwrap();
+    std::fs::write(dir.path().join("box.stl"), common::stl_bytes(&moved)).unwrap();
+    let tank = |body: &str| format!("[[tank]]\nname = \"t\"\npercent = 40.0\n{body}\n");
+    let table = |body: &str| {
+        let path = dir.path().join("one.toml");
+        std::fs::write(&path, format!("{head}{}", tank(body))).unwrap();
+        tanks_json(
+            path.to_str().unwrap(),
+            &["--heel", "25", "--trim", "3", "--step", "0.25"],
+        )
+    };
+    let by_shape = table(&format!(
+        "x = {}\ny = {}\nz = {}\nlength = {l}\nbreadth = {b}\nheight = {h}",
+        centre.x, centre.y, centre.z
+    ));
+    for file in ["box.gdf", "inward.gdf", "box.stl"] {
+        let by_mesh = table(&format!("shape = \"mesh\"\nmesh = \"{file}\""));
+        let (p, q) = (&by_shape["tanks"][0], &by_mesh["tanks"][0]);
+        assert!(
+            (p["capacity_m3"].as_f64().unwrap() - q["capacity_m3"].as_f64().unwrap()).abs() < 1e-9
+        );
+        let (p, q) = (p["rows"].as_array().unwrap(), q["rows"].as_array().unwrap());
+        assert_eq!(p.len(), q.len(), "{file}");
+        for (r, m) in p.iter().zip(q) {
+            for k in [
+                "volume_m3",
+                "lcg_m",
+                "tcg_m",
+                "z_m",
+                "fsm_t_t_m",
+                "fsm_l_t_m",
+            ] {
+                let (x, y) = (r[k].as_f64().unwrap(), m[k].as_f64().unwrap());
+                assert!(
+                    (x - y).abs() < 1e-9 * x.abs().max(1.0),
+                    "{file} {k}: {x} vs {y}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_mesh_tanks_are_refused_naming_the_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string("vessels/tank-shapes.toml").unwrap();
+    let head = &base[..base.find("[[tank]]").unwrap()];
+    let mesh = common::closed_box(6.0, 4.0, 1.0, 4.0, 2);
+    // One face left out: open.
+    let open = hydro::physics::mesh::Mesh::new(
+        mesh.vertices.clone(),
+        mesh.faces()
+            .skip(1)
+            .map(|f| f.iter().map(|&i| i as usize).collect())
+            .collect(),
+    );
+    std::fs::write(dir.path().join("open.gdf"), common::gdf_text(&open)).unwrap();
+    std::fs::write(dir.path().join("box.gdf"), common::gdf_text(&mesh)).unwrap();
+    // Over the faces a tank may have: a box of 60 × 60 × 60 quads a side.
+    let fine = common::closed_box(6.0, 4.0, 1.0, 4.0, 60);
+    assert!(fine.face_count() > hydro::physics::tanks::TANK_FACES.most);
+    std::fs::write(dir.path().join("fine.stl"), common::stl_bytes(&fine)).unwrap();
+    for (body, field, says) in [
+        (
+            "shape = \"mesh\"\nmesh = \"open.gdf\"",
+            "tank[0].mesh",
+            "open",
+        ),
+        (
+            "shape = \"mesh\"\nmesh = \"fine.stl\"",
+            "tank[0].mesh",
+            "faces",
+        ),
+        (
+            "shape = \"mesh\"\nmesh = \"none.stl\"",
+            "tank[0].mesh",
+            "does not exist",
+        ),
+        ("shape = \"mesh\"", "tank[0].mesh", "missing"),
+        (
+            "shape = \"mesh\"\nmesh = \"box.gdf\"\nx = 1.0",
+            "tank[0].x",
+            "coordinates",
+        ),
+        (
+            "shape = \"mesh\"\nmesh = \"box.gdf\"\nheight = 1.0",
+            "tank[0].height",
+            "mesh",
+        ),
+        (
+            "mesh = \"box.gdf\"\nx = 0.0\ny = 0.0\nz = 2.0\nlength = 2.0\nbreadth = 2.0\nheight = 2.0",
+            "tank[0].mesh",
+            "takes no",
+        ),
+        (
+            "length = 2.0\nbreadth = 2.0\nheight = 2.0\nx = 0.0\ny = 0.0",
+            "tank[0].z",
+            "missing",
+        ),
+    ] {
+        let path = dir.path().join("bad.toml");
+        std::fs::write(
+            &path,
+            format!("{head}[[tank]]\nname = \"t\"\npercent = 40.0\n{body}\n"),
+        )
+        .unwrap();
+        let (code, _, err) = common::hydro_run(&["tanks", path.to_str().unwrap()]);
+        assert_eq!(code, Some(2), "{body}: {err}");
+        assert!(
+            err.contains(field) && err.contains(says) && err.trim().lines().count() == 1,
+            "{body}: {err}"
+        );
+    }
 }
 
 #[test]
 fn bad_tank_shapes_are_refused_naming_the_field() {
     let base = std::fs::read_to_string("vessels/tank-shapes.toml").unwrap();
     let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("meshes")).unwrap();
+    std::fs::copy(
+        "vessels/meshes/tank-forepeak.gdf",
+        dir.path().join("meshes/tank-forepeak.gdf"),
+    )
+    .unwrap();
     for (from, to, field) in [
         (
             "permeability = 0.9",
@@ -365,4 +513,39 @@ fn bad_tank_shapes_are_refused_naming_the_field() {
             "{to}: {err}"
         );
     }
+}
+
+#[test]
+fn a_loading_conditions_tanks_have_their_tables_too() {
+    // The deck-cargo barge's ballast tank (10 × 14 × 1.2 m, its bottom on
+    // the keel at the mesh's lowest point, z = 2.5): at 0.6 m, half full,
+    // its liquid 0.3 m above the baseline, and ρ l b³/12 of free surface —
+    // the condition's own item in `hydro stability`.
+    let json = tanks_json("vessels/box-barge-stability.toml", &["--step", "0.3"]);
+    let rows = json["tanks"][0]["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    let half = &rows[2];
+    let n = |k: &str| half[k].as_f64().unwrap();
+    assert!((n("sounding_m") - 0.6).abs() < 1e-12);
+    assert!((n("volume_m3") - 84.0).abs() < 1e-9);
+    assert!((n("vcg_m") - 0.3).abs() < 1e-12 && (n("z_m") - 2.2).abs() < 1e-12);
+    let fsm = 1.025 * 10.0 * 14f64.powi(3) / 12.0;
+    assert!((n("fsm_t_t_m") - fsm).abs() < 1e-9 * fsm);
+    let (code, stability, err) = common::hydro_run(&[
+        "stability",
+        "vessels/box-barge-stability.toml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let item = stability["condition"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|i| i["item"] == "tank ballast 1")
+        .unwrap()
+        .clone();
+    assert!((item["mass_t"].as_f64().unwrap() - n("mass_t")).abs() < 1e-9);
+    assert!((item["KG_m"].as_f64().unwrap() - n("vcg_m")).abs() < 1e-12);
+    assert!((item["FSM_t_m"].as_f64().unwrap() - fsm).abs() < 1e-9 * fsm);
 }

@@ -67,11 +67,11 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         .and_then(|s| s.to_str())
         .with_context(|| format!("--out {}: expected a file name prefix", args.out.display()))?;
     let mesh = hull_mesh(&loaded)?;
-    let carried = carried_sections(&loaded.path)?.unwrap_or_else(|| {
+    let (carried, tank_meshes) = carried_sections(&loaded.path)?.unwrap_or_else(|| {
         note_line(
             "a vessel from standard input: its tanks, loads and ballast are not carried into the companion file",
         );
-        toml::Table::new()
+        (toml::Table::new(), Vec::new())
     });
     let plan = wamit_export(
         &ExportSource {
@@ -80,6 +80,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             mass_matrix: mass_matrix.as_ref(),
             mesh: mesh.as_ref().map(|(b, e)| (b.as_slice(), e.as_str())),
             carried: &carried,
+            tank_meshes: &tank_meshes,
         },
         &prefix,
     );

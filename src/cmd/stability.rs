@@ -3,13 +3,22 @@
 
 use super::{Outcome, OutputArgs, emit_output, note_line, notify_named};
 use anyhow::Context;
-use clap::Args;
+use clap::{Args, ValueEnum};
 use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
 use hydro::output::gz_plot::write_gz_svg;
 use hydro::output::results::stability::{StabilityCase, StabilityOutput, stability_figure};
 use hydro::physics::large_angle::GZ_HEELS;
-use hydro::physics::large_angle::{StabilityRequest, analyse};
+use hydro::physics::large_angle::{FreeSurface, StabilityRequest, analyse};
 use std::path::PathBuf;
+
+/// How the GZ curve takes the slack tanks' free surfaces.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum Fsm {
+    /// Each slack tank of known shape re-levelled at every heel and trim
+    Shift,
+    /// Every slack tank by its upright moment: GZ − FSM sin φ / Δ
+    Code,
+}
 
 #[derive(Args)]
 pub struct StabilityArgs {
@@ -19,6 +28,9 @@ pub struct StabilityArgs {
     #[arg(long, default_value = "0:1:80", allow_hyphen_values = true,
           value_parser = super::values::heels(GZ_HEELS, 2))]
     pub heel: super::values::Range,
+    /// Free-surface method, over the file's [stability] fsm (default shift)
+    #[arg(long, value_enum)]
+    pub fsm: Option<Fsm>,
     /// Also draw the GZ curve and the weather criterion into this SVG file
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -48,6 +60,12 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         g: condition.hull.g,
         datum: condition.hull.datum,
         items: &condition.items,
+        liquids: &condition.liquids,
+        free_surface: match args.fsm {
+            Some(Fsm::Shift) => FreeSurface::Shift,
+            Some(Fsm::Code) => FreeSurface::Code,
+            None => condition.free_surface,
+        },
         openings: &openings,
         wind: condition.wind.as_ref(),
         heels: &heels,

@@ -6,7 +6,7 @@
 //! ```
 //! use hydro::output::gz_plot::write_gz_svg;
 //! use hydro::output::results::stability::stability_figure;
-//! use hydro::physics::large_angle::{LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
 //! use hydro::physics::mesh::{Mesh, hull_datum};
 //! use hydro::physics::Vector3;
 //!
@@ -19,7 +19,7 @@
 //! }];
 //! let heels: Vec<f64> = (0..=60).map(|d| (d as f64).to_radians()).collect();
 //! let datum = hull_datum(&mesh, None, None).unwrap();
-//! let request = StabilityRequest { mesh: &mesh, rho: 1025.0, g: 9.81, datum, items: &items, openings: &[], wind: None, heels: &heels };
+//! let request = StabilityRequest { mesh: &mesh, rho: 1025.0, g: 9.81, datum, items: &items, liquids: &[], free_surface: FreeSurface::Shift, openings: &[], wind: None, heels: &heels };
 //! let a = analyse(&request).unwrap();
 //! let figure = stability_figure("barge", &a);
 //! assert!(figure.weather.is_none());
@@ -38,17 +38,24 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 // Okabe–Ito, as every plot: blue for GZ, vermillion for the weather levers
-// and flooding, bluish green for the deck edge.
+// and flooding, bluish green for the deck edge, and the fourth colour for a
+// curve compared with GZ.
 const LINE: RGBColor = PALETTE[0];
 const ACCENT: RGBColor = PALETTE[1];
 const DECK: RGBColor = PALETTE[2];
+const COMPARED: RGBColor = PALETTE[3];
 use std::path::Path;
 
 /// What the figure shows (angles in degrees, levers in metres).
 pub struct GzFigure {
     pub title: String,
-    /// (heel, corrected GZ) samples.
+    /// (heel, corrected GZ) samples, and what they are.
     pub points: Vec<(f64, f64)>,
+    pub label: String,
+    /// Another corrected curve drawn beside it for comparison (the Code's
+    /// GZ − FSM sin φ/Δ beside the liquids' true shift): its label and
+    /// samples.
+    pub comparison: Option<(String, Vec<(f64, f64)>)>,
     /// GM corrected (m): the slope at 57.3°.
     pub gm: f64,
     pub flooding_deg: Option<f64>,
@@ -120,10 +127,18 @@ fn draw_series_labels<'a, 'b: 'a>(
 /// The GZ curve with the GM slope, the 30° and 40° marks, the deck-edge and
 /// flooding angles, and the area to 40° or flooding shaded.
 fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
-    let positive: Vec<(f64, f64)> = fig.points.iter().copied().filter(|p| p.0 >= 0.0).collect();
+    let on_the_side = |points: &[(f64, f64)]| -> Vec<(f64, f64)> {
+        points.iter().copied().filter(|p| p.0 >= 0.0).collect()
+    };
+    let positive = on_the_side(&fig.points);
+    let compared = fig
+        .comparison
+        .as_ref()
+        .map(|(label, points)| (label, on_the_side(points)));
     let x_max = positive.last().map_or(90.0, |p| p.0);
     let (mut y_lo, mut y_hi) = positive
         .iter()
+        .chain(compared.iter().flat_map(|(_, c)| c.iter()))
         .fold((0.0f64, 0.0f64), |(l, h), p| (l.min(p.1), h.max(p.1)));
     y_hi = y_hi.max(fig.gm.min(2.0 * y_hi.max(0.1)));
     let pad = 0.08 * (y_hi - y_lo).max(0.05);
@@ -151,8 +166,18 @@ fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
             LINE.stroke_width(2),
         ))
         .map_err(err)?
-        .label("GZ")
+        .label(fig.label.as_str())
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], LINE.stroke_width(2)));
+    if let Some((label, points)) = &compared {
+        chart
+            .draw_series(LineSeries::new(
+                points.iter().copied(),
+                COMPARED.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(label.as_str())
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], COMPARED.stroke_width(2)));
+    }
     let slope_end = 57.3f64.min(x_max);
     chart
         .draw_series(DashedLineSeries::new(

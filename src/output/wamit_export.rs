@@ -16,7 +16,7 @@
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
 //! let g = restoring_matrix(&loaded.vessel).unwrap();
-//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new() };
+//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[] };
 //! let plan = wamit_export(&source, Path::new("out/barge"));
 //! assert!(plan.files.iter().all(|f| f.path.starts_with("out") && f.path.file_stem().unwrap() == "barge"));
 //! assert!(plan.files.iter().any(|f| f.path.extension().unwrap() == "hst"));
@@ -44,6 +44,9 @@ pub struct ExportSource<'a> {
     pub mesh: Option<(&'a [u8], &'a str)>,
     /// The vessel file's sections WAMIT's files cannot hold, copied as they are.
     pub carried: &'a toml::Table,
+    /// Mesh tanks' files (tank index, bytes, extension), copied beside the
+    /// companion file, which then names the copies.
+    pub tank_meshes: &'a [(usize, Vec<u8>, String)],
 }
 
 /// One file of the export.
@@ -142,7 +145,29 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
         table.is_some(),
         source.mesh.map(|(_, ext)| ext),
     );
-    companion += &exported_sections(&exported, constant, source.carried);
+    let mut carried = source.carried.clone();
+    let mut tank_copies = Vec::new();
+    for (k, bytes, ext) in source.tank_meshes {
+        let path = with(&format!("tank{k}.{ext}"));
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        if let Some(tank) = carried
+            .get_mut("tank")
+            .and_then(|t| t.as_array_mut())
+            .and_then(|t| t.get_mut(*k))
+            .and_then(|t| t.as_table_mut())
+        {
+            tank.insert("mesh".into(), toml::Value::String(name));
+        }
+        tank_copies.push(ExportedFile {
+            path,
+            bytes: bytes.clone(),
+            contents: "tank mesh, copied",
+        });
+    }
+    companion += &exported_sections(&exported, constant, &carried);
     files.push(text(
         with("toml"),
         companion,
@@ -155,6 +180,7 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
             contents: "hull mesh, copied",
         });
     }
+    files.extend(tank_copies);
     ExportPlan { files, notes }
 }
 

@@ -51,6 +51,9 @@ pub enum TankShape {
         length: f64,
         section: Vec<(f64, f64)>,
     },
+    /// A closed mesh of any shape (from an STL or GDF file), its vertices
+    /// about the centroid of the volume it encloses ([`mesh_tank`]).
+    Mesh { mesh: Mesh },
 }
 
 /// A tank's shape and the share of its volume the liquid can take.
@@ -76,6 +79,15 @@ impl TankShape {
             }
             TankShape::HorizontalCylinder { diameter, length } => {
                 Vector3::new(*length, *diameter, *diameter) / 2.0
+            }
+            TankShape::Mesh { mesh } => {
+                return mesh.vertices.iter().fold(
+                    (
+                        Vector3::repeat(f64::INFINITY),
+                        Vector3::repeat(f64::NEG_INFINITY),
+                    ),
+                    |(lo, hi), v| (lo.inf(v), hi.sup(v)),
+                );
             }
             TankShape::Prism { length, section } => {
                 let (lo, hi) = section.iter().fold(
@@ -148,6 +160,101 @@ fn circle(d: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The faces a tank mesh may have: every re-levelling of its liquid (each
+/// step of a GZ curve's free trim) is a few passes over them.
+pub const TANK_FACES: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 20_000,
+    each: "a tank mesh's face, passed over at every re-levelling of its liquid",
+};
+
+/// A tank of a closed mesh given in BODY axes: the shape about the centroid
+/// of the volume it encloses, and that centroid. Faces turned inward (a
+/// negative volume) are turned out. A mesh that is open, whose faces
+/// disagree across an edge, that encloses no volume or has more than
+/// [`TANK_FACES`] faces is an error saying so.
+pub fn mesh_tank(mesh: &Mesh) -> Result<(TankShape, Vector3<f64>), PhysicsError> {
+    let bad = |expected: &str, got: String| PhysicsError::InvalidValue {
+        what: "tank mesh".into(),
+        expected: expected.into(),
+        got,
+    };
+    if mesh.face_count() > TANK_FACES.most {
+        return Err(bad(
+            &format!(
+                "at most {} faces ({}): coarsen it",
+                TANK_FACES.most, TANK_FACES.each
+            ),
+            format!("{} faces", mesh.face_count()),
+        ));
+    }
+    let report = mesh.check();
+    if report.open_edges > 0 {
+        let at = report.first_open_at.unwrap_or_default();
+        return Err(bad(
+            "a closed mesh: a tank holds its liquid",
+            format!(
+                "{} open edges, one near x = {:.3}, y = {:.3}, z = {:.3} m",
+                report.open_edges, at.x, at.y, at.z
+            ),
+        ));
+    }
+    if report.inconsistent_edges > 0 {
+        let at = report.first_inconsistent_at.unwrap_or_default();
+        return Err(bad(
+            "faces ordered the same way round",
+            format!(
+                "{} edges where they disagree, one near x = {:.3}, y = {:.3}, z = {:.3} m",
+                report.inconsistent_edges, at.x, at.y, at.z
+            ),
+        ));
+    }
+    let (top, _) = top_and_bottom(mesh);
+    let enclosed = |m: &Mesh| {
+        liquid_with_sinkage(m, 1.0 - top, 0.0, 0.0)
+            .ok()
+            .filter(|l| l.volume > 1e-12 * mesh.size().powi(3))
+    };
+    let turned = || {
+        Mesh::new(
+            mesh.vertices.clone(),
+            mesh.faces()
+                .map(|f| f.iter().rev().map(|&i| i as usize).collect())
+                .collect(),
+        )
+    };
+    let (outward, whole) = match enclosed(mesh) {
+        Some(whole) => (mesh.clone(), Some(whole)),
+        None => {
+            let turned = turned();
+            let whole = enclosed(&turned);
+            (turned, whole)
+        }
+    };
+    let Some(whole) = whole else {
+        return Err(bad(
+            "a mesh enclosing a volume",
+            "none, its faces turned either way".into(),
+        ));
+    };
+    let centroid = whole.centroid;
+    Ok((
+        TankShape::Mesh {
+            mesh: translated(&outward, &-centroid),
+        },
+        centroid,
+    ))
+}
+
+/// The mesh moved by `offset`.
+fn translated(mesh: &Mesh, offset: &Vector3<f64>) -> Mesh {
+    Mesh::new(
+        mesh.vertices.iter().map(|v| v + offset).collect(),
+        mesh.faces()
+            .map(|f| f.iter().map(|&i| i as usize).collect())
+            .collect(),
+    )
+}
+
 /// The tank's closed mesh in BODY axes, its centre at `centre` from CO; a
 /// size that is not positive and finite, or a section of fewer than three
 /// corners or no area, is an error naming it.
@@ -207,6 +314,7 @@ pub fn tank_mesh(shape: &TankShape, centre: &Vector3<f64>) -> Result<Mesh, Physi
             }
             prism(section, positive("length", *length)?, (1, 2, 0), centre)
         }
+        TankShape::Mesh { mesh } => translated(mesh, centre),
     })
 }
 
@@ -392,14 +500,16 @@ pub fn tank_tables(request: &TanksRequest) -> Result<Vec<Vec<SoundingRow>>, Phys
         .collect()
 }
 
-/// Bisections of the free surface's height: each halves the interval, so
-/// 200 reach the last bit of any tank.
+/// Steps of the free surface's height: Newton's steps kept inside the
+/// bracket, else halvings of it, so 200 reach the last bit of any tank.
 const LEVEL_ITERATIONS: usize = 200;
 
 /// The liquid of `volume` m³ in the tank at heel φ and trim θ (rad): the free
-/// surface found by bisection on its height (the volume below it grows with
-/// it), to the last bit or 200 halvings. A volume above the tank's, or not
-/// a finite positive number, is an error.
+/// surface's height z solved from V(z) = volume by Newton's method with
+/// dV/dz = A, the free surface's area, each step kept inside the bracket of
+/// heights known to hold too little and too much (else the bracket is
+/// halved), to 1e-14 of the tank's volume or 200 steps. A volume above the
+/// tank's, or not a finite positive number, is an error.
 pub fn liquid_at(mesh: &Mesh, volume: f64, phi: f64, theta: f64) -> Result<Liquid, PhysicsError> {
     let r = rotation(phi, theta);
     let depths: Vec<f64> = mesh.vertices.iter().map(|v| (r * v).z).collect();
@@ -410,26 +520,46 @@ pub fn liquid_at(mesh: &Mesh, volume: f64, phi: f64, theta: f64) -> Result<Liqui
         });
     // Sinkage −bottom: nothing below the plane; −top: all of it.
     let (mut empty, mut full) = (-bottom, -top);
-    let whole = liquid_with_sinkage(mesh, full, phi, theta)?.volume;
-    if !(volume.is_finite() && volume >= 0.0 && volume <= whole * (1.0 + 1e-12)) {
+    let whole = liquid_with_sinkage(mesh, full, phi, theta)?;
+    if !(volume.is_finite() && volume >= 0.0 && volume <= whole.volume * (1.0 + 1e-12)) {
         return Err(PhysicsError::InvalidValue {
             what: "liquid volume".into(),
-            expected: format!("from 0 to the tank's {whole:.6} m³"),
+            expected: format!("from 0 to the tank's {:.6} m³", whole.volume),
             got: format!("{volume} m³"),
         });
     }
+    if volume >= whole.volume {
+        return Ok(whole);
+    }
+    if volume == 0.0 {
+        return liquid_with_sinkage(mesh, empty, phi, theta);
+    }
+    let tolerance = 1e-14 * whole.volume;
+    let mut z = empty + (full - empty) * volume / whole.volume;
+    let mut liquid = liquid_with_sinkage(mesh, z, phi, theta)?;
     for _ in 0..LEVEL_ITERATIONS {
-        let mid = 0.5 * (empty + full);
-        if mid == empty || mid == full {
+        let error = liquid.volume - volume;
+        if error.abs() <= tolerance {
             break;
         }
-        if liquid_with_sinkage(mesh, mid, phi, theta)?.volume < volume {
-            empty = mid;
+        if error < 0.0 {
+            empty = z;
         } else {
-            full = mid;
+            full = z;
         }
+        let newton = z - error / liquid.surface_area;
+        let next = if newton > empty && newton < full {
+            newton
+        } else {
+            0.5 * (empty + full)
+        };
+        if next == z || !next.is_finite() {
+            break;
+        }
+        z = next;
+        liquid = liquid_with_sinkage(mesh, z, phi, theta)?;
     }
-    liquid_with_sinkage(mesh, 0.5 * (empty + full), phi, theta)
+    Ok(liquid)
 }
 
 #[cfg(test)]

@@ -526,7 +526,7 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
             vec!["trim", "--z", "0", "--phi", "1", "--theta", "0"],
             tanks >= 1 && !condition,
         ),
-        (vec!["tanks", "--heel", "10"], shaped_tank && !condition),
+        (vec!["tanks", "--heel", "10"], shaped_tank),
         (
             vec![
                 "pretrim",
@@ -625,4 +625,55 @@ pub fn rao_rows(
             )
         })
         .collect()
+}
+
+/// The centroid (y, z) and area of the part of the convex polygon `section`
+/// (y, z; z down) below the level z = c of earth axes heeled by φ: the
+/// polygon turned into earth axes (y' = y cos φ − z sin φ, z' = y sin φ +
+/// z cos φ), clipped to z' ≥ c (Sutherland–Hodgman), its centroid turned
+/// back.
+pub fn clipped(section: &[(f64, f64)], phi: f64, c: f64) -> (f64, f64, f64) {
+    let (s, k) = phi.sin_cos();
+    let earth: Vec<(f64, f64)> = section
+        .iter()
+        .map(|&(y, z)| (y * k - z * s, y * s + z * k))
+        .collect();
+    let mut out = Vec::new();
+    for i in 0..earth.len() {
+        let (a, b) = (earth[i], earth[(i + 1) % earth.len()]);
+        let (ina, inb) = (a.1 >= c, b.1 >= c);
+        if ina {
+            out.push(a);
+        }
+        if ina != inb {
+            let t = (c - a.1) / (b.1 - a.1);
+            out.push((a.0 + t * (b.0 - a.0), c));
+        }
+    }
+    let (mut area, mut cy, mut cz) = (0.0, 0.0, 0.0);
+    for i in 0..out.len() {
+        let (p, q) = (out[i], out[(i + 1) % out.len()]);
+        let cross = p.0 * q.1 - q.0 * p.1;
+        area += cross / 2.0;
+        cy += (p.0 + q.0) * cross / 6.0;
+        cz += (p.1 + q.1) * cross / 6.0;
+    }
+    let (ey, ez) = (cy / area, cz / area);
+    // Back to BODY axes.
+    (ey * k + ez * s, -ey * s + ez * k, area.abs())
+}
+
+/// The level c whose clipped area is `area`, by bisection.
+pub fn level_for(section: &[(f64, f64)], phi: f64, area: f64) -> f64 {
+    let (mut lo, mut hi) = (-100.0, 100.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        // A higher level (smaller z') holds more.
+        if clipped(section, phi, mid).2 > area {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }

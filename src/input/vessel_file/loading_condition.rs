@@ -25,7 +25,7 @@ use super::schema::VesselFile;
 use super::sections::build_tank;
 use crate::input::{InputError, read_document_text};
 use crate::physics::PhysicsError;
-use crate::physics::large_angle::{LoadItem, Wind, box_liquid_centre};
+use crate::physics::large_angle::{FreeSurface, LoadItem, ShiftingLiquid, Wind, box_liquid_centre};
 use crate::physics::mesh::enclosed_volume;
 use crate::physics::mesh::{Datum, Mesh, hull_datum};
 use crate::physics::plausibility::displacement_against_hull;
@@ -49,6 +49,10 @@ pub struct LoadingCondition {
     /// Lightship first, then the items, then each tank's liquid.
     pub items: Vec<LoadItem>,
     pub tanks: Vec<Tank>,
+    /// The slack tanks of known shape, whose liquid can be re-levelled.
+    pub liquids: Vec<ShiftingLiquid>,
+    /// `[stability] fsm`: whether those liquids move in the GZ curve.
+    pub free_surface: FreeSurface,
     pub openings: Vec<Opening>,
     pub wind: Option<Wind>,
     /// Numbers possible but unusual (a tank of 300 kg/m³, a condition of
@@ -249,16 +253,22 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         });
     }
     let slack = 1e-9 * mesh.size();
-    let tanks = condition_tanks(&c, &file, (lo, hi, slack), &mut items)?;
+    let (tanks, liquids) = condition_tanks(&c, &file, (lo, hi, slack), &mut items)?;
     let only_lightship = file.item.is_empty() && tanks.is_empty();
     let warnings = condition_warnings(&c, mesh, rho, &items, &tanks, only_lightship)?;
     let openings = condition_openings(&c, &file, (lo, hi, slack), &height)?;
     let wind = condition_wind(&c, &file)?;
+    let free_surface = match file.stability.as_ref().and_then(|s| s.fsm) {
+        None | Some(super::schema::FsmName::Shift) => FreeSurface::Shift,
+        Some(super::schema::FsmName::Code) => FreeSurface::Code,
+    };
     Ok(LoadingCondition {
         name: file.name,
         hull,
         items,
         tanks,
+        liquids,
+        free_surface,
         openings,
         wind,
         warnings,
@@ -354,25 +364,27 @@ fn item_height(
 }
 
 /// The tanks of `[[tank]]`, each within the hull's extent (`lo`, `hi`, to
-/// `slack`), and the liquid of each that holds any as an item (its free
-/// surface's moments when slack).
+/// `slack`), the liquid of each that holds any as an item (its free
+/// surface's moments when slack; its centroid from its shape when known),
+/// and the slack liquids of known shape that can move.
 fn condition_tanks(
     c: &Check,
     file: &VesselFile,
     (lo, hi, slack): (Vector3<f64>, Vector3<f64>, f64),
     items: &mut Vec<LoadItem>,
-) -> Result<Vec<Tank>, InputError> {
+) -> Result<(Vec<Tank>, Vec<ShiftingLiquid>), InputError> {
     let mut tanks = Vec::new();
+    let mut liquids = Vec::new();
     for (i, t) in file.tank.iter().enumerate() {
         let tank = build_tank(c, i, t, None)?;
-        let half = |v: Option<f64>| v.map_or(0.0, |v| v / 2.0);
-        let (hl, hb, hh) = (half(t.length), half(t.breadth), half(t.height));
-        let inside = tank.centre.x - hl >= lo.x - slack
-            && tank.centre.x + hl <= hi.x + slack
-            && tank.centre.y - hb >= lo.y - slack
-            && tank.centre.y + hb <= hi.y + slack
-            && tank.centre.z - hh >= lo.z - slack
-            && tank.centre.z + hh <= hi.z + slack;
+        // The shape's own extent (a cylinder's diameter, a prism's
+        // section), else the centre of a tank given by capacity alone.
+        let (low, high) = tank
+            .geometry
+            .as_ref()
+            .map_or((Vector3::zeros(), Vector3::zeros()), |g| g.shape.extent());
+        let (low, high) = (tank.centre + low, tank.centre + high);
+        let inside = (0..3).all(|k| low[k] >= lo[k] - slack && high[k] <= hi[k] + slack);
         if !inside {
             return Err(c.fail(
                 &format!("tank[{i}].x"),
@@ -382,10 +394,30 @@ fn condition_tanks(
                 ),
             ));
         }
+        let liquid = match &tank.geometry {
+            Some(g) if tank.volume > 0.0 => {
+                let field = format!("tank[{i}]");
+                let fail = |e: PhysicsError| c.fail(&field, e.to_string());
+                let mesh =
+                    crate::physics::tanks::tank_mesh(&g.shape, &tank.centre).map_err(fail)?;
+                let mass = tank.density * tank.volume;
+                Some(
+                    ShiftingLiquid::new(
+                        &format!("tank {}", tank.name),
+                        mesh,
+                        tank.volume / g.permeability,
+                        (mass, tank.density),
+                    )
+                    .map_err(fail)?,
+                )
+            }
+            _ => None,
+        };
         if tank.volume > 0.0 {
-            let centre = match t.height {
-                Some(h) => box_liquid_centre(&tank.centre, h, tank.volume, tank.capacity),
-                None => tank.centre,
+            let centre = match (&liquid, t.height) {
+                (Some(l), _) => l.upright,
+                (None, Some(h)) => box_liquid_centre(&tank.centre, h, tank.volume, tank.capacity),
+                (None, None) => tank.centre,
             };
             let moments = if tank.is_slack() {
                 [
@@ -402,9 +434,14 @@ fn condition_tanks(
                 free_surface_moments: moments,
             });
         }
+        if let Some(l) = liquid
+            && tank.is_slack()
+        {
+            liquids.push(l);
+        }
         tanks.push(tank);
     }
-    Ok(tanks)
+    Ok((tanks, liquids))
 }
 
 /// The openings of `[[opening]]`: within the hull's length and breadth,

@@ -89,6 +89,13 @@ pub fn load_vessel_text(path: &Path, text: &str) -> Result<LoadedVessel, InputEr
     build_vessel(path, file)
 }
 
+/// Whether vessel text describes a loading condition (`[lightship]` and no
+/// `[gravity]`), which `hydro stability` reads, rather than a vessel.
+pub fn describes_loading_condition(path: &Path, text: &str) -> Result<bool, InputError> {
+    let file = parse_vessel_text(path, text)?;
+    Ok(file.lightship.is_some() && file.gravity.is_none())
+}
+
 pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel, InputError> {
     let c = Check { path };
     if let Some(h) = &file.hydrodynamics {

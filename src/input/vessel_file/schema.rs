@@ -66,6 +66,8 @@ pub struct VesselFile {
     pub opening: Vec<OpeningSection>,
     /// Wind and bilge data for the IS Code weather criterion.
     pub weather: Option<WeatherSection>,
+    /// How `hydro stability` takes the slack tanks' free surfaces.
+    pub stability: Option<StabilitySection>,
     /// Mooring lines as linear springs and dampers (K_p, D), about CO.
     pub mooring: Option<SpringSection>,
     /// A positioning controller's gains (K_p, K_d), about CO.
@@ -140,6 +142,24 @@ pub struct OpeningSection {
     pub z: Option<f64>,
     /// Height above the keel (m); or give z.
     pub kg: Option<f64>,
+}
+
+/// How `hydro stability` treats the loading condition.
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StabilitySection {
+    /// `shift` (default): each slack tank of known shape has its liquid
+    /// re-levelled at every heel and trim of the GZ curve; `code`: every
+    /// slack tank by its upright moment, GZ − FSM sin φ/Δ.
+    pub fsm: Option<FsmName>,
+}
+
+/// The free-surface method by name.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, JsonSchema)]
+#[serde(rename_all = "kebab-case")]
+pub enum FsmName {
+    Shift,
+    Code,
 }
 
 /// Wind and bilge data for the IS Code weather criterion (2.3).
@@ -307,12 +327,13 @@ pub struct MetacentricSection {
 pub struct TankSection {
     /// Name of the tank.
     pub name: String,
-    /// x of the tank's centre (m, from CO, forward).
-    pub x: f64,
+    /// x of the tank's centre (m, from CO, forward); not for a mesh tank,
+    /// which its file places.
+    pub x: Option<f64>,
     /// y of the tank's centre (m, to starboard).
-    pub y: f64,
+    pub y: Option<f64>,
     /// z of the tank's centre (m, from CO, down).
-    pub z: f64,
+    pub z: Option<f64>,
     /// Length of a box tank (m).
     pub length: Option<f64>,
     /// Breadth of a box tank (m).
@@ -338,9 +359,13 @@ pub struct TankSection {
     pub level_table: Option<Vec<[f64; 2]>>,
     /// The tank's shape: box (length, breadth, height; the default when the
     /// three are given), vertical-cylinder (diameter, height),
-    /// horizontal-cylinder (diameter, length; axis along x) or prism
-    /// (section, length along x).
+    /// horizontal-cylinder (diameter, length; axis along x), prism
+    /// (section, length along x) or mesh (a closed STL or GDF file in the
+    /// hull mesh's axes).
     pub shape: Option<TankShapeName>,
+    /// A mesh tank's file (`.stl` or `.gdf`, relative to the vessel file),
+    /// in the same axes as the hull mesh: x forward, y to port, z up from CO.
+    pub mesh: Option<String>,
     /// Diameter of a cylinder (m).
     pub diameter: Option<f64>,
     /// A prism's section [[y, z], …] (m, about the tank's centre, z down).
@@ -362,6 +387,7 @@ pub enum TankShapeName {
     VerticalCylinder,
     HorizontalCylinder,
     Prism,
+    Mesh,
 }
 
 #[derive(Debug, Deserialize, Clone, JsonSchema)]

@@ -7,12 +7,13 @@ use super::schema::{TankSection, TankShapeName};
 use crate::input::InputError;
 use crate::physics::tanks::{TankGeometry, TankShape};
 
-/// The tank's shape, or `None` for a tank given by capacity and i_t alone.
+/// The tank's shape and its centre (BODY axes from CO), or `None` for a
+/// tank given by capacity and i_t alone (its centre as given).
 pub(super) fn tank_geometry(
     c: &Check,
     i: usize,
     t: &TankSection,
-) -> Result<Option<TankGeometry>, InputError> {
+) -> Result<(Option<TankGeometry>, nalgebra::Vector3<f64>), InputError> {
     let f = |name: &str| format!("tank[{i}].{name}");
     let need = |v: Option<f64>, name: &str, shape: &str| -> Result<f64, InputError> {
         let v = v.ok_or_else(|| {
@@ -31,12 +32,54 @@ pub(super) fn tank_geometry(
         }
     };
     let boxed = t.length.is_some() && t.breadth.is_some() && t.height.is_some();
+    if t.shape != Some(TankShapeName::Mesh) {
+        refuse("mesh", t.mesh.is_some(), "box, cylinder or prism")?;
+    }
+    let given_centre = || -> Result<nalgebra::Vector3<f64>, InputError> {
+        let axis = |name: &str, v: Option<f64>| -> Result<f64, InputError> {
+            let v = v.ok_or_else(|| {
+                c.fail(
+                    &f(name),
+                    format!("missing: the tank's centre {name} (m from CO; BODY axes)"),
+                )
+            })?;
+            c.finite(&f(name), v)
+        };
+        Ok(nalgebra::Vector3::new(
+            axis("x", t.x)?,
+            axis("y", t.y)?,
+            axis("z", t.z)?,
+        ))
+    };
+    let mut centre = None;
     let shape = match (t.shape, boxed) {
         (None, false) => {
             refuse("diameter", t.diameter.is_some(), "capacity-only")?;
             refuse("section", t.section.is_some(), "capacity-only")?;
             refuse("permeability", t.permeability.is_some(), "capacity-only")?;
-            return Ok(None);
+            return Ok((None, given_centre()?));
+        }
+        (Some(TankShapeName::Mesh), _) => {
+            for (name, present) in [
+                ("length", t.length.is_some()),
+                ("breadth", t.breadth.is_some()),
+                ("height", t.height.is_some()),
+                ("diameter", t.diameter.is_some()),
+                ("section", t.section.is_some()),
+            ] {
+                refuse(name, present, "mesh")?;
+            }
+            for (name, present) in [("x", t.x), ("y", t.y), ("z", t.z)] {
+                if present.is_some() {
+                    return Err(c.fail(
+                        &f(name),
+                        "a mesh tank is placed by its file's own coordinates (the hull mesh's axes): leave out x, y and z",
+                    ));
+                }
+            }
+            let (shape, at) = mesh_shape(c, i, t)?;
+            centre = Some(at);
+            shape
         }
         (None, true) | (Some(TankShapeName::Box), _) => TankShape::Box {
             length: need(t.length, "length", "box")?,
@@ -93,10 +136,47 @@ pub(super) fn tank_geometry(
             "a tank given by its shape has its capacity and free-surface inertia from it: leave out capacity, i_t and i_l",
         ));
     }
-    Ok(Some(TankGeometry {
-        shape,
-        permeability,
-    }))
+    let centre = match centre {
+        Some(at) => at,
+        None => given_centre()?,
+    };
+    Ok((
+        Some(TankGeometry {
+            shape,
+            permeability,
+        }),
+        centre,
+    ))
+}
+
+/// A mesh tank's shape about its centroid, and that centroid, from its file
+/// (relative to the vessel file); the file's faults name `tank[i].mesh`.
+fn mesh_shape(
+    c: &Check,
+    i: usize,
+    t: &TankSection,
+) -> Result<(TankShape, nalgebra::Vector3<f64>), InputError> {
+    let field = format!("tank[{i}].mesh");
+    let name = t.mesh.as_ref().ok_or_else(|| {
+        c.fail(
+            &field,
+            "missing: a mesh tank needs its file (mesh = \"tank.stl\", .stl or .gdf)",
+        )
+    })?;
+    let path = c
+        .path
+        .parent()
+        .unwrap_or(std::path::Path::new("."))
+        .join(name);
+    if !path.exists() {
+        return Err(c.fail(
+            &field,
+            format!("mesh file {} does not exist", path.display()),
+        ));
+    }
+    let mesh = crate::input::mesh_file::read_mesh(&path)?;
+    crate::physics::tanks::mesh_tank(&mesh)
+        .map_err(|e| c.fail(&field, format!("{}: {e}", path.display())))
 }
 
 /// A shaped tank's mesh, capacity (μ times its volume, m³), height (m) and

@@ -7,7 +7,7 @@
 //!
 //! ```
 //! use hydro::output::results::stability::{StabilityCase, StabilityOutput};
-//! use hydro::physics::large_angle::{LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
 //! use hydro::physics::mesh::{Mesh, hull_datum};
 //! use hydro::physics::Vector3;
 //!
@@ -21,7 +21,7 @@
 //! }];
 //! let heels: Vec<f64> = (0..=40).map(|d| (d as f64).to_radians()).collect();
 //! let datum = hull_datum(&mesh, None, None).unwrap();
-//! let request = StabilityRequest { mesh: &mesh, rho, g: 9.81, datum, items: &items, openings: &[], wind: None, heels: &heels };
+//! let request = StabilityRequest { mesh: &mesh, rho, g: 9.81, datum, items: &items, liquids: &[], free_surface: FreeSurface::Shift, openings: &[], wind: None, heels: &heels };
 //! let a = analyse(&request).unwrap();
 //! let case = StabilityCase { name: "barge", mesh: "box", baseline_z: datum.baseline_z, items: &items, openings: &[] };
 //! let json = serde_json::to_value(StabilityOutput::new(&case, &a)).unwrap();
@@ -39,7 +39,7 @@ use crate::output::gz_plot::GzFigure;
 use crate::output::results::CommandOutput;
 use crate::physics::Vector3;
 use crate::physics::large_angle::criteria::{Bound, RuleResult, Weather};
-use crate::physics::large_angle::{GzPoint, LoadItem, StabilityAnalysis, kn};
+use crate::physics::large_angle::{FreeSurface, GzPoint, LoadItem, StabilityAnalysis, kn};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -50,6 +50,12 @@ pub struct StabilityOutput {
     pub vessel: String,
     /// The hull mesh file.
     pub mesh: String,
+    /// How the curve takes the free surfaces: `shift` (the slack liquids of
+    /// known shape re-levelled at every heel and trim) or `code` (every slack
+    /// tank by GZ − FSM sin φ / Δ).
+    pub free_surface: String,
+    /// The liquids re-levelled in the curve (none with `code`).
+    pub shifted_liquids: Vec<String>,
     /// The items, then their total.
     pub condition: Vec<ItemRow>,
     pub summary: StabilitySummary,
@@ -136,9 +142,12 @@ pub struct GzRow {
     pub heel_deg: f64,
     #[serde(rename = "GZ_m")]
     pub gz_m: f64,
-    /// GZ − FSM sin φ / Δ.
+    /// The lever judged: the liquids re-levelled (`shift`), or GZ − FSM sin φ / Δ (`code`).
     #[serde(rename = "GZ_corrected_m")]
     pub gz_corrected_m: f64,
+    /// GZ − FSM sin φ / Δ by every slack tank's upright moment, for comparison.
+    #[serde(rename = "GZ_fsm_m")]
+    pub gz_fsm_m: f64,
     /// GZ + KG sin φ.
     #[serde(rename = "KN_m")]
     pub kn_m: f64,
@@ -333,6 +342,7 @@ impl StabilityOutput {
                 heel_deg: deg(p.heel),
                 gz_m: p.gz,
                 gz_corrected_m: p.gz_corrected,
+                gz_fsm_m: p.gz_fsm,
                 kn_m: kn(p.gz, a.kg, p.heel),
                 sinkage_m: p.solution.position.z,
                 trim_deg: deg(p.solution.position.theta),
@@ -354,6 +364,8 @@ impl StabilityOutput {
         StabilityOutput {
             vessel: case.name.to_string(),
             mesh: case.mesh.to_string(),
+            free_surface: free_surface_name(a.free_surface).into(),
+            shifted_liquids: a.shifted.clone(),
             condition,
             summary,
             gz_curve,
@@ -364,9 +376,18 @@ impl StabilityOutput {
     }
 }
 
-/// The GZ curve and the weather criterion of condition `name` as drawn.
+fn free_surface_name(f: FreeSurface) -> &'static str {
+    match f {
+        FreeSurface::Shift => "shift",
+        FreeSurface::Code => "code",
+    }
+}
+
+/// The GZ curve and the weather criterion of condition `name` as drawn;
+/// where liquids shift, the Code's GZ − FSM sin φ/Δ beside it.
 pub fn stability_figure(name: &str, a: &StabilityAnalysis) -> GzFigure {
     let deg = f64::to_degrees;
+    let shifted = !a.shifted.is_empty();
     GzFigure {
         title: format!("{name}: GZ at free trim"),
         points: a
@@ -374,6 +395,17 @@ pub fn stability_figure(name: &str, a: &StabilityAnalysis) -> GzFigure {
             .iter()
             .map(|p| (deg(p.heel), p.gz_corrected))
             .collect(),
+        label: if shifted {
+            "GZ, liquids re-levelled".into()
+        } else {
+            "GZ − FSM sin φ/Δ".into()
+        },
+        comparison: shifted.then(|| {
+            (
+                "GZ − FSM sin φ/Δ (Code)".to_string(),
+                a.points.iter().map(|p| (deg(p.heel), p.gz_fsm)).collect(),
+            )
+        }),
         gm: a.gm_corrected,
         flooding_deg: a.flooding_angle.map(deg),
         deck_edge_deg: heel(&a.deck_edge),
@@ -391,8 +423,13 @@ impl CommandOutput for StabilityOutput {
     fn tables(&self) -> Vec<Table> {
         let summary = super::quantity_table(
             format!(
-                "{} — stability at free trim (GZ corrected: GZ − FSM sin φ / Δ)",
-                self.vessel
+                "{} — stability at free trim (GZ corrected: {})",
+                self.vessel,
+                if self.shifted_liquids.is_empty() {
+                    "GZ − FSM sin φ / Δ".to_string()
+                } else {
+                    format!("{} re-levelled", self.shifted_liquids.join(", "))
+                }
             ),
             &self.summary,
         );

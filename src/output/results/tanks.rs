@@ -52,8 +52,9 @@ pub struct TankRow {
     pub percent: f64,
     pub mass_t: f64,
     /// The liquid's centroid: x forward of CO, y to starboard, z down from
-    /// CO (BODY axes), and its height above the moulded baseline (the keel
-    /// at the draft; `null` when the vessel file gives no draft).
+    /// CO (BODY axes), and its height above the moulded baseline (a loading
+    /// condition's, else the keel at the draft; `null` when the vessel file
+    /// gives no draft).
     pub lcg_m: f64,
     pub tcg_m: f64,
     pub z_m: f64,
@@ -63,11 +64,20 @@ pub struct TankRow {
     pub fsm_l_t_m: f64,
 }
 
+/// The tanks the tables are of: a vessel's or a loading condition's, and
+/// the baseline's BODY z heights are measured from (none: not known).
+#[derive(Debug, Clone)]
+pub struct TankSet {
+    pub vessel: String,
+    pub tanks: Vec<crate::physics::vessel::Tank>,
+    pub baseline_z: Option<f64>,
+}
+
 impl TanksOutput {
-    /// The tables of `tables` (tank index, rows) of the vessel's tanks, at
+    /// The tables of `tables` (tank index, rows) of the set's tanks, at
     /// (heel, trim) in degrees.
     pub fn new(
-        vessel: &crate::physics::vessel::Vessel,
+        vessel: &TankSet,
         tables: &[(usize, Vec<crate::physics::tanks::SoundingRow>)],
         (heel_deg, trim_deg): (f64, f64),
     ) -> TanksOutput {
@@ -82,6 +92,7 @@ impl TanksOutput {
                         TankShape::VerticalCylinder { .. } => "vertical-cylinder",
                         TankShape::HorizontalCylinder { .. } => "horizontal-cylinder",
                         TankShape::Prism { .. } => "prism",
+                        TankShape::Mesh { .. } => "mesh",
                     };
                     (name, g.permeability)
                 });
@@ -103,7 +114,7 @@ impl TanksOutput {
                             lcg_m: r.liquid.centroid.x,
                             tcg_m: r.liquid.centroid.y,
                             z_m: r.liquid.centroid.z,
-                            vcg_m: vessel.particulars.map(|p| p.draft - r.liquid.centroid.z),
+                            vcg_m: vessel.baseline_z.map(|z| z - r.liquid.centroid.z),
                             fsm_t_t_m: tonnes * r.liquid.i_t,
                             fsm_l_t_m: tonnes * r.liquid.i_l,
                         })
@@ -112,7 +123,7 @@ impl TanksOutput {
             })
             .collect();
         TanksOutput {
-            vessel: vessel.name.clone(),
+            vessel: vessel.vessel.clone(),
             heel_deg,
             trim_deg,
             tanks,

@@ -6,7 +6,7 @@
 //! A box barge's condition: GM = KB + BM_T − KG and the IS Code's rules judged:
 //!
 //! ```
-//! use hydro::physics::large_angle::{LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
 //! use hydro::physics::mesh::{Mesh, hull_datum};
 //! use hydro::physics::Vector3;
 //!
@@ -25,6 +25,8 @@
 //!     g: 9.81,
 //!     datum: hull_datum(&mesh, None, None).unwrap(),
 //!     items: &items,
+//!     liquids: &[],
+//!     free_surface: FreeSurface::Shift,
 //!     openings: &[],
 //!     wind: None,
 //!     heels: &heels,
@@ -44,7 +46,9 @@ use super::criteria::{
 };
 use super::curve::GzCurve;
 use super::gz::{GzPoint, StabilityCase, deck_vertices, deepest_of, depth_of, level_sinkage};
-use super::loading::{ConditionTotals, LoadItem, condition_totals};
+use super::loading::{
+    ConditionTotals, FreeSurface, Gravity, LoadItem, ShiftingLiquid, condition_totals,
+};
 use crate::physics::PhysicsError;
 use crate::physics::mesh::{
     Datum, Equilibrium, Mesh, MeshHydrostatics, Position, find_equilibrium,
@@ -75,6 +79,12 @@ pub struct StabilityRequest<'a> {
     /// the draught marks (BODY x: the perpendiculars, or the hull's ends).
     pub datum: Datum,
     pub items: &'a [LoadItem],
+    /// The slack tanks' liquids whose shape is known (each also among the
+    /// items, at its upright centroid).
+    pub liquids: &'a [ShiftingLiquid],
+    /// Whether those liquids move in the GZ curve or are corrected by their
+    /// moments.
+    pub free_surface: FreeSurface,
     /// Openings: name and BODY point.
     pub openings: &'a [(String, Vector3<f64>)],
     pub wind: Option<&'a Wind>,
@@ -102,6 +112,13 @@ pub struct Immersion {
 #[derive(Debug, Clone, PartialEq)]
 pub struct StabilityAnalysis {
     pub totals: ConditionTotals,
+    /// How the curve took the free surfaces, and the liquids it moved (none
+    /// with [`FreeSurface::Code`]).
+    pub free_surface: FreeSurface,
+    pub shifted: Vec<String>,
+    /// Slack tanks corrected by their moment although the liquids shift:
+    /// those of no known shape.
+    pub unshifted: Vec<String>,
     /// KG: the CG's height above the datum's baseline (m).
     pub kg: f64,
     /// The free floating position (heel free, loll searched).
@@ -139,6 +156,12 @@ impl StabilityAnalysis {
             notices.push(Notice::Warning(format!(
                 "GM corrected for free surfaces is {:.4} m: unstable upright",
                 self.gm_corrected
+            )));
+        }
+        if !self.unshifted.is_empty() {
+            notices.push(Notice::Note(format!(
+                "no shape given for {}: corrected by the upright moment, FSM sin φ/Δ, while the other liquids shift",
+                self.unshifted.join(", ")
             )));
         }
         if self.floating.loll {
@@ -215,16 +238,15 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         rho: req.rho,
         cg: totals.centre_of_gravity,
         free_surface_moment: totals.free_surface_moment,
+        liquids: match req.free_surface {
+            FreeSurface::Shift => req.liquids,
+            FreeSurface::Code => &[],
+        },
+        lost: &[],
     };
     let upright = case.upright()?;
     let upright_draughts = draughts(&req.datum, &upright.solution.position);
-    let floating = find_equilibrium(
-        req.mesh,
-        totals.mass,
-        req.rho,
-        &totals.centre_of_gravity,
-        upright.solution.position,
-    )?;
+    let floating = floating_position(&case, upright.solution.position)?;
     let draughts_now = draughts(&req.datum, &floating.position);
     let h = &upright.solution.hydrostatics;
     let gm_solid = h.waterplane.transverse_inertia / h.volume
@@ -272,9 +294,22 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         .map(|w| weather_criterion(&curve, w, flooding_angle));
     assessment.weather = weather.clone().and_then(Result::ok);
     let results = apply(IS_CODE_2008, &assessment);
+    let shifted: Vec<String> = case.liquids.iter().map(|l| l.name.clone()).collect();
+    let unshifted = if req.free_surface == FreeSurface::Code {
+        Vec::new()
+    } else {
+        req.items
+            .iter()
+            .filter(|i| i.free_surface_moments[0] > 0.0 && !shifted.contains(&i.name))
+            .map(|i| i.name.clone())
+            .collect()
+    };
     Ok(StabilityAnalysis {
         kg: req.datum.baseline_z - totals.centre_of_gravity.z,
         totals,
+        free_surface: req.free_surface,
+        shifted,
+        unshifted,
         floating,
         draughts: draughts_now,
         upright,
@@ -293,6 +328,48 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         assessment,
         results,
     })
+}
+
+/// The most rounds of [`floating_position`]: each moves the liquids to the
+/// last position's level; a stable condition settles in a few.
+const FLOATING_ROUNDS: usize = 100;
+
+/// The free floating position (heel free, loll searched) of the case: with
+/// its liquids held at their upright places, else found by rounds of
+/// [`find_equilibrium`] with G where the liquids are at the last round's
+/// heel and trim, until the position moves less than 1e-10 (rad, and m on
+/// the hull's size) in a round. The rounds converge while the liquids' shift
+/// is smaller than the hull's righting (GM corrected > 0); past
+/// [`FLOATING_ROUNDS`] it is an error that says so.
+fn floating_position(case: &StabilityCase, start: Position) -> Result<Equilibrium, PhysicsError> {
+    let mut floating = find_equilibrium(case.mesh, case.mass, case.rho, &case.cg, start)?;
+    if case.liquids.is_empty() {
+        return Ok(floating);
+    }
+    let gravity = Gravity {
+        mass: case.mass,
+        upright: case.cg,
+        liquids: case.liquids,
+    };
+    let size = case.mesh.size().max(1e-12);
+    for _ in 0..FLOATING_ROUNDS {
+        let p = floating.position;
+        let cg = gravity.at(p.phi, p.theta)?.cg;
+        let next = find_equilibrium(case.mesh, case.mass, case.rho, &cg, p)?;
+        let q = next.position;
+        let moved = ((q.z - p.z) / size)
+            .abs()
+            .max((q.phi - p.phi).abs())
+            .max((q.theta - p.theta).abs());
+        floating = next;
+        if moved < 1e-10 {
+            return Ok(floating);
+        }
+    }
+    Err(PhysicsError::NoSolution(format!(
+        "the liquids do not settle: after {FLOATING_ROUNDS} rounds of moving them to the floating position's level she still heels further (at {:.3}°); the slack tanks' free surfaces outweigh her righting",
+        floating.position.phi.to_degrees()
+    )))
 }
 
 /// The weather criterion's ship data from the upright hull at mean draught
@@ -497,6 +574,8 @@ pub fn cross_curves(
             rho,
             cg: Vector3::new(h.centre_of_buoyancy.x, 0.0, keel_z),
             free_surface_moment: 0.0,
+            liquids: &[],
+            lost: &[],
         };
         columns.push(
             case.curve(heels)?

@@ -5,7 +5,7 @@
 //! emerged wedges are equal and it is symmetric fore and aft):
 //!
 //! ```
-//! use hydro::physics::large_angle::free_trim;
+//! use hydro::physics::large_angle::{Buoyancy, Gravity, free_trim};
 //! use hydro::physics::mesh::{Mesh, Position};
 //! use hydro::physics::Vector3;
 //!
@@ -14,13 +14,15 @@
 //! let mass = rho * l * b * t;
 //! let cg = Vector3::new(0.0, 0.0, 1.0);
 //! let start = Position { z: 0.3, ..Position::default() };
-//! let f = free_trim(&mesh, mass, rho, &cg, 15f64.to_radians(), start).unwrap();
+//! let f = free_trim(&Buoyancy::intact(&mesh), rho, &Gravity::fixed(mass, cg), 15f64.to_radians(), start).unwrap();
 //! assert!(f.position.z.abs() < 1e-9 && f.position.theta.abs() < 1e-9);
 //! assert!((rho * f.hydrostatics.volume - mass).abs() < 1e-9 * mass);
 //! ```
 
+use super::buoyancy::Buoyancy;
+use super::loading::Gravity;
 use crate::physics::PhysicsError;
-use crate::physics::mesh::{Mesh, MeshHydrostatics, Position, closed_hydrostatics, rotation};
+use crate::physics::mesh::{MeshHydrostatics, Position, rotation};
 use nalgebra::{Matrix2, Vector2, Vector3};
 
 /// A body floating at a given heel, sinkage and trim solved for.
@@ -47,13 +49,14 @@ const MAX_STEPS: usize = 100;
 const MAX_EVALUATIONS: usize = 300;
 
 /// The Newton step in (z, θ) from `state` with residual `r`, by the current
-/// waterplane's Jacobian (see [`free_trim`]); where there is no waterplane,
-/// or it is singular, a whole heave step towards the displacement.
+/// waterplane's Jacobian (see [`free_trim`]), G raised virtually by the
+/// moving liquids' `virtual_rise` Σ ρ_t i_L/Δ in trim; where there is no
+/// waterplane, or it is singular, a whole heave step towards the
+/// displacement.
 fn newton_step(
     state: &FreeTrim,
     r: &Vector2<f64>,
-    mass: f64,
-    rho: f64,
+    (mass, rho, virtual_rise): (f64, f64, f64),
     size: f64,
     max_heave_step: f64,
 ) -> Vector2<f64> {
@@ -70,7 +73,9 @@ fn newton_step(
             rho * a / mass,
             -rho * sx / mass,
             (sx - xb * a) / (h.volume * size),
-            ((h.centre_of_buoyancy.z - state.cg_earth.z) - (sxx - xb * sx) / h.volume) / size,
+            ((h.centre_of_buoyancy.z - state.cg_earth.z + virtual_rise)
+                - (sxx - xb * sx) / h.volume)
+                / size,
         );
         jac.try_inverse().map(|inv| -(inv * r))
     } else {
@@ -89,7 +94,7 @@ fn newton_step(
 }
 
 /// Sinkage z and trim θ at heel φ for a body of mass m with its CG at r_g
-/// (BODY axes): ρ∇(z, φ, θ) = m, and CB and CG in one transverse plane
+/// (BODY axes; where liquids move, r_g(φ, θ) of [`Gravity::at`]): ρ∇(z, φ, θ) = m, and CB and CG in one transverse plane
 /// (x_B = x_G in earth axes), so that no trimming moment is left (IS Code
 /// Part A 2.1 notes: the GZ curve at free trim). Newton's method from `start`
 /// on the residual r = [(ρ∇ − m)/m, (x_B − x_G)/L] with the Jacobian of the
@@ -97,23 +102,25 @@ fn newton_step(
 /// ∂(x_B − x_G)/∂z = (∬x dA − x_B A_wp)/∇,
 /// ∂(x_B − x_G)/∂θ = (z_B − z_G) − (∬x² dA − x_B ∬x dA)/∇ (earth axes; a trim
 /// dθ sinks a waterplane point at x by −x dθ and moves every point aft by
-/// its depth below CO times dθ). The hydrostatics are the closed hull's, by
-/// the lid ([`closed_hydrostatics`]). Steps are limited to 5 % of the mesh size and
+/// its depth below CO times dθ; a moving liquid adds Σ ρ_t i_L/Δ to z_B − z_G,
+/// its virtual rise of G, and the steps are then quasi-Newton). The hydrostatics are the closed hull's, by
+/// the lid ([`crate::physics::mesh::closed_hydrostatics`]), less the flooded
+/// compartments' lost buoyancy ([`Buoyancy::at`]). Steps are limited to 5 % of the mesh size and
 /// 5° and halved until the residual falls; where there is no waterplane the
 /// body moves by whole heave steps towards the surface (or down).
 pub fn free_trim(
-    mesh: &Mesh,
-    mass: f64,
+    buoyancy: &Buoyancy,
     rho: f64,
-    r_g: &Vector3<f64>,
+    gravity: &Gravity,
     phi: f64,
     start: Position,
 ) -> Result<FreeTrim, PhysicsError> {
-    let size = mesh.size().max(1e-12);
+    let mass = gravity.mass;
+    let size = buoyancy.mesh.size().max(1e-12);
     let max_heave_step = 0.05 * size;
     let max_trim_step = 5f64.to_radians();
     let evaluations = std::cell::Cell::new(0usize);
-    let eval = |z: f64, theta: f64| -> Result<(FreeTrim, Vector2<f64>), PhysicsError> {
+    let eval = |z: f64, theta: f64| -> Result<(FreeTrim, Vector2<f64>, f64), PhysicsError> {
         evaluations.set(evaluations.get() + 1);
         if evaluations.get() > MAX_EVALUATIONS {
             return Err(PhysicsError::NoSolution(format!(
@@ -122,8 +129,9 @@ pub fn free_trim(
             )));
         }
         let position = Position { z, phi, theta };
-        let h = closed_hydrostatics(mesh, &position)?;
-        let cg_earth = rotation(phi, theta) * r_g + Vector3::new(0.0, 0.0, z);
+        let h = buoyancy.at(&position)?;
+        let centre = gravity.at(phi, theta)?;
+        let cg_earth = rotation(phi, theta) * centre.cg + Vector3::new(0.0, 0.0, z);
         let r = Vector2::new(
             (rho * h.volume - mass) / mass,
             (h.centre_of_buoyancy.x - cg_earth.x) / size,
@@ -136,6 +144,7 @@ pub fn free_trim(
                 iterations: 0,
             },
             r,
+            centre.longitudinal_free_surface_moment / mass,
         ))
     };
     let (mut z, mut theta) = (start.z, start.theta);
@@ -147,7 +156,7 @@ pub fn free_trim(
         current = eval(z, theta);
         tries += 1;
     }
-    let (mut state, mut r) = current.map_err(|_| {
+    let (mut state, mut r, mut virtual_rise) = current.map_err(|_| {
         PhysicsError::NoSolution(format!(
             "no wet position found at heel {:.3}°",
             phi.to_degrees()
@@ -161,7 +170,7 @@ pub fn free_trim(
             state.iterations = iteration;
             return Ok(state);
         }
-        let mut step = newton_step(&state, &r, mass, rho, size, max_heave_step);
+        let mut step = newton_step(&state, &r, (mass, rho, virtual_rise), size, max_heave_step);
         let scale = (step.x.abs() / max_heave_step)
             .max(step.y.abs() / max_trim_step)
             .max(1.0);
@@ -169,13 +178,14 @@ pub fn free_trim(
         let mut factor = 1.0;
         let mut accepted = false;
         for _ in 0..30 {
-            if let Ok((next, rn)) = eval(z + factor * step.x, theta + factor * step.y)
+            if let Ok((next, rn, rise)) = eval(z + factor * step.x, theta + factor * step.y)
                 && (rn.norm() < r.norm() || factor < 1e-8)
             {
                 z += factor * step.x;
                 theta += factor * step.y;
                 state = next;
                 r = rn;
+                virtual_rise = rise;
                 accepted = true;
                 break;
             }

@@ -19,6 +19,8 @@
 //!     rho,
 //!     cg: Vector3::new(0.0, 0.0, t - kg),
 //!     free_surface_moment: 0.0,
+//!     liquids: &[],
+//!     lost: &[],
 //! };
 //! let (kb, bm) = (t / 2.0, b * b / (12.0 * t));
 //! for degrees in [5.0f64, 10.0, 20.0] {
@@ -29,12 +31,15 @@
 //! }
 //! ```
 
+use super::buoyancy::{Buoyancy, LostBuoyancy};
 use super::free_trim::{FreeTrim, free_trim};
+use super::loading::{Gravity, ShiftingLiquid};
 use crate::physics::PhysicsError;
 use crate::physics::mesh::{Mesh, Position, closed_hydrostatics, rotation};
 use nalgebra::Vector3;
 
-/// A body on a hull mesh: its mass, CG and the free-surface moment of its tanks.
+/// A body on a hull mesh: its mass, CG and the free-surface moment of its
+/// tanks, and the liquids that move as she heels.
 #[derive(Debug, Clone, Copy)]
 pub struct StabilityCase<'a> {
     pub mesh: &'a Mesh,
@@ -42,10 +47,15 @@ pub struct StabilityCase<'a> {
     pub mass: f64,
     /// Water density (kg/m³).
     pub rho: f64,
-    /// The CG (BODY axes from CO, m).
+    /// The CG (BODY axes from CO, m), every liquid at its upright place.
     pub cg: Vector3<f64>,
-    /// Σ ρ_t i_T of the slack tanks (kg·m).
+    /// Σ ρ_t i_T of all the slack tanks (kg·m).
     pub free_surface_moment: f64,
+    /// The slack liquids re-levelled at every heel and trim (none: each is
+    /// corrected by its moment, FSM sin φ/Δ).
+    pub liquids: &'a [ShiftingLiquid],
+    /// Compartments open to the sea (none: intact), by lost buoyancy.
+    pub lost: &'a [LostBuoyancy],
 }
 
 /// One point of a GZ curve.
@@ -53,23 +63,64 @@ pub struct StabilityCase<'a> {
 pub struct GzPoint {
     /// φ (rad).
     pub heel: f64,
-    /// GZ = y_B − y_G at free trim (m), solid liquids.
+    /// GZ = y_B − y_G at free trim (m), the liquids held as solids.
     pub gz: f64,
-    /// GZ − (FSM/Δ) sin φ (m): the Code's free-surface correction.
+    /// The righting lever judged (m): with the case's liquids moved to their
+    /// level at this heel and trim (the rest corrected by their moments),
+    /// or, with none moving, `gz_fsm`.
     pub gz_corrected: f64,
+    /// GZ − (FSM/Δ) sin φ (m): the Code's correction by the moments of all
+    /// slack tanks.
+    pub gz_fsm: f64,
+    /// The floating position of `gz_corrected`.
     pub solution: FreeTrim,
 }
 
 impl StabilityCase<'_> {
-    /// The floating position at heel φ from a start.
+    /// The floating position at heel φ from a start: at free trim with the
+    /// liquids held as solids, and, where liquids move, again with them
+    /// re-levelled (its position is the point's).
     pub fn at(&self, phi: f64, start: Position) -> Result<GzPoint, PhysicsError> {
-        let solution = free_trim(self.mesh, self.mass, self.rho, &self.cg, phi, start)?;
-        let gz = solution.righting_lever();
+        let buoyancy = Buoyancy {
+            mesh: self.mesh,
+            lost: self.lost,
+        };
+        let solid = free_trim(
+            &buoyancy,
+            self.rho,
+            &Gravity::fixed(self.mass, self.cg),
+            phi,
+            start,
+        )?;
+        let gz = solid.righting_lever();
+        let gz_fsm = gz - self.free_surface_moment / self.mass * phi.sin();
+        if self.liquids.is_empty() {
+            return Ok(GzPoint {
+                heel: phi,
+                gz,
+                gz_corrected: gz_fsm,
+                gz_fsm,
+                solution: solid,
+            });
+        }
+        let gravity = Gravity {
+            mass: self.mass,
+            upright: self.cg,
+            liquids: self.liquids,
+        };
+        let moved = free_trim(&buoyancy, self.rho, &gravity, phi, solid.position)?;
+        let unmoved: f64 = self.free_surface_moment
+            - self
+                .liquids
+                .iter()
+                .map(|l| l.free_surface_moment)
+                .sum::<f64>();
         Ok(GzPoint {
             heel: phi,
             gz,
-            gz_corrected: gz - self.free_surface_moment / self.mass * phi.sin(),
-            solution,
+            gz_corrected: moved.righting_lever() - unmoved / self.mass * phi.sin(),
+            gz_fsm,
+            solution: moved,
         })
     }
 

@@ -96,3 +96,105 @@ pub fn box_liquid_centre(
     };
     Vector3::new(centre.x, centre.y, centre.z + 0.5 * height * (1.0 - fill))
 }
+
+/// How the GZ curve takes the liquids' free surfaces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FreeSurface {
+    /// Each slack tank's liquid re-levelled at every heel and trim, its free
+    /// surface parallel to the sea and its volume kept (the loading
+    /// computers' "true shift"; IS Code Part B 3.3 allows it); a tank known
+    /// only by its free-surface moment is still corrected by FSM sin φ/Δ.
+    #[default]
+    Shift,
+    /// Every slack tank by its upright moment: GZ − FSM sin φ/Δ (IS Code
+    /// Part A 2.1.4, Part B 3.3).
+    Code,
+}
+
+/// A slack tank's liquid that moves as she heels and trims: the tank's
+/// closed mesh (BODY axes), the volume of its shape the liquid fills (its
+/// own volume over the permeability), its mass and density, its centroid
+/// upright and its free surface's moment ρ_t i_T upright (kg·m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShiftingLiquid {
+    pub name: String,
+    pub mesh: crate::physics::mesh::Mesh,
+    pub volume: f64,
+    pub mass: f64,
+    /// ρ_t (kg/m³): the free surface's moments are ρ_t i, whatever the
+    /// permeability.
+    pub density: f64,
+    pub upright: Vector3<f64>,
+    pub free_surface_moment: f64,
+}
+
+impl ShiftingLiquid {
+    /// The liquid filling `volume` m³ of the tank's shape `mesh` (not
+    /// reduced by permeability), of `mass` kg and density ρ_t, with its
+    /// upright centroid and free-surface moment from the shape itself.
+    pub fn new(
+        name: &str,
+        mesh: crate::physics::mesh::Mesh,
+        volume: f64,
+        (mass, density): (f64, f64),
+    ) -> Result<ShiftingLiquid, crate::physics::PhysicsError> {
+        let upright = crate::physics::tanks::liquid_at(&mesh, volume, 0.0, 0.0)?;
+        Ok(ShiftingLiquid {
+            name: name.to_string(),
+            mesh,
+            volume,
+            mass,
+            density,
+            upright: upright.centroid,
+            free_surface_moment: density * upright.i_t,
+        })
+    }
+}
+
+/// The centre of gravity of a condition whose liquids move: the CG with
+/// every liquid at its upright centroid, and the liquids themselves.
+#[derive(Debug, Clone, Copy)]
+pub struct Gravity<'a> {
+    /// Δ (kg).
+    pub mass: f64,
+    /// BODY axes from CO, the liquids upright (m).
+    pub upright: Vector3<f64>,
+    pub liquids: &'a [ShiftingLiquid],
+}
+
+/// The CG at one attitude and the longitudinal free-surface moment of the
+/// moving liquids there, Σ ρ_t i_L (kg·m), which a trim step's Jacobian
+/// takes as a virtual rise of G.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CentreAt {
+    pub cg: Vector3<f64>,
+    pub longitudinal_free_surface_moment: f64,
+}
+
+impl Gravity<'_> {
+    /// A condition whose weights do not move.
+    pub fn fixed(mass: f64, cg: Vector3<f64>) -> Gravity<'static> {
+        Gravity {
+            mass,
+            upright: cg,
+            liquids: &[],
+        }
+    }
+
+    /// r_G(φ, θ) = r_G⁰ + Σ m_k (c_k(φ, θ) − c_k⁰)/Δ: each liquid's centroid
+    /// c_k below a free surface parallel to the sea at heel φ and trim θ
+    /// (rad) with its volume kept ([`crate::physics::tanks::liquid_at`]).
+    pub fn at(&self, phi: f64, theta: f64) -> Result<CentreAt, crate::physics::PhysicsError> {
+        let mut cg = self.upright;
+        let mut fsm_l = 0.0;
+        for l in self.liquids {
+            let moved = crate::physics::tanks::liquid_at(&l.mesh, l.volume, phi, theta)?;
+            cg += (moved.centroid - l.upright) * (l.mass / self.mass);
+            fsm_l += l.density * moved.i_l;
+        }
+        Ok(CentreAt {
+            cg,
+            longitudinal_free_surface_moment: fsm_l,
+        })
+    }
+}

@@ -19,6 +19,8 @@
 //!         rho,
 //!         cg: Vector3::new(0.0, 0.0, t - kg),
 //!         free_surface_moment: 0.0,
+//!         liquids: &[],
+//!         lost: &[],
 //!     };
 //!     let p = case.at(heel, Position::default()).unwrap();
 //!     kn(p.gz, kg, heel)
@@ -27,6 +29,7 @@
 //! ```
 
 pub mod analysis;
+pub mod buoyancy;
 pub mod criteria;
 pub mod curve;
 pub mod free_trim;
@@ -37,13 +40,17 @@ pub use analysis::{
     Draughts, Immersion, StabilityAnalysis, StabilityRequest, Wind, analyse, cross_curves,
     draughts, kn,
 };
+pub use buoyancy::{Buoyancy, LostBuoyancy};
 pub use criteria::{
     Assessment, IS_CODE_2008, Rule, RuleResult, WeatherInput, apply, weather_criterion,
 };
 pub use curve::GzCurve;
 pub use free_trim::{FreeTrim, free_trim};
 pub use gz::{GzPoint, StabilityCase, deck_vertices, deepest_of, depth_of, level_sinkage};
-pub use loading::{ConditionTotals, LoadItem, box_liquid_centre, condition_totals};
+pub use loading::{
+    CentreAt, ConditionTotals, FreeSurface, Gravity, LoadItem, ShiftingLiquid, box_liquid_centre,
+    condition_totals,
+};
 
 /// Heels of one GZ curve: each is a free-trim solve, about 0.5 ms on the
 /// 10 000-panel coaster (5 000 heels: 2.5 s).
