@@ -600,7 +600,7 @@ fn mutated_multi_body_run() {
 
 /// The loading conditions of `hydro stability`: each damaged file is loaded and,
 /// when it loads, assessed end to end (GZ at 0–80° by 10°, refined angles,
-/// the IS Code criteria).
+/// the IS Code criteria, and its damage cases).
 #[test]
 fn mutated_loading_conditions() {
     use hydro::input::vessel_file::loading_condition::load_condition_text;
@@ -610,6 +610,7 @@ fn mutated_loading_conditions() {
         "coaster-stability.toml",
         "wigley-stability.toml",
         "box-barge-stability.toml",
+        "barge-damage.toml",
     ]
     .iter()
     .enumerate()
@@ -624,11 +625,7 @@ fn mutated_loading_conditions() {
             &|bytes| {
                 let text = String::from_utf8_lossy(bytes);
                 let c = load_condition_text(&path, &text).map_err(|e| e.to_string())?;
-                let openings: Vec<(String, Vector3<f64>)> = c
-                    .openings
-                    .iter()
-                    .map(|o| (o.name.clone(), o.point))
-                    .collect();
+                let openings = c.opening_points();
                 let request = StabilityRequest {
                     mesh: &c.hull.mesh,
                     rho: c.hull.rho,
@@ -641,7 +638,23 @@ fn mutated_loading_conditions() {
                     wind: c.wind.as_ref(),
                     heels: &heels,
                 };
-                analyse(&request)
+                analyse(&request).map_err(|e| format!("{}: {e}", path.display()))?;
+                // And its damage cases, where it has them.
+                let totals = hydro::physics::large_angle::condition_totals(&c.items);
+                let damage = hydro::physics::damage::DamageRequest {
+                    mesh: &c.hull.mesh,
+                    rho: c.hull.rho,
+                    datum: c.hull.datum,
+                    mass: totals.mass,
+                    cg: totals.centre_of_gravity,
+                    free_surface_moment: totals.free_surface_moment,
+                    liquids: &c.liquids,
+                    openings: &openings,
+                    ship: c.ship,
+                    lost: &[],
+                };
+                let flooded: Vec<_> = c.damages.iter().map(|d| d.flooded.clone()).collect();
+                hydro::physics::damage::assess_all(&damage, &flooded)
                     .map(|_| ())
                     .map_err(|e| format!("{}: {e}", path.display()))
             },

@@ -341,6 +341,7 @@ fn every_commands_json_is_as_documented() {
             "stability",
             &["stability", "vessels/box-barge-stability.toml"],
         ),
+        ("damage", &["damage", "vessels/barge-damage.toml"]),
         (
             "cross-curves",
             &[

@@ -1,6 +1,7 @@
 //! Argument parsing and dispatch; one file per subcommand.
 
 mod cross_curves;
+mod damage;
 mod example;
 mod export;
 mod gm;
@@ -142,6 +143,9 @@ enum Command {
     /// Large-angle stability of a loading condition: GZ at free trim, IMO IS Code criteria
     #[command(after_help = examples!("hydro stability vessels/coaster-stability.toml", "hydro stability vessels/box-barge-stability.toml --heel 0:5:60 --format csv"), allow_negative_numbers = true)]
     Stability(stability::StabilityArgs),
+    /// Damage stability by lost buoyancy: equilibrium, residual GZ, MARPOL 28(6) and SOLAS 7-2 for each [[damage]] case
+    #[command(after_help = examples!("hydro damage vessels/barge-damage.toml", "hydro damage vessels/barge-damage.toml --format csv"), allow_negative_numbers = true)]
+    Damage(damage::DamageArgs),
     /// Sounding tables of the tanks given by their shape: volume, centroid and free-surface moment against sounding, at a heel and trim
     #[command(after_help = examples!("hydro tanks vessels/tank-shapes.toml", "hydro tanks vessels/tank-shapes.toml --heel 20 --step 0.25 --format csv"), allow_negative_numbers = true)]
     Tanks(tanks::TanksArgs),
@@ -211,6 +215,7 @@ pub fn run() -> ExitCode {
         Command::Hull(a) => hull::run(a),
         Command::Stability(a) => stability::run(a),
         Command::Tanks(a) => tanks::run(a),
+        Command::Damage(a) => damage::run(a),
         Command::CrossCurves(a) => cross_curves::run(a),
         Command::Export(a) => export::run(a),
         Command::Example(a) => example::run(a),

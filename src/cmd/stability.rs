@@ -49,11 +49,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
         super::warn(warning);
     }
     let name = args.vessel.display().to_string();
-    let openings: Vec<(String, hydro::physics::Vector3<f64>)> = condition
-        .openings
-        .iter()
-        .map(|o| (o.name.clone(), o.point))
-        .collect();
+    let openings = condition.opening_points();
     let request = StabilityRequest {
         mesh: &condition.hull.mesh,
         rho: condition.hull.rho,

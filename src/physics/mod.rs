@@ -35,6 +35,7 @@
 pub mod added_mass;
 pub mod ballast;
 pub mod conditions;
+pub mod damage;
 pub mod damped_modes;
 pub mod error;
 pub mod frames;

@@ -537,6 +537,7 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
         ),
         (vec!["hull"], has("[hull]") || condition),
         (vec!["stability", "--heel", "0:10:60"], condition),
+        (vec!["damage"], condition && has("[[damage]]")),
         (
             vec![
                 "cross-curves",

@@ -53,11 +53,26 @@ pub struct LoadingCondition {
     pub liquids: Vec<ShiftingLiquid>,
     /// `[stability] fsm`: whether those liquids move in the GZ curve.
     pub free_surface: FreeSurface,
+    /// `[[compartment]]`s as the buoyancy each loses flooded, and the
+    /// `[[damage]]` cases; `[stability] ship` for SOLAS 7-2.
+    pub compartments: Vec<crate::physics::large_angle::LostBuoyancy>,
+    pub damages: Vec<super::compartments::DamageCase>,
+    pub ship: crate::physics::damage::ShipType,
     pub openings: Vec<Opening>,
     pub wind: Option<Wind>,
     /// Numbers possible but unusual (a tank of 300 kg/m³, a condition of
     /// 1 % of the hull's volume), for the command to show.
     pub warnings: Vec<String>,
+}
+
+impl LoadingCondition {
+    /// The openings as (name, BODY point), as the analyses take them.
+    pub fn opening_points(&self) -> Vec<(String, Vector3<f64>)> {
+        self.openings
+            .iter()
+            .map(|o| (o.name.clone(), o.point))
+            .collect()
+    }
 }
 
 /// A vessel file's closed hull and water.
@@ -258,6 +273,11 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
     let warnings = condition_warnings(&c, mesh, rho, &items, &tanks, only_lightship)?;
     let openings = condition_openings(&c, &file, (lo, hi, slack), &height)?;
     let wind = condition_wind(&c, &file)?;
+    let (compartments, damages) = super::compartments::damage_cases(&c, &file, (lo, hi, slack))?;
+    let ship = match file.stability.as_ref().and_then(|s| s.ship) {
+        None | Some(super::schema::ShipName::Cargo) => crate::physics::damage::ShipType::Cargo,
+        Some(super::schema::ShipName::Passenger) => crate::physics::damage::ShipType::Passenger,
+    };
     let free_surface = match file.stability.as_ref().and_then(|s| s.fsm) {
         None | Some(super::schema::FsmName::Shift) => FreeSurface::Shift,
         Some(super::schema::FsmName::Code) => FreeSurface::Code,
@@ -269,6 +289,9 @@ fn build_condition(path: &Path, file: VesselFile) -> Result<LoadingCondition, In
         tanks,
         liquids,
         free_surface,
+        compartments,
+        damages,
+        ship,
         openings,
         wind,
         warnings,

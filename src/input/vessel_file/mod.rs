@@ -33,6 +33,7 @@
 //! ```
 
 mod carried;
+pub mod compartments;
 mod conditions;
 mod dynamics;
 mod field_check;

@@ -68,6 +68,12 @@ pub struct VesselFile {
     pub weather: Option<WeatherSection>,
     /// How `hydro stability` takes the slack tanks' free surfaces.
     pub stability: Option<StabilitySection>,
+    /// Watertight compartments that damage may flood (`[[compartment]]`).
+    #[serde(default)]
+    pub compartment: Vec<CompartmentSection>,
+    /// Damage cases, each flooding compartments (`[[damage]]`, for `hydro damage`).
+    #[serde(default)]
+    pub damage: Vec<DamageSection>,
     /// Mooring lines as linear springs and dampers (K_p, D), about CO.
     pub mooring: Option<SpringSection>,
     /// A positioning controller's gains (K_p, K_d), about CO.
@@ -152,6 +158,69 @@ pub struct StabilitySection {
     /// re-levelled at every heel and trim of the GZ curve; `code`: every
     /// slack tank by its upright moment, GZ − FSM sin φ/Δ.
     pub fsm: Option<FsmName>,
+    /// `cargo` (default) or `passenger`: SOLAS II-1 Reg. 7-2's θ_min and
+    /// θ_max for the survival factor of `hydro damage`.
+    pub ship: Option<ShipName>,
+}
+
+/// The ship's type for SOLAS II-1 Reg. 7-2.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, JsonSchema)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShipName {
+    Cargo,
+    Passenger,
+}
+
+/// A watertight compartment: its shape as a tank's (a box by x, y, z and
+/// its sizes, a cylinder, a prism or a closed mesh) and its permeability,
+/// given or by its use.
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CompartmentSection {
+    pub name: String,
+    /// Centre (m from CO, BODY axes); not for a mesh.
+    pub x: Option<f64>,
+    pub y: Option<f64>,
+    pub z: Option<f64>,
+    pub length: Option<f64>,
+    pub breadth: Option<f64>,
+    pub height: Option<f64>,
+    /// box (default with the three sizes), vertical-cylinder,
+    /// horizontal-cylinder, prism or mesh, as for a tank.
+    pub shape: Option<TankShapeName>,
+    pub diameter: Option<f64>,
+    pub section: Option<Vec<[f64; 2]>>,
+    pub mesh: Option<String>,
+    /// μ, the share of its volume the sea fills (0–1); or give `use`.
+    pub permeability: Option<f64>,
+    /// What it holds, for SOLAS II-1 Reg. 7-3's permeability: stores 0.60,
+    /// accommodation 0.95, machinery 0.85, void 0.95, liquid 0.95,
+    /// dry-cargo 0.70, container 0.70, ro-ro 0.90.
+    #[serde(rename = "use")]
+    pub usage: Option<CompartmentUseName>,
+}
+
+/// A compartment's use by name.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, JsonSchema)]
+#[serde(rename_all = "kebab-case")]
+pub enum CompartmentUseName {
+    Stores,
+    Accommodation,
+    Machinery,
+    Void,
+    Liquid,
+    DryCargo,
+    Container,
+    RoRo,
+}
+
+/// A damage case: the compartments it floods.
+#[derive(Debug, Deserialize, Clone, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DamageSection {
+    pub name: String,
+    /// Names of `[[compartment]]`s, one or more.
+    pub compartments: Vec<String>,
 }
 
 /// The free-surface method by name.
@@ -322,7 +391,7 @@ pub struct MetacentricSection {
     pub gm_l: Option<f64>,
 }
 
-#[derive(Debug, Deserialize, Clone, JsonSchema)]
+#[derive(Debug, Deserialize, Clone, Default, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TankSection {
     /// Name of the tank.

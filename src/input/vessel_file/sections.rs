@@ -225,7 +225,7 @@ pub(super) fn build_tank(
     particulars: Option<Particulars>,
 ) -> Result<Tank, InputError> {
     let f = |name: &str| format!("tank[{i}].{name}");
-    let (geometry, centre) = super::tank_geometry::tank_geometry(c, i, t)?;
+    let (geometry, centre) = super::tank_geometry::tank_geometry(c, ("tank", i), t)?;
     let density = c
         .opt(&f("density"), t.density, Check::positive)?
         .unwrap_or(1025.0);

@@ -11,10 +11,10 @@ use crate::physics::tanks::{TankGeometry, TankShape};
 /// tank given by capacity and i_t alone (its centre as given).
 pub(super) fn tank_geometry(
     c: &Check,
-    i: usize,
+    (table, i): (&str, usize),
     t: &TankSection,
 ) -> Result<(Option<TankGeometry>, nalgebra::Vector3<f64>), InputError> {
-    let f = |name: &str| format!("tank[{i}].{name}");
+    let f = |name: &str| format!("{table}[{i}].{name}");
     let need = |v: Option<f64>, name: &str, shape: &str| -> Result<f64, InputError> {
         let v = v.ok_or_else(|| {
             c.fail(
@@ -77,7 +77,7 @@ pub(super) fn tank_geometry(
                     ));
                 }
             }
-            let (shape, at) = mesh_shape(c, i, t)?;
+            let (shape, at) = mesh_shape(c, &f("mesh"), t)?;
             centre = Some(at);
             shape
         }
@@ -150,13 +150,13 @@ pub(super) fn tank_geometry(
 }
 
 /// A mesh tank's shape about its centroid, and that centroid, from its file
-/// (relative to the vessel file); the file's faults name `tank[i].mesh`.
+/// (relative to the vessel file); the file's faults name `field`.
 fn mesh_shape(
     c: &Check,
-    i: usize,
+    field: &str,
     t: &TankSection,
 ) -> Result<(TankShape, nalgebra::Vector3<f64>), InputError> {
-    let field = format!("tank[{i}].mesh");
+    let field = field.to_string();
     let name = t.mesh.as_ref().ok_or_else(|| {
         c.fail(
             &field,

@@ -20,6 +20,7 @@
 //! ```
 
 pub mod cross_curves;
+pub mod damage;
 pub mod export;
 pub mod gm;
 pub mod hull;
@@ -84,6 +85,7 @@ pub struct Attitude {
 /// The commands whose output has a schema, by name.
 pub const TYPED_COMMANDS: &[&str] = &[
     "cross-curves",
+    "damage",
     "export",
     "gm",
     "hull",
@@ -107,6 +109,7 @@ pub const TYPED_COMMANDS: &[&str] = &[
 pub fn schema_of(command: &str) -> Option<serde_json::Value> {
     Some(match command {
         "cross-curves" => output_schema::<cross_curves::CrossCurvesOutput>(command),
+        "damage" => output_schema::<damage::DamageOutput>(command),
         "export" => output_schema::<export::ExportOutput>(command),
         "gm" => output_schema::<gm::GmOutput>(command),
         "hull" => output_schema::<hull::HullOutput>(command),

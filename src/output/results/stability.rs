@@ -200,6 +200,10 @@ pub struct CriterionValues {
     pub required_deg: Option<Option<f64>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub attained_deg: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub required_ratio: Option<Option<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub attained_ratio: Option<Option<f64>>,
 }
 
 impl CriterionValues {
@@ -217,6 +221,11 @@ impl CriterionValues {
                 attained_m: a,
                 ..Default::default()
             },
+            "ratio" => CriterionValues {
+                required_ratio: r,
+                attained_ratio: a,
+                ..Default::default()
+            },
             _ => CriterionValues {
                 required_deg: r,
                 attained_deg: a,
@@ -231,6 +240,7 @@ impl CriterionValues {
             (self.required_m_rad, self.attained_m_rad),
             (self.required_m, self.attained_m),
             (self.required_deg, self.attained_deg),
+            (self.required_ratio, self.attained_ratio),
         ]
         .into_iter()
         .find_map(|(r, a)| Some((r?, a?)))
@@ -268,8 +278,13 @@ impl WeatherSummary {
 }
 
 impl CriterionRow {
-    fn of(r: &RuleResult) -> CriterionRow {
-        debug_assert!(["m_rad", "m", "deg"].contains(&r.unit), "{}", r.unit);
+    /// A rule's result as a row.
+    pub fn of(r: &RuleResult) -> CriterionRow {
+        debug_assert!(
+            ["m_rad", "m", "deg", "ratio"].contains(&r.unit),
+            "{}",
+            r.unit
+        );
         CriterionRow {
             rule: r.id.into(),
             criterion: r.text.into(),
@@ -433,35 +448,10 @@ impl CommandOutput for StabilityOutput {
             ),
             &self.summary,
         );
-        let mut criteria = Table::new(
+        let criteria = criteria_table(
             "IMO 2008 Intact Stability Code, Part A 2.2 and 2.3",
-            &[
-                "rule",
-                "criterion",
-                "bound",
-                "required",
-                "attained",
-                "unit",
-                "result",
-            ],
+            &self.criteria,
         );
-        for r in &self.criteria {
-            let (required, attained) = r.values.pair();
-            criteria.push(vec![
-                r.rule.as_str().into(),
-                r.criterion.as_str().into(),
-                r.bound.as_str().into(),
-                required.into(),
-                attained.into(),
-                r.unit.as_str().into(),
-                match r.pass {
-                    Some(true) => "pass",
-                    Some(false) => "FAIL",
-                    None => "not assessed",
-                }
-                .into(),
-            ]);
-        }
         vec![
             Table::of_rows(
                 format!("{} — loading condition", self.vessel),
@@ -478,6 +468,41 @@ impl CommandOutput for StabilityOutput {
     fn csv(&self) -> Option<Table> {
         Some(self.curve_table())
     }
+}
+
+/// Criteria as a table: rule, criterion, bound, required, attained, unit and
+/// pass, FAIL or not assessed.
+pub fn criteria_table(title: &str, rows: &[CriterionRow]) -> Table {
+    let mut criteria = Table::new(
+        title,
+        &[
+            "rule",
+            "criterion",
+            "bound",
+            "required",
+            "attained",
+            "unit",
+            "result",
+        ],
+    );
+    for r in rows {
+        let (required, attained) = r.values.pair();
+        criteria.push(vec![
+            r.rule.as_str().into(),
+            r.criterion.as_str().into(),
+            r.bound.as_str().into(),
+            required.into(),
+            attained.into(),
+            r.unit.as_str().into(),
+            match r.pass {
+                Some(true) => "pass",
+                Some(false) => "FAIL",
+                None => "not assessed",
+            }
+            .into(),
+        ]);
+    }
+    criteria
 }
 
 impl StabilityOutput {

@@ -1,0 +1,99 @@
+//! `hydro damage`: the damage cases of a loading condition by lost buoyancy,
+//! judged by MARPOL Annex I Reg. 28(6) and SOLAS II-1 Reg. 7-2.
+
+use super::{Outcome, OutputArgs, emit_output, note_line};
+use anyhow::Context;
+use clap::Args;
+use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
+use hydro::output::results::damage::DamageOutput;
+use hydro::physics::damage::{DamageRequest, assess_all};
+use hydro::physics::large_angle::{FreeSurface, condition_totals};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct DamageArgs {
+    /// Vessel file (.toml or .json): a loading condition with [[compartment]]s and [[damage]] cases
+    pub vessel: PathBuf,
+    /// Only this damage case (its name)
+    #[arg(long)]
+    pub case: Option<String>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
+    let condition = match super::stdin_document(&args.vessel)? {
+        Some((name, text)) => load_condition_text(&name, &text)?,
+        None => load_condition(&args.vessel)?,
+    };
+    for warning in &condition.warnings {
+        super::warn(warning);
+    }
+    let name = args.vessel.display().to_string();
+    anyhow::ensure!(
+        !condition.damages.is_empty(),
+        "{name}: damage: missing: no [[damage]] cases; give each its name and the [[compartment]]s it floods"
+    );
+    let chosen: Vec<_> = match &args.case {
+        None => condition.damages.iter().collect(),
+        Some(case) => {
+            let found: Vec<_> = condition
+                .damages
+                .iter()
+                .filter(|d| &d.name == case)
+                .collect();
+            anyhow::ensure!(
+                !found.is_empty(),
+                "--case '{case}': no such damage case; expected one of {}",
+                condition
+                    .damages
+                    .iter()
+                    .map(|d| format!("'{}'", d.name))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+            found
+        }
+    };
+    let totals = condition_totals(&condition.items);
+    let openings = condition.opening_points();
+    let request = DamageRequest {
+        mesh: &condition.hull.mesh,
+        rho: condition.hull.rho,
+        datum: condition.hull.datum,
+        mass: totals.mass,
+        cg: totals.centre_of_gravity,
+        free_surface_moment: totals.free_surface_moment,
+        liquids: match condition.free_surface {
+            FreeSurface::Shift => &condition.liquids,
+            FreeSurface::Code => &[],
+        },
+        openings: &openings,
+        ship: condition.ship,
+        lost: &[],
+    };
+    let flooded: Vec<_> = chosen.iter().map(|d| d.flooded.clone()).collect();
+    let analyses = assess_all(&request, &flooded).with_context(|| name.clone())?;
+    for (d, a) in chosen.iter().zip(&analyses) {
+        if let (Some(why), Some(last)) = (&a.unsolved, a.points.last()) {
+            note_line(&format!(
+                "case '{}': the damaged curve ends at {:.0}° (the range with it): {why}",
+                d.name,
+                last.heel.to_degrees().abs()
+            ));
+        }
+    }
+    let cases: Vec<_> = chosen
+        .iter()
+        .zip(&analyses)
+        .map(|(d, a)| (d.name.as_str(), d.flooded.as_slice(), a))
+        .collect();
+    let output = DamageOutput::new(&condition.name, condition.ship, &cases);
+    emit_output(&output, &args.output)?;
+    note_line(&condition.hull.datum_note);
+    Ok(if output.passed {
+        Outcome::Done
+    } else {
+        Outcome::CheckFailed
+    })
+}
