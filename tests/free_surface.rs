@@ -436,3 +436,83 @@ fn a_mesh_tank_moves_in_the_curve_as_its_shape_does() {
         "{err}"
     );
 }
+
+#[test]
+fn a_listed_condition_floats_where_the_shifted_curve_vanishes() {
+    // A solid weight off the centreline lists her; the slack tank's liquid
+    // runs to the low side and lists her further. The free floating
+    // position (rounds of the 3-DOF equilibrium, the liquid moved each
+    // round) lies where the curve with the liquid re-levelled is zero, and
+    // beyond where the frozen liquid's curve is.
+    use hydro::physics::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
+    use hydro::physics::mesh::hull_datum;
+    let shape = TankShape::Box {
+        length: 12.0,
+        breadth: 14.0,
+        height: 1.5,
+    };
+    let b = barge(
+        shape,
+        Vector3::new(0.0, 0.0, 1.75),
+        12.0 * 14.0 * 0.6,
+        (0.0, -0.5),
+    );
+    let (ms, s) = b.solid;
+    let items = [
+        LoadItem {
+            name: "solid".into(),
+            mass: ms,
+            centre: s + Vector3::new(0.0, 0.4, 0.0),
+            free_surface_moments: [0.0; 2],
+        },
+        LoadItem {
+            name: "tank".into(),
+            mass: b.liquid.mass,
+            centre: b.liquid.upright,
+            free_surface_moments: [b.fsm, 0.0],
+        },
+    ];
+    let liquids = [ShiftingLiquid {
+        name: "tank".into(),
+        ..b.liquid.clone()
+    }];
+    let heels: Vec<f64> = (0..=30).map(|d| (d as f64).to_radians()).collect();
+    let run = |free_surface| {
+        analyse(&StabilityRequest {
+            mesh: &b.mesh,
+            rho: RHO,
+            g: 9.81,
+            datum: hull_datum(&b.mesh, None, None).unwrap(),
+            items: &items,
+            liquids: &liquids,
+            free_surface,
+            openings: &[],
+            wind: None,
+            heels: &heels,
+        })
+        .unwrap()
+    };
+    let (shift, code) = (run(FreeSurface::Shift), run(FreeSurface::Code));
+    let cg = (s + Vector3::new(0.0, 0.4, 0.0)) * (ms / b.mass)
+        + b.liquid.upright * (b.liquid.mass / b.mass);
+    let case = StabilityCase {
+        cg,
+        ..b.case(&liquids)
+    };
+    let phi = shift.floating.position.phi;
+    let p = case.at(phi, shift.floating.position).unwrap();
+    assert!(
+        p.gz_corrected.abs() < 1e-9,
+        "GZ {} at {}°",
+        p.gz_corrected,
+        phi.to_degrees()
+    );
+    let frozen = code.floating.position.phi;
+    assert!(
+        phi > frozen + 1e-3,
+        "{} vs {}",
+        phi.to_degrees(),
+        frozen.to_degrees()
+    );
+    assert!(case.at(frozen, code.floating.position).unwrap().gz.abs() < 1e-9);
+}
