@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Tank liquids at heel and trim: `hydro tanks` against NavalToolbox's `Tank`
-# (PyPI `navaltoolbox`, `center_of_gravity_at`) on the four tanks of
-# vessels/tank-shapes.toml. NavalToolbox gets the box from `Tank.from_box`
-# and the cylinders and the prism as STL files written here from the file's
-# numbers (the same 180-gon hydro uses for a circle). At each attitude
+# (PyPI `navaltoolbox`, `center_of_gravity_at`) on the five tanks of
+# vessels/tank-shapes.toml. NavalToolbox gets the box from `Tank.from_box`,
+# the cylinders and the prism as STL files written here from the file's
+# numbers (the same 180-gon hydro uses for a circle), and the mesh tank's
+# GDF as an STL. At each attitude
 # (heel 0, 10, 30, 60°; trim 0 and 2° by the stern, and both together) each
 # tank is filled to nine fractions; NavalToolbox 0.9.3 finds its level only
 # to a tolerance (its liquid's volume, from its own fluid mesh, is up to
@@ -64,13 +65,27 @@ def circle(d):
             for k in range(FACETS)]
 
 def ntb_tank(t):
-    c = (t["x"], t["y"], t["z"])
+    c = (t.get("x", 0.0), t.get("y", 0.0), t.get("z", 0.0))
     shape = t.get("shape", "box")
     if shape == "box":
         l, b, h = t["length"], t["breadth"], t["height"]
         return ntb.Tank.from_box(t["name"], c[0] - l / 2, c[0] + l / 2, -c[1] - b / 2, -c[1] + b / 2,
                                  -c[2] - h / 2, -c[2] + h / 2, 1000.0)
-    if shape == "horizontal-cylinder":
+    if shape == "mesh":
+        # A .gdf in the hull mesh's file axes (x, y port, z up): NavalToolbox's
+        # own, so its panels go to the STL as they are.
+        nums = [float(t) for l in open(os.path.join("vessels", t["mesh"])).read().split("\n")[4:]
+                for t in l.split()]
+        tris = []
+        for k in range(0, len(nums) - 11, 12):
+            p = [tuple(nums[k + 3 * i:k + 3 * i + 3]) for i in range(4)]
+            q = [v for i, v in enumerate(p) if i == 0 or v != p[i - 1]]
+            if len(q) > 1 and q[0] == q[-1]:
+                q.pop()
+            tris += [(q[0], q[i], q[i + 1]) for i in range(1, len(q) - 1)]
+        # Into hydro's BODY axes, which write_stl turns back.
+        tris = [tuple((x, -y, -z) for x, y, z in tri) for tri in tris]
+    elif shape == "horizontal-cylinder":
         tris = prism(circle(t["diameter"]), t["length"], 0, c)
     elif shape == "vertical-cylinder":
         tris = prism(circle(t["diameter"]), t["height"], 2, c)
