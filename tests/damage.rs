@@ -363,3 +363,29 @@ fn bad_compartments_and_cases_are_refused_naming_the_field() {
     assert_eq!(code, Some(2));
     assert!(err.contains("[[damage]]"), "{err}");
 }
+
+#[test]
+fn the_damaged_curves_are_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("damage.svg");
+    let (code, _, err) = common::hydro_run(&[
+        "damage",
+        "vessels/barge-damage.toml",
+        "--plot",
+        plot.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(code, Some(1), "{err}");
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(
+        svg.contains("<svg") && svg.contains("wing 2 starboard") && svg.contains("residual GZ")
+    );
+    let (code, _, err) = common::hydro_run(&[
+        "damage",
+        "vessels/barge-damage.toml",
+        "--plot",
+        "damage.png",
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(err.contains(".svg"), "{err}");
+}

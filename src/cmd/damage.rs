@@ -17,11 +17,15 @@ pub struct DamageArgs {
     /// Only this damage case (its name)
     #[arg(long)]
     pub case: Option<String>,
+    /// Also draw each case's damaged GZ curve into this SVG file
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
 
 pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
+    super::check_svg_name(args.plot.as_deref())?;
     let condition = match super::stdin_document(&args.vessel)? {
         Some((name, text)) => load_condition_text(&name, &text)?,
         None => load_condition(&args.vessel)?,
@@ -89,6 +93,10 @@ pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
         .map(|(d, a)| (d.name.as_str(), d.flooded.as_slice(), a))
         .collect();
     let output = DamageOutput::new(&condition.name, condition.ship, &cases);
+    if let Some(plot) = &args.plot {
+        hydro::output::plot::write_svg(plot, &output.figure())
+            .map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+    }
     emit_output(&output, &args.output)?;
     note_line(&condition.hull.datum_note);
     Ok(if output.passed {

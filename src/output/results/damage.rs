@@ -215,6 +215,42 @@ impl DamageOutput {
     }
 }
 
+impl DamageOutput {
+    /// Each case's residual lever (the lever against a further heel to the
+    /// side she lists to) against the heel to that side, one line a case.
+    pub fn figure(&self) -> crate::output::plot::Figure {
+        use crate::output::plot::{Chart, Figure, Line};
+        let lines = self
+            .cases
+            .iter()
+            .map(|c| {
+                let side = c
+                    .gz_curve
+                    .last()
+                    .map_or(1.0, |r| if r.heel_deg < 0.0 { -1.0 } else { 1.0 });
+                Line {
+                    label: c.case.clone(),
+                    points: c
+                        .gz_curve
+                        .iter()
+                        .map(|r| (r.heel_deg.abs(), side * r.gz_m))
+                        .collect(),
+                    style: None,
+                }
+            })
+            .collect();
+        Figure {
+            title: format!("{}: damaged GZ by lost buoyancy", self.vessel),
+            x_label: "heel to the side she lists to (°)".into(),
+            charts: vec![Chart {
+                y_label: "residual GZ (m)".into(),
+                lines,
+                ..Chart::default()
+            }],
+        }
+    }
+}
+
 impl CommandOutput for DamageOutput {
     /// The cases side by side, then each case's equilibrium, openings,
     /// criteria and curve.
