@@ -4,10 +4,9 @@
 use super::{Outcome, OutputArgs, emit_output, note_line};
 use anyhow::Context;
 use clap::Args;
-use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
 use hydro::output::results::damage::DamageOutput;
 use hydro::physics::damage::{DamageRequest, assess_all};
-use hydro::physics::large_angle::{FreeSurface, condition_totals};
+use hydro::physics::large_angle::condition_totals;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -26,13 +25,7 @@ pub struct DamageArgs {
 
 pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
-    let condition = match super::stdin_document(&args.vessel)? {
-        Some((name, text)) => load_condition_text(&name, &text)?,
-        None => load_condition(&args.vessel)?,
-    };
-    for warning in &condition.warnings {
-        super::warn(warning);
-    }
+    let condition = super::load_condition_arg(&args.vessel)?;
     let name = args.vessel.display().to_string();
     anyhow::ensure!(
         !condition.damages.is_empty(),
@@ -68,10 +61,7 @@ pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
         mass: totals.mass,
         cg: totals.centre_of_gravity,
         free_surface_moment: totals.free_surface_moment,
-        liquids: match condition.free_surface {
-            FreeSurface::Shift => &condition.liquids,
-            FreeSurface::Code => &[],
-        },
+        liquids: condition.free_surface.moving(&condition.liquids),
         openings: &openings,
         ship: condition.ship,
         lost: &[],

@@ -360,6 +360,22 @@ fn with_example_hint(path: &Path, e: hydro::input::InputError) -> anyhow::Error 
     )
 }
 
+/// The loading condition of a vessel file (or `-`, standard input), its
+/// warnings shown on stderr.
+pub fn load_condition_arg(
+    path: &Path,
+) -> anyhow::Result<hydro::input::vessel_file::loading_condition::LoadingCondition> {
+    use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
+    let condition = match stdin_document(path)? {
+        Some((name, text)) => load_condition_text(&name, &text)?,
+        None => load_condition(path)?,
+    };
+    for warning in &condition.warnings {
+        warn(warning);
+    }
+    Ok(condition)
+}
+
 /// Checks vessel text read as `name` and shows its notes on stderr.
 pub fn load_document(name: &Path, text: &str) -> anyhow::Result<LoadedVessel> {
     show_notes(load_vessel_text(name, text)?)

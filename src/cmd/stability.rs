@@ -4,7 +4,6 @@
 use super::{Outcome, OutputArgs, emit_output, note_line, notify_named};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
-use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
 use hydro::output::gz_plot::write_gz_svg;
 use hydro::output::results::stability::{StabilityCase, StabilityOutput, stability_figure};
 use hydro::physics::large_angle::GZ_HEELS;
@@ -41,13 +40,7 @@ pub struct StabilityArgs {
 pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     let heels: Vec<f64> = args.heel.0.iter().map(|d| d.to_radians()).collect();
-    let condition = match super::stdin_document(&args.vessel)? {
-        Some((name, text)) => load_condition_text(&name, &text)?,
-        None => load_condition(&args.vessel)?,
-    };
-    for warning in &condition.warnings {
-        super::warn(warning);
-    }
+    let condition = super::load_condition_arg(&args.vessel)?;
     let name = args.vessel.display().to_string();
     let openings = condition.opening_points();
     let request = StabilityRequest {

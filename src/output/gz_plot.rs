@@ -194,6 +194,28 @@ fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
                 + PathElement::new(vec![(0, 0), (6, 0)], BLACK)
                 + PathElement::new(vec![(10, 0), (16, 0)], BLACK)
         });
+    draw_marks(&mut chart, fig, x_max, (y_lo, y_hi))?;
+    if let Some((x, y)) = fig.maximum {
+        chart
+            .draw_series(std::iter::once(Circle::new((x, y), 4, ACCENT.filled())))
+            .map_err(err)?
+            .label(format!("GZ max {y:.3} m at {x:.1}°"))
+            .legend(|(x, y)| Circle::new((x + 9, y), 4, ACCENT.filled()));
+    }
+    draw_series_labels(&mut chart, SeriesLabelPosition::LowerLeft)?;
+
+    Ok(())
+}
+
+/// The 30° and 40° marks and the deck-edge and flooding angles, as
+/// vertical lines labelled one under another (so that close marks do not
+/// overprint).
+fn draw_marks(
+    chart: &mut Panel,
+    fig: &GzFigure,
+    x_max: f64,
+    (y_lo, y_hi): (f64, f64),
+) -> Result<(), String> {
     let mut marks = vec![
         (30.0, "30°".to_string(), RGBColor(120, 120, 120)),
         (40.0, "40°".to_string(), RGBColor(120, 120, 120)),
@@ -204,7 +226,6 @@ fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
     if let Some(f) = fig.flooding_deg {
         marks.push((f, format!("flooding {f:.1}°"), ACCENT));
     }
-    // Labels one under another, so that close marks do not overprint.
     for (i, (x, label, colour)) in marks.into_iter().enumerate() {
         if x <= x_max {
             chart
@@ -222,15 +243,6 @@ fn draw_curve_panel(area: &Area, fig: &GzFigure) -> Result<(), String> {
                 .map_err(err)?;
         }
     }
-    if let Some((x, y)) = fig.maximum {
-        chart
-            .draw_series(std::iter::once(Circle::new((x, y), 4, ACCENT.filled())))
-            .map_err(err)?
-            .label(format!("GZ max {y:.3} m at {x:.1}°"))
-            .legend(|(x, y)| Circle::new((x + 9, y), 4, ACCENT.filled()));
-    }
-    draw_series_labels(&mut chart, SeriesLabelPosition::LowerLeft)?;
-
     Ok(())
 }
 

@@ -145,28 +145,7 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
         table.is_some(),
         source.mesh.map(|(_, ext)| ext),
     );
-    let mut carried = source.carried.clone();
-    let mut tank_copies = Vec::new();
-    for (k, bytes, ext) in source.tank_meshes {
-        let path = with(&format!("tank{k}.{ext}"));
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        if let Some(tank) = carried
-            .get_mut("tank")
-            .and_then(|t| t.as_array_mut())
-            .and_then(|t| t.get_mut(*k))
-            .and_then(|t| t.as_table_mut())
-        {
-            tank.insert("mesh".into(), toml::Value::String(name));
-        }
-        tank_copies.push(ExportedFile {
-            path,
-            bytes: bytes.clone(),
-            contents: "tank mesh, copied",
-        });
-    }
+    let (carried, tank_copies) = with_tank_copies(source, &with);
     companion += &exported_sections(&exported, constant, &carried);
     files.push(text(
         with("toml"),
@@ -182,6 +161,37 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
     }
     files.extend(tank_copies);
     ExportPlan { files, notes }
+}
+
+/// The carried sections with each mesh tank's file renamed to its copy
+/// beside the companion file, and those copies.
+fn with_tank_copies(
+    source: &ExportSource,
+    with: &dyn Fn(&str) -> PathBuf,
+) -> (toml::Table, Vec<ExportedFile>) {
+    let mut carried = source.carried.clone();
+    let mut copies = Vec::new();
+    for (k, bytes, ext) in source.tank_meshes {
+        let path = with(&format!("tank{k}.{ext}"));
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        if let Some(tank) = carried
+            .get_mut("tank")
+            .and_then(|t| t.as_array_mut())
+            .and_then(|t| t.get_mut(*k))
+            .and_then(|t| t.as_table_mut())
+        {
+            tank.insert("mesh".into(), toml::Value::String(name));
+        }
+        copies.push(ExportedFile {
+            path,
+            bytes: bytes.clone(),
+            contents: "tank mesh, copied",
+        });
+    }
+    (carried, copies)
 }
 
 /// The run log of a radiation run: it needs the coefficients, the mass

@@ -7,6 +7,162 @@ use super::schema::{TankSection, TankShapeName};
 use crate::input::InputError;
 use crate::physics::tanks::{TankGeometry, TankShape};
 
+/// A shape, and the centre a mesh gives itself (`None`: as the file gives it).
+type PlacedShape = (TankShape, Option<nalgebra::Vector3<f64>>);
+
+/// A `[[tank]]` (or a `[[compartment]]`, read as one) and where its fields
+/// are named: `table[i].name`.
+struct Fields<'a> {
+    c: &'a Check<'a>,
+    table: &'a str,
+    i: usize,
+    t: &'a TankSection,
+}
+
+impl Fields<'_> {
+    fn f(&self, name: &str) -> String {
+        format!("{}[{}].{name}", self.table, self.i)
+    }
+
+    /// A size the shape needs, positive.
+    fn need(&self, v: Option<f64>, name: &str, shape: &str) -> Result<f64, InputError> {
+        let v = v.ok_or_else(|| {
+            self.c.fail(
+                &self.f(name),
+                format!("missing: a {shape} tank needs its {name} (m)"),
+            )
+        })?;
+        self.c.positive(&self.f(name), v)
+    }
+
+    /// A field the shape does not take, refused when present.
+    fn refuse(&self, name: &str, present: bool, shape: &str) -> Result<(), InputError> {
+        if present {
+            Err(self
+                .c
+                .fail(&self.f(name), format!("a {shape} tank takes no {name}")))
+        } else {
+            Ok(())
+        }
+    }
+
+    /// The centre as given: x, y and z.
+    fn given_centre(&self) -> Result<nalgebra::Vector3<f64>, InputError> {
+        let axis = |name: &str, v: Option<f64>| -> Result<f64, InputError> {
+            let v = v.ok_or_else(|| {
+                self.c.fail(
+                    &self.f(name),
+                    format!("missing: the tank's centre {name} (m from CO; BODY axes)"),
+                )
+            })?;
+            self.c.finite(&self.f(name), v)
+        };
+        Ok(nalgebra::Vector3::new(
+            axis("x", self.t.x)?,
+            axis("y", self.t.y)?,
+            axis("z", self.t.z)?,
+        ))
+    }
+
+    /// A mesh tank's shape and centre: no sizes, no centre given.
+    fn mesh(&self) -> Result<(TankShape, nalgebra::Vector3<f64>), InputError> {
+        let t = self.t;
+        for (name, present) in [
+            ("length", t.length.is_some()),
+            ("breadth", t.breadth.is_some()),
+            ("height", t.height.is_some()),
+            ("diameter", t.diameter.is_some()),
+            ("section", t.section.is_some()),
+        ] {
+            self.refuse(name, present, "mesh")?;
+        }
+        for (name, present) in [("x", t.x), ("y", t.y), ("z", t.z)] {
+            if present.is_some() {
+                return Err(self.c.fail(
+                    &self.f(name),
+                    "a mesh tank is placed by its file's own coordinates (the hull mesh's axes): leave out x, y and z",
+                ));
+            }
+        }
+        mesh_shape(self.c, &self.f("mesh"), t)
+    }
+
+    /// A prism's section, every corner finite.
+    fn prism(&self) -> Result<TankShape, InputError> {
+        let t = self.t;
+        self.refuse("breadth", t.breadth.is_some(), "prism")?;
+        self.refuse("height", t.height.is_some(), "prism")?;
+        let section = t.section.as_ref().ok_or_else(|| {
+            self.c.fail(
+                &self.f("section"),
+                "missing: a prism tank needs its section [[y, z], …] (m)",
+            )
+        })?;
+        for (k, p) in section.iter().enumerate() {
+            self.c.finite(&self.f(&format!("section[{k}]")), p[0])?;
+            self.c.finite(&self.f(&format!("section[{k}]")), p[1])?;
+        }
+        Ok(TankShape::Prism {
+            length: self.need(t.length, "length", "prism")?,
+            section: section.iter().map(|p| (p[0], p[1])).collect(),
+        })
+    }
+
+    /// The shape by `shape` (a box by default when its three sizes are
+    /// given), and the centre a mesh gives itself; `None` for a tank given
+    /// by capacity alone.
+    fn shape(&self) -> Result<Option<PlacedShape>, InputError> {
+        let t = self.t;
+        let boxed = t.length.is_some() && t.breadth.is_some() && t.height.is_some();
+        if t.shape != Some(TankShapeName::Mesh) {
+            self.refuse("mesh", t.mesh.is_some(), "box, cylinder or prism")?;
+        }
+        Ok(Some(match (t.shape, boxed) {
+            (None, false) => {
+                self.refuse("diameter", t.diameter.is_some(), "capacity-only")?;
+                self.refuse("section", t.section.is_some(), "capacity-only")?;
+                self.refuse("permeability", t.permeability.is_some(), "capacity-only")?;
+                return Ok(None);
+            }
+            (Some(TankShapeName::Mesh), _) => {
+                let (shape, centre) = self.mesh()?;
+                (shape, Some(centre))
+            }
+            (None, true) | (Some(TankShapeName::Box), _) => (
+                TankShape::Box {
+                    length: self.need(t.length, "length", "box")?,
+                    breadth: self.need(t.breadth, "breadth", "box")?,
+                    height: self.need(t.height, "height", "box")?,
+                },
+                None,
+            ),
+            (Some(TankShapeName::VerticalCylinder), _) => {
+                self.refuse("length", t.length.is_some(), "vertical-cylinder")?;
+                self.refuse("breadth", t.breadth.is_some(), "vertical-cylinder")?;
+                (
+                    TankShape::VerticalCylinder {
+                        diameter: self.need(t.diameter, "diameter", "vertical-cylinder")?,
+                        height: self.need(t.height, "height", "vertical-cylinder")?,
+                    },
+                    None,
+                )
+            }
+            (Some(TankShapeName::HorizontalCylinder), _) => {
+                self.refuse("breadth", t.breadth.is_some(), "horizontal-cylinder")?;
+                self.refuse("height", t.height.is_some(), "horizontal-cylinder")?;
+                (
+                    TankShape::HorizontalCylinder {
+                        diameter: self.need(t.diameter, "diameter", "horizontal-cylinder")?,
+                        length: self.need(t.length, "length", "horizontal-cylinder")?,
+                    },
+                    None,
+                )
+            }
+            (Some(TankShapeName::Prism), _) => (self.prism()?, None),
+        }))
+    }
+}
+
 /// The tank's shape and its centre (BODY axes from CO), or `None` for a
 /// tank given by capacity and i_t alone (its centre as given).
 pub(super) fn tank_geometry(
@@ -14,112 +170,10 @@ pub(super) fn tank_geometry(
     (table, i): (&str, usize),
     t: &TankSection,
 ) -> Result<(Option<TankGeometry>, nalgebra::Vector3<f64>), InputError> {
-    let f = |name: &str| format!("{table}[{i}].{name}");
-    let need = |v: Option<f64>, name: &str, shape: &str| -> Result<f64, InputError> {
-        let v = v.ok_or_else(|| {
-            c.fail(
-                &f(name),
-                format!("missing: a {shape} tank needs its {name} (m)"),
-            )
-        })?;
-        c.positive(&f(name), v)
-    };
-    let refuse = |name: &str, present: bool, shape: &str| -> Result<(), InputError> {
-        if present {
-            Err(c.fail(&f(name), format!("a {shape} tank takes no {name}")))
-        } else {
-            Ok(())
-        }
-    };
-    let boxed = t.length.is_some() && t.breadth.is_some() && t.height.is_some();
-    if t.shape != Some(TankShapeName::Mesh) {
-        refuse("mesh", t.mesh.is_some(), "box, cylinder or prism")?;
-    }
-    let given_centre = || -> Result<nalgebra::Vector3<f64>, InputError> {
-        let axis = |name: &str, v: Option<f64>| -> Result<f64, InputError> {
-            let v = v.ok_or_else(|| {
-                c.fail(
-                    &f(name),
-                    format!("missing: the tank's centre {name} (m from CO; BODY axes)"),
-                )
-            })?;
-            c.finite(&f(name), v)
-        };
-        Ok(nalgebra::Vector3::new(
-            axis("x", t.x)?,
-            axis("y", t.y)?,
-            axis("z", t.z)?,
-        ))
-    };
-    let mut centre = None;
-    let shape = match (t.shape, boxed) {
-        (None, false) => {
-            refuse("diameter", t.diameter.is_some(), "capacity-only")?;
-            refuse("section", t.section.is_some(), "capacity-only")?;
-            refuse("permeability", t.permeability.is_some(), "capacity-only")?;
-            return Ok((None, given_centre()?));
-        }
-        (Some(TankShapeName::Mesh), _) => {
-            for (name, present) in [
-                ("length", t.length.is_some()),
-                ("breadth", t.breadth.is_some()),
-                ("height", t.height.is_some()),
-                ("diameter", t.diameter.is_some()),
-                ("section", t.section.is_some()),
-            ] {
-                refuse(name, present, "mesh")?;
-            }
-            for (name, present) in [("x", t.x), ("y", t.y), ("z", t.z)] {
-                if present.is_some() {
-                    return Err(c.fail(
-                        &f(name),
-                        "a mesh tank is placed by its file's own coordinates (the hull mesh's axes): leave out x, y and z",
-                    ));
-                }
-            }
-            let (shape, at) = mesh_shape(c, &f("mesh"), t)?;
-            centre = Some(at);
-            shape
-        }
-        (None, true) | (Some(TankShapeName::Box), _) => TankShape::Box {
-            length: need(t.length, "length", "box")?,
-            breadth: need(t.breadth, "breadth", "box")?,
-            height: need(t.height, "height", "box")?,
-        },
-        (Some(TankShapeName::VerticalCylinder), _) => {
-            refuse("length", t.length.is_some(), "vertical-cylinder")?;
-            refuse("breadth", t.breadth.is_some(), "vertical-cylinder")?;
-            TankShape::VerticalCylinder {
-                diameter: need(t.diameter, "diameter", "vertical-cylinder")?,
-                height: need(t.height, "height", "vertical-cylinder")?,
-            }
-        }
-        (Some(TankShapeName::HorizontalCylinder), _) => {
-            refuse("breadth", t.breadth.is_some(), "horizontal-cylinder")?;
-            refuse("height", t.height.is_some(), "horizontal-cylinder")?;
-            TankShape::HorizontalCylinder {
-                diameter: need(t.diameter, "diameter", "horizontal-cylinder")?,
-                length: need(t.length, "length", "horizontal-cylinder")?,
-            }
-        }
-        (Some(TankShapeName::Prism), _) => {
-            refuse("breadth", t.breadth.is_some(), "prism")?;
-            refuse("height", t.height.is_some(), "prism")?;
-            let section = t.section.as_ref().ok_or_else(|| {
-                c.fail(
-                    &f("section"),
-                    "missing: a prism tank needs its section [[y, z], …] (m)",
-                )
-            })?;
-            for (k, p) in section.iter().enumerate() {
-                c.finite(&f(&format!("section[{k}]")), p[0])?;
-                c.finite(&f(&format!("section[{k}]")), p[1])?;
-            }
-            TankShape::Prism {
-                length: need(t.length, "length", "prism")?,
-                section: section.iter().map(|p| (p[0], p[1])).collect(),
-            }
-        }
+    let fields = Fields { c, table, i, t };
+    let f = |name: &str| fields.f(name);
+    let Some((shape, centre)) = fields.shape()? else {
+        return Ok((None, fields.given_centre()?));
     };
     let permeability = c
         .opt(&f("permeability"), t.permeability, Check::positive)?
@@ -138,7 +192,7 @@ pub(super) fn tank_geometry(
     }
     let centre = match centre {
         Some(at) => at,
-        None => given_centre()?,
+        None => fields.given_centre()?,
     };
     Ok((
         Some(TankGeometry {

@@ -238,10 +238,7 @@ pub fn analyse(req: &StabilityRequest) -> Result<StabilityAnalysis, PhysicsError
         rho: req.rho,
         cg: totals.centre_of_gravity,
         free_surface_moment: totals.free_surface_moment,
-        liquids: match req.free_surface {
-            FreeSurface::Shift => req.liquids,
-            FreeSurface::Code => &[],
-        },
+        liquids: req.free_surface.moving(req.liquids),
         lost: &[],
     };
     let upright = case.upright()?;

@@ -93,6 +93,26 @@ fn newton_step(
     })
 }
 
+/// The first evaluation that finds her wet, from sinkage `z` down by whole
+/// steps (at most 200: clear of the water, sink until something is wet);
+/// `z` is left where it was found.
+fn first_wet<T>(
+    eval: &dyn Fn(f64, f64) -> Result<T, PhysicsError>,
+    z: &mut f64,
+    theta: f64,
+    step: f64,
+) -> Result<T, PhysicsError> {
+    let mut current = eval(*z, theta);
+    for _ in 0..200 {
+        if current.is_ok() {
+            break;
+        }
+        *z += step;
+        current = eval(*z, theta);
+    }
+    current
+}
+
 /// Sinkage z and trim θ at heel φ for a body of mass m with its CG at r_g
 /// (BODY axes; where liquids move, r_g(φ, θ) of [`Gravity::at`]): ρ∇(z, φ, θ) = m, and CB and CG in one transverse plane
 /// (x_B = x_G in earth axes), so that no trimming moment is left (IS Code
@@ -148,14 +168,7 @@ pub fn free_trim(
         ))
     };
     let (mut z, mut theta) = (start.z, start.theta);
-    let mut current = eval(z, theta);
-    // Clear of the water: sink until something is wet.
-    let mut tries = 0;
-    while current.is_err() && tries < 200 {
-        z += max_heave_step;
-        current = eval(z, theta);
-        tries += 1;
-    }
+    let current = first_wet(&eval, &mut z, theta, max_heave_step);
     let (mut state, mut r, mut virtual_rise) = current.map_err(|_| {
         PhysicsError::NoSolution(format!(
             "no wet position found at heel {:.3}°",
@@ -171,10 +184,9 @@ pub fn free_trim(
             return Ok(state);
         }
         let mut step = newton_step(&state, &r, (mass, rho, virtual_rise), size, max_heave_step);
-        let scale = (step.x.abs() / max_heave_step)
+        step /= (step.x.abs() / max_heave_step)
             .max(step.y.abs() / max_trim_step)
             .max(1.0);
-        step /= scale;
         let mut factor = 1.0;
         let mut accepted = false;
         for _ in 0..30 {

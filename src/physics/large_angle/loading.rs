@@ -111,6 +111,17 @@ pub enum FreeSurface {
     Code,
 }
 
+impl FreeSurface {
+    /// The liquids that move under this method: all of them with
+    /// [`FreeSurface::Shift`], none with [`FreeSurface::Code`].
+    pub fn moving(self, liquids: &[ShiftingLiquid]) -> &[ShiftingLiquid] {
+        match self {
+            FreeSurface::Shift => liquids,
+            FreeSurface::Code => &[],
+        }
+    }
+}
+
 /// A slack tank's liquid that moves as she heels and trims: the tank's
 /// closed mesh (BODY axes), the volume of its shape the liquid fills (its
 /// own volume over the permeability), its mass and density, its centroid
