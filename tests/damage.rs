@@ -313,7 +313,8 @@ fn bad_compartments_and_cases_are_refused_naming_the_field() {
     let dir = tempfile::tempdir().unwrap();
     let cylinder = "[[compartment]]\nname = \"bilge\"\nshape = \"horizontal-cylinder\"\nx = 17.5\ny = 0.0\nz = 1.0\ndiameter = 2.0\nlength = 4.0\npermeability = 0.9\n";
     for (from, to, field) in [
-        ("x = 27.5", "x = 29.0", "compartment[5].x"),
+        // Wholly outside (issue 33: partly outside is cut to the hull).
+        ("x = 27.5", "x = 40.0", "compartment[5].x"),
         ("x = 17.5", "x = 16.0", "compartment[4].name"),
         (
             "use = \"void\"\n\n[[compartment]]\nname = \"engine room\"",

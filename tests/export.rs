@@ -14,9 +14,23 @@ fn export_wamit(vessel: &str, prefix: &str) -> (Option<i32>, serde_json::Value, 
     hydro(&["export", vessel, "--to", "wamit", "--out", prefix])
 }
 
-/// Every number of two reports equal to `rel` relative, or within `abs` (the
-/// writer's zeroing of round-off below 1e-14 of a matrix's largest entry).
+/// Every number of two reports equal to 1e-12 relative, or within 1e-14 of
+/// the largest (the writer's zeroing of round-off below 1e-14 of a matrix's
+/// largest entry).
 fn assert_same(what: &str, a: &serde_json::Value, b: &serde_json::Value, skip: &[&str]) {
+    assert_within(what, a, b, skip, 1e-12);
+}
+
+/// [`assert_same`] to `rel` relative: a phase is the angle of a complex
+/// number read back through WAMIT's non-dimensional form, so a DOF of
+/// amplitude 1e-9 of the largest keeps fewer digits of its phase.
+fn assert_within(
+    what: &str,
+    a: &serde_json::Value,
+    b: &serde_json::Value,
+    skip: &[&str],
+    rel: f64,
+) {
     let (x, y) = (common::json_numbers(a), common::json_numbers(b));
     let keep = |v: Vec<(String, f64)>| -> Vec<(String, f64)> {
         v.into_iter()
@@ -31,7 +45,7 @@ fn assert_same(what: &str, a: &serde_json::Value, b: &serde_json::Value, skip: &
     );
     let scale = x.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
     for ((p, u), (_, w)) in x.iter().zip(&y) {
-        let ok = (u - w).abs() <= 1e-12 * u.abs().max(w.abs()) || (u - w).abs() <= 1e-14 * scale;
+        let ok = (u - w).abs() <= rel * u.abs().max(w.abs()) || (u - w).abs() <= 1e-14 * scale;
         assert!(ok, "{what}{p}: {u} vs {w}");
     }
 }
@@ -39,7 +53,7 @@ fn assert_same(what: &str, a: &serde_json::Value, b: &serde_json::Value, skip: &
 #[test]
 fn read_export_read_is_the_identity_on_every_shipped_vessel() {
     let dir = tempfile::tempdir().unwrap();
-    let mut exported = 0;
+    let (mut exported, mut with_excitation) = (0, 0);
     for entry in std::fs::read_dir("vessels").unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "toml") {
@@ -75,8 +89,100 @@ fn read_export_read_is_the_identity_on_every_shipped_vessel() {
                 assert_eq!(cb, ca, "{name} {command}: {ea} / {eb}");
             }
         }
+        // Issue 33: the excitation travels too (the .3), so RAOs and motions
+        // on the export equal the original's (1e-9 relative; a phase of a
+        // DOF whose amplitude is round-off is skipped).
+        let (ca, a, ea) = hydro(&["rao", vessel, "--format", "json", "-q"]);
+        let (cb, b, eb) = hydro(&["rao", &back, "--format", "json", "-q"]);
+        assert_eq!(ca, cb, "{name} rao: {ea} / {eb}");
+        if ca != Some(0) {
+            continue;
+        }
+        with_excitation += 1;
+        assert_same_raos(&format!("{name} rao"), &a, &b);
+        let heading = format!("{}", a["rows"][0]["heading_deg"].as_f64().unwrap());
+        let motions = |v: &str| {
+            hydro(&[
+                "motions",
+                v,
+                "--type",
+                "jonswap",
+                "--hs",
+                "3",
+                "--tp",
+                "9",
+                "--heading",
+                &heading,
+                "--format",
+                "json",
+                "-q",
+            ])
+        };
+        let ((ca, a, ea), (cb, b, eb)) = (motions(vessel), motions(&back));
+        assert_eq!(ca, Some(0), "{name} motions: {ea}");
+        assert_eq!(cb, Some(0), "{name} motions: {eb}");
+        // The zero-crossing period of a DOF that does not move (a sphere's
+        // sway in head seas: round-off) is a ratio of round-off.
+        let still: Vec<String> = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+            .iter()
+            .filter(|dof| {
+                let unit = if ["roll", "pitch", "yaw"].contains(dof) {
+                    "deg"
+                } else {
+                    "m"
+                };
+                let rms = |d: &str| a["summary"][format!("{d}_rms_{unit}")].as_f64().unwrap();
+                let largest = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+                    .iter()
+                    .filter(|d| (["roll", "pitch", "yaw"].contains(d)) == (unit == "deg"))
+                    .map(|d| rms(d))
+                    .fold(0.0, f64::max);
+                rms(dof) <= 1e-6 * largest
+            })
+            .map(|dof| format!("{dof}_Tz_s"))
+            .collect();
+        let mut skip: Vec<&str> = still.iter().map(String::as_str).collect();
+        skip.push("draft_m");
+        assert_within(&format!("{name} motions"), &a, &b, &skip, 1e-9);
     }
     assert!(exported >= 14, "{exported}");
+    assert!(with_excitation >= 8, "{with_excitation}");
+}
+
+/// Two `rao` reports equal: every amplitude to 1e-9 relative (or 1e-12 of
+/// the largest of its unit: a sphere's sway in head seas is round-off),
+/// every phase of an amplitude above 1e-6 of that largest to 1e-6°.
+fn assert_same_raos(what: &str, a: &serde_json::Value, b: &serde_json::Value) {
+    let (ra, rb) = (a["rows"].as_array().unwrap(), b["rows"].as_array().unwrap());
+    assert_eq!(ra.len(), rb.len(), "{what}: rows");
+    let keys: Vec<String> = ra[0].as_object().unwrap().keys().cloned().collect();
+    let largest_of = |unit: &str| {
+        keys.iter()
+            .filter(|k| k.ends_with(unit))
+            .flat_map(|k| ra.iter().map(move |r| r[k].as_f64().unwrap().abs()))
+            .fold(0.0, f64::max)
+    };
+    for key in keys.iter().filter(|k| !k.ends_with("_phase_deg")) {
+        let unit = if key.ends_with("_m_per_m") {
+            "_m_per_m"
+        } else {
+            "_deg_per_m"
+        };
+        let largest = largest_of(unit);
+        let phase = key.split('_').next().unwrap().to_string() + "_phase_deg";
+        for (x, y) in ra.iter().zip(rb) {
+            let (u, w) = (x[key].as_f64().unwrap(), y[key].as_f64().unwrap());
+            assert!(
+                (u - w).abs() <= 1e-9 * u.abs().max(w.abs()) || (u - w).abs() <= 1e-12 * largest,
+                "{what} {key}: {u} vs {w}"
+            );
+            if x.get(&phase).is_some() && u.abs() > 1e-6 * largest {
+                let (p, q) = (x[&phase].as_f64().unwrap(), y[&phase].as_f64().unwrap());
+                let d = (p - q + 540.0).rem_euclid(360.0) - 180.0;
+                assert!(d.abs() < 1e-6, "{what} {phase}: {p} vs {q}");
+            }
+        }
+    }
 }
 
 /// Non-dimensional (I, J) → C̄ of a `.hst`, read here with a plain split.
@@ -420,5 +526,113 @@ fn exported_coefficient_file_is_the_runs_own_row_for_row() {
     assert!(
         ours.keys().all(|k| theirs.contains_key(k)),
         "no rows of our own"
+    );
+}
+
+#[test]
+fn an_export_reads_only_the_files_it_wrote() {
+    // Issue 33: a stale .3 of another vessel beside an export is never
+    // picked up. The box barge has added mass but no excitation: exported
+    // over an earlier export of the tanker (whose .3 stays in the folder),
+    // `rao` on it says there is no excitation instead of using the
+    // tanker's.
+    let dir = tempfile::tempdir().unwrap();
+    let prefix = dir.path().join("t");
+    let prefix = prefix.to_str().unwrap();
+    let (code, _, err) = export_wamit("vessels/tanker.toml", prefix);
+    assert_eq!(code, Some(0), "{err}");
+    let three = format!("{prefix}.3");
+    assert!(Path::new(&three).exists());
+    let (code, _, err) = export_wamit("vessels/barge-drafts.toml", prefix);
+    assert_eq!(code, Some(0), "{err}");
+    let companion = format!("{prefix}.toml");
+    let (code, _, err) = hydro(&["rao", &companion]);
+    if Path::new(&three).exists()
+        && !std::fs::read_to_string(&companion)
+            .unwrap()
+            .contains("\"t.3\"")
+    {
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains("no wave excitation"), "{err}");
+    } else {
+        // The barge's own excitation was exported: its RAOs, not the tanker's.
+        assert_eq!(code, Some(0), "{err}");
+        let (_, own, _) = hydro(&["rao", "vessels/barge-drafts.toml", "--format", "json", "-q"]);
+        let (_, back, _) = hydro(&["rao", &companion, "--format", "json", "-q"]);
+        assert_same_raos("barge-drafts", &own, &back);
+    }
+    // A box barge without excitation, over the tanker's export: no .3
+    // listed, the tanker's one left unread.
+    let (code, _, err) = export_wamit("vessels/box-barge.toml", prefix);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(Path::new(&three).exists());
+    let (code, _, err) = hydro(&["rao", &companion]);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("no wave excitation") && err.contains("not among the files"),
+        "{err}"
+    );
+}
+
+#[test]
+fn an_export_replaces_only_what_an_export_wrote() {
+    // Issue 33: `--out tanker` beside the user's own tanker.toml refuses,
+    // naming it, and writes nothing; --force replaces it; an earlier
+    // export's files are replaced without a word.
+    let dir = tempfile::tempdir().unwrap();
+    let own = dir.path().join("tanker.toml");
+    std::fs::write(&own, "name = \"my notes\"\n").unwrap();
+    let prefix = dir.path().join("tanker");
+    let prefix = prefix.to_str().unwrap();
+    let (code, _, err) = export_wamit("vessels/tanker.toml", prefix);
+    assert_eq!(code, Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(
+        err.contains("tanker.toml exists") && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(&own).unwrap(),
+        "name = \"my notes\"\n"
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "nothing written"
+    );
+    let (code, _, err) = hydro(&[
+        "export",
+        "vessels/tanker.toml",
+        "--to",
+        "wamit",
+        "--out",
+        prefix,
+        "--force",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        std::fs::read_to_string(&own)
+            .unwrap()
+            .starts_with("# Written by `hydro export")
+    );
+    // Its own export again, and another vessel's over it: replaced.
+    for vessel in ["vessels/tanker.toml", "vessels/semisub.toml"] {
+        let (code, _, err) = export_wamit(vessel, prefix);
+        assert_eq!(code, Some(0), "{vessel}: {err}");
+    }
+    // A file of the export's names the earlier export did not write (a .3
+    // when the earlier had none) is the user's: refused.
+    let dir = tempfile::tempdir().unwrap();
+    let prefix = dir.path().join("b");
+    let prefix = prefix.to_str().unwrap();
+    let (code, _, err) = export_wamit("vessels/box-barge.toml", prefix);
+    assert_eq!(code, Some(0), "{err}");
+    std::fs::write(format!("{prefix}.3"), "mine\n").unwrap();
+    let (code, _, err) = export_wamit("vessels/tanker.toml", prefix);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("b.3 exists"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(format!("{prefix}.3")).unwrap(),
+        "mine\n"
     );
 }

@@ -416,12 +416,13 @@ fn a_mesh_tank_moves_in_the_curve_as_its_shape_does() {
     for ((p, x), (_, y)) in a.iter().zip(&b) {
         assert!((x - y).abs() < 1e-9, "{p}: {x} vs {y}");
     }
-    // Outside the hull by its own extent: the same box 20 m further aft.
+    // Outside the hull wholly: the same box 40 m further aft (issue 33: one
+    // partly outside is cut to the hull, tests/hull_spaces.rs).
     let far = Mesh::new(
         moved
             .vertices
             .iter()
-            .map(|v| v + Vector3::new(-22.0, 0.0, 0.0))
+            .map(|v| v + Vector3::new(-40.0, 0.0, 0.0))
             .collect(),
         moved
             .faces()
@@ -432,7 +433,7 @@ fn a_mesh_tank_moves_in_the_curve_as_its_shape_does() {
     let (code, _, err) = stability(&file, &[]);
     assert_eq!(code, Some(2), "{err}");
     assert!(
-        err.contains("tank[0]") && err.contains("outside the hull"),
+        err.contains("tank[0]") && err.contains("wholly outside the hull"),
         "{err}"
     );
 }

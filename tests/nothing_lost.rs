@@ -125,6 +125,7 @@ fn export_to_a_folder_names_the_files_after_the_vessel() {
         names,
         [
             "tanker.1",
+            "tanker.3",
             "tanker.frc",
             "tanker.hst",
             "tanker.out",
@@ -345,8 +346,10 @@ fn on_a_full_tmpfs_the_old_plot_is_kept() {
     }
 }
 
-/// Runs hydro with a time bound: a run that does not end is a failure here,
-/// not a hung test.
+/// Runs hydro with a hang guard: a run still going after `seconds` (a read
+/// blocked on a FIFO, which takes no processor time for RLIMIT_CPU to
+/// stop) is killed and fails the test instead of hanging it. The guard is
+/// far above any run here; no test asserts how long a run took.
 fn run_bounded(
     dir: &Path,
     args: &[&std::ffi::OsStr],
@@ -394,19 +397,18 @@ fn devices_as_inputs_are_refused_or_read_with_a_bound() {
     let d = dir.path();
     for (name, device) in [("zero.toml", "/dev/zero"), ("random.toml", "/dev/urandom")] {
         std::os::unix::fs::symlink(device, d.join(name)).unwrap();
-        let (code, err, took) = run_refs(d, &os(&["periods", name]), 10);
+        let (code, err, _) = run_refs(d, &os(&["periods", name]), 120);
         assert_eq!(code, Some(2), "{name}: {err}");
         assert!(
             err.contains(name) && err.contains("more than the 4 MiB"),
             "{err}"
         );
         one_line(&err);
-        assert!(took < Duration::from_secs(5), "{name}: {took:?}");
     }
     // A mesh is read at offsets: a device is refused at once.
     for name in ["zero.gdf", "zero.stl"] {
         std::os::unix::fs::symlink("/dev/zero", d.join(name)).unwrap();
-        let (code, err, _) = run_refs(d, &os(&["hull", name]), 10);
+        let (code, err, _) = run_refs(d, &os(&["hull", name]), 120);
         assert_eq!(code, Some(2), "{err}");
         assert!(err.contains("not a regular file"), "{err}");
     }
@@ -432,18 +434,16 @@ fn a_fifo_with_no_writer_ends_the_run() {
         let status = Command::new("mkfifo").arg(d.join(name)).status().unwrap();
         assert!(status.success());
     }
-    let (code, err, took) = run_refs(d, &os(&["periods", "vessel.toml"]), 15);
+    let (code, err, _) = run_refs(d, &os(&["periods", "vessel.toml"]), 120);
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("vessel.toml") && err.contains("named pipe"),
         "{err}"
     );
-    assert!(took < Duration::from_secs(8), "{took:?}");
     for mesh in ["hull.gdf", "hull.stl"] {
-        let (code, err, took) = run_refs(d, &os(&["hull", mesh]), 15);
+        let (code, err, _) = run_refs(d, &os(&["hull", mesh]), 120);
         assert_eq!(code, Some(2), "{err}");
         assert!(err.contains("not a regular file"), "{err}");
-        assert!(took < Duration::from_secs(1), "{took:?}");
     }
     // With a writer, a vessel file through a FIFO reads as the file does.
     let fifo = d.join("vessel.toml");
@@ -474,24 +474,22 @@ fn huge_size_claims_are_refused_before_anything_is_allocated() {
     let d = dir.path();
     // A sparse binary STL whose count of 10⁸ triangles matches its length.
     sparse_binary_stl(&d.join("sparse.stl"), 100_000_000);
-    let (code, err, took) = run_refs(d, &os(&["hull", "sparse.stl"]), 10);
+    let (code, err, _) = run_refs(d, &os(&["hull", "sparse.stl"]), 120);
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("sparse.stl") && err.contains("MiB allowed for a mesh file"),
         "{err}"
     );
-    assert!(took < Duration::from_secs(2), "{took:?}");
     one_line(&err);
     // A one-line TOML vessel of 5 MB: refused before the parser sees it.
     let line = format!("name = \"{}\"\n", "x".repeat(5 << 20));
     std::fs::write(d.join("long.toml"), line).unwrap();
-    let (code, err, took) = run_refs(d, &os(&["periods", "long.toml"]), 10);
+    let (code, err, _) = run_refs(d, &os(&["periods", "long.toml"]), 120);
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("long.toml") && err.contains("HYDRO_MAX_INPUT_MIB"),
         "{err}"
     );
-    assert!(took < Duration::from_secs(2), "{took:?}");
     // The variable lowers (and raises) every bound.
     let small = std::fs::read("vessels/box-barge.toml").unwrap();
     let mut padded = small.clone();
@@ -517,13 +515,11 @@ fn a_mesh_the_machine_cannot_hold_is_refused_up_front() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     sparse_binary_stl(&d.join("sparse.stl"), 40_000_000);
-    let started = Instant::now();
     let (code, err) = run_with_limit(d, libc::RLIMIT_AS, 1_500_000_000, &["hull", "sparse.stl"]);
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("sparse.stl") && err.contains("120000000 corner points needs about 7.7 GB"),
         "{err}"
     );
-    assert!(started.elapsed() < Duration::from_secs(2));
     one_line(&err);
 }

@@ -4,17 +4,15 @@
 
 mod common;
 
-use std::time::{Duration, Instant};
-
-/// (exit code, stderr, time taken) of a run with the given arguments.
-fn timed(args: &[&str]) -> (Option<i32>, String, Duration) {
-    let start = Instant::now();
-    let (code, _, err) = common::hydro_run(args);
-    (code, err, start.elapsed())
+/// (exit code, stderr) of a run with the given arguments, its work bounded
+/// ([`common::hydro_bounded`]).
+fn bounded(args: &[&str]) -> (Option<i32>, String) {
+    let (code, _, err) = common::hydro_bounded(args, common::CPU_SECONDS);
+    (code, err)
 }
 
 fn refused_in_one_line(args: &[&str], needles: &[&str]) {
-    let (code, err, took) = timed(args);
+    let (code, err) = bounded(args);
     assert_eq!(code, Some(2), "{args:?}: {err}");
     assert_eq!(
         err.trim_end().lines().count(),
@@ -24,7 +22,6 @@ fn refused_in_one_line(args: &[&str], needles: &[&str]) {
     for n in needles {
         assert!(err.contains(n), "{args:?}: '{n}' not in: {err}");
     }
-    assert!(took < Duration::from_secs(2), "{args:?} took {took:?}");
 }
 
 /// Fossen's ship of coefficients (92 × 21 × 6 m, C_B 0.75) with its mass
@@ -405,6 +402,21 @@ fn a_run_whose_own_mass_contradicts_its_volume_is_named() {
         .replacen("94620210.00", "3.4e38", 1);
     std::fs::write(&frc, text).unwrap();
     let vessel = dir.path().join("tanker.toml");
+    // The .frc's own translations disagree (M22 = M33 = 9.46e7 kg): named
+    // there, before the mass meets the run's volume.
+    refused_in_one_line(
+        &["periods", vessel.to_str().unwrap()],
+        &[
+            "tanker.frc",
+            "M11 = 3.4e38",
+            "one mass in every translation",
+        ],
+    );
+    // All three written so: against ρ∇ of the run's volume.
+    let text = std::fs::read_to_string(&frc)
+        .unwrap()
+        .replace("94620210.00", "3.4e38");
+    std::fs::write(&frc, text).unwrap();
     refused_in_one_line(
         &["periods", vessel.to_str().unwrap()],
         &["tanker.toml", "mss/tanker/tanker", "ρ∇"],
@@ -544,7 +556,7 @@ fn extreme_values_of_every_numeric_option_end_in_seconds() {
         "4294967295",
         "x",
     ];
-    let runs: [(&[&str], &[&str]); 7] = [
+    let runs: [(&[&str], &[&str]); 15] = [
         (
             &["restoring", "vessels/box-barge.toml"],
             &["--z", "--phi", "--theta"],
@@ -578,28 +590,90 @@ fn extreme_values_of_every_numeric_option_end_in_seconds() {
                 "--roll-damping-quadratic",
             ],
         ),
+        // Issue 33: the commands of waves and loading.
+        (
+            &["spectrum", "--type", "jonswap", "--hs", "4", "--tp", "10"],
+            &["--hs", "--tp", "--gamma", "--g", "--omegas"],
+        ),
+        (
+            &[
+                "spectrum",
+                "--type",
+                "jonswap-fetch",
+                "--wind",
+                "20",
+                "--fetch",
+                "1e5",
+            ],
+            &["--wind", "--fetch"],
+        ),
+        (
+            &[
+                "motions",
+                "vessels/tanker.toml",
+                "--type",
+                "jonswap",
+                "--hs",
+                "4",
+                "--tp",
+                "10",
+                "--heading",
+                "180",
+            ],
+            &[
+                "--hs",
+                "--tp",
+                "--heading",
+                "--spreading",
+                "--duration",
+                "--gamma",
+            ],
+        ),
+        (&["rao", "vessels/tanker.toml"], &["--heading", "--omegas"]),
+        (
+            &[
+                "operability",
+                "vessels/tanker.toml",
+                "--scatter",
+                "vessels/scatter-synthetic.csv",
+                "--limit",
+                "roll=6deg",
+            ],
+            &["--headings", "--duration", "--gamma"],
+        ),
+        (
+            &["tanks", "vessels/tank-shapes.toml"],
+            &["--heel", "--trim", "--step"],
+        ),
+        (
+            &["stability", "vessels/coaster-stability.toml"],
+            &["--heel"],
+        ),
+        (
+            &[
+                "simulate",
+                "vessels/tanker.toml",
+                "--waves",
+                "jonswap:4:10:180",
+            ],
+            &["--components", "--duration", "--seed"],
+        ),
     ];
     let mut count = 0;
-    let mut slowest = Duration::ZERO;
     for (base, options) in runs {
         for option in options {
             for value in VALUES {
                 let mut args: Vec<&str> = base.to_vec();
                 args.extend([*option, value, "-q"]);
-                let (code, err, took) = timed(&args);
+                let (code, err) = bounded(&args);
                 assert!(matches!(code, Some(0..=2)), "{args:?}: {code:?} {err}");
                 if code == Some(2) {
                     assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
                     assert!(err.len() < 1000, "{args:?}: {err}");
                 }
-                assert!(took < Duration::from_secs(5), "{args:?}: {took:?}");
-                slowest = slowest.max(took);
                 count += 1;
             }
         }
     }
-    eprintln!(
-        "extreme option values: {count} runs, 0 signals, slowest {:.1} ms",
-        slowest.as_secs_f64() * 1e3
-    );
+    eprintln!("extreme option values: {count} runs, 0 signals, none past its work bound");
 }

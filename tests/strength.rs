@@ -501,10 +501,11 @@ fn the_shipped_barge_floats_and_closes_and_a_tight_limit_fails() {
         (step - 50e3 * G * 7.0 * theta.sin()).abs() < 1e-6 * 50e3 * G * 7.0,
         "{step}"
     );
-    // The draughts at her ends (the keel's points there, x = ∓30 m) differ
-    // by L sin θ.
+    // The draughts her marks read at her ends (the keel's points there, x =
+    // ∓30 m, their depths L sin θ apart, read along her vertical, over
+    // cos θ) differ by L tan θ.
     let trim = f["trim_by_stern_m"].as_f64().unwrap();
-    assert!((trim - L * f["trim_deg"].as_f64().unwrap().to_radians().sin()).abs() < 1e-9);
+    assert!((trim - L * f["trim_deg"].as_f64().unwrap().to_radians().tan()).abs() < 1e-9);
     let text = std::fs::read_to_string("vessels/barge-strength.toml").unwrap();
     let mesh = std::fs::canonicalize("vessels/meshes/box-barge.gdf").unwrap();
     let text = text.replace("meshes/box-barge.gdf", mesh.to_str().unwrap());

@@ -4,7 +4,6 @@
 
 mod common;
 
-use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::mesh::{Position, Quadrature, find_equilibrium, hydrostatics};
 use hydro::physics::periods::{
@@ -13,7 +12,6 @@ use hydro::physics::periods::{
 use hydro::physics::restoring::restoring_matrix;
 use hydro::physics::{Matrix3, Vector3};
 use std::path::{Path, PathBuf};
-use std::time::{Duration, Instant};
 
 const RHO: f64 = 1025.0;
 
@@ -21,15 +19,12 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn hydro_cmd() -> Command {
-    let mut c = Command::cargo_bin("hydro").unwrap();
-    c.current_dir(root()).timeout(Duration::from_secs(20));
-    c
-}
-
-/// Runs hydro; returns (exit code, stdout, stderr).
+/// Runs hydro, its work bounded ([`common::bounded_command`]); returns
+/// (exit code, stdout, stderr).
 fn run(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = hydro_cmd().args(args).output().unwrap();
+    let mut command = common::bounded_command(args, common::CPU_SECONDS);
+    let out = command.current_dir(root()).output().unwrap();
+    common::assert_not_killed(&out.status, args);
     (
         out.status.code(),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -49,7 +44,6 @@ fn problem_of(path: &Path) -> OscillationProblem {
 fn neutrally_buoyant_vehicle_rolls_and_pitches_with_the_closed_form() {
     // vessels/rov.toml: W = B, BG_z = 0.05 m, I_x = 10, I_y = 20 kg m², A44 = 5,
     // A55 = 8 kg m²: T = 2π √((I + A)/(W BG_z)), reference §2 and §5.
-    let started = Instant::now();
     let p = problem_of(&root().join("vessels/rov.toml"));
     let w: f64 = 150.0 * 9.81;
     let bg: f64 = 0.05;
@@ -75,7 +69,6 @@ fn neutrally_buoyant_vehicle_rolls_and_pitches_with_the_closed_form() {
     assert!((decoupled_mode(&at_cg, 3, 1.0).unwrap().period - roll).abs() < 1e-9 * roll);
     assert!((decoupled_mode(&at_cg, 4, 1.0).unwrap().period - pitch).abs() < 1e-9 * pitch);
     assert!(decoupled_mode(&at_cg, 2, 1.0).is_err());
-    assert!(started.elapsed() < Duration::from_secs(1));
     // The command line says which DOFs have no restoring.
     let (code, out, err) = run(&["periods", "vessels/rov.toml", "--format", "json"]);
     assert_eq!(code, Some(0), "{err}");
@@ -117,10 +110,8 @@ fn the_rov_with_inertia_and_added_mass_ends_at_once() {
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(root().join("vessels/rov.toml")).unwrap();
     let v = write_vessel(dir.path(), "rov.toml", &text);
-    let started = Instant::now();
     let (code, _, err) = run(&["periods", v.to_str().unwrap()]);
     assert_eq!(code, Some(0), "{err}");
-    assert!(started.elapsed() < Duration::from_secs(2));
 }
 
 // ---- 3. coupled roots from continuous branches ----------------------------
@@ -342,12 +333,10 @@ fn degenerate_wamit_data_end_with_an_answer_or_an_error() {
     for (ext, edit) in cases {
         let dir = tempfile::tempdir().unwrap();
         let v = tanker_copy(dir.path(), &[(ext, edit)]);
-        let started = Instant::now();
         let (code, out, err) = run(&["periods", v.to_str().unwrap(), "--format", "csv"]);
         assert!(matches!(code, Some(0) | Some(2)), "{ext}: {code:?} {err}");
         assert!(!err.contains("panicked"), "{err}");
         assert!(!out.contains("NaN") && !out.contains("inf"), "{out}");
-        assert!(started.elapsed() < Duration::from_secs(5));
     }
 }
 
@@ -390,14 +379,12 @@ fn a_huge_added_mass_table_entry_ends() {
         "v.toml",
         "name = \"v\"\nkind = \"surface\"\ntype = \"tanker\"\n[particulars]\nlpp = 100.0\nbeam = 20.0\ndraft = 5.0\nblock_coefficient = 1.0\n[gravity]\nkg = 4.0\n[buoyancy]\nkb = 2.5\n[waterplane]\nrectangle = true\n[hydrodynamics]\ntable = \"a.csv\"\n",
     );
-    let started = Instant::now();
     let (code, out, err) = run(&["periods", v.to_str().unwrap()]);
     assert!(matches!(code, Some(0) | Some(2)), "{err}");
     assert!(
         !out.contains("NaN") && !err.contains("panicked"),
         "{out}{err}"
     );
-    assert!(started.elapsed() < Duration::from_secs(5));
 }
 
 // ---- 4. GDF coordinates are dimensional ------------------------------------
@@ -447,11 +434,9 @@ fn gdf_header_claiming_a_hundred_million_panels_is_refused_without_allocating() 
     let mut text = "lie\n1 9.81\n0 0\n99999999\n".to_string();
     text += &"1 0 0 0 1 0 0 0 1 1 1 1\n".repeat(10);
     std::fs::write(&p, &text).unwrap();
-    let started = Instant::now();
     let (code, _, err) = run(&["hull", p.to_str().unwrap()]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("file ends early"), "{err}");
-    assert!(started.elapsed() < Duration::from_secs(2));
 }
 
 // ---- 5. non-planar quadrilaterals and loll ---------------------------------

@@ -17,36 +17,48 @@ fn jonswap(hs: f64, tp: f64, gamma: f64, w: f64) -> f64 {
         * gamma.powf((-(w - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp())
 }
 
-/// The tanker's RAOs at head seas from `hydro rao`'s JSON: ω (rad/s) and ξ
-/// (rotations in rad).
+/// Frequencies of the second computation's grid (odd, for Simpson's rule).
+const SECOND_GRID: usize = 4001;
+
+/// The tanker's RAOs at head seas from `hydro rao --omegas` on 4001
+/// frequencies across the data's: ω (rad/s) and ξ (rotations in rad).
 fn tanker_head_sea_raos() -> (Vec<f64>, Vec<[Complex<f64>; 6]>) {
-    let (code, rao, err) = common::hydro_run(&[
-        "rao",
-        "vessels/tanker.toml",
-        "--heading",
-        "180",
-        "--format",
-        "json",
-        "-q",
-    ]);
-    assert_eq!(code, Some(0), "{err}");
-    common::rao_rows(&rao)
+    let rao = |more: &[&str]| {
+        let mut args = vec!["rao", "vessels/tanker.toml", "--heading", "180"];
+        args.extend(more);
+        args.extend(["--format", "json", "-q"]);
+        let (code, rao, err) = common::hydro_run(&args);
+        assert_eq!(code, Some(0), "{err}");
+        common::rao_rows(&rao)
+    };
+    let own = rao(&[]);
+    let (lo, hi) = (own[0].1, own[own.len() - 1].1);
+    let omegas: Vec<String> = (0..SECOND_GRID)
+        .map(|k| {
+            let w = if k == SECOND_GRID - 1 {
+                hi
+            } else {
+                lo + (hi - lo) * k as f64 / (SECOND_GRID - 1) as f64
+            };
+            format!("{w:?}")
+        })
+        .collect();
+    rao(&["--omegas", &omegas.join(",")])
         .into_iter()
         .map(|(_, w, x)| (w, x))
         .unzip()
 }
 
 /// 2√(∫ |q(ω)|² ωⁿ S(ω) dω), S JONSWAP of Hs 4 m, Tp 10 s and `gamma`, q
-/// linear in Re and Im between the RAOs' frequencies: Simpson's rule on
-/// 20 000 intervals across them.
+/// sampled on the uniform grid `omega`: Simpson's rule on its samples.
 fn significant(omega: &[f64], q: &[Complex<f64>], power: i32, gamma: f64) -> f64 {
-    let value = |w: f64| {
-        let k = omega.partition_point(|&o| o <= w).clamp(1, omega.len() - 1);
-        let t = (w - omega[k - 1]) / (omega[k] - omega[k - 1]);
-        let x = q[k - 1] * (1.0 - t) + q[k] * t;
-        x.norm_sqr() * w.powi(power) * jonswap(4.0, 10.0, gamma, w)
-    };
-    2.0 * common::simpson(20_000, omega[0], omega[omega.len() - 1], value).sqrt()
+    let n = omega.len();
+    let h = (omega[n - 1] - omega[0]) / (n - 1) as f64;
+    let f = |k: usize| q[k].norm_sqr() * omega[k].powi(power) * jonswap(4.0, 10.0, gamma, omega[k]);
+    let inner: f64 = (1..n - 1)
+        .map(|k| if k % 2 == 1 { 4.0 } else { 2.0 } * f(k))
+        .sum();
+    2.0 * (h / 3.0 * (f(0) + inner + f(n - 1))).sqrt()
 }
 
 #[test]
@@ -57,7 +69,8 @@ fn the_printed_spectrum_is_dnvs_jonswap() {
     ]);
     assert_eq!(code, Some(0), "{err}");
     let rows = json["rows"].as_array().unwrap();
-    assert_eq!(rows.len(), 299);
+    // The default grid: round steps holding all but 1e-4 of m0.
+    assert!(rows.len() > 500, "{}", rows.len());
     let peak = rows
         .iter()
         .map(|r| r["S_m2_s_per_rad"].as_f64().unwrap())
@@ -105,13 +118,13 @@ fn spectrum_arguments_are_checked_in_one_line() {
         ),
         (
             &["spectrum", "--type", "pm", "--wind", "-3"][..],
-            "positive",
+            "a wind speed from 0.1 to 100 m/s",
         ),
         (
             &[
                 "spectrum", "--type", "pm", "--wind", "15", "--omegas", "0:1:2",
             ][..],
-            "positive and increasing",
+            "every frequency must be above 0",
         ),
     ] {
         let (code, _, err) = common::hydro_run(args);
@@ -123,9 +136,9 @@ fn spectrum_arguments_are_checked_in_one_line() {
 
 #[test]
 fn the_motions_are_the_rao_squared_times_the_spectrum_integrated() {
-    // A second computation from `hydro rao`'s printed amplitudes and phases
-    // at head seas: Re and Im interpolated linearly onto a grid of 20 000
-    // points, |ξ|² S(ω) integrated by Simpson's rule.
+    // A second computation from `hydro rao --omegas`'s printed amplitudes
+    // and phases at head seas on 4001 frequencies (motions solves on 1001),
+    // |ξ|² S(ω) integrated by Simpson's rule.
     let (omega, xi) = tanker_head_sea_raos();
     let heave: Vec<Complex<f64>> = xi.iter().map(|x| x[2]).collect();
     // In degrees, as the summary prints it.
@@ -155,7 +168,7 @@ fn the_motions_are_the_rao_squared_times_the_spectrum_integrated() {
     ] {
         let ours = s[key].as_f64().unwrap();
         let second = significant(&omega, table, 0, 2.0);
-        // The trapezoidal rule on 4000 points against Simpson's on 20 000.
+        // Simpson's rule on 1001 points against 4001.
         assert!(
             (ours - second).abs() < 1e-4 * second,
             "{key}: {ours} vs {second}"
@@ -205,12 +218,11 @@ fn motions_need_the_excitation_and_a_known_heading() {
 
 #[test]
 fn a_points_motions_are_its_rao_squared_times_the_spectrum_integrated() {
-    // A second computation from `hydro rao`'s printed DOF RAOs at head seas:
-    // the point's vertical and longitudinal displacement s + θ × r formed
-    // here (z_P = ξ₃ + φ y − θ x, x_P = ξ₁ + θ z − ψ y), Re and Im
-    // interpolated linearly onto 20 000 points, |·|² ωⁿ S(ω) integrated by
-    // Simpson's rule: displacement, velocity (ω²) and acceleration (ω⁴),
-    // within 1e-4. A point at CO has the DOFs' own statistics (1e-12).
+    // A second computation from `hydro rao --omegas`'s printed DOF RAOs at
+    // head seas on 4001 frequencies: the point's vertical and longitudinal
+    // displacement s + θ × r formed here (z_P = ξ₃ + φ y − θ x, x_P = ξ₁ +
+    // θ z − ψ y), |·|² ωⁿ S(ω) integrated by Simpson's rule: displacement,
+    // velocity (ω²) and acceleration (ω⁴), within 1e-4. A point at CO has the DOFs' own statistics (1e-12).
     let (omega, xi) = tanker_head_sea_raos();
     let (x, y, z) = (150.0, 10.0, -20.0);
     // [x_P, z_P] at each frequency.

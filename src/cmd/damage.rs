@@ -30,7 +30,7 @@ pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     let condition = super::load_condition_arg(&args.vessel)?;
     let rules = match &args.criteria {
-        Some(file) => hydro::input::criteria_file::read_criteria(file)?.damage_rules()?,
+        Some(file) => super::load_criteria_arg(file)?.damage_rules()?,
         None => DamageRules::default(),
     };
     let name = args.vessel.display().to_string();

@@ -29,11 +29,16 @@ pub struct ExportArgs {
     #[arg(long, value_enum)]
     pub to: Target,
     /// Path and base name of the files to write (PREFIX.hst, …), or a folder
-    /// (the vessel file's name is the base name). Existing files of those
-    /// names are replaced, all together once every one is complete; a file
-    /// the vessel reads is never replaced (refused)
+    /// (the vessel file's name is the base name). Files an earlier `hydro
+    /// export` to this prefix wrote (its PREFIX.toml lists them) are
+    /// replaced, all together once every one is complete; any other file of
+    /// those names is refused unless --force; a file the vessel reads never
     #[arg(long, value_name = "PREFIX")]
     pub out: PathBuf,
+    /// Replace existing files of the export's names that an earlier export
+    /// did not write
+    #[arg(long)]
+    pub force: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -67,6 +72,17 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         .and_then(|s| s.to_str())
         .with_context(|| format!("--out {}: expected a file name prefix", args.out.display()))?;
     let mesh = hull_mesh(&loaded)?;
+    let excitation = exported_excitation(&loaded)?;
+    let earlier = earlier_export(&prefix);
+    let left_by_earlier: Vec<String> = earlier
+        .as_ref()
+        .map(|e| {
+            e.iter()
+                .filter(|name| prefix.with_file_name(name).exists())
+                .cloned()
+                .collect()
+        })
+        .unwrap_or_default();
     let (carried, tank_meshes) = carried_sections(&loaded.path)?.unwrap_or_else(|| {
         note_line(
             "a vessel from standard input: its tanks, loads and ballast are not carried into the companion file",
@@ -81,6 +97,8 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             mesh: mesh.as_ref().map(|(b, e)| (b.as_slice(), e.as_str())),
             carried: &carried,
             tank_meshes: &tank_meshes,
+            excitation: excitation.as_ref(),
+            left_by_earlier: &left_by_earlier,
         },
         &prefix,
     );
@@ -90,9 +108,116 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         .iter()
         .map(|f| (f.path.clone(), f.bytes.as_slice()))
         .collect();
+    for (path, _) in &set {
+        hydro::output::file_write::check_target(path, Existing::Replace).context("--out")?;
+    }
+    if !args.force {
+        refuse_foreign_files(&set, &prefix, earlier.as_deref())?;
+    }
     write_all_or_none(&set, Existing::Replace).context("--out")?;
     emit_output(&ExportOutput::new(&v.name, &plan), &args.output)?;
     Ok(Outcome::Done)
+}
+
+/// The vessel's wave excitation, to write as the `.3`: none when its data
+/// have none (said), an error when they name a file that cannot be read.
+fn exported_excitation(
+    loaded: &LoadedVessel,
+) -> anyhow::Result<Option<hydro::physics::waves::Excitation>> {
+    use hydro::input::hydrodynamic::ExcitationSource;
+    match &loaded.excitation_source {
+        None | Some(ExcitationSource::Missing(_) | ExcitationSource::Absent(_)) => {
+            if loaded.dynamics.is_some() {
+                note_line("the vessel's data hold no wave excitation: no .3 written");
+            }
+            Ok(None)
+        }
+        Some(ExcitationSource::NotRead(why)) => {
+            note_line(&format!("no .3 written: {why}"));
+            Ok(None)
+        }
+        Some(_) => Ok(Some(loaded.excitation()?)),
+    }
+}
+
+/// The first line of every companion file `hydro export` writes.
+const COMPANION_HEADER: &str = "# Written by `hydro export --to wamit`";
+
+/// The files an earlier export to `prefix` wrote, by name, as its companion
+/// PREFIX.toml (recognised by its header) lists them (`files` and `left`);
+/// one written before the list was kept wrote the prefix's `.hst`, `.frc`,
+/// `.1`, `.out`, `.toml`, mesh copy and tank meshes. `None`: no earlier
+/// export there.
+fn earlier_export(prefix: &Path) -> Option<Vec<String>> {
+    let companion = PathBuf::from(format!("{}.toml", prefix.display()));
+    let text = std::fs::read_to_string(&companion)
+        .ok()
+        .filter(|text| text.starts_with(COMPANION_HEADER))?;
+    let table = toml::from_str::<toml::Table>(&text).ok();
+    let exported = table
+        .as_ref()
+        .and_then(|t| t.get("hydrodynamics")?.get("exported"));
+    let names = |key: &str| -> Option<Vec<String>> {
+        let list = exported?.get(key)?.as_array()?;
+        list.iter().map(|f| f.as_str().map(String::from)).collect()
+    };
+    if let Some(mut files) = names("files") {
+        files.extend(names("left").unwrap_or_default());
+        return Some(files);
+    }
+    let stem = prefix
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let mut files: Vec<String> = ["hst", "frc", "1", "out", "toml", "gdf", "stl"]
+        .iter()
+        .map(|e| format!("{stem}.{e}"))
+        .collect();
+    if let Some(dir) = prefix.parent().and_then(|d| {
+        std::fs::read_dir(if d.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            d
+        })
+        .ok()
+    }) {
+        files.extend(dir.filter_map(|e| {
+            let name = e.ok()?.file_name().to_string_lossy().into_owned();
+            let rest = name.strip_prefix(&format!("{stem}.tank"))?;
+            (rest.ends_with(".gdf") || rest.ends_with(".stl")).then_some(name)
+        }));
+    }
+    Some(files)
+}
+
+/// Refuses to replace a file of the export's names that an earlier export
+/// to this prefix did not write (`earlier`, [`earlier_export`]) and whose
+/// bytes differ from the new ones: the user's own `tanker.toml` is never
+/// overwritten by `--out tanker`.
+fn refuse_foreign_files(
+    files: &[(PathBuf, &[u8])],
+    prefix: &Path,
+    earlier: Option<&[String]>,
+) -> anyhow::Result<()> {
+    for (path, bytes) in files {
+        let Ok(existing) = std::fs::read(path) else {
+            continue;
+        };
+        if existing == *bytes {
+            continue;
+        }
+        let name = path
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        if earlier.is_some_and(|files| files.contains(&name)) {
+            continue;
+        }
+        anyhow::bail!(
+            "--out {}: {} exists and no earlier `hydro export` to this prefix wrote it: nothing written; choose another --out, or give --force to replace it",
+            prefix.display(),
+            path.display()
+        );
+    }
+    Ok(())
 }
 
 /// M_RB for the `.frc`: given, or estimated by vessel type (said), or none

@@ -87,7 +87,7 @@ pub fn stdin_document(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> 
         return Ok(None);
     }
     let stdin_name = Path::new("<stdin>");
-    let bytes = file_access::read_stream(stdin_name, std::io::stdin(), SizeLimit::Document)?;
+    let bytes = take_stdin(stdin_name, SizeLimit::Document)?;
     let text = file_access::text_of(stdin_name, bytes)?;
     let format = INPUT_FORMAT.get().copied().flatten().unwrap_or_else(|| {
         if text.trim_start().starts_with('{') {
@@ -101,6 +101,44 @@ pub fn stdin_document(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> 
         InputFormat::Json => "<stdin>.json",
     };
     Ok(Some((PathBuf::from(name), text)))
+}
+
+/// Whether standard input was read already: a second file argument of `-`
+/// would find it empty.
+static STDIN_TAKEN: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Standard input's bytes under `limit`, once a run.
+fn take_stdin(name: &Path, limit: SizeLimit) -> anyhow::Result<Vec<u8>> {
+    anyhow::ensure!(
+        !STDIN_TAKEN.swap(true, std::sync::atomic::Ordering::SeqCst),
+        "standard input (`-`) is read once a run: give at most one file argument as -"
+    );
+    Ok(file_access::read_stream(name, std::io::stdin(), limit)?)
+}
+
+/// A CSV table argument (`--scatter`): `-` is standard input, named
+/// `<stdin>` in messages, under the documents' bound and refused at its
+/// first over-long line; else `None`, for the reader to open the file.
+pub fn stdin_table(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> {
+    if path != Path::new("-") {
+        return Ok(None);
+    }
+    let name = Path::new("<stdin>");
+    let bytes = take_stdin(name, SizeLimit::Document)?;
+    file_access::check_table_lines(name, &bytes)?;
+    Ok(Some((
+        name.to_path_buf(),
+        file_access::text_of(name, bytes)?,
+    )))
+}
+
+/// A criteria file argument (`--criteria`), `-` for standard input.
+pub fn load_criteria_arg(path: &Path) -> anyhow::Result<hydro::input::criteria_file::CriteriaSet> {
+    use hydro::input::criteria_file::{parse_criteria, read_criteria};
+    Ok(match stdin_document(path)? {
+        Some((name, text)) => parse_criteria(&name, &text)?,
+        None => read_criteria(path)?,
+    })
 }
 
 #[derive(Subcommand)]
@@ -198,10 +236,16 @@ pub enum Outcome {
 
 pub fn run() -> ExitCode {
     memory::keep_freed_memory();
-    let cli = match Cli::try_parse() {
+    let cli = match parse_arguments() {
         Ok(cli) => cli,
         Err(e) => return usage_error(e),
     };
+    if std::env::args().filter(|a| a == "-").count() > 1 {
+        eprintln!(
+            "hydro: error: standard input (`-`) is read once a run: give at most one file argument as -"
+        );
+        return ExitCode::from(2);
+    }
     QUIET.store(cli.quiet, std::sync::atomic::Ordering::Relaxed);
     let _ = INPUT_FORMAT.set(cli.input_format);
     let result = match cli.command {
@@ -238,6 +282,30 @@ pub fn run() -> ExitCode {
     }
 }
 
+/// The command line parsed with every option's value taken as it is written,
+/// even when it starts with `-` (`--wind -inf`, `--omegas -0.1:0.1:1`), so
+/// that the option's own value parser refuses it by its kind, naming the
+/// option, instead of clap reading it as an unknown flag.
+fn parse_arguments() -> Result<Cli, clap::Error> {
+    use clap::{CommandFactory, FromArgMatches};
+    let mut matches = hyphen_values(Cli::command()).try_get_matches()?;
+    Cli::from_arg_matches_mut(&mut matches)
+}
+
+/// `command` and its subcommands with `allow_hyphen_values` on every option
+/// that takes a value.
+fn hyphen_values(command: clap::Command) -> clap::Command {
+    command
+        .mut_args(|arg| {
+            if !arg.is_positional() && arg.get_action().takes_values() {
+                arg.allow_hyphen_values(true)
+            } else {
+                arg
+            }
+        })
+        .mut_subcommands(hyphen_values)
+}
+
 /// The most of a message shown: an echoed value (a 200 MB CSV header line,
 /// a 100 000-character option) is cut to fit one readable line.
 const MESSAGE_CHARS: usize = 600;
@@ -265,7 +333,14 @@ fn usage_error(e: clap::Error) -> ExitCode {
         let _ = e.print();
         return ExitCode::from(e.exit_code() as u8);
     }
-    let rendered = e.render().to_string();
+    let mut rendered = e.render().to_string();
+    // An echoed value is cut, so that the option named after it stays in
+    // the line (`invalid value '0:1:888…' for '--heel <HEEL>'`).
+    if let Some(clap::error::ContextValue::String(value)) =
+        e.get(clap::error::ContextKind::InvalidValue)
+    {
+        rendered = rendered.replace(value.as_str(), &cut(value));
+    }
     let mut parts = rendered
         .lines()
         .map(str::trim)
@@ -346,6 +421,7 @@ fn manual(dir: Option<&Path>) -> anyhow::Result<Outcome> {
 
 /// Reads a vessel file (`-`: standard input) and shows its notes on stderr.
 pub fn load(path: &Path) -> anyhow::Result<LoadedVessel> {
+    remember_input(path);
     match stdin_document(path)? {
         Some((name, text)) => load_document(&name, &text),
         None => show_notes(load_vessel(path).map_err(|e| with_example_hint(path, e))?),
@@ -371,6 +447,7 @@ pub fn load_condition_arg(
     path: &Path,
 ) -> anyhow::Result<hydro::input::vessel_file::loading_condition::LoadingCondition> {
     use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
+    remember_input(path);
     let condition = match stdin_document(path)? {
         Some((name, text)) => load_condition_text(&name, &text)?,
         None => load_condition(path)?,
@@ -390,6 +467,7 @@ pub fn load_strength_arg(
     path: &Path,
 ) -> anyhow::Result<hydro::input::vessel_file::strength::StrengthCondition> {
     use hydro::input::vessel_file::strength::{load_strength, load_strength_text};
+    remember_input(path);
     let loaded = match stdin_document(path)? {
         Some((name, text)) => load_strength_text(&name, &text)?,
         None => load_strength(path)?,
@@ -405,6 +483,7 @@ pub fn load_strength_arg(
 
 /// Checks vessel text read as `name` and shows its notes on stderr.
 pub fn load_document(name: &Path, text: &str) -> anyhow::Result<LoadedVessel> {
+    remember_input(name);
     show_notes(load_vessel_text(name, text)?)
 }
 
@@ -453,12 +532,28 @@ pub fn notify_named(name: &str, notices: &[hydro::physics::Notice]) {
     }
 }
 
+/// The vessel (or condition) file this run read, for a message about its
+/// results that has no field to name.
+static INPUT_FILE: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Keeps the name of the file a run reads, for [`emit`]'s message.
+fn remember_input(path: &Path) {
+    if let Ok(mut name) = INPUT_FILE.lock() {
+        *name = Some(path.display().to_string());
+    }
+}
+
 /// Writes a report to stdout in the chosen format, refusing non-finite numbers.
 pub fn emit(report: Report, output: &OutputArgs) -> anyhow::Result<()> {
     let report = &report.finished();
     if let Some(place) = report.first_non_finite() {
+        let file = INPUT_FILE
+            .lock()
+            .ok()
+            .and_then(|n| n.clone())
+            .map_or_else(String::new, |n| format!("{n}: "));
         anyhow::bail!(
-            "the result is not a finite number ({place}); check the input for extreme values"
+            "{file}the result is not a finite number ({place}); check the file's data for extreme values"
         );
     }
     let stdout = std::io::stdout();

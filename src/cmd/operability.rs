@@ -5,7 +5,7 @@ use super::values::{LimitText, NamedPoint, Range};
 use super::{Outcome, OutputArgs, emit_output, load, notify_named};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
-use hydro::input::scatter::{PeriodKind, read_scatter};
+use hydro::input::scatter::{PeriodKind, parse_scatter, read_scatter};
 use hydro::output::polar_plot::write_polar_svg;
 use hydro::output::results::operability::OperabilityOutput;
 use hydro::physics::waves::operability::{Family, OperabilityRequest, SeaStateCell, operability};
@@ -46,7 +46,7 @@ pub struct OperabilityArgs {
     #[arg(long = "type", value_enum, default_value = "jonswap")]
     pub family: ScatterFamily,
     /// JONSWAP peak enhancement γ, 1–20 (default: DNV's from Tp/√Hs)
-    #[arg(long, value_parser = super::values::positive)]
+    #[arg(long, value_parser = super::values::peak_enhancement)]
     pub gamma: Option<f64>,
     /// Duration of a sea state for most probable maxima: seconds, or 3h, 20min
     #[arg(long, default_value = "3h", value_parser = super::values::duration)]
@@ -63,8 +63,13 @@ pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
     super::values::distinct_points(&args.point).map_err(anyhow::Error::msg)?;
     let limits =
         super::values::resolve_limits(&args.limit, &args.point).map_err(anyhow::Error::msg)?;
-    let scatter = read_scatter(&args.scatter)?;
-    let scatter_name = args.scatter.display().to_string();
+    let (scatter, scatter_name) = match super::stdin_table(&args.scatter)? {
+        Some((name, text)) => (parse_scatter(&name, &text)?, name.display().to_string()),
+        None => (
+            read_scatter(&args.scatter)?,
+            args.scatter.display().to_string(),
+        ),
+    };
     let family = match args.family {
         ScatterFamily::Jonswap => Family::Jonswap { gamma: args.gamma },
         ScatterFamily::ModifiedPm => Family::ModifiedPm,

@@ -215,6 +215,21 @@ fn mass_sweep(
     note_line(
         "--sweep mass: the added mass and damping are kept as the file gives them (at its own draught)",
     );
+    use hydro::physics::plausibility::{Verdict, swept_mass_verdict};
+    let verdicts: Vec<Verdict> = masses
+        .iter()
+        .map(|&m| swept_mass_verdict(m, vessel.mass, vessel.particulars.map(|p| p.draft)))
+        .collect();
+    if let Some(Verdict::Refuse(why)) = verdicts.iter().find(|v| matches!(v, Verdict::Refuse(_))) {
+        anyhow::bail!("--sweep mass: {why}");
+    }
+    if let Some(Verdict::Unusual(why)) = verdicts
+        .iter()
+        .rev()
+        .find(|v| matches!(v, Verdict::Unusual(_)))
+    {
+        warn(&format!("--sweep mass: {why}"));
+    }
     let external = loaded
         .dynamics
         .as_ref()

@@ -18,10 +18,10 @@ pub struct RaoArgs {
     /// default: every heading of the data
     #[arg(long, value_delimiter = ',', value_parser = super::values::heading, allow_hyphen_values = true)]
     pub heading: Option<Vec<f64>>,
-    /// Frequencies ω (rad/s) as START:STEP:END, within the data's: the
-    /// excitation interpolated there (linear in Re and Im), A and B as
-    /// everywhere [default: the data's own]
-    #[arg(long, value_parser = super::values::range(hydro::physics::waves::RAO_FREQUENCIES))]
+    /// Frequencies ω (rad/s) as START:STEP:END or W1,W2,…, within the
+    /// data's: the excitation interpolated there (linear in Re and Im), A
+    /// and B as everywhere [default: the data's own]
+    #[arg(long, value_parser = super::values::frequencies(hydro::physics::waves::RAO_FREQUENCIES))]
     pub omegas: Option<super::values::Range>,
     /// Also the motion of the point X,Y,Z (m, BODY axes from CO: x forward,
     /// y starboard, z down): a crane tip, the bridge; repeat for several
@@ -41,6 +41,14 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
         args.plot.is_none() || args.heading.as_ref().is_some_and(|h| h.len() <= 6),
         "--plot draws at most 6 headings: choose them with --heading"
     );
+    if let Some(h) = &args.heading {
+        let most = hydro::physics::waves::RAO_HEADINGS.most;
+        anyhow::ensure!(
+            h.len() <= most,
+            "--heading: {} headings: expected at most {most} (a degree apart round the circle)",
+            h.len()
+        );
+    }
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
     let problem = super::periods::problem(&loaded)?;
@@ -54,14 +62,9 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
     .with_context(|| path.clone())?;
     super::notify_named(&path, &study.notices);
     if !study.interpolated.is_empty() {
-        let list: Vec<String> = study
-            .interpolated
-            .iter()
-            .map(|b| format!("{}°", b.to_degrees()))
-            .collect();
         note_line(&format!(
             "{path}: heading {} between the data's: the excitation interpolated there (linear in its real and imaginary parts)",
-            list.join(", ")
+            super::values::degrees_list(&study.interpolated)
         ));
     }
     if study.mirrored {

@@ -1,11 +1,11 @@
 //! `hydro spectrum`: a wave spectrum, its moments and the sea state they give.
 
 use super::values::Range;
-use super::{Outcome, OutputArgs, emit_output};
+use super::{Outcome, OutputArgs, emit_output, notify};
 use clap::{Args, ValueEnum};
 use hydro::output::plot::write_svg;
 use hydro::output::results::spectrum::{SpectrumOutput, describe};
-use hydro::physics::waves::spectrum::{Period, SPECTRUM_POINTS, Spectrum, sea_state};
+use hydro::physics::waves::spectrum::{Period, SPECTRUM_POINTS, Spectrum, default_grid, sea_state};
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -31,25 +31,25 @@ pub struct SeaArgs {
     #[arg(long = "type", value_enum)]
     pub family: Family,
     /// Significant wave height Hs (m)
-    #[arg(long, value_parser = super::values::positive)]
+    #[arg(long, value_parser = super::values::wave_height)]
     pub hs: Option<f64>,
     /// Peak (modal) period Tp = T0 (s)
-    #[arg(long, value_parser = super::values::seconds)]
+    #[arg(long, value_parser = super::values::wave_period)]
     pub tp: Option<f64>,
     /// Mean period T1 = 2π m0/m1 (s), modified PM only
-    #[arg(long, value_parser = super::values::seconds)]
+    #[arg(long, value_parser = super::values::wave_period)]
     pub t1: Option<f64>,
     /// Mean zero up-crossing period Tz (s), modified PM only
-    #[arg(long, value_parser = super::values::seconds)]
+    #[arg(long, value_parser = super::values::wave_period)]
     pub tz: Option<f64>,
     /// JONSWAP peak enhancement γ, 1–20 (default: DNV's from Tp/√Hs)
-    #[arg(long, value_parser = super::values::positive)]
+    #[arg(long, value_parser = super::values::peak_enhancement)]
     pub gamma: Option<f64>,
     /// Wind speed (m/s): at 19.5 m for pm, at 10 m for jonswap-fetch
-    #[arg(long, value_parser = super::values::positive)]
+    #[arg(long, value_parser = super::values::wind_speed)]
     pub wind: Option<f64>,
     /// Fetch (m), jonswap-fetch only
-    #[arg(long, value_parser = super::values::positive)]
+    #[arg(long, value_parser = super::values::fetch)]
     pub fetch: Option<f64>,
     /// A and B of the two-parameter form (m²/s⁴, 1/s⁴)
     #[arg(long, value_parser = super::values::positive)]
@@ -57,7 +57,7 @@ pub struct SeaArgs {
     #[arg(long, value_parser = super::values::positive)]
     pub b: Option<f64>,
     /// g (m/s²)
-    #[arg(long, default_value_t = 9.81, value_parser = super::values::positive)]
+    #[arg(long, default_value_t = 9.81, value_parser = super::values::gravity)]
     pub g: f64,
 }
 
@@ -65,9 +65,11 @@ pub struct SeaArgs {
 pub struct SpectrumArgs {
     #[command(flatten)]
     pub sea: SeaArgs,
-    /// Wave frequencies ω (rad/s) as START:STEP:END
-    #[arg(long, default_value = "0.02:0.01:3", value_parser = super::values::range(SPECTRUM_POINTS))]
-    pub omegas: Range,
+    /// Wave frequencies ω (rad/s) as START:STEP:END or W1,W2,…; default: a
+    /// uniform grid of round steps that holds all but 1e-4 of the
+    /// spectrum's m0
+    #[arg(long, value_parser = super::values::frequencies(SPECTRUM_POINTS))]
+    pub omegas: Option<Range>,
     /// Also draw S(ω) into this SVG file
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -120,7 +122,12 @@ pub fn spectrum(args: &SeaArgs) -> anyhow::Result<(Spectrum, String)> {
 pub fn run(args: SpectrumArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     let (spectrum, description) = spectrum(&args.sea)?;
-    let sea = sea_state(&spectrum, &args.omegas.0, args.sea.g)?;
+    let omegas = match &args.omegas {
+        Some(given) => given.0.clone(),
+        None => default_grid(&spectrum, args.sea.g),
+    };
+    let sea = sea_state(&spectrum, &omegas, args.sea.g)?;
+    notify(&sea.notices);
     let output = SpectrumOutput::new(&description, &sea);
     if let Some(plot) = &args.plot {
         write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;

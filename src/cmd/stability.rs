@@ -4,7 +4,6 @@
 use super::{Outcome, OutputArgs, emit_output, note_line, notify_named};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
-use hydro::input::criteria_file::read_criteria;
 use hydro::output::gz_plot::write_gz_svg;
 use hydro::output::results::stability::{StabilityCase, StabilityOutput, stability_figure};
 use hydro::physics::large_angle::GZ_HEELS;
@@ -47,7 +46,11 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     let heels: Vec<f64> = args.heel.0.iter().map(|d| d.to_radians()).collect();
     let condition = super::load_condition_arg(&args.vessel)?;
     let name = args.vessel.display().to_string();
-    let chosen = args.criteria.as_deref().map(read_criteria).transpose()?;
+    let chosen = args
+        .criteria
+        .as_deref()
+        .map(super::load_criteria_arg)
+        .transpose()?;
     let (criteria, criteria_name) = match &chosen {
         Some(set) => (set.intact_rules()?.to_vec(), set.name.as_str()),
         None => (is_code_2008(), IS_CODE_NAME),

@@ -46,6 +46,30 @@ pub fn positive(text: &str) -> Result<f64, String> {
     Ok(v)
 }
 
+/// A sea's significant wave height in metres (the library's range).
+pub fn wave_height(text: &str) -> Result<f64, String> {
+    let (lo, hi) = hydro::physics::waves::spectrum::WAVE_HEIGHT_RANGE;
+    within(text, lo, hi, &format!("a wave height from {lo} to {hi} m"))
+}
+
+/// A sea's period in seconds (the library's range).
+pub fn wave_period(text: &str) -> Result<f64, String> {
+    let (lo, hi) = hydro::physics::waves::spectrum::WAVE_PERIOD_RANGE;
+    within(text, lo, hi, &format!("a wave period from {lo} to {hi} s"))
+}
+
+/// A wind speed in m/s (the library's range).
+pub fn wind_speed(text: &str) -> Result<f64, String> {
+    let (lo, hi) = hydro::physics::waves::spectrum::WIND_SPEED_RANGE;
+    within(text, lo, hi, &format!("a wind speed from {lo} to {hi} m/s"))
+}
+
+/// A fetch in metres (the library's range).
+pub fn fetch(text: &str) -> Result<f64, String> {
+    let (lo, hi) = hydro::physics::waves::spectrum::FETCH_RANGE;
+    within(text, lo, hi, &format!("a fetch from {lo} to {hi} m"))
+}
+
 /// A frequency in rad/s: a hull's are between 0.001 and 100.
 pub fn frequency(text: &str) -> Result<f64, String> {
     within(text, 1e-6, 1e4, "a frequency in rad/s from 1e-6 to 1e4")
@@ -237,9 +261,9 @@ pub fn wave_sea(text: &str) -> Result<WaveSea, String> {
         numbers.len() - 1
     };
     let heading = heading(numbers[heading_at]).map_err(|e| format!("HEADING: {e}"))?;
-    let hs = || positive(numbers[0]).map_err(|e| format!("HS: {e}"));
-    let tp = || seconds(numbers[1]).map_err(|e| format!("TP: {e}"));
-    let wind = || positive(numbers[0]).map_err(|e| format!("WIND: {e}"));
+    let hs = || wave_height(numbers[0]).map_err(|e| format!("HS: {e}"));
+    let tp = || wave_period(numbers[1]).map_err(|e| format!("TP: {e}"));
+    let wind = || wind_speed(numbers[0]).map_err(|e| format!("WIND: {e}"));
     let spectrum = match *family {
         "jonswap" => Spectrum::Jonswap {
             hs: hs()?,
@@ -263,7 +287,7 @@ pub fn wave_sea(text: &str) -> Result<WaveSea, String> {
         },
         _ => Spectrum::JonswapFetch {
             wind_speed: wind()?,
-            fetch: positive(numbers[1]).map_err(|e| format!("FETCH: {e}"))?,
+            fetch: fetch(numbers[1]).map_err(|e| format!("FETCH: {e}"))?,
         },
     };
     Ok(WaveSea { spectrum, heading })
@@ -454,6 +478,21 @@ pub fn resolve_limits(
         .collect()
 }
 
+/// Angles (rad) as a list for a message in degrees: each to 1e-6° (1.5°,
+/// not 1.5000000000000002°), the first twelve and how many more.
+pub fn degrees_list(angles: &[f64]) -> String {
+    const SHOWN: usize = 12;
+    let mut list: Vec<String> = angles
+        .iter()
+        .take(SHOWN)
+        .map(|a| format!("{}°", (a.to_degrees() * 1e6).round() / 1e6 + 0.0))
+        .collect();
+    if angles.len() > SHOWN {
+        list.push(format!("and {} more", angles.len() - SHOWN));
+    }
+    list.join(", ")
+}
+
 /// Headings START:STEP:END in degrees (at most 360 of them), as radians.
 pub fn heading_range(text: &str) -> Result<Range, String> {
     let bound = hydro::physics::WorkBound {
@@ -488,23 +527,27 @@ pub(crate) fn range_of(
     hydro::physics::WorkBound { most, each }: hydro::physics::WorkBound,
     part: impl Fn(&str) -> Option<f64>,
 ) -> Result<Vec<f64>, String> {
-    let parts: Vec<f64> = text
-        .split(':')
-        .map(|p| part(p.trim()))
-        .collect::<Option<_>>()
-        .ok_or_else(|| {
-            format!(
-                "expected START:STEP:END numbers, got '{}'",
-                super::cut(text)
-            )
-        })?;
-    let [start, step, end] = parts[..] else {
+    let texts: Vec<&str> = text.split(':').map(str::trim).collect();
+    let [start, step, end] = texts[..] else {
         return Err(format!(
             "expected START:STEP:END, got '{}'",
             super::cut(text)
         ));
     };
-    if !(start.is_finite() && end.is_finite() && step.is_finite() && step > 0.0 && end >= start) {
+    let read = |name: &str, p: &str| {
+        part(p).filter(|v| v.is_finite()).ok_or_else(|| {
+            format!(
+                "{name} of START:STEP:END: expected a finite number, got '{}'",
+                super::cut(p)
+            )
+        })
+    };
+    let (start, step, end) = (
+        read("START", start)?,
+        read("STEP", step)?,
+        read("END", end)?,
+    );
+    if !(step > 0.0 && end >= start) {
         return Err(format!(
             "expected START ≤ END and STEP > 0, got '{}'",
             super::cut(text)
@@ -531,6 +574,56 @@ pub fn range(
     bound: hydro::physics::WorkBound,
 ) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
     move |text| range_of(text, bound, |p| p.parse::<f64>().ok()).map(Range)
+}
+
+/// A clap value parser of wave frequencies (rad/s): START:STEP:END or a
+/// list W1,W2,…, at most `bound.most` of them, each above 0 and at most
+/// 10⁴ rad/s, increasing.
+pub fn frequencies(
+    bound: hydro::physics::WorkBound,
+) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
+    move |text| {
+        let values = if text.contains(':') {
+            range(bound)(text)?.0
+        } else {
+            let values: Vec<f64> = text
+                .split(',')
+                .map(|w| w.trim().parse::<f64>().ok().filter(|w| w.is_finite()))
+                .collect::<Option<_>>()
+                .ok_or_else(|| {
+                    format!(
+                        "expected START:STEP:END or W1,W2,… in rad/s, got '{}'",
+                        super::cut(text)
+                    )
+                })?;
+            if values.len() > bound.most {
+                return Err(format!(
+                    "{} values (each {}) would not end in seconds: at most {}",
+                    values.len(),
+                    bound.each,
+                    bound.most
+                ));
+            }
+            values
+        };
+        if let Some(w) = values.iter().find(|w| !(**w > 0.0 && **w <= 1e4)) {
+            return Err(format!(
+                "every frequency must be above 0 and at most 1e4 rad/s, got ω = {w}"
+            ));
+        }
+        if let Some(pair) = values.windows(2).find(|p| p[1] <= p[0]) {
+            return Err(format!(
+                "expected increasing frequencies, got {} after {}",
+                pair[1], pair[0]
+            ));
+        }
+        Ok(Range(values))
+    }
+}
+
+/// A peak enhancement γ of JONSWAP, 1 to 20.
+pub fn peak_enhancement(text: &str) -> Result<f64, String> {
+    within(text, 1.0, 20.0, "a peak enhancement γ from 1 to 20")
 }
 
 /// A clap value parser of a [`Range`] of heel angles in degrees: at least

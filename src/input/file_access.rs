@@ -333,6 +333,36 @@ pub fn read_text(path: &Path, limit: SizeLimit) -> Result<String, InputError> {
     text_of(path, read_bytes(path, limit)?)
 }
 
+/// The longest line a table (CSV) may have: a row of the widest table read
+/// (an added-mass table's 73 columns) is under 2 KiB.
+pub const TABLE_LINE_BYTES: usize = 64 << 10;
+
+/// Reads a CSV table as text under the kind's bound, refusing it at its
+/// first line longer than [`TABLE_LINE_BYTES`] (a 200 MB header line is not
+/// a table's, and the CSV reader would take gigabytes to say so).
+pub fn read_table_text(path: &Path, limit: SizeLimit) -> Result<String, InputError> {
+    let bytes = read_bytes(path, limit)?;
+    check_table_lines(path, &bytes)?;
+    text_of(path, bytes)
+}
+
+/// [`read_table_text`]'s check of the line lengths.
+pub fn check_table_lines(path: &Path, bytes: &[u8]) -> Result<(), InputError> {
+    for (k, line) in bytes.split(|&b| b == b'\n').enumerate() {
+        if line.len() > TABLE_LINE_BYTES {
+            return Err(InputError::new(
+                path,
+                format!(
+                    "a line of {} bytes, more than the {TABLE_LINE_BYTES} a table's row may have: not a table (is it the right file?)",
+                    line.len()
+                ),
+            )
+            .at_line(k + 1));
+        }
+    }
+    Ok(())
+}
+
 /// Bytes as UTF-8 text, or an error naming where they stop being text.
 pub fn text_of(path: &Path, bytes: Vec<u8>) -> Result<String, InputError> {
     String::from_utf8(bytes).map_err(|e| {

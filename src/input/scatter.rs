@@ -13,7 +13,7 @@
 //! assert_eq!(d.cells(), vec![(1.0, 8.0, 0.2), (1.0, 10.0, 0.3), (3.0, 8.0, 0.4)]);
 //! ```
 
-use super::{InputError, finite_number, read_text};
+use super::{InputError, finite_number};
 use std::path::Path;
 
 /// Which period a diagram's columns are.
@@ -56,7 +56,8 @@ pub const MOST_ROWS: usize = 500;
 
 /// Reads a scatter diagram file.
 pub fn read_scatter(path: &Path) -> Result<ScatterDiagram, InputError> {
-    parse_scatter(path, &read_text(path)?)
+    use crate::input::file_access::{SizeLimit, read_table_text};
+    parse_scatter(path, &read_table_text(path, SizeLimit::Document)?)
 }
 
 /// A number of a cell: finite, else an error naming its line.

@@ -16,7 +16,7 @@
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
 //! let g = restoring_matrix(&loaded.vessel).unwrap();
-//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[] };
+//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, left_by_earlier: &[] };
 //! let plan = wamit_export(&source, Path::new("out/barge"));
 //! assert!(plan.files.iter().all(|f| f.path.starts_with("out") && f.path.file_stem().unwrap() == "barge"));
 //! assert!(plan.files.iter().any(|f| f.path.extension().unwrap() == "hst"));
@@ -26,7 +26,9 @@
 use crate::input::hydrodynamic::wamit::row_and_period_counts;
 use crate::input::vessel_file::LoadedVessel;
 use crate::input::vessel_file::schema::{ExportedCounts, QuadratureName};
-use crate::output::wamit_files::{RunLog, added_mass_text, frc_text, hst_text, run_log_text};
+use crate::output::wamit_files::{
+    RunLog, added_mass_text, excitation_text, frc_text, hst_text, run_log_text,
+};
 use crate::physics::frames::matrix_about_point;
 use crate::physics::periods::AddedMass;
 use crate::physics::vessel::{Kind, VesselType};
@@ -47,6 +49,11 @@ pub struct ExportSource<'a> {
     /// Mesh tanks' files (tank index, bytes, extension), copied beside the
     /// companion file, which then names the copies.
     pub tank_meshes: &'a [(usize, Vec<u8>, String)],
+    /// The wave excitation X(ω, β) (BODY axes about CO), written as the `.3`.
+    pub excitation: Option<&'a crate::physics::waves::Excitation>,
+    /// Files an earlier export to this prefix wrote that stay beside this
+    /// one's (listed as left, never read).
+    pub left_by_earlier: &'a [String],
 }
 
 /// One file of the export.
@@ -118,6 +125,13 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
             "added mass and damping A/ρ, B/(ρω) at each period",
         ));
     }
+    if let Some(x) = source.excitation {
+        files.push(text(
+            with("3"),
+            excitation_text(x, env.rho, env.g),
+            "wave excitation X/(ρ g A) at each period and heading (diffraction)",
+        ));
+    }
     // The hull mesh is copied beside the files (a WAMIT run keeps its
     // geometry in a .gdf too) so that the companion file reads the same
     // waterplane, CB and restoring in time.
@@ -133,10 +147,29 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
             .find(|f| f.path.extension().is_some_and(|e| e == ext))
             .map(|f| row_and_period_counts(&String::from_utf8_lossy(&f.bytes)))
     };
+    let mesh_copy_name = mesh_copy.as_deref().map(file_name_of);
+    let mut written: Vec<String> = files.iter().map(|f| file_name_of(&f.path)).collect();
+    written.extend(mesh_copy_name);
+    written.extend(
+        source
+            .tank_meshes
+            .iter()
+            .map(|(k, _, ext)| file_name_of(&with(&format!("tank{k}.{ext}")))),
+    );
+    written.push(file_name_of(&with("toml")));
+    let left: Vec<String> = source
+        .left_by_earlier
+        .iter()
+        .filter(|f| !written.contains(f))
+        .cloned()
+        .collect();
     let exported = ExportedCounts {
+        files: Some(written),
+        left: (!left.is_empty()).then_some(left),
         periods_in_1: counts("1").map(|c| c.1),
         rows_in_1: counts("1").map(|c| c.0),
         rows_in_hst: counts("hst").map(|c| c.0),
+        rows_in_3: counts("3").map(|c| c.0),
     };
     let mut companion = companion_vessel(
         loaded,
@@ -267,8 +300,21 @@ fn exported_sections(
     carried: &toml::Table,
 ) -> String {
     let mut s = String::from(
-        "\n[hydrodynamics.exported]   # what hydro export wrote: a file with other counts is refused as cut short\n",
+        "\n[hydrodynamics.exported]   # what hydro export wrote: these files are read and no other; a file with other counts is refused as cut short\n",
     );
+    let list = |files: &[String]| -> String {
+        let names: Vec<String> = files.iter().map(|f| toml_string(f)).collect();
+        names.join(", ")
+    };
+    if let Some(files) = &counts.files {
+        s += &format!("files = [{}]\n", list(files));
+    }
+    if let Some(left) = &counts.left {
+        s += &format!(
+            "left = [{}]   # an earlier export's, still beside these: not read\n",
+            list(left)
+        );
+    }
     let mut count = |name: &str, v: Option<usize>| {
         if let Some(v) = v {
             s += &format!("{name} = {v}\n");
@@ -277,6 +323,7 @@ fn exported_sections(
     count("periods_in_1", counts.periods_in_1);
     count("rows_in_1", counts.rows_in_1);
     count("rows_in_hst", counts.rows_in_hst);
+    count("rows_in_3", counts.rows_in_3);
     if let Some([a33, a44, a55]) = constant {
         s += &format!(
             "\n[hydrodynamics.added_mass]   # constant, about the CF (kg, kg·m²)\na33 = {a33:?}\na44 = {a44:?}\na55 = {a55:?}\n"
@@ -302,10 +349,11 @@ fn companion_vessel(
     let mut s = format!(
         "# Written by `hydro export --to wamit` from {}: the restoring matrix\n\
          # ({stem}.hst), mass, CG and external matrices ({stem}.frc){} are read back\n\
-         # from the files beside this one; the volume and centre of buoyancy are here.\n",
+         # from the files beside this one (those [hydrodynamics.exported] lists, no\n\
+         # other); the volume and centre of buoyancy are here.\n",
         loaded.path.display(),
         if has_added_mass {
-            format!(" and added mass ({stem}.1)")
+            format!(", added mass ({stem}.1)")
         } else {
             String::new()
         },

@@ -36,6 +36,7 @@
 
 use crate::physics::frames::{wamit_axes_signs, wamit_to_body};
 use crate::physics::periods::FrequencyTable;
+use crate::physics::waves::Excitation;
 use nalgebra::{Matrix6, Vector3};
 use std::f64::consts::PI;
 use std::fmt::Write;
@@ -345,5 +346,37 @@ pub fn run_log_text(log: &RunLog) -> String {
     }
     s += "\n";
     s += &stars;
+    s
+}
+
+/// `.3` (diffraction excitation): rows `PER BETA I mod(X̄) phase Re(X̄)
+/// Im(X̄)` for every period, heading and DOF, X̄ = T X/(ρ g) at ULEN = 1
+/// (WAMIT manual §4.3; T the axes' signs) and BETA = −β in degrees (WAMIT
+/// measures it towards port): the inverse of what
+/// `input::hydrodynamic::wamit_excitation` reads. Periods in decreasing
+/// order (increasing ω), as the `.1`.
+pub fn excitation_text(excitation: &Excitation, rho: f64, g: f64) -> String {
+    let signs = wamit_axes_signs();
+    let mut s = String::new();
+    for (k, &omega) in excitation.omega.iter().enumerate() {
+        let period = 2.0 * PI / omega;
+        for (h, &beta) in excitation.headings.iter().enumerate() {
+            // −β in (−360°, 0]; −0 written as 0.
+            let wamit_beta = -beta.to_degrees() + 0.0;
+            let x = &excitation.force[h][k];
+            for (i, sign) in signs.iter().enumerate() {
+                let v = x[i] * (sign / (rho * g));
+                let (re, im) = (v.re + 0.0, v.im + 0.0);
+                writeln!(
+                    s,
+                    "{period:e} {wamit_beta:e} {:5} {:e} {:e} {re:e} {im:e}",
+                    i + 1,
+                    v.norm(),
+                    im.atan2(re).to_degrees() + 0.0
+                )
+                .unwrap();
+            }
+        }
+    }
     s
 }

@@ -167,7 +167,16 @@ pub struct DamageAnalysis {
     /// The damaged equilibrium at free trim; `None` when she finds none
     /// within [`DAMAGED_CURVE_DEG`]° (she capsizes).
     pub equilibrium: Option<GzPoint>,
+    /// At the equilibrium, as the marks read them
+    /// ([`crate::physics::large_angle::draughts`]).
     pub draughts: Option<Draughts>,
+    /// How much deeper she floats than intact: the mean draught at the
+    /// marks, damaged at equilibrium less intact upright (m; > 0 deeper).
+    pub sinkage: Option<f64>,
+    /// The intact condition's mean draught at the marks, upright (m).
+    pub intact_draught_mean: f64,
+    /// Each curve point's sinkage, as [`DamageAnalysis::sinkage`].
+    pub sinkages: Vec<f64>,
     /// GM at the equilibrium: I_T/∇ − (z_B − z_G) of the damaged waterplane,
     /// less FSM/Δ (m).
     pub gm: Option<f64>,
@@ -237,7 +246,7 @@ impl Default for DamageRules {
 /// openings' margins and immersion angles, and the criteria
 /// ([`marpol_28_6`], [`solas_7_2`]).
 pub fn assess(req: &DamageRequest) -> Result<DamageAnalysis, PhysicsError> {
-    assess_with_deck(req, &intact_deck(req)?)
+    assess_with_deck(req, &intact_state(req)?)
 }
 
 impl<'a> DamageRequest<'a> {
@@ -255,18 +264,33 @@ impl<'a> DamageRequest<'a> {
     }
 }
 
-/// The deck's vertices, found on the intact hull floating upright.
-fn intact_deck(req: &DamageRequest) -> Result<Vec<usize>, PhysicsError> {
+/// What the damage cases of one intact condition share: the deck's
+/// vertices and the mean draught (at the marks), found on the intact hull
+/// floating upright.
+struct IntactState {
+    deck: Vec<usize>,
+    draught_mean: f64,
+}
+
+fn intact_state(req: &DamageRequest) -> Result<IntactState, PhysicsError> {
     let intact = StabilityCase {
         lost: &[],
         ..req.case()
     }
     .upright()?;
-    Ok(deck_vertices(req.mesh, &intact.solution.position))
+    let position = intact.solution.position;
+    Ok(IntactState {
+        deck: deck_vertices(req.mesh, &position),
+        draught_mean: draughts(&req.datum, &position).mean,
+    })
 }
 
-/// [`assess`] with the deck's vertices known.
-fn assess_with_deck(req: &DamageRequest, deck: &[usize]) -> Result<DamageAnalysis, PhysicsError> {
+/// [`assess`] with the intact condition's state known.
+fn assess_with_deck(
+    req: &DamageRequest,
+    intact: &IntactState,
+) -> Result<DamageAnalysis, PhysicsError> {
+    let deck = &intact.deck[..];
     let case = req.case();
     let upright = case.upright()?;
     let side = if upright.gz_corrected > 1e-12 {
@@ -284,8 +308,17 @@ fn assess_with_deck(req: &DamageRequest, deck: &[usize]) -> Result<DamageAnalysi
         Some(k) => Some(case.refine(&|p| p.gz_corrected, &points[k], &points[k + 1])?),
         None => None,
     };
+    let sinkages = points
+        .iter()
+        .map(|p| draughts(&req.datum, &p.solution.position).mean - intact.draught_mean)
+        .collect();
     let Some(eq) = equilibrium else {
-        return Ok(capsized(req, side, points, unsolved));
+        return Ok(capsized(
+            req,
+            side,
+            (points, sinkages, intact.draught_mean),
+            unsolved,
+        ));
     };
     let position = eq.solution.position;
     let h = &eq.solution.hydrostatics;
@@ -342,8 +375,12 @@ fn assess_with_deck(req: &DamageRequest, deck: &[usize]) -> Result<DamageAnalysi
     let (survival, k) = solas_7_2(&residual, req.ship);
     let mut results = marpol_28_6(&residual, lowest, deck_edge_immersed.unwrap_or(false));
     results.push(survival_rule(survival));
+    let at_equilibrium = draughts(&req.datum, &position);
     Ok(DamageAnalysis {
-        draughts: Some(draughts(&req.datum, &position)),
+        sinkage: Some(at_equilibrium.mean - intact.draught_mean),
+        draughts: Some(at_equilibrium),
+        sinkages,
+        intact_draught_mean: intact.draught_mean,
         gm: Some(gm),
         equilibrium: Some(eq),
         side,
@@ -396,7 +433,7 @@ fn solved_curve(
 fn capsized(
     req: &DamageRequest,
     side: f64,
-    points: Vec<GzPoint>,
+    (points, sinkages, intact_draught_mean): (Vec<GzPoint>, Vec<f64>, f64),
     unsolved: Option<String>,
 ) -> DamageAnalysis {
     let mut results = marpol_28_6(
@@ -420,6 +457,9 @@ fn capsized(
     DamageAnalysis {
         equilibrium: None,
         draughts: None,
+        sinkage: None,
+        sinkages,
+        intact_draught_mean,
         gm: None,
         side,
         points,
@@ -607,7 +647,7 @@ pub fn assess_all(
             got: format!("{}", cases.len()),
         });
     }
-    let deck = intact_deck(req)?;
+    let deck = intact_state(req)?;
     cases
         .par_iter()
         .map(|lost| assess_with_deck(&DamageRequest { lost, ..*req }, &deck))

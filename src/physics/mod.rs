@@ -48,6 +48,7 @@ pub mod plausibility;
 pub mod restoring;
 pub mod retardation;
 pub mod simulate;
+pub mod spaces;
 pub mod stability;
 pub mod strength;
 pub mod tanks;

@@ -90,6 +90,85 @@ pub fn displacement_against_hull(mass: f64, rho: f64, enclosed_volume: f64) -> V
     judge(ratio, "Δ/(ρ V_hull)", (0.02, 1.0), (0.002, 1.0), &said)
 }
 
+/// A lightship mass against ρ V_hull: her steel, machinery and outfit alone
+/// weigh a few per cent of it or more (a barge's steel ≈ 5 %, a ship's
+/// lightship 10–40 %); below a thousandth it is a unit slip.
+pub fn lightship_against_hull(mass: f64, rho: f64, enclosed_volume: f64) -> Verdict {
+    let whole = rho * enclosed_volume;
+    if !(whole > 0.0 && mass > 0.0) {
+        return Verdict::Plausible;
+    }
+    let ratio = mass / whole;
+    let said = format!(
+        "the lightship's {:.3} t is {ratio:.5} of ρ V_hull = {:.3} t, the hull mesh wholly submerged",
+        mass / 1000.0,
+        whole / 1000.0
+    );
+    judge(
+        ratio,
+        "lightship/(ρ V_hull)",
+        (0.01, 1.0),
+        (0.001, 1.0),
+        &said,
+    )
+}
+
+/// A mass a `--sweep mass` reloads the vessel to, against the file's own:
+/// the wall-sided reloading holds near her draught (within half to twice
+/// her mass, a note-worthy stretch beyond), and a factor of 30 is a unit
+/// slip (kg for tonnes).
+pub fn swept_mass_verdict(mass: f64, file_mass: f64, file_draft: Option<f64>) -> Verdict {
+    if !(file_mass > 0.0 && mass > 0.0) {
+        return Verdict::Plausible;
+    }
+    let ratio = mass / file_mass;
+    let draft = file_draft.map_or_else(String::new, |t| {
+        format!(", a draught of {:.4} m against her {t} m", t * ratio)
+    });
+    let said = format!("mass {mass} kg is {ratio:.5} of the vessel file's {file_mass} kg{draft}");
+    judge(
+        ratio,
+        "m/m_file (the wall-sided reloading)",
+        (0.5, 2.0),
+        (1.0 / 30.0, 30.0),
+        &said,
+    )
+}
+
+/// A rigid-body mass matrix M_RB (about CO) against the size of the body,
+/// ∛∇: each radius of gyration √(M_ii/m) (about CO, so the CG's lever is
+/// in it) and the CG's distance |r_g| from M's coupling terms within
+/// 20 ∛∇ (a spar's pitch radius is some 6 ∛∇), else a unit slip or a
+/// damaged entry.
+pub fn rigid_body_mass_verdict(m: &nalgebra::Matrix6<f64>, volume: f64) -> Verdict {
+    let mass = m[(0, 0)];
+    let size = volume.cbrt();
+    if !(mass > 0.0 && size > 0.0 && size.is_finite()) {
+        return Verdict::Plausible;
+    }
+    let bound = 20.0 * size;
+    for (i, name) in [(3, "R44"), (4, "R55"), (5, "R66")] {
+        let radius = (m[(i, i)] / mass).max(0.0).sqrt();
+        if radius > bound {
+            return Verdict::Refuse(format!(
+                "the radius of gyration {name} = √(M{k}{k}/m) = {radius:.4e} m is {ratio:.1} × ∛∇ = {size:.3} m: no body is so; is M{k}{k} in kg·m²?",
+                k = i + 1,
+                ratio = radius / size,
+            ));
+        }
+    }
+    // m S(r_g) in the lower-left block: M62 = m x_g, M43 = m y_g, M51 = m z_g.
+    let cg = nalgebra::Vector3::new(m[(5, 1)], m[(3, 2)], m[(4, 0)]) / mass;
+    if cg.norm() > bound {
+        return Verdict::Refuse(format!(
+            "the mass matrix's coupling terms put the centre of gravity {:.4e} m from CO, {:.1} × ∛∇ = {size:.3} m: no body is so",
+            cg.norm(),
+            cg.norm() / size
+        ));
+    }
+    Verdict::Plausible
+}
+
 /// Densities of liquids carried at sea (kg/m³): LNG ≈ 430, fuel and
 /// lubricating oils 850–990, water 1000–1030, brines ≈ 1200, drilling muds
 /// to ≈ 2400. Outside 100–25 000 no liquid (or solid) is: 1.025 is sea water

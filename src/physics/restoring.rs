@@ -20,6 +20,32 @@ use super::vessel::{Kind, Vessel};
 use super::waterplane::{AreaTable, Waterplane};
 use nalgebra::{Matrix6, Vector3, Vector6};
 
+/// The warning for a linear restoring matrix with G33, G44 or G55 below
+/// zero: the body is statically unstable in that DOF (a negative GM), so
+/// every linear answer that rests on G (periods, RAOs, motions, a time
+/// series) is of an equilibrium it cannot keep.
+pub fn negative_restoring_warning(g: &Matrix6<f64>) -> Option<super::Notice> {
+    let names = ["heave", "roll", "pitch"];
+    let units = ["N/m", "N·m/rad", "N·m/rad"];
+    let negative: Vec<(usize, f64)> = (2..5)
+        .map(|i| (i, g[(i, i)]))
+        .filter(|(_, v)| *v < 0.0)
+        .collect();
+    if negative.is_empty() {
+        return None;
+    }
+    let values: Vec<String> = negative
+        .iter()
+        .map(|(i, v)| format!("G{0}{0} = {v:.4e} {1}", i + 1, units[i - 2]))
+        .collect();
+    let dofs: Vec<&str> = negative.iter().map(|(i, _)| names[i - 2]).collect();
+    Some(super::Notice::Warning(format!(
+        "{} below zero: the body is statically unstable in {}; these results are of a linear model about an equilibrium it cannot keep",
+        values.join(", "),
+        dofs.join(" and ")
+    )))
+}
+
 /// g(η) of an underwater vehicle (reference §2, Fossen eq. 4.6):
 /// g1 = (W−B)sθ, g2 = −(W−B)cθsφ, g3 = −(W−B)cθcφ,
 /// g4 = −(y_gW−y_bB)cθcφ + (z_gW−z_bB)cθsφ,

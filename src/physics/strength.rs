@@ -391,6 +391,34 @@ fn limit_at(limits: &[Limit], x: f64) -> Option<Limit> {
     }
 }
 
+/// Warnings for permissible values far below any a hull of her weight W and
+/// length L has: a still-water moment limit is of the order of W L / 30
+/// and a shear limit of W / 10 (IACS UR S11's minimum section modulus gives
+/// moments of that size), so a limit below 10⁻⁴ W L or 10⁻³ W is a unit
+/// slip (MN·m written where N·m is read).
+fn implausible_limits(limits: &[Limit], weight: f64, length: f64) -> Vec<Notice> {
+    let mut notices = Vec::new();
+    for (k, l) in limits.iter().enumerate() {
+        let moment = l.hogging.min(l.sagging);
+        if moment < 1e-4 * weight * length {
+            notices.push(Notice::Warning(format!(
+                "strength.limit[{k}]: a permissible moment of {moment} N·m is {:.1e} of her weight × length ({:.4e} N·m): far below any hull's; the limits are in N·m (1 MN·m = 1e6 N·m)",
+                moment / (weight * length),
+                weight * length
+            )));
+        }
+        if l.shear < 1e-3 * weight {
+            notices.push(Notice::Warning(format!(
+                "strength.limit[{k}]: a permissible shear force of {} N is {:.1e} of her weight ({:.4e} N): far below any hull's; the limits are in N (1 MN = 1e6 N)",
+                l.shear,
+                l.shear / weight,
+                weight
+            )));
+        }
+    }
+    notices
+}
+
 /// Each reading against its permissible values: |Q| against the shear
 /// limit, M against the hogging limit when M ≥ 0 and the sagging limit
 /// when below, each as a percentage used.
@@ -507,7 +535,7 @@ pub fn strength(req: &StrengthRequest) -> Result<StrengthAnalysis, PhysicsError>
     let noise = 1e-9 * req.g * mass * (hi - lo);
     let (shear_max, hogging_max, sagging_max) = extremes(&curve, noise);
     let distribution = distribution(&cuts, &forces);
-    let mut notices = Vec::new();
+    let mut notices = implausible_limits(req.limits, req.g * mass, hi - lo);
     for load in req.loads {
         if let Load::Point { name, centre, .. } = load
             && (centre.x < lo - tie || centre.x > hi + tie)

@@ -458,25 +458,55 @@ pub struct TanksRequest<'a> {
     pub step: Option<f64>,
 }
 
+/// Faces × soundings of all the tables a request may take: each a face of
+/// a tank cut at a sounding.
+pub const TANK_TABLES_WORK: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 20_000_000,
+    each: "a tank's face at a sounding",
+};
+
 /// Each tank's sounding table from its bottom to its top, in the request's
-/// order.
+/// order. The soundings are counted before any is made: at most
+/// [`SOUNDINGS`] a tank, and [`TANK_TABLES_WORK`] faces × soundings in
+/// all, else an error naming the step.
 pub fn tank_tables(request: &TanksRequest) -> Result<Vec<Vec<SoundingRow>>, PhysicsError> {
-    request
-        .tanks
-        .iter()
-        .map(|(g, centre)| {
-            let mesh = tank_mesh(&g.shape, centre)?;
-            let (top, bottom) = top_and_bottom(&mesh);
-            let height = bottom - top;
-            let step = request.step.unwrap_or(height / 20.0);
-            let n = (height / step * (1.0 + 1e-12)).floor() as usize;
-            if n + 1 > SOUNDINGS.most {
-                return Err(PhysicsError::InvalidValue {
-                    what: "sounding step".into(),
-                    expected: format!("at most {} soundings a tank", SOUNDINGS.most),
-                    got: format!("{} for a tank {height} m high", n + 1),
-                });
-            }
+    let mut planned = Vec::with_capacity(request.tanks.len());
+    let mut work = 0.0;
+    for (g, centre) in request.tanks {
+        let mesh = tank_mesh(&g.shape, centre)?;
+        let (top, bottom) = top_and_bottom(&mesh);
+        let height = bottom - top;
+        let step = request.step.unwrap_or(height / 20.0);
+        // Counted in floating point: a step of 1e-20 m would overflow a count.
+        let steps = (height / step * (1.0 + 1e-12)).floor();
+        if !(steps.is_finite() && steps + 1.0 <= SOUNDINGS.most as f64) {
+            return Err(PhysicsError::InvalidValue {
+                what: "sounding step".into(),
+                expected: format!(
+                    "at most {} soundings a tank (each {})",
+                    SOUNDINGS.most, SOUNDINGS.each
+                ),
+                got: format!("{:.3e} for a tank {height} m high", steps + 1.0),
+            });
+        }
+        work += (steps + 2.0) * mesh.face_count() as f64;
+        planned.push((mesh, steps as usize, step, height, g, centre));
+    }
+    if work > TANK_TABLES_WORK.most as f64 {
+        return Err(PhysicsError::InvalidValue {
+            what: "sounding step".into(),
+            expected: format!(
+                "at most {} faces × soundings over all {} tanks (each {})",
+                TANK_TABLES_WORK.most,
+                request.tanks.len(),
+                TANK_TABLES_WORK.each
+            ),
+            got: format!("{work:.3e}"),
+        });
+    }
+    planned
+        .into_iter()
+        .map(|(mesh, n, step, height, g, centre)| {
             let mut soundings: Vec<f64> = (0..=n).map(|i| i as f64 * step).collect();
             if height - soundings[n] > 1e-9 * height {
                 soundings.push(height);

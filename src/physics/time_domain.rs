@@ -386,7 +386,10 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
         .ok_or(RunError::OutsideData(omega))?;
     // A sea's force is summed once on a grid and interpolated at each stage.
     let record = match forcing {
-        Some(Forcing::Waves(sea)) => Some(sea.force_record(duration).map_err(RunError::Waves)?),
+        Some(Forcing::Waves(sea)) => Some(
+            sea.force_record(duration, (duration / output_step).ceil() + 1.0)
+                .map_err(RunError::Waves)?,
+        ),
         _ => None,
     };
     let force = |t: f64| match (&record, forcing) {
@@ -437,6 +440,9 @@ pub fn run(request: &RunRequest) -> Result<RunResult, RunError> {
         }
     };
     let mut notices: Vec<Notice> = small_angle_notice(model, &trace).into_iter().collect();
+    notices.extend(crate::physics::restoring::negative_restoring_warning(
+        &request.linear_restoring,
+    ));
     let sea = match forcing {
         Some(Forcing::Waves(sea)) => Some(sea),
         _ => None,

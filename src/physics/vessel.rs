@@ -318,3 +318,44 @@ pub fn rigid_body_mass(mass: f64, r_g: &Vector3<f64>, inertia_at_cg: [f64; 3]) -
     ));
     super::frames::matrix_about_origin(&m_cg, r_g)
 }
+
+/// Whether a 6 × 6 matrix can be a rigid body's mass matrix M_RB about a
+/// point (Fossen 2021, eq. 3.44): symmetric (to 10⁻⁶ of its largest entry),
+/// the same mass m in the three translations (to 10⁻⁶ m), and positive
+/// definite (the inertia about the CG positive); else why not.
+pub fn check_rigid_body_mass(m: &Matrix6<f64>) -> Result<(), String> {
+    let scale = m.amax();
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err("expected finite entries, not all zero".into());
+    }
+    for i in 0..6 {
+        for j in i + 1..6 {
+            if (m[(i, j)] - m[(j, i)]).abs() > 1e-6 * scale {
+                return Err(format!(
+                    "M({}, {}) = {:e} but M({}, {}) = {:e}: a mass matrix is symmetric",
+                    i + 1,
+                    j + 1,
+                    m[(i, j)],
+                    j + 1,
+                    i + 1,
+                    m[(j, i)]
+                ));
+            }
+        }
+    }
+    let mass = m[(0, 0)];
+    if (m[(1, 1)] - mass).abs() > 1e-6 * mass || (m[(2, 2)] - mass).abs() > 1e-6 * mass {
+        return Err(format!(
+            "M11 = {mass:e}, M22 = {:e}, M33 = {:e}: a rigid body has one mass in every translation",
+            m[(1, 1)],
+            m[(2, 2)]
+        ));
+    }
+    if m.symmetric_part().cholesky().is_none() {
+        return Err(
+            "not positive definite: its inertia about the centre of gravity is not that of a body"
+                .into(),
+        );
+    }
+    Ok(())
+}

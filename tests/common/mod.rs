@@ -368,6 +368,58 @@ pub fn hydro_run(args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
     (out.status.code(), json, err)
 }
 
+/// Processor seconds a run of hydro may take in the tests: the work of the
+/// slowest one here is a fraction of a second; a run past this is work
+/// that would not end, killed by the kernel (RLIMIT_CPU), not timed.
+pub const CPU_SECONDS: u64 = 60;
+
+/// [`hydro_run`] with its work bounded: at most `cpu_seconds` of processor
+/// time (RLIMIT_CPU), past which the kernel ends the run (SIGXCPU) and the
+/// test fails naming it. A bound on the work done, which other load on the
+/// machine does not change, where a wall-clock timeout would.
+pub fn hydro_bounded(args: &[&str], cpu_seconds: u64) -> (Option<i32>, serde_json::Value, String) {
+    let out = bounded_command(args, cpu_seconds).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_not_killed(&out.status, args);
+    let json = serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null);
+    (out.status.code(), json, err)
+}
+
+/// A `hydro` command of `args` with at most `cpu_seconds` of processor time.
+pub fn bounded_command(args: &[&str], cpu_seconds: u64) -> std::process::Command {
+    use std::os::unix::process::CommandExt;
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_hydro"));
+    command.args(args);
+    // SAFETY: only async-signal-safe calls between fork and exec.
+    unsafe {
+        command.pre_exec(move || {
+            let limit = libc::rlimit {
+                rlim_cur: cpu_seconds,
+                rlim_max: cpu_seconds + 1,
+            };
+            if libc::setrlimit(libc::RLIMIT_CPU, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    command
+}
+
+/// Fails when a run was ended by a signal (SIGXCPU past its work bound, an
+/// abort, a crash).
+pub fn assert_not_killed(status: &std::process::ExitStatus, args: &[&str]) {
+    use std::os::unix::process::ExitStatusExt;
+    if let Some(signal) = status.signal() {
+        let why = if signal == libc::SIGXCPU || signal == libc::SIGKILL {
+            "ran past its processor-time bound (work that would not end)"
+        } else {
+            "was ended by a signal"
+        };
+        panic!("hydro {args:?} {why}: signal {signal}");
+    }
+}
+
 /// `key` of the summary row of DOF `dof` in a `simulate` JSON.
 pub fn simulate_summary(v: &serde_json::Value, dof: &str, key: &str) -> f64 {
     v["summary"]

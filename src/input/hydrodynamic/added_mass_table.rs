@@ -16,7 +16,7 @@
 //! assert!(bad.unwrap_err().to_string().starts_with("a.csv:3"));
 //! ```
 
-use crate::input::{InputError, read_text};
+use crate::input::InputError;
 use crate::physics::periods::FrequencyTable;
 use nalgebra::Matrix6;
 use std::collections::BTreeMap;
@@ -99,7 +99,8 @@ fn check_value(
 
 /// Reads the CSV form.
 pub fn read_csv(path: &Path) -> Result<FrequencyTable, InputError> {
-    parse_csv(path, &read_text(path)?)
+    use crate::input::file_access::{SizeLimit, read_table_text};
+    parse_csv(path, &read_table_text(path, SizeLimit::Data)?)
 }
 
 /// Parses CSV text of an added-mass table as if read from `path`.

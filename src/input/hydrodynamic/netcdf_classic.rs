@@ -138,6 +138,39 @@ fn type_size(nc_type: u32) -> Result<usize, NetcdfError> {
     }
 }
 
+/// A variable's stored size (its `vsize`) against its type and shape: the
+/// values' bytes rounded up to four (NetCDF's classic format), per record
+/// for a record variable (its first dimension's length 0 in the list). A
+/// type that disagrees (a double read as a float) is a damaged header.
+fn check_stored_size(
+    name: &str,
+    shape: &[usize],
+    type_size: usize,
+    vsize: u32,
+) -> Result<(), NetcdfError> {
+    let per_record = match shape.first() {
+        Some(0) => &shape[1..],
+        _ => shape,
+    };
+    let Some(bytes) = per_record
+        .iter()
+        .try_fold(type_size, |acc, &n| acc.checked_mul(n))
+    else {
+        return Ok(());
+    };
+    let padded = bytes.div_ceil(4) * 4;
+    // vsize saturates at 2³² − 1 for a variable of 4 GiB or more; a record
+    // variable alone in its record is not padded.
+    let stated = vsize as usize;
+    if vsize == u32::MAX || stated == padded || stated == bytes {
+        return Ok(());
+    }
+    Err(format!(
+        "variable '{name}': its {}-byte type and shape ({} bytes) disagree with the {stated} bytes the header gives it: the header is damaged",
+        type_size, padded
+    ))
+}
+
 impl<'a> NetcdfFile<'a> {
     pub fn parse(bytes: &'a [u8]) -> Result<NetcdfFile<'a>, NetcdfError> {
         let mut c = Cursor { bytes, at: 0 };
@@ -184,8 +217,9 @@ impl<'a> NetcdfFile<'a> {
                 }
                 c.skip_attributes()?;
                 let nc_type = c.u32()?;
-                type_size(nc_type)?;
-                let _vsize = c.u32()?;
+                let size = type_size(nc_type)?;
+                let vsize = c.u32()?;
+                check_stored_size(&name, &shape, size, vsize)?;
                 let begin = if offset64 {
                     c.u64()?
                 } else {

@@ -204,11 +204,13 @@ pub fn parse_hyd(path: &Path, text: &str) -> Result<(f64, f64), InputError> {
 }
 
 /// A VERES run named by a vessel file (`hydrodynamics.veres`, the `.re7`; the
-/// `.hyd` beside it, same stem, gives the centre of buoyancy).
+/// `.hyd` beside it, same stem, gives the centre of buoyancy), at the speed
+/// asked for (`hydrodynamics.speed`), which the run must have (within 1 mm/s);
+/// when none is asked for, 0 m/s, or the run's one speed (with a note).
 pub(crate) fn read_veres(
     vessel_path: &Path,
     re7: &str,
-    speed: f64,
+    asked: Option<f64>,
     env: Option<&EnvironmentSection>,
 ) -> Result<HydrodynamicRun, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new("."));
@@ -220,7 +222,21 @@ pub(crate) fn read_veres(
         )
         .in_field("hydrodynamics.veres"));
     }
+    let speed = asked.unwrap_or(0.0);
     let r = parse_re7(&re7_path, &read_text(&re7_path)?, speed)?;
+    let only = r.speeds.len() == 1;
+    if (r.speed - speed).abs() > 1e-3 && (asked.is_some() || !only) {
+        let speeds: Vec<String> = r.speeds.iter().map(|s| format!("{s}")).collect();
+        return Err(InputError::new(
+            vessel_path,
+            format!(
+                "{}: the run has no speed {speed} m/s, only {} m/s: give one of them",
+                re7_path.display(),
+                speeds.join(", ")
+            ),
+        )
+        .in_field("hydrodynamics.speed"));
+    }
     let hyd_path: PathBuf = re7_path.with_extension("hyd");
     let (kb, lcb_from_ap) = if hyd_path.exists() {
         parse_hyd(&hyd_path, &read_text(&hyd_path)?)?
@@ -245,7 +261,7 @@ pub(crate) fn read_veres(
         ));
     }
     let mut notes = Vec::new();
-    if r.speeds.len() > 1 || r.speed != speed {
+    if r.speeds.len() > 1 || (r.speed - speed).abs() > 1e-3 {
         notes.push(format!(
             "{}: speed {} m/s of {:?} taken",
             re7_path.display(),

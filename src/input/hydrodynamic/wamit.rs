@@ -543,8 +543,38 @@ pub fn parse_frc(path: &Path, text: &str) -> Result<ForceControl, InputError> {
         )
         .at_line(mass_line));
     }
+    if let Some(m) = &mass
+        && let Err(why) = crate::physics::vessel::check_rigid_body_mass(m)
+    {
+        return Err(InputError::new(path, format!("the mass matrix: {why}")).at_line(mass_line));
+    }
     let damping = matrix("external damping")?;
     let stiffness = matrix("external stiffness")?;
+    if let Some(m) = &mass {
+        // B ~ M ω and K ~ M ω²: ω beyond 10³ rad/s is no body's.
+        let scale = m.amax();
+        for (what, extra, bound) in [
+            ("external damping", &damping, 1e6 * scale),
+            ("external stiffness", &stiffness, 1e9 * scale),
+        ] {
+            if let Some((k, v)) = extra
+                .iter()
+                .flat_map(|x| x.iter())
+                .enumerate()
+                .find(|(_, v)| v.abs() > bound)
+            {
+                return Err(InputError::new(
+                    path,
+                    format!(
+                        "the {what} matrix's entry ({}, {}) = {v:e} is {:.1e} times the mass matrix's largest: no body's is so",
+                        k % 6 + 1,
+                        k / 6 + 1,
+                        v.abs() / scale
+                    ),
+                ));
+            }
+        }
+    }
     Ok(ForceControl::Matrices {
         rho,
         centre_of_gravity: Vector3::new(cg[0], cg[1], cg[2]),

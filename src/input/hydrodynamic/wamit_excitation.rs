@@ -42,12 +42,26 @@ pub struct ExcitationFile {
     pub origin: Vector3<f64>,
     /// Body k (1-based) of a multi-body run: its modes 6(k − 1) + 1 … 6k.
     pub body: Option<usize>,
+    /// The rows `hydro export` wrote into it, when it did: other counts are
+    /// a file cut short (or replaced).
+    pub rows: Option<usize>,
 }
 
 impl ExcitationFile {
     /// The excitation, dimensional, in BODY axes about CO.
     pub fn read(&self) -> Result<Excitation, InputError> {
         let text = read_text(&self.path)?;
+        if let Some(expected) = self.rows {
+            let (found, _) = super::wamit::row_and_period_counts(&text);
+            if found != expected {
+                return Err(InputError::new(
+                    &self.path,
+                    format!(
+                        "{found} rows, but {expected} were written (hydrodynamics.exported.rows_in_3): it is incomplete (cut short?); export it again"
+                    ),
+                ));
+            }
+        }
         let about_origin =
             parse_excitation(&self.path, &text, (self.rho, self.g, self.ulen), self.body)?;
         // Other frequencies than the .1's are met in the RAO solve

@@ -20,14 +20,19 @@ pub(crate) fn read_wamit(
     body: Option<usize>,
     exported: Option<ExportedCounts>,
 ) -> Result<HydrodynamicRun, InputError> {
-    let (run, stated) = read_wamit_files(vessel_path, base, env, body, exported)?;
-    // The run log states the origin of a one-body run; otherwise the `.pot`.
+    let (run, stated) = read_wamit_files(vessel_path, base, env, body, exported.as_ref())?;
+    // The run log states the origin of a one-body run; otherwise the `.pot`
+    // (never beside an export, which does not write one).
     let (source, origin) = match stated {
         Some(s) => s,
         None => {
             let dir = vessel_path.parent().unwrap_or(Path::new("."));
             let pot = PathBuf::from(format!("{}.pot", dir.join(base).display()));
-            if !pot.exists() {
+            if !pot.exists()
+                || exported
+                    .as_ref()
+                    .is_some_and(|e| !e.wrote(&file_name(&pot)))
+            {
                 return Ok(run);
             }
             let origins = wamit::parse_pot_origins(&pot, &read_text(&pot)?)?;
@@ -67,19 +72,28 @@ pub(crate) fn read_wamit(
 /// A run and, when its `.out` states it, the body origin (the `.out`'s path).
 type RunWithOrigin = (HydrodynamicRun, Option<(PathBuf, [f64; 4])>);
 
+/// The last component of a path, as text.
+fn file_name(path: &Path) -> String {
+    path.file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+}
+
 fn read_wamit_files(
     vessel_path: &Path,
     base: &str,
     env: Option<&EnvironmentSection>,
     body: Option<usize>,
-    exported: Option<ExportedCounts>,
+    exported: Option<&ExportedCounts>,
 ) -> Result<RunWithOrigin, InputError> {
     let dir = vessel_path.parent().unwrap_or(Path::new("."));
     let stem = dir.join(base);
+    // A file of the run: there, and (beside an export) written by it; a
+    // stale file of another run beside an export is never picked up.
+    let of_run = |p: &Path| p.exists() && exported.is_none_or(|e| e.wrote(&file_name(p)));
     // The run's file with this extension, which must exist.
     let existing = |e: &str| -> Result<PathBuf, InputError> {
         let p = PathBuf::from(format!("{}.{e}", stem.display()));
-        if p.exists() {
+        if of_run(&p) {
             Ok(p)
         } else {
             Err(InputError::new(
@@ -100,10 +114,18 @@ fn read_wamit_files(
     // body's mass, centres and inertia from the vessel file.
     let log = PathBuf::from(format!("{}.out", stem.display()));
     let control = PathBuf::from(format!("{}.frc", stem.display()));
-    if body.is_some() || !log.exists() {
-        let control = (body.is_none() && control.exists()).then_some(control);
+    let excitation_rows = exported.and_then(|e| e.rows_in_3);
+    if body.is_some() || !of_run(&log) {
+        let control = (body.is_none() && of_run(&control)).then_some(control);
+        let one = PathBuf::from(format!("{}.1", stem.display()));
+        let three = PathBuf::from(format!("{}.3", stem.display()));
+        let present = Present {
+            one: of_run(&one),
+            three: of_run(&three),
+            excitation_rows,
+        };
         return Ok((
-            coefficients_only(vessel_path, &stem, env, &read, body, control)?,
+            coefficients_only(vessel_path, &stem, env, &read, (body, control), present)?,
             None,
         ));
     }
@@ -147,7 +169,14 @@ fn read_wamit_files(
         stiffness,
     } = body_from_control(frc, &frc_path, env, &summary, &out_path, volume, &mut notes)?;
     let table = wamit::dimensional_table(&coefficients, rho, ulen);
-    let excitation = excitation_beside(&stem, (rho, g, ulen), None);
+    let three = PathBuf::from(format!("{}.3", stem.display()));
+    let excitation = excitation_beside(
+        &three,
+        of_run(&three),
+        (rho, g, ulen),
+        None,
+        excitation_rows,
+    );
     let origin = summary.body_origin.map(|o| (out_path.clone(), o));
     let run = HydrodynamicRun {
         rho,
@@ -176,6 +205,16 @@ fn positive_volume(out_path: &Path, volume: f64) -> Result<f64, InputError> {
             out_path,
             format!("Volumes: expected a positive displaced volume, got {volume} m³"),
         ))
+    }
+}
+
+/// A `.frc`'s mass matrix against the body's size ∛∇
+/// ([`crate::physics::plausibility::rigid_body_mass_verdict`]).
+fn judge_mass_matrix(frc_path: &Path, m: &Matrix6<f64>, volume: f64) -> Result<(), InputError> {
+    use crate::physics::plausibility::{Verdict, rigid_body_mass_verdict};
+    match rigid_body_mass_verdict(m, volume) {
+        Verdict::Refuse(why) => Err(InputError::new(frc_path, format!("the mass matrix: {why}"))),
+        _ => Ok(()),
     }
 }
 
@@ -218,6 +257,7 @@ fn body_from_control(
                 )
             })?;
             let body = crate::physics::frames::wamit_to_body(&m);
+            judge_mass_matrix(frc_path, &body, volume)?;
             (
                 rho,
                 crate::physics::frames::wamit_point_to_body(&centre_of_gravity),
@@ -267,25 +307,42 @@ fn body_from_control(
     })
 }
 
-/// The run's diffraction excitation (`.3`), to be read when asked for;
-/// about the run's origin until it is moved.
+/// The run's diffraction excitation (`.3` at `path`, there when `present`),
+/// to be read when asked for; about the run's origin until it is moved.
+/// `rows`: the count an export wrote, checked when it is read.
 fn excitation_beside(
-    stem: &Path,
+    path: &Path,
+    present: bool,
     (rho, g, ulen): (f64, f64, f64),
     body: Option<usize>,
+    rows: Option<usize>,
 ) -> super::ExcitationSource {
-    let path = PathBuf::from(format!("{}.3", stem.display()));
-    if !path.exists() {
-        return super::ExcitationSource::Missing(path);
+    if !present && path.exists() {
+        return super::ExcitationSource::Absent(format!(
+            "{} is not among the files `hydro export` wrote (hydrodynamics.exported.files): the vessel exported had no wave excitation, and a file of another run is not read",
+            path.display()
+        ));
+    }
+    if !present {
+        return super::ExcitationSource::Missing(path.to_path_buf());
     }
     super::ExcitationSource::Wamit(super::wamit_excitation::ExcitationFile {
-        path,
+        path: path.to_path_buf(),
         rho,
         g,
         ulen,
         origin: Vector3::zeros(),
         body,
+        rows,
     })
+}
+
+/// Which optional files of a run without its `.out` are there (and, beside
+/// an export, were written by it), and the `.3`'s rows the export wrote.
+struct Present {
+    one: bool,
+    three: bool,
+    excitation_rows: Option<usize>,
 }
 
 /// A file `hydro export` wrote has the counts its companion states, else it
@@ -295,7 +352,7 @@ fn check_exported_counts(
     path: &Path,
     extension: &str,
     text: &str,
-    exported: Option<ExportedCounts>,
+    exported: Option<&ExportedCounts>,
 ) -> Result<(), InputError> {
     let Some(counts) = exported else {
         return Ok(());
@@ -374,8 +431,8 @@ fn coefficients_only(
     stem: &Path,
     env: Option<&EnvironmentSection>,
     read: &RunFileReader<'_>,
-    body: Option<usize>,
-    control: Option<PathBuf>,
+    (body, control): (Option<usize>, Option<PathBuf>),
+    present: Present,
 ) -> Result<HydrodynamicRun, InputError> {
     let frc = match &control {
         Some(p) => match wamit::parse_frc(p, &read_text(p)?)? {
@@ -396,7 +453,7 @@ fn coefficients_only(
         None => None,
     };
     // `hydro export` of a vessel without A(ω) writes no `.1`: hydrostatics only.
-    let coefficients = if frc.is_some() && !Path::new(&format!("{}.1", stem.display())).exists() {
+    let coefficients = if frc.is_some() && !present.one {
         None
     } else {
         let (one_path, one_text) = read("1")?;
@@ -443,8 +500,18 @@ fn coefficients_only(
         ),
         None => (None, None, None, None),
     };
+    if let (Some(m), Some(p)) = (&mrb, &control) {
+        judge_mass_matrix(p, m, m[(0, 0)] / rho)?;
+    }
     let mass = mrb.map(|m| m[(0, 0)]);
-    let excitation = excitation_beside(stem, (rho, g, 1.0), body);
+    let three = PathBuf::from(format!("{}.3", stem.display()));
+    let excitation = excitation_beside(
+        &three,
+        present.three,
+        (rho, g, 1.0),
+        body,
+        present.excitation_rows,
+    );
     Ok(HydrodynamicRun {
         rho,
         g,

@@ -9,6 +9,7 @@ use crate::input::InputError;
 use crate::physics::damage::CompartmentUse;
 use crate::physics::large_angle::LostBuoyancy;
 use crate::physics::mesh::Mesh;
+use crate::physics::spaces::winding_number;
 use crate::physics::tanks::tank_mesh;
 use nalgebra::Vector3;
 
@@ -20,12 +21,12 @@ pub struct DamageCase {
 }
 
 /// The compartments of the file, each as the buoyancy it loses when
-/// flooded, within the hull's box (`lo`, `hi`, to `slack`), no two
-/// overlapping; and its damage cases.
+/// flooded: its shape within the closed hull (notes say how much lay
+/// outside), no two overlapping; and its damage cases.
 pub(super) fn damage_cases(
     c: &Check,
     file: &VesselFile,
-    (lo, hi, slack): (Vector3<f64>, Vector3<f64>, f64),
+    (hull, notes, warnings): (&Mesh, &mut Vec<String>, &mut Vec<String>),
 ) -> Result<(Vec<LostBuoyancy>, Vec<DamageCase>), InputError> {
     let mut compartments: Vec<LostBuoyancy> = Vec::new();
     for (i, s) in file.compartment.iter().enumerate() {
@@ -48,18 +49,14 @@ pub(super) fn damage_cases(
                 "missing: a compartment needs its shape (length, breadth and height of a box, or shape with its sizes, or a mesh)",
             )
         })?;
-        let (low, high) = geometry.shape.extent();
-        let (low, high) = (centre + low, centre + high);
-        if let Some(k) = (0..3).find(|&k| low[k] < lo[k] - slack || high[k] > hi[k] + slack) {
-            let axis = ["x", "y", "z"][k];
-            return Err(c.fail(
-                &field(if s.mesh.is_some() { "mesh" } else { axis }),
-                format!(
-                    "compartment '{}' reaches outside the hull ({axis} {:.3} … {:.3} m, the hull {:.3} … {:.3} m)",
-                    s.name, low[k], high[k], lo[k], hi[k]
-                ),
-            ));
-        }
+        let label = format!("compartment '{}'", s.name);
+        let (geometry, centre) = super::tank_geometry::cut_to_hull(
+            c,
+            (&label, &field(if s.mesh.is_some() { "mesh" } else { "x" })),
+            (geometry, centre),
+            hull,
+            (&mut *notes, &mut *warnings),
+        )?;
         let mesh = tank_mesh(&geometry.shape, &centre)
             .map_err(|e| c.fail(&field("shape"), e.to_string()))?;
         if let Some(other) = compartments.iter().find(|o| overlap(&o.mesh, &mesh)) {
@@ -194,24 +191,6 @@ fn overlap(a: &Mesh, b: &Mesh) -> bool {
             lo.y + (hi.y - lo.y) * t(k / n % n),
             lo.z + (hi.z - lo.z) * t(k / (n * n)),
         );
-        winding(a, &p).abs() > 0.5 && winding(b, &p).abs() > 0.5
+        winding_number(a, &p).abs() > 0.5 && winding_number(b, &p).abs() > 0.5
     })
-}
-
-/// The winding number of a closed mesh about `p`: Σ Ω_f/(4π), each face
-/// fanned into triangles and each triangle's solid angle by Van Oosterom
-/// and Strackee's formula.
-fn winding(mesh: &Mesh, p: &Vector3<f64>) -> f64 {
-    let mut total = 0.0;
-    for face in mesh.faces() {
-        let v = |i: u32| mesh.vertices[i as usize] - p;
-        for k in 1..face.len() - 1 {
-            let (a, b, c) = (v(face[0]), v(face[k]), v(face[k + 1]));
-            let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
-            let numerator = a.dot(&b.cross(&c));
-            let denominator = la * lb * lc + a.dot(&b) * lc + a.dot(&c) * lb + b.dot(&c) * la;
-            total += 2.0 * numerator.atan2(denominator);
-        }
-    }
-    total / (4.0 * std::f64::consts::PI)
 }

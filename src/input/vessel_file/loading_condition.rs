@@ -28,7 +28,7 @@ use crate::physics::PhysicsError;
 use crate::physics::large_angle::{FreeSurface, LoadItem, ShiftingLiquid, Wind, box_liquid_centre};
 use crate::physics::mesh::enclosed_volume;
 use crate::physics::mesh::{Datum, Mesh, hull_datum};
-use crate::physics::plausibility::displacement_against_hull;
+use crate::physics::plausibility::{displacement_against_hull, lightship_against_hull};
 use crate::physics::vessel::Tank;
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
@@ -215,7 +215,7 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
 pub(super) fn build_condition(
     path: &Path,
     file: VesselFile,
-    notes: Vec<String>,
+    mut notes: Vec<String>,
 ) -> Result<LoadingCondition, InputError> {
     let c = Check { path };
     let hull = build_hull(path, &file)?;
@@ -281,12 +281,21 @@ pub(super) fn build_condition(
         });
     }
     let slack = 1e-9 * mesh.size();
-    let (tanks, liquids) = condition_tanks(&c, &file, (lo, hi, slack), &mut items)?;
+    let mut space_warnings = Vec::new();
+    let (tanks, liquids) = condition_tanks(
+        &c,
+        &file,
+        (lo, hi, slack),
+        &mut items,
+        (mesh, &mut notes, &mut space_warnings),
+    )?;
     let only_lightship = file.item.is_empty() && tanks.is_empty();
-    let warnings = condition_warnings(&c, mesh, rho, &items, &tanks, only_lightship)?;
+    let mut warnings = condition_warnings(&c, mesh, rho, &items, &tanks, only_lightship)?;
     let openings = condition_openings(&c, &file, (lo, hi, slack), &height)?;
     let wind = condition_wind(&c, &file)?;
-    let (compartments, damages) = super::compartments::damage_cases(&c, &file, (lo, hi, slack))?;
+    let (compartments, damages) =
+        super::compartments::damage_cases(&c, &file, (mesh, &mut notes, &mut space_warnings))?;
+    warnings.extend(space_warnings);
     let (ship, free_surface) = stability_choices(&file);
     Ok(LoadingCondition {
         name: file.name,
@@ -345,6 +354,13 @@ fn condition_warnings(
             displacement_against_hull(mass, rho, whole),
             &mut warnings,
         )?;
+        if !only_lightship {
+            c.judge(
+                "lightship.mass",
+                lightship_against_hull(items[0].mass, rho, whole),
+                &mut warnings,
+            )?;
+        }
     }
     Ok(warnings)
 }
@@ -416,19 +432,22 @@ fn condition_tanks(
     file: &VesselFile,
     (lo, hi, slack): (Vector3<f64>, Vector3<f64>, f64),
     items: &mut Vec<LoadItem>,
+    (hull, notes, warnings): (&Mesh, &mut Vec<String>, &mut Vec<String>),
 ) -> Result<(Vec<Tank>, Vec<ShiftingLiquid>), InputError> {
     let mut tanks = Vec::new();
     let mut liquids = Vec::new();
     for (i, t) in file.tank.iter().enumerate() {
-        let tank = build_tank(c, i, t, None)?;
-        // The shape's own extent (a cylinder's diameter, a prism's
-        // section), else the centre of a tank given by capacity alone.
-        let (low, high) = tank
-            .geometry
-            .as_ref()
-            .map_or((Vector3::zeros(), Vector3::zeros()), |g| g.shape.extent());
-        let (low, high) = (tank.centre + low, tank.centre + high);
-        let inside = (0..3).all(|k| low[k] >= lo[k] - slack && high[k] <= hi[k] + slack);
+        let spaces = super::sections::HullSpaces {
+            hull,
+            notes: &mut *notes,
+            warnings: &mut *warnings,
+        };
+        // A tank of a shape is its shape within the hull; one given by its
+        // capacity alone is checked by its centre.
+        let tank = build_tank(c, i, t, None, Some(spaces))?;
+        let at = tank.centre;
+        let inside = tank.geometry.is_some()
+            || (0..3).all(|k| at[k] >= lo[k] - slack && at[k] <= hi[k] + slack);
         if !inside {
             return Err(c.fail(
                 &format!("tank[{i}].x"),

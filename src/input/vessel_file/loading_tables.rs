@@ -28,7 +28,7 @@
 //! ```
 
 use super::schema::{ItemSection, TankSection, VesselFile};
-use crate::input::{InputError, finite_number, read_text};
+use crate::input::{InputError, finite_number};
 use std::path::{Path, PathBuf};
 
 /// Rows a table may hold.
@@ -344,11 +344,11 @@ pub fn merge_tables(path: &Path, file: &mut VesselFile) -> Result<Vec<String>, I
     let mut notes = Vec::new();
     if let Some(items) = &loading.items {
         let table = beside(items);
-        file.item.extend(parse_items(&table, &read_text(&table)?)?);
+        file.item.extend(parse_items(&table, &table_text(&table)?)?);
     }
     if let Some(fillings) = &loading.fillings {
         let table = beside(fillings);
-        for f in parse_fillings(&table, &read_text(&table)?)? {
+        for f in parse_fillings(&table, &table_text(&table)?)? {
             let Some(tank) = file.tank.iter_mut().find(|t| t.name == f.tank) else {
                 let names: Vec<&str> = file.tank.iter().map(|t| t.name.as_str()).collect();
                 let near = crate::input::nearest_name(&f.tank, &names)
@@ -400,4 +400,11 @@ fn set_filling(t: &mut TankSection, f: &Filling) {
     if f.density.is_some() {
         t.density = f.density;
     }
+}
+
+/// A loading table's text, under the vessel documents' bound (it is part of
+/// the condition), refused at its first over-long line.
+fn table_text(path: &Path) -> Result<String, InputError> {
+    use crate::input::file_access::{SizeLimit, read_table_text};
+    read_table_text(path, SizeLimit::Document)
 }

@@ -142,7 +142,7 @@ pub(super) fn build_vessel(path: &Path, file: VesselFile) -> Result<LoadedVessel
     )?;
     let (given_gm_t, given_gm_l) = given_metacentric_heights(&c, &file)?;
     let tanks = (file.tank.iter().enumerate())
-        .map(|(i, t)| build_tank(&c, i, t, particulars))
+        .map(|(i, t)| build_tank(&c, i, t, particulars, None))
         .collect::<Result<Vec<_>, _>>()?;
     let loads = suspended_loads(&c, &file)?;
     let warnings = plausibility_warnings(
@@ -373,17 +373,15 @@ fn hydrodynamic_run<'f>(
                 base,
                 file.environment.as_ref(),
                 body,
-                hydro.and_then(|h| h.exported),
+                hydro.and_then(|h| h.exported.clone()),
             )?)
         }
         [None, Some(re7), None, None] => {
-            let speed = c
-                .opt(
-                    "hydrodynamics.speed",
-                    hydro.and_then(|h| h.speed),
-                    Check::non_negative,
-                )?
-                .unwrap_or(0.0);
+            let speed = c.opt(
+                "hydrodynamics.speed",
+                hydro.and_then(|h| h.speed),
+                Check::non_negative,
+            )?;
             Some(read_veres(path, re7, speed, file.environment.as_ref())?)
         }
         [None, None, Some(folder), None] => {

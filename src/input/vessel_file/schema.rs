@@ -623,16 +623,37 @@ pub struct HydrodynamicsSection {
     pub inertia: Option<InertiaSection>,
 }
 
-/// The counts of an exported WAMIT run, for its reader to check.
-#[derive(Debug, Deserialize, Clone, Copy, JsonSchema, PartialEq, Eq)]
+/// What `hydro export` wrote of a WAMIT run, for its reader to check: the
+/// files (a reader of the export reads these and no other), and their
+/// counts (a file with other counts is refused as cut short).
+#[derive(Debug, Deserialize, Clone, JsonSchema, PartialEq, Eq)]
 #[serde(deny_unknown_fields)]
 pub struct ExportedCounts {
+    /// The files written, by name, beside the vessel file.
+    pub files: Option<Vec<String>>,
+    /// Files an earlier export to the same prefix wrote that are still
+    /// beside it: not read, but a later export may replace them.
+    pub left: Option<Vec<String>>,
     /// Periods in the `.1` (PER = −1 and PER = 0 rows each count as one).
     pub periods_in_1: Option<usize>,
     /// Rows in the `.1`.
     pub rows_in_1: Option<usize>,
     /// Rows in the `.hst`.
     pub rows_in_hst: Option<usize>,
+    /// Rows in the `.3`.
+    pub rows_in_3: Option<usize>,
+}
+
+impl ExportedCounts {
+    /// Whether the export wrote the file of this name; an export written
+    /// before the list was kept wrote every file beside its companion but a
+    /// `.3` and a `.pot`.
+    pub fn wrote(&self, name: &str) -> bool {
+        match &self.files {
+            Some(files) => files.iter().any(|f| f == name),
+            None => !(name.ends_with(".3") || name.ends_with(".pot")),
+        }
+    }
 }
 
 #[derive(Debug, Deserialize, Clone, JsonSchema)]

@@ -218,14 +218,38 @@ pub(super) fn build_area_table(
     Ok(table)
 }
 
+/// The closed hull a loading condition's tanks are cut to, and where their
+/// notes and warnings go.
+pub(super) struct HullSpaces<'a> {
+    pub hull: &'a crate::physics::mesh::Mesh,
+    pub notes: &'a mut Vec<String>,
+    pub warnings: &'a mut Vec<String>,
+}
+
 pub(super) fn build_tank(
     c: &Check,
     i: usize,
     t: &TankSection,
     particulars: Option<Particulars>,
+    spaces: Option<HullSpaces>,
 ) -> Result<Tank, InputError> {
     let f = |name: &str| format!("tank[{i}].{name}");
     let (geometry, centre) = super::tank_geometry::tank_geometry(c, ("tank", i), t)?;
+    let (geometry, centre) = match (geometry, spaces) {
+        (Some(g), Some(s)) => {
+            let label = format!("tank '{}'", t.name);
+            let field = if t.mesh.is_some() { f("mesh") } else { f("x") };
+            let (g, centre) = super::tank_geometry::cut_to_hull(
+                c,
+                (&label, &field),
+                (g, centre),
+                s.hull,
+                (s.notes, s.warnings),
+            )?;
+            (Some(g), centre)
+        }
+        (g, _) => (g, centre),
+    };
     let density = c
         .opt(&f("density"), t.density, Check::positive)?
         .unwrap_or(1025.0);

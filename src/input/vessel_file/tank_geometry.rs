@@ -313,3 +313,53 @@ impl ShapedTank {
         Ok((upright.i_t, upright.i_l))
     }
 }
+
+/// The space of a shape in the closed hull ([`within_hull`]): the shape's
+/// own geometry and centre when it lies wholly inside; else its part inside
+/// (a mesh about its centroid), with a note saying how much lay outside; a
+/// shape wholly outside the hull is refused, and a mesh shape that is not
+/// convex with vertices outside is a warning (it is not cut). `label`
+/// names the space in messages (`tank 'ballast'`), `field` its field.
+pub(super) fn cut_to_hull(
+    c: &Check,
+    (label, field): (&str, &str),
+    (geometry, centre): (TankGeometry, nalgebra::Vector3<f64>),
+    hull: &crate::physics::mesh::Mesh,
+    (notes, warnings): (&mut Vec<String>, &mut Vec<String>),
+) -> Result<(TankGeometry, nalgebra::Vector3<f64>), InputError> {
+    use crate::physics::spaces::{InsideHull, within_hull};
+    match within_hull(&geometry.shape, &centre, hull).map_err(|e| c.fail(field, e.to_string()))? {
+        InsideHull::Whole => Ok((geometry, centre)),
+        InsideHull::Part {
+            shape,
+            centre,
+            volume,
+            outside_share,
+        } => {
+            notes.push(format!(
+                "{label}: {:.2} % of its shape lies outside the hull: its space is the shape within the hull, {volume:.3} m³ (centroid x {:.3}, y {:.3}, z {:.3} m)",
+                100.0 * outside_share,
+                centre.x,
+                centre.y,
+                centre.z
+            ));
+            Ok((
+                TankGeometry {
+                    shape: *shape,
+                    permeability: geometry.permeability,
+                },
+                centre,
+            ))
+        }
+        InsideHull::Outside => Err(c.fail(
+            field,
+            format!("{label} lies wholly outside the hull mesh: expected a space inside it"),
+        )),
+        InsideHull::NotCut { vertices_outside } => {
+            warnings.push(format!(
+                "{label}: {vertices_outside} vertices of its mesh lie outside the hull; a mesh that is not convex is not cut to the hull: check that it is the space inside"
+            ));
+            Ok((geometry, centre))
+        }
+    }
+}

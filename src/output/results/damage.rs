@@ -57,10 +57,14 @@ pub struct CompartmentRow {
 pub struct EquilibriumSummary {
     pub heel_deg: f64,
     pub trim_deg: f64,
+    /// The draughts as her marks read them (along the ship's vertical).
     pub draught_aft_m: f64,
     pub draught_mean_m: f64,
     pub draught_fore_m: f64,
     pub trim_by_stern_m: f64,
+    /// The mean draught's increase from the intact condition's, upright
+    /// (> 0: deeper).
+    pub sinkage_m: f64,
     #[serde(rename = "GM_m")]
     pub gm_m: f64,
     pub residual_range_deg: f64,
@@ -97,6 +101,7 @@ pub struct DamagedGzRow {
     /// takes them.
     #[serde(rename = "GZ_m")]
     pub gz_m: f64,
+    /// The mean draught at the marks less the intact one (> 0: deeper).
     pub sinkage_m: f64,
     pub trim_deg: f64,
 }
@@ -139,23 +144,26 @@ impl DamageOutput {
                         permeability: c.permeability,
                     })
                     .collect(),
-                equilibrium: match (&a.equilibrium, &a.draughts, a.gm, &a.residual) {
-                    (Some(e), Some(d), Some(gm), Some(r)) => Some(EquilibriumSummary {
-                        heel_deg: deg(e.heel),
-                        trim_deg: deg(e.solution.position.theta),
-                        draught_aft_m: d.aft,
-                        draught_mean_m: d.mean,
-                        draught_fore_m: d.fore,
-                        trim_by_stern_m: d.trim,
-                        gm_m: gm,
-                        residual_range_deg: deg(r.range),
-                        residual_gz_max_m: r.gz_max,
-                        angle_of_residual_gz_max_deg: deg(r.angle_of_gz_max),
-                        residual_gz_max_20_m: r.gz_max_20,
-                        residual_area_20_m_rad: r.area_20,
-                        k: a.k,
-                        s_final: a.survival,
-                    }),
+                equilibrium: match (&a.equilibrium, &a.draughts, a.gm, &a.residual, a.sinkage) {
+                    (Some(e), Some(d), Some(gm), Some(r), Some(sinkage)) => {
+                        Some(EquilibriumSummary {
+                            sinkage_m: sinkage,
+                            heel_deg: deg(e.heel),
+                            trim_deg: deg(e.solution.position.theta),
+                            draught_aft_m: d.aft,
+                            draught_mean_m: d.mean,
+                            draught_fore_m: d.fore,
+                            trim_by_stern_m: d.trim,
+                            gm_m: gm,
+                            residual_range_deg: deg(r.range),
+                            residual_gz_max_m: r.gz_max,
+                            angle_of_residual_gz_max_deg: deg(r.angle_of_gz_max),
+                            residual_gz_max_20_m: r.gz_max_20,
+                            residual_area_20_m_rad: r.area_20,
+                            k: a.k,
+                            s_final: a.survival,
+                        })
+                    }
                     _ => None,
                 },
                 deck_edge_immersed: a.deck_edge_immersed,
@@ -171,10 +179,11 @@ impl DamageOutput {
                 gz_curve: a
                     .points
                     .iter()
-                    .map(|p| DamagedGzRow {
+                    .zip(&a.sinkages)
+                    .map(|(p, &sinkage)| DamagedGzRow {
                         heel_deg: deg(p.heel),
                         gz_m: p.gz_corrected,
-                        sinkage_m: p.solution.position.z,
+                        sinkage_m: sinkage,
                         trim_deg: deg(p.solution.position.theta),
                     })
                     .collect(),

@@ -96,7 +96,9 @@ pub struct StabilityRequest<'a> {
     pub criteria: &'a [Criterion],
 }
 
-/// Draughts at the ends and middle of the hull's length, on the baseline (m).
+/// Draughts at the marks (the perpendiculars, or the hull's ends) and
+/// midway between them, read as a draught mark reads them: along the ship's
+/// vertical from the baseline to the water (m).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Draughts {
     pub aft: f64,
@@ -200,8 +202,14 @@ pub fn kn(gz: f64, kg: f64, heel: f64) -> f64 {
 
 /// Draughts on the datum's baseline at its aft and fore marks (BODY x: the
 /// perpendiculars, or the hull's ends) and midway between them.
+/// The draughts at a floating position: the depth d of the keel point (on
+/// the baseline at the mark's x, on the centreline) below the water, over
+/// cos φ cos θ, the cosine between the ship's vertical and the earth's, so
+/// that the reading is the length of the mark from the keel to the water
+/// (exact for the plane water surface).
 pub fn draughts(datum: &Datum, position: &Position) -> Draughts {
-    let at = |x: f64| depth_of(&Vector3::new(x, 0.0, datum.baseline_z), position);
+    let along_marks = position.phi.cos() * position.theta.cos();
+    let at = |x: f64| depth_of(&Vector3::new(x, 0.0, datum.baseline_z), position) / along_marks;
     let [aft_x, fore_x] = datum.marks;
     let (aft, fore) = (at(aft_x), at(fore_x));
     Draughts {

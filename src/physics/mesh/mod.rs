@@ -25,6 +25,7 @@
 //! assert!((bm_t - b * b / (12.0 * t)).abs() < 1e-9);
 //! ```
 
+mod clip;
 mod datum;
 mod equilibrium;
 mod hull_state;
@@ -64,6 +65,7 @@ fn map_chunks<T: Send>(n: usize, f: impl Fn(usize) -> T + Sync + Send) -> Vec<T>
     }
 }
 
+pub use clip::{HalfSpace, clip_closed, clip_to_convex, convex_region};
 pub use datum::{Datum, hull_datum};
 pub use equilibrium::{Equilibrium, find_equilibrium};
 pub use hull_state::{HullNotice, HullRequest, HullRestoring, HullState, hull_state};

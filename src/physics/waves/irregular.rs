@@ -192,17 +192,22 @@ impl IrregularSea {
     /// on a grid of step 0.15/ω_max ([`harmonic_sums`]), so that the cubic
     /// Hermite interpolation between its points is within (0.15)⁴/384 =
     /// 1.3e-6 of each component's amplitude. Refused beyond
-    /// [`FORCE_RECORD_WORK`] component-samples.
-    pub fn force_record(&self, duration: f64) -> Result<ForceRecord, PhysicsError> {
+    /// [`FORCE_RECORD_WORK`] component-samples, with the `output_samples`
+    /// of the elevation printed beside the motion.
+    pub fn force_record(
+        &self,
+        duration: f64,
+        output_samples: f64,
+    ) -> Result<ForceRecord, PhysicsError> {
         let highest = self.components.iter().map(|c| c.omega).fold(0.0, f64::max);
         let step = RECORD_RESOLUTION / highest;
         let count = (duration / step).ceil() + 2.0;
-        let work = count * self.components.len() as f64;
+        let work = (count + output_samples) * self.components.len() as f64;
         if !(duration.is_finite() && duration > 0.0 && work <= FORCE_RECORD_WORK) {
             return Err(PhysicsError::InvalidValue {
                 what: "length of the sea in time".into(),
                 expected: format!(
-                    "at most {FORCE_RECORD_WORK:.0e} component-samples (components × duration × ω_max/{RECORD_RESOLUTION}): a shorter duration or fewer components"
+                    "at most {FORCE_RECORD_WORK:.0e} component-samples (components × (duration × ω_max/{RECORD_RESOLUTION} + output samples)): a shorter --duration, fewer --components or a longer --output-step"
                 ),
                 got: format!(
                     "{} components up to {highest:.4} rad/s over {duration} s, {work:.3e}",
@@ -279,9 +284,11 @@ impl IrregularSea {
 /// ω_max times the step of a [`ForceRecord`].
 const RECORD_RESOLUTION: f64 = 0.15;
 
-/// Component-samples a force record may take (about a second of sums):
-/// 200 components over three hours take 3e7.
-pub const FORCE_RECORD_WORK: f64 = 1e9;
+/// Component-samples a force record and its elevation may take (two or
+/// three seconds of sums, some 6 ns each on this project's machine: each
+/// sample of the record sums τ and dτ/dt of six DOFs): 200 components over
+/// three hours take 4e7, 1000 sampled every 0.1 s 3.1e8.
+pub const FORCE_RECORD_WORK: f64 = 4e8;
 
 /// The sea's force sampled with its slope on a uniform grid from t = 0.
 #[derive(Debug, Clone, PartialEq)]
@@ -551,7 +558,7 @@ mod tests {
         // The record interpolated between its samples against the direct
         // sum: within 1.3e-6 of Σ|C_k| (the Hermite bound), over an hour
         // (the phasors reseeded every 1024 samples).
-        let record = sea.force_record(3600.0).unwrap();
+        let record = sea.force_record(3600.0, 0.0).unwrap();
         let scale = sea.force_scale()[2];
         for k in 0..2000 {
             let t = 3600.0 * ((k as f64 * 0.618_034) % 1.0);

@@ -51,8 +51,9 @@ pub use dispersion::wave_number;
 pub use excitation::{Excitation, is_port_starboard_symmetric};
 pub use nalgebra::Complex;
 pub use rao::{
-    HeadingExcitation, MotionRaos, RAO_FREQUENCIES, RaoRequest, RaoStudy, heading_excitation,
-    heading_notices, motion_rao, motion_raos, point_motion, rao_study,
+    HeadingExcitation, MotionRaos, RAO_FREQUENCIES, RAO_HEADINGS, RAO_TABLE_WORK, RaoRequest,
+    RaoStudy, heading_excitation, heading_notices, motion_rao, motion_raos, point_motion,
+    rao_study,
 };
 
 /// A complex 6-vector: an amplitude and phase per DOF.

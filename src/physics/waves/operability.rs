@@ -23,7 +23,7 @@
 //! ```
 
 use super::spectrum::{Period, Spectrum};
-use super::statistics::{ResponseStatistics, rao_at, response_statistics};
+use super::statistics::{ResponseGrid, ResponseStatistics, response_statistics};
 use super::{ComplexVector6, Excitation, RaoRequest, point_motion, rao_study};
 use crate::physics::periods::OscillationProblem;
 use crate::physics::{Notice, PhysicsError, WorkBound};
@@ -118,10 +118,11 @@ pub struct SeaStateCell {
     pub probability: f64,
 }
 
-/// Sea states × headings × grid points an operability study may take.
+/// Sea states × headings × limits × grid frequencies an operability study
+/// may take (each two products of a response moment).
 pub const OPERABILITY_WORK: WorkBound = WorkBound {
     most: 200_000_000,
-    each: "a sea state, heading and frequency",
+    each: "a sea state, heading, limit and frequency",
 };
 
 /// What an operability study asks.
@@ -164,43 +165,20 @@ pub struct Operability {
     pub notices: Vec<Notice>,
 }
 
-/// m₀ of a spectrum on 0.005 … 10 rad/s, by the trapezoidal rule on 600
-/// log-spaced frequencies (1.3 % apart: within 1e-4 of the fine uniform
-/// grid's for the peakiest JONSWAP, γ = 20), for the share a sea state's
-/// energy has inside the data's frequencies.
-fn whole_m0(spectrum: &Spectrum, g: f64) -> f64 {
-    let n = 600;
-    let ratio = (10.0f64 / 0.005).ln() / (n - 1) as f64;
-    let omega: Vec<f64> = (0..n).map(|k| 0.005 * (ratio * k as f64).exp()).collect();
-    let density: Vec<f64> = omega.iter().map(|&w| spectrum.density(w, g)).collect();
-    super::spectrum::spectral_moments(&omega, &density)[0]
-}
-
-/// Frequencies of the uniform grid each response spectrum is integrated on.
-const GRID_POINTS: usize = 1000;
-
-/// |H_q(ω)|² on `omega` of each limit's quantity for one heading's RAOs
-/// (rotations in rad).
+/// |H_q(ω)|² on the grid of each limit's quantity for one heading's RAOs
+/// there (rotations in rad).
 fn transfer(
     limits: &[Limit],
     points: &[Vector3<f64>],
-    (table, raos): (&[f64], &[ComplexVector6]),
+    raos: &[ComplexVector6],
     omega: &[f64],
 ) -> Result<Vec<Vec<f64>>, PhysicsError> {
-    let xi: Vec<ComplexVector6> = omega
-        .iter()
-        .map(|&w| {
-            rao_at(table, raos, w).ok_or_else(|| {
-                PhysicsError::NoSolution(format!("ω = {w} rad/s lies outside the RAOs"))
-            })
-        })
-        .collect::<Result<_, _>>()?;
     limits
         .iter()
         .map(|limit| {
             omega
                 .iter()
-                .zip(&xi)
+                .zip(raos)
                 .map(|(&w, xi)| match limit.quantity {
                     Quantity::Dof(d) => Ok(xi[d].norm_sqr()),
                     Quantity::Point { point, order, axis } => {
@@ -219,31 +197,26 @@ fn transfer(
         .collect()
 }
 
-/// A sea state's S(ω) on the uniform grid `omega` times the trapezoidal
-/// weights, and times ω² too: m₀ and m₂ of a response are then dot products
-/// with |H_q|².
+/// A sea state's S(ω) on the grid times Simpson's weights, and times ω²
+/// too: m₀ and m₂ of a response are then dot products with |H_q|².
 fn weighted_density(
     sea: &SeaStateCell,
-    omega: &[f64],
+    grid: &ResponseGrid,
     g: f64,
 ) -> Result<(Vec<f64>, Vec<f64>), PhysicsError> {
     sea.spectrum.check()?;
-    let n = omega.len();
-    let h = (omega[n - 1] - omega[0]) / (n - 1) as f64;
-    let w0: Vec<f64> = omega
+    let w0: Vec<f64> = grid
+        .omega
         .iter()
-        .enumerate()
-        .map(|(k, &w)| {
-            let weight = if k == 0 || k == n - 1 { 0.5 * h } else { h };
-            weight * sea.spectrum.density(w, g)
-        })
+        .zip(&grid.weights)
+        .map(|(&w, weight)| weight * sea.spectrum.density(w, g))
         .collect();
     if !w0.iter().all(|s| s.is_finite()) {
         return Err(PhysicsError::NonFinite(
             "a sea state's spectral density".into(),
         ));
     }
-    let w2 = w0.iter().zip(omega).map(|(s, w)| s * w * w).collect();
+    let w2 = w0.iter().zip(&grid.omega).map(|(s, w)| s * w * w).collect();
     Ok((w0, w2))
 }
 
@@ -276,32 +249,44 @@ fn tally(
     }
 }
 
-/// The operability of `request`: the RAOs at every heading ([`rao_study`]),
-/// interpolated onto 1000 frequencies across the data's, each limit's
-/// |H_q|² there; for each sea state the moments m₀ and m₂ of |H_q|² S
-/// (trapezoidal rule) and their statistics ([`response_statistics`]); a
-/// sea state counts for a heading when every limit holds ([`operable`]).
-/// A warning when sea states holding over 1 % of the probability have over
-/// 1 % of their energy outside the data's frequencies.
+/// The operability of `request`: the RAOs at every heading solved at each
+/// frequency of the [`ResponseGrid`] over the data's ([`rao_study`], A, B
+/// and X interpolated there), each limit's |H_q|² there; for each sea state
+/// the moments m₀ and m₂ of |H_q|² S (Simpson's rule) and their statistics
+/// ([`response_statistics`]); a sea state counts for a heading when every
+/// limit holds ([`operable`]). A warning when sea states holding over 1 %
+/// of the probability have over 1 % of their energy outside the data's
+/// frequencies, or are steeper than breaking.
 pub fn operability(request: &OperabilityRequest) -> Result<Operability, PhysicsError> {
-    let study = rao_study(&RaoRequest {
-        problem: request.problem,
-        excitation: request.excitation,
-        headings: request.headings,
-        omegas: None,
-    })?;
-    let work = request.seas.len() * study.raos.headings.len() * GRID_POINTS;
-    if work > OPERABILITY_WORK.most {
+    let grid = ResponseGrid::over_data(request.problem, request.excitation)?;
+    let headings = match request.headings {
+        Some(h) => h.len(),
+        None => {
+            let completed = if super::is_port_starboard_symmetric(request.problem) {
+                request.excitation.mirrored()
+            } else {
+                request.excitation.clone()
+            };
+            completed.headings.len()
+        }
+    };
+    // Each sea state's whole energy on the coarse grid, then two products
+    // a heading and limit.
+    let work = (request.seas.len().max(1) as u128)
+        * ((headings as u128) * (grid.omega.len() as u128) * (request.limits.len().max(1) as u128)
+            + super::spectrum::COARSE_POINTS as u128);
+    if work > OPERABILITY_WORK.most as u128 {
         return Err(PhysicsError::InvalidValue {
             what: "operability study".into(),
             expected: format!(
-                "at most {} sea states × headings × {GRID_POINTS} frequencies",
-                OPERABILITY_WORK.most
+                "at most {} sea states × headings × limits × {} frequencies: fewer --limit, --heading or cells in the scatter diagram",
+                OPERABILITY_WORK.most,
+                grid.omega.len()
             ),
             got: format!(
-                "{} sea states and {} headings",
+                "{} sea states, {headings} headings and {} limits",
                 request.seas.len(),
-                study.raos.headings.len()
+                request.limits.len()
             ),
         });
     }
@@ -313,21 +298,17 @@ pub fn operability(request: &OperabilityRequest) -> Result<Operability, PhysicsE
             got: format!("{total}"),
         });
     }
-    let table = &study.raos.omega;
-    if table.len() < 2 {
-        return Err(PhysicsError::NoSolution(
-            "the RAOs have one frequency: no spectrum can be integrated over them".into(),
-        ));
-    }
-    let (lo, hi) = (table[0], table[table.len() - 1]);
-    let omega: Vec<f64> = (0..GRID_POINTS)
-        .map(|k| lo + (hi - lo) * k as f64 / (GRID_POINTS - 1) as f64)
-        .collect();
+    let study = rao_study(&RaoRequest {
+        problem: request.problem,
+        excitation: request.excitation,
+        headings: request.headings,
+        omegas: Some(&grid.omega),
+    })?;
     let transfers = study
         .raos
         .motion
         .iter()
-        .map(|raos| transfer(request.limits, request.points, (table, raos), &omega))
+        .map(|raos| transfer(request.limits, request.points, raos, &grid.omega))
         .collect::<Result<Vec<_>, _>>()?;
     let mut headings: Vec<HeadingOperability> = study
         .raos
@@ -339,12 +320,16 @@ pub fn operability(request: &OperabilityRequest) -> Result<Operability, PhysicsE
             excluded: vec![0.0; request.limits.len()],
         })
         .collect();
-    let mut short = 0.0;
+    let (mut short, mut steep) = (0.0, 0.0);
     for sea in request.seas.iter().filter(|c| c.probability > 0.0) {
-        let (w0, w2) = weighted_density(sea, &omega, request.g)?;
+        let (w0, w2) = weighted_density(sea, &grid, request.g)?;
         let inside: f64 = w0.iter().sum();
-        if inside < 0.99 * whole_m0(&sea.spectrum, request.g) {
+        let whole = super::spectrum::coarse_energy_distribution(&sea.spectrum, request.g);
+        if inside < 0.99 * whole.total {
             short += sea.probability;
+        }
+        if whole.steepness(request.g) > super::spectrum::BREAKING_STEEPNESS {
+            steep += sea.probability;
         }
         let share = sea.probability / total;
         for (result, transfer) in headings.iter_mut().zip(&transfers) {
@@ -356,10 +341,17 @@ pub fn operability(request: &OperabilityRequest) -> Result<Operability, PhysicsE
         study.mirrored,
         !study.interpolated.is_empty(),
     ));
+    let (lo, hi) = (grid.omega[0], grid.omega[grid.omega.len() - 1]);
     if short / total > 0.01 {
         notices.push(Notice::Warning(format!(
             "sea states holding {:.1} % of the probability have over 1 % of their energy outside the data's frequencies ({lo:.4} to {hi:.4} rad/s): their motions are underestimated",
             100.0 * short / total
+        )));
+    }
+    if steep > 0.0 {
+        notices.push(Notice::Warning(format!(
+            "sea states holding {:.1} % of the probability are steeper than breaking (H_s/λ_p above 1/7): check the scatter diagram's heights and periods",
+            100.0 * steep / total
         )));
     }
     Ok(Operability {
@@ -369,30 +361,4 @@ pub fn operability(request: &OperabilityRequest) -> Result<Operability, PhysicsE
         interpolated: study.interpolated,
         notices,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_log_grid_m0_is_the_fine_uniform_grids() {
-        // 600 log-spaced frequencies against the 9996 uniform ones of
-        // [`super::super::spectrum::energy_distribution`].
-        for tp in [4.0, 10.0, 20.0] {
-            for gamma in [1.0, 3.3, 20.0] {
-                let s = Spectrum::Jonswap {
-                    hs: 3.0,
-                    tp,
-                    gamma: Some(gamma),
-                };
-                let fine = super::super::spectrum::energy_distribution(&s, 9.81).total;
-                let coarse = whole_m0(&s, 9.81);
-                assert!(
-                    (coarse / fine - 1.0).abs() < 1e-4,
-                    "Tp {tp}, γ {gamma}: {coarse} {fine}"
-                );
-            }
-        }
-    }
 }

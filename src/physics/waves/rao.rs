@@ -81,6 +81,19 @@ pub const RAO_FREQUENCIES: crate::physics::WorkBound = crate::physics::WorkBound
     each: "a frequency of RAOs",
 };
 
+/// Headings × frequencies a RAO table may take: each a complex 6 × 6 solve
+/// and a row of the table printed.
+pub const RAO_TABLE_WORK: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 1_000_000,
+    each: "a heading at a frequency",
+};
+
+/// Headings a RAO table may be asked for (a degree apart round the circle).
+pub const RAO_HEADINGS: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 360,
+    each: "a heading",
+};
+
 /// What a RAO table is asked for: the headings (rad, in [0, 2π)) or all the
 /// data's, and the frequencies (rad/s) or all the data's.
 #[derive(Debug, Clone, PartialEq)]
@@ -260,7 +273,24 @@ fn at_heading(
 /// interpolated there ([`Excitation::at_frequencies`]) and A(ω), B(ω) as the
 /// problem interpolates them.
 pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
-    let (common, notices) = on_common_frequencies(request.problem, request.excitation)?;
+    let (common, mut notices) = on_common_frequencies(request.problem, request.excitation)?;
+    let headings = request
+        .headings
+        .map_or(2 * request.excitation.headings.len(), <[f64]>::len);
+    let frequencies = request.omegas.map_or(common.omega.len(), <[f64]>::len);
+    if headings * frequencies > RAO_TABLE_WORK.most {
+        return Err(PhysicsError::InvalidValue {
+            what: "RAO table".into(),
+            expected: format!(
+                "at most {} headings × frequencies (each {}): fewer --heading or --omegas",
+                RAO_TABLE_WORK.most, RAO_TABLE_WORK.each
+            ),
+            got: format!("{headings} headings × {frequencies} frequencies"),
+        });
+    }
+    notices.extend(crate::physics::restoring::negative_restoring_warning(
+        &request.problem.restoring,
+    ));
     let excitation = completed(request.problem, &common);
     let original = &request.excitation.headings;
     let mut interpolated = Vec::new();

@@ -14,7 +14,7 @@
 //! assert!((sea.peak_period - 10.0).abs() < 0.01);
 //! ```
 
-use crate::physics::PhysicsError;
+use crate::physics::{Notice, PhysicsError};
 
 /// A sea state as a spectrum family and its parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -87,29 +87,50 @@ pub fn dnv_gamma(hs: f64, tp: f64) -> f64 {
     }
 }
 
+/// The ranges a sea's parameters are taken in: wide enough for a model
+/// basin's waves (a 0.1 m, 0.5 s sea) and the worst storms (Hs 30 m), narrow
+/// enough that no density underflows or overflows.
+pub const WAVE_HEIGHT_RANGE: (f64, f64) = (1e-4, 100.0);
+/// s.
+pub const WAVE_PERIOD_RANGE: (f64, f64) = (0.05, 100.0);
+/// m/s.
+pub const WIND_SPEED_RANGE: (f64, f64) = (0.1, 100.0);
+/// m.
+pub const FETCH_RANGE: (f64, f64) = (1.0, 1e7);
+
 impl Spectrum {
-    /// Every parameter finite and positive (γ ≥ 1), else an error naming it.
+    /// Every parameter within its range ([`WAVE_HEIGHT_RANGE`], …; A and B
+    /// positive and finite, 1 ≤ γ ≤ 20), else an error naming it.
     pub fn check(&self) -> Result<(), PhysicsError> {
-        let positive = |what: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
+        let within = |what: &str, v: f64, (lo, hi): (f64, f64), unit: &str| {
+            if v.is_finite() && (lo..=hi).contains(&v) {
                 Ok(())
             } else {
                 Err(PhysicsError::InvalidValue {
                     what: what.into(),
-                    expected: "a positive, finite number".into(),
+                    expected: format!("{lo} to {hi} {unit}"),
                     got: format!("{v}"),
                 })
             }
         };
+        let positive = |what: &str, v: f64| within(what, v, (f64::MIN_POSITIVE, 1e30), "");
+        let hs = |v: f64| within("Hs", v, WAVE_HEIGHT_RANGE, "m");
+        let period = |what: &str, v: f64| within(what, v, WAVE_PERIOD_RANGE, "s");
+        let wind = |v: f64| within("wind speed", v, WIND_SPEED_RANGE, "m/s");
         match *self {
             Spectrum::TwoParameter { a, b } => positive("A", a).and(positive("B", b)),
-            Spectrum::PiersonMoskowitz { wind_speed } => positive("wind speed", wind_speed),
-            Spectrum::ModifiedPm { hs, period } => {
-                positive("Hs", hs).and(positive("the period", modal_period(period)))
+            Spectrum::PiersonMoskowitz { wind_speed } => wind(wind_speed),
+            Spectrum::ModifiedPm { hs: h, period: p } => {
+                let (name, t) = match p {
+                    Period::Modal(t) => ("T0", t),
+                    Period::Mean(t) => ("T1", t),
+                    Period::ZeroCrossing(t) => ("Tz", t),
+                };
+                hs(h).and(period(name, t))
             }
-            Spectrum::Jonswap { hs, tp, gamma } => {
-                positive("Hs", hs)?;
-                positive("Tp", tp)?;
+            Spectrum::Jonswap { hs: h, tp, gamma } => {
+                hs(h)?;
+                period("Tp", tp)?;
                 match gamma {
                     Some(g) if !(g.is_finite() && (1.0..=20.0).contains(&g)) => {
                         Err(PhysicsError::InvalidValue {
@@ -122,9 +143,9 @@ impl Spectrum {
                 }
             }
             Spectrum::JonswapFetch { wind_speed, fetch } => {
-                positive("wind speed", wind_speed).and(positive("fetch", fetch))
+                wind(wind_speed).and(within("fetch", fetch, FETCH_RANGE, "m"))
             }
-            Spectrum::Torsethaugen { hs, tp } => positive("Hs", hs).and(positive("Tp", tp)),
+            Spectrum::Torsethaugen { hs: h, tp } => hs(h).and(period("Tp", tp)),
         }
     }
 
@@ -187,30 +208,59 @@ pub fn spectral_moments(omega: &[f64], density: &[f64]) -> [f64; 4] {
     m
 }
 
-/// How a spectrum's energy spreads over frequency: its cumulative m₀ on
-/// 0.005 … 10 rad/s in steps of 0.001 rad/s (the trapezoidal rule), the
-/// range every sea of ships and offshore structures lies in.
+/// How a spectrum's energy spreads over frequency: its cumulative m₀ and m₂
+/// on 4001 log-spaced frequencies from 10⁻³ to 10³ rad/s (0.35 % apart, the
+/// trapezoidal rule), a range that holds every sea from a model basin's to
+/// the longest swell.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EnergyDistribution {
     omega: Vec<f64>,
-    /// ∫ S from 0.005 rad/s to omega[k].
+    /// ∫ S from the grid's start to omega[k].
     cumulative: Vec<f64>,
-    /// m₀ over the whole grid.
+    /// ∫ ω² S from the grid's start to omega[k].
+    cumulative_m2: Vec<f64>,
+    /// m₀ over the whole grid: the spectrum's own, for every family here.
     pub total: f64,
+    /// m₂ over the whole grid.
+    pub total_m2: f64,
     /// The frequency of the largest sample (rad/s).
     pub peak: f64,
 }
 
+/// Points of the log-spaced grid of [`EnergyDistribution`].
+const WHOLE_POINTS: usize = 4001;
+
+/// Points of [`coarse_energy_distribution`]'s grid (2.3 % apart).
+pub const COARSE_POINTS: usize = 601;
+
 /// The [`EnergyDistribution`] of `spectrum`.
 pub fn energy_distribution(spectrum: &Spectrum, g: f64) -> EnergyDistribution {
-    let omega: Vec<f64> = (0..=9_995).map(|k| 0.005 + k as f64 * 1e-3).collect();
+    distribution_on(spectrum, g, WHOLE_POINTS)
+}
+
+/// The [`EnergyDistribution`] of `spectrum` on 601 log-spaced frequencies:
+/// m₀ within 3·10⁻⁴ of [`energy_distribution`]'s for the peakiest JONSWAP
+/// (γ = 20), for judging the many sea states of a scatter diagram.
+pub fn coarse_energy_distribution(spectrum: &Spectrum, g: f64) -> EnergyDistribution {
+    distribution_on(spectrum, g, COARSE_POINTS)
+}
+
+fn distribution_on(spectrum: &Spectrum, g: f64, points: usize) -> EnergyDistribution {
+    let (lo, hi) = (1e-3f64, 1e3f64);
+    let ratio = (hi / lo).ln() / (points - 1) as f64;
+    let omega: Vec<f64> = (0..points).map(|k| lo * (ratio * k as f64).exp()).collect();
     let density: Vec<f64> = omega.iter().map(|&w| spectrum.density(w, g)).collect();
     let mut cumulative = Vec::with_capacity(omega.len());
-    let mut sum = 0.0;
+    let mut cumulative_m2 = Vec::with_capacity(omega.len());
+    let (mut sum, mut sum_m2) = (0.0, 0.0);
     cumulative.push(0.0);
+    cumulative_m2.push(0.0);
     for k in 1..omega.len() {
-        sum += 0.5 * (omega[k] - omega[k - 1]) * (density[k - 1] + density[k]);
+        let (w0, w1) = (omega[k - 1], omega[k]);
+        sum += 0.5 * (w1 - w0) * (density[k - 1] + density[k]);
+        sum_m2 += 0.5 * (w1 - w0) * (w0 * w0 * density[k - 1] + w1 * w1 * density[k]);
         cumulative.push(sum);
+        cumulative_m2.push(sum_m2);
     }
     let peak = density
         .iter()
@@ -220,27 +270,39 @@ pub fn energy_distribution(spectrum: &Spectrum, g: f64) -> EnergyDistribution {
     EnergyDistribution {
         omega,
         cumulative,
+        cumulative_m2,
         total: sum,
+        total_m2: sum_m2,
         peak,
     }
 }
 
+/// The frequency below which the share `p` of the last value of
+/// `cumulative` lies (linear between grid points).
+fn quantile_of(omega: &[f64], cumulative: &[f64], p: f64) -> f64 {
+    let total = cumulative[cumulative.len() - 1];
+    let target = p.clamp(0.0, 1.0) * total;
+    let k = cumulative
+        .partition_point(|&c| c < target)
+        .clamp(1, omega.len() - 1);
+    let (c0, c1) = (cumulative[k - 1], cumulative[k]);
+    let t = if c1 > c0 {
+        (target - c0) / (c1 - c0)
+    } else {
+        0.0
+    };
+    omega[k - 1] + t * (omega[k] - omega[k - 1])
+}
+
 impl EnergyDistribution {
-    /// The frequency below which the share `p` of m₀ lies (linear between
-    /// grid points).
+    /// The frequency below which the share `p` of m₀ lies.
     pub fn quantile(&self, p: f64) -> f64 {
-        let target = p.clamp(0.0, 1.0) * self.total;
-        let k = self
-            .cumulative
-            .partition_point(|&c| c < target)
-            .clamp(1, self.omega.len() - 1);
-        let (c0, c1) = (self.cumulative[k - 1], self.cumulative[k]);
-        let t = if c1 > c0 {
-            (target - c0) / (c1 - c0)
-        } else {
-            0.0
-        };
-        self.omega[k - 1] + t * (self.omega[k] - self.omega[k - 1])
+        quantile_of(&self.omega, &self.cumulative, p)
+    }
+
+    /// The frequency below which the share `p` of m₂ lies.
+    pub fn quantile_m2(&self, p: f64) -> f64 {
+        quantile_of(&self.omega, &self.cumulative_m2, p)
     }
 
     /// The share of m₀ between `lo` and `hi` (rad/s).
@@ -252,11 +314,88 @@ impl EnergyDistribution {
             self.cumulative[k - 1] + t * (self.cumulative[k] - self.cumulative[k - 1])
         };
         if self.total > 0.0 {
-            (below(hi) - below(lo)) / self.total
+            ((below(hi) - below(lo)) / self.total).clamp(0.0, 1.0)
         } else {
             0.0
         }
     }
+
+    /// H_s/λ_p of the sea: 4√m₀ over the deep-water length g T_p²/(2π) of
+    /// the peak's waves. Above 1/7 waves break (Michell 1893's limit of a
+    /// regular wave's steepness, which no sea state exceeds).
+    pub fn steepness(&self, g: f64) -> f64 {
+        let tp = 2.0 * std::f64::consts::PI / self.peak;
+        4.0 * self.total.sqrt() / (g * tp * tp / (2.0 * std::f64::consts::PI))
+    }
+}
+
+/// The steepest sea there is: H_s/λ_p = 1/7 (see
+/// [`EnergyDistribution::steepness`]).
+pub const BREAKING_STEEPNESS: f64 = 1.0 / 7.0;
+
+/// The warning for a sea steeper than breaking, if it is.
+pub fn steepness_warning(spread: &EnergyDistribution, g: f64) -> Option<Notice> {
+    let steepness = spread.steepness(g);
+    (steepness > BREAKING_STEEPNESS).then(|| {
+        Notice::Warning(format!(
+            "the sea is steeper than breaking: H_s/λ_p = {steepness:.3} above 1/7 (H_s {:.3} m, T_p {:.3} s): no sea state is that steep; check the height and the period",
+            4.0 * spread.total.sqrt(),
+            2.0 * std::f64::consts::PI / spread.peak
+        ))
+    })
+}
+
+/// Shares of m₀ and m₂ a default grid may leave out: all but 10⁻⁴ of m₀, and
+/// of m₂ (whose ω⁻³ tail converges slowly) all but 2·10⁻³, so that T_z
+/// is within 0.1 % of the spectrum's own.
+const GRID_M0_LEFT: f64 = 1e-4;
+const GRID_M2_LEFT: f64 = 2e-3;
+
+/// Points a default grid has at most.
+const GRID_MOST: usize = 5_000;
+
+/// The frequency grid a spectrum is tabulated on when none is given:
+/// uniform, from a multiple of its step, holding all but 10⁻⁴ of m₀ and
+/// 2·10⁻³ of m₂ (to 40 peak frequencies at most), its step a round number (1, 2 or 5 × 10ᵏ rad/s) of at most
+/// 2 % of the peak frequency (four samples across JONSWAP's narrowest peak,
+/// σ = 0.07) and at most 1/300 of the range.
+pub fn default_grid(spectrum: &Spectrum, g: f64) -> Vec<f64> {
+    let spread = energy_distribution(spectrum, g);
+    let lo = spread.quantile(0.5 * GRID_M0_LEFT);
+    // A tail slower than ω⁻⁵ (Torsethaugen's swell) would take m₂'s share
+    // far out: 40 peak frequencies at most for it.
+    let hi = spread.quantile(1.0 - 0.5 * GRID_M0_LEFT).max(
+        spread
+            .quantile_m2(1.0 - GRID_M2_LEFT)
+            .min(40.0 * spread.peak),
+    );
+    let mut step = round_step((0.02 * spread.peak).min((hi - lo) / 300.0));
+    while ((hi - lo) / step) as usize + 2 > GRID_MOST {
+        step = round_step(step * 2.5);
+    }
+    let first = (lo / step).floor().max(1.0);
+    let last = (hi / step).ceil().max(first + 1.0);
+    // k × 0.01 is 15.780000000000001 at k = 1578; k/100 is 15.78.
+    let per_unit = (1.0 / step).round();
+    (first as usize..=last as usize)
+        .map(|k| {
+            if step < 1.0 {
+                k as f64 / per_unit
+            } else {
+                k as f64 * step
+            }
+        })
+        .collect()
+}
+
+/// The largest of 1, 2 and 5 × 10ᵏ not above `x` (> 0).
+fn round_step(x: f64) -> f64 {
+    let decade = 10f64.powf(x.log10().floor());
+    [5.0, 2.0, 1.0]
+        .into_iter()
+        .map(|m| m * decade)
+        .find(|&s| s <= x * (1.0 + 1e-12))
+        .unwrap_or(decade)
 }
 
 /// Frequencies of a spectrum table: each one evaluation of a closed form.
@@ -280,6 +419,11 @@ pub struct SeaState {
     pub zero_crossing_period: f64,
     /// T_p = 2π/ω at the largest sample (s).
     pub peak_period: f64,
+    /// The share of the spectrum's own m₀ ([`energy_distribution`]) the grid
+    /// holds.
+    pub grid_share: f64,
+    /// A grid that misses over 1 % of m₀; a sea steeper than breaking.
+    pub notices: Vec<Notice>,
 }
 
 /// `spectrum` on `omega` (increasing, positive): densities, moments and the
@@ -314,7 +458,25 @@ pub fn sea_state(spectrum: &Spectrum, omega: &[f64], g: f64) -> Result<SeaState,
         .max_by(|a, b| a.1.total_cmp(b.1))
         .map_or(0, |p| p.0);
     let turn = 2.0 * std::f64::consts::PI;
+    let spread = energy_distribution(spectrum, g);
+    let grid_share = if spread.total > 0.0 {
+        m0 / spread.total
+    } else {
+        1.0
+    };
+    let mut notices = Vec::new();
+    if grid_share < 0.99 {
+        notices.push(Notice::Warning(format!(
+            "the frequencies ({:.4} to {:.4} rad/s) hold {:.2} % of the spectrum's m0: the moments, Hs and periods miss the rest; widen the grid or leave it to hydro",
+            omega[0],
+            omega[omega.len() - 1],
+            100.0 * grid_share
+        )));
+    }
+    notices.extend(steepness_warning(&spread, g));
     Ok(SeaState {
+        grid_share,
+        notices,
         hs: 4.0 * m0.sqrt(),
         mean_period: turn * m0 / m1,
         zero_crossing_period: turn * (m0 / m2).sqrt(),
@@ -444,6 +606,136 @@ mod tests {
         let w0 = 2.0 * PI * 3.5 * (g / u) * x.powf(-0.33);
         let (below, above) = (s.density(w0 * 0.999, g), s.density(w0 * 1.001, g));
         assert!(s.density(w0, g) > below && s.density(w0, g) > above);
+    }
+
+    #[test]
+    fn the_coarse_distribution_holds_m0_within_3e_4_of_the_fine_one() {
+        for tp in [2.0, 4.0, 10.0, 20.0] {
+            for gamma in [1.0, 3.3, 20.0] {
+                let s = Spectrum::Jonswap {
+                    hs: 3.0,
+                    tp,
+                    gamma: Some(gamma),
+                };
+                let fine = energy_distribution(&s, 9.81).total;
+                let coarse = coarse_energy_distribution(&s, 9.81).total;
+                assert!(
+                    (coarse / fine - 1.0).abs() < 3e-4,
+                    "Tp {tp}, γ {gamma}: {coarse} {fine}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_whole_distribution_holds_the_closed_form_m0() {
+        // A ω⁻⁵ exp(−B ω⁻⁴) integrates to A/(4B) on (0, ∞); the log grid's
+        // ends (10⁻³, 10³ rad/s) leave out (A/4)/10¹² of it.
+        for (a, b) in [(0.78, 3.1), (8.1e-3 * 9.81 * 9.81, 0.5), (1e-3, 1e-4)] {
+            let s = Spectrum::TwoParameter { a, b };
+            let total = energy_distribution(&s, 9.81).total;
+            assert!(
+                (total / (a / (4.0 * b)) - 1.0).abs() < 1e-5,
+                "{a} {b}: {total}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_default_grid_holds_all_but_1e_4_of_m0_for_every_family() {
+        let seas = [
+            Spectrum::Jonswap {
+                hs: 4.0,
+                tp: 0.6,
+                gamma: None,
+            },
+            Spectrum::Jonswap {
+                hs: 4.0,
+                tp: 10.0,
+                gamma: Some(20.0),
+            },
+            Spectrum::ModifiedPm {
+                hs: 3.0,
+                period: Period::ZeroCrossing(7.0),
+            },
+            Spectrum::PiersonMoskowitz { wind_speed: 15.0 },
+            Spectrum::JonswapFetch {
+                wind_speed: 20.0,
+                fetch: 1e5,
+            },
+            Spectrum::Torsethaugen { hs: 4.0, tp: 12.0 },
+            Spectrum::Torsethaugen { hs: 4.0, tp: 6.0 },
+            Spectrum::TwoParameter { a: 0.78, b: 3.1 },
+        ];
+        for s in seas {
+            let grid = default_grid(&s, 9.81);
+            assert!(
+                grid.len() >= 100 && grid.len() <= GRID_MOST,
+                "{s:?}: {}",
+                grid.len()
+            );
+            let sea = sea_state(&s, &grid, 9.81).unwrap();
+            assert!(sea.grid_share > 1.0 - 2e-4, "{s:?}: {}", sea.grid_share);
+        }
+        // Tz of a modified PM sea within 0.1 % of the one asked for.
+        let s = Spectrum::ModifiedPm {
+            hs: 3.0,
+            period: Period::ZeroCrossing(7.0),
+        };
+        let sea = sea_state(&s, &default_grid(&s, 9.81), 9.81).unwrap();
+        assert!(
+            (sea.zero_crossing_period / 7.0 - 1.0).abs() < 1e-3,
+            "{}",
+            sea.zero_crossing_period
+        );
+    }
+
+    #[test]
+    fn a_sea_steeper_than_breaking_is_a_warning() {
+        // Hs 4 m, Tp 0.6 s: λp = g Tp²/2π = 0.56 m, Hs/λp = 7.1.
+        let steep = Spectrum::Jonswap {
+            hs: 4.0,
+            tp: 0.6,
+            gamma: None,
+        };
+        let sea = sea_state(&steep, &default_grid(&steep, 9.81), 9.81).unwrap();
+        assert!(
+            sea.notices
+                .iter()
+                .any(|n| matches!(n, Notice::Warning(w) if w.contains("steeper than breaking")))
+        );
+        let spread = energy_distribution(&steep, 9.81);
+        let lambda = 9.81 * 0.6f64.powi(2) / (2.0 * PI);
+        assert!((spread.steepness(9.81) / (4.0 / lambda) - 1.0).abs() < 0.01);
+        // Hs 4 m, Tp 10 s: λp = 156 m, Hs/λp = 0.026: nothing said.
+        let ordinary = Spectrum::Jonswap {
+            hs: 4.0,
+            tp: 10.0,
+            gamma: None,
+        };
+        let sea = sea_state(&ordinary, &default_grid(&ordinary, 9.81), 9.81).unwrap();
+        assert!(sea.notices.is_empty(), "{:?}", sea.notices);
+    }
+
+    #[test]
+    fn a_grid_that_misses_over_1_percent_of_m0_says_how_much() {
+        let s = Spectrum::Jonswap {
+            hs: 4.0,
+            tp: 10.0,
+            gamma: None,
+        };
+        let omega: Vec<f64> = (2..=100).map(|k| k as f64 * 0.01).collect();
+        let sea = sea_state(&s, &omega, 9.81).unwrap();
+        let whole = energy_distribution(&s, 9.81).total;
+        assert!((sea.grid_share - sea.moments[0] / whole).abs() < 1e-12);
+        let said = format!("{:.2} %", 100.0 * sea.grid_share);
+        assert!(
+            sea.notices
+                .iter()
+                .any(|n| matches!(n, Notice::Warning(w) if w.contains(&said))),
+            "{:?}",
+            sea.notices
+        );
     }
 
     #[test]

@@ -19,7 +19,7 @@
 //! ```
 
 use super::ComplexVector6;
-use super::spectrum::{Spectrum, spectral_moments};
+use super::spectrum::Spectrum;
 use crate::physics::PhysicsError;
 use nalgebra::Complex;
 
@@ -81,43 +81,120 @@ pub fn response_statistics(m0: f64, m2: f64, m4: f64, duration: f64) -> Response
     }
 }
 
-/// Frequencies the response spectra are integrated on: each a RAO
-/// interpolation and six products.
-pub const RESPONSE_SPECTRUM_POINTS: crate::physics::WorkBound = crate::physics::WorkBound {
-    most: 1_000_000,
-    each: "a response spectrum value",
-};
+/// The frequencies every response spectrum of `motions` and `operability`
+/// is integrated on, and their weights: Simpson's rule on each interval
+/// between the data's frequencies (of A and B, and of X), uniform in each
+/// with an even number of steps. A, B and X are linear in ω between the
+/// data's frequencies, so the response is smooth inside each interval and
+/// kinked at their ends: taking the data's frequencies as nodes keeps
+/// Simpson's fourth order (one uniform grid across them is second order
+/// at every kink). The RAOs are solved at each frequency, A, B and X
+/// interpolated there as `rao --omegas` does.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResponseGrid {
+    pub omega: Vec<f64>,
+    /// ∫ f dω ≈ Σ weights[k] f(omega[k]).
+    pub weights: Vec<f64>,
+}
 
-/// The six response spectra |ξ_i(ω)|² S(ω) on `omega` (inside the RAO
-/// table), and the statistics of each over `duration` s. Rotations in rad.
-pub fn response_spectra(
-    spectrum: &Spectrum,
-    g: f64,
-    (omega_table, raos): (&[f64], &[ComplexVector6]),
-    omega: &[f64],
-    duration: f64,
-) -> Result<(Vec<[f64; 6]>, [ResponseStatistics; 6]), PhysicsError> {
-    spectrum.check()?;
-    let values = omega
-        .iter()
-        .map(|&w| {
-            let xi = rao_at(omega_table, raos, w).ok_or_else(|| {
-                PhysicsError::NoSolution(format!(
-                    "ω = {w} rad/s lies outside the RAOs' frequencies ({} to {} rad/s)",
-                    omega_table.first().copied().unwrap_or(f64::NAN),
-                    omega_table.last().copied().unwrap_or(f64::NAN)
-                ))
-            })?;
-            let s = spectrum.density(w, g);
-            Ok(std::array::from_fn(|i| xi[i].norm_sqr() * s))
-        })
-        .collect::<Result<Vec<[f64; 6]>, PhysicsError>>()?;
-    let stats = std::array::from_fn(|i| {
-        let column: Vec<f64> = values.iter().map(|v| v[i]).collect();
-        let [m0, _, m2, m4] = spectral_moments(omega, &column);
+/// About how many frequencies the [`ResponseGrid`] spreads over the data's
+/// range (each interval takes at least two steps).
+pub const RESPONSE_GRID_POINTS: usize = 1000;
+
+impl ResponseGrid {
+    /// `points` (odd, at least 3) uniform frequencies from `lo` to `hi`,
+    /// with Simpson's weights h/3 (1, 4, 2, 4, …, 4, 1).
+    pub fn uniform(lo: f64, hi: f64, points: usize) -> ResponseGrid {
+        let mut grid = ResponseGrid {
+            omega: vec![lo],
+            weights: vec![0.0],
+        };
+        grid.extend_to(hi, (points.max(3) - 1).div_ceil(2) * 2);
+        grid
+    }
+
+    /// Simpson's rule over `nodes` (increasing): each interval between two
+    /// of them in an even number of uniform steps, about `points` in all.
+    pub fn over_nodes(nodes: &[f64], points: usize) -> ResponseGrid {
+        let (lo, hi) = (nodes[0], nodes[nodes.len() - 1]);
+        let target = (hi - lo) / points.max(2) as f64;
+        let mut grid = ResponseGrid {
+            omega: vec![lo],
+            weights: vec![0.0],
+        };
+        for pair in nodes.windows(2) {
+            let steps = ((pair[1] - pair[0]) / (2.0 * target)).ceil().max(1.0) as usize * 2;
+            grid.extend_to(pair[1], steps);
+        }
+        grid
+    }
+
+    /// Adds Simpson's rule from the last frequency to `end` in `steps`
+    /// (even) uniform steps.
+    fn extend_to(&mut self, end: f64, steps: usize) {
+        let start = self.omega[self.omega.len() - 1];
+        let h = (end - start) / steps as f64;
+        let last = self.weights.len() - 1;
+        self.weights[last] += h / 3.0;
+        for k in 1..=steps {
+            self.omega.push(if k == steps {
+                end
+            } else {
+                start + h * k as f64
+            });
+            let factor = if k == steps {
+                1.0
+            } else if k % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            self.weights.push(factor * h / 3.0);
+        }
+    }
+
+    /// The grid over the frequencies where A, B and X are all known
+    /// ([`super::on_common_frequencies`]), its nodes the data's frequencies
+    /// there (the excitation's, and A and B's table).
+    pub fn over_data(
+        problem: &crate::physics::periods::OscillationProblem,
+        excitation: &super::Excitation,
+    ) -> Result<ResponseGrid, PhysicsError> {
+        let (common, _) = super::rao::on_common_frequencies(problem, excitation)?;
+        let (lo, hi) = (common.omega[0], common.omega[common.omega.len() - 1]);
+        if common.omega.len() < 2 || hi <= lo {
+            return Err(PhysicsError::NoSolution(
+                "the RAOs have one frequency: no spectrum can be integrated over them".into(),
+            ));
+        }
+        let mut nodes = common.omega.clone();
+        if let crate::physics::added_mass::AddedMass::Table(table) = &problem.added_mass {
+            nodes.extend(table.omega.iter().filter(|&&w| w > lo && w < hi));
+        }
+        nodes.sort_by(f64::total_cmp);
+        // Nodes closer than 1e-9 of the range are one.
+        nodes.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * (hi - lo));
+        Ok(ResponseGrid::over_nodes(&nodes, RESPONSE_GRID_POINTS))
+    }
+
+    /// m₀, m₁, m₂, m₄ of a spectrum sampled on the grid (Simpson's rule).
+    pub fn moments(&self, density: &[f64]) -> [f64; 4] {
+        let mut m = [0.0; 4];
+        for ((&w, &weight), &s) in self.omega.iter().zip(&self.weights).zip(density) {
+            let ws = weight * s;
+            m[0] += ws;
+            m[1] += ws * w;
+            m[2] += ws * w * w;
+            m[3] += ws * w.powi(4);
+        }
+        m
+    }
+
+    /// The statistics over `duration` s of a response spectrum on the grid.
+    pub fn statistics(&self, density: &[f64], duration: f64) -> ResponseStatistics {
+        let [m0, _, m2, m4] = self.moments(density);
         response_statistics(m0, m2, m4, duration)
-    });
-    Ok((values, stats))
+    }
 }
 
 /// What `hydro motions` asks: a vessel's problem and excitation, one
@@ -155,7 +232,7 @@ pub struct PointStatistics {
 /// The motions in a sea state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Motions {
-    /// The integration grid: uniform over the RAOs' frequencies.
+    /// The integration grid ([`ResponseGrid`]).
     pub omega: Vec<f64>,
     /// S(ω) of the waves on the grid.
     pub wave: Vec<f64>,
@@ -176,9 +253,6 @@ pub struct Motions {
     pub notices: Vec<crate::physics::Notice>,
 }
 
-/// Points of the uniform grid the response spectra are integrated on.
-const GRID_POINTS: usize = 4000;
-
 /// The mean heading's directions and their weights: the heading alone, or
 /// spread by cos-2s of exponent `s` ([`super::spreading::cos_2s`]).
 fn directions(heading: f64, spreading: Option<f64>) -> Result<Vec<(f64, f64)>, PhysicsError> {
@@ -192,69 +266,56 @@ fn directions(heading: f64, spreading: Option<f64>) -> Result<Vec<(f64, f64)>, P
     })
 }
 
-/// The RAOs of each direction on the uniform grid the spectra are
-/// integrated on, the wave spectrum there, and each direction's weight.
-struct SpreadGrid {
-    omega: Vec<f64>,
+/// The warning for a duration that holds fewer than one zero up-crossing of
+/// a DOF that moves (its most probable maximum is then not defined).
+fn short_duration_notice(
+    statistics: &[ResponseStatistics; 6],
+    duration: f64,
+) -> Option<crate::physics::Notice> {
+    use crate::physics::periods::DOF_NAMES;
+    let short: Vec<String> = statistics
+        .iter()
+        .zip(DOF_NAMES)
+        .filter(|(s, _)| s.m0 > 0.0 && s.most_probable_maximum.is_none())
+        .filter_map(|(s, name)| {
+            s.zero_crossing_period
+                .map(|tz| format!("{name} (Tz {tz:.2} s)"))
+        })
+        .collect();
+    (!short.is_empty()).then(|| {
+        crate::physics::Notice::Warning(format!(
+            "the duration ({duration} s) holds fewer than one zero up-crossing of {}: no most probable maximum; give a duration of several Tz (3h is usual)",
+            short.join(", ")
+        ))
+    })
+}
+
+/// Points × directions × frequencies of the spectra of `motions`' points.
+pub const MOTIONS_POINT_WORK: crate::physics::WorkBound = crate::physics::WorkBound {
+    most: 100_000_000,
+    each: "a point's motion at a direction and frequency",
+};
+
+/// The RAOs of each direction on the response grid, the wave spectrum
+/// there, and each direction's weight.
+struct SpreadGrid<'a> {
+    grid: &'a ResponseGrid,
     wave: Vec<f64>,
-    /// `xi[h][k]`: ξ of the study's heading h at omega[k].
-    xi: Vec<Vec<ComplexVector6>>,
+    /// `xi[h][k]`: ξ of the study's heading h at the grid's omega[k].
+    xi: &'a [Vec<ComplexVector6>],
     weights: Vec<f64>,
 }
 
-impl SpreadGrid {
-    fn new(
-        raos: &super::MotionRaos,
-        directions: &[(f64, f64)],
-        spectrum: &Spectrum,
-        g: f64,
-    ) -> Result<SpreadGrid, PhysicsError> {
-        let (lo, hi) = (raos.omega[0], raos.omega[raos.omega.len() - 1]);
-        // Each heading's weight (the study's headings are sorted).
-        let weights = raos
-            .headings
-            .iter()
-            .map(|h| {
-                directions
-                    .iter()
-                    .filter(|d| (d.0 - h).abs() < 1e-9)
-                    .map(|d| d.1)
-                    .sum()
-            })
-            .collect();
-        let omega: Vec<f64> = (0..GRID_POINTS)
-            .map(|k| lo + (hi - lo) * k as f64 / (GRID_POINTS - 1) as f64)
-            .collect();
-        let wave = omega.iter().map(|&w| spectrum.density(w, g)).collect();
-        let xi = raos
-            .motion
-            .iter()
-            .map(|row| {
-                omega
-                    .iter()
-                    .map(|&w| rao_at(&raos.omega, row, w))
-                    .collect::<Option<Vec<_>>>()
-                    .ok_or_else(|| {
-                        PhysicsError::NoSolution("the grid left the RAOs' frequencies".into())
-                    })
-            })
-            .collect::<Result<_, _>>()?;
-        Ok(SpreadGrid {
-            omega,
-            wave,
-            xi,
-            weights,
-        })
-    }
-
+impl SpreadGrid<'_> {
     /// Σ_h w_h f(ξ_h(ω_k)) S(ω_k) on the grid: the spectrum of the
     /// response whose squared transfer function f gives.
     fn spectrum(&self, f: &dyn Fn(&ComplexVector6) -> f64) -> Vec<f64> {
-        (0..self.omega.len())
+        (0..self.grid.omega.len())
             .map(|k| {
                 self.xi
                     .iter()
                     .zip(&self.weights)
+                    .filter(|(_, w)| **w > 0.0)
                     .map(|(row, w)| w * f(&row[k]))
                     .sum::<f64>()
                     * self.wave[k]
@@ -267,12 +328,24 @@ impl SpreadGrid {
 /// s + θ × r ([`super::point_motion`]) along x, y, z, and its velocity and
 /// acceleration, whose spectra are ω² and ω⁴ times the displacement's.
 fn point_statistics(
-    grid: &SpreadGrid,
+    spread: &SpreadGrid,
     r: &nalgebra::Vector3<f64>,
     duration: f64,
 ) -> PointStatistics {
-    let displacement: [Vec<f64>; 3] =
-        std::array::from_fn(|a| grid.spectrum(&|x| super::point_motion(x, r)[a].norm_sqr()));
+    let n = spread.grid.omega.len();
+    let mut displacement = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+    for (row, w) in spread.xi.iter().zip(&spread.weights) {
+        if *w <= 0.0 {
+            continue;
+        }
+        for (k, xi) in row.iter().enumerate() {
+            let s = super::point_motion(xi, r);
+            for a in 0..3 {
+                displacement[a][k] += w * s[a].norm_sqr() * spread.wave[k];
+            }
+        }
+    }
+    let grid = spread.grid;
     let of = |order: i32| -> [ResponseStatistics; 3] {
         std::array::from_fn(|a| {
             let column: Vec<f64> = displacement[a]
@@ -280,8 +353,7 @@ fn point_statistics(
                 .zip(&grid.omega)
                 .map(|(d, w)| d * w.powi(2 * order))
                 .collect();
-            let [m0, _, m2, m4] = spectral_moments(&grid.omega, &column);
-            response_statistics(m0, m2, m4, duration)
+            grid.statistics(&column, duration)
         })
     };
     PointStatistics {
@@ -291,19 +363,36 @@ fn point_statistics(
     }
 }
 
-/// The response spectra and statistics of `request`: the RAOs at the data's
-/// frequencies ([`super::rao_study`]) at the mean heading, or at each of its
-/// spread directions, interpolated ([`rao_at`]) onto a uniform grid of 4000
-/// points over them; S_ξ(ω) = S(ω) Σ_j D(θ_j) Δθ |ξ(ω, β + θ_j)|² (long-
-/// crested: the one direction's |ξ|² S).
+/// The response spectra and statistics of `request`: the RAOs solved at
+/// every frequency of the [`ResponseGrid`] over the data's frequencies
+/// ([`super::rao_study`] with A, B and X interpolated there, as `rao
+/// --omegas` does), at the mean heading or each of its spread directions;
+/// S_ξ(ω) = S(ω) Σ_j D(θ_j) Δθ |ξ(ω, β + θ_j)|² (long-crested: the one
+/// direction's |ξ|² S), its moments by Simpson's rule.
 pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
+    request.spectrum.check()?;
     let directions = directions(request.heading, request.spreading)?;
+    let grid = ResponseGrid::over_data(request.problem, request.excitation)?;
+    let work =
+        (request.points.len() as u128) * (directions.len() as u128) * (grid.omega.len() as u128);
+    if work > MOTIONS_POINT_WORK.most as u128 {
+        return Err(PhysicsError::InvalidValue {
+            what: "--point".into(),
+            expected: format!(
+                "at most {} points × directions × {} frequencies ({} directions here): fewer points, or no --spreading",
+                MOTIONS_POINT_WORK.most,
+                grid.omega.len(),
+                directions.len()
+            ),
+            got: format!("{} points", request.points.len()),
+        });
+    }
     let headings: Vec<f64> = directions.iter().map(|d| d.0).collect();
     let study = super::rao_study(&super::RaoRequest {
         problem: request.problem,
         excitation: request.excitation,
         headings: Some(&headings),
-        omegas: None,
+        omegas: Some(&grid.omega),
     })
     .map_err(|e| match (request.spreading, e) {
         (Some(_), PhysicsError::InvalidValue { expected, got, .. }) => PhysicsError::NoSolution(
@@ -312,32 +401,52 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
         (_, e) => e,
     })?;
     let raos = &study.raos;
-    let (lo, hi) = (raos.omega[0], raos.omega[raos.omega.len() - 1]);
-    if raos.omega.len() < 2 {
-        return Err(PhysicsError::NoSolution(
-            "the RAOs have one frequency: no spectrum can be integrated over them".into(),
-        ));
+    // Each heading's weight (the study's headings are sorted).
+    let weights = raos
+        .headings
+        .iter()
+        .map(|h| {
+            directions
+                .iter()
+                .filter(|d| (d.0 - h).abs() < 1e-9)
+                .map(|d| d.1)
+                .sum()
+        })
+        .collect();
+    let wave: Vec<f64> = grid
+        .omega
+        .iter()
+        .map(|&w| request.spectrum.density(w, request.g))
+        .collect();
+    if !wave.iter().all(|s| s.is_finite()) {
+        return Err(PhysicsError::NonFinite("the spectral density".into()));
     }
-    let grid = SpreadGrid::new(raos, &directions, &request.spectrum, request.g)?;
-    let (omega, wave) = (grid.omega.clone(), grid.wave.clone());
-    let spread = |f: &dyn Fn(&ComplexVector6) -> f64| grid.spectrum(f);
-    let columns: Vec<Vec<f64>> = (0..6).map(|i| spread(&|x| x[i].norm_sqr())).collect();
-    let response: Vec<[f64; 6]> = (0..omega.len())
+    let spread = SpreadGrid {
+        grid: &grid,
+        wave,
+        xi: &raos.motion,
+        weights,
+    };
+    let columns: Vec<Vec<f64>> = (0..6)
+        .map(|i| spread.spectrum(&|x| x[i].norm_sqr()))
+        .collect();
+    let response: Vec<[f64; 6]> = (0..grid.omega.len())
         .map(|k| std::array::from_fn(|i| columns[i][k]))
         .collect();
-    let stats = |column: &[f64]| {
-        let [m0, _, m2, m4] = spectral_moments(&omega, column);
-        response_statistics(m0, m2, m4, request.duration)
-    };
-    let statistics = std::array::from_fn(|i| stats(&columns[i]));
+    let statistics = std::array::from_fn(|i| grid.statistics(&columns[i], request.duration));
     let points = request
         .points
         .iter()
-        .map(|r| point_statistics(&grid, r, request.duration))
+        .map(|r| point_statistics(&spread, r, request.duration))
         .collect();
-    let [m0, _, m2, m4] = spectral_moments(&omega, &wave);
-    let whole = super::spectrum::energy_distribution(&request.spectrum, request.g).total;
-    let energy_share = if whole > 0.0 { m0 / whole } else { 0.0 };
+    let wave_statistics = grid.statistics(&spread.wave, request.duration);
+    let whole = super::spectrum::energy_distribution(&request.spectrum, request.g);
+    let energy_share = if whole.total > 0.0 {
+        wave_statistics.m0 / whole.total
+    } else {
+        0.0
+    };
+    let (lo, hi) = (grid.omega[0], grid.omega[grid.omega.len() - 1]);
     let mut notices = study.notices.clone();
     if energy_share < 0.99 {
         notices.push(crate::physics::Notice::Warning(format!(
@@ -345,13 +454,15 @@ pub fn motions(request: &MotionsRequest) -> Result<Motions, PhysicsError> {
             100.0 * energy_share
         )));
     }
+    notices.extend(super::spectrum::steepness_warning(&whole, request.g));
+    notices.extend(short_duration_notice(&statistics, request.duration));
     Ok(Motions {
-        omega,
-        wave,
+        omega: grid.omega.clone(),
+        wave: spread.wave.clone(),
         response,
         statistics,
         points,
-        wave_statistics: response_statistics(m0, m2, m4, request.duration),
+        wave_statistics,
         energy_share,
         mirrored: study.mirrored,
         interpolated: !study.interpolated.is_empty(),
@@ -364,21 +475,35 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_flat_rao_of_one_gives_the_waves_own_statistics() {
-        // ξ = 1 at every ω: the response is the wave elevation, whose
-        // significant amplitude is Hs/2.
-        let table = [0.01, 10.0];
-        let raos = [ComplexVector6::from_element(Complex::new(1.0, 0.0)); 2];
-        let omega: Vec<f64> = (1..=99_900).map(|k| 0.01 + k as f64 * 1e-4).collect();
+    fn simpsons_rule_is_exact_for_cubics_and_gives_a_spectrums_m0() {
+        // ∫₀² ω³ dω = 4, which Simpson's rule holds exactly, on one uniform
+        // grid and over uneven nodes.
+        let grid = ResponseGrid::uniform(0.0, 2.0, 11);
+        assert_eq!(grid.omega.len(), 11);
+        let cubic: Vec<f64> = grid.omega.iter().map(|w| w.powi(3)).collect();
+        assert!((grid.moments(&cubic)[0] - 4.0).abs() < 1e-12);
+        let grid = ResponseGrid::over_nodes(&[0.0, 0.1, 0.7, 2.0], 30);
+        assert!(grid.omega.windows(2).all(|w| w[1] > w[0]));
+        for node in [0.1, 0.7] {
+            assert!(grid.omega.contains(&node));
+        }
+        let cubic: Vec<f64> = grid.omega.iter().map(|w| w.powi(3)).collect();
+        assert!((grid.moments(&cubic)[0] - 4.0).abs() < 1e-12);
+        // |ω − 0.7|, kinked at a node: exact, (0.7² + 1.3²)/2.
+        let kinked: Vec<f64> = grid.omega.iter().map(|w| (w - 0.7).abs()).collect();
+        assert!((grid.moments(&kinked)[0] - (0.49 + 1.69) / 2.0).abs() < 1e-12);
+        // A modified PM sea of Hs 4 m: m₀ = Hs²/16 over 0.05 … 20 rad/s
+        // (the tails beyond hold 4e-5 of it), and its significant
+        // amplitude Hs/2.
         let s = Spectrum::ModifiedPm {
             hs: 4.0,
             period: super::super::spectrum::Period::Modal(10.0),
         };
-        let (_, stats) = response_spectra(&s, 9.81, (&table, &raos), &omega, 10_800.0).unwrap();
-        // The grid ends at 10 rad/s: the tail beyond, A/(4·10⁴), is 2e-5 of m₀.
-        assert!((stats[2].significant_amplitude - 2.0).abs() < 1e-4);
+        let grid = ResponseGrid::uniform(0.05, 20.0, 20_001);
+        let density: Vec<f64> = grid.omega.iter().map(|&w| s.density(w, 9.81)).collect();
+        let st = grid.statistics(&density, 10_800.0);
+        assert!((st.significant_amplitude - 2.0).abs() < 1e-4, "{st:?}");
         // MPM in 3 h: √(2 m₀ ln(3 h/T_z)).
-        let st = stats[2];
         let n = 10_800.0 / st.zero_crossing_period.unwrap();
         assert!((st.most_probable_maximum.unwrap() - (2.0 * st.m0 * n.ln()).sqrt()).abs() < 1e-12);
     }
