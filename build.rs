@@ -1,6 +1,7 @@
 //! Embeds the shipped vessels, scenarios and their data files (vessels/) so
 //! that `hydro example NAME --write DIR` can write a runnable copy from an
-//! installed binary, without the repository.
+//! installed binary, without the repository; and the commit and date the
+//! binary is built from, for `hydro --version` (as cargo's own says them).
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -20,7 +21,33 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
+/// `git` run in the source tree, its output trimmed; `None` where there is
+/// no git or no repository (a source archive).
+fn git(args: &[&str]) -> Option<String> {
+    let out = std::process::Command::new("git")
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .ok()?;
+    let text = String::from_utf8(out.stdout).ok()?.trim().to_string();
+    (out.status.success() && !text.is_empty()).then_some(text)
+}
+
+/// HYDRO_BUILD_COMMIT and HYDRO_BUILD_DATE: the commit's short hash and
+/// its date, rebuilt when HEAD moves.
+fn build_commit() {
+    for watched in [".git/HEAD", ".git/refs/heads", ".git/packed-refs"] {
+        println!("cargo:rerun-if-changed={watched}");
+    }
+    let commit =
+        git(&["rev-parse", "--short=9", "HEAD"]).unwrap_or_else(|| "unknown commit".into());
+    let date = git(&["log", "-1", "--format=%cs"]).unwrap_or_else(|| "unknown date".into());
+    println!("cargo:rustc-env=HYDRO_BUILD_COMMIT={commit}");
+    println!("cargo:rustc-env=HYDRO_BUILD_DATE={date}");
+}
+
 fn main() {
+    build_commit();
     println!("cargo:rerun-if-changed=vessels");
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("vessels");
     let mut files = Vec::new();

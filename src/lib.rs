@@ -1,5 +1,5 @@
 //! `hydro`: hydrostatics of marine craft after Fossen, *Guidance and Control of
-//! Vehicles*, Chapter 4 (restated in `shared/reference/hydrostatics.md`).
+//! Vehicles*, Chapter 4, and what its users need next (docs/architecture.md).
 //!
 //! Three layers, kept apart:
 //! - [`physics`]: pure functions over plain data, one module per topic;
@@ -36,7 +36,7 @@
 //! let loaded = load_vessel_text(Path::new("barge.toml"), text).unwrap();
 //! let s = stability(&loaded.vessel).unwrap();
 //! assert!((s.heights.gm_t - (2.5 + 400.0 / 60.0 - 6.0)).abs() < 1e-9);
-//! let output = GmOutput::new(&loaded.vessel.name, &s, 0.5, 100.0);
+//! let output = GmOutput::new(&loaded.vessel.name, &s, 0.15, None);
 //! let json = serde_json::to_value(&output).unwrap();
 //! assert_eq!(json["GM_T_m"], s.heights.gm_t);
 //! assert_eq!(output.tables()[0].columns, ["quantity", "value_m"]);

@@ -353,7 +353,7 @@ fn trim_with_a_known_disturbance_is_example_4_3_for_g_eta_minus_w() {
         );
     }
     assert!((json["achieved"]["phi_deg"].as_f64().unwrap() - 1.0).abs() < 1e-9);
-    assert_eq!(json["disturbance"]["roll_N_m"].as_f64().unwrap(), -2.5e7);
+    assert_eq!(json["disturbance"]["roll_kN_m"].as_f64().unwrap(), -2.5e4);
 }
 
 #[test]

@@ -138,6 +138,7 @@ fn examples_print_the_shipped_files_and_load() {
         let file = Path::new("vessels").join(format!("{name}.toml"));
         let file = [
             file,
+            Path::new("vessels").join(format!("{name}.csv")),
             Path::new("vessels/scenarios").join(format!("{name}.toml")),
             Path::new("vessels/criteria").join(format!("{name}.toml")),
         ]
@@ -149,6 +150,9 @@ fn examples_print_the_shipped_files_and_load() {
         // Self-contained vessels load alone; the others need their data files
         // (`every_example_written_runs_where_written`).
         let text = String::from_utf8(shipped).unwrap();
+        if file.extension().is_some_and(|e| e == "csv") {
+            continue;
+        }
         let self_contained = [
             "wamit",
             "veres",
@@ -248,7 +252,14 @@ fn help_documents_exit_status_and_degrees() {
 /// temporary folder.
 #[test]
 fn every_help_example_runs() {
+    // In a folder of its own (with the shipped vessels/ beside): what an
+    // example writes (`--plot pm.svg`) lands there, not in the checkout.
     let dir = tempfile::tempdir().unwrap();
+    std::os::unix::fs::symlink(
+        std::fs::canonicalize("vessels").unwrap(),
+        dir.path().join("vessels"),
+    )
+    .unwrap();
     let top = hydro().arg("--help").output().unwrap();
     let top = String::from_utf8(top.stdout).unwrap();
     let commands: Vec<String> = top
@@ -258,6 +269,8 @@ fn every_help_example_runs() {
         .lines()
         .skip(1)
         .take_while(|l| !l.trim().is_empty())
+        // A command's line, not its wrapped description's next.
+        .filter(|l| l.starts_with("  ") && !l.starts_with("   "))
         .filter_map(|l| l.split_whitespace().next().map(str::to_string))
         .filter(|c| c != "help")
         .collect();
@@ -266,7 +279,9 @@ fn every_help_example_runs() {
     for command in &commands {
         let help = hydro().args([command, "--help"]).output().unwrap();
         let help = String::from_utf8(help.stdout).unwrap();
-        let examples: Vec<&str> = help
+        // An example wrapped to the help's width goes on in the next line.
+        let mut examples: Vec<String> = Vec::new();
+        for line in help
             .split("Examples:")
             .nth(1)
             .unwrap_or_else(|| panic!("{command} --help has no examples"))
@@ -274,14 +289,23 @@ fn every_help_example_runs() {
             .skip(1)
             .map(str::trim)
             .take_while(|l| !l.is_empty())
-            .collect();
-        assert!(!examples.is_empty(), "{command}");
-        for example in examples {
-            let (stdin, rest) = match example.split_once(" | ") {
-                Some((cat, rest)) if cat.starts_with("cat ") => {
-                    (Some(std::fs::read(cat[4..].trim()).unwrap()), rest)
+        {
+            match examples.last_mut() {
+                Some(last) if !line.starts_with("hydro ") && !line.starts_with("cat ") => {
+                    last.push(' ');
+                    last.push_str(line);
                 }
-                _ => (None, example),
+                _ => examples.push(line.to_string()),
+            }
+        }
+        assert!(!examples.is_empty(), "{command}");
+        for example in &examples {
+            let (stdin, rest) = match example.split_once(" | ") {
+                Some((cat, rest)) if cat.starts_with("cat ") => (
+                    Some(std::fs::read(dir.path().join(cat[4..].trim())).unwrap()),
+                    rest,
+                ),
+                _ => (None, example.as_str()),
             };
             let rest = rest.split(" | ").next().unwrap();
             let rest = rest.split(" > ").next().unwrap();
@@ -292,7 +316,7 @@ fn every_help_example_runs() {
             let words: Vec<&str> = rest.split_whitespace().collect();
             assert_eq!(words[0], "hydro", "{example}");
             let mut cmd = hydro();
-            cmd.args(&words[1..]);
+            cmd.current_dir(dir.path()).args(&words[1..]);
             if let Some(bytes) = stdin {
                 cmd.write_stdin(bytes);
             }
@@ -332,6 +356,29 @@ fn every_example_written_runs_where_written() {
             "{name}: {}",
             String::from_utf8_lossy(&out.stderr)
         );
+        if name == "scatter-synthetic" {
+            // A table, not a vessel: the operability study it is for.
+            let table = dir.path().join("scatter-synthetic.csv");
+            assert!(table.exists(), "{name}");
+            let out = hydro()
+                .args([
+                    "operability",
+                    "vessels/tanker.toml",
+                    "--limit",
+                    "roll=6deg",
+                    "--scatter",
+                ])
+                .arg(&table)
+                .output()
+                .unwrap();
+            assert_eq!(
+                out.status.code(),
+                Some(0),
+                "{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            continue;
+        }
         let scenario = name == "rocket-transfer";
         let criteria = Path::new("vessels/criteria")
             .join(format!("{name}.toml"))

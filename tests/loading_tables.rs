@@ -75,10 +75,10 @@ fn spreadsheet_layouts_read_alike() {
         assert_eq!(code, Some(0), "{items}: {err}");
         let (a, b) = (&v["stations"], &reference["stations"]);
         for (p, q) in a.as_array().unwrap().iter().zip(b.as_array().unwrap()) {
-            for key in ["SF_N", "BM_N_m"] {
+            for key in ["SF_kN", "BM_kN_m"] {
                 let (p, q) = (p[key].as_f64().unwrap(), q[key].as_f64().unwrap());
                 assert!(
-                    (p - q).abs() <= 1e-9 * 3e7,
+                    (p - q).abs() <= 1e-9 * 3e4,
                     "{items} {fillings}: {key} {p} {q}"
                 );
             }

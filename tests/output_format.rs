@@ -398,7 +398,7 @@ fn every_commands_json_is_as_documented() {
         let (code, json, err) = common::hydro_run(&refs);
         assert!(matches!(code, Some(0) | Some(1)), "{args:?}: {err}");
         assert_eq!(json["hydro_version"], env!("CARGO_PKG_VERSION"));
-        assert_eq!(json["schema_version"], 1);
+        assert_eq!(json["schema_version"], hydro::output::SCHEMA_VERSION);
         check(&json, keys, &format!("{name} {args:?}"));
     }
 }

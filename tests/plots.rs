@@ -173,8 +173,8 @@ fn every_plot_is_a_readable_picture() {
             &[
                 "heading 130°",
                 "waves",
-                "translations (m²·s)",
-                "rotations (deg²·s)",
+                "translations (m²·s/rad)",
+                "rotations (deg²·s/rad)",
                 "roll",
             ],
         ),

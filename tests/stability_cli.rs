@@ -451,10 +451,8 @@ fn draughts_are_read_at_the_perpendiculars_given() {
     let line = |x: f64| mean + x * (fore - aft) / 60.0;
     let (pa, pm, pf, pt, err) =
         summary("baseline_z = 4.0\naft_perpendicular_x = -20.0\nfore_perpendicular_x = 28.0\n");
-    assert!(
-        err.contains("draughts at the perpendiculars, x = -20 and 28 m"),
-        "{err}"
-    );
+    // Both given: the datum is the file's, and nothing is said of it.
+    assert!(!err.contains("draughts at"), "{err}");
     for (what, got, want) in [
         ("aft", pa, line(-20.0)),
         ("mean", pm, line(4.0)),

@@ -479,24 +479,26 @@ fn the_shipped_barge_floats_and_closes_and_a_tight_limit_fails() {
     // Δ: lightship, cargo, crane and the two tanks' water (50 % of
     // 10 × 14 × 1.2 m and all of 8 × 12 × 2 m).
     let mass = 700e3 + 900e3 + 50e3 + RHO * (0.5 * 168.0 + 192.0);
-    assert!((f["displacement_kg"].as_f64().unwrap() - mass).abs() < 1e-6);
+    assert!((f["displacement_t"].as_f64().unwrap() * 1e3 - mass).abs() < 1e-6);
     let stations = v["stations"].as_array().unwrap();
     // 13 stations, the crane's twice.
     assert_eq!(stations.len(), 14);
     let scale = mass * G * L;
     for end in [&stations[0], &stations[13]] {
-        assert!(end["SF_N"].as_f64().unwrap().abs() < 1e-9 * scale);
-        assert!(end["BM_N_m"].as_f64().unwrap().abs() < 1e-9 * scale);
+        assert!((end["SF_kN"].as_f64().unwrap() * 1e3).abs() < 1e-9 * scale);
+        assert!((end["BM_kN_m"].as_f64().unwrap() * 1e3).abs() < 1e-9 * scale);
     }
     assert_eq!(v["point_loads"][0]["load"], "crane");
-    assert!((v["point_loads"][0]["weight_N"].as_f64().unwrap() - 50e3 * G).abs() < 1e-6);
+    assert!((v["point_loads"][0]["weight_kN"].as_f64().unwrap() * 1e3 - 50e3 * G).abs() < 1e-6);
     // Across the crane Q jumps by its weight W, and at her trim θ M steps by
     // W h sin θ, h = 7 m its height above the baseline the station's point
     // is on (docs/strength.md).
-    let jump = stations[11]["SF_N"].as_f64().unwrap() - stations[10]["SF_N"].as_f64().unwrap();
+    let jump = stations[11]["SF_kN"].as_f64().unwrap() * 1e3
+        - stations[10]["SF_kN"].as_f64().unwrap() * 1e3;
     assert!((jump - 50e3 * G).abs() < 1e-6 * 50e3 * G, "{jump}");
     let theta = f["trim_deg"].as_f64().unwrap().to_radians();
-    let step = stations[11]["BM_N_m"].as_f64().unwrap() - stations[10]["BM_N_m"].as_f64().unwrap();
+    let step = stations[11]["BM_kN_m"].as_f64().unwrap() * 1e3
+        - stations[10]["BM_kN_m"].as_f64().unwrap() * 1e3;
     assert!(
         (step - 50e3 * G * 7.0 * theta.sin()).abs() < 1e-6 * 50e3 * G * 7.0,
         "{step}"
@@ -539,7 +541,10 @@ fn bad_weight_distributions_are_refused_naming_the_field() {
         .iter()
         .zip(by_blocks["stations"].as_array().unwrap())
     {
-        assert!((a["BM_N_m"].as_f64().unwrap() - b["BM_N_m"].as_f64().unwrap()).abs() < 1e-6 * 3e7);
+        assert!(
+            (a["BM_kN_m"].as_f64().unwrap() * 1e3 - b["BM_kN_m"].as_f64().unwrap() * 1e3).abs()
+                < 1e-6 * 3e7
+        );
     }
     for (text, field) in [
         (no_blocks.clone(), "lightship.curve"),

@@ -10,7 +10,10 @@ use std::path::Path;
 fuzz_target!(|data: &[u8]| {
     // Repeat the input so that short inputs reach past the 4 MiB bound too.
     let times = 1 + data.first().map_or(0, |&b| b as usize) * 1000;
-    let stream = std::io::Read::take(std::io::repeat(data.get(1).copied().unwrap_or(b'x')), (data.len() * times) as u64);
+    let stream = std::io::Read::take(
+        std::io::repeat(data.get(1).copied().unwrap_or(b'x')),
+        (data.len() * times) as u64,
+    );
     if let Ok(bytes) = read_stream(Path::new("fuzz"), stream, SizeLimit::Document) {
         assert!(bytes.len() as u64 <= SizeLimit::Document.bytes());
     }

@@ -10,7 +10,11 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(m) = hydro::input::mesh_file::parse_gdf(Path::new("fuzz.gdf"), &text) {
         let _ = m.check();
         let _ = hydrostatics(&m, &Position::default(), Quadrature::Exact);
-        let heeled = Position { z: 0.5, phi: 0.2, theta: 0.05 };
+        let heeled = Position {
+            z: 0.5,
+            phi: 0.2,
+            theta: 0.05,
+        };
         let _ = hydrostatics(&m, &heeled, Quadrature::Centroid);
     }
 });

@@ -33,7 +33,7 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
         .map(|d| parse_mass("--displacements", d))
         .collect::<anyhow::Result<_>>()?;
     let heels_deg = &args.heel.0;
-    let hull = match super::stdin_document(&args.vessel)? {
+    let hull = match super::document_argument(&args.vessel)? {
         Some((name, text)) => load_hull_text(&name, &text)?,
         None => load_hull(&args.vessel)?,
     };
@@ -43,6 +43,8 @@ pub fn run(args: CrossCurvesArgs) -> anyhow::Result<Outcome> {
         .with_context(|| name.clone())?;
     let output = CrossCurvesOutput::new(&name, &masses, heels_deg, &kn);
     emit_output(&output, &args.output)?;
-    super::note_line(&hull.datum_note);
+    if let Some(note) = &hull.datum_note {
+        super::note_line(note);
+    }
     Ok(Outcome::Done)
 }

@@ -28,7 +28,7 @@ pub struct DamageArgs {
 
 pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
-    let condition = super::load_condition_arg(&args.vessel)?;
+    let condition = super::load_condition_arg(&args.vessel, "damage")?;
     let rules = match &args.criteria {
         Some(file) => super::load_criteria_arg(file)?.damage_rules()?,
         None => DamageRules::default(),
@@ -98,7 +98,9 @@ pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
             .map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
     emit_output(&output, &args.output)?;
-    note_line(&condition.hull.datum_note);
+    if let Some(note) = &condition.hull.datum_note {
+        super::note_line(note);
+    }
     Ok(if output.passed {
         Outcome::Done
     } else {

@@ -38,14 +38,16 @@ fn text(bytes: &[u8]) -> &str {
     std::str::from_utf8(bytes).unwrap_or("")
 }
 
-/// The vessel files at the top of vessels/, the scenarios and the criteria
-/// files, each described by its `name` (vessels) or first comment line.
+/// The vessel files at the top of vessels/, the tables there (a scatter
+/// diagram), the scenarios and the criteria files, each described by its
+/// `name` (vessels) or first comment line.
 fn examples() -> Vec<Example> {
     SHIPPED
         .iter()
         .filter(|(p, _)| {
-            p.ends_with(".toml")
-                && (!p.contains('/') || p.starts_with("scenarios/") || p.starts_with("criteria/"))
+            (p.ends_with(".toml")
+                && (!p.contains('/') || p.starts_with("scenarios/") || p.starts_with("criteria/")))
+                || (p.ends_with(".csv") && !p.contains('/'))
         })
         .map(|(p, bytes)| {
             let t = text(bytes);
@@ -64,6 +66,7 @@ fn examples() -> Vec<Example> {
                 .unwrap_or_default();
             let name = p
                 .trim_end_matches(".toml")
+                .trim_end_matches(".csv")
                 .replace("scenarios/", "")
                 .replace("criteria/", "");
             Example {
@@ -164,30 +167,72 @@ pub fn run(args: ExampleArgs) -> anyhow::Result<Outcome> {
         print_text(text(shipped_bytes(example.path)))?;
         return Ok(Outcome::Done);
     };
-    let mut set: Vec<(PathBuf, &[u8])> = Vec::new();
-    for p in std::iter::once(example.path).chain(files) {
-        let target = dir.join(Path::new(p));
-        if let Some(parent) = target.parent() {
-            std::fs::create_dir_all(parent).with_context(|| {
-                format!(
-                    "--write {}: cannot make {}",
-                    dir.display(),
-                    parent.display()
-                )
-            })?;
-        }
-        set.push((target, shipped_bytes(p)));
-    }
-    // Starter files are the user's to edit: kept unless --force.
+    let set: Vec<(PathBuf, &[u8])> = std::iter::once(example.path)
+        .chain(files)
+        .map(|p| (dir.join(Path::new(p)), shipped_bytes(p)))
+        .collect();
+    // A file there already with the same bytes is the example's own: left
+    // as it is (`barge-loading` after `barge-strength` shares a mesh).
+    let (same, to_write): (Vec<_>, Vec<_>) = set
+        .into_iter()
+        .partition(|(target, bytes)| std::fs::read(target).is_ok_and(|b| b == *bytes));
+    // Starter files are the user's to edit: kept unless --force, and the
+    // refusal comes before any folder is made.
     let existing = if args.force {
         Existing::Replace
     } else {
         Existing::Keep
     };
-    write_all_or_none(&set, existing).context("--write")?;
-    let written: Vec<String> = set.iter().map(|(t, _)| t.display().to_string()).collect();
+    for (target, _) in &to_write {
+        hydro::output::file_write::check_target(target, existing).context("--write")?;
+    }
+    let made = make_folders(&dir, &to_write)?;
+    if let Err(e) = write_all_or_none(&to_write, existing) {
+        // Nothing left behind: the folders this run made, emptied again.
+        for folder in made.iter().rev() {
+            let _ = std::fs::remove_dir(folder);
+        }
+        return Err(anyhow::Error::new(e).context("--write"));
+    }
+    let mut written: Vec<String> = to_write
+        .iter()
+        .map(|(t, _)| t.display().to_string())
+        .collect();
+    written.extend(
+        same.iter()
+            .map(|(t, _)| format!("{} (there already, the same)", t.display())),
+    );
     print_text(&format!("{}\n", written.join("\n")))?;
     Ok(Outcome::Done)
+}
+
+/// Makes the folders the files go into that are not there, and says which
+/// it made (shallowest first), so a failed write can take them away again.
+fn make_folders(dir: &Path, files: &[(PathBuf, &[u8])]) -> anyhow::Result<Vec<PathBuf>> {
+    let mut made: Vec<PathBuf> = Vec::new();
+    for (target, _) in files {
+        let Some(parent) = target.parent() else {
+            continue;
+        };
+        let missing: Vec<PathBuf> = parent
+            .ancestors()
+            .take_while(|a| !a.as_os_str().is_empty() && !a.exists())
+            .map(Path::to_path_buf)
+            .collect();
+        std::fs::create_dir_all(parent).with_context(|| {
+            format!(
+                "--write {}: cannot make {}",
+                dir.display(),
+                parent.display()
+            )
+        })?;
+        for m in missing.into_iter().rev() {
+            if !made.contains(&m) {
+                made.push(m);
+            }
+        }
+    }
+    Ok(made)
 }
 
 /// The bytes of a shipped file (vessels/ relative path).

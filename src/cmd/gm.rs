@@ -11,19 +11,20 @@ use std::path::PathBuf;
 pub struct GmArgs {
     /// Vessel file (.toml or .json)
     pub vessel: PathBuf,
-    /// Smallest acceptable effective GM_T, metres
-    #[arg(long, default_value_t = 0.5, value_parser = super::values::non_negative)]
+    /// Smallest acceptable effective GM_T, metres (the IS Code's 0.15 m,
+    /// 2008 Part A 2.2.4)
+    #[arg(long, default_value_t = 0.15, value_parser = super::values::non_negative)]
     pub gmt_min: f64,
-    /// Smallest acceptable effective GM_L, metres
-    #[arg(long, default_value_t = 100.0, value_parser = super::values::non_negative)]
-    pub gml_min: f64,
+    /// Smallest acceptable effective GM_L, metres [default: GM_L not judged]
+    #[arg(long, value_parser = super::values::non_negative)]
+    pub gml_min: Option<f64>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
 
 pub fn run(args: GmArgs) -> anyhow::Result<Outcome> {
     anyhow::ensure!(
-        args.gmt_min.is_finite() && args.gml_min.is_finite(),
+        args.gmt_min.is_finite() && args.gml_min.is_none_or(f64::is_finite),
         "--gmt-min and --gml-min must be finite numbers of metres"
     );
     let loaded = load(&args.vessel)?;

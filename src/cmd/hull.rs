@@ -90,7 +90,7 @@ fn is_vessel_file(path: &std::path::Path) -> bool {
 /// The options a vessel file gives (its mesh, rule, ρ, g, mass, CG and
 /// baseline), each unless given on the command line.
 fn with_vessel_file(mut args: HullArgs) -> anyhow::Result<HullArgs> {
-    let (name, text) = match super::stdin_document(&args.mesh)? {
+    let (name, text) = match super::document_argument(&args.mesh)? {
         Some(d) => d,
         None => (
             args.mesh.clone(),

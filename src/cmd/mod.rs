@@ -54,16 +54,28 @@ macro_rules! examples {
 
 const EXIT_HELP: &str = exit_help!();
 
+/// `hydro --version`: the version, and the commit and date it was built
+/// from (build.rs), as `cargo --version` says them.
+const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (",
+    env!("HYDRO_BUILD_COMMIT"),
+    " ",
+    env!("HYDRO_BUILD_DATE"),
+    ")"
+);
+
 /// Hydrostatics of marine craft after Fossen, Guidance and Control of Vehicles, Ch. 4.
 #[derive(Parser)]
-#[command(name = "hydro", version, about, after_help = EXIT_HELP)]
+#[command(name = "hydro", version = VERSION, about, after_help = EXIT_HELP)]
 pub struct Cli {
     #[command(subcommand)]
     command: Command,
     /// Say nothing on stderr but errors (no notes, no warnings)
     #[arg(short, long, global = true)]
     quiet: bool,
-    /// Format of a file read from standard input (`-`); default: JSON if it
+    /// Format of the vessel, condition, scenario or criteria file (any path,
+    /// or `-` for standard input); default: its extension, else JSON if it
     /// starts with `{`, else TOML
     #[arg(long, global = true, value_enum, value_name = "FORMAT")]
     input_format: Option<InputFormat>,
@@ -79,17 +91,41 @@ pub enum InputFormat {
 static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 static INPUT_FORMAT: std::sync::OnceLock<Option<InputFormat>> = std::sync::OnceLock::new();
 
-/// A file argument of `-` is standard input: its text, and the name it goes by
-/// in messages and for its format (`<stdin>.toml` or `<stdin>.json`; files it
-/// names are found from the working directory). Any other path: `None`.
-pub fn stdin_document(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> {
+/// A document argument read here rather than by the library's readers: `-`
+/// is standard input (its text, named `<stdin>.toml` or `<stdin>.json` by
+/// `--input-format` or its content; files it names are found from the
+/// working directory); a path with `--input-format` is read as that format
+/// whatever its name (named with the format's extension added when its own
+/// is not, so that its data files are still found beside it). `None`: the
+/// reader opens the path itself (its format from its extension, else its
+/// content).
+pub fn document_argument(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> {
+    let format = INPUT_FORMAT.get().copied().flatten();
     if path != Path::new("-") {
-        return Ok(None);
+        let Some(format) = format else {
+            return Ok(None);
+        };
+        let text = hydro::input::read_document_text(path)?;
+        let extension = match format {
+            InputFormat::Toml => "toml",
+            InputFormat::Json => "json",
+        };
+        let own = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case(extension));
+        let name = if own {
+            path.to_path_buf()
+        } else {
+            let mut name = path.as_os_str().to_os_string();
+            name.push(format!(".{extension}"));
+            PathBuf::from(name)
+        };
+        return Ok(Some((name, text)));
     }
     let stdin_name = Path::new("<stdin>");
     let bytes = take_stdin(stdin_name, SizeLimit::Document)?;
     let text = file_access::text_of(stdin_name, bytes)?;
-    let format = INPUT_FORMAT.get().copied().flatten().unwrap_or_else(|| {
+    let format = format.unwrap_or_else(|| {
         if text.trim_start().starts_with('{') {
             InputFormat::Json
         } else {
@@ -135,7 +171,7 @@ pub fn stdin_table(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> {
 /// A criteria file argument (`--criteria`), `-` for standard input.
 pub fn load_criteria_arg(path: &Path) -> anyhow::Result<hydro::input::criteria_file::CriteriaSet> {
     use hydro::input::criteria_file::{parse_criteria, read_criteria};
-    Ok(match stdin_document(path)? {
+    Ok(match document_argument(path)? {
         Some((name, text)) => parse_criteria(&name, &text)?,
         None => read_criteria(path)?,
     })
@@ -422,7 +458,7 @@ fn manual(dir: Option<&Path>) -> anyhow::Result<Outcome> {
 /// Reads a vessel file (`-`: standard input) and shows its notes on stderr.
 pub fn load(path: &Path) -> anyhow::Result<LoadedVessel> {
     remember_input(path);
-    match stdin_document(path)? {
+    match document_argument(path)? {
         Some((name, text)) => load_document(&name, &text),
         None => show_notes(load_vessel(path).map_err(|e| with_example_hint(path, e))?),
     }
@@ -441,17 +477,29 @@ fn with_example_hint(path: &Path, e: hydro::input::InputError) -> anyhow::Error 
     )
 }
 
+/// A loading condition's missing hull said in the command's words.
+fn in_command_words(mut e: hydro::input::InputError, command: &str) -> hydro::input::InputError {
+    if e.field.as_deref() == Some("hull") && e.message.starts_with("missing") {
+        e.message = format!(
+            "missing: `hydro {command}` needs the vessel's closed hull mesh with its deck ([hull] mesh = \"…\"), on which the loading condition stands; this file has none (a vessel of coefficients or hydrodynamic data alone: `hydro gm`, `periods`, `rao`)"
+        );
+    }
+    e
+}
+
 /// The loading condition of a vessel file (or `-`, standard input), its
-/// warnings shown on stderr.
+/// warnings shown on stderr; `command` names the command in its messages.
 pub fn load_condition_arg(
     path: &Path,
+    command: &str,
 ) -> anyhow::Result<hydro::input::vessel_file::loading_condition::LoadingCondition> {
     use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
     remember_input(path);
-    let condition = match stdin_document(path)? {
-        Some((name, text)) => load_condition_text(&name, &text)?,
-        None => load_condition(path)?,
-    };
+    let condition = match document_argument(path)? {
+        Some((name, text)) => load_condition_text(&name, &text),
+        None => load_condition(path),
+    }
+    .map_err(|e| in_command_words(e, command))?;
     for warning in &condition.warnings {
         warn(warning);
     }
@@ -468,10 +516,11 @@ pub fn load_strength_arg(
 ) -> anyhow::Result<hydro::input::vessel_file::strength::StrengthCondition> {
     use hydro::input::vessel_file::strength::{load_strength, load_strength_text};
     remember_input(path);
-    let loaded = match stdin_document(path)? {
-        Some((name, text)) => load_strength_text(&name, &text)?,
-        None => load_strength(path)?,
-    };
+    let loaded = match document_argument(path)? {
+        Some((name, text)) => load_strength_text(&name, &text),
+        None => load_strength(path),
+    }
+    .map_err(|e| in_command_words(e, "strength"))?;
     for warning in &loaded.condition.warnings {
         warn(warning);
     }

@@ -29,11 +29,12 @@ pub struct MotionsArgs {
     /// with a unit (3h, 20min)
     #[arg(long, default_value = "3h", value_parser = super::values::duration)]
     pub duration: f64,
-    /// A named point NAME=X,Y,Z (m, BODY axes from CO: x forward, y to
-    /// starboard, z down) whose displacement, velocity and acceleration
-    /// along x, y, z are given too (a crane tip, the bridge); repeat for more
-    #[arg(long, value_parser = super::values::named_point, allow_hyphen_values = true)]
-    pub point: Vec<super::values::NamedPoint>,
+    /// A point [NAME=]X,Y,Z (m, BODY axes from CO: x forward, y to
+    /// starboard, z down; unnamed: p1, p2, …) whose displacement, velocity
+    /// and acceleration along x, y, z are given too (a crane tip, the
+    /// bridge); repeat for more
+    #[arg(long, value_parser = super::values::point_arg, allow_hyphen_values = true)]
+    pub point: Vec<super::values::PointArg>,
     /// Also draw the wave and response spectra into this SVG file
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -43,13 +44,16 @@ pub struct MotionsArgs {
 
 pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
-    super::values::distinct_points(&args.point).map_err(anyhow::Error::msg)?;
+    let named = super::values::named_points(&args.point).map_err(anyhow::Error::msg)?;
     let (sea, description) = spectrum(&args.sea)?;
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
-    let problem = super::periods::problem(&loaded)?;
+    let problem = super::periods::problem(
+        &loaded,
+        "the motions need them, with the wave excitation, for the RAOs",
+    )?;
     let excitation = loaded.excitation()?;
-    let points: Vec<_> = args.point.iter().map(|p| p.at).collect();
+    let points: Vec<_> = named.iter().map(|p| p.at).collect();
     let result = motions(&MotionsRequest {
         problem: &problem,
         excitation: &excitation,
@@ -66,7 +70,7 @@ pub fn run(args: MotionsArgs) -> anyhow::Result<Outcome> {
         &heading_notices(result.mirrored, result.interpolated),
     );
     notify(&result.notices);
-    let names: Vec<&str> = args.point.iter().map(|p| p.name.as_str()).collect();
+    let names: Vec<&str> = named.iter().map(|p| p.name.as_str()).collect();
     let output = MotionsOutput::new(
         &loaded.vessel.name,
         &description,

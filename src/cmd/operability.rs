@@ -1,7 +1,7 @@
 //! `hydro operability`: per heading, the share of a scatter diagram in
 //! which every motion limit holds.
 
-use super::values::{LimitText, NamedPoint, Range};
+use super::values::{LimitText, PointArg, Range};
 use super::{Outcome, OutputArgs, emit_output, load, notify_named};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
@@ -34,9 +34,10 @@ pub struct OperabilityArgs {
     /// velocity or acceleration (bridge.az=0.15g:rms, crane.z=2m); repeat
     #[arg(long, required = true, value_parser = super::values::limit)]
     pub limit: Vec<LimitText>,
-    /// A named point NAME=X,Y,Z (m, BODY axes from CO) the limits may name; repeat
-    #[arg(long, value_parser = super::values::named_point, allow_hyphen_values = true)]
-    pub point: Vec<NamedPoint>,
+    /// A point [NAME=]X,Y,Z (m, BODY axes from CO; unnamed: p1, p2, …) the
+    /// limits may name; repeat
+    #[arg(long, value_parser = super::values::point_arg, allow_hyphen_values = true)]
+    pub point: Vec<PointArg>,
     /// Headings START:STEP:END in degrees (the direction the waves travel,
     /// from the bow towards starboard; 180 head seas) [default: the data's,
     /// a symmetric hull's completed by their mirror images]
@@ -60,9 +61,8 @@ pub struct OperabilityArgs {
 
 pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
-    super::values::distinct_points(&args.point).map_err(anyhow::Error::msg)?;
-    let limits =
-        super::values::resolve_limits(&args.limit, &args.point).map_err(anyhow::Error::msg)?;
+    let named = super::values::named_points(&args.point).map_err(anyhow::Error::msg)?;
+    let limits = super::values::resolve_limits(&args.limit, &named).map_err(anyhow::Error::msg)?;
     let (scatter, scatter_name) = match super::stdin_table(&args.scatter)? {
         Some((name, text)) => (parse_scatter(&name, &text)?, name.display().to_string()),
         None => (
@@ -92,9 +92,12 @@ pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
         .with_context(|| format!("{scatter_name}: a Tz diagram takes --type modified-pm"))?;
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
-    let problem = super::periods::problem(&loaded)?;
+    let problem = super::periods::problem(
+        &loaded,
+        "operability needs them, with the wave excitation, for the RAOs",
+    )?;
     let excitation = loaded.excitation()?;
-    let points: Vec<_> = args.point.iter().map(|p| p.at).collect();
+    let points: Vec<_> = named.iter().map(|p| p.at).collect();
     let study = operability(&OperabilityRequest {
         problem: &problem,
         excitation: &excitation,

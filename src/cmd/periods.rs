@@ -68,13 +68,15 @@ pub struct PeriodsArgs {
     pub output: OutputArgs,
 }
 
-/// The oscillation problem of a vessel about CO.
-pub fn problem(loaded: &LoadedVessel) -> anyhow::Result<OscillationProblem> {
+/// The oscillation problem of a vessel about CO; `needs` says, in the
+/// command's words, what wants the added mass when there is none
+/// ("natural periods need them").
+pub fn problem(loaded: &LoadedVessel, needs: &str) -> anyhow::Result<OscillationProblem> {
     let path = loaded.path.display().to_string();
     let dynamics = loaded
         .dynamics
         .as_ref()
-        .with_context(|| format!("{path}: hydrodynamics: no added-mass data; natural periods need them (wamit with its .1, veres, nemoh, capytaine, table, rows or added_mass)"))?;
+        .with_context(|| format!("{path}: hydrodynamics: no added-mass data; {needs} (wamit with its .1, veres, nemoh, capytaine, table, rows or added_mass)"))?;
     let g = restoring_matrix(&loaded.vessel).with_context(|| path.clone())?;
     Ok(OscillationProblem::new(&g, dynamics))
 }
@@ -111,7 +113,7 @@ fn problem_for_draft(
             draft.is_none(),
             "--draft: {path} holds one loading condition; --draft picks between [[hydrodynamics.condition]] entries"
         );
-        return Ok((problem(loaded)?, None));
+        return Ok((problem(loaded, "natural periods need them")?, None));
     }
     let set = loading_conditions(loaded)?;
     let first = loaded
@@ -235,7 +237,7 @@ fn mass_sweep(
         .as_ref()
         .map_or_else(Matrix6::zeros, |d| d.external_stiffness);
     let points = sweep_mass(
-        &problem(loaded)?,
+        &problem(loaded, "natural periods need them")?,
         vessel,
         &external,
         masses,

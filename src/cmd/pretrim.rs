@@ -32,7 +32,7 @@ const DOF: [&str; 3] = ["heave", "roll", "pitch"];
 pub fn run(args: PretrimArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     let loaded = vessel_or_built_in(args.vessel.as_deref())?;
-    let scenario = match super::stdin_document(&args.scenario)? {
+    let scenario = match super::document_argument(&args.scenario)? {
         Some((name, text)) => parse_scenario(&name, &text)?,
         None => load_scenario(&args.scenario)?,
     };

@@ -23,10 +23,11 @@ pub struct RaoArgs {
     /// and B as everywhere [default: the data's own]
     #[arg(long, value_parser = super::values::frequencies(hydro::physics::waves::RAO_FREQUENCIES))]
     pub omegas: Option<super::values::Range>,
-    /// Also the motion of the point X,Y,Z (m, BODY axes from CO: x forward,
-    /// y starboard, z down): a crane tip, the bridge; repeat for several
-    #[arg(long, value_parser = super::values::point, allow_hyphen_values = true)]
-    pub point: Vec<hydro::physics::Vector3<f64>>,
+    /// Also the motion of the point [NAME=]X,Y,Z (m, BODY axes from CO: x
+    /// forward, y starboard, z down; unnamed: p1, p2, …): a crane tip, the
+    /// bridge; repeat for several
+    #[arg(long, value_parser = super::values::point_arg, allow_hyphen_values = true)]
+    pub point: Vec<super::values::PointArg>,
     /// Also draw amplitude and phase against the period into this SVG file
     /// (at most 6 headings: choose them with --heading)
     #[arg(long)]
@@ -41,6 +42,7 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
         args.plot.is_none() || args.heading.as_ref().is_some_and(|h| h.len() <= 6),
         "--plot draws at most 6 headings: choose them with --heading"
     );
+    let named = super::values::named_points(&args.point).map_err(anyhow::Error::msg)?;
     if let Some(h) = &args.heading {
         let most = hydro::physics::waves::RAO_HEADINGS.most;
         anyhow::ensure!(
@@ -51,7 +53,7 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
     }
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
-    let problem = super::periods::problem(&loaded)?;
+    let problem = super::periods::problem(&loaded, "the RAOs need them, with the wave excitation")?;
     let excitation = loaded.excitation()?;
     let study = rao_study(&RaoRequest {
         problem: &problem,
@@ -76,7 +78,10 @@ pub fn run(args: RaoArgs) -> anyhow::Result<Outcome> {
         &loaded.vessel.name,
         &study.raos,
         study.mirrored,
-        &args.point,
+        &named
+            .iter()
+            .map(|p| (p.name.as_str(), p.at))
+            .collect::<Vec<_>>(),
     );
     if let Some(plot) = &args.plot {
         write_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;

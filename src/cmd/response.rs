@@ -30,10 +30,10 @@ pub struct ResponseArgs {
     /// Damping ratio ζ (default: the one computed at ω₀ from the vessel's damping)
     #[arg(long, value_parser = super::values::damping_ratio)]
     pub zeta: Option<f64>,
-    /// Frequency ratios r = ω/ω₀ as START:STEP:END
-    #[arg(long, default_value = "0:0.05:3", allow_hyphen_values = true,
-          value_parser = super::values::range(RESPONSE_POINTS))]
-    pub ratios: Range,
+    /// Frequency ratios r = ω/ω₀ as START:STEP:END [default: 0:0.05:3, without
+    /// r = 1 when the DOF is undamped]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::values::range(RESPONSE_POINTS))]
+    pub ratios: Option<Range>,
     /// Starting frequency for ω₀, rad/s
     #[arg(long, default_value_t = 0.5, value_parser = super::values::frequency)]
     pub start: f64,
@@ -47,11 +47,14 @@ pub struct ResponseArgs {
 pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     anyhow::ensure!(
-        args.ratios.0.iter().all(|r| *r >= 0.0),
+        args.ratios
+            .as_ref()
+            .is_none_or(|r| r.0.iter().all(|r| *r >= 0.0)),
         "--ratios: frequency ratios must be ≥ 0"
     );
     let loaded = load(&args.vessel)?;
-    let problem = super::periods::problem(&loaded)?;
+    let problem =
+        super::periods::problem(&loaded, "the response needs them for the natural frequency")?;
     let (_, point) = super::periods::decoupled_point(&problem, None)?;
     let which = args.dof as usize;
     let mode = decoupled_mode(
@@ -68,13 +71,26 @@ pub fn run(args: ResponseArgs) -> anyhow::Result<Outcome> {
             number_text(z)
         ));
     }
-    let curve = forced_response_curve(mode.omega, zeta, &args.ratios.0).map_err(|e| {
+    let name = ["heave", "roll", "pitch"][which];
+    let ratios: Vec<f64> = match &args.ratios {
+        Some(given) => given.0.clone(),
+        // The default: 0 to 3 by 0.05, without the undamped resonance.
+        None => (0..=60)
+            .map(|k| k as f64 * 0.05)
+            .filter(|r| zeta > 0.0 || (r - 1.0).abs() > 1e-9)
+            .collect(),
+    };
+    if args.ratios.is_none() && zeta == 0.0 {
+        note_line(&format!(
+            "{name} is undamped at ω₀ (ζ = 0: the vessel's data have no damping there): r = 1, where the amplitude is unbounded, is left out; give --zeta to damp it"
+        ));
+    }
+    let curve = forced_response_curve(mode.omega, zeta, &ratios).map_err(|e| {
         anyhow::anyhow!(
             "{}: {e}; give --zeta > 0 or ratios without 1",
             loaded.path.display()
         )
     })?;
-    let name = ["heave", "roll", "pitch"][which];
     let output = ResponseOutput::new(
         &loaded.vessel.name,
         name,

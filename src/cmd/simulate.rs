@@ -116,7 +116,7 @@ pub fn run(args: SimulateArgs) -> anyhow::Result<Outcome> {
     check_svg_name(args.plot.as_deref())?;
     let loaded = load(&args.vessel)?;
     let path = loaded.path.display().to_string();
-    let problem = super::periods::problem(&loaded)?;
+    let problem = super::periods::problem(&loaded, "a simulation needs them")?;
     let vessel = &loaded.vessel;
     let mesh = loaded.hull.as_ref().map(|h| &h.mesh);
     let (model, note) = restoring_model(args.restoring.map(RestoringKind::model), mesh)

@@ -1,7 +1,7 @@
 //! `hydro stability`: a loading condition on its closed hull mesh: where it
 //! floats, the GZ curve at free trim, and the IMO 2008 IS Code criteria.
 
-use super::{Outcome, OutputArgs, emit_output, note_line, notify_named};
+use super::{Outcome, OutputArgs, emit_output, notify_named};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::output::gz_plot::write_gz_svg;
@@ -44,7 +44,7 @@ pub struct StabilityArgs {
 pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     super::check_svg_name(args.plot.as_deref())?;
     let heels: Vec<f64> = args.heel.0.iter().map(|d| d.to_radians()).collect();
-    let condition = super::load_condition_arg(&args.vessel)?;
+    let condition = super::load_condition_arg(&args.vessel, "stability")?;
     let name = args.vessel.display().to_string();
     let chosen = args
         .criteria
@@ -91,7 +91,9 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
     let output = StabilityOutput::new(&case, &a);
     emit_output(&output, &args.output)?;
     // Said once the result stands, so that an error stays one line.
-    note_line(&condition.hull.datum_note);
+    if let Some(note) = &condition.hull.datum_note {
+        super::note_line(note);
+    }
     Ok(if !output.passed {
         Outcome::CheckFailed
     } else {

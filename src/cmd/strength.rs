@@ -1,7 +1,7 @@
 //! `hydro strength`: still-water shear force and bending moment of a loading
 //! condition against its permissible values.
 
-use super::{Outcome, OutputArgs, emit_output, note_line, warn};
+use super::{Outcome, OutputArgs, emit_output, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::results::strength::StrengthOutput;
@@ -45,7 +45,9 @@ pub fn run(args: StrengthArgs) -> anyhow::Result<Outcome> {
             "no permissible values ([[strength.limit]]): the shear force and bending moment are not judged",
         );
     }
-    note_line(&c.hull.datum_note);
+    if let Some(note) = &c.hull.datum_note {
+        super::note_line(note);
+    }
     Ok(if output.passed {
         Outcome::Done
     } else {

@@ -28,7 +28,7 @@ pub struct TanksArgs {
 }
 
 pub fn run(args: TanksArgs) -> anyhow::Result<Outcome> {
-    let (name, text) = match super::stdin_document(&args.vessel)? {
+    let (name, text) = match super::document_argument(&args.vessel)? {
         Some(document) => document,
         None => (
             args.vessel.clone(),

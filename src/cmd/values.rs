@@ -293,19 +293,28 @@ pub fn wave_sea(text: &str) -> Result<WaveSea, String> {
     Ok(WaveSea { spectrum, heading })
 }
 
-/// `--point NAME=X,Y,Z`: a named point (m, BODY axes from CO).
+/// `--point [NAME=]X,Y,Z`: a point (m, BODY axes from CO) with or without
+/// its name, the one syntax of every command's `--point`; [`named_points`]
+/// names the unnamed ones.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointArg {
+    pub name: Option<String>,
+    pub at: nalgebra::Vector3<f64>,
+}
+
+/// A point of a command, named.
 #[derive(Debug, Clone, PartialEq)]
 pub struct NamedPoint {
     pub name: String,
     pub at: nalgebra::Vector3<f64>,
 }
 
-pub fn named_point(text: &str) -> Result<NamedPoint, String> {
+pub fn point_arg(text: &str) -> Result<PointArg, String> {
     let Some((name, at)) = text.split_once('=') else {
-        return Err(format!(
-            "expected NAME=X,Y,Z (bridge=40,0,-25), got '{}'",
-            super::cut(text)
-        ));
+        return Ok(PointArg {
+            name: None,
+            at: point(text).map_err(|e| format!("{e}; or NAME=X,Y,Z (bridge=40,0,-25)"))?,
+        });
     };
     let name = name.trim();
     if name.is_empty()
@@ -318,24 +327,33 @@ pub fn named_point(text: &str) -> Result<NamedPoint, String> {
             super::cut(name)
         ));
     }
-    Ok(NamedPoint {
-        name: name.to_string(),
+    Ok(PointArg {
+        name: Some(name.to_string()),
         at: point(at)?,
     })
 }
 
-/// The `--point`s, refused when two share a name (a limit or a table would
-/// not say which is meant).
-pub fn distinct_points(points: &[NamedPoint]) -> Result<(), String> {
-    for (k, p) in points.iter().enumerate() {
-        if points[..k].iter().any(|q| q.name == p.name) {
+/// The `--point`s with their names: a point given without one is `p1`,
+/// `p2`, … by its place among them; two of one name are refused (a limit or
+/// a table would not say which is meant).
+pub fn named_points(points: &[PointArg]) -> Result<Vec<NamedPoint>, String> {
+    let named: Vec<NamedPoint> = points
+        .iter()
+        .enumerate()
+        .map(|(k, p)| NamedPoint {
+            name: p.name.clone().unwrap_or_else(|| format!("p{}", k + 1)),
+            at: p.at,
+        })
+        .collect();
+    for (k, p) in named.iter().enumerate() {
+        if named[..k].iter().any(|q| q.name == p.name) {
             return Err(format!(
                 "--point: the name '{}' is given twice: expected each point's own name",
                 p.name
             ));
         }
     }
-    Ok(())
+    Ok(named)
 }
 
 /// `--limit QUANTITY=VALUE[UNIT][:STATISTIC]` as written: the quantity's

@@ -129,13 +129,8 @@ pub fn parse_document<T: serde::de::DeserializeOwned>(
             format!("empty file: expected {what}"),
         ));
     }
-    let extension = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .unwrap_or("")
-        .to_ascii_lowercase();
-    match extension.as_str() {
-        "toml" => {
+    match document_format(path, text) {
+        DocumentFormat::Toml => {
             let de =
                 toml::de::Deserializer::parse(text).map_err(|e| toml_error(path, text, e, None))?;
             serde_path_to_error::deserialize(de).map_err(|e| {
@@ -143,7 +138,7 @@ pub fn parse_document<T: serde::de::DeserializeOwned>(
                 toml_error(path, text, e.into_inner(), Some(field))
             })
         }
-        "json" => {
+        DocumentFormat::Json => {
             let mut de = serde_json::Deserializer::from_str(text);
             serde_path_to_error::deserialize(&mut de).map_err(|e| {
                 // serde_path_to_error marks a position it cannot name with `?`.
@@ -159,10 +154,30 @@ pub fn parse_document<T: serde::de::DeserializeOwned>(
                 err
             })
         }
-        other => Err(InputError::new(
-            path,
-            format!("unknown extension '.{other}': expected .toml or .json"),
-        )),
+    }
+}
+
+/// The two document formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DocumentFormat {
+    Toml,
+    Json,
+}
+
+/// A document's format: its name's extension (`.toml`, `.json`, any case),
+/// else its content (a process substitution `/dev/fd/63`, a file without
+/// an extension): JSON when it starts with `{`, else TOML.
+pub fn document_format(path: &Path, text: &str) -> DocumentFormat {
+    let extension = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    match extension.as_str() {
+        "toml" => DocumentFormat::Toml,
+        "json" => DocumentFormat::Json,
+        _ if text.trim_start().starts_with('{') => DocumentFormat::Json,
+        _ => DocumentFormat::Toml,
     }
 }
 

@@ -13,7 +13,7 @@
 //! exporter(Format::Csv, None).write(&report, &mut csv).unwrap();
 //! // Units in the header, shortest round-trip digits, round-off as 0.
 //! assert_eq!(String::from_utf8(csv).unwrap(), "quantity,value_m\nGM_T,3.1666666666666665\nround-off,0\n");
-//! assert_eq!(report.json["schema_version"], 1);
+//! assert_eq!(report.json["schema_version"], hydro::output::SCHEMA_VERSION);
 //! ```
 
 mod csv_format;
@@ -245,7 +245,7 @@ impl Report {
 
 /// The version of the JSON output's layout (`docs/output-format.md`): raised
 /// when a key is renamed or removed.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 /// 0 for round-off: |v| below 1e-12 of `scale`, and −0.
 fn tidy_number(v: f64, scale: f64) -> f64 {

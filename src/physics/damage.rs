@@ -615,7 +615,7 @@ fn survival_rule(s: f64) -> RuleResult {
     RuleResult {
         id: "SOLAS II-1/7-2".into(),
         text: "survival factor s_final".into(),
-        unit: "ratio",
+        unit: "1",
         bound: Bound::AtLeast,
         required: Some(1.0),
         attained: Some(s),

@@ -3,7 +3,7 @@
 //! hull's sections at her floating position.
 //!
 //! She floats upright at free trim under the weights' own total and centre
-//! ([`crate::physics::large_angle::free_trim`] at φ = 0, the tanks' liquid
+//! (`large_angle::free_trim` at φ = 0, the tanks' liquid
 //! level at the trim found). Every load and the buoyancy are cut at the
 //! stations: the hull below the water and each tank's liquid by
 //! [`crate::physics::mesh::slabs_below_water`], weight curves by their exact

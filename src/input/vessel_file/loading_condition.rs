@@ -88,7 +88,9 @@ pub struct ClosedHull {
     /// baseline_z`, else the mesh's deepest point) and the draught marks.
     pub datum: Datum,
     /// Which datum was taken, for a note.
-    pub datum_note: String,
+    /// What the datum was taken from when the file does not give it (the
+    /// mesh's lowest point, its ends); `None` when the file gives both.
+    pub datum_note: Option<String>,
 }
 
 /// Reads a vessel file's loading condition; the mesh is read relative to it.
@@ -130,7 +132,7 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
     let hull = file.hull.as_ref().ok_or_else(|| {
         c.fail(
             "hull",
-            "missing: large-angle stability needs a closed hull mesh ([hull] mesh = \"…\")",
+            "missing: a loading condition stands on a closed hull mesh with its deck ([hull] mesh = \"…\"), and this file has none",
         )
     })?;
     let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&hull.mesh);
@@ -201,7 +203,8 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
         };
         c.fail(field, e.to_string())
     })?;
-    let datum_note = datum_description(&datum);
+    let datum_note =
+        (!(datum.baseline_given && datum.perpendiculars_given)).then(|| datum_description(&datum));
     Ok(ClosedHull {
         mesh_path,
         mesh,

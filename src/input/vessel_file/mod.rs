@@ -76,7 +76,58 @@ use std::path::Path;
 
 /// Parses vessel text; the format follows the file name's extension.
 pub fn parse_vessel_text(path: &Path, text: &str) -> Result<VesselFile, InputError> {
-    crate::input::parse_document(path, text, "a vessel description")
+    crate::input::parse_document(path, text, "a vessel description").map_err(other_kind_of_file)
+}
+
+/// An unknown field that says what the file is (a criteria file's `rule`, a
+/// scenario's `setpoint`) or names a format not read (`aqwa`): said in those
+/// words instead of "did you mean".
+fn other_kind_of_file(mut e: InputError) -> InputError {
+    let unknown = e
+        .message
+        .strip_prefix("unknown field `")
+        .and_then(|m| m.split('`').next())
+        .map(str::to_string);
+    let Some(unknown) = unknown else {
+        return e;
+    };
+    let at_top = e.field.as_deref().is_none_or(|f| !f.contains('.'));
+    let is = |names: &[&str]| names.contains(&unknown.as_str());
+    let said = if at_top && is(&["rule", "criterion"]) {
+        Some("this looks like a criteria file (it has [[rule]]), not a vessel: give it to `hydro stability` or `hydro damage` with --criteria FILE, after the vessel".to_string())
+    } else if at_top
+        && is(&[
+            "duration",
+            "setpoint",
+            "step_load",
+            "moving_mass",
+            "controller",
+        ])
+    {
+        Some("this looks like a pretrim scenario, not a vessel: give it with `hydro pretrim --scenario FILE`".to_string())
+    } else if e
+        .field
+        .as_deref()
+        .is_some_and(|f| f.starts_with("hydrodynamics."))
+        && !unknown.contains('_')
+        && e.message.contains("expected one of `wamit`")
+    {
+        Some(format!(
+            "unknown field `{unknown}`: the hydrodynamic data read are wamit (WAMIT or a WAMIT-format export: .1, .3, .hst, .frc, .out), veres (ShipX/VERES .re7, .re8), nemoh (a NEMOH result folder), capytaine (a Capytaine NetCDF dataset), table (a CSV of A and B) and rows; {} is not read yet",
+            match unknown.to_ascii_lowercase().as_str() {
+                "aqwa" => "ANSYS AQWA's output".to_string(),
+                "hams" => "HAMS's output".to_string(),
+                "orcaflex" => "OrcaFlex's".to_string(),
+                other => format!("'{other}'"),
+            }
+        ))
+    } else {
+        None
+    };
+    if let Some(said) = said {
+        e.message = said;
+    }
+    e
 }
 
 /// Reads, parses and checks a vessel file; WAMIT and table files it names are

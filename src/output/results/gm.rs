@@ -18,7 +18,7 @@
 //! let kg = p.draft - v.centre_of_gravity.z;
 //! let gm_l = kb + p.length * p.length / (12.0 * p.draft) - kg;
 //! assert!((s.heights.gm_l - gm_l).abs() < 1e-9 * gm_l);
-//! let json = serde_json::to_value(GmOutput::new(&v.name, &s, 0.15, 1.0)).unwrap();
+//! let json = serde_json::to_value(GmOutput::new(&v.name, &s, 0.15, Some(1.0))).unwrap();
 //! assert_eq!(json["GM_L_m"], s.heights.gm_l);
 //! ```
 
@@ -73,12 +73,13 @@ pub struct GmSummary {
     pub gm_l_eff_m: f64,
     #[serde(rename = "GM_T_min_m")]
     pub gm_t_min_m: f64,
+    /// `None` when GM_L is not judged (no minimum asked for).
     #[serde(rename = "GM_L_min_m")]
-    pub gm_l_min_m: f64,
+    pub gm_l_min_m: Option<f64>,
     #[serde(rename = "pass_T")]
     pub pass_t: bool,
     #[serde(rename = "pass_L")]
-    pub pass_l: bool,
+    pub pass_l: Option<bool>,
     pub pass: bool,
 }
 
@@ -103,11 +104,11 @@ pub struct LoadLoss {
 
 impl GmOutput {
     /// The result for vessel `name` of stability `s`, judged against the
-    /// smallest effective GM_T and GM_L accepted (m): each criterion passes
-    /// at or above its minimum.
-    pub fn new(name: &str, s: &Stability, gm_t_min: f64, gm_l_min: f64) -> GmOutput {
+    /// smallest effective GM_T accepted and, when asked, GM_L (m): each
+    /// criterion passes at or above its minimum.
+    pub fn new(name: &str, s: &Stability, gm_t_min: f64, gm_l_min: Option<f64>) -> GmOutput {
         let h = &s.heights;
-        let (pass_t, pass_l) = (s.gm_t_eff >= gm_t_min, s.gm_l_eff >= gm_l_min);
+        let (pass_t, pass_l) = (s.gm_t_eff >= gm_t_min, gm_l_min.map(|m| s.gm_l_eff >= m));
         GmOutput {
             vessel: name.to_string(),
             upper_bound: h.is_upper_bound,
@@ -129,7 +130,7 @@ impl GmOutput {
                 gm_l_min_m: gm_l_min,
                 pass_t,
                 pass_l,
-                pass: pass_t && pass_l,
+                pass: pass_t && pass_l != Some(false),
             },
             tanks: s
                 .tanks
@@ -196,12 +197,22 @@ impl CommandOutput for GmOutput {
                 &self.loads,
             ));
         }
-        let verdict = |p: bool| if p { "PASS" } else { "FAIL" };
+        // The verdict words of every table (`stability`, `damage`).
+        let verdict = |p: bool| if p { "pass" } else { "FAIL" };
         let mut criteria = Table::new("criteria", &["criterion", "value_m", "minimum_m", "result"]);
-        for (criterion, value, minimum, pass) in [
-            ("GM_T_eff >= GM_T_min", s.gm_t_eff_m, s.gm_t_min_m, s.pass_t),
+        let judged = [
+            (
+                "GM_T_eff >= GM_T_min",
+                s.gm_t_eff_m,
+                Some(s.gm_t_min_m),
+                Some(s.pass_t),
+            ),
             ("GM_L_eff >= GM_L_min", s.gm_l_eff_m, s.gm_l_min_m, s.pass_l),
-        ] {
+        ];
+        for (criterion, value, minimum, pass) in judged
+            .into_iter()
+            .filter_map(|(c, v, m, p)| Some((c, v, m?, p?)))
+        {
             criteria.push(vec![
                 criterion.into(),
                 value.into(),

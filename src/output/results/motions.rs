@@ -274,19 +274,19 @@ pub struct MotionsSummary {
 #[schemars(deny_unknown_fields)]
 pub struct MotionsRow {
     pub omega_rad_s: f64,
-    #[serde(rename = "S_wave_m2_s")]
+    #[serde(rename = "S_wave_m2_s_per_rad")]
     pub s_wave_m2_s: f64,
-    #[serde(rename = "S_surge_m2_s")]
+    #[serde(rename = "S_surge_m2_s_per_rad")]
     pub s_surge_m2_s: f64,
-    #[serde(rename = "S_sway_m2_s")]
+    #[serde(rename = "S_sway_m2_s_per_rad")]
     pub s_sway_m2_s: f64,
-    #[serde(rename = "S_heave_m2_s")]
+    #[serde(rename = "S_heave_m2_s_per_rad")]
     pub s_heave_m2_s: f64,
-    #[serde(rename = "S_roll_deg2_s")]
+    #[serde(rename = "S_roll_deg2_s_per_rad")]
     pub s_roll_deg2_s: f64,
-    #[serde(rename = "S_pitch_deg2_s")]
+    #[serde(rename = "S_pitch_deg2_s_per_rad")]
     pub s_pitch_deg2_s: f64,
-    #[serde(rename = "S_yaw_deg2_s")]
+    #[serde(rename = "S_yaw_deg2_s_per_rad")]
     pub s_yaw_deg2_s: f64,
 }
 
@@ -409,21 +409,21 @@ impl MotionsOutput {
             table,
             ("omega_rad_s", "wave frequency ω (rad/s)"),
             &[
-                ("wave (m²·s)", &[("S_wave_m2_s", "waves")]),
+                ("wave (m²·s/rad)", &[("S_wave_m2_s_per_rad", "waves")]),
                 (
-                    "translations (m²·s)",
+                    "translations (m²·s/rad)",
                     &[
-                        ("S_surge_m2_s", "surge"),
-                        ("S_sway_m2_s", "sway"),
-                        ("S_heave_m2_s", "heave"),
+                        ("S_surge_m2_s_per_rad", "surge"),
+                        ("S_sway_m2_s_per_rad", "sway"),
+                        ("S_heave_m2_s_per_rad", "heave"),
                     ],
                 ),
                 (
-                    "rotations (deg²·s)",
+                    "rotations (deg²·s/rad)",
                     &[
-                        ("S_roll_deg2_s", "roll"),
-                        ("S_pitch_deg2_s", "pitch"),
-                        ("S_yaw_deg2_s", "yaw"),
+                        ("S_roll_deg2_s_per_rad", "roll"),
+                        ("S_pitch_deg2_s_per_rad", "pitch"),
+                        ("S_yaw_deg2_s_per_rad", "yaw"),
                     ],
                 ),
             ],

@@ -46,6 +46,8 @@ pub struct RaoOutput {
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct PointRaos {
+    /// As `--point` named it (unnamed: p1, p2, …).
+    pub name: String,
     /// BODY axes from CO.
     pub x_m: f64,
     pub y_m: f64,
@@ -99,7 +101,7 @@ pub struct RaoRow {
 }
 
 impl PointRaos {
-    pub fn new(point: &Vector3<f64>, raos: &MotionRaos) -> PointRaos {
+    pub fn new(name: &str, point: &Vector3<f64>, raos: &MotionRaos) -> PointRaos {
         let mut rows = Vec::new();
         for (beta, motion) in raos.headings.iter().zip(&raos.motion) {
             for (&omega, xi) in raos.omega.iter().zip(motion) {
@@ -120,6 +122,7 @@ impl PointRaos {
             }
         }
         PointRaos {
+            name: name.to_string(),
             x_m: point.x,
             y_m: point.y,
             z_m: point.z,
@@ -134,7 +137,7 @@ impl RaoOutput {
         vessel: &str,
         raos: &MotionRaos,
         mirrored: bool,
-        points: &[Vector3<f64>],
+        points: &[(&str, Vector3<f64>)],
     ) -> RaoOutput {
         let mut rows = Vec::new();
         for (beta, motion) in raos.headings.iter().zip(&raos.motion) {
@@ -168,7 +171,10 @@ impl RaoOutput {
             vessel: vessel.to_string(),
             mirrored_headings: mirrored,
             rows,
-            points: points.iter().map(|p| PointRaos::new(p, raos)).collect(),
+            points: points
+                .iter()
+                .map(|(name, p)| PointRaos::new(name, p, raos))
+                .collect(),
         }
     }
 }
@@ -256,8 +262,8 @@ impl CommandOutput for RaoOutput {
         for p in &self.points {
             tables.push(Table::of_rows(
                 format!(
-                    "{} — motion of the point ({}, {}, {}) m from CO per metre of wave amplitude",
-                    self.vessel, p.x_m, p.y_m, p.z_m
+                    "{} — motion of the point {} ({}, {}, {}) m from CO per metre of wave amplitude",
+                    self.vessel, p.name, p.x_m, p.y_m, p.z_m
                 ),
                 &p.rows,
             ));

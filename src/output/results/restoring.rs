@@ -56,16 +56,16 @@ const DOF: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
 /// The SI unit of G_ij: force or moment per metre or per radian.
 fn unit(i: usize, j: usize) -> &'static str {
     match (i < 3, j < 3) {
-        (true, true) => "N/m",
-        (true, false) => "N/rad",
+        (true, true) => "N_per_m",
+        (true, false) => "N_per_rad",
         (false, true) => "N",
-        (false, false) => "N*m/rad",
+        (false, false) => "N_m_per_rad",
     }
 }
 
 /// The unit of a generalized force's component.
 fn force_unit(i: usize) -> &'static str {
-    if i < 3 { "N" } else { "N*m" }
+    if i < 3 { "N" } else { "N_m" }
 }
 
 impl RestoringOutput {
@@ -98,7 +98,7 @@ impl CommandOutput for RestoringOutput {
     fn tables(&self) -> Vec<Table> {
         let mut matrix = Table::new(
             format!(
-                "{} — restoring matrix G about {} (N/m, N/rad, N, N*m/rad){}",
+                "{} — restoring matrix G about {} (SI: N/m, N/rad, N, N·m/rad by block){}",
                 self.vessel,
                 self.about,
                 if self.upper_bound == Some(true) {

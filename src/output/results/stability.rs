@@ -203,10 +203,11 @@ pub struct CriterionValues {
     pub required_deg: Option<Option<f64>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub attained_deg: Option<Option<f64>>,
+    /// A dimensionless criterion's (unit 1): its keys carry no unit.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub required_ratio: Option<Option<f64>>,
+    pub required: Option<Option<f64>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub attained_ratio: Option<Option<f64>>,
+    pub attained: Option<Option<f64>>,
 }
 
 impl CriterionValues {
@@ -224,9 +225,9 @@ impl CriterionValues {
                 attained_m: a,
                 ..Default::default()
             },
-            "ratio" => CriterionValues {
-                required_ratio: r,
-                attained_ratio: a,
+            "1" => CriterionValues {
+                required: r,
+                attained: a,
                 ..Default::default()
             },
             _ => CriterionValues {
@@ -243,7 +244,7 @@ impl CriterionValues {
             (self.required_m_rad, self.attained_m_rad),
             (self.required_m, self.attained_m),
             (self.required_deg, self.attained_deg),
-            (self.required_ratio, self.attained_ratio),
+            (self.required, self.attained),
         ]
         .into_iter()
         .find_map(|(r, a)| Some((r?, a?)))
@@ -285,11 +286,7 @@ impl WeatherSummary {
 impl CriterionRow {
     /// A rule's result as a row.
     pub fn of(r: &RuleResult) -> CriterionRow {
-        debug_assert!(
-            ["m_rad", "m", "deg", "ratio"].contains(&r.unit),
-            "{}",
-            r.unit
-        );
+        debug_assert!(["m_rad", "m", "deg", "1"].contains(&r.unit), "{}", r.unit);
         CriterionRow {
             rule: r.id.clone(),
             criterion: r.text.clone(),

@@ -4,6 +4,9 @@
 //! shear and moment (`--plot`).
 
 use crate::output::Table;
+
+/// Outputs are in t, kN and kN·m (the conventions table): SI ÷ 1000.
+const KILO: f64 = 1e3;
 use crate::output::results::CommandOutput;
 use crate::physics::strength::{Limit, Reading, StrengthAnalysis};
 use schemars::JsonSchema;
@@ -39,7 +42,7 @@ pub struct StrengthOutput {
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct FloatingSummary {
-    pub displacement_kg: f64,
+    pub displacement_t: f64,
     #[serde(rename = "LCG_m")]
     pub lcg_m: f64,
     pub draught_aft_m: f64,
@@ -48,10 +51,10 @@ pub struct FloatingSummary {
     pub trim_by_stern_m: f64,
     pub trim_deg: f64,
     /// Q and M beyond her ends: the equilibrium's last digits.
-    #[serde(rename = "closing_SF_N")]
-    pub closing_sf_n: f64,
-    #[serde(rename = "closing_BM_N_m")]
-    pub closing_bm_n_m: f64,
+    #[serde(rename = "closing_SF_kN")]
+    pub closing_sf_kn: f64,
+    #[serde(rename = "closing_BM_kN_m")]
+    pub closing_bm_kn_m: f64,
 }
 
 /// A read-out station; a station on a point load is read twice, just aft of
@@ -60,18 +63,18 @@ pub struct FloatingSummary {
 #[schemars(deny_unknown_fields)]
 pub struct StationRow {
     pub x_m: f64,
-    #[serde(rename = "SF_N")]
-    pub sf_n: f64,
-    #[serde(rename = "BM_N_m")]
-    pub bm_n_m: f64,
+    #[serde(rename = "SF_kN")]
+    pub sf_kn: f64,
+    #[serde(rename = "BM_kN_m")]
+    pub bm_kn_m: f64,
     /// The permissible |SF| there (`null`: none given there).
-    #[serde(rename = "SF_limit_N")]
-    pub sf_limit_n: Option<f64>,
+    #[serde(rename = "SF_limit_kN")]
+    pub sf_limit_kn: Option<f64>,
     #[serde(rename = "SF_used_pct")]
     pub sf_used_pct: Option<f64>,
     /// The permissible hogging or sagging moment, by the moment's sign.
-    #[serde(rename = "BM_limit_N_m")]
-    pub bm_limit_n_m: Option<f64>,
+    #[serde(rename = "BM_limit_kN_m")]
+    pub bm_limit_kn_m: Option<f64>,
     #[serde(rename = "BM_used_pct")]
     pub bm_used_pct: Option<f64>,
 }
@@ -80,18 +83,18 @@ pub struct StationRow {
 #[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct ExtremeSummary {
-    #[serde(rename = "SF_max_N")]
-    pub sf_max_n: f64,
+    #[serde(rename = "SF_max_kN")]
+    pub sf_max_kn: f64,
     #[serde(rename = "x_SF_max_m")]
     pub x_sf_max_m: f64,
     /// `null` where she hogs nowhere.
-    #[serde(rename = "BM_hogging_max_N_m")]
-    pub bm_hogging_max_n_m: Option<f64>,
+    #[serde(rename = "BM_hogging_max_kN_m")]
+    pub bm_hogging_max_kn_m: Option<f64>,
     #[serde(rename = "x_BM_hogging_max_m")]
     pub x_bm_hogging_max_m: Option<f64>,
     /// `null` where she sags nowhere.
-    #[serde(rename = "BM_sagging_max_N_m")]
-    pub bm_sagging_max_n_m: Option<f64>,
+    #[serde(rename = "BM_sagging_max_kN_m")]
+    pub bm_sagging_max_kn_m: Option<f64>,
     #[serde(rename = "x_BM_sagging_max_m")]
     pub x_bm_sagging_max_m: Option<f64>,
 }
@@ -101,10 +104,10 @@ pub struct ExtremeSummary {
 #[schemars(deny_unknown_fields)]
 pub struct CurveRow {
     pub x_m: f64,
-    #[serde(rename = "SF_N")]
-    pub sf_n: f64,
-    #[serde(rename = "BM_N_m")]
-    pub bm_n_m: f64,
+    #[serde(rename = "SF_kN")]
+    pub sf_kn: f64,
+    #[serde(rename = "BM_kN_m")]
+    pub bm_kn_m: f64,
 }
 
 /// A load at a point.
@@ -113,8 +116,8 @@ pub struct CurveRow {
 pub struct PointLoadRow {
     pub load: String,
     pub x_m: f64,
-    #[serde(rename = "weight_N")]
-    pub weight_n: f64,
+    #[serde(rename = "weight_kN")]
+    pub weight_kn: f64,
 }
 
 /// Permissible values at a station (magnitudes).
@@ -122,12 +125,12 @@ pub struct PointLoadRow {
 #[schemars(deny_unknown_fields)]
 pub struct LimitRow {
     pub x_m: f64,
-    #[serde(rename = "SF_N")]
-    pub sf_n: f64,
-    #[serde(rename = "hogging_N_m")]
-    pub hogging_n_m: f64,
-    #[serde(rename = "sagging_N_m")]
-    pub sagging_n_m: f64,
+    #[serde(rename = "SF_kN")]
+    pub sf_kn: f64,
+    #[serde(rename = "hogging_kN_m")]
+    pub hogging_kn_m: f64,
+    #[serde(rename = "sagging_kN_m")]
+    pub sagging_kn_m: f64,
 }
 
 /// The weight and buoyancy a metre over one slab.
@@ -136,21 +139,21 @@ pub struct LimitRow {
 pub struct DistributionRow {
     pub x_aft_m: f64,
     pub x_fore_m: f64,
-    #[serde(rename = "weight_N_per_m")]
-    pub weight_n_per_m: f64,
-    #[serde(rename = "buoyancy_N_per_m")]
-    pub buoyancy_n_per_m: f64,
+    #[serde(rename = "weight_kN_per_m")]
+    pub weight_kn_per_m: f64,
+    #[serde(rename = "buoyancy_kN_per_m")]
+    pub buoyancy_kn_per_m: f64,
 }
 
 impl StationRow {
     fn of(r: &Reading) -> StationRow {
         StationRow {
             x_m: r.x,
-            sf_n: r.shear,
-            bm_n_m: r.bending,
-            sf_limit_n: r.shear_limit,
+            sf_kn: r.shear / KILO,
+            bm_kn_m: r.bending / KILO,
+            sf_limit_kn: r.shear_limit.map(|v| v / KILO),
             sf_used_pct: r.shear_used,
-            bm_limit_n_m: r.bending_limit,
+            bm_limit_kn_m: r.bending_limit.map(|v| v / KILO),
             bm_used_pct: r.bending_used,
         }
     }
@@ -164,23 +167,23 @@ impl StrengthOutput {
         StrengthOutput {
             vessel: vessel.to_string(),
             floating: FloatingSummary {
-                displacement_kg: a.mass,
+                displacement_t: a.mass / KILO,
                 lcg_m: a.centre_of_gravity.x,
                 draught_aft_m: d.aft,
                 draught_mean_m: d.mean,
                 draught_fore_m: d.fore,
                 trim_by_stern_m: d.trim,
                 trim_deg: a.position.theta.to_degrees(),
-                closing_sf_n: a.closing.0,
-                closing_bm_n_m: a.closing.1,
+                closing_sf_kn: a.closing.0 / KILO,
+                closing_bm_kn_m: a.closing.1 / KILO,
             },
             stations: a.readings.iter().map(StationRow::of).collect(),
             extremes: ExtremeSummary {
-                sf_max_n: a.shear_max.value,
+                sf_max_kn: a.shear_max.value / KILO,
                 x_sf_max_m: a.shear_max.x,
-                bm_hogging_max_n_m: a.hogging_max.map(|e| e.value),
+                bm_hogging_max_kn_m: a.hogging_max.map(|e| e.value / KILO),
                 x_bm_hogging_max_m: a.hogging_max.map(|e| e.x),
-                bm_sagging_max_n_m: a.sagging_max.map(|e| e.value),
+                bm_sagging_max_kn_m: a.sagging_max.map(|e| e.value / KILO),
                 x_bm_sagging_max_m: a.sagging_max.map(|e| e.x),
             },
             curve: a
@@ -188,8 +191,8 @@ impl StrengthOutput {
                 .iter()
                 .map(|r| CurveRow {
                     x_m: r.x,
-                    sf_n: r.shear,
-                    bm_n_m: r.bending,
+                    sf_kn: r.shear / KILO,
+                    bm_kn_m: r.bending / KILO,
                 })
                 .collect(),
             distribution: a
@@ -198,8 +201,8 @@ impl StrengthOutput {
                 .map(|s| DistributionRow {
                     x_aft_m: s.x_aft,
                     x_fore_m: s.x_fore,
-                    weight_n_per_m: s.weight,
-                    buoyancy_n_per_m: s.buoyancy,
+                    weight_kn_per_m: s.weight / KILO,
+                    buoyancy_kn_per_m: s.buoyancy / KILO,
                 })
                 .collect(),
             point_loads: a
@@ -208,16 +211,16 @@ impl StrengthOutput {
                 .map(|(name, x, w)| PointLoadRow {
                     load: name.clone(),
                     x_m: *x,
-                    weight_n: *w,
+                    weight_kn: *w / KILO,
                 })
                 .collect(),
             limits: limits
                 .iter()
                 .map(|l| LimitRow {
                     x_m: l.x,
-                    sf_n: l.shear,
-                    hogging_n_m: l.hogging,
-                    sagging_n_m: l.sagging,
+                    sf_kn: l.shear / KILO,
+                    hogging_kn_m: l.hogging / KILO,
+                    sagging_kn_m: l.sagging / KILO,
                 })
                 .collect(),
             limits_given: !limits.is_empty(),
@@ -233,7 +236,7 @@ impl StrengthOutput {
         let steps = |f: &dyn Fn(&DistributionRow) -> f64| -> Vec<(f64, f64)> {
             self.distribution
                 .iter()
-                .flat_map(|s| [(s.x_aft_m, f(s) / 1e3), (s.x_fore_m, f(s) / 1e3)])
+                .flat_map(|s| [(s.x_aft_m, f(s)), (s.x_fore_m, f(s))])
                 .collect()
         };
         let line = |label: &str, points: Vec<(f64, f64)>| Line {
@@ -255,16 +258,13 @@ impl StrengthOutput {
                 rows => rows.iter().map(|l| (l.x_m, f(l))).collect(),
             }
         };
-        let mut shear = vec![line("SF", curve(&|r| r.sf_n / 1e6))];
-        let mut bending = vec![line("BM", curve(&|r| r.bm_n_m / 1e6))];
+        let mut shear = vec![line("SF", curve(&|r| r.sf_kn))];
+        let mut bending = vec![line("BM", curve(&|r| r.bm_kn_m))];
         if self.limits_given {
-            shear.push(line("permissible", limit(&|l| l.sf_n / 1e6)));
-            shear.push(line("permissible (−)", limit(&|l| -l.sf_n / 1e6)));
-            bending.push(line("permissible hogging", limit(&|l| l.hogging_n_m / 1e6)));
-            bending.push(line(
-                "permissible sagging",
-                limit(&|l| -l.sagging_n_m / 1e6),
-            ));
+            shear.push(line("permissible", limit(&|l| l.sf_kn)));
+            shear.push(line("permissible (−)", limit(&|l| -l.sf_kn)));
+            bending.push(line("permissible hogging", limit(&|l| l.hogging_kn_m)));
+            bending.push(line("permissible sagging", limit(&|l| -l.sagging_kn_m)));
         }
         Figure {
             title: format!("{}: still-water longitudinal strength", self.vessel),
@@ -273,23 +273,23 @@ impl StrengthOutput {
                 Chart {
                     y_label: "load (kN/m)".into(),
                     lines: vec![
-                        line("weight", steps(&|s| s.weight_n_per_m)),
-                        line("buoyancy", steps(&|s| s.buoyancy_n_per_m)),
+                        line("weight", steps(&|s| s.weight_kn_per_m)),
+                        line("buoyancy", steps(&|s| s.buoyancy_kn_per_m)),
                     ],
                     events: self
                         .point_loads
                         .iter()
-                        .map(|p| (p.x_m, format!("{} {:.0} kN", p.load, p.weight_n / 1e3)))
+                        .map(|p| (p.x_m, format!("{} {:.0} kN", p.load, p.weight_kn)))
                         .collect(),
                     ..Chart::default()
                 },
                 Chart {
-                    y_label: "shear force (MN)".into(),
+                    y_label: "shear force (kN)".into(),
                     lines: shear,
                     ..Chart::default()
                 },
                 Chart {
-                    y_label: "bending moment (MN·m, + hogging)".into(),
+                    y_label: "bending moment (kN·m, + hogging)".into(),
                     lines: bending,
                     ..Chart::default()
                 },

@@ -98,16 +98,17 @@ pub enum TankLimit {
     Full,
 }
 
-/// A heave force (N, down) and roll and pitch moments (N·m).
+/// A heave force (kN, down) and roll and pitch moments (kN·m): forces
+/// and moments are printed in kN and kN·m (the conventions table).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
 #[schemars(deny_unknown_fields)]
 pub struct Loads {
-    #[serde(rename = "heave_N")]
-    pub heave_n: f64,
-    #[serde(rename = "roll_N_m")]
-    pub roll_n_m: f64,
-    #[serde(rename = "pitch_N_m")]
-    pub pitch_n_m: f64,
+    #[serde(rename = "heave_kN")]
+    pub heave_kn: f64,
+    #[serde(rename = "roll_kN_m")]
+    pub roll_kn_m: f64,
+    #[serde(rename = "pitch_kN_m")]
+    pub pitch_kn_m: f64,
 }
 
 /// A direction of loads, dimensionless (see [`TrimOutput::out_of_reach`]).
@@ -122,9 +123,9 @@ pub struct Direction {
 impl Loads {
     fn of(v: &Vector3<f64>) -> Loads {
         Loads {
-            heave_n: v.x,
-            roll_n_m: v.y,
-            pitch_n_m: v.z,
+            heave_kn: v.x / 1e3,
+            roll_kn_m: v.y / 1e3,
+            pitch_kn_m: v.z / 1e3,
         }
     }
 }
@@ -229,9 +230,9 @@ impl CommandOutput for TrimOutput {
         let loads = |title: &str, l: &Loads| {
             let mut t = Table::new(title, &["quantity", "value", "unit"]);
             for (quantity, value, unit) in [
-                ("heave force", l.heave_n, "N"),
-                ("roll moment", l.roll_n_m, "N*m"),
-                ("pitch moment", l.pitch_n_m, "N*m"),
+                ("heave force", l.heave_kn, "kN"),
+                ("roll moment", l.roll_kn_m, "kN_m"),
+                ("pitch moment", l.pitch_kn_m, "kN_m"),
             ] {
                 t.push(vec![quantity.into(), Cell::Number(value), unit.into()]);
             }
@@ -239,7 +240,7 @@ impl CommandOutput for TrimOutput {
         };
         let mut tables = vec![tanks, reached];
         let w = self.disturbance;
-        if [w.heave_n, w.roll_n_m, w.pitch_n_m] != [0.0; 3] {
+        if [w.heave_kn, w.roll_kn_m, w.pitch_kn_m] != [0.0; 3] {
             tables.push(loads("known disturbance w", &w));
         }
         tables.push(loads("residual G345 eta_d - w - H dV", &self.residual));

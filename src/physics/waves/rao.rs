@@ -114,7 +114,7 @@ pub struct RaoStudy {
     /// excitation is interpolated ([`Excitation::at_heading`]).
     pub interpolated: Vec<f64>,
     /// How the excitation's frequencies met A and B's
-    /// ([`on_common_frequencies`]).
+    /// (`on_common_frequencies`).
     pub notices: Vec<crate::physics::Notice>,
 }
 
@@ -227,7 +227,7 @@ fn completed(problem: &OscillationProblem, excitation: &Excitation) -> Excitatio
 }
 
 /// X(ω, β) at every frequency of the data for the heading β (rad): the
-/// data's headings completed by their mirror images ([`completed`]), then
+/// data's headings completed by their mirror images (`completed`), then
 /// the heading's own or interpolated between its neighbours
 /// ([`Excitation::at_heading`]); a heading outside them is an error naming
 /// the headings there are.
@@ -268,7 +268,7 @@ fn at_heading(
 }
 
 /// The RAOs of `request`: all the data's headings completed by their mirror
-/// images ([`completed`]), or those asked for ([`heading_excitation`]); at
+/// images (`completed`), or those asked for ([`heading_excitation`]); at
 /// the data's frequencies, or those asked for with the excitation
 /// interpolated there ([`Excitation::at_frequencies`]) and A(ω), B(ω) as the
 /// problem interpolates them.

@@ -93,7 +93,7 @@ pub fn response_statistics(m0: f64, m2: f64, m4: f64, duration: f64) -> Response
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResponseGrid {
     pub omega: Vec<f64>,
-    /// ∫ f dω ≈ Σ weights[k] f(omega[k]).
+    /// ∫ f dω ≈ Σ_k weights_k f(omega_k).
     pub weights: Vec<f64>,
 }
 
@@ -154,7 +154,7 @@ impl ResponseGrid {
     }
 
     /// The grid over the frequencies where A, B and X are all known
-    /// ([`super::on_common_frequencies`]), its nodes the data's frequencies
+    /// (`waves::rao::on_common_frequencies`), its nodes the data's frequencies
     /// there (the excitation's, and A and B's table).
     pub fn over_data(
         problem: &crate::physics::periods::OscillationProblem,
