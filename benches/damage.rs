@@ -5,8 +5,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hydro::physics::Vector3;
-use hydro::physics::damage::{DamageRequest, ShipType, assess_all};
-use hydro::physics::large_angle::LostBuoyancy;
+use hydro::physics::loading::damage::{DamageRequest, ShipType, assess_all};
+use hydro::physics::loading::large_angle::LostBuoyancy;
 use hydro::physics::mesh::{Mesh, hull_datum};
 use std::hint::black_box;
 

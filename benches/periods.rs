@@ -4,10 +4,10 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use hydro::input::hydrodynamic::wamit::parse_added_mass;
 use hydro::input::vessel_file::load_vessel;
-use hydro::physics::periods::{
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::periods::{
     OSCILLATING_DOFS, OscillationProblem, centre_of_flotation, coupled_modes, decoupled_mode,
 };
-use hydro::physics::restoring::restoring_matrix;
 use std::hint::black_box;
 use std::path::Path;
 

@@ -6,10 +6,10 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector6;
-use hydro::physics::periods::{AddedMass, OscillationProblem};
-use hydro::physics::restoring::{restoring_forces, restoring_matrix};
-use hydro::physics::retardation::{CumminsProblem, integrate_cummins, retardation};
-use hydro::physics::simulate::{MotionProblem, Tolerance, integrate};
+use hydro::physics::hydrostatics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::motion::periods::{AddedMass, OscillationProblem};
+use hydro::physics::motion::retardation::{CumminsProblem, integrate_cummins, retardation};
+use hydro::physics::motion::simulate::{MotionProblem, Tolerance, integrate};
 use std::hint::black_box;
 use std::path::Path;
 

@@ -5,8 +5,8 @@
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use hydro::physics::Vector3;
-use hydro::physics::large_angle::{ShiftingLiquid, StabilityCase};
-use hydro::physics::tanks::{TankShape, tank_mesh};
+use hydro::physics::loading::large_angle::{ShiftingLiquid, StabilityCase};
+use hydro::physics::loading::tanks::{TankShape, tank_mesh};
 use std::hint::black_box;
 
 #[path = "../tests/common/mod.rs"]

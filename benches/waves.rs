@@ -5,8 +5,8 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hydro::input::vessel_file::load_vessel;
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::periods::OscillationProblem;
 use hydro::physics::waves::statistics::rao_at;
 use hydro::physics::waves::{Excitation, RaoRequest, rao_study};
 use std::hint::black_box;

@@ -7,9 +7,9 @@
 
 use hydro::input::vessel_file::load_vessel;
 use hydro::output::results::periods::{PeriodsOutput, PeriodsSetting};
-use hydro::physics::period_study::{About, decoupled_point, solve, unrestored_dofs};
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::period_study::{About, decoupled_point, solve, unrestored_dofs};
+use hydro::physics::motion::periods::OscillationProblem;
 use std::path::Path;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -14,7 +14,7 @@
 //! ```
 //! use hydro::input::vessel_file::load_vessel_text;
 //! use hydro::output::results::{CommandOutput, gm::GmOutput};
-//! use hydro::physics::stability::stability;
+//! use hydro::physics::hydrostatics::stability::stability;
 //! use std::path::Path;
 //!
 //! let text = r#"

@@ -8,7 +8,7 @@ mod common;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector6;
 use hydro::physics::frames::rotation_from_quaternion;
-use hydro::physics::restoring::{restoring_forces, restoring_forces_rotated};
+use hydro::physics::hydrostatics::restoring::{restoring_forces, restoring_forces_rotated};
 use std::path::Path;
 
 fn quaternion(phi: f64, theta: f64, psi: f64) -> [f64; 4] {

@@ -5,11 +5,11 @@ mod common;
 
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
-use hydro::physics::ballast::{
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::loading::ballast::{
     BallastPlant, BallastScenario, Controller, Pump, ballast_matrix, deck_load,
     heave_roll_pitch_block, load, minimum_norm_volumes, simulate_pretrimming, trim_volumes,
 };
-use hydro::physics::restoring::restoring_matrix;
 use hydro::physics::{Matrix3, Vector3};
 use nalgebra::{DMatrix, DVector};
 use std::path::Path;
@@ -664,7 +664,7 @@ fn a_trim_reaches_the_attitude_asked_and_round_off_is_zero() {
     // are the closed form's (example_4_3_closed_form above) plus the
     // disturbance's share; from empty tanks the base is zero; η_d = 0 with no
     // disturbance reaches exactly 0, not round-off.
-    use hydro::physics::ballast::{TrimRequest, trim};
+    use hydro::physics::loading::ballast::{TrimRequest, trim};
     let v = semisub().vessel;
     let centres: Vec<Vector3<f64>> = v.tanks.iter().map(|t| t.centre).collect();
     let volumes: Vec<f64> = v.tanks.iter().map(|t| t.volume).collect();

@@ -6,7 +6,7 @@
 mod common;
 
 use hydro::input::vessel_file::load_vessel;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 

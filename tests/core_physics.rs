@@ -3,10 +3,10 @@
 
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::frames::{matrix_about_origin, matrix_about_point};
-use hydro::physics::restoring::{
+use hydro::physics::hydrostatics::restoring::{
     restoring_forces, restoring_matrix, surface_hydrostatics, surface_restoring_matrix_at_cf,
 };
-use hydro::physics::stability::stability;
+use hydro::physics::hydrostatics::stability::stability;
 use hydro::physics::vessel::Vessel;
 use hydro::physics::{Matrix6, Vector3, Vector6};
 use std::path::Path;
@@ -174,7 +174,7 @@ fn waterplane_is_recovered_from_a_restoring_matrix() {
     // The asymmetric outline's exact polygon integrals come back from its G.
     let v = vessel("asymmetric.toml");
     let g = restoring_matrix(&v).unwrap();
-    let wp = hydro::physics::restoring::waterplane_from_restoring_matrix(
+    let wp = hydro::physics::hydrostatics::restoring::waterplane_from_restoring_matrix(
         &g,
         v.rho_g(),
         v.volume,

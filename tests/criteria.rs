@@ -6,9 +6,9 @@
 
 mod common;
 
-use hydro::physics::large_angle::GzCurve;
-use hydro::physics::large_angle::criteria::{Assessment, Bound, ShipData};
-use hydro::physics::large_angle::rules::{
+use hydro::physics::loading::large_angle::GzCurve;
+use hydro::physics::loading::large_angle::criteria::{Assessment, Bound, ShipData};
+use hydro::physics::loading::large_angle::rules::{
     Criterion, Heeling, Measure, apply, is_code_3_1_crowding, is_code_3_1_turning,
 };
 

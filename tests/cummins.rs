@@ -9,11 +9,11 @@ mod common;
 
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector6;
-use hydro::physics::periods::{AddedMass, FrequencyTable};
-use hydro::physics::retardation::{
+use hydro::physics::motion::periods::{AddedMass, FrequencyTable};
+use hydro::physics::motion::retardation::{
     CumminsProblem, Retardation, integrate_cummins, retardation, retardation_function,
 };
-use hydro::physics::simulate::{MotionProblem, Tolerance, integrate};
+use hydro::physics::motion::simulate::{MotionProblem, Tolerance, integrate};
 use nalgebra::{Complex, Matrix3, Matrix6};
 use std::f64::consts::PI;
 
@@ -220,7 +220,7 @@ fn quadratic_roll_damping_with_memory_equals_the_augmented_system() {
         absolute_velocity: 1e-13,
     };
     let reference = integrate(&augmented, (start, Vector6::zeros()), duration, 0.1, tol).unwrap();
-    let worst = |trace: &hydro::physics::simulate::Trace| {
+    let worst = |trace: &hydro::physics::motion::simulate::Trace| {
         trace
             .samples
             .iter()
@@ -263,7 +263,8 @@ fn a_forced_cummins_run_settles_to_the_frequency_domain_response() {
     // and by B cut off at ω = 6 rad/s: within 1 %.
     let l = load_vessel(std::path::Path::new("vessels/tanker.toml")).unwrap();
     let d = l.dynamics.as_ref().unwrap();
-    let g = hydro::physics::restoring::restoring_matrix(&l.vessel).unwrap() + d.external_stiffness;
+    let g = hydro::physics::hydrostatics::restoring::restoring_matrix(&l.vessel).unwrap()
+        + d.external_stiffness;
     for omega in [0.45, 0.64, 0.9] {
         let f = 1.0e7;
         let force = format!("heave:{f}:{omega}");

@@ -7,10 +7,10 @@ mod common;
 
 use common::clipped;
 use hydro::physics::Vector3;
-use hydro::physics::damage::{
+use hydro::physics::loading::damage::{
     DamageRequest, Residual, ShipType, assess, marpol_28_6, residual, solas_7_2,
 };
-use hydro::physics::large_angle::{GzCurve, LostBuoyancy, StabilityCase};
+use hydro::physics::loading::large_angle::{GzCurve, LostBuoyancy, StabilityCase};
 use hydro::physics::mesh::{Mesh, Quadrature, hull_datum, hydrostatics};
 
 const RHO: f64 = 1025.0;

@@ -6,8 +6,8 @@
 mod common;
 
 use hydro::input::vessel_file::load_vessel;
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::periods::OscillationProblem;
 use nalgebra::{Complex, DMatrix};
 use std::path::Path;
 

@@ -10,9 +10,9 @@ mod common;
 
 use common::{clipped, level_for};
 use hydro::physics::Vector3;
-use hydro::physics::large_angle::{ShiftingLiquid, StabilityCase};
+use hydro::physics::loading::large_angle::{ShiftingLiquid, StabilityCase};
+use hydro::physics::loading::tanks::{CYLINDER_FACETS, TankShape, tank_mesh};
 use hydro::physics::mesh::Mesh;
-use hydro::physics::tanks::{CYLINDER_FACETS, TankShape, tank_mesh};
 
 const RHO: f64 = 1025.0;
 
@@ -445,7 +445,7 @@ fn a_listed_condition_floats_where_the_shifted_curve_vanishes() {
     // position (rounds of the 3-DOF equilibrium, the liquid moved each
     // round) lies where the curve with the liquid re-levelled is zero, and
     // beyond where the frozen liquid's curve is.
-    use hydro::physics::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
+    use hydro::physics::loading::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
     use hydro::physics::mesh::hull_datum;
     let shape = TankShape::Box {
         length: 12.0,
@@ -490,7 +490,7 @@ fn a_listed_condition_floats_where_the_shifted_curve_vanishes() {
             openings: &[],
             wind: None,
             heels: &heels,
-            criteria: &hydro::physics::large_angle::is_code_2008(),
+            criteria: &hydro::physics::loading::large_angle::is_code_2008(),
         })
         .unwrap()
     };

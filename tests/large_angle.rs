@@ -7,8 +7,10 @@
 mod common;
 
 use hydro::physics::Vector3;
-use hydro::physics::large_angle::criteria::{TABLE_K, TABLE_S, TABLE_X1, TABLE_X2, table_value};
-use hydro::physics::large_angle::{
+use hydro::physics::loading::large_angle::criteria::{
+    TABLE_K, TABLE_S, TABLE_X1, TABLE_X2, table_value,
+};
+use hydro::physics::loading::large_angle::{
     Assessment, GzCurve, StabilityCase, WeatherInput, apply, deck_vertices, deepest_of, depth_of,
     is_code_2008, weather_criterion,
 };

@@ -138,7 +138,7 @@ fn waterplane_equals_the_exact_integrals_of_the_waterline_polygons() {
         let h = hydrostatics(&m, &Position::default(), Quadrature::Exact).unwrap();
         let (mut a, mut sx, mut sxx, mut syy) = (0.0, 0.0, 0.0, 0.0);
         for poly in waterline_polygons(&m) {
-            let wp = hydro::physics::waterplane::from_polygon(&poly).unwrap();
+            let wp = hydro::physics::hydrostatics::waterplane::from_polygon(&poly).unwrap();
             a += wp.area;
             sx += wp.first_moment_x();
             sxx += wp.longitudinal_inertia_about_co();
@@ -182,7 +182,7 @@ fn closed_meshes_waterplane_equals_the_polygon_of_the_cut() {
     )
     .unwrap();
     let w = b / phi.cos();
-    let rect = hydro::physics::waterplane::from_polygon(&[
+    let rect = hydro::physics::hydrostatics::waterplane::from_polygon(&[
         [-l / 2.0, -w / 2.0],
         [l / 2.0, -w / 2.0],
         [l / 2.0, w / 2.0],

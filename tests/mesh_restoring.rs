@@ -10,10 +10,10 @@ mod common;
 
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector6;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use hydro::physics::mesh::{Position, mesh_restoring_forces};
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::restoring_matrix;
-use hydro::physics::simulate::{
+use hydro::physics::motion::periods::OscillationProblem;
+use hydro::physics::motion::simulate::{
     MotionProblem, Tolerance, integrate, measured_period_and_decrement,
 };
 
@@ -337,7 +337,7 @@ fn free_roll_on_the_mesh(phi0_deg: f64) -> (f64, f64, f64) {
     )
     .unwrap();
     // The reduced roll equation I φ̈ + g4(φ) = 0 conserves ½ I φ̇² + V(φ).
-    let energy = |s: &hydro::physics::simulate::Sample| {
+    let energy = |s: &hydro::physics::motion::simulate::Sample| {
         0.5 * inertia * s.velocity[3].powi(2) + roll_potential(w, z_g, s.eta[3])
     };
     let e0 = energy(&trace.samples[0]);

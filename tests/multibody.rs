@@ -134,7 +134,7 @@ fn each_bodys_mass_and_hydrostatics_are_the_run_logs() {
         let cb_co = -(cb[2] + zbody);
         let got = v.centre_of_buoyancy.unwrap().z;
         assert!((got - cb_co).abs() < 1e-6, "{vessel}: z_B {got} vs {cb_co}");
-        let g = hydro::physics::restoring::restoring_matrix(v).unwrap();
+        let g = hydro::physics::hydrostatics::restoring::restoring_matrix(v).unwrap();
         let rho_g = 1000.0 * 9.81;
         for (d, stated) in [(2, c33), (3, c44), (4, c55)] {
             let ours = g[(d, d)] / rho_g;

@@ -20,15 +20,15 @@ use hydro::input::mesh_file::{parse_gdf, parse_stl};
 use hydro::input::scenario::load_scenario;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use hydro::physics::Vector3;
-use hydro::physics::ballast::{ballast_matrix, heave_roll_pitch_block, trim_volumes};
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::stability::stability;
+use hydro::physics::loading::ballast::{ballast_matrix, heave_roll_pitch_block, trim_volumes};
 use hydro::physics::mesh::{Mesh, Position, Quadrature, hydrostatics, mesh_restoring_forces};
-use hydro::physics::periods::{
+use hydro::physics::motion::periods::{
     AddedMass, OSCILLATING_DOFS, OscillationProblem, coupled_modes, decoupled_mode,
     decoupling_point,
 };
-use hydro::physics::restoring::restoring_matrix;
-use hydro::physics::retardation::retardation;
-use hydro::physics::stability::stability;
+use hydro::physics::motion::retardation::retardation;
 use nalgebra::DVector;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
@@ -368,7 +368,7 @@ fn mutated_added_mass_table() {
     // No CSV table is shipped: the tanker's WAMIT table written as one.
     let tanker = load_vessel(&root().join("vessels/tanker.toml")).unwrap();
     let dynamics = tanker.dynamics.clone().unwrap();
-    let hydro::physics::periods::AddedMass::Table(t) = &dynamics.added_mass else {
+    let hydro::physics::motion::periods::AddedMass::Table(t) = &dynamics.added_mass else {
         panic!("the tanker has a table")
     };
     let pairs = [(2, 2), (3, 3), (4, 4), (2, 4), (4, 2)];
@@ -398,7 +398,7 @@ fn mutated_added_mass_table() {
         ) {
             Ok(table) => {
                 let mut d = dynamics.clone();
-                d.added_mass = hydro::physics::periods::AddedMass::Table(table);
+                d.added_mass = hydro::physics::motion::periods::AddedMass::Table(table);
                 let p = OscillationProblem::new(&g, &d);
                 for dof in OSCILLATING_DOFS {
                     let _ = decoupled_mode(&p, dof, 0.5);
@@ -633,7 +633,7 @@ fn mutated_multi_body_run() {
 #[test]
 fn mutated_loading_conditions() {
     use hydro::input::vessel_file::loading_condition::load_condition_text;
-    use hydro::physics::large_angle::{StabilityRequest, analyse};
+    use hydro::physics::loading::large_angle::{StabilityRequest, analyse};
     let heels: Vec<f64> = (0..=8).map(|k| (10.0 * k as f64).to_radians()).collect();
     for (k, name) in [
         "coaster-stability.toml",
@@ -666,12 +666,12 @@ fn mutated_loading_conditions() {
                     openings: &openings,
                     wind: c.wind.as_ref(),
                     heels: &heels,
-                    criteria: &hydro::physics::large_angle::is_code_2008(),
+                    criteria: &hydro::physics::loading::large_angle::is_code_2008(),
                 };
                 analyse(&request).map_err(|e| format!("{}: {e}", path.display()))?;
                 // And its damage cases, where it has them.
-                let totals = hydro::physics::large_angle::condition_totals(&c.items);
-                let damage = hydro::physics::damage::DamageRequest {
+                let totals = hydro::physics::loading::large_angle::condition_totals(&c.items);
+                let damage = hydro::physics::loading::damage::DamageRequest {
                     mesh: &c.hull.mesh,
                     rho: c.hull.rho,
                     datum: c.hull.datum,
@@ -684,7 +684,7 @@ fn mutated_loading_conditions() {
                     lost: &[],
                 };
                 let flooded: Vec<_> = c.damages.iter().map(|d| d.flooded.clone()).collect();
-                hydro::physics::damage::assess_all(&damage, &flooded)
+                hydro::physics::loading::damage::assess_all(&damage, &flooded)
                     .map(|_| ())
                     .map_err(|e| format!("{}: {e}", path.display()))
             },
@@ -698,7 +698,7 @@ fn mutated_loading_conditions() {
 fn mutated_strength_conditions() {
     use hydro::input::vessel_file::loading_tables::parse_items;
     use hydro::input::vessel_file::strength::load_strength_text;
-    use hydro::physics::strength::{StrengthRequest, strength};
+    use hydro::physics::loading::strength::{StrengthRequest, strength};
     let path = root().join("vessels/barge-strength.toml");
     campaign(
         "barge-strength.toml",
@@ -744,8 +744,8 @@ fn mutated_strength_conditions() {
 #[test]
 fn mutated_criteria_files() {
     use hydro::input::criteria_file::parse_criteria;
-    use hydro::physics::large_angle::criteria::{Assessment, ShipData};
-    use hydro::physics::large_angle::{GzCurve, apply};
+    use hydro::physics::loading::large_angle::criteria::{Assessment, ShipData};
+    use hydro::physics::loading::large_angle::{GzCurve, apply};
     let angles: Vec<f64> = (0..=80).map(|d| (d as f64).to_radians()).collect();
     let levers: Vec<f64> = angles.iter().map(|a| 0.6 * (2.0 * a).sin()).collect();
     let mut a = Assessment::of_curve(&GzCurve::new(angles, levers).unwrap(), 1.2, None, None);
@@ -781,8 +781,8 @@ fn mutated_criteria_files() {
 /// interpolated halfway between each pair of conditions and solved.
 #[test]
 fn mutated_hydrodynamic_conditions() {
-    use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
-    use hydro::physics::periods::{OscillationProblem, coupled_modes};
+    use hydro::physics::motion::conditions::{LoadingCondition, problem_at_draft};
+    use hydro::physics::motion::periods::{OscillationProblem, coupled_modes};
     let dir = tempfile::tempdir().unwrap();
     copy_dir(
         &root().join("vessels/capytaine-barge"),
@@ -1187,7 +1187,7 @@ fn mutated_filling_tables() {
 #[test]
 fn mutated_tank_and_compartment_meshes() {
     use hydro::input::vessel_file::loading_condition::load_condition;
-    use hydro::physics::tanks::{TanksRequest, tank_tables};
+    use hydro::physics::loading::tanks::{TanksRequest, tank_tables};
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     std::fs::create_dir_all(d.join("meshes")).unwrap();
@@ -1248,7 +1248,7 @@ fn mutated_tank_and_compartment_meshes() {
         &|bytes| {
             std::fs::write(&compartment, bytes).unwrap();
             let c = load_condition(&vessel).map_err(|e| e.to_string())?;
-            let damage = hydro::physics::damage::DamageRequest {
+            let damage = hydro::physics::loading::damage::DamageRequest {
                 mesh: &c.hull.mesh,
                 rho: c.hull.rho,
                 datum: c.hull.datum,
@@ -1257,7 +1257,7 @@ fn mutated_tank_and_compartment_meshes() {
                 free_surface_moment: 0.0,
                 liquids: &[],
                 openings: &[],
-                ship: hydro::physics::damage::ShipType::Cargo,
+                ship: hydro::physics::loading::damage::ShipType::Cargo,
                 lost: &[],
             };
             let flooded: Vec<_> = c
@@ -1266,7 +1266,7 @@ fn mutated_tank_and_compartment_meshes() {
                 .take(1)
                 .map(|d| d.flooded.clone())
                 .collect();
-            hydro::physics::damage::assess_all(&damage, &flooded)
+            hydro::physics::loading::damage::assess_all(&damage, &flooded)
                 .map(|_| ())
                 .map_err(|e| format!("{}: {e}", vessel.display()))
         },

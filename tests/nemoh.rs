@@ -7,7 +7,7 @@ mod common;
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector3;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use std::path::Path;
 
 fn periods_json(vessel: &str) -> serde_json::Value {

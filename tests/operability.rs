@@ -8,8 +8,8 @@
 mod common;
 
 use common::hydro_run;
-use hydro::physics::added_mass::AddedMass;
-use hydro::physics::periods::OscillationProblem;
+use hydro::physics::motion::added_mass::AddedMass;
+use hydro::physics::motion::periods::OscillationProblem;
 use hydro::physics::waves::operability::{
     Family, Limit, OperabilityRequest, Quantity, SeaStateCell, Statistic, operability,
 };

@@ -7,10 +7,10 @@ mod common;
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector3;
-use hydro::physics::periods::{
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::periods::{
     OSCILLATING_DOFS, OscillationProblem, coupled_modes, decoupled_mode, mode_nearest,
 };
-use hydro::physics::restoring::restoring_matrix;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
 

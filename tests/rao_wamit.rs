@@ -7,8 +7,8 @@
 mod common;
 
 use hydro::input::vessel_file::load_vessel;
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::periods::OscillationProblem;
 use hydro::physics::waves::{Complex, motion_raos};
 use std::collections::HashMap;
 use std::path::Path;

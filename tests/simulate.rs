@@ -6,9 +6,9 @@ mod common;
 
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector6;
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::{restoring_forces, restoring_matrix};
-use hydro::physics::simulate::{
+use hydro::physics::hydrostatics::restoring::{restoring_forces, restoring_matrix};
+use hydro::physics::motion::periods::OscillationProblem;
+use hydro::physics::motion::simulate::{
     MotionProblem, Tolerance, integrate, measured_period_and_decrement,
 };
 use std::f64::consts::PI;
@@ -121,7 +121,7 @@ fn nonlinear_box_roll_conserves_energy_and_has_its_energy_period() {
         tol,
     )
     .unwrap();
-    let energy = |s: &hydro::physics::simulate::Sample| {
+    let energy = |s: &hydro::physics::motion::simulate::Sample| {
         0.5 * (s.velocity.transpose() * mass * s.velocity)[0] + potential(s.eta[3])
     };
     let e0 = energy(&trace.samples[0]);

@@ -6,10 +6,10 @@
 mod common;
 
 use hydro::physics::Vector3;
-use hydro::physics::large_angle::ShiftingLiquid;
+use hydro::physics::loading::large_angle::ShiftingLiquid;
+use hydro::physics::loading::strength::{Limit, Load, StrengthAnalysis, StrengthRequest, strength};
+use hydro::physics::loading::tanks::{TankShape, liquid_level, tank_mesh};
 use hydro::physics::mesh::{Mesh, Position, closed_hydrostatics, hull_datum, slabs_below_water};
-use hydro::physics::strength::{Limit, Load, StrengthAnalysis, StrengthRequest, strength};
-use hydro::physics::tanks::{TankShape, liquid_level, tank_mesh};
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

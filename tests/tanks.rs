@@ -2,7 +2,7 @@
 //! horizontal cylinder at heel and trim against closed forms and a 2-D
 //! polygon clip written here.
 
-use hydro::physics::tanks::{CYLINDER_FACETS, TankShape, liquid_at, tank_mesh};
+use hydro::physics::loading::tanks::{CYLINDER_FACETS, TankShape, liquid_at, tank_mesh};
 use nalgebra::Vector3;
 
 mod common;
@@ -403,7 +403,7 @@ fn bad_mesh_tanks_are_refused_naming_the_field() {
     std::fs::write(dir.path().join("box.gdf"), common::gdf_text(&mesh)).unwrap();
     // Over the faces a tank may have: a box of 60 × 60 × 60 quads a side.
     let fine = common::closed_box(6.0, 4.0, 1.0, 4.0, 60);
-    assert!(fine.face_count() > hydro::physics::tanks::TANK_FACES.most);
+    assert!(fine.face_count() > hydro::physics::loading::tanks::TANK_FACES.most);
     std::fs::write(dir.path().join("fine.stl"), common::stl_bytes(&fine)).unwrap();
     for (body, field, says) in [
         (

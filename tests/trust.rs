@@ -5,11 +5,11 @@
 mod common;
 
 use hydro::input::vessel_file::load_vessel;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use hydro::physics::mesh::{Position, Quadrature, find_equilibrium, hydrostatics};
-use hydro::physics::periods::{
+use hydro::physics::motion::periods::{
     AddedMass, OscillationProblem, coupled_modes, decoupled_mode, mode_nearest,
 };
-use hydro::physics::restoring::restoring_matrix;
 use hydro::physics::{Matrix3, Vector3};
 use std::path::{Path, PathBuf};
 
@@ -758,7 +758,7 @@ fn enumerated_optimum(
 
 #[test]
 fn trim_matches_an_exhaustive_bounded_least_squares_on_random_layouts() {
-    use hydro::physics::ballast::{ballast_matrix, trim_volumes};
+    use hydro::physics::loading::ballast::{ballast_matrix, trim_volumes};
     let mut state = 0x1234_5678_9abc_def1u64;
     let mut uniform = || {
         state ^= state << 13;

@@ -6,7 +6,7 @@ use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
 use hydro::physics::Vector3;
 use hydro::physics::frames::{matrix_about_origin, matrix_about_point};
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use std::path::Path;
 
 fn supply() -> hydro::input::vessel_file::LoadedVessel {

@@ -13,9 +13,9 @@ mod common;
 
 use assert_cmd::Command;
 use hydro::input::vessel_file::load_vessel;
-use hydro::physics::added_mass::AddedMass;
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::added_mass::AddedMass;
+use hydro::physics::motion::periods::OscillationProblem;
 use hydro::physics::waves::{Complex, ComplexVector6, Excitation, motion_raos};
 use std::path::Path;
 

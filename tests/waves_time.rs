@@ -10,9 +10,9 @@
 mod common;
 
 use common::{hydro_run, simulate_summary};
-use hydro::physics::added_mass::AddedMass;
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::time_domain::{Forcing, Radiation, RestoringModel, RunRequest, run};
+use hydro::physics::motion::added_mass::AddedMass;
+use hydro::physics::motion::periods::OscillationProblem;
+use hydro::physics::motion::time_domain::{Forcing, Radiation, RestoringModel, RunRequest, run};
 use hydro::physics::waves::irregular::{SeaRequest, irregular_sea};
 use hydro::physics::waves::spectrum::Spectrum;
 use hydro::physics::waves::{Complex, ComplexVector6, Excitation};

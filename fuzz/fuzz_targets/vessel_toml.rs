@@ -1,8 +1,8 @@
 #![no_main]
 //! A vessel file (toml) through loading and the restoring matrix and periods.
 
-use hydro::physics::periods::{OscillationProblem, coupled_modes};
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::motion::periods::{OscillationProblem, coupled_modes};
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
 
@@ -11,7 +11,7 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(loaded) = hydro::input::vessel_file::load_vessel_text(Path::new("fuzz.toml"), &text)
         && let Ok(g) = restoring_matrix(&loaded.vessel)
     {
-        let _ = hydro::physics::stability::stability(&loaded.vessel);
+        let _ = hydro::physics::hydrostatics::stability::stability(&loaded.vessel);
         if let Some(d) = &loaded.dynamics {
             let _ = coupled_modes(&OscillationProblem::new(&g, d));
         }

@@ -6,8 +6,8 @@ use anyhow::Context;
 use clap::Args;
 use hydro::input::vessel_file::loading_condition::{load_hull, load_hull_text};
 use hydro::output::results::cross_curves::CrossCurvesOutput;
-use hydro::physics::large_angle::GZ_HEELS;
-use hydro::physics::large_angle::cross_curves;
+use hydro::physics::loading::large_angle::GZ_HEELS;
+use hydro::physics::loading::large_angle::cross_curves;
 use std::path::PathBuf;
 
 #[derive(Args)]

@@ -5,8 +5,8 @@ use super::{Outcome, OutputArgs, emit_output, note_line};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::results::damage::DamageOutput;
-use hydro::physics::damage::{DamageRequest, DamageRules, assess_all};
-use hydro::physics::large_angle::condition_totals;
+use hydro::physics::loading::damage::{DamageRequest, DamageRules, assess_all};
+use hydro::physics::loading::large_angle::condition_totals;
 use std::path::PathBuf;
 
 #[derive(Args)]

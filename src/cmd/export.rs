@@ -11,7 +11,7 @@ use hydro::output::file_write::{Existing, write_all_or_none};
 use hydro::output::results::export::ExportOutput;
 use hydro::output::wamit_export::{ExportSource, wamit_export};
 use hydro::physics::Matrix6;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use hydro::physics::vessel::rigid_body_mass_or_estimate;
 use std::path::{Path, PathBuf};
 

@@ -4,7 +4,7 @@ use super::{Outcome, OutputArgs, emit_output, load, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::results::gm::GmOutput;
-use hydro::physics::stability::stability;
+use hydro::physics::hydrostatics::stability::stability;
 use std::path::PathBuf;
 
 #[derive(Args)]

@@ -6,12 +6,14 @@ mod example;
 mod export;
 mod gm;
 mod hull;
+mod loading;
 mod memory;
 mod motions;
 mod operability;
 mod periods;
 mod pretrim;
 mod rao;
+mod reporting;
 mod response;
 mod restoring;
 mod schema;
@@ -23,11 +25,21 @@ mod tanks;
 mod trim;
 mod values;
 
+pub use loading::{
+    document_argument, load, load_condition_arg, load_criteria_arg, load_document,
+    load_strength_arg, stdin_table,
+};
+pub use reporting::{
+    check_svg_name, emit_output, note_line, notify, notify_named, print_text, warn,
+};
+pub(crate) use values::mass_in_kg;
+pub use values::{
+    cut, mass_value, parse_mass, quaternion_rotation, radians, rotation_matrix_option,
+};
+
 use anyhow::Context;
 use clap::{Args, Parser, Subcommand};
-use hydro::input::file_access::{self, SizeLimit};
-use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
-use hydro::output::{Format, Report, exporter};
+use hydro::output::Format;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -90,92 +102,6 @@ pub enum InputFormat {
 
 static QUIET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 static INPUT_FORMAT: std::sync::OnceLock<Option<InputFormat>> = std::sync::OnceLock::new();
-
-/// A document argument read here rather than by the library's readers: `-`
-/// is standard input (its text, named `<stdin>.toml` or `<stdin>.json` by
-/// `--input-format` or its content; files it names are found from the
-/// working directory); a path with `--input-format` is read as that format
-/// whatever its name (named with the format's extension added when its own
-/// is not, so that its data files are still found beside it). `None`: the
-/// reader opens the path itself (its format from its extension, else its
-/// content).
-pub fn document_argument(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> {
-    let format = INPUT_FORMAT.get().copied().flatten();
-    if path != Path::new("-") {
-        let Some(format) = format else {
-            return Ok(None);
-        };
-        let text = hydro::input::read_document_text(path)?;
-        let extension = match format {
-            InputFormat::Toml => "toml",
-            InputFormat::Json => "json",
-        };
-        let own = path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case(extension));
-        let name = if own {
-            path.to_path_buf()
-        } else {
-            let mut name = path.as_os_str().to_os_string();
-            name.push(format!(".{extension}"));
-            PathBuf::from(name)
-        };
-        return Ok(Some((name, text)));
-    }
-    let stdin_name = Path::new("<stdin>");
-    let bytes = take_stdin(stdin_name, SizeLimit::Document)?;
-    let text = file_access::text_of(stdin_name, bytes)?;
-    let format = format.unwrap_or_else(|| {
-        if text.trim_start().starts_with('{') {
-            InputFormat::Json
-        } else {
-            InputFormat::Toml
-        }
-    });
-    let name = match format {
-        InputFormat::Toml => "<stdin>.toml",
-        InputFormat::Json => "<stdin>.json",
-    };
-    Ok(Some((PathBuf::from(name), text)))
-}
-
-/// Whether standard input was read already: a second file argument of `-`
-/// would find it empty.
-static STDIN_TAKEN: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
-
-/// Standard input's bytes under `limit`, once a run.
-fn take_stdin(name: &Path, limit: SizeLimit) -> anyhow::Result<Vec<u8>> {
-    anyhow::ensure!(
-        !STDIN_TAKEN.swap(true, std::sync::atomic::Ordering::SeqCst),
-        "standard input (`-`) is read once a run: give at most one file argument as -"
-    );
-    Ok(file_access::read_stream(name, std::io::stdin(), limit)?)
-}
-
-/// A CSV table argument (`--scatter`): `-` is standard input, named
-/// `<stdin>` in messages, under the documents' bound and refused at its
-/// first over-long line; else `None`, for the reader to open the file.
-pub fn stdin_table(path: &Path) -> anyhow::Result<Option<(PathBuf, String)>> {
-    if path != Path::new("-") {
-        return Ok(None);
-    }
-    let name = Path::new("<stdin>");
-    let bytes = take_stdin(name, SizeLimit::Document)?;
-    file_access::check_table_lines(name, &bytes)?;
-    Ok(Some((
-        name.to_path_buf(),
-        file_access::text_of(name, bytes)?,
-    )))
-}
-
-/// A criteria file argument (`--criteria`), `-` for standard input.
-pub fn load_criteria_arg(path: &Path) -> anyhow::Result<hydro::input::criteria_file::CriteriaSet> {
-    use hydro::input::criteria_file::{parse_criteria, read_criteria};
-    Ok(match document_argument(path)? {
-        Some((name, text)) => parse_criteria(&name, &text)?,
-        None => read_criteria(path)?,
-    })
-}
 
 #[derive(Subcommand)]
 enum Command {
@@ -453,297 +379,4 @@ fn manual(dir: Option<&Path>) -> anyhow::Result<Outcome> {
     let list: Vec<String> = files.iter().map(|(p, _)| p.display().to_string()).collect();
     print_text(&format!("{}\n", list.join("\n")))?;
     Ok(Outcome::Done)
-}
-
-/// Reads a vessel file (`-`: standard input) and shows its notes on stderr.
-pub fn load(path: &Path) -> anyhow::Result<LoadedVessel> {
-    remember_input(path);
-    match document_argument(path)? {
-        Some((name, text)) => load_document(&name, &text),
-        None => show_notes(load_vessel(path).map_err(|e| with_example_hint(path, e))?),
-    }
-}
-
-/// The help's examples name `vessels/…` files of the source tree; run
-/// elsewhere, a missing one is pointed to `hydro example`, which writes them.
-fn with_example_hint(path: &Path, e: hydro::input::InputError) -> anyhow::Error {
-    let shipped = path.starts_with("vessels") && !path.exists();
-    if !shipped || !e.message.starts_with("cannot read file") {
-        return e.into();
-    }
-    let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("NAME");
-    anyhow::anyhow!(
-        "{e}; the examples' vessels ship inside hydro: `hydro example --list`, and `hydro example {stem} --write DIR` writes one with its data files"
-    )
-}
-
-/// A loading condition's missing hull said in the command's words.
-fn in_command_words(mut e: hydro::input::InputError, command: &str) -> hydro::input::InputError {
-    if e.field.as_deref() == Some("hull") && e.message.starts_with("missing") {
-        e.message = format!(
-            "missing: `hydro {command}` needs the vessel's closed hull mesh with its deck ([hull] mesh = \"…\"), on which the loading condition stands; this file has none (a vessel of coefficients or hydrodynamic data alone: `hydro gm`, `periods`, `rao`)"
-        );
-    }
-    e
-}
-
-/// The loading condition of a vessel file (or `-`, standard input), its
-/// warnings shown on stderr; `command` names the command in its messages.
-pub fn load_condition_arg(
-    path: &Path,
-    command: &str,
-) -> anyhow::Result<hydro::input::vessel_file::loading_condition::LoadingCondition> {
-    use hydro::input::vessel_file::loading_condition::{load_condition, load_condition_text};
-    remember_input(path);
-    let condition = match document_argument(path)? {
-        Some((name, text)) => load_condition_text(&name, &text),
-        None => load_condition(path),
-    }
-    .map_err(|e| in_command_words(e, command))?;
-    for warning in &condition.warnings {
-        warn(warning);
-    }
-    for note in &condition.notes {
-        note_line(note);
-    }
-    Ok(condition)
-}
-
-/// Reads the loading condition and weights along her length of a
-/// `VESSEL` argument (`-` for stdin), showing its warnings and notes.
-pub fn load_strength_arg(
-    path: &Path,
-) -> anyhow::Result<hydro::input::vessel_file::strength::StrengthCondition> {
-    use hydro::input::vessel_file::strength::{load_strength, load_strength_text};
-    remember_input(path);
-    let loaded = match document_argument(path)? {
-        Some((name, text)) => load_strength_text(&name, &text),
-        None => load_strength(path),
-    }
-    .map_err(|e| in_command_words(e, "strength"))?;
-    for warning in &loaded.condition.warnings {
-        warn(warning);
-    }
-    for note in loaded.condition.notes.iter().chain(&loaded.notes) {
-        note_line(note);
-    }
-    Ok(loaded)
-}
-
-/// Checks vessel text read as `name` and shows its notes on stderr.
-pub fn load_document(name: &Path, text: &str) -> anyhow::Result<LoadedVessel> {
-    remember_input(name);
-    show_notes(load_vessel_text(name, text)?)
-}
-
-fn show_notes(loaded: LoadedVessel) -> anyhow::Result<LoadedVessel> {
-    for note in &loaded.notes {
-        note_line(note);
-    }
-    for warning in &loaded.warnings {
-        warn(warning);
-    }
-    Ok(loaded)
-}
-
-pub fn note_line(text: &str) {
-    if !QUIET.load(std::sync::atomic::Ordering::Relaxed) {
-        eprintln!("hydro: note: {text}");
-    }
-}
-
-pub fn warn(text: &str) {
-    if !QUIET.load(std::sync::atomic::Ordering::Relaxed) {
-        eprintln!("hydro: warning: {text}");
-    }
-}
-
-/// Prints a library's notes and warnings.
-pub fn notify(notices: &[hydro::physics::Notice]) {
-    use hydro::physics::Notice;
-    for notice in notices {
-        match notice {
-            Notice::Note(text) => note_line(text),
-            Notice::Warning(text) => warn(text),
-        }
-    }
-}
-
-/// Prints a library's notes and warnings about `name` (a file), each
-/// starting with it.
-pub fn notify_named(name: &str, notices: &[hydro::physics::Notice]) {
-    use hydro::physics::Notice;
-    for notice in notices {
-        match notice {
-            Notice::Note(text) => note_line(&format!("{name}: {text}")),
-            Notice::Warning(text) => warn(&format!("{name}: {text}")),
-        }
-    }
-}
-
-/// The vessel (or condition) file this run read, for a message about its
-/// results that has no field to name.
-static INPUT_FILE: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
-
-/// Keeps the name of the file a run reads, for [`emit`]'s message.
-fn remember_input(path: &Path) {
-    if let Ok(mut name) = INPUT_FILE.lock() {
-        *name = Some(path.display().to_string());
-    }
-}
-
-/// Writes a report to stdout in the chosen format, refusing non-finite numbers.
-pub fn emit(report: Report, output: &OutputArgs) -> anyhow::Result<()> {
-    let report = &report.finished();
-    if let Some(place) = report.first_non_finite() {
-        let file = INPUT_FILE
-            .lock()
-            .ok()
-            .and_then(|n| n.clone())
-            .map_or_else(String::new, |n| format!("{n}: "));
-        anyhow::bail!(
-            "{file}the result is not a finite number ({place}); check the file's data for extreme values"
-        );
-    }
-    let stdout = std::io::stdout();
-    let mut lock = stdout.lock();
-    // Tables fit the terminal they are printed on; piped, they stay plain.
-    let width = std::io::IsTerminal::is_terminal(&stdout)
-        .then(|| terminal_size::terminal_size().map(|(w, _)| w.0 as usize))
-        .flatten();
-    let written = exporter(output.format, width)
-        .write(report, &mut lock)
-        .and_then(|()| std::io::Write::flush(&mut lock));
-    quiet_on_closed_pipe(written)
-}
-
-/// Writes a command's typed result to stdout in the chosen format.
-pub fn emit_output(
-    result: &impl hydro::output::results::CommandOutput,
-    output: &OutputArgs,
-) -> anyhow::Result<()> {
-    emit(result.report(output.format)?, output)
-}
-
-/// Writes text to stdout.
-pub fn print_text(text: &str) -> anyhow::Result<()> {
-    let stdout = std::io::stdout();
-    let mut lock = stdout.lock();
-    let written = std::io::Write::write_all(&mut lock, text.as_bytes())
-        .and_then(|()| std::io::Write::flush(&mut lock));
-    quiet_on_closed_pipe(written)
-}
-
-/// A reader that closed the pipe (`| head`) has all it wanted: that ends the
-/// run quietly and successfully, as ripgrep does.
-fn quiet_on_closed_pipe(written: std::io::Result<()>) -> anyhow::Result<()> {
-    match written {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => other.context("writing the report"),
-    }
-}
-
-/// `--plot` takes an SVG file name and nothing else.
-pub fn check_svg_name(plot: Option<&Path>) -> anyhow::Result<()> {
-    if let Some(plot) = plot {
-        anyhow::ensure!(
-            plot.extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("svg")),
-            "--plot {}: expected a file name ending in .svg (the only plot format)",
-            plot.display()
-        );
-    }
-    Ok(())
-}
-
-/// Degrees from the command line to radians, refusing non-finite input.
-pub fn radians(name: &str, degrees: f64) -> anyhow::Result<f64> {
-    anyhow::ensure!(
-        degrees.is_finite(),
-        "--{name}: expected a finite angle in degrees, got {degrees}"
-    );
-    Ok(degrees.to_radians())
-}
-
-/// A mass typed on the command line: kg as every file and option takes it,
-/// or tonnes with `t` written after the number (`6000t`); `kg` may be
-/// written too. The one mass unit of the README's table of units.
-pub fn parse_mass(option: &str, text: &str) -> anyhow::Result<f64> {
-    let kg = mass_in_kg(text)
-        .filter(|m| (MASS_RANGE_KG.0..=MASS_RANGE_KG.1).contains(m))
-        .ok_or_else(|| {
-            anyhow::anyhow!(
-                "{option}: expected a mass in kg from 1e-3 to 1e12, or in tonnes with `t` written (6000t), got '{}'",
-                cut(text)
-            )
-        })?;
-    Ok(kg)
-}
-
-/// [`parse_mass`] as a clap value parser (its error is clap's one line).
-pub fn mass_value(text: &str) -> Result<f64, String> {
-    mass_in_kg(text)
-        .filter(|m| (MASS_RANGE_KG.0..=MASS_RANGE_KG.1).contains(m))
-        .ok_or_else(|| {
-            "expected a mass in kg from 1e-3 to 1e12, or in tonnes with `t` written (6000t)"
-                .to_string()
-        })
-}
-
-/// Masses a body can have: a model of a gram to ten times the largest ship.
-const MASS_RANGE_KG: (f64, f64) = (1e-3, 1e12);
-
-pub(crate) fn mass_in_kg(text: &str) -> Option<f64> {
-    let t = text.trim();
-    let (number, scale) = if let Some(n) = t.strip_suffix("kg") {
-        (n, 1.0)
-    } else if let Some(n) = t.strip_suffix('t') {
-        (n, 1000.0)
-    } else {
-        (t, 1.0)
-    };
-    let v = number.trim().parse::<f64>().ok()? * scale;
-    v.is_finite().then_some(v)
-}
-
-/// An echoed value cut to 60 characters.
-pub fn cut(text: &str) -> String {
-    if text.chars().count() <= 60 {
-        return text.to_string();
-    }
-    format!("{}…", text.chars().take(60).collect::<String>())
-}
-
-/// [`values::numbers`] for option `--{option}`, its error named by it.
-fn numbers(option: &str, text: &str, count: usize, what: &str) -> anyhow::Result<Vec<f64>> {
-    values::numbers(text, count, what).map_err(|e| anyhow::anyhow!("--{option}: {e}"))
-}
-
-/// `--quaternion q0,q1,q2,q3` (scalar first) as a rotation matrix: within
-/// 1e-3 of unit length it is normalised (with a note), else refused.
-pub fn quaternion_rotation(text: &str) -> anyhow::Result<nalgebra::Matrix3<f64>> {
-    let q = numbers("quaternion", text, 4, "q0,q1,q2,q3")?;
-    let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
-    anyhow::ensure!(
-        (norm - 1.0).abs() <= 1e-3,
-        "--quaternion: |q| = {norm}: expected a unit quaternion (within 1e-3 of 1, which is normalised)"
-    );
-    if (norm - 1.0).abs() > 1e-12 {
-        note_line(&format!("--quaternion: |q| = {norm}; normalised to 1"));
-    }
-    let q = [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm];
-    Ok(hydro::physics::frames::rotation_from_quaternion(&q))
-}
-
-/// `--rotation R11,…,R33` (row by row): orthonormal with det 1 to 1e-6.
-pub fn rotation_matrix_option(text: &str) -> anyhow::Result<nalgebra::Matrix3<f64>> {
-    let v = numbers("rotation", text, 9, "R11,R12,…,R33 row by row")?;
-    let r = nalgebra::Matrix3::from_row_slice(&v);
-    let orthogonality = (r * r.transpose() - nalgebra::Matrix3::identity()).amax();
-    anyhow::ensure!(
-        orthogonality <= 1e-6 && (r.determinant() - 1.0).abs() <= 1e-6,
-        "--rotation: expected a rotation (R Rᵀ = I and det R = 1 to 1e-6), got |R Rᵀ − I| = {orthogonality:e}, det R = {}",
-        r.determinant()
-    );
-    Ok(r)
 }

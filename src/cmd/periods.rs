@@ -10,13 +10,13 @@ use hydro::output::plot::write_svg;
 use hydro::output::results::periods::{
     PeriodsOutput, PeriodsSetting, SweepOutput, SweepRow, Swept,
 };
-use hydro::physics::conditions::{LoadingCondition, problem_at_draft};
-use hydro::physics::period_study::{
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::conditions::{LoadingCondition, problem_at_draft};
+use hydro::physics::motion::period_study::{
     self, LoadParameter, Periods, coupled_notices, period_notices, solve, sweep_draft,
     sweep_load_parameter, sweep_mass, unrestored_dofs,
 };
-use hydro::physics::periods::OscillationProblem;
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::motion::periods::OscillationProblem;
 use hydro::physics::{Matrix6, Notice, PhysicsError, Vector3};
 use std::path::PathBuf;
 

@@ -8,8 +8,8 @@ use hydro::input::scenario::{ScenarioLoads, load_scenario, parse_scenario};
 use hydro::output::plot::write_svg;
 use hydro::output::results::pretrim::{PretrimOutput, pretrim_figure};
 use hydro::physics::Vector3;
-use hydro::physics::ballast::{pretrim_outcome, simulate_pretrimming};
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::loading::ballast::{pretrim_outcome, simulate_pretrimming};
 use std::path::PathBuf;
 
 #[derive(Args)]

@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use hydro::output::number_text;
 use hydro::output::plot::write_svg;
 use hydro::output::results::response::ResponseOutput;
-use hydro::physics::periods::{
+use hydro::physics::motion::periods::{
     OSCILLATING_DOFS, RESPONSE_POINTS, decoupled_mode, forced_response_curve,
     response_damping_ratio,
 };

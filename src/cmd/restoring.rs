@@ -5,7 +5,7 @@ use anyhow::Context;
 use clap::Args;
 use hydro::output::results::restoring::RestoringOutput;
 use hydro::physics::Vector3;
-use hydro::physics::restoring::{Attitude, restoring_at_point};
+use hydro::physics::hydrostatics::restoring::{Attitude, restoring_at_point};
 use std::path::PathBuf;
 
 #[derive(Args)]

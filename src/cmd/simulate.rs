@@ -10,7 +10,7 @@ use hydro::output::number_text;
 use hydro::output::plot::write_svg;
 use hydro::output::results::simulate::{Drive, SimulateOutput, consistency_notice};
 use hydro::physics::frames::euler_of;
-use hydro::physics::time_domain::{
+use hydro::physics::motion::time_domain::{
     self, Forcing, Radiation, RestoringModel, RunError, RunRequest, VesselRestoring,
     mesh_equilibrium_notice, restoring_model,
 };

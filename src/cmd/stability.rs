@@ -6,9 +6,9 @@ use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::output::gz_plot::write_gz_svg;
 use hydro::output::results::stability::{StabilityCase, StabilityOutput, stability_figure};
-use hydro::physics::large_angle::GZ_HEELS;
-use hydro::physics::large_angle::rules::IS_CODE_NAME;
-use hydro::physics::large_angle::{FreeSurface, StabilityRequest, analyse, is_code_2008};
+use hydro::physics::loading::large_angle::GZ_HEELS;
+use hydro::physics::loading::large_angle::rules::IS_CODE_NAME;
+use hydro::physics::loading::large_angle::{FreeSurface, StabilityRequest, analyse, is_code_2008};
 use std::path::PathBuf;
 
 /// How the GZ curve takes the slack tanks' free surfaces.

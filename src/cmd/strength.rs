@@ -5,7 +5,7 @@ use super::{Outcome, OutputArgs, emit_output, warn};
 use anyhow::Context;
 use clap::Args;
 use hydro::output::results::strength::StrengthOutput;
-use hydro::physics::strength::{StrengthRequest, strength};
+use hydro::physics::loading::strength::{StrengthRequest, strength};
 use std::path::PathBuf;
 
 #[derive(Args)]

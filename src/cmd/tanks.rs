@@ -7,7 +7,7 @@ use clap::Args;
 use hydro::input::vessel_file::describes_loading_condition;
 use hydro::input::vessel_file::loading_condition::load_condition_text;
 use hydro::output::results::tanks::{TankSet, TanksOutput};
-use hydro::physics::tanks::{TanksRequest, tank_tables};
+use hydro::physics::loading::tanks::{TanksRequest, tank_tables};
 use std::path::PathBuf;
 
 #[derive(Args)]

@@ -6,8 +6,8 @@ use clap::Args;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel_text};
 use hydro::output::results::trim::{Attitude, TrimMode, TrimOutput};
 use hydro::physics::Vector3;
-use hydro::physics::ballast::{TrimRequest, deck_load, heave_roll_pitch_block, trim};
-use hydro::physics::restoring::restoring_matrix;
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::loading::ballast::{TrimRequest, deck_load, heave_roll_pitch_block, trim};
 use std::path::{Path, PathBuf};
 
 #[derive(Args)]
@@ -117,7 +117,7 @@ pub fn run(args: TrimArgs) -> anyhow::Result<Outcome> {
 /// (a note when the setpoint needs none of them), tanks at a limit.
 fn say_what_was_reached(
     vessel: &hydro::physics::vessel::Vessel,
-    result: &hydro::physics::ballast::Trim,
+    result: &hydro::physics::loading::ballast::Trim,
 ) {
     let (solution, achieved) = (&result.solution, result.achieved);
     let out_of_reach: Vec<String> = solution.out_of_reach.iter().map(direction_text).collect();

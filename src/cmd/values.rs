@@ -3,6 +3,98 @@
 //! line, naming the option, before any work is done. The bounds are wide:
 //! they stop numbers that would overflow, not unusual cases.
 
+/// Degrees from the command line to radians, refusing non-finite input.
+pub fn radians(name: &str, degrees: f64) -> anyhow::Result<f64> {
+    anyhow::ensure!(
+        degrees.is_finite(),
+        "--{name}: expected a finite angle in degrees, got {degrees}"
+    );
+    Ok(degrees.to_radians())
+}
+
+/// A mass typed on the command line: kg as every file and option takes it,
+/// or tonnes with `t` written after the number (`6000t`); `kg` may be
+/// written too. The one mass unit of the README's table of units.
+pub fn parse_mass(option: &str, text: &str) -> anyhow::Result<f64> {
+    let kg = mass_in_kg(text)
+        .filter(|m| (MASS_RANGE_KG.0..=MASS_RANGE_KG.1).contains(m))
+        .ok_or_else(|| {
+            anyhow::anyhow!(
+                "{option}: expected a mass in kg from 1e-3 to 1e12, or in tonnes with `t` written (6000t), got '{}'",
+                cut(text)
+            )
+        })?;
+    Ok(kg)
+}
+
+/// [`parse_mass`] as a clap value parser (its error is clap's one line).
+pub fn mass_value(text: &str) -> Result<f64, String> {
+    mass_in_kg(text)
+        .filter(|m| (MASS_RANGE_KG.0..=MASS_RANGE_KG.1).contains(m))
+        .ok_or_else(|| {
+            "expected a mass in kg from 1e-3 to 1e12, or in tonnes with `t` written (6000t)"
+                .to_string()
+        })
+}
+
+/// Masses a body can have: a model of a gram to ten times the largest ship.
+const MASS_RANGE_KG: (f64, f64) = (1e-3, 1e12);
+
+pub(crate) fn mass_in_kg(text: &str) -> Option<f64> {
+    let t = text.trim();
+    let (number, scale) = if let Some(n) = t.strip_suffix("kg") {
+        (n, 1.0)
+    } else if let Some(n) = t.strip_suffix('t') {
+        (n, 1000.0)
+    } else {
+        (t, 1.0)
+    };
+    let v = number.trim().parse::<f64>().ok()? * scale;
+    v.is_finite().then_some(v)
+}
+
+/// An echoed value cut to 60 characters.
+pub fn cut(text: &str) -> String {
+    if text.chars().count() <= 60 {
+        return text.to_string();
+    }
+    format!("{}…", text.chars().take(60).collect::<String>())
+}
+
+/// [`values::numbers`] for option `--{option}`, its error named by it.
+fn option_numbers(option: &str, text: &str, count: usize, what: &str) -> anyhow::Result<Vec<f64>> {
+    numbers(text, count, what).map_err(|e| anyhow::anyhow!("--{option}: {e}"))
+}
+
+/// `--quaternion q0,q1,q2,q3` (scalar first) as a rotation matrix: within
+/// 1e-3 of unit length it is normalised (with a note), else refused.
+pub fn quaternion_rotation(text: &str) -> anyhow::Result<nalgebra::Matrix3<f64>> {
+    let q = option_numbers("quaternion", text, 4, "q0,q1,q2,q3")?;
+    let norm = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+    anyhow::ensure!(
+        (norm - 1.0).abs() <= 1e-3,
+        "--quaternion: |q| = {norm}: expected a unit quaternion (within 1e-3 of 1, which is normalised)"
+    );
+    if (norm - 1.0).abs() > 1e-12 {
+        super::note_line(&format!("--quaternion: |q| = {norm}; normalised to 1"));
+    }
+    let q = [q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm];
+    Ok(hydro::physics::frames::rotation_from_quaternion(&q))
+}
+
+/// `--rotation R11,…,R33` (row by row): orthonormal with det 1 to 1e-6.
+pub fn rotation_matrix_option(text: &str) -> anyhow::Result<nalgebra::Matrix3<f64>> {
+    let v = option_numbers("rotation", text, 9, "R11,R12,…,R33 row by row")?;
+    let r = nalgebra::Matrix3::from_row_slice(&v);
+    let orthogonality = (r * r.transpose() - nalgebra::Matrix3::identity()).amax();
+    anyhow::ensure!(
+        orthogonality <= 1e-6 && (r.determinant() - 1.0).abs() <= 1e-6,
+        "--rotation: expected a rotation (R Rᵀ = I and det R = 1 to 1e-6), got |R Rᵀ − I| = {orthogonality:e}, det R = {}",
+        r.determinant()
+    );
+    Ok(r)
+}
+
 /// A finite number.
 pub fn finite(text: &str) -> Result<f64, String> {
     let v: f64 = text
@@ -178,7 +270,7 @@ pub fn gravity(text: &str) -> Result<f64, String> {
 
 /// `--force DOF:AMPLITUDE:OMEGA`: a harmonic force (N) or moment (N·m) on
 /// one DOF, τ = F sin ωt.
-pub use hydro::physics::time_domain::HarmonicForce;
+pub use hydro::physics::motion::time_domain::HarmonicForce;
 
 /// `count` finite numbers separated by commas (`what` names them, with their
 /// units: "X,Y,Z in metres"): the one parser of every comma list option.
@@ -203,7 +295,7 @@ pub fn point(text: &str) -> Result<nalgebra::Vector3<f64>, String> {
 }
 
 pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
-    use hydro::physics::periods::DOF_NAMES;
+    use hydro::physics::motion::periods::DOF_NAMES;
     let parts: Vec<&str> = text.split(':').collect();
     let [dof, amplitude, omega] = parts[..] else {
         return Err("expected DOF:AMPLITUDE:OMEGA, e.g. heave:1e6:0.6".into());
@@ -433,7 +525,7 @@ pub fn resolve_limits(
     limits: &[LimitText],
     points: &[NamedPoint],
 ) -> Result<Vec<hydro::physics::waves::operability::Limit>, String> {
-    use hydro::physics::periods::DOF_NAMES;
+    use hydro::physics::motion::periods::DOF_NAMES;
     use hydro::physics::waves::operability::{Limit, Quantity};
     const KINDS: [&str; 4] = [
         "a length (m)",
@@ -715,7 +807,7 @@ impl SweepParameter {
 }
 
 pub fn sweep(text: &str) -> Result<Sweep, String> {
-    use hydro::physics::periods::SWEEP_ROWS;
+    use hydro::physics::motion::periods::SWEEP_ROWS;
     let (name, range) = text
         .split_once('=')
         .ok_or("expected PARAM=START:STEP:END, e.g. gm_t=1:0.5:10")?;

@@ -27,9 +27,9 @@
 //! ```
 
 use crate::input::{InputError, nearest_name, read_document_text};
-use crate::physics::damage::DamageRules;
-use crate::physics::large_angle::criteria::Bound;
-use crate::physics::large_angle::rules::{
+use crate::physics::loading::damage::DamageRules;
+use crate::physics::loading::large_angle::criteria::Bound;
+use crate::physics::loading::large_angle::rules::{
     Criterion, Heeling, Measure, is_code_2_2, is_code_2_3, is_code_3_1_crowding,
     is_code_3_1_turning,
 };

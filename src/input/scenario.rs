@@ -27,7 +27,7 @@
 //! ```
 
 use super::{InputError, parse_document, read_document_text};
-use crate::physics::ballast::{BallastScenario, Controller, deck_load};
+use crate::physics::loading::ballast::{BallastScenario, Controller, deck_load};
 use nalgebra::Vector3;
 use schemars::JsonSchema;
 use serde::Deserialize;

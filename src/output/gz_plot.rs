@@ -6,7 +6,7 @@
 //! ```
 //! use hydro::output::gz_plot::write_gz_svg;
 //! use hydro::output::results::stability::stability_figure;
-//! use hydro::physics::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::loading::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
 //! use hydro::physics::mesh::{Mesh, hull_datum};
 //! use hydro::physics::Vector3;
 //!
@@ -19,7 +19,7 @@
 //! }];
 //! let heels: Vec<f64> = (0..=60).map(|d| (d as f64).to_radians()).collect();
 //! let datum = hull_datum(&mesh, None, None).unwrap();
-//! let request = StabilityRequest { mesh: &mesh, rho: 1025.0, g: 9.81, datum, items: &items, liquids: &[], free_surface: FreeSurface::Shift, openings: &[], wind: None, heels: &heels, criteria: &hydro::physics::large_angle::is_code_2008() };
+//! let request = StabilityRequest { mesh: &mesh, rho: 1025.0, g: 9.81, datum, items: &items, liquids: &[], free_surface: FreeSurface::Shift, openings: &[], wind: None, heels: &heels, criteria: &hydro::physics::loading::large_angle::is_code_2008() };
 //! let a = analyse(&request).unwrap();
 //! let figure = stability_figure("barge", &a);
 //! assert!(figure.weather.is_none());
@@ -32,8 +32,8 @@
 //! ```
 
 use super::plot::{PALETTE, tick_label};
-use crate::physics::large_angle::GzCurve;
-use crate::physics::large_angle::criteria::Weather;
+use crate::physics::loading::large_angle::GzCurve;
+use crate::physics::loading::large_angle::criteria::Weather;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 

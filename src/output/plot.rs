@@ -10,7 +10,7 @@
 //! ```
 //! use hydro::output::plot::write_svg;
 //! use hydro::output::results::response::ResponseOutput;
-//! use hydro::physics::periods::forced_response_curve;
+//! use hydro::physics::motion::periods::forced_response_curve;
 //!
 //! let ratios: Vec<f64> = (0..=40).map(|k| 0.05 * k as f64).collect();
 //! let curve = forced_response_curve(0.5, 0.1, &ratios).unwrap();

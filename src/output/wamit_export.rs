@@ -11,7 +11,7 @@
 //! ```
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::wamit_export::{ExportSource, wamit_export};
-//! use hydro::physics::restoring::restoring_matrix;
+//! use hydro::physics::hydrostatics::restoring::restoring_matrix;
 //! use std::path::Path;
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
@@ -30,7 +30,7 @@ use crate::output::wamit_files::{
     RunLog, added_mass_text, excitation_text, frc_text, hst_text, run_log_text,
 };
 use crate::physics::frames::matrix_about_point;
-use crate::physics::periods::AddedMass;
+use crate::physics::motion::periods::AddedMass;
 use crate::physics::vessel::{Kind, VesselType};
 use nalgebra::Matrix6;
 use std::path::{Path, PathBuf};
@@ -233,7 +233,7 @@ fn with_tank_copies(
 /// coefficients to log.
 fn run_log(
     source: &ExportSource,
-    table: Option<&crate::physics::added_mass::FrequencyTable>,
+    table: Option<&crate::physics::motion::added_mass::FrequencyTable>,
     with: &dyn Fn(&str) -> PathBuf,
     mesh_copy: Option<&Path>,
 ) -> Result<Option<ExportedFile>, String> {

@@ -13,7 +13,7 @@
 //! ```
 //! use hydro::input::hydrodynamic::wamit::{dimensional_table, parse_added_mass_export};
 //! use hydro::output::wamit_files::added_mass_text;
-//! use hydro::physics::added_mass::FrequencyTable;
+//! use hydro::physics::motion::added_mass::FrequencyTable;
 //! use hydro::physics::Matrix6;
 //! use std::path::Path;
 //!
@@ -35,7 +35,7 @@
 //! ```
 
 use crate::physics::frames::{wamit_axes_signs, wamit_to_body};
-use crate::physics::periods::FrequencyTable;
+use crate::physics::motion::periods::FrequencyTable;
 use crate::physics::waves::Excitation;
 use nalgebra::{Matrix6, Vector3};
 use std::f64::consts::PI;

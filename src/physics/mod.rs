@@ -7,9 +7,9 @@
 //! the heave period follows, T3 = 2π √((m + A33)/(ρ g L B)):
 //!
 //! ```
-//! use hydro::physics::added_mass::AddedMass;
+//! use hydro::physics::motion::added_mass::AddedMass;
 //! use hydro::physics::mesh::{Mesh, Position, closed_hydrostatics};
-//! use hydro::physics::periods::{OscillationProblem, decoupled_mode};
+//! use hydro::physics::motion::periods::{OscillationProblem, decoupled_mode};
 //! use hydro::physics::{Matrix6, Vector3};
 //!
 //! let (l, b, t, rho, g) = (40.0, 10.0, 4.0, 1025.0, 9.81);
@@ -32,29 +32,15 @@
 //! assert!((heave.period - expected).abs() < 1e-9 * expected);
 //! ```
 
-pub mod added_mass;
-pub mod ballast;
-pub mod conditions;
-pub mod damage;
-pub mod damped_modes;
 pub mod error;
 pub mod frames;
-pub mod large_angle;
+pub mod hydrostatics;
 pub mod linalg;
+pub mod loading;
 pub mod mesh;
-pub mod period_study;
-pub mod periods;
+pub mod motion;
 pub mod plausibility;
-pub mod restoring;
-pub mod retardation;
-pub mod simulate;
-pub mod spaces;
-pub mod stability;
-pub mod strength;
-pub mod tanks;
-pub mod time_domain;
 pub mod vessel;
-pub mod waterplane;
 pub mod waves;
 
 pub use error::PhysicsError;

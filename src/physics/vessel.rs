@@ -15,7 +15,7 @@
 //! assert_eq!(m[(5, 5)], 800.0);
 //! ```
 
-use super::waterplane::{AreaTable, Waterplane};
+use crate::physics::hydrostatics::waterplane::{AreaTable, Waterplane};
 use nalgebra::{Matrix6, Vector3};
 
 /// Surface vessel or underwater vehicle (reference §2 or §3).
@@ -71,8 +71,8 @@ pub struct Tank {
     /// How the liquid's level above the tank's bottom gives its volume, where
     /// known (a box tank, or a level–volume table).
     pub sounding: Option<Sounding>,
-    /// The tank's shape, when the file gives it ([`crate::physics::tanks`]).
-    pub geometry: Option<crate::physics::tanks::TankGeometry>,
+    /// The tank's shape, when the file gives it ([`crate::physics::loading::tanks`]).
+    pub geometry: Option<crate::physics::loading::tanks::TankGeometry>,
 }
 
 impl Tank {
@@ -257,7 +257,7 @@ pub struct Dynamics {
     pub rigid_body_mass: Matrix6<f64>,
     /// True when the inertia came from radii of gyration by vessel type (§5).
     pub inertia_is_estimate: bool,
-    pub added_mass: super::added_mass::AddedMass,
+    pub added_mass: crate::physics::motion::added_mass::AddedMass,
     /// External linear damping (e.g. a WAMIT `.frc`'s), about CO.
     pub external_damping: Matrix6<f64>,
     /// External linear stiffness (moorings, a WAMIT `.frc`'s), about CO.

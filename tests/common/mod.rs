@@ -303,7 +303,7 @@ pub fn prism(section: &[(f64, f64)], l: f64, segments: usize) -> Mesh {
 /// r_g = (0, 0, 2 m), written out here. Together these test the move from the
 /// run's point of rotation to CO.
 pub fn check_moved_to_the_sphere_centre(vessel: &str, inertia: [f64; 3]) {
-    use hydro::physics::periods::AddedMass;
+    use hydro::physics::motion::periods::AddedMass;
     let l = hydro::input::vessel_file::load_vessel(std::path::Path::new(vessel)).unwrap();
     let d = l.dynamics.unwrap();
     let m = l.vessel.mass;

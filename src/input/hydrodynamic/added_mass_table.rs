@@ -17,7 +17,7 @@
 //! ```
 
 use crate::input::InputError;
-use crate::physics::periods::FrequencyTable;
+use crate::physics::motion::periods::FrequencyTable;
 use nalgebra::Matrix6;
 use std::collections::BTreeMap;
 use std::path::Path;

@@ -15,7 +15,7 @@ use super::netcdf_classic::NetcdfFile;
 use crate::input::InputError;
 use crate::input::vessel_file::schema::EnvironmentSection;
 use crate::physics::frames::{matrix_about_origin, wamit_point_to_body, wamit_to_body};
-use crate::physics::periods::FrequencyTable;
+use crate::physics::motion::periods::FrequencyTable;
 use nalgebra::{Matrix6, Vector3};
 use std::path::Path;
 

@@ -40,7 +40,7 @@ pub mod wamit;
 pub mod wamit_excitation;
 pub(crate) mod wamit_run;
 
-use crate::physics::periods::FrequencyTable;
+use crate::physics::motion::periods::FrequencyTable;
 use nalgebra::{Matrix6, Vector3};
 
 /// A run's data, SI units, BODY axes about CO.

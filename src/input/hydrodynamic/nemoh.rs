@@ -32,7 +32,7 @@ use crate::input::file_access::find_like_windows;
 use crate::input::vessel_file::schema::EnvironmentSection;
 use crate::input::{InputError, finite_number, read_text};
 use crate::physics::frames::{matrix_about_origin, wamit_point_to_body, wamit_to_body};
-use crate::physics::periods::FrequencyTable;
+use crate::physics::motion::periods::FrequencyTable;
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::path::{Path, PathBuf};
 

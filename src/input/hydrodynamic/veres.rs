@@ -33,7 +33,7 @@ use super::{ExcitationSource, HydrodynamicRun};
 use crate::input::vessel_file::schema::EnvironmentSection;
 use crate::input::{InputError, finite_number, read_text};
 use crate::physics::frames::{matrix_about_origin, veres_to_body};
-use crate::physics::periods::FrequencyTable;
+use crate::physics::motion::periods::FrequencyTable;
 use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
 

@@ -17,7 +17,7 @@
 
 use crate::input::{InputError, finite_number};
 use crate::physics::frames::{wamit_point_to_body, wamit_to_body};
-use crate::physics::periods::FrequencyTable;
+use crate::physics::motion::periods::FrequencyTable;
 use nalgebra::{Matrix3, Matrix6, Vector3};
 use std::collections::HashMap;
 use std::path::Path;

@@ -481,7 +481,7 @@ fn coefficients_only(
                 "{}: no .1, so no added mass: hydrostatics only",
                 stem.display()
             ));
-            crate::physics::periods::FrequencyTable {
+            crate::physics::motion::periods::FrequencyTable {
                 omega: Vec::new(),
                 added_mass: Vec::new(),
                 damping: Vec::new(),

@@ -6,11 +6,11 @@
 use super::field_check::Check;
 use super::schema::{CompartmentSection, CompartmentUseName, TankSection, VesselFile};
 use crate::input::InputError;
-use crate::physics::damage::CompartmentUse;
-use crate::physics::large_angle::LostBuoyancy;
+use crate::physics::loading::damage::CompartmentUse;
+use crate::physics::loading::large_angle::LostBuoyancy;
+use crate::physics::loading::spaces::winding_number;
+use crate::physics::loading::tanks::tank_mesh;
 use crate::physics::mesh::Mesh;
-use crate::physics::spaces::winding_number;
-use crate::physics::tanks::tank_mesh;
 use nalgebra::Vector3;
 
 /// A damage case: its name and the compartments it floods.

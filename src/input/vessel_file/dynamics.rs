@@ -5,7 +5,7 @@ use super::field_check::Check;
 use super::schema::{ConstantAddedMass, MatrixInput, VesselFile};
 use crate::input::InputError;
 use crate::input::hydrodynamic::HydrodynamicRun;
-use crate::physics::periods::AddedMass;
+use crate::physics::motion::periods::AddedMass;
 use crate::physics::vessel::{Dynamics, Vessel, estimated_radii_of_gyration, rigid_body_mass};
 use nalgebra::{Matrix6, Vector3};
 use std::path::Path;

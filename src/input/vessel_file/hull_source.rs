@@ -33,7 +33,7 @@ pub fn hull_source(name: &Path, text: &str) -> Result<HullSource, InputError> {
     if file.lightship.is_some() {
         // A loading condition: its mesh, and the mass and CG of its items.
         let condition = load_condition_text(name, text)?;
-        let totals = crate::physics::large_angle::condition_totals(&condition.items);
+        let totals = crate::physics::loading::large_angle::condition_totals(&condition.items);
         let datum = condition.hull.datum;
         return Ok(HullSource {
             mesh: condition.hull.mesh_path,

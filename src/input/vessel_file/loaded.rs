@@ -75,9 +75,11 @@ impl LoadedVessel {
     pub fn ballast_plant(
         &self,
         restoring: &nalgebra::Matrix6<f64>,
-    ) -> Result<crate::physics::ballast::BallastPlant, crate::input::InputError> {
+    ) -> Result<crate::physics::loading::ballast::BallastPlant, crate::input::InputError> {
         use crate::input::InputError;
-        use crate::physics::ballast::{BallastPlant, Pump, ballast_matrix, heave_roll_pitch_block};
+        use crate::physics::loading::ballast::{
+            BallastPlant, Pump, ballast_matrix, heave_roll_pitch_block,
+        };
         use nalgebra::{DMatrix, DVector};
         let ballast = self.ballast.as_ref().ok_or_else(|| {
             InputError::new(

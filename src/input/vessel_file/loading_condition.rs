@@ -25,7 +25,9 @@ use super::schema::VesselFile;
 use super::sections::build_tank;
 use crate::input::{InputError, read_document_text};
 use crate::physics::PhysicsError;
-use crate::physics::large_angle::{FreeSurface, LoadItem, ShiftingLiquid, Wind, box_liquid_centre};
+use crate::physics::loading::large_angle::{
+    FreeSurface, LoadItem, ShiftingLiquid, Wind, box_liquid_centre,
+};
 use crate::physics::mesh::enclosed_volume;
 use crate::physics::mesh::{Datum, Mesh, hull_datum};
 use crate::physics::plausibility::{displacement_against_hull, lightship_against_hull};
@@ -55,9 +57,9 @@ pub struct LoadingCondition {
     pub free_surface: FreeSurface,
     /// `[[compartment]]`s as the buoyancy each loses flooded, and the
     /// `[[damage]]` cases; `[stability] ship` for SOLAS 7-2.
-    pub compartments: Vec<crate::physics::large_angle::LostBuoyancy>,
+    pub compartments: Vec<crate::physics::loading::large_angle::LostBuoyancy>,
     pub damages: Vec<super::compartments::DamageCase>,
-    pub ship: crate::physics::damage::ShipType,
+    pub ship: crate::physics::loading::damage::ShipType,
     pub openings: Vec<Opening>,
     pub wind: Option<Wind>,
     /// Numbers possible but unusual (a tank of 300 kg/m³, a condition of
@@ -319,10 +321,16 @@ pub(super) fn build_condition(
 
 /// `[stability]`'s ship type (default cargo) and free-surface method
 /// (default the true shift).
-fn stability_choices(file: &VesselFile) -> (crate::physics::damage::ShipType, FreeSurface) {
+fn stability_choices(
+    file: &VesselFile,
+) -> (crate::physics::loading::damage::ShipType, FreeSurface) {
     let ship = match file.stability.as_ref().and_then(|s| s.ship) {
-        None | Some(super::schema::ShipName::Cargo) => crate::physics::damage::ShipType::Cargo,
-        Some(super::schema::ShipName::Passenger) => crate::physics::damage::ShipType::Passenger,
+        None | Some(super::schema::ShipName::Cargo) => {
+            crate::physics::loading::damage::ShipType::Cargo
+        }
+        Some(super::schema::ShipName::Passenger) => {
+            crate::physics::loading::damage::ShipType::Passenger
+        }
     };
     let free_surface = match file.stability.as_ref().and_then(|s| s.fsm) {
         None | Some(super::schema::FsmName::Shift) => FreeSurface::Shift,
@@ -464,8 +472,8 @@ fn condition_tanks(
             Some(g) if tank.volume > 0.0 => {
                 let field = format!("tank[{i}]");
                 let fail = |e: PhysicsError| c.fail(&field, e.to_string());
-                let mesh =
-                    crate::physics::tanks::tank_mesh(&g.shape, &tank.centre).map_err(fail)?;
+                let mesh = crate::physics::loading::tanks::tank_mesh(&g.shape, &tank.centre)
+                    .map_err(fail)?;
                 let mass = tank.density * tank.volume;
                 Some(
                     ShiftingLiquid::new(

@@ -56,10 +56,10 @@ use crate::input::hydrodynamic::nemoh::read_nemoh;
 use crate::input::hydrodynamic::veres::read_veres;
 use crate::input::hydrodynamic::wamit_run::read_wamit;
 use crate::input::{InputError, read_document_text};
+use crate::physics::hydrostatics::stability::morrish_kb;
 use crate::physics::plausibility::{
     block_coefficient_verdict, mass_against_displacement, water_density_verdict,
 };
-use crate::physics::stability::morrish_kb;
 use crate::physics::vessel::{
     Dynamics, Environment, Kind, Particulars, SuspendedLoad, Vessel, VesselType,
 };
@@ -264,9 +264,9 @@ fn given_metacentric_heights(
 
 /// The waterplane, the centre of buoyancy and the area table of a vessel.
 struct Centres {
-    waterplane: Option<crate::physics::waterplane::Waterplane>,
+    waterplane: Option<crate::physics::hydrostatics::waterplane::Waterplane>,
     cb: Option<Vector3<f64>>,
-    area_table: Option<crate::physics::waterplane::AreaTable>,
+    area_table: Option<crate::physics::hydrostatics::waterplane::AreaTable>,
 }
 
 /// The waterplane (given, from the hull, else from the run's C33, C44, C55),
@@ -592,7 +592,7 @@ fn centre_of_buoyancy(
     (draft, volume, waterplane): (
         Option<f64>,
         f64,
-        Option<&crate::physics::waterplane::Waterplane>,
+        Option<&crate::physics::hydrostatics::waterplane::Waterplane>,
     ),
     run: Option<&HydrodynamicRun>,
     hull: Option<&crate::physics::mesh::MeshHydrostatics>,
@@ -789,7 +789,7 @@ fn given_waterplane(
     file: &VesselFile,
     hull: Option<&crate::physics::mesh::MeshHydrostatics>,
     particulars: Option<Particulars>,
-) -> Result<Option<crate::physics::waterplane::Waterplane>, InputError> {
+) -> Result<Option<crate::physics::hydrostatics::waterplane::Waterplane>, InputError> {
     let waterplane = match (file.waterplane.as_ref(), hull) {
         (Some(_), Some(_)) => {
             return Err(c.fail(
@@ -824,12 +824,12 @@ fn run_waterplane(
     (rho_g, volume, weight): (f64, f64, f64),
     cg: &Vector3<f64>,
     cb: Option<Vector3<f64>>,
-) -> Result<Option<crate::physics::waterplane::Waterplane>, InputError> {
+) -> Result<Option<crate::physics::hydrostatics::waterplane::Waterplane>, InputError> {
     let Some(w) = run.filter(|w| w.restoring[(2, 2)] > 0.0) else {
         return Ok(None);
     };
     Ok(Some(
-        crate::physics::restoring::waterplane_from_restoring_matrix(
+        crate::physics::hydrostatics::restoring::waterplane_from_restoring_matrix(
             &w.restoring,
             rho_g,
             volume,

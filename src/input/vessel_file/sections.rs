@@ -4,10 +4,10 @@
 use super::field_check::Check;
 use super::schema::{BallastSection, HullSection, QuadratureName, TankSection, WaterplaneSection};
 use crate::input::InputError;
-use crate::physics::stability::rectangular_surface_inertia;
+use crate::physics::hydrostatics::stability::rectangular_surface_inertia;
+use crate::physics::hydrostatics::waterplane::{self, AreaTable, Waterplane};
 use crate::physics::vessel::Sounding;
 use crate::physics::vessel::{Particulars, Tank};
-use crate::physics::waterplane::{self, AreaTable, Waterplane};
 use nalgebra::Vector3;
 use std::path::Path;
 
@@ -254,7 +254,12 @@ pub(super) fn build_tank(
         .opt(&f("density"), t.density, Check::positive)?
         .unwrap_or(1025.0);
     let (capacity, i_t, i_l, sounding, volume) = match &geometry {
-        Some(g) if !matches!(g.shape, crate::physics::tanks::TankShape::Box { .. }) => {
+        Some(g)
+            if !matches!(
+                g.shape,
+                crate::physics::loading::tanks::TankShape::Box { .. }
+            ) =>
+        {
             let shaped = super::tank_geometry::ShapedTank::new(c, i, g, &centre)?;
             // Checked as any tank's filling; a level or ullage then from the
             // shape itself rather than the table.

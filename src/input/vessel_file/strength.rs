@@ -8,9 +8,9 @@ use super::field_check::Check;
 use super::loading_condition::{LoadingCondition, build_condition, parse_condition_file};
 use super::schema::{LightshipSection, VesselFile};
 use crate::input::{InputError, read_document_text};
-use crate::physics::large_angle::ShiftingLiquid;
-use crate::physics::strength::{Limit, Load, STATIONS};
-use crate::physics::tanks::tank_mesh;
+use crate::physics::loading::large_angle::ShiftingLiquid;
+use crate::physics::loading::strength::{Limit, Load, STATIONS};
+use crate::physics::loading::tanks::tank_mesh;
 use std::path::Path;
 
 /// Read-out stations when `[strength] stations` is not given: evenly from
@@ -153,7 +153,7 @@ fn lightship_loads(
     };
     let (mass, moment) = loads.iter().fold((0.0, 0.0), |(m, mx), l| match l {
         Load::Curve { points, .. } => {
-            let (a, b) = crate::physics::strength::curve_mass_and_moment(points);
+            let (a, b) = crate::physics::loading::strength::curve_mass_and_moment(points);
             (m + a, mx + b)
         }
         _ => (m, mx),
@@ -226,7 +226,7 @@ fn lightship_curve(
     }
     within("lightship.curve", curve[0][0], curve[curve.len() - 1][0])?;
     let points: Vec<(f64, f64)> = curve.iter().map(|p| (p[0], p[1])).collect();
-    if crate::physics::strength::curve_mass_and_moment(&points).0 <= 0.0 {
+    if crate::physics::loading::strength::curve_mass_and_moment(&points).0 <= 0.0 {
         return Err(c.fail(
             "lightship.curve",
             "holds no mass: expected some kg/m above zero",

@@ -5,7 +5,7 @@
 use super::field_check::Check;
 use super::schema::{TankSection, TankShapeName};
 use crate::input::InputError;
-use crate::physics::tanks::{TankGeometry, TankShape};
+use crate::physics::loading::tanks::{TankGeometry, TankShape};
 
 /// A shape, and the centre a mesh gives itself (`None`: as the file gives it).
 type PlacedShape = (TankShape, Option<nalgebra::Vector3<f64>>);
@@ -229,7 +229,7 @@ fn mesh_shape(
         ));
     }
     let mesh = crate::input::mesh_file::read_mesh(&path)?;
-    crate::physics::tanks::mesh_tank(&mesh)
+    crate::physics::loading::tanks::mesh_tank(&mesh)
         .map_err(|e| c.fail(&field, format!("{}: {e}", path.display())))
 }
 
@@ -252,7 +252,7 @@ impl ShapedTank {
         g: &TankGeometry,
         centre: &nalgebra::Vector3<f64>,
     ) -> Result<ShapedTank, InputError> {
-        use crate::physics::tanks::{enclosed_volume, tank_mesh, top_and_bottom};
+        use crate::physics::loading::tanks::{enclosed_volume, tank_mesh, top_and_bottom};
         let bad =
             |e: crate::physics::PhysicsError| c.fail(&format!("tank[{i}].shape"), e.to_string());
         let mesh = tank_mesh(&g.shape, centre).map_err(bad)?;
@@ -283,7 +283,7 @@ impl ShapedTank {
     ) -> Result<f64, InputError> {
         let bad =
             |e: crate::physics::PhysicsError| c.fail(&format!("tank[{i}].level"), e.to_string());
-        let rows = crate::physics::tanks::sounding_table(
+        let rows = crate::physics::loading::tanks::sounding_table(
             &self.mesh,
             self.permeability,
             self.reference,
@@ -307,9 +307,13 @@ impl ShapedTank {
         }
         let bad =
             |e: crate::physics::PhysicsError| c.fail(&format!("tank[{i}].volume"), e.to_string());
-        let upright =
-            crate::physics::tanks::liquid_at(&self.mesh, volume / self.permeability, 0.0, 0.0)
-                .map_err(bad)?;
+        let upright = crate::physics::loading::tanks::liquid_at(
+            &self.mesh,
+            volume / self.permeability,
+            0.0,
+            0.0,
+        )
+        .map_err(bad)?;
         Ok((upright.i_t, upright.i_l))
     }
 }
@@ -327,7 +331,7 @@ pub(super) fn cut_to_hull(
     hull: &crate::physics::mesh::Mesh,
     (notes, warnings): (&mut Vec<String>, &mut Vec<String>),
 ) -> Result<(TankGeometry, nalgebra::Vector3<f64>), InputError> {
-    use crate::physics::spaces::{InsideHull, within_hull};
+    use crate::physics::loading::spaces::{InsideHull, within_hull};
     match within_hull(&geometry.shape, &centre, hull).map_err(|e| c.fail(field, e.to_string()))? {
         InsideHull::Whole => Ok((geometry, centre)),
         InsideHull::Part {

@@ -5,7 +5,7 @@
 //!
 //! ```
 //! use hydro::output::results::cross_curves::CrossCurvesOutput;
-//! use hydro::physics::large_angle::cross_curves;
+//! use hydro::physics::loading::large_angle::cross_curves;
 //! use hydro::physics::mesh::Mesh;
 //! use hydro::physics::Vector3;
 //!
@@ -52,7 +52,7 @@ pub struct CrossCurve {
 
 impl CrossCurvesOutput {
     /// From the displacements (kg), the heels (degrees) and KN by heel then
-    /// displacement, as [`crate::physics::large_angle::cross_curves`] gives
+    /// displacement, as [`crate::physics::loading::large_angle::cross_curves`] gives
     /// them.
     pub fn new(
         vessel: &str,

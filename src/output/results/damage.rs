@@ -6,8 +6,8 @@
 use super::stability::{CriterionRow, criteria_table};
 use crate::output::Table;
 use crate::output::results::CommandOutput;
-use crate::physics::damage::{DamageAnalysis, DamageRules, ShipType};
-use crate::physics::large_angle::LostBuoyancy;
+use crate::physics::loading::damage::{DamageAnalysis, DamageRules, ShipType};
+use crate::physics::loading::large_angle::LostBuoyancy;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -9,7 +9,7 @@
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::results::export::ExportOutput;
 //! use hydro::output::wamit_export::{ExportSource, wamit_export};
-//! use hydro::physics::restoring::restoring_matrix;
+//! use hydro::physics::hydrostatics::restoring::restoring_matrix;
 //! use std::path::Path;
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();

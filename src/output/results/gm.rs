@@ -7,7 +7,7 @@
 //! ```
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::results::gm::GmOutput;
-//! use hydro::physics::stability::stability;
+//! use hydro::physics::hydrostatics::stability::stability;
 //! use std::path::Path;
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
@@ -24,7 +24,7 @@
 
 use crate::output::Table;
 use crate::output::results::CommandOutput;
-use crate::physics::stability::Stability;
+use crate::physics::hydrostatics::stability::Stability;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -7,9 +7,9 @@
 //! ```
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::results::periods::{PeriodsOutput, PeriodsSetting};
-//! use hydro::physics::period_study::{decoupled_point, solve};
-//! use hydro::physics::periods::OscillationProblem;
-//! use hydro::physics::restoring::restoring_matrix;
+//! use hydro::physics::motion::period_study::{decoupled_point, solve};
+//! use hydro::physics::motion::periods::OscillationProblem;
+//! use hydro::physics::hydrostatics::restoring::restoring_matrix;
 //! use std::path::Path;
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/tanker.toml"))).unwrap();
@@ -35,8 +35,8 @@
 use crate::output::plot::Figure;
 use crate::output::results::CommandOutput;
 use crate::output::{Cell, Table, number_text};
-use crate::physics::period_study::{Periods, SweepPoint};
-use crate::physics::periods::{NaturalMode, OSCILLATING_DOFS, mode_nearest};
+use crate::physics::motion::period_study::{Periods, SweepPoint};
+use crate::physics::motion::periods::{NaturalMode, OSCILLATING_DOFS, mode_nearest};
 use crate::physics::{PhysicsError, Vector3};
 use schemars::JsonSchema;
 use serde::Serialize;

@@ -8,8 +8,8 @@
 //! use hydro::input::scenario::{ScenarioLoads, load_scenario};
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::results::pretrim::PretrimOutput;
-//! use hydro::physics::ballast::{pretrim_outcome, simulate_pretrimming};
-//! use hydro::physics::restoring::restoring_matrix;
+//! use hydro::physics::loading::ballast::{pretrim_outcome, simulate_pretrimming};
+//! use hydro::physics::hydrostatics::restoring::restoring_matrix;
 //! use hydro::physics::Vector3;
 //! use std::path::Path;
 //!
@@ -33,7 +33,7 @@ use crate::input::scenario::Scenario;
 use crate::output::plot::{Band, Chart, Figure, Line};
 use crate::output::results::{Attitude, CommandOutput};
 use crate::output::{Cell, Table};
-use crate::physics::ballast::{BallastRun, BallastSample, PretrimStatus, RunSummary};
+use crate::physics::loading::ballast::{BallastRun, BallastSample, PretrimStatus, RunSummary};
 use crate::physics::vessel::Vessel;
 use schemars::JsonSchema;
 use serde::Serialize;

@@ -6,7 +6,7 @@
 //!
 //! ```
 //! use hydro::output::results::response::ResponseOutput;
-//! use hydro::physics::periods::forced_response_curve;
+//! use hydro::physics::motion::periods::forced_response_curve;
 //!
 //! let (omega_0, zeta) = (0.5, 0.05);
 //! let curve = forced_response_curve(omega_0, zeta, &[0.5, 1.0, 2.0]).unwrap();
@@ -21,7 +21,7 @@
 use crate::output::plot::Figure;
 use crate::output::results::CommandOutput;
 use crate::output::{Table, number_text};
-use crate::physics::periods::ResponsePoint;
+use crate::physics::motion::periods::ResponsePoint;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -6,7 +6,7 @@
 //! ```
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::results::restoring::RestoringOutput;
-//! use hydro::physics::restoring::restoring_at_point;
+//! use hydro::physics::hydrostatics::restoring::restoring_at_point;
 //! use hydro::physics::Vector3;
 //! use std::path::Path;
 //!
@@ -23,7 +23,7 @@
 use crate::output::results::{Attitude, CommandOutput};
 use crate::output::{Cell, Table, number_text};
 use crate::physics::Vector3;
-use crate::physics::restoring::RestoringAtPoint;
+use crate::physics::hydrostatics::restoring::RestoringAtPoint;
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -6,9 +6,9 @@
 //!
 //! ```
 //! use hydro::output::results::simulate::{Drive, SimulateOutput};
-//! use hydro::physics::added_mass::AddedMass;
-//! use hydro::physics::periods::OscillationProblem;
-//! use hydro::physics::time_domain::{Radiation, RestoringModel, RunRequest, run};
+//! use hydro::physics::motion::added_mass::AddedMass;
+//! use hydro::physics::motion::periods::OscillationProblem;
+//! use hydro::physics::motion::time_domain::{Radiation, RestoringModel, RunRequest, run};
 //! use hydro::physics::{Matrix6, Vector6};
 //!
 //! let mut g = Matrix6::zeros();
@@ -53,8 +53,8 @@ use crate::output::plot::{Chart, Figure, Line};
 use crate::output::results::CommandOutput;
 use crate::output::{Table, number_text};
 use crate::physics::Notice;
-use crate::physics::periods::DOF_NAMES;
-use crate::physics::time_domain::{CumminsConsistency, RestoringModel, RunResult};
+use crate::physics::motion::periods::DOF_NAMES;
+use crate::physics::motion::time_domain::{CumminsConsistency, RestoringModel, RunResult};
 use crate::physics::waves::irregular::IrregularSea;
 use schemars::JsonSchema;
 use serde::Serialize;

@@ -7,7 +7,7 @@
 //!
 //! ```
 //! use hydro::output::results::stability::{StabilityCase, StabilityOutput};
-//! use hydro::physics::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
+//! use hydro::physics::loading::large_angle::{FreeSurface, LoadItem, StabilityRequest, analyse};
 //! use hydro::physics::mesh::{Mesh, hull_datum};
 //! use hydro::physics::Vector3;
 //!
@@ -21,7 +21,7 @@
 //! }];
 //! let heels: Vec<f64> = (0..=40).map(|d| (d as f64).to_radians()).collect();
 //! let datum = hull_datum(&mesh, None, None).unwrap();
-//! let request = StabilityRequest { mesh: &mesh, rho, g: 9.81, datum, items: &items, liquids: &[], free_surface: FreeSurface::Shift, openings: &[], wind: None, heels: &heels, criteria: &hydro::physics::large_angle::is_code_2008() };
+//! let request = StabilityRequest { mesh: &mesh, rho, g: 9.81, datum, items: &items, liquids: &[], free_surface: FreeSurface::Shift, openings: &[], wind: None, heels: &heels, criteria: &hydro::physics::loading::large_angle::is_code_2008() };
 //! let a = analyse(&request).unwrap();
 //! let case = StabilityCase { name: "barge", criteria: "IS Code", mesh: "box", baseline_z: datum.baseline_z, items: &items, openings: &[] };
 //! let json = serde_json::to_value(StabilityOutput::new(&case, &a)).unwrap();
@@ -38,8 +38,8 @@ use crate::output::Table;
 use crate::output::gz_plot::GzFigure;
 use crate::output::results::CommandOutput;
 use crate::physics::Vector3;
-use crate::physics::large_angle::criteria::{Bound, RuleResult, Weather};
-use crate::physics::large_angle::{FreeSurface, GzPoint, LoadItem, StabilityAnalysis, kn};
+use crate::physics::loading::large_angle::criteria::{Bound, RuleResult, Weather};
+use crate::physics::loading::large_angle::{FreeSurface, GzPoint, LoadItem, StabilityAnalysis, kn};
 use schemars::JsonSchema;
 use serde::Serialize;
 
@@ -514,7 +514,7 @@ impl StabilityOutput {
 #[cfg(test)]
 mod tests {
     use super::CriterionValues;
-    use crate::physics::large_angle::is_code_2008;
+    use crate::physics::loading::large_angle::is_code_2008;
 
     #[test]
     fn every_rules_unit_has_its_pair_of_keys() {

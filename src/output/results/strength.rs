@@ -8,7 +8,7 @@ use crate::output::Table;
 /// Outputs are in t, kN and kN·m (the conventions table): SI ÷ 1000.
 const KILO: f64 = 1e3;
 use crate::output::results::CommandOutput;
-use crate::physics::strength::{Limit, Reading, StrengthAnalysis};
+use crate::physics::loading::strength::{Limit, Reading, StrengthAnalysis};
 use schemars::JsonSchema;
 use serde::Serialize;
 

@@ -78,10 +78,10 @@ impl TanksOutput {
     /// (heel, trim) in degrees.
     pub fn new(
         vessel: &TankSet,
-        tables: &[(usize, Vec<crate::physics::tanks::SoundingRow>)],
+        tables: &[(usize, Vec<crate::physics::loading::tanks::SoundingRow>)],
         (heel_deg, trim_deg): (f64, f64),
     ) -> TanksOutput {
-        use crate::physics::tanks::TankShape;
+        use crate::physics::loading::tanks::TankShape;
         let tanks = tables
             .iter()
             .map(|(k, rows)| {

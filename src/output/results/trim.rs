@@ -8,8 +8,8 @@
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::results::Attitude;
 //! use hydro::output::results::trim::{TrimMode, TrimOutput};
-//! use hydro::physics::ballast::{TrimRequest, heave_roll_pitch_block, trim};
-//! use hydro::physics::restoring::restoring_matrix;
+//! use hydro::physics::loading::ballast::{TrimRequest, heave_roll_pitch_block, trim};
+//! use hydro::physics::hydrostatics::restoring::restoring_matrix;
 //! use hydro::physics::Vector3;
 //! use std::path::Path;
 //!
@@ -42,7 +42,7 @@ pub use crate::output::results::Attitude;
 use crate::output::results::CommandOutput;
 use crate::output::{Cell, Table};
 use crate::physics::Vector3;
-use crate::physics::ballast::Trim;
+use crate::physics::loading::ballast::Trim;
 use crate::physics::vessel::Vessel;
 use schemars::JsonSchema;
 use serde::Serialize;

@@ -4,7 +4,7 @@
 
 use super::topology::{Mesh, area_vector};
 use crate::physics::PhysicsError;
-use crate::physics::waterplane::Waterplane;
+use crate::physics::hydrostatics::waterplane::Waterplane;
 use nalgebra::{Matrix3, Vector3};
 
 /// Faces a parallel task integrates; the chunks' sums are added in order.

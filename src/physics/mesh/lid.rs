@@ -15,7 +15,7 @@ use super::integrals::{
 };
 use super::topology::{Mesh, area_vector};
 use crate::physics::PhysicsError;
-use crate::physics::waterplane::Waterplane;
+use crate::physics::hydrostatics::waterplane::Waterplane;
 use nalgebra::Vector3;
 
 /// The mesh's faces as planar pieces (a non-planar face as its fan triangles,

@@ -43,8 +43,8 @@ pub fn fossen_restoring_matrix(
     let lever = r_g.z - h.centre_of_buoyancy.z;
     let gm_t = h.waterplane.transverse_inertia / h.volume + lever;
     let gm_l = h.waterplane.longitudinal_inertia / h.volume + lever;
-    let g = crate::physics::restoring::surface_restoring_matrix(
-        &crate::physics::restoring::SurfaceHydrostatics {
+    let g = crate::physics::hydrostatics::restoring::surface_restoring_matrix(
+        &crate::physics::hydrostatics::restoring::SurfaceHydrostatics {
             rho_g,
             volume: h.volume,
             waterplane: h.waterplane,
@@ -74,12 +74,14 @@ pub fn mesh_restoring_forces(
     // The CB in earth axes through the point above CO; back to BODY axes.
     let r = super::rotation(position.phi, position.theta);
     let r_b = r.transpose() * (h.centre_of_buoyancy - Vector3::new(0.0, 0.0, position.z));
-    Ok(crate::physics::restoring::underwater_restoring_forces(
-        weight,
-        rho_g * h.volume,
-        r_g,
-        &r_b,
-        position.phi,
-        position.theta,
-    ))
+    Ok(
+        crate::physics::hydrostatics::restoring::underwater_restoring_forces(
+            weight,
+            rho_g * h.volume,
+            r_g,
+            &r_b,
+            position.phi,
+            position.theta,
+        ),
+    )
 }

@@ -3,7 +3,7 @@
 
 use super::{Complex, ComplexVector3, ComplexVector6};
 use crate::physics::PhysicsError;
-use crate::physics::periods::{AddedMass, OscillationProblem};
+use crate::physics::motion::periods::{AddedMass, OscillationProblem};
 use nalgebra::{Matrix6, Vector3};
 
 /// X(ω, β): the wave excitation force and moment per metre of wave amplitude

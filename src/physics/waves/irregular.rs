@@ -31,7 +31,7 @@
 use super::spectrum::Spectrum;
 use super::statistics::rao_at;
 use super::{ComplexVector6, Excitation, heading_excitation};
-use crate::physics::periods::OscillationProblem;
+use crate::physics::motion::periods::OscillationProblem;
 use crate::physics::{Notice, PhysicsError, Vector6, WorkBound};
 use nalgebra::Complex;
 use rand_chacha::ChaCha8Rng;
@@ -450,7 +450,7 @@ pub fn irregular_sea(request: &SeaRequest) -> Result<IrregularSea, PhysicsError>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::added_mass::AddedMass;
+    use crate::physics::motion::added_mass::AddedMass;
     use crate::physics::waves::spectrum::Period;
     use nalgebra::Matrix6;
 

@@ -15,8 +15,8 @@
 //! metre of wave: at ω = 1 rad/s the RAO is X / (C33 − ω²(m + A33)):
 //!
 //! ```
-//! use hydro::physics::added_mass::AddedMass;
-//! use hydro::physics::periods::OscillationProblem;
+//! use hydro::physics::motion::added_mass::AddedMass;
+//! use hydro::physics::motion::periods::OscillationProblem;
 //! use hydro::physics::waves::{Complex, ComplexVector6, motion_rao};
 //! use hydro::physics::Matrix6;
 //!

@@ -25,7 +25,7 @@
 use super::spectrum::{Period, Spectrum};
 use super::statistics::{ResponseGrid, ResponseStatistics, response_statistics};
 use super::{ComplexVector6, Excitation, RaoRequest, point_motion, rao_study};
-use crate::physics::periods::OscillationProblem;
+use crate::physics::motion::periods::OscillationProblem;
 use crate::physics::{Notice, PhysicsError, WorkBound};
 use nalgebra::Vector3;
 

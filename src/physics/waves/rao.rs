@@ -3,7 +3,7 @@
 
 use super::{ComplexVector3, ComplexVector6, Excitation, is_port_starboard_symmetric};
 use crate::physics::PhysicsError;
-use crate::physics::periods::OscillationProblem;
+use crate::physics::motion::periods::OscillationProblem;
 use nalgebra::{Complex, Matrix6, Vector3};
 
 /// The motion RAO ξ(ω) of `problem` under the excitation `x` (per unit wave
@@ -129,7 +129,7 @@ pub fn on_common_frequencies(
     excitation: &Excitation,
 ) -> Result<(Excitation, Vec<crate::physics::Notice>), PhysicsError> {
     use crate::physics::Notice;
-    let crate::physics::added_mass::AddedMass::Table(table) = &problem.added_mass else {
+    let crate::physics::motion::added_mass::AddedMass::Table(table) = &problem.added_mass else {
         return Ok((excitation.clone(), Vec::new()));
     };
     let (Some(&lo), Some(&hi)) = (table.omega.first(), table.omega.last()) else {
@@ -288,9 +288,11 @@ pub fn rao_study(request: &RaoRequest) -> Result<RaoStudy, PhysicsError> {
             got: format!("{headings} headings × {frequencies} frequencies"),
         });
     }
-    notices.extend(crate::physics::restoring::negative_restoring_warning(
-        &request.problem.restoring,
-    ));
+    notices.extend(
+        crate::physics::hydrostatics::restoring::negative_restoring_warning(
+            &request.problem.restoring,
+        ),
+    );
     let excitation = completed(request.problem, &common);
     let original = &request.excitation.headings;
     let mut interpolated = Vec::new();
@@ -349,7 +351,7 @@ pub fn point_motion(xi: &ComplexVector6, r: &Vector3<f64>) -> ComplexVector3 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::added_mass::AddedMass;
+    use crate::physics::motion::added_mass::AddedMass;
 
     fn oscillator(m: f64, b: f64, c: f64) -> OscillationProblem {
         OscillationProblem {

@@ -157,7 +157,7 @@ impl ResponseGrid {
     /// (`waves::rao::on_common_frequencies`), its nodes the data's frequencies
     /// there (the excitation's, and A and B's table).
     pub fn over_data(
-        problem: &crate::physics::periods::OscillationProblem,
+        problem: &crate::physics::motion::periods::OscillationProblem,
         excitation: &super::Excitation,
     ) -> Result<ResponseGrid, PhysicsError> {
         let (common, _) = super::rao::on_common_frequencies(problem, excitation)?;
@@ -168,7 +168,7 @@ impl ResponseGrid {
             ));
         }
         let mut nodes = common.omega.clone();
-        if let crate::physics::added_mass::AddedMass::Table(table) = &problem.added_mass {
+        if let crate::physics::motion::added_mass::AddedMass::Table(table) = &problem.added_mass {
             nodes.extend(table.omega.iter().filter(|&&w| w > lo && w < hi));
         }
         nodes.sort_by(f64::total_cmp);
@@ -201,7 +201,7 @@ impl ResponseGrid {
 /// long-crested sea from one heading, and the time the statistics are for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionsRequest<'a> {
-    pub problem: &'a crate::physics::periods::OscillationProblem,
+    pub problem: &'a crate::physics::motion::periods::OscillationProblem,
     pub excitation: &'a super::Excitation,
     /// β (rad), as [`super::rao_study`] takes it.
     pub heading: f64,
@@ -272,7 +272,7 @@ fn short_duration_notice(
     statistics: &[ResponseStatistics; 6],
     duration: f64,
 ) -> Option<crate::physics::Notice> {
-    use crate::physics::periods::DOF_NAMES;
+    use crate::physics::motion::periods::DOF_NAMES;
     let short: Vec<String> = statistics
         .iter()
         .zip(DOF_NAMES)
@@ -497,7 +497,7 @@ mod tests {
         // amplitude Hs/2.
         let s = Spectrum::ModifiedPm {
             hs: 4.0,
-            period: super::super::spectrum::Period::Modal(10.0),
+            period: crate::physics::waves::spectrum::Period::Modal(10.0),
         };
         let grid = ResponseGrid::uniform(0.05, 20.0, 20_001);
         let density: Vec<f64> = grid.omega.iter().map(|&w| s.density(w, 9.81)).collect();
@@ -525,8 +525,8 @@ mod tests {
         // spread variances are the long-crested surge's times E[cos² θ] =
         // (1 + E[cos 2θ])/2, sway's E[sin² θ] times surge's, heave's the
         // same, with E[cos 2θ] = s(s − 1)/((s + 1)(s + 2)) (1e-10).
-        use crate::physics::added_mass::AddedMass;
-        use crate::physics::periods::OscillationProblem;
+        use crate::physics::motion::added_mass::AddedMass;
+        use crate::physics::motion::periods::OscillationProblem;
         use nalgebra::Matrix6;
         let problem = OscillationProblem {
             restoring: Matrix6::identity() * 4.0,
@@ -549,7 +549,7 @@ mod tests {
                 vec![x; omega.len()]
             })
             .collect();
-        let excitation = super::super::Excitation::new(omega, headings, force).unwrap();
+        let excitation = crate::physics::waves::Excitation::new(omega, headings, force).unwrap();
         let run = |spreading: Option<f64>| {
             motions(&MotionsRequest {
                 problem: &problem,
