@@ -1,5 +1,7 @@
 //! The command line as a user meets it: formats, exit codes, examples.
 
+mod common;
+
 use assert_cmd::Command;
 use std::path::Path;
 
@@ -260,21 +262,7 @@ fn every_help_example_runs() {
         dir.path().join("vessels"),
     )
     .unwrap();
-    let top = hydro().arg("--help").output().unwrap();
-    let top = String::from_utf8(top.stdout).unwrap();
-    let commands: Vec<String> = top
-        .split("Commands:")
-        .nth(1)
-        .unwrap()
-        .lines()
-        .skip(1)
-        .take_while(|l| !l.trim().is_empty())
-        // A command's line, not its wrapped description's next.
-        .filter(|l| l.starts_with("  ") && !l.starts_with("   "))
-        .filter_map(|l| l.split_whitespace().next().map(str::to_string))
-        .filter(|c| c != "help")
-        .collect();
-    assert!(commands.len() >= 13, "{commands:?}");
+    let commands = common::subcommands();
     let mut ran = 0;
     for command in &commands {
         let help = hydro().args([command, "--help"]).output().unwrap();

@@ -4,6 +4,8 @@
 //! (0, or 1 where its comment says "exit status 1"), in a folder of its own
 //! beside the shipped vessels, as a user's.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 fn pages() -> Vec<PathBuf> {
@@ -307,24 +309,8 @@ fn the_readme_is_a_front_door() {
     let lines = readme.lines().count();
     assert!(lines <= 300, "README.md has {lines} lines");
     // Every subcommand has its line in the tour.
-    let help = std::process::Command::new(env!("CARGO_BIN_EXE_hydro"))
-        .arg("--help")
-        .env("COLUMNS", "200")
-        .output()
-        .unwrap();
-    let help = String::from_utf8(help.stdout).unwrap();
-    let commands: Vec<&str> = help
-        .split("Commands:")
-        .nth(1)
-        .unwrap()
-        .lines()
-        .skip(1)
-        .take_while(|l| !l.trim().is_empty())
-        .filter(|l| l.starts_with("  ") && !l.starts_with("   "))
-        .filter_map(|l| l.split_whitespace().next())
-        .filter(|c| *c != "help")
-        .collect();
-    for c in commands {
+    let commands = common::subcommands();
+    for c in &commands {
         assert!(
             readme.contains(&format!("`hydro {c}"))
                 || readme.contains(&format!("`{c}`"))

@@ -736,7 +736,11 @@ fn every_file_argument_takes_standard_input() {
             .stderr(std::process::Stdio::piped())
             .spawn()
             .unwrap();
-        child.stdin.take().unwrap().write_all(input).unwrap();
+        // A run refused before it reads (two `-` arguments) closes its input: a
+        // broken pipe is then the expected end of the write, not a failure.
+        if let Err(e) = child.stdin.take().unwrap().write_all(input) {
+            assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "{e}");
+        }
         let out = child.wait_with_output().unwrap();
         (
             out.status.code(),

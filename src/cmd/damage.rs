@@ -94,7 +94,7 @@ pub fn run(args: DamageArgs) -> anyhow::Result<Outcome> {
         .collect();
     let output = DamageOutput::new(&condition.name, condition.ship, rules, &cases);
     if let Some(plot) = &args.plot {
-        hydro::output::plot::write_svg(plot, &output.figure())
+        hydro::output::gz_plot::write_gz_svg(plot, &output.figure())
             .map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
     emit_output(&output, &args.output)?;

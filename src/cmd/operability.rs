@@ -120,7 +120,9 @@ pub fn run(args: OperabilityArgs) -> anyhow::Result<Outcome> {
         &study,
     );
     if let Some(plot) = &args.plot {
-        write_polar_svg(plot, &output.figure()).map_err(|e| anyhow::anyhow!("--plot {e}"))?;
+        let written: Vec<String> = args.limit.iter().map(|l| l.written.clone()).collect();
+        write_polar_svg(plot, &output.figure(&written))
+            .map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
     emit_output(&output, &args.output)?;
     Ok(Outcome::Done)

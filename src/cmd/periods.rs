@@ -328,7 +328,11 @@ fn load_sweep(
         |p| p,
     )?;
     Ok((
-        format!("{} — natural periods against {column}", vessel.name),
+        format!(
+            "{} — natural periods against {} (m)",
+            vessel.name,
+            column.trim_end_matches("_m")
+        ),
         rows.iter()
             .zip(values)
             .map(|(p, &v)| SweepRow::new(swept(v), p, start))

@@ -77,7 +77,7 @@ pub fn run(args: StabilityArgs) -> anyhow::Result<Outcome> {
 
     notify_named(&name, &a.notices());
     if let Some(plot) = &args.plot {
-        write_gz_svg(plot, &stability_figure(&condition.name, &a))
+        write_gz_svg(plot, &stability_figure(&condition.name, criteria_name, &a))
             .map_err(|e| anyhow::anyhow!("--plot {e}"))?;
     }
     let case = StabilityCase {

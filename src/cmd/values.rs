@@ -459,6 +459,8 @@ pub struct LimitText {
     pub kind: u8,
     pub unit: String,
     pub statistic: hydro::physics::waves::operability::Statistic,
+    /// The limit as the user wrote it, for the plot's legend.
+    pub written: String,
 }
 
 pub fn limit(text: &str) -> Result<LimitText, String> {
@@ -516,6 +518,16 @@ pub fn limit(text: &str) -> Result<LimitText, String> {
         kind,
         unit: unit.to_string(),
         statistic,
+        written: format!(
+            "{} {} ≤ {}",
+            quantity.trim(),
+            match statistic {
+                Statistic::Rms => "rms",
+                Statistic::Significant => "significant",
+                Statistic::MostProbableMaximum => "mpm",
+            },
+            amount
+        ),
     })
 }
 

@@ -27,6 +27,25 @@ pub mod vessel_file;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+/// The folder a file's relative paths (its mesh, its data, its tables) are
+/// read from: the file's own, or the working directory for a file that has
+/// none to speak of — standard input, or a pipe from the shell's process
+/// substitution (`/dev/fd/63`, `/proc/self/fd/63`), whose folder holds no
+/// files of the user's.
+pub fn folder_of(path: &Path) -> &Path {
+    let folder = path.parent().unwrap_or(Path::new("."));
+    let pipes = [
+        Path::new("/dev/fd"),
+        Path::new("/proc/self/fd"),
+        Path::new("/dev"),
+    ];
+    if pipes.contains(&folder) || folder.starts_with("/proc") {
+        Path::new(".")
+    } else {
+        folder
+    }
+}
+
 /// A reader's complaint about its input: one line, naming the place.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputError {

@@ -734,3 +734,27 @@ pub fn level_for(section: &[(f64, f64)], phi: f64, area: f64) -> f64 {
     }
     0.5 * (lo + hi)
 }
+
+/// hydro's subcommands as its `--help` lists them (`help` left out).
+pub fn subcommands() -> Vec<String> {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hydro"))
+        .arg("--help")
+        .env("COLUMNS", "200")
+        .output()
+        .unwrap();
+    let help = String::from_utf8(out.stdout).unwrap();
+    let commands: Vec<String> = help
+        .split("Commands:")
+        .nth(1)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        // A command's line, not its wrapped description's next.
+        .filter(|l| l.starts_with("  ") && !l.starts_with("   "))
+        .filter_map(|l| l.split_whitespace().next().map(String::from))
+        .filter(|c| c != "help")
+        .collect();
+    assert!(commands.len() >= 15, "{commands:?}");
+    commands
+}

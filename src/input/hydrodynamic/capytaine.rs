@@ -88,7 +88,7 @@ pub(crate) fn read_capytaine(
     rotation_centre: Option<[f64; 3]>,
     env: Option<&EnvironmentSection>,
 ) -> Result<HydrodynamicRun, InputError> {
-    let path = vessel_path.parent().unwrap_or(Path::new(".")).join(file);
+    let path = crate::input::folder_of(vessel_path).join(file);
     if !path.exists() {
         return Err(InputError::new(
             vessel_path,

@@ -322,7 +322,7 @@ pub(crate) fn read_nemoh(
     folder: &str,
     env: Option<&EnvironmentSection>,
 ) -> Result<HydrodynamicRun, InputError> {
-    let dir = vessel_path.parent().unwrap_or(Path::new(".")).join(folder);
+    let dir = crate::input::folder_of(vessel_path).join(folder);
     // NEMOH's own file names, found as Windows finds them (a run made there
     // may have `mesh/` and `results/`).
     let find = |names: &[&str]| -> Option<PathBuf> {

@@ -213,7 +213,7 @@ pub(crate) fn read_veres(
     asked: Option<f64>,
     env: Option<&EnvironmentSection>,
 ) -> Result<HydrodynamicRun, InputError> {
-    let dir = vessel_path.parent().unwrap_or(Path::new("."));
+    let dir = crate::input::folder_of(vessel_path);
     let re7_path = dir.join(re7);
     if !re7_path.exists() {
         return Err(InputError::new(

@@ -26,7 +26,7 @@ pub(crate) fn read_wamit(
     let (source, origin) = match stated {
         Some(s) => s,
         None => {
-            let dir = vessel_path.parent().unwrap_or(Path::new("."));
+            let dir = crate::input::folder_of(vessel_path);
             let pot = PathBuf::from(format!("{}.pot", dir.join(base).display()));
             if !pot.exists()
                 || exported
@@ -85,7 +85,7 @@ fn read_wamit_files(
     body: Option<usize>,
     exported: Option<&ExportedCounts>,
 ) -> Result<RunWithOrigin, InputError> {
-    let dir = vessel_path.parent().unwrap_or(Path::new("."));
+    let dir = crate::input::folder_of(vessel_path);
     let stem = dir.join(base);
     // A file of the run: there, and (beside an export) written by it; a
     // stale file of another run beside an export is never picked up.

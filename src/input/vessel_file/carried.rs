@@ -38,7 +38,7 @@ pub fn carried_sections(
     if let Some(tanks) = carried.get("tank").and_then(|t| t.as_array()) {
         for (k, tank) in tanks.iter().enumerate() {
             if let Some(name) = tank.get("mesh").and_then(|m| m.as_str()) {
-                let file = path.parent().unwrap_or(Path::new(".")).join(name);
+                let file = crate::input::folder_of(path).join(name);
                 let bytes = crate::input::file_access::read_bytes(
                     &file,
                     crate::input::file_access::SizeLimit::Mesh,

@@ -84,7 +84,7 @@ pub(super) fn build_dynamics(
         )
     } else {
         let rel = h.table.as_deref().expect("one form is present");
-        let table_path = path.parent().unwrap_or(Path::new(".")).join(rel);
+        let table_path = crate::input::folder_of(path).join(rel);
         if !table_path.exists() {
             return Err(c.fail(
                 "hydrodynamics.table",

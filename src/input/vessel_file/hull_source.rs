@@ -54,7 +54,7 @@ pub fn hull_source(name: &Path, text: &str) -> Result<HullSource, InputError> {
         )
         .in_field("hull")
     })?;
-    let mesh = name.parent().unwrap_or(Path::new(".")).join(&section.mesh);
+    let mesh = crate::input::folder_of(name).join(&section.mesh);
     let baseline_z = section.baseline_z;
     let loaded = load_vessel_text(name, text)?;
     let v = &loaded.vessel;

@@ -137,7 +137,7 @@ fn build_hull(path: &Path, file: &VesselFile) -> Result<ClosedHull, InputError> 
             "missing: a loading condition stands on a closed hull mesh with its deck ([hull] mesh = \"…\"), and this file has none",
         )
     })?;
-    let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&hull.mesh);
+    let mesh_path = crate::input::folder_of(path).join(&hull.mesh);
     if !mesh_path.exists() {
         return Err(c.fail(
             "hull.mesh",

@@ -340,7 +340,7 @@ pub fn merge_tables(path: &Path, file: &mut VesselFile) -> Result<Vec<String>, I
     let Some(loading) = file.loading.clone() else {
         return Ok(Vec::new());
     };
-    let beside = |name: &str| -> PathBuf { path.parent().unwrap_or(Path::new(".")).join(name) };
+    let beside = |name: &str| -> PathBuf { crate::input::folder_of(path).join(name) };
     let mut notes = Vec::new();
     if let Some(items) = &loading.items {
         let table = beside(items);

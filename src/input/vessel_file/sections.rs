@@ -25,7 +25,7 @@ pub(super) fn hull_hydrostatics(
     InputError,
 > {
     use crate::physics::mesh::{Position, Quadrature, hydrostatics};
-    let mesh_path = path.parent().unwrap_or(Path::new(".")).join(&h.mesh);
+    let mesh_path = crate::input::folder_of(path).join(&h.mesh);
     if !mesh_path.exists() {
         return Err(InputError::new(
             path,

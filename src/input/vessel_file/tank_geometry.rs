@@ -217,11 +217,7 @@ fn mesh_shape(
             "missing: a mesh tank needs its file (mesh = \"tank.stl\", .stl or .gdf)",
         )
     })?;
-    let path = c
-        .path
-        .parent()
-        .unwrap_or(std::path::Path::new("."))
-        .join(name);
+    let path = crate::input::folder_of(c.path).join(name);
     if !path.exists() {
         return Err(c.fail(
             &field,

@@ -5,8 +5,11 @@
 
 use super::stability::{CriterionRow, criteria_table};
 use crate::output::Table;
+use crate::output::gz_plot::{
+    GzFigure, GzLine, GzPanel, LineKind, Mark, MarkKind, Shade, lever_at,
+};
 use crate::output::results::CommandOutput;
-use crate::physics::loading::damage::{DamageAnalysis, DamageRules, ShipType};
+use crate::physics::loading::damage::{DAMAGED_CURVE_DEG, DamageAnalysis, DamageRules, ShipType};
 use crate::physics::loading::large_angle::LostBuoyancy;
 use schemars::JsonSchema;
 use serde::Serialize;
@@ -229,39 +232,150 @@ impl DamageOutput {
 }
 
 impl DamageOutput {
-    /// Each case's residual lever (the lever against a further heel to the
-    /// side she lists to) against the heel to that side, one line a case.
-    pub fn figure(&self) -> crate::output::plot::Figure {
-        use crate::output::plot::{Chart, Figure, Line};
-        let lines = self
-            .cases
-            .iter()
-            .map(|c| {
-                let side = c
-                    .gz_curve
-                    .last()
-                    .map_or(1.0, |r| if r.heel_deg < 0.0 { -1.0 } else { 1.0 });
-                Line {
-                    label: c.case.clone(),
-                    points: c
-                        .gz_curve
-                        .iter()
-                        .map(|r| (r.heel_deg.abs(), side * r.gz_m))
-                        .collect(),
-                    style: None,
-                }
-            })
-            .collect();
-        Figure {
-            title: format!("{}: damaged GZ by lost buoyancy", self.vessel),
-            x_label: "heel to the side she lists to (°)".into(),
-            charts: vec![Chart {
-                y_label: "residual GZ (m)".into(),
-                lines,
-                ..Chart::default()
-            }],
+    /// One panel a case: the residual lever against the heel to the side
+    /// she lists to, solid within the residual range and dashed beyond it,
+    /// the equilibrium, the range's end and each opening's immersion
+    /// marked, the area the criteria read within 20° of the range shaded,
+    /// and each criterion with its verdict.
+    pub fn figure(&self) -> GzFigure {
+        GzFigure {
+            title: format!(
+                "{}: damaged GZ by lost buoyancy — {}",
+                self.vessel,
+                if self.passed { "pass" } else { "FAIL" }
+            ),
+            panels: self
+                .cases
+                .iter()
+                .map(|c| c.panel(&self.criteria_set))
+                .collect(),
+            weather: None,
         }
     }
+}
+
+impl CaseReport {
+    /// The case's panel of [`DamageOutput::figure`].
+    /// Each opening's immersion, marked where it floods.
+    fn immersion_marks(&self) -> Vec<Mark> {
+        (self.openings.iter())
+            .filter_map(|o| Some((o.opening.as_str(), o.immersed_at_deg?)))
+            .map(|(name, at)| Mark {
+                at_deg: at,
+                label: format!("{name} immersed {at:.1}°"),
+                kind: MarkKind::Flooding,
+            })
+            .collect()
+    }
+
+    fn panel(&self, criteria: &str) -> GzPanel {
+        let side = self
+            .gz_curve
+            .last()
+            .map_or(1.0, |r| if r.heel_deg < 0.0 { -1.0 } else { 1.0 });
+        let curve: Vec<(f64, f64)> = self
+            .gz_curve
+            .iter()
+            .map(|r| (r.heel_deg.abs(), side * r.gz_m))
+            .collect();
+        let curve_end = curve.last().map_or(0.0, |p| p.0);
+        let immersions = self
+            .openings
+            .iter()
+            .filter_map(|o| Some((o.opening.as_str(), o.immersed_at_deg?)));
+        let mut marks = self.immersion_marks();
+        let verdict = if self.passed { "pass" } else { "FAIL" };
+        let mut panel = GzPanel {
+            criteria: criteria.to_string(),
+            verdicts: self.criteria.iter().map(CriterionRow::verdict).collect(),
+            note: (curve_end < DAMAGED_CURVE_DEG as f64 - 1e-9).then(|| {
+                format!(
+                    "The curve ends at {curve_end:.0}°: she finds no free-trim \
+                     position beyond it."
+                )
+            }),
+            ..GzPanel::default()
+        };
+        let Some(e) = &self.equilibrium else {
+            panel.caption = format!(
+                "case {}: no equilibrium within {DAMAGED_CURVE_DEG}° — she capsizes: FAIL",
+                self.case
+            );
+            panel.lines.push(GzLine {
+                label: "residual GZ".into(),
+                points: curve,
+                kind: LineKind::Righting,
+            });
+            panel.marks = marks;
+            return panel;
+        };
+        let (start, end) = (e.heel_deg.abs(), e.heel_deg.abs() + e.residual_range_deg);
+        let [within, beyond] = split_at(&curve, end);
+        // Why the range ends there: an opening's immersion, or GZ vanishing.
+        let flooded = immersions
+            .filter(|(_, at)| (at - end).abs() < 1e-6)
+            .map(|(name, _)| name)
+            .next();
+        panel.caption = format!(
+            "case {}: {} — residual range {:.1}°",
+            self.case, verdict, e.residual_range_deg
+        );
+        // Nothing to draw within a range of 0°.
+        if within.last().map(|p| p.0) > within.first().map(|p| p.0) {
+            panel.lines.push(GzLine {
+                label: "residual GZ within the range".into(),
+                points: within,
+                kind: LineKind::Righting,
+            });
+        }
+        if beyond.len() > 1 {
+            panel.lines.push(GzLine {
+                label: match flooded {
+                    Some(name) => format!("beyond: {name} floods"),
+                    None => "beyond the range".into(),
+                },
+                points: beyond,
+                kind: LineKind::Beyond,
+            });
+        }
+        let window = e.residual_range_deg.min(20.0);
+        if window > 0.0 {
+            panel.shaded = Some(Shade {
+                from_deg: start,
+                to_deg: start + window,
+                label: format!("area {:.4} m·rad in {window:.0}°", e.residual_area_20_m_rad),
+            });
+        }
+        let judged = |at_deg: f64, label: String| Mark {
+            at_deg,
+            label,
+            kind: MarkKind::Judged(None),
+        };
+        let mut judged_marks = vec![judged(start, format!("equilibrium {start:.1}°"))];
+        if e.residual_range_deg > 0.0 {
+            judged_marks.push(judged(end, format!("range ends {end:.1}°")));
+        }
+        judged_marks.append(&mut marks);
+        panel.marks = judged_marks;
+        if e.residual_gz_max_m > 0.0 {
+            panel.maximum = Some((e.angle_of_residual_gz_max_deg.abs(), e.residual_gz_max_m));
+        }
+        panel
+    }
+}
+
+/// A curve cut at heel `end`: the part up to it and the part beyond, both
+/// holding the lever at `end` itself so that they meet.
+fn split_at(curve: &[(f64, f64)], end: f64) -> [Vec<(f64, f64)>; 2] {
+    let at_end = lever_at(curve, end).map(|y| (end, y));
+    let within = (curve.iter().copied())
+        .filter(|p| p.0 <= end + 1e-9)
+        .chain(at_end)
+        .collect();
+    let beyond = (at_end.into_iter())
+        .chain(curve.iter().copied().filter(|p| p.0 > end + 1e-9))
+        .collect();
+    [within, beyond]
 }
 
 impl CommandOutput for DamageOutput {

@@ -398,7 +398,7 @@ impl MotionsOutput {
         let last = self.rows.iter().rposition(live).unwrap_or(first).max(first);
         let rows = self.rows.get(first..=last).unwrap_or(&self.rows);
         let table = &Table::of_rows("", rows);
-        Figure::of_table(
+        let mut figure = Figure::of_table(
             &format!(
                 "{} in {}, heading {}°{}",
                 self.vessel,
@@ -427,7 +427,12 @@ impl MotionsOutput {
                     ],
                 ),
             ],
-        )
+        );
+        // Densities: read from 0.
+        for chart in &mut figure.charts {
+            chart.y_from_zero = true;
+        }
+        figure
     }
 }
 

@@ -147,19 +147,24 @@ impl OperabilityOutput {
         }
     }
 
-    /// The operability polar.
-    pub fn figure(&self) -> PolarFigure {
+    /// The operability polar, its limits named as the user wrote them
+    /// (`written`, in the order of `limits`; the output's own words when
+    /// not given).
+    pub fn figure(&self, written: &[String]) -> PolarFigure {
         let limits: Vec<String> = self
             .limits
             .iter()
-            .map(|l| {
-                format!(
-                    "{} {} ≤ {} {}",
-                    l.quantity,
-                    l.statistic,
-                    number_text(l.value),
-                    l.unit
-                )
+            .enumerate()
+            .map(|(k, l)| {
+                written.get(k).cloned().unwrap_or_else(|| {
+                    format!(
+                        "{} {} ≤ {} {}",
+                        l.quantity,
+                        l.statistic,
+                        number_text(l.value),
+                        l.unit
+                    )
+                })
             })
             .collect();
         let scatter = std::path::Path::new(&self.scatter)
@@ -173,13 +178,28 @@ impl OperabilityOutput {
                 .iter()
                 .map(|h| (h.heading_deg, h.operable_share))
                 .collect(),
+            limiting: self
+                .headings
+                .iter()
+                .map(|h| {
+                    // By index, as `limiting` is found: two limits may share
+                    // a quantity (roll rms and roll mpm).
+                    h.excluded_share
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, s)| **s > 0.0)
+                        .max_by(|a, b| a.1.total_cmp(b.1))
+                        .map(|(k, _)| k)
+                })
+                .collect(),
             notes: vec![
                 format!("limits: {}", limits.join("; ")),
                 format!(
-                    "{}; the ship points up, each heading drawn on the side the waves come from",
-                    self.spectrum
+                    "{}, {} s a sea state; the ship points up, each heading drawn on the side the waves come from",
+                    self.spectrum, self.duration_s
                 ),
             ],
+            limits,
         }
     }
 }

@@ -300,6 +300,7 @@ pub fn pretrim_figure(
             half_width: band,
             label: format!("settling bands ±{band}°"),
         }),
+        ..Chart::default()
     }];
     let heave_moves = run
         .samples
@@ -311,7 +312,7 @@ pub fn pretrim_figure(
             lines: vec![line("heave z", &|s| s.eta.x)],
             targets: vec![line("z setpoint", &|s| s.setpoint.x)],
             events: events.clone(),
-            band: None,
+            ..Chart::default()
         });
     }
     charts.push(Chart {
@@ -339,5 +340,6 @@ pub fn pretrim_figure(
         title: format!("{}: automatic pretrimming", vessel.name),
         x_label: "t (s)".into(),
         charts,
+        columns: 1,
     }
 }

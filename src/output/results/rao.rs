@@ -203,27 +203,33 @@ impl RaoOutput {
             ("pitch", "°/m", |r| (r.pitch_deg_per_m, r.pitch_phase_deg)),
             ("yaw", "°/m", |r| (r.yaw_deg_per_m, r.yaw_phase_deg)),
         ];
-        // `keep` leaves out points (a phase where the motion is round-off).
+        // `keep` leaves out points (a phase where the motion is round-off)
+        // by a break in the line, not a segment across them.
         let lines = |pick: &dyn Fn(&RaoRow) -> f64, keep: &dyn Fn(&RaoRow) -> bool| -> Vec<Line> {
             headings
                 .iter()
                 .map(|&beta| {
-                    let mut points: Vec<(f64, f64)> = self
+                    let mut rows: Vec<&RaoRow> = self
                         .rows
                         .iter()
                         .filter(|r| r.heading_deg == beta && r.t_s <= FIGURE_LONGEST_PERIOD_S)
-                        .filter(|r| keep(r))
-                        .map(|r| (r.t_s, pick(r)))
                         .collect();
-                    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    rows.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
                     Line {
                         label: format!("β = {beta}°"),
-                        points,
+                        points: rows
+                            .iter()
+                            .map(|r| (r.t_s, if keep(r) { pick(r) } else { f64::NAN }))
+                            .collect(),
                         style: None,
                     }
                 })
                 .collect()
         };
+        // Amplitude beside phase, a row a DOF. Phases where the amplitude is
+        // at least 2 % of the DOF's largest in the figure: below, the phase
+        // of a vanishing motion is noise. A phase that wraps round (±180°)
+        // breaks its line there instead of drawing a vertical jump.
         let mut charts = Vec::new();
         for (name, unit, pick) in dofs {
             charts.push(Chart {
@@ -231,17 +237,17 @@ impl RaoOutput {
                 lines: lines(&|r| pick(r).0, &|_| true),
                 ..Chart::default()
             });
-        }
-        // Phases where the amplitude is at least 2 % of the DOF's largest
-        // in the figure: below, the phase of a vanishing motion is noise.
-        for (name, _, pick) in dofs {
             let largest = (self.rows.iter())
                 .filter(|r| r.t_s <= FIGURE_LONGEST_PERIOD_S)
                 .map(|r| pick(r).0)
                 .fold(0.0, f64::max);
+            let mut phase = lines(&|r| pick(r).1, &|r| pick(r).0 >= 0.02 * largest);
+            for line in &mut phase {
+                line.points = break_at_wraps(&line.points);
+            }
             charts.push(Chart {
                 y_label: format!("{name} phase (°)"),
-                lines: lines(&|r| pick(r).1, &|r| pick(r).0 >= 0.02 * largest),
+                lines: phase,
                 ..Chart::default()
             });
         }
@@ -249,8 +255,22 @@ impl RaoOutput {
             title: format!("{}: motion RAOs per metre of wave amplitude", self.vessel),
             x_label: "wave period T (s)".into(),
             charts,
+            columns: 2,
         }
     }
+}
+
+/// A phase curve (degrees, in −180 … 180) with a break (a NaN point) where
+/// it wraps round: consecutive points more than 180° apart.
+pub fn break_at_wraps(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(points.len());
+    for (k, &p) in points.iter().enumerate() {
+        if k > 0 && (p.1 - points[k - 1].1).abs() > 180.0 {
+            out.push((f64::NAN, f64::NAN));
+        }
+        out.push(p);
+    }
+    out
 }
 
 impl CommandOutput for RaoOutput {
@@ -269,5 +289,21 @@ impl CommandOutput for RaoOutput {
             ));
         }
         tables
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::break_at_wraps;
+
+    #[test]
+    fn a_phase_wrapping_round_is_broken_not_joined() {
+        let phase = [(1.0, 170.0), (2.0, 178.0), (3.0, -175.0), (4.0, -160.0)];
+        let broken = break_at_wraps(&phase);
+        assert_eq!(broken.len(), 5);
+        assert!(broken[2].1.is_nan());
+        assert_eq!(broken[3], (3.0, -175.0));
+        // A steep but unwrapped change is kept whole.
+        assert_eq!(break_at_wraps(&[(1.0, -90.0), (2.0, 89.0)]).len(), 2);
     }
 }

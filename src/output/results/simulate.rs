@@ -324,7 +324,13 @@ impl SimulateOutput {
                     ..Chart::default()
                 },
                 Chart {
-                    y_label: "φ, θ (°)".into(),
+                    // The axis names only what is drawn on it.
+                    y_label: match rotations.len() {
+                        2 => "roll φ, pitch θ (°)",
+                        _ if moves("roll") => "roll φ (°)",
+                        _ => "pitch θ (°)",
+                    }
+                    .into(),
                     lines: rotations,
                     ..Chart::default()
                 },
@@ -332,6 +338,7 @@ impl SimulateOutput {
             .into_iter()
             .filter(|c| !c.lines.is_empty())
             .collect(),
+            columns: 1,
         }
     }
 }

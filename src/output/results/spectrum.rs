@@ -117,12 +117,23 @@ impl SpectrumOutput {
     /// S(ω) against ω.
     pub fn figure(&self) -> Figure {
         let table = &self.tables()[1];
-        Figure::of_table(
+        let mut figure = Figure::of_table(
             &format!("wave spectrum: {}", self.spectrum),
             table,
             ("omega_rad_s", "wave frequency ω (rad/s)"),
             &[("S(ω) (m²·s/rad)", &[("S_m2_s_per_rad", "S(ω)")])],
-        )
+        );
+        // Drawn to where the density falls below 1/1000 of its peak: the
+        // grid runs on to hold all but 1e-4 of m0, a tail flat on the axis.
+        if let Some(line) = figure.charts[0].lines.first_mut() {
+            let points = &mut line.points;
+            let peak = points.iter().map(|p| p.1).fold(0.0, f64::max);
+            if let Some(last) = points.iter().rposition(|p| p.1 >= 1e-3 * peak) {
+                points.truncate((last + 2).min(points.len()));
+            }
+        }
+        figure.charts[0].y_from_zero = true;
+        figure
     }
 }
 

@@ -300,6 +300,20 @@ impl CriterionRow {
             unit: r.unit.into(),
         }
     }
+
+    /// The row as a figure lists it.
+    pub fn verdict(&self) -> crate::output::gz_plot::Verdict {
+        let (required, attained) = self.values.pair();
+        crate::output::gz_plot::Verdict {
+            rule: self.rule.clone(),
+            criterion: self.criterion.clone(),
+            bound: self.bound.clone(),
+            required,
+            attained,
+            unit: self.unit.clone(),
+            pass: self.pass,
+        }
+    }
 }
 
 impl StabilityOutput {
@@ -401,38 +415,126 @@ fn free_surface_name(f: FreeSurface) -> &'static str {
     }
 }
 
-/// The GZ curve and the weather criterion of condition `name` as drawn;
-/// where liquids shift, the Code's GZ − FSM sin φ/Δ beside it.
-pub fn stability_figure(name: &str, a: &StabilityAnalysis) -> GzFigure {
+/// The angles a GZ plot marks: 30° and 40° (the Code's areas end there),
+/// the deck edge's immersion and flooding.
+fn landmarks(a: &StabilityAnalysis) -> Vec<crate::output::gz_plot::Mark> {
+    use crate::output::gz_plot::{Mark, MarkKind};
+    let deg = f64::to_degrees;
+    let mut marks = vec![
+        Mark {
+            at_deg: 30.0,
+            label: "30°".into(),
+            kind: MarkKind::Reference,
+        },
+        Mark {
+            at_deg: 40.0,
+            label: "40°".into(),
+            kind: MarkKind::Reference,
+        },
+    ];
+    if let Some(d) = heel(&a.deck_edge) {
+        marks.push(Mark {
+            at_deg: d,
+            label: format!("deck edge {d:.1}°"),
+            kind: MarkKind::DeckEdge,
+        });
+    }
+    if let Some(f) = a.flooding_angle.map(deg) {
+        marks.push(Mark {
+            at_deg: f,
+            label: format!("flooding {f:.1}°"),
+            kind: MarkKind::Flooding,
+        });
+    }
+    marks
+}
+
+/// The figure `--plot` draws: the corrected GZ curve (beside the Code's
+/// when liquids are re-levelled), the GM slope, the area to 40° or
+/// flooding, the 30° and 40° marks, the deck-edge and flooding angles,
+/// every heeling lever a criterion uses with the heel it gives, each
+/// criterion's verdict, and the weather criterion when judged.
+pub fn stability_figure(name: &str, criteria: &str, a: &StabilityAnalysis) -> GzFigure {
+    use crate::output::gz_plot::{GzLine, GzPanel, LineKind, Mark, MarkKind, Shade};
     let deg = f64::to_degrees;
     let shifted = !a.shifted.is_empty();
-    GzFigure {
-        title: format!("{name}: GZ at free trim"),
-        points: a
-            .points
-            .iter()
-            .map(|p| (deg(p.heel), p.gz_corrected))
-            .collect(),
+    let points: Vec<(f64, f64)> = a
+        .points
+        .iter()
+        .map(|p| (deg(p.heel), p.gz_corrected))
+        .collect();
+    let x_max = points.last().map_or(90.0, |p| p.0).max(0.0);
+    let mut lines = vec![GzLine {
         label: if shifted {
             "GZ, liquids re-levelled".into()
         } else {
             "GZ − FSM sin φ/Δ".into()
         },
-        comparison: shifted.then(|| {
-            (
-                "GZ − FSM sin φ/Δ (Code)".to_string(),
-                a.points.iter().map(|p| (deg(p.heel), p.gz_fsm)).collect(),
-            )
-        }),
-        gm: a.gm_corrected,
-        flooding_deg: a.flooding_angle.map(deg),
-        deck_edge_deg: heel(&a.deck_edge),
-        maximum: a.maximum.as_ref().map(|p| (deg(p.heel), p.gz_corrected)),
+        points,
+        kind: LineKind::Righting,
+    }];
+    if shifted {
+        lines.push(GzLine {
+            label: "GZ − FSM sin φ/Δ (Code)".into(),
+            points: a.points.iter().map(|p| (deg(p.heel), p.gz_fsm)).collect(),
+            kind: LineKind::Compared,
+        });
+    }
+    let mut marks = landmarks(a);
+    // Each heeling lever a rule judged, and the heel it gives her.
+    let levers = a.results.iter().filter_map(|r| Some((r, r.lever?)));
+    for (k, (r, lever)) in levers.enumerate() {
+        let samples = (0..=180).map(|i| x_max * i as f64 / 180.0);
+        lines.push(GzLine {
+            label: format!(
+                "{} lever {:.3} m{}",
+                r.id,
+                lever.upright,
+                if lever.cosine { " · cos φ" } else { "" }
+            ),
+            points: samples.map(|d| (d, lever.at(d.to_radians()))).collect(),
+            kind: LineKind::Heeling(k),
+        });
+        match r.attained {
+            Some(heel) => marks.push(Mark {
+                at_deg: heel,
+                label: format!("{} heel {heel:.1}°", r.id),
+                kind: MarkKind::Judged(Some(k)),
+            }),
+            None => marks.push(Mark {
+                at_deg: x_max,
+                label: format!("{}: no equilibrium", r.id),
+                kind: MarkKind::Judged(Some(k)),
+            }),
+        }
+    }
+    let limit = a.flooding_angle.map_or(40.0, deg).min(40.0).min(x_max);
+    let rows: Vec<CriterionRow> = a.results.iter().map(CriterionRow::of).collect();
+    let failed = rows.iter().any(|r| r.pass == Some(false));
+    GzFigure {
+        title: format!("{name}: GZ at free trim"),
+        panels: vec![GzPanel {
+            caption: format!(
+                "righting lever at free trim — {}",
+                if failed { "FAIL" } else { "pass" }
+            ),
+            lines,
+            gm: Some(a.gm_corrected),
+            shaded: Some(Shade {
+                from_deg: 0.0,
+                to_deg: limit,
+                label: format!("area 0–{limit:.1}°"),
+            }),
+            marks,
+            maximum: a.maximum.as_ref().map(|p| (deg(p.heel), p.gz_corrected)),
+            criteria: criteria.to_string(),
+            verdicts: rows.iter().map(CriterionRow::verdict).collect(),
+            note: None,
+        }],
         weather: match &a.weather {
-            Some(Ok(w)) => Some(w.clone()),
+            Some(Ok(w)) => Some((w.clone(), a.curve.clone())),
             _ => None,
         },
-        curve: a.curve.clone(),
     }
 }
 

@@ -281,6 +281,7 @@ impl StrengthOutput {
                         .iter()
                         .map(|p| (p.x_m, format!("{} {:.0} kN", p.load, p.weight_kn)))
                         .collect(),
+                    y_from_zero: true,
                     ..Chart::default()
                 },
                 Chart {
@@ -294,6 +295,7 @@ impl StrengthOutput {
                     ..Chart::default()
                 },
             ],
+            columns: 1,
         }
     }
 }
@@ -319,7 +321,15 @@ impl CommandOutput for StrengthOutput {
                 &self.stations,
             ),
             super::quantity_table(
-                format!("{} — largest values along her length", self.vessel),
+                format!(
+                    "{} — largest values along her length{}",
+                    self.vessel,
+                    match (self.limits_given, self.passed) {
+                        (false, _) => "",
+                        (true, true) => " — pass: within the permissible values",
+                        (true, false) => " — FAIL: past the permissible values",
+                    }
+                ),
                 &self.extremes,
             ),
         ]

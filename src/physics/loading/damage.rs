@@ -542,6 +542,7 @@ pub fn marpol_28_6(
         required: Some(required),
         attained: Some(attained),
         pass: Some(attained >= required),
+        lever: None,
     };
     vec![
         RuleResult {
@@ -552,6 +553,7 @@ pub fn marpol_28_6(
             required: Some(0.0),
             attained: lowest_opening,
             pass: lowest_opening.map(|h| h >= 0.0),
+            lever: None,
         },
         RuleResult {
             id: "MARPOL 28(6)(b)".into(),
@@ -566,6 +568,7 @@ pub fn marpol_28_6(
             required: Some(heel_limit),
             attained: Some(heel),
             pass: Some(heel <= heel_limit),
+            lever: None,
         },
         at_least(
             "MARPOL 28(6)(c)",
@@ -620,6 +623,7 @@ fn survival_rule(s: f64) -> RuleResult {
         required: Some(1.0),
         attained: Some(s),
         pass: Some(s >= 1.0 - 1e-12),
+        lever: None,
     }
 }
 

@@ -341,4 +341,24 @@ pub struct RuleResult {
     pub required: Option<f64>,
     pub attained: Option<f64>,
     pub pass: Option<bool>,
+    /// The heeling lever a heel criterion judged against, where known.
+    pub lever: Option<HeelingLever>,
+}
+
+/// A heeling lever l(φ) = `upright` (m), × cos φ when `cosine`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeelingLever {
+    pub upright: f64,
+    pub cosine: bool,
+}
+
+impl HeelingLever {
+    /// l(φ) (m) at heel φ (rad).
+    pub fn at(&self, phi: f64) -> f64 {
+        if self.cosine {
+            self.upright * phi.cos()
+        } else {
+            self.upright
+        }
+    }
 }

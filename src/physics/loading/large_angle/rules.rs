@@ -36,7 +36,7 @@
 //! assert!((r.attained.unwrap() - 0.25f64.asin().to_degrees()).abs() < 1e-4);
 //! ```
 
-use super::criteria::{Assessment, Bound, RuleResult};
+use super::criteria::{Assessment, Bound, HeelingLever, RuleResult};
 
 /// What heels her: a lever at upright, constant or falling as cos φ, or one
 /// that follows from a moment, a wind or a turn.
@@ -257,8 +257,8 @@ pub fn judges_weather(rules: &[Criterion]) -> bool {
 
 /// The heeling lever l(φ) (m) a heeling gives her, where the ship's data it
 /// needs are known.
-fn lever_of(heeling: &Heeling, a: &Assessment) -> Option<(f64, bool)> {
-    match heeling {
+fn lever_of(heeling: &Heeling, a: &Assessment) -> Option<HeelingLever> {
+    let (upright, cosine) = match heeling {
         Heeling::Lever { upright, cosine } => Some((*upright, *cosine)),
         Heeling::Moment(m) => a.ship.map(|s| (m / (s.g * s.mass), true)),
         Heeling::Weight { mass, lever } => a.ship.map(|s| (mass * lever / s.mass, true)),
@@ -275,13 +275,18 @@ fn lever_of(heeling: &Heeling, a: &Assessment) -> Option<(f64, bool)> {
                 0.200 * speed * speed / s.waterline_length * s.mass * (s.kg - s.draught / 2.0);
             (moment / (s.g * s.mass), true)
         }),
-    }
+    }?;
+    Some(HeelingLever { upright, cosine })
 }
 
 /// The required and attained values of a criterion on an assessment (in its
 /// unit), and whether it fails though unmeasured (no equilibrium under its
 /// heeling lever: she capsizes).
 fn measured(c: &Criterion, a: &Assessment) -> (Option<f64>, Option<f64>, bool) {
+    let lever = match &c.measure {
+        Measure::Heel { heeling, .. } => lever_of(heeling, a),
+        _ => None,
+    };
     let deg = f64::to_degrees;
     let end = a.curve.range().1;
     let attained = match &c.measure {
@@ -332,15 +337,14 @@ fn measured(c: &Criterion, a: &Assessment) -> (Option<f64>, Option<f64>, bool) {
             Some(deg((vanishing - start).max(0.0)))
         }
         Measure::Gm => Some(a.gm0),
-        Measure::Heel { heeling, .. } => {
-            let Some((upright, cosine)) = lever_of(heeling, a) else {
+        Measure::Heel { .. } => {
+            let Some(lever) = lever else {
                 return (Some(c.value), None, false);
             };
-            let lever = move |phi: f64| if cosine { upright * phi.cos() } else { upright };
-            if a.curve.value(0.0) >= lever(0.0) {
+            if a.curve.value(0.0) >= lever.at(0.0) {
                 Some(0.0)
             } else {
-                match a.curve.crossings_of(&lever, 0.0, end).first() {
+                match a.curve.crossings_of(&|phi| lever.at(phi), 0.0, end).first() {
                     Some(heel) => Some(deg(*heel)),
                     None => return (Some(c.value), None, true),
                 }
@@ -392,6 +396,10 @@ pub fn apply(rules: &[Criterion], a: &Assessment) -> Vec<RuleResult> {
                 required,
                 attained,
                 pass,
+                lever: match &c.measure {
+                    Measure::Heel { heeling, .. } => lever_of(heeling, a),
+                    _ => None,
+                },
             }
         })
         .collect()
