@@ -32,6 +32,7 @@
 //! assert!((heave.period - expected).abs() < 1e-9 * expected);
 //! ```
 
+pub mod bem;
 pub mod error;
 pub mod frames;
 pub mod hydrostatics;
