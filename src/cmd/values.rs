@@ -526,7 +526,7 @@ pub fn limit(text: &str) -> Result<LimitText, String> {
                 Statistic::Significant => "significant",
                 Statistic::MostProbableMaximum => "mpm",
             },
-            amount
+            super::cut(amount)
         ),
     })
 }
