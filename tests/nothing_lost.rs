@@ -346,17 +346,15 @@ fn on_a_full_tmpfs_the_old_plot_is_kept() {
     }
 }
 
-/// Runs hydro with a hang guard: a run still going after `seconds` (a read
-/// blocked on a FIFO, which takes no processor time for RLIMIT_CPU to
-/// stop) is killed and fails the test instead of hanging it. The guard is
-/// far above any run here; no test asserts how long a run took.
-fn run_bounded(
-    dir: &Path,
-    args: &[&std::ffi::OsStr],
-    seconds: u64,
-) -> (Option<i32>, String, Duration) {
+/// Runs hydro with its work bounded by processor time (RLIMIT_CPU, as
+/// every bounded run in the tests) and a hang guard: a run blocked on a
+/// FIFO takes no processor time for that limit to stop, so a run still
+/// going after `seconds` is killed and fails the test instead of hanging
+/// it. The guard is a bound on waiting, far above any run here, not a
+/// measure of speed: no test asserts how long a run took.
+fn run_bounded(dir: &Path, args: &[&std::ffi::OsStr], seconds: u64) -> (Option<i32>, String) {
     let start = Instant::now();
-    let mut child = hydro()
+    let mut child = common::bounded_command(&[], common::CPU_SECONDS)
         .current_dir(dir)
         .args(args)
         .stdin(std::process::Stdio::null())
@@ -368,11 +366,11 @@ fn run_bounded(
         if let Some(status) = child.try_wait().unwrap() {
             let mut err = String::new();
             std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
-            return (status.code(), err, start.elapsed());
+            return (status.code(), err);
         }
         if start.elapsed() > Duration::from_secs(seconds) {
             child.kill().unwrap();
-            panic!("hydro {args:?} ran over {seconds} s");
+            panic!("hydro {args:?} still waiting after {seconds} s: a read that never ends");
         }
         std::thread::sleep(Duration::from_millis(20));
     }
@@ -382,11 +380,7 @@ fn os(args: &[&str]) -> Vec<std::ffi::OsString> {
     args.iter().map(|a| a.into()).collect()
 }
 
-fn run_refs(
-    dir: &Path,
-    args: &[std::ffi::OsString],
-    seconds: u64,
-) -> (Option<i32>, String, Duration) {
+fn run_refs(dir: &Path, args: &[std::ffi::OsString], seconds: u64) -> (Option<i32>, String) {
     let refs: Vec<&std::ffi::OsStr> = args.iter().map(|a| a.as_os_str()).collect();
     run_bounded(dir, &refs, seconds)
 }
@@ -397,7 +391,7 @@ fn devices_as_inputs_are_refused_or_read_with_a_bound() {
     let d = dir.path();
     for (name, device) in [("zero.toml", "/dev/zero"), ("random.toml", "/dev/urandom")] {
         std::os::unix::fs::symlink(device, d.join(name)).unwrap();
-        let (code, err, _) = run_refs(d, &os(&["periods", name]), 120);
+        let (code, err) = run_refs(d, &os(&["periods", name]), 600);
         assert_eq!(code, Some(2), "{name}: {err}");
         assert!(
             err.contains(name) && err.contains("more than the 4 MiB"),
@@ -408,7 +402,7 @@ fn devices_as_inputs_are_refused_or_read_with_a_bound() {
     // A mesh is read at offsets: a device is refused at once.
     for name in ["zero.gdf", "zero.stl"] {
         std::os::unix::fs::symlink("/dev/zero", d.join(name)).unwrap();
-        let (code, err, _) = run_refs(d, &os(&["hull", name]), 120);
+        let (code, err) = run_refs(d, &os(&["hull", name]), 600);
         assert_eq!(code, Some(2), "{err}");
         assert!(err.contains("not a regular file"), "{err}");
     }
@@ -434,14 +428,14 @@ fn a_fifo_with_no_writer_ends_the_run() {
         let status = Command::new("mkfifo").arg(d.join(name)).status().unwrap();
         assert!(status.success());
     }
-    let (code, err, _) = run_refs(d, &os(&["periods", "vessel.toml"]), 120);
+    let (code, err) = run_refs(d, &os(&["periods", "vessel.toml"]), 600);
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("vessel.toml") && err.contains("named pipe"),
         "{err}"
     );
     for mesh in ["hull.gdf", "hull.stl"] {
-        let (code, err, _) = run_refs(d, &os(&["hull", mesh]), 120);
+        let (code, err) = run_refs(d, &os(&["hull", mesh]), 600);
         assert_eq!(code, Some(2), "{err}");
         assert!(err.contains("not a regular file"), "{err}");
     }
@@ -474,7 +468,7 @@ fn huge_size_claims_are_refused_before_anything_is_allocated() {
     let d = dir.path();
     // A sparse binary STL whose count of 10⁸ triangles matches its length.
     sparse_binary_stl(&d.join("sparse.stl"), 100_000_000);
-    let (code, err, _) = run_refs(d, &os(&["hull", "sparse.stl"]), 120);
+    let (code, err) = run_refs(d, &os(&["hull", "sparse.stl"]), 600);
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("sparse.stl") && err.contains("MiB allowed for a mesh file"),
@@ -484,7 +478,7 @@ fn huge_size_claims_are_refused_before_anything_is_allocated() {
     // A one-line TOML vessel of 5 MB: refused before the parser sees it.
     let line = format!("name = \"{}\"\n", "x".repeat(5 << 20));
     std::fs::write(d.join("long.toml"), line).unwrap();
-    let (code, err, _) = run_refs(d, &os(&["periods", "long.toml"]), 120);
+    let (code, err) = run_refs(d, &os(&["periods", "long.toml"]), 600);
     assert_eq!(code, Some(2), "{err}");
     assert!(
         err.contains("long.toml") && err.contains("HYDRO_MAX_INPUT_MIB"),

@@ -37,6 +37,7 @@
 //! assert!((i.source - 4.0 * (1.0 + 2f64.sqrt()).ln()).abs() < 1e-6);
 //! ```
 
+use crate::physics::mesh::triangle_solid_angle;
 use nalgebra::Vector3;
 
 /// Beyond this many panel diameters from the centroid, the one-point form
@@ -182,17 +183,13 @@ impl Panel {
             return 0.0;
         }
         let r0 = self.vertices[0] - p;
-        let mut total = 0.0;
-        for k in 1..self.vertices.len() - 1 {
-            let (r1, r2) = (self.vertices[k] - p, self.vertices[k + 1] - p);
-            let (l0, l1, l2) = (r0.norm(), r1.norm(), r2.norm());
-            let det = r0.dot(&r1.cross(&r2));
-            let denominator = l0 * l1 * l2 + r0.dot(&r1) * l2 + r0.dot(&r2) * l1 + r1.dot(&r2) * l0;
-            // det < 0 when p is on the side the normal points to (the
-            // vertices run clockwise seen from there).
-            total -= 2.0 * det.atan2(denominator);
-        }
-        total
+        // The vertices run clockwise seen from the side the normal points
+        // to: the triangles' signed angles are negative there.
+        -(1..self.vertices.len() - 1)
+            .map(|k| {
+                triangle_solid_angle(&r0, &(self.vertices[k] - p), &(self.vertices[k + 1] - p))
+            })
+            .sum::<f64>()
     }
 }
 

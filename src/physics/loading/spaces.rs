@@ -32,7 +32,9 @@
 
 use crate::physics::PhysicsError;
 use crate::physics::loading::tanks::{TankShape, mesh_tank, tank_mesh};
-use crate::physics::mesh::{HalfSpace, Mesh, clip_to_convex, convex_region, enclosed_volume};
+use crate::physics::mesh::{
+    HalfSpace, Mesh, clip_to_convex, convex_region, enclosed_volume, triangle_solid_angle,
+};
 use nalgebra::Vector3;
 
 /// Where a shape lies against the closed hull.
@@ -195,11 +197,7 @@ pub fn winding_number(mesh: &Mesh, p: &Vector3<f64>) -> f64 {
     for face in mesh.faces() {
         let v = |i: u32| mesh.vertices[i as usize] - p;
         for k in 1..face.len() - 1 {
-            let (a, b, c) = (v(face[0]), v(face[k]), v(face[k + 1]));
-            let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
-            let numerator = a.dot(&b.cross(&c));
-            let denominator = la * lb * lc + a.dot(&b) * lc + a.dot(&c) * lb + b.dot(&c) * la;
-            total += 2.0 * numerator.atan2(denominator);
+            total += triangle_solid_angle(&v(face[0]), &v(face[k]), &v(face[k + 1]));
         }
     }
     total / (4.0 * std::f64::consts::PI)

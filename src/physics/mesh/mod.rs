@@ -77,4 +77,4 @@ pub use lid::{closed_hydrostatics, enclosed_volume};
 pub use restoring::{fossen_restoring_matrix, mesh_restoring_forces, wamit_restoring_matrix};
 pub use slabs::{Slab, slabs_below_water};
 pub use tables::{HydrostaticRow, TABLE_ROWS, hydrostatic_row, hydrostatic_table};
-pub use topology::{MAX_VERTICES, Mesh, MeshReport};
+pub use topology::{MAX_VERTICES, Mesh, MeshReport, triangle_solid_angle};

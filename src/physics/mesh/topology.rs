@@ -381,3 +381,14 @@ impl Mesh {
         &self.open_top
     }
 }
+
+/// The solid angle of the triangle whose vertices lie at `a`, `b`, `c` from
+/// the viewpoint, signed (positive when they run counter-clockwise seen
+/// from it): Van Oosterom & Strackee's tan(Ω/2) (1983, IEEE Trans. Biomed.
+/// Eng. 30, 125–126).
+pub fn triangle_solid_angle(a: &Vector3<f64>, b: &Vector3<f64>, c: &Vector3<f64>) -> f64 {
+    let (la, lb, lc) = (a.norm(), b.norm(), c.norm());
+    let numerator = a.dot(&b.cross(c));
+    let denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+    2.0 * numerator.atan2(denominator)
+}
