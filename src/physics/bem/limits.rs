@@ -52,10 +52,12 @@
 //! assert!((0.6..0.8).contains(&share), "{share}");
 //! ```
 
+use super::influence::{Image, RankinePart, check_wetted, generalised_normal};
 use super::rankine::Panel;
 use crate::physics::PhysicsError;
-use nalgebra::{DMatrix, Matrix3, Matrix6, Vector3};
-use rayon::prelude::*;
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use nalgebra::{Matrix6, Vector3};
 
 /// What the plane z = 0 is to the flow.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -69,18 +71,15 @@ pub enum FreeSurface {
 }
 
 impl FreeSurface {
-    /// The sign of the image source.
-    fn image(self) -> Option<f64> {
+    /// The image source this surface stands for.
+    fn image(self) -> Image {
         match self {
-            FreeSurface::Absent => None,
-            FreeSurface::RigidWall => Some(1.0),
-            FreeSurface::ZeroPotential => Some(-1.0),
+            FreeSurface::Absent => Image::None,
+            FreeSurface::RigidWall => Image::Same,
+            FreeSurface::ZeroPotential => Image::Opposite,
         }
     }
 }
-
-/// Panels a row of the influence matrices is handed to a thread at.
-const ROWS_A_TASK: usize = 16;
 
 /// The 6 × 6 added mass (kg, kg·m, kg·m²) of the body the panels wet, in
 /// the limit `surface` says, about `reference` (BODY axes, m), for a fluid
@@ -91,65 +90,23 @@ pub fn limit_added_mass(
     reference: &Vector3<f64>,
     rho: f64,
 ) -> Result<Matrix6<f64>, PhysicsError> {
+    check_wetted(panels, surface != FreeSurface::Absent)?;
+    let rankine = RankinePart::new(panels, surface.image());
+    added_mass_from(panels, &rankine, reference, rho)
+}
+
+/// The added mass of [`limit_added_mass`] from the Rankine part already
+/// computed (the finite frequencies reuse the rigid-wall one for ω → 0).
+pub fn added_mass_from(
+    panels: &[Panel],
+    rankine: &RankinePart,
+    reference: &Vector3<f64>,
+    rho: f64,
+) -> Result<Matrix6<f64>, PhysicsError> {
     let n = panels.len();
-    if n == 0 {
-        return Err(PhysicsError::InvalidValue {
-            what: "panels".into(),
-            expected: "at least one wetted panel".into(),
-            got: "none".into(),
-        });
-    }
-    if let Some(p) = panels.iter().find(|p| {
-        // A warped panel's plane may lift a waterline vertex a little.
-        surface != FreeSurface::Absent && p.vertices.iter().any(|v| v.z < -0.05 * p.diameter)
-    }) {
-        return Err(PhysicsError::InvalidValue {
-            what: "panels".into(),
-            expected: "wetted panels below the free surface (BODY z ≥ 0)".into(),
-            got: format!("a panel at z = {:.4} m", p.centroid.z),
-        });
-    }
-    let curvature = mean_curvatures(panels);
-    let mirror = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0));
-    let image = surface.image();
-    // Rows of (the body condition's matrix, the potential's matrix).
-    let rows: Vec<(Vec<f64>, Vec<f64>)> = (0..n)
-        .into_par_iter()
-        .with_min_len(ROWS_A_TASK)
-        .map(|i| {
-            let (p, normal) = (panels[i].centroid, panels[i].normal);
-            let mirrored = mirror * p;
-            let mut condition = vec![0.0; n];
-            let mut potential = vec![0.0; n];
-            for (j, panel) in panels.iter().enumerate() {
-                let direct = panel.influence(&p);
-                let (mut k, mut s) = (normal.dot(&direct.gradient), direct.source);
-                if let Some(sign) = image {
-                    let reflected = panel.influence(&mirrored);
-                    k += sign * normal.dot(&(mirror * reflected.gradient));
-                    s += sign * reflected.source;
-                }
-                condition[j] = -k / (4.0 * std::f64::consts::PI);
-                potential[j] = -s / (4.0 * std::f64::consts::PI);
-            }
-            // The panel's own influence as the curved patch it stands for,
-            // not the flat one (whose principal value is 0): K_ii = −H S_ii/2
-            // (the patch z = −(κ₁u² + κ₂v²)/2 under its tangent plane).
-            let own = panels[i].influence(&p).source;
-            condition[i] += 0.5 + curvature[i] * own / (8.0 * std::f64::consts::PI);
-            (condition, potential)
-        })
-        .collect();
-    let condition = DMatrix::from_fn(n, n, |i, j| rows[i].0[j]);
-    let potential = DMatrix::from_fn(n, n, |i, j| rows[i].1[j]);
-    let modes = DMatrix::from_fn(n, 6, |i, k| generalised_normal(&panels[i], reference)[k]);
-    let sources = condition.lu().solve(&modes).ok_or_else(|| {
-        PhysicsError::Singular(
-            "the panels' influence matrix is singular: panels overlap or a normal points into the body"
-                .into(),
-        )
-    })?;
-    let phi = potential * sources;
+    let modes = Mat::<f64>::from_fn(n, 6, |i, k| generalised_normal(&panels[i], reference)[k]);
+    let sources = rankine.normal_velocity.partial_piv_lu().solve(&modes);
+    let phi = &rankine.potential * &sources;
     let mut added: Matrix6<f64> = Matrix6::zeros();
     for (i, panel) in panels.iter().enumerate() {
         let normal = generalised_normal(panel, reference);
@@ -160,51 +117,10 @@ pub fn limit_added_mass(
         }
     }
     if added.iter().any(|v| !v.is_finite()) {
-        return Err(PhysicsError::NonFinite(
-            "the added mass from the panels".into(),
+        return Err(PhysicsError::Singular(
+            "the panels' influence matrix is singular: panels overlap or a normal points into the body"
+                .into(),
         ));
     }
     Ok(added)
-}
-
-/// Normals this far apart (30°) meet at an edge of the hull (a chine, a
-/// box's corner), not on a curved surface: no curvature is read across them.
-const EDGE_COSINE: f64 = 0.866;
-
-/// Each panel's mean curvature H = (κ₁ + κ₂)/2 (1/m, positive where the hull
-/// is convex), estimated from its neighbours within two diameters: along
-/// each centroid-to-centroid chord d the normal curvature (n_j − n_i)·d/|d|²,
-/// averaged over the neighbours (over directions, the mean of the normal
-/// curvatures is H). Flat panels stand for a curved hull; the curvature
-/// restores the patch's own influence they leave out (of order H times the
-/// panel's size), which would otherwise be a first-order error in the panel
-/// size.
-pub fn mean_curvatures(panels: &[Panel]) -> Vec<f64> {
-    panels
-        .par_iter()
-        .with_min_len(ROWS_A_TASK)
-        .map(|p| {
-            let (mut sum, mut count) = (0.0, 0usize);
-            for q in panels {
-                let d = q.centroid - p.centroid;
-                let gap = d.norm();
-                if gap == 0.0
-                    || gap > p.diameter.max(q.diameter) * 1.5
-                    || p.normal.dot(&q.normal) < EDGE_COSINE
-                {
-                    continue;
-                }
-                sum += (q.normal - p.normal).dot(&d) / (gap * gap);
-                count += 1;
-            }
-            if count == 0 { 0.0 } else { sum / count as f64 }
-        })
-        .collect()
-}
-
-/// (n, r × n) at the panel's centroid, r from `reference`.
-fn generalised_normal(panel: &Panel, reference: &Vector3<f64>) -> [f64; 6] {
-    let n = panel.normal;
-    let m = (panel.centroid - reference).cross(&n);
-    [n.x, n.y, n.z, m.x, m.y, m.z]
 }

@@ -1,16 +1,25 @@
 //! Boundary elements: the potential flow about a body from its surface
-//! panels, the first steps of the panel solver (issue 35). Constant-strength
-//! source panels collocated at their centroids; the Rankine part of the
-//! Green function integrated exactly ([`rankine`]); the added mass in the two
-//! limits of frequency, where the free surface acts as a mirror
-//! ([`limits`]). The wave part of the Green function (finite frequency) is
-//! not here yet.
+//! panels, the panel solver (issue 35). Constant-strength source panels
+//! collocated at their centroids; the Rankine part of the Green function
+//! integrated exactly ([`rankine`]) and computed once a run ([`influence`]);
+//! the wave part of the deep-water Green function ([`deep_water`]); the
+//! radiation and diffraction problems at a frequency ([`frequency`]), with
+//! the irregular frequencies removed by an interior lid ([`lid`]); the added
+//! mass in the two limits of frequency, where the free surface acts as a
+//! mirror ([`limits`]); meshes of shapes with known answers ([`shapes`]).
 //!
 //! Frames as the rest of the physics: BODY axes x forward, y starboard, z
 //! down, the calm water at z = 0 and the fluid at z > 0; panel normals point
 //! out of the body, into the fluid.
 //!
-//! May use: `physics::mesh` (panels from a mesh), `physics::linalg`, nalgebra.
+//! May use: `physics::mesh` (panels from a mesh), `physics::linalg`,
+//! `physics::waves` (its complex types), nalgebra, faer, rayon, libm.
 
+pub mod deep_water;
+pub mod frequency;
+pub mod influence;
+pub mod lid;
 pub mod limits;
+pub mod quadrature;
 pub mod rankine;
+pub mod shapes;

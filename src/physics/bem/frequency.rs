@@ -1,0 +1,294 @@
+//! The first-order radiation and diffraction problems at one frequency, in
+//! deep water, at zero speed.
+//!
+//! Time dependence e^{iωt}; K = ω²/g. The body moves as Re{ξ e^{iωt}}; a
+//! mode's potential is Φ = Re{iω ξ_j φ_j e^{iωt}}, with ∂φ_j/∂n = n_j on the
+//! body (n out of it, the generalised normal (n, r × n)). The incident wave
+//! of unit amplitude travelling towards heading β (from the bow towards
+//! starboard, hydro's convention) is
+//!
+//! φ₀ = (i g/ω) e^{−Kz} e^{−iK(x cos β + y sin β)}   (BODY z down),
+//!
+//! whose elevation Re{e^{i(ωt − K(x cos β + y sin β))}} has its crest at the
+//! origin at t = 0; the scattered potential φ₇ has ∂φ₇/∂n = −∂φ₀/∂n. With
+//! the source distribution of [`super::influence`] and G's wave part from
+//! [`super::deep_water`] (one point a panel, at its centroid), one complex
+//! LU factorisation serves the six modes and every heading. Then (Newman
+//! 1977, *Marine Hydrodynamics*, §6.15–6.18):
+//!
+//! - A_kj − i B_kj/ω = −ρ ∫ φ_j n_k dS;
+//! - X_k = iωρ ∫ (φ₀ + φ₇) n_k dS (the Froude–Krylov part from φ₀ alone);
+//! - Haskind's relation X_k = iωρ ∫ (φ₀ n_k − φ_k ∂φ₀/∂n) dS, which needs
+//!   no diffraction problem and is a check on it.
+//!
+//! Forces per metre of wave amplitude, BODY axes about the reference point.
+
+use super::deep_water::wave_part;
+use super::influence::{RankinePart, generalised_normal};
+use super::rankine::Panel;
+use crate::physics::PhysicsError;
+use crate::physics::waves::{Complex, ComplexVector6};
+use faer::linalg::solvers::Solve;
+use faer::{Mat, c64};
+use nalgebra::{Matrix6, Vector3};
+use rayon::prelude::*;
+use std::f64::consts::PI;
+
+/// The body and the conditions every frequency shares.
+#[derive(Debug, Clone)]
+pub struct WaveProblem<'a> {
+    /// The hull's wetted panels, then the lid's (if any).
+    pub panels: &'a [Panel],
+    /// How many of `panels` are the hull's; the rest are an interior lid
+    /// on which the normal velocity is zero in every problem (the
+    /// irregular frequencies' removal, [`super::lid`]); forces are
+    /// integrated over the hull alone.
+    pub hull_panels: usize,
+    /// The point moments and rotations are about (BODY axes, m).
+    pub reference: Vector3<f64>,
+    /// kg/m³.
+    pub rho: f64,
+    /// m/s².
+    pub g: f64,
+    /// β (rad), hydro's convention.
+    pub headings: Vec<f64>,
+}
+
+/// The coefficients at one frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencySolution {
+    /// rad/s.
+    pub omega: f64,
+    /// kg, kg·m, kg·m².
+    pub added_mass: Matrix6<f64>,
+    /// kg/s, kg·m/s, kg·m²/s.
+    pub damping: Matrix6<f64>,
+    /// X = Froude–Krylov + diffraction, per heading (N/m, N·m/m).
+    pub excitation: Vec<ComplexVector6>,
+    /// The Froude–Krylov part alone, per heading.
+    pub froude_krylov: Vec<ComplexVector6>,
+    /// X by Haskind's relation, per heading.
+    pub haskind: Vec<ComplexVector6>,
+}
+
+/// The incident potential φ₀ of unit amplitude at `p` and its gradient.
+fn incident(p: &Vector3<f64>, k: f64, omega: f64, g: f64, heading: f64) -> (c64, [c64; 3]) {
+    let (c, s) = (heading.cos(), heading.sin());
+    let phase = -k * (p.x * c + p.y * s);
+    let value = Complex::new(0.0, g / omega) * (-k * p.z).exp() * Complex::new(0.0, phase).exp();
+    let along = value * Complex::new(0.0, -k);
+    (value, [along * c, along * s, value * (-k)])
+}
+
+/// A, B and X at `omega` (rad/s) for the problem, with the Rankine part
+/// (image of the same sign) computed once for the panels.
+pub fn solve_frequency(
+    problem: &WaveProblem,
+    rankine: &RankinePart,
+    omega: f64,
+) -> Result<FrequencySolution, PhysicsError> {
+    let panels = problem.panels;
+    let n = panels.len();
+    let k = omega * omega / problem.g;
+    let (system, potential) = assemble(panels, rankine, k);
+    let headings = problem.headings.len();
+    let normals: Vec<[f64; 6]> = panels
+        .iter()
+        .map(|p| generalised_normal(p, &problem.reference))
+        .collect();
+    // Right-hand sides: the six modes, then each heading's −∂φ₀/∂n.
+    let incident_at: Vec<Vec<(c64, c64)>> = problem
+        .headings
+        .iter()
+        .map(|&beta| {
+            panels
+                .iter()
+                .map(|p| {
+                    let (value, gradient) = incident(&p.centroid, k, omega, problem.g, beta);
+                    let normal = gradient[0] * p.normal.x
+                        + gradient[1] * p.normal.y
+                        + gradient[2] * p.normal.z;
+                    (value, normal)
+                })
+                .collect()
+        })
+        .collect();
+    let hull = problem.hull_panels.min(n);
+    let rhs = Mat::<c64>::from_fn(n, 6 + headings, |i, c| {
+        if i >= hull {
+            Complex::new(0.0, 0.0)
+        } else if c < 6 {
+            Complex::new(normals[i][c], 0.0)
+        } else {
+            -incident_at[c - 6][i].1
+        }
+    });
+    let sources = system.partial_piv_lu().solve(&rhs);
+    let phi = &potential * &sources;
+    let mut radiation = [[Complex::new(0.0, 0.0); 6]; 6];
+    for (i, panel) in panels[..hull].iter().enumerate() {
+        for row in 0..6 {
+            let weight = -problem.rho * normals[i][row] * panel.area;
+            for col in 0..6 {
+                radiation[row][col] += phi[(i, col)] * weight;
+            }
+        }
+    }
+    let added_mass = Matrix6::from_fn(|r, c| radiation[r][c].re);
+    let damping = Matrix6::from_fn(|r, c| -omega * radiation[r][c].im);
+    let (excitation, froude_krylov, haskind) = excitations(
+        &panels[..hull],
+        &normals,
+        &incident_at,
+        &phi,
+        omega * problem.rho,
+    );
+    let finite = added_mass
+        .iter()
+        .chain(damping.iter())
+        .all(|v| v.is_finite())
+        && excitation
+            .iter()
+            .chain(&haskind)
+            .flat_map(|x| x.iter())
+            .all(|c| c.re.is_finite() && c.im.is_finite());
+    if !finite {
+        return Err(PhysicsError::Singular(format!(
+            "the panels' influence matrix is singular at ω = {omega} rad/s: panels overlap or a normal points into the body"
+        )));
+    }
+    Ok(FrequencySolution {
+        omega,
+        added_mass,
+        damping,
+        excitation,
+        froude_krylov,
+        haskind,
+    })
+}
+
+/// Per heading, X by pressure (Froude–Krylov plus diffraction), its
+/// Froude–Krylov part and X by Haskind's relation, over the hull's panels;
+/// `incident_at[h][i]` is (φ₀, ∂φ₀/∂n) at panel i, column 6 + h of `phi`
+/// the scattered potential, columns 0…5 the radiation potentials.
+fn excitations(
+    hull: &[Panel],
+    normals: &[[f64; 6]],
+    incident_at: &[Vec<(c64, c64)>],
+    phi: &Mat<c64>,
+    omega_rho: f64,
+) -> (
+    Vec<ComplexVector6>,
+    Vec<ComplexVector6>,
+    Vec<ComplexVector6>,
+) {
+    let pressure = Complex::new(0.0, omega_rho);
+    let mut excitation = Vec::with_capacity(incident_at.len());
+    let mut froude_krylov = Vec::with_capacity(incident_at.len());
+    let mut haskind = Vec::with_capacity(incident_at.len());
+    for (h, at) in incident_at.iter().enumerate() {
+        let (mut total, mut fk, mut reciprocal) = (
+            ComplexVector6::zeros(),
+            ComplexVector6::zeros(),
+            ComplexVector6::zeros(),
+        );
+        for (i, panel) in hull.iter().enumerate() {
+            let (phi0, dphi0) = at[i];
+            let scattered = phi[(i, 6 + h)];
+            for mode in 0..6 {
+                let weight = normals[i][mode] * panel.area;
+                fk[mode] += pressure * phi0 * weight;
+                total[mode] += pressure * (phi0 + scattered) * weight;
+                reciprocal[mode] +=
+                    pressure * (phi0 * weight - phi[(i, mode)] * dphi0 * panel.area);
+            }
+        }
+        excitation.push(total);
+        froude_krylov.push(fk);
+        haskind.push(reciprocal);
+    }
+    (excitation, froude_krylov, haskind)
+}
+
+/// Within this many source-panel diameters of the source's image, the wave
+/// part is integrated over the panel rather than taken at its centroid: its
+/// logarithm (and its gradient's 1/r) near the image varies across the
+/// panel there.
+const NEAR_IMAGE: f64 = 3.0;
+
+/// The points a side of the collapsed Gauss rule over each fan triangle.
+const NEAR_POINTS: usize = 4;
+
+/// ∫ over the panel of the wave part W and its gradient at `field`: the
+/// panel's fan triangles from its centroid, each mapped from the unit
+/// square with the centroid at the collapsed side (Duffy 1982, "Quadrature
+/// over a pyramid or cube of integrands with a singularity at a vertex",
+/// SIAM J. Numer. Anal. 19), which absorbs a 1/r at the centroid and
+/// weakens a logarithm, [`NEAR_POINTS`]² Gauss points each.
+fn integrated_wave_part(
+    field: &Vector3<f64>,
+    source: &Panel,
+    k: f64,
+) -> (c64, nalgebra::Vector3<c64>) {
+    static RULE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    let rule = RULE.get_or_init(|| super::quadrature::gauss_legendre(NEAR_POINTS));
+    let c = source.centroid;
+    let m = source.vertices.len();
+    let mut value = Complex::new(0.0, 0.0);
+    let mut gradient = nalgebra::Vector3::<c64>::zeros();
+    for e in 0..m {
+        let (a, b) = (source.vertices[e], source.vertices[(e + 1) % m]);
+        let twice_area = (a - c).cross(&(b - c)).dot(&source.normal);
+        for (xu, wu) in rule {
+            let u = 0.5 * (xu + 1.0);
+            for (xv, wv) in rule {
+                let v = 0.5 * (xv + 1.0);
+                let point = c + (a - c + (b - a) * v) * u;
+                let weight = 0.25 * wu * wv * u * twice_area;
+                let (w, g) = wave_part(field, &point, k);
+                value += w * weight;
+                gradient += g * Complex::new(weight, 0.0);
+            }
+        }
+    }
+    (value, gradient)
+}
+
+/// The body condition's matrix and the potential's at wavenumber `k`: the
+/// Rankine part plus the wave part, −(1/4π) ∫ W and −(1/4π) n_i·∫∇W over
+/// panel j at centroid i (one point, the centroid, unless the image is
+/// near), column j (panel j's influence) a task.
+fn assemble(panels: &[Panel], rankine: &RankinePart, k: f64) -> (Mat<c64>, Mat<c64>) {
+    let n = panels.len();
+    let mut system = Mat::<c64>::zeros(n, n);
+    let mut potential = Mat::<c64>::zeros(n, n);
+    system
+        .par_col_iter_mut()
+        .zip(potential.par_col_iter_mut())
+        .enumerate()
+        .for_each(|(j, (mut k_col, mut s_col))| {
+            let source = &panels[j];
+            let image = Vector3::new(source.centroid.x, source.centroid.y, -source.centroid.z);
+            let scale = -1.0 / (4.0 * PI);
+            for i in 0..n {
+                let field = &panels[i];
+                let (w, gradient) =
+                    if (field.centroid - image).norm() < NEAR_IMAGE * source.diameter {
+                        integrated_wave_part(&field.centroid, source, k)
+                    } else {
+                        let (w, g) = wave_part(&field.centroid, &source.centroid, k);
+                        let area = Complex::new(source.area, 0.0);
+                        (w * area, g * area)
+                    };
+                let normal = gradient.x * field.normal.x
+                    + gradient.y * field.normal.y
+                    + gradient.z * field.normal.z;
+                // The wave part's −2K/r₁ in ∂W/∂z, integrated exactly.
+                let image = 2.0 * k * field.normal.z * rankine.image_source[(i, j)] / (4.0 * PI);
+                k_col[i] =
+                    Complex::new(rankine.normal_velocity[(i, j)] + image, 0.0) + normal * scale;
+                s_col[i] = Complex::new(rankine.potential[(i, j)], 0.0) + w * scale;
+            }
+        });
+    (system, potential)
+}
