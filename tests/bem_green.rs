@@ -1,7 +1,7 @@
 //! The wave part of the deep-water Green function against a slow quadrature
 //! of its defining integral, written here: F(X, Y) = PV ∫₀^∞ e^{−kY} J₀(kX)
 //! / (k − 1) dk and ∂F/∂X = −PV ∫₀^∞ k e^{−kY} J₁(kX) / (k − 1) dk
-//! (Wehausen & Laitone 1960, eq. 13.17). The principal value is taken by
+//! (Wehausen & Laitone 1960, §13). The principal value is taken by
 //! subtracting the integrand's value at the pole over [0, 2] (where
 //! PV ∫₀² dk/(k − 1) = 0); the tail over [2, ∞) is summed in pieces of at
 //! most half an oscillation until e^{−kY} has fallen below 1e-18, or, near

@@ -3,7 +3,7 @@
 //! For a source at ξ and a field point x under the calm surface, K = ω²/g,
 //! R their horizontal distance and z + ζ the sum of their depths (BODY z
 //! down), the pulsating source of unit strength with time dependence e^{iωt}
-//! is (Wehausen & Laitone 1960, eq. 13.17; Newman 1985, "Algorithms for the
+//! is (Wehausen & Laitone 1960, §13; Newman 1985, "Algorithms for the
 //! free-surface Green function", J. Eng. Math. 19, 57–67)
 //!
 //! G = −(1/4π) [1/r + 1/r₁ + 2K F(KR, K(z+ζ)) − 2πiK e^{−K(z+ζ)} J₀(KR)],
@@ -28,10 +28,13 @@
 //! series below X = 20 and their asymptotic series above (A&S 12.1.3,
 //! 12.1.31), J and Y by `libm`, the integrals by a series in t near the
 //! singular point t = ±iX and 12-point Gauss–Legendre on intervals no longer
-//! than their distance from it. Far away (d ≥ [`FAR`]) the asymptotic form
-//! F ≈ −π e^{−Y} Y₀(X) − Σ m! P_m(Y/d) / d^{m+1} (Newman 1985, eq. 18), its
-//! terms taken while they fall, is used. The tests hold both against a
-//! slow quadrature of the defining integral.
+//! than their distance from it ([`exact_term`]). Far away (d ≥ [`FAR`]) the
+//! asymptotic form F ≈ −π e^{−Y} Y₀(X) − Σ m! P_m(Y/d) / d^{m+1} (Newman 1985),
+//! its terms taken while they fall, is used. Between, for speed, F less its
+//! logarithm e^{−Y} J₀(X) ln(Y + d) is interpolated in tables built once a
+//! process from [`exact_term`] (polar coordinates for d < 1, a square grid
+//! beyond). The tests hold all of it against a slow quadrature of the
+//! defining integral.
 
 #[cfg(test)]
 use super::quadrature::integrate;
@@ -551,7 +554,7 @@ fn far_term(x: f64, y: f64, d: f64) -> WaveTerm {
 }
 
 /// Struve's H₀(x) and H₁(x) for x ≥ 0: power series (A&S 12.1.3) below
-/// [`STRUVE_SERIES`], above it Y₀, Y₁ plus the asymptotic series of H − Y
+/// x = 20, above it Y₀, Y₁ plus the asymptotic series of H − Y
 /// (A&S 12.1.31): H₀ − Y₀ ~ (2/π) Σ (−1)^k ((2k−1)!!)² / x^{2k+1},
 /// H₁ − Y₁ ~ (2/π) [1 + Σ (−1)^k ((2k−1)!!)² (2k+1) / x^{2k+2}].
 pub fn struve(x: f64) -> (f64, f64) {

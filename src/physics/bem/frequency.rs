@@ -14,7 +14,7 @@
 //! the source distribution of [`super::influence`] and G's wave part from
 //! [`super::deep_water`] (one point a panel, at its centroid), one complex
 //! LU factorisation serves the six modes and every heading. Then (Newman
-//! 1977, *Marine Hydrodynamics*, §6.15–6.18):
+//! 1977, *Marine Hydrodynamics*, chapter 6; Newman 1962, J. Ship Res. 6):
 //!
 //! - A_kj − i B_kj/ω = −ρ ∫ φ_j n_k dS;
 //! - X_k = iωρ ∫ (φ₀ + φ₇) n_k dS (the Froude–Krylov part from φ₀ alone);

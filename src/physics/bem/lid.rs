@@ -7,7 +7,8 @@
 //! inside the body, with zero normal velocity on it, take those interior
 //! modes away (Ohmatsu 1975, "On the irregular frequencies in the theory of
 //! oscillating bodies in a free surface", Papers Ship Res. Inst. 48; Lee,
-//! Newman & Zhu 1996, J. Ship Res. 40); the flow outside is the same one.
+//! Newman & Zhu 1996, Int. J. Numer. Meth. Fluids 23); the flow outside is the
+//! same one.
 //! The lid here is Capytaine's construction (Ancellin & Dias 2019, and its
 //! `generate_lid`): a square grid a little below the surface, of cells whose
 //! corners all lie inside the hull's section there, normals down into the
