@@ -163,3 +163,30 @@ fn damping_is_positive_and_the_matrices_nearly_symmetric() {
     eprintln!("asymmetry: A {asym_a:.2e}, B {asym_b:.2e} of the largest");
     assert!(asym_a < 0.02 && asym_b < 0.02, "A {asym_a}, B {asym_b}");
 }
+
+#[test]
+fn a_frequency_that_is_not_positive_or_panels_above_the_water_are_refused() {
+    let body = body();
+    let problem = problem(&body);
+    let rankine = RankinePart::new(&body.panels, Image::Same);
+    for omega in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let e = solve_frequency(&problem, &rankine, omega).unwrap_err();
+        assert!(e.to_string().contains("ω"), "{e}");
+    }
+    let mut lifted = body.panels.clone();
+    for p in &mut lifted[..body.hull] {
+        *p = Panel::new(
+            &p.vertices
+                .iter()
+                .map(|v| v - Vector3::new(0.0, 0.0, 0.5))
+                .collect::<Vec<_>>(),
+        )
+        .unwrap();
+    }
+    let lifted_problem = WaveProblem {
+        panels: &lifted,
+        ..problem.clone()
+    };
+    let e = solve_frequency(&lifted_problem, &rankine, 1.0).unwrap_err();
+    assert!(e.to_string().contains("below the free surface"), "{e}");
+}

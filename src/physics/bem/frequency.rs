@@ -12,7 +12,8 @@
 //! whose elevation Re{e^{i(ωt − K(x cos β + y sin β))}} has its crest at the
 //! origin at t = 0; the scattered potential φ₇ has ∂φ₇/∂n = −∂φ₀/∂n. With
 //! the source distribution of [`super::influence`] and G's wave part from
-//! [`super::deep_water`] (one point a panel, at its centroid), one complex
+//! [`super::deep_water`] (at the source panel's centroid, or integrated over
+//! the panel near the source's image), one complex
 //! LU factorisation serves the six modes and every heading. Then (Newman
 //! 1977, *Marine Hydrodynamics*, chapter 6; Newman 1962, J. Ship Res. 6):
 //!
@@ -24,7 +25,7 @@
 //! Forces per metre of wave amplitude, BODY axes about the reference point.
 
 use super::deep_water::wave_part;
-use super::influence::{RankinePart, generalised_normal};
+use super::influence::{RankinePart, check_wetted, generalised_normal};
 use super::rankine::Panel;
 use crate::physics::PhysicsError;
 use crate::physics::waves::{Complex, ComplexVector6};
@@ -89,6 +90,14 @@ pub fn solve_frequency(
 ) -> Result<FrequencySolution, PhysicsError> {
     let panels = problem.panels;
     let n = panels.len();
+    if !(omega.is_finite() && omega > 0.0 && problem.g.is_finite() && problem.g > 0.0) {
+        return Err(PhysicsError::InvalidValue {
+            what: "frequency".into(),
+            expected: "ω and g finite and positive (ω → 0 and ω → ∞ are bem::limits')".into(),
+            got: format!("ω = {omega} rad/s, g = {} m/s²", problem.g),
+        });
+    }
+    check_wetted(&panels[..problem.hull_panels.min(n)], true)?;
     let k = omega * omega / problem.g;
     let (system, potential) = assemble(panels, rankine, k);
     let headings = problem.headings.len();
