@@ -13,6 +13,9 @@ amidships). Pure Python, deterministic: `python3 scripts/closed_hulls.py`.
   B = 15 m, depth 8 m, design draught 5.5 m; a parallel middle body of 30 % of
   the length, waterlines that narrow to a small bow and a transom stern,
   flat bottom with a 2 m bilge radius, wall sides, flat deck.
+- sphere.gdf: a sphere of radius 10 m with its centre on the waterline, 16
+  rings from pole to pole x 32 panels round (the floating hemisphere of
+  Hulme 1982 when cut at the waterline; `hydro bem`'s example).
 - tank-forepeak.gdf: a tank of vessels/tank-shapes.toml, not a hull: 8 m
   long (x 40 to 48 m), its rectangular sections 3 m deep (z -1 to -4 m) and
   narrowing from 12 m aft to 6 m forward, 216 m3.
@@ -171,6 +174,24 @@ def forepeak_tank():
     return station_hull([x0, x1], [rect(6.0), rect(3.0)])
 
 
+def sphere(radius=10.0, rings=16, sides=32):
+    def point(i, j):
+        t = math.pi * i / rings
+        f = 2.0 * math.pi * j / sides
+        return (radius * math.sin(t) * math.cos(f), radius * math.sin(t) * math.sin(f), radius * math.cos(t))
+    panels = []
+    for i in range(rings):
+        for j in range(sides):
+            a, b, c, d = point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)
+            if i == 0:
+                panels.append([a, b, c, a])
+            elif i == rings - 1:
+                panels.append([a, b, d, a])
+            else:
+                panels.append(quad(a, b, c, d))
+    return panels
+
+
 def main():
     out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "vessels", "meshes")
     os.makedirs(out, exist_ok=True)
@@ -179,6 +200,7 @@ def main():
         ("barge-40x10.gdf", "Box barge 40 x 10 x 6 m, design draught 3 m, closed (hydro)", barge_40x10()),
         ("wigley-freeboard.gdf", "Wigley hull L=100 B=10 T=6.25, 3 m freeboard, closed (hydro)", wigley()),
         ("coaster.gdf", "Parametric coaster L=90 B=15 D=8 T=5.5, closed (hydro)", coaster()),
+        ("sphere.gdf", "Sphere of radius 10 m, centre on the waterline, closed (hydro)", sphere()),
         ("tank-forepeak.gdf", "Forepeak tank x 40-48 m, 12 to 6 m wide, 3 m deep (hydro)", forepeak_tank()),
     ):
         v = check_orientation(panels)

@@ -16,7 +16,7 @@
 
 mod common;
 
-use hydro::input::mesh_file::{parse_gdf, parse_stl};
+use hydro::input::mesh_file::{parse_gdf, parse_nemoh_dat, parse_stl};
 use hydro::input::scenario::load_scenario;
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use hydro::physics::Vector3;
@@ -951,6 +951,34 @@ fn mutated_gdf_meshes() {
             },
         );
     }
+}
+
+#[test]
+fn mutated_nemoh_meshes() {
+    // NEMOH's mesh of WEC-Sim's sphere (half given, mirrored): read, then
+    // its wetted panels, lid and run estimate as `hydro bem` takes them.
+    let rel = "tests/data/wecsim-sphere/sphere.dat";
+    let path = root().join(rel);
+    campaign(
+        "sphere.dat",
+        23,
+        4,
+        &read(rel),
+        &["sphere.dat"],
+        &|bytes| match parse_nemoh_dat(&path, bytes) {
+            Ok(m) => {
+                exercise_mesh(&m);
+                if let Ok(wetted) = hydro::physics::bem::wetted::wetted_panels(&m) {
+                    let mut all = wetted.panels.clone();
+                    all.extend(hydro::physics::bem::run::lid_for(&wetted.panels));
+                    let t = hydro::physics::bem::run::run_seconds(&all, 1, 2);
+                    assert!(t.is_finite() && t >= 0.0);
+                }
+                Ok(())
+            }
+            Err(e) => Err(e.to_string()),
+        },
+    );
 }
 
 #[test]

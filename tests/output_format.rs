@@ -374,6 +374,19 @@ fn every_commands_json_is_as_documented() {
                 "<dir>/t",
             ],
         ),
+        (
+            "bem",
+            &[
+                "bem",
+                "vessels/sphere.toml",
+                "--omegas",
+                "1",
+                "--headings",
+                "180",
+                "--out",
+                "<dir>/s",
+            ],
+        ),
     ];
     let docs = documented();
     let dir = tempfile::tempdir().unwrap();

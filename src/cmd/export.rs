@@ -9,7 +9,7 @@ use hydro::input::file_access::{SizeLimit, read_bytes};
 use hydro::input::vessel_file::{LoadedVessel, carried_sections};
 use hydro::output::file_write::{Existing, write_all_or_none};
 use hydro::output::results::export::ExportOutput;
-use hydro::output::wamit_export::{ExportSource, wamit_export};
+use hydro::output::wamit_export::{ExportSource, Writer, wamit_export};
 use hydro::physics::Matrix6;
 use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use hydro::physics::vessel::rigid_body_mass_or_estimate;
@@ -74,15 +74,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
     let mesh = hull_mesh(&loaded)?;
     let excitation = exported_excitation(&loaded)?;
     let earlier = earlier_export(&prefix);
-    let left_by_earlier: Vec<String> = earlier
-        .as_ref()
-        .map(|e| {
-            e.iter()
-                .filter(|name| prefix.with_file_name(name).exists())
-                .cloned()
-                .collect()
-        })
-        .unwrap_or_default();
+    let left_by_earlier = left_by(&prefix, earlier.as_deref());
     let (carried, tank_meshes) = carried_sections(&loaded.path)?.unwrap_or_else(|| {
         note_line(
             "a vessel from standard input: its tanks, loads and ballast are not carried into the companion file",
@@ -98,11 +90,39 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             carried: &carried,
             tank_meshes: &tank_meshes,
             excitation: excitation.as_ref(),
+            haskind: None,
+            writer: Writer::Export,
             left_by_earlier: &left_by_earlier,
         },
         &prefix,
     );
     plan.notes.iter().for_each(|n| note_line(n));
+    write_plan(&plan, &prefix, earlier.as_deref(), args.force)?;
+    emit_output(&ExportOutput::new(&v.name, &plan), &args.output)?;
+    Ok(Outcome::Done)
+}
+
+/// The files of an earlier run to `prefix` that are still there.
+pub(super) fn left_by(prefix: &Path, earlier: Option<&[String]>) -> Vec<String> {
+    earlier
+        .map(|e| {
+            e.iter()
+                .filter(|name| prefix.with_file_name(name).exists())
+                .cloned()
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// Writes the plan's files, all or none: each checked as a target (never
+/// a file this run reads), then any file of their names that an earlier
+/// run to `prefix` did not write refused unless `force`.
+pub(super) fn write_plan(
+    plan: &hydro::output::wamit_export::ExportPlan,
+    prefix: &Path,
+    earlier: Option<&[String]>,
+    force: bool,
+) -> anyhow::Result<()> {
     let set: Vec<(PathBuf, &[u8])> = plan
         .files
         .iter()
@@ -111,12 +131,10 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
     for (path, _) in &set {
         hydro::output::file_write::check_target(path, Existing::Replace).context("--out")?;
     }
-    if !args.force {
-        refuse_foreign_files(&set, &prefix, earlier.as_deref())?;
+    if !force {
+        refuse_foreign_files(&set, prefix, earlier)?;
     }
-    write_all_or_none(&set, Existing::Replace).context("--out")?;
-    emit_output(&ExportOutput::new(&v.name, &plan), &args.output)?;
-    Ok(Outcome::Done)
+    write_all_or_none(&set, Existing::Replace).context("--out")
 }
 
 /// The vessel's wave excitation, to write as the `.3`: none when its data
@@ -140,19 +158,19 @@ fn exported_excitation(
     }
 }
 
-/// The first line of every companion file `hydro export` writes.
-const COMPANION_HEADER: &str = "# Written by `hydro export --to wamit`";
-
-/// The files an earlier export to `prefix` wrote, by name, as its companion
-/// PREFIX.toml (recognised by its header) lists them (`files` and `left`);
+/// The files an earlier export (or `hydro bem`) to `prefix` wrote, by name,
+/// as its companion PREFIX.toml (recognised by its header,
+/// [`Writer::header`]) lists them (`files` and `left`);
 /// one written before the list was kept wrote the prefix's `.hst`, `.frc`,
 /// `.1`, `.out`, `.toml`, mesh copy and tank meshes. `None`: no earlier
 /// export there.
-fn earlier_export(prefix: &Path) -> Option<Vec<String>> {
+pub(super) fn earlier_export(prefix: &Path) -> Option<Vec<String>> {
     let companion = PathBuf::from(format!("{}.toml", prefix.display()));
-    let text = std::fs::read_to_string(&companion)
-        .ok()
-        .filter(|text| text.starts_with(COMPANION_HEADER))?;
+    let text = std::fs::read_to_string(&companion).ok().filter(|text| {
+        [Writer::Export, Writer::Bem]
+            .iter()
+            .any(|w| text.starts_with(&w.header()))
+    })?;
     let table = toml::from_str::<toml::Table>(&text).ok();
     let exported = table
         .as_ref()
@@ -212,7 +230,7 @@ fn refuse_foreign_files(
             continue;
         }
         anyhow::bail!(
-            "--out {}: {} exists and no earlier `hydro export` to this prefix wrote it: nothing written; choose another --out, or give --force to replace it",
+            "--out {}: {} exists and no earlier `hydro export` or `hydro bem` to this prefix wrote it: nothing written; choose another --out, or give --force to replace it",
             prefix.display(),
             path.display()
         );
@@ -222,7 +240,7 @@ fn refuse_foreign_files(
 
 /// M_RB for the `.frc`: given, or estimated by vessel type (said), or none
 /// (said: IMASS = 0).
-fn mass_matrix(loaded: &LoadedVessel) -> Option<Matrix6<f64>> {
+pub(super) fn mass_matrix(loaded: &LoadedVessel) -> Option<Matrix6<f64>> {
     let (mass_matrix, estimated) =
         match rigid_body_mass_or_estimate(&loaded.vessel, loaded.rigid_body_mass) {
             Some((m, radii)) => (Some(m), radii),
@@ -244,7 +262,7 @@ fn mass_matrix(loaded: &LoadedVessel) -> Option<Matrix6<f64>> {
 
 /// The hull mesh's bytes and its extension (lower case), to copy beside the
 /// files.
-fn hull_mesh(loaded: &LoadedVessel) -> anyhow::Result<Option<(Vec<u8>, String)>> {
+pub(super) fn hull_mesh(loaded: &LoadedVessel) -> anyhow::Result<Option<(Vec<u8>, String)>> {
     Ok(match &loaded.hull {
         Some(hull) => {
             let ext = hull
@@ -261,7 +279,7 @@ fn hull_mesh(loaded: &LoadedVessel) -> anyhow::Result<Option<(Vec<u8>, String)>>
 
 /// The path and base name of the exported files: `--out` as given, or, when
 /// it names a folder (or ends in a separator), the vessel file's stem in it.
-fn output_prefix(out: &Path, vessel: &Path) -> anyhow::Result<PathBuf> {
+pub(super) fn output_prefix(out: &Path, vessel: &Path) -> anyhow::Result<PathBuf> {
     let names_folder = out.is_dir() || out.as_os_str().to_string_lossy().ends_with(['/', '\\']);
     if !names_folder {
         return Ok(out.to_path_buf());

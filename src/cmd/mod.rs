@@ -1,5 +1,6 @@
 //! Argument parsing and dispatch; one file per subcommand.
 
+mod bem;
 mod cross_curves;
 mod damage;
 mod example;
@@ -30,7 +31,7 @@ pub use loading::{
     load_strength_arg, stdin_table,
 };
 pub use reporting::{
-    check_svg_name, emit_output, note_line, notify, notify_named, print_text, warn,
+    check_svg_name, emit_output, is_quiet, note_line, notify, notify_named, print_text, warn,
 };
 pub(crate) use values::mass_in_kg;
 pub use values::{
@@ -156,6 +157,9 @@ enum Command {
     /// KN cross curves of a closed hull mesh over a list of displacements
     #[command(after_help = examples!("hydro cross-curves vessels/coaster-stability.toml --displacements 2000t,3000t,4000t"), allow_negative_numbers = true)]
     CrossCurves(cross_curves::CrossCurvesArgs),
+    /// Radiation and diffraction from the hull mesh (a panel solver): A(ω), B(ω), X(ω, β) written as a WAMIT run and a vessel file that reads it
+    #[command(after_help = examples!("hydro bem vessels/sphere.toml --out /tmp/sphere --omegas 0.5:0.5:2", "hydro bem vessels/meshes/sphere.gdf --out /tmp/bare-sphere --omegas 0.5,1 --headings 180", "hydro bem vessels/barge-mesh.toml --out /tmp/barge --omegas 0.4,0.8 --headings 180"), allow_negative_numbers = true)]
+    Bem(bem::BemArgs),
     /// Write a vessel's restoring matrix, mass and added mass as WAMIT files (.hst, .frc, .1)
     #[command(after_help = examples!("hydro export vessels/tanker.toml --to wamit --out /tmp/tanker"), allow_negative_numbers = true)]
     Export(export::ExportArgs),
@@ -228,6 +232,7 @@ pub fn run() -> ExitCode {
         Command::Damage(a) => damage::run(a),
         Command::Strength(a) => strength::run(a),
         Command::CrossCurves(a) => cross_curves::run(a),
+        Command::Bem(a) => bem::run(a),
         Command::Export(a) => export::run(a),
         Command::Example(a) => example::run(a),
         Command::Schema(a) => schema::run(a),

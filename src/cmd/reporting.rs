@@ -7,6 +7,11 @@ use anyhow::Context;
 use hydro::output::{Report, exporter};
 use std::path::Path;
 
+/// True with -q: nothing but errors on stderr.
+pub fn is_quiet() -> bool {
+    QUIET.load(std::sync::atomic::Ordering::Relaxed)
+}
+
 pub fn note_line(text: &str) {
     if !QUIET.load(std::sync::atomic::Ordering::Relaxed) {
         eprintln!("hydro: note: {text}");

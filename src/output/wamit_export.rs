@@ -10,13 +10,13 @@
 //!
 //! ```
 //! use hydro::input::vessel_file::load_vessel;
-//! use hydro::output::wamit_export::{ExportSource, wamit_export};
+//! use hydro::output::wamit_export::{ExportSource, Writer, wamit_export};
 //! use hydro::physics::hydrostatics::restoring::restoring_matrix;
 //! use std::path::Path;
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
 //! let g = restoring_matrix(&loaded.vessel).unwrap();
-//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, left_by_earlier: &[] };
+//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[] };
 //! let plan = wamit_export(&source, Path::new("out/barge"));
 //! assert!(plan.files.iter().all(|f| f.path.starts_with("out") && f.path.file_stem().unwrap() == "barge"));
 //! assert!(plan.files.iter().any(|f| f.path.extension().unwrap() == "hst"));
@@ -51,9 +51,40 @@ pub struct ExportSource<'a> {
     pub tank_meshes: &'a [(usize, Vec<u8>, String)],
     /// The wave excitation X(ω, β) (BODY axes about CO), written as the `.3`.
     pub excitation: Option<&'a crate::physics::waves::Excitation>,
+    /// The same by Haskind's relation, written as the `.2` (a panel
+    /// solver's run has it).
+    pub haskind: Option<&'a crate::physics::waves::Excitation>,
+    /// The command the companion file says wrote it ([`Writer`]).
+    pub writer: Writer,
     /// Files an earlier export to this prefix wrote that stay beside this
     /// one's (listed as left, never read).
     pub left_by_earlier: &'a [String],
+}
+
+/// Which command writes a WAMIT run: its companion file's first line
+/// names it, so that the next run to the same prefix knows the files as
+/// its own.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Writer {
+    /// `hydro export --to wamit`: a vessel's data.
+    Export,
+    /// `hydro bem`: the panel solver's coefficients.
+    Bem,
+}
+
+impl Writer {
+    /// The command, as the companion's first line quotes it.
+    pub fn command(self) -> &'static str {
+        match self {
+            Writer::Export => "hydro export --to wamit",
+            Writer::Bem => "hydro bem",
+        }
+    }
+
+    /// The companion file's first line, up to the file it was written from.
+    pub fn header(self) -> String {
+        format!("# Written by `{}`", self.command())
+    }
 }
 
 /// One file of the export.
@@ -132,6 +163,13 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
             "wave excitation X/(ρ g A) at each period and heading (diffraction)",
         ));
     }
+    if let Some(x) = source.haskind {
+        files.push(text(
+            with("2"),
+            excitation_text(x, env.rho, env.g),
+            "wave excitation X/(ρ g A) at each period and heading (Haskind's relation)",
+        ));
+    }
     // The hull mesh is copied beside the files (a WAMIT run keeps its
     // geometry in a .gdf too) so that the companion file reads the same
     // waterplane, CB and restoring in time.
@@ -173,6 +211,7 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
     };
     let mut companion = companion_vessel(
         loaded,
+        source.writer,
         stem,
         source.mass_matrix.is_some(),
         table.is_some(),
@@ -300,7 +339,7 @@ fn exported_sections(
     carried: &toml::Table,
 ) -> String {
     let mut s = String::from(
-        "\n[hydrodynamics.exported]   # what hydro export wrote: these files are read and no other; a file with other counts is refused as cut short\n",
+        "\n[hydrodynamics.exported]   # what hydro wrote: these files are read and no other; a file with other counts is refused as cut short\n",
     );
     let list = |files: &[String]| -> String {
         let names: Vec<String> = files.iter().map(|f| toml_string(f)).collect();
@@ -340,6 +379,7 @@ fn exported_sections(
 /// hold (the displaced volume, the centre of buoyancy, the main dimensions).
 fn companion_vessel(
     loaded: &LoadedVessel,
+    writer: Writer,
     stem: &str,
     has_mass_matrix: bool,
     has_added_mass: bool,
@@ -347,10 +387,11 @@ fn companion_vessel(
 ) -> String {
     let v = &loaded.vessel;
     let mut s = format!(
-        "# Written by `hydro export --to wamit` from {}: the restoring matrix\n\
+        "{} from {}: the restoring matrix\n\
          # ({stem}.hst), mass, CG and external matrices ({stem}.frc){} are read back\n\
          # from the files beside this one (those [hydrodynamics.exported] lists, no\n\
          # other); the volume and centre of buoyancy are here.\n",
+        writer.header(),
         loaded.path.display(),
         if has_added_mass {
             format!(", added mass ({stem}.1)")

@@ -531,7 +531,7 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
     // A closed hull (the WAMIT tanker's panels stop at the waterline).
     let closed_hull = has("[hull]") && !has("tanker.gdf");
     let dynamics = has("[hydrodynamics") && !condition;
-    vec![
+    let mut commands = vec![
         (vec!["restoring"], !condition),
         (vec!["gm"], !condition),
         (vec!["periods"], dynamics),
@@ -605,7 +605,16 @@ pub fn subcommands_for<'a>(text: &str, out: &'a str) -> Vec<(Vec<&'a str>, bool)
             condition || closed_hull,
         ),
         (vec!["export", "--to", "wamit", "--out", out], !condition),
-    ]
+    ];
+    // The panel solver on the hulls small enough to solve in a second (the
+    // tanker's 2375 panels take 20 s a frequency: not run here).
+    if !has("[hull]") || has("meshes/sphere.gdf") || has("barge-40x10.gdf") {
+        commands.push((
+            vec!["bem", "--out", out, "--omegas", "0.5", "--headings", "180"],
+            has("[hull]") && !condition,
+        ));
+    }
+    commands
 }
 
 /// Whether the run a vessel file names has its excitation file beside it:

@@ -1,4 +1,5 @@
-//! Hull meshes: WAMIT low-order `.gdf` and STL (ASCII or binary), read in the z-up
+//! Hull meshes: WAMIT low-order `.gdf`, STL (ASCII or binary) and NEMOH's `.dat`
+//! ([`parse_nemoh_dat`]), read in the z-up
 //! convention of WAMIT and most CAD programs (x forward, y to port, z up, origin at
 //! CO on the still waterline) and turned into BODY axes (x, −y, −z), a rotation
 //! that keeps the outward normals outward.
@@ -32,10 +33,12 @@
 
 mod exact_weld;
 mod gdf;
+mod nemoh_dat;
 mod stl;
 mod weld;
 
 pub use gdf::parse_gdf;
+pub use nemoh_dat::parse_nemoh_dat;
 pub use stl::parse_stl;
 
 use super::InputError;
@@ -144,7 +147,7 @@ fn split_near(
     Ok(None)
 }
 
-/// Reads a mesh file, the extension (`.gdf` or `.stl`) deciding the format,
+/// Reads a mesh file, the extension (`.gdf`, `.stl` or `.dat`) deciding the format,
 /// welded as it is read.
 pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
     match path
@@ -175,10 +178,14 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
         }
         #[cfg(not(unix))]
         Some("stl") => parse_stl(path, &read_bytes(path, SizeLimit::Mesh)?),
+        Some("dat") => parse_nemoh_dat(
+            path,
+            &super::file_access::read_bytes(path, SizeLimit::Mesh)?,
+        ),
         other => Err(InputError::new(
             path,
             format!(
-                "unknown mesh extension '{}': expected .gdf or .stl",
+                "unknown mesh extension '{}': expected .gdf, .stl or NEMOH's .dat",
                 other.unwrap_or("")
             ),
         )),

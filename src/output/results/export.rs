@@ -8,14 +8,14 @@
 //! use hydro::input::hydrodynamic::wamit::{dimensional_restoring, parse_hst};
 //! use hydro::input::vessel_file::load_vessel;
 //! use hydro::output::results::export::ExportOutput;
-//! use hydro::output::wamit_export::{ExportSource, wamit_export};
+//! use hydro::output::wamit_export::{ExportSource, Writer, wamit_export};
 //! use hydro::physics::hydrostatics::restoring::restoring_matrix;
 //! use std::path::Path;
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
 //! let g = restoring_matrix(&loaded.vessel).unwrap();
 //! let plan = wamit_export(
-//!     &ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, left_by_earlier: &[] },
+//!     &ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[] },
 //!     Path::new("out/barge"),
 //! );
 //! let hst = plan.files.iter().find(|f| f.path.extension().is_some_and(|e| e == "hst")).unwrap();
@@ -56,16 +56,20 @@ impl ExportOutput {
         ExportOutput {
             vessel: vessel.to_string(),
             format: "wamit".into(),
-            files: plan
-                .files
-                .iter()
-                .map(|f| ExportedFileRow {
-                    file: f.path.display().to_string(),
-                    contents: f.contents.to_string(),
-                })
-                .collect(),
+            files: file_rows(plan),
         }
     }
+}
+
+/// The plan's files as the report lists them.
+pub fn file_rows(plan: &ExportPlan) -> Vec<ExportedFileRow> {
+    plan.files
+        .iter()
+        .map(|f| ExportedFileRow {
+            file: f.path.display().to_string(),
+            contents: f.contents.to_string(),
+        })
+        .collect()
 }
 
 impl CommandOutput for ExportOutput {

@@ -19,6 +19,7 @@
 //! assert!(schema_of("no-such-command").is_none());
 //! ```
 
+pub mod bem;
 pub mod cross_curves;
 pub mod damage;
 pub mod export;
@@ -85,6 +86,7 @@ pub struct Attitude {
 
 /// The commands whose output has a schema, by name.
 pub const TYPED_COMMANDS: &[&str] = &[
+    "bem",
     "cross-curves",
     "damage",
     "export",
@@ -110,6 +112,7 @@ pub const TYPED_COMMANDS: &[&str] = &[
 /// The JSON Schema of `command`'s output (a name of [`TYPED_COMMANDS`]).
 pub fn schema_of(command: &str) -> Option<serde_json::Value> {
     Some(match command {
+        "bem" => output_schema::<bem::BemOutput>(command),
         "cross-curves" => output_schema::<cross_curves::CrossCurvesOutput>(command),
         "damage" => output_schema::<damage::DamageOutput>(command),
         "export" => output_schema::<export::ExportOutput>(command),

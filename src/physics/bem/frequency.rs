@@ -225,22 +225,52 @@ fn excitations(
 /// panel there.
 const NEAR_IMAGE: f64 = 3.0;
 
-/// The points a side of the collapsed Gauss rule over each fan triangle.
+/// How many (field, source) pairs of `panels` have the wave part
+/// integrated over the source panel (within three diameters of its
+/// image): with the panel count, what a frequency's assembly costs.
+pub fn near_image_pairs(panels: &[Panel]) -> usize {
+    panels
+        .par_iter()
+        .map(|source| {
+            let image = Vector3::new(source.centroid.x, source.centroid.y, -source.centroid.z);
+            let reach = NEAR_IMAGE * source.diameter;
+            panels
+                .iter()
+                .filter(|field| (field.centroid - image).norm() < reach)
+                .count()
+        })
+        .sum()
+}
+
+/// The points a side of the collapsed Gauss rule over each fan triangle,
+/// within [`CLOSE_IMAGE`] diameters of the image and beyond it (where the
+/// integrand is smoother and a quarter of the points do).
 const NEAR_POINTS: usize = 4;
+const FAR_POINTS: usize = 2;
+
+/// Within this many source-panel diameters of the image, the finer rule.
+const CLOSE_IMAGE: f64 = 1.5;
 
 /// ∫ over the panel of the wave part W and its gradient at `field`: the
 /// panel's fan triangles from its centroid, each mapped from the unit
 /// square with the centroid at the collapsed side (Duffy 1982, "Quadrature
 /// over a pyramid or cube of integrands with a singularity at a vertex",
 /// SIAM J. Numer. Anal. 19), which absorbs a 1/r at the centroid and
-/// weakens a logarithm, [`NEAR_POINTS`]² Gauss points each.
+/// weakens a logarithm, [`NEAR_POINTS`]² Gauss points each when `close`,
+/// else [`FAR_POINTS`]².
 fn integrated_wave_part(
     field: &Vector3<f64>,
     source: &Panel,
     k: f64,
+    close: bool,
 ) -> (c64, nalgebra::Vector3<c64>) {
-    static RULE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
-    let rule = RULE.get_or_init(|| super::quadrature::gauss_legendre(NEAR_POINTS));
+    static FINE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    static COARSE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    let rule = if close {
+        FINE.get_or_init(|| super::quadrature::gauss_legendre(NEAR_POINTS))
+    } else {
+        COARSE.get_or_init(|| super::quadrature::gauss_legendre(FAR_POINTS))
+    };
     let c = source.centroid;
     let m = source.vertices.len();
     let mut value = Complex::new(0.0, 0.0);
@@ -281,14 +311,15 @@ fn assemble(panels: &[Panel], rankine: &RankinePart, k: f64) -> (Mat<c64>, Mat<c
             let scale = -1.0 / (4.0 * PI);
             for i in 0..n {
                 let field = &panels[i];
-                let (w, gradient) =
-                    if (field.centroid - image).norm() < NEAR_IMAGE * source.diameter {
-                        integrated_wave_part(&field.centroid, source, k)
-                    } else {
-                        let (w, g) = wave_part(&field.centroid, &source.centroid, k);
-                        let area = Complex::new(source.area, 0.0);
-                        (w * area, g * area)
-                    };
+                let to_image = (field.centroid - image).norm();
+                let (w, gradient) = if to_image < NEAR_IMAGE * source.diameter {
+                    let close = to_image < CLOSE_IMAGE * source.diameter;
+                    integrated_wave_part(&field.centroid, source, k, close)
+                } else {
+                    let (w, g) = wave_part(&field.centroid, &source.centroid, k);
+                    let area = Complex::new(source.area, 0.0);
+                    (w * area, g * area)
+                };
                 let normal = gradient.x * field.normal.x
                     + gradient.y * field.normal.y
                     + gradient.z * field.normal.z;

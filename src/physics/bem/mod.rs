@@ -22,4 +22,6 @@ pub mod lid;
 pub mod limits;
 pub mod quadrature;
 pub mod rankine;
+pub mod run;
 pub mod shapes;
+pub mod wetted;

@@ -1,0 +1,598 @@
+//! `hydro bem`: the panel solver on a hull mesh (physics::bem), written as a
+//! complete WAMIT run and a vessel file that reads it, as `hydro export`
+//! writes one (`.1` with the ω = 0 and ω = ∞ rows, `.3`, `.2`, `.hst`,
+//! `.frc`, `.out`, PREFIX.toml and the mesh copied).
+
+use super::export::{earlier_export, left_by, mass_matrix, output_prefix, write_plan};
+use super::values::Range;
+use super::{Outcome, OutputArgs, emit_output, load, load_document, note_line, notify, warn};
+use anyhow::Context;
+use clap::{Args, ValueEnum};
+use hydro::input::vessel_file::{LoadedVessel, carried_sections};
+use hydro::output::results::bem::{BemOutput, BemRunRow};
+use hydro::output::results::hull::mesh_check;
+use hydro::output::wamit_export::{ExportSource, Writer, wamit_export};
+use hydro::physics::bem::run::{
+    RunRequest, RunResult, lid_for, run_memory, run_seconds, solve_run,
+};
+use hydro::physics::bem::wetted::{WettedHull, wetted_panels};
+use hydro::physics::hydrostatics::restoring::restoring_matrix;
+use hydro::physics::motion::added_mass::{AddedMass, FrequencyTable};
+use hydro::physics::vessel::Dynamics;
+use hydro::physics::waves::Excitation;
+use hydro::physics::{Matrix6, Vector3, WorkBound};
+use std::f64::consts::PI;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+
+/// The most frequencies a run solves.
+pub const BEM_FREQUENCIES: WorkBound = WorkBound {
+    most: 200,
+    each: "a radiation–diffraction solve",
+};
+
+/// The frequencies of a run without `--omegas`: this many, evenly spaced.
+const DEFAULT_FREQUENCIES: usize = 20;
+
+/// A wave shorter than this many mean panel diameters is not resolved.
+const PANELS_A_WAVELENGTH: f64 = 5.0;
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LidChoice {
+    /// A lid on the waterplane inside the hull (the irregular frequencies removed)
+    Auto,
+    /// No lid: the irregular frequencies stay (spikes in A, B and X)
+    None,
+}
+
+#[derive(Args)]
+pub struct BemArgs {
+    /// A mesh file (.gdf, .stl or NEMOH's .dat; x forward, y to port, z up,
+    /// origin on the still waterline, at the floating position) or a vessel
+    /// file with a [hull] mesh, whose mass, CG, inertia, ρ and g are used
+    pub input: PathBuf,
+    /// Path and base name of the files to write (PREFIX.1, PREFIX.toml, …),
+    /// or a folder (the input's name is the base name); the files an
+    /// earlier `hydro bem` or `hydro export` to it wrote are replaced, any
+    /// other is refused unless --force
+    #[arg(long, value_name = "PREFIX")]
+    pub out: PathBuf,
+    /// Wave frequencies ω (rad/s): START:STEP:END or W1,W2,… [default: 20
+    /// from kL = 0.05 to the mesh's resolution or kL = 20, L the largest
+    /// waterline extent]
+    #[arg(long, value_parser = super::values::frequencies(BEM_FREQUENCIES), conflicts_with = "periods")]
+    pub omegas: Option<Range>,
+    /// Wave periods (s) instead of --omegas: START:STEP:END or T1,T2,…
+    #[arg(long, value_parser = periods)]
+    pub periods: Option<Range>,
+    /// Wave headings β in degrees (hydro's: 180 head seas, 90 from port
+    /// towards starboard), W1,W2,… [default: 0,45,…,315]
+    #[arg(long, value_delimiter = ',', value_parser = super::values::heading, allow_hyphen_values = true)]
+    pub headings: Option<Vec<f64>>,
+    /// Water depth: `inf`, or metres (solved as deep water when the depth
+    /// changes nothing at the lowest frequency, kh ≥ 4; refused otherwise)
+    #[arg(long, default_value = "inf", value_parser = depth)]
+    pub depth: f64,
+    /// The interior lid that removes the irregular frequencies
+    #[arg(long, value_enum, default_value_t = LidChoice::Auto)]
+    pub lid: LidChoice,
+    /// A bare mesh's mass: kg, or tonnes with `t` (6000t) [default: ρ∇,
+    /// floating freely]
+    #[arg(long, value_parser = super::mass_value)]
+    pub mass: Option<f64>,
+    /// A bare mesh's centre of gravity X,Y,Z in metres from CO, BODY axes
+    /// (z down) [default: the centre of buoyancy]
+    #[arg(long, allow_hyphen_values = true, value_parser = super::values::point)]
+    pub cg: Option<Vector3<f64>>,
+    /// A bare mesh's radii of gyration R44,R55,R66 about the CG, metres
+    /// [default: 0.35 B, 0.25 L, 0.25 L]
+    #[arg(long, value_parser = radii)]
+    pub radii: Option<[f64; 3]>,
+    /// Water density, kg/m³ (a bare mesh) [default: 1025]
+    #[arg(long, value_parser = super::values::water_density)]
+    pub rho: Option<f64>,
+    /// Gravity, m/s² (a bare mesh) [default: 9.81]
+    #[arg(long, value_parser = super::values::gravity)]
+    pub g: Option<f64>,
+    /// The memory a run may take, GB [default: what the machine has free]
+    #[arg(long, value_name = "GB", value_parser = super::values::positive)]
+    pub max_memory: Option<f64>,
+    /// Replace existing files of the run's names that an earlier run did not write
+    #[arg(long)]
+    pub force: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// `--periods`: START:STEP:END or T1,T2,… in seconds, as increasing ω.
+fn periods(text: &str) -> Result<Range, String> {
+    let values = if text.contains(':') {
+        super::values::range_of(text, BEM_FREQUENCIES, |p| p.parse().ok())?
+    } else {
+        text.split(',')
+            .map(|t| t.trim().parse::<f64>().ok().filter(|t| t.is_finite()))
+            .collect::<Option<Vec<f64>>>()
+            .ok_or_else(|| {
+                format!(
+                    "expected START:STEP:END or T1,T2,… in seconds, got '{}'",
+                    super::cut(text)
+                )
+            })?
+    };
+    if values.len() > BEM_FREQUENCIES.most {
+        return Err(format!(
+            "{} periods: at most {}",
+            values.len(),
+            BEM_FREQUENCIES.most
+        ));
+    }
+    if let Some(t) = values.iter().find(|t| !(**t >= 1e-3 && **t <= 1e4)) {
+        return Err(format!("every period must be from 1e-3 to 1e4 s, got {t}"));
+    }
+    let mut omegas: Vec<f64> = values.iter().map(|t| 2.0 * PI / t).collect();
+    omegas.sort_by(f64::total_cmp);
+    if omegas.windows(2).any(|w| w[1] <= w[0]) {
+        return Err("expected distinct periods".into());
+    }
+    Ok(Range(omegas))
+}
+
+/// `--depth`: `inf` or a depth in metres.
+fn depth(text: &str) -> Result<f64, String> {
+    match text.trim() {
+        "inf" | "infinite" => Ok(f64::INFINITY),
+        t => super::values::positive(t).map_err(|_| {
+            format!(
+                "expected `inf` or a depth in metres above 0, got '{}'",
+                super::cut(t)
+            )
+        }),
+    }
+}
+
+/// `--radii R44,R55,R66`, each positive.
+fn radii(text: &str) -> Result<[f64; 3], String> {
+    let v = super::values::numbers(text, 3, "R44,R55,R66 in metres")?;
+    if v.iter().any(|r| !(*r > 0.0 && *r < 1e5)) {
+        return Err(format!(
+            "expected three radii above 0 m, got '{}'",
+            super::cut(text)
+        ));
+    }
+    Ok([v[0], v[1], v[2]])
+}
+
+fn is_vessel_file(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("json"))
+}
+
+pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
+    anyhow::ensure!(
+        args.input != Path::new("-"),
+        "-: a mesh cannot be read from standard input (give the mesh or vessel file)"
+    );
+    let mut loaded = source_vessel(&args)?;
+    let hull = loaded.hull.as_ref().with_context(|| {
+        format!(
+            "{}: hull: missing section: `hydro bem` needs the hull's mesh ([hull] mesh = \"….gdf\")",
+            args.input.display()
+        )
+    })?;
+    let mesh_name = hull.path.display().to_string();
+    notify(&mesh_check(&mesh_name, &hull.mesh.check()).map_err(anyhow::Error::msg)?);
+    let wetted = wetted_panels(&hull.mesh).with_context(|| mesh_name.clone())?;
+    report_wetted(&mesh_name, &wetted);
+    let omegas = frequencies(&args, &wetted)?;
+    check_depth(args.depth, &omegas, &wetted, loaded.vessel.environment.g)?;
+    let mut headings = args
+        .headings
+        .clone()
+        .unwrap_or_else(|| (0..8).map(|k| k as f64 * PI / 4.0).collect());
+    headings.sort_by(f64::total_cmp);
+    headings.dedup();
+    let lid = args.lid == LidChoice::Auto;
+    let mut all = wetted.panels.clone();
+    if lid {
+        all.extend(lid_for(&wetted.panels));
+    }
+    let panels = all.len();
+    check_memory(panels, args.max_memory)?;
+    let estimate = run_seconds(&all, omegas.len(), rayon::current_num_threads());
+    if estimate > 2.0 {
+        note_line(&format!(
+            "{panels} panels × {} frequencies: about {estimate:.0} s on {} threads",
+            omegas.len(),
+            rayon::current_num_threads()
+        ));
+    }
+    let env = loaded.vessel.environment;
+    let request = RunRequest {
+        hull: &wetted.panels,
+        lid,
+        reference: Vector3::zeros(),
+        rho: env.rho,
+        g: env.g,
+        omegas: &omegas,
+        headings: &headings,
+    };
+    let result = solve_with_progress(&request)?;
+    let (table, excitation, haskind) = coefficients(&result, &headings)?;
+    let run = BemRunRow {
+        hull_panels: wetted.panels.len(),
+        lid_panels: result.lid_panels,
+        frequencies: omegas.len(),
+        omega_min_rad_s: omegas[0],
+        omega_max_rad_s: omegas[omegas.len() - 1],
+        headings: headings.len(),
+        depth: "infinite".into(),
+        haskind_difference: haskind_difference(&excitation, &haskind, extent(&wetted)),
+    };
+    set_dynamics(&mut loaded, table)?;
+    write_run(&args, &loaded, &excitation, &haskind, run)
+}
+
+/// The vessel the run is for: the vessel file's, or for a bare mesh the
+/// one assumed from its hydrostatics (mass ρ∇, CG at the centre of
+/// buoyancy, radii by the offshore estimate), said.
+fn source_vessel(args: &BemArgs) -> anyhow::Result<LoadedVessel> {
+    if is_vessel_file(&args.input) {
+        for (given, name) in [
+            (args.mass.is_some(), "--mass"),
+            (args.cg.is_some(), "--cg"),
+            (args.radii.is_some(), "--radii"),
+            (args.rho.is_some(), "--rho"),
+            (args.g.is_some(), "--g"),
+        ] {
+            anyhow::ensure!(
+                !given,
+                "{name}: the vessel file {} gives it; {name} is for a bare mesh",
+                args.input.display()
+            );
+        }
+        let loaded = load(&args.input)?;
+        if loaded.dynamics.is_some() {
+            note_line(&format!(
+                "{}: its hydrodynamic data are replaced by the panel solver's in the files written",
+                args.input.display()
+            ));
+        }
+        return Ok(loaded);
+    }
+    let mesh = hydro::input::mesh_file::read_mesh(&args.input)?;
+    let name = args.input.display().to_string();
+    let h = hydro::physics::mesh::closed_hydrostatics(&mesh, &Default::default())
+        .with_context(|| name.clone())?;
+    anyhow::ensure!(
+        h.volume > 0.0,
+        "{name}: the mesh displaces no water at its position (z up, the waterline at z = 0): expected a hull with its keel below z = 0"
+    );
+    let (rho, g) = (args.rho.unwrap_or(1025.0), args.g.unwrap_or(9.81));
+    let length = h.waterline_length.max(h.draft);
+    let beam = h.waterline_breadth.max(h.draft);
+    let mass = args.mass.unwrap_or(rho * h.volume);
+    let cb = h.centre_of_buoyancy;
+    let cg = args.cg.unwrap_or(cb);
+    let r = args
+        .radii
+        .unwrap_or([0.35 * beam, 0.25 * length, 0.25 * length]);
+    let mut assumed = vec![];
+    if args.mass.is_none() {
+        assumed.push(format!("mass ρ∇ = {:.6e} kg (floating freely)", mass));
+    }
+    if args.cg.is_none() {
+        assumed.push(format!(
+            "CG at the centre of buoyancy ({:.4}, {:.4}, {:.4}) m (--cg)",
+            cg.x, cg.y, cg.z
+        ));
+    }
+    if args.radii.is_none() {
+        assumed.push(format!(
+            "radii of gyration {:.3}, {:.3}, {:.3} m (0.35 B, 0.25 L, 0.25 L; --radii)",
+            r[0], r[1], r[2]
+        ));
+    }
+    if !assumed.is_empty() {
+        note_line(&format!(
+            "{name}: a bare mesh: assumed {}",
+            assumed.join("; ")
+        ));
+    }
+    let file_name = args
+        .input
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let quote = |s: &str| serde_json::to_string(s).expect("a string serialises");
+    let text = format!(
+        "name = {}\nkind = \"{}\"\n\n[environment]\nrho = {rho:?}\ng = {g:?}\n\n[particulars]\nlpp = {length:?}\nbeam = {beam:?}\ndraft = {:?}\nmass = {mass:?}\n\n[gravity]\nx = {:?}\ny = {:?}\nz = {:?}\n\n[inertia]\nr44 = {:?}\nr55 = {:?}\nr66 = {:?}\n\n[hull]\nmesh = {}\n",
+        quote(&file_name),
+        if h.waterplane.area > 0.0 {
+            "surface"
+        } else {
+            "underwater"
+        },
+        h.draft,
+        cg.x,
+        cg.y,
+        cg.z,
+        r[0],
+        r[1],
+        r[2],
+        quote(&file_name),
+    );
+    load_document(&args.input, &text)
+}
+
+/// Notes on what the wetted surface took from the mesh.
+fn report_wetted(name: &str, wetted: &WettedHull) {
+    if wetted.turned_over {
+        note_line(&format!(
+            "{name}: the mesh's normals pointed into the body: turned over"
+        ));
+    }
+    if wetted.slivers > 0 {
+        note_line(&format!(
+            "{name}: {} slivers of no area where the waterline cuts the panels: dropped",
+            wetted.slivers
+        ));
+    }
+}
+
+/// The largest extent of the wetted surface (m).
+fn extent(wetted: &WettedHull) -> f64 {
+    let (lo, hi) = wetted.panels.iter().flat_map(|p| p.vertices.iter()).fold(
+        (Vector3::repeat(f64::MAX), Vector3::repeat(f64::MIN)),
+        |(lo, hi), v| (lo.inf(v), hi.sup(v)),
+    );
+    (hi - lo).max()
+}
+
+/// The mean diameter of the hull's panels (m).
+fn mean_diameter(wetted: &WettedHull) -> f64 {
+    wetted.panels.iter().map(|p| p.diameter).sum::<f64>() / wetted.panels.len() as f64
+}
+
+/// The run's frequencies: given, or the default range; a warning for each
+/// wave shorter than five mean panel diameters.
+fn frequencies(args: &BemArgs, wetted: &WettedHull) -> anyhow::Result<Vec<f64>> {
+    let g = args.g.unwrap_or(9.81);
+    let panel = mean_diameter(wetted);
+    let k_resolved = 2.0 * PI / (PANELS_A_WAVELENGTH * panel);
+    let given = args.omegas.as_ref().or(args.periods.as_ref());
+    let omegas = match given {
+        Some(Range(w)) => w.clone(),
+        None => {
+            let length = extent(wetted);
+            let (k0, k1) = (0.05 / length, (20.0 / length).min(k_resolved));
+            let (w0, w1) = ((g * k0).sqrt(), (g * k1.max(k0 * 4.0)).sqrt());
+            let omegas: Vec<f64> = (0..DEFAULT_FREQUENCIES)
+                .map(|i| w0 + (w1 - w0) * i as f64 / (DEFAULT_FREQUENCIES - 1) as f64)
+                .collect();
+            note_line(&format!(
+                "{DEFAULT_FREQUENCIES} frequencies from {w0:.4} to {w1:.4} rad/s (kL from 0.05 to {:.2}, L = {length:.3} m; --omegas)",
+                w1 * w1 / g * length
+            ));
+            omegas
+        }
+    };
+    let unresolved: Vec<String> = omegas
+        .iter()
+        .filter(|w| *w * *w / g > k_resolved)
+        .map(|w| format!("{w}"))
+        .collect();
+    if !unresolved.is_empty() {
+        warn(&format!(
+            "ω = {} rad/s: the wave is shorter than {PANELS_A_WAVELENGTH} mean panel diameters ({panel:.3} m): not resolved by the mesh; refine it for these frequencies",
+            unresolved.join(", ")
+        ));
+    }
+    Ok(omegas)
+}
+
+/// `--depth`: deep water, or a depth deep enough at every frequency (kh ≥
+/// 4, where tanh(kh) is 1 within 7e-4); refused shallower than the hull.
+fn check_depth(depth: f64, omegas: &[f64], wetted: &WettedHull, g: f64) -> anyhow::Result<()> {
+    if depth.is_infinite() {
+        return Ok(());
+    }
+    let draught = wetted
+        .panels
+        .iter()
+        .flat_map(|p| p.vertices.iter())
+        .map(|v| v.z)
+        .fold(0.0, f64::max);
+    anyhow::ensure!(
+        depth > draught,
+        "--depth {depth}: expected a depth below the hull's deepest point, {draught:.3} m"
+    );
+    let k = omegas[0] * omegas[0] / g;
+    anyhow::ensure!(
+        k * depth >= 4.0,
+        "--depth {depth}: at ω = {} rad/s kh = {:.2}, and finite depth is not solved yet: give frequencies with kh ≥ 4 (ω ≥ {:.4} rad/s), or --depth inf",
+        omegas[0],
+        k * depth,
+        (4.0 * g / depth).sqrt()
+    );
+    note_line(&format!(
+        "--depth {depth}: kh ≥ {:.2} at every frequency: solved as deep water (tanh kh = 1 within 7e-4)",
+        k * depth
+    ));
+    Ok(())
+}
+
+/// Refuses a run whose matrices do not fit the memory allowed.
+fn check_memory(panels: usize, max_memory: Option<f64>) -> anyhow::Result<()> {
+    let need = run_memory(panels) + 100e6;
+    let (allowed, whose) = match max_memory {
+        Some(gb) => (gb * 1e9, "--max-memory"),
+        None => (
+            available_memory().unwrap_or(f64::INFINITY),
+            "free on this machine",
+        ),
+    };
+    anyhow::ensure!(
+        need <= allowed,
+        "a run of {panels} panels needs about {:.1} GB, more than the {:.1} GB {whose}: use a coarser mesh, --lid none, or a larger --max-memory",
+        need / 1e9,
+        allowed / 1e9
+    );
+    Ok(())
+}
+
+/// MemAvailable of /proc/meminfo, bytes.
+fn available_memory() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = text.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024.0)
+}
+
+/// The run, with a progress line on a terminal (not with -q).
+fn solve_with_progress(request: &RunRequest) -> anyhow::Result<RunResult> {
+    let total = request.omegas.len();
+    let show = std::io::stderr().is_terminal() && !super::is_quiet();
+    let start = std::time::Instant::now();
+    let mut progress = |done: usize| {
+        if !show || done == 0 {
+            return;
+        }
+        let elapsed = start.elapsed().as_secs_f64();
+        let left = elapsed / done as f64 * (total - done) as f64;
+        let mut err = std::io::stderr();
+        let _ = write!(
+            err,
+            "\r\x1b[2Khydro bem: frequency {done}/{total}, about {left:.0} s left"
+        );
+        let _ = err.flush();
+    };
+    let result = solve_run(request, &mut progress);
+    if show {
+        let _ = write!(std::io::stderr(), "\r\x1b[2K");
+    }
+    Ok(result?)
+}
+
+/// The run as a frequency table (ω = 0 first, A(∞) beside it) and the two
+/// excitations, headings as given.
+fn coefficients(
+    result: &RunResult,
+    headings: &[f64],
+) -> anyhow::Result<(FrequencyTable, Excitation, Excitation)> {
+    let mut omega = vec![0.0];
+    omega.extend(&result.omega);
+    let mut added_mass = vec![result.zero_frequency];
+    added_mass.extend(&result.added_mass);
+    let mut damping = vec![Matrix6::zeros()];
+    damping.extend(&result.damping);
+    let table = FrequencyTable {
+        omega,
+        added_mass,
+        damping,
+        infinite_frequency: Some(result.infinite_frequency),
+    };
+    let excitation = Excitation::new(
+        result.omega.clone(),
+        headings.to_vec(),
+        result.excitation.clone(),
+    )?;
+    let haskind = Excitation::new(
+        result.omega.clone(),
+        headings.to_vec(),
+        result.haskind.clone(),
+    )?;
+    Ok((table, excitation, haskind))
+}
+
+/// The largest |X_diffraction − X_Haskind| over the largest excitation of
+/// its kind: a force against the largest force, a moment against the
+/// largest moment or the largest force times `length` (a body's moments
+/// are that large; a sphere's about its centre are round-off).
+fn haskind_difference(a: &Excitation, b: &Excitation, length: f64) -> f64 {
+    let largest = |dofs: std::ops::Range<usize>| -> f64 {
+        a.force
+            .iter()
+            .flatten()
+            .flat_map(|x| dofs.clone().map(move |d| x[d].norm()))
+            .fold(0.0, f64::max)
+    };
+    let force = largest(0..3);
+    let moment = largest(3..6).max(force * length);
+    let mut worst: f64 = 0.0;
+    for (xa, xb) in a.force.iter().flatten().zip(b.force.iter().flatten()) {
+        for dof in 0..6 {
+            let scale = if dof < 3 { force } else { moment };
+            if scale > 0.0 {
+                worst = worst.max((xa[dof] - xb[dof]).norm() / scale);
+            }
+        }
+    }
+    (worst * 1e6).round() / 1e6
+}
+
+/// The vessel's dynamics with the run's A(ω), B(ω): its mass matrix and
+/// external matrices kept, or estimated.
+fn set_dynamics(loaded: &mut LoadedVessel, table: FrequencyTable) -> anyhow::Result<()> {
+    let (external_damping, external_stiffness) = loaded
+        .dynamics
+        .as_ref()
+        .map_or((Matrix6::zeros(), Matrix6::zeros()), |d| {
+            (d.external_damping, d.external_stiffness)
+        });
+    let rigid_body_mass = mass_matrix(loaded).with_context(|| {
+        format!(
+            "{}: no inertia: give [inertia] r44, r55, r66 (or a type with lpp and beam) for the run's mass matrix",
+            loaded.path.display()
+        )
+    })?;
+    loaded.dynamics = Some(Dynamics {
+        rigid_body_mass,
+        inertia_is_estimate: loaded.rigid_body_mass.is_none(),
+        added_mass: AddedMass::Table(table),
+        external_damping,
+        external_stiffness,
+    });
+    loaded.excitation_source = None;
+    Ok(())
+}
+
+/// Writes the run's files (all or none) and prints what was written.
+fn write_run(
+    args: &BemArgs,
+    loaded: &LoadedVessel,
+    excitation: &Excitation,
+    haskind: &Excitation,
+    run: BemRunRow,
+) -> anyhow::Result<Outcome> {
+    let v = &loaded.vessel;
+    let g = restoring_matrix(v).with_context(|| loaded.path.display().to_string())?;
+    let prefix = output_prefix(&args.out, &args.input)?;
+    let earlier = earlier_export(&prefix);
+    let left_by_earlier = left_by(&prefix, earlier.as_deref());
+    let (carried, tank_meshes) = if is_vessel_file(&args.input) {
+        carried_sections(&loaded.path)?.unwrap_or_default()
+    } else {
+        (toml::Table::new(), Vec::new())
+    };
+    let mesh = super::export::hull_mesh(loaded)?;
+    let mass = loaded.dynamics.as_ref().map(|d| d.rigid_body_mass);
+    let plan = wamit_export(
+        &ExportSource {
+            loaded,
+            restoring: &g,
+            mass_matrix: mass.as_ref(),
+            mesh: mesh.as_ref().map(|(b, e)| (b.as_slice(), e.as_str())),
+            carried: &carried,
+            tank_meshes: &tank_meshes,
+            excitation: Some(excitation),
+            haskind: Some(haskind),
+            writer: Writer::Bem,
+            left_by_earlier: &left_by_earlier,
+        },
+        &prefix,
+    );
+    plan.notes.iter().for_each(|n| note_line(n));
+    write_plan(&plan, &prefix, earlier.as_deref(), args.force)?;
+    emit_output(&BemOutput::new(&v.name, run, &plan), &args.output)?;
+    Ok(Outcome::Done)
+}

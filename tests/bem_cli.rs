@@ -1,0 +1,365 @@
+//! `hydro bem` end to end (issue 35): a mesh in, a WAMIT run and a vessel
+//! file out, read back by the other commands exactly; NEMOH's mesh of
+//! WEC-Sim's sphere against WAMIT's coefficients for it; the low-frequency
+//! heave force against ρ g A_wp; every refusal a one-line error, exit 2.
+
+mod common;
+
+use common::hydro_run as hydro;
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn sphere_gdf() -> String {
+    root()
+        .join("vessels/meshes/sphere.gdf")
+        .display()
+        .to_string()
+}
+
+/// A fresh folder for a test's files.
+fn folder(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("hydro-bem-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Rows `PER I J A B` of a WAMIT `.1` (B absent at PER = −1 and 0).
+fn read_1(path: &Path) -> Vec<(f64, usize, usize, f64, Option<f64>)> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            let v: Vec<&str> = l.split_whitespace().collect();
+            let per: f64 = v.first()?.parse().ok()?;
+            Some((
+                per,
+                v.get(1)?.parse().ok()?,
+                v.get(2)?.parse().ok()?,
+                v.get(3)?.parse().ok()?,
+                v.get(4).and_then(|b| b.parse().ok()),
+            ))
+        })
+        .collect()
+}
+
+/// A and B of `i, j` at period `per` (within 1e-4 s) of a `.1`.
+fn coefficient(
+    rows: &[(f64, usize, usize, f64, Option<f64>)],
+    per: f64,
+    i: usize,
+    j: usize,
+) -> (f64, f64) {
+    let r = rows
+        .iter()
+        .find(|r| (r.0 - per).abs() < 1e-4 && r.1 == i && r.2 == j)
+        .unwrap_or_else(|| panic!("no row {per} {i} {j}"));
+    (r.3, r.4.unwrap_or(0.0))
+}
+
+#[test]
+fn the_written_run_reads_back_as_a_vessel_file_pointing_at_it_does() {
+    let dir = folder("readback");
+    let prefix = dir.join("s");
+    let (code, json, err) = hydro(&[
+        "bem",
+        &sphere_gdf(),
+        "--out",
+        prefix.to_str().unwrap(),
+        "--omegas",
+        "0.2:0.2:1.6",
+        "--headings",
+        "0,90,180",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(err.contains("a bare mesh: assumed mass ρ∇"), "{err}");
+    let run = &json["run"];
+    // 256 faces below the water, quadrilaterals the cut finds warped by
+    // round-off taken as two triangles.
+    assert!(run["hull_panels"].as_u64().unwrap() >= 256, "{run}");
+    assert!(run["lid_panels"].as_u64().unwrap() > 0);
+    assert!(run["haskind_difference"].as_f64().unwrap() < 0.01, "{run}");
+    for ext in ["1", "2", "3", "hst", "frc", "out", "toml", "gdf"] {
+        assert!(
+            dir.join(format!("s.{ext}")).is_file(),
+            "s.{ext} not written"
+        );
+    }
+    // The .1 has WAMIT's ω = 0 and ω = ∞ rows, then the 8 periods.
+    let rows = read_1(&dir.join("s.1"));
+    let periods: std::collections::BTreeSet<i64> =
+        rows.iter().map(|r| (r.0 * 1e6).round() as i64).collect();
+    assert_eq!(periods.len(), 10);
+    assert!(periods.contains(&-1_000_000) && periods.contains(&0));
+    // A vessel file written by hand that points at the same files: every
+    // command prints the same numbers on both.
+    let companion = std::fs::read_to_string(dir.join("s.toml")).unwrap();
+    let section = |name: &str| -> String {
+        let from = companion.find(&format!("\n[{name}]")).unwrap();
+        let rest = &companion[from + 1..];
+        let end = rest[1..].find("\n[").map_or(rest.len(), |e| e + 1);
+        rest[..end].to_string()
+    };
+    let by_hand = format!(
+        "name = \"sphere.gdf\"\nkind = \"surface\"\n\n{}\n{}\n{}\n[hull]\nmesh = \"s.gdf\"\n\n[hydrodynamics]\nwamit = \"s\"\n",
+        section("environment"),
+        section("particulars"),
+        section("buoyancy"),
+    );
+    let hand = dir.join("by-hand.toml");
+    std::fs::write(&hand, by_hand).unwrap();
+    let (p, h) = (prefix.with_extension("toml"), hand);
+    for args in [
+        vec!["periods"],
+        vec!["rao", "--heading", "180"],
+        vec![
+            "motions",
+            "--type",
+            "jonswap",
+            "--hs",
+            "1",
+            "--tp",
+            "12",
+            "--heading",
+            "90",
+        ],
+    ] {
+        let run = |vessel: &Path| {
+            let mut a = vec![args[0], vessel.to_str().unwrap()];
+            a.extend(&args[1..]);
+            a.extend(["--format", "json"]);
+            let (code, json, err) = hydro(&a);
+            assert_eq!(code, Some(0), "{a:?}: {err}");
+            json
+        };
+        let (a, b) = (run(&p), run(&h));
+        assert_eq!(
+            common::json_numbers(&a),
+            common::json_numbers(&b),
+            "{}: the companion and the hand-written file differ",
+            args[0]
+        );
+    }
+    // A second run to the same prefix replaces its own files; a file it
+    // did not write is refused.
+    let (code, _, err) = hydro(&[
+        "bem",
+        &sphere_gdf(),
+        "--out",
+        prefix.to_str().unwrap(),
+        "--omegas",
+        "1",
+        "-q",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let other = dir.join("mine");
+    std::fs::write(other.with_extension("toml"), "# my own vessel\n").unwrap();
+    let (code, _, err) = hydro(&[
+        "bem",
+        &sphere_gdf(),
+        "--out",
+        other.to_str().unwrap(),
+        "--omegas",
+        "1",
+    ]);
+    assert_eq!(code, Some(2));
+    assert!(
+        err.contains("mine.toml exists") && err.contains("--force"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(other.with_extension("toml")).unwrap(),
+        "# my own vessel\n"
+    );
+    assert!(
+        !dir.join("mine.1").exists(),
+        "nothing written when one file is refused"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_heave_force_of_a_long_wave_is_rho_g_times_the_waterplane_area() {
+    // kR = 4e-4: the wave is the still surface rising, X3 = ρ g A_wp
+    // (the .3 holds X/(ρ g) at ULEN = 1, so |X̄3| = A_wp); the waterline is
+    // the regular 32-gon of radius 10 m. Within 0.1 %.
+    let dir = folder("long-wave");
+    let prefix = dir.join("s");
+    let (code, _, err) = hydro(&[
+        "bem",
+        &sphere_gdf(),
+        "--out",
+        prefix.to_str().unwrap(),
+        "--omegas",
+        "0.02",
+        "--headings",
+        "180",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let text = std::fs::read_to_string(dir.join("s.3")).unwrap();
+    let heave: f64 = text
+        .lines()
+        .map(|l| l.split_whitespace().collect::<Vec<_>>())
+        .find(|v| v[2] == "3")
+        .map(|v| v[3].parse().unwrap())
+        .unwrap();
+    let polygon = 0.5 * 32.0 * 100.0 * (2.0 * PI / 32.0).sin();
+    assert!(
+        (heave / polygon - 1.0).abs() < 1e-3,
+        "|X̄3| = {heave}, A_wp = {polygon}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients() {
+    // WEC-Sim's sphere (R = 5 m, 50 m deep water): NEMOH's mesh (2500
+    // panels, half given) solved here against WAMIT's 5000-panel run.
+    // Surge and heave (the translations do not depend on the rotation
+    // centre, which WAMIT puts 2 m below the waterline) at ω = 1 and 1.5
+    // rad/s, where kh ≥ 5: within 1.5 % of the DOF's value (measured
+    // 0.23–0.97 %).
+    let dir = folder("wecsim");
+    let prefix = dir.join("sphere");
+    let data = root().join("tests/data/wecsim-sphere");
+    let (code, json, err) = hydro(&[
+        "bem",
+        data.join("sphere.dat").to_str().unwrap(),
+        "--out",
+        prefix.to_str().unwrap(),
+        "--omegas",
+        "1,1.5",
+        "--headings",
+        "0",
+        "--depth",
+        "50",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(json["run"]["hull_panels"], 2500);
+    assert!(err.contains("solved as deep water"), "{err}");
+    let ours = read_1(&dir.join("sphere.1"));
+    let wamit = read_1(&data.join("sphere.1"));
+    for omega in [1.0f64, 1.5] {
+        let per = 2.0 * PI / omega;
+        for dof in [1, 3] {
+            let (a, b) = coefficient(&ours, per, dof, dof);
+            let (a_w, b_w) = coefficient(&wamit, per, dof, dof);
+            assert!(
+                (a / a_w - 1.0).abs() < 0.015,
+                "ω {omega} A{dof}{dof}: {a} against WAMIT's {a_w}"
+            );
+            assert!(
+                (b / b_w - 1.0).abs() < 0.015,
+                "ω {omega} B{dof}{dof}: {b} against WAMIT's {b_w}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_short_wave_is_warned_of_by_its_frequency() {
+    let dir = folder("short");
+    let prefix = dir.join("s");
+    let (code, _, err) = hydro(&[
+        "bem",
+        &sphere_gdf(),
+        "--out",
+        prefix.to_str().unwrap(),
+        "--omegas",
+        "0.5,4",
+        "--headings",
+        "0",
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("warning: ω = 4 rad/s") && err.contains("not resolved"),
+        "{err}"
+    );
+    assert!(!err.contains("ω = 0.5"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_runs_are_refused_in_one_line() {
+    let dir = folder("refusals");
+    let out = dir.join("x");
+    let out = out.to_str().unwrap();
+    let dry = dir.join("dry.gdf");
+    // A box entirely above the water (file z up: from 1 to 3 m).
+    let mut text = String::from("dry box\n1 9.81\n0 0\n6\n");
+    let c = |x: f64, y: f64, z: f64| format!("{x} {y} {z}\n");
+    for face in [
+        [(0., 0., 1.), (0., 1., 1.), (1., 1., 1.), (1., 0., 1.)],
+        [(0., 0., 3.), (1., 0., 3.), (1., 1., 3.), (0., 1., 3.)],
+        [(0., 0., 1.), (1., 0., 1.), (1., 0., 3.), (0., 0., 3.)],
+        [(0., 1., 1.), (0., 1., 3.), (1., 1., 3.), (1., 1., 1.)],
+        [(0., 0., 1.), (0., 0., 3.), (0., 1., 3.), (0., 1., 1.)],
+        [(1., 0., 1.), (1., 1., 1.), (1., 1., 3.), (1., 0., 3.)],
+    ] {
+        for (x, y, z) in face {
+            text += &c(x, y, z);
+        }
+    }
+    std::fs::write(&dry, text).unwrap();
+    let sphere = sphere_gdf();
+    let vessel = root().join("vessels/barge-mesh.toml").display().to_string();
+    let no_hull = root().join("vessels/box-barge.toml").display().to_string();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec![dry.to_str().unwrap()],
+            "no part of the hull is under water",
+        ),
+        (
+            vec![&sphere, "--depth", "5"],
+            "below the hull's deepest point",
+        ),
+        (
+            vec![&sphere, "--depth", "20", "--omegas", "0.5"],
+            "finite depth is not solved yet",
+        ),
+        (vec![&sphere, "--max-memory", "0.001"], "--max-memory"),
+        (vec![&sphere, "--omegas", "2,1"], "increasing"),
+        (vec![&sphere, "--periods", "0"], "period"),
+        (
+            vec![&sphere, "--depth", "shallow"],
+            "expected `inf` or a depth",
+        ),
+        (vec![&sphere, "--radii", "1,2"], "R44,R55,R66"),
+        (vec!["-"], "standard input"),
+        (vec![&vessel, "--mass", "1000"], "is for a bare mesh"),
+        (vec![&no_hull], "hull: missing section"),
+        (vec!["nowhere.gdf"], "nowhere.gdf"),
+    ];
+    for (args, says) in cases {
+        let mut a = vec!["bem"];
+        a.extend(&args);
+        a.extend(["--out", out]);
+        let (code, _, err) = hydro(&a);
+        assert_eq!(code, Some(2), "{a:?}: {err}");
+        assert!(err.contains(says), "{a:?}: {err}");
+        // One error line (the notes on what a bare mesh assumes may come first).
+        assert_eq!(
+            err.lines().filter(|l| l.contains("error")).count(),
+            1,
+            "{a:?}: {err}"
+        );
+        assert!(
+            err.trim_end()
+                .lines()
+                .last()
+                .unwrap()
+                .starts_with("hydro: error: "),
+            "{a:?}: {err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
