@@ -28,6 +28,13 @@ fn folder(name: &str) -> PathBuf {
     dir
 }
 
+/// `hydro bem MESH --out PREFIX ARGS…`: exit code, JSON, stderr.
+fn bem(mesh: &str, prefix: &str, args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
+    let mut all = vec!["bem", mesh, "--out", prefix];
+    all.extend(args);
+    hydro(&all)
+}
+
 /// Rows `PER I J A B` of a WAMIT `.1` (B absent at PER = −1 and 0).
 fn read_1(path: &Path) -> Vec<(f64, usize, usize, f64, Option<f64>)> {
     std::fs::read_to_string(path)
@@ -65,24 +72,23 @@ fn coefficient(
 fn the_written_run_reads_back_as_a_vessel_file_pointing_at_it_does() {
     let dir = folder("readback");
     let prefix = dir.join("s");
-    let (code, json, err) = hydro(&[
-        "bem",
+    let (code, json, err) = bem(
         &sphere_gdf(),
-        "--out",
         prefix.to_str().unwrap(),
-        "--omegas",
-        "0.2:0.2:1.6",
-        "--headings",
-        "0,90,180",
-        "--format",
-        "json",
-    ]);
+        &[
+            "--omegas",
+            "0.2:0.2:1.6",
+            "--headings",
+            "0,90,180",
+            "--format",
+            "json",
+        ],
+    );
     assert_eq!(code, Some(0), "{err}");
     assert!(err.contains("a bare mesh: assumed mass ρ∇"), "{err}");
     let run = &json["run"];
-    // 256 faces below the water, quadrilaterals the cut finds warped by
-    // round-off taken as two triangles.
-    assert!(run["hull_panels"].as_u64().unwrap() >= 256, "{run}");
+    // The 16 × 32 sphere's 256 faces below the water, kept whole.
+    assert_eq!(run["hull_panels"], 256, "{run}");
     assert!(run["lid_panels"].as_u64().unwrap() > 0);
     assert!(run["haskind_difference"].as_f64().unwrap() < 0.01, "{run}");
     for ext in ["1", "2", "3", "hst", "frc", "out", "toml", "gdf"] {
@@ -97,6 +103,18 @@ fn the_written_run_reads_back_as_a_vessel_file_pointing_at_it_does() {
         rows.iter().map(|r| (r.0 * 1e6).round() as i64).collect();
     assert_eq!(periods.len(), 10);
     assert!(periods.contains(&-1_000_000) && periods.contains(&0));
+    // Those limits as the .1 holds them (A/ρ, WAMIT axes): a floating
+    // hemisphere's heave at ω → ∞ and surge at ω → 0 are each half a
+    // sphere's in unbounded fluid, ½ · ⅔πR³ (Lamb 1932, §92), R = 10 m;
+    // within 1 % (the mesh is a 32-gon round).
+    let half_sphere = 0.5 * 2.0 / 3.0 * PI * 1000.0;
+    for (per, dof) in [(0.0, 3), (-1.0, 1)] {
+        let (a, _) = coefficient(&rows, per, dof, dof);
+        assert!(
+            (a / half_sphere - 1.0).abs() < 0.01,
+            "PER {per}: A{dof}{dof}/ρ = {a}, expected {half_sphere}"
+        );
+    }
     // A vessel file written by hand that points at the same files: every
     // command prints the same numbers on both.
     let companion = std::fs::read_to_string(dir.join("s.toml")).unwrap();
@@ -148,26 +166,15 @@ fn the_written_run_reads_back_as_a_vessel_file_pointing_at_it_does() {
     }
     // A second run to the same prefix replaces its own files; a file it
     // did not write is refused.
-    let (code, _, err) = hydro(&[
-        "bem",
+    let (code, _, err) = bem(
         &sphere_gdf(),
-        "--out",
         prefix.to_str().unwrap(),
-        "--omegas",
-        "1",
-        "-q",
-    ]);
+        &["--omegas", "1", "-q"],
+    );
     assert_eq!(code, Some(0), "{err}");
     let other = dir.join("mine");
     std::fs::write(other.with_extension("toml"), "# my own vessel\n").unwrap();
-    let (code, _, err) = hydro(&[
-        "bem",
-        &sphere_gdf(),
-        "--out",
-        other.to_str().unwrap(),
-        "--omegas",
-        "1",
-    ]);
+    let (code, _, err) = bem(&sphere_gdf(), other.to_str().unwrap(), &["--omegas", "1"]);
     assert_eq!(code, Some(2));
     assert!(
         err.contains("mine.toml exists") && err.contains("--force"),
@@ -191,16 +198,11 @@ fn the_heave_force_of_a_long_wave_is_rho_g_times_the_waterplane_area() {
     // the regular 32-gon of radius 10 m. Within 0.1 %.
     let dir = folder("long-wave");
     let prefix = dir.join("s");
-    let (code, _, err) = hydro(&[
-        "bem",
+    let (code, _, err) = bem(
         &sphere_gdf(),
-        "--out",
         prefix.to_str().unwrap(),
-        "--omegas",
-        "0.02",
-        "--headings",
-        "180",
-    ]);
+        &["--omegas", "0.02", "--headings", "180"],
+    );
     assert_eq!(code, Some(0), "{err}");
     let text = std::fs::read_to_string(dir.join("s.3")).unwrap();
     let heave: f64 = text
@@ -228,20 +230,20 @@ fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients() {
     let dir = folder("wecsim");
     let prefix = dir.join("sphere");
     let data = root().join("tests/data/wecsim-sphere");
-    let (code, json, err) = hydro(&[
-        "bem",
+    let (code, json, err) = bem(
         data.join("sphere.dat").to_str().unwrap(),
-        "--out",
         prefix.to_str().unwrap(),
-        "--omegas",
-        "1,1.5",
-        "--headings",
-        "0",
-        "--depth",
-        "50",
-        "--format",
-        "json",
-    ]);
+        &[
+            "--omegas",
+            "1,1.5",
+            "--headings",
+            "0",
+            "--depth",
+            "50",
+            "--format",
+            "json",
+        ],
+    );
     assert_eq!(code, Some(0), "{err}");
     assert_eq!(json["run"]["hull_panels"], 2500);
     assert!(err.contains("solved as deep water"), "{err}");
@@ -269,16 +271,11 @@ fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients() {
 fn a_short_wave_is_warned_of_by_its_frequency() {
     let dir = folder("short");
     let prefix = dir.join("s");
-    let (code, _, err) = hydro(&[
-        "bem",
+    let (code, _, err) = bem(
         &sphere_gdf(),
-        "--out",
         prefix.to_str().unwrap(),
-        "--omegas",
-        "0.5,4",
-        "--headings",
-        "0",
-    ]);
+        &["--omegas", "0.5,4", "--headings", "0"],
+    );
     assert_eq!(code, Some(0), "{err}");
     assert!(
         err.contains("warning: ω = 4 rad/s") && err.contains("not resolved"),

@@ -969,9 +969,8 @@ fn mutated_nemoh_meshes() {
             Ok(m) => {
                 exercise_mesh(&m);
                 if let Ok(wetted) = hydro::physics::bem::wetted::wetted_panels(&m) {
-                    let mut all = wetted.panels.clone();
-                    all.extend(hydro::physics::bem::run::lid_for(&wetted.panels));
-                    let t = hydro::physics::bem::run::run_seconds(&all, 1, 2);
+                    let all = hydro::physics::bem::plan::run_panels(&wetted.panels, true);
+                    let t = hydro::physics::bem::plan::run_seconds(&all, 1, 2);
                     assert!(t.is_finite() && t >= 0.0);
                 }
                 Ok(())

@@ -8,13 +8,16 @@ use super::values::Range;
 use super::{Outcome, OutputArgs, emit_output, load, load_document, note_line, notify, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
-use hydro::input::vessel_file::{LoadedVessel, carried_sections};
+use hydro::input::vessel_file::{GivenBody, LoadedVessel, bare_mesh_vessel, carried_sections};
 use hydro::output::results::bem::{BemOutput, BemRunRow};
 use hydro::output::results::hull::mesh_check;
 use hydro::output::wamit_export::{ExportSource, Writer, wamit_export};
-use hydro::physics::bem::run::{
-    RunRequest, RunResult, lid_for, run_memory, run_seconds, solve_run,
+use hydro::physics::bem::plan::{
+    PANELS_A_WAVELENGTH, deep_water_kh, default_frequencies, extent, mean_diameter, run_memory,
+    run_panels, run_seconds, unresolved_frequencies,
 };
+use hydro::physics::bem::rankine::Panel;
+use hydro::physics::bem::run::{RunRequest, RunResult, solve_run};
 use hydro::physics::bem::wetted::{WettedHull, wetted_panels};
 use hydro::physics::hydrostatics::restoring::restoring_matrix;
 use hydro::physics::motion::added_mass::{AddedMass, FrequencyTable};
@@ -30,12 +33,6 @@ pub const BEM_FREQUENCIES: WorkBound = WorkBound {
     most: 200,
     each: "a radiation–diffraction solve",
 };
-
-/// The frequencies of a run without `--omegas`: this many, evenly spaced.
-const DEFAULT_FREQUENCIES: usize = 20;
-
-/// A wave shorter than this many mean panel diameters is not resolved.
-const PANELS_A_WAVELENGTH: f64 = 5.0;
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum LidChoice {
@@ -63,7 +60,7 @@ pub struct BemArgs {
     #[arg(long, value_parser = super::values::frequencies(BEM_FREQUENCIES), conflicts_with = "periods")]
     pub omegas: Option<Range>,
     /// Wave periods (s) instead of --omegas: START:STEP:END or T1,T2,…
-    #[arg(long, value_parser = periods)]
+    #[arg(long, value_parser = super::values::periods_as_frequencies(BEM_FREQUENCIES))]
     pub periods: Option<Range>,
     /// Wave headings β in degrees (hydro's: 180 head seas, 90 from port
     /// towards starboard), W1,W2,… [default: 0,45,…,315]
@@ -104,39 +101,6 @@ pub struct BemArgs {
     pub output: OutputArgs,
 }
 
-/// `--periods`: START:STEP:END or T1,T2,… in seconds, as increasing ω.
-fn periods(text: &str) -> Result<Range, String> {
-    let values = if text.contains(':') {
-        super::values::range_of(text, BEM_FREQUENCIES, |p| p.parse().ok())?
-    } else {
-        text.split(',')
-            .map(|t| t.trim().parse::<f64>().ok().filter(|t| t.is_finite()))
-            .collect::<Option<Vec<f64>>>()
-            .ok_or_else(|| {
-                format!(
-                    "expected START:STEP:END or T1,T2,… in seconds, got '{}'",
-                    super::cut(text)
-                )
-            })?
-    };
-    if values.len() > BEM_FREQUENCIES.most {
-        return Err(format!(
-            "{} periods: at most {}",
-            values.len(),
-            BEM_FREQUENCIES.most
-        ));
-    }
-    if let Some(t) = values.iter().find(|t| !(**t >= 1e-3 && **t <= 1e4)) {
-        return Err(format!("every period must be from 1e-3 to 1e4 s, got {t}"));
-    }
-    let mut omegas: Vec<f64> = values.iter().map(|t| 2.0 * PI / t).collect();
-    omegas.sort_by(f64::total_cmp);
-    if omegas.windows(2).any(|w| w[1] <= w[0]) {
-        return Err("expected distinct periods".into());
-    }
-    Ok(Range(omegas))
-}
-
 /// `--depth`: `inf` or a depth in metres.
 fn depth(text: &str) -> Result<f64, String> {
     match text.trim() {
@@ -162,12 +126,6 @@ fn radii(text: &str) -> Result<[f64; 3], String> {
     Ok([v[0], v[1], v[2]])
 }
 
-fn is_vessel_file(path: &Path) -> bool {
-    path.extension()
-        .and_then(|e| e.to_str())
-        .is_some_and(|e| e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("json"))
-}
-
 pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
     anyhow::ensure!(
         args.input != Path::new("-"),
@@ -184,33 +142,37 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
     notify(&mesh_check(&mesh_name, &hull.mesh.check()).map_err(anyhow::Error::msg)?);
     let wetted = wetted_panels(&hull.mesh).with_context(|| mesh_name.clone())?;
     report_wetted(&mesh_name, &wetted);
-    let omegas = frequencies(&args, &wetted)?;
-    check_depth(args.depth, &omegas, &wetted, loaded.vessel.environment.g)?;
+    let hull = &wetted.panels;
+    let env = loaded.vessel.environment;
+    let omegas = frequencies(&args, hull, env.g);
+    if args.depth.is_finite() {
+        let kh = deep_water_kh(hull, &omegas, args.depth, env.g)
+            .with_context(|| format!("--depth {}", args.depth))?;
+        note_line(&format!(
+            "--depth {}: kh ≥ {kh:.2} at every frequency: solved as deep water (tanh kh = 1 within 7e-4)",
+            args.depth
+        ));
+    }
     let mut headings = args
         .headings
         .clone()
         .unwrap_or_else(|| (0..8).map(|k| k as f64 * PI / 4.0).collect());
     headings.sort_by(f64::total_cmp);
     headings.dedup();
-    let lid = args.lid == LidChoice::Auto;
-    let mut all = wetted.panels.clone();
-    if lid {
-        all.extend(lid_for(&wetted.panels));
-    }
-    let panels = all.len();
-    check_memory(panels, args.max_memory)?;
-    let estimate = run_seconds(&all, omegas.len(), rayon::current_num_threads());
+    let panels = run_panels(hull, args.lid == LidChoice::Auto);
+    check_memory(panels.len(), args.max_memory)?;
+    let threads = rayon::current_num_threads();
+    let estimate = run_seconds(&panels, omegas.len(), threads);
     if estimate > 2.0 {
         note_line(&format!(
-            "{panels} panels × {} frequencies: about {estimate:.0} s on {} threads",
+            "{} panels × {} frequencies: about {estimate:.0} s on {threads} threads",
+            panels.len(),
             omegas.len(),
-            rayon::current_num_threads()
         ));
     }
-    let env = loaded.vessel.environment;
     let request = RunRequest {
-        hull: &wetted.panels,
-        lid,
+        panels: &panels,
+        hull_panels: hull.len(),
         reference: Vector3::zeros(),
         rho: env.rho,
         g: env.g,
@@ -218,16 +180,17 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
         headings: &headings,
     };
     let result = solve_with_progress(&request)?;
-    let (table, excitation, haskind) = coefficients(&result, &headings)?;
+    let table = result.frequency_table();
+    let (excitation, haskind) = result.excitations(&headings)?;
     let run = BemRunRow {
-        hull_panels: wetted.panels.len(),
+        hull_panels: hull.len(),
         lid_panels: result.lid_panels,
         frequencies: omegas.len(),
         omega_min_rad_s: omegas[0],
         omega_max_rad_s: omegas[omegas.len() - 1],
         headings: headings.len(),
         depth: "infinite".into(),
-        haskind_difference: haskind_difference(&excitation, &haskind, extent(&wetted)),
+        haskind_difference: (result.haskind_difference(extent(hull)) * 1e6).round() / 1e6,
     };
     set_dynamics(&mut loaded, table)?;
     write_run(&args, &loaded, &excitation, &haskind, run)
@@ -237,7 +200,7 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
 /// one assumed from its hydrostatics (mass ρ∇, CG at the centre of
 /// buoyancy, radii by the offshore estimate), said.
 fn source_vessel(args: &BemArgs) -> anyhow::Result<LoadedVessel> {
-    if is_vessel_file(&args.input) {
+    if super::loading::is_vessel_file(&args.input) {
         for (given, name) in [
             (args.mass.is_some(), "--mass"),
             (args.cg.is_some(), "--cg"),
@@ -260,68 +223,22 @@ fn source_vessel(args: &BemArgs) -> anyhow::Result<LoadedVessel> {
         }
         return Ok(loaded);
     }
-    let mesh = hydro::input::mesh_file::read_mesh(&args.input)?;
-    let name = args.input.display().to_string();
-    let h = hydro::physics::mesh::closed_hydrostatics(&mesh, &Default::default())
-        .with_context(|| name.clone())?;
-    anyhow::ensure!(
-        h.volume > 0.0,
-        "{name}: the mesh displaces no water at its position (z up, the waterline at z = 0): expected a hull with its keel below z = 0"
-    );
-    let (rho, g) = (args.rho.unwrap_or(1025.0), args.g.unwrap_or(9.81));
-    let length = h.waterline_length.max(h.draft);
-    let beam = h.waterline_breadth.max(h.draft);
-    let mass = args.mass.unwrap_or(rho * h.volume);
-    let cb = h.centre_of_buoyancy;
-    let cg = args.cg.unwrap_or(cb);
-    let r = args
-        .radii
-        .unwrap_or([0.35 * beam, 0.25 * length, 0.25 * length]);
-    let mut assumed = vec![];
-    if args.mass.is_none() {
-        assumed.push(format!("mass ρ∇ = {:.6e} kg (floating freely)", mass));
-    }
-    if args.cg.is_none() {
-        assumed.push(format!(
-            "CG at the centre of buoyancy ({:.4}, {:.4}, {:.4}) m (--cg)",
-            cg.x, cg.y, cg.z
-        ));
-    }
-    if args.radii.is_none() {
-        assumed.push(format!(
-            "radii of gyration {:.3}, {:.3}, {:.3} m (0.35 B, 0.25 L, 0.25 L; --radii)",
-            r[0], r[1], r[2]
-        ));
-    }
-    if !assumed.is_empty() {
+    let given = GivenBody {
+        mass: args.mass,
+        centre_of_gravity: args.cg,
+        radii: args.radii,
+        rho: args.rho.unwrap_or(1025.0),
+        g: args.g.unwrap_or(9.81),
+    };
+    let vessel = bare_mesh_vessel(&args.input, &given)?;
+    if !vessel.assumed.is_empty() {
         note_line(&format!(
-            "{name}: a bare mesh: assumed {}",
-            assumed.join("; ")
+            "{}: a bare mesh: assumed {}",
+            args.input.display(),
+            vessel.assumed.join("; ")
         ));
     }
-    let file_name = args
-        .input
-        .file_name()
-        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-    let quote = |s: &str| serde_json::to_string(s).expect("a string serialises");
-    let text = format!(
-        "name = {}\nkind = \"{}\"\n\n[environment]\nrho = {rho:?}\ng = {g:?}\n\n[particulars]\nlpp = {length:?}\nbeam = {beam:?}\ndraft = {:?}\nmass = {mass:?}\n\n[gravity]\nx = {:?}\ny = {:?}\nz = {:?}\n\n[inertia]\nr44 = {:?}\nr55 = {:?}\nr66 = {:?}\n\n[hull]\nmesh = {}\n",
-        quote(&file_name),
-        if h.waterplane.area > 0.0 {
-            "surface"
-        } else {
-            "underwater"
-        },
-        h.draft,
-        cg.x,
-        cg.y,
-        cg.z,
-        r[0],
-        r[1],
-        r[2],
-        quote(&file_name),
-    );
-    load_document(&args.input, &text)
+    load_document(&args.input, &vessel.text)
 }
 
 /// Notes on what the wetted surface took from the mesh.
@@ -339,86 +256,33 @@ fn report_wetted(name: &str, wetted: &WettedHull) {
     }
 }
 
-/// The largest extent of the wetted surface (m).
-fn extent(wetted: &WettedHull) -> f64 {
-    let (lo, hi) = wetted.panels.iter().flat_map(|p| p.vertices.iter()).fold(
-        (Vector3::repeat(f64::MAX), Vector3::repeat(f64::MIN)),
-        |(lo, hi), v| (lo.inf(v), hi.sup(v)),
-    );
-    (hi - lo).max()
-}
-
-/// The mean diameter of the hull's panels (m).
-fn mean_diameter(wetted: &WettedHull) -> f64 {
-    wetted.panels.iter().map(|p| p.diameter).sum::<f64>() / wetted.panels.len() as f64
-}
-
-/// The run's frequencies: given, or the default range; a warning for each
-/// wave shorter than five mean panel diameters.
-fn frequencies(args: &BemArgs, wetted: &WettedHull) -> anyhow::Result<Vec<f64>> {
-    let g = args.g.unwrap_or(9.81);
-    let panel = mean_diameter(wetted);
-    let k_resolved = 2.0 * PI / (PANELS_A_WAVELENGTH * panel);
-    let given = args.omegas.as_ref().or(args.periods.as_ref());
-    let omegas = match given {
+/// The run's frequencies: given, or the default range (said); a warning
+/// naming those whose wave the mesh does not resolve.
+fn frequencies(args: &BemArgs, hull: &[Panel], g: f64) -> Vec<f64> {
+    let omegas = match args.omegas.as_ref().or(args.periods.as_ref()) {
         Some(Range(w)) => w.clone(),
         None => {
-            let length = extent(wetted);
-            let (k0, k1) = (0.05 / length, (20.0 / length).min(k_resolved));
-            let (w0, w1) = ((g * k0).sqrt(), (g * k1.max(k0 * 4.0)).sqrt());
-            let omegas: Vec<f64> = (0..DEFAULT_FREQUENCIES)
-                .map(|i| w0 + (w1 - w0) * i as f64 / (DEFAULT_FREQUENCIES - 1) as f64)
-                .collect();
+            let w = default_frequencies(hull, g);
+            let (first, last) = (w[0], w[w.len() - 1]);
+            let length = extent(hull);
             note_line(&format!(
-                "{DEFAULT_FREQUENCIES} frequencies from {w0:.4} to {w1:.4} rad/s (kL from 0.05 to {:.2}, L = {length:.3} m; --omegas)",
-                w1 * w1 / g * length
+                "{} frequencies from {first:.4} to {last:.4} rad/s (kL from 0.05 to {:.2}, L = {length:.3} m; --omegas)",
+                w.len(),
+                last * last / g * length
             ));
-            omegas
+            w
         }
     };
-    let unresolved: Vec<String> = omegas
-        .iter()
-        .filter(|w| *w * *w / g > k_resolved)
-        .map(|w| format!("{w}"))
-        .collect();
+    let unresolved = unresolved_frequencies(hull, &omegas, g);
     if !unresolved.is_empty() {
+        let list: Vec<String> = unresolved.iter().map(|w| w.to_string()).collect();
         warn(&format!(
-            "ω = {} rad/s: the wave is shorter than {PANELS_A_WAVELENGTH} mean panel diameters ({panel:.3} m): not resolved by the mesh; refine it for these frequencies",
-            unresolved.join(", ")
+            "ω = {} rad/s: the wave is shorter than {PANELS_A_WAVELENGTH} mean panel diameters ({:.3} m): not resolved by the mesh; refine it for these frequencies",
+            list.join(", "),
+            mean_diameter(hull)
         ));
     }
-    Ok(omegas)
-}
-
-/// `--depth`: deep water, or a depth deep enough at every frequency (kh ≥
-/// 4, where tanh(kh) is 1 within 7e-4); refused shallower than the hull.
-fn check_depth(depth: f64, omegas: &[f64], wetted: &WettedHull, g: f64) -> anyhow::Result<()> {
-    if depth.is_infinite() {
-        return Ok(());
-    }
-    let draught = wetted
-        .panels
-        .iter()
-        .flat_map(|p| p.vertices.iter())
-        .map(|v| v.z)
-        .fold(0.0, f64::max);
-    anyhow::ensure!(
-        depth > draught,
-        "--depth {depth}: expected a depth below the hull's deepest point, {draught:.3} m"
-    );
-    let k = omegas[0] * omegas[0] / g;
-    anyhow::ensure!(
-        k * depth >= 4.0,
-        "--depth {depth}: at ω = {} rad/s kh = {:.2}, and finite depth is not solved yet: give frequencies with kh ≥ 4 (ω ≥ {:.4} rad/s), or --depth inf",
-        omegas[0],
-        k * depth,
-        (4.0 * g / depth).sqrt()
-    );
-    note_line(&format!(
-        "--depth {depth}: kh ≥ {:.2} at every frequency: solved as deep water (tanh kh = 1 within 7e-4)",
-        k * depth
-    ));
-    Ok(())
+    omegas
 }
 
 /// Refuses a run whose matrices do not fit the memory allowed.
@@ -473,63 +337,6 @@ fn solve_with_progress(request: &RunRequest) -> anyhow::Result<RunResult> {
     Ok(result?)
 }
 
-/// The run as a frequency table (ω = 0 first, A(∞) beside it) and the two
-/// excitations, headings as given.
-fn coefficients(
-    result: &RunResult,
-    headings: &[f64],
-) -> anyhow::Result<(FrequencyTable, Excitation, Excitation)> {
-    let mut omega = vec![0.0];
-    omega.extend(&result.omega);
-    let mut added_mass = vec![result.zero_frequency];
-    added_mass.extend(&result.added_mass);
-    let mut damping = vec![Matrix6::zeros()];
-    damping.extend(&result.damping);
-    let table = FrequencyTable {
-        omega,
-        added_mass,
-        damping,
-        infinite_frequency: Some(result.infinite_frequency),
-    };
-    let excitation = Excitation::new(
-        result.omega.clone(),
-        headings.to_vec(),
-        result.excitation.clone(),
-    )?;
-    let haskind = Excitation::new(
-        result.omega.clone(),
-        headings.to_vec(),
-        result.haskind.clone(),
-    )?;
-    Ok((table, excitation, haskind))
-}
-
-/// The largest |X_diffraction − X_Haskind| over the largest excitation of
-/// its kind: a force against the largest force, a moment against the
-/// largest moment or the largest force times `length` (a body's moments
-/// are that large; a sphere's about its centre are round-off).
-fn haskind_difference(a: &Excitation, b: &Excitation, length: f64) -> f64 {
-    let largest = |dofs: std::ops::Range<usize>| -> f64 {
-        a.force
-            .iter()
-            .flatten()
-            .flat_map(|x| dofs.clone().map(move |d| x[d].norm()))
-            .fold(0.0, f64::max)
-    };
-    let force = largest(0..3);
-    let moment = largest(3..6).max(force * length);
-    let mut worst: f64 = 0.0;
-    for (xa, xb) in a.force.iter().flatten().zip(b.force.iter().flatten()) {
-        for dof in 0..6 {
-            let scale = if dof < 3 { force } else { moment };
-            if scale > 0.0 {
-                worst = worst.max((xa[dof] - xb[dof]).norm() / scale);
-            }
-        }
-    }
-    (worst * 1e6).round() / 1e6
-}
-
 /// The vessel's dynamics with the run's A(ω), B(ω): its mass matrix and
 /// external matrices kept, or estimated.
 fn set_dynamics(loaded: &mut LoadedVessel, table: FrequencyTable) -> anyhow::Result<()> {
@@ -569,7 +376,7 @@ fn write_run(
     let prefix = output_prefix(&args.out, &args.input)?;
     let earlier = earlier_export(&prefix);
     let left_by_earlier = left_by(&prefix, earlier.as_deref());
-    let (carried, tank_meshes) = if is_vessel_file(&args.input) {
+    let (carried, tank_meshes) = if super::loading::is_vessel_file(&args.input) {
         carried_sections(&loaded.path)?.unwrap_or_default()
     } else {
         (toml::Table::new(), Vec::new())

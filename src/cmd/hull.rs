@@ -79,14 +79,6 @@ pub struct HullArgs {
     pub output: OutputArgs,
 }
 
-fn is_vessel_file(path: &std::path::Path) -> bool {
-    path == std::path::Path::new("-")
-        || path
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("json"))
-}
-
 /// The options a vessel file gives (its mesh, rule, ρ, g, mass, CG and
 /// baseline), each unless given on the command line.
 fn with_vessel_file(mut args: HullArgs) -> anyhow::Result<HullArgs> {
@@ -138,7 +130,7 @@ fn check_combinations(args: &HullArgs) -> anyhow::Result<()> {
 }
 
 pub fn run(mut args: HullArgs) -> anyhow::Result<Outcome> {
-    if is_vessel_file(&args.mesh) {
+    if super::loading::is_vessel_file(&args.mesh) {
         args = with_vessel_file(args)?;
     }
     check_combinations(&args)?;

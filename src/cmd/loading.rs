@@ -10,6 +10,16 @@ use hydro::input::file_access::{self, SizeLimit};
 use hydro::input::vessel_file::{LoadedVessel, load_vessel, load_vessel_text};
 use std::path::{Path, PathBuf};
 
+/// Whether a command's file argument is a vessel file (`.toml`, `.json`,
+/// or `-` for standard input) rather than a mesh.
+pub(super) fn is_vessel_file(path: &Path) -> bool {
+    path == Path::new("-")
+        || path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("toml") || e.eq_ignore_ascii_case("json"))
+}
+
 /// A document argument read here rather than by the library's readers: `-`
 /// is standard input (its text, named `<stdin>.toml` or `<stdin>.json` by
 /// `--input-format` or its content; files it names are found from the

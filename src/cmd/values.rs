@@ -698,6 +698,37 @@ pub fn range(
     move |text| range_of(text, bound, |p| p.parse::<f64>().ok()).map(Range)
 }
 
+/// START:STEP:END or a list V1,V2,… (in `unit`), at most `bound.most`
+/// values, each finite.
+fn range_or_list(
+    text: &str,
+    bound: hydro::physics::WorkBound,
+    unit: &str,
+) -> Result<Vec<f64>, String> {
+    if text.contains(':') {
+        return Ok(range(bound)(text)?.0);
+    }
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|w| w.trim().parse::<f64>().ok().filter(|w| w.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(|| {
+            format!(
+                "expected START:STEP:END or V1,V2,… in {unit}, got '{}'",
+                super::cut(text)
+            )
+        })?;
+    if values.len() > bound.most {
+        return Err(format!(
+            "{} values (each {}) would not end in seconds: at most {}",
+            values.len(),
+            bound.each,
+            bound.most
+        ));
+    }
+    Ok(values)
+}
+
 /// A clap value parser of wave frequencies (rad/s): START:STEP:END or a
 /// list W1,W2,…, at most `bound.most` of them, each above 0 and at most
 /// 10⁴ rad/s, increasing.
@@ -705,29 +736,7 @@ pub fn frequencies(
     bound: hydro::physics::WorkBound,
 ) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
     move |text| {
-        let values = if text.contains(':') {
-            range(bound)(text)?.0
-        } else {
-            let values: Vec<f64> = text
-                .split(',')
-                .map(|w| w.trim().parse::<f64>().ok().filter(|w| w.is_finite()))
-                .collect::<Option<_>>()
-                .ok_or_else(|| {
-                    format!(
-                        "expected START:STEP:END or W1,W2,… in rad/s, got '{}'",
-                        super::cut(text)
-                    )
-                })?;
-            if values.len() > bound.most {
-                return Err(format!(
-                    "{} values (each {}) would not end in seconds: at most {}",
-                    values.len(),
-                    bound.each,
-                    bound.most
-                ));
-            }
-            values
-        };
+        let values = range_or_list(text, bound, "rad/s")?;
         if let Some(w) = values.iter().find(|w| !(**w > 0.0 && **w <= 1e4)) {
             return Err(format!(
                 "every frequency must be above 0 and at most 1e4 rad/s, got ω = {w}"
@@ -740,6 +749,29 @@ pub fn frequencies(
             ));
         }
         Ok(Range(values))
+    }
+}
+
+/// A clap value parser of wave periods (s), START:STEP:END or T1,T2,…,
+/// each from 1e-3 to 1e4 s and distinct, at most `bound.most`: as their
+/// frequencies ω = 2π/T (rad/s), increasing.
+pub fn periods_as_frequencies(
+    bound: hydro::physics::WorkBound,
+) -> impl Fn(&str) -> Result<Range, String> + Clone + Send + Sync + 'static {
+    move |text| {
+        let values = range_or_list(text, bound, "seconds")?;
+        if let Some(t) = values.iter().find(|t| !(**t >= 1e-3 && **t <= 1e4)) {
+            return Err(format!("every period must be from 1e-3 to 1e4 s, got {t}"));
+        }
+        let mut omegas: Vec<f64> = values
+            .iter()
+            .map(|t| 2.0 * std::f64::consts::PI / t)
+            .collect();
+        omegas.sort_by(f64::total_cmp);
+        if omegas.windows(2).any(|w| w[1] <= w[0]) {
+            return Err("expected distinct periods".into());
+        }
+        Ok(Range(omegas))
     }
 }
 

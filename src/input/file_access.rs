@@ -264,7 +264,7 @@ pub fn open_regular(path: &Path, limit: SizeLimit) -> Result<(std::fs::File, u64
     let not_regular = || {
         InputError::new(
             path,
-            "not a regular file (a pipe or a device): this format is read at random offsets; save it to a file first",
+            "not a regular file (a pipe or a device): a mesh is read from a file; save it to one first",
         )
     };
     if std::fs::metadata(path).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
@@ -278,6 +278,14 @@ pub fn open_regular(path: &Path, limit: SizeLimit) -> Result<(std::fs::File, u64
         return Err(too_large(path, limit, &format!("{length} bytes")));
     }
     Ok((opened.file, length))
+}
+
+/// Reads a whole regular file of at most the kind's size (a pipe or a
+/// device refused as [`open_regular`] refuses it: a device such as
+/// /dev/zero would give the kind's whole bound before it ended).
+pub fn read_regular(path: &Path, limit: SizeLimit) -> Result<Vec<u8>, InputError> {
+    let (file, length) = open_regular(path, limit)?;
+    read_opened(path, file, Some(length), limit)
 }
 
 /// Reads a whole file (or a stream, a pipe, a device) of at most the kind's

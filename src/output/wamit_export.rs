@@ -106,16 +106,13 @@ pub struct ExportPlan {
 pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
     let loaded = source.loaded;
     let v = &loaded.vessel;
-    let env = v.environment;
     let stem = prefix
         .file_name()
         .map_or_else(String::new, |s| s.to_string_lossy().into_owned());
     let stem = stem.as_str();
     let with = |ext: &str| PathBuf::from(format!("{}.{ext}", prefix.display()));
     let mut notes = vec![];
-    let dynamics = loaded.dynamics.as_ref();
-    let zero = Matrix6::zeros();
-    let (table, constant) = match dynamics.map(|d| &d.added_mass) {
+    let (table, constant) = match loaded.dynamics.as_ref().map(|d| &d.added_mass) {
         Some(AddedMass::Table(t)) => (Some(t), None),
         Some(AddedMass::Constant { added_mass, .. }) => {
             notes.push(
@@ -125,51 +122,7 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
         }
         None => (None, None),
     };
-    let text = |path: PathBuf, text: String, contents| ExportedFile {
-        path,
-        bytes: text.into_bytes(),
-        contents,
-    };
-    let mut files = vec![
-        text(
-            with("hst"),
-            hst_text(source.restoring, env.rho, env.g),
-            "restoring matrix G about CO, C/(ρ g L^k)",
-        ),
-        text(
-            with("frc"),
-            frc_text(
-                &v.name,
-                env.rho,
-                &v.centre_of_gravity,
-                source.mass_matrix,
-                dynamics.map_or(&zero, |d| &d.external_damping),
-                dynamics.map_or(&zero, |d| &d.external_stiffness),
-            ),
-            "alternative 2: ρ, CG, mass, external damping and stiffness",
-        ),
-    ];
-    if let Some(t) = table {
-        files.push(text(
-            with("1"),
-            added_mass_text(t, env.rho),
-            "added mass and damping A/ρ, B/(ρω) at each period",
-        ));
-    }
-    if let Some(x) = source.excitation {
-        files.push(text(
-            with("3"),
-            excitation_text(x, env.rho, env.g),
-            "wave excitation X/(ρ g A) at each period and heading (diffraction)",
-        ));
-    }
-    if let Some(x) = source.haskind {
-        files.push(text(
-            with("2"),
-            excitation_text(x, env.rho, env.g),
-            "wave excitation X/(ρ g A) at each period and heading (Haskind's relation)",
-        ));
-    }
+    let mut files = data_files(source, table, &with);
     // The hull mesh is copied beside the files (a WAMIT run keeps its
     // geometry in a .gdf too) so that the companion file reads the same
     // waterplane, CB and restoring in time.
@@ -219,11 +172,11 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
     );
     let (carried, tank_copies) = with_tank_copies(source, &with);
     companion += &exported_sections(&exported, constant, &carried);
-    files.push(text(
-        with("toml"),
-        companion,
-        "vessel file reading the files above",
-    ));
+    files.push(ExportedFile {
+        path: with("toml"),
+        bytes: companion.into_bytes(),
+        contents: "vessel file reading the files above",
+    });
     if let (Some(path), Some((bytes, _))) = (mesh_copy, source.mesh) {
         files.push(ExportedFile {
             path,
@@ -233,6 +186,66 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
     }
     files.extend(tank_copies);
     ExportPlan { files, notes }
+}
+
+/// The files of WAMIT's own formats: `.hst`, `.frc`, and those the
+/// vessel's data hold (`.1` from a frequency table, `.3` and `.2` from the
+/// two excitations).
+fn data_files(
+    source: &ExportSource,
+    table: Option<&crate::physics::motion::added_mass::FrequencyTable>,
+    with: &dyn Fn(&str) -> PathBuf,
+) -> Vec<ExportedFile> {
+    let v = &source.loaded.vessel;
+    let env = v.environment;
+    let dynamics = source.loaded.dynamics.as_ref();
+    let zero = Matrix6::zeros();
+    let text = |path: PathBuf, text: String, contents| ExportedFile {
+        path,
+        bytes: text.into_bytes(),
+        contents,
+    };
+    let mut files = vec![
+        text(
+            with("hst"),
+            hst_text(source.restoring, env.rho, env.g),
+            "restoring matrix G about CO, C/(ρ g L^k)",
+        ),
+        text(
+            with("frc"),
+            frc_text(
+                &v.name,
+                env.rho,
+                &v.centre_of_gravity,
+                source.mass_matrix,
+                dynamics.map_or(&zero, |d| &d.external_damping),
+                dynamics.map_or(&zero, |d| &d.external_stiffness),
+            ),
+            "alternative 2: ρ, CG, mass, external damping and stiffness",
+        ),
+    ];
+    if let Some(t) = table {
+        files.push(text(
+            with("1"),
+            added_mass_text(t, env.rho),
+            "added mass and damping A/ρ, B/(ρω) at each period",
+        ));
+    }
+    if let Some(x) = source.excitation {
+        files.push(text(
+            with("3"),
+            excitation_text(x, env.rho, env.g),
+            "wave excitation X/(ρ g A) at each period and heading (diffraction)",
+        ));
+    }
+    if let Some(x) = source.haskind {
+        files.push(text(
+            with("2"),
+            excitation_text(x, env.rho, env.g),
+            "wave excitation X/(ρ g A) at each period and heading (Haskind's relation)",
+        ));
+    }
+    files
 }
 
 /// The carried sections with each mesh tank's file renamed to its copy

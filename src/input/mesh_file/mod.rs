@@ -180,7 +180,7 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, InputError> {
         Some("stl") => parse_stl(path, &read_bytes(path, SizeLimit::Mesh)?),
         Some("dat") => parse_nemoh_dat(
             path,
-            &super::file_access::read_bytes(path, SizeLimit::Mesh)?,
+            &super::file_access::read_regular(path, SizeLimit::Mesh)?,
         ),
         other => Err(InputError::new(
             path,

@@ -34,6 +34,14 @@ fn words(line: &str) -> Vec<&str> {
     line.split_whitespace().collect()
 }
 
+/// A node's ID → its place in the list of points.
+type NodeIds = HashMap<usize, usize>;
+
+/// Whole numbers as NEMOH writes its IDs.
+fn whole(t: &str) -> Option<usize> {
+    t.parse::<usize>().ok()
+}
+
 /// The mesh of a NEMOH `.dat` file's bytes: see the module's text.
 pub fn parse_nemoh_dat(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
     let text =
@@ -43,33 +51,52 @@ pub fn parse_nemoh_dat(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
         .enumerate()
         .map(|(k, l)| (k + 1, l.trim()))
         .filter(|(_, l)| !l.is_empty());
+    let mirrors = read_header(path, &mut lines)?;
+    let (ids, nodes) = read_nodes(path, &mut lines)?;
+    let panels = read_panels(path, lines, &ids)?;
+    super::ensure_room(path, (4 * panels.len()) << mirrors.len())?;
+    let size = nodes
+        .iter()
+        .flat_map(|p| p.iter())
+        .fold(0.0f64, |m, c| m.max(c.abs()));
+    let point = |k: usize, v: usize| nodes[panels[k][v]];
+    weld(path, panels.len(), 4, &point, size, &mirrors)
+}
+
+/// `2 ISYM`: the mirror planes it asks for (y = 0 when ISYM = 1).
+fn read_header<'a>(
+    path: &Path,
+    lines: &mut impl Iterator<Item = (usize, &'a str)>,
+) -> Result<Vec<usize>, InputError> {
     let (at, header) = lines
         .next()
         .ok_or_else(|| InputError::new(path, "empty file: expected the header `2 ISYM`"))?;
-    let mirrors = match words(header)[..] {
-        ["2", "0", ..] => Vec::new(),
-        ["2", "1", ..] => vec![1usize],
-        _ => {
-            return Err(InputError::new(
-                path,
-                format!(
-                    "expected NEMOH's header `2 ISYM` (ISYM 0 or 1), got '{}'",
-                    shown(header)
-                ),
-            )
-            .at_line(at));
-        }
-    };
-    let whole = |t: &str| t.parse::<usize>().ok();
-    let mut ids: HashMap<usize, usize> = HashMap::new();
+    match words(header)[..] {
+        ["2", "0", ..] => Ok(Vec::new()),
+        ["2", "1", ..] => Ok(vec![1usize]),
+        _ => Err(InputError::new(
+            path,
+            format!(
+                "expected NEMOH's header `2 ISYM` (ISYM 0 or 1), got '{}'",
+                shown(header)
+            ),
+        )
+        .at_line(at)),
+    }
+}
+
+/// The nodes up to the line whose ID is 0: each ID's place, and the points.
+fn read_nodes<'a>(
+    path: &Path,
+    lines: &mut impl Iterator<Item = (usize, &'a str)>,
+) -> Result<(NodeIds, Vec<[f64; 3]>), InputError> {
+    let mut ids = NodeIds::new();
     let mut nodes: Vec<[f64; 3]> = Vec::new();
-    let mut closed = false;
-    for (at, line) in lines.by_ref() {
+    for (at, line) in lines {
         let w = words(line);
         let id = w.first().and_then(|t| whole(t));
         if id == Some(0) {
-            closed = true;
-            break;
+            return Ok((ids, nodes));
         }
         let point: Option<Vec<f64>> = w
             .get(1..4)
@@ -90,28 +117,30 @@ pub fn parse_nemoh_dat(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
         }
         nodes.push([p[0], p[1], p[2]]);
     }
-    if !closed {
-        return Err(InputError::new(
-            path,
-            "file ends in its nodes: expected `0 0. 0. 0.` and then the panels",
-        ));
-    }
+    Err(InputError::new(
+        path,
+        "file ends in its nodes: expected `0 0. 0. 0.` and then the panels",
+    ))
+}
+
+/// The panels up to `0 0 0 0` or the end, as the nodes' places.
+fn read_panels<'a>(
+    path: &Path,
+    lines: impl Iterator<Item = (usize, &'a str)>,
+    ids: &NodeIds,
+) -> Result<Vec<[usize; 4]>, InputError> {
     let mut panels: Vec<[usize; 4]> = Vec::new();
     for (at, line) in lines {
-        let w = words(line);
-        let corners: Option<Vec<usize>> = w.iter().map(|t| whole(t)).collect();
-        let corners = match corners {
-            Some(c) if c.len() == 4 => c,
-            _ => {
-                return Err(InputError::new(
-                    path,
-                    format!(
-                        "expected a panel `N1 N2 N3 N4` of four node IDs, got '{}'",
-                        shown(line)
-                    ),
-                )
-                .at_line(at));
-            }
+        let corners: Option<Vec<usize>> = words(line).iter().map(|t| whole(t)).collect();
+        let Some(corners) = corners.filter(|c| c.len() == 4) else {
+            return Err(InputError::new(
+                path,
+                format!(
+                    "expected a panel `N1 N2 N3 N4` of four node IDs, got '{}'",
+                    shown(line)
+                ),
+            )
+            .at_line(at));
         };
         if corners.iter().all(|&c| c == 0) {
             break;
@@ -131,13 +160,7 @@ pub fn parse_nemoh_dat(path: &Path, bytes: &[u8]) -> Result<Mesh, InputError> {
             "no panels: expected `N1 N2 N3 N4` lines after the nodes",
         ));
     }
-    super::ensure_room(path, (4 * panels.len()) << mirrors.len())?;
-    let size = nodes
-        .iter()
-        .flat_map(|p| p.iter())
-        .fold(0.0f64, |m, c| m.max(c.abs()));
-    let point = |k: usize, v: usize| nodes[panels[k][v]];
-    weld(path, panels.len(), 4, &point, size, &mirrors)
+    Ok(panels)
 }
 
 #[cfg(test)]

@@ -32,6 +32,7 @@
 //! assert!(e.to_string().contains("gravity.kg"), "{e}");
 //! ```
 
+mod bare_mesh;
 mod carried;
 pub mod compartments;
 mod conditions;
@@ -46,6 +47,7 @@ mod sections;
 pub mod strength;
 mod tank_geometry;
 
+pub use bare_mesh::{BareMeshVessel, GivenBody, bare_mesh_vessel};
 pub use carried::carried_sections;
 pub use hull_source::{HullSource, hull_source};
 pub use loaded::{HullMesh, LoadedCondition, LoadedVessel};

@@ -6,20 +6,25 @@
 //! radiation and diffraction problems at a frequency ([`frequency`]), with
 //! the irregular frequencies removed by an interior lid ([`lid`]); the added
 //! mass in the two limits of frequency, where the free surface acts as a
-//! mirror ([`limits`]); meshes of shapes with known answers ([`shapes`]).
+//! mirror ([`limits`]); meshes of shapes with known answers ([`shapes`]);
+//! the wetted panels of a hull mesh ([`wetted`]); what a run will solve and
+//! cost ([`plan`]) and the run over every frequency ([`run`]).
 //!
 //! Frames as the rest of the physics: BODY axes x forward, y starboard, z
 //! down, the calm water at z = 0 and the fluid at z > 0; panel normals point
 //! out of the body, into the fluid.
 //!
 //! May use: `physics::mesh` (panels from a mesh), `physics::linalg`,
-//! `physics::waves` (its complex types), nalgebra, faer, rayon, libm.
+//! `physics::waves` (its complex types and excitation),
+//! `physics::motion::added_mass` (the frequency table a run fills),
+//! nalgebra, faer, rayon, libm.
 
 pub mod deep_water;
 pub mod frequency;
 pub mod influence;
 pub mod lid;
 pub mod limits;
+pub mod plan;
 pub mod quadrature;
 pub mod rankine;
 pub mod run;

@@ -4,28 +4,27 @@
 //! the finite frequencies ([`super::influence`]) and once for each limit
 //! ([`super::limits`]); each frequency is one [`solve_frequency`].
 //!
-//! What a run costs is known before it starts ([`run_memory`]): the
-//! Rankine part's three real N × N matrices, and per frequency the complex
-//! system, the potential's matrix and the LU's copy.
+//! What a run costs and which panels it solves are decided before it
+//! starts ([`super::plan`]).
 
 use super::frequency::{WaveProblem, solve_frequency};
 use super::influence::{Image, RankinePart};
-use super::lid::waterplane_lid;
 use super::limits::{FreeSurface, limit_added_mass};
 use super::rankine::Panel;
 use crate::physics::PhysicsError;
-use crate::physics::waves::ComplexVector6;
+use crate::physics::motion::added_mass::FrequencyTable;
+use crate::physics::waves::{ComplexVector6, Excitation};
 use nalgebra::{Matrix6, Vector3};
 
 /// What a run solves.
 #[derive(Debug, Clone)]
 pub struct RunRequest<'a> {
-    /// The hull's wetted panels, normals out of the body (BODY axes).
-    pub hull: &'a [Panel],
-    /// An interior lid on the waterplane against the irregular
-    /// frequencies ([`super::lid`]); no lid is made for a body with no
-    /// waterplane.
-    pub lid: bool,
+    /// The hull's wetted panels (normals out of the body, BODY axes),
+    /// then an interior lid's against the irregular frequencies, if any
+    /// ([`super::plan::run_panels`]).
+    pub panels: &'a [Panel],
+    /// How many of `panels` are the hull's.
+    pub hull_panels: usize,
     /// The point moments and rotations are about (BODY axes, m).
     pub reference: Vector3<f64>,
     pub rho: f64,
@@ -55,38 +54,6 @@ pub struct RunResult {
     pub haskind: Vec<Vec<ComplexVector6>>,
 }
 
-/// Bytes of the N × N matrices a run of `panels` panels (hull and lid)
-/// holds at once: three real for the Rankine part, three complex a
-/// frequency (the system, the potential's matrix, the LU's copy).
-pub fn run_memory(panels: usize) -> f64 {
-    let n2 = (panels as f64) * (panels as f64);
-    n2 * (3.0 * 8.0 + 3.0 * 16.0)
-}
-
-/// Seconds a run of `panels` (hull and lid) at `frequencies` frequencies
-/// takes on `threads` threads, from the costs measured on this project's
-/// 2-core machine (docs/bem.md): 0.05 µs a pair for the wave part at a
-/// centroid, 3.5 µs a pair integrated near the image, the complex LU's
-/// N³, and once the Rankine part and the two limits' real LUs.
-pub fn run_seconds(panels: &[Panel], frequencies: usize, threads: usize) -> f64 {
-    let n = panels.len() as f64;
-    let near = super::frequency::near_image_pairs(panels) as f64;
-    let share = 2.0 / threads.max(1) as f64;
-    let per_frequency = 4.6e-8 * n * n + 3.5e-6 * near + 6.0e-11 * n * n * n;
-    let once = 1.5e-7 * n * n + 4.0e-11 * n * n * n;
-    (per_frequency * frequencies as f64 + once) * share
-}
-
-/// The lid for a hull's wetted panels: square cells the size of its mean
-/// panel (none when the hull does not reach the surface).
-pub fn lid_for(hull: &[Panel]) -> Vec<Panel> {
-    if hull.is_empty() {
-        return Vec::new();
-    }
-    let mean = hull.iter().map(|p| p.diameter).sum::<f64>() / hull.len() as f64;
-    waterplane_lid(hull, mean)
-}
-
 /// A, B and X at every frequency of the request and A in both limits;
 /// `progress(k)` is called after the k-th of the finite frequencies (and
 /// with 0 when the limits are done), from the calling thread.
@@ -94,19 +61,16 @@ pub fn solve_run(
     request: &RunRequest,
     progress: &mut dyn FnMut(usize),
 ) -> Result<RunResult, PhysicsError> {
-    let hull = request.hull;
+    let panels = request.panels;
+    let hull = &panels[..request.hull_panels.min(panels.len())];
     let (rho, reference) = (request.rho, &request.reference);
     let zero_frequency = limit_added_mass(hull, FreeSurface::RigidWall, reference, rho)?;
     let infinite_frequency = limit_added_mass(hull, FreeSurface::ZeroPotential, reference, rho)?;
     progress(0);
-    let mut panels = hull.to_vec();
-    if request.lid {
-        panels.extend(lid_for(hull));
-    }
     let lid_panels = panels.len() - hull.len();
-    let rankine = RankinePart::new(&panels, Image::Same);
+    let rankine = RankinePart::new(panels, Image::Same);
     let problem = WaveProblem {
-        panels: &panels,
+        panels,
         hull_panels: hull.len(),
         reference: *reference,
         rho,
@@ -136,4 +100,57 @@ pub fn solve_run(
         progress(k + 1);
     }
     Ok(result)
+}
+
+impl RunResult {
+    /// A(ω), B(ω) as a frequency table: ω = 0 first (the rigid-wall limit,
+    /// no damping), then the frequencies solved, A(∞) beside them.
+    pub fn frequency_table(&self) -> FrequencyTable {
+        let mut omega = vec![0.0];
+        omega.extend(&self.omega);
+        let mut added_mass = vec![self.zero_frequency];
+        added_mass.extend(&self.added_mass);
+        let mut damping = vec![Matrix6::zeros()];
+        damping.extend(&self.damping);
+        FrequencyTable {
+            omega,
+            added_mass,
+            damping,
+            infinite_frequency: Some(self.infinite_frequency),
+        }
+    }
+
+    /// X(ω, β) by diffraction and by Haskind's relation, at `headings`
+    /// (rad, increasing in [0, 2π), those the run solved, in its order).
+    pub fn excitations(&self, headings: &[f64]) -> Result<(Excitation, Excitation), PhysicsError> {
+        let of = |force: &[Vec<ComplexVector6>]| {
+            Excitation::new(self.omega.clone(), headings.to_vec(), force.to_vec())
+        };
+        Ok((of(&self.excitation)?, of(&self.haskind)?))
+    }
+
+    /// The largest |X_diffraction − X_Haskind| over the largest excitation
+    /// of its kind: a force against the largest force, a moment against
+    /// the largest moment or the largest force times `length` (a body's
+    /// moments are that large; a sphere's about its centre are round-off).
+    pub fn haskind_difference(&self, length: f64) -> f64 {
+        let all = || self.excitation.iter().flatten();
+        let largest = |dofs: std::ops::Range<usize>| -> f64 {
+            all()
+                .flat_map(|x| dofs.clone().map(move |d| x[d].norm()))
+                .fold(0.0, f64::max)
+        };
+        let force = largest(0..3);
+        let moment = largest(3..6).max(force * length);
+        let mut worst: f64 = 0.0;
+        for (a, b) in all().zip(self.haskind.iter().flatten()) {
+            for dof in 0..6 {
+                let scale = if dof < 3 { force } else { moment };
+                if scale > 0.0 {
+                    worst = worst.max((a[dof] - b[dof]).norm() / scale);
+                }
+            }
+        }
+        worst
+    }
 }

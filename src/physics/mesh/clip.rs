@@ -50,16 +50,21 @@ impl HalfSpace {
     }
 }
 
-/// The faces of `mesh` as polygons of vertex indices, a non-planar one as
-/// the triangles of the fan from its first vertex.
-fn planar_faces(mesh: &Mesh) -> Vec<Vec<usize>> {
+/// The faces of `mesh` as polygons of vertex indices, a non-planar one
+/// that the plane cuts (vertices on both sides, `side` as `clip_closed`
+/// has it) as the triangles of the fan from its first vertex: an uncut
+/// face is kept whole, as it was (the hydrostatics integrate a non-planar
+/// face as that fan either way).
+fn planar_faces(mesh: &Mesh, side: &[f64]) -> Vec<Vec<usize>> {
     let tolerance = 1e-12 * mesh.size().max(1e-300);
     let mut faces = Vec::with_capacity(mesh.face_count());
     let mut points = Vec::new();
     for face in mesh.faces() {
         points.clear();
         points.extend(face.iter().map(|&i| mesh.vertices[i as usize]));
-        if face.len() > 3 && !is_planar(&points, tolerance) {
+        let cut = face.iter().any(|&i| side[i as usize] < 0.0)
+            && face.iter().any(|&i| side[i as usize] > 0.0);
+        if cut && face.len() > 3 && !is_planar(&points, tolerance) {
             for k in 1..face.len() - 1 {
                 faces.push(vec![
                     face[0] as usize,
@@ -123,7 +128,7 @@ pub fn clip_closed(mesh: &Mesh, half: &HalfSpace) -> Result<Option<Mesh>, Physic
             })
         };
     let mut faces: Vec<Vec<usize>> = Vec::new();
-    for face in planar_faces(mesh) {
+    for face in planar_faces(mesh, &side) {
         let mut out: Vec<usize> = Vec::with_capacity(face.len() + 2);
         for (k, &a) in face.iter().enumerate() {
             let b = face[(k + 1) % face.len()];

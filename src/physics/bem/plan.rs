@@ -1,0 +1,166 @@
+//! What a run will be before it starts: its panels (the hull's and the
+//! lid's), its frequencies (given, or a default range the mesh resolves),
+//! whether a finite depth is deep water at all of them, and what it will
+//! cost in memory and time, so that a run that would not fit or not end
+//! in seconds is said or refused up front.
+//!
+//! The mesh resolves a wave of at least [`PANELS_A_WAVELENGTH`] mean panel
+//! diameters; a finite depth h is deep water where kh ≥ [`DEEP_WATER_KH`]
+//! (tanh kh = 1 within 7e-4, k = ω²/g the deep-water wavenumber).
+
+use super::lid::waterplane_lid;
+use super::rankine::Panel;
+use crate::physics::PhysicsError;
+use nalgebra::Vector3;
+
+/// A wave shorter than this many mean panel diameters is not resolved.
+pub const PANELS_A_WAVELENGTH: f64 = 5.0;
+
+/// kh at and beyond which a finite depth is solved as deep water.
+pub const DEEP_WATER_KH: f64 = 4.0;
+
+/// The frequencies of a run without a list: this many, evenly spaced.
+pub const DEFAULT_FREQUENCIES: usize = 20;
+
+/// The panels a run solves: the hull's, then (with `lid`) the lid's,
+/// square cells the size of the hull's mean panel ([`waterplane_lid`]);
+/// none for a hull that does not reach the surface.
+pub fn run_panels(hull: &[Panel], lid: bool) -> Vec<Panel> {
+    let mut panels = hull.to_vec();
+    if lid && !hull.is_empty() {
+        panels.extend(waterplane_lid(hull, mean_diameter(hull)));
+    }
+    panels
+}
+
+/// The largest extent of the panels' vertices (m).
+pub fn extent(panels: &[Panel]) -> f64 {
+    let (lo, hi) = panels.iter().flat_map(|p| p.vertices.iter()).fold(
+        (Vector3::repeat(f64::MAX), Vector3::repeat(f64::MIN)),
+        |(lo, hi), v| (lo.inf(v), hi.sup(v)),
+    );
+    (hi - lo).max()
+}
+
+/// The mean diameter of the panels (m).
+pub fn mean_diameter(panels: &[Panel]) -> f64 {
+    panels.iter().map(|p| p.diameter).sum::<f64>() / panels.len().max(1) as f64
+}
+
+/// The largest wavenumber (rad/m) the hull's panels resolve.
+pub fn resolved_wavenumber(hull: &[Panel]) -> f64 {
+    2.0 * std::f64::consts::PI / (PANELS_A_WAVELENGTH * mean_diameter(hull))
+}
+
+/// The default frequencies: [`DEFAULT_FREQUENCIES`] evenly spaced in ω from
+/// kL = 0.05 to the smaller of kL = 20 and the resolved wavenumber (at
+/// least four times the first), L the hull's largest extent.
+pub fn default_frequencies(hull: &[Panel], g: f64) -> Vec<f64> {
+    let length = extent(hull);
+    let k0 = 0.05 / length;
+    let k1 = (20.0 / length).min(resolved_wavenumber(hull)).max(4.0 * k0);
+    let (w0, w1) = ((g * k0).sqrt(), (g * k1).sqrt());
+    let last = (DEFAULT_FREQUENCIES - 1) as f64;
+    (0..DEFAULT_FREQUENCIES)
+        .map(|i| w0 + (w1 - w0) * i as f64 / last)
+        .collect()
+}
+
+/// The frequencies whose wave the hull's panels do not resolve.
+pub fn unresolved_frequencies(hull: &[Panel], omegas: &[f64], g: f64) -> Vec<f64> {
+    let k = resolved_wavenumber(hull);
+    omegas.iter().copied().filter(|w| w * w / g > k).collect()
+}
+
+/// The smallest kh of the run at a finite `depth` (m): an error when the
+/// depth is not below the hull's deepest point, or not deep water at the
+/// lowest frequency (finite depth is not solved).
+pub fn deep_water_kh(
+    hull: &[Panel],
+    omegas: &[f64],
+    depth: f64,
+    g: f64,
+) -> Result<f64, PhysicsError> {
+    let draught = hull
+        .iter()
+        .flat_map(|p| p.vertices.iter())
+        .map(|v| v.z)
+        .fold(0.0, f64::max);
+    if depth.is_nan() || depth <= draught {
+        return Err(PhysicsError::InvalidValue {
+            what: "depth".into(),
+            expected: format!("a depth below the hull's deepest point, {draught:.3} m"),
+            got: format!("{depth} m"),
+        });
+    }
+    let lowest = omegas.iter().copied().fold(f64::INFINITY, f64::min);
+    let kh = lowest * lowest / g * depth;
+    if kh.is_nan() || kh < DEEP_WATER_KH {
+        return Err(PhysicsError::InvalidValue {
+            what: "depth".into(),
+            expected: format!(
+                "deep water at every frequency, kh ≥ {DEEP_WATER_KH} (ω ≥ {:.4} rad/s at this depth): finite depth is not solved yet",
+                (DEEP_WATER_KH * g / depth).sqrt()
+            ),
+            got: format!("kh = {kh:.2} at ω = {lowest} rad/s"),
+        });
+    }
+    Ok(kh)
+}
+
+/// Bytes of the N × N matrices a run of `panels` panels (hull and lid)
+/// holds at once: three real for the Rankine part, three complex a
+/// frequency (the system, the potential's matrix, the LU's copy).
+pub fn run_memory(panels: usize) -> f64 {
+    let n2 = (panels as f64) * (panels as f64);
+    n2 * (3.0 * 8.0 + 3.0 * 16.0)
+}
+
+/// Seconds a run of `panels` (hull and lid) at `frequencies` frequencies
+/// takes on `threads` threads, from the costs measured on this project's
+/// 2-core machine (docs/bem.md): 0.05 µs a pair for the wave part at a
+/// centroid, 3.5 µs a pair integrated near the image, the complex LU's
+/// N³, and once the Rankine part and the two limits' real LUs.
+pub fn run_seconds(panels: &[Panel], frequencies: usize, threads: usize) -> f64 {
+    let n = panels.len() as f64;
+    let near = super::frequency::near_image_pairs(panels) as f64;
+    let share = 2.0 / threads.max(1) as f64;
+    let per_frequency = 4.6e-8 * n * n + 3.5e-6 * near + 6.0e-11 * n * n * n;
+    let once = 1.5e-7 * n * n + 4.0e-11 * n * n * n;
+    (per_frequency * frequencies as f64 + once) * share
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::bem::shapes::hemisphere;
+
+    #[test]
+    fn the_default_frequencies_end_where_the_mesh_resolves_the_wave() {
+        // A hemisphere of 1 m, 8 × 32 panels: the last default wave is five
+        // mean panel diameters long (kL = 20 is beyond it), none warned.
+        let hull = hemisphere(1.0, 8, 32);
+        let g = 9.81;
+        let w = default_frequencies(&hull, g);
+        assert_eq!(w.len(), DEFAULT_FREQUENCIES);
+        let last = w[w.len() - 1];
+        let wavelength = 2.0 * std::f64::consts::PI * g / (last * last);
+        assert!((wavelength / (PANELS_A_WAVELENGTH * mean_diameter(&hull)) - 1.0).abs() < 1e-12);
+        assert!(unresolved_frequencies(&hull, &w, g).is_empty());
+        assert_eq!(unresolved_frequencies(&hull, &[last * 1.01], g).len(), 1);
+        // kL = 0.05 first, L = 2 m.
+        assert!((w[0] * w[0] / g * 2.0 - 0.05).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_depth_is_deep_water_from_kh_four() {
+        let hull = hemisphere(1.0, 4, 16);
+        let g = 9.81;
+        let omega = (4.0 * g / 10.0f64).sqrt();
+        assert!(
+            (deep_water_kh(&hull, &[omega, 2.0 * omega], 10.0, g).unwrap() - 4.0).abs() < 1e-12
+        );
+        assert!(deep_water_kh(&hull, &[0.99 * omega], 10.0, g).is_err());
+        assert!(deep_water_kh(&hull, &[10.0], 0.9, g).is_err());
+    }
+}
