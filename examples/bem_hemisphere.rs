@@ -61,6 +61,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         rho,
         g,
         headings: vec![0.0, 0.5 * PI, PI, 1.5 * PI],
+        depth: f64::INFINITY,
     };
     let kr: Vec<f64> = if count == 17 {
         table.iter().map(|h| h.0).collect()

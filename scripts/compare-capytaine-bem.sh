@@ -54,17 +54,8 @@ cat "$work/c.txt" | head -1
 python3 - "$work/h.1" "$work/c.txt" tests/data/wecsim-sphere/sphere.1 "$omegas" <<'PY'
 import math, sys
 ours, capy, wamit, omegas = sys.argv[1], sys.argv[2], sys.argv[3], [float(w) for w in sys.argv[4].split(",")]
-def read(path):
-    rows = {}
-    for line in open(path):
-        v = line.split()
-        try:
-            per, i, j = float(v[0]), int(v[1]), int(v[2])
-        except (ValueError, IndexError):
-            continue
-        if per > 0 and len(v) >= 5:
-            rows[(round(2 * math.pi / per, 4), i, j)] = (float(v[3]), float(v[4]))
-    return rows
+sys.path.insert(0, "scripts")
+from wamit_rows import rows_1 as read
 h, w = read(ours), read(wamit)
 c = {}
 for line in open(capy):

@@ -220,22 +220,26 @@ fn the_heave_force_of_a_long_wave_is_rho_g_times_the_waterplane_area() {
 }
 
 #[test]
-fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients() {
-    // WEC-Sim's sphere (R = 5 m, 50 m deep water): NEMOH's mesh (2500
-    // panels, half given) solved here against WAMIT's 5000-panel run.
-    // Surge and heave (the translations do not depend on the rotation
-    // centre, which WAMIT puts 2 m below the waterline) at ω = 1 and 1.5
-    // rad/s, where kh ≥ 5: within 1.5 % of the DOF's value (measured
-    // 0.23–0.97 %).
+fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients_in_finite_depth() {
+    // WEC-Sim's sphere (R = 5 m) in WAMIT's 50 m of water: NEMOH's mesh
+    // (2500 panels, half given) solved here against WAMIT's 5000-panel run
+    // of the same depth. Surge and heave (the translations do not depend on
+    // the rotation centre, which WAMIT puts 2 m below the waterline) from
+    // ω = 0.1 rad/s (Kh = 0.05, where A33 grows as ω → 0 in finite depth)
+    // to 1.5 rad/s (Kh = 11.5, solved as deep water): within 1.5 % of
+    // WAMIT's (measured 0.36–0.97 %, the meshes' difference: the same in
+    // deep water).
     let dir = folder("wecsim");
     let prefix = dir.join("sphere");
     let data = root().join("tests/data/wecsim-sphere");
+    let omegas = [0.1, 0.4, 0.7, 1.0, 1.5];
+    let list = omegas.map(|w: f64| w.to_string()).join(",");
     let (code, json, err) = bem(
         data.join("sphere.dat").to_str().unwrap(),
         prefix.to_str().unwrap(),
         &[
             "--omegas",
-            "1,1.5",
+            &list,
             "--headings",
             "0",
             "--depth",
@@ -246,10 +250,23 @@ fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients() {
     );
     assert_eq!(code, Some(0), "{err}");
     assert_eq!(json["run"]["hull_panels"], 2500);
-    assert!(err.contains("solved as deep water"), "{err}");
+    assert_eq!(json["run"]["depth_m"], 50.0);
+    assert!(
+        err.contains("4 of 5 frequencies solved in finite depth"),
+        "{err}"
+    );
+    assert!(json["run"]["haskind_difference"].as_f64().unwrap() < 0.01);
+    assert!(json["run"]["far_field_difference"].as_f64().unwrap() < 0.01);
     let ours = read_1(&dir.join("sphere.1"));
     let wamit = read_1(&data.join("sphere.1"));
-    for omega in [1.0f64, 1.5] {
+    // No ω = 0 row in finite depth (A33 is unbounded there); the ω = ∞ row
+    // over the bed.
+    assert!(
+        ours.iter().all(|r| r.0 != -1.0),
+        "an ω = 0 row in finite depth"
+    );
+    assert!(ours.iter().any(|r| r.0 == 0.0), "no ω = ∞ row");
+    for omega in omegas {
         let per = 2.0 * PI / omega;
         for dof in [1, 3] {
             let (a, b) = coefficient(&ours, per, dof, dof);
@@ -264,6 +281,8 @@ fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients() {
             );
         }
     }
+    let log = std::fs::read_to_string(dir.join("sphere.out")).unwrap();
+    assert!(log.contains(" Water depth:        5e1 "), "{log}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -335,10 +354,7 @@ fn bad_runs_are_refused_in_one_line() {
             vec![&sphere, "--depth", "5"],
             "below the hull's deepest point",
         ),
-        (
-            vec![&sphere, "--depth", "20", "--omegas", "0.5"],
-            "finite depth is not solved yet",
-        ),
+        (vec![&sphere, "--depth", "-3"], "expected `inf` or a depth"),
         (vec![&sphere, "--max-memory", "0.001"], "--max-memory"),
         (vec![&sphere, "--omegas", "2,1"], "increasing"),
         (vec![&sphere, "--periods", "0"], "period"),
@@ -587,5 +603,99 @@ fn the_run_log_holds_the_excitation_as_bemio_reads_it() {
         assert_eq!(got.len(), 2 * 3 * 6, ".{file}");
         assert_eq!(got, expected, ".{file}");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn wecsim_s_capytaine_cylinder_is_matched_on_its_own_mesh() {
+    // WEC-Sim's Capytaine run of a floating cylinder (R = 0.35 m, draught
+    // 0.63 m, 1008 panels, 50 m of water, ρ = 1000): its dataset read by
+    // hydro's Capytaine reader and written out by `hydro export`, against
+    // `hydro bem` on the run's own mesh at ω = 1 (finite depth), 3, 5 and 7
+    // rad/s (below the first irregular frequency, 8.2 rad/s). Every A and B
+    // of a DOF pair within 3 % of that pair's largest (measured 2.5 %: the
+    // difference is Capytaine's mesh error, which its own refinement
+    // closes, docs/bem.md).
+    let dir = folder("cylinder");
+    let data = root().join("tests/data/wecsim-cylinder");
+    let (code, _, err) = bem(
+        data.join("cylinder.dat").to_str().unwrap(),
+        dir.join("h").to_str().unwrap(),
+        &[
+            "--omegas",
+            "1,3,5,7",
+            "--headings",
+            "0",
+            "--depth",
+            "50",
+            "--rho",
+            "1000",
+        ],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    let vessel = dir.join("capytaine.toml");
+    std::fs::write(
+        &vessel,
+        format!(
+            "name = \"cylinder\"\nkind = \"surface\"\n[gravity]\nz = 0.0\n[buoyancy]\nz = 0.315\n\
+             [hydrodynamics]\ncapytaine = {:?}\nrotation_centre = [0.0, 0.0, 0.0]\n",
+            data.join("cylinder_hydrodynamics.nc").display().to_string()
+        ),
+    )
+    .unwrap();
+    let (code, _, err) = hydro(&[
+        "export",
+        vessel.to_str().unwrap(),
+        "--to",
+        "wamit",
+        "--out",
+        dir.join("c").to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let (ours, theirs) = (read_1(&dir.join("h.1")), read_1(&dir.join("c.1")));
+    let pers: Vec<f64> = [1.0, 3.0, 5.0, 7.0].iter().map(|w| 2.0 * PI / w).collect();
+    let mut worst: (f64, String) = (0.0, String::new());
+    for i in 1..=6 {
+        for j in 1..=6 {
+            for part in 0..2 {
+                // A pair a file leaves out is zero at every period there.
+                let entry = |rows: &[(f64, usize, usize, f64, Option<f64>)], per: f64, i, j| {
+                    rows.iter()
+                        .find(|r| (r.0 - per).abs() < 1e-4 && r.1 == i && r.2 == j)
+                        .map_or((0.0, 0.0), |r| (r.3, r.4.unwrap_or(0.0)))
+                };
+                let value = |rows: &[(f64, usize, usize, f64, Option<f64>)], per: f64| {
+                    let (a, b) = entry(rows, per, i, j);
+                    if part == 0 { a } else { b }
+                };
+                let scale = pers
+                    .iter()
+                    .map(|&p| value(&theirs, p).abs())
+                    .fold(0.0, f64::max);
+                let diagonal = pers
+                    .iter()
+                    .map(|&p| {
+                        let (a, b) = entry(&theirs, p, i, i);
+                        if part == 0 { a.abs() } else { b.abs() }
+                    })
+                    .fold(0.0, f64::max);
+                if scale < 1e-3 * diagonal || scale == 0.0 {
+                    continue; // a pair zero by symmetry: round-off on both sides
+                }
+                for &p in &pers {
+                    let gap = (value(&ours, p) - value(&theirs, p)).abs() / scale;
+                    if gap > worst.0 {
+                        worst = (gap, format!("{}{i}{j} at T = {p:.3} s", ["A", "B"][part]));
+                    }
+                }
+            }
+        }
+    }
+    eprintln!(
+        "cylinder against Capytaine: worst {:.2} % ({})",
+        100.0 * worst.0,
+        worst.1
+    );
+    assert!(worst.0 < 0.03, "{:.2} % at {}", 100.0 * worst.0, worst.1);
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -81,6 +81,7 @@ fn problem(body: &Body) -> WaveProblem<'_> {
         rho: RHO,
         g: G,
         headings: vec![0.0, PI / 4.0, PI / 2.0, PI],
+        depth: f64::INFINITY,
     }
 }
 
@@ -241,6 +242,7 @@ fn solving_by_the_planes_of_symmetry_changes_nothing() {
                 rho: RHO,
                 g: G,
                 headings: vec![0.0, PI / 4.0, 2.0],
+                depth: f64::INFINITY,
             };
             let rankine = RankinePart::new(body, Image::Same);
             solve_frequency(&problem, &rankine, 1.3).unwrap()
@@ -321,4 +323,93 @@ fn the_far_field_damping_equals_the_pressure_damping() {
         }
     }
     eprintln!("far field against pressure: worst {worst:.2e} of the largest");
+}
+
+#[test]
+fn in_finite_depth_the_identities_hold_and_a_deep_bed_changes_nothing() {
+    // The half-ellipsoid (draught 0.8 m, 18 × 72 panels by its symmetry) in
+    // 1.6 m of water, Kh from 0.1 to 2.0: Haskind's excitation (with the
+    // finite-depth incident wave cosh k(h − z)/cosh kh) equals the
+    // diffraction's within 1 % of the largest, the far field's damping (its
+    // cosh profile and N₀ cosh² kh) the pressure's within 1 % of each
+    // pair's scale (measured 1.9e-3 and 7.7e-3; deep water on this mesh:
+    // 7.4e-3), A and B are symmetric within 2 %, and the whole body gives
+    // the split one's within 1e-9. At a bed 25 m down (Kh 6.5 at ω = 1.6,
+    // still solved in finite depth) A, B and X are the deep water's within
+    // 0.5 % of their largest (measured 4.8e-4: the bed's algebraic remnant).
+    let (panels, hull) = with_lid(half_ellipsoid(18, 72));
+    let reduced = SymmetricPanels::largest(&panels, hull);
+    let solve = |body: &SymmetricPanels, depth: f64, omega: f64| {
+        let problem = WaveProblem {
+            body,
+            reference: Vector3::new(0.3, 0.1, -0.2),
+            rho: RHO,
+            g: G,
+            headings: vec![0.0, PI / 4.0, PI],
+            depth,
+        };
+        let rankine = if depth.is_finite() {
+            RankinePart::with_bed(body, Image::Same, depth)
+        } else {
+            RankinePart::new(body, Image::Same)
+        };
+        solve_frequency(&problem, &rankine, omega).unwrap()
+    };
+    let largest = |m: &[f64]| m.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let depth = 1.6;
+    let (mut haskind_worst, mut far_worst) = (0.0f64, 0.0f64);
+    for omega in [0.8, 1.6, 2.4, 3.5] {
+        let s = solve(&reduced, depth, omega);
+        for (x, h) in s.excitation.iter().zip(&s.haskind) {
+            let scale = x.iter().map(|c| c.norm()).fold(0.0, f64::max);
+            for k in 0..6 {
+                haskind_worst = haskind_worst.max((x[k] - h[k]).norm() / scale);
+            }
+        }
+        for j in 0..6 {
+            for k in 0..6 {
+                let scale = (s.damping[(j, j)].abs() * s.damping[(k, k)].abs()).sqrt();
+                if scale > 1e-9 * largest(s.damping.as_slice()) {
+                    let gap = (s.damping[(j, k)] - s.far_field_damping[(j, k)]).abs() / scale;
+                    far_worst = far_worst.max(gap);
+                }
+                for m in [&s.added_mass, &s.damping] {
+                    let gap = (m[(j, k)] - m[(k, j)]).abs() / largest(m.as_slice());
+                    assert!(gap < 0.02, "ω {omega}: ({j}, {k}) asymmetric by {gap:.1e}");
+                }
+            }
+        }
+    }
+    eprintln!("finite depth: Haskind {haskind_worst:.1e}, far field {far_worst:.1e}");
+    assert!(haskind_worst < 0.01, "Haskind {haskind_worst:.2e}");
+    assert!(far_worst < 0.01, "far field {far_worst:.2e}");
+    let whole = SymmetricPanels::unreduced(&panels, hull);
+    let (a, b) = (solve(&whole, depth, 2.0), solve(&reduced, depth, 2.0));
+    for (x, y) in [(&a.added_mass, &b.added_mass), (&a.damping, &b.damping)] {
+        let gap = (x - y).abs().max();
+        assert!(gap <= 1e-9 * largest(x.as_slice()), "split: {gap:e}");
+    }
+    let (bed, deep) = (
+        solve(&reduced, 25.0, 1.6),
+        solve(&reduced, f64::INFINITY, 1.6),
+    );
+    for (x, y, what) in [
+        (&bed.added_mass, &deep.added_mass, "A"),
+        (&bed.damping, &deep.damping, "B"),
+    ] {
+        let gap = (x - y).abs().max() / largest(y.as_slice());
+        eprintln!("25 m against deep water: {what} {gap:.1e}");
+        assert!(gap < 5e-3, "{what}: {gap:.1e}");
+    }
+    let gap = bed.excitation[0]
+        .iter()
+        .zip(deep.excitation[0].iter())
+        .map(|(p, q)| (p - q).norm())
+        .fold(0.0, f64::max)
+        / deep.excitation[0]
+            .iter()
+            .map(|c| c.norm())
+            .fold(0.0, f64::max);
+    eprintln!("25 m against deep water: X {gap:.1e}");
+    assert!(gap < 5e-3, "X: {gap:.1e}");
 }

@@ -258,3 +258,238 @@ fn the_bessel_table_matches_libm() {
         assert!((j1 - libm::j1(x)).abs() < 1e-9, "J1({x}) = {j1}");
     }
 }
+
+// ---- Finite depth ----
+//
+// The finite-depth Green function (John 1950; Wehausen & Laitone 1960,
+// eq. 13.18) against its defining integral: −4πG = 1/r + 1/r₂ +
+// PV ∫₀^∞ f(k) J₀(kR) dk − πi Res_{k₀}(f J₀), f(k) = 2(k + K) e^{−kh}
+// cosh k(h − z) cosh k(h − ζ)/(k sinh kh − K cosh kh), evaluated here as
+// written (its hyperbolic functions divided through by cosh kh so that
+// nothing overflows), the pole k₀ found here by bisection and its residue
+// from the denominator's derivative. The principal value by subtraction
+// over [0, 2k₀], the tail in pieces until e^{−k(z+ζ)} < 1e-18.
+
+use hydro::physics::Vector3;
+use hydro::physics::bem::deep_water::wave_part;
+use hydro::physics::bem::finite_depth::FiniteDepth;
+
+/// The integrand's parts at k: f(k) and ∂f/∂z (field point z).
+fn depth_kernel(k: f64, big_k: f64, h: f64, z: f64, zeta: f64) -> (f64, f64) {
+    let e = (-2.0 * k * h).exp();
+    // cosh a / cosh kh, sinh a / cosh kh and e^{−kh} cosh b.
+    let ratio = |a: f64| ((a - k * h).exp() + (-a - k * h).exp()) / (1.0 + e);
+    let sratio = |a: f64| ((a - k * h).exp() - (-a - k * h).exp()) / (1.0 + e);
+    let tanh = (1.0 - e) / (1.0 + e);
+    let b = k * (h - zeta);
+    let damped = 0.5 * ((b - k * h).exp() + (-b - k * h).exp());
+    let common = 2.0 * (k + big_k) * damped / (k * tanh - big_k);
+    (
+        common * ratio(k * (h - z)),
+        -k * common * sratio(k * (h - z)),
+    )
+}
+
+/// PV ∫₀^∞ q(k) dk for q with a simple pole at k0 of residue `residue`.
+fn depth_integral(q: &dyn Fn(f64) -> f64, k0: f64, residue: f64, decay: f64, r: f64) -> f64 {
+    let mut near = 0.0;
+    let panels = 800;
+    for i in 0..panels {
+        let (a, b) = (
+            2.0 * k0 * i as f64 / panels as f64,
+            2.0 * k0 * (i + 1) as f64 / panels as f64,
+        );
+        near += gauss(a, b, &|k| q(k) - residue / (k - k0));
+    }
+    let mut piece = 0.5 / decay;
+    if r > 0.0 {
+        piece = piece.min(PI / r);
+    }
+    let (mut k, mut tail) = (2.0 * k0, 0.0);
+    while (-k * decay).exp() > 1e-18 {
+        for j in 0..16 {
+            let a = k + j as f64 * piece / 16.0;
+            tail += gauss(a, a + piece / 16.0, q);
+        }
+        k += piece;
+    }
+    near + tail
+}
+
+/// (−4πG − 1/r − 1/r₂, its R derivative, its z derivative) from the
+/// defining integral.
+fn depth_reference(big_k: f64, h: f64, r: f64, z: f64, zeta: f64) -> (Complex, Complex, Complex) {
+    // k tanh kh = K by bisection.
+    let (mut lo, mut hi) = (0.0, big_k + 10.0 / h);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid * (mid * h).tanh() > big_k {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let k0 = 0.5 * (lo + hi);
+    // Residue of f at k₀: 2(k₀ + K) e^{−k₀h} cosh cosh / D′(k₀),
+    // D = k sinh kh − K cosh kh.
+    let u = k0 * h;
+    let slope = u.sinh() + u * u.cosh() - big_k * h * u.sinh();
+    let c = |s: f64| (k0 * (h - s)).cosh();
+    let s = |s: f64| (k0 * (h - s)).sinh();
+    let base = 2.0 * (k0 + big_k) * (-u).exp() / slope;
+    let residue = base * c(z) * c(zeta);
+    let residue_z = -k0 * base * s(z) * c(zeta);
+    let decay = z + zeta;
+    let value = depth_integral(
+        &|k| depth_kernel(k, big_k, h, z, zeta).0 * libm::j0(k * r),
+        k0,
+        residue * libm::j0(k0 * r),
+        decay,
+        r,
+    );
+    let d_r = depth_integral(
+        &|k| -k * depth_kernel(k, big_k, h, z, zeta).0 * libm::j1(k * r),
+        k0,
+        -k0 * residue * libm::j1(k0 * r),
+        decay,
+        r,
+    );
+    let d_z = depth_integral(
+        &|k| depth_kernel(k, big_k, h, z, zeta).1 * libm::j0(k * r),
+        k0,
+        residue_z * libm::j0(k0 * r),
+        decay,
+        r,
+    );
+    (
+        Complex::new(value, -PI * residue * libm::j0(k0 * r)),
+        Complex::new(d_r, PI * k0 * residue * libm::j1(k0 * r)),
+        Complex::new(d_z, -PI * residue_z * libm::j0(k0 * r)),
+    )
+}
+
+type Complex = nalgebra::Complex<f64>;
+
+/// −4πG less 1/r and 1/r₂ from the library (at a field point on the
+/// x axis), with its R and z derivatives.
+fn depth_library(depth: &FiniteDepth, r: f64, z: f64, zeta: f64) -> (Complex, Complex, Complex) {
+    let h = depth.depth;
+    let (field, source) = (Vector3::new(r, 0.0, z), Vector3::new(0.0, 0.0, zeta));
+    let (mut value, mut gradient) = depth.bracket(&field, &source);
+    for image in [zeta, 2.0 * h - zeta] {
+        let d = field - Vector3::new(0.0, 0.0, image);
+        let n = d.norm();
+        value -= 1.0 / n;
+        gradient += (d / (n * n * n)).map(|v| Complex::new(v, 0.0));
+    }
+    (value, gradient.x, gradient.z)
+}
+
+#[test]
+fn the_finite_depth_function_matches_a_quadrature_of_its_defining_integral() {
+    // Over Kh from 0.1 to 3.9 (deep water is solved from 4 on), R/h from 0
+    // to 8 (the tables below 1, John's series above), depths of both points
+    // from the surface to the bed. Tolerance 1e-6 of the part's scale: the
+    // larger of its modulus and 1/h (1/h² for the derivatives).
+    let h = 10.0;
+    let mut worst: f64 = 0.0;
+    let mut failures = Vec::new();
+    for kappa in [0.1, 0.7, 1.5, 3.0, 3.9, 6.0, 7.9] {
+        let depth = FiniteDepth::new(kappa / h, h).unwrap();
+        for rho in [0.0, 0.04, 0.3, 0.71, 0.999, 1.0, 1.6, 3.0, 8.0] {
+            for (z, zeta) in [
+                (0.02, 0.03),
+                (0.1, 0.5),
+                (0.5, 0.5),
+                (0.93, 0.97),
+                (0.3, 1.0),
+                (1.0, 0.0),
+            ] {
+                if rho == 0.0 && z == zeta {
+                    continue; // the source point itself
+                }
+                let (r, z, zeta) = (rho * h, z * h, zeta * h);
+                let reference = depth_reference(kappa / h, h, r, z, zeta);
+                let got = depth_library(&depth, r, z, zeta);
+                for (part, (want, have), scale) in [
+                    ("value", (reference.0, got.0), 1.0 / h),
+                    ("d/dR", (reference.1, got.1), 1.0 / (h * h)),
+                    ("d/dz", (reference.2, got.2), 1.0 / (h * h)),
+                ] {
+                    let error = (want - have).norm() / want.norm().max(scale);
+                    if error > 1e-7 {
+                        failures.push(format!(
+                            "Kh {kappa}, R/h {rho}, z {z}, ζ {zeta}: {part} {have} against {want}: {error:.1e}"
+                        ));
+                    }
+                    worst = worst.max(error);
+                }
+            }
+        }
+    }
+    eprintln!("finite depth against its integral: worst {worst:.1e}");
+    assert!(worst < 1e-6, "{}", failures.join("\n"));
+}
+
+#[test]
+fn the_finite_depth_function_is_symmetric_and_tends_to_deep_water() {
+    let h = 10.0;
+    let points = [
+        (Vector3::new(0.0, 0.0, 1.0), Vector3::new(2.0, 1.0, 3.0)),
+        (Vector3::new(0.5, -0.2, 0.2), Vector3::new(-3.0, 4.0, 6.5)),
+        (Vector3::new(0.0, 0.0, 9.0), Vector3::new(13.0, 0.0, 0.5)),
+    ];
+    for kappa in [0.3, 2.0] {
+        let depth = FiniteDepth::new(kappa / h, h).unwrap();
+        for (a, b) in &points {
+            let (ab, ba) = (depth.bracket(a, b).0, depth.bracket(b, a).0);
+            assert!((ab - ba).norm() < 1e-9 * ab.norm(), "{ab} vs {ba}");
+        }
+    }
+    // At a fixed K, deepening the water: −4πG → 1/r + 1/r₁ + W (deep
+    // water), the bed's effect falling as e^{−2Kh} (its image is 2h away).
+    let k = 0.5;
+    let (field, source) = (Vector3::new(1.5, 0.5, 1.0), Vector3::new(0.0, 0.0, 2.0));
+    let surface = Vector3::new(0.0, 0.0, -2.0);
+    let deep = wave_part(&field, &source, k).0
+        + 1.0 / (field - source).norm()
+        + 1.0 / (field - surface).norm();
+    let mut last = f64::INFINITY;
+    for kh in [1.0, 2.0, 3.0, 4.0, 6.0, 8.0] {
+        let depth = FiniteDepth::new(k, kh / k).unwrap();
+        let difference = (depth.bracket(&field, &source).0 - deep).norm() / deep.norm();
+        assert!(
+            difference < 2.0 * (-2.0 * kh).exp().sqrt().max((-2.0 * kh).exp() * 10.0),
+            "Kh {kh}: {difference:.2e}"
+        );
+        assert!(
+            difference < last,
+            "Kh {kh}: {difference:.2e} after {last:.2e}"
+        );
+        eprintln!("Kh {kh}: finite against deep {difference:.2e}");
+        last = difference;
+    }
+}
+
+#[test]
+fn far_from_the_source_only_the_propagating_mode_is_left() {
+    // At R = 20 h the evanescent modes are below e^{−20π}: the defining
+    // integral equals −2πN₀ C₀(z) C₀(ζ)(Y₀ + iJ₀)(k₀R) less 1/r and 1/r₂.
+    let h = 5.0;
+    let depth = FiniteDepth::new(1.2 / h, h).unwrap();
+    let (k0, n0) = (depth.wavenumber, depth.propagating);
+    for (z, zeta) in [(0.5, 1.0), (2.0, 4.5)] {
+        let r = 20.0 * h;
+        let reference = depth_reference(1.2 / h, h, r, z, zeta).0;
+        let c = |s: f64| (k0 * (h - s)).cosh();
+        let mut far =
+            Complex::new(libm::y0(k0 * r), libm::j0(k0 * r)) * (-2.0 * PI * n0 * c(z) * c(zeta));
+        for image in [zeta, 2.0 * h - zeta] {
+            far -= Complex::new(1.0 / r.hypot(z - image), 0.0);
+        }
+        assert!(
+            (far - reference).norm() < 1e-6 * reference.norm(),
+            "{far} vs {reference}"
+        );
+    }
+}

@@ -40,6 +40,7 @@ fn heave(panels: &[Panel], hull_panels: usize, kr: &[f64]) -> Vec<(f64, f64)> {
         rho,
         g,
         headings: vec![PI],
+        depth: f64::INFINITY,
     };
     let rankine = RankinePart::new(&body, Image::Same);
     let mass = rho * 2.0 / 3.0 * PI * r * r * r;

@@ -86,6 +86,7 @@ fn heave_damping(lid: bool, omegas: &[f64]) -> Vec<f64> {
             g: G,
             omegas,
             headings: &[std::f64::consts::PI],
+            depth: f64::INFINITY,
         },
         &mut |_| {},
     )

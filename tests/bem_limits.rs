@@ -195,3 +195,116 @@ fn a_floating_hemisphere_is_half_a_sphere_in_its_mirror() {
     let heave_low = low[(2, 2)] / displaced;
     assert!((0.80..0.8627).contains(&heave_low), "A33(0) {heave_low}");
 }
+
+/// The images of a source over a bed `h` deep as ω → ∞ summed one by one,
+/// period after period (no tail), at `p`: a second method for the series
+/// and its integral tail. Each period's four images (+ at ζ + 4nh and
+/// 2h − ζ + 4nh, − at −ζ + 4nh and 2h + ζ + 4nh) of no net charge nor
+/// dipole fall as 1/n³, so `periods` of them leave ~1/periods² of the
+/// first's.
+fn images_one_by_one(panel: &Panel, p: &Vector3<f64>, h: f64, periods: i32) -> (f64, Vector3<f64>) {
+    let (mut source, mut gradient) = (0.0, Vector3::zeros());
+    for n in -periods..=periods {
+        let shift = 4.0 * h * n as f64;
+        for (z_image, sign, reflected) in [
+            (shift, 1.0, false),
+            (shift, -1.0, true),
+            (2.0 * h + shift, 1.0, true),
+            (2.0 * h + shift, -1.0, false),
+        ] {
+            if n == 0 && z_image == 0.0 {
+                continue;
+            }
+            // The image panel itself, its vertices moved or mirrored.
+            let vertices: Vec<Vector3<f64>> = panel
+                .vertices
+                .iter()
+                .map(|v| {
+                    Vector3::new(
+                        v.x,
+                        v.y,
+                        if reflected {
+                            z_image - v.z
+                        } else {
+                            v.z + z_image
+                        },
+                    )
+                })
+                .collect();
+            let image = Panel::new(&vertices).unwrap();
+            let influence = image.influence(p);
+            source += sign * influence.source;
+            gradient += sign * influence.gradient;
+        }
+    }
+    (source, gradient)
+}
+
+#[test]
+fn the_image_series_over_a_bed_is_its_images_summed_one_by_one() {
+    use hydro::physics::bem::influence::infinite_frequency_images;
+    // A panel of 0.3 m at 0.5 m, field points from the surface to the bed
+    // of 2 m and up to 6 m across: the series (4 periods and the tail's
+    // integral) against 3000 periods summed, within 1e-6 of the larger of
+    // the result and the first image's 1/(2h) (gradient: 1/(2h)²).
+    let h = 2.0;
+    let panel = Panel::new(&[
+        Vector3::new(0.0, 0.0, 0.4),
+        Vector3::new(0.3, 0.0, 0.5),
+        Vector3::new(0.3, 0.3, 0.6),
+        Vector3::new(0.0, 0.3, 0.5),
+    ])
+    .unwrap();
+    let mut worst: f64 = 0.0;
+    for p in [
+        Vector3::new(0.1, 0.2, 0.0),
+        Vector3::new(1.0, -0.5, 0.7),
+        Vector3::new(0.2, 0.1, 1.9),
+        Vector3::new(6.0, 2.0, 1.2),
+        Vector3::new(0.15, 0.15, 0.3),
+    ] {
+        let (s, g) = infinite_frequency_images(&panel, &p, h);
+        let (s_ref, g_ref) = images_one_by_one(&panel, &p, h, 3000);
+        let scale = s_ref.abs().max(panel.area / (2.0 * h));
+        let error = (s - s_ref).abs() / scale;
+        let g_error = (g - g_ref).norm() / g_ref.norm().max(panel.area / (4.0 * h * h));
+        assert!(error < 1e-6, "at {p:?}: {s} against {s_ref} ({error:.1e})");
+        assert!(
+            g_error < 1e-6,
+            "at {p:?}: {g:?} against {g_ref:?} ({g_error:.1e})"
+        );
+        worst = worst.max(error).max(g_error);
+    }
+    eprintln!("image series against one by one: worst {worst:.1e}");
+}
+
+#[test]
+fn as_the_bed_goes_down_the_infinite_frequency_limit_is_deep_water_s() {
+    use hydro::physics::bem::limits::infinite_frequency_over_bed;
+    use hydro::physics::bem::symmetry::SymmetricPanels;
+    // The floating hemisphere of 1 m (8 × 32 panels) as ω → ∞: with the
+    // bed at 1.5 m heave's added mass is larger than deep water's (a rigid
+    // wall under a body moving towards it), and as the bed goes down it
+    // tends to deep water's, the difference falling with the bed's distance.
+    let hull = hydro::physics::bem::shapes::hemisphere(1.0, 8, 32);
+    let body = SymmetricPanels::largest(&hull, hull.len());
+    let reference = Vector3::zeros();
+    let deep = limit_added_mass(&hull, FreeSurface::ZeroPotential, &reference, 1.0).unwrap();
+    let mut last = f64::INFINITY;
+    for depth in [1.5, 3.0, 6.0, 24.0] {
+        let a = infinite_frequency_over_bed(&body, depth, &reference, 1.0).unwrap();
+        let gap = (a - deep).abs().max() / deep.abs().max();
+        eprintln!("bed at {depth} m: A(∞) differs from deep water's by {gap:.2e}");
+        if depth == 1.5 {
+            assert!(
+                a[(2, 2)] > deep[(2, 2)] * 1.01,
+                "{} vs {}",
+                a[(2, 2)],
+                deep[(2, 2)]
+            );
+        }
+        assert!(gap < last, "{depth} m: {gap:.2e} after {last:.2e}");
+        last = gap;
+    }
+    assert!(last < 1e-3, "{last:.2e}");
+}

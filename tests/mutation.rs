@@ -971,7 +971,7 @@ fn mutated_nemoh_meshes() {
                 if let Ok(wetted) = hydro::physics::bem::wetted::wetted_panels(&m) {
                     let body = hydro::physics::bem::plan::run_body(&wetted.panels, true, None)
                         .expect("the largest symmetry is always found");
-                    let t = hydro::physics::bem::plan::run_seconds(&body, 1, 2);
+                    let t = hydro::physics::bem::plan::run_seconds(&body, 1, None, 2);
                     assert!(t.is_finite() && t >= 0.0);
                 }
                 Ok(())

@@ -15,8 +15,8 @@ use hydro::output::results::bem::{BemOutput, BemRunRow};
 use hydro::output::results::hull::mesh_check;
 use hydro::output::wamit_export::{ExportSource, Writer, wamit_export};
 use hydro::physics::bem::plan::{
-    PANELS_A_WAVELENGTH, deep_water_kh, default_frequencies, extent, mean_diameter, run_body,
-    run_memory, run_seconds, unresolved_frequencies,
+    DEEP_WATER_KH, PANELS_A_WAVELENGTH, default_frequencies, extent, finite_depth_frequencies,
+    mean_diameter, run_body, run_memory, run_seconds, unresolved_frequencies,
 };
 use hydro::physics::bem::rankine::Panel;
 use hydro::physics::bem::run::{RunRequest, RunResult, solve_run};
@@ -69,8 +69,8 @@ pub struct BemArgs {
     /// towards starboard), W1,W2,… [default: 0,45,…,315]
     #[arg(long, value_delimiter = ',', value_parser = super::values::heading, allow_hyphen_values = true)]
     pub headings: Option<Vec<f64>>,
-    /// Water depth: `inf`, or metres (solved as deep water when the depth
-    /// changes nothing at the lowest frequency, kh ≥ 4; refused otherwise)
+    /// Water depth: `inf`, or metres below the calm surface (a frequency
+    /// with ω²h/g ≥ 8 is solved as deep water)
     #[arg(long, default_value = "inf", value_parser = depth)]
     pub depth: f64,
     /// The interior lid that removes the irregular frequencies
@@ -180,12 +180,20 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
     let hull = &wetted.panels;
     let env = loaded.vessel.environment;
     let omegas = frequencies(&args, hull, env.g);
-    if args.depth.is_finite() {
-        let kh = deep_water_kh(hull, &omegas, args.depth, env.g)
-            .with_context(|| format!("--depth {}", args.depth))?;
+    warn_unresolved(hull, &omegas, env.g, args.depth);
+    let finite = if args.depth.is_finite() {
+        Some(
+            finite_depth_frequencies(hull, &omegas, args.depth, env.g)
+                .with_context(|| format!("--depth {}", args.depth))?,
+        )
+    } else {
+        None
+    };
+    if let Some(finite) = finite {
         note_line(&format!(
-            "--depth {}: kh ≥ {kh:.2} at every frequency: solved as deep water (tanh kh = 1 within 7e-4)",
-            args.depth
+            "--depth {} m: {finite} of {} frequencies solved in finite depth, the rest (ω²h/g ≥ {DEEP_WATER_KH}) as deep water; no ω = 0 row (A₃₃ grows without bound as ω → 0 in finite depth)",
+            args.depth,
+            omegas.len()
         ));
     }
     let mut headings = args
@@ -207,7 +215,7 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
     check_memory(body.whole_len(), order, args.max_memory)?;
     check_out(&args)?;
     let threads = rayon::current_num_threads();
-    let estimate = run_seconds(&body, omegas.len(), threads);
+    let estimate = run_seconds(&body, omegas.len(), finite, threads);
     if estimate > 2.0 {
         note_line(&format!(
             "{} panels × {} frequencies: about {estimate:.0} s on {threads} threads",
@@ -222,6 +230,7 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
         g: env.g,
         omegas: &omegas,
         headings: &headings,
+        depth: args.depth,
     };
     let result = solve_with_progress(&request)?;
     let table = result.frequency_table();
@@ -234,7 +243,7 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
         omega_max_rad_s: omegas[omegas.len() - 1],
         headings: headings.len(),
         symmetry: body.symmetry.name().into(),
-        depth: "infinite".into(),
+        depth_m: args.depth.is_finite().then_some(args.depth),
         haskind_difference: (result.haskind_difference(extent(hull)) * 1e6).round() / 1e6,
         far_field_difference: (result.far_field_difference() * 1e6).round() / 1e6,
     };
@@ -302,10 +311,9 @@ fn report_wetted(name: &str, wetted: &WettedHull) {
     }
 }
 
-/// The run's frequencies: given, or the default range (said); a warning
-/// naming those whose wave the mesh does not resolve.
+/// The run's frequencies: given, or the default range (said).
 fn frequencies(args: &BemArgs, hull: &[Panel], g: f64) -> Vec<f64> {
-    let omegas = match args.omegas.as_ref().or(args.periods.as_ref()) {
+    match args.omegas.as_ref().or(args.periods.as_ref()) {
         Some(Range(w)) => w.clone(),
         None => {
             let w = default_frequencies(hull, g);
@@ -318,8 +326,13 @@ fn frequencies(args: &BemArgs, hull: &[Panel], g: f64) -> Vec<f64> {
             ));
             w
         }
-    };
-    let unresolved = unresolved_frequencies(hull, &omegas, g);
+    }
+}
+
+/// A warning naming the frequencies whose wave (in water `depth` m deep)
+/// the mesh does not resolve.
+fn warn_unresolved(hull: &[Panel], omegas: &[f64], g: f64, depth: f64) {
+    let unresolved = unresolved_frequencies(hull, omegas, g, depth);
     if !unresolved.is_empty() {
         let list: Vec<String> = unresolved.iter().map(|w| w.to_string()).collect();
         warn(&format!(
@@ -328,7 +341,6 @@ fn frequencies(args: &BemArgs, hull: &[Panel], g: f64) -> Vec<f64> {
             mean_diameter(hull)
         ));
     }
-    omegas
 }
 
 /// The planes of a symmetry in words.
@@ -480,6 +492,7 @@ fn write_run(
             haskind: Some(haskind),
             writer: Writer::Bem,
             left_by_earlier: &left_by_earlier,
+            depth: args.depth,
         },
         &prefix,
     );

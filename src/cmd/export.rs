@@ -93,6 +93,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             haskind: None,
             writer: Writer::Export,
             left_by_earlier: &left_by_earlier,
+            depth: f64::INFINITY,
         },
         &prefix,
     );

@@ -16,7 +16,7 @@
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
 //! let g = restoring_matrix(&loaded.vessel).unwrap();
-//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[] };
+//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[], depth: f64::INFINITY };
 //! let plan = wamit_export(&source, Path::new("out/barge"));
 //! assert!(plan.files.iter().all(|f| f.path.starts_with("out") && f.path.file_stem().unwrap() == "barge"));
 //! assert!(plan.files.iter().any(|f| f.path.extension().unwrap() == "hst"));
@@ -59,6 +59,9 @@ pub struct ExportSource<'a> {
     /// Files an earlier export to this prefix wrote that stay beside this
     /// one's (listed as left, never read).
     pub left_by_earlier: &'a [String],
+    /// The water depth the coefficients are for (m), `f64::INFINITY` for
+    /// deep water, as the `.out` records it.
+    pub depth: f64,
 }
 
 /// Which command writes a WAMIT run: its companion file's first line
@@ -305,6 +308,7 @@ fn run_log(
                     geometry_file: geometry.as_deref(),
                     rho: env.rho,
                     g: env.g,
+                    depth: source.depth,
                     volume: v.volume,
                     centre_of_buoyancy: cb,
                     centre_of_gravity: v.centre_of_gravity,

@@ -212,6 +212,8 @@ pub struct RunLog<'a> {
     pub geometry_file: Option<&'a str>,
     pub rho: f64,
     pub g: f64,
+    /// m; `f64::INFINITY` is written as WAMIT writes deep water.
+    pub depth: f64,
     /// ∇ (m³).
     pub volume: f64,
     /// r_b and r_g from CO, BODY axes (m).
@@ -260,9 +262,14 @@ pub fn run_log_text(log: &RunLog) -> String {
         log.g
     )
     .unwrap();
+    let depth = if log.depth.is_finite() {
+        format!("{:e}", log.depth)
+    } else {
+        "infinite".to_string()
+    };
     writeln!(
         s,
-        " Water depth:        infinite       Water density:     {:e}",
+        " Water depth:        {depth}       Water density:     {:e}",
         log.rho
     )
     .unwrap();

@@ -32,8 +32,8 @@ pub struct BemRunRow {
     pub headings: usize,
     /// The planes of symmetry used: `none`, `xz`, `yz` or `xz,yz`.
     pub symmetry: String,
-    /// Always infinite (finite depth is not yet solved).
-    pub depth: String,
+    /// The water depth (m); `null` for deep water.
+    pub depth_m: Option<f64>,
     /// The largest difference between the excitation by diffraction and by
     /// Haskind's relation, relative to the largest excitation of its DOF.
     pub haskind_difference: f64,
@@ -58,8 +58,12 @@ impl CommandOutput for BemOutput {
         vec![
             Table::of_rows(
                 format!(
-                    "{} — radiation and diffraction, deep water, about CO (BODY axes)",
-                    self.vessel
+                    "{} — radiation and diffraction, {}, about CO (BODY axes)",
+                    self.vessel,
+                    match self.run.depth_m {
+                        Some(h) => format!("water {h} m deep"),
+                        None => "deep water".to_string(),
+                    }
                 ),
                 std::slice::from_ref(&self.run),
             ),

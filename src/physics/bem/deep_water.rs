@@ -316,7 +316,7 @@ impl PolarTable {
 }
 
 /// Cubic Lagrange weights at t ∈ [0, 1) for the nodes −1, 0, 1, 2.
-fn cubic_weights(t: f64) -> [f64; 4] {
+pub(super) fn cubic_weights(t: f64) -> [f64; 4] {
     [
         -t * (t - 1.0) * (t - 2.0) / 6.0,
         (t + 1.0) * (t - 1.0) * (t - 2.0) / 2.0,

@@ -17,12 +17,17 @@
 //!
 //! B_jk = (ρωK/4π) ∫₀^{2π} Re{H_j H_k*} dθ,
 //!
+//! In water of depth h the same holds with k for K in the phase, P(ζ) =
+//! cosh k(h − ζ)/cosh kh for e^{−Kζ} and N₀ cosh² kh for K in front
+//! (the series of [`super::finite_depth`] far away, ∫₀^h cosh² k(h − z) dz
+//! = 1/(2N₀)): [`Wave::far_field_factor`]. Either way
 //! by the trapezoidal rule in θ (exact to round-off for this periodic,
 //! band-limited integrand with enough points: 64 and four a unit of K·r_max,
 //! r_max the farthest centroid from the z axis), each panel's
 //! source at its centroid, the lid's too (they radiate with the hull's).
 
 use super::rankine::Panel;
+use super::wave::Wave;
 use faer::{Mat, c64};
 use nalgebra::Matrix6;
 use std::f64::consts::PI;
@@ -40,15 +45,16 @@ fn angles(panels: &[Panel], k: f64) -> usize {
 
 /// The damping B (kg/s, kg·m/s, kg·m²/s) from the far field of the six
 /// radiation problems' sources (columns 0…5 of `sources`, a row a panel of
-/// `panels`), at wavenumber `k` and frequency `omega`: the module's
+/// `panels`), for the `wave` of frequency `omega`: the module's
 /// B_jk = (ρωK/4π) ∫ Re{H_j H_k*} dθ.
 pub fn far_field_damping(
     panels: &[Panel],
     sources: &Mat<c64>,
-    k: f64,
+    wave: &Wave,
     omega: f64,
     rho: f64,
 ) -> Matrix6<f64> {
+    let k = wave.wavenumber;
     let count = angles(panels, k);
     let mut b = Matrix6::zeros();
     for a in 0..count {
@@ -57,7 +63,7 @@ pub fn far_field_damping(
         let mut kochin = [c64::new(0.0, 0.0); 6];
         for (i, p) in panels.iter().enumerate() {
             let x = p.centroid;
-            let weight = p.area * (-k * x.z).exp();
+            let weight = p.area * wave.profile(x.z).0;
             let phase = c64::new(0.0, k * (x.x * c + x.y * s)).exp() * weight;
             for (mode, h) in kochin.iter_mut().enumerate() {
                 *h += sources[(i, mode)] * phase;
@@ -69,5 +75,5 @@ pub fn far_field_damping(
             }
         }
     }
-    b * (rho * omega * k / (4.0 * PI) * 2.0 * PI / count as f64)
+    b * (rho * omega * wave.far_field_factor() / (4.0 * PI) * 2.0 * PI / count as f64)
 }

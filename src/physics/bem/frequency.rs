@@ -1,19 +1,23 @@
 //! The first-order radiation and diffraction problems at one frequency, in
-//! deep water, at zero speed.
+//! deep water or water of finite depth, at zero speed.
 //!
-//! Time dependence e^{iωt}; K = ω²/g. The body moves as Re{ξ e^{iωt}}; a
+//! Time dependence e^{iωt}; K = ω²/g and k the wavenumber (k = K in deep
+//! water, k tanh kh = K in depth h). The body moves as Re{ξ e^{iωt}}; a
 //! mode's potential is Φ = Re{iω ξ_j φ_j e^{iωt}}, with ∂φ_j/∂n = n_j on the
 //! body (n out of it, the generalised normal (n, r × n)). The incident wave
 //! of unit amplitude travelling towards heading β (from the bow towards
 //! starboard, hydro's convention) is
 //!
-//! φ₀ = (i g/ω) e^{−Kz} e^{−iK(x cos β + y sin β)}   (BODY z down),
+//! φ₀ = (i g/ω) P(z) e^{−ik(x cos β + y sin β)}   (BODY z down),
 //!
-//! whose elevation Re{e^{i(ωt − K(x cos β + y sin β))}} has its crest at the
+//! P(z) = e^{−Kz} in deep water and cosh k(h − z)/cosh kh in depth h, whose
+//! elevation Re{e^{i(ωt − k(x cos β + y sin β))}} has its crest at the
 //! origin at t = 0; the scattered potential φ₇ has ∂φ₇/∂n = −∂φ₀/∂n. With
 //! the source distribution of [`super::influence`] and G's wave part from
 //! [`super::deep_water`] (at the source panel's centroid, or integrated over
-//! the panel near the source's image), one complex
+//! the panel near the source's image), plus in finite depth the bed's image
+//! (integrated exactly, with the Rankine part) and the smooth rest of
+//! [`super::finite_depth`] at the centroid, one complex
 //! LU factorisation (one a character of the body's symmetry,
 //! [`super::symmetry`]) serves the six modes and every heading. Then (Newman
 //! 1977, *Marine Hydrodynamics*, chapter 6; Newman 1962, J. Ship Res. 6):
@@ -28,9 +32,11 @@
 
 use super::deep_water::wave_part;
 use super::far_field::far_field_damping;
+use super::finite_depth::FiniteDepth;
 use super::influence::{RankinePart, check_wetted, generalised_normal, solve_whole};
 use super::rankine::Panel;
 use super::symmetry::SymmetricPanels;
+use super::wave::Wave;
 use crate::physics::PhysicsError;
 use crate::physics::waves::{Complex, ComplexVector6};
 use faer::{Mat, c64};
@@ -55,6 +61,10 @@ pub struct WaveProblem<'a> {
     pub g: f64,
     /// β (rad), hydro's convention.
     pub headings: Vec<f64>,
+    /// The water depth h (m); `f64::INFINITY` for deep water. A frequency
+    /// with Kh ≥ [`super::finite_depth::DEEP_WATER_KH`] is solved as deep
+    /// water.
+    pub depth: f64,
 }
 
 /// The coefficients at one frequency.
@@ -78,12 +88,14 @@ pub struct FrequencySolution {
 }
 
 /// The incident potential φ₀ of unit amplitude at `p` and its gradient.
-fn incident(p: &Vector3<f64>, k: f64, omega: f64, g: f64, heading: f64) -> (c64, [c64; 3]) {
+fn incident(p: &Vector3<f64>, wave: &Wave, omega: f64, g: f64, heading: f64) -> (c64, [c64; 3]) {
     let (c, s) = (heading.cos(), heading.sin());
-    let phase = -k * (p.x * c + p.y * s);
-    let value = Complex::new(0.0, g / omega) * (-k * p.z).exp() * Complex::new(0.0, phase).exp();
+    let k = wave.wavenumber;
+    let phase = Complex::new(0.0, -k * (p.x * c + p.y * s)).exp() * Complex::new(0.0, g / omega);
+    let (profile, slope) = wave.profile(p.z);
+    let value = phase * profile;
     let along = value * Complex::new(0.0, -k);
-    (value, [along * c, along * s, value * (-k)])
+    (value, [along * c, along * s, phase * slope])
 }
 
 /// A, B and X at `omega` (rad/s) for the problem, with the Rankine part
@@ -102,8 +114,9 @@ pub fn solve_frequency(
         });
     }
     check_wetted(&body.panels[..body.hull.min(body.len())], true)?;
-    let k = omega * omega / problem.g;
-    let (system, potential) = assemble(body, rankine, k);
+    let wave = Wave::new(omega, problem.g, problem.depth);
+    let depth = finite_depth(&wave, rankine)?;
+    let (system, potential) = assemble(body, rankine, wave.k, depth.as_ref());
     let panels = body.whole();
     let hull = body.whole_hull().min(panels.len());
     let headings = problem.headings.len();
@@ -119,7 +132,7 @@ pub fn solve_frequency(
             panels
                 .iter()
                 .map(|p| {
-                    let (value, gradient) = incident(&p.centroid, k, omega, problem.g, beta);
+                    let (value, gradient) = incident(&p.centroid, &wave, omega, problem.g, beta);
                     let normal = gradient[0] * p.normal.x
                         + gradient[1] * p.normal.y
                         + gradient[2] * p.normal.z;
@@ -170,7 +183,7 @@ pub fn solve_frequency(
             "the panels' influence matrix is singular at ω = {omega} rad/s: panels overlap or a normal points into the body"
         )));
     }
-    let far_field_damping = far_field_damping(&panels, &sources, k, omega, problem.rho);
+    let far_field_damping = far_field_damping(&panels, &sources, &wave, omega, problem.rho);
     Ok(FrequencySolution {
         omega,
         added_mass,
@@ -180,6 +193,23 @@ pub fn solve_frequency(
         haskind,
         far_field_damping,
     })
+}
+
+/// The finite-depth Green function of the wave's frequency, if it is
+/// solved in finite depth; the Rankine part must hold the bed's image at
+/// that depth ([`RankinePart::with_bed`]).
+fn finite_depth(wave: &Wave, rankine: &RankinePart) -> Result<Option<FiniteDepth>, PhysicsError> {
+    let Some(h) = wave.depth else {
+        return Ok(None);
+    };
+    if rankine.bed.as_ref().map(|b| b.depth) != Some(h) {
+        return Err(PhysicsError::InvalidValue {
+            what: "Rankine part".into(),
+            expected: format!("the bed's image at the problem's depth, {h} m"),
+            got: format!("{:?}", rankine.bed.as_ref().map(|b| b.depth)),
+        });
+    }
+    FiniteDepth::new(wave.k, h).map(Some)
 }
 
 /// Per heading, X by pressure (Froude–Krylov plus diffraction), its
@@ -303,13 +333,19 @@ fn integrated_wave_part(
     (value, gradient)
 }
 
-/// The body condition's matrix and the potential's at wavenumber `k`, in
+/// The body condition's matrix and the potential's at K = `k`, in
 /// [`RankinePart`]'s layout (a block of rows a character of the symmetry):
 /// the Rankine part plus the wave part, −(1/4π) ∫ W and −(1/4π) n_i·∫∇W over
 /// panel g·j at centroid i (one point, the centroid, unless the image is
-/// near), combined by character; column j (representative j's influence) a
-/// task.
-fn assemble(body: &SymmetricPanels, rankine: &RankinePart, k: f64) -> (Mat<c64>, Mat<c64>) {
+/// near), combined by character; in finite depth the bed's image and the
+/// smooth rest of [`FiniteDepth::correction`] (at the centroid) too;
+/// column j (representative j's influence) a task.
+fn assemble(
+    body: &SymmetricPanels,
+    rankine: &RankinePart,
+    k: f64,
+    depth: Option<&FiniteDepth>,
+) -> (Mat<c64>, Mat<c64>) {
     let n = body.len();
     let characters = body.symmetry.characters();
     let rows = n * characters.len();
@@ -327,14 +363,19 @@ fn assemble(body: &SymmetricPanels, rankine: &RankinePart, k: f64) -> (Mat<c64>,
                 for i in 0..n {
                     let field = &body.panels[i];
                     let to_image = (field.centroid - image).norm();
-                    let (w, gradient) = if to_image < NEAR_IMAGE * source.diameter {
+                    let area = Complex::new(source.area, 0.0);
+                    let (mut w, mut gradient) = if to_image < NEAR_IMAGE * source.diameter {
                         let close = to_image < CLOSE_IMAGE * source.diameter;
                         integrated_wave_part(&field.centroid, source, k, close)
                     } else {
                         let (w, g) = wave_part(&field.centroid, &source.centroid, k);
-                        let area = Complex::new(source.area, 0.0);
                         (w * area, g * area)
                     };
+                    if let Some(depth) = depth {
+                        let (c, g) = depth.correction(&field.centroid, &source.centroid);
+                        w += c * area;
+                        gradient += g * area;
+                    }
                     let normal = (gradient.x * field.normal.x
                         + gradient.y * field.normal.y
                         + gradient.z * field.normal.z)
@@ -350,8 +391,13 @@ fn assemble(body: &SymmetricPanels, rankine: &RankinePart, k: f64) -> (Mat<c64>,
                 let field = &body.panels[i % n];
                 // The wave part's −2K/r₁ in ∂W/∂z, integrated exactly.
                 let image = 2.0 * k * field.normal.z * rankine.image_source[(i, j)] / (4.0 * PI);
-                k_col[i] += Complex::new(rankine.normal_velocity[(i, j)] + image, 0.0);
-                s_col[i] += Complex::new(rankine.potential[(i, j)], 0.0);
+                let (bed_velocity, bed_potential) = match (&rankine.bed, depth) {
+                    (Some(bed), Some(_)) => (bed.normal_velocity[(i, j)], bed.potential[(i, j)]),
+                    _ => (0.0, 0.0),
+                };
+                k_col[i] +=
+                    Complex::new(rankine.normal_velocity[(i, j)] + image + bed_velocity, 0.0);
+                s_col[i] += Complex::new(rankine.potential[(i, j)] + bed_potential, 0.0);
             }
         });
     (system, potential)

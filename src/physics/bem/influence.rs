@@ -50,6 +50,20 @@ pub struct RankinePart {
     /// S_j(M P_i), the image's 1/r₁ integrated over panel j, for the wave
     /// part's own −2K/r₁ term (zero without an image).
     pub image_source: Mat<f64>,
+    /// In water of finite depth h, the source's image in the bed (ζ →
+    /// 2h − ζ, the same sign) as S and K add it: −(1/4π) S_j(B P_i) and
+    /// −(1/4π) n_i·B ∇S_j(B P_i), B the mirror in z = h
+    /// ([`super::finite_depth`]). `None` in deep water.
+    pub bed: Option<BedImage>,
+}
+
+/// The bed's image terms of [`RankinePart`], in its layout.
+#[derive(Debug, Clone)]
+pub struct BedImage {
+    /// h (m).
+    pub depth: f64,
+    pub potential: Mat<f64>,
+    pub normal_velocity: Mat<f64>,
 }
 
 /// The wetted panels checked: at least one, none above the calm surface
@@ -79,6 +93,28 @@ pub fn check_wetted(panels: &[Panel], surface: bool) -> Result<(), PhysicsError>
 impl RankinePart {
     /// S and K for the panels with the given image, columns in parallel.
     pub fn new(body: &SymmetricPanels, image: Image) -> RankinePart {
+        RankinePart::build(body, image, None, None)
+    }
+
+    /// [`RankinePart::new`] with the bed's image of water `depth` m deep
+    /// too (the finite frequencies in finite depth).
+    pub fn with_bed(body: &SymmetricPanels, image: Image, depth: f64) -> RankinePart {
+        RankinePart::build(body, image, Some(depth), None)
+    }
+
+    /// S and K as ω → ∞ over a bed `depth` m down: φ = 0 on the surface
+    /// and ∂φ/∂n = 0 on the bed, the sources' images in both
+    /// ([`infinite_frequency_images`]) in S and K themselves.
+    pub fn infinite_frequency_over_bed(body: &SymmetricPanels, depth: f64) -> RankinePart {
+        RankinePart::build(body, Image::Opposite, None, Some(depth))
+    }
+
+    fn build(
+        body: &SymmetricPanels,
+        image: Image,
+        depth: Option<f64>,
+        walls: Option<f64>,
+    ) -> RankinePart {
         let n = body.len();
         let characters = body.symmetry.characters();
         let rows = n * characters.len();
@@ -95,44 +131,153 @@ impl RankinePart {
         let mut potential = Mat::<f64>::zeros(rows, n);
         let mut normal_velocity = Mat::<f64>::zeros(rows, n);
         let mut image_source = Mat::<f64>::zeros(rows, n);
+        let bed_rows = if depth.is_some() { rows } else { 0 };
+        let mut bed_potential = Mat::<f64>::zeros(bed_rows, n);
+        let mut bed_velocity = Mat::<f64>::zeros(bed_rows, n);
         potential
             .par_col_iter_mut()
             .zip(normal_velocity.par_col_iter_mut())
             .zip(image_source.par_col_iter_mut())
+            .zip(bed_potential.par_col_iter_mut())
+            .zip(bed_velocity.par_col_iter_mut())
             .enumerate()
-            .for_each(|(j, ((mut s_col, mut k_col), mut i_col))| {
-                for (g, images) in body.images.iter().enumerate() {
-                    let panel = &images[j];
-                    for (i, field) in body.panels.iter().enumerate() {
-                        let (p, normal) = (field.centroid, field.normal);
-                        let direct = panel.influence(&p);
-                        let (mut k, mut s, mut r) =
-                            (normal.dot(&direct.gradient), direct.source, 0.0);
-                        if sign != 0.0 {
-                            let reflected = panel.influence(&(mirror * p));
-                            k += sign * normal.dot(&(mirror * reflected.gradient));
-                            s += sign * reflected.source;
-                            r = reflected.source;
-                        }
-                        let (s, mut k) = (-s / (4.0 * PI), -k / (4.0 * PI));
-                        if g == 0 && i == j {
-                            k += 0.5 + curvature[j] * direct.source / (8.0 * PI);
-                        }
-                        for (c, chi) in characters.iter().enumerate() {
-                            let row = c * n + i;
-                            s_col[row] += chi[g] * s;
-                            k_col[row] += chi[g] * k;
-                            i_col[row] += chi[g] * r;
+            .for_each(
+                |(j, ((((mut s_col, mut k_col), mut i_col), mut b_col), mut v_col))| {
+                    for (g, images) in body.images.iter().enumerate() {
+                        let panel = &images[j];
+                        for (i, field) in body.panels.iter().enumerate() {
+                            let (p, normal) = (field.centroid, field.normal);
+                            let direct = panel.influence(&p);
+                            let (mut k, mut s, mut r) =
+                                (normal.dot(&direct.gradient), direct.source, 0.0);
+                            if sign != 0.0 {
+                                let reflected = panel.influence(&(mirror * p));
+                                k += sign * normal.dot(&(mirror * reflected.gradient));
+                                s += sign * reflected.source;
+                                r = reflected.source;
+                            }
+                            if let Some(h) = walls {
+                                let (source, gradient) = infinite_frequency_images(panel, &p, h);
+                                s += source;
+                                k += normal.dot(&gradient);
+                            }
+                            let (s, mut k) = (-s / (4.0 * PI), -k / (4.0 * PI));
+                            if g == 0 && i == j {
+                                k += 0.5 + curvature[j] * direct.source / (8.0 * PI);
+                            }
+                            for (c, chi) in characters.iter().enumerate() {
+                                let row = c * n + i;
+                                s_col[row] += chi[g] * s;
+                                k_col[row] += chi[g] * k;
+                                i_col[row] += chi[g] * r;
+                            }
+                            if let Some(h) = depth {
+                                let bed = panel.influence(&Vector3::new(p.x, p.y, 2.0 * h - p.z));
+                                let s = -bed.source / (4.0 * PI);
+                                let k = -normal.dot(&(mirror * bed.gradient)) / (4.0 * PI);
+                                for (c, chi) in characters.iter().enumerate() {
+                                    b_col[c * n + i] += chi[g] * s;
+                                    v_col[c * n + i] += chi[g] * k;
+                                }
+                            }
                         }
                     }
-                }
-            });
+                },
+            );
         RankinePart {
             potential,
             normal_velocity,
             image_source,
+            bed: depth.map(|depth| BedImage {
+                depth,
+                potential: bed_potential,
+                normal_velocity: bed_velocity,
+            }),
         }
     }
+}
+
+/// Whole periods of the image series [`infinite_frequency_images`] sums
+/// image by image; beyond them its tail is an integral.
+pub const IMAGE_PERIODS: i32 = 6;
+
+/// ∫ over `panel` of the images of its sources in a surface where φ = 0
+/// (z = 0) and a bed where ∂φ/∂n = 0 (z = h), at `p`, and the gradient in
+/// `p` (the source itself and its mirror −ζ left out: the caller's 1/r and
+/// −1/r₁). Reflected in both planes over and over, a source at ζ has
+/// images of sign + at ζ + 4nh and 2h − ζ + 4nh and of sign − at −ζ + 4nh
+/// and 2h + ζ + 4nh, n any integer (each plane's mirror of each image is
+/// another: + pairs about z = h, ± pairs about z = 0). Periods |n| ≤
+/// [`IMAGE_PERIODS`] are integrated over the panel ([`Panel::influence`]);
+/// the rest, four images a period of no net charge nor dipole, by the
+/// midpoint rule's integral from n = N + ½ at the panel's centroid,
+/// Σ_{n>N} 1/|p − a − 4nh| ≈ (1/4h) ∫_{N+½}^∞ …, whose logarithms
+/// −(1/4h) Σ_i q_i ln(u_i + √(u_i² + R²)) (u_i the distance along z to the
+/// first image left out) are finite in sum because Σ q_i = 0, with
+/// Euler–Maclaurin's first correction (1/24) f′(N + ½).
+pub fn infinite_frequency_images(panel: &Panel, p: &Vector3<f64>, h: f64) -> (f64, Vector3<f64>) {
+    let (mut source, mut gradient) = (0.0, Vector3::zeros());
+    // (reflected?, offset, sign) of each image a period, z_img = offset ± ζ + 4nh.
+    let kinds = [
+        (false, 0.0, 1.0),
+        (true, 0.0, -1.0),
+        (true, 2.0 * h, 1.0),
+        (false, 2.0 * h, -1.0),
+    ];
+    for n in -IMAGE_PERIODS..=IMAGE_PERIODS {
+        for &(reflected, offset, sign) in &kinds {
+            if n == 0 && offset == 0.0 {
+                continue; // the source and its mirror in the surface
+            }
+            let c = offset + 4.0 * h * n as f64;
+            let (point, flip) = if reflected {
+                (Vector3::new(p.x, p.y, c - p.z), -1.0)
+            } else {
+                (Vector3::new(p.x, p.y, p.z - c), 1.0)
+            };
+            let influence = panel.influence(&point);
+            source += sign * influence.source;
+            gradient += sign
+                * Vector3::new(
+                    influence.gradient.x,
+                    influence.gradient.y,
+                    flip * influence.gradient.z,
+                );
+        }
+    }
+    let zeta = panel.centroid.z;
+    let (dx, dy) = (p.x - panel.centroid.x, p.y - panel.centroid.y);
+    let r2 = dx * dx + dy * dy;
+    let far = 4.0 * h * (IMAGE_PERIODS as f64 + 0.5);
+    for upward in [false, true] {
+        for &(reflected, offset, sign) in &kinds {
+            let base = offset + if reflected { -zeta } else { zeta };
+            // The first image left out, as far as the series' midpoint.
+            let u = if upward {
+                p.z - base + far
+            } else {
+                base + far - p.z
+            };
+            let root = (u * u + r2).sqrt();
+            let weight = sign * panel.area / (4.0 * h);
+            source -= weight * (u + root).ln();
+            let along = if upward { 1.0 } else { -1.0 };
+            gradient.z -= weight * along / root;
+            let radial = weight / (root * (u + root));
+            gradient.x -= radial * dx;
+            gradient.y -= radial * dy;
+            // Euler–Maclaurin's first correction to the midpoint rule,
+            // +f′(N + ½)/24, f = q S/√(R² + u²) with u growing 4h a period.
+            let correction = sign * panel.area * h / 6.0;
+            let root3 = root * root * root;
+            let root5 = root3 * root * root;
+            source -= correction * u / root3;
+            gradient.z -= correction * along * (r2 - 2.0 * u * u) / root5;
+            gradient.x += 3.0 * correction * u * dx / root5;
+            gradient.y += 3.0 * correction * u * dy / root5;
+        }
+    }
+    (source, gradient)
 }
 
 /// The whole body's sources σ and potential φ = S σ at each of its panels

@@ -109,11 +109,36 @@ pub fn symmetric_limit_added_mass(
     let hull = body.hull_only();
     check_wetted(&hull.panels, surface != FreeSurface::Absent)?;
     let rankine = RankinePart::new(&hull, surface.image());
+    added_mass_of(&hull, &rankine, reference, rho)
+}
+
+/// A as ω → ∞ in water `depth` m deep (φ = 0 on the surface, the bed
+/// rigid): [`symmetric_limit_added_mass`] with the images of both planes
+/// ([`super::influence::infinite_frequency_images`]).
+pub fn infinite_frequency_over_bed(
+    body: &SymmetricPanels,
+    depth: f64,
+    reference: &Vector3<f64>,
+    rho: f64,
+) -> Result<Matrix6<f64>, PhysicsError> {
+    let hull = body.hull_only();
+    check_wetted(&hull.panels, true)?;
+    let rankine = RankinePart::infinite_frequency_over_bed(&hull, depth);
+    added_mass_of(&hull, &rankine, reference, rho)
+}
+
+/// A_kj = −ρ ∫ φ_j n_k dS for the hull's panels with the given S and K.
+fn added_mass_of(
+    hull: &SymmetricPanels,
+    rankine: &RankinePart,
+    reference: &Vector3<f64>,
+    rho: f64,
+) -> Result<Matrix6<f64>, PhysicsError> {
     let whole = hull.whole();
     let modes = Mat::<f64>::from_fn(whole.len(), 6, |i, k| {
         generalised_normal(&whole[i], reference)[k]
     });
-    let (_, phi) = solve_whole(&hull, &rankine.normal_velocity, &rankine.potential, &modes);
+    let (_, phi) = solve_whole(hull, &rankine.normal_velocity, &rankine.potential, &modes);
     let mut added: Matrix6<f64> = Matrix6::zeros();
     for (i, panel) in whole.iter().enumerate() {
         let normal = generalised_normal(panel, reference);

@@ -9,7 +9,8 @@
 //! mirror ([`limits`]); meshes of shapes with known answers ([`shapes`]);
 //! the wetted panels of a hull mesh ([`wetted`]); the planes of symmetry
 //! that split a run into independent blocks ([`symmetry`]); the damping from
-//! the far field, a check ([`far_field`]); what a run will solve and cost
+//! the far field, a check ([`far_field`]); the water of finite depth
+//! ([`finite_depth`]) and the wave of a frequency in it ([`wave`]); what a run will solve and cost
 //! ([`plan`]) and the run over every frequency ([`run`]).
 //!
 //! Frames as the rest of the physics: BODY axes x forward, y starboard, z
@@ -23,6 +24,7 @@
 
 pub mod deep_water;
 pub mod far_field;
+pub mod finite_depth;
 pub mod frequency;
 pub mod influence;
 pub mod lid;
@@ -33,4 +35,5 @@ pub mod rankine;
 pub mod run;
 pub mod shapes;
 pub mod symmetry;
+pub mod wave;
 pub mod wetted;

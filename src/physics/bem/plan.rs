@@ -5,8 +5,8 @@
 //! in seconds is said or refused up front.
 //!
 //! The mesh resolves a wave of at least [`PANELS_A_WAVELENGTH`] mean panel
-//! diameters; a finite depth h is deep water where kh ≥ [`DEEP_WATER_KH`]
-//! (tanh kh = 1 within 7e-4, k = ω²/g the deep-water wavenumber).
+//! diameters; a finite depth h is solved as deep water where
+//! Kh ≥ [`DEEP_WATER_KH`] (K = ω²/g).
 
 use super::lid::waterplane_lid;
 use super::rankine::Panel;
@@ -17,8 +17,7 @@ use nalgebra::Vector3;
 /// A wave shorter than this many mean panel diameters is not resolved.
 pub const PANELS_A_WAVELENGTH: f64 = 5.0;
 
-/// kh at and beyond which a finite depth is solved as deep water.
-pub const DEEP_WATER_KH: f64 = 4.0;
+pub use super::finite_depth::DEEP_WATER_KH;
 
 /// The frequencies of a run without a list: this many, evenly spaced.
 pub const DEFAULT_FREQUENCIES: usize = 20;
@@ -83,20 +82,24 @@ pub fn default_frequencies(hull: &[Panel], g: f64) -> Vec<f64> {
 }
 
 /// The frequencies whose wave the hull's panels do not resolve.
-pub fn unresolved_frequencies(hull: &[Panel], omegas: &[f64], g: f64) -> Vec<f64> {
+pub fn unresolved_frequencies(hull: &[Panel], omegas: &[f64], g: f64, depth: f64) -> Vec<f64> {
     let k = resolved_wavenumber(hull);
-    omegas.iter().copied().filter(|w| w * w / g > k).collect()
+    omegas
+        .iter()
+        .copied()
+        .filter(|&w| super::wave::Wave::new(w, g, depth).wavenumber > k)
+        .collect()
 }
 
-/// The smallest kh of the run at a finite `depth` (m): an error when the
-/// depth is not below the hull's deepest point, or not deep water at the
-/// lowest frequency (finite depth is not solved).
-pub fn deep_water_kh(
+/// How many of the run's frequencies a finite `depth` (m) solves as
+/// finite depth (Kh < [`DEEP_WATER_KH`]; the others as deep water): an
+/// error when the depth is not below the hull's deepest point.
+pub fn finite_depth_frequencies(
     hull: &[Panel],
     omegas: &[f64],
     depth: f64,
     g: f64,
-) -> Result<f64, PhysicsError> {
+) -> Result<usize, PhysicsError> {
     let draught = hull
         .iter()
         .flat_map(|p| p.vertices.iter())
@@ -109,19 +112,10 @@ pub fn deep_water_kh(
             got: format!("{depth} m"),
         });
     }
-    let lowest = omegas.iter().copied().fold(f64::INFINITY, f64::min);
-    let kh = lowest * lowest / g * depth;
-    if kh.is_nan() || kh < DEEP_WATER_KH {
-        return Err(PhysicsError::InvalidValue {
-            what: "depth".into(),
-            expected: format!(
-                "deep water at every frequency, kh ≥ {DEEP_WATER_KH} (ω ≥ {:.4} rad/s at this depth): finite depth is not solved yet",
-                (DEEP_WATER_KH * g / depth).sqrt()
-            ),
-            got: format!("kh = {kh:.2} at ω = {lowest} rad/s"),
-        });
-    }
-    Ok(kh)
+    Ok(omegas
+        .iter()
+        .filter(|w| *w * *w / g * depth < DEEP_WATER_KH)
+        .count())
 }
 
 /// Bytes of the matrices a run of `panels` panels (the whole body's hull
@@ -140,8 +134,17 @@ pub fn run_memory(panels: usize, order: usize) -> f64 {
 /// (docs/bem.md): 0.05 µs a pair for the wave part at a centroid, 3.5 µs a
 /// pair integrated near the image, the complex LU's N³ a block, and once
 /// the Rankine part and the two limits' real LUs; a symmetry of order o
-/// evaluates N²/o pairs and factorises o blocks of N/o.
-pub fn run_seconds(body: &SymmetricPanels, frequencies: usize, threads: usize) -> f64 {
+/// evaluates N²/o pairs and factorises o blocks of N/o. In finite depth
+/// (`finite_depth` the frequencies solved so, `None` in deep water) each
+/// such frequency adds its tables (0.022 s) and 0.26 µs a pair
+/// ([`super::finite_depth`]), and the limit ω → ∞ over the bed 0.62 µs a
+/// pair for its images.
+pub fn run_seconds(
+    body: &SymmetricPanels,
+    frequencies: usize,
+    finite_depth: Option<usize>,
+    threads: usize,
+) -> f64 {
     let order = body.symmetry.order() as f64;
     let whole = body.whole_len() as f64;
     let pairs = whole * whole / order;
@@ -150,7 +153,10 @@ pub fn run_seconds(body: &SymmetricPanels, frequencies: usize, threads: usize) -
     let share = 2.0 / threads.max(1) as f64;
     let per_frequency = 4.6e-8 * pairs + 3.5e-6 * near + 6.0e-11 * block.powi(3) * order;
     let once = 1.5e-7 * pairs + 4.0e-11 * block.powi(3) * order;
-    (per_frequency * frequencies as f64 + once) * share
+    let depth = finite_depth.map_or(0.0, |count| {
+        (0.022 + 2.6e-7 * pairs) * count as f64 + 6.2e-7 * pairs
+    });
+    (per_frequency * frequencies as f64 + depth + once) * share
 }
 
 #[cfg(test)]
@@ -169,21 +175,24 @@ mod tests {
         let last = w[w.len() - 1];
         let wavelength = 2.0 * std::f64::consts::PI * g / (last * last);
         assert!((wavelength / (PANELS_A_WAVELENGTH * mean_diameter(&hull)) - 1.0).abs() < 1e-12);
-        assert!(unresolved_frequencies(&hull, &w, g).is_empty());
-        assert_eq!(unresolved_frequencies(&hull, &[last * 1.01], g).len(), 1);
+        assert!(unresolved_frequencies(&hull, &w, g, f64::INFINITY).is_empty());
+        assert_eq!(
+            unresolved_frequencies(&hull, &[last * 1.01], g, f64::INFINITY).len(),
+            1
+        );
         // kL = 0.05 first, L = 2 m.
         assert!((w[0] * w[0] / g * 2.0 - 0.05).abs() < 1e-12);
     }
 
     #[test]
-    fn a_depth_is_deep_water_from_kh_four() {
+    fn a_depth_is_solved_as_deep_water_from_kh_eight() {
         let hull = hemisphere(1.0, 4, 16);
         let g = 9.81;
-        let omega = (4.0 * g / 10.0f64).sqrt();
-        assert!(
-            (deep_water_kh(&hull, &[omega, 2.0 * omega], 10.0, g).unwrap() - 4.0).abs() < 1e-12
-        );
-        assert!(deep_water_kh(&hull, &[0.99 * omega], 10.0, g).is_err());
-        assert!(deep_water_kh(&hull, &[10.0], 0.9, g).is_err());
+        let omega = (DEEP_WATER_KH * g / 10.0f64).sqrt();
+        let count = |w: &[f64]| finite_depth_frequencies(&hull, w, 10.0, g).unwrap();
+        assert_eq!(count(&[omega, 2.0 * omega]), 0);
+        assert_eq!(count(&[0.99 * omega, omega, 0.5 * omega]), 2);
+        assert!(finite_depth_frequencies(&hull, &[10.0], 0.9, g).is_err());
+        assert!(finite_depth_frequencies(&hull, &[10.0], f64::NAN, g).is_err());
     }
 }

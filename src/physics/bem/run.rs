@@ -1,6 +1,11 @@
 //! A whole radiation–diffraction run: the coefficients at every frequency
-//! of a list and in the two limits, for one body in deep water at zero
-//! speed, about a reference point. The Rankine part is computed once for
+//! of a list and in the two limits, for one body in deep water or water of
+//! finite depth at zero speed, about a reference point. In finite depth the
+//! limits are not written: as ω → 0 the flow a heaving body drives spreads
+//! between the surface and the bed as from a line source, φ ~ ln R, and
+//! A₃₃ grows without bound (its kinetic energy diverges logarithmically),
+//! and the ω = 0 row is left out; as ω → ∞ the surface is φ = 0 over the
+//! rigid bed ([`super::limits::infinite_frequency_over_bed`]). The Rankine part is computed once for
 //! the finite frequencies ([`super::influence`]) and once for each limit
 //! ([`super::limits`]); each frequency is one [`solve_frequency`].
 //!
@@ -9,7 +14,7 @@
 
 use super::frequency::{WaveProblem, solve_frequency};
 use super::influence::{Image, RankinePart};
-use super::limits::{FreeSurface, symmetric_limit_added_mass};
+use super::limits::{FreeSurface, infinite_frequency_over_bed, symmetric_limit_added_mass};
 use super::symmetry::SymmetricPanels;
 use crate::physics::PhysicsError;
 use crate::physics::motion::added_mass::FrequencyTable;
@@ -31,6 +36,8 @@ pub struct RunRequest<'a> {
     pub omegas: &'a [f64],
     /// β (rad), hydro's convention.
     pub headings: &'a [f64],
+    /// The water depth (m), `f64::INFINITY` for deep water.
+    pub depth: f64,
 }
 
 /// The coefficients of a run.
@@ -42,9 +49,11 @@ pub struct RunResult {
     pub omega: Vec<f64>,
     pub added_mass: Vec<Matrix6<f64>>,
     pub damping: Vec<Matrix6<f64>>,
-    /// A as ω → 0 (the surface a rigid wall) and as ω → ∞ (φ = 0 on it).
-    pub zero_frequency: Matrix6<f64>,
-    pub infinite_frequency: Matrix6<f64>,
+    /// A as ω → 0 (the surface a rigid wall; `None` in finite depth: the
+    /// module's text) and as ω → ∞ (φ = 0 on it, over the bed in finite
+    /// depth).
+    pub zero_frequency: Option<Matrix6<f64>>,
+    pub infinite_frequency: Option<Matrix6<f64>>,
     /// `excitation[h][k]`: X (Froude–Krylov and diffraction) at heading h
     /// and frequency k, per metre of wave amplitude.
     pub excitation: Vec<Vec<ComplexVector6>>,
@@ -63,18 +72,39 @@ pub fn solve_run(
 ) -> Result<RunResult, PhysicsError> {
     let body = request.body;
     let (rho, reference) = (request.rho, &request.reference);
-    let zero_frequency = symmetric_limit_added_mass(body, FreeSurface::RigidWall, reference, rho)?;
-    let infinite_frequency =
-        symmetric_limit_added_mass(body, FreeSurface::ZeroPotential, reference, rho)?;
+    let finite = request.depth.is_finite();
+    let limit = |surface| -> Result<Option<Matrix6<f64>>, PhysicsError> {
+        if finite {
+            Ok(None)
+        } else {
+            symmetric_limit_added_mass(body, surface, reference, rho).map(Some)
+        }
+    };
+    let zero_frequency = limit(FreeSurface::RigidWall)?;
+    let infinite_frequency = if finite {
+        Some(infinite_frequency_over_bed(
+            body,
+            request.depth,
+            reference,
+            rho,
+        )?)
+    } else {
+        limit(FreeSurface::ZeroPotential)?
+    };
     progress(0);
     let lid_panels = body.whole_len() - body.whole_hull();
-    let rankine = RankinePart::new(body, Image::Same);
+    let rankine = if finite {
+        RankinePart::with_bed(body, Image::Same, request.depth)
+    } else {
+        RankinePart::new(body, Image::Same)
+    };
     let problem = WaveProblem {
         body,
         reference: *reference,
         rho,
         g: request.g,
         headings: request.headings.to_vec(),
+        depth: request.depth,
     };
     let headings = request.headings.len();
     let mut result = RunResult {
@@ -105,19 +135,23 @@ pub fn solve_run(
 
 impl RunResult {
     /// A(ω), B(ω) as a frequency table: ω = 0 first (the rigid-wall limit,
-    /// no damping), then the frequencies solved, A(∞) beside them.
+    /// no damping) where there is one, then the frequencies solved, A(∞)
+    /// beside them.
     pub fn frequency_table(&self) -> FrequencyTable {
-        let mut omega = vec![0.0];
+        let (mut omega, mut added_mass, mut damping) = (Vec::new(), Vec::new(), Vec::new());
+        if let Some(a) = self.zero_frequency {
+            omega.push(0.0);
+            added_mass.push(a);
+            damping.push(Matrix6::zeros());
+        }
         omega.extend(&self.omega);
-        let mut added_mass = vec![self.zero_frequency];
         added_mass.extend(&self.added_mass);
-        let mut damping = vec![Matrix6::zeros()];
         damping.extend(&self.damping);
         FrequencyTable {
             omega,
             added_mass,
             damping,
-            infinite_frequency: Some(self.infinite_frequency),
+            infinite_frequency: self.infinite_frequency,
         }
     }
 
