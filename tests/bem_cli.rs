@@ -355,6 +355,10 @@ fn bad_runs_are_refused_in_one_line() {
             "below the hull's deepest point",
         ),
         (vec![&sphere, "--depth", "-3"], "expected `inf` or a depth"),
+        (
+            vec![&sphere, "--depth", "20", "--omegas", "0.01,0.5"],
+            "ω²h/g ≥ 0.005 in finite depth",
+        ),
         (vec![&sphere, "--max-memory", "0.001"], "--max-memory"),
         (vec![&sphere, "--omegas", "2,1"], "increasing"),
         (vec![&sphere, "--periods", "0"], "period"),
@@ -697,5 +701,31 @@ fn wecsim_s_capytaine_cylinder_is_matched_on_its_own_mesh() {
         worst.1
     );
     assert!(worst.0 < 0.03, "{:.2} % at {}", 100.0 * worst.0, worst.1);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn panels_too_coarse_for_the_gap_over_the_bed_are_warned_of() {
+    // The barge mesh's bottom panels (up to 7.2 m across) 0.5 m above the
+    // bed: warned, and solved; in 20 m of water nothing is said.
+    let dir = folder("gap");
+    let barge = root().join("vessels/barge-mesh.toml").display().to_string();
+    let (code, _, err) = bem(
+        &barge,
+        dir.join("a").to_str().unwrap(),
+        &["--depth", "3.5", "--omegas", "0.5", "--headings", "180"],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.contains("warning: --depth 3.5:") && err.contains("0.500 m above the bed"),
+        "{err}"
+    );
+    let (code, _, err) = bem(
+        &barge,
+        dir.join("b").to_str().unwrap(),
+        &["--depth", "20", "--omegas", "0.5", "--headings", "180"],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert!(!err.contains("above the bed"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }

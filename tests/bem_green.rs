@@ -387,14 +387,14 @@ fn depth_library(depth: &FiniteDepth, r: f64, z: f64, zeta: f64) -> (Complex, Co
 
 #[test]
 fn the_finite_depth_function_matches_a_quadrature_of_its_defining_integral() {
-    // Over Kh from 0.1 to 3.9 (deep water is solved from 4 on), R/h from 0
+    // Over Kh from 0.005 to 7.9 (deep water is solved from 8 on), R/h from 0
     // to 8 (the tables below 1, John's series above), depths of both points
     // from the surface to the bed. Tolerance 1e-6 of the part's scale: the
     // larger of its modulus and 1/h (1/h² for the derivatives).
     let h = 10.0;
     let mut worst: f64 = 0.0;
     let mut failures = Vec::new();
-    for kappa in [0.1, 0.7, 1.5, 3.0, 3.9, 6.0, 7.9] {
+    for kappa in [0.005, 0.03, 0.1, 0.7, 1.5, 3.0, 3.9, 6.0, 7.9] {
         let depth = FiniteDepth::new(kappa / h, h).unwrap();
         for rho in [0.0, 0.04, 0.3, 0.71, 0.999, 1.0, 1.6, 3.0, 8.0] {
             for (z, zeta) in [

@@ -15,8 +15,9 @@ use hydro::output::results::bem::{BemOutput, BemRunRow};
 use hydro::output::results::hull::mesh_check;
 use hydro::output::wamit_export::{ExportSource, Writer, wamit_export};
 use hydro::physics::bem::plan::{
-    DEEP_WATER_KH, PANELS_A_WAVELENGTH, default_frequencies, extent, finite_depth_frequencies,
-    mean_diameter, run_body, run_memory, run_seconds, unresolved_frequencies,
+    DEEP_WATER_KH, PANELS_A_WAVELENGTH, coarse_over_bed, default_frequencies, extent,
+    finite_depth_frequencies, mean_diameter, run_body, run_memory, run_seconds,
+    unresolved_frequencies,
 };
 use hydro::physics::bem::rankine::Panel;
 use hydro::physics::bem::run::{RunRequest, RunResult, solve_run};
@@ -189,6 +190,17 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
     } else {
         None
     };
+    if let Some((count, wide, gap)) = args
+        .depth
+        .is_finite()
+        .then(|| coarse_over_bed(hull, args.depth))
+        .flatten()
+    {
+        warn(&format!(
+            "--depth {}: {count} panels up to {wide:.3} m across lie {gap:.3} m above the bed: the flow in a gap under half a panel wide is not resolved; refine the mesh there (panels no wider than twice the clearance)",
+            args.depth
+        ));
+    }
     if let Some(finite) = finite {
         note_line(&format!(
             "--depth {} m: {finite} of {} frequencies solved in finite depth, the rest (ω²h/g ≥ {DEEP_WATER_KH}) as deep water; no ω = 0 row (A₃₃ grows without bound as ω → 0 in finite depth)",
@@ -316,12 +328,13 @@ fn frequencies(args: &BemArgs, hull: &[Panel], g: f64) -> Vec<f64> {
     match args.omegas.as_ref().or(args.periods.as_ref()) {
         Some(Range(w)) => w.clone(),
         None => {
-            let w = default_frequencies(hull, g);
+            let w = default_frequencies(hull, g, args.depth);
             let (first, last) = (w[0], w[w.len() - 1]);
             let length = extent(hull);
             note_line(&format!(
-                "{} frequencies from {first:.4} to {last:.4} rad/s (kL from 0.05 to {:.2}, L = {length:.3} m; --omegas)",
+                "{} frequencies from {first:.4} to {last:.4} rad/s (kL from {:.2} to {:.2}, L = {length:.3} m; --omegas)",
                 w.len(),
+                first * first / g * length,
                 last * last / g * length
             ));
             w

@@ -62,6 +62,11 @@ type C64 = Complex<f64>;
 /// would cost digits beyond.
 pub const DEEP_WATER_KH: f64 = 8.0;
 
+/// Below this Kh a frequency is refused in finite depth: the tables are
+/// verified from here (tests/bem_green.rs), not in still shallower water
+/// relative to the wave (periods beyond 90 s in 100 m).
+pub const SHALLOWEST_KH: f64 = 0.005;
+
 /// From this horizontal distance on, in depths, John's series is summed.
 pub const SERIES_FROM: f64 = 1.0;
 
@@ -161,12 +166,24 @@ impl Table {
         let rows = ((sigma_to - first) / STEP).ceil() as usize + 3;
         let columns = (rho_to / STEP).ceil() as usize + 3;
         let reach = 40.0 / first;
-        // Shorter pieces below u = 2, where the poles (and, in shallow
-        // water, D's near zero at u = 0) shape the kernel.
+        // Shorter pieces below u = 2, where the poles shape the kernel,
+        // and near u = 0 graded down to a quarter of the nearest pole (in
+        // shallow water both poles, √(Kh) and Kh, are small and the kernel
+        // varies on their scale).
+        let nearest = kernel
+            .poles
+            .iter()
+            .map(|p| p.0)
+            .fold(f64::INFINITY, f64::min);
         let mut ends = vec![0.0];
         while *ends.last().unwrap() < reach {
             let a: f64 = *ends.last().unwrap();
-            ends.push(a + if a < 2.0 { 0.125 } else { 0.5 });
+            let step = if a < 2.0 {
+                (0.25 * a).max(0.25 * nearest).min(0.125)
+            } else {
+                0.5
+            };
+            ends.push(a + step);
         }
         let mut nodes = Vec::with_capacity(ends.len() * standard_rule().len());
         for pair in ends.windows(2) {

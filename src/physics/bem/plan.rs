@@ -17,7 +17,7 @@ use nalgebra::Vector3;
 /// A wave shorter than this many mean panel diameters is not resolved.
 pub const PANELS_A_WAVELENGTH: f64 = 5.0;
 
-pub use super::finite_depth::DEEP_WATER_KH;
+pub use super::finite_depth::{DEEP_WATER_KH, SHALLOWEST_KH};
 
 /// The frequencies of a run without a list: this many, evenly spaced.
 pub const DEFAULT_FREQUENCIES: usize = 20;
@@ -68,11 +68,13 @@ pub fn resolved_wavenumber(hull: &[Panel]) -> f64 {
 }
 
 /// The default frequencies: [`DEFAULT_FREQUENCIES`] evenly spaced in ω from
-/// kL = 0.05 to the smaller of kL = 20 and the resolved wavenumber (at
-/// least four times the first), L the hull's largest extent.
-pub fn default_frequencies(hull: &[Panel], g: f64) -> Vec<f64> {
+/// kL = 0.05 (in water `depth` m deep, at least Kh = [`SHALLOWEST_KH`]) to
+/// the smaller of kL = 20 and the resolved wavenumber (at least four times
+/// the first), L the hull's largest extent, k = ω²/g.
+pub fn default_frequencies(hull: &[Panel], g: f64, depth: f64) -> Vec<f64> {
     let length = extent(hull);
-    let k0 = 0.05 / length;
+    // In finite depth no lower than the shallowest Kh solved.
+    let k0 = (0.05 / length).max(SHALLOWEST_KH / depth);
     let k1 = (20.0 / length).min(resolved_wavenumber(hull)).max(4.0 * k0);
     let (w0, w1) = ((g * k0).sqrt(), (g * k1).sqrt());
     let last = (DEFAULT_FREQUENCIES - 1) as f64;
@@ -93,7 +95,8 @@ pub fn unresolved_frequencies(hull: &[Panel], omegas: &[f64], g: f64, depth: f64
 
 /// How many of the run's frequencies a finite `depth` (m) solves as
 /// finite depth (Kh < [`DEEP_WATER_KH`]; the others as deep water): an
-/// error when the depth is not below the hull's deepest point.
+/// error when the depth is not below the hull's deepest point, or a
+/// frequency has Kh < [`SHALLOWEST_KH`].
 pub fn finite_depth_frequencies(
     hull: &[Panel],
     omegas: &[f64],
@@ -112,10 +115,43 @@ pub fn finite_depth_frequencies(
             got: format!("{depth} m"),
         });
     }
+    let lowest = omegas.iter().copied().fold(f64::INFINITY, f64::min);
+    if lowest * lowest / g * depth < SHALLOWEST_KH {
+        return Err(PhysicsError::InvalidValue {
+            what: "frequencies".into(),
+            expected: format!(
+                "ω²h/g ≥ {SHALLOWEST_KH} in finite depth, ω ≥ {:.4} rad/s in {depth} m (the finite-depth Green function is verified from there)",
+                (SHALLOWEST_KH * g / depth).sqrt()
+            ),
+            got: format!("ω = {lowest} rad/s"),
+        });
+    }
     Ok(omegas
         .iter()
         .filter(|w| *w * *w / g * depth < DEEP_WATER_KH)
         .count())
+}
+
+/// The hull's panels too coarse for the gap under them in water `depth` m
+/// deep: those within a diameter of the bed that are wider than twice the
+/// clearance there (the flow in a gap narrower than half a panel is not
+/// resolved by constant panels). `(count, largest diameter, smallest
+/// clearance)` in m, `None` when there are none.
+pub fn coarse_over_bed(hull: &[Panel], depth: f64) -> Option<(usize, f64, f64)> {
+    let mut found: Option<(usize, f64, f64)> = None;
+    for p in hull {
+        let lowest = p
+            .vertices
+            .iter()
+            .map(|v| v.z)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let clearance = depth - lowest;
+        if clearance < p.diameter && p.diameter > 2.0 * clearance {
+            let (count, wide, gap) = found.unwrap_or((0, 0.0, f64::INFINITY));
+            found = Some((count + 1, wide.max(p.diameter), gap.min(clearance)));
+        }
+    }
+    found
 }
 
 /// Bytes of the matrices a run of `panels` panels (the whole body's hull
@@ -170,7 +206,10 @@ mod tests {
         // mean panel diameters long (kL = 20 is beyond it), none warned.
         let hull = hemisphere(1.0, 8, 32);
         let g = 9.81;
-        let w = default_frequencies(&hull, g);
+        let w = default_frequencies(&hull, g, f64::INFINITY);
+        // In 0.1 m of water the first is the shallowest Kh solved.
+        let shallow = default_frequencies(&hull, g, 0.1);
+        assert!((shallow[0] * shallow[0] / g * 0.1 - SHALLOWEST_KH).abs() < 1e-12);
         assert_eq!(w.len(), DEFAULT_FREQUENCIES);
         let last = w[w.len() - 1];
         let wavelength = 2.0 * std::f64::consts::PI * g / (last * last);
@@ -194,5 +233,8 @@ mod tests {
         assert_eq!(count(&[0.99 * omega, omega, 0.5 * omega]), 2);
         assert!(finite_depth_frequencies(&hull, &[10.0], 0.9, g).is_err());
         assert!(finite_depth_frequencies(&hull, &[10.0], f64::NAN, g).is_err());
+        let shallowest = (SHALLOWEST_KH * g / 10.0).sqrt();
+        assert_eq!(count(&[shallowest * 1.001]), 1);
+        assert!(finite_depth_frequencies(&hull, &[shallowest * 0.999], 10.0, g).is_err());
     }
 }

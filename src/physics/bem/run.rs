@@ -1,11 +1,11 @@
 //! A whole radiation–diffraction run: the coefficients at every frequency
 //! of a list and in the two limits, for one body in deep water or water of
-//! finite depth at zero speed, about a reference point. In finite depth the
-//! limits are not written: as ω → 0 the flow a heaving body drives spreads
+//! finite depth at zero speed, about a reference point. In finite depth
+//! there is no ω = 0 limit: the flow a heaving body drives then spreads
 //! between the surface and the bed as from a line source, φ ~ ln R, and
-//! A₃₃ grows without bound (its kinetic energy diverges logarithmically),
-//! and the ω = 0 row is left out; as ω → ∞ the surface is φ = 0 over the
-//! rigid bed ([`super::limits::infinite_frequency_over_bed`]). The Rankine part is computed once for
+//! A₃₃ grows without bound (its kinetic energy diverges logarithmically);
+//! as ω → ∞ the surface is φ = 0 over the rigid bed
+//! ([`super::limits::infinite_frequency_over_bed`]). The Rankine part is computed once for
 //! the finite frequencies ([`super::influence`]) and once for each limit
 //! ([`super::limits`]); each frequency is one [`solve_frequency`].
 //!
@@ -50,10 +50,10 @@ pub struct RunResult {
     pub added_mass: Vec<Matrix6<f64>>,
     pub damping: Vec<Matrix6<f64>>,
     /// A as ω → 0 (the surface a rigid wall; `None` in finite depth: the
-    /// module's text) and as ω → ∞ (φ = 0 on it, over the bed in finite
-    /// depth).
+    /// module's text).
     pub zero_frequency: Option<Matrix6<f64>>,
-    pub infinite_frequency: Option<Matrix6<f64>>,
+    /// A as ω → ∞ (φ = 0 on the surface, over the bed in finite depth).
+    pub infinite_frequency: Matrix6<f64>,
     /// `excitation[h][k]`: X (Froude–Krylov and diffraction) at heading h
     /// and frequency k, per metre of wave amplitude.
     pub excitation: Vec<Vec<ComplexVector6>>,
@@ -73,23 +73,15 @@ pub fn solve_run(
     let body = request.body;
     let (rho, reference) = (request.rho, &request.reference);
     let finite = request.depth.is_finite();
-    let limit = |surface| -> Result<Option<Matrix6<f64>>, PhysicsError> {
-        if finite {
-            Ok(None)
-        } else {
-            symmetric_limit_added_mass(body, surface, reference, rho).map(Some)
-        }
-    };
-    let zero_frequency = limit(FreeSurface::RigidWall)?;
-    let infinite_frequency = if finite {
-        Some(infinite_frequency_over_bed(
-            body,
-            request.depth,
-            reference,
-            rho,
-        )?)
+    let (zero_frequency, infinite_frequency) = if finite {
+        let over_bed = infinite_frequency_over_bed(body, request.depth, reference, rho)?;
+        (None, over_bed)
     } else {
-        limit(FreeSurface::ZeroPotential)?
+        let limit = |surface| symmetric_limit_added_mass(body, surface, reference, rho);
+        (
+            Some(limit(FreeSurface::RigidWall)?),
+            limit(FreeSurface::ZeroPotential)?,
+        )
     };
     progress(0);
     let lid_panels = body.whole_len() - body.whole_hull();
@@ -151,7 +143,7 @@ impl RunResult {
             omega,
             added_mass,
             damping,
-            infinite_frequency: self.infinite_frequency,
+            infinite_frequency: Some(self.infinite_frequency),
         }
     }
 
