@@ -2,8 +2,8 @@
 # Times `hydro bem` against Capytaine 3.0 on the same mesh, NEMOH's mesh of
 # WEC-Sim's sphere (tests/data/wecsim-sphere/sphere.dat, R = 5 m, 2500
 # panels from its half), deep water, the same N frequencies (default 20,
-# every 0.06 rad/s from 0.9, on WAMIT's grid and where its 50 m are deep
-# water, kh ≥ 4), the six radiation problems and four headings'
+# every 0.06 rad/s from 0.9, on WAMIT's grid and where its 50 m are nearly
+# deep water, Kh ≥ 4; both codes solve deep water), the six radiation problems and four headings'
 # diffraction at each, each code's own lid, two threads each; whole process,
 # wall time and peak memory; and both codes' A33, B33, A11 at three of the
 # frequencies beside WAMIT's run of the same sphere (its sphere.1). Not part of CI: it installs Capytaine (PyPI) into

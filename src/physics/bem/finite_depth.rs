@@ -70,8 +70,9 @@ pub const SHALLOWEST_KH: f64 = 0.005;
 /// From this horizontal distance on, in depths, John's series is summed.
 pub const SERIES_FROM: f64 = 1.0;
 
-/// The tables' step in R/h and s/h: cubic interpolation errs by below 1e-8
-/// of G there (the tests measure it).
+/// The tables' step in R/h and s/h: with it the whole function is within
+/// 8.1e-7 of its defining integral (tests/bem_green.rs; at h/40 it was
+/// 1.3e-6, the tables' interpolation the larger part).
 const STEP: f64 = 1.0 / 64.0;
 
 /// Bounds the evanescent modes kept: k_m h below 40/[`SERIES_FROM`] (their
