@@ -447,7 +447,8 @@ fn the_finite_depth_function_is_symmetric_and_tends_to_deep_water() {
         }
     }
     // At a fixed K, deepening the water: −4πG → 1/r + 1/r₁ + W (deep
-    // water), the bed's effect falling as e^{−2Kh} (its image is 2h away).
+    // water), the bed's effect falling as a power of Kh (the local field's,
+    // not the ring wave's e^{−2Kh}).
     let k = 0.5;
     let (field, source) = (Vector3::new(1.5, 0.5, 1.0), Vector3::new(0.0, 0.0, 2.0));
     let surface = Vector3::new(0.0, 0.0, -2.0);
@@ -459,16 +460,15 @@ fn the_finite_depth_function_is_symmetric_and_tends_to_deep_water() {
         let depth = FiniteDepth::new(k, kh / k).unwrap();
         let difference = (depth.bracket(&field, &source).0 - deep).norm() / deep.norm();
         assert!(
-            difference < 2.0 * (-2.0 * kh).exp().sqrt().max((-2.0 * kh).exp() * 10.0),
-            "Kh {kh}: {difference:.2e}"
-        );
-        assert!(
             difference < last,
             "Kh {kh}: {difference:.2e} after {last:.2e}"
         );
         eprintln!("Kh {kh}: finite against deep {difference:.2e}");
         last = difference;
     }
+    // Where deep water takes over (DEEP_WATER_KH = 8) the bed's effect is
+    // what the library says it neglects there, 3e-5 (measured 3.4e-5).
+    assert!(last < 1e-4, "Kh 8: {last:.2e}");
 }
 
 #[test]

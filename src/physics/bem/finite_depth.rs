@@ -421,17 +421,8 @@ impl FiniteDepth {
     ) -> (C64, Vector3<C64>) {
         let (bracket, gradient) = self.series(field, source);
         let (deep, deep_gradient) = wave_part(field, source, self.k);
-        let surface = Vector3::new(source.x, source.y, -source.z);
-        let bed = Vector3::new(source.x, source.y, 2.0 * self.depth - source.z);
-        let mut rankine = 0.0;
-        let mut rankine_gradient = Vector3::zeros();
-        for point in [*source, surface, bed] {
-            let d = field - point;
-            let r = d.norm();
-            rankine += 1.0 / r;
-            rankine_gradient -= d / (r * r * r);
-        }
-        let r1 = (field - surface).norm();
+        let (rankine, rankine_gradient) = self.rankine_points(field, source);
+        let r1 = (field - Vector3::new(source.x, source.y, -source.z)).norm();
         let mut total = gradient - deep_gradient - rankine_gradient.map(|v| C64::new(v, 0.0));
         total.z += C64::new(2.0 * self.k / r1, 0.0);
         (bracket - deep - rankine, total)
@@ -479,16 +470,24 @@ impl FiniteDepth {
     pub fn bracket(&self, field: &Vector3<f64>, source: &Vector3<f64>) -> (C64, Vector3<C64>) {
         let (w, mut gradient) = wave_part(field, source, self.k);
         let (c, c_gradient) = self.correction(field, source);
+        let (rankine, rankine_gradient) = self.rankine_points(field, source);
+        let r1 = (field - Vector3::new(source.x, source.y, -source.z)).norm();
+        gradient += c_gradient + rankine_gradient.map(|v| C64::new(v, 0.0));
+        gradient.z -= C64::new(2.0 * self.k / r1, 0.0);
+        (w + c + rankine, gradient)
+    }
+
+    /// 1/r + 1/r₁ + 1/r₂ at points (the source, its images in the surface
+    /// and the bed) and their gradient in the field point.
+    fn rankine_points(&self, field: &Vector3<f64>, source: &Vector3<f64>) -> (f64, Vector3<f64>) {
         let surface = Vector3::new(source.x, source.y, -source.z);
         let bed = Vector3::new(source.x, source.y, 2.0 * self.depth - source.z);
-        let mut value = w + c;
-        gradient += c_gradient;
-        gradient.z -= C64::new(2.0 * self.k / (field - surface).norm(), 0.0);
+        let (mut value, mut gradient) = (0.0, Vector3::zeros());
         for point in [*source, surface, bed] {
             let d = field - point;
             let r = d.norm();
             value += 1.0 / r;
-            gradient -= (d / (r * r * r)).map(|v| C64::new(v, 0.0));
+            gradient -= d / (r * r * r);
         }
         (value, gradient)
     }
