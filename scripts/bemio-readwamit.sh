@@ -18,7 +18,8 @@
 # Then `hydro bem` on NEMOH's mesh of the same sphere (tests/data/wecsim-sphere)
 # at two of WAMIT's periods: the unmodified readWAMIT (but for the textscan
 # loop) reads the whole `.out`, its excitation blocks included, and the
-# script prints BEMIO's surge and heave excitation from hydro's run beside
+# script prints BEMIO's CG and CB and its surge, heave and pitch excitation
+# from hydro's run (written about WAMIT's origin, `--about 0,0,2`) beside
 # BEMIO's from WAMIT's own run of the sphere, and the largest difference
 # between BEMIO's and hydro's `.3` (which should be the rounding of 9 digits).
 set -euo pipefail
@@ -44,6 +45,7 @@ warning('off', 'all');
 args = argv();
 addpath(args{2});
 h = struct(); h = readWAMIT_full(h, args{1}, []);
+printf('cg %.9g %.9g %.9g cb %.9g %.9g %.9g\n', h.cg(1), h.cg(2), h.cg(3), h.cb(1), h.cb(2), h.cb(3));
 for i = 1:h.Nf
   for j = 1:h.Nh
     for k = 1:6
@@ -79,8 +81,8 @@ for spec in "semisub mss/semisub/semisub.out 6" "sphere-wamit wecsim/sphere-wami
     (cd "$work" && octave-cli --no-gui compare.m "wamit-$1.out" "$1.out" "$3" 2>&1 | grep -v '^Reading\|execution_exception')
 done
 
-echo "hydro bem on NEMOH's mesh of the sphere | WAMIT's run of it: excitation at heading 0, as BEMIO readWAMIT reads each .out"
-"$hydro" -q bem "$here/tests/data/wecsim-sphere/sphere.dat" --out "$work/bem" --omegas 1,1.5 --headings 0 > /dev/null
+echo "hydro bem on NEMOH's mesh of the sphere about WAMIT's origin (--about 0,0,2) | WAMIT's run of it: excitation at heading 0, as BEMIO readWAMIT reads each .out"
+"$hydro" -q bem "$here/tests/data/wecsim-sphere/sphere.dat" --out "$work/bem" --omegas 1,1.5 --headings 0 --about 0,0,2 > /dev/null
 (cd "$work" && octave-cli --no-gui excitation.m bem.out "$wecsim/source/functions/BEMIO" 2>/dev/null | grep -v '^Reading' > bem.txt)
 (cd "$work" && octave-cli --no-gui excitation.m "$here/vessels/wecsim/sphere-wamit/sphere.out" "$wecsim/source/functions/BEMIO" 2>/dev/null | grep -v '^Reading' > wamit.txt) || true
 python3 - "$work/bem.txt" "$work/wamit.txt" "$work/bem.3" <<'PY'
@@ -92,10 +94,15 @@ def rows(path):
         if len(v) == 5:
             out[(round(float(v[0]), 3), round(float(v[1])), int(v[2]))] = (float(v[3]), float(v[4]))
     return out
+def centres(path):
+    v = next(l.split() for l in open(path) if l.startswith("cg "))
+    return [float(x) for x in v[1:4]], [float(x) for x in v[5:8]]
 ours, wamit = rows(sys.argv[1]), rows(sys.argv[2])
+for name, o, w in zip(("cg (XBODY)", "cb"), centres(sys.argv[1]), centres(sys.argv[2])):
+    print(f"  BEMIO's {name}: " + " ".join(f"{a:.4f}" for a in o) + " | " + " ".join(f"{b:.4f}" for b in w))
 for key in sorted(ours, reverse=True):
-    if key[2] in (1, 3):
-        name = {1: "surge", 3: "heave"}[key[2]]
+    if key[2] in (1, 3, 5):
+        name = {1: "surge", 3: "heave", 5: "pitch"}[key[2]]
         m, p = ours[key]
         if key in wamit:
             w = wamit[key]

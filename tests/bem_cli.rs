@@ -283,6 +283,60 @@ fn nemoh_s_sphere_mesh_gives_wamit_s_coefficients_in_finite_depth() {
     }
     let log = std::fs::read_to_string(dir.join("sphere.out")).unwrap();
     assert!(log.contains(" Water depth:        5e1 "), "{log}");
+    // About WAMIT's own origin, the sphere's centre (`--about 0,0,2`,
+    // z down): the rotations compare too. About its centre a sphere's
+    // pressure has no moment, so A44, A55, A15 and their B are nearly 0 in
+    // both runs (against A11 R² they would be 0.2 to 1 about CO): within
+    // 1.5 % of A11 R² (B11 R²), R = 5 m; the translations as above; the
+    // .out's XBODY is WAMIT's.
+    let about = dir.join("about");
+    let (code, json, err) = bem(
+        data.join("sphere.dat").to_str().unwrap(),
+        about.to_str().unwrap(),
+        &[
+            "--omegas",
+            "0.4,1",
+            "--headings",
+            "0",
+            "--depth",
+            "50",
+            "--about",
+            "0,0,2",
+            "--format",
+            "json",
+        ],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(json["about_point_m"], serde_json::json!([0.0, 0.0, 2.0]));
+    let ours = read_1(&dir.join("about.1"));
+    for omega in [0.4, 1.0] {
+        let per = 2.0 * PI / omega;
+        let (a11, b11) = coefficient(&wamit, per, 1, 1);
+        for (i, j) in [(1, 1), (3, 3), (1, 5), (2, 4), (4, 4), (5, 5)] {
+            let rotations = [i, j].iter().filter(|&&d| d > 3).count() as i32;
+            let scale = 5.0_f64.powi(rotations);
+            let (a, b) = coefficient(&ours, per, i, j);
+            let (a_w, b_w) = coefficient(&wamit, per, i, j);
+            assert!(
+                (a - a_w).abs() < 0.015 * a11.abs().max(a_w.abs()) * scale,
+                "ω {omega} A{i}{j} about the centre: {a} against WAMIT's {a_w}"
+            );
+            assert!(
+                (b - b_w).abs() < 0.015 * b11.abs().max(b_w.abs()) * scale,
+                "ω {omega} B{i}{j} about the centre: {b} against WAMIT's {b_w}"
+            );
+        }
+    }
+    let log = std::fs::read_to_string(dir.join("about.out")).unwrap();
+    let wamit_log =
+        std::fs::read_to_string(root().join("vessels/wecsim/sphere-wamit/sphere.out")).unwrap();
+    let xbody = |text: &str| {
+        text.lines()
+            .find(|l| l.contains("XBODY ="))
+            .map(str::trim)
+            .map(String::from)
+    };
+    assert_eq!(xbody(&log), xbody(&wamit_log));
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -377,6 +431,10 @@ fn bad_runs_are_refused_in_one_line() {
             vec![&sphere, "--symmetry", "xy"],
             "expected auto, none, xz, yz or xz,yz",
         ),
+        (vec![&sphere, "--about", "centre"], "or co, or cg"),
+        (vec![&sphere, "--about", "1,2"], "X,Y,Z in metres"),
+        (vec![&sphere, "--about", "1e6,0,0"], "within 100 km of CO"),
+        (vec![&sphere, "--about", "0,nan,0"], "finite numbers"),
     ];
     for (args, says) in cases {
         let mut a = vec!["bem"];

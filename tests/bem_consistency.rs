@@ -413,3 +413,51 @@ fn in_finite_depth_the_identities_hold_and_a_deep_bed_changes_nothing() {
     eprintln!("25 m against deep water: X {gap:.1e}");
     assert!(gap < 5e-3, "X: {gap:.1e}");
 }
+
+#[test]
+fn the_reference_point_moves_the_coefficients_as_the_transport_matrix_says() {
+    // Two ways to the coefficients about P = (0.3, 0.1, −0.2) m: the
+    // pressure's moments integrated about P by the solver, and the solution
+    // about CO moved by X_P = H(−r)ᵀ X_CO H(−r), M_P = M_CO − r × F (what
+    // `hydro bem --about` writes). Within 1e-9 of each matrix's largest.
+    use hydro::physics::frames::matrix_about_point;
+    use hydro::physics::waves::Excitation;
+    let body = body();
+    let about_p = problem(&body);
+    let about_co = WaveProblem {
+        reference: Vector3::zeros(),
+        ..problem(&body)
+    };
+    let r = about_p.reference;
+    let rankine = RankinePart::new(&body.whole, Image::Same);
+    for omega in [0.6, 1.8] {
+        let p = solve_frequency(&about_p, &rankine, omega).unwrap();
+        let co = solve_frequency(&about_co, &rankine, omega).unwrap();
+        for (what, at_p, moved) in [
+            ("A", p.added_mass, matrix_about_point(&co.added_mass, &r)),
+            ("B", p.damping, matrix_about_point(&co.damping, &r)),
+        ] {
+            let gap = (at_p - moved).amax() / at_p.amax();
+            assert!(gap < 1e-9, "ω {omega}: {what} about P differs by {gap:.1e}");
+        }
+        let excitation = Excitation::new(
+            vec![omega],
+            about_co.headings.clone(),
+            co.excitation.iter().map(|x| vec![*x]).collect(),
+        )
+        .unwrap()
+        .moments_about(&r);
+        for (h, x) in p.excitation.iter().enumerate() {
+            let largest = x.iter().map(|c| c.norm()).fold(0.0, f64::max);
+            let gap = (x - excitation.force[h][0])
+                .iter()
+                .map(|c| c.norm())
+                .fold(0.0, f64::max)
+                / largest;
+            assert!(
+                gap < 1e-9,
+                "ω {omega}, heading {h}: X about P differs by {gap:.1e}"
+            );
+        }
+    }
+}

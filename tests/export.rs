@@ -14,16 +14,21 @@ fn export_wamit(vessel: &str, prefix: &str) -> (Option<i32>, serde_json::Value, 
     hydro(&["export", vessel, "--to", "wamit", "--out", prefix])
 }
 
-/// Every number of two reports equal to 1e-12 relative, or within 1e-14 of
-/// the largest (the writer's zeroing of round-off below 1e-14 of a matrix's
-/// largest entry).
-fn assert_same(what: &str, a: &serde_json::Value, b: &serde_json::Value, skip: &[&str]) {
-    assert_within(what, a, b, skip, 1e-12);
+/// The same about a point (`--about`), replacing an earlier export.
+fn export_wamit_about(
+    vessel: &str,
+    prefix: &str,
+    about: &str,
+) -> (Option<i32>, serde_json::Value, String) {
+    hydro(&[
+        "export", vessel, "--to", "wamit", "--out", prefix, "--about", about, "--force",
+    ])
 }
 
-/// [`assert_same`] to `rel` relative: a phase is the angle of a complex
-/// number read back through WAMIT's non-dimensional form, so a DOF of
-/// amplitude 1e-9 of the largest keeps fewer digits of its phase.
+/// Every number of two reports equal to `rel` relative, or within `rel`/100
+/// of the report's largest (at 1e-12: the writer's zeroing of round-off
+/// below 1e-14 of a matrix's largest entry; a mode's share of a DOF that
+/// round-off alone moves is itself round-off).
 fn assert_within(
     what: &str,
     a: &serde_json::Value,
@@ -45,15 +50,20 @@ fn assert_within(
     );
     let scale = x.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
     for ((p, u), (_, w)) in x.iter().zip(&y) {
-        let ok = (u - w).abs() <= rel * u.abs().max(w.abs()) || (u - w).abs() <= 1e-14 * scale;
+        let ok =
+            (u - w).abs() <= rel * u.abs().max(w.abs()) || (u - w).abs() <= rel / 100.0 * scale;
         assert!(ok, "{what}{p}: {u} vs {w}");
     }
 }
 
 #[test]
 fn read_export_read_is_the_identity_on_every_shipped_vessel() {
+    // Written about CO, and about a point off every plane (`--about`: the
+    // files about it, read back to CO): the same numbers (1e-12 about CO;
+    // 1e-9 about the point, whose transport's round-off is larger).
     let dir = tempfile::tempdir().unwrap();
-    let (mut exported, mut with_excitation) = (0, 0);
+    // [about CO, about the point]
+    let (mut exported, mut with_excitation) = ([0, 0], [0, 0]);
     for entry in std::fs::read_dir("vessels").unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "toml") {
@@ -61,92 +71,137 @@ fn read_export_read_is_the_identity_on_every_shipped_vessel() {
         }
         let name = path.file_stem().unwrap().to_str().unwrap().to_string();
         let vessel = path.to_str().unwrap();
-        let prefix = dir.path().join(&name);
-        let (code, _, err) = export_wamit(vessel, prefix.to_str().unwrap());
-        let text = std::fs::read_to_string(&path).unwrap();
-        if text.contains("[lightship]") {
-            // A loading condition for `hydro stability` has no [gravity].
-            assert_eq!(code, Some(2), "{name}: {err}");
-            assert!(err.contains("hydro stability"), "{name}: {err}");
-            continue;
-        }
-        assert_eq!(code, Some(0), "{name}: {err}");
-        exported += 1;
-        let back = format!("{}.toml", prefix.display());
-        // Nothing is skipped (issue 20): the tanks, loads, ballast and a
-        // constant added mass travel in the companion file. A file of several
-        // loading conditions exports its first: the report of one condition
-        // has no `draft_m` (the condition chosen) to print.
-        let skip: &[&str] = &["draft_m"];
-        for command in ["restoring", "gm", "periods"] {
-            let (ca, a, ea) = hydro(&[command, vessel, "--format", "json"]);
-            let (cb, b, eb) = hydro(&[command, &back, "--format", "json"]);
-            if ca == Some(0) || ca == Some(1) {
-                assert!(cb == Some(0) || cb == Some(1), "{name} {command}: {eb}");
-                assert_same(&format!("{name} {command}"), &a, &b, skip);
-            } else {
-                // What the original cannot do, the export cannot either.
-                assert_eq!(cb, ca, "{name} {command}: {ea} / {eb}");
+        for (about, rel) in [("co", 1e-12), ("12.5,-3,4", 1e-9)] {
+            let prefix = dir.path().join(format!("{name}-{}", about.len()));
+            match round_trip(&name, vessel, &prefix, about, rel) {
+                RoundTrip::Refused => break,
+                RoundTrip::NoRunLog => {}
+                RoundTrip::NoExcitation => exported[(about != "co") as usize] += 1,
+                RoundTrip::WithExcitation => {
+                    exported[(about != "co") as usize] += 1;
+                    with_excitation[(about != "co") as usize] += 1;
+                }
             }
         }
-        // Issue 33: the excitation travels too (the .3), so RAOs and motions
-        // on the export equal the original's (1e-9 relative; a phase of a
-        // DOF whose amplitude is round-off is skipped).
-        let (ca, a, ea) = hydro(&["rao", vessel, "--format", "json", "-q"]);
-        let (cb, b, eb) = hydro(&["rao", &back, "--format", "json", "-q"]);
-        assert_eq!(ca, cb, "{name} rao: {ea} / {eb}");
-        if ca != Some(0) {
-            continue;
-        }
-        with_excitation += 1;
-        assert_same_raos(&format!("{name} rao"), &a, &b);
-        let heading = format!("{}", a["rows"][0]["heading_deg"].as_f64().unwrap());
-        let motions = |v: &str| {
-            hydro(&[
-                "motions",
-                v,
-                "--type",
-                "jonswap",
-                "--hs",
-                "3",
-                "--tp",
-                "9",
-                "--heading",
-                &heading,
-                "--format",
-                "json",
-                "-q",
-            ])
-        };
-        let ((ca, a, ea), (cb, b, eb)) = (motions(vessel), motions(&back));
-        assert_eq!(ca, Some(0), "{name} motions: {ea}");
-        assert_eq!(cb, Some(0), "{name} motions: {eb}");
-        // The zero-crossing period of a DOF that does not move (a sphere's
-        // sway in head seas: round-off) is a ratio of round-off.
-        let still: Vec<String> = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
-            .iter()
-            .filter(|dof| {
-                let unit = if ["roll", "pitch", "yaw"].contains(dof) {
-                    "deg"
-                } else {
-                    "m"
-                };
-                let rms = |d: &str| a["summary"][format!("{d}_rms_{unit}")].as_f64().unwrap();
-                let largest = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
-                    .iter()
-                    .filter(|d| (["roll", "pitch", "yaw"].contains(d)) == (unit == "deg"))
-                    .map(|d| rms(d))
-                    .fold(0.0, f64::max);
-                rms(dof) <= 1e-6 * largest
-            })
-            .map(|dof| format!("{dof}_Tz_s"))
-            .collect();
-        let mut skip: Vec<&str> = still.iter().map(String::as_str).collect();
-        skip.push("draft_m");
-        assert_within(&format!("{name} motions"), &a, &b, &skip, 1e-9);
     }
-    assert!(exported >= 14, "{exported}");
-    assert!(with_excitation >= 8, "{with_excitation}");
+    assert!(exported[0] >= 14, "{exported:?}");
+    assert!(exported[1] >= 9, "{exported:?}");
+    assert!(with_excitation[0] >= 8, "{with_excitation:?}");
+    assert!(with_excitation[1] >= 8, "{with_excitation:?}");
+}
+
+enum RoundTrip {
+    /// A loading condition for `hydro stability`: not exported.
+    Refused,
+    /// About a point off CO without A(ω) to log: refused, nothing written.
+    NoRunLog,
+    NoExcitation,
+    WithExcitation,
+}
+
+/// `vessel` exported about `about` to `prefix` and read back: every number
+/// of `restoring`, `gm`, `periods`, `rao` and `motions` the original's to
+/// `rel`.
+fn round_trip(name: &str, vessel: &str, prefix: &Path, about: &str, rel: f64) -> RoundTrip {
+    let (code, _, err) = export_wamit_about(vessel, prefix.to_str().unwrap(), about);
+    let name = &format!("{name} --about {about}");
+    let text = std::fs::read_to_string(vessel).unwrap();
+    if text.contains("[lightship]") {
+        // A loading condition for `hydro stability` has no [gravity].
+        assert_eq!(code, Some(2), "{name}: {err}");
+        assert!(err.contains("hydro stability"), "{name}: {err}");
+        return RoundTrip::Refused;
+    }
+    if about != "co" && code == Some(2) {
+        assert!(
+            err.contains("--about: only the run log (.out) states the point"),
+            "{name}: {err}"
+        );
+        assert!(!prefix.with_extension("toml").exists(), "{name}: written");
+        return RoundTrip::NoRunLog;
+    }
+    assert_eq!(code, Some(0), "{name}: {err}");
+    let back = format!("{}.toml", prefix.display());
+    // Nothing is skipped (issue 20): the tanks, loads, ballast and a
+    // constant added mass travel in the companion file. A file of several
+    // loading conditions exports its first: the report of one condition
+    // has no `draft_m` (the condition chosen) to print.
+    // About the point, the shares of DOFs in a mode are skipped: where two
+    // periods coincide (a sphere's roll and pitch) the pair's mode shapes
+    // are any in their plane, and the transport's round-off turns them.
+    let skip: &[&str] = if about == "co" {
+        &["draft_m"]
+    } else {
+        &["draft_m", "_share"]
+    };
+    for command in ["restoring", "gm", "periods"] {
+        let (ca, a, ea) = hydro(&[command, vessel, "--format", "json"]);
+        let (cb, b, eb) = hydro(&[command, &back, "--format", "json"]);
+        if ca == Some(0) || ca == Some(1) {
+            assert!(cb == Some(0) || cb == Some(1), "{name} {command}: {eb}");
+            assert_within(&format!("{name} {command}"), &a, &b, skip, rel);
+        } else {
+            // What the original cannot do, the export cannot either.
+            assert_eq!(cb, ca, "{name} {command}: {ea} / {eb}");
+        }
+    }
+    // Issue 33: the excitation travels too (the .3), so RAOs and motions
+    // on the export equal the original's (1e-9 relative; a phase of a
+    // DOF whose amplitude is round-off is skipped).
+    let (ca, a, ea) = hydro(&["rao", vessel, "--format", "json", "-q"]);
+    let (cb, b, eb) = hydro(&["rao", &back, "--format", "json", "-q"]);
+    assert_eq!(ca, cb, "{name} rao: {ea} / {eb}");
+    if ca != Some(0) {
+        return RoundTrip::NoExcitation;
+    }
+    assert_same_raos(&format!("{name} rao"), &a, &b);
+    let heading = format!("{}", a["rows"][0]["heading_deg"].as_f64().unwrap());
+    let motions = |v: &str| {
+        hydro(&[
+            "motions",
+            v,
+            "--type",
+            "jonswap",
+            "--hs",
+            "3",
+            "--tp",
+            "9",
+            "--heading",
+            &heading,
+            "--format",
+            "json",
+            "-q",
+        ])
+    };
+    let ((ca, a, ea), (cb, b, eb)) = (motions(vessel), motions(&back));
+    assert_eq!(ca, Some(0), "{name} motions: {ea}");
+    assert_eq!(cb, Some(0), "{name} motions: {eb}");
+    // The zero-crossing period and most probable maximum of a DOF that
+    // does not move (a sphere's sway in head seas: round-off; about a point
+    // off the centre plane, a round-off that is not exactly 0, so that they
+    // are printed) are ratios of round-off.
+    let still: Vec<String> = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+        .iter()
+        .filter(|dof| {
+            let unit = if ["roll", "pitch", "yaw"].contains(dof) {
+                "deg"
+            } else {
+                "m"
+            };
+            let rms = |d: &str| a["summary"][format!("{d}_rms_{unit}")].as_f64().unwrap();
+            let largest = ["surge", "sway", "heave", "roll", "pitch", "yaw"]
+                .iter()
+                .filter(|d| (["roll", "pitch", "yaw"].contains(d)) == (unit == "deg"))
+                .map(|d| rms(d))
+                .fold(0.0, f64::max);
+            rms(dof) <= 1e-6 * largest
+        })
+        .flat_map(|dof| [format!("{dof}_Tz_s"), format!("{dof}_mpm_")])
+        .collect();
+    let mut skip: Vec<&str> = still.iter().map(String::as_str).collect();
+    skip.push("draft_m");
+    assert_within(&format!("{name} motions"), &a, &b, &skip, 1e-9);
+    RoundTrip::WithExcitation
 }
 
 /// Two `rao` reports equal: every amplitude to 1e-9 relative (or 1e-12 of
@@ -399,45 +454,61 @@ fn exported_run_log_reads_as_bemio_reads_wamits_own() {
     // origin 2 m under CO, moved to CO by the reader): the `.out` hydro
     // writes, read BEMIO's way, states what WAMIT's own `.out` of the run
     // states, to the digits WAMIT printed (5 to 7: rel 1e-4 on the header,
-    // 2e-6 on the coefficients, which the `.1` holds to 7 digits).
+    // 2e-6 on the coefficients, which the `.1` holds to 7 digits). The
+    // sphere is exported about CO (the translations compare) and with
+    // `--about 0,0,2` about WAMIT's own origin, where every coefficient and
+    // C44, C55 compare too.
     let dir = tempfile::tempdir().unwrap();
-    for (vessel, own, body_origin_z) in [
+    for (vessel, own, body_origin_z, about) in [
         (
             "vessels/semisub.toml",
             "vessels/mss/semisub/semisub.out",
             0.0,
+            "co",
         ),
         (
             "vessels/sphere-wamit.toml",
             "vessels/wecsim/sphere-wamit/sphere.out",
             -2.0,
+            "co",
+        ),
+        (
+            "vessels/sphere-wamit.toml",
+            "vessels/wecsim/sphere-wamit/sphere.out",
+            -2.0,
+            "0,0,2",
         ),
     ] {
         let prefix = dir.path().join("run");
-        let (code, _, err) = export_wamit(vessel, prefix.to_str().unwrap());
+        let (code, _, err) = export_wamit_about(vessel, prefix.to_str().unwrap(), about);
         assert_eq!(code, Some(0), "{vessel}: {err}");
         let ours = read_like_bemio(&dir.path().join("run.out"));
         let theirs = read_like_bemio(Path::new(own));
         assert_eq!(theirs.origin[2], body_origin_z, "{own}");
+        let same_origin = about != "co" || body_origin_z == 0.0;
+        let ours_origin_z = if about == "co" { 0.0 } else { body_origin_z };
         assert_eq!(
-            ours.origin, [0.0; 3],
-            "{vessel}: the exported run is about CO"
+            ours.origin,
+            [0.0, 0.0, ours_origin_z],
+            "{vessel} --about {about}: the .out's XBODY"
         );
+        let vessel = &format!("{vessel} --about {about}");
         close(vessel, ours.g, theirs.g, 1e-12, 0.0);
         let mean = theirs.volumes.iter().sum::<f64>() / 3.0;
         for v in &ours.volumes {
             close(&format!("{vessel} volume"), *v, mean, 1e-6, 0.0);
         }
-        // Global z of B: the origin's z plus B's z from it.
+        // Global z of B: the origin's z plus B's z from it (as BEMIO
+        // takes it: cb = XBODY + the .out's CB).
         close(
             &format!("{vessel} z_B"),
-            ours.centre_of_buoyancy[2],
+            ours.origin[2] + ours.centre_of_buoyancy[2],
             theirs.origin[2] + theirs.centre_of_buoyancy[2],
             1e-5,
             1e-5,
         );
         close(&format!("{vessel} C33"), ours.c33, theirs.c33, 1e-4, 0.0);
-        if body_origin_z == 0.0 {
+        if same_origin {
             close(&format!("{vessel} C44"), ours.c44, theirs.c44, 1e-4, 0.0);
             close(&format!("{vessel} C55"), ours.c55, theirs.c55, 1e-4, 0.0);
         }
@@ -445,7 +516,7 @@ fn exported_run_log_reads_as_bemio_reads_wamits_own() {
         // about the same origin, the translations' else.
         assert!(!theirs.periods.is_empty(), "{own}");
         assert_eq!(ours.periods.len(), theirs.periods.len(), "{vessel}");
-        let compared = |i: usize, j: usize| body_origin_z == 0.0 || (i <= 3 && j <= 3);
+        let compared = |i: usize, j: usize| same_origin || (i <= 3 && j <= 3);
         let scale = |m: &std::collections::HashMap<(usize, usize), f64>| {
             m.values().fold(0.0_f64, |s, v| s.max(v.abs()))
         };

@@ -6,7 +6,7 @@
 use super::export::{
     earlier_export, foreign_file, is_foreign, left_by, mass_matrix, output_prefix, write_plan,
 };
-use super::values::Range;
+use super::values::{Range, ReferencePoint};
 use super::{Outcome, OutputArgs, emit_output, load, load_document, note_line, notify, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
@@ -82,6 +82,11 @@ pub struct BemArgs {
     /// have is refused, naming a panel without its mirror
     #[arg(long, default_value = "auto", value_parser = symmetry)]
     pub symmetry: SymmetryChoice,
+    /// The point the written files are about: `co`, `cg` (what WEC-Sim
+    /// expects) or X,Y,Z in metres from CO, BODY axes (z down). The `.out`
+    /// states it as WAMIT's body origin XBODY; PREFIX.toml reads the run back
+    #[arg(long, default_value = "co", allow_hyphen_values = true, value_parser = super::values::reference_point)]
+    pub about: ReferencePoint,
     /// A bare mesh's mass: kg, or tonnes with `t` (6000t) [default: ρ∇,
     /// floating freely]
     #[arg(long, value_parser = super::mass_value)]
@@ -179,35 +184,11 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
     let wetted = wetted_panels(&hull.mesh).with_context(|| mesh_name.clone())?;
     report_wetted(&mesh_name, &wetted);
     let hull = &wetted.panels;
+    let about = super::export::reference_point(args.about, &loaded);
     let env = loaded.vessel.environment;
     let omegas = frequencies(&args, hull, env.g);
     warn_unresolved(hull, &omegas, env.g, args.depth);
-    let finite = if args.depth.is_finite() {
-        Some(
-            finite_depth_frequencies(hull, &omegas, args.depth, env.g)
-                .with_context(|| format!("--depth {}", args.depth))?,
-        )
-    } else {
-        None
-    };
-    if let Some((count, wide, gap)) = args
-        .depth
-        .is_finite()
-        .then(|| coarse_over_bed(hull, args.depth))
-        .flatten()
-    {
-        warn(&format!(
-            "--depth {}: {count} panels up to {wide:.3} m across lie {gap:.3} m above the bed: the flow in a gap under half a panel wide is not resolved; refine the mesh there (panels no wider than twice the clearance)",
-            args.depth
-        ));
-    }
-    if let Some(finite) = finite {
-        note_line(&format!(
-            "--depth {} m: {finite} of {} frequencies solved in finite depth, the rest (ω²h/g ≥ {DEEP_WATER_KH}) as deep water; no ω = 0 row (A₃₃ grows without bound as ω → 0 in finite depth)",
-            args.depth,
-            omegas.len()
-        ));
-    }
+    let finite = check_depth(args.depth, hull, &omegas, env.g)?;
     let mut headings = args
         .headings
         .clone()
@@ -260,7 +241,33 @@ pub fn run(args: BemArgs) -> anyhow::Result<Outcome> {
         far_field_difference: (result.far_field_difference() * 1e6).round() / 1e6,
     };
     set_dynamics(&mut loaded, table)?;
-    write_run(&args, &loaded, &excitation, &haskind, run)
+    write_run(&args, &loaded, (&excitation, &haskind), about, run)
+}
+
+/// In finite depth, the frequencies solved with the bed (refused below
+/// Kh = 0.005), a warning for panels too coarse for the gap over the bed,
+/// and a note on what was solved how; `None` in deep water.
+fn check_depth(
+    depth: f64,
+    hull: &[Panel],
+    omegas: &[f64],
+    g: f64,
+) -> anyhow::Result<Option<usize>> {
+    if !depth.is_finite() {
+        return Ok(None);
+    }
+    let finite = finite_depth_frequencies(hull, omegas, depth, g)
+        .with_context(|| format!("--depth {depth}"))?;
+    if let Some((count, wide, gap)) = coarse_over_bed(hull, depth) {
+        warn(&format!(
+            "--depth {depth}: {count} panels up to {wide:.3} m across lie {gap:.3} m above the bed: the flow in a gap under half a panel wide is not resolved; refine the mesh there (panels no wider than twice the clearance)"
+        ));
+    }
+    note_line(&format!(
+        "--depth {depth} m: {finite} of {} frequencies solved in finite depth, the rest (ω²h/g ≥ {DEEP_WATER_KH}) as deep water; no ω = 0 row (A₃₃ grows without bound as ω → 0 in finite depth)",
+        omegas.len()
+    ));
+    Ok(Some(finite))
 }
 
 /// The vessel the run is for: the vessel file's, or for a bare mesh the
@@ -477,8 +484,8 @@ fn set_dynamics(loaded: &mut LoadedVessel, table: FrequencyTable) -> anyhow::Res
 fn write_run(
     args: &BemArgs,
     loaded: &LoadedVessel,
-    excitation: &Excitation,
-    haskind: &Excitation,
+    (excitation, haskind): (&Excitation, &Excitation),
+    about: Vector3<f64>,
     run: BemRunRow,
 ) -> anyhow::Result<Outcome> {
     let v = &loaded.vessel;
@@ -506,11 +513,15 @@ fn write_run(
             writer: Writer::Bem,
             left_by_earlier: &left_by_earlier,
             depth: args.depth,
+            about,
         },
         &prefix,
     );
     plan.notes.iter().for_each(|n| note_line(n));
-    write_plan(&plan, &prefix, earlier.as_deref(), args.force)?;
-    emit_output(&BemOutput::new(&v.name, run, &plan), &args.output)?;
+    write_plan(&plan, (&prefix, &about), earlier.as_deref(), args.force)?;
+    emit_output(
+        &BemOutput::new(&v.name, about.into(), run, &plan),
+        &args.output,
+    )?;
     Ok(Outcome::Done)
 }

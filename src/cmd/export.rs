@@ -2,7 +2,8 @@
 //! `.frc` alternative 2, and `.1` when it has A(ω)), with a vessel file that
 //! reads them back, so a `hydro` condition feeds WAMIT, Capytaine or OrcaFlex.
 
-use super::{Outcome, OutputArgs, emit_output, load, note_line};
+use super::values::ReferencePoint;
+use super::{Outcome, OutputArgs, emit_output, load, note_line, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::file_access::{SizeLimit, read_bytes};
@@ -35,6 +36,11 @@ pub struct ExportArgs {
     /// those names is refused unless --force; a file the vessel reads never
     #[arg(long, value_name = "PREFIX")]
     pub out: PathBuf,
+    /// The point the files are about: `co`, `cg` (what WEC-Sim expects) or
+    /// X,Y,Z in metres from CO, BODY axes (z down). The `.out` states it as
+    /// WAMIT's body origin XBODY; the companion file reads the run back
+    #[arg(long, default_value = "co", allow_hyphen_values = true, value_parser = super::values::reference_point)]
+    pub about: ReferencePoint,
     /// Replace existing files of the export's names that an earlier export
     /// did not write
     #[arg(long)]
@@ -81,6 +87,7 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
         );
         (toml::Table::new(), Vec::new())
     });
+    let about = reference_point(args.about, &loaded);
     let plan = wamit_export(
         &ExportSource {
             loaded: &loaded,
@@ -94,11 +101,12 @@ pub fn run(args: ExportArgs) -> anyhow::Result<Outcome> {
             writer: Writer::Export,
             left_by_earlier: &left_by_earlier,
             depth: f64::INFINITY,
+            about,
         },
         &prefix,
     );
     plan.notes.iter().for_each(|n| note_line(n));
-    write_plan(&plan, &prefix, earlier.as_deref(), args.force)?;
+    write_plan(&plan, (&prefix, &about), earlier.as_deref(), args.force)?;
     emit_output(&ExportOutput::new(&v.name, &plan), &args.output)?;
     Ok(Outcome::Done)
 }
@@ -120,10 +128,20 @@ pub(super) fn left_by(prefix: &Path, earlier: Option<&[String]>) -> Vec<String> 
 /// run to `prefix` did not write refused unless `force`.
 pub(super) fn write_plan(
     plan: &hydro::output::wamit_export::ExportPlan,
-    prefix: &Path,
+    (prefix, about): (&Path, &hydro::physics::Vector3<f64>),
     earlier: Option<&[String]>,
     force: bool,
 ) -> anyhow::Result<()> {
+    // Only the run log states the body origin: files about another point
+    // without one would be read back as about CO.
+    let logged = plan
+        .files
+        .iter()
+        .any(|f| f.path.extension().is_some_and(|e| e == "out"));
+    anyhow::ensure!(
+        logged || *about == hydro::physics::Vector3::zeros(),
+        "--about: only the run log (.out) states the point the files are about, and none is written (it needs A(ω), a mass matrix and a centre of buoyancy): export about CO (--about co); nothing written"
+    );
     let set: Vec<(PathBuf, &[u8])> = plan
         .files
         .iter()
@@ -298,4 +316,32 @@ pub(super) fn output_prefix(out: &Path, vessel: &Path) -> anyhow::Result<PathBuf
         .filter(|s| !s.starts_with('<'))
         .unwrap_or("vessel");
     Ok(out.join(stem))
+}
+
+/// `--about` from CO, with a note when it is not CO and a warning when it
+/// lies further from CO than ten times the vessel's size (a unit off?).
+pub fn reference_point(
+    about: ReferencePoint,
+    loaded: &LoadedVessel,
+) -> hydro::physics::Vector3<f64> {
+    let v = &loaded.vessel;
+    let point = about.position(&v.centre_of_gravity);
+    if point == hydro::physics::Vector3::zeros() {
+        return point;
+    }
+    note_line(&format!(
+        "--about: the files are about ({:.4}, {:.4}, {:.4}) m from CO (BODY axes), the .out's body origin XBODY; the companion file reads them back to CO",
+        point.x, point.y, point.z
+    ));
+    let size = v
+        .particulars
+        .map_or(0.0, |p| p.length.max(p.beam))
+        .max(v.volume.cbrt());
+    if point.norm() > 10.0 * size {
+        warn(&format!(
+            "--about: the point is {:.1} m from CO, over ten times the vessel's size ({size:.1} m): metres expected (a unit off?)",
+            point.norm()
+        ));
+    }
+    point
 }

@@ -294,6 +294,46 @@ pub fn point(text: &str) -> Result<nalgebra::Vector3<f64>, String> {
     Ok(nalgebra::Vector3::new(v[0], v[1], v[2]))
 }
 
+/// `--about`: the point a WAMIT run's files are written about.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ReferencePoint {
+    /// CO, on the waterline: hydro's own reference.
+    Co,
+    /// The vessel's centre of gravity (what WEC-Sim expects).
+    Cg,
+    /// X,Y,Z in metres from CO, BODY axes.
+    At(nalgebra::Vector3<f64>),
+}
+
+impl ReferencePoint {
+    /// The point from CO, BODY axes (m).
+    pub fn position(self, centre_of_gravity: &nalgebra::Vector3<f64>) -> nalgebra::Vector3<f64> {
+        match self {
+            ReferencePoint::Co => nalgebra::Vector3::zeros(),
+            ReferencePoint::Cg => *centre_of_gravity,
+            ReferencePoint::At(p) => p,
+        }
+    }
+}
+
+/// `--about co|cg|X,Y,Z`, each coordinate within ±100 km.
+pub fn reference_point(text: &str) -> Result<ReferencePoint, String> {
+    match text.trim().to_ascii_lowercase().as_str() {
+        "co" => Ok(ReferencePoint::Co),
+        "cg" => Ok(ReferencePoint::Cg),
+        _ => {
+            let p = point(text).map_err(|e| format!("{e}, or co, or cg"))?;
+            if p.amax() > 1e5 {
+                return Err(format!(
+                    "expected a point within 100 km of CO, got '{}'",
+                    super::cut(text)
+                ));
+            }
+            Ok(ReferencePoint::At(p))
+        }
+    }
+}
+
 pub fn harmonic_force(text: &str) -> Result<HarmonicForce, String> {
     use hydro::physics::motion::periods::DOF_NAMES;
     let parts: Vec<&str> = text.split(':').collect();

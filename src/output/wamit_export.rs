@@ -16,7 +16,7 @@
 //!
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
 //! let g = restoring_matrix(&loaded.vessel).unwrap();
-//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[], depth: f64::INFINITY };
+//! let source = ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[], depth: f64::INFINITY, about: nalgebra::Vector3::zeros() };
 //! let plan = wamit_export(&source, Path::new("out/barge"));
 //! assert!(plan.files.iter().all(|f| f.path.starts_with("out") && f.path.file_stem().unwrap() == "barge"));
 //! assert!(plan.files.iter().any(|f| f.path.extension().unwrap() == "hst"));
@@ -30,9 +30,10 @@ use crate::output::wamit_files::{
     RunLog, added_mass_text, excitation_text, frc_text, hst_text, run_log_text,
 };
 use crate::physics::frames::matrix_about_point;
-use crate::physics::motion::periods::AddedMass;
+use crate::physics::motion::periods::{AddedMass, FrequencyTable};
 use crate::physics::vessel::{Kind, VesselType};
-use nalgebra::Matrix6;
+use crate::physics::waves::Excitation;
+use nalgebra::{Matrix6, Vector3};
 use std::path::{Path, PathBuf};
 
 /// What the export starts from besides the vessel.
@@ -62,6 +63,56 @@ pub struct ExportSource<'a> {
     /// The water depth the coefficients are for (m), `f64::INFINITY` for
     /// deep water, as the `.out` records it.
     pub depth: f64,
+    /// The point the files are written about, from CO (BODY axes, m): the
+    /// `.out`'s body origin XBODY, about which WAMIT's files hold their
+    /// matrices, moments and centres (zero: CO). The companion file reads
+    /// them back to CO.
+    pub about: Vector3<f64>,
+}
+
+/// The data of the files, about the point they are written about: the
+/// vessel's are about CO.
+struct AboutPoint {
+    origin: Vector3<f64>,
+    restoring: Matrix6<f64>,
+    mass_matrix: Option<Matrix6<f64>>,
+    external_damping: Matrix6<f64>,
+    external_stiffness: Matrix6<f64>,
+    table: Option<FrequencyTable>,
+    excitation: Option<Excitation>,
+    haskind: Option<Excitation>,
+    centre_of_gravity: Vector3<f64>,
+    centre_of_buoyancy: Option<Vector3<f64>>,
+}
+
+impl AboutPoint {
+    /// The source's data moved from CO to `source.about`: matrices by
+    /// X_P = H(−r)ᵀ X_CO H(−r), moments by M_P = M_CO − r × F, centres
+    /// from P (reference §3).
+    fn new(source: &ExportSource, table: Option<&FrequencyTable>) -> AboutPoint {
+        let r = source.about;
+        let moved = |m: &Matrix6<f64>| matrix_about_point(m, &r);
+        let v = &source.loaded.vessel;
+        let dynamics = source.loaded.dynamics.as_ref();
+        let zero = Matrix6::zeros();
+        AboutPoint {
+            origin: r,
+            restoring: moved(source.restoring),
+            mass_matrix: source.mass_matrix.map(moved),
+            external_damping: moved(dynamics.map_or(&zero, |d| &d.external_damping)),
+            external_stiffness: moved(dynamics.map_or(&zero, |d| &d.external_stiffness)),
+            table: table.map(|t| FrequencyTable {
+                omega: t.omega.clone(),
+                added_mass: t.added_mass.iter().map(moved).collect(),
+                damping: t.damping.iter().map(moved).collect(),
+                infinite_frequency: t.infinite_frequency.as_ref().map(moved),
+            }),
+            excitation: source.excitation.map(|x| x.moments_about(&r)),
+            haskind: source.haskind.map(|x| x.moments_about(&r)),
+            centre_of_gravity: v.centre_of_gravity - r,
+            centre_of_buoyancy: v.centre_of_buoyancy.map(|b| b - r),
+        }
+    }
 }
 
 /// Which command writes a WAMIT run: its companion file's first line
@@ -125,12 +176,13 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
         }
         None => (None, None),
     };
-    let mut files = data_files(source, table, &with);
+    let about = AboutPoint::new(source, table);
+    let mut files = data_files(source, &about, &with);
     // The hull mesh is copied beside the files (a WAMIT run keeps its
     // geometry in a .gdf too) so that the companion file reads the same
     // waterplane, CB and restoring in time.
     let mesh_copy = source.mesh.map(|(_, ext)| with(ext));
-    match run_log(source, table, &with, mesh_copy.as_deref()) {
+    match run_log(source, &about, &with, mesh_copy.as_deref()) {
         Ok(Some(file)) => files.push(file),
         Ok(None) => {}
         Err(why) => notes.push(why),
@@ -193,16 +245,14 @@ pub fn wamit_export(source: &ExportSource, prefix: &Path) -> ExportPlan {
 
 /// The files of WAMIT's own formats: `.hst`, `.frc`, and those the
 /// vessel's data hold (`.1` from a frequency table, `.3` and `.2` from the
-/// two excitations).
+/// two excitations), about the point they are written about.
 fn data_files(
     source: &ExportSource,
-    table: Option<&crate::physics::motion::added_mass::FrequencyTable>,
+    about: &AboutPoint,
     with: &dyn Fn(&str) -> PathBuf,
 ) -> Vec<ExportedFile> {
     let v = &source.loaded.vessel;
     let env = v.environment;
-    let dynamics = source.loaded.dynamics.as_ref();
-    let zero = Matrix6::zeros();
     let text = |path: PathBuf, text: String, contents| ExportedFile {
         path,
         bytes: text.into_bytes(),
@@ -211,37 +261,37 @@ fn data_files(
     let mut files = vec![
         text(
             with("hst"),
-            hst_text(source.restoring, env.rho, env.g),
-            "restoring matrix G about CO, C/(ρ g L^k)",
+            hst_text(&about.restoring, env.rho, env.g),
+            "restoring matrix G about the body origin, C/(ρ g L^k)",
         ),
         text(
             with("frc"),
             frc_text(
                 &v.name,
                 env.rho,
-                &v.centre_of_gravity,
-                source.mass_matrix,
-                dynamics.map_or(&zero, |d| &d.external_damping),
-                dynamics.map_or(&zero, |d| &d.external_stiffness),
+                &about.centre_of_gravity,
+                about.mass_matrix.as_ref(),
+                &about.external_damping,
+                &about.external_stiffness,
             ),
             "alternative 2: ρ, CG, mass, external damping and stiffness",
         ),
     ];
-    if let Some(t) = table {
+    if let Some(t) = &about.table {
         files.push(text(
             with("1"),
             added_mass_text(t, env.rho),
             "added mass and damping A/ρ, B/(ρω) at each period",
         ));
     }
-    if let Some(x) = source.excitation {
+    if let Some(x) = &about.excitation {
         files.push(text(
             with("3"),
             excitation_text(x, env.rho, env.g),
             "wave excitation X/(ρ g A) at each period and heading (diffraction)",
         ));
     }
-    if let Some(x) = source.haskind {
+    if let Some(x) = &about.haskind {
         files.push(text(
             with("2"),
             excitation_text(x, env.rho, env.g),
@@ -288,13 +338,13 @@ fn with_tank_copies(
 /// coefficients to log.
 fn run_log(
     source: &ExportSource,
-    table: Option<&crate::physics::motion::added_mass::FrequencyTable>,
+    about: &AboutPoint,
     with: &dyn Fn(&str) -> PathBuf,
     mesh_copy: Option<&Path>,
 ) -> Result<Option<ExportedFile>, String> {
     let v = &source.loaded.vessel;
     let env = v.environment;
-    match (table, source.mass_matrix.is_some(), v.centre_of_buoyancy) {
+    match (&about.table, source.mass_matrix.is_some(), about.centre_of_buoyancy) {
         (Some(t), true, Some(cb)) => {
             let geometry = source
                 .mesh
@@ -310,12 +360,13 @@ fn run_log(
                     g: env.g,
                     depth: source.depth,
                     volume: v.volume,
+                    body_origin: about.origin,
                     centre_of_buoyancy: cb,
-                    centre_of_gravity: v.centre_of_gravity,
-                    restoring: source.restoring,
+                    centre_of_gravity: about.centre_of_gravity,
+                    restoring: &about.restoring,
                     table: t,
-                    haskind: source.haskind,
-                    diffraction: source.excitation,
+                    haskind: about.haskind.as_ref(),
+                    diffraction: about.excitation.as_ref(),
                 })
                 .into_bytes(),
                 contents: "run log: g, ∇, CB, CG, restoring and A, B per period (as WEC-Sim's BEMIO reads it)",

@@ -216,10 +216,13 @@ pub struct RunLog<'a> {
     pub depth: f64,
     /// ∇ (m³).
     pub volume: f64,
-    /// r_b and r_g from CO, BODY axes (m).
+    /// The body origin the log's centres and coefficients are about, from
+    /// CO (BODY axes, m): WAMIT's XBODY (WEC-Sim's BEMIO takes it as the CG).
+    pub body_origin: Vector3<f64>,
+    /// r_b and r_g from the body origin, BODY axes (m).
     pub centre_of_buoyancy: Vector3<f64>,
     pub centre_of_gravity: Vector3<f64>,
-    /// G about CO, BODY axes.
+    /// G about the body origin, BODY axes.
     pub restoring: &'a Matrix6<f64>,
     pub table: &'a FrequencyTable,
     /// The excitation by Haskind's relation and by diffraction, logged at
@@ -230,7 +233,7 @@ pub struct RunLog<'a> {
 }
 
 /// `.out`: the run log's header as WAMIT writes it (gravity, length scale,
-/// water depth and density, body origin at CO, volumes, centre of buoyancy,
+/// water depth and density, body origin, volumes, centre of buoyancy,
 /// the hydrostatic and gravitational restoring coefficients C̄ of the `.hst`,
 /// centre of gravity; WAMIT axes, ULEN = 1), then one block per period of the
 /// `.1`'s coefficients (WAMIT manual §4.2) and, where given, the Haskind and
@@ -274,9 +277,13 @@ pub fn run_log_text(log: &RunLog) -> String {
     )
     .unwrap();
     s.push('\n');
+    let origin = wamit_point(&log.body_origin);
     writeln!(
         s,
-        " XBODY =    0.0000 YBODY =    0.0000 ZBODY =    0.0000 PHIBODY =   0.0"
+        " XBODY = {} YBODY = {} ZBODY = {} PHIBODY =   0.0",
+        origin_coordinate(origin.x),
+        origin_coordinate(origin.y),
+        origin_coordinate(origin.z)
     )
     .unwrap();
     let v = log.volume;
@@ -326,6 +333,17 @@ pub fn run_log_text(log: &RunLog) -> String {
     s += "\n";
     s += &stars;
     s
+}
+
+/// A coordinate of XBODY as WAMIT prints it (four decimals) when that is
+/// the number, else in full, so that reading it back gives the same double.
+fn origin_coordinate(v: f64) -> String {
+    let fixed = format!("{v:9.4}");
+    if fixed.trim().parse::<f64>() == Ok(v) {
+        fixed
+    } else {
+        format!("{v:e}")
+    }
 }
 
 /// One period's block of the `.out` after its line of asterisks: the period

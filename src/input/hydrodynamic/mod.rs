@@ -77,6 +77,7 @@ impl HydrodynamicRun {
         self.rigid_body_mass = self.rigid_body_mass.as_ref().map(to_co);
         self.table.added_mass = self.table.added_mass.iter().map(to_co).collect();
         self.table.damping = self.table.damping.iter().map(to_co).collect();
+        self.table.infinite_frequency = self.table.infinite_frequency.as_ref().map(to_co);
         self.external_damping = to_co(&self.external_damping);
         self.external_stiffness = to_co(&self.external_stiffness);
         if let ExcitationSource::Wamit(x) = &mut self.excitation {

@@ -66,20 +66,10 @@ impl ExcitationFile {
             parse_excitation(&self.path, &text, (self.rho, self.g, self.ulen), self.body)?;
         // Other frequencies than the .1's are met in the RAO solve
         // (`on_common_frequencies`): interpolated inside, left out outside.
-        if self.origin.x != 0.0 || self.origin.y != 0.0 {
-            return Err(InputError::new(
-                &self.path,
-                format!(
-                    "the body origin is {} m forward and {} m to starboard of CO: the wave excitation of a body whose origin is off CO horizontally is not read yet (its phase reference would move with the water depth); move the body origin to x = y = 0",
-                    self.origin.x, self.origin.y
-                ),
-            ));
-        }
-        // Straight above or below CO, the phases stay: no wave number is used.
-        let deep_water = |w: f64| crate::physics::waves::wave_number(w, self.g, None);
-        about_origin
-            .moved_to_co(&self.origin, deep_water)
-            .map_err(|e| InputError::new(&self.path, e.to_string()))
+        // WAMIT's phases are relative to the incident wave at X = Y = 0,
+        // whatever the body origin (WAMIT manual §3), and that point is CO:
+        // only the moments move.
+        Ok(about_origin.moments_about(&(-self.origin)))
     }
 }
 

@@ -10,9 +10,10 @@ use std::path::{Path, PathBuf};
 
 /// `body`: body k (1-based) of a multi-body run, the others held fixed; its
 /// mass, centres and inertia then come from the vessel file. With the run's
-/// `.pot` beside it, the body origin XBODY it states is honoured: the run is
-/// moved from there to CO on the free surface above (the vessel file's
-/// sections are then about CO too); without one, the origin is CO.
+/// `.pot` beside it (or its `.out`), the body origin XBODY it states is
+/// honoured: the run is moved from there to CO, WAMIT's global origin on the
+/// free surface (the vessel file's sections are then about CO too); without
+/// one, the origin is CO.
 pub(crate) fn read_wamit(
     vessel_path: &Path,
     base: &str,
@@ -209,10 +210,21 @@ fn positive_volume(out_path: &Path, volume: f64) -> Result<f64, InputError> {
 }
 
 /// A `.frc`'s mass matrix against the body's size ∛∇
-/// ([`crate::physics::plausibility::rigid_body_mass_verdict`]).
-fn judge_mass_matrix(frc_path: &Path, m: &Matrix6<f64>, volume: f64) -> Result<(), InputError> {
+/// ([`crate::physics::plausibility::rigid_body_mass_verdict`]), about the
+/// CG the `.frc` states (BODY axes from the body origin): WAMIT's body
+/// origin may lie anywhere (a body of an array, or one written about a
+/// point with `--about`), so its lever is no measure of the body; the
+/// radii about the CG are, and so is a CG that M's coupling terms put far
+/// from the stated one.
+fn judge_mass_matrix(
+    frc_path: &Path,
+    m: &Matrix6<f64>,
+    cg: &Vector3<f64>,
+    volume: f64,
+) -> Result<(), InputError> {
     use crate::physics::plausibility::{Verdict, rigid_body_mass_verdict};
-    match rigid_body_mass_verdict(m, volume) {
+    let about_cg = crate::physics::frames::matrix_about_point(m, cg);
+    match rigid_body_mass_verdict(&about_cg, volume) {
         Verdict::Refuse(why) => Err(InputError::new(frc_path, format!("the mass matrix: {why}"))),
         _ => Ok(()),
     }
@@ -257,10 +269,11 @@ fn body_from_control(
                 )
             })?;
             let body = crate::physics::frames::wamit_to_body(&m);
-            judge_mass_matrix(frc_path, &body, volume)?;
+            let cg = crate::physics::frames::wamit_point_to_body(&centre_of_gravity);
+            judge_mass_matrix(frc_path, &body, &cg, volume)?;
             (
                 rho,
-                crate::physics::frames::wamit_point_to_body(&centre_of_gravity),
+                cg,
                 body[(0, 0)],
                 body,
                 damping
@@ -500,8 +513,8 @@ fn coefficients_only(
         ),
         None => (None, None, None, None),
     };
-    if let (Some(m), Some(p)) = (&mrb, &control) {
-        judge_mass_matrix(p, m, m[(0, 0)] / rho)?;
+    if let (Some(m), Some(p), Some(cg)) = (&mrb, &control, &cg) {
+        judge_mass_matrix(p, m, cg, m[(0, 0)] / rho)?;
     }
     let mass = mrb.map(|m| m[(0, 0)]);
     let three = PathBuf::from(format!("{}.3", stem.display()));

@@ -14,6 +14,9 @@ use serde::Serialize;
 #[schemars(deny_unknown_fields)]
 pub struct BemOutput {
     pub vessel: String,
+    /// The point the files are about (`--about`), from CO, BODY axes (m):
+    /// the `.out`'s body origin.
+    pub about_point_m: [f64; 3],
     pub run: BemRunRow,
     pub files: Vec<ExportedFileRow>,
 }
@@ -44,9 +47,10 @@ pub struct BemRunRow {
 }
 
 impl BemOutput {
-    pub fn new(vessel: &str, run: BemRunRow, plan: &ExportPlan) -> BemOutput {
+    pub fn new(vessel: &str, about: [f64; 3], run: BemRunRow, plan: &ExportPlan) -> BemOutput {
         BemOutput {
             vessel: vessel.to_string(),
+            about_point_m: about,
             run,
             files: file_rows(plan),
         }
@@ -58,11 +62,15 @@ impl CommandOutput for BemOutput {
         vec![
             Table::of_rows(
                 format!(
-                    "{} — radiation and diffraction, {}, about CO (BODY axes)",
+                    "{} — radiation and diffraction, {}, about {} (BODY axes)",
                     self.vessel,
                     match self.run.depth_m {
                         Some(h) => format!("water {h} m deep"),
                         None => "deep water".to_string(),
+                    },
+                    match self.about_point_m {
+                        [0.0, 0.0, 0.0] => "CO".to_string(),
+                        [x, y, z] => format!("({x}, {y}, {z}) m from CO"),
                     }
                 ),
                 std::slice::from_ref(&self.run),

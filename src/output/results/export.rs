@@ -15,7 +15,7 @@
 //! let loaded = load_vessel(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/vessels/box-barge.toml"))).unwrap();
 //! let g = restoring_matrix(&loaded.vessel).unwrap();
 //! let plan = wamit_export(
-//!     &ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[], depth: f64::INFINITY },
+//!     &ExportSource { loaded: &loaded, restoring: &g, mass_matrix: None, mesh: None, carried: &toml::Table::new(), tank_meshes: &[], excitation: None, haskind: None, writer: Writer::Export, left_by_earlier: &[], depth: f64::INFINITY, about: nalgebra::Vector3::zeros() },
 //!     Path::new("out/barge"),
 //! );
 //! let hst = plan.files.iter().find(|f| f.path.extension().is_some_and(|e| e == "hst")).unwrap();

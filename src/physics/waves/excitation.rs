@@ -123,6 +123,34 @@ impl Excitation {
         Excitation::new(self.omega.clone(), self.headings.clone(), force)
     }
 
+    /// The same excitation with its moments about the point P at `point`
+    /// from the present reference: the forces stay and M_P = M − r × F
+    /// (X_P = H(−r)ᵀ X, reference §3). The phases stay: they are the
+    /// incident wave's at its own reference, which does not move with the
+    /// point the moments are taken about (WAMIT manual §3: relative to the
+    /// wave at X = Y = 0 whatever the body origin).
+    pub fn moments_about(&self, point: &Vector3<f64>) -> Excitation {
+        let r = point.map(|v| Complex::new(v, 0.0));
+        let force = self
+            .force
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|x| {
+                        let f = ComplexVector3::new(x[0], x[1], x[2]);
+                        let m = ComplexVector3::new(x[3], x[4], x[5]) - r.cross(&f);
+                        ComplexVector6::new(f[0], f[1], f[2], m[0], m[1], m[2])
+                    })
+                    .collect()
+            })
+            .collect();
+        Excitation {
+            omega: self.omega.clone(),
+            headings: self.headings.clone(),
+            force,
+        }
+    }
+
     /// The same excitation at the frequencies `omega` (rad/s), linear in the
     /// real and imaginary parts between the data's ([`super::statistics::rao_at`],
     /// as MSS interpolates); a frequency outside the data's is an error
@@ -292,6 +320,24 @@ mod tests {
         let never = |_: f64| -> Result<f64, PhysicsError> { unreachable!() };
         let moved = e.moved_to_co(&Vector3::new(0.0, 0.0, 2.0), never).unwrap();
         assert_eq!(moved.force[0][0][4], x[0] * 2.0);
+    }
+
+    #[test]
+    fn moments_about_a_point_are_the_transport_matrix_s_and_undo_each_other() {
+        // X_P = H(−r)ᵀ X_CO with Fossen's H (frames::transport), on a
+        // vector with all six parts; then back about CO from P.
+        let x = ComplexVector6::from_fn(|i, _| Complex::new(1.0 + i as f64, 0.5 - i as f64));
+        let e = Excitation::new(vec![0.7], vec![1.0], vec![vec![x]]).unwrap();
+        let r = Vector3::new(3.0, -1.5, 2.0);
+        let about = e.moments_about(&r).force[0][0];
+        let h = crate::physics::frames::transport(&(-r)).transpose();
+        let re = h * x.map(|c| c.re);
+        let im = h * x.map(|c| c.im);
+        for i in 0..6 {
+            assert!((about[i] - Complex::new(re[i], im[i])).norm() < 1e-12);
+        }
+        let back = e.moments_about(&r).moments_about(&(-r)).force[0][0];
+        assert!((back - x).norm() < 1e-12);
     }
 
     #[test]
