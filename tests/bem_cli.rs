@@ -668,40 +668,46 @@ fn the_run_log_holds_the_excitation_as_bemio_reads_it() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-#[test]
-fn wecsim_s_capytaine_cylinder_is_matched_on_its_own_mesh() {
-    // WEC-Sim's Capytaine run of a floating cylinder (R = 0.35 m, draught
-    // 0.63 m, 1008 panels, 50 m of water, ρ = 1000): its dataset read by
-    // hydro's Capytaine reader and written out by `hydro export`, against
-    // `hydro bem` on the run's own mesh at ω = 1 (finite depth), 3, 5 and 7
-    // rad/s (below the first irregular frequency, 8.2 rad/s). Every A and B
-    // of a DOF pair within 3 % of that pair's largest (measured 2.5 %: the
-    // difference is Capytaine's mesh error, which its own refinement
-    // closes, docs/bem.md).
-    let dir = folder("cylinder");
-    let data = root().join("tests/data/wecsim-cylinder");
+/// The largest differences between `hydro bem` on a WEC-Sim Capytaine
+/// run's own mesh and the run's dataset (read by hydro's Capytaine reader
+/// and written by `hydro export`) at `omegas`: of every A and B, relative
+/// to its DOF pair's largest over `omegas`, and of every X, relative to its
+/// DOF's largest; each with where.
+struct CapytaineRun<'a> {
+    folder: &'a str,
+    mesh: &'a str,
+    dataset: &'a str,
+    /// The run's centre of buoyancy (m below the waterline).
+    buoyancy_z: f64,
+    bem_args: &'a [&'a str],
+    omegas: &'a [f64],
+}
+
+fn against_capytaine(run: &CapytaineRun) -> ((f64, String), (f64, String)) {
+    let dir = folder(run.folder);
+    let data = root().join("tests/data").join(run.folder);
+    let list = run
+        .omegas
+        .iter()
+        .map(|w| w.to_string())
+        .collect::<Vec<_>>()
+        .join(",");
+    let mut args = vec!["--omegas", &list, "--headings", "0"];
+    args.extend(run.bem_args);
     let (code, _, err) = bem(
-        data.join("cylinder.dat").to_str().unwrap(),
+        data.join(run.mesh).to_str().unwrap(),
         dir.join("h").to_str().unwrap(),
-        &[
-            "--omegas",
-            "1,3,5,7",
-            "--headings",
-            "0",
-            "--depth",
-            "50",
-            "--rho",
-            "1000",
-        ],
+        &args,
     );
     assert_eq!(code, Some(0), "{err}");
     let vessel = dir.join("capytaine.toml");
     std::fs::write(
         &vessel,
         format!(
-            "name = \"cylinder\"\nkind = \"surface\"\n[gravity]\nz = 0.0\n[buoyancy]\nz = 0.315\n\
+            "name = \"capytaine\"\nkind = \"surface\"\n[gravity]\nz = 0.0\n[buoyancy]\nz = {:?}\n\
              [hydrodynamics]\ncapytaine = {:?}\nrotation_centre = [0.0, 0.0, 0.0]\n",
-            data.join("cylinder_hydrodynamics.nc").display().to_string()
+            run.buoyancy_z,
+            data.join(run.dataset).display().to_string()
         ),
     )
     .unwrap();
@@ -715,37 +721,30 @@ fn wecsim_s_capytaine_cylinder_is_matched_on_its_own_mesh() {
     ]);
     assert_eq!(code, Some(0), "{err}");
     let (ours, theirs) = (read_1(&dir.join("h.1")), read_1(&dir.join("c.1")));
-    let pers: Vec<f64> = [1.0, 3.0, 5.0, 7.0].iter().map(|w| 2.0 * PI / w).collect();
+    let pers: Vec<f64> = run.omegas.iter().map(|w| 2.0 * PI / w).collect();
+    // A pair a file leaves out is zero at every period there.
+    let entry = |rows: &[(f64, usize, usize, f64, Option<f64>)], per: f64, i, j, part| {
+        rows.iter()
+            .find(|r| (r.0 - per).abs() < 1e-4 && r.1 == i && r.2 == j)
+            .map_or(0.0, |r| if part == 0 { r.3 } else { r.4.unwrap_or(0.0) })
+    };
     let mut worst: (f64, String) = (0.0, String::new());
-    for i in 1..=6 {
-        for j in 1..=6 {
-            for part in 0..2 {
-                // A pair a file leaves out is zero at every period there.
-                let entry = |rows: &[(f64, usize, usize, f64, Option<f64>)], per: f64, i, j| {
-                    rows.iter()
-                        .find(|r| (r.0 - per).abs() < 1e-4 && r.1 == i && r.2 == j)
-                        .map_or((0.0, 0.0), |r| (r.3, r.4.unwrap_or(0.0)))
-                };
-                let value = |rows: &[(f64, usize, usize, f64, Option<f64>)], per: f64| {
-                    let (a, b) = entry(rows, per, i, j);
-                    if part == 0 { a } else { b }
-                };
-                let scale = pers
-                    .iter()
-                    .map(|&p| value(&theirs, p).abs())
-                    .fold(0.0, f64::max);
-                let diagonal = pers
-                    .iter()
-                    .map(|&p| {
-                        let (a, b) = entry(&theirs, p, i, i);
-                        if part == 0 { a.abs() } else { b.abs() }
-                    })
-                    .fold(0.0, f64::max);
-                if scale < 1e-3 * diagonal || scale == 0.0 {
-                    continue; // a pair zero by symmetry: round-off on both sides
+    for part in 0..2 {
+        let largest = |i, j| {
+            pers.iter()
+                .map(|&p| entry(&theirs, p, i, j, part).abs())
+                .fold(0.0, f64::max)
+        };
+        let overall = (1..=6).map(|k| largest(k, k)).fold(0.0, f64::max);
+        for i in 1..=6 {
+            for j in 1..=6 {
+                let scale = largest(i, j);
+                if scale < 1e-3 * largest(i, i).max(largest(j, j)) || scale < 1e-6 * overall {
+                    continue; // zero by symmetry: round-off on both sides
                 }
                 for &p in &pers {
-                    let gap = (value(&ours, p) - value(&theirs, p)).abs() / scale;
+                    let gap =
+                        (entry(&ours, p, i, j, part) - entry(&theirs, p, i, j, part)).abs() / scale;
                     if gap > worst.0 {
                         worst = (gap, format!("{}{i}{j} at T = {p:.3} s", ["A", "B"][part]));
                     }
@@ -753,13 +752,102 @@ fn wecsim_s_capytaine_cylinder_is_matched_on_its_own_mesh() {
             }
         }
     }
-    eprintln!(
-        "cylinder against Capytaine: worst {:.2} % ({})",
-        100.0 * worst.0,
-        worst.1
-    );
-    assert!(worst.0 < 0.03, "{:.2} % at {}", 100.0 * worst.0, worst.1);
+    let (ours, theirs) = (read_3(&dir.join("h.3")), read_3(&dir.join("c.3")));
+    let mut worst_x: (f64, String) = (0.0, String::new());
+    let at = |rows: &[(f64, usize, (f64, f64))], per: f64, dof| {
+        rows.iter()
+            .find(|r| (r.0 - per).abs() < 1e-4 && r.1 == dof)
+            .map_or((0.0, 0.0), |r| r.2)
+    };
+    let largest = |dof| {
+        pers.iter()
+            .map(|&p| at(&theirs, p, dof))
+            .map(|(re, im)| re.hypot(im))
+            .fold(0.0, f64::max)
+    };
+    let overall = (1..=6).map(largest).fold(0.0, f64::max);
+    for dof in 1..=6 {
+        let at = |rows: &[(f64, usize, (f64, f64))], per: f64| at(rows, per, dof);
+        let scale = largest(dof);
+        if scale < 1e-3 * overall {
+            continue; // zero by symmetry (sway, roll, yaw at heading 0)
+        }
+        for &p in &pers {
+            let ((a, b), (c, d)) = (at(&ours, p), at(&theirs, p));
+            let gap = (a - c).hypot(b - d) / scale;
+            if gap > worst_x.0 {
+                worst_x = (gap, format!("X{dof} at T = {p:.3} s"));
+            }
+        }
+    }
     let _ = std::fs::remove_dir_all(&dir);
+    (worst, worst_x)
+}
+
+/// Rows `PER I (Re X̄, Im X̄)` of a WAMIT `.3` at heading 0.
+fn read_3(path: &Path) -> Vec<(f64, usize, (f64, f64))> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .map(|t| t.parse().ok())
+                .collect::<Option<_>>()?;
+            (v.len() == 7 && v[1] == 0.0).then(|| (v[0], v[2] as usize, (v[5], v[6])))
+        })
+        .collect()
+}
+
+#[test]
+fn wecsim_s_capytaine_cylinder_is_matched_on_its_own_mesh() {
+    // WEC-Sim's Capytaine run of a floating cylinder (R = 0.35 m, draught
+    // 0.63 m, 1008 panels, 50 m of water, ρ = 1000) at ω = 1 (finite
+    // depth), 3, 5 and 7 rad/s (below the first irregular frequency, 8.2
+    // rad/s). Every A and B of a DOF pair within 3 % of that pair's largest
+    // (measured 2.5 %: the difference is Capytaine's mesh error, which its
+    // own refinement closes, docs/bem.md); X within 3 % of its DOF's largest.
+    let ((worst, at), (worst_x, at_x)) = against_capytaine(&CapytaineRun {
+        folder: "wecsim-cylinder",
+        mesh: "cylinder.dat",
+        dataset: "cylinder_hydrodynamics.nc",
+        buoyancy_z: 0.315,
+        bem_args: &["--depth", "50", "--rho", "1000"],
+        omegas: &[1.0, 3.0, 5.0, 7.0],
+    });
+    eprintln!(
+        "cylinder against Capytaine: A, B worst {:.2} % ({at}); X {:.2} % ({at_x})",
+        100.0 * worst,
+        100.0 * worst_x
+    );
+    assert!(worst < 0.03, "{:.2} % at {at}", 100.0 * worst);
+    assert!(worst_x < 0.03, "{:.2} % at {at_x}", 100.0 * worst_x);
+}
+
+#[test]
+fn wecsim_s_capytaine_ellipsoid_is_matched_on_its_own_mesh() {
+    // WEC-Sim's Capytaine run of a floating oblate spheroid (semi-axes
+    // 4.5, 4.5, 1.8 m, its centre on the waterline, 2500 panels, deep
+    // water, ρ = 1000) at eight of the run's frequencies from 0.51 to
+    // 5.01 rad/s, across its first irregular frequencies (both codes use a
+    // lid). Every A and B within 2.5 % of its pair's largest (measured
+    // 1.8 %, B11 at ω = 2.01, hydro's below Capytaine's throughout as for
+    // the cylinder); X within 2.5 % of its DOF's largest.
+    let ((worst, at), (worst_x, at_x)) = against_capytaine(&CapytaineRun {
+        folder: "wecsim-ellipsoid",
+        mesh: "ellipsoid.dat",
+        dataset: "ellipsoid_hydrodynamics.nc",
+        buoyancy_z: 0.6745,
+        bem_args: &["--rho", "1000"],
+        omegas: &[0.51, 0.99, 1.5, 2.01, 2.49, 3.0, 3.99, 5.01],
+    });
+    eprintln!(
+        "ellipsoid against Capytaine: A, B worst {:.2} % ({at}); X {:.2} % ({at_x})",
+        100.0 * worst,
+        100.0 * worst_x
+    );
+    assert!(worst < 0.025, "{:.2} % at {at}", 100.0 * worst);
+    assert!(worst_x < 0.025, "{:.2} % at {at_x}", 100.0 * worst_x);
 }
 
 #[test]
