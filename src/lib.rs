@@ -5,7 +5,9 @@
 //! - [`physics`]: pure functions over plain data, one module per topic;
 //! - [`input`] and [`output`]: readers that turn bytes into checked data and writers
 //!   that turn reports into table, CSV or JSON text;
-//! - the command line (`src/cmd/`, in the binary), one file per subcommand.
+//! - [`ops`]: one request and result a command, over the layers above;
+//! - the command line (`src/cmd/`, in the binary), one file per subcommand,
+//!   and the Python package (`python/`): two fronts over [`ops`].
 //!
 //! From other Rust code: read a vessel, compute, and render the typed result
 //! a command prints. A 100 × 20 m box barge at 5 m draught with KG = 6 m has
@@ -43,5 +45,6 @@
 //! ```
 
 pub mod input;
+pub mod ops;
 pub mod output;
 pub mod physics;

@@ -1,10 +1,8 @@
 //! `hydro gm`: metacentric heights and the stability criteria.
 
-use super::{Outcome, OutputArgs, emit_output, load, warn};
-use anyhow::Context;
+use super::{Outcome, OutputArgs, emit_output, load, notify};
 use clap::Args;
-use hydro::output::results::gm::GmOutput;
-use hydro::physics::hydrostatics::stability::stability;
+use hydro::ops::gm::{GmRequest, gm};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -23,34 +21,17 @@ pub struct GmArgs {
 }
 
 pub fn run(args: GmArgs) -> anyhow::Result<Outcome> {
-    anyhow::ensure!(
-        args.gmt_min.is_finite() && args.gml_min.is_none_or(f64::is_finite),
-        "--gmt-min and --gml-min must be finite numbers of metres"
-    );
     let loaded = load(&args.vessel)?;
-    let vessel = &loaded.vessel;
-    let s = stability(vessel).with_context(|| format!("{}", args.vessel.display()))?;
-    let h = &s.heights;
-    if h.gm_t < 0.0 {
-        warn(&format!(
-            "GM_T = {:.4} m is negative: the vessel is unstable in roll when upright",
-            h.gm_t
-        ));
-    } else if s.gm_t_eff < 0.0 {
-        warn(&format!(
-            "GM_T,eff = {:.4} m is negative after the free-surface and suspended-load corrections",
-            s.gm_t_eff
-        ));
-    }
-    if h.is_upper_bound {
-        warn("the waterplane is the rectangular L x B bound: BM, KM and GM are upper bounds");
-    }
-
-    let output = GmOutput::new(&vessel.name, &s, args.gmt_min, args.gml_min);
-    emit_output(&output, &args.output)?;
-    Ok(if output.summary.pass {
-        Outcome::Done
-    } else {
+    let request = GmRequest {
+        gmt_min: args.gmt_min,
+        gml_min: args.gml_min,
+    };
+    let reply = gm(&loaded, &request)?;
+    notify(&reply.notices);
+    emit_output(&reply.output, &args.output)?;
+    Ok(if reply.check_failed {
         Outcome::CheckFailed
+    } else {
+        Outcome::Done
     })
 }

@@ -6,15 +6,11 @@ use super::{Outcome, OutputArgs, emit_output, load, note_line, notify, warn};
 use anyhow::Context;
 use clap::{Args, ValueEnum};
 use hydro::input::vessel_file::LoadedVessel;
+use hydro::ops::periods as ops;
 use hydro::output::plot::write_svg;
-use hydro::output::results::periods::{
-    PeriodsOutput, PeriodsSetting, SweepOutput, SweepRow, Swept,
-};
-use hydro::physics::hydrostatics::restoring::restoring_matrix;
-use hydro::physics::motion::conditions::{LoadingCondition, problem_at_draft};
+use hydro::output::results::periods::{SweepOutput, SweepRow, Swept};
 use hydro::physics::motion::period_study::{
-    self, LoadParameter, Periods, coupled_notices, period_notices, solve, sweep_draft,
-    sweep_load_parameter, sweep_mass, unrestored_dofs,
+    self, LoadParameter, Periods, coupled_notices, sweep_draft, sweep_load_parameter, sweep_mass,
 };
 use hydro::physics::motion::periods::OscillationProblem;
 use hydro::physics::{Matrix6, Notice, PhysicsError, Vector3};
@@ -69,61 +65,9 @@ pub struct PeriodsArgs {
 }
 
 /// The oscillation problem of a vessel about CO; `needs` says, in the
-/// command's words, what wants the added mass when there is none
-/// ("natural periods need them").
+/// command's words, what wants the added mass when there is none.
 pub fn problem(loaded: &LoadedVessel, needs: &str) -> anyhow::Result<OscillationProblem> {
-    let path = loaded.path.display().to_string();
-    let dynamics = loaded
-        .dynamics
-        .as_ref()
-        .with_context(|| format!("{path}: hydrodynamics: no added-mass data; {needs} (wamit with its .1, veres, nemoh, capytaine, table, rows or added_mass)"))?;
-    let g = restoring_matrix(&loaded.vessel).with_context(|| path.clone())?;
-    Ok(OscillationProblem::new(&g, dynamics))
-}
-
-/// The file's loading conditions, each as its oscillation problem about CO.
-fn loading_conditions(loaded: &LoadedVessel) -> anyhow::Result<Vec<LoadingCondition>> {
-    loaded
-        .conditions
-        .iter()
-        .map(|c| {
-            let g = restoring_matrix(&c.vessel).with_context(|| {
-                format!(
-                    "{}: hydrodynamics.condition[{}]",
-                    loaded.path.display(),
-                    c.index
-                )
-            })?;
-            Ok(LoadingCondition {
-                draft: c.draft,
-                problem: OscillationProblem::new(&g, &c.dynamics),
-            })
-        })
-        .collect()
-}
-
-/// The problem at `--draft`, or the first condition's when none is asked for.
-fn problem_for_draft(
-    loaded: &LoadedVessel,
-    draft: Option<f64>,
-) -> anyhow::Result<(OscillationProblem, Option<f64>)> {
-    let path = loaded.path.display();
-    if loaded.conditions.is_empty() {
-        anyhow::ensure!(
-            draft.is_none(),
-            "--draft: {path} holds one loading condition; --draft picks between [[hydrodynamics.condition]] entries"
-        );
-        return Ok((problem(loaded, "natural periods need them")?, None));
-    }
-    let set = loading_conditions(loaded)?;
-    let first = loaded
-        .conditions
-        .iter()
-        .find(|c| c.index == 0)
-        .expect("condition 0 exists");
-    let draft = draft.unwrap_or(first.draft);
-    let p = problem_at_draft(&set, draft).with_context(|| format!("{path}: --draft {draft}"))?;
-    Ok((p, Some(draft)))
+    Ok(ops::oscillation_problem(loaded, needs)?)
 }
 
 /// The point the decoupled periods are computed about, and its name.
@@ -131,8 +75,7 @@ pub fn decoupled_point(
     problem: &OscillationProblem,
     about: Option<About>,
 ) -> anyhow::Result<(&'static str, Vector3<f64>)> {
-    period_study::decoupled_point(problem, about.map(About::point))
-        .map_err(|e| anyhow::anyhow!("--about cf: {e}; use --about cg or co"))
+    Ok(ops::decoupled_point(problem, about.map(About::point))?)
 }
 
 pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
@@ -150,38 +93,14 @@ pub fn run(args: PeriodsArgs) -> anyhow::Result<Outcome> {
         emit_output(&output, &args.output)?;
         return Ok(Outcome::Done);
     }
-    let (base, draft) = problem_for_draft(&loaded, args.draft)?;
-    let (about, point) = decoupled_point(&base, args.about)?;
-    if let Some(d) = draft {
-        let drafts: Vec<String> = loaded
-            .conditions
-            .iter()
-            .map(|c| format!("{}", c.draft))
-            .collect();
-        note_line(&format!(
-            "{} loading conditions (draughts {} m); periods at {d} m (choose with --draft, or --sweep draft=START:STEP:END)",
-            drafts.len(),
-            drafts.join(", ")
-        ));
-    }
-    let periods = solve(&base, &point, args.start);
-    if let Some(e) = periods.first_non_finite() {
-        anyhow::bail!("{}: {e}", loaded.path.display());
-    }
-    notify(&period_notices(&base, &periods, args.start));
-    let setting = PeriodsSetting {
-        vessel: &loaded.vessel.name,
-        draft,
-        about,
-        point,
+    let request = ops::PeriodsRequest {
+        about: args.about.map(About::point),
         start: args.start,
-        inertia_is_estimate: loaded
-            .dynamics
-            .as_ref()
-            .is_some_and(|d| d.inertia_is_estimate),
-        without_restoring: unrestored_dofs(&base),
+        draft: args.draft,
     };
-    emit_output(&PeriodsOutput::new(setting, &periods), &args.output)?;
+    let reply = ops::periods(&loaded, &request)?;
+    notify(&reply.notices);
+    emit_output(&reply.output, &args.output)?;
     Ok(Outcome::Done)
 }
 
@@ -275,7 +194,7 @@ fn draft_sweep(
         !loaded.conditions.is_empty(),
         "--sweep draft: {path} has one loading condition; give [[hydrodynamics.condition]] entries, each a draft with its own data"
     );
-    let set = loading_conditions(loaded)?;
+    let set = ops::loading_conditions(loaded)?;
     let points = sweep_draft(&set, drafts, args.about.map(About::point), start);
     let rows = sweep_rows(
         &loaded.path,
@@ -302,7 +221,7 @@ fn load_sweep(
     values: &[f64],
 ) -> anyhow::Result<SweepTable> {
     let (vessel, start, name) = (&loaded.vessel, args.start, parameter.name());
-    let (base, _) = problem_for_draft(loaded, args.draft)?;
+    let (base, _) = ops::problem_for_draft(loaded, args.draft)?;
     let (_, point) = decoupled_point(&base, args.about)?;
     let (load, column, swept): (LoadParameter, &str, fn(f64) -> Swept) = match parameter {
         SweepParameter::GmT => (LoadParameter::TransverseMetacentricHeight, "GM_T_m", |v| {
