@@ -318,6 +318,8 @@ fn bad_conditions_are_named() {
         assert_eq!(code, Some(2), "{name}: {err}");
         assert!(err.contains(expected), "{name}: {err}");
         assert_eq!(err.trim().lines().count(), 1, "{name}: {err}");
+        // Said once: the message is not repeated by its error's cause.
+        assert_eq!(err.matches(expected).count(), 1, "{name}: {err}");
     }
     // A condition-only field in a file of one condition; --draft without conditions.
     let (code, _, err) = hydro(&["periods", "vessels/tanker.toml", "--draft", "10"]);

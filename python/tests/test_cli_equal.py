@@ -108,6 +108,20 @@ def test_the_options_are_the_cli_s():
             tanker.gm(gmt_min=bad)
     with pytest.raises(hydro.OptionsError, match="--start"):
         tanker.periods(start=0.0)
+    # Between loading conditions: a draught outside them is the physics'
+    # refusal, with the CLI's message once.
+    drafts = ROOT / "vessels" / "barge-drafts.toml"
+    code, printed, _, _, _ = cli("periods", drafts, "--draft", "2.5")
+    assert code == 0 and hydro.Vessel.load(drafts).periods(draft=2.5).to_dict() == printed
+    code, _, _, _, error = cli("periods", drafts, "--draft", "100")
+    assert code == 2 and error.count("outside the loading conditions") == 1, error
+    with pytest.raises(hydro.PhysicsError) as caught:
+        hydro.Vessel.load(drafts).periods(draft=100.0)
+    assert str(caught.value) == error
+    code, _, _, _, error = cli("periods", ROOT / "vessels" / "tanker.toml", "--draft", "10")
+    with pytest.raises(hydro.OptionsError) as caught:
+        tanker.periods(draft=10.0)
+    assert code == 2 and str(caught.value) == error
 
 
 def test_a_broken_file_raises_input_error_with_its_place(tmp_path):

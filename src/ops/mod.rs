@@ -53,22 +53,23 @@ pub enum RequestError {
     /// A file, or what it holds, that cannot give the answer.
     #[error(transparent)]
     Input(#[from] InputError),
-    /// The vessel's data cannot give a physical answer.
-    #[error("{context}: {source}")]
+    /// The vessel's data cannot give a physical answer. The message holds
+    /// the physics' own, so it is not also a `source` (which `{:#}` would
+    /// print twice).
+    #[error("{context}: {error}")]
     Physics {
         /// The file the data came from.
         context: String,
-        #[source]
-        source: PhysicsError,
+        error: PhysicsError,
     },
 }
 
 impl RequestError {
     /// The physics' error about the vessel file at `path`.
-    pub(crate) fn physics(path: &std::path::Path, source: PhysicsError) -> RequestError {
+    pub(crate) fn physics(path: &std::path::Path, error: PhysicsError) -> RequestError {
         RequestError::Physics {
             context: path.display().to_string(),
-            source,
+            error,
         }
     }
 }

@@ -61,13 +61,13 @@ pub fn loading_conditions(loaded: &LoadedVessel) -> Result<Vec<LoadingCondition>
         .conditions
         .iter()
         .map(|c| {
-            let g = restoring_matrix(&c.vessel).map_err(|source| RequestError::Physics {
+            let g = restoring_matrix(&c.vessel).map_err(|error| RequestError::Physics {
                 context: format!(
                     "{}: hydrodynamics.condition[{}]",
                     loaded.path.display(),
                     c.index
                 ),
-                source,
+                error,
             })?;
             Ok(LoadingCondition {
                 draft: c.draft,
@@ -102,9 +102,9 @@ pub fn problem_for_draft(
         .find(|c| c.index == 0)
         .expect("condition 0 exists");
     let draft = draft.unwrap_or(first.draft);
-    let p = problem_at_draft(&set, draft).map_err(|source| RequestError::Physics {
+    let p = problem_at_draft(&set, draft).map_err(|error| RequestError::Physics {
         context: format!("{path}: --draft {draft}"),
-        source,
+        error,
     })?;
     Ok((p, Some(draft)))
 }
