@@ -56,6 +56,15 @@ class Vessel:
         """The vessel's name."""
     def gm(self, *, gmt_min: float = 0.15, gml_min: Optional[float] = None) -> Report:
         """``hydro gm``: GM_T and GM_L with their corrections against the criteria."""
+    def restoring(
+        self,
+        *,
+        about: Union[Literal["co", "cf"], tuple[float, float, float], None] = None,
+        z: Optional[float] = None,
+        phi: Optional[float] = None,
+        theta: Optional[float] = None,
+    ) -> Report:
+        """``hydro restoring``: G about a point and g(η) at an attitude (degrees)."""
     def periods(
         self,
         *,

@@ -198,6 +198,49 @@ impl Vessel {
         report(py, self, reply)
     }
 
+    /// `hydro restoring`: G about `about` ("co", "cf" or (x, y, z) in
+    /// metres from CO, BODY axes) and, given `z` (m) or `phi`, `theta`
+    /// (degrees), g(η) at that attitude about the same point.
+    #[pyo3(signature = (*, about = None, z = None, phi = None, theta = None))]
+    fn restoring(
+        &self,
+        py: Python<'_>,
+        about: Option<&Bound<'_, PyAny>>,
+        z: Option<f64>,
+        phi: Option<f64>,
+        theta: Option<f64>,
+    ) -> PyResult<Report> {
+        use ops::restoring::{RestoringPoint, RestoringRequest, attitude_in_degrees};
+        let about = match about {
+            None => RestoringPoint::Co,
+            Some(a) => match a.extract::<String>() {
+                Ok(name) => match name.to_ascii_lowercase().as_str() {
+                    "co" => RestoringPoint::Co,
+                    "cf" => RestoringPoint::Cf,
+                    _ => {
+                        return Err(OptionsError::new_err(format!(
+                            "about: expected \"co\", \"cf\" or (x, y, z) in metres, got {name:?}"
+                        )));
+                    }
+                },
+                Err(_) => {
+                    let [x, y, z]: [f64; 3] = a.extract().map_err(|_| {
+                        OptionsError::new_err(
+                            "about: expected \"co\", \"cf\" or (x, y, z) in metres",
+                        )
+                    })?;
+                    RestoringPoint::At(hydro::physics::Vector3::new(x, y, z))
+                }
+            },
+        };
+        let attitude = attitude_in_degrees(z, phi, theta).map_err(request_error)?;
+        let request = RestoringRequest { about, attitude };
+        let reply = py
+            .detach(|| ops::restoring::restoring(&self.loaded, &request))
+            .map_err(request_error)?;
+        report(py, self, reply)
+    }
+
     /// `hydro periods`: natural periods, decoupled about `about` ("cf",
     /// "cg" or "co"; default the CF, or the CG without a waterplane) and
     /// coupled, from `start` rad/s, at `draft` m between the file's

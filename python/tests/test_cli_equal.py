@@ -54,6 +54,7 @@ def python(call):
 COMMANDS = {
     "gm": lambda v: v.gm(),
     "periods": lambda v: v.periods(),
+    "restoring": lambda v: v.restoring(),
 }
 
 
@@ -122,6 +123,26 @@ def test_the_options_are_the_cli_s():
     with pytest.raises(hydro.OptionsError) as caught:
         tanker.periods(draft=10.0)
     assert code == 2 and str(caught.value) == error
+
+
+@pytest.mark.parametrize("path", VESSELS, ids=[p.stem for p in VESSELS])
+def test_restoring_about_a_point_at_an_attitude_is_the_cli_s(path):
+    options = [("cf", None, None, None), ((10.0, -2.5, 1.0), 0.5, 3.0, -1.5), ("co", None, 5.0, None)]
+    for about, z, phi, theta in options:
+        args = ["restoring", path, "--about", about if isinstance(about, str) else ",".join(map(str, about))]
+        for name, value in (("z", z), ("phi", phi), ("theta", theta)):
+            if value is not None:
+                args += [f"--{name}", str(value)]
+        code, printed, _, _, error = cli(*args)
+        loaded, _ = python(lambda: hydro.Vessel.load(path))
+        if isinstance(loaded, hydro.HydroError):
+            assert code == 2
+            continue
+        result, _ = python(lambda: loaded.restoring(about=about, z=z, phi=phi, theta=theta))
+        if code == 2:
+            assert isinstance(result, hydro.HydroError) and str(result) == error, (result, error)
+        else:
+            assert result.to_dict() == printed
 
 
 def test_a_broken_file_raises_input_error_with_its_place(tmp_path):

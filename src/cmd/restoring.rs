@@ -1,11 +1,10 @@
 //! `hydro restoring`: G about a point, and g(η) at an attitude.
 
-use super::{Outcome, OutputArgs, emit_output, load, radians};
-use anyhow::Context;
+use super::{Outcome, OutputArgs, emit_output, load, notify};
 use clap::Args;
-use hydro::output::results::restoring::RestoringOutput;
+use hydro::ops::restoring::{RestoringPoint, RestoringRequest, attitude_in_degrees, restoring};
 use hydro::physics::Vector3;
-use hydro::physics::hydrostatics::restoring::{Attitude, restoring_at_point};
+use hydro::physics::hydrostatics::restoring::Attitude;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -37,46 +36,30 @@ pub struct RestoringArgs {
     pub output: OutputArgs,
 }
 
-fn parse_point(text: &str, cf: Option<Vector3<f64>>) -> anyhow::Result<(String, Vector3<f64>)> {
+/// `--about`: co, cf or X,Y,Z in metres.
+fn parse_point(text: &str) -> anyhow::Result<RestoringPoint> {
     match text.to_ascii_lowercase().as_str() {
-        "co" => Ok(("CO".into(), Vector3::zeros())),
-        "cf" => Ok((
-            "CF".into(),
-            cf.context("--about cf: the vessel has no waterplane to give the centre of flotation")?,
-        )),
+        "co" => Ok(RestoringPoint::Co),
+        "cf" => Ok(RestoringPoint::Cf),
         _ => {
             let v = super::values::numbers(text, 3, "co, cf or X,Y,Z in metres")
                 .map_err(|e| anyhow::anyhow!("--about: {e}"))?;
-            Ok((
-                format!("{},{},{}", v[0], v[1], v[2]),
-                Vector3::new(v[0], v[1], v[2]),
-            ))
+            Ok(RestoringPoint::At(Vector3::new(v[0], v[1], v[2])))
         }
     }
 }
 
 pub fn run(args: RestoringArgs) -> anyhow::Result<Outcome> {
     let loaded = load(&args.vessel)?;
-    let vessel = &loaded.vessel;
-    let cf = vessel.waterplane.map(|w| Vector3::new(w.lcf, w.tcf, 0.0));
-    let (about, point) = parse_point(&args.about, cf)?;
+    let about = parse_point(&args.about)?;
     let z = args.z.unwrap_or(0.0);
     let attitude = match attitude_matrix(&args)? {
         Some(rotation) => Some(Attitude::Rotated { z, rotation }),
-        None if args.z.is_some() || args.phi.is_some() || args.theta.is_some() => {
-            Some(Attitude::Angles {
-                z,
-                phi: radians("phi", args.phi.unwrap_or(0.0))?,
-                theta: radians("theta", args.theta.unwrap_or(0.0))?,
-            })
-        }
-        None => None,
+        None => attitude_in_degrees(args.z, args.phi, args.theta)?,
     };
-    let result = restoring_at_point(vessel, &point, attitude)
-        .with_context(|| format!("{}", args.vessel.display()))?;
-    let upper_bound = vessel.waterplane.is_some_and(|w| w.is_upper_bound);
-    let output = RestoringOutput::new(&vessel.name, (&about, &point), &result, upper_bound);
-    emit_output(&output, &args.output)?;
+    let reply = restoring(&loaded, &RestoringRequest { about, attitude })?;
+    notify(&reply.notices);
+    emit_output(&reply.output, &args.output)?;
     Ok(Outcome::Done)
 }
 

@@ -19,6 +19,7 @@
 
 pub mod gm;
 pub mod periods;
+pub mod restoring;
 
 use crate::input::InputError;
 use crate::physics::{Notice, PhysicsError};
