@@ -121,11 +121,9 @@ fn report<T: CommandOutput>(py: Python<'_>, vessel: &Vessel, reply: Reply<T>) ->
         .report(Format::Json)
         .map_err(|e| HydroError::new_err(e.to_string()))?
         .finished();
-    if let Some(place) = printed.first_non_finite() {
-        return Err(PhysicsError::new_err(format!(
-            "{}: the result is not a finite number ({place}); check the file's data for extreme values",
-            vessel.loaded.path.display()
-        )));
+    let file = vessel.loaded.path.display().to_string();
+    if let Some(message) = printed.non_finite_message(Some(&file)) {
+        return Err(PhysicsError::new_err(message));
     }
     let mut notes = vessel.loaded.notes.clone();
     let mut warnings = Vec::new();

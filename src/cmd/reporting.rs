@@ -50,15 +50,12 @@ pub fn notify_named(name: &str, notices: &[hydro::physics::Notice]) {
 /// Writes a report to stdout in the chosen format, refusing non-finite numbers.
 pub fn emit(report: Report, output: &OutputArgs) -> anyhow::Result<()> {
     let report = &report.finished();
-    if let Some(place) = report.first_non_finite() {
-        let file = super::loading::INPUT_FILE
-            .lock()
-            .ok()
-            .and_then(|n| n.clone())
-            .map_or_else(String::new, |n| format!("{n}: "));
-        anyhow::bail!(
-            "{file}the result is not a finite number ({place}); check the file's data for extreme values"
-        );
+    let file = super::loading::INPUT_FILE
+        .lock()
+        .ok()
+        .and_then(|n| n.clone());
+    if let Some(message) = report.non_finite_message(file.as_deref()) {
+        anyhow::bail!(message);
     }
     let stdout = std::io::stdout();
     let mut lock = stdout.lock();

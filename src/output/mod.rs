@@ -241,6 +241,18 @@ impl Report {
         }
         None
     }
+
+    /// Why the report cannot be given, if a number in it is not finite: the
+    /// one-line message of every front, naming `file` (the input it came
+    /// from) when known.
+    pub fn non_finite_message(&self, file: Option<&str>) -> Option<String> {
+        self.first_non_finite().map(|place| {
+            format!(
+                "{}the result is not a finite number ({place}); check the file's data for extreme values",
+                file.map_or_else(String::new, |f| format!("{f}: "))
+            )
+        })
+    }
 }
 
 /// The version of the JSON output's layout (`docs/output-format.md`): raised
